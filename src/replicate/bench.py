@@ -1,0 +1,81 @@
+"""Speed benchmark of the SPR kernel: ``python -m replicate.bench``.
+
+Runs the 40 mm square at Pe = 13 with the workflow's recording interval and
+compares the kernel's cost per rod-step with the cost of drawing the same
+random numbers (3 standard normals per try; 4 with length fluctuations) from the
+same kind of Generator in the same process.  Two RNG costs are measured:
+NumPy's vectorised ``Generator.standard_normal(out=...)`` into a reused buffer,
+and scalar draws from the Generator inside a numba loop (what the kernel does);
+the ratio uses the cheaper of the two, so it is the honest overhead of the
+physics over the noise.  The last line is machine-readable:
+
+    bench: kernel_ns_per_step=<x> rng_ns_per_step=<y> ratio=<x/y> steps_per_s=<z>
+"""
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+from numba import njit
+
+from . import dynamics, geometry
+
+
+@njit(cache=True)
+def _draw_scalar(rng, n):
+    acc = 0.0
+    for _ in range(n):
+        acc += rng.standard_normal()
+    return acc
+
+
+def rng_cost_ns(n_numbers: int, seed: int = 1) -> tuple[float, float]:
+    """ns per standard normal: (numpy vectorised into a reused buffer, numba scalar draws)."""
+    rng = np.random.default_rng(seed)
+    buf = np.empty(1 << 16)
+    reps = max(1, n_numbers // buf.size)
+    rng.standard_normal(out=buf)
+    t0 = time.perf_counter()
+    for _ in range(reps):
+        rng.standard_normal(out=buf)
+    vec = (time.perf_counter() - t0) / (reps * buf.size) * 1e9
+    _draw_scalar(rng, 10)
+    t0 = time.perf_counter()
+    _draw_scalar(rng, n_numbers)
+    scal = (time.perf_counter() - t0) / n_numbers * 1e9
+    return vec, scal
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--duration", type=float, default=20_000.0, help="simulated s (default 20000)")
+    ap.add_argument("--dt", type=float, default=0.01, help="time step s (workflow default 0.01)")
+    ap.add_argument("--record", type=float, default=0.1, help="recording interval s (workflow default 0.1)")
+    ap.add_argument("--pe", type=float, default=13.0)
+    ap.add_argument("--repeats", type=int, default=3)
+    a = ap.parse_args(argv)
+    chamber = geometry.square(40.0)
+    model = dynamics.RodModel.from_peclet(a.pe, dt=a.dt)
+    dynamics.simulate(chamber, model, 10 * a.dt, np.random.default_rng(0), record_interval=a.dt)  # compile
+    best = np.inf
+    counters = None
+    for r in range(a.repeats):
+        rng = np.random.default_rng(r)
+        t0 = time.perf_counter()
+        tr = dynamics.simulate(chamber, model, a.duration, rng, record_interval=a.record)
+        best = min(best, time.perf_counter() - t0)
+        counters = tr.counters
+    steps = counters["steps"]
+    tries = steps + counters["tail_rejections"]
+    per_try = 4 if model.D_l > 0 else 3
+    vec, scal = rng_cost_ns(per_try * tries)
+    kernel_ns = best / steps * 1e9
+    rng_ns = min(vec, scal) * per_try * tries / steps
+    print(f"square 40 mm, Pe={a.pe:g}, dt={a.dt:g} s, record every {a.record:g} s, {steps} steps, counters {counters}")
+    print(f"rng per normal: numpy vectorised {vec:.2f} ns, numba scalar {scal:.2f} ns; {per_try} normals per try, {tries / steps:.4f} tries per step")
+    print(f"bench: kernel_ns_per_step={kernel_ns:.2f} rng_ns_per_step={rng_ns:.2f} ratio={kernel_ns / rng_ns:.2f} steps_per_s={1e9 / kernel_ns:.3e}")
+
+
+if __name__ == "__main__":
+    main()

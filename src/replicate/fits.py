@@ -1,0 +1,728 @@
+"""Statistical fits used to compare the simulations with Kapadia & Kudrolli.
+
+Library code only: no file I/O, no plotting.  Every fit returns an
+:class:`Estimate` (or a ``dict`` of them) holding the point value, its standard
+error, a 95 % confidence interval, the sample size actually used, the unit and
+a short description of the method, so that figure scripts can write metrics
+without re-deriving uncertainties.
+
+Where each function is used in the paper
+----------------------------------------
+* :func:`gaussian_moments`, :func:`gaussian_fit_lsq` -- Fig. 9(b): Gaussian fits
+  of the contact-angle distribution P(psi_c) (mean 0.78 rad, sd 0.52 rad).
+* :func:`exp_mean_ml`, :func:`exp_mean_loglinear`, :func:`split_exponential` --
+  Fig. 9(c,d): exponential fits of the boundary residence-time distribution
+  P(tau) over tau < 35 s and tau >= 35 s (tau_a = 15 s, tau_b = 58 s).
+* :func:`normal_mixture` -- Fig. 9(f): the departure angle of short stays
+  (tau < 35 s) fit by two normals with means 0.18 and 1.39 rad, sd 0.23 rad.
+* :func:`linear_through_origin` -- Eq. (linear_eqn): v_h_par = v_h sin(psi_b),
+  fit gives v_h = 1.74 mm/s.  :func:`linear_fit` -- general straight-line fits.
+* :func:`bootstrap_mean` -- CIs of mean observables (e.g. <tau> in Fig. 5).
+* :func:`level_crossing`, :func:`level_crossing_estimate` -- Fig. 5: the mean
+  residence time <tau> reaches 37 +- 8 s at Pe ~ 13.
+
+Conventions
+-----------
+* All confidence intervals are two-sided 95 %.  Wald intervals use
+  ``Z95 = scipy.stats.norm.ppf(0.975)`` (1.95996...), except the linear
+  regressions, which use Student-t quantiles (say so in ``method``).
+* Non-finite input samples (NaN, +-inf) are dropped before fitting; ``n`` counts
+  the samples actually used.
+* Degenerate inputs (too few samples) never raise: they return NaN fields and a
+  ``method`` string that says why.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import optimize, stats
+
+__all__ = [
+    "Estimate",
+    "Z95",
+    "gaussian_moments",
+    "gaussian_fit_lsq",
+    "exp_mean_ml",
+    "exp_mean_loglinear",
+    "split_exponential",
+    "normal_mixture",
+    "linear_through_origin",
+    "linear_fit",
+    "bootstrap_mean",
+    "level_crossing",
+    "level_crossing_estimate",
+]
+
+#: Two-sided 95 % standard-normal quantile used for every Wald interval.
+Z95 = float(stats.norm.ppf(0.975))
+
+_NAN = float("nan")
+
+
+# --------------------------------------------------------------------------- #
+# Result container
+# --------------------------------------------------------------------------- #
+@dataclass(frozen=True)
+class Estimate:
+    """A point estimate with its uncertainty.
+
+    Attributes
+    ----------
+    value : point estimate (may be ``nan``; ``inf`` for a divergent ML fit).
+    se : standard error of ``value``.
+    ci_low, ci_high : bounds of the 95 % confidence interval.
+    n : number of samples (or bootstrap replicates, where stated) used.
+    unit : physical unit of ``value`` ("rad", "s", "mm/s", "" ...).
+    method : one-line human-readable description of how it was obtained.
+    """
+
+    value: float
+    se: float
+    ci_low: float
+    ci_high: float
+    n: int
+    unit: str
+    method: str
+
+    def as_metric(self) -> dict:
+        """Plain-python dict for metric files.
+
+        Keys ``value, ci_low, ci_high, se, n, unit, method``; floats are python
+        ``float``, ``n`` a python ``int``; NaN becomes ``None``.  Infinite values
+        are kept as ``float('inf')`` (``json.dumps`` writes them as
+        ``Infinity``).
+        """
+
+        def _f(v):
+            v = float(v)
+            return None if math.isnan(v) else v
+
+        return {
+            "value": _f(self.value),
+            "ci_low": _f(self.ci_low),
+            "ci_high": _f(self.ci_high),
+            "se": _f(self.se),
+            "n": int(self.n),
+            "unit": str(self.unit),
+            "method": str(self.method),
+        }
+
+
+def _wald(value: float, se: float, n: int, unit: str, method: str) -> Estimate:
+    """Estimate with the symmetric normal-theory interval value +- Z95 * se."""
+    value, se = float(value), float(se)
+    return Estimate(value, se, value - Z95 * se, value + Z95 * se, int(n), unit, method)
+
+
+def _nan_estimate(n: int, unit: str, method: str) -> Estimate:
+    return Estimate(_NAN, _NAN, _NAN, _NAN, int(n), unit, method)
+
+
+def _finite_1d(samples) -> np.ndarray:
+    """Flatten to float64 and drop non-finite entries."""
+    a = np.asarray(samples, dtype=float).ravel()
+    return a[np.isfinite(a)]
+
+
+def _finite_pairs(x, y) -> tuple[np.ndarray, np.ndarray]:
+    """Flatten two equal-length arrays and drop pairs where either is non-finite."""
+    x = np.asarray(x, dtype=float).ravel()
+    y = np.asarray(y, dtype=float).ravel()
+    if x.shape != y.shape:
+        raise ValueError(f"x and y must have the same length, got {x.size} and {y.size}")
+    keep = np.isfinite(x) & np.isfinite(y)
+    return x[keep], y[keep]
+
+
+# --------------------------------------------------------------------------- #
+# 1, 2. Gaussian fits -- Fig. 9(b)
+# --------------------------------------------------------------------------- #
+def gaussian_moments(samples, unit: str = "rad") -> dict[str, Estimate]:
+    """Mean and standard deviation of ``samples`` by the method of moments.
+
+    Computes the sample mean and the sample sd (``ddof=1``).  Standard errors:
+    ``se(mean) = sd / sqrt(n)`` and, by normal theory,
+    ``se(sd) = sd / sqrt(2 (n - 1))``.  CIs are Wald, value +- 1.96 se.
+
+    Assumptions: i.i.d. samples; the sd standard error assumes the samples are
+    normal (for heavy-tailed data it is too small).  For normal data the
+    moments are also the maximum-likelihood Gaussian fit (up to ddof).
+
+    Paper: Fig. 9(b), Gaussian fit of P(psi_c), mean 0.78 rad, sd 0.52 rad.
+
+    Returns ``{"mean": Estimate, "sd": Estimate}``.
+    """
+    x = _finite_1d(samples)
+    n = x.size
+    if n < 2:
+        why = f"sample moments: need n >= 2, got n={n}"
+        mean = _nan_estimate(n, unit, why) if n == 0 else Estimate(
+            float(x[0]), _NAN, _NAN, _NAN, n, unit, why)
+        return {"mean": mean, "sd": _nan_estimate(n, unit, why)}
+    m = float(np.mean(x))
+    s = float(np.std(x, ddof=1))
+    return {
+        "mean": _wald(m, s / math.sqrt(n), n, unit,
+                      "sample mean; se = sd/sqrt(n); Wald 95% CI"),
+        "sd": _wald(s, s / math.sqrt(2.0 * (n - 1)), n, unit,
+                    "sample sd (ddof=1); se = sd/sqrt(2(n-1)) (normal theory); Wald 95% CI"),
+    }
+
+
+def _grid_edges(lo: float, hi: float, width: float, include_hi: bool) -> np.ndarray:
+    """Edges lo, lo+w, ... ; the last edge is >= hi if include_hi else <= hi."""
+    span = (hi - lo) / width
+    k = math.ceil(span - 1e-9) if include_hi else math.floor(span + 1e-9)
+    k = max(int(k), 1)
+    return lo + width * np.arange(k + 1)
+
+
+def gaussian_fit_lsq(samples, bin_width: float, range=None, unit: str = "rad") -> dict[str, Estimate]:
+    """Least-squares Gaussian fit to the density histogram of ``samples``.
+
+    The histogram has bins of exactly ``bin_width`` starting at ``range[0]``
+    (default: ``min(samples)``) and covering ``range[1]`` (default:
+    ``max(samples)``); the last bin may extend past ``range[1]``.  Counts are
+    converted to a density by dividing by ``N * bin_width`` where ``N`` is the
+    number of *all* finite samples, so the histogram estimates the full pdf even
+    when ``range`` cuts off tails.  The model is the **unit-area** normal law
+    (amplitude fixed to 1, free parameters mean and sd), evaluated as the
+    exact bin average ``(Phi(b) - Phi(a)) / bin_width`` rather than the pdf at the
+    bin centre, which removes the O(bin_width^2) binning bias of the width.
+
+    Fitted with :func:`scipy.optimize.curve_fit` in two passes: (1) unweighted
+    least squares (as a curve drawn over a plotted histogram would be; it gives
+    the starting point), then (2) weighted least squares with the Poisson
+    standard deviation of each bin predicted by pass 1,
+    ``sigma_i = sqrt(max(N P_i, 1)) / (N bin_width)`` (floor of one count so
+    that empty tail bins do not dominate), ``absolute_sigma=True``.  Pass 2 is
+    reported: the unweighted fit's own covariance (scaled by the pooled
+    residual variance) under-states the se by a factor 1.2-1.6 because the
+    bin variances are very unequal, while the Poisson-weighted covariance is
+    calibrated (Monte Carlo, N = 2000, bin widths 0.1-0.4 sd: z-scores have
+    sd 0.95-1.07).  se = sqrt of the diagonal of the covariance returned by
+    ``curve_fit``; CI = value +- 1.96 se.  ``n`` is the number of samples inside
+    the histogram range.
+
+    Assumptions: the underlying density is (close to) normal; enough bins
+    (>= 3 non-trivial) for the covariance to be defined.  Empty bins are kept
+    (they carry information on the tails).
+
+    Paper: Fig. 9(b), "Gaussian fit" of P(psi_c) (mean 0.78 rad, sd 0.52 rad).
+
+    Returns ``{"mean": Estimate, "sd": Estimate}``.
+    """
+    x = _finite_1d(samples)
+    n_all = x.size
+    if n_all < 2:
+        why = f"LSQ Gaussian fit: need >= 2 samples, got {n_all}"
+        return {"mean": _nan_estimate(n_all, unit, why), "sd": _nan_estimate(n_all, unit, why)}
+    if not (bin_width > 0):
+        raise ValueError(f"bin_width must be > 0, got {bin_width}")
+    lo, hi = (float(x.min()), float(x.max())) if range is None else map(float, range)
+    edges = _grid_edges(lo, hi, float(bin_width), include_hi=True)
+    counts, _ = np.histogram(x, bins=edges)
+    inside = (x >= edges[0]) & (x <= edges[-1])
+    n_in = int(inside.sum())
+    dens = counts / (n_all * bin_width)
+    a, b = edges[:-1], edges[1:]
+
+    def model(_unused, mu, sd):
+        return (stats.norm.cdf(b, mu, sd) - stats.norm.cdf(a, mu, sd)) / bin_width
+
+    method = (f"curve_fit of unit-area normal (bin-averaged) to density histogram, "
+              f"bin width {bin_width:g}, Poisson weights from an unweighted first pass; "
+              f"se from covariance (absolute sigma); Wald 95% CI")
+    if counts.size < 3 or n_in < 2:
+        why = f"LSQ Gaussian fit: too few bins ({counts.size}) or samples in range ({n_in})"
+        return {"mean": _nan_estimate(n_in, unit, why), "sd": _nan_estimate(n_in, unit, why)}
+    xin = x[inside]
+    p0 = (float(np.mean(xin)), max(float(np.std(xin, ddof=1)), 0.5 * bin_width))
+    centres = 0.5 * (a + b)
+    bounds = ([-np.inf, 1e-12 * bin_width], [np.inf, np.inf])
+    try:
+        p1, _ = optimize.curve_fit(model, centres, dens, p0=p0, bounds=bounds)
+        sigma = np.sqrt(np.maximum(n_all * bin_width * model(None, *p1), 1.0)) / (n_all * bin_width)
+        popt, pcov = optimize.curve_fit(model, centres, dens, p0=p1, sigma=sigma,
+                                        absolute_sigma=True, bounds=bounds)
+    except (RuntimeError, ValueError) as exc:  # no convergence / degenerate histogram
+        why = f"LSQ Gaussian fit failed: {exc}"
+        return {"mean": _nan_estimate(n_in, unit, why), "sd": _nan_estimate(n_in, unit, why)}
+    se = np.sqrt(np.clip(np.diag(pcov), 0.0, np.inf))
+    return {
+        "mean": _wald(popt[0], se[0], n_in, unit, method),
+        "sd": _wald(abs(popt[1]), se[1], n_in, unit, method),
+    }
+
+
+# --------------------------------------------------------------------------- #
+# 3-5. Exponential residence-time fits -- Fig. 9(c,d)
+# --------------------------------------------------------------------------- #
+def _trunc_exp_mean(m: float, L: float) -> float:
+    """Mean of the exponential law with scale m truncated to [0, L).
+
+    E[x] = m - L / (exp(L/m) - 1), written with exp(-t) for stability
+    (t = L/m); increases from 0 (m -> 0) to L/2 (m -> inf).  For t < 1e-3 the
+    series L (1/2 - t/12 + t^3/720) avoids the cancellation near L/2.
+    """
+    t = L / m
+    if t > 700.0:
+        return m
+    if t < 1e-3:
+        return L * (0.5 - t / 12.0 + t ** 3 / 720.0)
+    return m - L * math.exp(-t) / (-math.expm1(-t))
+
+
+def _trunc_exp_var(m: float, L: float) -> float:
+    """Variance of the exponential law with scale m truncated to [0, L).
+
+    Var[x] = m^2 - L^2 / (4 sinh^2(L / 2m)) = m^2 (1 - (u / sinh u)^2), u = L/2m;
+    a series is used for small u to avoid cancellation.  Limits: m^2 (L -> inf),
+    L^2/12 (m -> inf).
+    """
+    u = 0.5 * L / m
+    if u > 350.0:
+        return m * m
+    if u < 1e-3:
+        # 1 - (u/sinh u)^2 = u^2/3 - u^4/15 + O(u^6)
+        return m * m * (u * u / 3.0 - u ** 4 / 15.0)
+    r = u / math.sinh(u)
+    return m * m * (1.0 - r * r)
+
+
+def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
+    """Maximum-likelihood decay constant of an exponential law truncated to [lo, hi).
+
+    Model: p(tau) proportional to exp(-tau/m) on lo <= tau < hi.  Only samples in
+    that window are used (``n`` counts them).  With x = tau - lo and
+    L = hi - lo the log-likelihood is
+    ``l(m) = -n log m - sum(x)/m - n log(1 - exp(-L/m))`` and the score
+    equation reduces to ``mean(x) = m - L / (exp(L/m) - 1)``, the truncated
+    mean, which increases monotonically from 0 to L/2.  So:
+
+    * ``hi = inf``: closed form ``m = mean(tau - lo)`` (memoryless law).
+    * finite ``hi`` and ``mean(x) < L/2``: unique root found with
+      :func:`scipy.optimize.brentq`, bracketed between ``mean(x)`` (where the
+      truncated mean is below mean(x)) and an upper point grown geometrically
+      until it is above.
+    * finite ``hi`` and ``mean(x) >= L/2``: the likelihood increases without
+      bound as m -> inf (data flat or rising): returns ``value = inf``,
+      ``ci = (nan, inf)`` and a ``method`` saying the MLE diverged.  Never raises.
+
+    Standard error from the Fisher information.  In the natural parameter
+    theta = -1/m this is an exponential family, so observed and expected
+    information agree, ``I(theta) = n Var_m(x)``; by the delta method
+    ``se(m) = m^2 / sqrt(n Var_m(x))`` evaluated at the MLE (= m/sqrt(n) when
+    hi = inf).  CI = m +- 1.96 se (Wald; it may be poor for small n or when the
+    MLE is near divergence).
+
+    Paper: Fig. 9(c,d), exponential fits of P(tau) over tau < 35 s and
+    tau >= 35 s giving tau_a = 15 s and tau_b = 58 s.
+    """
+    lo = float(lo)
+    hi = float(hi)
+    if not hi > lo:
+        raise ValueError(f"need hi > lo, got lo={lo}, hi={hi}")
+    t = _finite_1d(tau)
+    x = t[(t >= lo) & (t < hi)] - lo
+    n = x.size
+    window = f"[{lo:g}, {hi:g})"
+    if n == 0:
+        return _nan_estimate(0, unit, f"ML truncated exponential on {window}: no samples")
+    xbar = float(np.mean(x))
+    if math.isinf(hi):
+        if xbar <= 0:
+            return _nan_estimate(n, unit, f"ML exponential on {window}: all samples at lo")
+        return _wald(xbar, xbar / math.sqrt(n), n, unit,
+                     f"ML exponential on {window}: m = mean(tau - lo); se = m/sqrt(n); Wald 95% CI")
+    L = hi - lo
+    if xbar >= 0.5 * L:
+        return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
+                        f"ML truncated exponential on {window} diverged: mean(tau-lo)={xbar:.4g} "
+                        f">= (hi-lo)/2={0.5 * L:.4g}, likelihood maximal as m -> inf")
+    if xbar <= 0:
+        return _nan_estimate(n, unit, f"ML truncated exponential on {window}: all samples at lo")
+
+    def g(m):
+        return _trunc_exp_mean(m, L) - xbar
+
+    a = xbar  # truncated mean < m for every finite m, so g(xbar) < 0
+    b = max(2.0 * xbar, L)
+    while g(b) <= 0.0:  # g -> L/2 - xbar > 0 as m -> inf, so this terminates
+        b *= 2.0
+        if b > 1e300:
+            return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
+                            f"ML truncated exponential on {window}: root not bracketed "
+                            f"(mean(tau-lo) numerically at (hi-lo)/2)")
+    if g(a) >= 0.0:  # only possible through rounding when L/xbar is huge
+        m = xbar
+    else:
+        m = optimize.brentq(g, a, b, xtol=1e-12 * max(xbar, 1e-300), rtol=4 * np.finfo(float).eps)
+    var = _trunc_exp_var(m, L)
+    se = m * m / math.sqrt(n * var) if var > 0 else _NAN
+    return _wald(m, se, n, unit,
+                 f"ML truncated exponential on {window} (brentq on score); "
+                 f"se from Fisher information; Wald 95% CI")
+
+
+def exp_mean_loglinear(tau, lo: float, hi: float, bin_width: float, unit: str = "s", *,
+                       min_count: int = 1, contiguous: bool = False) -> Estimate:
+    """Decay constant from a straight line through log(histogram) -- the semi-log plot method.
+
+    This is the "histogram on a semi-log plot" method the paper appears to use
+    for Fig. 9(c,d): bin tau on [lo, hi) with bins of ``bin_width`` starting at
+    ``lo`` (only whole bins: for finite ``hi`` samples beyond the last whole bin
+    edge <= hi are dropped; for ``hi = inf`` the bins run up to the one holding
+    ``max(tau)``), then fit ``log(count) = c + s * centre`` over the non-empty
+    bins by weighted least squares with weights ``sqrt(count)`` (Poisson:
+    sd(log count) ~ 1/sqrt(count)), via ``np.polyfit(..., w=, cov="unscaled")``,
+    so the slope's se follows from the Poisson weights alone.  The decay
+    constant is ``m = -1/s`` and ``se(m) = se(s) / s^2`` (delta method);
+    CI = m +- 1.96 se.
+
+    Bin selection: bins with ``count >= min_count`` (default 1: the non-empty
+    bins); with ``contiguous=True`` only the leading run of such bins, i.e. the
+    fit stops at the first bin below ``min_count``.
+
+    Assumptions and caveats: the integral of exp(-tau/m) over a bin is
+    proportional to exp(-a/m) for bin start a, so binning itself does not bias
+    the slope.  But in a sparse tail the method is biased towards *larger* m:
+    isolated counts of 1-2 in bins whose expectation is < 1 are kept while the
+    empty bins around them are dropped, and weights from the observed counts
+    favour upward fluctuations.  Monte Carlo for an untruncated tail
+    (``hi = inf``, m = 58, bin width 5): the default fit is high by about
+    +2.8 se (N = 2000) and +1.8 se (N = 20000); ``contiguous=True`` reduces
+    this to about +1 se and ``min_count=5, contiguous=True`` to about +0.5 se.
+    With well-filled bins (e.g. [0, 35) with m = 15) the bias is negligible.
+    The ML fit :func:`exp_mean_ml` has no such bias and is preferable.  A slope
+    >= 0 (flat or rising histogram) gives ``value = inf`` and says so in
+    ``method``.  ``n`` is the number of samples in the histogram (all bins).
+
+    Paper: Fig. 9(c,d), tau_a = 15 s (tau < 35 s), tau_b = 58 s (tau >= 35 s).
+    """
+    lo = float(lo)
+    hi = float(hi)
+    bw = float(bin_width)
+    if not hi > lo:
+        raise ValueError(f"need hi > lo, got lo={lo}, hi={hi}")
+    if not bw > 0:
+        raise ValueError(f"bin_width must be > 0, got {bin_width}")
+    t = _finite_1d(tau)
+    t = t[(t >= lo) & (t < hi)]
+    window = f"[{lo:g}, {hi:g})"
+    if t.size == 0:
+        return _nan_estimate(0, unit, f"log-linear histogram fit on {window}: no samples")
+    if math.isinf(hi):
+        top = float(t.max())
+        k = int(math.floor((top - lo) / bw)) + 1
+        edges = lo + bw * np.arange(k + 1)
+    else:
+        edges = _grid_edges(lo, hi, bw, include_hi=False)
+        t = t[t < edges[-1]]
+    counts, _ = np.histogram(t, bins=edges)
+    n = int(counts.sum())
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    nz = counts >= max(int(min_count), 1)
+    if contiguous and not nz.all():
+        nz[int(np.argmin(nz)):] = False
+    if nz.sum() < 2:
+        return _nan_estimate(n, unit, f"log-linear histogram fit on {window}: fewer than 2 usable bins")
+    coef, cov = np.polyfit(centres[nz], np.log(counts[nz]), 1, w=np.sqrt(counts[nz]), cov="unscaled")
+    slope, se_slope = float(coef[0]), float(math.sqrt(cov[0, 0]))
+    base = (f"WLS line to log(count) vs bin centre on {window}, bin width {bw:g}, "
+            f"weights sqrt(count), {int(nz.sum())} bins with count >= {max(int(min_count), 1)}"
+            + (" (leading run)" if contiguous else ""))
+    if slope >= 0:
+        return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
+                        base + f"; slope {slope:.3g} >= 0: no decay, mean reported as inf")
+    m = -1.0 / slope
+    return _wald(m, se_slope / slope ** 2, n, unit,
+                 base + "; m = -1/slope, se by delta method; Wald 95% CI")
+
+
+def split_exponential(tau, split: float = 35.0, method: str = "ml", bin_width: float = 5.0, *,
+                      min_count: int = 1, contiguous: bool = False) -> dict[str, Estimate]:
+    """Two exponential decay constants, below and above ``split``.
+
+    ``tau_a`` is fit on [0, split) and ``tau_b`` on [split, inf), each with
+    :func:`exp_mean_ml` (``method="ml"``) or :func:`exp_mean_loglinear`
+    (``method="loglinear"``, bins of ``bin_width`` starting at 0 and at
+    ``split``; ``min_count`` and ``contiguous`` are passed on, see there for the
+    tail bias of that method).  ``tau_b`` is the decay constant of the tail, i.e. the
+    ML estimate is ``mean(tau - split)`` over tau >= split, not mean(tau).
+
+    Paper: Fig. 9(c,d), P(tau) with tau_a = 15 s (tau < 35 s) and
+    tau_b = 58 s (tau >= 35 s).
+
+    Returns ``{"tau_a": Estimate, "tau_b": Estimate}``.
+    """
+    split = float(split)
+    if method == "ml":
+        return {"tau_a": exp_mean_ml(tau, 0.0, split), "tau_b": exp_mean_ml(tau, split, np.inf)}
+    if method == "loglinear":
+        kw = {"min_count": min_count, "contiguous": contiguous}
+        return {"tau_a": exp_mean_loglinear(tau, 0.0, split, bin_width, **kw),
+                "tau_b": exp_mean_loglinear(tau, split, np.inf, bin_width, **kw)}
+    raise ValueError(f"method must be 'ml' or 'loglinear', got {method!r}")
+
+
+# --------------------------------------------------------------------------- #
+# 6. Normal mixture -- Fig. 9(f)
+# --------------------------------------------------------------------------- #
+def _gmm_params(gm) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    mu = gm.means_.ravel()
+    sd = np.sqrt(gm.covariances_.ravel())
+    w = gm.weights_.ravel()
+    order = np.argsort(mu, kind="stable")
+    return mu[order], sd[order], w[order]
+
+
+def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "rad",
+                   n_boot: int = 100) -> dict[str, Estimate]:
+    """Maximum-likelihood mixture of ``n_components`` normals (1-D).
+
+    Fit by EM with :class:`sklearn.mixture.GaussianMixture` (each component its
+    own variance, ``n_init=5``, ``random_state=seed``); components are sorted by
+    mean, so ``mu1 < mu2 < ...``.
+
+    Uncertainty by non-parametric bootstrap: ``n_boot`` (default B = 100)
+    resamples of the data with replacement (``numpy`` Generator seeded with
+    ``seed``), each refit by EM started from the full-data solution
+    (``n_init=1``; this keeps the refits fast and the component labels aligned)
+    and re-sorted by mean.  ``se`` = sd (ddof=1) of the bootstrap replicates;
+    CI = 2.5 / 97.5 bootstrap percentiles; ``value`` = full-data fit; ``n`` =
+    number of samples.
+
+    Assumptions: components well enough separated that label order by mean is
+    stable across resamples; with overlapping components the bootstrap
+    distribution can be multimodal and the percentile CI wide.
+
+    Paper: Fig. 9(f), departure angle of short stays (tau < 35 s) fit by two
+    normals, means 0.18 and 1.39 rad, sd 0.23 rad each.
+
+    Returns keys ``mu1..muK``, ``sd1..sdK`` (unit ``unit``) and ``w1..w(K-1)``
+    (mixture weights, unit ""; the last weight is 1 - sum of the others).  For
+    K = 2: ``mu1, mu2, sd1, sd2, w1``.
+    """
+    from sklearn.mixture import GaussianMixture
+
+    K = int(n_components)
+    x = _finite_1d(samples)
+    n = x.size
+    keys = ([f"mu{k + 1}" for k in range(K)] + [f"sd{k + 1}" for k in range(K)]
+            + [f"w{k + 1}" for k in range(K - 1)])
+    units = [unit] * (2 * K) + [""] * (K - 1)
+    if n < 2 * K + 1:
+        why = f"{K}-component normal mixture: too few samples (n={n})"
+        return {k: _nan_estimate(n, u, why) for k, u in zip(keys, units)}
+
+    X = x.reshape(-1, 1)
+    gm = GaussianMixture(n_components=K, covariance_type="full", n_init=5,
+                         random_state=seed).fit(X)
+    mu, sd, w = _gmm_params(gm)
+    point = np.concatenate([mu, sd, w[:-1]])
+
+    rng = np.random.default_rng(seed)
+    reps = np.empty((int(n_boot), point.size))
+    boot = GaussianMixture(n_components=K, covariance_type="full", n_init=1,
+                           weights_init=w, means_init=mu.reshape(-1, 1),
+                           precisions_init=(1.0 / sd ** 2).reshape(-1, 1, 1),
+                           random_state=seed)
+    for b in range(int(n_boot)):
+        boot.fit(X[rng.integers(0, n, n)])
+        bm, bs, bw = _gmm_params(boot)
+        reps[b] = np.concatenate([bm, bs, bw[:-1]])
+
+    se = reps.std(axis=0, ddof=1) if n_boot > 1 else np.full(point.size, _NAN)
+    lo, hi = np.percentile(reps, [2.5, 97.5], axis=0) if n_boot > 0 else (se, se)
+    method = (f"{K}-normal mixture by EM (sklearn GaussianMixture, n_init=5), sorted by mean; "
+              f"se and 95% percentile CI from {int(n_boot)} non-parametric bootstrap refits")
+    return {k: Estimate(float(point[i]), float(se[i]), float(lo[i]), float(hi[i]), n, u, method)
+            for i, (k, u) in enumerate(zip(keys, units))}
+
+
+# --------------------------------------------------------------------------- #
+# 7, 8. Straight lines -- Eq. (linear_eqn)
+# --------------------------------------------------------------------------- #
+def linear_through_origin(x, y, unit: str) -> Estimate:
+    """Least-squares slope ``a`` of ``y = a x`` (no intercept).
+
+    ``a = sum(x y) / sum(x^2)`` via :func:`numpy.linalg.lstsq`;
+    ``se(a) = sqrt(RSS / (n - 1) / sum(x^2))`` from the residuals; 95 % CI with
+    the Student-t quantile on n - 1 degrees of freedom.
+
+    Assumptions: the line passes through the origin; homoscedastic,
+    independent errors in y only; x exact.
+
+    Paper: Eq. (linear_eqn), v_h_par = v_h sin(psi_b); the fit gives
+    v_h = 1.74 mm/s.
+    """
+    x, y = _finite_pairs(x, y)
+    n = x.size
+    sxx = float(np.dot(x, x))
+    if n < 1 or sxx == 0.0:
+        return _nan_estimate(n, unit, f"LSQ slope through origin: need a nonzero x (n={n})")
+    sol, *_ = np.linalg.lstsq(x.reshape(-1, 1), y, rcond=None)
+    a = float(sol[0])
+    if n < 2:
+        return Estimate(a, _NAN, _NAN, _NAN, n, unit, "LSQ slope through origin: n=1, no se")
+    rss = float(np.sum((y - a * x) ** 2))
+    se = math.sqrt(rss / (n - 1) / sxx)
+    q = float(stats.t.ppf(0.975, n - 1))
+    return Estimate(a, se, a - q * se, a + q * se, n, unit,
+                    "LSQ slope of y = a x (lstsq); se from residuals, n-1 dof; t 95% CI")
+
+
+def linear_fit(x, y, unit: str) -> dict[str, Estimate]:
+    """Ordinary least-squares line ``y = slope x + intercept``.
+
+    Uses :func:`scipy.stats.linregress`; se are its ``stderr`` and
+    ``intercept_stderr``; 95 % CIs with the Student-t quantile on n - 2
+    degrees of freedom.  ``unit`` is applied to both the slope and the
+    intercept (pass the slope unit; the intercept carries the unit of y).
+
+    Assumptions: homoscedastic, independent errors in y only.
+
+    Returns ``{"slope": Estimate, "intercept": Estimate}``.
+    """
+    x, y = _finite_pairs(x, y)
+    n = x.size
+    if n < 3 or np.ptp(x) == 0:
+        why = f"linregress: need >= 3 points with distinct x (n={n})"
+        return {"slope": _nan_estimate(n, unit, why), "intercept": _nan_estimate(n, unit, why)}
+    r = stats.linregress(x, y)
+    q = float(stats.t.ppf(0.975, n - 2))
+    method = "scipy.stats.linregress; se = stderr / intercept_stderr; t 95% CI (n-2 dof)"
+
+    def est(v, s):
+        v, s = float(v), float(s)
+        return Estimate(v, s, v - q * s, v + q * s, n, unit, method)
+
+    return {"slope": est(r.slope, r.stderr), "intercept": est(r.intercept, r.intercept_stderr)}
+
+
+# --------------------------------------------------------------------------- #
+# 9. Bootstrap mean
+# --------------------------------------------------------------------------- #
+def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Estimate:
+    """Sample mean with a BCa bootstrap 95 % CI.
+
+    Uses :func:`scipy.stats.bootstrap` with ``method="BCa"`` (bias-corrected and
+    accelerated), ``n_resamples`` resamples and ``rng=numpy.random.default_rng(seed)``;
+    ``se`` is the bootstrap ``standard_error``.  If BCa is undefined (e.g. all
+    samples equal) the percentile interval is used instead and ``method``
+    says so.
+
+    Assumptions: i.i.d. samples (no correlation between samples -- for
+    time-correlated data use block averages as the samples).
+
+    Paper: CIs of mean observables such as <tau>(Pe) in Fig. 5.
+    """
+    x = _finite_1d(samples)
+    n = x.size
+    if n < 2:
+        v = float(x[0]) if n == 1 else _NAN
+        return Estimate(v, _NAN, _NAN, _NAN, n, unit, f"bootstrap mean: need n >= 2 (n={n})")
+    value = float(np.mean(x))
+    if np.ptp(x) == 0:
+        return Estimate(value, 0.0, value, value, n, unit, "bootstrap mean: all samples equal")
+    # batch bounds memory for the resamples and for the BCa jackknife (n x (n-1)).
+    batch = max(1, min(int(n_resamples), int(2e7 // n)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", category=stats.DegenerateDataWarning)
+        res = stats.bootstrap((x,), np.mean, n_resamples=int(n_resamples), method="BCa",
+                              batch=batch, rng=np.random.default_rng(seed))
+    lo, hi = float(res.confidence_interval.low), float(res.confidence_interval.high)
+    how = "BCa"
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        lo, hi = (float(v) for v in np.percentile(res.bootstrap_distribution, [2.5, 97.5]))
+        how = "percentile (BCa undefined)"
+    return Estimate(value, float(res.standard_error), lo, hi, n, unit,
+                    f"sample mean; scipy.stats.bootstrap, {int(n_resamples)} resamples, "
+                    f"{how} 95% CI; se = bootstrap standard error")
+
+
+# --------------------------------------------------------------------------- #
+# 10. Level crossing -- Fig. 5
+# --------------------------------------------------------------------------- #
+def level_crossing(x, y, level: float) -> float | None:
+    """First x at which the piecewise-linear interpolant of y(x) reaches ``level`` from below.
+
+    Points with non-finite x or y are dropped and the rest sorted by x.  Finds
+    the first index i with ``y[i] >= level`` and returns the linear
+    interpolation between points i-1 and i,
+    ``x[i-1] + (level - y[i-1]) (x[i] - x[i-1]) / (y[i] - y[i-1])``.  If the
+    first point already satisfies ``y[0] >= level`` returns ``x[0]`` (the
+    crossing lies at or before the first sampled x).  Returns ``None`` if y
+    never reaches ``level``.
+
+    Paper: Fig. 5, <tau>(Pe) reaches 37 +- 8 s at Pe ~ 13.
+    """
+    x, y = _finite_pairs(x, y)
+    if x.size == 0:
+        return None
+    order = np.argsort(x, kind="stable")
+    x, y = x[order], y[order]
+    hit = np.flatnonzero(y >= level)
+    if hit.size == 0:
+        return None
+    i = int(hit[0])
+    if i == 0:
+        return float(x[0])
+    x0, x1, y0, y1 = x[i - 1], x[i], y[i - 1], y[i]
+    return float(x0 + (level - y0) * (x1 - x0) / (y1 - y0))
+
+
+def _quantile_inf(c: np.ndarray, q: float) -> float:
+    """Linear-interpolation quantile of a sample that may contain +inf."""
+    c = np.sort(c)
+    h = (c.size - 1) * q
+    j, k = int(math.floor(h)), int(math.ceil(h))
+    f = h - j
+    if math.isinf(c[k]):
+        return float(c[j]) if f == 0 else math.inf
+    return float(c[j] + (c[k] - c[j]) * f)
+
+
+def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "") -> Estimate:
+    """Level crossing of y(x) with a bootstrap-style CI from replicate curves.
+
+    ``value = level_crossing(x, y, level)``.  Each row of ``y_replicates``
+    (shape B x len(x), e.g. bootstrap resamples or independent seeds of the
+    curve) gives a replicate crossing; replicates that never reach the level
+    count as +inf.  ``ci_low, ci_high`` = 2.5 / 97.5 percentiles over all B
+    replicates (``ci_high`` is inf when more than ~2.5 % never cross), ``se`` =
+    sd (ddof=1) of the finite replicate crossings, ``n`` = number of replicates
+    with a crossing.  If y itself never reaches the level, ``value`` is NaN and
+    ``method`` is "not reached up to x=<max x>" (the CI still reports the
+    replicates).
+
+    Paper: Fig. 5, <tau> reaches 37 +- 8 s at Pe ~ 13.
+    """
+    xa = np.asarray(x, dtype=float).ravel()
+    reps = np.asarray(y_replicates, dtype=float)
+    if reps.ndim == 1:
+        reps = reps.reshape(1, -1) if reps.size else reps.reshape(0, xa.size)
+    if reps.shape[1] != xa.size:
+        raise ValueError(f"y_replicates must have shape (B, {xa.size}), got {reps.shape}")
+    point = level_crossing(xa, y, level)
+    cross = np.array([np.inf if (c := level_crossing(xa, row, level)) is None else c for row in reps],
+                     dtype=float)
+    finite = cross[np.isfinite(cross)]
+    n = int(finite.size)
+    se = float(np.std(finite, ddof=1)) if n > 1 else _NAN
+    if cross.size:
+        lo, hi = _quantile_inf(cross, 0.025), _quantile_inf(cross, 0.975)
+    else:
+        lo = hi = _NAN
+    if point is None:
+        xmax = float(np.nanmax(xa)) if xa.size else _NAN
+        return Estimate(_NAN, se, lo, hi, n, unit, f"not reached up to x={xmax:g}")
+    return Estimate(float(point), se, lo, hi, n, unit,
+                    f"first upward crossing of level {level:g} (linear interpolation); "
+                    f"95% CI from percentiles of {cross.size} replicate crossings "
+                    f"({cross.size - n} never crossing, counted as +inf)")

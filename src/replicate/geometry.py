@@ -1,0 +1,379 @@
+"""Chambers as data: circle and simple polygons (paper Fig. 1(b-d), Fig. 2(b)).
+
+A chamber is described by arrays, never by its name, so the numba kernels in
+:mod:`replicate.dynamics` do not branch on which chamber they run in; they only
+branch on the *kind* of boundary (straight walls or a circle).
+
+Conventions (units: mm, rad)
+----------------------------
+* Polygons are given by their vertices, counter-clockwise (CCW).  The vertex
+  list is rotated so that vertex 0 is the *bottom-left* vertex (smallest
+  ``x + y``, ties broken by smallest ``y``): the paper measures the perimeter
+  coordinate ``s`` "counterclockwise from the bottom-left vertex" (Sec.
+  "Boundary aligning dynamics").  Wall ``k`` runs from vertex ``k`` to vertex
+  ``k+1``.
+* The circle of radius R is centred on the origin; its perimeter coordinate
+  starts at the bottom-left point (polar angle 5*pi/4) and runs CCW.  (The paper
+  uses ``s`` only for the square; this choice only fixes an origin.)
+* Outward normal ``n`` and CCW tangent ``t = rot(+90 deg) n``.
+* "Concave corner" is the paper's term for a corner the worm can be trapped in
+  (interior angle < pi, e.g. every corner of the square); "convex corner" is a
+  reflex vertex (interior angle > pi), around which the worm does not follow
+  the wall (Fig. 1(d)).
+* Regions (Sec. "Spatial distribution", Fig. 2(b)): *corner* = within ``d_c`` of
+  a concave corner; *boundary* = within ``d_b = d_c / sqrt(2)`` of a wall and not
+  in a corner region; *centre* = the rest.
+
+The polygon of Fig. 1(d) is not specified beyond "long sides 4 cm, concave and
+convex corners"; :func:`l_shape` is our choice (documented in config.yaml).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit
+
+KIND_POLYGON = 0
+KIND_CIRCLE = 1
+
+REGION_CENTRE = 0
+REGION_BOUNDARY = 1
+REGION_CORNER = 2
+REGION_NAMES = ("centre", "boundary", "corner")
+
+#: Points this close outside a wall (mm) count as on the wall (round-off only).
+ON_WALL_TOL = 1e-12
+
+
+def _segments_intersect(p1, p2, q1, q2) -> bool:
+    """Proper or touching intersection of closed segments p1p2 and q1q2."""
+
+    def orient(a, b, c):
+        v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        return 0 if abs(v) < 1e-12 else (1 if v > 0 else -1)
+
+    def on_seg(a, b, c):
+        return min(a[0], b[0]) - 1e-12 <= c[0] <= max(a[0], b[0]) + 1e-12 and min(
+            a[1], b[1]
+        ) - 1e-12 <= c[1] <= max(a[1], b[1]) + 1e-12
+
+    o1, o2 = orient(p1, p2, q1), orient(p1, p2, q2)
+    o3, o4 = orient(q1, q2, p1), orient(q1, q2, p2)
+    if o1 != o2 and o3 != o4:
+        return True
+    return (
+        (o1 == 0 and on_seg(p1, p2, q1))
+        or (o2 == 0 and on_seg(p1, p2, q2))
+        or (o3 == 0 and on_seg(q1, q2, p1))
+        or (o4 == 0 and on_seg(q1, q2, p2))
+    )
+
+
+@dataclass(frozen=True)
+class Chamber:
+    """A closed chamber.  Build with :func:`polygon`, :func:`square`, :func:`circle`."""
+
+    name: str
+    kind: int
+    vertices: np.ndarray = field(repr=False)  # (N, 2), CCW, vertex 0 bottom-left
+    radius: float = 0.0
+    #: walls as rows (x0, y0, x1, y1, nx, ny, offset): n.p <= offset inside the wall's line
+    walls: np.ndarray = field(repr=False, default=None)
+    convex: bool = True
+    #: indices of the concave (trapping) corners, i.e. vertices with interior angle < pi
+    corners: np.ndarray = field(repr=False, default=None)
+
+    # ------------------------------------------------------------------ basic facts
+    @property
+    def perimeter(self) -> float:
+        if self.kind == KIND_CIRCLE:
+            return 2.0 * np.pi * self.radius
+        return float(np.hypot(self.walls[:, 2] - self.walls[:, 0], self.walls[:, 3] - self.walls[:, 1]).sum())
+
+    @property
+    def area(self) -> float:
+        if self.kind == KIND_CIRCLE:
+            return np.pi * self.radius**2
+        x, y = self.vertices[:, 0], self.vertices[:, 1]
+        return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+    @property
+    def bounding_box(self) -> tuple[float, float, float, float]:
+        if self.kind == KIND_CIRCLE:
+            r = self.radius
+            return (-r, -r, r, r)
+        lo, hi = self.vertices.min(axis=0), self.vertices.max(axis=0)
+        return (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+
+    @property
+    def corner_points(self) -> np.ndarray:
+        """(K, 2) coordinates of the concave corners."""
+        if self.kind == KIND_CIRCLE:
+            return np.zeros((0, 2))
+        return self.vertices[self.corners]
+
+    def kernel_args(self):
+        """The tuple of arrays/scalars the numba kernels take: (kind, walls, radius, convex)."""
+        return (np.int64(self.kind), self.walls, float(self.radius), bool(self.convex))
+
+    # ------------------------------------------------------------------ vectorised queries
+    def signed_distance(self, p: np.ndarray) -> np.ndarray:
+        """Signed distance (mm) of points ``p`` (..., 2) to the boundary: < 0 inside."""
+        p = np.asarray(p, dtype=float)
+        if self.kind == KIND_CIRCLE:
+            return np.hypot(p[..., 0], p[..., 1]) - self.radius
+        _, d, _ = self._nearest_segment(p)
+        return np.where(self.contains(p, tol=0.0), -d, d)
+
+    def contains(self, p: np.ndarray, tol: float = ON_WALL_TOL) -> np.ndarray:
+        """True for points inside the chamber or within ``tol`` mm outside its wall."""
+        p = np.asarray(p, dtype=float)
+        if self.kind == KIND_CIRCLE:
+            return np.hypot(p[..., 0], p[..., 1]) - self.radius <= tol
+        x, y = p[..., 0], p[..., 1]
+        inside = np.zeros(x.shape, dtype=bool)
+        v = self.vertices
+        for i in range(len(v)):  # crossing number
+            x0, y0 = v[i]
+            x1, y1 = v[(i + 1) % len(v)]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                cond = (y0 > y) != (y1 > y)
+                xc = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+            inside ^= cond & (x < xc)
+        if tol > 0:
+            _, d, _ = self._nearest_segment(p)
+            inside |= d <= tol
+        return inside
+
+    def _nearest_segment(self, p):
+        """Index of the nearest wall, distance to it and the nearest point on it."""
+        w = self.walls
+        a = w[:, 0:2]
+        b = w[:, 2:4]
+        ab = b - a
+        rel = p[..., None, :] - a  # (..., N, 2)
+        tt = np.clip((rel * ab).sum(-1) / (ab * ab).sum(-1), 0.0, 1.0)
+        q = a + tt[..., None] * ab
+        d = np.hypot(*(p[..., None, :] - q).transpose(-1, *range(q.ndim - 1)))
+        k = np.argmin(d, axis=-1)
+        dk = np.take_along_axis(d, k[..., None], -1)[..., 0]
+        qk = np.take_along_axis(q, k[..., None, None].repeat(2, -1), -2)[..., 0, :]
+        return k, dk, qk
+
+    def nearest_wall(self, p: np.ndarray):
+        """Nearest wall of each point: (wall index or -1 for the circle, distance (mm), outward normal (...,2))."""
+        p = np.asarray(p, dtype=float)
+        if self.kind == KIND_CIRCLE:
+            r = np.hypot(p[..., 0], p[..., 1])
+            with np.errstate(invalid="ignore", divide="ignore"):
+                n = p / r[..., None]
+            n = np.where(r[..., None] > 0, n, np.array([1.0, 0.0]))
+            return np.full(r.shape, -1), np.abs(self.radius - r), n
+        k, d, _ = self._nearest_segment(p)
+        return k, d, self.walls[k][..., 4:6]
+
+    def perimeter_coordinate(self, p: np.ndarray) -> np.ndarray:
+        """Perimeter coordinate s (mm) of the nearest boundary point, CCW from the bottom-left vertex."""
+        p = np.asarray(p, dtype=float)
+        if self.kind == KIND_CIRCLE:
+            phi = np.arctan2(p[..., 1], p[..., 0])
+            return self.radius * np.mod(phi - 1.25 * np.pi, 2 * np.pi)
+        k, _, q = self._nearest_segment(p)
+        w = self.walls
+        seglen = np.hypot(w[:, 2] - w[:, 0], w[:, 3] - w[:, 1])
+        start = np.concatenate([[0.0], np.cumsum(seglen)[:-1]])
+        return start[k] + np.hypot(q[..., 0] - w[k, 0], q[..., 1] - w[k, 1])
+
+    def region(self, p: np.ndarray, d_c: float) -> tuple[np.ndarray, np.ndarray]:
+        """Region code of each point (REGION_*) and the index (into ``corners``) of its corner, -1 if none."""
+        p = np.asarray(p, dtype=float)
+        d_b = d_c / np.sqrt(2.0)
+        cp = self.corner_points
+        corner = np.full(p.shape[:-1], -1, dtype=np.int64)
+        if len(cp):
+            dc = np.hypot(p[..., None, 0] - cp[:, 0], p[..., None, 1] - cp[:, 1])
+            kmin = np.argmin(dc, axis=-1)
+            near = np.take_along_axis(dc, kmin[..., None], -1)[..., 0] < d_c
+            corner = np.where(near, kmin, -1)
+        _, dw, _ = self.nearest_wall(p)
+        reg = np.where(dw < d_b, REGION_BOUNDARY, REGION_CENTRE)
+        reg = np.where(corner >= 0, REGION_CORNER, reg)
+        return reg, corner
+
+    def region_areas(self, d_c: float, resolution: float = 0.02) -> np.ndarray:
+        """Areas (mm^2) of the centre, boundary and corner regions, on a grid of ``resolution`` mm.
+
+        Used to normalise occupancy by area (paper Fig. 2(c,d)).  The grid error is
+        O(resolution * perimeter), i.e. < 0.1 % for the default at l = 40 mm.
+        """
+        x0, y0, x1, y1 = self.bounding_box
+        xs = np.arange(x0 + resolution / 2, x1, resolution)
+        ys = np.arange(y0 + resolution / 2, y1, resolution)
+        areas = np.zeros(3)
+        for yrow in np.array_split(ys, max(1, len(ys) // 200)):
+            gx, gy = np.meshgrid(xs, yrow)
+            pts = np.stack([gx.ravel(), gy.ravel()], -1)
+            inside = self.contains(pts, tol=0.0)
+            reg, _ = self.region(pts[inside], d_c)
+            areas += np.bincount(reg, minlength=3) * resolution**2
+        return areas
+
+
+def polygon(vertices, name: str = "polygon") -> Chamber:
+    """A simple polygon chamber from CCW vertices (mm).  Raises ``ValueError`` if not simple or not CCW."""
+    v = np.asarray(vertices, dtype=float)
+    if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3:
+        raise ValueError(f"polygon vertices: got shape {v.shape}, need (N, 2) with N >= 3")
+    if not np.all(np.isfinite(v)):
+        raise ValueError("polygon vertices: all coordinates must be finite")
+    n = len(v)
+    for i in range(n):
+        if np.allclose(v[i], v[(i + 1) % n]):
+            raise ValueError(f"polygon vertices: vertex {i} repeats vertex {(i + 1) % n}; a simple polygon needs distinct vertices")
+    for i in range(n):
+        for j in range(i + 1, n):
+            if j == i + 1 or (i == 0 and j == n - 1):
+                continue  # neighbours share a vertex
+            if _segments_intersect(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n]):
+                raise ValueError(
+                    f"polygon vertices: edges {i} and {j} intersect; the polygon is not simple "
+                    "(allowed: a simple polygon, edges meet only at shared vertices)"
+                )
+    x, y = v[:, 0], v[:, 1]
+    area2 = float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+    if area2 <= 0:
+        raise ValueError(f"polygon vertices: signed area {area2 / 2:.6g} mm^2 <= 0; vertices must be counter-clockwise")
+    key = np.lexsort((v[:, 1], v[:, 0] + v[:, 1]))
+    v = np.roll(v, -int(key[0]), axis=0)
+    a, b = v, np.roll(v, -1, axis=0)
+    d = b - a
+    L = np.hypot(d[:, 0], d[:, 1])
+    nrm = np.stack([d[:, 1] / L, -d[:, 0] / L], -1)  # outward for CCW
+    off = (nrm * a).sum(-1)
+    walls = np.ascontiguousarray(np.column_stack([a, b, nrm, off]))
+    # interior angle < pi  <=>  left turn at the vertex (cross of incoming, outgoing > 0)
+    din = a - np.roll(a, 1, axis=0)
+    cross = din[:, 0] * d[:, 1] - din[:, 1] * d[:, 0]
+    corners = np.flatnonzero(cross > 1e-12)
+    convex = bool(np.all(cross > -1e-12))
+    return Chamber(name=name, kind=KIND_POLYGON, vertices=v, walls=walls, convex=convex, corners=corners)
+
+
+def square(side: float = 40.0, name: str | None = None) -> Chamber:
+    """Square chamber [0, side]^2 (paper: l = 40 mm; also 10 and 20 mm, Fig. 2(d))."""
+    if not side > 0:
+        raise ValueError(f"square side: got {side!r}, need a positive length in mm")
+    s = float(side)
+    return polygon([(0, 0), (s, 0), (s, s), (0, s)], name=name or f"square{s:g}")
+
+
+def l_shape(long_side: float = 40.0, name: str | None = None) -> Chamber:
+    """L-shaped chamber with two long sides ``long_side`` and a notch of half that size.
+
+    Vertices (for 40 mm): (0,0) (40,0) (40,20) (20,20) (20,40) (0,40).  Five
+    concave corners and one convex (reflex) corner at (20, 20).  Our choice for
+    the paper's unspecified polygon of Fig. 1(d).
+    """
+    a = float(long_side)
+    h = a / 2
+    return polygon([(0, 0), (a, 0), (a, h), (h, h), (h, a), (0, a)], name=name or f"lshape{a:g}")
+
+
+def circle(radius: float = 20.0, name: str | None = None) -> Chamber:
+    """Circular chamber of radius R centred on the origin (paper: R = 20 mm, Fig. 4, Fig. 6)."""
+    if not radius > 0:
+        raise ValueError(f"circle radius: got {radius!r}, need a positive length in mm")
+    return Chamber(
+        name=name or f"circle{radius:g}",
+        kind=KIND_CIRCLE,
+        vertices=np.zeros((0, 2)),
+        radius=float(radius),
+        walls=np.zeros((0, 7)),
+        convex=True,
+        corners=np.zeros(0, dtype=np.int64),
+    )
+
+
+def from_spec(spec: dict) -> Chamber:
+    """Build a chamber from a config entry ``{"shape": ..., "size_mm": ...}`` or ``{"shape": "polygon", "vertices": ...}``."""
+    shape = spec.get("shape")
+    name = spec.get("name")
+    if shape == "circle":
+        return circle(spec["size_mm"], name)
+    if shape == "square":
+        return square(spec["size_mm"], name)
+    if shape == "lshape":
+        return l_shape(spec["size_mm"], name)
+    if shape == "polygon":
+        return polygon(spec["vertices"], name or "polygon")
+    raise ValueError(f"chamber shape: got {shape!r}, allowed: 'circle', 'square', 'lshape', 'polygon'")
+
+
+# ---------------------------------------------------------------------- numba kernels
+@njit(cache=True)
+def outside_distance(px, py, kind, walls, radius, convex):
+    """How far (mm) the point lies outside the chamber; <= 0 means inside or on the wall.
+
+    For convex polygons inside points return max_k (n_k.p - c_k) <= 0 (cheap); for
+    outside points of any polygon the true distance to the boundary.
+    """
+    if kind == KIND_CIRCLE:
+        return np.sqrt(px * px + py * py) - radius
+    m = -1e300
+    for k in range(walls.shape[0]):
+        v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
+        if v > m:
+            m = v
+    if convex:
+        if m <= 0.0:
+            return m
+        qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
+        return np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
+    if m <= 0.0:  # inside every wall's half plane => inside
+        return m
+    # general simple polygon: crossing number
+    inside = False
+    for k in range(walls.shape[0]):
+        x0 = walls[k, 0]
+        y0 = walls[k, 1]
+        x1 = walls[k, 2]
+        y1 = walls[k, 3]
+        if (y0 > py) != (y1 > py):
+            xc = x0 + (py - y0) * (x1 - x0) / (y1 - y0)
+            if px < xc:
+                inside = not inside
+    qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
+    d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
+    return -d if inside else d
+
+
+@njit(cache=True)
+def nearest_boundary_point(px, py, kind, walls, radius):
+    """Nearest point of the chamber boundary (a wall point or, at a corner, the vertex)."""
+    if kind == KIND_CIRCLE:
+        r = np.sqrt(px * px + py * py)
+        if r == 0.0:
+            return radius, 0.0
+        return radius * px / r, radius * py / r
+    best = 1e300
+    bx = 0.0
+    by = 0.0
+    for k in range(walls.shape[0]):
+        ax = walls[k, 0]
+        ay = walls[k, 1]
+        dx = walls[k, 2] - ax
+        dy = walls[k, 3] - ay
+        t = ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)
+        if t < 0.0:
+            t = 0.0
+        elif t > 1.0:
+            t = 1.0
+        qx = ax + t * dx
+        qy = ay + t * dy
+        d = (px - qx) ** 2 + (py - qy) ** 2
+        if d < best:
+            best = d
+            bx = qx
+            by = qy
+    return bx, by

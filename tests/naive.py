@@ -1,0 +1,147 @@
+"""A slow, plainly written reference of one SPR step (pure Python, no numba).
+
+Written from the paper's text and the rules documented in replicate.dynamics,
+not by calling the kernel: free Euler-Maruyama step, head rule (three sliding
+realisations), tail rejection, length reflection.  Every wall check is done in
+full on every try.  Geometry here is also re-implemented plainly.
+"""
+from __future__ import annotations
+
+import math
+
+ON_WALL = 1e-12
+
+
+class PlainChamber:
+    def __init__(self, chamber):
+        self.is_circle = chamber.kind == 1
+        self.R = chamber.radius
+        self.verts = [tuple(v) for v in chamber.vertices]
+
+    def _segments(self):
+        v = self.verts
+        return [(v[i], v[(i + 1) % len(v)]) for i in range(len(v))]
+
+    def nearest(self, px, py):
+        if self.is_circle:
+            r = math.hypot(px, py)
+            return (self.R * px / r, self.R * py / r) if r > 0 else (self.R, 0.0)
+        best = None
+        for (ax, ay), (bx, by) in self._segments():
+            dx, dy = bx - ax, by - ay
+            t = ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)
+            t = min(1.0, max(0.0, t))
+            q = (ax + t * dx, ay + t * dy)
+            d = math.hypot(px - q[0], py - q[1])
+            if best is None or d < best[0]:
+                best = (d, q)
+        return best[1]
+
+    def inside(self, px, py):
+        if self.is_circle:
+            return math.hypot(px, py) - self.R <= ON_WALL
+        crossings = 0
+        for (x0, y0), (x1, y1) in self._segments():
+            if (y0 > py) != (y1 > py):
+                if px < x0 + (py - y0) * (x1 - x0) / (y1 - y0):
+                    crossings += 1
+        if crossings % 2 == 1:
+            return True
+        q = self.nearest(px, py)
+        return math.hypot(px - q[0], py - q[1]) <= ON_WALL
+
+
+def _head(x, y, th, l):
+    return x + 0.5 * l * math.cos(th), y + 0.5 * l * math.sin(th)
+
+
+def _tail(x, y, th, l):
+    return x - 0.5 * l * math.cos(th), y - 0.5 * l * math.sin(th)
+
+
+def _slide(x, y, th, l, cx, cy):
+    """Head displacement -> translation along the axis + rotation about the centre (lever l/2)."""
+    ex, ey = math.cos(th), math.sin(th)
+    along = cx * ex + cy * ey
+    perp = -cx * ey + cy * ex
+    return x + along * ex, y + along * ey, th + perp / (l / 2)
+
+
+def _aim(x, y, th, l, qx, qy):
+    new = math.atan2(qy - y, qx - x)
+    d = (new - th + math.pi) % (2 * math.pi) - math.pi
+    th2 = th + d
+    return qx - l / 2 * math.cos(th2), qy - l / 2 * math.sin(th2), th2
+
+
+def naive_try(ch: PlainChamber, m, state, z):
+    """One try: returns (new_state, status) with status 0 free, 1 head rule, -1 tail out."""
+    x, y, th, l = state
+    dt = m.dt
+    lo, hi = m.bounds
+    l1 = l
+    if m.D_l > 0:
+        l1 = l + math.sqrt(2 * m.D_l * dt) * z[3]
+        if l1 > hi:
+            l1 = 2 * hi - l1
+        if l1 < lo:
+            l1 = 2 * lo - l1
+        if l1 > hi:
+            l1 = hi
+    Dt = m.D_t_value * ((l / m.l_r) ** 2 if m.dt_follows_length else 1.0)
+    ex, ey = math.cos(th), math.sin(th)
+    noise = math.sqrt(2 * Dt * dt)
+    x1 = x + m.v_r * dt * ex + noise * (ex * z[0] - ey * z[1])
+    y1 = y + m.v_r * dt * ey + noise * (ey * z[0] + ex * z[1])
+    th1 = th + math.sqrt(2 * m.D_r * dt) * z[2]
+    status = 0
+    hx, hy = _head(x1, y1, th1, l1)
+    if not ch.inside(hx, hy):
+        status = 1
+        qx, qy = ch.nearest(hx, hy)
+        if m.sliding == "slide_excess":
+            x1, y1, th1 = _slide(x1, y1, th1, l1, qx - hx, qy - hy)
+        elif m.sliding == "slide_all":
+            h0x, h0y = x + l1 / 2 * ex, y + l1 / 2 * ey
+            x1, y1, th1 = _slide(x, y, th, l1, qx - h0x, qy - h0y)
+        else:
+            x1, y1, th1 = _aim(x1, y1, th1, l1, qx, qy)
+        for it in range(9):
+            hx, hy = _head(x1, y1, th1, l1)
+            if ch.inside(hx, hy):
+                break
+            qx, qy = ch.nearest(hx, hy)
+            if it < 8:
+                x1, y1, th1 = _slide(x1, y1, th1, l1, qx - hx, qy - hy)
+            else:
+                x1, y1, th1 = _aim(x1, y1, th1, l1, qx, qy)
+    if not ch.inside(*_tail(x1, y1, th1, l1)):
+        return (x, y, th, l), -1
+    return (x1, y1, th1, l1), status
+
+
+def naive_run(ch: PlainChamber, m, state, noise, nsteps, restart_from=None):
+    """Steps with redraws (rows of ``noise`` in order); returns the list of states after each step.
+
+    With ``restart_from`` (a list of states), step i starts from ``restart_from[i]``
+    instead of the reference's own previous state, so that a long run is compared
+    step by step without the accumulation of round-off.
+    """
+    k = 0
+    out = []
+    for i in range(nsteps):
+        if restart_from is not None:
+            state = tuple(restart_from[i])
+        tries = 0
+        while True:
+            new, status = naive_try(ch, m, state, noise[k])
+            k += 1
+            if status != -1:
+                break
+            tries += 1
+            if tries > m.max_retries:
+                break
+        if status != -1:
+            state = new
+        out.append(state)
+    return out, k

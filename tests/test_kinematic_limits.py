@@ -1,0 +1,92 @@
+"""Noise-free limits of the SPR kernel against the paper's kinematic model (issue 2, items 1-2)."""
+import numpy as np
+import pytest
+
+from replicate import dynamics, geometry, kinematics
+from tolerances import FIRST_ORDER_SLACK, FIXED_POINT_TOL, KINEMATIC_ANGLE_TOL
+
+WALL = geometry.square(400.0)  # a wall long enough that the rod aligns before the next corner
+VARIANTS = list(dynamics.SLIDING)
+
+
+def _on_bottom_wall(psi0, x_head=20.0, l=15.0):
+    """Rod with its head on the bottom wall y = 0 at incidence psi0 to the outward normal (0, -1), moving CCW (+x)."""
+    th = -np.pi / 2 + psi0
+    return [x_head - 0.5 * l * np.cos(th), -0.5 * l * np.sin(th), th, l]
+
+
+def _flat_wall_error(psi0, dt, sliding, T=40.0):
+    m = dynamics.RodModel(D_r=0.0, D_t=0.0, dt=dt, sliding=sliding)
+    tr = dynamics.simulate(WALL, m, T, np.random.default_rng(0), initial=_on_bottom_wall(psi0), record_interval=0.1)
+    psi = np.arctan2(tr.axis[:, 0], -tr.axis[:, 1])  # angle of the axis to the outward normal (0,-1), CCW positive
+    pred = kinematics.psi_b_of_s(tr.head[:, 0], psi0, m.l_r, s0=20.0)
+    return np.abs(psi - pred).max(), tr, psi
+
+
+@pytest.mark.parametrize("sliding", VARIANTS)
+@pytest.mark.parametrize("psi0", [0.01, 0.3, 0.8, 1.2])
+def test_flat_wall_follows_eq_psib_and_converges(psi0, sliding):
+    err, _, _ = _flat_wall_error(psi0, 0.01, sliding)
+    assert err < KINEMATIC_ANGLE_TOL, f"psi_b(s) off Eq. (psib) by {err:.2e} rad at dt=0.01"
+    err_fine, _, _ = _flat_wall_error(psi0, 0.001, sliding)
+    assert err_fine <= err / 10 * FIRST_ORDER_SLACK, f"error {err:.2e} -> {err_fine:.2e} when dt/10: not first order"
+
+
+@pytest.mark.parametrize("sliding", VARIANTS)
+def test_flat_wall_centre_speed_is_v_sin3(sliding):
+    """Eq. (v_c): the centre moves along the wall at v_r sin^3 psi_b; the head at v_r sin psi_b (Eq. linear_eqn)."""
+    _, tr, psi = _flat_wall_error(0.3, 0.001, sliding, T=20.0)
+    dt_rec = tr.t[1] - tr.t[0]
+    vc = np.diff(tr.centre[:, 0]) / dt_rec
+    vh = np.diff(tr.head[:, 0]) / dt_rec
+    psi_mid = 0.5 * (psi[1:] + psi[:-1])
+    # finite-difference over 0.1 s of a smooth curve: O(dt_rec^2 * v * (dpsi/dt)^2) ~ 1e-4 mm/s
+    assert np.abs(vc - kinematics.v_c_parallel(psi_mid, 1.74)).max() < 2e-3
+    assert np.abs(vh - kinematics.v_h_parallel(psi_mid, 1.74)).max() < 2e-3
+
+
+def _circle_error(frac, dt, sliding, T=200.0):
+    R, l = 20.0, 15.0
+    psi_o = float(kinematics.stable_angle(R, l))
+    psi0 = frac * psi_o
+    th = -np.pi / 2 + psi0  # head at the bottom of the circle, (0, -R)
+    init = [-0.5 * l * np.cos(th), -R - 0.5 * l * np.sin(th), th, l]
+    m = dynamics.RodModel(D_r=0.0, D_t=0.0, dt=dt, sliding=sliding, v_r=1.74, l_r=l)
+    tr = dynamics.simulate(geometry.circle(R), m, T, np.random.default_rng(0), initial=init, record_interval=0.1)
+    n = tr.head / np.hypot(*tr.head.T)[:, None]
+    t = np.stack([-n[:, 1], n[:, 0]], -1)
+    psi = np.arctan2((tr.axis * t).sum(-1), (tr.axis * n).sum(-1))
+    pred = kinematics.psi_b_circle(tr.t, psi0, 1.74, l, R)
+    return np.abs(psi - pred).max(), psi[-1] - psi_o
+
+
+@pytest.mark.parametrize("sliding", VARIANTS)
+@pytest.mark.parametrize("frac", [0.25, 0.5])
+def test_circle_follows_eq_psit_and_stable_angle(frac, sliding):
+    err, final = _circle_error(frac, 0.01, sliding)
+    assert err < KINEMATIC_ANGLE_TOL, f"psi_b(t) off Eq. (psit) by {err:.2e} rad"
+    assert abs(final) < FIXED_POINT_TOL, f"psi_b(200 s) - acos(l_r/2R) = {final:.2e} rad"
+
+
+@pytest.mark.parametrize("sliding", VARIANTS)
+def test_circle_grazing_incidence_first_order(sliding):
+    """psi_b(0) = 0.01 psi_o (Fig. 4(d)): the unstable fixed point at 0 amplifies the O(dt) error.
+
+    Measured 2.5e-3 rad (slide_*) / 3.8e-3 rad (project) at dt = 0.01 s, i.e. above 2e-3; so here
+    we check the first-order convergence and the 2e-3 bound at dt = 0.001 s.
+    """
+    err, final = _circle_error(0.01, 0.01, sliding)
+    err_fine, final_fine = _circle_error(0.01, 0.001, sliding)
+    assert err_fine < KINEMATIC_ANGLE_TOL
+    assert err_fine <= err / 10 * FIRST_ORDER_SLACK
+    assert abs(final) < FIXED_POINT_TOL and abs(final_fine) < FIXED_POINT_TOL
+
+
+def test_closed_forms_agree():
+    """psi_b(t) closed form and Eq. (psib) describe the same motion with ds/dt = v_r sin psi_b."""
+    t = np.linspace(0, 20, 2001)
+    psi_t = kinematics.psi_b_of_t(t, 0.3)
+    s = np.concatenate([[0.0], np.cumsum(0.5 * (np.sin(psi_t[1:]) + np.sin(psi_t[:-1])) * np.diff(t) * 1.74)])
+    assert np.allclose(kinematics.psi_b_of_s(s, 0.3), psi_t, atol=1e-5)
+    assert kinematics.stable_angle(20.0, 15.0) == pytest.approx(np.arccos(15 / 40))
+    assert np.isnan(kinematics.stable_angle(5.0, 15.0))

@@ -1,0 +1,76 @@
+"""The numba kernel against the plain reference in tests/naive.py on the same draws (issue 2, item 4)."""
+import numpy as np
+import pytest
+
+from naive import PlainChamber, naive_run, naive_try
+from replicate import dynamics, geometry
+from tolerances import REFERENCE_TOL
+
+SQ = geometry.square(40.0)
+BIG = geometry.square(400.0)
+LSH = geometry.l_shape(40.0)
+CIRC = geometry.circle(20.0)
+
+
+def rod(head, th, l=15.0):
+    return [head[0] - 0.5 * l * np.cos(th), head[1] - 0.5 * l * np.sin(th), th, l]
+
+
+#: name -> (chamber, initial state, model overrides)
+CASES = {
+    "free_space": (BIG, [200.0, 200.0, 0.3, 15.0], {}),
+    "flat_wall": (SQ, rod((20.0, 0.05), -np.pi / 2 + 0.4), {}),
+    "grazing": (SQ, rod((20.0, 0.001), -np.pi / 2 + 1.5), {}),
+    "concave_corner": (SQ, rod((39.9, 0.1), -np.pi / 4), {}),
+    "convex_corner": (LSH, rod((19.95, 19.9), np.pi / 4), {}),
+    "circle_wall": (CIRC, rod((0.0, -19.95), -np.pi / 2 + 0.6), {}),
+    "tail_rejection": (SQ, rod((20.0, 15.0 + 0.002), np.pi / 2), {"D_r": 2.0}),
+    "length_bounds": (SQ, [20.0, 20.0, 0.1, 22.4], {"D_l": 50.0}),
+    "length_follow": (SQ, rod((39.0, 1.0), -0.7, 20.0), {"D_l": 3.6, "dt_follows_length": True}),
+}
+
+
+def _model(over, sliding):
+    kw = dict(D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding)
+    kw.update(over)
+    return dynamics.RodModel.from_peclet(13.0).with_(**kw)
+
+
+@pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
+@pytest.mark.parametrize("case", list(CASES))
+def test_single_tries_match(case, sliding):
+    chamber, init, over = CASES[case]
+    m = _model(over, sliding)
+    plain = PlainChamber(chamber)
+    rng = np.random.default_rng(7)
+    statuses = set()
+    for z in rng.standard_normal((300, 4)) * 3.0:  # large draws to reach walls from every case
+        got, st_k = dynamics.step_once(chamber, m, init, z)
+        want, st_n = naive_try(plain, m, init, z)
+        assert st_k == st_n
+        np.testing.assert_allclose(got, want, rtol=0, atol=REFERENCE_TOL)
+        statuses.add(st_k)
+    if case in ("flat_wall", "concave_corner", "convex_corner", "circle_wall", "grazing"):
+        assert 1 in statuses, "the case must exercise the head rule"
+    if case == "tail_rejection":
+        assert -1 in statuses, "the case must exercise the tail rule"
+
+
+@pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
+@pytest.mark.parametrize("case", list(CASES))
+def test_runs_match(case, sliding):
+    """Whole runs, with redraws and the far-from-wall shortcut of the kernel, step by step."""
+    chamber, init, over = CASES[case]
+    m = _model(over, sliding).with_(max_retries=20)
+    n = 400
+    noise = np.random.default_rng(11).standard_normal((n * 25, 4))
+    tr = dynamics.simulate(chamber, m, n * m.dt, np.random.default_rng(0), initial=init, noise=noise)
+    got = np.column_stack([tr.centre, tr.theta, tr.length])
+    # each step of the kernel's run re-done by the reference from the kernel's state before it
+    states, _ = naive_run(PlainChamber(chamber), m, init, noise, n, restart_from=got[:-1])
+    np.testing.assert_allclose(got[1:], np.array(states), rtol=0, atol=REFERENCE_TOL)
+    lo, hi = m.bounds
+    if case == "length_bounds":
+        assert np.isclose(tr.length, hi, atol=0.5).any() and (tr.length <= hi).all()
+    if case == "tail_rejection":
+        assert tr.counters["tail_rejections"] > 0
