@@ -1,0 +1,65 @@
+"""Chambers as data: inside test, nearest wall, perimeter coordinate, corners, regions."""
+import numpy as np
+import pytest
+
+from replicate import geometry
+
+SQ = geometry.square(40.0)
+L = geometry.l_shape(40.0)
+C = geometry.circle(20.0)
+
+
+def test_square_facts():
+    assert SQ.area == pytest.approx(1600)
+    assert SQ.perimeter == pytest.approx(160)
+    assert list(SQ.corners) == [0, 1, 2, 3] and SQ.convex
+    np.testing.assert_allclose(SQ.vertices[0], [0, 0])
+
+
+def test_vertex_zero_is_bottom_left_whatever_the_input_order():
+    sq = geometry.polygon([(40, 40), (0, 40), (0, 0), (40, 0)])
+    np.testing.assert_allclose(sq.vertices[0], [0, 0])
+
+
+def test_lshape_corners():
+    assert not L.convex
+    # five concave (trapping) corners; the reflex vertex (20, 20) is not one
+    assert len(L.corners) == 5
+    assert not any(np.allclose(L.vertices[k], [20, 20]) for k in L.corners)
+    assert L.area == pytest.approx(1600 - 400)
+
+
+def test_inside_and_nearest_wall():
+    p = np.array([[1.0, 20.0], [39.0, 5.0], [41.0, 5.0], [30.0, 30.0]])
+    assert list(SQ.contains(p)) == [True, True, False, True]
+    assert list(L.contains(p)) == [True, True, False, False]
+    k, d, n = SQ.nearest_wall(p[:2])
+    np.testing.assert_allclose(d, [1.0, 1.0])
+    np.testing.assert_allclose(n, [[-1, 0], [1, 0]])
+    np.testing.assert_allclose(SQ.signed_distance(p), [-1, -1, 1, -10])
+    assert C.signed_distance(np.array([[0.0, 0.0]]))[0] == pytest.approx(-20)
+    k, d, n = C.nearest_wall(np.array([[0.0, -19.0]]))
+    np.testing.assert_allclose(n, [[0, -1]], atol=1e-15)
+
+
+def test_perimeter_coordinate_ccw_from_bottom_left():
+    p = np.array([[10.0, 0.5], [39.5, 10.0], [30.0, 39.9], [0.1, 10.0]])
+    np.testing.assert_allclose(SQ.perimeter_coordinate(p), [10, 50, 90, 150])
+    assert C.perimeter_coordinate(np.array([[-1.0, -1.0]]))[0] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_regions_and_areas():
+    d_c = 3.0
+    p = np.array([[1.0, 1.0], [20.0, 1.0], [20.0, 20.0], [39.0, 39.5], [20.0, 2.2]])
+    reg, corner = SQ.region(p, d_c)
+    assert list(reg) == [geometry.REGION_CORNER, geometry.REGION_BOUNDARY, geometry.REGION_CENTRE, geometry.REGION_CORNER, geometry.REGION_CENTRE]
+    assert corner[0] == 0 and corner[3] == 2 and corner[1] == -1
+    a = SQ.region_areas(d_c, resolution=0.02)
+    d_b = d_c / np.sqrt(2)
+    corner_area = 4 * np.pi * d_c**2 / 4
+    # strips of width d_b along the 4 sides minus what the quarter discs cover
+    quarter_strip_overlap = 2 * (d_b * np.sqrt(d_c**2 - d_b**2) / 2 + d_c**2 / 2 * np.arcsin(d_b / d_c)) - d_b**2
+    boundary_area = 4 * d_b * 40 - 4 * d_b**2 - 4 * (quarter_strip_overlap)
+    assert a[2] == pytest.approx(corner_area, rel=5e-3)
+    assert a[1] == pytest.approx(boundary_area, rel=5e-3)
+    assert a.sum() == pytest.approx(1600, rel=1e-3)

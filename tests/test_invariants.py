@@ -1,0 +1,40 @@
+"""Invariants over long noisy runs in every chamber (issue 2, item 5)."""
+import zlib
+
+import numpy as np
+import pytest
+
+from replicate import dynamics, geometry
+from tolerances import OUTSIDE_TOL
+
+CHAMBERS = {
+    "circle20": geometry.circle(20.0),
+    "square40": geometry.square(40.0),
+    "square20": geometry.square(20.0),
+    "lshape40": geometry.l_shape(40.0),
+}
+
+
+@pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
+@pytest.mark.parametrize("D_l", [0.0, 3.6])
+@pytest.mark.parametrize("Pe", [1.0, 13.0, 100.0])
+@pytest.mark.parametrize("name", list(CHAMBERS))
+def test_rod_stays_inside(name, Pe, D_l, sliding):
+    ch = CHAMBERS[name]
+    m = dynamics.RodModel.from_peclet(Pe, D_l=D_l, dt=0.01, sliding=sliding, dt_follows_length=D_l > 0)
+    seed = zlib.crc32(repr((name, Pe, D_l, sliding)).encode())  # stable across processes
+    tr = dynamics.simulate(ch, m, 1000.0, np.random.default_rng(seed), record_interval=0.01)
+    for end in (tr.head, tr.tail):
+        assert ch.signed_distance(end).max() <= OUTSIDE_TOL
+    lo, hi = m.bounds
+    assert tr.length.min() >= lo and tr.length.max() <= hi
+    if D_l > 0:
+        assert tr.length.max() - tr.length.min() > 1.0, "length fluctuations must be active"
+    else:
+        assert np.all(tr.length == m.l_r)
+    c = tr.counters
+    assert c["steps"] == 100_000
+    # retries are bounded by construction (max_retries per step); in practice rare:
+    assert c["tail_rejections"] <= (m.max_retries + 1) * c["steps"]
+    assert c["tail_failures"] <= 1e-3 * c["steps"], c
+    assert c["contact_steps"] > 0
