@@ -1,0 +1,73 @@
+# replicate: every simulation figure of Kapadia & Kudrolli as a build target.
+#
+# Path grammar (one place):
+#   results/sim/{experiment}/shard{shard}.npz      simulate_rod      (numba SPR kernel)
+#   results/analysis/{experiment}.npz             analyse_experiment (observables, corner stays)
+#   results/metrics/{target}.json                 measure_target     (fits, uncertainties)
+#   results/plotdata/{target}.npz                 measure_target     (what the figure draws)
+#   results/figures/{target}.{png,pdf}            plot_target
+#   results/logs/..., results/benchmarks/...      mirror the outputs
+
+configfile: "config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/analyse.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all_figures:
+    default_target: True
+    input:
+        [target_outputs(t) for t in TARGETS],
+
+
+rule fig2d:
+    input:
+        target_outputs("fig2d"),
+
+
+rule fig3b:
+    input:
+        target_outputs("fig3b"),
+
+
+rule fig3cd:
+    input:
+        target_outputs("fig3cd"),
+
+
+rule fig4d:
+    input:
+        target_outputs("fig4d"),
+
+
+rule fig4e:
+    input:
+        target_outputs("fig4e"),
+
+
+rule fig5:
+    input:
+        target_outputs("fig5"),
+
+
+rule fig6b:
+    input:
+        target_outputs("fig6b"),
+
+
+rule fig7:
+    input:
+        target_outputs("fig7"),
+
+
+rule fig8:
+    input:
+        target_outputs("fig8"),
+
+
+rule fig9:
+    input:
+        target_outputs("fig9"),

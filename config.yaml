@@ -1,0 +1,110 @@
+# replicate: configuration of the Kapadia & Kudrolli SPR replication.
+# Units are the paper's: mm, s, rad.  Every key is validated against
+# workflow/schemas/config.schema.yaml before anything runs; an override file given
+# with `--configfile` is deep-merged into this one (only the keys it names change).
+# "paper:" = where the value comes from; "choice:" = the paper is silent, this is ours.
+
+# Root of every random stream: shard k of experiment E draws from
+# SeedSequence(seed, spawn_key=(crc32(E), k)), independent of --cores and of the order
+# of experiments.  choice.
+seed: 20260214
+
+model:
+  v_r_mm_s: 1.74          # v_r, propulsion speed (mm/s); paper: fit of Eq. (linear_eqn), Fig. 3(c)
+  l_r_mm: 15.0            # l_r, rod length = mean end-to-end length l_e (mm); paper: Sec. kinematic model
+  D_t_mm2_s: null         # D_t (mm^2/s); null = D_r l_r^2 / 4, paper: Sec. simmodel
+  dt_s: 0.01              # dt, Euler-Maruyama step (s); choice (not stated): v_r dt = 0.0012 l_r;
+                          # converged: the noise-free error falls linearly and is 3e-4 rad at this dt
+                          # (tests/test_kinematic_limits.py)
+  sliding: slide_excess   # head-sliding realisation (open item 5): slide_excess | slide_all | project;
+                          # choice, see replicate.dynamics docstring
+  dt_follows_length: false  # D_t = D_r l(t)^2/4 with the fluctuating length (open item 7); choice: no
+  max_retries: 100        # redraws of a step whose tail would leave (open item 6); choice
+  length:                 # Sec. lenfluc (used by experiments with length_fluctuations: true)
+    D_l_mm2_s: 3.6        # D_l (mm^2/s); paper: Sec. lenfluc, SI Fig. "Length fluctuations"
+    l_min_mm: 7.5         # l_min = 0.5 l_r (mm); paper main text (the SI says 10 mm)
+    l_max_mm: 22.5        # l_max = 1.5 l_r (mm); paper main text (the SI says 20 mm)
+
+# Chambers (Fig. 1, Fig. 2): shape circle (size = radius R), square (size = side l),
+# lshape (size = long side; our choice for the unspecified polygon of Fig. 1(d), see
+# replicate.geometry.l_shape), or polygon with explicit CCW vertices.
+chambers:
+  square40: {shape: square, size_mm: 40.0}   # paper: l = 4 cm
+  circle20: {shape: circle, size_mm: 20.0}   # paper: R = 2 cm
+  lshape40: {shape: lshape, size_mm: 40.0}   # choice: L-shape, long sides 4 cm
+
+analysis:
+  d_c_mm: 3.0               # d_c, corner region radius (mm); paper: Sec. spatial distribution
+                            # (boundary region width d_b = d_c / sqrt 2 follows)
+  sample_interval_s: 1.0    # interval at which trajectories are analysed (s) (open item 2); choice:
+                            # the experiment's analysis interval (SI: lengths sampled every 1 s);
+                            # must be a whole multiple of each experiment's record_interval_s
+  contact_rule: within_db   # what counts as boundary contact (open item 4): within_db |
+                            # boundary_region | head_rule; choice, see replicate.observables
+  stay_end_rule: any_exit   # what ends a corner stay (open item 3): any_exit | min_exit; choice
+  min_exit_s: 2.5           # with min_exit: shortest exit that ends a stay (s); choice: the 2.5 s
+                            # stroke-averaging interval of Sec. spatial distribution
+  burn_in_s: 200.0          # discarded start of every shard (s); choice: > 20 l_r / v_r
+  tau_split_s: 35.0         # split of P(tau) into short and long stays (s); paper: Fig. 9(c,d)
+  tau_fit: ml               # exponential fits of P(tau) (open item 8): ml | loglinear; choice: ml
+  tau_bin_s: 5.0            # bin width of P(tau) for plots and the loglinear fit (s); choice
+  psi_fit: moments          # Gaussian fit of P(psi_c): moments | lsq; choice: moments
+  psi_bin_rad: 0.1          # bin width of P(psi_c) and of the psi_b maps (rad); choice
+  bootstrap_resamples: 2000 # resamples for bootstrap CIs; choice
+
+# Simulations.  Each experiment is sharded by seed: n_shards independent runs of
+# shard_duration_s each (burn-in included); the layout comes from here, never from --cores.
+# The Pe = 13 square runs feed fig3b, fig3cd, fig5, fig8 and fig9 and run once.
+experiments:
+  square_pe13:              # paper: Pe = 13 matches the experiment (Sec. simmodel)
+    chamber: square40
+    Pe: 13.0
+    length_fluctuations: false
+    n_shards: 8
+    shard_duration_s: 25000.0   # 8 x 25000 s: SE(<tau>) = 1.5 % (n = 7600 stays, measured)
+    record_interval_s: 0.1
+  square_pe13_dl:           # paper: Sec. lenfluc, D_l = 3.6 mm^2/s
+    chamber: square40
+    Pe: 13.0
+    length_fluctuations: true
+    n_shards: 8
+    shard_duration_s: 25000.0
+    record_interval_s: 0.1
+  circle_pe9.5:             # paper: circle, v_h = 1.25 mm/s gives Pe = 9.5 (Sec. simmodel)
+    chamber: circle20
+    Pe: 9.5
+    v_r_mm_s: 1.25
+    length_fluctuations: false
+    n_shards: 4
+    shard_duration_s: 5000.0
+    record_interval_s: 0.1
+
+targets:
+  fig4d:
+    R_mm: 20.0                          # paper: Fig. 4(d)
+    psi0_over_psio: [0.01, 0.25, 0.5]   # paper: psi_b(0) = 0.01, 0.25, 0.5 psi_o
+    duration_s: 60.0                    # choice: long enough to converge
+  fig4e:
+    R_mm: [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]  # R/l_r = 0.75 .. 4; choice: around the paper's R/l_r ~ 1.3
+    Pe: 9.5                             # paper: circle simulations
+    v_r_mm_s: 1.25                      # paper: circle simulations
+    n_shards: 4
+    shard_duration_s: 5000.0
+  fig5:
+    Pe: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]  # choice: brackets 37 s
+    levels_s: [29.0, 37.0, 45.0]        # paper: <tau_exp> = 37 +- 8 s
+    n_shards: 4
+    shard_duration_s: [20000.0, 20000.0, 20000.0, 30000.0, 50000.0, 60000.0, 80000.0, 100000.0,
+                       120000.0, 150000.0, 200000.0, 250000.0, 300000.0]   # one per Pe; sized below
+    record_interval_s: 1.0
+  fig6b:
+    duration_s: 600.0                   # paper: 10 min trajectory, Pe = 9.5
+  fig7:
+    Pe: [200.0, 13.0, 1.0]              # paper: high / intermediate (13) / low (1); choice: 200 for "high"
+    duration_s: 600.0                   # choice: 10 min, as Fig. 2(a)
+  fig2d:
+    lr_over_l: [2.0, 1.0, 0.5]          # paper: l_w / l = 2, 1, 0.5 (Fig. 2(d)); l = l_r / ratio here
+    Pe: 13.0
+    n_shards: 4
+    shard_duration_s: 10000.0
+    record_interval_s: 1.0

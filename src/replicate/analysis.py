@@ -1,0 +1,100 @@
+"""From simulation shards to the observables of one experiment (no fitting here).
+
+For each shard: drop the burn-in, sample the frames every
+``analysis.sample_interval_s`` (REPLICATION.md open item 2), then compute the
+paper's observables (see :mod:`replicate.observables`) and corner stays (see
+:mod:`replicate.events`).  The result is a flat dictionary of arrays, each sample
+tagged with its shard so that uncertainties can be estimated across shards.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import events, geometry, observables
+
+
+def sample(data: dict, burn_in_s: float, sample_interval_s: float) -> dict:
+    """Frames of one shard after the burn-in, every ``sample_interval_s``."""
+    t = data["t"]
+    rec = t[1] - t[0] if len(t) > 1 else sample_interval_s
+    every = max(1, int(round(sample_interval_s / rec)))
+    first = int(np.searchsorted(t, burn_in_s - 1e-9))
+    sl = slice(first, None, every)
+    # contact_steps: the head rule acted in any step since the previous *sampled* frame
+    cs = np.add.reduceat(data["contact_steps"][first:], np.arange(0, len(t) - first, every)) if len(t) > first else np.zeros(0, int)
+    return {
+        "t": t[sl],
+        "centre": data["centre"][sl],
+        "theta": data["theta"][sl],
+        "length": data["length"][sl],
+        "contact_steps": cs[: len(t[sl])],
+    }
+
+
+def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
+    """Observables of one sampled shard."""
+    d_c = params["d_c_mm"]
+    d_b = d_c / np.sqrt(2.0)
+    axis = observables.axis_of(fr["theta"])
+    head = fr["centre"] + 0.5 * fr["length"][:, None] * axis
+    region, corner = chamber.region(head, d_c)
+    psi_b, wall_dist, normal = observables.boundary_angle(chamber, head, axis)
+    contact = observables.contact_mask(params["contact_rule"], region, wall_dist, d_b, fr["contact_steps"])
+    s = chamber.perimeter_coordinate(head)
+    # velocities along the wall between consecutive samples, both in contact outside corners (Fig. 3(c,d))
+    dt = params["sample_interval_s"]
+    vh, vc = observables.parallel_velocities(head, fr["centre"], normal, dt)
+    pair = contact[:-1] & contact[1:] & (region[:-1] != geometry.REGION_CORNER) & (region[1:] != geometry.REGION_CORNER)
+    stays = events.corner_stays(fr["t"], corner, params["stay_end_rule"], params["min_exit_s"])
+    psi_c = observables.corner_angle(chamber, corner, axis)
+    member = events.stay_membership(len(fr["t"]), stays)
+    in_stay = (member >= 0) & (corner >= 0)
+    return {
+        "contact_psi_b": psi_b[contact],
+        "contact_s": s[contact],
+        "contact_region": region[contact].astype(np.int8),
+        "pair_sin_psi_b": np.sin(psi_b[:-1][pair]),
+        "pair_v_h": vh[pair],
+        "pair_v_c": vc[pair],
+        "stay_tau": stays.tau,
+        "stay_psi_ci": psi_c[stays.start] if len(stays) else np.zeros(0),
+        "stay_corner": stays.corner,
+        "stay_psi_c_sd": np.array([np.nanstd(psi_c[s0:e0]) for s0, e0 in zip(stays.start, stays.end)]) if len(stays) else np.zeros(0),
+        "psic_value": psi_c[in_stay],
+        "psic_stay": member[in_stay],
+        "region_counts": np.bincount(region, minlength=3)[None, :],
+        "censored": np.array([stays.censored]),
+        "n_frames": np.array([len(fr["t"])]),
+        "abs_psi_b_contact_mean": np.array([np.abs(psi_b[contact]).mean() if contact.any() else np.nan]),
+        "contact_fraction": np.array([contact.mean() if len(contact) else np.nan]),
+    }
+
+
+#: Per-sample arrays (concatenated over shards, with a shard index alongside).
+_SAMPLES = {
+    "contact": ("contact_psi_b", "contact_s", "contact_region"),
+    "pair": ("pair_sin_psi_b", "pair_v_h", "pair_v_c"),
+    "stay": ("stay_tau", "stay_psi_ci", "stay_corner", "stay_psi_c_sd"),
+    "psic": ("psic_value", "psic_stay"),
+}
+#: Per-shard arrays (one row per shard).
+_PER_SHARD = ("region_counts", "censored", "n_frames", "abs_psi_b_contact_mean", "contact_fraction")
+
+
+def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
+    """Observables of all shards of an experiment, as a flat dict of arrays for ``np.savez``."""
+    chamber = geometry.from_spec(spec["chamber"])
+    parts = [analyse_shard(chamber, sample(d, params["burn_in_s"], params["sample_interval_s"]), params) for d in shards]
+    out: dict[str, np.ndarray] = {}
+    stay_offset = np.cumsum([0] + [len(p["stay_tau"]) for p in parts])
+    for group, keys in _SAMPLES.items():
+        for k in keys:
+            # psic_stay becomes an index into the concatenated stays
+            vals = [p[k] + stay_offset[i] if k == "psic_stay" else p[k] for i, p in enumerate(parts)]
+            out[k] = np.concatenate(vals) if vals else np.zeros(0)
+        out[f"{group}_shard"] = np.concatenate([np.full(len(p[keys[0]]), i, dtype=np.int16) for i, p in enumerate(parts)])
+    for k in _PER_SHARD:
+        out[k] = np.concatenate([p[k] for p in parts])
+    out["region_areas"] = chamber.region_areas(params["d_c_mm"])
+    out["side_mm"] = np.array(chamber.perimeter / max(1, len(chamber.walls)) if chamber.kind != geometry.KIND_CIRCLE else chamber.radius)
+    return out

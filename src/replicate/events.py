@@ -1,0 +1,98 @@
+"""Corner stays: detection of trapping events in a sampled trajectory.
+
+Sec. "Corner trapping and escape": the trapping time tau is how long the head
+stays in a corner region (within d_c of a concave corner).  What ends a stay is
+not stated (REPLICATION.md, open item 3).  Two rules:
+
+``any_exit``   a stay ends at the first sampled frame with the head outside the
+               corner region.
+``min_exit``   a stay ends only at an exit that lasts at least ``min_exit_s``;
+               shorter excursions followed by a return to the *same* corner are
+               part of the stay (the paper's d_c is chosen so that "brief loss of
+               contact" still counts as interaction with the corner).
+
+tau = t[first frame of the ending exit] - t[first frame inside], so tau is a
+whole number of sampling intervals.  Stays that are still running at the end
+of a shard (right-censored) or already running at its first frame
+(left-censored) are dropped and counted; the bias this puts on <tau> is of
+order (number dropped) / (number kept), reported alongside.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+END_RULES = ("any_exit", "min_exit")
+
+
+@dataclass
+class Stays:
+    """Corner stays of one trajectory: index arrays into the sampled frames."""
+
+    start: np.ndarray  # first frame inside
+    end: np.ndarray  # first frame of the exit that ends the stay (exclusive end)
+    corner: np.ndarray  # corner index (into chamber.corners)
+    tau: np.ndarray  # s
+    censored: int  # stays dropped because they touch the start or the end of the record
+
+    def __len__(self) -> int:
+        return len(self.tau)
+
+
+def corner_stays(t: np.ndarray, corner: np.ndarray, rule: str = "any_exit", min_exit_s: float = 0.0) -> Stays:
+    """Find the corner stays in a sampled record.
+
+    t       (F,) sample times (s), increasing
+    corner  (F,) corner index of the head, -1 when the head is in no corner region
+    """
+    if rule not in END_RULES:
+        raise ValueError(f"corner stay end rule: got {rule!r}, allowed: {END_RULES}")
+    if not (np.isfinite(min_exit_s) and min_exit_s >= 0):
+        raise ValueError(f"min_exit_s: got {min_exit_s!r}, allowed: a time >= 0 s")
+    t = np.asarray(t, dtype=float)
+    corner = np.asarray(corner)
+    F = len(corner)
+    empty = Stays(np.zeros(0, int), np.zeros(0, int), np.zeros(0, int), np.zeros(0), 0)
+    if F == 0:
+        return empty
+    # runs of constant corner label
+    change = np.flatnonzero(np.diff(corner) != 0) + 1
+    rs = np.concatenate([[0], change])
+    re = np.concatenate([change, [F]])
+    lab = corner[rs]
+    starts, ends, corners = [], [], []
+    i = 0
+    censored = 0
+    n = len(rs)
+    while i < n:
+        if lab[i] < 0:
+            i += 1
+            continue
+        s, c = rs[i], lab[i]
+        j = i
+        # merge short exits back into the same corner
+        while rule == "min_exit" and j + 2 < n and lab[j + 1] < 0 and lab[j + 2] == c and t[re[j + 1]] - t[rs[j + 1]] < min_exit_s:
+            j += 2
+        e = re[j]
+        if s == 0 or e >= F:
+            censored += 1
+        else:
+            starts.append(s)
+            ends.append(e)
+            corners.append(c)
+        i = j + 1
+    if not starts:
+        empty.censored = censored
+        return empty
+    st = np.array(starts)
+    en = np.array(ends)
+    return Stays(st, en, np.array(corners), t[en] - t[st], censored)
+
+
+def stay_membership(n_frames: int, stays: Stays) -> np.ndarray:
+    """Index of the stay each frame belongs to (-1 outside stays): for the psi_c samples inside stays."""
+    idx = np.full(n_frames, -1, dtype=np.int64)
+    for k, (s, e) in enumerate(zip(stays.start, stays.end)):
+        idx[s:e] = k
+    return idx

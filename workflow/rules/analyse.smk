@@ -1,0 +1,28 @@
+rule analyse_experiment:
+    input:
+        shards=lambda w: shards_of(w.experiment),
+        src=ANALYSIS_SRC,
+    output:
+        "results/analysis/{experiment}.npz",
+    params:
+        spec=lambda w: EXPERIMENTS[w.experiment],
+        analysis=CFG["analysis"],
+    log:
+        "results/logs/analyse/{experiment}.log",
+    script:
+        "../scripts/analyse.py"
+
+
+rule measure_target:
+    input:
+        unpack(measure_inputs),
+        src=MEASURE_SRC,
+    output:
+        metrics="results/metrics/{target}.json",
+        plotdata="results/plotdata/{target}.npz",
+    params:
+        p=lambda w: measure_params(w.target),
+    log:
+        "results/logs/measure/{target}.log",
+    script:
+        "../scripts/measure.py"

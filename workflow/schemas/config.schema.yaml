@@ -1,0 +1,139 @@
+$schema: "http://json-schema.org/draft-07/schema#"
+description: >
+  Configuration of the replicate workflow (see config.yaml for the meaning, unit and
+  source of every key).  Validated once, with defaults filled in, before any rule runs.
+type: object
+additionalProperties: false
+definitions:
+  pos: {type: number, exclusiveMinimum: 0}
+  nonneg: {type: number, minimum: 0}
+  posint: {type: integer, minimum: 1}
+  pos_list: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+properties:
+  seed: {type: integer, minimum: 0, default: 20260214}
+  model:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      v_r_mm_s: {$ref: "#/definitions/nonneg", default: 1.74}
+      l_r_mm: {$ref: "#/definitions/pos", default: 15.0}
+      D_t_mm2_s: {type: ["number", "null"], minimum: 0, default: null}
+      dt_s: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.01}
+      sliding: {enum: [slide_excess, slide_all, project], default: slide_excess}
+      dt_follows_length: {type: boolean, default: false}
+      max_retries: {type: integer, minimum: 0, maximum: 10000, default: 100}
+      length:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          D_l_mm2_s: {$ref: "#/definitions/nonneg", default: 3.6}
+          l_min_mm: {$ref: "#/definitions/pos", default: 7.5}
+          l_max_mm: {$ref: "#/definitions/pos", default: 22.5}
+  chambers:
+    type: object
+    minProperties: 1
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [shape]
+      properties:
+        shape: {enum: [circle, square, lshape, polygon]}
+        size_mm: {$ref: "#/definitions/pos"}
+        vertices:
+          type: array
+          minItems: 3
+          items: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+  analysis:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      d_c_mm: {$ref: "#/definitions/pos", default: 3.0}
+      sample_interval_s: {$ref: "#/definitions/pos", default: 1.0}
+      contact_rule: {enum: [within_db, boundary_region, head_rule], default: within_db}
+      stay_end_rule: {enum: [any_exit, min_exit], default: any_exit}
+      min_exit_s: {$ref: "#/definitions/nonneg", default: 2.5}
+      burn_in_s: {$ref: "#/definitions/nonneg", default: 200.0}
+      tau_split_s: {$ref: "#/definitions/pos", default: 35.0}
+      tau_fit: {enum: [ml, loglinear], default: ml}
+      tau_bin_s: {$ref: "#/definitions/pos", default: 5.0}
+      psi_fit: {enum: [moments, lsq], default: moments}
+      psi_bin_rad: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.1}
+      bootstrap_resamples: {type: integer, minimum: 100, maximum: 100000, default: 2000}
+  experiments:
+    type: object
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [chamber, Pe]
+      properties:
+        chamber: {type: string}
+        Pe: {$ref: "#/definitions/pos"}
+        v_r_mm_s: {$ref: "#/definitions/nonneg"}
+        length_fluctuations: {type: boolean, default: false}
+        n_shards: {$ref: "#/definitions/posint", default: 4}
+        shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
+        record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
+  targets:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      fig4d:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          R_mm: {$ref: "#/definitions/pos", default: 20.0}
+          psi0_over_psio: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, minItems: 1, default: [0.01, 0.25, 0.5]}
+          duration_s: {$ref: "#/definitions/pos", default: 60.0}
+      fig4e:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          R_mm: {$ref: "#/definitions/pos_list", default: [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]}
+          Pe: {$ref: "#/definitions/pos", default: 9.5}
+          v_r_mm_s: {$ref: "#/definitions/nonneg", default: 1.25}
+          n_shards: {$ref: "#/definitions/posint", default: 4}
+          shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
+      fig5:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          Pe: {$ref: "#/definitions/pos_list", default: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]}
+          levels_s: {$ref: "#/definitions/pos_list", default: [29.0, 37.0, 45.0]}
+          n_shards: {$ref: "#/definitions/posint", default: 4}
+          shard_duration_s:
+            oneOf:
+              - {$ref: "#/definitions/pos"}
+              - {$ref: "#/definitions/pos_list"}
+            default: 50000.0
+          record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
+      fig6b:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          duration_s: {$ref: "#/definitions/pos", default: 600.0}
+      fig7:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          Pe: {$ref: "#/definitions/pos_list", default: [200.0, 13.0, 1.0]}
+          duration_s: {$ref: "#/definitions/pos", default: 600.0}
+      fig2d:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          lr_over_l: {$ref: "#/definitions/pos_list", default: [2.0, 1.0, 0.5]}
+          Pe: {$ref: "#/definitions/pos", default: 13.0}
+          n_shards: {$ref: "#/definitions/posint", default: 4}
+          shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
+          record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
+required: [chambers, experiments]

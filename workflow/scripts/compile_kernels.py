@@ -1,0 +1,13 @@
+"""Compile (or load from numba's cache) every kernel once, before the simulation jobs start in parallel."""
+import time
+
+import numpy as np
+
+from replicate import dynamics, geometry
+
+t0 = time.perf_counter()
+for ch in (geometry.square(40.0), geometry.circle(20.0), geometry.l_shape(40.0)):
+    for D_l in (0.0, 3.6):
+        dynamics.simulate(ch, dynamics.RodModel(D_l=D_l), 1.0, np.random.default_rng(0))
+with open(snakemake.log[0], "w") as fh:
+    print(f"kernels ready in {time.perf_counter() - t0:.2f} s", file=fh)

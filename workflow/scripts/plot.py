@@ -1,0 +1,20 @@
+"""Thin adapter: plot data and metrics of a target -> PNG and PDF with provenance metadata."""
+import json
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from replicate import plotting, simio  # noqa: E402
+
+plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
+target = snakemake.wildcards.target
+data = simio.load_npz(snakemake.input.plotdata)
+with open(snakemake.input.metrics) as fh:
+    metrics = json.load(fh)
+fig = plotting.draw(target, data, metrics)
+plotting.save(fig, snakemake.output.png, snakemake.output.pdf, target, metrics)
+with open(snakemake.log[0], "w") as log:
+    print(f"{target}: wrote {snakemake.output.png}, {snakemake.output.pdf}", file=log)
