@@ -1,0 +1,95 @@
+"""Config validation: every kind of mistake is named before anything runs (issue 3)."""
+import copy
+from pathlib import Path
+
+import pytest
+import yaml
+
+from replicate import config
+
+ROOT = Path(__file__).resolve().parents[1]
+BASE = yaml.safe_load((ROOT / "config.yaml").read_text())
+
+
+def bad(edit):
+    cfg = copy.deepcopy(BASE)
+    edit(cfg)
+    with pytest.raises(config.ConfigError) as e:
+        config.load(cfg)
+    return str(e.value)
+
+
+def test_default_config_is_valid_and_plans_every_target():
+    cfg = config.load(BASE)
+    plan = config.plan(cfg)
+    assert set(plan["targets"]) == {"fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9"}
+    # the Pe = 13 square run is shared, not duplicated
+    assert "square_pe13" in plan["targets"]["fig5"] and "sweep_pe13" not in plan["experiments"]
+
+
+def test_wrong_type():
+    msg = bad(lambda c: c["model"].__setitem__("dt_s", "small"))
+    assert "config key model.dt_s: got 'small', allowed: a value of type number" in msg
+
+
+def test_out_of_range():
+    msg = bad(lambda c: c["analysis"].__setitem__("d_c_mm", -3))
+    assert "config key analysis.d_c_mm: got -3, allowed: a number > 0" in msg
+
+
+def test_unknown_key():
+    msg = bad(lambda c: c["model"].__setitem__("D_rr", 1.0))
+    assert "config key model.D_rr: unknown key" in msg
+
+
+def test_unknown_choice():
+    msg = bad(lambda c: c["analysis"].__setitem__("stay_end_rule", "whenever"))
+    assert "config key analysis.stay_end_rule: got 'whenever', allowed: one of 'any_exit', 'min_exit'" in msg
+
+
+def test_unknown_chamber():
+    msg = bad(lambda c: c["experiments"]["square_pe13"].__setitem__("chamber", "hexagon40"))
+    assert "config key experiments.square_pe13.chamber: got 'hexagon40', allowed: one of the chambers" in msg
+
+
+def test_unknown_chamber_shape():
+    msg = bad(lambda c: c["chambers"].__setitem__("tri", {"shape": "triangle", "size_mm": 3}))
+    assert "config key chambers.tri.shape: got 'triangle'" in msg
+
+
+def test_missing_required_experiment():
+    msg = bad(lambda c: c["experiments"].pop("square_pe13_dl"))
+    assert "config key experiments.square_pe13_dl: missing" in msg and "fig9" in msg
+
+
+def test_sample_interval_not_multiple_of_record_interval():
+    msg = bad(lambda c: c["analysis"].__setitem__("sample_interval_s", 0.15))
+    assert "config key analysis.sample_interval_s: got 0.15, allowed: a whole multiple" in msg
+
+
+def test_record_interval_not_multiple_of_dt():
+    msg = bad(lambda c: c["experiments"]["square_pe13"].__setitem__("record_interval_s", 0.015))
+    assert "config key experiments.square_pe13.record_interval_s: got 0.015, allowed: a whole multiple of model.dt_s" in msg
+
+
+def test_fig5_durations_must_match_pe_list():
+    msg = bad(lambda c: c["targets"]["fig5"].__setitem__("shard_duration_s", [1000.0, 2000.0]))
+    assert "config key targets.fig5.shard_duration_s: got 2 values" in msg
+
+
+def test_length_bounds_around_l_r():
+    msg = bad(lambda c: c["model"]["length"].__setitem__("l_min_mm", 16.0))
+    assert "config key model.length" in msg and "l_min_mm <= l_r_mm <= l_max_mm" in msg
+
+
+def test_polygon_not_simple_in_config():
+    msg = bad(lambda c: c["chambers"].__setitem__("bow", {"shape": "polygon", "vertices": [[0, 0], [10, 10], [10, 0], [0, 10]]}))
+    assert "config key chambers.bow" in msg and "not simple" in msg
+
+
+def test_seeds_stable_and_distinct():
+    spec = {"seed": 1, "name": "a"}
+    a0 = config.shard_seed(spec, 0).generate_state(2)
+    assert (a0 == config.shard_seed(spec, 0).generate_state(2)).all()
+    assert not (a0 == config.shard_seed(spec, 1).generate_state(2)).all()
+    assert not (a0 == config.shard_seed({"seed": 1, "name": "b"}, 0).generate_state(2)).all()

@@ -1,0 +1,75 @@
+"""Event detection and observables on hand-made inputs with known answers."""
+import numpy as np
+import pytest
+
+from replicate import analysis, events, geometry, observables
+
+SQ = geometry.square(40.0)
+
+
+def test_corner_region_crossed_twice():
+    # head: outside, enters corner 1 for 3 samples, leaves for 2, enters corner 1 again for 4, leaves
+    t = np.arange(14) * 1.0
+    corner = np.array([-1, -1, 1, 1, 1, -1, -1, 1, 1, 1, 1, -1, -1, -1])
+    st = events.corner_stays(t, corner)
+    assert list(st.start) == [2, 7] and list(st.end) == [5, 11]
+    np.testing.assert_allclose(st.tau, [3.0, 4.0])
+    assert st.censored == 0
+    # an exit shorter than 2.5 s does not end a stay under min_exit: one stay 2 -> 11
+    st2 = events.corner_stays(t, corner, "min_exit", 2.5)
+    assert list(st2.start) == [2] and list(st2.end) == [11]
+    np.testing.assert_allclose(st2.tau, [9.0])
+    # ... but an exit of >= 2 s does with min_exit_s = 2
+    st3 = events.corner_stays(t, corner, "min_exit", 2.0)
+    assert len(st3) == 2
+
+
+def test_stays_at_the_edges_are_censored_and_corners_distinguished():
+    t = np.arange(10) * 0.5
+    corner = np.array([0, 0, -1, 2, 2, -1, 3, -1, 1, 1])
+    st = events.corner_stays(t, corner)
+    assert st.censored == 2  # the one running at t = 0 and the one still running at the end
+    assert list(st.corner) == [2, 3]
+    np.testing.assert_allclose(st.tau, [1.0, 0.5])
+    # a move from one corner straight into another ends the first stay
+    st = events.corner_stays(np.arange(6.0), np.array([-1, 0, 0, 1, 1, -1]))
+    assert list(st.corner) == [0, 1] and list(st.tau) == [2.0, 2.0]
+
+
+def test_bad_end_rule():
+    with pytest.raises(ValueError, match="corner stay end rule: got 'never'"):
+        events.corner_stays(np.arange(3.0), np.array([-1, 0, -1]), "never")
+
+
+def test_boundary_angle_sign_convention():
+    head = np.array([[20.0, 0.0], [20.0, 0.0]])
+    # pointing down-right into the bottom wall: CCW motion -> positive psi_b
+    axis = np.array([[np.sin(0.3), -np.cos(0.3)], [-np.sin(0.3), -np.cos(0.3)]])
+    psi, dist, n = observables.boundary_angle(SQ, head, axis)
+    np.testing.assert_allclose(psi, [0.3, -0.3])
+
+
+def test_corner_angle_convention():
+    """psi_c at the bottom-right corner (vertex 1, successive wall = the right wall)."""
+    k = np.array([1, 1, 1, 1, -1])
+    axis = np.array([[1.0, 0.0], [0.0, -1.0], [np.sqrt(0.5), -np.sqrt(0.5)], [0.0, 1.0], [1.0, 0.0]])
+    psi = observables.corner_angle(SQ, k, axis)
+    # arriving CCW along the bottom wall: 0; arriving CW down the right wall: pi/2;
+    # along the bisector: pi/4; escaping up the right wall: < 0; no corner: NaN
+    np.testing.assert_allclose(psi[:4], [0.0, np.pi / 2, np.pi / 4, -np.pi / 2], atol=1e-12)
+    assert np.isnan(psi[4])
+
+
+def test_occupancy_area_normalised():
+    region = np.array([0] * 50 + [1] * 30 + [2] * 20)
+    areas = np.array([50.0, 30.0, 20.0])  # time share equal to area share: uniform
+    np.testing.assert_allclose(observables.occupancy(region, areas), [1 / 3] * 3)
+
+
+def test_sampling_drops_burn_in_and_sums_contacts():
+    n = 101
+    data = {"t": np.arange(n) * 0.1, "centre": np.zeros((n, 2)), "theta": np.zeros(n), "length": np.full(n, 15.0),
+            "contact_steps": np.ones(n, dtype=np.int64)}
+    fr = analysis.sample(data, burn_in_s=2.0, sample_interval_s=1.0)
+    np.testing.assert_allclose(fr["t"], np.arange(2, 11) * 1.0)
+    assert fr["contact_steps"][0] == 10

@@ -1,0 +1,95 @@
+"""Workflow smoke tests on tests/tiny.yaml: dry run, a bad config, one real target, --cores 1 vs 2."""
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+CONFIGS = ["--configfile", str(ROOT / "config.yaml"), str(ROOT / "tests" / "tiny.yaml")]
+
+
+def smk(*args, cwd=None, configs=CONFIGS, timeout=900):
+    cmd = SNAKEMAKE + ["-s", str(ROOT / "Snakefile"), *configs, *args]
+    if cwd is not None:
+        cmd += ["--directory", str(cwd)]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=ROOT)
+
+
+def test_dry_run_plans_all_figures_with_the_default_config(tmp_path):
+    r = smk("-n", "all_figures", cwd=tmp_path, configs=["--configfile", str(ROOT / "config.yaml")])
+    assert r.returncode == 0, r.stderr[-3000:]
+    out = r.stdout + r.stderr
+    for rule in ("simulate_rod", "analyse_experiment", "measure_target", "plot_target", "all_figures"):
+        assert rule in out
+
+
+def test_bad_config_fails_before_any_job(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("model:\n  dt_s: -1\n")
+    r = smk("--cores", "1", "fig5", cwd=tmp_path, configs=CONFIGS + [str(bad)])
+    assert r.returncode != 0
+    assert "config key model.dt_s: got -1, allowed: a number > 0" in r.stderr + r.stdout
+    assert not (tmp_path / "results").exists()
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """fig6b and fig5 from the tiny config, once with --cores 1 and once with --cores 2."""
+    dirs = {}
+    for cores in (1, 2):
+        d = tmp_path_factory.mktemp(f"cores{cores}")
+        r = smk("--cores", str(cores), "fig5", "fig6b", cwd=d)
+        assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
+        dirs[cores] = d
+    return dirs
+
+
+def test_real_target_outputs(built):
+    d = built[2]
+    for t in ("fig5", "fig6b"):
+        for ext in ("png", "pdf"):
+            assert (d / "results" / "figures" / f"{t}.{ext}").stat().st_size > 1000
+        m = json.loads((d / "results" / "metrics" / f"{t}.json").read_text())
+        assert m["target"] == t and m["seeds"] and m["config_hash"]
+        for name, v in m["metrics"].items():
+            assert set(v) >= {"value", "ci_low", "ci_high", "se", "n", "unit", "method"}, name
+    assert (d / "results" / "benchmarks" / "simulate").exists()
+    assert any((d / "results" / "logs" / "simulate").rglob("*.log"))
+
+
+def test_cores_1_and_2_give_identical_metrics(built):
+    for t in ("fig5", "fig6b"):
+        a = json.loads((built[1] / "results" / "metrics" / f"{t}.json").read_text())
+        b = json.loads((built[2] / "results" / "metrics" / f"{t}.json").read_text())
+        assert a["metrics"] == b["metrics"] and a["seeds"] == b["seeds"]
+
+
+def test_nothing_to_do_when_up_to_date(built):
+    r = smk("-n", "fig5", cwd=built[2])
+    assert r.returncode == 0
+    assert "Nothing to be done" in r.stdout + r.stderr
+
+
+def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
+    """Restyling (a change to plotting.py) reruns plot jobs only, never a simulation or a fit."""
+    repo = tmp_path / "repo"
+    ignore = shutil.ignore_patterns(".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache")
+    shutil.copytree(ROOT, repo, ignore=ignore, copy_function=shutil.copy2)  # keeps mtimes
+    shutil.copytree(built[2] / "results", repo / "results", copy_function=shutil.copy2)
+    shutil.copytree(built[2] / ".snakemake", repo / ".snakemake", copy_function=shutil.copy2, ignore=shutil.ignore_patterns("log", "locks"))
+    cfgs = ["--configfile", str(repo / "config.yaml"), str(repo / "tests" / "tiny.yaml")]
+    run = lambda *a: subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *cfgs, *a], capture_output=True, text=True, cwd=repo, timeout=300)  # noqa: E731
+    r = run("-n", "fig5")
+    assert "Nothing to be done" in r.stdout + r.stderr, (r.stdout + r.stderr)[-3000:]
+    plotting = repo / "src" / "replicate" / "plotting.py"
+    plotting.write_text(plotting.read_text() + "\n# restyled\n")
+    r = run("-n", "fig5")
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    assert "plot_target" in out
+    for rule in ("simulate_rod", "analyse_experiment", "measure_target", "compile_kernels"):
+        assert f"rule {rule}" not in out, out[-3000:]
