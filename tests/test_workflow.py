@@ -78,16 +78,16 @@ def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
     """Restyling (a change to plotting.py) reruns plot jobs only, never a simulation or a fit."""
     repo = tmp_path / "repo"
     ignore = shutil.ignore_patterns(".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache")
-    shutil.copytree(ROOT, repo, ignore=ignore, copy_function=shutil.copy2)  # keeps mtimes
-    shutil.copytree(built[2] / "results", repo / "results", copy_function=shutil.copy2)
-    shutil.copytree(built[2] / ".snakemake", repo / ".snakemake", copy_function=shutil.copy2, ignore=shutil.ignore_patterns("log", "locks"))
+    shutil.copytree(ROOT, repo, ignore=ignore)
     cfgs = ["--configfile", str(repo / "config.yaml"), str(repo / "tests" / "tiny.yaml")]
-    run = lambda *a: subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *cfgs, *a], capture_output=True, text=True, cwd=repo, timeout=300)  # noqa: E731
-    r = run("-n", "fig5")
+    run = lambda *a: subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *cfgs, *a], capture_output=True, text=True, cwd=repo, timeout=600)  # noqa: E731
+    r = run("--cores", "2", "fig6b")
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    r = run("-n", "fig6b")
     assert "Nothing to be done" in r.stdout + r.stderr, (r.stdout + r.stderr)[-3000:]
     plotting = repo / "src" / "replicate" / "plotting.py"
     plotting.write_text(plotting.read_text() + "\n# restyled\n")
-    r = run("-n", "fig5")
+    r = run("-n", "fig6b")
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
     assert "plot_target" in out
