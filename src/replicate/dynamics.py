@@ -251,8 +251,9 @@ def _slide_correction(x, y, th, l, c, s, cx, cy):
     """
     a = cx * c + cy * s  # along the axis
     b = -cx * s + cy * c  # perpendicular to the axis
-    th1 = th + b / (0.5 * l)
-    return x + a * c, y + a * s, th1, math.cos(th1), math.sin(th1)
+    d = b / (0.5 * l)
+    c1, s1 = _rotate(c, s, d)
+    return x + a * c, y + a * s, th + d, c1, s1
 
 
 @njit(cache=True)

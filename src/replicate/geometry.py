@@ -78,7 +78,7 @@ class Chamber:
     kind: int
     vertices: np.ndarray = field(repr=False)  # (N, 2), CCW, vertex 0 bottom-left
     radius: float = 0.0
-    #: walls as rows (x0, y0, x1, y1, nx, ny, offset): n.p <= offset inside the wall's line
+    #: walls as rows (x0, y0, x1, y1, nx, ny, offset, 1/length^2): n.p <= offset inside the wall's line
     walls: np.ndarray = field(repr=False, default=None)
     convex: bool = True
     #: indices of the concave (trapping) corners, i.e. vertices with interior angle < pi
@@ -251,7 +251,7 @@ def polygon(vertices, name: str = "polygon") -> Chamber:
     L = np.hypot(d[:, 0], d[:, 1])
     nrm = np.stack([d[:, 1] / L, -d[:, 0] / L], -1)  # outward for CCW
     off = (nrm * a).sum(-1)
-    walls = np.ascontiguousarray(np.column_stack([a, b, nrm, off]))
+    walls = np.ascontiguousarray(np.column_stack([a, b, nrm, off, 1.0 / L**2]))
     # interior angle < pi  <=>  left turn at the vertex (cross of incoming, outgoing > 0)
     din = a - np.roll(a, 1, axis=0)
     cross = din[:, 0] * d[:, 1] - din[:, 1] * d[:, 0]
@@ -289,7 +289,7 @@ def circle(radius: float = 20.0, name: str | None = None) -> Chamber:
         kind=KIND_CIRCLE,
         vertices=np.zeros((0, 2)),
         radius=float(radius),
-        walls=np.zeros((0, 7)),
+        walls=np.zeros((0, 8)),
         convex=True,
         corners=np.zeros(0, dtype=np.int64),
     )
@@ -364,7 +364,7 @@ def nearest_boundary_point(px, py, kind, walls, radius):
         ay = walls[k, 1]
         dx = walls[k, 2] - ax
         dy = walls[k, 3] - ay
-        t = ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)
+        t = ((px - ax) * dx + (py - ay) * dy) * walls[k, 7]
         if t < 0.0:
             t = 0.0
         elif t > 1.0:
