@@ -6,6 +6,9 @@
 #   results/metrics/{target}.json                 measure_target     (fits, uncertainties)
 #   results/plotdata/{target}.npz                 measure_target     (what the figure draws)
 #   results/figures/{target}.{png,pdf}            plot_target
+#   results/scorecard.{csv,md}                    scorecard (every claim of workflow/paper_values.yaml)
+#   results/reports/{section}.{ipynb,html}        report_section (papermill + nbconvert of notebooks/)
+#   results/reports/index.html                    report_index
 #   results/logs/..., results/benchmarks/...      mirror the outputs
 
 configfile: "config.yaml"
@@ -15,12 +18,16 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all_figures:
     default_target: True
     input:
         [target_outputs(t) for t in TARGETS],
+        "results/scorecard.csv",
+        "results/scorecard.md",
+        "results/reports/index.html",
 
 
 rule fig2d:

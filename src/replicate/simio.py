@@ -53,6 +53,14 @@ def save_json(path, obj) -> None:
     _atomic(Path(path), w)
 
 
+def save_text(path, text: str) -> None:
+    def w(tmp):
+        with open(tmp, "w") as fh:
+            fh.write(text)
+
+    _atomic(Path(path), w)
+
+
 def _jsonable(x):
     if isinstance(x, (np.integer,)):
         return int(x)

@@ -14,6 +14,11 @@ except rconfig.ConfigError as err:
 PLAN = rconfig.plan(CFG)
 EXPERIMENTS = PLAN["experiments"]
 TARGET_EXPERIMENTS = PLAN["targets"]
+REPORT_SECTIONS = {
+    "kinematics": ["fig3b", "fig3cd", "fig4d", "fig4e"],
+    "diffusion": ["fig5", "fig6b", "fig7", "fig2d"],
+    "corners": ["fig8", "fig9"],
+}
 TARGETS = ["fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9"]
 
 BASE = Path(workflow.basedir)

@@ -1,0 +1,165 @@
+"""The paper-vs-replica scorecard: every claim of workflow/paper_values.yaml against our metrics.
+
+Verdicts: "reproduced", "not reproduced", "not comparable" (qualitative claims,
+or a metric that could not be measured, e.g. a rod that does not fit its
+chamber).  The comparison rules are documented at the top of paper_values.yaml.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import math
+from pathlib import Path
+
+import yaml
+
+REPRODUCED = "reproduced"
+NOT_REPRODUCED = "not reproduced"
+NOT_COMPARABLE = "not comparable"
+COMPARES = ("value", "below", "above", "same", "qualitative")
+
+PAPER_VALUES = Path(__file__).resolve().parents[2] / "workflow" / "paper_values.yaml"
+
+
+def load_claims(path=PAPER_VALUES) -> dict:
+    doc = yaml.safe_load(Path(path).read_text())
+    ids = [c["id"] for c in doc["claims"]]
+    if len(ids) != len(set(ids)):
+        raise ValueError(f"paper values: duplicate claim ids in {path}")
+    for c in doc["claims"]:
+        if c["compare"] not in COMPARES:
+            raise ValueError(f"paper values: claim {c['id']}: compare got {c['compare']!r}, allowed: {COMPARES}")
+    return doc
+
+
+def _num(x):
+    return x is not None and isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def evaluate(claim: dict, metrics: dict) -> dict:
+    """One scorecard row for ``claim`` given ``metrics`` = {target: metrics JSON}."""
+    tgt = metrics.get(claim["target"], {}).get("metrics", {})
+    m = tgt.get(claim["metric"])
+    row = {
+        "id": claim["id"],
+        "description": claim["description"],
+        "target": claim["target"],
+        "metric": claim["metric"],
+        "unit": claim.get("unit", ""),
+        "paper": claim.get("paper"),
+        "value": None,
+        "ci_low": None,
+        "ci_high": None,
+        "n": None,
+        "tolerance": None,
+        "verdict": NOT_COMPARABLE,
+        "why": "",
+    }
+    if m is None:
+        row["why"] = f"metric {claim['metric']} missing from {claim['target']}"
+        return row
+    row.update(value=m["value"], ci_low=m["ci_low"], ci_high=m["ci_high"], n=m["n"])
+    cmp_ = claim["compare"]
+    if cmp_ == "qualitative":
+        row["why"] = "the paper gives no number"
+        return row
+    if not _num(m["value"]):
+        row["why"] = m.get("method", "no value")
+        return row
+    v = m["value"]
+    if cmp_ == "value":
+        tol = claim["tolerance"]
+        row["tolerance"] = f"+- {tol:g} ({claim.get('tolerance_reason', '')})"
+        row["verdict"] = REPRODUCED if abs(v - claim["paper"]) <= tol else NOT_REPRODUCED
+        return row
+    ref = claim.get("reference")
+    ref_name = f"{ref:g}" if ref is not None else claim.get("reference_metric")
+    if ref is None:
+        rm = tgt.get(claim["reference_metric"])
+        ref = rm["value"] if rm else None
+        if not _num(ref):
+            row["why"] = f"reference metric {claim['reference_metric']} missing"
+            return row
+        row["paper"] = f"{cmp_} {claim['reference_metric']} ({ref:.4g})"
+    else:
+        row["paper"] = f"{cmp_} {ref_name}"
+    if cmp_ == "same":
+        tol = claim["tolerance_rel"] * abs(ref)
+        row["tolerance"] = f"+- {tol:.3g} ({claim.get('tolerance_reason', '')})"
+        row["verdict"] = REPRODUCED if abs(v - ref) <= tol else NOT_REPRODUCED
+        return row
+    lo, hi = m["ci_low"], m["ci_high"]
+    if not (_num(lo) and _num(hi)):
+        row["why"] = "no confidence interval"
+        return row
+    row["tolerance"] = "95 % CI wholly " + cmp_
+    ok = hi < ref if cmp_ == "below" else lo > ref
+    row["verdict"] = REPRODUCED if ok else NOT_REPRODUCED
+    return row
+
+
+def scorecard(claims: dict, metrics: dict, protocols: dict | None = None) -> list[dict]:
+    """Rows for every claim; with ``protocols`` = {name: {target: metrics}} one verdict column each."""
+    rows = []
+    for c in claims["claims"]:
+        row = evaluate(c, metrics)
+        for name, pm in (protocols or {}).items():
+            r = evaluate(c, pm)
+            row[f"value[{name}]"] = r["value"]
+            row[f"verdict[{name}]"] = r["verdict"]
+        rows.append(row)
+    return rows
+
+
+def _fmt(x, unit=""):
+    if x is None:
+        return ""
+    if isinstance(x, float):
+        return f"{x:.4g}"
+    return str(x)
+
+
+def to_csv(rows: list[dict]) -> str:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(rows[0]))
+    w.writeheader()
+    w.writerows(rows)
+    return buf.getvalue()
+
+
+def summary(rows: list[dict], column: str = "verdict") -> dict:
+    out = {REPRODUCED: 0, NOT_REPRODUCED: 0, NOT_COMPARABLE: 0}
+    for r in rows:
+        out[r[column]] += 1
+    return out
+
+
+def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: list[str] | None = None) -> str:
+    s = summary(rows)
+    lines = [
+        "# Scorecard: Kapadia & Kudrolli SPR model vs this replication",
+        "",
+        f"{len(rows)} claims: **{s[REPRODUCED]} reproduced**, **{s[NOT_REPRODUCED]} not reproduced**, {s[NOT_COMPARABLE]} not comparable "
+        "(default protocol).",
+        "",
+    ]
+    for p in protocols or []:
+        sp = summary(rows, f"verdict[{p}]")
+        lines.append(f"- protocol `{p}`: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} not reproduced, {sp[NOT_COMPARABLE]} not comparable")
+    if protocols:
+        lines.append("")
+    head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "verdict", "target"] + [f"{p}" for p in protocols or []]
+    lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        ci = f"[{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]" if r["ci_low"] is not None else ""
+        verdict = r["verdict"] + (f" ({r['why']})" if r["why"] and r["verdict"] == NOT_COMPARABLE else "")
+        cells = [r["id"], r["description"], _fmt(r["paper"]) + (f" {r['unit']}" if r["unit"] and isinstance(r["paper"], (int, float)) else ""),
+                 _fmt(r["value"]), ci, _fmt(r["n"]), r["tolerance"] or "", verdict, r["target"]]
+        cells += [f"{_fmt(r[f'value[{p}]'])}: {r[f'verdict[{p}]']}" for p in protocols or []]
+        lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
+    if context:
+        lines += ["", "## The experiment (context, not claims about the model)", "", "| id | what | value | where |", "|---|---|---|---|"]
+        for c in context:
+            pm = f" +- {c['pm']:g}" if c.get("pm") is not None else ""
+            lines.append(f"| {c['id']} | {c['description']} | {c['paper']:g}{pm} {c.get('unit', '')} | {c['where']} |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,352 @@
+# Every quantitative claim the paper makes about the SPR model and its kinematic model, with the
+# metric of ours it is compared with and a tolerance with its reason.  Read by the scorecard target
+# (replicate.scorecard) and by tests/test_paper_claims.py (one test per claim id).
+#
+# compare:  value      reproduced iff |ours - paper| <= tolerance
+#           below      reproduced iff our 95 % CI lies wholly below `reference` (paper's ordering claim)
+#           above      reproduced iff our 95 % CI lies wholly above `reference`
+#           qualitative  not comparable: the paper gives no number; our number is shown
+# Tolerance rule where the paper gives no +-: 10 % of the value ("rel10"), our stated criterion for
+# agreement of a stochastic simulation whose protocol the paper leaves open; where the paper quotes
+# +- (a spread or an experimental band) that is the tolerance.
+# expected: the verdict our default replication gives (checked by the tests as a strict xfail where
+# it is "not reproduced", so a change that alters it is noticed); `measured` records what we saw.
+claims:
+  - id: K_psi_o
+    description: stable boundary angle in the R = 20 mm circle, l_r = 15 mm (Eq. Stable angle)
+    paper: 1.19
+    unit: rad
+    where: Sec. kinematic model, Fig. 4(d)
+    target: fig4d
+    metric: psi_o
+    compare: value
+    tolerance: 0.005
+    tolerance_reason: the paper quotes 1.19 to two decimals (half a unit of the last digit)
+    expected: reproduced
+  - id: K_convergence
+    description: psi_b(t) of Eq. (psit) converges to psi_o from psi_b(0) = 0.01, 0.25, 0.5 psi_o
+    paper: 1.19
+    unit: rad
+    where: Fig. 4(d)
+    target: fig4d
+    metric: psi_b_final_min
+    compare: value
+    tolerance: 0.01
+    tolerance_reason: two-decimal value plus the distance still left at t = 60 s (~2e-3 rad)
+    expected: reproduced
+  - id: K_vh_fit
+    description: head speed along the wall v_h_par = v_h sin psi_b with v_h = v_r = 1.74 mm/s (Eq. linear_eqn; model)
+    paper: 1.74
+    unit: mm/s
+    where: Fig. 3(c), Eq. (linear_eqn)
+    target: fig3cd
+    metric: v_h_fit
+    compare: value
+    tolerance: 0.174
+    tolerance_reason: rel10 (no +- for the model's fit)
+    expected: reproduced
+  - id: K_vc_sin3
+    description: centre speed along the wall v_c_par = v_r sin^3 psi_b with v_r = 1.74 mm/s (Eq. v_c)
+    paper: 1.74
+    unit: mm/s
+    where: Fig. 3(d), Eq. (v_c)
+    target: fig3cd
+    metric: v_c_fit
+    compare: value
+    tolerance: 0.174
+    tolerance_reason: rel10
+    expected: reproduced
+  - id: K_curves_bound_scatter
+    description: Eq. (psib) curves from each corner bound the psi_b(s) scatter of the head in contact
+    paper: null
+    unit: ""
+    where: Fig. 3(b)
+    target: fig3b
+    metric: fraction_below_kinematic_curve
+    compare: qualitative
+    expected: not comparable
+  - id: S_tau_pe13
+    description: mean corner trapping time at Pe = 13 matches the experiment's 37 +- 8 s
+    paper: 37.0
+    unit: s
+    where: Sec. simmodel, Fig. 5
+    target: fig5
+    metric: mean_tau_Pe13
+    compare: value
+    tolerance: 8.0
+    tolerance_reason: the paper's experimental deviation +- 8 s, the band it uses to pick Pe
+    expected: not reproduced
+  - id: S_pe_at_37s
+    description: the Pe at which <tau_sim> reaches 37 s is about 13
+    paper: 13.0
+    unit: ""
+    where: Sec. simmodel, Fig. 5
+    target: fig5
+    metric: Pe_at_tau37
+    compare: value
+    tolerance: 1.3
+    tolerance_reason: rel10 (the paper says Pe ~ 13)
+    expected: not reproduced
+  - id: S_tau_rises_with_pe
+    description: <tau_sim> increases systematically with Pe (Pe = 200 above Pe = 1)
+    paper: null
+    reference_metric: mean_tau_Pe1
+    unit: s
+    where: Fig. 5
+    target: fig5
+    metric: mean_tau_Pe200
+    compare: above
+    expected: reproduced
+  - id: S_circle_mean_psi_b
+    description: simulated mean boundary angle in the circle at R/l_r ~ 1.3, Pe = 9.5 is 0.6 +- 0.3 rad
+    paper: 0.6
+    unit: rad
+    where: Sec. simmodel, Fig. 4(e)
+    target: fig4e
+    metric: mean_abs_psi_b_R20
+    compare: value
+    tolerance: 0.3
+    tolerance_reason: the paper's +- 0.3 rad
+    expected: not reproduced
+  - id: S_circle_below_psi_o
+    description: the simulated mean boundary angle is systematically lower than psi_o = 1.19 rad
+    paper: null
+    reference: 1.186
+    unit: rad
+    where: Sec. simmodel, Fig. 4(e)
+    target: fig4e
+    metric: mean_abs_psi_b_R20
+    compare: below
+    expected: reproduced
+  - id: S_psic_mean_dl0
+    description: P(psi_c) Gaussian fit mean, D_l = 0
+    paper: 0.78
+    unit: rad
+    where: Fig. 9(b)
+    target: fig9
+    metric: psi_c_mean_Dl0
+    compare: value
+    tolerance: 0.078
+    tolerance_reason: rel10
+    expected: reproduced
+  - id: S_psic_sd_dl0
+    description: P(psi_c) Gaussian fit standard deviation, D_l = 0
+    paper: 0.52
+    unit: rad
+    where: Fig. 9(b)
+    target: fig9
+    metric: psi_c_sd_Dl0
+    compare: value
+    tolerance: 0.052
+    tolerance_reason: rel10
+    expected: reproduced  # marginal: measured 0.570, 0.050 from the paper (se 0.003)
+  - id: S_psic_mean_dl36
+    description: P(psi_c) Gaussian fit mean, D_l = 3.6 mm^2/s
+    paper: 0.78
+    unit: rad
+    where: Fig. 9(b), Sec. lenfluc
+    target: fig9
+    metric: psi_c_mean_Dl3.6
+    compare: value
+    tolerance: 0.078
+    tolerance_reason: rel10
+    expected: reproduced
+  - id: S_psic_sd_dl36
+    description: P(psi_c) Gaussian fit standard deviation, D_l = 3.6 mm^2/s
+    paper: 0.44
+    unit: rad
+    where: Fig. 9(b), Sec. lenfluc
+    target: fig9
+    metric: psi_c_sd_Dl3.6
+    compare: value
+    tolerance: 0.044
+    tolerance_reason: rel10
+    expected: not reproduced
+  - id: S_psic_narrower_with_dl
+    description: length fluctuations narrow P(psi_c) (sd with D_l = 3.6 below sd with D_l = 0)
+    paper: null
+    reference_metric: psi_c_sd_Dl0
+    unit: rad
+    where: Sec. lenfluc
+    target: fig9
+    metric: psi_c_sd_Dl3.6
+    compare: below
+    expected: not reproduced
+  - id: S_tau_a_dl0
+    description: exponential mean of P(tau) over tau < 35 s, D_l = 0
+    paper: 15.0
+    unit: s
+    where: Fig. 9(d)
+    target: fig9
+    metric: tau_a_Dl0
+    compare: value
+    tolerance: 1.5
+    tolerance_reason: rel10
+    expected: not reproduced
+  - id: S_tau_b_dl0
+    description: exponential mean of P(tau) over tau >= 35 s, D_l = 0
+    paper: 58.0
+    unit: s
+    where: Fig. 9(d)
+    target: fig9
+    metric: tau_b_Dl0
+    compare: value
+    tolerance: 5.8
+    tolerance_reason: rel10
+    expected: not reproduced
+  - id: S_tau_a_dl36
+    description: exponential mean of P(tau) over tau < 35 s, D_l = 3.6 mm^2/s
+    paper: 14.0
+    unit: s
+    where: Fig. 9(d)
+    target: fig9
+    metric: tau_a_Dl3.6
+    compare: value
+    tolerance: 1.4
+    tolerance_reason: rel10
+    expected: not reproduced
+  - id: S_tau_b_dl36
+    description: exponential mean of P(tau) over tau >= 35 s, D_l = 3.6 mm^2/s
+    paper: 56.0
+    unit: s
+    where: Fig. 9(d)
+    target: fig9
+    metric: tau_b_Dl3.6
+    compare: value
+    tolerance: 5.6
+    tolerance_reason: rel10
+    expected: not reproduced
+  - id: S_tau_same_with_dl
+    description: length fluctuations have little effect on the mean escape time (<tau> with D_l = 3.6 equals <tau> with D_l = 0)
+    paper: null
+    reference_metric: mean_tau_Dl0
+    unit: s
+    where: Sec. lenfluc
+    target: fig9
+    metric: mean_tau_Dl3.6
+    compare: same
+    tolerance_rel: 0.1
+    tolerance_reason: rel10 of the D_l = 0 value ("more or less overlap")
+    expected: not reproduced
+  - id: S_short_mu1
+    description: short stays (tau < 35 s), two-normal fit, first mean
+    paper: 0.18
+    unit: rad
+    where: Fig. 9(f)
+    target: fig9
+    metric: short_mu1
+    compare: value
+    tolerance: 0.018
+    tolerance_reason: rel10
+    expected: not reproduced
+  - id: S_short_mu2
+    description: short stays (tau < 35 s), two-normal fit, second mean
+    paper: 1.39
+    unit: rad
+    where: Fig. 9(f)
+    target: fig9
+    metric: short_mu2
+    compare: value
+    tolerance: 0.139
+    tolerance_reason: rel10
+    expected: reproduced
+  - id: S_short_sd1
+    description: short stays, two-normal fit, first sd
+    paper: 0.23
+    unit: rad
+    where: Fig. 9(f)
+    target: fig9
+    metric: short_sd1
+    compare: value
+    tolerance: 0.023
+    tolerance_reason: rel10
+    expected: not reproduced
+  - id: S_short_sd2
+    description: short stays, two-normal fit, second sd
+    paper: 0.23
+    unit: rad
+    where: Fig. 9(f)
+    target: fig9
+    metric: short_sd2
+    compare: value
+    tolerance: 0.023
+    tolerance_reason: rel10
+    expected: not reproduced
+  - id: S_long_mean
+    description: long stays (tau >= 35 s), normal fit mean
+    paper: 0.79
+    unit: rad
+    where: Fig. 9(f)
+    target: fig9
+    metric: long_mean
+    compare: value
+    tolerance: 0.079
+    tolerance_reason: rel10
+    expected: reproduced
+  - id: S_long_sd
+    description: long stays (tau >= 35 s), normal fit sd
+    paper: 0.45
+    unit: rad
+    where: Fig. 9(f)
+    target: fig9
+    metric: long_sd
+    compare: value
+    tolerance: 0.045
+    tolerance_reason: rel10
+    expected: reproduced
+  - id: S_lenfluc_angle
+    description: length fluctuations lower psi_b along the boundary ("increase the angle between the body and the boundary")
+    paper: null
+    reference: 0.0
+    unit: rad
+    where: Sec. lenfluc, Fig. 8(b,c)
+    target: fig8
+    metric: delta_mean_abs_psi_b
+    compare: below
+    expected: not reproduced
+  - id: S_regimes_low_pe
+    description: at Pe = 1 the rod neither follows the boundary nor is trapped (corner time share)
+    paper: null
+    unit: ""
+    where: Fig. 7(c)
+    target: fig7
+    metric: corner_fraction_Pe1
+    compare: qualitative
+    expected: not comparable
+  - id: S_regimes_high_pe
+    description: at high Pe the rod is trapped (permanently) in a corner (corner time share)
+    paper: null
+    unit: ""
+    where: Fig. 7(a)
+    target: fig7
+    metric: corner_fraction_Pe200
+    compare: qualitative
+    expected: not comparable
+  - id: S_circle_follows_wall
+    description: in the circle the rod moves along the boundary (time share with the head in contact)
+    paper: null
+    unit: ""
+    where: Fig. 6(b)
+    target: fig6b
+    metric: contact_fraction
+    compare: qualitative
+    expected: not comparable
+  - id: S_corner_localisation_lr2
+    description: model analogue of Fig. 2(d) at l_r/l = 2 (head localised at corners)
+    paper: null
+    unit: ""
+    where: Fig. 2(d)
+    target: fig2d
+    metric: P_corner_lr_over_l2
+    compare: qualitative
+    expected: not comparable
+
+# The experiment's numbers, shown as context (not claims about the model).
+context:
+  - {id: E_tau_mean, description: experimental mean corner trapping time, paper: 37.0, pm: 8.0, unit: s, where: Sec. simmodel}
+  - {id: E_psic, description: "experimental P(psi_c): mean 0.84, sd 0.34", paper: 0.84, pm: 0.34, unit: rad, where: Fig. 9(a)}
+  - {id: E_tau_ab, description: "experimental tau_a, tau_b = 16, 38 s", paper: 16.0, unit: s, where: Fig. 9(c)}
+  - {id: E_vh, description: experimental head speed from Eq. (linear_eqn), paper: 1.74, unit: mm/s, where: Fig. 3(c)}
+  - {id: E_circle_psi_b, description: experimental mean boundary angle in the circle, paper: 0.8, pm: 0.2, unit: rad, where: Fig. 4(e)}
+  - {id: E_pe_worm, description: Peclet number of the worm v_h / (D_r^w l_e), paper: 6.0, unit: "", where: Sec. simmodel}
+  - {id: E_corner_88, description: head in the corners over 88 % of the time (one trajectory), paper: 0.88, unit: "", where: Fig. 2(c)}

@@ -1,0 +1,53 @@
+rule scorecard:
+    input:
+        metrics=expand("results/metrics/{target}.json", target=TARGETS),
+        claims=str(BASE / "workflow" / "paper_values.yaml"),
+        src=[PKG + "scorecard.py"],
+    output:
+        csv="results/scorecard.csv",
+        md="results/scorecard.md",
+    log:
+        "results/logs/scorecard.log",
+    script:
+        "../scripts/scorecard.py"
+
+
+rule report_section:
+    input:
+        notebook=str(BASE / "notebooks" / "{section}.py"),
+        metrics=lambda w: [f"results/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
+        figures=lambda w: [f"results/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
+        scorecard="results/scorecard.csv",
+    output:
+        ipynb="results/reports/{section}.ipynb",
+        html="results/reports/{section}.html",
+    params:
+        targets=lambda w: ",".join(REPORT_SECTIONS[w.section]),
+        root=lambda w: str(Path("results").resolve()),
+        py=sys.executable,
+    log:
+        "results/logs/report/{section}.log",
+    wildcard_constraints:
+        section="|".join(REPORT_SECTIONS),
+    shell:
+        "({params.py} -m jupytext --to ipynb --output {output.ipynb}.src.ipynb {input.notebook}"
+        " && {params.py} -m papermill --cwd results/reports {output.ipynb}.src.ipynb {output.ipynb}"
+        " -p results_dir {params.root} -p targets {params.targets}"
+        " && {params.py} -m nbconvert --to html --no-input --output-dir results/reports {output.ipynb}"
+        " && rm -f {output.ipynb}.src.ipynb) > {log} 2>&1"
+
+
+rule report_index:
+    input:
+        html=expand("results/reports/{section}.html", section=REPORT_SECTIONS),
+        scorecard="results/scorecard.md",
+        figures=expand("results/figures/{target}.png", target=TARGETS),
+        src=[PKG + "reports.py"],
+    output:
+        "results/reports/index.html",
+    params:
+        sections=REPORT_SECTIONS,
+    log:
+        "results/logs/report/index.log",
+    script:
+        "../scripts/report_index.py"

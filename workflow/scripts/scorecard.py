@@ -1,0 +1,16 @@
+"""Thin adapter: every target's metrics + workflow/paper_values.yaml -> results/scorecard.{csv,md}."""
+import json
+
+from replicate import scorecard, simio
+
+metrics = {}
+for path in snakemake.input.metrics:
+    with open(path) as fh:
+        m = json.load(fh)
+    metrics[m["target"]] = m
+claims = scorecard.load_claims(snakemake.input.claims)
+rows = scorecard.scorecard(claims, metrics)
+simio.save_text(snakemake.output.csv, scorecard.to_csv(rows))
+simio.save_text(snakemake.output.md, scorecard.to_markdown(rows, claims.get("context")))
+with open(snakemake.log[0], "w") as log:
+    print(scorecard.summary(rows), file=log)
