@@ -1,0 +1,67 @@
+"""Tolerance tests: every claim of workflow/paper_values.yaml against the workflow's metrics (issue 4).
+
+One test per claim, named by its id.  A claim our replication does not reproduce is a strict xfail
+whose reason states our value and 95 % CI, so a change that makes it pass is noticed; qualitative
+claims must yield their metric and the verdict "not comparable".  Where the metrics are missing or
+out of date, the session fixture brings the scorecard up to date with Snakemake first (reusing what
+is current), so `pytest` alone is a complete check.
+"""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from replicate import scorecard
+
+ROOT = Path(__file__).resolve().parents[1]
+CLAIMS = scorecard.load_claims()
+
+
+@pytest.fixture(scope="session")
+def metrics():
+    r = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "scorecard"], cwd=ROOT, capture_output=True, text=True, timeout=3600)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
+    out = {}
+    for f in (ROOT / "results" / "metrics").glob("*.json"):
+        m = json.loads(f.read_text())
+        out[m["target"]] = m
+    return out
+
+
+def _ours(row):
+    u = f" {row['unit']}" if row["unit"] else ""
+    if row["value"] is None:
+        return "no value"
+    ci = f" [{row['ci_low']:.4g}, {row['ci_high']:.4g}]" if row["ci_low"] is not None and row["ci_high"] is not None else ""
+    return f"ours {row['value']:.4g}{u}{ci} (n = {row['n']})"
+
+
+@pytest.mark.parametrize("claim", CLAIMS["claims"], ids=[c["id"] for c in CLAIMS["claims"]])
+def test_claim(claim, metrics, request):
+    row = scorecard.evaluate(claim, metrics)
+    expected = claim["expected"]
+    if expected == scorecard.NOT_COMPARABLE:
+        assert claim["metric"] in metrics[claim["target"]]["metrics"], "the metric must still be measured"
+        assert row["verdict"] == scorecard.NOT_COMPARABLE
+        return
+    paper = claim.get("paper")
+    if expected == scorecard.NOT_REPRODUCED:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=f"not reproduced: {_ours(row)} vs paper {row['paper']} {row['tolerance']}"))
+    assert row["verdict"] == scorecard.REPRODUCED, f"{claim['id']}: {_ours(row)} vs paper {paper if paper is not None else row['paper']}, tolerance {row['tolerance']}"
+
+
+def test_every_metric_carries_its_uncertainty(metrics):
+    for t, m in metrics.items():
+        assert m["seeds"] or t == "fig4d", t
+        for name, v in m["metrics"].items():
+            assert set(v) >= {"value", "ci_low", "ci_high", "se", "n", "unit", "method"}, (t, name)
+            if v["value"] is not None and not v["method"].startswith("not comparable"):
+                assert v["n"] >= 1 and v["se"] is not None and v["ci_low"] <= v["value"] <= v["ci_high"], (t, name, v)
+
+
+def test_scorecard_lists_every_claim(metrics):
+    md = (ROOT / "results" / "scorecard.md").read_text()
+    for c in CLAIMS["claims"]:
+        assert f"| {c['id']} |" in md

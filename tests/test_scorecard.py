@@ -1,0 +1,36 @@
+"""The verdict rules themselves, on synthetic metrics (so the tolerance tests can fail)."""
+from replicate import scorecard as sc
+
+
+def m(value, lo=None, hi=None):
+    return {"value": value, "ci_low": value if lo is None else lo, "ci_high": value if hi is None else hi, "n": 10, "se": 0.1, "unit": "s", "method": "x"}
+
+
+CLAIM = {"id": "X", "description": "x", "target": "t", "metric": "a", "compare": "value", "paper": 37.0, "tolerance": 8.0, "unit": "s"}
+
+
+def test_value_rule():
+    assert sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(40.0)}}})["verdict"] == sc.REPRODUCED
+    assert sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(9.7)}}})["verdict"] == sc.NOT_REPRODUCED
+    assert sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(None)}}})["verdict"] == sc.NOT_COMPARABLE
+    assert sc.evaluate(CLAIM, {"t": {"metrics": {}}})["verdict"] == sc.NOT_COMPARABLE
+
+
+def test_ordering_rules_use_the_ci():
+    below = dict(CLAIM, compare="below", reference=1.0)
+    assert sc.evaluate(below, {"t": {"metrics": {"a": m(0.9, 0.85, 0.95)}}})["verdict"] == sc.REPRODUCED
+    assert sc.evaluate(below, {"t": {"metrics": {"a": m(0.9, 0.8, 1.05)}}})["verdict"] == sc.NOT_REPRODUCED
+    above = dict(CLAIM, compare="above", reference=None, reference_metric="b")
+    assert sc.evaluate(above, {"t": {"metrics": {"a": m(5, 4, 6), "b": m(1)}}})["verdict"] == sc.REPRODUCED
+    same = dict(CLAIM, compare="same", reference=None, reference_metric="b", tolerance_rel=0.1)
+    assert sc.evaluate(same, {"t": {"metrics": {"a": m(10.5), "b": m(10.0)}}})["verdict"] == sc.REPRODUCED
+    assert sc.evaluate(same, {"t": {"metrics": {"a": m(7.0), "b": m(10.0)}}})["verdict"] == sc.NOT_REPRODUCED
+
+
+def test_claims_file_is_complete():
+    doc = sc.load_claims()
+    for c in doc["claims"]:
+        assert c["expected"] in (sc.REPRODUCED, sc.NOT_REPRODUCED, sc.NOT_COMPARABLE), c["id"]
+        if c["compare"] == "value":
+            assert c["tolerance"] > 0 and c["tolerance_reason"], c["id"]
+        assert c["where"] and c["target"] and c["metric"], c["id"]
