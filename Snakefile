@@ -18,6 +18,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -28,6 +29,7 @@ rule all_figures:
         "results/scorecard.csv",
         "results/scorecard.md",
         "results/reports/index.html",
+        "results/sensitivity/ranking.md",
 
 
 rule fig2d:

@@ -108,3 +108,32 @@ targets:
     n_shards: 4
     shard_duration_s: 10000.0
     record_interval_s: 1.0
+
+# Sensitivity study (issue 5): one choice at a time around the defaults above, everything else
+# fixed.  Choices that change the simulation run a small set of runs each (a mini Pe sweep for the
+# Pe at which <tau> reaches 37 s, the D_l run, the circle); choices of the analysis re-analyse the
+# default runs.  Statistics are smaller than the main runs': effects below 3 standard errors are
+# labelled "not significant" in results/sensitivity/ranking.md.
+sensitivity:
+  Pe_main: 13.0                 # where <tau>, P(psi_c) and P(tau) are compared; paper: Pe = 13
+  Pe: [13.0, 30.0, 60.0, 120.0]   # mini sweep for the Pe at 37 s; choice: brackets the default crossing
+  circle_Pe: 9.5                # paper: circle simulations
+  circle_v_r_mm_s: 1.25         # paper: circle simulations
+  n_shards: 2
+  shard_duration_s: 20000.0     # per shard and run; choice (se(<tau>) ~ 3 % at Pe = 13)
+  fine_shard_duration_s: 5000.0 # runs recorded at every step (sampling finer than record_interval_s)
+  circle_shard_duration_s: 5000.0
+  record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
+  dt_s: [0.0025, 0.005, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
+  sliding: [slide_all, project]
+  length_bounds_si_mm: [10.0, 20.0]   # SI: l_e min, max
+  sample_interval_s: [0.01, 0.1, 0.5, 2.5, 5.0]   # every step .. beyond 1 s
+  d_c_mm: [2.0, 4.0]
+  min_exit_s: [1.0, 2.5, 5.0, 10.0]
+  contact_rule: [boundary_region, head_rule]
+  tau_fit: [loglinear]
+  psi_fit: [lsq]
+  tau_bin_s: [2.5, 10.0]
+  psi_bin_rad: [0.05, 0.2]
+  protocols:                    # named overlays (also usable as --configfile); one scorecard column each
+    converged: protocols/converged.yaml

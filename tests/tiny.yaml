@@ -12,3 +12,18 @@ targets:
   fig5: {Pe: [4.0, 13.0, 60.0], n_shards: 2, shard_duration_s: 2000.0}
   fig7: {Pe: [60.0, 13.0, 1.0], duration_s: 300.0}
   fig2d: {n_shards: 2, shard_duration_s: 1000.0}
+sensitivity:
+  Pe: [13.0, 60.0]
+  shard_duration_s: 1500.0
+  fine_shard_duration_s: 500.0
+  circle_shard_duration_s: 800.0
+  dt_s: [0.02]
+  sliding: [project]
+  sample_interval_s: [0.01, 2.5]
+  d_c_mm: [2.0]
+  min_exit_s: [2.5]
+  contact_rule: []
+  tau_fit: [loglinear]
+  psi_fit: []
+  tau_bin_s: []
+  psi_bin_rad: []

@@ -59,7 +59,6 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
         "stay_tau": stays.tau,
         "stay_psi_ci": psi_c[stays.start] if len(stays) else np.zeros(0),
         "stay_corner": stays.corner,
-        "stay_psi_c_sd": np.array([np.nanstd(psi_c[s0:e0]) for s0, e0 in zip(stays.start, stays.end)]) if len(stays) else np.zeros(0),
         "psic_value": psi_c[in_stay],
         "psic_stay": member[in_stay],
         "region_counts": np.bincount(region, minlength=3)[None, :],
@@ -74,7 +73,7 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
 _SAMPLES = {
     "contact": ("contact_psi_b", "contact_s", "contact_region"),
     "pair": ("pair_sin_psi_b", "pair_v_h", "pair_v_c"),
-    "stay": ("stay_tau", "stay_psi_ci", "stay_corner", "stay_psi_c_sd"),
+    "stay": ("stay_tau", "stay_psi_ci", "stay_corner"),
     "psic": ("psic_value", "psic_stay"),
 }
 #: Per-shard arrays (one row per shard).

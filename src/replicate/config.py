@@ -179,8 +179,13 @@ def _semantic_errors(cfg: dict) -> list[str]:
 
 
 # ---------------------------------------------------------------------- experiments
-def _model_params(cfg: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
-    m = cfg["model"]
+def _model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
+    """RodModel keyword arguments from the ``model`` config section.
+
+    Without length fluctuations the length bounds and ``dt_follows_length`` cannot
+    matter, so they are set to their neutral values: runs that differ only there
+    are the same physics and run once.
+    """
     v = m["v_r_mm_s"] if v_r is None else v_r
     l_r = m["l_r_mm"]
     return {
@@ -189,11 +194,11 @@ def _model_params(cfg: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
         "D_r": float(v / (Pe * l_r)),  # Pe = v_r / (D_r l_r), Sec. simmodel
         "D_t": m["D_t_mm2_s"],
         "D_l": float(m["length"]["D_l_mm2_s"]) if fluct else 0.0,
-        "l_min": float(m["length"]["l_min_mm"]),
-        "l_max": float(m["length"]["l_max_mm"]),
+        "l_min": float(m["length"]["l_min_mm"]) if fluct else None,
+        "l_max": float(m["length"]["l_max_mm"]) if fluct else None,
         "dt": float(m["dt_s"]),
         "sliding": m["sliding"],
-        "dt_follows_length": bool(m["dt_follows_length"]),
+        "dt_follows_length": bool(m["dt_follows_length"]) if fluct else False,
         "max_retries": int(m["max_retries"]),
     }
 
@@ -220,14 +225,14 @@ def plan(cfg: dict) -> dict:
     "targets": target -> list of experiment names (None where a run is impossible)}``.
     """
     out: dict[str, dict] = {}
-    by_physics: dict[str, str] = {}
+    by_physics: dict[str, list] = {}
 
-    def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record):
+    def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None):
         spec = {
             "name": name,
             "chamber": dict(chamber_spec, name=chamber_spec.get("name", name)),
             "Pe": float(Pe),
-            "model": _model_params(cfg, Pe, v_r, fluct),
+            "model": _model_params(model or cfg["model"], Pe, v_r, fluct),
             "n_shards": int(n_shards),
             "shard_duration_s": float(duration),
             "record_interval_s": float(record),
@@ -236,16 +241,90 @@ def plan(cfg: dict) -> dict:
         }
         spec["chamber"].pop("name")
         key = _physics_key(spec)
-        if key in by_physics:
-            return by_physics[key]
+        # reuse a run of the same physics whose frames are at least as fine as asked for
+        # and at least as much simulated time
+        for other in by_physics.get(key, []):
+            o = out[other]
+            if _multiple(record, o["record_interval_s"]) and o["n_shards"] * o["shard_duration_s"] >= n_shards * duration * (1 - 1e-9):
+                return other
         out[name] = spec
-        by_physics[key] = name
+        by_physics.setdefault(key, []).append(name)
         return name
 
     for name, e in cfg["experiments"].items():
         add(name, cfg["chambers"][e["chamber"]], e["Pe"], e.get("v_r_mm_s"), e["length_fluctuations"], e["n_shards"], e["shard_duration_s"], e["record_interval_s"])
     targets = target_experiments(cfg, add)
-    return {"experiments": out, "targets": targets}
+    variants = sensitivity_variants(cfg)
+    sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
+    return {"experiments": out, "targets": targets, "sensitivity": {"variants": variants, "experiments": sens}}
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
+    return out
+
+
+def sensitivity_variants(cfg: dict) -> dict:
+    """The one-choice-at-a-time variants of the sensitivity study (issue 5) and the protocols.
+
+    name -> {"choice": what is varied, "label": its value, "overlay": {model/analysis keys},
+    "model": merged model section, "analysis": merged analysis section}.
+    """
+    s = cfg["sensitivity"]
+    raw = {"default": ("default", "default", {})}
+    for dt in s["dt_s"]:
+        raw[f"dt{dt:g}"] = ("time step dt (s)", f"{dt:g}", {"model": {"dt_s": dt}})
+    for sl in s["sliding"]:
+        raw[f"sliding_{sl}"] = ("head-sliding realisation", sl, {"model": {"sliding": sl}})
+    lo, hi = s["length_bounds_si_mm"]
+    raw["bounds_si"] = ("length bounds (mm)", f"{lo:g}-{hi:g} (SI)", {"model": {"length": {"l_min_mm": lo, "l_max_mm": hi}}})
+    raw["dt_follows_length"] = ("D_t follows l(t)", "yes", {"model": {"dt_follows_length": True}})
+    for si in s["sample_interval_s"]:
+        raw[f"sample{si:g}"] = ("sampling interval (s)", f"{si:g}", {"analysis": {"sample_interval_s": si}})
+    for dc in s["d_c_mm"]:
+        raw[f"dc{dc:g}"] = ("corner radius d_c (mm)", f"{dc:g}", {"analysis": {"d_c_mm": dc}})
+    for me in s["min_exit_s"]:
+        raw[f"minexit{me:g}"] = ("end of a stay: exits shorter than (s) ignored", f"{me:g}", {"analysis": {"stay_end_rule": "min_exit", "min_exit_s": me}})
+    for cr in s["contact_rule"]:
+        raw[f"contact_{cr}"] = ("boundary contact rule", cr, {"analysis": {"contact_rule": cr}})
+    for tf in s["tau_fit"]:
+        raw[f"taufit_{tf}"] = ("P(tau) fit method", tf, {"analysis": {"tau_fit": tf}})
+    for pf in s["psi_fit"]:
+        raw[f"psifit_{pf}"] = ("P(psi_c) fit method", pf, {"analysis": {"psi_fit": pf}})
+    for bw in s["tau_bin_s"]:
+        raw[f"taubin{bw:g}"] = ("P(tau) bin width (s)", f"{bw:g}", {"analysis": {"tau_bin_s": bw}})
+    for bw in s["psi_bin_rad"]:
+        raw[f"psibin{bw:g}"] = ("P(psi_c) bin width (rad)", f"{bw:g}", {"analysis": {"psi_bin_rad": bw}})
+    for name, path in s["protocols"].items():
+        over = yaml.safe_load((ROOT / path).read_text()) or {}
+        raw[f"protocol_{name}"] = ("protocol", name, over)
+    out = {}
+    for name, (choice, label, over) in raw.items():
+        out[name] = {"choice": choice, "label": label, "overlay": over,
+                     "model": _merge(cfg["model"], over.get("model", {})), "analysis": _merge(cfg["analysis"], over.get("analysis", {}))}
+    return out
+
+
+def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
+    """Runs of one variant: role -> experiment name (a mini Pe sweep, the D_l run, the circle)."""
+    s = cfg["sensitivity"]
+    m = variant["model"]
+    dt = m["dt_s"]
+    rec = max(s["record_interval_s"], dt)
+    fine = variant["analysis"]["sample_interval_s"] < rec
+    if fine:  # sampling finer than the usual frames: a shorter run recorded at that interval
+        rec = variant["analysis"]["sample_interval_s"]
+    sq = cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0})
+    dur = s["fine_shard_duration_s"] if fine else s["shard_duration_s"]
+    roles = {"main": add(f"sens_{name}_pe{s['Pe_main']:g}", sq, s["Pe_main"], None, False, s["n_shards"], dur, rec, model=m)}
+    if not fine:  # recording every step for a whole sweep would not fit in memory: no crossing then
+        roles["sweep"] = [add(f"sens_{name}_pe{pe:g}", sq, pe, None, False, s["n_shards"], dur, rec, model=m) for pe in s["Pe"]]
+    roles["dl"] = add(f"sens_{name}_dl", sq, s["Pe_main"], None, True, s["n_shards"], dur, rec, model=m)
+    circ = cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0})
+    roles["circle"] = add(f"sens_{name}_circle", circ, s["circle_Pe"], s["circle_v_r_mm_s"], False, s["n_shards"], s["circle_shard_duration_s"], rec, model=m)
+    return roles
 
 
 def target_experiments(cfg: dict, add) -> dict:

@@ -147,19 +147,23 @@ class Chamber:
         return inside
 
     def _nearest_segment(self, p):
-        """Index of the nearest wall, distance to it and the nearest point on it."""
-        w = self.walls
-        a = w[:, 0:2]
-        b = w[:, 2:4]
-        ab = b - a
-        rel = p[..., None, :] - a  # (..., N, 2)
-        tt = np.clip((rel * ab).sum(-1) / (ab * ab).sum(-1), 0.0, 1.0)
-        q = a + tt[..., None] * ab
-        d = np.hypot(*(p[..., None, :] - q).transpose(-1, *range(q.ndim - 1)))
-        k = np.argmin(d, axis=-1)
-        dk = np.take_along_axis(d, k[..., None], -1)[..., 0]
-        qk = np.take_along_axis(q, k[..., None, None].repeat(2, -1), -2)[..., 0, :]
-        return k, dk, qk
+        """Index of the nearest wall, distance to it and the nearest point on it (loop over walls)."""
+        x, y = p[..., 0], p[..., 1]
+        best = np.full(x.shape, np.inf)
+        k = np.zeros(x.shape, dtype=np.int64)
+        qx = np.zeros(x.shape)
+        qy = np.zeros(x.shape)
+        for i, (ax, ay, bx, by, *_rest) in enumerate(self.walls):
+            dx, dy = bx - ax, by - ay
+            t = np.clip(((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0)
+            cx, cy = ax + t * dx, ay + t * dy
+            d = np.hypot(x - cx, y - cy)
+            closer = d < best
+            best = np.where(closer, d, best)
+            k = np.where(closer, i, k)
+            qx = np.where(closer, cx, qx)
+            qy = np.where(closer, cy, qy)
+        return k, best, np.stack([qx, qy], -1)
 
     def nearest_wall(self, p: np.ndarray):
         """Nearest wall of each point: (wall index or -1 for the circle, distance (mm), outward normal (...,2))."""
@@ -201,11 +205,11 @@ class Chamber:
         reg = np.where(corner >= 0, REGION_CORNER, reg)
         return reg, corner
 
-    def region_areas(self, d_c: float, resolution: float = 0.02) -> np.ndarray:
+    def region_areas(self, d_c: float, resolution: float = 0.05) -> np.ndarray:
         """Areas (mm^2) of the centre, boundary and corner regions, on a grid of ``resolution`` mm.
 
         Used to normalise occupancy by area (paper Fig. 2(c,d)).  The grid error is
-        O(resolution * perimeter), i.e. < 0.1 % for the default at l = 40 mm.
+        O(resolution / region width): tested against the exact square values to 0.5 %.
         """
         x0, y0, x1, y1 = self.bounding_box
         xs = np.arange(x0 + resolution / 2, x1, resolution)

@@ -63,3 +63,26 @@ def index_html(sections: dict, scorecard_md: str) -> str:
         parts.append(f"<li><a href='{s}.html'>{html.escape(SECTION_TITLES.get(s, s))}</a><br>{figs}</li>")
     parts.append("</ul></body></html>")
     return "\n".join(parts) + "\n"
+
+
+def sensitivity_summary(results_dir) -> dict:
+    with open(Path(results_dir) / "metrics" / "sensitivity.json") as fh:
+        return json.load(fh)
+
+
+def variants_reaching(sens: dict, number: str, paper: float, tol: float) -> pd.DataFrame:
+    """Variants whose value of ``number`` lies within ``tol`` of the paper's value (one choice each)."""
+    rows = []
+    for k, v in sens["points"].items():
+        m = v["numbers"].get(number)
+        if m and m["value"] is not None:
+            rows.append({"variant": k, "choice": v["choice"], "value": v["label"], number: m["value"], "ci_low": m["ci_low"], "ci_high": m["ci_high"],
+                         "within": abs(m["value"] - paper) <= tol})
+    df = pd.DataFrame(rows)
+    return df.sort_values(number).reset_index(drop=True) if len(df) else df
+
+
+def scorecard_protocols(results_dir) -> pd.DataFrame:
+    df = pd.read_csv(Path(results_dir) / "scorecard.csv")
+    cols = ["id", "paper", "value", "verdict"] + [c for c in df.columns if c.startswith("value[") or c.startswith("verdict[")]
+    return df[cols]

@@ -56,7 +56,7 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         "why": "",
     }
     if m is None:
-        row["why"] = f"metric {claim['metric']} missing from {claim['target']}"
+        row["why"] = f"metric {claim['metric']} not measured for {claim['target']}"
         return row
     row.update(value=m["value"], ci_low=m["ci_low"], ci_high=m["ci_high"], n=m["n"])
     cmp_ = claim["compare"]

@@ -24,5 +24,7 @@ rule measure_target:
         p=lambda w: measure_params(w.target),
     log:
         "results/logs/measure/{target}.log",
+    wildcard_constraints:
+        target="|".join(TARGETS),
     script:
         "../scripts/measure.py"

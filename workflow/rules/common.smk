@@ -18,6 +18,7 @@ REPORT_SECTIONS = {
     "kinematics": ["fig3b", "fig3cd", "fig4d", "fig4e"],
     "diffusion": ["fig5", "fig6b", "fig7", "fig2d"],
     "corners": ["fig8", "fig9"],
+    "sensitivity": ["sensitivity"],
 }
 TARGETS = ["fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9"]
 
@@ -61,3 +62,23 @@ def measure_params(target):
 
 def target_outputs(target):
     return [f"results/figures/{target}.png", f"results/figures/{target}.pdf", f"results/metrics/{target}.json"]
+
+
+SENS = PLAN["sensitivity"]
+SENS_SRC = [PKG + m for m in ("sensitivity.py", "analysis.py", "targets.py", "fits.py", "observables.py", "events.py", "geometry.py", "simio.py")]
+PROTOCOLS = [v for v in SENS["variants"] if v.startswith("protocol_")]
+
+
+def sens_experiments(variant):
+    roles = SENS["experiments"][variant]
+    exps = [roles["main"], roles["dl"], roles["circle"]] + list(roles.get("sweep", []))
+    return sorted(set(exps))
+
+
+def sens_point_params(variant):
+    return {
+        "name": variant,
+        "variant": SENS["variants"][variant],
+        "roles": SENS["experiments"][variant],
+        "specs": {e: EXPERIMENTS[e] for e in sens_experiments(variant)},
+    }

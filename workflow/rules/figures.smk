@@ -8,5 +8,7 @@ rule plot_target:
         pdf="results/figures/{target}.pdf",
     log:
         "results/logs/plot/{target}.log",
+    wildcard_constraints:
+        target="|".join(TARGETS),
     script:
         "../scripts/plot.py"

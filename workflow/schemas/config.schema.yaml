@@ -136,4 +136,30 @@ properties:
           n_shards: {$ref: "#/definitions/posint", default: 4}
           shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
           record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
+  sensitivity:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      Pe_main: {$ref: "#/definitions/pos", default: 13.0}
+      Pe: {$ref: "#/definitions/pos_list", default: [13.0, 30.0, 60.0, 110.0, 200.0]}
+      circle_Pe: {$ref: "#/definitions/pos", default: 9.5}
+      circle_v_r_mm_s: {$ref: "#/definitions/pos", default: 1.25}
+      n_shards: {$ref: "#/definitions/posint", default: 2}
+      shard_duration_s: {$ref: "#/definitions/pos", default: 30000.0}
+      fine_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
+      circle_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
+      record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
+      dt_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
+      sliding: {type: array, items: {enum: [slide_excess, slide_all, project]}, default: []}
+      length_bounds_si_mm: {type: array, items: {$ref: "#/definitions/pos"}, minItems: 2, maxItems: 2, default: [10.0, 20.0]}
+      sample_interval_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
+      d_c_mm: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
+      min_exit_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
+      contact_rule: {type: array, items: {enum: [within_db, boundary_region, head_rule]}, default: []}
+      tau_fit: {type: array, items: {enum: [ml, loglinear]}, default: []}
+      psi_fit: {type: array, items: {enum: [moments, lsq]}, default: []}
+      tau_bin_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
+      psi_bin_rad: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
+      protocols: {type: object, additionalProperties: {type: string}, default: {}}
 required: [chambers, experiments]

@@ -8,9 +8,14 @@ for path in snakemake.input.metrics:
     with open(path) as fh:
         m = json.load(fh)
     metrics[m["target"]] = m
+protocols = {}
+for path in snakemake.input.protocols:
+    with open(path) as fh:
+        pt = json.load(fh)
+    protocols[pt["variant"].removeprefix("protocol_")] = pt["metrics"]
 claims = scorecard.load_claims(snakemake.input.claims)
-rows = scorecard.scorecard(claims, metrics)
+rows = scorecard.scorecard(claims, metrics, protocols)
 simio.save_text(snakemake.output.csv, scorecard.to_csv(rows))
-simio.save_text(snakemake.output.md, scorecard.to_markdown(rows, claims.get("context")))
+simio.save_text(snakemake.output.md, scorecard.to_markdown(rows, claims.get("context"), list(protocols)))
 with open(snakemake.log[0], "w") as log:
     print(scorecard.summary(rows), file=log)

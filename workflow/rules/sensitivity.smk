@@ -1,0 +1,32 @@
+rule sensitivity_point:
+    input:
+        shards=lambda w: [s for e in sens_experiments(w.variant) for s in shards_of(e)],
+        src=SENS_SRC,
+    output:
+        "results/sensitivity/points/{variant}.json",
+    params:
+        p=lambda w: sens_point_params(w.variant),
+    log:
+        "results/logs/sensitivity/{variant}.log",
+    script:
+        "../scripts/sensitivity_point.py"
+
+
+rule sensitivity:
+    input:
+        points=expand("results/sensitivity/points/{variant}.json", variant=SENS["variants"]),
+        src=SENS_SRC + [PKG + "plotting.py"],
+    output:
+        metrics="results/metrics/sensitivity.json",
+        table="results/sensitivity/ranking.md",
+        png="results/figures/sensitivity.png",
+        pdf="results/figures/sensitivity.pdf",
+        dt_png="results/figures/sensitivity_dt.png",
+        dt_pdf="results/figures/sensitivity_dt.pdf",
+    params:
+        dt_default=CFG["model"]["dt_s"],
+        finest=f"dt{min(CFG['sensitivity']['dt_s']):g}" if CFG["sensitivity"]["dt_s"] else "default",
+    log:
+        "results/logs/sensitivity/summary.log",
+    script:
+        "../scripts/sensitivity.py"

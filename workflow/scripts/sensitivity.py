@@ -1,0 +1,40 @@
+"""Thin adapter: every sensitivity point -> metrics, ranking table and figures."""
+import json
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from replicate import config, plotting, sensitivity, simio  # noqa: E402
+
+plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
+points = {}
+for path in snakemake.input.points:
+    with open(path) as fh:
+        pt = json.load(fh)
+    points[pt["variant"]] = pt
+summary = sensitivity.summarise(points)
+conv = sensitivity.dt_convergence(points, snakemake.params.dt_default, snakemake.params.finest)
+finest = points.get(snakemake.params.finest, {}).get("label", "?")
+simio.save_text(snakemake.output.table, sensitivity.ranking_markdown(summary, conv, finest))
+metrics = {
+    "target": "sensitivity",
+    "git_commit": config.git_commit(),
+    "config_hash": config.hashlib.sha256(json.dumps([points[k].get("config_hash") for k in sorted(points)]).encode()).hexdigest()[:12],
+    "seeds": [],
+    "rows": summary["rows"],
+    "ranking": summary["ranking"],
+    "dt_convergence": conv,
+    "points": {k: {"choice": v["choice"], "label": v["label"], "numbers": {n[0]: sensitivity._get(v, n[1], n[2]) for n in sensitivity.NUMBERS}} for k, v in points.items()},
+    "metrics": {f"{n[0]}[{k}]": dict(m, description=f"{n[3]} under {v['choice']} = {v['label']}")
+                for k, v in points.items() for n in sensitivity.NUMBERS if (m := sensitivity._get(v, n[1], n[2]))},
+}
+simio.save_json(snakemake.output.metrics, metrics)
+fig = plotting.draw_sensitivity(points, sensitivity.NUMBERS)
+plotting.save(fig, snakemake.output.png, snakemake.output.pdf, "sensitivity", metrics)
+fig = plotting.draw_sensitivity_dt(points, sensitivity.NUMBERS, snakemake.params.dt_default)
+plotting.save(fig, snakemake.output.dt_png, snakemake.output.dt_pdf, "sensitivity_dt", metrics)
+with open(snakemake.log[0], "w") as log:
+    print(f"{len(points)} variants summarised", file=log)
