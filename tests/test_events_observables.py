@@ -73,3 +73,20 @@ def test_sampling_drops_burn_in_and_sums_contacts():
     fr = analysis.sample(data, burn_in_s=2.0, sample_interval_s=1.0)
     np.testing.assert_allclose(fr["t"], np.arange(2, 11) * 1.0)
     assert fr["contact_steps"][0] == 10
+
+
+def test_cluster_bootstrap_counts_clusters_not_samples():
+    from replicate import targets
+
+    rng = np.random.default_rng(0)
+    # 200 stays, each 50 identical samples of a stay-level value ~ N(1, 0.5): the se of the mean
+    # is that of 200 values (0.5/sqrt(200) = 0.035), not of 10000 samples (0.005)
+    stay_values = rng.normal(1.0, 0.5, 200)
+    values = np.repeat(stay_values, 50)
+    clusters = np.repeat(np.arange(200), 50)
+    est = targets.cluster_bootstrap(values, clusters, "mean", "rad", "test", seed=1, B=2000)
+    assert est.value == pytest.approx(stay_values.mean())
+    assert 0.8 * 0.5 / np.sqrt(200) < est.se < 1.2 * 0.5 / np.sqrt(200)
+    sd = targets.cluster_bootstrap(values, clusters, "sd", "rad", "test", seed=2, B=500)
+    assert sd.value == pytest.approx(values.std(ddof=1))
+    assert sd.ci_low < sd.value < sd.ci_high

@@ -416,3 +416,16 @@ def test_checks_fail_on_purpose_wrong_truth():
     assert not within(g["mean"], 0.5) and not within(g["sd"], 1.2)
     mix = fits.normal_mixture(two_normals(rng, 2000), n_boot=30)
     assert not within(mix["mu2"], 1.0)
+
+
+def test_normal_mixture_cluster_bootstrap_widens_errors_for_correlated_samples():
+    """Samples repeated within clusters carry the information of the clusters only."""
+    rng = np.random.default_rng(42)
+    per = np.concatenate([rng.normal(0.2, 0.2, 150), rng.normal(1.4, 0.2, 150)])
+    x = np.repeat(per, 20)
+    cl = np.repeat(np.arange(per.size), 20)
+    naive = fits.normal_mixture(x, 2, seed=1, n_boot=40)
+    clus = fits.normal_mixture(x, 2, seed=1, n_boot=40, clusters=cl)
+    assert clus["mu1"].value == naive["mu1"].value
+    # 20 copies per cluster: the honest se is ~sqrt(20) = 4.5 x the naive one
+    assert clus["mu1"].se > 2.5 * naive["mu1"].se

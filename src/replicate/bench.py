@@ -74,6 +74,7 @@ def main(argv=None) -> None:
     rng_ns = min(vec, scal) * per_try * tries / steps
     print(f"square 40 mm, Pe={a.pe:g}, dt={a.dt:g} s, record every {a.record:g} s, {steps} steps, counters {counters}")
     print(f"rng per normal: numpy vectorised {vec:.2f} ns, numba scalar {scal:.2f} ns; {per_try} normals per try, {tries / steps:.4f} tries per step")
+    print(f"ratio against NumPy's vectorised draws: {kernel_ns / (vec * per_try * tries / steps):.2f}")
     print(f"bench: kernel_ns_per_step={kernel_ns:.2f} rng_ns_per_step={rng_ns:.2f} ratio={kernel_ns / rng_ns:.2f} steps_per_s={1e9 / kernel_ns:.3e}")
 
 

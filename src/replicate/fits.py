@@ -9,17 +9,17 @@ without re-deriving uncertainties.
 Where each function is used in the paper
 ----------------------------------------
 * :func:`gaussian_moments`, :func:`gaussian_fit_lsq` -- Fig. 9(b): Gaussian fits
-  of the contact-angle distribution P(psi_c) (mean 0.78 rad, sd 0.52 rad).
+  of the corner orientation distribution P(psi_c) (mean 0.78 rad, sd 0.52 rad).
 * :func:`exp_mean_ml`, :func:`exp_mean_loglinear`, :func:`split_exponential` --
-  Fig. 9(c,d): exponential fits of the boundary residence-time distribution
+  Fig. 9(c,d): exponential fits of the corner trapping-time distribution
   P(tau) over tau < 35 s and tau >= 35 s (tau_a = 15 s, tau_b = 58 s).
-* :func:`normal_mixture` -- Fig. 9(f): the departure angle of short stays
+* :func:`normal_mixture` -- Fig. 9(f): the corner orientation psi_c in short stays
   (tau < 35 s) fit by two normals with means 0.18 and 1.39 rad, sd 0.23 rad.
 * :func:`linear_through_origin` -- Eq. (linear_eqn): v_h_par = v_h sin(psi_b),
   fit gives v_h = 1.74 mm/s.  :func:`linear_fit` -- general straight-line fits.
 * :func:`bootstrap_mean` -- CIs of mean observables (e.g. <tau> in Fig. 5).
 * :func:`level_crossing`, :func:`level_crossing_estimate` -- Fig. 5: the mean
-  residence time <tau> reaches 37 +- 8 s at Pe ~ 13.
+  corner trapping time <tau> reaches 37 +- 8 s at Pe ~ 13.
 
 Conventions
 -----------
@@ -56,6 +56,9 @@ __all__ = [
     "level_crossing",
     "level_crossing_estimate",
 ]
+
+#: Largest sample for which bootstrap_mean uses the BCa interval (see there).
+BCA_MAX_N = 3000
 
 #: Two-sided 95 % standard-normal quantile used for every Wald interval.
 Z95 = float(stats.norm.ppf(0.975))
@@ -260,7 +263,7 @@ def gaussian_fit_lsq(samples, bin_width: float, range=None, unit: str = "rad") -
 
 
 # --------------------------------------------------------------------------- #
-# 3-5. Exponential residence-time fits -- Fig. 9(c,d)
+# 3-5. Exponential trapping-time fits -- Fig. 9(c,d)
 # --------------------------------------------------------------------------- #
 def _trunc_exp_mean(m: float, L: float) -> float:
     """Mean of the exponential law with scale m truncated to [0, L).
@@ -482,7 +485,7 @@ def _gmm_params(gm) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "rad",
-                   n_boot: int = 100) -> dict[str, Estimate]:
+                   n_boot: int = 100, clusters=None) -> dict[str, Estimate]:
     """Maximum-likelihood mixture of ``n_components`` normals (1-D).
 
     Fit by EM with :class:`sklearn.mixture.GaussianMixture` (each component its
@@ -497,11 +500,15 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
     CI = 2.5 / 97.5 bootstrap percentiles; ``value`` = full-data fit; ``n`` =
     number of samples.
 
+    With ``clusters`` (one label per sample, e.g. the corner stay a psi_c sample
+    belongs to) the bootstrap resamples whole clusters instead of samples, so
+    correlated samples within a cluster do not shrink the error bars.
+
     Assumptions: components well enough separated that label order by mean is
     stable across resamples; with overlapping components the bootstrap
     distribution can be multimodal and the percentile CI wide.
 
-    Paper: Fig. 9(f), departure angle of short stays (tau < 35 s) fit by two
+    Paper: Fig. 9(f), corner orientation in short stays (tau < 35 s) fit by two
     normals, means 0.18 and 1.39 rad, sd 0.23 rad each.
 
     Returns keys ``mu1..muK``, ``sd1..sdK`` (unit ``unit``) and ``w1..w(K-1)``
@@ -511,8 +518,20 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
     from sklearn.mixture import GaussianMixture
 
     K = int(n_components)
-    x = _finite_1d(samples)
+    raw = np.asarray(samples, dtype=float).ravel()
+    ok = np.isfinite(raw)
+    x = raw[ok]
     n = x.size
+    groups = None
+    if clusters is not None:
+        cl = np.asarray(clusters).ravel()
+        if cl.shape != raw.shape:
+            raise ValueError(f"clusters: got {cl.size} labels for {raw.size} samples, need one per sample")
+        _, inv = np.unique(cl[ok], return_inverse=True)
+        order = np.argsort(inv, kind="stable")
+        counts = np.bincount(inv)
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        groups = (order, counts, starts)
     keys = ([f"mu{k + 1}" for k in range(K)] + [f"sd{k + 1}" for k in range(K)]
             + [f"w{k + 1}" for k in range(K - 1)])
     units = [unit] * (2 * K) + [""] * (K - 1)
@@ -533,14 +552,23 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
                            precisions_init=(1.0 / sd ** 2).reshape(-1, 1, 1),
                            random_state=seed)
     for b in range(int(n_boot)):
-        boot.fit(X[rng.integers(0, n, n)])
+        if groups is None:
+            idx = rng.integers(0, n, n)
+        else:  # whole clusters with replacement
+            order, counts, starts = groups
+            pick = rng.integers(0, counts.size, counts.size)
+            c = counts[pick]
+            ends = np.cumsum(c)
+            idx = order[np.arange(ends[-1]) - np.repeat(ends - c, c) + np.repeat(starts[pick], c)]
+        boot.fit(X[idx])
         bm, bs, bw = _gmm_params(boot)
         reps[b] = np.concatenate([bm, bs, bw[:-1]])
 
     se = reps.std(axis=0, ddof=1) if n_boot > 1 else np.full(point.size, _NAN)
     lo, hi = np.percentile(reps, [2.5, 97.5], axis=0) if n_boot > 0 else (se, se)
     method = (f"{K}-normal mixture by EM (sklearn GaussianMixture, n_init=5), sorted by mean; "
-              f"se and 95% percentile CI from {int(n_boot)} non-parametric bootstrap refits")
+              f"se and 95% percentile CI from {int(n_boot)} non-parametric bootstrap refits"
+              + (f" resampling {groups[1].size} clusters" if groups is not None else ""))
     return {k: Estimate(float(point[i]), float(se[i]), float(lo[i]), float(hi[i]), n, u, method)
             for i, (k, u) in enumerate(zip(keys, units))}
 
@@ -612,7 +640,7 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
     """Sample mean with a BCa bootstrap 95 % CI.
 
     Uses :func:`scipy.stats.bootstrap` with ``method="BCa"`` (bias-corrected and
-    accelerated), ``n_resamples`` resamples and ``rng=numpy.random.default_rng(seed)``;
+    accelerated; the percentile interval above ``BCA_MAX_N`` samples), ``n_resamples`` resamples and ``rng=numpy.random.default_rng(seed)``;
     ``se`` is the bootstrap ``standard_error``.  If BCa is undefined (e.g. all
     samples equal) the percentile interval is used instead and ``method``
     says so.
@@ -632,12 +660,14 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
         return Estimate(value, 0.0, value, value, n, unit, "bootstrap mean: all samples equal")
     # batch bounds memory for the resamples and for the BCa jackknife (n x (n-1)).
     batch = max(1, min(int(n_resamples), int(2e7 // n)))
+    # BCa's acceleration needs an O(n^2) jackknife; beyond BCA_MAX_N samples its skewness
+    # correction is O(1/sqrt(n)) and the percentile interval is used instead.
+    how = "BCa" if n <= BCA_MAX_N else "percentile (n > %d)" % BCA_MAX_N
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", category=stats.DegenerateDataWarning)
-        res = stats.bootstrap((x,), np.mean, n_resamples=int(n_resamples), method="BCa",
+        res = stats.bootstrap((x,), np.mean, n_resamples=int(n_resamples), method="BCa" if n <= BCA_MAX_N else "percentile",
                               batch=batch, rng=np.random.default_rng(seed))
     lo, hi = float(res.confidence_interval.low), float(res.confidence_interval.high)
-    how = "BCa"
     if not (math.isfinite(lo) and math.isfinite(hi)):
         lo, hi = (float(v) for v in np.percentile(res.bootstrap_distribution, [2.5, 97.5]))
         how = "percentile (BCa undefined)"

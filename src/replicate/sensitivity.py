@@ -41,7 +41,9 @@ def point(name: str, variant: dict, roles: dict, specs: dict, shards: dict, leve
     roles:  {"main": exp, "sweep": [exp, ...] (optional), "dl": exp, "circle": exp}
     specs:  experiment name -> spec;  shards: experiment name -> list of loaded shard dicts
     """
-    an = variant["analysis"]
+    # the study's resampling is lighter than the figures' (many variants): 500 bootstrap
+    # resamples, 30 refits for the mixture's errors
+    an = dict(variant["analysis"], bootstrap_resamples=min(500, variant["analysis"]["bootstrap_resamples"]), mixture_bootstrap=30)
     cache: dict[str, dict] = {}
 
     def A(exp):

@@ -70,29 +70,36 @@ def per_shard(fn, shard: np.ndarray, n_shards: int, *arrays):
     return np.array([fn(*[a[shard == i] for a in arrays]) if np.any(shard == i) else np.nan for i in range(n_shards)])
 
 
-def cluster_bootstrap(values, clusters, stat, unit: str, method: str, seed: int, B: int = 400) -> Estimate:
-    """Statistic of pooled samples, CI by resampling whole clusters (stays) with replacement."""
+def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed: int, B: int = 400) -> Estimate:
+    """Mean or sd (ddof=1) of pooled samples; CI by resampling whole clusters (stays) with replacement.
+
+    Samples within a stay are correlated, stays are independent: each replicate
+    draws the stays with replacement (multinomial weights on per-stay sums), so the
+    interval reflects the number of stays, not the number of samples.
+    """
     values = np.asarray(values, float)
     clusters = np.asarray(clusters)
     ok = np.isfinite(values)
     values, clusters = values[ok], clusters[ok]
-    if len(values) < 3:
+    if len(values) < 3 or stat not in ("mean", "sd"):
         return Estimate(math.nan, math.nan, math.nan, math.nan, len(values), unit, method + "; too few samples")
-    uniq, inv = np.unique(clusters, return_inverse=True)
-    order = np.argsort(inv, kind="stable")
-    v_sorted = values[order]
-    counts = np.bincount(inv)
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    _, inv = np.unique(clusters, return_inverse=True)
+    K = inv.max() + 1
+    cnt = np.bincount(inv, minlength=K).astype(float)
+    s1 = np.bincount(inv, values, minlength=K)
+    s2 = np.bincount(inv, values * values, minlength=K)
     rng = np.random.default_rng(seed)
-    reps = np.empty(B)
-    for b in range(B):
-        pick = rng.integers(0, len(uniq), len(uniq))
-        idx = np.concatenate([np.arange(starts[c], starts[c] + counts[c]) for c in pick])
-        reps[b] = stat(v_sorted[idx])
-    val = float(stat(values))
+    w = rng.multinomial(K, np.full(K, 1.0 / K), size=B).astype(float)  # (B, K) stay multiplicities
+
+    def _stat(n, a, b):
+        mean = a / n
+        return mean if stat == "mean" else np.sqrt(np.maximum(b - n * mean**2, 0) / (n - 1))
+
+    reps = _stat(w @ cnt, w @ s1, w @ s2)
+    val = float(_stat(cnt.sum(), s1.sum(), s2.sum()))
     lo, hi = np.percentile(reps, [2.5, 97.5])
     return Estimate(val, float(reps.std(ddof=1)), float(lo), float(hi), len(values), unit,
-                    method + f"; cluster bootstrap over {len(uniq)} stays, {B} resamples, percentile CI; n = samples")
+                    method + f"; cluster bootstrap over {K} stays, {B} resamples, percentile CI; n = samples")
 
 
 def _seeds(analyses: dict) -> list:
@@ -343,10 +350,12 @@ def fig8(p, A, frames):
             f"share of boundary samples bounded by the kinematic curve ({tag})")
         ab = np.abs(psi[bnd])
         means[tag] = per_shard(np.mean, sh[bnd], k, ab)
-        metrics[f"mean_abs_psi_b_boundary_{tag}"] = metric(across_shards(means[tag], "rad", "mean |psi_b| of boundary-region samples", float(ab.mean())), f"mean boundary angle ({tag})")
-    diff = means["Dl3.6"] - means["Dl0"]
-    metrics["delta_mean_abs_psi_b"] = metric(across_shards(diff, "rad", "mean |psi_b| (D_l = 3.6) - (D_l = 0), shard by shard (independent runs paired by index)"),
-                                             "effect of length fluctuations on boundary alignment (paper: fluctuations increase the body-wall angle, i.e. lower psi_b)")
+        means[tag] = across_shards(means[tag], "rad", "mean |psi_b| of boundary-region samples", float(ab.mean()))
+        metrics[f"mean_abs_psi_b_boundary_{tag}"] = metric(means[tag], f"mean boundary angle ({tag})")
+    a, b = means["Dl3.6"], means["Dl0"]
+    se = math.hypot(a.se, b.se)
+    d = fits._wald(a.value - b.value, se, min(a.n, b.n), "rad", "mean |psi_b| (D_l = 3.6) - (D_l = 0); independent runs: se = hypot of the two se")
+    metrics["delta_mean_abs_psi_b"] = metric(d, "effect of length fluctuations on boundary alignment (paper: fluctuations increase the body-wall angle, i.e. lower psi_b)")
     plot["bins_s"] = bins_s
     sc = np.linspace(0, bins_s[-1], 300)
     plot["s_curve"], plot["psi_curve"] = sc, kinematics.psi_b_of_s(sc, 0.01, l_r)
@@ -363,8 +372,8 @@ def fig9(p, A, frames):
         tau = a["stay_tau"]
         seed = 7 if tag == "Dl0" else 8
         if an["psi_fit"] == "moments":
-            mean = cluster_bootstrap(psic, stay, np.mean, "rad", "sample mean of psi_c in corner stays", seed)
-            sd = cluster_bootstrap(psic, stay, lambda v: np.std(v, ddof=1), "rad", "sample sd of psi_c in corner stays", seed + 100)
+            mean = cluster_bootstrap(psic, stay, "mean", "rad", "sample mean of psi_c in corner stays", seed)
+            sd = cluster_bootstrap(psic, stay, "sd", "rad", "sample sd of psi_c in corner stays", seed + 100)
         else:
             g = fits.gaussian_fit_lsq(psic, an["psi_bin_rad"])
             mean, sd = g["mean"], g["sd"]
@@ -393,11 +402,11 @@ def fig9(p, A, frames):
                                        sp["tau_a"].value, sp["tau_b"].value])
         if tag == "Dl0":
             short = tau[stay] < split
-            mix = fits.normal_mixture(psic[short], 2, seed=3)
+            mix = fits.normal_mixture(psic[short], 2, seed=3, n_boot=an.get("mixture_bootstrap", 100), clusters=stay[short])
             for k2, v in mix.items():
-                metrics[f"short_{k2}"] = metric(v, f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}")
-            lm = cluster_bootstrap(psic[~short], stay[~short], np.mean, "rad", "mean psi_c in stays with tau >= split", 11)
-            ls = cluster_bootstrap(psic[~short], stay[~short], lambda v: np.std(v, ddof=1), "rad", "sd of psi_c in stays with tau >= split", 12)
+                metrics[f"short_{k2}"] = metric(v, f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}; bootstrap over stays")
+            lm = cluster_bootstrap(psic[~short], stay[~short], "mean", "rad", "mean psi_c in stays with tau >= split", 11)
+            ls = cluster_bootstrap(psic[~short], stay[~short], "sd", "rad", "sd of psi_c in stays with tau >= split", 12)
             metrics["long_mean"] = metric(lm, f"mean psi_c of long stays (tau >= {split:g} s)")
             metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
             plot["Ppsic_short"], _ = np.histogram(psic[short], bins=bins_psi, density=True)

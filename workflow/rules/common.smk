@@ -20,6 +20,19 @@ REPORT_SECTIONS = {
     "corners": ["fig8", "fig9"],
     "sensitivity": ["sensitivity"],
 }
+#: One caption per figure for `snakemake --report` (what the panel shows; numbers are in the metrics).
+CAPTIONS = {
+    "fig2d": "Model analogue of Fig. 2(d): area-normalised probability of the head in the corner, boundary and centre regions for l_r/l = 2, 1, 0.5 (Pe = 13). A rigid rod with l_r/l = 2 does not fit in the square.",
+    "fig3b": "Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the 40 mm square at Pe = 13, with Eq. (psib) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted.",
+    "fig3cd": "Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (linear_eqn) and Eq. (v_c) with v_r = 1.74 mm/s.",
+    "fig4d": "Fig. 4(d): psi_b(t) from Eq. (psit) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the noise-free SPR kernel; converges to psi_o = acos(l_r/2R).",
+    "fig4e": "Fig. 4(e): stable angle psi_o vs R/l_r (Eq. Stable angle) with the simulated mean |psi_b| at Pe = 9.5 (v_r = 1.25 mm/s) and the paper's simulation (0.6 +- 0.3 rad) and experiment (0.8 +- 0.2 rad).",
+    "fig5": "Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 % CIs; the experiment's 37 +- 8 s band and the paper's Pe ~ 13; our crossing of 37 s.",
+    "fig6b": "Fig. 6(b): 10-minute trajectory of head (blue), centre (red) and tail (green) in the R = 20 mm circle at Pe = 9.5.",
+    "fig7": "Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 (the three regimes).",
+    "fig8": "Fig. 8(b,c): probability map of |psi_b| vs mod(s, l) without and with length fluctuations (D_l = 3.6 mm^2/s), with Eq. (psib).",
+    "fig9": "Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split exponential fits, tau vs entry angle, and P(psi_c) split at tau = 35 s, with the paper's fits.",
+}
 TARGETS = ["fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9"]
 
 BASE = Path(workflow.basedir)

@@ -4,8 +4,10 @@ rule plot_target:
         metrics="results/metrics/{target}.json",
         src=PLOT_SRC,
     output:
-        png="results/figures/{target}.png",
+        png=report("results/figures/{target}.png", caption="../report/figure.rst", category="Figures"),
         pdf="results/figures/{target}.pdf",
+    params:
+        caption=lambda w: CAPTIONS[w.target],
     log:
         "results/logs/plot/{target}.log",
     wildcard_constraints:
