@@ -13,9 +13,13 @@ model:
   v_r_mm_s: 1.74          # v_r, propulsion speed (mm/s); paper: fit of Eq. (linear_eqn), Fig. 3(c)
   l_r_mm: 15.0            # l_r, rod length = mean end-to-end length l_e (mm); paper: Sec. kinematic model
   D_t_mm2_s: null         # D_t (mm^2/s); null = D_r l_r^2 / 4, paper: Sec. simmodel
-  dt_s: 0.01              # dt, Euler-Maruyama step (s); choice (not stated): v_r dt = 0.0012 l_r;
-                          # converged: the noise-free error falls linearly and is 3e-4 rad at this dt
-                          # (tests/test_kinematic_limits.py)
+  dt_s: 0.005             # dt, Euler-Maruyama step (s); choice (not stated): v_r dt = 0.0006 l_r.
+                          # Noise-free, the error is first order (3e-4 rad at dt = 0.01 s, tests).
+                          # With noise the wall rule converges slowly; measured at Pe = 13, square,
+                          # 8 x 25000 s per dt: <tau> = 10.24, 9.80, 9.79, 9.46 s (se 0.13) and
+                          # <tau>(D_l=3.6) = 7.16, 7.02, 6.88, 6.86 s (se 0.07) at dt = 0.01, 0.005,
+                          # 0.0025, 0.00125 s.  0.005 s is within 2 se of 0.00125 s for every
+                          # number measured (0.01 s is not: 4 se on <tau>); see the sensitivity study
   sliding: slide_excess   # head-sliding realisation (open item 5): slide_excess | slide_all | project;
                           # choice, see replicate.dynamics docstring
   dt_follows_length: false  # D_t = D_r l(t)^2/4 with the fluctuating length (open item 7); choice: no
@@ -51,6 +55,9 @@ analysis:
   psi_fit: moments          # Gaussian fit of P(psi_c): moments | lsq; choice: moments
   psi_bin_rad: 0.1          # bin width of P(psi_c) and of the psi_b maps (rad); choice
   bootstrap_resamples: 2000 # resamples for bootstrap CIs; choice
+  block_s: 2500.0           # psi_c samples are resampled in blocks of consecutive stays this long (s):
+                            # the arrival side of consecutive stays is correlated (measured at Pe = 13:
+                            # 0.73 at lag 1, 0.02 at lag 20 stays of ~25 s); choice: >> 20 x 25 s
 
 # Simulations.  Each experiment is sharded by seed: n_shards independent runs of
 # shard_duration_s each (burn-in included); the layout comes from here, never from --cores.
@@ -94,8 +101,11 @@ targets:
     Pe: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]  # choice: brackets 37 s
     levels_s: [29.0, 37.0, 45.0]        # paper: <tau_exp> = 37 +- 8 s
     n_shards: 4
-    shard_duration_s: [20000.0, 20000.0, 20000.0, 30000.0, 50000.0, 60000.0, 80000.0, 100000.0,
-                       120000.0, 150000.0, 200000.0, 250000.0, 300000.0]   # one per Pe; sized below
+    # one per Pe, sized for se(<tau>) <= 2 %: with 4 x [20000, ..., 300000] s we measured se/<tau> =
+    # 1.0 % (Pe 1) ... 1.5 % (Pe 20), 1.8, 2.0, 2.1, 2.2, 2.2, 2.3, 2.4 % (Pe 30 ... 200); scaled by
+    # (se / 1.8 %)^2 for Pe >= 45 (the Pe = 13 point is the square_pe13 run: 1.3 %)
+    shard_duration_s: [20000.0, 20000.0, 20000.0, 30000.0, 50000.0, 60000.0, 80000.0, 130000.0,
+                       170000.0, 230000.0, 300000.0, 410000.0, 540000.0]
     record_interval_s: 1.0
   fig6b:
     duration_s: 600.0                   # paper: 10 min trajectory, Pe = 9.5
@@ -124,7 +134,7 @@ sensitivity:
   fine_shard_duration_s: 5000.0 # runs recorded at every step (sampling finer than record_interval_s)
   circle_shard_duration_s: 5000.0
   record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
-  dt_s: [0.0025, 0.005, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
+  dt_s: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
   sliding: [slide_all, project]
   length_bounds_si_mm: [10.0, 20.0]   # SI: l_e min, max
   sample_interval_s: [0.01, 0.1, 0.5, 2.5, 5.0]   # every step .. beyond 1 s

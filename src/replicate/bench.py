@@ -50,7 +50,7 @@ def rng_cost_ns(n_numbers: int, seed: int = 1) -> tuple[float, float]:
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=20_000.0, help="simulated s (default 20000)")
-    ap.add_argument("--dt", type=float, default=0.01, help="time step s (workflow default 0.01)")
+    ap.add_argument("--dt", type=float, default=0.005, help="time step s (workflow default 0.005)")
     ap.add_argument("--record", type=float, default=0.1, help="recording interval s (workflow default 0.1)")
     ap.add_argument("--pe", type=float, default=13.0)
     ap.add_argument("--repeats", type=int, default=3)

@@ -102,7 +102,7 @@ class RodModel:
     D_l: float = 0.0
     l_min: float | None = None
     l_max: float | None = None
-    dt: float = 0.01
+    dt: float = 0.005
     sliding: str = "slide_excess"
     dt_follows_length: bool = False
     max_retries: int = 100

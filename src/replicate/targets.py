@@ -71,11 +71,12 @@ def per_shard(fn, shard: np.ndarray, n_shards: int, *arrays):
 
 
 def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed: int, B: int = 400) -> Estimate:
-    """Mean or sd (ddof=1) of pooled samples; CI by resampling whole clusters (stays) with replacement.
+    """Mean or sd (ddof=1) of pooled samples; CI by resampling whole clusters with replacement.
 
-    Samples within a stay are correlated, stays are independent: each replicate
-    draws the stays with replacement (multinomial weights on per-stay sums), so the
-    interval reflects the number of stays, not the number of samples.
+    Samples within a cluster (a block of consecutive stays, see :func:`stay_blocks`)
+    are correlated, clusters nearly independent: each replicate draws the clusters
+    with replacement (multinomial weights on per-cluster sums), so the interval
+    reflects the number of clusters, not the number of samples.
     """
     values = np.asarray(values, float)
     clusters = np.asarray(clusters)
@@ -99,7 +100,19 @@ def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed:
     val = float(_stat(cnt.sum(), s1.sum(), s2.sum()))
     lo, hi = np.percentile(reps, [2.5, 97.5])
     return Estimate(val, float(reps.std(ddof=1)), float(lo), float(hi), len(values), unit,
-                    method + f"; cluster bootstrap over {K} stays, {B} resamples, percentile CI; n = samples")
+                    method + f"; cluster bootstrap over {K} blocks, {B} resamples, percentile CI; n = samples")
+
+
+def stay_blocks(a: dict, block_s: float) -> np.ndarray:
+    """Block label of every stay: (shard, start time // block_s).
+
+    Consecutive stays are correlated through the direction in which the rod goes
+    round the chamber (measured at Pe = 13: correlation of the arrival side 0.73 at
+    lag 1, 0.09 at lag 10, 0.02 at lag 20 stays, ~25 s per stay), so psi_c samples
+    are resampled in blocks much longer than that; tau itself is not (lag-1
+    correlation of log tau -0.02), so stays are resampled singly for <tau>.
+    """
+    return a["stay_shard"].astype(np.int64) * 10**9 + np.floor(a["stay_t0"] / block_s).astype(np.int64)
 
 
 def _seeds(analyses: dict) -> list:
@@ -370,10 +383,11 @@ def fig9(p, A, frames):
         a = A[name]
         psic, stay = a["psic_value"], a["psic_stay"]
         tau = a["stay_tau"]
+        block = stay_blocks(a, an["block_s"])[stay] if len(stay) else stay  # resampling unit of the psi_c samples
         seed = 7 if tag == "Dl0" else 8
         if an["psi_fit"] == "moments":
-            mean = cluster_bootstrap(psic, stay, "mean", "rad", "sample mean of psi_c in corner stays", seed)
-            sd = cluster_bootstrap(psic, stay, "sd", "rad", "sample sd of psi_c in corner stays", seed + 100)
+            mean = cluster_bootstrap(psic, block, "mean", "rad", f"sample mean of psi_c in corner stays (blocks of {an['block_s']:g} s)", seed)
+            sd = cluster_bootstrap(psic, block, "sd", "rad", f"sample sd of psi_c in corner stays (blocks of {an['block_s']:g} s)", seed + 100)
         else:
             g = fits.gaussian_fit_lsq(psic, an["psi_bin_rad"])
             mean, sd = g["mean"], g["sd"]
@@ -402,11 +416,11 @@ def fig9(p, A, frames):
                                        sp["tau_a"].value, sp["tau_b"].value])
         if tag == "Dl0":
             short = tau[stay] < split
-            mix = fits.normal_mixture(psic[short], 2, seed=3, n_boot=an.get("mixture_bootstrap", 100), clusters=stay[short])
+            mix = fits.normal_mixture(psic[short], 2, seed=3, n_boot=an.get("mixture_bootstrap", 100), clusters=block[short])
             for k2, v in mix.items():
-                metrics[f"short_{k2}"] = metric(v, f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}; bootstrap over stays")
-            lm = cluster_bootstrap(psic[~short], stay[~short], "mean", "rad", "mean psi_c in stays with tau >= split", 11)
-            ls = cluster_bootstrap(psic[~short], stay[~short], "sd", "rad", "sd of psi_c in stays with tau >= split", 12)
+                metrics[f"short_{k2}"] = metric(v, f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}; bootstrap over blocks of stays")
+            lm = cluster_bootstrap(psic[~short], block[~short], "mean", "rad", "mean psi_c in stays with tau >= split", 11)
+            ls = cluster_bootstrap(psic[~short], block[~short], "sd", "rad", "sd of psi_c in stays with tau >= split", 12)
             metrics["long_mean"] = metric(lm, f"mean psi_c of long stays (tau >= {split:g} s)")
             metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
             plot["Ppsic_short"], _ = np.histogram(psic[short], bins=bins_psi, density=True)

@@ -19,7 +19,7 @@ properties:
       v_r_mm_s: {$ref: "#/definitions/nonneg", default: 1.74}
       l_r_mm: {$ref: "#/definitions/pos", default: 15.0}
       D_t_mm2_s: {type: ["number", "null"], minimum: 0, default: null}
-      dt_s: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.01}
+      dt_s: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.005}
       sliding: {enum: [slide_excess, slide_all, project], default: slide_excess}
       dt_follows_length: {type: boolean, default: false}
       max_retries: {type: integer, minimum: 0, maximum: 10000, default: 100}
@@ -62,6 +62,7 @@ properties:
       psi_fit: {enum: [moments, lsq], default: moments}
       psi_bin_rad: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.1}
       bootstrap_resamples: {type: integer, minimum: 100, maximum: 100000, default: 2000}
+      block_s: {$ref: "#/definitions/pos", default: 2500.0}
   experiments:
     type: object
     additionalProperties:
