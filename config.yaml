@@ -147,3 +147,4 @@ sensitivity:
   psi_bin_rad: [0.05, 0.2]
   protocols:                    # named overlays (also usable as --configfile); one scorecard column each
     converged: protocols/converged.yaml
+    bodylength_exit: protocols/bodylength_exit.yaml

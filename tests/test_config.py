@@ -68,8 +68,8 @@ def test_sample_interval_not_multiple_of_record_interval():
 
 
 def test_record_interval_not_multiple_of_dt():
-    msg = bad(lambda c: c["experiments"]["square_pe13"].__setitem__("record_interval_s", 0.015))
-    assert "config key experiments.square_pe13.record_interval_s: got 0.015, allowed: a whole multiple of model.dt_s" in msg
+    msg = bad(lambda c: c["experiments"]["square_pe13"].__setitem__("record_interval_s", 0.0125))
+    assert "config key experiments.square_pe13.record_interval_s: got 0.0125, allowed: a whole multiple of model.dt_s" in msg
 
 
 def test_fig5_durations_must_match_pe_list():

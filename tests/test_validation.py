@@ -11,7 +11,7 @@ RNG = np.random.default_rng
 def run(model=None, chamber=SQ, **kw):
     args = dict(duration=1.0, rng=RNG(0))
     args.update(kw)
-    return dynamics.simulate(chamber, model or dynamics.RodModel(), **args)
+    return dynamics.simulate(chamber, model or dynamics.RodModel(dt=0.01), **args)
 
 
 @pytest.mark.parametrize(

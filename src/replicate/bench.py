@@ -80,3 +80,22 @@ def main(argv=None) -> None:
 
 if __name__ == "__main__":
     main()
+
+
+def workflow_time(results="results") -> dict:
+    """Time of a workflow run from its benchmark files and logs: job seconds vs seconds in the kernel.
+
+    ``python -c "from replicate.bench import workflow_time; print(workflow_time())"``
+    """
+    from pathlib import Path
+
+    root = Path(results)
+    job_s = 0.0
+    for f in (root / "benchmarks" / "simulate").rglob("*.tsv"):
+        job_s += float(f.read_text().splitlines()[1].split("\t")[0])
+    kernel_s = 0.0
+    for f in (root / "logs" / "simulate").rglob("*.log"):
+        for line in f.read_text().splitlines():
+            if " done in " in line:
+                kernel_s += float(line.split(" done in ")[1].split(" s")[0])
+    return {"simulate_job_s": round(job_s, 1), "inside_run_shard_s": round(kernel_s, 1)}

@@ -20,12 +20,13 @@ import hashlib
 import json
 import math
 import subprocess
-import zlib
 from pathlib import Path
 
 import numpy as np
 import yaml
 from jsonschema import Draft7Validator, validators
+
+from .seeds import shard_seed  # noqa: F401  (re-exported: config.shard_seed)
 
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -254,9 +255,10 @@ def plan(cfg: dict) -> dict:
     for name, e in cfg["experiments"].items():
         add(name, cfg["chambers"][e["chamber"]], e["Pe"], e.get("v_r_mm_s"), e["length_fluctuations"], e["n_shards"], e["shard_duration_s"], e["record_interval_s"])
     targets = target_experiments(cfg, add)
+    frames = targets.pop("_frames")
     variants = sensitivity_variants(cfg)
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
-    return {"experiments": out, "targets": targets, "sensitivity": {"variants": variants, "experiments": sens}}
+    return {"experiments": out, "targets": targets, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
 
 
 def _merge(base: dict, over: dict) -> dict:
@@ -341,7 +343,10 @@ def target_experiments(cfg: dict, add) -> dict:
         add(f"circle_r{R:g}", {"shape": "circle", "size_mm": R}, f4["Pe"], f4["v_r_mm_s"], False, f4["n_shards"], f4["shard_duration_s"], circ["record_interval_s"])
         for R in f4["R_mm"]
     ]
-    fig7 = [add(f"traj_pe{pe:g}", sq, pe, None, False, 1, t["fig7"]["duration_s"] + cfg["analysis"]["burn_in_s"], 0.1) for pe in t["fig7"]["Pe"]]
+    # fig7: trajectories from short runs recorded every 0.1 s, numbers from the sweep's long runs
+    fig7_frames = [add(f"traj_pe{pe:g}", sq, pe, None, False, 1, t["fig7"]["duration_s"] + cfg["analysis"]["burn_in_s"], 0.1) for pe in t["fig7"]["Pe"]]
+    d5_of = dict(zip(f5["Pe"], d5))
+    fig7 = [add(f"sweep_pe{pe:g}", sq, pe, None, False, f5["n_shards"], d5_of.get(pe, max(d5)), f5["record_interval_s"]) for pe in t["fig7"]["Pe"]]
     f2 = t["fig2d"]
     l_r = cfg["model"]["l_r_mm"]
     fig2d = []
@@ -363,12 +368,8 @@ def target_experiments(cfg: dict, add) -> dict:
         "fig8": ["square_pe13", "square_pe13_dl"],
         "fig9": ["square_pe13", "square_pe13_dl"],
         "fig2d": fig2d,
+        "_frames": {"fig6b": ["circle_pe9.5"], "fig7": fig7_frames},
     }
-
-
-def shard_seed(spec: dict, shard: int) -> np.random.SeedSequence:
-    """SeedSequence of shard ``shard`` of an experiment: stable under reordering and --cores."""
-    return np.random.SeedSequence(spec["seed"], spawn_key=(zlib.crc32(spec["name"].encode()), int(shard)))
 
 
 def config_hash(cfg: dict) -> str:

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from . import dynamics, geometry
-from .config import shard_seed
+from .seeds import shard_seed
 
 #: Progress is logged after each of this many chunks of a shard.
 N_CHUNKS = 10

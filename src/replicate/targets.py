@@ -336,7 +336,7 @@ def fig7(p, A, frames):
         metrics[f"corner_fraction_Pe{pe:g}"] = metric(across_shards(frac, "", "fraction of samples with the head in a corner region"), f"time share trapped in corners at Pe = {pe:g}")
         metrics[f"mean_tau_Pe{pe:g}"] = metric(fits.bootstrap_mean(a["stay_tau"], seed=i, unit="s", n_resamples=p["analysis"]["bootstrap_resamples"]), f"<tau> at Pe = {pe:g}")
     plot["Pe"] = np.array(pes)
-    plot["side"] = np.array(float(A[p["experiment_order"][0]]["side_mm"]))
+    plot["side"] = np.array(float(A[p["experiment_order"][0]]["side_mm"]))  # trajectories: frames[i], numbers: the long runs
     return metrics, plot
 
 

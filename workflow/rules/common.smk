@@ -38,7 +38,7 @@ TARGETS = ["fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7"
 BASE = Path(workflow.basedir)
 PKG = str(BASE / "src" / "replicate") + "/"
 KERNEL_SRC = [PKG + m for m in ("dynamics.py", "geometry.py")]
-SIM_SRC = KERNEL_SRC + [PKG + m for m in ("simio.py", "config.py")]
+SIM_SRC = KERNEL_SRC + [PKG + m for m in ("simio.py", "seeds.py")]
 ANALYSIS_SRC = [PKG + m for m in ("analysis.py", "observables.py", "events.py", "geometry.py", "simio.py")]
 MEASURE_SRC = [PKG + m for m in ("targets.py", "fits.py", "kinematics.py", "observables.py", "geometry.py", "dynamics.py", "simio.py", "config.py")]
 PLOT_SRC = [PKG + m for m in ("plotting.py", "kinematics.py")] + [str(BASE / "workflow" / "scripts" / "matplotlibrc")]
@@ -56,8 +56,8 @@ def target_experiments(target):
 def measure_inputs(wildcards):
     t = wildcards.target
     ins = {"analyses": [f"results/analysis/{e}.npz" for e in target_experiments(t)]}
-    if t in ("fig6b", "fig7"):  # trajectories are drawn from the first shard's frames
-        ins["frames"] = [shards_of(e)[0] for e in target_experiments(t)]
+    if t in PLAN["frames"]:  # trajectories are drawn from the first shard's frames of these runs
+        ins["frames"] = [shards_of(e)[0] for e in PLAN["frames"][t]]
     return ins
 
 
