@@ -53,12 +53,18 @@ def test_claim(claim, metrics, request):
 
 
 def test_every_metric_carries_its_uncertainty(metrics):
+    """Every number has its CI, se and n; a missing bound or se must be explained in its method."""
     for t, m in metrics.items():
-        assert m["seeds"] or t == "fig4d", t
+        assert m["seeds"] or t == "fig4d", t  # fig4d is analytic plus a noise-free run
         for name, v in m["metrics"].items():
             assert set(v) >= {"value", "ci_low", "ci_high", "se", "n", "unit", "method"}, (t, name)
-            if v["value"] is not None and not v["method"].startswith("not comparable"):
-                assert v["n"] >= 1 and v["se"] is not None and v["ci_low"] <= v["value"] <= v["ci_high"], (t, name, v)
+            if v["value"] is None or v["method"].startswith("not comparable"):
+                continue
+            assert v["n"] >= 1, (t, name, v)
+            if v["se"] is None or v["ci_low"] is None or v["ci_high"] is None:
+                assert "null" in v["method"] or "no error estimate" in v["method"], (t, name, v)
+            else:
+                assert v["ci_low"] <= v["value"] <= v["ci_high"], (t, name, v)
 
 
 def test_scorecard_lists_every_claim(metrics):

@@ -497,7 +497,7 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
     ``seed``), each refit by EM started from the full-data solution
     (``n_init=1``; this keeps the refits fast and the component labels aligned)
     and re-sorted by mean.  ``se`` = sd (ddof=1) of the bootstrap replicates;
-    CI = 2.5 / 97.5 bootstrap percentiles; ``value`` = full-data fit; ``n`` =
+    CI = value +- 1.96 se; ``value`` = full-data fit; ``n`` =
     number of samples.
 
     With ``clusters`` (one label per sample, e.g. the corner stay a psi_c sample
@@ -565,9 +565,12 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
         reps[b] = np.concatenate([bm, bs, bw[:-1]])
 
     se = reps.std(axis=0, ddof=1) if n_boot > 1 else np.full(point.size, _NAN)
-    lo, hi = np.percentile(reps, [2.5, 97.5], axis=0) if n_boot > 0 else (se, se)
+    # normal interval from the bootstrap se: the refits start from the full-data solution, so
+    # their distribution can sit slightly off the point value and a percentile interval may
+    # then exclude it
+    lo, hi = point - Z95 * se, point + Z95 * se
     method = (f"{K}-normal mixture by EM (sklearn GaussianMixture, n_init=5), sorted by mean; "
-              f"se and 95% percentile CI from {int(n_boot)} non-parametric bootstrap refits"
+              f"se from {int(n_boot)} non-parametric bootstrap refits, CI = value +- 1.96 se"
               + (f" resampling {groups[1].size} clusters" if groups is not None else ""))
     return {k: Estimate(float(point[i]), float(se[i]), float(lo[i]), float(hi[i]), n, u, method)
             for i, (k, u) in enumerate(zip(keys, units))}

@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from . import analysis, targets
+from .seeds import shard_seed
 
 #: (key, target, metric, label, paper value or None)
 NUMBERS = [
@@ -22,8 +23,11 @@ NUMBERS = [
     ("pe37", "fig5", "Pe_at_tau37", r"Pe at $\langle\tau\rangle$ = 37 s", 13.0),
     ("tau_a", "fig9", "tau_a_Dl0", r"$\tau_a$ ($D_l$=0) (s)", 15.0),
     ("tau_b", "fig9", "tau_b_Dl0", r"$\tau_b$ ($D_l$=0) (s)", 58.0),
+    ("tau_a_binned", "fig9", "tau_a_loglinear_Dl0", r"$\tau_a$ by log-linear fit of binned P($\tau$) (s)", 15.0),
+    ("tau_b_binned", "fig9", "tau_b_loglinear_Dl0", r"$\tau_b$ by log-linear fit of binned P($\tau$) (s)", 58.0),
     ("psic_mean", "fig9", "psi_c_mean_Dl0", r"mean $\psi_c$ ($D_l$=0) (rad)", 0.78),
     ("psic_sd", "fig9", "psi_c_sd_Dl0", r"sd $\psi_c$ ($D_l$=0) (rad)", 0.52),
+    ("psic_sd_binned", "fig9", "psi_c_sd_lsq_Dl0", r"sd $\psi_c$ by least-squares fit of the histogram (rad)", 0.52),
     ("psic_mean_dl", "fig9", "psi_c_mean_Dl3.6", r"mean $\psi_c$ ($D_l$=3.6) (rad)", 0.78),
     ("psic_sd_dl", "fig9", "psi_c_sd_Dl3.6", r"sd $\psi_c$ ($D_l$=3.6) (rad)", 0.44),
     ("short_mu1", "fig9", "short_mu1", r"short stays $\mu_1$ (rad)", 0.18),
@@ -65,8 +69,13 @@ def point(name: str, variant: dict, roles: dict, specs: dict, shards: dict, leve
     out["fig8"] = {"metrics": targets.fig8({"analysis": an, "model": model}, A9, [])[0]}
     c = roles["circle"]
     out["fig4e"] = {"metrics": targets.fig4e({"model": model, "experiment_order": [c], "experiments": {c: specs[c]}}, {c: A(c)}, [])[0]}
+    seeds = []
+    for e in sorted(cache):
+        for k in range(specs[e]["n_shards"]):
+            ss = shard_seed(specs[e], k)
+            seeds.append({"experiment": e, "shard": k, "entropy": int(ss.entropy), "spawn_key": list(ss.spawn_key)})
     return {"variant": name, "choice": variant["choice"], "label": variant["label"], "overlay": variant["overlay"], "metrics": out,
-            "experiments": sorted(cache)}
+            "experiments": sorted(cache), "seeds": seeds}
 
 
 def _get(pt, target, metric):

@@ -400,10 +400,10 @@ def fig9(p, A, frames):
         sp = fits.split_exponential(tau, split, method=an["tau_fit"], **se_kw)
         metrics[f"tau_a_{tag}"] = metric(sp["tau_a"], f"exponential mean of P(tau) over tau < {split:g} s by {an['tau_fit']} ({tag})")
         metrics[f"tau_b_{tag}"] = metric(sp["tau_b"], f"exponential mean of P(tau) over tau >= {split:g} s by {an['tau_fit']} ({tag})")
-        other = "loglinear" if an["tau_fit"] == "ml" else "ml"
-        sp2 = fits.split_exponential(tau, split, method=other, **se_kw)
-        metrics[f"tau_a_{other}_{tag}"] = metric(sp2["tau_a"], f"tau_a by {other} ({tag})")
-        metrics[f"tau_b_{other}_{tag}"] = metric(sp2["tau_b"], f"tau_b by {other} ({tag})")
+        for meth in ("ml", "loglinear"):  # both methods always reported, whichever is the headline
+            sp2 = sp if meth == an["tau_fit"] else fits.split_exponential(tau, split, method=meth, **se_kw)
+            metrics[f"tau_a_{meth}_{tag}"] = metric(sp2["tau_a"], f"tau_a by {meth} ({tag})")
+            metrics[f"tau_b_{meth}_{tag}"] = metric(sp2["tau_b"], f"tau_b by {meth} ({tag})")
         metrics[f"mean_tau_{tag}"] = metric(fits.bootstrap_mean(tau, seed=seed, unit="s", n_resamples=an["bootstrap_resamples"]), f"<tau> ({tag})")
         bins_psi = np.arange(-np.pi / 2, np.pi + 1e-9, an["psi_bin_rad"])
         plot[f"Ppsic_{tag}"], _ = np.histogram(psic, bins=bins_psi, density=True)

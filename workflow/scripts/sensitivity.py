@@ -23,7 +23,7 @@ metrics = {
     "target": "sensitivity",
     "git_commit": config.git_commit(),
     "config_hash": config.hashlib.sha256(json.dumps([points[k].get("config_hash") for k in sorted(points)]).encode()).hexdigest()[:12],
-    "seeds": [],
+    "seeds": [json.loads(s) for s in sorted({json.dumps(s, sort_keys=True) for v in points.values() for s in v.get("seeds", [])})],
     "rows": summary["rows"],
     "ranking": summary["ranking"],
     "dt_convergence": conv,
