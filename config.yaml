@@ -132,6 +132,8 @@ sensitivity:
   n_shards: 2
   shard_duration_s: 20000.0     # per shard and run; choice (se(<tau>) ~ 3 % at Pe = 13)
   fine_shard_duration_s: 5000.0 # runs recorded at every step (sampling finer than record_interval_s)
+  circle_n_shards: 4            # the circle's mean |psi_b| is a time average: its se comes from the
+                                # spread over shards (t interval), so more than 2 of them
   circle_shard_duration_s: 5000.0
   record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
   dt_s: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)

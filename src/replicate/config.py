@@ -325,7 +325,7 @@ def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
         roles["sweep"] = [add(f"sens_{name}_pe{pe:g}", sq, pe, None, False, s["n_shards"], dur, rec, model=m) for pe in s["Pe"]]
     roles["dl"] = add(f"sens_{name}_dl", sq, s["Pe_main"], None, True, s["n_shards"], dur, rec, model=m)
     circ = cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0})
-    roles["circle"] = add(f"sens_{name}_circle", circ, s["circle_Pe"], s["circle_v_r_mm_s"], False, s["n_shards"], s["circle_shard_duration_s"], rec, model=m)
+    roles["circle"] = add(f"sens_{name}_circle", circ, s["circle_Pe"], s["circle_v_r_mm_s"], False, s["circle_n_shards"], s["circle_shard_duration_s"], rec, model=m)
     return roles
 
 

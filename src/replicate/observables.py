@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import KIND_CIRCLE, REGION_BOUNDARY, REGION_CORNER, Chamber
+from .geometry import REGION_BOUNDARY, REGION_CORNER, Chamber
 
 CONTACT_RULES = ("within_db", "boundary_region", "head_rule")
 
@@ -92,10 +92,6 @@ def occupancy(region: np.ndarray, areas: np.ndarray) -> np.ndarray:
     with np.errstate(invalid="ignore", divide="ignore"):
         dens = np.where(areas > 0, f / areas, 0.0)
     return dens / dens.sum() if dens.sum() > 0 else dens
-
-
-def is_circle(chamber: Chamber) -> bool:
-    return chamber.kind == KIND_CIRCLE
 
 
 __all__ = [

@@ -14,7 +14,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import kinematics  # noqa: E402
 
 PAPER_STYLE = dict(color="tab:red", ls="--", lw=1.2)
 BAND = dict(color="tab:red", alpha=0.15, lw=0)

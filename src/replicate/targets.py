@@ -268,10 +268,6 @@ def fig4e(p, A, frames):
     return metrics, plot
 
 
-def _tau(a, p) -> np.ndarray:
-    return a["stay_tau"]
-
-
 def fig5(p, A, frames):
     pes, means, lo, hi, ns = [], [], [], [], []
     reps = []
@@ -279,7 +275,7 @@ def fig5(p, A, frames):
     metrics = {}
     for i, name in enumerate(p["experiment_order"]):
         spec = p["experiments"][name]
-        tau = _tau(A[name], p)
+        tau = A[name]["stay_tau"]
         est = fits.bootstrap_mean(tau, seed=i, unit="s", n_resamples=B)
         pes.append(spec["Pe"])
         means.append(est.value)
@@ -297,7 +293,8 @@ def fig5(p, A, frames):
     return metrics, plot
 
 
-def _trajectory(fr, burn_in, duration, l_r_unused=None):
+def _trajectory(fr, burn_in, duration):
+    """Head, centre and tail of the frames between burn_in and burn_in + duration (s)."""
     t = fr["t"]
     sel = (t >= burn_in) & (t <= burn_in + duration)
     th = fr["theta"][sel]

@@ -26,11 +26,11 @@ CAPTIONS = {
     "fig3b": "Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the 40 mm square at Pe = 13, with Eq. (psib) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted.",
     "fig3cd": "Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (linear_eqn) and Eq. (v_c) with v_r = 1.74 mm/s.",
     "fig4d": "Fig. 4(d): psi_b(t) from Eq. (psit) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the noise-free SPR kernel; converges to psi_o = acos(l_r/2R).",
-    "fig4e": "Fig. 4(e): stable angle psi_o vs R/l_r (Eq. Stable angle) with the simulated mean |psi_b| at Pe = 9.5 (v_r = 1.25 mm/s) and the paper's simulation (0.6 +- 0.3 rad) and experiment (0.8 +- 0.2 rad).",
+    "fig4e": "Fig. 4(e): stable angle psi_o vs R/l_r (Eq. Stable angle) with the simulated mean abs(psi_b) at Pe = 9.5 (v_r = 1.25 mm/s) and the paper's simulation (0.6 +- 0.3 rad) and experiment (0.8 +- 0.2 rad).",
     "fig5": "Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 % CIs; the experiment's 37 +- 8 s band and the paper's Pe ~ 13; our crossing of 37 s.",
     "fig6b": "Fig. 6(b): 10-minute trajectory of head (blue), centre (red) and tail (green) in the R = 20 mm circle at Pe = 9.5.",
     "fig7": "Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 (the three regimes).",
-    "fig8": "Fig. 8(b,c): probability map of |psi_b| vs mod(s, l) without and with length fluctuations (D_l = 3.6 mm^2/s), with Eq. (psib).",
+    "fig8": "Fig. 8(b,c): probability map of abs(psi_b) vs mod(s, l) without and with length fluctuations (D_l = 3.6 mm^2/s), with Eq. (psib).",
     "fig9": "Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split exponential fits, tau vs entry angle, and P(psi_c) split at tau = 35 s, with the paper's fits.",
 }
 TARGETS = ["fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9"]
@@ -41,7 +41,7 @@ KERNEL_SRC = [PKG + m for m in ("dynamics.py", "geometry.py")]
 SIM_SRC = KERNEL_SRC + [PKG + m for m in ("simio.py", "seeds.py")]
 ANALYSIS_SRC = [PKG + m for m in ("analysis.py", "observables.py", "events.py", "geometry.py", "simio.py")]
 MEASURE_SRC = [PKG + m for m in ("targets.py", "fits.py", "kinematics.py", "observables.py", "geometry.py", "dynamics.py", "simio.py", "config.py")]
-PLOT_SRC = [PKG + m for m in ("plotting.py", "kinematics.py")] + [str(BASE / "workflow" / "scripts" / "matplotlibrc")]
+PLOT_SRC = [PKG + "plotting.py"] + [str(BASE / "workflow" / "scripts" / "matplotlibrc")]
 
 
 def shards_of(experiment):

@@ -149,6 +149,7 @@ properties:
       n_shards: {$ref: "#/definitions/posint", default: 2}
       shard_duration_s: {$ref: "#/definitions/pos", default: 30000.0}
       fine_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
+      circle_n_shards: {type: integer, minimum: 2, default: 4}
       circle_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
       record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
       dt_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
