@@ -41,7 +41,7 @@ KERNEL_SRC = [PKG + m for m in ("dynamics.py", "geometry.py")]
 SIM_SRC = KERNEL_SRC + [PKG + m for m in ("simio.py", "seeds.py")]
 ANALYSIS_SRC = [PKG + m for m in ("analysis.py", "observables.py", "events.py", "geometry.py", "simio.py")]
 MEASURE_SRC = [PKG + m for m in ("targets.py", "fits.py", "kinematics.py", "observables.py", "geometry.py", "dynamics.py", "simio.py", "config.py")]
-PLOT_SRC = [PKG + "plotting.py"] + [str(BASE / "workflow" / "scripts" / "matplotlibrc")]
+PLOT_SRC = [PKG + "plotting.py", PKG + "simio.py"] + [str(BASE / "workflow" / "scripts" / "matplotlibrc")]
 
 
 def shards_of(experiment):

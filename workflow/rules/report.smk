@@ -3,7 +3,7 @@ rule scorecard:
         metrics=expand("results/metrics/{target}.json", target=TARGETS),
         claims=str(BASE / "workflow" / "paper_values.yaml"),
         protocols=expand("results/sensitivity/points/{variant}.json", variant=PROTOCOLS),
-        src=[PKG + "scorecard.py"],
+        src=[PKG + "scorecard.py", PKG + "simio.py"],
     output:
         csv="results/scorecard.csv",
         md="results/scorecard.md",
@@ -19,6 +19,7 @@ rule report_section:
         metrics=lambda w: [f"results/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
         figures=lambda w: [f"results/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
         scorecard="results/scorecard.csv",
+        src=[PKG + "reports.py"],
         extra=lambda w: ["results/sensitivity/ranking.md", "results/figures/sensitivity_dt.png"] if w.section == "sensitivity" else [],
     output:
         ipynb="results/reports/{section}.ipynb",

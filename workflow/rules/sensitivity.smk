@@ -15,7 +15,7 @@ rule sensitivity_point:
 rule sensitivity:
     input:
         points=expand("results/sensitivity/points/{variant}.json", variant=SENS["variants"]),
-        src=SENS_SRC + [PKG + "plotting.py"],
+        src=SENS_SRC + [PKG + "plotting.py", PKG + "config.py"],
     output:
         metrics="results/metrics/sensitivity.json",
         table="results/sensitivity/ranking.md",
