@@ -74,3 +74,39 @@ def test_runs_match(case, sliding):
         assert np.isclose(tr.length, hi, atol=0.5).any() and (tr.length <= hi).all()
     if case == "tail_rejection":
         assert tr.counters["tail_rejections"] > 0
+
+
+@pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
+@pytest.mark.parametrize("case", list(CASES))
+def test_lanes_match_reference_lane_by_lane(case, sliding):
+    """The lane kernel (several rods per call, vectorised free step) against the reference, lane by lane.
+
+    Each lane has its own rows of pre-drawn normals; lanes start from the case's state
+    and two perturbations of it, so that in one step some lanes take the free step and
+    others the full step (head rule, tail redraws).
+    """
+    chamber, init, over = CASES[case]
+    m = _model(over, sliding).with_(max_retries=20)
+    n, L = 300, 6
+    rng = np.random.default_rng(5)
+    inits = np.array([init] * L, dtype=float)
+    inits[1::3, 2] += 0.05  # other orientations: some lanes leave the wall, others hit it
+    inits[2::3, 2] -= 0.05
+    inits = np.array([s if geometry_ok(chamber, s) else init for s in inits])
+    noise = rng.standard_normal((L, n * 25, 4))
+    lanes = dynamics.simulate_lanes(chamber, m, n * m.dt, np.random.default_rng(0), L, initial=inits, noise=noise)
+    contact = 0
+    for i in range(L):
+        tr = lanes.lane(i)
+        got = np.column_stack([tr.centre, tr.theta, tr.length])
+        states, _ = naive_run(PlainChamber(chamber), m, inits[i], noise[i], n, restart_from=got[:-1])
+        np.testing.assert_allclose(got[1:], np.array(states), rtol=0, atol=REFERENCE_TOL)
+        contact += tr.counters["contact_steps"]
+    if case in ("flat_wall", "concave_corner", "circle_wall", "grazing"):
+        assert contact > 0, "the case must exercise the head rule"
+
+
+def geometry_ok(chamber, s):
+    e = np.array([np.cos(s[2]), np.sin(s[2])])
+    ends = np.array([s[:2] + 0.5 * s[3] * e, s[:2] - 0.5 * s[3] * e])
+    return bool(np.all(chamber.contains(ends)))

@@ -45,3 +45,17 @@ def test_consecutive_shards_reproducible_shard_by_shard():
     assert np.array_equal(_frames(alone), _frames(first[2]))
     # consecutive shards join: each starts where the previous ended
     assert np.array_equal(_frames(first[1])[0, :4], first[0].final_state)
+
+
+def test_lanes_same_seed_identical_and_independent_of_call_size(monkeypatch):
+    """A lane run is its config alone: how it is cut into kernel calls does not change a bit."""
+    a = dynamics.simulate_lanes(SQ, M, 200.0, np.random.default_rng(9), 8, record_interval=0.1)
+    monkeypatch.setattr(dynamics, "STEPS_PER_CALL", 1000)  # many small calls
+    seen = []
+    b = dynamics.simulate_lanes(SQ, M, 200.0, np.random.default_rng(9), 8, record_interval=0.1, progress=lambda d, t: seen.append(d))
+    assert np.array_equal(a.frames, b.frames)
+    assert np.array_equal(a.counters, b.counters)
+    assert np.array_equal(a.final_state, b.final_state)
+    assert len(seen) > 10 and seen[-1] == 8 * round(200.0 / M.dt)
+    # lanes are independent rods: they differ from each other
+    assert not np.allclose(a.frames[:, 0], a.frames[:, 1])

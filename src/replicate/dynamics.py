@@ -59,7 +59,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 from numba import njit
 
-from .geometry import ON_WALL_TOL, Chamber, nearest_boundary_point, outside_distance
+from .geometry import KIND_CIRCLE, ON_WALL_TOL, Chamber, outside_and_nearest, outside_distance
 
 SLIDING = {"slide_excess": 0, "slide_all": 1, "project": 2}
 
@@ -196,19 +196,50 @@ def _reflect_length(l, lo, hi):
     return l
 
 
+# Taylor coefficients of cos d and sin d (Horner form: multiplications only, no divisions)
+_C2, _C4, _C6, _C8, _C10, _C12 = (-1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600)
+_S3, _S5, _S7, _S9, _S11, _S13 = (-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800)
+
+
 @njit(cache=True)
 def _rotate(c, s, d):
     """(cos, sin) of theta + d from those of theta: a rotation by d.
 
-    For |d| < 0.25 rad, sin d and cos d from their Taylor series to order 12
-    (truncation < 3e-18, below double round-off) instead of libm calls, then one
-    Newton step back onto the unit circle.  Theta itself is carried alongside and
-    is the master copy: every head-rule step recomputes cos/sin from it.
+    For |d| < 0.25 rad, sin d and cos d from their Taylor series in Horner form
+    (multiplications only) instead of libm calls: to order 12/13 (truncation
+    < 3e-18; max error against libm 1.1e-16 on [-0.25, 0.25]), or to order 6/7 for
+    |d| < 1/64 (truncation < 4e-20; the wall corrections, whose latency this
+    halves), then one Newton step back onto the unit circle.  Theta itself is
+    carried alongside; ``_place_on`` recomputes cos/sin from it.
+    """
+    if d < 0.015625 and d > -0.015625:  # |d| < 1/64 (every wall correction): to order 6/7, error < 4e-20
+        d2 = d * d
+        cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * _C6))
+        sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * _S7)))
+    elif d < 0.25 and d > -0.25:
+        d2 = d * d
+        cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * (_C6 + d2 * (_C8 + d2 * (_C10 + d2 * _C12)))))
+        sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * (_S7 + d2 * (_S9 + d2 * (_S11 + d2 * _S13))))))
+    else:
+        cd = math.cos(d)
+        sd = math.sin(d)
+    c1 = c * cd - s * sd
+    s1 = s * cd + c * sd
+    f = 1.5 - 0.5 * (c1 * c1 + s1 * s1)
+    return c1 * f, s1 * f
+
+
+@njit(cache=True)
+def _rotate_free(c, s, d):
+    """``_rotate`` for the free step's rotational noise: the full series for every |d| < 0.25.
+
+    The same arithmetic as the lane kernel's vectorised free step, so that a proposal
+    is the same number whichever path computes it.
     """
     if d < 0.25 and d > -0.25:
         d2 = d * d
-        cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0 * (1.0 - d2 / 132.0)))))
-        sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0 * (1.0 - d2 / 110.0 * (1.0 - d2 / 156.0))))))
+        cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * (_C6 + d2 * (_C8 + d2 * (_C10 + d2 * _C12)))))
+        sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * (_S7 + d2 * (_S9 + d2 * (_S11 + d2 * _S13))))))
     else:
         cd = math.cos(d)
         sd = math.sin(d)
@@ -230,13 +261,13 @@ def _free_step(x, y, th, l, c, s, z0, z1, z2, z3, p):
         l1 = _reflect_length(l + p[P_SL] * z3, p[P_LMIN], p[P_LMAX])
     st = p[P_ST]
     if p[P_FOLLOW] > 0.0:
-        st = p[P_ST] * (l / p[P_LR])  # sqrt(2 D_r l^2/4 dt)
+        st = p[P_ST] * (l * (1.0 / p[P_LR]))  # sqrt(2 D_r l^2/4 dt) = sqrt(2 D_t dt) l / l_r
     vdt = p[P_VDT]
     x1 = x + vdt * c + st * (c * z0 - s * z1)
     y1 = y + vdt * s + st * (s * z0 + c * z1)
     d = p[P_SR] * z2
     th1 = th + d
-    c1, s1 = _rotate(c, s, d)
+    c1, s1 = _rotate_free(c, s, d)
     reach = abs(vdt) + st * (abs(z0) + abs(z1)) + 0.5 * l1 * abs(d) + 0.5 * abs(l1 - l)
     return x1, y1, th1, l1, c1, s1, reach
 
@@ -274,13 +305,13 @@ def _place_on(x, y, th, l, qx, qy):
 
 
 @njit(cache=True)
-def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, p, kind, walls, radius, convex):
+def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex):
     """The head would leave the chamber: apply the sliding rule (module docstring).
 
     (x, y, th, l, c, s) is the state before the step, (x1, y1, th1, l1, c1, s1) the
-    free proposal whose head (hx, hy) is outside.  Returns (x, y, theta, cos, sin, exact).
+    free proposal whose head (hx, hy) is outside, (qx, qy) the boundary point
+    nearest that head.  Returns (x, y, theta, cos, sin, exact).
     """
-    qx, qy = nearest_boundary_point(hx, hy, kind, walls, radius)
     mode = int(p[P_SLIDING])
     if mode == 0:  # slide_excess: remove the escaping part only
         x1, y1, th1, c1, s1 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
@@ -294,9 +325,9 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, p, kind, wall
     for it in range(MAX_FIXUPS + 1):
         hx = x1 + 0.5 * l1 * c1
         hy = y1 + 0.5 * l1 * s1
-        if outside_distance(hx, hy, kind, walls, radius, convex) <= ON_WALL_TOL:
+        od, qx, qy = outside_and_nearest(hx, hy, kind, walls, radius, convex)
+        if od <= ON_WALL_TOL:
             break
-        qx, qy = nearest_boundary_point(hx, hy, kind, walls, radius)
         if it < MAX_FIXUPS:
             x1, y1, th1, c1, s1 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
         else:
@@ -311,127 +342,272 @@ def _attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
 
     Returns (x, y, theta, l, cos, sin, status, exact): status 0 free, 1 head
     rule applied, -1 tail outside (the caller redraws; the state is unchanged).
-    ``_advance`` does the same with the far-from-wall checks skipped.
+    This is the whole step rule; the lane kernel takes a cheaper route to the
+    same numbers wherever a rod is certainly away from the walls.
     """
     x1, y1, th1, l1, c1, s1, reach = _free_step(x, y, th, l, c, s, z0, z1, z2, z3, p)
     status = STATUS_FREE
     exact = 0
     hx = x1 + 0.5 * l1 * c1
     hy = y1 + 0.5 * l1 * s1
-    if outside_distance(hx, hy, kind, walls, radius, convex) > ON_WALL_TOL:
+    od, qx, qy = outside_and_nearest(hx, hy, kind, walls, radius, convex)
+    if od > ON_WALL_TOL:
         status = STATUS_CONTACT
-        x1, y1, th1, c1, s1, exact = _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, p, kind, walls, radius, convex)
+        x1, y1, th1, c1, s1, exact = _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex)
     if outside_distance(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, kind, walls, radius, convex) > ON_WALL_TOL:
         return x, y, th, l, c, s, STATUS_TAIL_OUT, 0
     return x1, y1, th1, l1, c1, s1, status, exact
 
 
 @njit(cache=True)
-def _advance(state, nsteps, record_every, p, kind, walls, radius, convex, max_retries, rng, noise, use_noise, out, counters):
-    """Run ``nsteps`` steps from ``state`` = [x, y, theta, l], recording every ``record_every`` steps.
+def _draw(rng, noise, use_noise, kn, i, with_len):
+    """The next 4 standard normals of lane i: from the Generator, or row kn[i] of the lane's noise."""
+    if use_noise:
+        k = kn[i]
+        if k >= noise.shape[1]:
+            raise ValueError("noise: fewer rows than the run consumes")
+        kn[i] = k + 1
+        return noise[i, k, 0], noise[i, k, 1], noise[i, k, 2], noise[i, k, 3]
+    z0 = rng.standard_normal()
+    z1 = rng.standard_normal()
+    z2 = rng.standard_normal()
+    z3 = rng.standard_normal() if with_len else 0.0
+    return z0, z1, z2, z3
 
-    Noise comes from ``rng`` (standard normals, 3 per try, 4 with length
-    fluctuations) unless ``use_noise``: then rows of ``noise`` are consumed in
-    order (tests feed the same draws to a plain reference).  ``out`` rows are
-    (x, y, theta, l, contact_steps_since_last_frame); row 0 is the initial state.
 
-    Same arithmetic as repeated ``_attempt``; the only difference is that a wall
-    check is skipped when a lower bound on the end's distance to the boundary
-    (its last exact distance minus the bound ``reach`` on its motion since, the
-    distance being 1-Lipschitz) exceeds ``SAFE_MARGIN``: such an end is inside.
+@njit(cache=True)
+def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters):
+    """Lane i's step done in full (every wall check exact), with tail redraws; updates S[:, i].
+
+    The first try uses (z0, z1, z2, z3), already drawn; if ``pre``, its free
+    proposal (x1, y1, th1, l1, c1, s1) was already computed (the same arithmetic as
+    ``_free_step``).  Redraws take the lane's next numbers.  Returns 1 if the head
+    rule acted, else 0.  Rows 6 and 7 of S (lower bounds on the head's and tail's
+    distance inside the walls, used only for non-convex polygons) are set to the
+    exact distances.
     """
-    x = state[0]
-    y = state[1]
-    th = state[2]
-    l = state[3]
-    with_len = p[P_DL] > 0.0
-    c = math.cos(th)
-    s = math.sin(th)
-    mh = -outside_distance(x + 0.5 * l * c, y + 0.5 * l * s, kind, walls, radius, convex)
-    mt = -outside_distance(x - 0.5 * l * c, y - 0.5 * l * s, kind, walls, radius, convex)
-    k = 0
-    frame = 0
-    next_frame = record_every
-    out[0, 0] = x
-    out[0, 1] = y
-    out[0, 2] = th
-    out[0, 3] = l
-    out[0, 4] = 0.0
-    contact_since = 0
-    for step in range(nsteps):
-        tries = 0
-        while True:
-            if use_noise:
-                if k >= noise.shape[0]:
-                    raise ValueError("noise: fewer rows than the run consumes")
-                z0 = noise[k, 0]
-                z1 = noise[k, 1]
-                z2 = noise[k, 2]
-                z3 = noise[k, 3]
-                k += 1
-            else:
-                z0 = rng.standard_normal()
-                z1 = rng.standard_normal()
-                z2 = rng.standard_normal()
-                z3 = rng.standard_normal() if with_len else 0.0
+    x = S[0, i]
+    y = S[1, i]
+    th = S[2, i]
+    l = S[3, i]
+    c = S[4, i]
+    s = S[5, i]
+    tries = 0
+    while True:
+        if not pre:
             x1, y1, th1, l1, c1, s1, reach = _free_step(x, y, th, l, c, s, z0, z1, z2, z3, p)
-            status = STATUS_FREE
-            exact = 0
-            if mh - reach > SAFE_MARGIN:
-                mh1 = mh - reach
-            else:
-                hx = x1 + 0.5 * l1 * c1
-                hy = y1 + 0.5 * l1 * s1
-                od = outside_distance(hx, hy, kind, walls, radius, convex)
-                if od > ON_WALL_TOL:
-                    status = STATUS_CONTACT
-                    x1, y1, th1, c1, s1, exact = _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, p, kind, walls, radius, convex)
-                    mh1 = 0.0  # the head is on the wall (or inside it): distance >= 0
-                else:
-                    mh1 = -od
-            if status == STATUS_FREE and mt - reach > SAFE_MARGIN:
-                mt1 = mt - reach
-            else:
-                od = outside_distance(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, kind, walls, radius, convex)
-                if od > ON_WALL_TOL:
-                    status = STATUS_TAIL_OUT
-                mt1 = -od
-            if status != STATUS_TAIL_OUT:
-                break
-            counters[C_REJECT] += 1
-            tries += 1
-            if tries > max_retries:
-                break
-        if status == STATUS_TAIL_OUT:
-            counters[C_FAIL] += 1  # every redraw failed: the rod stays for this step
+        pre = False
+        status = STATUS_FREE
+        exact = 0
+        hx = x1 + 0.5 * l1 * c1
+        hy = y1 + 0.5 * l1 * s1
+        od, qx, qy = outside_and_nearest(hx, hy, kind, walls, radius, convex)
+        mh1 = -od
+        if od > ON_WALL_TOL:
+            status = STATUS_CONTACT
+            x1, y1, th1, c1, s1, exact = _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex)
+            mh1 = 0.0  # the head is on the wall (or inside it): distance >= 0
+        od = outside_distance(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, kind, walls, radius, convex)
+        mt1 = -od
+        if od > ON_WALL_TOL:
+            status = STATUS_TAIL_OUT
+        if status != STATUS_TAIL_OUT:
+            break
+        counters[i, C_REJECT] += 1
+        tries += 1
+        if tries > max_retries:
+            break
+        z0, z1, z2, z3 = _draw(rng, noise, use_noise, kn, i, with_len)
+    if status == STATUS_TAIL_OUT:
+        counters[i, C_FAIL] += 1  # every redraw failed: the rod stays for this step
+        return 0
+    S[0, i] = x1
+    S[1, i] = y1
+    S[2, i] = th1
+    S[3, i] = l1
+    S[4, i] = c1
+    S[5, i] = s1
+    S[6, i] = mh1
+    S[7, i] = mt1
+    if status == STATUS_CONTACT:
+        counters[i, C_CONTACT] += 1
+        counters[i, C_EXACT] += exact
+        return 1
+    return 0
+
+
+#: Rotation steps at least this large (rad) take the exact cos/sin (see ``_rotate``).
+BIG_ROTATION = 0.25
+
+
+@njit(cache=True)
+def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max_retries, rng, noise, use_noise, kn, out, counters, csince):
+    """Advance L independent rods ("lanes") by ``nsteps`` steps, recording every ``every`` steps.
+
+    S (8, L): rows x, y, theta, l, cos theta, sin theta, head margin, tail margin
+    (structure of arrays, updated in place).  Frames go to ``out[frame0 + 1 + j, lane]``
+    as (x, y, theta, l, head-rule steps since the previous frame); ``csince`` (L,)
+    carries those step counts across calls, ``counters`` (L, N_COUNTERS) the totals.
+
+    Each step: (1) the first try's normals of every lane, lane by lane, from the one
+    Generator (3 per lane, 4 with length fluctuations) or from each lane's rows of
+    ``noise`` (L, M, 4) in order (``kn`` (L,) counts the rows used; tests feed the
+    same draws to the plain reference); (2) the free Euler-Maruyama step of every lane
+    at once, branch-free so that it vectorises (Taylor cos/sin of the rotation, as in
+    ``_rotate``); (3) a lane whose head and tail are certainly inside after that step
+    takes it; any other lane (an end at or beyond a wall, or a rotation step
+    >= BIG_ROTATION) redoes its step with ``_full_step``: the head rule, tail redraws
+    (drawn after the step's first tries, in lane order) and every counter.  "Certainly
+    inside": circle and convex polygon, the exact test of ``outside_distance`` (<= 0);
+    other polygons, the last exact distance minus the bound ``reach`` on the end's
+    motion since (distance is 1-Lipschitz) exceeding SAFE_MARGIN.  Both give exactly
+    the numbers of doing every step in full (``_attempt``).
+    """
+    L = S.shape[1]
+    X = S[0]
+    Y = S[1]
+    TH = S[2]
+    LL = S[3]
+    C = S[4]
+    SN = S[5]
+    MH = S[6]
+    MT = S[7]
+    with_len = p[P_DL] > 0.0
+    vdt = p[P_VDT]
+    sr = p[P_SR]
+    st0 = p[P_ST]
+    sl = p[P_SL]
+    lo = p[P_LMIN]
+    hi = p[P_LMAX]
+    # translational amplitude st0 (l ka + kb): st0, or st0 l / l_r when D_t follows l (as _free_step)
+    ka = 1.0 / p[P_LR] if p[P_FOLLOW] > 0.0 else 0.0
+    kb = 0.0 if p[P_FOLLOW] > 0.0 else 1.0
+    avdt = abs(vdt)
+    exact_inside = kind == KIND_CIRCLE or convex
+    nw = walls.shape[0]
+    # Work arrays: the free-step loop reads and writes few enough distinct arrays that
+    # LLVM's runtime alias checks allow it to vectorise (measured: 4 more arrays and it
+    # does not); head and tail positions are filled in a second loop.
+    Z0 = np.zeros(L)
+    Z1 = np.zeros(L)
+    Z2 = np.zeros(L)
+    Z3 = np.zeros(L)
+    X1 = np.empty(L)
+    Y1 = np.empty(L)
+    TH1 = np.empty(L)
+    L1 = np.empty(L)
+    C1 = np.empty(L)
+    S1 = np.empty(L)
+    R = np.empty(L)
+    BIG = np.empty(L)
+    HX = np.empty(L)
+    HY = np.empty(L)
+    TX = np.empty(L)
+    TY = np.empty(L)
+    DH = np.empty(L)
+    DT = np.empty(L)
+    frame = frame0
+    next_frame = every
+    for step in range(nsteps):
+        # (1) first tries' normals
+        if use_noise:
+            for i in range(L):
+                Z0[i], Z1[i], Z2[i], Z3[i] = _draw(rng, noise, use_noise, kn, i, with_len)
+        elif with_len:
+            for i in range(L):
+                Z0[i] = rng.standard_normal()
+                Z1[i] = rng.standard_normal()
+                Z2[i] = rng.standard_normal()
+                Z3[i] = rng.standard_normal()
         else:
-            x = x1
-            y = y1
-            th = th1
-            l = l1
-            c = c1
-            s = s1
-            mh = mh1
-            mt = mt1
-            if status == STATUS_CONTACT:
-                counters[C_CONTACT] += 1
-                contact_since += 1
-                counters[C_EXACT] += exact
+            for i in range(L):
+                Z0[i] = rng.standard_normal()
+                Z1[i] = rng.standard_normal()
+                Z2[i] = rng.standard_normal()
+        # (2) free step of every lane: the arithmetic of _free_step, branch-free
+        for i in range(L):
+            l = LL[i]
+            l1 = l + sl * Z3[i]
+            l1 = 2.0 * hi - l1 if l1 > hi else l1  # reflecting bounds (_reflect_length)
+            l1 = 2.0 * lo - l1 if l1 < lo else l1
+            l1 = hi if l1 > hi else l1
+            l1 = l1 if with_len else l
+            st = st0 * (l * ka + kb)
+            c = C[i]
+            s = SN[i]
+            z0 = Z0[i]
+            z1 = Z1[i]
+            d = sr * Z2[i]
+            d2 = d * d
+            cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * (_C6 + d2 * (_C8 + d2 * (_C10 + d2 * _C12)))))
+            sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * (_S7 + d2 * (_S9 + d2 * (_S11 + d2 * _S13))))))
+            c1 = c * cd - s * sd
+            s1 = s * cd + c * sd
+            f = 1.5 - 0.5 * (c1 * c1 + s1 * s1)
+            ad = abs(d)
+            X1[i] = X[i] + vdt * c + st * (c * z0 - s * z1)
+            Y1[i] = Y[i] + vdt * s + st * (s * z0 + c * z1)
+            TH1[i] = TH[i] + d
+            L1[i] = l1
+            C1[i] = c1 * f
+            S1[i] = s1 * f
+            R[i] = avdt + st * (abs(z0) + abs(z1)) + 0.5 * l1 * ad + 0.5 * abs(l1 - l)
+            BIG[i] = 0.0 if ad < BIG_ROTATION else 1.0
+        for i in range(L):
+            hl = 0.5 * L1[i]
+            HX[i] = X1[i] + hl * C1[i]
+            HY[i] = Y1[i] + hl * S1[i]
+            TX[i] = X1[i] - hl * C1[i]
+            TY[i] = Y1[i] - hl * S1[i]
+        # (3a) which ends are certainly inside
+        if kind == KIND_CIRCLE:
+            for i in range(L):
+                DH[i] = np.sqrt(HX[i] * HX[i] + HY[i] * HY[i]) - radius
+                DT[i] = np.sqrt(TX[i] * TX[i] + TY[i] * TY[i]) - radius
+        elif convex:
+            for i in range(L):
+                DH[i] = -1e300
+                DT[i] = -1e300
+            for k in range(nw):
+                nx = walls[k, 4]
+                ny = walls[k, 5]
+                off = walls[k, 6]
+                for i in range(L):
+                    v = nx * HX[i] + ny * HY[i] - off
+                    DH[i] = v if v > DH[i] else DH[i]
+                    v = nx * TX[i] + ny * TY[i] - off
+                    DT[i] = v if v > DT[i] else DT[i]
+        # (3b) take the free step, or redo it in full (first proposal reused unless BIG)
+        for i in range(L):
+            if exact_inside:
+                ok = DH[i] <= 0.0 and DT[i] <= 0.0 and BIG[i] == 0.0
+            else:
+                ok = MH[i] - R[i] > SAFE_MARGIN and MT[i] - R[i] > SAFE_MARGIN and BIG[i] == 0.0
+            if ok:
+                X[i] = X1[i]
+                Y[i] = Y1[i]
+                TH[i] = TH1[i]
+                LL[i] = L1[i]
+                C[i] = C1[i]
+                SN[i] = S1[i]
+                MH[i] = MH[i] - R[i]
+                MT[i] = MT[i] - R[i]
+            else:
+                csince[i] += _full_step(S, i, Z0[i], Z1[i], Z2[i], Z3[i], BIG[i] == 0.0, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p, kind,
+                                        walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters)
         if step + 1 == next_frame:
-            next_frame += record_every
+            next_frame += every
             frame += 1
-            out[frame, 0] = x
-            out[frame, 1] = y
-            out[frame, 2] = th
-            out[frame, 3] = l
-            out[frame, 4] = contact_since
-            contact_since = 0
-    counters[C_STEPS] += nsteps
-    state[0] = x
-    state[1] = y
-    state[2] = th
-    state[3] = l
-    return k
+            for i in range(L):
+                out[frame, i, 0] = X[i]
+                out[frame, i, 1] = Y[i]
+                out[frame, i, 2] = TH[i]
+                out[frame, i, 3] = LL[i]
+                out[frame, i, 4] = csince[i]
+                csince[i] = 0
+    for i in range(L):
+        counters[i, C_STEPS] += nsteps
+    return frame
 
 
 # ====================================================================== public wrapper
@@ -491,6 +667,147 @@ def random_initial_state(chamber: Chamber, model: RodModel, rng: np.random.Gener
     )
 
 
+def _check_initial(chamber: Chamber, model: RodModel, initial) -> np.ndarray:
+    state = np.array(initial, dtype=float).copy()
+    if state.shape != (4,) or not np.all(np.isfinite(state)):
+        raise ValueError(f"initial: got {initial!r}, allowed: finite [x, y, theta, l]")
+    lo, hi = model.bounds
+    if not lo <= state[3] <= hi:
+        raise ValueError(f"initial: length {state[3]!r} mm outside [l_min, l_max] = [{lo}, {hi}] mm")
+    e = np.array([np.cos(state[2]), np.sin(state[2])])
+    ends = np.array([state[:2] + 0.5 * state[3] * e, state[:2] - 0.5 * state[3] * e])
+    if not np.all(chamber.contains(ends)):
+        raise ValueError(f"initial: got {initial!r}, allowed: a rod with head and tail inside chamber {chamber.name!r}")
+    return state
+
+
+@dataclass
+class Lanes:
+    """Recorded frames of L rods simulated together (one lane each).  Units as :class:`Trajectory`.
+
+    ``frames`` (F, L, 5): x, y, theta (unwrapped), l, head-rule steps since the previous frame.
+    """
+
+    t: np.ndarray
+    frames: np.ndarray
+    final_state: np.ndarray  # (L, 4)
+    counters: np.ndarray  # (L, N_COUNTERS): steps, contact_steps, tail_rejections, tail_failures, exact_placements
+
+    COUNTER_NAMES = ("steps", "contact_steps", "tail_rejections", "tail_failures", "exact_placements")
+
+    @property
+    def n_lanes(self) -> int:
+        return self.frames.shape[1]
+
+    def counter_totals(self) -> dict:
+        return {k: int(v) for k, v in zip(self.COUNTER_NAMES, self.counters.sum(0))}
+
+    def lane(self, i: int) -> Trajectory:
+        f = self.frames[:, i]
+        return Trajectory(
+            t=self.t,
+            centre=f[:, :2].copy(),
+            theta=f[:, 2].copy(),
+            length=f[:, 3].copy(),
+            contact_steps=f[:, 4].astype(np.int64),
+            final_state=self.final_state[i].copy(),
+            counters={k: int(v) for k, v in zip(self.COUNTER_NAMES, self.counters[i])},
+        )
+
+
+#: Rod-steps per kernel call when a run is driven in pieces (progress reports between them).
+STEPS_PER_CALL = 20_000_000
+
+
+def simulate_lanes(
+    chamber: Chamber,
+    model: RodModel,
+    duration: float,
+    rng: np.random.Generator,
+    lanes: int = 1,
+    record_interval: float | None = None,
+    initial: np.ndarray | None = None,
+    noise: np.ndarray | None = None,
+    progress=None,
+) -> Lanes:
+    """Simulate ``lanes`` independent rods together for ``duration`` seconds each.
+
+    Parameters
+    ----------
+    chamber, model      as :func:`simulate`; the model is validated here
+    duration : float    s per rod, a whole multiple of ``model.dt``
+    rng : Generator     the only source of randomness: initial states (lane by lane,
+                        when ``initial`` is None), then every step's normals for all lanes
+    lanes : int         number of rods L (>= 1): a layout choice, part of the run's
+                        definition (the draws are interleaved by lane), never taken from
+                        the number of cores
+    record_interval     s between frames, a whole multiple of dt (default: dt)
+    initial : (L, 4)    start states [x, y, theta, l]; default uniform (random_initial_state)
+    noise : (L, M, 4)   pre-drawn standard normals per lane instead of ``rng`` (for tests)
+    progress            called as progress(steps_done, steps_total) after each kernel call
+                        (a run is advanced in calls of about STEPS_PER_CALL rod-steps; the
+                        pieces continue the same state and stream, so the result does not
+                        depend on them)
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise ValueError(f"rng: got {type(rng).__name__}, allowed: a numpy.random.Generator")
+    model.validate()
+    if not isinstance(chamber, Chamber):
+        raise ValueError(f"chamber: got {type(chamber).__name__}, allowed: a replicate.geometry.Chamber")
+    if not (isinstance(lanes, (int, np.integer)) and not isinstance(lanes, bool) and 1 <= lanes <= 1_000_000):
+        raise ValueError(f"lanes: got {lanes!r}, allowed: an integer in [1, 1000000]")
+    lanes = int(lanes)
+    if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration >= 0):
+        raise ValueError(f"duration: got {duration!r}, allowed: a finite time >= 0 s")
+    nsteps = _steps(duration, model.dt, "duration")
+    record_interval = model.dt if record_interval is None else record_interval
+    if not (isinstance(record_interval, (int, float)) and math.isfinite(record_interval) and record_interval > 0):
+        raise ValueError(f"record_interval: got {record_interval!r}, allowed: a time > 0 s, a whole multiple of dt")
+    every = _steps(record_interval, model.dt, "record_interval")
+    if every < 1:
+        raise ValueError(f"record_interval: got {record_interval!r}, allowed: a whole multiple >= 1 of dt={model.dt!r} s")
+    if initial is None:
+        init = np.array([random_initial_state(chamber, model, rng) for _ in range(lanes)])
+    else:
+        arr = np.asarray(initial, dtype=float)
+        if arr.shape != (lanes, 4):
+            raise ValueError(f"initial: got shape {arr.shape}, allowed: ({lanes}, 4) states [x, y, theta, l], one per lane")
+        init = np.array([_check_initial(chamber, model, row) for row in arr])
+    use_noise = noise is not None
+    noise_arr = np.ascontiguousarray(noise, dtype=float) if use_noise else np.zeros((lanes, 1, 4))
+    if use_noise and (noise_arr.ndim != 3 or noise_arr.shape[0] != lanes or noise_arr.shape[2] != 4):
+        raise ValueError(f"noise: got shape {noise_arr.shape}, allowed: ({lanes}, M, 4) standard normals")
+    kind, walls, radius, convex = chamber.kernel_args()
+    S = np.empty((8, lanes))
+    S[:4] = init.T
+    S[4] = np.cos(init[:, 2])
+    S[5] = np.sin(init[:, 2])
+    for i in range(lanes):  # exact distances inside, for the non-convex far-from-wall test
+        hx, hy = init[i, 0] + 0.5 * init[i, 3] * S[4, i], init[i, 1] + 0.5 * init[i, 3] * S[5, i]
+        tx, ty = init[i, 0] - 0.5 * init[i, 3] * S[4, i], init[i, 1] - 0.5 * init[i, 3] * S[5, i]
+        S[6, i] = -outside_distance(hx, hy, kind, walls, radius, convex)
+        S[7, i] = -outside_distance(tx, ty, kind, walls, radius, convex)
+    nframes = nsteps // every + 1
+    out = np.empty((nframes, lanes, 5))
+    out[0, :, :4] = init
+    out[0, :, 4] = 0.0
+    counters = np.zeros((lanes, N_COUNTERS), dtype=np.int64)
+    csince = np.zeros(lanes, dtype=np.int64)
+    kn = np.zeros(lanes, dtype=np.int64)
+    p = model.kernel_params()
+    # calls of whole frames, about STEPS_PER_CALL rod-steps each; a tail of steps after the last frame at the end
+    frames_per_call = max(1, STEPS_PER_CALL // max(1, every * lanes))
+    done = 0
+    frame = 0
+    while done < nsteps:
+        n = min(nsteps - done, frames_per_call * every)
+        frame = _advance_lanes(S, n, every, frame, p, kind, walls, radius, convex, int(model.max_retries), rng, noise_arr, use_noise, kn, out, counters, csince)
+        done += n
+        if progress is not None:
+            progress(done * lanes, nsteps * lanes)
+    return Lanes(t=np.arange(nframes) * every * model.dt, frames=out, final_state=np.ascontiguousarray(S[:4].T), counters=counters)
+
+
 def simulate(
     chamber: Chamber,
     model: RodModel,
@@ -500,7 +817,9 @@ def simulate(
     initial: np.ndarray | None = None,
     noise: np.ndarray | None = None,
 ) -> Trajectory:
-    """Simulate the SPR model for ``duration`` seconds and return the recorded frames.
+    """Simulate one rod for ``duration`` seconds and return the recorded frames.
+
+    The one-lane case of :func:`simulate_lanes` (same kernel, same draws).
 
     Parameters
     ----------
@@ -512,57 +831,14 @@ def simulate(
     initial : [x, y, theta, l]  start state; default uniform (random_initial_state)
     noise : (M, 4) array        pre-drawn standard normals instead of ``rng`` (for tests)
     """
-    if not isinstance(rng, np.random.Generator):
-        raise ValueError(f"rng: got {type(rng).__name__}, allowed: a numpy.random.Generator")
-    model.validate()
-    if not isinstance(chamber, Chamber):
-        raise ValueError(f"chamber: got {type(chamber).__name__}, allowed: a replicate.geometry.Chamber")
-    if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration >= 0):
-        raise ValueError(f"duration: got {duration!r}, allowed: a finite time >= 0 s")
-    nsteps = _steps(duration, model.dt, "duration")
-    record_interval = model.dt if record_interval is None else record_interval
-    if not (isinstance(record_interval, (int, float)) and record_interval > 0):
-        raise ValueError(f"record_interval: got {record_interval!r}, allowed: a time > 0 s, a whole multiple of dt")
-    every = _steps(record_interval, model.dt, "record_interval")
-    if every < 1:
-        raise ValueError(f"record_interval: got {record_interval!r}, allowed: a whole multiple >= 1 of dt={model.dt!r} s")
-    if initial is None:
-        state = random_initial_state(chamber, model, rng)
-    else:
-        state = np.array(initial, dtype=float).copy()
-        if state.shape != (4,) or not np.all(np.isfinite(state)):
-            raise ValueError(f"initial: got {initial!r}, allowed: finite [x, y, theta, l]")
-        lo, hi = model.bounds
-        if not lo <= state[3] <= hi:
-            raise ValueError(f"initial: length {state[3]!r} mm outside [l_min, l_max] = [{lo}, {hi}] mm")
-        e = np.array([np.cos(state[2]), np.sin(state[2])])
-        ends = np.array([state[:2] + 0.5 * state[3] * e, state[:2] - 0.5 * state[3] * e])
-        if not np.all(chamber.contains(ends)):
-            raise ValueError(f"initial: got {initial!r}, allowed: a rod with head and tail inside chamber {chamber.name!r}")
-    use_noise = noise is not None
-    noise_arr = np.ascontiguousarray(noise, dtype=float) if use_noise else np.zeros((1, 4))
-    if use_noise and (noise_arr.ndim != 2 or noise_arr.shape[1] != 4):
-        raise ValueError(f"noise: got shape {noise_arr.shape}, allowed: (M, 4) standard normals")
-    nframes = nsteps // every + 1
-    out = np.empty((nframes, 5))
-    counters = np.zeros(N_COUNTERS, dtype=np.int64)
-    kind, walls, radius, convex = chamber.kernel_args()
-    _advance(state, nsteps, every, model.kernel_params(), kind, walls, radius, convex, int(model.max_retries), rng, noise_arr, use_noise, out, counters)
-    return Trajectory(
-        t=np.arange(nframes) * every * model.dt,
-        centre=out[:, :2].copy(),
-        theta=out[:, 2].copy(),
-        length=out[:, 3].copy(),
-        contact_steps=out[:, 4].astype(np.int64),
-        final_state=state,
-        counters={
-            "steps": int(counters[C_STEPS]),
-            "contact_steps": int(counters[C_CONTACT]),
-            "tail_rejections": int(counters[C_REJECT]),
-            "tail_failures": int(counters[C_FAIL]),
-            "exact_placements": int(counters[C_EXACT]),
-        },
-    )
+    if initial is not None:
+        initial = _check_initial(chamber, model, initial)[None, :]
+    if noise is not None:
+        noise = np.asarray(noise, dtype=float)
+        if noise.ndim != 2 or noise.shape[1] != 4:
+            raise ValueError(f"noise: got shape {noise.shape}, allowed: (M, 4) standard normals")
+        noise = noise[None]
+    return simulate_lanes(chamber, model, duration, rng, 1, record_interval, initial, noise).lane(0)
 
 
 def step_once(chamber: Chamber, model: RodModel, state, z) -> tuple[np.ndarray, int]:

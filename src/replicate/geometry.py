@@ -381,3 +381,67 @@ def nearest_boundary_point(px, py, kind, walls, radius):
             bx = qx
             by = qy
     return bx, by
+
+
+@njit(cache=True)
+def outside_and_nearest(px, py, kind, walls, radius, convex):
+    """``outside_distance`` and the nearest boundary point in one pass.
+
+    Returns (d, qx, qy) with d exactly what :func:`outside_distance` returns; the
+    point q is :func:`nearest_boundary_point` wherever d > 0 (for a point of a
+    convex polygon inside every wall's half plane it is not needed and returned as
+    (px, py)).  The kernels' head rule needs both for the same point.  For convex
+    polygons every wall is visited without data-dependent branches (the head at a
+    wall is inside or outside by chance, step by step, so branches would be
+    mispredicted); the arithmetic per wall is that of ``nearest_boundary_point``,
+    so the numbers are the same.
+    """
+    if kind == KIND_CIRCLE:
+        r = np.sqrt(px * px + py * py)
+        if r == 0.0:
+            return r - radius, radius, 0.0
+        return r - radius, radius * px / r, radius * py / r
+    if convex:
+        m = -1e300
+        best = 1e300
+        bx = 0.0
+        by = 0.0
+        for k in range(walls.shape[0]):
+            v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
+            m = v if v > m else m
+            ax = walls[k, 0]
+            ay = walls[k, 1]
+            dx = walls[k, 2] - ax
+            dy = walls[k, 3] - ay
+            t = ((px - ax) * dx + (py - ay) * dy) * walls[k, 7]
+            t = 0.0 if t < 0.0 else t
+            t = 1.0 if t > 1.0 else t
+            qx = ax + t * dx
+            qy = ay + t * dy
+            d = (px - qx) ** 2 + (py - qy) ** 2
+            closer = d < best
+            best = d if closer else best
+            bx = qx if closer else bx
+            by = qy if closer else by
+        inside = m <= 0.0
+        return (m if inside else np.sqrt(best)), (px if inside else bx), (py if inside else by)
+    m = -1e300
+    for k in range(walls.shape[0]):
+        v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
+        if v > m:
+            m = v
+    if m <= 0.0:  # inside every wall's half plane => inside
+        return m, px, py
+    qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
+    d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
+    inside = False  # general simple polygon: crossing number
+    for k in range(walls.shape[0]):
+        x0 = walls[k, 0]
+        y0 = walls[k, 1]
+        x1 = walls[k, 2]
+        y1 = walls[k, 3]
+        if (y0 > py) != (y1 > py):
+            xc = x0 + (py - y0) * (x1 - x0) / (y1 - y0)
+            if px < xc:
+                inside = not inside
+    return (-d if inside else d), qx, qy
