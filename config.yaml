@@ -59,30 +59,37 @@ analysis:
                             # the arrival side of consecutive stays is correlated (measured at Pe = 13:
                             # 0.73 at lag 1, 0.02 at lag 20 stays of ~25 s); choice: >> 20 x 25 s
 
-# Simulations.  Each experiment is sharded by seed: n_shards independent runs of
-# shard_duration_s each (burn-in included); the layout comes from here, never from --cores.
+# Simulations.  Each experiment is n_shards shards (one random stream and one job each) of
+# `lanes` rods each (default 1), every rod simulated for shard_duration_s (burn-in included) and
+# analysed as one independent unit; the layout comes from here, never from --cores.
 # The Pe = 13 square runs feed fig3b, fig3cd, fig5, fig8 and fig9 and run once.
 experiments:
   square_pe13:              # paper: Pe = 13 matches the experiment (Sec. simmodel)
     chamber: square40
     Pe: 13.0
     length_fluctuations: false
-    n_shards: 8
-    shard_duration_s: 25000.0   # 8 x 25000 s: SE(<tau>) = 1.5 % (n = 7600 stays, measured)
+    n_shards: 1               # random streams (one Generator and one job each)
+    lanes: 16                 # rods per shard, advanced together by the lane kernel; each rod is
+                              # one statistical unit (own burn-in, stays censored at its ends)
+    shard_duration_s: 12600.0 # per rod, burn-in included: 16 x 12400 s analysed = 198400 rod-s, the
+                              # same as the earlier 8 x (25000 - 200) s; SE(<tau>) = 1.5 % (n = 7600 stays).
+                              # Censoring bias on <tau> ~ (E[tau^2]/E[tau] - E[tau]) / 12400 s = 0.1 %
     record_interval_s: 0.1
   square_pe13_dl:           # paper: Sec. lenfluc, D_l = 3.6 mm^2/s
     chamber: square40
     Pe: 13.0
     length_fluctuations: true
-    n_shards: 8
-    shard_duration_s: 25000.0
+    n_shards: 1
+    lanes: 16
+    shard_duration_s: 12600.0
     record_interval_s: 0.1
   circle_pe9.5:             # paper: circle, v_h = 1.25 mm/s gives Pe = 9.5 (Sec. simmodel)
     chamber: circle20
     Pe: 9.5
     v_r_mm_s: 1.25
     length_fluctuations: false
-    n_shards: 4
+    n_shards: 1
+    lanes: 4                  # 4 rods x 5000 s, as the earlier 4 shards
     shard_duration_s: 5000.0
     record_interval_s: 0.1
 
@@ -95,17 +102,23 @@ targets:
     R_mm: [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]  # R/l_r = 0.75 .. 4; choice: around the paper's R/l_r ~ 1.3
     Pe: 9.5                             # paper: circle simulations
     v_r_mm_s: 1.25                      # paper: circle simulations
-    n_shards: 4
+    n_shards: 1
+    lanes: 4                            # 4 rods x 5000 s per radius
     shard_duration_s: 5000.0
   fig5:
     Pe: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]  # choice: brackets 37 s
     levels_s: [29.0, 37.0, 45.0]        # paper: <tau_exp> = 37 +- 8 s
-    n_shards: 4
-    # one per Pe, sized for se(<tau>) <= 2 %: with 4 x [20000, ..., 300000] s we measured se/<tau> =
-    # 1.0 % (Pe 1) ... 1.5 % (Pe 20), 1.8, 2.0, 2.1, 2.2, 2.2, 2.3, 2.4 % (Pe 30 ... 200); scaled by
-    # (se / 1.8 %)^2 for Pe >= 45 (the Pe = 13 point is the square_pe13 run: 1.3 %)
-    shard_duration_s: [20000.0, 20000.0, 20000.0, 30000.0, 50000.0, 60000.0, 80000.0, 130000.0,
-                       170000.0, 230000.0, 300000.0, 410000.0, 540000.0]
+    n_shards: 1
+    lanes: 16                           # rods per run; choice: the censoring bias on <tau>,
+                                        # (E[tau^2]/E[tau] - E[tau]) / (rod duration - burn-in), stays
+                                        # <= 0.4 % (0.2 se) at every Pe (measured E[tau^2]/E[tau] = 1.6 s
+                                        # at Pe 1 ... 599 s at Pe 200), burn-in <= 4 % of the cost
+    # per rod, burn-in included; one per Pe, sized for se(<tau>) <= 2 %: the analysed rod-time of the
+    # earlier 4 x [20000, ..., 540000] s runs, 16 x (d - 200) s = 4 x (D - 200) s, where we measured
+    # se/<tau> = 1.0 % (Pe 1) ... 1.5 % (Pe 20), 1.8, 2.0, 2.1, 2.2, 2.2, 2.3, 2.4 % (Pe 30 ... 200).
+    # The Pe = 13 point is the square_pe13 run (16 x 12600 s, 1.3 %)
+    shard_duration_s: [5150.0, 5150.0, 5150.0, 7650.0, 12600.0, 15150.0, 20150.0, 32650.0,
+                       42650.0, 57650.0, 75150.0, 102650.0, 135150.0]
     record_interval_s: 1.0
   fig6b:
     duration_s: 600.0                   # paper: 10 min trajectory, Pe = 9.5
@@ -115,7 +128,8 @@ targets:
   fig2d:
     lr_over_l: [2.0, 1.0, 0.5]          # paper: l_w / l = 2, 1, 0.5 (Fig. 2(d)); l = l_r / ratio here
     Pe: 13.0
-    n_shards: 4
+    n_shards: 1
+    lanes: 4                            # 4 rods x 10000 s per chamber
     shard_duration_s: 10000.0
     record_interval_s: 1.0
 
@@ -129,11 +143,13 @@ sensitivity:
   Pe: [13.0, 30.0, 60.0, 120.0]   # mini sweep for the Pe at 37 s; choice: brackets the default crossing
   circle_Pe: 9.5                # paper: circle simulations
   circle_v_r_mm_s: 1.25         # paper: circle simulations
-  n_shards: 2
-  shard_duration_s: 20000.0     # per shard and run; choice (se(<tau>) ~ 3 % at Pe = 13)
+  n_shards: 1
+  lanes: 2                      # 2 rods per run (a long rod keeps the censoring bias small at Pe 120)
+  shard_duration_s: 20000.0     # per rod and run; choice (se(<tau>) ~ 3 % at Pe = 13)
   fine_shard_duration_s: 5000.0 # runs recorded at every step (sampling finer than record_interval_s)
-  circle_n_shards: 4            # the circle's mean |psi_b| is a time average: its se comes from the
-                                # spread over shards (t interval), so more than 2 of them
+  circle_n_shards: 1
+  circle_lanes: 4               # the circle's mean |psi_b| is a time average: its se comes from the
+                                # spread over rods (t interval), so more than 2 of them
   circle_shard_duration_s: 5000.0
   record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
   dt_s: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)

@@ -1,17 +1,17 @@
 # A tiny configuration for workflow tests: same structure as config.yaml, seconds of compute.
 # Deep-merged over config.yaml with --configfile.
 experiments:
-  square_pe13: {n_shards: 2, shard_duration_s: 1500.0}
-  square_pe13_dl: {n_shards: 2, shard_duration_s: 1500.0}
-  circle_pe9.5: {n_shards: 2, shard_duration_s: 800.0}
+  square_pe13: {n_shards: 2, lanes: 1, shard_duration_s: 1500.0}
+  square_pe13_dl: {n_shards: 1, lanes: 2, shard_duration_s: 1500.0}
+  circle_pe9.5: {n_shards: 1, lanes: 2, shard_duration_s: 800.0}
 analysis:
   burn_in_s: 100.0
   bootstrap_resamples: 200
 targets:
-  fig4e: {R_mm: [15.0, 20.0], n_shards: 2, shard_duration_s: 800.0}
-  fig5: {Pe: [4.0, 13.0, 60.0], n_shards: 2, shard_duration_s: 2000.0}
+  fig4e: {R_mm: [15.0, 20.0], n_shards: 1, lanes: 2, shard_duration_s: 800.0}
+  fig5: {Pe: [4.0, 13.0, 60.0], n_shards: 1, lanes: 2, shard_duration_s: 2000.0}
   fig7: {Pe: [60.0, 13.0, 1.0], duration_s: 300.0}
-  fig2d: {n_shards: 2, shard_duration_s: 1000.0}
+  fig2d: {n_shards: 1, lanes: 2, shard_duration_s: 1000.0}
 sensitivity:
   Pe: [13.0, 60.0]
   shard_duration_s: 1500.0

@@ -1,6 +1,7 @@
 """From simulation shards to the observables of one experiment (no fitting here).
 
-For each shard: drop the burn-in, sample the frames every
+For each rod (each lane of each shard, see :func:`replicate.simio.rods`; the
+"shard" index of every sample below is this rod index): drop the burn-in, sample the frames every
 ``analysis.sample_interval_s`` (REPLICATION.md open item 2), then compute the
 paper's observables (see :mod:`replicate.observables`) and corner stays (see
 :mod:`replicate.events`).  The result is a flat dictionary of arrays, each sample
@@ -10,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import events, geometry, observables
+from . import events, geometry, observables, simio
 
 
 def sample(data: dict, burn_in_s: float, sample_interval_s: float) -> dict:
@@ -84,7 +85,8 @@ _PER_SHARD = ("region_counts", "censored", "n_frames", "abs_psi_b_contact_mean",
 def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
     """Observables of all shards of an experiment, as a flat dict of arrays for ``np.savez``."""
     chamber = geometry.from_spec(spec["chamber"])
-    parts = [analyse_shard(chamber, sample(d, params["burn_in_s"], params["sample_interval_s"]), params) for d in shards]
+    # every rod (lane) of every shard is one unit: its own burn-in, stays censored at its ends
+    parts = [analyse_shard(chamber, sample(r, params["burn_in_s"], params["sample_interval_s"]), params) for d in shards for r in simio.rods(d)]
     out: dict[str, np.ndarray] = {}
     stay_offset = np.cumsum([0] + [len(p["stay_tau"]) for p in parts])
     for group, keys in _SAMPLES.items():

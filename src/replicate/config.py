@@ -167,6 +167,10 @@ def _semantic_errors(cfg: dict) -> list[str]:
             )
         if a["burn_in_s"] >= e["shard_duration_s"]:
             msgs.append(f"config key {key}.shard_duration_s: got {e['shard_duration_s']!r}, allowed: longer than analysis.burn_in_s={a['burn_in_s']}")
+    s = cfg["sensitivity"]
+    if s["circle_n_shards"] * s["circle_lanes"] < 2:
+        msgs.append(f"config key sensitivity.circle_lanes: got circle_n_shards={s['circle_n_shards']} x circle_lanes={s['circle_lanes']} rods, "
+                    "allowed: at least 2 rods (the circle's mean |psi_b| takes its se from the spread over rods)")
     t = cfg["targets"]
     f5 = t["fig5"]
     d5 = f5["shard_duration_s"]
@@ -228,13 +232,14 @@ def plan(cfg: dict) -> dict:
     out: dict[str, dict] = {}
     by_physics: dict[str, list] = {}
 
-    def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None):
+    def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None, lanes=1):
         spec = {
             "name": name,
             "chamber": dict(chamber_spec, name=chamber_spec.get("name", name)),
             "Pe": float(Pe),
             "model": _model_params(model or cfg["model"], Pe, v_r, fluct),
             "n_shards": int(n_shards),
+            "lanes": int(lanes),
             "shard_duration_s": float(duration),
             "record_interval_s": float(record),
             "burn_in_s": float(cfg["analysis"]["burn_in_s"]),
@@ -242,18 +247,23 @@ def plan(cfg: dict) -> dict:
         }
         spec["chamber"].pop("name")
         key = _physics_key(spec)
-        # reuse a run of the same physics whose frames are at least as fine as asked for
-        # and at least as much simulated time
+        # reuse a run of the same physics whose frames are at least as fine as asked for,
+        # with at least as much analysed rod-time (rods x (duration - burn-in)) and rods
+        # at least as long (so that stays are censored no more often)
+        burn = spec["burn_in_s"]
         for other in by_physics.get(key, []):
             o = out[other]
-            if _multiple(record, o["record_interval_s"]) and o["n_shards"] * o["shard_duration_s"] >= n_shards * duration * (1 - 1e-9):
+            rod_time = o["n_shards"] * o["lanes"] * (o["shard_duration_s"] - burn)
+            if (_multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (1 - 1e-9)
+                    and o["shard_duration_s"] >= duration * (1 - 1e-9)):
                 return other
         out[name] = spec
         by_physics.setdefault(key, []).append(name)
         return name
 
     for name, e in cfg["experiments"].items():
-        add(name, cfg["chambers"][e["chamber"]], e["Pe"], e.get("v_r_mm_s"), e["length_fluctuations"], e["n_shards"], e["shard_duration_s"], e["record_interval_s"])
+        add(name, cfg["chambers"][e["chamber"]], e["Pe"], e.get("v_r_mm_s"), e["length_fluctuations"], e["n_shards"], e["shard_duration_s"], e["record_interval_s"],
+            lanes=e["lanes"])
     targets = target_experiments(cfg, add)
     frames = targets.pop("_frames")
     variants = sensitivity_variants(cfg)
@@ -320,12 +330,14 @@ def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
         rec = variant["analysis"]["sample_interval_s"]
     sq = cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0})
     dur = s["fine_shard_duration_s"] if fine else s["shard_duration_s"]
-    roles = {"main": add(f"sens_{name}_pe{s['Pe_main']:g}", sq, s["Pe_main"], None, False, s["n_shards"], dur, rec, model=m)}
+    L = s["lanes"]
+    roles = {"main": add(f"sens_{name}_pe{s['Pe_main']:g}", sq, s["Pe_main"], None, False, s["n_shards"], dur, rec, model=m, lanes=L)}
     if not fine:  # recording every step for a whole sweep would not fit in memory: no crossing then
-        roles["sweep"] = [add(f"sens_{name}_pe{pe:g}", sq, pe, None, False, s["n_shards"], dur, rec, model=m) for pe in s["Pe"]]
-    roles["dl"] = add(f"sens_{name}_dl", sq, s["Pe_main"], None, True, s["n_shards"], dur, rec, model=m)
+        roles["sweep"] = [add(f"sens_{name}_pe{pe:g}", sq, pe, None, False, s["n_shards"], dur, rec, model=m, lanes=L) for pe in s["Pe"]]
+    roles["dl"] = add(f"sens_{name}_dl", sq, s["Pe_main"], None, True, s["n_shards"], dur, rec, model=m, lanes=L)
     circ = cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0})
-    roles["circle"] = add(f"sens_{name}_circle", circ, s["circle_Pe"], s["circle_v_r_mm_s"], False, s["circle_n_shards"], s["circle_shard_duration_s"], rec, model=m)
+    roles["circle"] = add(f"sens_{name}_circle", circ, s["circle_Pe"], s["circle_v_r_mm_s"], False, s["circle_n_shards"], s["circle_shard_duration_s"], rec, model=m,
+                          lanes=s["circle_lanes"])
     return roles
 
 
@@ -336,17 +348,18 @@ def target_experiments(cfg: dict, add) -> dict:
     f5 = t["fig5"]
     d5 = f5["shard_duration_s"]
     d5 = d5 if isinstance(d5, list) else [d5] * len(f5["Pe"])
-    fig5 = [add(f"sweep_pe{pe:g}", sq, pe, None, False, f5["n_shards"], d, f5["record_interval_s"]) for pe, d in zip(f5["Pe"], d5)]
+    fig5 = [add(f"sweep_pe{pe:g}", sq, pe, None, False, f5["n_shards"], d, f5["record_interval_s"], lanes=f5["lanes"]) for pe, d in zip(f5["Pe"], d5)]
     f4 = t["fig4e"]
     circ = cfg["experiments"]["circle_pe9.5"]
     fig4e = [
-        add(f"circle_r{R:g}", {"shape": "circle", "size_mm": R}, f4["Pe"], f4["v_r_mm_s"], False, f4["n_shards"], f4["shard_duration_s"], circ["record_interval_s"])
+        add(f"circle_r{R:g}", {"shape": "circle", "size_mm": R}, f4["Pe"], f4["v_r_mm_s"], False, f4["n_shards"], f4["shard_duration_s"], circ["record_interval_s"],
+            lanes=f4["lanes"])
         for R in f4["R_mm"]
     ]
     # fig7: trajectories from short runs recorded every 0.1 s, numbers from the sweep's long runs
     fig7_frames = [add(f"traj_pe{pe:g}", sq, pe, None, False, 1, t["fig7"]["duration_s"] + cfg["analysis"]["burn_in_s"], 0.1) for pe in t["fig7"]["Pe"]]
     d5_of = dict(zip(f5["Pe"], d5))
-    fig7 = [add(f"sweep_pe{pe:g}", sq, pe, None, False, f5["n_shards"], d5_of.get(pe, max(d5)), f5["record_interval_s"]) for pe in t["fig7"]["Pe"]]
+    fig7 = [add(f"sweep_pe{pe:g}", sq, pe, None, False, f5["n_shards"], d5_of.get(pe, max(d5)), f5["record_interval_s"], lanes=f5["lanes"]) for pe in t["fig7"]["Pe"]]
     f2 = t["fig2d"]
     l_r = cfg["model"]["l_r_mm"]
     fig2d = []
@@ -354,7 +367,8 @@ def target_experiments(cfg: dict, add) -> dict:
         side = l_r / ratio
         ch = {"shape": "square", "size_mm": side}
         if _fits(ch, l_r):
-            fig2d.append(add(f"square{side:g}_pe{f2['Pe']:g}", ch, f2["Pe"], None, False, f2["n_shards"], f2["shard_duration_s"], f2["record_interval_s"]))
+            fig2d.append(add(f"square{side:g}_pe{f2['Pe']:g}", ch, f2["Pe"], None, False, f2["n_shards"], f2["shard_duration_s"], f2["record_interval_s"],
+                             lanes=f2["lanes"]))
         else:
             fig2d.append(None)  # a rigid rod longer than the chamber's diagonal: not simulable
     return {

@@ -18,8 +18,8 @@ import numpy as np
 from . import dynamics, geometry
 from .seeds import shard_seed
 
-#: Progress is logged after each of this many chunks of a shard.
-N_CHUNKS = 10
+#: Seconds of wall time between two progress lines in a shard's log (and one at the end).
+PROGRESS_EVERY_S = 10.0
 
 
 def _atomic(path: Path, writer) -> None:
@@ -83,60 +83,74 @@ def model_from_spec(spec: dict) -> dynamics.RodModel:
 def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:
     """Simulate shard ``shard`` of experiment ``spec`` and write its frames to ``out_path`` (.npz).
 
-    The shard runs in N_CHUNKS consecutive pieces from one Generator (identical to
-    one piece: the kernel continues the same stream and state), logging percent done
-    and steps per second after each.
+    A shard is ``spec["lanes"]`` independent rods (lanes) advanced together by the lane
+    kernel from one Generator, each for ``shard_duration_s`` (burn-in included); each
+    rod is one statistical unit of the analysis.  Progress (rod-seconds done, rate and
+    an estimate of the time left) goes to ``log`` every PROGRESS_EVERY_S seconds of wall
+    time; how the run is cut into kernel calls does not change its numbers.
+
+    File: t (F,), centre (F, L, 2), theta (F, L), length (F, L), contact_steps (F, L)
+    and ``meta`` (JSON: seed, spec, counters per lane and in total, timing).
     """
     chamber = geometry.from_spec(spec["chamber"])
     model = model_from_spec(spec)
     ss = shard_seed(spec, shard)
     rng = np.random.default_rng(ss)
+    lanes = int(spec.get("lanes", 1))
     total = spec["shard_duration_s"]
     rec = spec["record_interval_s"]
-    n_rec = int(round(total / rec))
-    bounds = np.linspace(0, n_rec, N_CHUNKS + 1).round().astype(int)
-    state = None
-    parts = []
-    counters = {}
+    rod_s_total = lanes * total
     t_wall = time.perf_counter()
-    steps_done = 0
-    for i in range(N_CHUNKS):
-        n = int(bounds[i + 1] - bounds[i])
-        if n == 0:
-            continue
-        t0 = time.perf_counter()
-        tr = dynamics.simulate(chamber, model, n * rec, rng, record_interval=rec, initial=state)
-        el = time.perf_counter() - t0
-        state = tr.final_state
-        sl = slice(None) if not parts else slice(1, None)
-        parts.append(np.column_stack([tr.centre[sl], tr.theta[sl], tr.length[sl], tr.contact_steps[sl]]))
-        for k, v in tr.counters.items():
-            counters[k] = counters.get(k, 0) + v
-        steps_done += tr.counters["steps"]
-        log(f"{spec['name']} shard {shard}: {100 * bounds[i + 1] / n_rec:5.1f} % done, {tr.counters['steps'] / max(el, 1e-9):.3e} steps/s")
-    frames = np.concatenate(parts)
+    last = [t_wall]
+
+    def progress(done, steps_total):
+        now = time.perf_counter()
+        if now - last[0] < PROGRESS_EVERY_S and done < steps_total:
+            return
+        last[0] = now
+        el = max(now - t_wall, 1e-9)
+        rod_s = rod_s_total * done / max(steps_total, 1)
+        rate = rod_s / el
+        left = (rod_s_total - rod_s) / rate if rate > 0 else float("nan")
+        log(f"{spec['name']} shard {shard}: {rod_s:.4g} of {rod_s_total:.4g} rod-s ({100 * done / max(steps_total, 1):5.1f} %), "
+            f"{rate:.4g} rod-s/s ({done / el:.3e} steps/s), about {left:.0f} s left")
+
+    run = dynamics.simulate_lanes(chamber, model, total, rng, lanes, record_interval=rec, progress=progress)
     wall = time.perf_counter() - t_wall
+    counters = run.counter_totals()
     meta = {
         "experiment": spec["name"],
         "shard": shard,
+        "lanes": lanes,
         "seed_entropy": int(ss.entropy),
         "seed_spawn_key": list(ss.spawn_key),
         "spec": spec,
         "counters": counters,
+        "lane_counters": {k: run.counters[:, j].tolist() for j, k in enumerate(run.COUNTER_NAMES)},
         "wall_s": wall,
-        "steps_per_s": steps_done / max(wall, 1e-9),
+        "steps_per_s": counters["steps"] / max(wall, 1e-9),
     }
+    f = run.frames
     save_npz(
         out_path,
-        t=np.arange(len(frames)) * rec,
-        centre=frames[:, :2],
-        theta=frames[:, 2],
-        length=frames[:, 3],
-        contact_steps=frames[:, 4].astype(np.int64),
+        t=run.t,
+        centre=f[:, :, :2],
+        theta=f[:, :, 2],
+        length=f[:, :, 3],
+        contact_steps=f[:, :, 4].astype(np.int32),
         meta=np.array(json.dumps(meta)),
     )
-    log(f"{spec['name']} shard {shard}: done in {wall:.2f} s, counters {counters}")
+    log(f"{spec['name']} shard {shard}: done in {wall:.2f} s, {lanes} lanes, counters {counters}")
     return meta
+
+
+def rods(data: dict) -> list[dict]:
+    """The rods (lanes) of one loaded shard file, each as a dict of 1-D frame arrays (t, centre, theta, length, contact_steps)."""
+    th = data["theta"]
+    if th.ndim == 1:  # a one-rod record
+        return [data]
+    return [{"t": data["t"], "centre": data["centre"][:, i], "theta": th[:, i], "length": data["length"][:, i],
+             "contact_steps": data["contact_steps"][:, i]} for i in range(th.shape[1])]
 
 
 def shard_meta(data: dict) -> dict:

@@ -9,6 +9,8 @@ rule analyse_experiment:
         analysis=CFG["analysis"],
     log:
         "results/logs/analyse/{experiment}.log",
+    benchmark:
+        "results/benchmarks/analyse/{experiment}.tsv"
     script:
         "../scripts/analyse.py"
 
@@ -24,6 +26,8 @@ rule measure_target:
         p=lambda w: measure_params(w.target),
     log:
         "results/logs/measure/{target}.log",
+    benchmark:
+        "results/benchmarks/measure/{target}.tsv"
     wildcard_constraints:
         target="|".join(TARGETS),
     script:

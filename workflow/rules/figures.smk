@@ -10,6 +10,8 @@ rule plot_target:
         caption=lambda w: CAPTIONS[w.target],
     log:
         "results/logs/plot/{target}.log",
+    benchmark:
+        "results/benchmarks/plot/{target}.tsv"
     wildcard_constraints:
         target="|".join(TARGETS),
     script:

@@ -9,6 +9,8 @@ rule scorecard:
         md="results/scorecard.md",
     log:
         "results/logs/scorecard.log",
+    benchmark:
+        "results/benchmarks/scorecard.tsv"
     script:
         "../scripts/scorecard.py"
 
@@ -30,6 +32,8 @@ rule report_section:
         py=sys.executable,
     log:
         "results/logs/report/{section}.log",
+    benchmark:
+        "results/benchmarks/report/{section}.tsv"
     wildcard_constraints:
         section="|".join(REPORT_SECTIONS),
     shell:
@@ -52,5 +56,7 @@ rule report_index:
         sections=REPORT_SECTIONS,
     log:
         "results/logs/report/index.log",
+    benchmark:
+        "results/benchmarks/report/index.tsv"
     script:
         "../scripts/report_index.py"

@@ -8,6 +8,8 @@ rule sensitivity_point:
         p=lambda w: sens_point_params(w.variant),
     log:
         "results/logs/sensitivity/{variant}.log",
+    benchmark:
+        "results/benchmarks/sensitivity/{variant}.tsv"
     script:
         "../scripts/sensitivity_point.py"
 
@@ -28,5 +30,7 @@ rule sensitivity:
         finest=f"dt{min(CFG['sensitivity']['dt_s']):g}" if CFG["sensitivity"]["dt_s"] else "default",
     log:
         "results/logs/sensitivity/summary.log",
+    benchmark:
+        "results/benchmarks/sensitivity_summary.tsv"
     script:
         "../scripts/sensitivity.py"

@@ -5,6 +5,8 @@ rule compile_kernels:
         touch("results/.kernels_compiled"),
     log:
         "results/logs/compile_kernels.log",
+    benchmark:
+        "results/benchmarks/compile_kernels.tsv"
     script:
         "../scripts/compile_kernels.py"
 

@@ -75,6 +75,7 @@ properties:
         v_r_mm_s: {$ref: "#/definitions/nonneg"}
         length_fluctuations: {type: boolean, default: false}
         n_shards: {$ref: "#/definitions/posint", default: 4}
+        lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
         shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
         record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
   targets:
@@ -99,6 +100,7 @@ properties:
           Pe: {$ref: "#/definitions/pos", default: 9.5}
           v_r_mm_s: {$ref: "#/definitions/nonneg", default: 1.25}
           n_shards: {$ref: "#/definitions/posint", default: 4}
+          lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
           shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
       fig5:
         type: object
@@ -108,6 +110,7 @@ properties:
           Pe: {$ref: "#/definitions/pos_list", default: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]}
           levels_s: {$ref: "#/definitions/pos_list", default: [29.0, 37.0, 45.0]}
           n_shards: {$ref: "#/definitions/posint", default: 4}
+          lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
           shard_duration_s:
             oneOf:
               - {$ref: "#/definitions/pos"}
@@ -135,6 +138,7 @@ properties:
           lr_over_l: {$ref: "#/definitions/pos_list", default: [2.0, 1.0, 0.5]}
           Pe: {$ref: "#/definitions/pos", default: 13.0}
           n_shards: {$ref: "#/definitions/posint", default: 4}
+          lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
           shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
           record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
   sensitivity:
@@ -147,9 +151,11 @@ properties:
       circle_Pe: {$ref: "#/definitions/pos", default: 9.5}
       circle_v_r_mm_s: {$ref: "#/definitions/pos", default: 1.25}
       n_shards: {$ref: "#/definitions/posint", default: 2}
+      lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
       shard_duration_s: {$ref: "#/definitions/pos", default: 30000.0}
       fine_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
-      circle_n_shards: {type: integer, minimum: 2, default: 4}
+      circle_n_shards: {type: integer, minimum: 1, default: 4}
+      circle_lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
       circle_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
       record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
       dt_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}

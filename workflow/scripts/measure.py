@@ -6,7 +6,7 @@ analyses = {}
 for path in snakemake.input.analyses:
     name = path.rsplit("/", 1)[-1][: -len(".npz")]
     analyses[name] = simio.load_npz(path)
-frames = [simio.load_npz(f) for f in snakemake.input.get("frames", [])]
+frames = [simio.rods(simio.load_npz(f))[0] for f in snakemake.input.get("frames", [])]  # the first rod of each run
 metrics, plotdata = targets.measure(p["target"], p, analyses, frames)
 simio.save_npz(snakemake.output.plotdata, **plotdata)
 simio.save_json(snakemake.output.metrics, metrics)
