@@ -71,6 +71,9 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
     }
 
 
+#: The analysis keys the observables and stays depend on (the rest only enter the fits).
+ANALYSIS_KEYS = ("d_c_mm", "sample_interval_s", "contact_rule", "stay_end_rule", "min_exit_s", "burn_in_s")
+
 #: Per-sample arrays (concatenated over shards, with a shard index alongside).
 _SAMPLES = {
     "contact": ("contact_psi_b", "contact_s", "contact_region"),

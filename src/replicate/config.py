@@ -324,10 +324,15 @@ def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
     s = cfg["sensitivity"]
     m = variant["model"]
     dt = m["dt_s"]
+    si = variant["analysis"]["sample_interval_s"]
     rec = max(s["record_interval_s"], dt)
-    fine = variant["analysis"]["sample_interval_s"] < rec
+    fine = si < rec
     if fine:  # sampling finer than the usual frames: a shorter run recorded at that interval
-        rec = variant["analysis"]["sample_interval_s"]
+        rec = si
+    elif m != cfg["model"] and _multiple(si, dt):
+        # runs of this variant alone are analysed at its sampling interval only: frames at
+        # that interval (the default runs keep the finer frames the sampling variants re-analyse)
+        rec = si
     sq = cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0})
     dur = s["fine_shard_duration_s"] if fine else s["shard_duration_s"]
     L = s["lanes"]

@@ -184,7 +184,7 @@ def translational_diffusion(D_r: float, l_r: float) -> float:
 
 
 # ====================================================================== kernels
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _reflect_length(l, lo, hi):
     """Reflect a length into [lo, hi] (reflecting walls of the length diffusion)."""
     if l > hi:
@@ -201,7 +201,7 @@ _C2, _C4, _C6, _C8, _C10, _C12 = (-1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -
 _S3, _S5, _S7, _S9, _S11, _S13 = (-1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _rotate(c, s, d):
     """(cos, sin) of theta + d from those of theta: a rotation by d.
 
@@ -229,7 +229,7 @@ def _rotate(c, s, d):
     return c1 * f, s1 * f
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _rotate_free(c, s, d):
     """``_rotate`` for the free step's rotational noise: the full series for every |d| < 0.25.
 
@@ -249,7 +249,7 @@ def _rotate_free(c, s, d):
     return c1 * f, s1 * f
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _free_step(x, y, th, l, c, s, z0, z1, z2, z3, p):
     """The unconstrained Euler-Maruyama step (Sec. simmodel; Sec. lenfluc for l).
 
@@ -272,7 +272,7 @@ def _free_step(x, y, th, l, c, s, z0, z1, z2, z3, p):
     return x1, y1, th1, l1, c1, s1, reach
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _slide_correction(x, y, th, l, c, s, cx, cy):
     """Realise a head displacement (cx, cy) as an axial translation plus a rotation about the centre.
 
@@ -287,7 +287,7 @@ def _slide_correction(x, y, th, l, c, s, cx, cy):
     return x + a * c, y + a * s, th + d, c1, s1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _place_on(x, y, th, l, qx, qy):
     """Re-aim the rod from its centre at boundary point q and put its head there (``project``).
 
@@ -304,7 +304,7 @@ def _place_on(x, y, th, l, qx, qy):
     return qx - 0.5 * l * c, qy - 0.5 * l * s, th_new, c, s
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex):
     """The head would leave the chamber: apply the sliding rule (module docstring).
 
@@ -359,7 +359,7 @@ def _attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
     return x1, y1, th1, l1, c1, s1, status, exact
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _draw(rng, noise, use_noise, kn, i, with_len):
     """The next 4 standard normals of lane i: from the Generator, or row kn[i] of the lane's noise."""
     if use_noise:
@@ -375,7 +375,7 @@ def _draw(rng, noise, use_noise, kn, i, with_len):
     return z0, z1, z2, z3
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters):
     """Lane i's step done in full (every wall check exact), with tail redraws; updates S[:, i].
 

@@ -45,6 +45,9 @@ REGION_NAMES = ("centre", "boundary", "corner")
 #: Points this close outside a wall (mm) count as on the wall (round-off only).
 ON_WALL_TOL = 1e-12
 
+#: Region areas already computed in this process: (geometry, d_c, resolution) -> areas.
+_AREAS: dict = {}
+
 
 def _segments_intersect(p1, p2, q1, q2) -> bool:
     """Proper or touching intersection of closed segments p1p2 and q1q2."""
@@ -210,7 +213,15 @@ class Chamber:
 
         Used to normalise occupancy by area (paper Fig. 2(c,d)).  The grid error is
         O(resolution / region width): tested against the exact square values to 0.5 %.
+        A pure function of the chamber's geometry, d_c and the resolution: computed once
+        per process for each (a re-analysis of many runs in one chamber pays it once).
         """
+        key = (self.kind, self.vertices.tobytes(), float(self.radius), float(d_c), float(resolution))
+        if key not in _AREAS:
+            _AREAS[key] = self._region_areas(d_c, resolution)
+        return _AREAS[key].copy()
+
+    def _region_areas(self, d_c: float, resolution: float) -> np.ndarray:
         x0, y0, x1, y1 = self.bounding_box
         xs = np.arange(x0 + resolution / 2, x1, resolution)
         ys = np.arange(y0 + resolution / 2, y1, resolution)
@@ -315,25 +326,79 @@ def from_spec(spec: dict) -> Chamber:
 
 
 # ---------------------------------------------------------------------- numba kernels
-@njit(cache=True)
+@njit(cache=True, inline="always")
+def _most_violated(px, py, walls):
+    """max_k (n_k.p - c_k) and its wall k (the first of equal ones)."""
+    m = -1e300
+    kb = 0
+    for k in range(walls.shape[0]):
+        v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
+        kb = k if v > m else kb
+        m = v if v > m else m
+    return m, kb
+
+
+@njit(cache=True, inline="always")
+def _foot(px, py, walls, k):
+    """Parameter t of the foot of the perpendicular from p on wall k's line (t in [0, 1] on the wall)."""
+    ax = walls[k, 0]
+    ay = walls[k, 1]
+    return ((px - ax) * (walls[k, 2] - ax) + (py - ay) * (walls[k, 3] - ay)) * walls[k, 7]
+
+
+@njit(cache=True, inline="always")
+def _nearest_branch_free(px, py, walls):
+    """Nearest point of a polygon's boundary: every wall, selects instead of branches.
+
+    The arithmetic per wall is that of :func:`nearest_boundary_point` (same result).
+    """
+    best = 1e300
+    bx = 0.0
+    by = 0.0
+    for k in range(walls.shape[0]):
+        ax = walls[k, 0]
+        ay = walls[k, 1]
+        dx = walls[k, 2] - ax
+        dy = walls[k, 3] - ay
+        t = ((px - ax) * dx + (py - ay) * dy) * walls[k, 7]
+        t = 0.0 if t < 0.0 else t
+        t = 1.0 if t > 1.0 else t
+        qx = ax + t * dx
+        qy = ay + t * dy
+        d = (px - qx) ** 2 + (py - qy) ** 2
+        closer = d < best
+        best = d if closer else best
+        bx = qx if closer else bx
+        by = qy if closer else by
+    return bx, by
+
+
+@njit(cache=True, inline="always")
 def outside_distance(px, py, kind, walls, radius, convex):
     """How far (mm) the point lies outside the chamber; <= 0 means inside or on the wall.
 
-    For convex polygons inside points return max_k (n_k.p - c_k) <= 0 (cheap); for
-    outside points of any polygon the true distance to the boundary.
+    For convex polygons inside points return m = max_k (n_k.p - c_k) <= 0 (cheap);
+    an outside point whose foot of the perpendicular on the most violated wall k*
+    lies on that wall returns m as well (its distance to the polygon is at least m,
+    the polygon lying in wall k*'s half plane, and the foot is at distance m); any
+    other outside point (beyond a vertex) the distance to its nearest boundary point.
     """
     if kind == KIND_CIRCLE:
         return np.sqrt(px * px + py * py) - radius
+    if convex:
+        m, kb = _most_violated(px, py, walls)
+        if m <= 0.0:
+            return m
+        t = _foot(px, py, walls, kb)
+        if t >= 0.0 and t <= 1.0:  # the foot on the most violated wall is the nearest point
+            return m
+        qx, qy = _nearest_branch_free(px, py, walls)
+        return np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
     m = -1e300
     for k in range(walls.shape[0]):
         v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
         if v > m:
             m = v
-    if convex:
-        if m <= 0.0:
-            return m
-        qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
-        return np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
     if m <= 0.0:  # inside every wall's half plane => inside
         return m
     # general simple polygon: crossing number
@@ -352,7 +417,7 @@ def outside_distance(px, py, kind, walls, radius, convex):
     return -d if inside else d
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def nearest_boundary_point(px, py, kind, walls, radius):
     """Nearest point of the chamber boundary (a wall point or, at a corner, the vertex)."""
     if kind == KIND_CIRCLE:
@@ -383,18 +448,16 @@ def nearest_boundary_point(px, py, kind, walls, radius):
     return bx, by
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def outside_and_nearest(px, py, kind, walls, radius, convex):
     """``outside_distance`` and the nearest boundary point in one pass.
 
     Returns (d, qx, qy) with d exactly what :func:`outside_distance` returns; the
     point q is :func:`nearest_boundary_point` wherever d > 0 (for a point of a
     convex polygon inside every wall's half plane it is not needed and returned as
-    (px, py)).  The kernels' head rule needs both for the same point.  For convex
-    polygons every wall is visited without data-dependent branches (the head at a
-    wall is inside or outside by chance, step by step, so branches would be
-    mispredicted); the arithmetic per wall is that of ``nearest_boundary_point``,
-    so the numbers are the same.
+    (px, py)).  The kernels' head rule needs both for the same point.  Convex
+    polygons take a short route (see :func:`outside_distance`); the general search
+    near a vertex visits every wall without data-dependent branches.
     """
     if kind == KIND_CIRCLE:
         r = np.sqrt(px * px + py * py)
@@ -402,29 +465,17 @@ def outside_and_nearest(px, py, kind, walls, radius, convex):
             return r - radius, radius, 0.0
         return r - radius, radius * px / r, radius * py / r
     if convex:
-        m = -1e300
-        best = 1e300
-        bx = 0.0
-        by = 0.0
-        for k in range(walls.shape[0]):
-            v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
-            m = v if v > m else m
-            ax = walls[k, 0]
-            ay = walls[k, 1]
-            dx = walls[k, 2] - ax
-            dy = walls[k, 3] - ay
-            t = ((px - ax) * dx + (py - ay) * dy) * walls[k, 7]
-            t = 0.0 if t < 0.0 else t
-            t = 1.0 if t > 1.0 else t
-            qx = ax + t * dx
-            qy = ay + t * dy
-            d = (px - qx) ** 2 + (py - qy) ** 2
-            closer = d < best
-            best = d if closer else best
-            bx = qx if closer else bx
-            by = qy if closer else by
-        inside = m <= 0.0
-        return (m if inside else np.sqrt(best)), (px if inside else bx), (py if inside else by)
+        m, kb = _most_violated(px, py, walls)
+        if m <= 0.0:  # inside every wall's half plane: inside
+            return m, px, py
+        t = _foot(px, py, walls, kb)
+        if t >= 0.0 and t <= 1.0:
+            # the foot of the perpendicular on the most violated wall lies on that wall: it is
+            # the nearest boundary point (the polygon lies in that wall's half plane, so no
+            # point of it is nearer than m), and m is the distance
+            return m, walls[kb, 0] + t * (walls[kb, 2] - walls[kb, 0]), walls[kb, 1] + t * (walls[kb, 3] - walls[kb, 1])
+        qx, qy = _nearest_branch_free(px, py, walls)
+        return np.sqrt((px - qx) ** 2 + (py - qy) ** 2), qx, qy
     m = -1e300
     for k in range(walls.shape[0]):
         v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]

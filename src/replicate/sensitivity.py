@@ -38,6 +38,9 @@ NUMBERS = [
 ]
 Z_SIGNIFICANT = 3.0
 
+#: Analyses of runs done in this process, by (experiment, the variant's ANALYSIS_KEYS values).
+_ANALYSES: dict = {}
+
 
 def point(name: str, variant: dict, roles: dict, specs: dict, shards: dict, levels=(29.0, 37.0, 45.0)) -> dict:
     """Numbers of one variant.
@@ -49,11 +52,16 @@ def point(name: str, variant: dict, roles: dict, specs: dict, shards: dict, leve
     # resamples, 30 refits for the mixture's errors
     an = dict(variant["analysis"], bootstrap_resamples=min(500, variant["analysis"]["bootstrap_resamples"]), mixture_bootstrap=30)
     cache: dict[str, dict] = {}
+    akey = tuple(an[k] for k in analysis.ANALYSIS_KEYS)
 
     def A(exp):
+        # variants that differ only in their fits share one analysis of a run (in this process)
         if exp not in cache:
-            cache[exp] = analysis.analyse_experiment(specs[exp], shards[exp], an)
-            cache[exp]["shard_meta"] = np.array("[]")
+            if (exp, akey) not in _ANALYSES:
+                a = analysis.analyse_experiment(specs[exp], shards[exp], an)
+                a["shard_meta"] = np.array("[]")
+                _ANALYSES[(exp, akey)] = a
+            cache[exp] = _ANALYSES[(exp, akey)]
         return cache[exp]
 
     model = {"l_r_mm": variant["model"]["l_r_mm"], "dt_s": variant["model"]["dt_s"], "sliding": variant["model"]["sliding"], "v_r_mm_s": variant["model"]["v_r_mm_s"]}

@@ -1,3 +1,4 @@
+import re
 import sys
 from pathlib import Path
 
@@ -80,6 +81,9 @@ def target_outputs(target):
 SENS = PLAN["sensitivity"]
 SENS_SRC = [PKG + m for m in ("sensitivity.py", "analysis.py", "targets.py", "fits.py", "observables.py", "events.py", "geometry.py", "simio.py")]
 PROTOCOLS = [v for v in SENS["variants"] if v.startswith("protocol_")]
+#: variants re-analysing the default runs (one job for all) and variants with runs of their own
+SENS_SHARED = [v for v, r in SENS["experiments"].items() if r == SENS["experiments"]["default"]]
+SENS_OWN = [v for v in SENS["variants"] if v not in SENS_SHARED]
 
 
 def sens_experiments(variant):

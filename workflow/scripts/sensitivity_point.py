@@ -1,13 +1,26 @@
-"""Thin adapter: one variant of the sensitivity study -> results/sensitivity/points/{variant}.json."""
+"""Thin adapter: variants of the sensitivity study -> results/sensitivity/points/{variant}.json.
+
+One variant with runs of its own (rule sensitivity_point), or every variant that re-analyses
+the default runs (rule sensitivity_reanalysis): those runs are then read once and each
+analysis shared by the variants that differ only in their fits.
+"""
+import hashlib
 import time
 
-from replicate import config, sensitivity, simio
+from replicate import sensitivity, simio
 
-p = snakemake.params.p
+points = snakemake.params.points
+out = dict(zip(points, snakemake.output))
 t0 = time.perf_counter()
-shards = {e: [simio.load_npz(f"results/sim/{e}/shard{k}.npz") for k in range(spec["n_shards"])] for e, spec in p["specs"].items()}
-pt = sensitivity.point(p["name"], p["variant"], p["roles"], p["specs"], shards)
-pt["config_hash"] = config.hashlib.sha256(repr(sorted(p.items())).encode()).hexdigest()[:12]
-simio.save_json(snakemake.output[0], pt)
+shards: dict = {}
 with open(snakemake.log[0], "w") as log:
-    print(f"{p['name']}: {len(shards)} runs analysed in {time.perf_counter() - t0:.1f} s", file=log)
+    for name, p in points.items():
+        for e, spec in p["specs"].items():
+            if e not in shards:
+                shards[e] = [simio.load_npz(f"results/sim/{e}/shard{k}.npz") for k in range(spec["n_shards"])]
+        t1 = time.perf_counter()
+        pt = sensitivity.point(p["name"], p["variant"], p["roles"], p["specs"], {e: shards[e] for e in p["specs"]})
+        pt["config_hash"] = hashlib.sha256(repr(sorted(p.items())).encode()).hexdigest()[:12]
+        simio.save_json(out[name], pt)
+        print(f"{name}: {len(p['specs'])} runs analysed in {time.perf_counter() - t1:.1f} s", file=log, flush=True)
+    print(f"{len(points)} variants in {time.perf_counter() - t0:.1f} s", file=log)
