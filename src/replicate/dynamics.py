@@ -59,7 +59,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 from numba import njit
 
-from .geometry import KIND_CIRCLE, ON_WALL_TOL, Chamber, outside_and_nearest, outside_distance
+from .geometry import KIND_CIRCLE, ON_WALL_TOL, Chamber, _foot, _most_violated, outside_and_nearest, outside_distance
 
 SLIDING = {"slide_excess": 0, "slide_all": 1, "project": 2}
 
@@ -436,6 +436,64 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
     return 0
 
 
+@njit(cache=True, inline="always")
+def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radius):
+    """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
+
+    For ``slide_excess`` in a circle or a convex polygon, with the head of the free
+    proposal (x1, ...) at (hx, hy) more than ON_WALL_TOL beyond the wall: the nearest
+    boundary point is the foot of the perpendicular on the most violated wall ``kh``
+    if that foot lies on the wall (see ``geometry.outside_distance``; on the circle,
+    R h/|h|); one ``_slide_correction`` towards it; then, if the new head is on the
+    wall or inside (the test of ``_head_rule``'s first fix-up round) and the new tail
+    strictly inside, the step is done: S[:, i] is updated and 1 returned.  In any
+    other case (the head beyond a vertex, a second fix-up round, the tail at or
+    beyond a wall) nothing is changed and 0 returned: the caller then does the whole
+    step with ``_full_step``.  Same arithmetic as that path, so the same numbers.
+    """
+    if kind == KIND_CIRCLE:
+        r = np.sqrt(hx * hx + hy * hy)
+        qx = radius * hx / r
+        qy = radius * hy / r
+    else:
+        k = int(kh)
+        t = _foot(hx, hy, walls, k)
+        if not (t >= 0.0 and t <= 1.0):
+            return 0
+        qx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
+        qy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
+    x2, y2, th2, c2, s2 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
+    hx2 = x2 + 0.5 * l1 * c2
+    hy2 = y2 + 0.5 * l1 * s2
+    tx2 = x2 - 0.5 * l1 * c2
+    ty2 = y2 - 0.5 * l1 * s2
+    if kind == KIND_CIRCLE:
+        if not (np.sqrt(hx2 * hx2 + hy2 * hy2) - radius <= ON_WALL_TOL):
+            return 0
+        if not (np.sqrt(tx2 * tx2 + ty2 * ty2) - radius <= 0.0):
+            return 0
+    else:
+        m2, k2 = _most_violated(hx2, hy2, walls)
+        if m2 > 0.0:
+            if m2 > ON_WALL_TOL:
+                return 0
+            t2 = _foot(hx2, hy2, walls, k2)
+            if not (t2 >= 0.0 and t2 <= 1.0):
+                return 0
+        mt, _ = _most_violated(tx2, ty2, walls)
+        if not (mt <= 0.0):
+            return 0
+    S[0, i] = x2
+    S[1, i] = y2
+    S[2, i] = th2
+    S[3, i] = l1
+    S[4, i] = c2
+    S[5, i] = s2
+    S[6, i] = 0.0
+    S[7, i] = 0.0
+    return 1
+
+
 #: Rotation steps at least this large (rad) take the exact cos/sin (see ``_rotate``).
 BIG_ROTATION = 0.25
 
@@ -506,6 +564,8 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
     TY = np.empty(L)
     DH = np.empty(L)
     DT = np.empty(L)
+    KH = np.zeros(L)
+    fast_head = int(p[P_SLIDING]) == 0 and exact_inside
     frame = frame0
     next_frame = every
     for step in range(nsteps):
@@ -572,17 +632,27 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
                 nx = walls[k, 4]
                 ny = walls[k, 5]
                 off = walls[k, 6]
+                fk = float(k)
                 for i in range(L):
                     v = nx * HX[i] + ny * HY[i] - off
+                    KH[i] = fk if v > DH[i] else KH[i]  # the most violated wall (first of equals)
                     DH[i] = v if v > DH[i] else DH[i]
                     v = nx * TX[i] + ny * TY[i] - off
                     DT[i] = v if v > DT[i] else DT[i]
-        # (3b) take the free step, or redo it in full (first proposal reused unless BIG)
+        # (3b) take the free step; or the head rule's common case without the general
+        # machinery (slide_excess, the head beyond one wall or the circle, one correction
+        # enough, the tail inside: _fast_head_rule); or redo the step in full (its first
+        # proposal reused unless BIG)
         for i in range(L):
             if exact_inside:
                 ok = DH[i] <= 0.0 and DT[i] <= 0.0 and BIG[i] == 0.0
             else:
                 ok = MH[i] - R[i] > SAFE_MARGIN and MT[i] - R[i] > SAFE_MARGIN and BIG[i] == 0.0
+            if not ok and fast_head and DH[i] > ON_WALL_TOL and BIG[i] == 0.0:
+                if _fast_head_rule(S, i, HX[i], HY[i], KH[i], X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], kind, walls, radius):
+                    csince[i] += 1
+                    counters[i, C_CONTACT] += 1
+                    continue
             if ok:
                 X[i] = X1[i]
                 Y[i] = Y1[i]
