@@ -1,13 +1,19 @@
-"""Speed benchmark of the SPR kernel: ``python -m replicate.bench``.
+"""Speed benchmark of the SPR lane kernel: ``python -m replicate.bench``.
 
-Runs the 40 mm square at Pe = 13 with the workflow's recording interval and
-compares the kernel's cost per rod-step with the cost of drawing the same
-random numbers (3 standard normals per try; 4 with length fluctuations) from the
-same kind of Generator in the same process.  Two RNG costs are measured:
-NumPy's vectorised ``Generator.standard_normal(out=...)`` into a reused buffer,
-and scalar draws from the Generator inside a numba loop (what the kernel does);
-the ratio uses the cheaper of the two, so it is the honest overhead of the
-physics over the noise.  The last line is machine-readable:
+Runs the 40 mm square at Pe = 13 with the workflow's recording interval and lane
+count (16 rods per kernel call, as the Pe = 13 runs of config.yaml) and compares the
+kernel's cost per rod-step with the cost of drawing the same random numbers (3
+standard normals per try; 4 with length fluctuations) from the same kind of
+Generator in the same process.  Two RNG costs are measured: NumPy's vectorised
+``Generator.standard_normal(out=...)`` into a reused buffer, and scalar draws from the
+Generator inside a numba loop (what the kernel does); the ratio uses the cheaper of
+the two, so it is the honest overhead of the physics over the noise.
+
+Before the last line: ns per free step (the same rods in a 4 m square, where no step
+meets a wall) and ns per wall step (the rest of the Pe = 13 run's time divided by its
+wall steps: head-rule steps plus redrawn tries), for 1, 8, 16, 64 and 256 lanes.
+Each figure is the best of ``--repeats`` runs (this is a shared machine: the spread
+between runs is often 20 %).  The last line is machine-readable:
 
     bench: kernel_ns_per_step=<x> rng_ns_per_step=<y> ratio=<x/y> steps_per_s=<z>
 """
@@ -47,32 +53,47 @@ def rng_cost_ns(n_numbers: int, seed: int = 1) -> tuple[float, float]:
     return vec, scal
 
 
+def _best_run(chamber, model, duration, lanes, record, repeats):
+    best, run = np.inf, None
+    for r in range(repeats):
+        rng = np.random.default_rng(r)
+        t0 = time.perf_counter()
+        run = dynamics.simulate_lanes(chamber, model, duration, rng, lanes, record_interval=record)
+        best = min(best, time.perf_counter() - t0)
+    return best, run.counter_totals()
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--duration", type=float, default=20_000.0, help="simulated s (default 20000)")
+    ap.add_argument("--rod-steps", type=float, default=2e7, help="rod-steps per measurement (default 2e7)")
     ap.add_argument("--dt", type=float, default=0.005, help="time step s (workflow default 0.005)")
     ap.add_argument("--record", type=float, default=0.1, help="recording interval s (workflow default 0.1)")
     ap.add_argument("--pe", type=float, default=13.0)
+    ap.add_argument("--lanes", type=int, default=16, help="lanes of the headline figure (workflow: 16)")
     ap.add_argument("--repeats", type=int, default=3)
     a = ap.parse_args(argv)
     chamber = geometry.square(40.0)
     model = dynamics.RodModel.from_peclet(a.pe, dt=a.dt)
-    dynamics.simulate(chamber, model, 10 * a.dt, np.random.default_rng(0), record_interval=a.dt)  # compile
-    best = np.inf
-    counters = None
-    for r in range(a.repeats):
-        rng = np.random.default_rng(r)
-        t0 = time.perf_counter()
-        tr = dynamics.simulate(chamber, model, a.duration, rng, record_interval=a.record)
-        best = min(best, time.perf_counter() - t0)
-        counters = tr.counters
+    dynamics.simulate_lanes(chamber, model, 10 * a.dt, np.random.default_rng(0), 2, record_interval=a.dt)  # compile
+    free_space = geometry.square(4000.0)
+    rows = {}
+    for lanes in sorted({1, 8, 16, 64, 256, a.lanes}):
+        dur = round(a.rod_steps / lanes * a.dt / a.record) * a.record
+        t_run, c = _best_run(chamber, model, dur, lanes, a.record, a.repeats)
+        t_free, cf = _best_run(free_space, model, dur, lanes, a.record, a.repeats)
+        free_ns = t_free / cf["steps"] * 1e9
+        wall = c["contact_steps"] + c["tail_rejections"]
+        wall_ns = (t_run - (c["steps"] - wall) * free_ns * 1e-9) / max(wall, 1) * 1e9
+        rows[lanes] = (t_run / c["steps"] * 1e9, free_ns, wall_ns, wall / c["steps"], c)
+        print(f"lanes {lanes:4d}: {rows[lanes][0]:6.1f} ns/step, free step {free_ns:6.1f} ns, wall step {wall_ns:6.1f} ns "
+              f"({100 * wall / c['steps']:.1f} % of steps)")
+    kernel_ns, _, _, _, counters = rows[a.lanes]
     steps = counters["steps"]
     tries = steps + counters["tail_rejections"]
     per_try = 4 if model.D_l > 0 else 3
     vec, scal = rng_cost_ns(per_try * tries)
-    kernel_ns = best / steps * 1e9
     rng_ns = min(vec, scal) * per_try * tries / steps
-    print(f"square 40 mm, Pe={a.pe:g}, dt={a.dt:g} s, record every {a.record:g} s, {steps} steps, counters {counters}")
+    print(f"square 40 mm, Pe={a.pe:g}, dt={a.dt:g} s, record every {a.record:g} s, {a.lanes} lanes, {steps} steps, counters {counters}")
     print(f"rng per normal: numpy vectorised {vec:.2f} ns, numba scalar {scal:.2f} ns; {per_try} normals per try, {tries / steps:.4f} tries per step")
     print(f"ratio against NumPy's vectorised draws: {kernel_ns / (vec * per_try * tries / steps):.2f}")
     print(f"bench: kernel_ns_per_step={kernel_ns:.2f} rng_ns_per_step={rng_ns:.2f} ratio={kernel_ns / rng_ns:.2f} steps_per_s={1e9 / kernel_ns:.3e}")
