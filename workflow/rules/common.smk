@@ -99,3 +99,40 @@ def sens_point_params(variant):
         "roles": SENS["experiments"][variant],
         "specs": {e: EXPERIMENTS[e] for e in sens_experiments(variant)},
     }
+
+
+# ---------------------------------------------------------------------- batches (fewer, fatter jobs)
+def _users():
+    """experiment -> the set of its users: targets, trajectory frames, sensitivity variants."""
+    users = {}
+    for t in TARGETS:
+        for e in target_experiments(t):
+            users.setdefault(e, set()).add(("target", t))
+    for t, exps in PLAN["frames"].items():
+        for e in exps:
+            users.setdefault(e, set()).add(("frames", t))
+    for v in SENS["variants"]:
+        for e in sens_experiments(v):
+            users.setdefault(e, set()).add(("sensitivity", v))
+    return users
+
+
+_USERS = _users()
+#: A sensitivity variant's runs that nothing else uses are simulated in one job per variant
+#: (rule simulate_batch_<variant>); every other run has its own simulate_rod job per shard.
+SIM_BATCHES = {}
+for _v in SENS_OWN:
+    _own = [e for e in sens_experiments(_v) if _USERS[e] == {("sensitivity", _v)}]
+    if len(_own) > 1:
+        SIM_BATCHES[_v] = _own
+BATCHED = sorted(e for es in SIM_BATCHES.values() for e in es)
+#: simulate_rod matches any experiment but the batched ones
+SINGLE_EXPERIMENT = (r"(?!(?:" + "|".join(re.escape(e) for e in BATCHED) + r")/)[^/]+") if BATCHED else r"[^/]+"
+#: Sensitivity variants with runs of their own, in two jobs (their runs read once per job, the
+#: imports paid twice instead of once per variant); the variants of the default runs in one.
+SENS_BATCHES = {"reanalysis": SENS_SHARED, "own_a": SENS_OWN[0::2], "own_b": SENS_OWN[1::2]}
+SENS_BATCHES = {k: v for k, v in SENS_BATCHES.items() if v}
+
+
+def sens_batch_shards(batch):
+    return sorted({s for v in SENS_BATCHES[batch] for e in sens_experiments(v) for s in shards_of(e)})

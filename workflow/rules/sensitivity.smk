@@ -1,37 +1,24 @@
-rule sensitivity_point:
-    """A variant with runs of its own (a model choice, or sampling finer than the default frames)."""
-    input:
-        shards=lambda w: [s for e in sens_experiments(w.variant) for s in shards_of(e)],
-        src=SENS_SRC,
-    output:
-        "results/sensitivity/points/{variant}.json",
-    params:
-        points=lambda w: {w.variant: sens_point_params(w.variant)},
-    log:
-        "results/logs/sensitivity/{variant}.log",
-    benchmark:
-        "results/benchmarks/sensitivity/{variant}.tsv"
-    wildcard_constraints:
-        variant="|".join(re.escape(v) for v in SENS_OWN) or "^$",
-    script:
-        "../scripts/sensitivity_point.py"
+for _batch, _variants in SENS_BATCHES.items():
 
-
-rule sensitivity_reanalysis:
-    """Every variant that re-analyses the default runs, in one job (the runs are read once)."""
-    input:
-        shards=[s for e in sens_experiments("default") for s in shards_of(e)],
-        src=SENS_SRC,
-    output:
-        [f"results/sensitivity/points/{v}.json" for v in SENS_SHARED],
-    params:
-        points={v: sens_point_params(v) for v in SENS_SHARED},
-    log:
-        "results/logs/sensitivity/reanalysis.log",
-    benchmark:
-        "results/benchmarks/sensitivity/reanalysis.tsv"
-    script:
-        "../scripts/sensitivity_point.py"
+    rule:
+        """Points of several variants in one job: "reanalysis" re-analyses the default runs
+        (read once; analyses shared by variants that differ only in their fits), "own_*" the
+        variants with runs of their own."""
+        name:
+            f"sensitivity_{_batch}"
+        input:
+            shards=sens_batch_shards(_batch),
+            src=SENS_SRC,
+        output:
+            [f"results/sensitivity/points/{v}.json" for v in _variants],
+        params:
+            points={v: sens_point_params(v) for v in _variants},
+        log:
+            f"results/logs/sensitivity/{_batch}.log",
+        benchmark:
+            f"results/benchmarks/sensitivity/{_batch}.tsv"
+        script:
+            "../scripts/sensitivity_point.py"
 
 
 rule sensitivity:

@@ -25,5 +25,26 @@ rule simulate_rod:
         "results/benchmarks/simulate/{experiment}/shard{shard}.tsv"
     wildcard_constraints:
         shard=r"\d+",
+        experiment=SINGLE_EXPERIMENT,
     script:
         "../scripts/simulate.py"
+
+
+for _variant, _exps in SIM_BATCHES.items():
+
+    rule:
+        name:
+            f"simulate_batch_{_variant}"
+        input:
+            compiled="results/.kernels_compiled",
+            src=SIM_SRC,
+        output:
+            [f for e in _exps for f in shards_of(e)],
+        params:
+            specs=[EXPERIMENTS[e] for e in _exps],
+        log:
+            f"results/logs/simulate/batch_{_variant}.log",
+        benchmark:
+            f"results/benchmarks/simulate/batch_{_variant}.tsv"
+        script:
+            "../scripts/simulate_batch.py"
