@@ -248,14 +248,14 @@ def plan(cfg: dict) -> dict:
         spec["chamber"].pop("name")
         key = _physics_key(spec)
         # reuse a run of the same physics whose frames are at least as fine as asked for,
-        # with at least as much analysed rod-time (rods x (duration - burn-in)) and rods
-        # at least as long (so that stays are censored no more often)
+        # with at least as much analysed rod-time (rods x (duration - burn-in)); its rods may
+        # be shorter (the sensitivity study's default is the main Pe = 13 run: 16 rods of
+        # 12400 s analysed, censoring bias on <tau> ~ 0.1 %)
         burn = spec["burn_in_s"]
         for other in by_physics.get(key, []):
             o = out[other]
             rod_time = o["n_shards"] * o["lanes"] * (o["shard_duration_s"] - burn)
-            if (_multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (1 - 1e-9)
-                    and o["shard_duration_s"] >= duration * (1 - 1e-9)):
+            if _multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (1 - 1e-9):
                 return other
         out[name] = spec
         by_physics.setdefault(key, []).append(name)

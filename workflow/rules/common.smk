@@ -59,6 +59,8 @@ def measure_inputs(wildcards):
     ins = {"analyses": [f"results/analysis/{e}.npz" for e in target_experiments(t)]}
     if t in PLAN["frames"]:  # trajectories are drawn from the first shard's frames of these runs
         ins["frames"] = [shards_of(e)[0] for e in PLAN["frames"][t]]
+    if t == "fig4d":  # runs the noise-free kernel itself: after the one compilation
+        ins["compiled"] = "results/.kernels_compiled"
     return ins
 
 
