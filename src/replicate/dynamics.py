@@ -287,7 +287,7 @@ def _slide_correction(x, y, th, l, c, s, cx, cy):
     return x + a * c, y + a * s, th + d, c1, s1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _place_on(x, y, th, l, qx, qy):
     """Re-aim the rod from its centre at boundary point q and put its head there (``project``).
 
@@ -304,7 +304,7 @@ def _place_on(x, y, th, l, qx, qy):
     return qx - 0.5 * l * c, qy - 0.5 * l * s, th_new, c, s
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex):
     """The head would leave the chamber: apply the sliding rule (module docstring).
 
@@ -359,7 +359,7 @@ def _attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
     return x1, y1, th1, l1, c1, s1, status, exact
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _draw(rng, noise, use_noise, kn, i, with_len):
     """The next 4 standard normals of lane i: from the Generator, or row kn[i] of the lane's noise."""
     if use_noise:
@@ -375,7 +375,7 @@ def _draw(rng, noise, use_noise, kn, i, with_len):
     return z0, z1, z2, z3
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters):
     """Lane i's step done in full (every wall check exact), with tail redraws; updates S[:, i].
 
@@ -436,6 +436,11 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
     return 0
 
 
+# Inlining: the helpers of the common path (free step, rotation, slide correction, the fast head
+# rule and its wall queries) are inlined at numba IR level (``inline="always"``): with calls the
+# head rule cost twice as much.  The rare full step (_full_step, _head_rule, _place_on, _draw and
+# the general geometry queries) stays a call: inlining it too cost 15 s of compilation instead of
+# 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).
 @njit(cache=True, inline="always")
 def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radius):
     """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.

@@ -346,7 +346,7 @@ def _foot(px, py, walls, k):
     return ((px - ax) * (walls[k, 2] - ax) + (py - ay) * (walls[k, 3] - ay)) * walls[k, 7]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _nearest_branch_free(px, py, walls):
     """Nearest point of a polygon's boundary: every wall, selects instead of branches.
 
@@ -373,7 +373,7 @@ def _nearest_branch_free(px, py, walls):
     return bx, by
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def outside_distance(px, py, kind, walls, radius, convex):
     """How far (mm) the point lies outside the chamber; <= 0 means inside or on the wall.
 
@@ -417,7 +417,7 @@ def outside_distance(px, py, kind, walls, radius, convex):
     return -d if inside else d
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def nearest_boundary_point(px, py, kind, walls, radius):
     """Nearest point of the chamber boundary (a wall point or, at a corner, the vertex)."""
     if kind == KIND_CIRCLE:
@@ -448,7 +448,7 @@ def nearest_boundary_point(px, py, kind, walls, radius):
     return bx, by
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def outside_and_nearest(px, py, kind, walls, radius, convex):
     """``outside_distance`` and the nearest boundary point in one pass.
 

@@ -132,7 +132,23 @@ BATCHED = sorted(e for es in SIM_BATCHES.values() for e in es)
 SINGLE_EXPERIMENT = (r"(?!(?:" + "|".join(re.escape(e) for e in BATCHED) + r")/)[^/]+") if BATCHED else r"[^/]+"
 #: Sensitivity variants with runs of their own, in two jobs (their runs read once per job, the
 #: imports paid twice instead of once per variant); the variants of the default runs in one.
-SENS_BATCHES = {"reanalysis": SENS_SHARED, "own_a": SENS_OWN[0::2], "own_b": SENS_OWN[1::2]}
+#: The re-analysis variants go to two jobs, variants with the same analysis keys (those that
+#: differ only in their fits, which share one analysis of each run) to the same job.
+def _reanalysis_batches():
+    from replicate.analysis import ANALYSIS_KEYS
+
+    groups = {}
+    for v in SENS_SHARED:
+        key = tuple(str(SENS["variants"][v]["analysis"][k]) for k in ANALYSIS_KEYS)
+        groups.setdefault(key, []).append(v)
+    a, b = [], []
+    for g in sorted(groups.values(), key=len, reverse=True):  # largest group first, then balance
+        (a if len(a) <= len(b) else b).extend(g)
+    return a, b
+
+
+_RA, _RB = _reanalysis_batches()
+SENS_BATCHES = {"reanalysis_a": _RA, "reanalysis_b": _RB, "own_a": SENS_OWN[0::2], "own_b": SENS_OWN[1::2]}
 SENS_BATCHES = {k: v for k, v in SENS_BATCHES.items() if v}
 
 
