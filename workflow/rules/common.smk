@@ -141,9 +141,16 @@ def _reanalysis_batches():
     for v in SENS_SHARED:
         key = tuple(str(SENS["variants"][v]["analysis"][k]) for k in ANALYSIS_KEYS)
         groups.setdefault(key, []).append(v)
-    a, b = [], []
-    for g in sorted(groups.values(), key=len, reverse=True):  # largest group first, then balance
-        (a if len(a) <= len(b) else b).extend(g)
+    # cost of a group ~ one fit per variant + one analysis whose samples scale as 1 / sampling
+    # interval (measured: 1-1.5 s per fit, 21 s for the 0.1 s sampling); longest first, each to
+    # the lighter job
+    cost = lambda g: len(g) + 1.0 / SENS["variants"][g[0]]["analysis"]["sample_interval_s"]  # noqa: E731
+    a, b, ca, cb = [], [], 0.0, 0.0
+    for g in sorted(groups.values(), key=cost, reverse=True):
+        if ca <= cb:
+            a, ca = a + g, ca + cost(g)
+        else:
+            b, cb = b + g, cb + cost(g)
     return a, b
 
 
