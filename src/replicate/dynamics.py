@@ -48,8 +48,15 @@ Tail rule (REPLICATION.md, open item 6): a step whose tail ends outside is
 redrawn with fresh noise, at most ``max_retries`` times; if every try fails the
 rod stays where it is for that step.  Both are counted and reported.
 
+Lanes: :func:`simulate_lanes` advances L independent rods together (one lane
+each, a structure of arrays) from one Generator; ``_advance_lanes`` documents how
+a step is split into a vectorised free step, a short exact route for the common
+head-rule case and the full step (``_full_step``) for everything else, all giving
+the numbers of ``_attempt``, the step rule written out once.  :func:`simulate` is
+the one-rod case.
+
 Units: mm, s, rad.  The kernels do arithmetic only; validation, seeding and
-allocation live in :func:`simulate`.
+allocation live in :func:`simulate_lanes`.
 """
 from __future__ import annotations
 
@@ -216,17 +223,8 @@ def _rotate(c, s, d):
         d2 = d * d
         cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * _C6))
         sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * _S7)))
-    elif d < 0.25 and d > -0.25:
-        d2 = d * d
-        cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * (_C6 + d2 * (_C8 + d2 * (_C10 + d2 * _C12)))))
-        sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * (_S7 + d2 * (_S9 + d2 * (_S11 + d2 * _S13))))))
-    else:
-        cd = math.cos(d)
-        sd = math.sin(d)
-    c1 = c * cd - s * sd
-    s1 = s * cd + c * sd
-    f = 1.5 - 0.5 * (c1 * c1 + s1 * s1)
-    return c1 * f, s1 * f
+        return _turn(c, s, cd, sd)
+    return _rotate_free(c, s, d)
 
 
 @njit(cache=True, inline="always")
@@ -237,12 +235,25 @@ def _rotate_free(c, s, d):
     is the same number whichever path computes it.
     """
     if d < 0.25 and d > -0.25:
-        d2 = d * d
-        cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * (_C6 + d2 * (_C8 + d2 * (_C10 + d2 * _C12)))))
-        sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * (_S7 + d2 * (_S9 + d2 * (_S11 + d2 * _S13))))))
+        cd, sd = _cos_sin_series(d)
     else:
         cd = math.cos(d)
         sd = math.sin(d)
+    return _turn(c, s, cd, sd)
+
+
+@njit(cache=True, inline="always")
+def _cos_sin_series(d):
+    """cos d and sin d from their Taylor series to order 12/13 in Horner form (for |d| < 0.25)."""
+    d2 = d * d
+    cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * (_C6 + d2 * (_C8 + d2 * (_C10 + d2 * _C12)))))
+    sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * (_S7 + d2 * (_S9 + d2 * (_S11 + d2 * _S13))))))
+    return cd, sd
+
+
+@njit(cache=True, inline="always")
+def _turn(c, s, cd, sd):
+    """(cos, sin) of theta + d from those of theta and of d, with one Newton step back onto the unit circle."""
     c1 = c * cd - s * sd
     s1 = s * cd + c * sd
     f = 1.5 - 0.5 * (c1 * c1 + s1 * s1)
@@ -375,6 +386,19 @@ def _draw(rng, noise, use_noise, kn, i, with_len):
     return z0, z1, z2, z3
 
 
+@njit(cache=True, inline="always")
+def _store(S, i, x, y, th, l, c, s, mh, mt):
+    """Lane i's new state into S (rows x, y, theta, l, cos, sin, head margin, tail margin)."""
+    S[0, i] = x
+    S[1, i] = y
+    S[2, i] = th
+    S[3, i] = l
+    S[4, i] = c
+    S[5, i] = s
+    S[6, i] = mh
+    S[7, i] = mt
+
+
 @njit(cache=True)
 def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters):
     """Lane i's step done in full (every wall check exact), with tail redraws; updates S[:, i].
@@ -421,14 +445,7 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
     if status == STATUS_TAIL_OUT:
         counters[i, C_FAIL] += 1  # every redraw failed: the rod stays for this step
         return 0
-    S[0, i] = x1
-    S[1, i] = y1
-    S[2, i] = th1
-    S[3, i] = l1
-    S[4, i] = c1
-    S[5, i] = s1
-    S[6, i] = mh1
-    S[7, i] = mt1
+    _store(S, i, x1, y1, th1, l1, c1, s1, mh1, mt1)
     if status == STATUS_CONTACT:
         counters[i, C_CONTACT] += 1
         counters[i, C_EXACT] += exact
@@ -488,14 +505,7 @@ def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radi
         mt, _ = _most_violated(tx2, ty2, walls)
         if not (mt <= 0.0):
             return 0
-    S[0, i] = x2
-    S[1, i] = y2
-    S[2, i] = th2
-    S[3, i] = l1
-    S[4, i] = c2
-    S[5, i] = s2
-    S[6, i] = 0.0
-    S[7, i] = 0.0
+    _store(S, i, x2, y2, th2, l1, c2, s2, 0.0, 0.0)
     return 1
 
 
@@ -603,19 +613,15 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
             z0 = Z0[i]
             z1 = Z1[i]
             d = sr * Z2[i]
-            d2 = d * d
-            cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * (_C6 + d2 * (_C8 + d2 * (_C10 + d2 * _C12)))))
-            sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * (_S7 + d2 * (_S9 + d2 * (_S11 + d2 * _S13))))))
-            c1 = c * cd - s * sd
-            s1 = s * cd + c * sd
-            f = 1.5 - 0.5 * (c1 * c1 + s1 * s1)
+            cd, sd = _cos_sin_series(d)
+            c1, s1 = _turn(c, s, cd, sd)
             ad = abs(d)
             X1[i] = X[i] + vdt * c + st * (c * z0 - s * z1)
             Y1[i] = Y[i] + vdt * s + st * (s * z0 + c * z1)
             TH1[i] = TH[i] + d
             L1[i] = l1
-            C1[i] = c1 * f
-            S1[i] = s1 * f
+            C1[i] = c1
+            S1[i] = s1
             R[i] = avdt + st * (abs(z0) + abs(z1)) + 0.5 * l1 * ad + 0.5 * abs(l1 - l)
             BIG[i] = 0.0 if ad < BIG_ROTATION else 1.0
         for i in range(L):

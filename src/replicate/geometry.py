@@ -326,6 +326,22 @@ def from_spec(spec: dict) -> Chamber:
 
 
 # ---------------------------------------------------------------------- numba kernels
+@njit(cache=True)
+def _crossing_inside(px, py, walls):
+    """Point in polygon by the crossing number (any simple polygon)."""
+    inside = False
+    for k in range(walls.shape[0]):
+        x0 = walls[k, 0]
+        y0 = walls[k, 1]
+        x1 = walls[k, 2]
+        y1 = walls[k, 3]
+        if (y0 > py) != (y1 > py):
+            xc = x0 + (py - y0) * (x1 - x0) / (y1 - y0)
+            if px < xc:
+                inside = not inside
+    return inside
+
+
 @njit(cache=True, inline="always")
 def _most_violated(px, py, walls):
     """max_k (n_k.p - c_k) and its wall k (the first of equal ones)."""
@@ -401,17 +417,7 @@ def outside_distance(px, py, kind, walls, radius, convex):
             m = v
     if m <= 0.0:  # inside every wall's half plane => inside
         return m
-    # general simple polygon: crossing number
-    inside = False
-    for k in range(walls.shape[0]):
-        x0 = walls[k, 0]
-        y0 = walls[k, 1]
-        x1 = walls[k, 2]
-        y1 = walls[k, 3]
-        if (y0 > py) != (y1 > py):
-            xc = x0 + (py - y0) * (x1 - x0) / (y1 - y0)
-            if px < xc:
-                inside = not inside
+    inside = _crossing_inside(px, py, walls)  # general simple polygon
     qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
     d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
     return -d if inside else d
@@ -425,27 +431,7 @@ def nearest_boundary_point(px, py, kind, walls, radius):
         if r == 0.0:
             return radius, 0.0
         return radius * px / r, radius * py / r
-    best = 1e300
-    bx = 0.0
-    by = 0.0
-    for k in range(walls.shape[0]):
-        ax = walls[k, 0]
-        ay = walls[k, 1]
-        dx = walls[k, 2] - ax
-        dy = walls[k, 3] - ay
-        t = ((px - ax) * dx + (py - ay) * dy) * walls[k, 7]
-        if t < 0.0:
-            t = 0.0
-        elif t > 1.0:
-            t = 1.0
-        qx = ax + t * dx
-        qy = ay + t * dy
-        d = (px - qx) ** 2 + (py - qy) ** 2
-        if d < best:
-            best = d
-            bx = qx
-            by = qy
-    return bx, by
+    return _nearest_branch_free(px, py, walls)
 
 
 @njit(cache=True)
@@ -485,14 +471,4 @@ def outside_and_nearest(px, py, kind, walls, radius, convex):
         return m, px, py
     qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
     d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
-    inside = False  # general simple polygon: crossing number
-    for k in range(walls.shape[0]):
-        x0 = walls[k, 0]
-        y0 = walls[k, 1]
-        x1 = walls[k, 2]
-        y1 = walls[k, 3]
-        if (y0 > py) != (y1 > py):
-            xc = x0 + (py - y0) * (x1 - x0) / (y1 - y0)
-            if px < xc:
-                inside = not inside
-    return (-d if inside else d), qx, qy
+    return (-d if _crossing_inside(px, py, walls) else d), qx, qy
