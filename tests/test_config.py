@@ -93,3 +93,26 @@ def test_seeds_stable_and_distinct():
     assert (a0 == config.shard_seed(spec, 0).generate_state(2)).all()
     assert not (a0 == config.shard_seed(spec, 1).generate_state(2)).all()
     assert not (a0 == config.shard_seed({"seed": 1, "name": "b"}, 0).generate_state(2)).all()
+
+
+def test_lanes_must_be_a_positive_integer():
+    msg = bad(lambda c: c["experiments"]["square_pe13"].__setitem__("lanes", 0))
+    assert "config key experiments.square_pe13.lanes: got 0, allowed: a number >= 1" in msg
+    msg = bad(lambda c: c["targets"]["fig5"].__setitem__("lanes", 2.5))
+    assert "config key targets.fig5.lanes: got 2.5, allowed: a value of type integer" in msg
+
+
+def test_circle_of_the_sensitivity_study_needs_two_rods():
+    def one_rod(c):
+        c["sensitivity"]["circle_n_shards"] = 1
+        c["sensitivity"]["circle_lanes"] = 1
+
+    assert "config key sensitivity.circle_lanes" in bad(one_rod) and "at least 2 rods" in bad(one_rod)
+
+
+def test_layout_reaches_the_plan_and_keeps_the_rod_time():
+    plan = config.plan(config.load(BASE))
+    e = plan["experiments"]["square_pe13"]
+    assert (e["n_shards"], e["lanes"]) == (1, 16)
+    # the analysed rod-time of the earlier 8 x 25000 s shards (burn-in 200 s each)
+    assert e["n_shards"] * e["lanes"] * (e["shard_duration_s"] - e["burn_in_s"]) == 8 * (25000.0 - 200.0)
