@@ -293,7 +293,7 @@ def _slide_correction(x, y, th, l, c, s, cx, cy):
     """
     a = cx * c + cy * s  # along the axis
     b = -cx * s + cy * c  # perpendicular to the axis
-    d = b / (0.5 * l)
+    d = b * (2.0 / l)  # (the reciprocal is off the dependency chain of a and b)
     c1, s1 = _rotate(c, s, d)
     return x + a * c, y + a * s, th + d, c1, s1
 
