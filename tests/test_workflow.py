@@ -1,10 +1,12 @@
 """Workflow smoke tests on tests/tiny.yaml: dry run, a bad config, one real target, --cores 1 vs 2."""
 import json
+import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -93,3 +95,55 @@ def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
     assert "plot_target" in out
     for rule in ("simulate_rod", "analyse_experiment", "measure_target", "compile_kernels"):
         assert f"rule {rule}" not in out, out[-3000:]
+
+
+def test_jobs_run_this_checkouts_code(tmp_path):
+    """A copy of the workflow, run with this venv (whose editable install points elsewhere), runs its own src/."""
+    repo = tmp_path / "copy of repo"  # a space in the path, too (report paths are quoted)
+    ignore = shutil.ignore_patterns(".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache")
+    shutil.copytree(ROOT, repo, ignore=ignore)
+    cfgs = ["--configfile", str(repo / "config.yaml"), str(repo / "tests" / "tiny.yaml")]
+    r = subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *cfgs, "--cores", "1", "fig4d"], capture_output=True, text=True, cwd=repo, timeout=600)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    m = json.loads((repo / "results" / "metrics" / "fig4d.json").read_text())
+    assert Path(m["package"]) == (repo / "src" / "replicate").resolve()
+    # the copy is no git checkout: its provenance says so rather than naming this checkout's commit
+    assert m["git_commit"] == "unknown"
+
+
+def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
+    """Issue 12, item 7: a shard cut to half its size (old mtime kept) is not trusted."""
+    d = tmp_path / "run"
+    shutil.copytree(built[2], d, ignore=shutil.ignore_patterns(".snakemake"))
+    shard = d / "results" / "sim" / "sweep_pe4" / "shard0.npz"
+    st = shard.stat()
+    data = shard.read_bytes()
+    shard.write_bytes(data[: len(data) // 2])
+    os.utime(shard, ns=(st.st_atime_ns, st.st_mtime_ns))
+    r = smk("--cores", "2", "fig5", cwd=d)
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    assert "damaged shard results/sim/sweep_pe4/shard0.npz" in out
+    from replicate import simio
+
+    rebuilt, original = simio.load_npz(shard), simio.load_npz(built[2] / "results" / "sim" / "sweep_pe4" / "shard0.npz")
+    for k in simio.SHARD_ARRAYS[:-1]:  # the same frames (meta holds the run's wall time)
+        assert np.array_equal(rebuilt[k], original[k]), k
+    a = json.loads((built[2] / "results" / "metrics" / "fig5.json").read_text())
+    b = json.loads((d / "results" / "metrics" / "fig5.json").read_text())
+    assert a["metrics"] == b["metrics"]
+
+
+def test_corrupted_shard_is_named_when_read(tmp_path):
+    """A shard whose bytes changed inside a member fails its CRC-32 when read: named and removed."""
+    from replicate import simio
+
+    p = tmp_path / "shard0.npz"
+    simio.save_npz(p, **{k: np.arange(1000.0) for k in simio.SHARD_ARRAYS[:-1]}, meta=np.array("{}"))
+    raw = bytearray(p.read_bytes())
+    raw[len(raw) // 3] ^= 0xFF
+    p.write_bytes(bytes(raw))
+    assert simio.shard_damage(p) is None  # the directory is intact: only reading finds it
+    with pytest.raises(simio.DamagedFile, match="shard0.npz: damaged"):
+        simio.load_npz(p)
+    assert not p.exists()

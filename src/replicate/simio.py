@@ -11,6 +11,8 @@ import json
 import os
 import tempfile
 import time
+import zipfile
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +24,17 @@ from .seeds import shard_seed
 PROGRESS_EVERY_S = 10.0
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+#: Mode of every output: what an ordinary open() would give under the process's umask (mkstemp's
+#: temporary files are 0600, which would leave results unreadable to collaborators).
+FILE_MODE = 0o666 & ~_umask()
+
+
 def _atomic(path: Path, writer) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -29,6 +42,7 @@ def _atomic(path: Path, writer) -> None:
     os.close(fd)
     try:
         writer(tmp)
+        os.chmod(tmp, FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -71,9 +85,53 @@ def _jsonable(x):
     raise TypeError(f"not JSON serialisable: {type(x).__name__}")
 
 
+class DamagedFile(ValueError):
+    """A result file that cannot be read back whole (truncated, corrupted)."""
+
+
 def load_npz(path) -> dict:
-    with np.load(path, allow_pickle=False) as z:
-        return {k: z[k] for k in z.files}
+    """All arrays of an .npz file, every member's CRC-32 checked (zipfile does it as it reads).
+
+    A file that cannot be read whole is removed, so that the next run rebuilds it, and
+    ``DamagedFile`` names it.
+    """
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except (zipfile.BadZipFile, EOFError, ValueError, OSError, zlib.error) as e:
+        if isinstance(e, FileNotFoundError):
+            raise
+        try:
+            os.unlink(path)
+        except OSError:
+            pass
+        raise DamagedFile(f"{path}: damaged ({type(e).__name__}: {e}); removed: run the workflow again to rebuild it") from None
+
+
+#: Arrays every shard file holds (see run_shard).
+SHARD_ARRAYS = ("t", "centre", "theta", "length", "contact_steps", "meta")
+
+
+def shard_damage(path) -> str | None:
+    """Why the shard file at ``path`` cannot be trusted, or None; cheap (reads the zip directory only).
+
+    Catches truncation and missing arrays (the zip directory sits at the file's end, and every
+    member must lie inside the file); corruption inside a member is caught by its CRC-32 when
+    the file is read (``load_npz``).
+    """
+    try:
+        size = os.path.getsize(path)
+        with zipfile.ZipFile(path) as z:
+            infos = {i.filename: i for i in z.infolist()}
+    except (zipfile.BadZipFile, OSError, ValueError) as e:
+        return f"{type(e).__name__}: {e}"
+    missing = [a for a in SHARD_ARRAYS if f"{a}.npy" not in infos]
+    if missing:
+        return f"arrays missing: {missing}"
+    for info in infos.values():
+        if info.header_offset + info.compress_size > size:
+            return f"member {info.filename} runs past the end of the file ({size} bytes)"
+    return None
 
 
 def model_from_spec(spec: dict) -> dynamics.RodModel:

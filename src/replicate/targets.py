@@ -20,6 +20,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 from scipy import stats
@@ -489,6 +490,7 @@ def measure(target: str, params: dict, analyses: dict, frames: list) -> tuple[di
         "target": target,
         "config_hash": params_hash(params),
         "git_commit": git_commit(),
+        "package": str(Path(__file__).resolve().parent),  # the code that ran (its checkout's commit above)
         "experiments": [e for e in params["experiment_order"] if e],
         "seeds": _seeds(analyses),
         "counters": _counters(analyses),

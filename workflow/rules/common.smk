@@ -1,8 +1,17 @@
+import os
 import re
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(workflow.basedir) / "src"))  # the package, also without pip install -e
+from snakemake.logging import logger
+
+# This checkout's package, in this process and in every job: jobs are new Python processes that
+# inherit the environment, and PYTHONPATH comes before site-packages, so a job imports this
+# workflow's src/replicate even when the venv's editable install points at another checkout
+# (with one venv and two clones, the second clone's jobs used to run the first clone's code).
+_SRC = str(Path(workflow.basedir) / "src")
+sys.path.insert(0, _SRC)
+os.environ["PYTHONPATH"] = os.pathsep.join([_SRC] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != _SRC])
 
 from replicate import config as rconfig
 
@@ -161,3 +170,24 @@ SENS_BATCHES = {k: v for k, v in SENS_BATCHES.items() if v}
 
 def sens_batch_shards(batch):
     return sorted({s for v in SENS_BATCHES[batch] for e in sens_experiments(v) for s in shards_of(e)})
+
+
+# ---------------------------------------------------------------------- damaged shards
+def _outdate_damaged_shards():
+    """A shard that cannot be trusted (truncated, arrays missing) is named and its mtime set to
+    1970, older than its inputs, so that this run rebuilds it and everything built from it.
+    (Its mtime alone would make Snakemake trust it; removing it would not do: Snakemake does
+    not rebuild a missing intermediate file whose dependants are up to date.)"""
+    from replicate import simio
+
+    for e in EXPERIMENTS:
+        for path in shards_of(e):
+            if os.path.exists(path):
+                why = simio.shard_damage(path)
+                if why:
+                    logger.warning(f"damaged shard {path} ({why}): marked out of date, it will be rebuilt")
+                    os.utime(path, (0, 0))
+
+
+if workflow.is_main_process:
+    _outdate_damaged_shards()

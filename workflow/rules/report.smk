@@ -30,6 +30,7 @@ rule report_section:
         targets=lambda w: ",".join(REPORT_SECTIONS[w.section]),
         root=lambda w: str(Path("results").resolve()),
         py=sys.executable,
+        src_nb=lambda w: f"results/reports/{w.section}.ipynb.src.ipynb",
     log:
         "results/logs/report/{section}.log",
     benchmark:
@@ -37,11 +38,11 @@ rule report_section:
     wildcard_constraints:
         section="|".join(REPORT_SECTIONS),
     shell:
-        "({params.py} -m jupytext --to ipynb --output {output.ipynb}.src.ipynb {input.notebook}"
-        " && {params.py} -m papermill --cwd results/reports {output.ipynb}.src.ipynb {output.ipynb}"
-        " -p results_dir {params.root} -p targets {params.targets}"
-        " && {params.py} -m nbconvert --to html --no-input --output-dir results/reports {output.ipynb}"
-        " && rm -f {output.ipynb}.src.ipynb) > {log} 2>&1"
+        "({params.py:q} -m jupytext --to ipynb --output {params.src_nb:q} {input.notebook:q}"
+        " && {params.py:q} -m papermill --cwd results/reports {params.src_nb:q} {output.ipynb:q}"
+        " -p results_dir {params.root:q} -p targets {params.targets:q}"
+        " && {params.py:q} -m nbconvert --to html --no-input --output-dir results/reports {output.ipynb:q}"
+        " && rm -f {params.src_nb:q}) > {log:q} 2>&1"
 
 
 rule report_index:

@@ -1,0 +1,34 @@
+"""Result files: written whole or not at all, with the mode the umask gives (issue 12, item 10)."""
+import os
+import stat
+
+import numpy as np
+import pytest
+
+from replicate import simio
+
+
+def test_outputs_get_the_umask_mode(tmp_path):
+    old = os.umask(0o022)
+    try:
+        mode = 0o666 & ~0o022
+        simio.FILE_MODE, saved = mode, simio.FILE_MODE  # the module reads the umask once, at import
+        simio.save_json(tmp_path / "a.json", {"x": 1})
+        simio.save_npz(tmp_path / "b.npz", x=np.arange(3))
+        simio.save_text(tmp_path / "c.md", "x\n")
+    finally:
+        simio.FILE_MODE = saved
+        os.umask(old)
+    for name in ("a.json", "b.npz", "c.md"):
+        assert stat.S_IMODE((tmp_path / name).stat().st_mode) == 0o644, name
+
+
+def test_failed_write_leaves_nothing(tmp_path):
+    def broken(tmp):
+        with open(tmp, "w") as fh:
+            fh.write("half")
+        raise RuntimeError("interrupted")
+
+    with pytest.raises(RuntimeError):
+        simio._atomic(tmp_path / "x.json", broken)
+    assert list(tmp_path.iterdir()) == []
