@@ -112,7 +112,10 @@ def test_jobs_run_this_checkouts_code(tmp_path):
 
 
 def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
-    """Issue 12, item 7: a shard cut to half its size (old mtime kept) is not trusted."""
+    """Issue 12, item 7: a shard cut to half its size (old mtime kept) is not trusted: named, rebuilt,
+    and the analysis built from it again is the same, sample for sample."""
+    from replicate import simio
+
     d = tmp_path / "run"
     shutil.copytree(built[2], d, ignore=shutil.ignore_patterns(".snakemake"))
     shard = d / "results" / "sim" / "sweep_pe4" / "shard0.npz"
@@ -120,18 +123,16 @@ def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
     data = shard.read_bytes()
     shard.write_bytes(data[: len(data) // 2])
     os.utime(shard, ns=(st.st_atime_ns, st.st_mtime_ns))
-    r = smk("--cores", "2", "fig5", cwd=d)
+    r = smk("--cores", "2", "results/analysis/sweep_pe4.npz", cwd=d)
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
     assert "damaged shard results/sim/sweep_pe4/shard0.npz" in out
-    from replicate import simio
-
-    rebuilt, original = simio.load_npz(shard), simio.load_npz(built[2] / "results" / "sim" / "sweep_pe4" / "shard0.npz")
-    for k in simio.SHARD_ARRAYS[:-1]:  # the same frames (meta holds the run's wall time)
-        assert np.array_equal(rebuilt[k], original[k]), k
-    a = json.loads((built[2] / "results" / "metrics" / "fig5.json").read_text())
-    b = json.loads((d / "results" / "metrics" / "fig5.json").read_text())
-    assert a["metrics"] == b["metrics"]
+    assert simio.shard_damage(shard) is None
+    a = simio.load_npz(built[2] / "results" / "analysis" / "sweep_pe4.npz")
+    b = simio.load_npz(d / "results" / "analysis" / "sweep_pe4.npz")
+    for k in a:
+        if k != "shard_meta":  # holds the run's wall time
+            assert np.array_equal(a[k], b[k]), k
 
 
 def test_corrupted_shard_is_named_when_read(tmp_path):
