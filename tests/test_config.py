@@ -116,3 +116,42 @@ def test_layout_reaches_the_plan_and_keeps_the_rod_time():
     assert (e["n_shards"], e["lanes"]) == (1, 16)
     # the analysed rod-time of the earlier 8 x 25000 s shards (burn-in 200 s each)
     assert e["n_shards"] * e["lanes"] * (e["shard_duration_s"] - e["burn_in_s"]) == 8 * (25000.0 - 200.0)
+
+
+@pytest.mark.parametrize("edit, words", [
+    (lambda c: c["model"].__setitem__("dt_s", float("nan")), "config key model.dt_s: got nan, allowed: a finite number"),
+    (lambda c: c["model"].__setitem__("v_r_mm_s", float("inf")), "config key model.v_r_mm_s: got inf, allowed: a finite number"),
+    (lambda c: c["experiments"]["square_pe13"].__setitem__("Pe", float("nan")), "config key experiments.square_pe13.Pe: got nan"),
+    (lambda c: c["targets"]["fig5"].__setitem__("Pe", [1.0, float("inf")]), "config key targets.fig5.Pe.1: got inf"),
+])
+def test_nan_and_infinity_are_refused(edit, words):
+    """Issue 12, item 1: every bound check of the schema is false for NaN, so finiteness is checked first."""
+    assert words in bad(edit)
+
+
+def _bad_plan(over):
+    with pytest.raises(config.ConfigError) as e:
+        config.plan(config.load(config._merge(BASE, over)))
+    return str(e.value)
+
+
+def test_generated_runs_are_validated_before_any_job():
+    """Issue 12, items 2 and 6: runs that targets and the sensitivity study generate are checked too."""
+    assert "run 'sweep_pe1' (from targets.fig5): record_interval_s = 0.0125 s, allowed: a whole multiple of its dt = 0.005 s" in \
+        _bad_plan({"targets": {"fig5": {"record_interval_s": 0.0125}}})
+    assert "run 'sens_dt0.003_pe13' (from sensitivity): record_interval_s = 0.1 s" in _bad_plan({"sensitivity": {"dt_s": [0.003]}})
+    assert "run 'square_pe13' (from experiments.square_pe13): shard_duration_s = 1500.07 s, allowed: a whole multiple of its " \
+           "record_interval_s = 0.1 s" in _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 1500.07}}})
+
+
+def test_protocol_overlays_are_validated_like_the_config(tmp_path):
+    """Issue 12, item 5: a missing file, an unknown key and a bad value in a protocol are refused."""
+    missing = bad(lambda c: c["sensitivity"]["protocols"].__setitem__("gone", "protocols/gone.yaml"))
+    assert "config key sensitivity.protocols.gone: got 'protocols/gone.yaml'" in missing and "no such file" in missing
+    typo = tmp_path / "typo.yaml"
+    typo.write_text("model:\n  dt_ss: 0.001\n")
+    msg = bad(lambda c: c["sensitivity"]["protocols"].__setitem__("typo", str(typo)))
+    assert "config key model.dt_ss: unknown key" in msg and "in protocol 'typo'" in msg
+    neg = tmp_path / "neg.yaml"
+    neg.write_text("model:\n  dt_s: -1\n")
+    assert "config key model.dt_s: got -1, allowed: a number > 0 (in protocol 'neg'" in bad(lambda c: c["sensitivity"]["protocols"].__setitem__("neg", str(neg)))

@@ -116,13 +116,50 @@ def load(config: dict) -> dict:
     Raises ConfigError listing every problem found.
     """
     cfg = copy.deepcopy(dict(config))
-    msgs = _schema_errors(cfg)
+    msgs = _nonfinite(cfg) or _schema_errors(cfg)
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
-    msgs = _semantic_errors(cfg)
+    msgs = _semantic_errors(cfg) + _protocol_errors(cfg)
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
     return cfg
+
+
+def _nonfinite(tree, path=()) -> list[str]:
+    """Every NaN or infinity in the config (each bound check of the schema is false for NaN)."""
+    if isinstance(tree, dict):
+        return [m for k, v in tree.items() for m in _nonfinite(v, path + (k,))]
+    if isinstance(tree, list):
+        return [m for i, v in enumerate(tree) for m in _nonfinite(v, path + (i,))]
+    if isinstance(tree, float) and not math.isfinite(tree):
+        return [f"config key {_key(path)}: got {tree!r}, allowed: a finite number"]
+    return []
+
+
+def _protocol_errors(cfg: dict) -> list[str]:
+    """A protocol overlay is validated as a config: it must exist, and the config with it merged in
+    must pass the same checks (an unknown key, say, would otherwise be dropped silently)."""
+    msgs = []
+    for name, path in cfg["sensitivity"]["protocols"].items():
+        key = f"sensitivity.protocols.{name}"
+        f = ROOT / path
+        if not f.is_file():
+            msgs.append(f"config key {key}: got {path!r}, allowed: a YAML file under {ROOT} (no such file)")
+            continue
+        try:
+            over = yaml.safe_load(f.read_text()) or {}
+        except yaml.YAMLError as e:
+            msgs.append(f"config key {key}: {path} is not valid YAML ({e})")
+            continue
+        if not isinstance(over, dict) or set(over) - {"model", "analysis"}:
+            msgs.append(f"config key {key}: {path} may set only the sections 'model' and 'analysis', got {sorted(over) if isinstance(over, dict) else type(over).__name__}")
+            continue
+        merged = _merge({k: v for k, v in cfg.items() if k != "sensitivity"}, over)
+        merged["sensitivity"] = dict(cfg["sensitivity"], protocols={})
+        sub = _nonfinite(over) or _schema_errors(merged)
+        sub = sub or _semantic_errors(merged)
+        msgs += [f"{m} (in protocol {name!r}, {path})" for m in sub]
+    return msgs
 
 
 def _semantic_errors(cfg: dict) -> list[str]:
@@ -268,7 +305,55 @@ def plan(cfg: dict) -> dict:
     frames = targets.pop("_frames")
     variants = sensitivity_variants(cfg)
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
-    return {"experiments": out, "targets": targets, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
+    result = {"experiments": out, "targets": targets, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
+    msgs = _plan_errors(cfg, result)
+    if msgs:
+        raise ConfigError("invalid configuration (in the runs it generates):\n  " + "\n  ".join(msgs))
+    return result
+
+
+def _plan_errors(cfg: dict, plan_: dict) -> list[str]:
+    """Every run the plan generates (targets' sweeps, the sensitivity study, protocols) checked as a
+    named experiment is: a valid model, frames a whole number of time steps, a duration a whole
+    number of frames and longer than the burn-in, and every sampling interval that analyses it a
+    whole number of frames."""
+    from .dynamics import RodModel
+
+    sampling = {e: {cfg["analysis"]["sample_interval_s"]} for e in plan_["experiments"]}
+    for name, roles in plan_["sensitivity"]["experiments"].items():
+        si = plan_["sensitivity"]["variants"][name]["analysis"]["sample_interval_s"]
+        for e in [roles["main"], roles["dl"], roles["circle"]] + list(roles.get("sweep", [])):
+            sampling[e].add(si)
+    msgs = []
+    for e, spec in plan_["experiments"].items():
+        where = f"run {e!r} (from {_origin(cfg, e)})"
+        try:
+            RodModel(**spec["model"]).validate()
+        except ValueError as err:
+            msgs.append(f"{where}: {err}")
+            continue
+        dt, rec, dur = spec["model"]["dt"], spec["record_interval_s"], spec["shard_duration_s"]
+        if not _multiple(rec, dt):
+            msgs.append(f"{where}: record_interval_s = {rec!r} s, allowed: a whole multiple of its dt = {dt!r} s")
+        if not _multiple(dur, rec):
+            msgs.append(f"{where}: shard_duration_s = {dur!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s")
+        if dur <= spec["burn_in_s"]:
+            msgs.append(f"{where}: shard_duration_s = {dur!r} s, allowed: longer than analysis.burn_in_s = {spec['burn_in_s']!r} s")
+        for si in sorted(sampling[e]):
+            if not _multiple(si, rec):
+                msgs.append(f"{where}: analysed every {si!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s")
+    return msgs
+
+
+def _origin(cfg: dict, name: str) -> str:
+    """The config section a generated run comes from, for error messages."""
+    if name in cfg["experiments"]:
+        return f"experiments.{name}"
+    for prefix, section in (("sweep_pe", "targets.fig5"), ("circle_r", "targets.fig4e"), ("traj_pe", "targets.fig7"),
+                            ("sens_", "sensitivity"), ("square", "targets.fig2d")):
+        if name.startswith(prefix):
+            return section
+    return f"experiments.{name}"
 
 
 def _merge(base: dict, over: dict) -> dict:

@@ -21,7 +21,10 @@ try:
 except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
 
-PLAN = rconfig.plan(CFG)
+try:
+    PLAN = rconfig.plan(CFG)
+except rconfig.ConfigError as err:
+    raise WorkflowError(str(err)) from None
 EXPERIMENTS = PLAN["experiments"]
 TARGET_EXPERIMENTS = PLAN["targets"]
 REPORT_SECTIONS = {
