@@ -77,14 +77,21 @@ def test_nothing_to_do_when_up_to_date(built):
 
 
 def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
-    """Restyling (a change to plotting.py) reruns plot jobs only, never a simulation or a fit."""
-    repo = tmp_path / "repo"
+    """Restyling (a change to plotting.py) reruns plot jobs only, never a simulation or a fit.
+
+    The copy of the workflow also shows that jobs run their own checkout's code (issue 12, item 8):
+    this venv's editable install points at ROOT, yet the copy's jobs import the copy's src/.
+    """
+    repo = tmp_path / "copy of repo"  # a space in the path, too
     ignore = shutil.ignore_patterns(".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache")
     shutil.copytree(ROOT, repo, ignore=ignore)
     cfgs = ["--configfile", str(repo / "config.yaml"), str(repo / "tests" / "tiny.yaml")]
     run = lambda *a: subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *cfgs, *a], capture_output=True, text=True, cwd=repo, timeout=600)  # noqa: E731
     r = run("--cores", "2", "fig6b")
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    m = json.loads((repo / "results" / "metrics" / "fig6b.json").read_text())
+    assert Path(m["package"]) == (repo / "src" / "replicate").resolve()
+    assert m["git_commit"] == "unknown"  # the copy is no git checkout: not this checkout's commit
     r = run("-n", "fig6b")
     assert "Nothing to be done" in r.stdout + r.stderr, (r.stdout + r.stderr)[-3000:]
     plotting = repo / "src" / "replicate" / "plotting.py"
@@ -95,20 +102,6 @@ def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
     assert "plot_target" in out
     for rule in ("simulate_rod", "analyse_experiment", "measure_target", "compile_kernels"):
         assert f"rule {rule}" not in out, out[-3000:]
-
-
-def test_jobs_run_this_checkouts_code(tmp_path):
-    """A copy of the workflow, run with this venv (whose editable install points elsewhere), runs its own src/."""
-    repo = tmp_path / "copy of repo"  # a space in the path, too (report paths are quoted)
-    ignore = shutil.ignore_patterns(".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache")
-    shutil.copytree(ROOT, repo, ignore=ignore)
-    cfgs = ["--configfile", str(repo / "config.yaml"), str(repo / "tests" / "tiny.yaml")]
-    r = subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *cfgs, "--cores", "1", "fig4d"], capture_output=True, text=True, cwd=repo, timeout=600)
-    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
-    m = json.loads((repo / "results" / "metrics" / "fig4d.json").read_text())
-    assert Path(m["package"]) == (repo / "src" / "replicate").resolve()
-    # the copy is no git checkout: its provenance says so rather than naming this checkout's commit
-    assert m["git_commit"] == "unknown"
 
 
 def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
