@@ -155,3 +155,17 @@ def test_protocol_overlays_are_validated_like_the_config(tmp_path):
     neg = tmp_path / "neg.yaml"
     neg.write_text("model:\n  dt_s: -1\n")
     assert "config key model.dt_s: got -1, allowed: a number > 0 (in protocol 'neg'" in bad(lambda c: c["sensitivity"]["protocols"].__setitem__("neg", str(neg)))
+
+
+def test_rod_that_cannot_fit_is_refused_before_any_job():
+    """Issue 12, item 3: found at parse time, not after 100 000 placement tries inside a job."""
+    assert "run 'square_pe13' (from experiments.square_pe13): a rod of l_r = 15 mm cannot be placed" in \
+        _bad_plan({"chambers": {"square40": {"shape": "square", "size_mm": 10.0}}})
+    assert "run 'circle_r5' (from targets.fig4e): a rod of l_r = 15 mm cannot be placed" in _bad_plan({"targets": {"fig4e": {"R_mm": [5]}}})
+    assert "config key targets.fig4d.R_mm: got 5.0, allowed: a radius > l_r/2 = 7.5 mm" in bad(lambda c: c["targets"]["fig4d"].__setitem__("R_mm", 5.0))
+
+
+def test_plan_over_the_memory_budget_is_refused_with_its_size():
+    """Issue 12, item 4: one shard's frames are bounded (config.MAX_SHARD_BYTES), the size is in the message."""
+    msg = _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 2.0e6, "record_interval_s": 0.005}}})
+    assert "run 'square_pe13' (from experiments.square_pe13): one shard's frames would take 238.4 GiB" in msg and "at most 4 GiB" in msg

@@ -209,6 +209,10 @@ def _semantic_errors(cfg: dict) -> list[str]:
         msgs.append(f"config key sensitivity.circle_lanes: got circle_n_shards={s['circle_n_shards']} x circle_lanes={s['circle_lanes']} rods, "
                     "allowed: at least 2 rods (the circle's mean |psi_b| takes its se from the spread over rods)")
     t = cfg["targets"]
+    half = 0.5 * m["l_r_mm"]
+    if not t["fig4d"]["R_mm"] > half:
+        msgs.append(f"config key targets.fig4d.R_mm: got {t['fig4d']['R_mm']!r}, allowed: a radius > l_r/2 = {half:g} mm "
+                    "(Eq. (Stable angle) psi_o = acos(l_r/2R) needs l_r < 2R)")
     f5 = t["fig5"]
     d5 = f5["shard_duration_s"]
     if isinstance(d5, list) and len(d5) != len(f5["Pe"]):
@@ -312,6 +316,10 @@ def plan(cfg: dict) -> dict:
     return result
 
 
+#: Memory budget of one simulation job: the frames of one shard (checked before any job starts).
+MAX_SHARD_BYTES = 4 * 2**30
+
+
 def _plan_errors(cfg: dict, plan_: dict) -> list[str]:
     """Every run the plan generates (targets' sweeps, the sensitivity study, protocols) checked as a
     named experiment is: a valid model, frames a whole number of time steps, a duration a whole
@@ -332,7 +340,16 @@ def _plan_errors(cfg: dict, plan_: dict) -> list[str]:
         except ValueError as err:
             msgs.append(f"{where}: {err}")
             continue
+        l_r = spec["model"]["l_r"]
+        if not _fits(spec["chamber"], l_r):
+            msgs.append(f"{where}: a rod of l_r = {l_r:g} mm cannot be placed in its chamber {spec['chamber']} (longer than the "
+                        "chamber's diameter), allowed: a chamber wider than the rod")
+            continue
         dt, rec, dur = spec["model"]["dt"], spec["record_interval_s"], spec["shard_duration_s"]
+        nbytes = (int(dur / rec) + 1) * spec["lanes"] * 5 * 8  # frames of one shard (float64, 5 per rod)
+        if nbytes > MAX_SHARD_BYTES:
+            msgs.append(f"{where}: one shard's frames would take {nbytes / 2**30:.1f} GiB ({int(dur / rec) + 1} frames x {spec['lanes']} "
+                        f"rods), allowed: at most {MAX_SHARD_BYTES / 2**30:g} GiB (record less often, shorten or split the shards)")
         if not _multiple(rec, dt):
             msgs.append(f"{where}: record_interval_s = {rec!r} s, allowed: a whole multiple of its dt = {dt!r} s")
         if not _multiple(dur, rec):
