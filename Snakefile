@@ -11,6 +11,9 @@
 #   results/reports/index.html                    report_index
 #   results/logs/..., results/benchmarks/...      mirror the outputs
 
+include: "workflow/rules/package.smk"
+
+
 configfile: "config.yaml"
 
 

@@ -169,3 +169,17 @@ def test_plan_over_the_memory_budget_is_refused_with_its_size():
     """Issue 12, item 4: one shard's frames are bounded (config.MAX_SHARD_BYTES), the size is in the message."""
     msg = _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 2.0e6, "record_interval_s": 0.005}}})
     assert "run 'square_pe13' (from experiments.square_pe13): one shard's frames would take 238.4 GiB" in msg and "at most 4 GiB" in msg
+
+
+def test_yaml_syntax_error_names_file_line_and_column(tmp_path, capsys):
+    """Issue 12, item 11: Snakemake's loader says only "not valid JSON or YAML" for a --configfile;
+    `python -m replicate.config FILE` (the check the README points to) and every file the workflow
+    reads itself (config.yaml, protocols) name the file, the line and the column."""
+    f = tmp_path / "over.yaml"
+    f.write_text("model:\n  dt_s: 0.01\n  sliding: [project\nanalysis:\n  d_c_mm: 2.0\n")
+    assert config.main([str(f)]) == 1
+    assert f"{f}, line 4, column 9: not valid YAML: expected ',' or ']', but got ':'" in capsys.readouterr().err
+    assert config.main([str(ROOT / "tests" / "tiny.yaml")]) == 0
+    assert "valid:" in capsys.readouterr().out
+    f.write_text("- 1\n")
+    assert config.main([str(f)]) == 1 and "allowed: a mapping of config keys at the top level, got list" in capsys.readouterr().err

@@ -30,5 +30,20 @@ def test_failed_write_leaves_nothing(tmp_path):
         raise RuntimeError("interrupted")
 
     with pytest.raises(RuntimeError):
-        simio._atomic(tmp_path / "x.json", broken)
+        simio.atomic_write(tmp_path / "x.json", broken)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_leftovers_of_a_killed_write_are_removed(tmp_path):
+    """Issue 12, item 11: SIGKILL during a save leaves `.name.XXXX.part`; the next write of that
+    path removes it, and the workflow's onstart hook removes every one under results/."""
+    (tmp_path / "sub").mkdir()
+    stale = [tmp_path / ".x.json.abc123.part", tmp_path / "sub" / ".y.npz.zz.part"]
+    for f in stale:
+        f.write_text("half")
+    keep = tmp_path / ".x.json.txt"
+    keep.write_text("not ours")
+    simio.save_json(tmp_path / "x.json", {"a": 1})
+    assert not stale[0].exists() and stale[1].exists()
+    assert simio.remove_stale_parts(tmp_path) == [stale[1]]
+    assert sorted(p.name for p in tmp_path.rglob("*") if p.is_file()) == [".x.json.txt", "x.json"]

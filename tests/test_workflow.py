@@ -116,10 +116,13 @@ def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
     data = shard.read_bytes()
     shard.write_bytes(data[: len(data) // 2])
     os.utime(shard, ns=(st.st_atime_ns, st.st_mtime_ns))
+    part = shard.parent / ".shard0.npz.k1ll3d.part"  # what a SIGKILL during a save leaves (item 11)
+    part.write_bytes(data[:100])
     r = smk("--cores", "2", "results/analysis/sweep_pe4.npz", cwd=d)
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
     assert "damaged shard results/sim/sweep_pe4/shard0.npz" in out
+    assert "removed results/sim/sweep_pe4/.shard0.npz.k1ll3d.part, left by an interrupted write" in out and not part.exists()
     assert simio.shard_damage(shard) is None
     a = simio.load_npz(built[2] / "results" / "analysis" / "sweep_pe4.npz")
     b = simio.load_npz(d / "results" / "analysis" / "sweep_pe4.npz")

@@ -43,6 +43,17 @@ class ConfigError(ValueError):
     """An invalid configuration: the message names the key, the value and what is allowed."""
 
 
+def read_yaml(path) -> object:
+    """Parse one YAML file; a syntax error becomes a ConfigError naming the file, the line and the column."""
+    with open(path, encoding="utf-8") as fh:
+        try:
+            return yaml.safe_load(fh)
+        except yaml.YAMLError as e:
+            mark = getattr(e, "problem_mark", None)
+            where = f"{path}, line {mark.line + 1}, column {mark.column + 1}" if mark is not None else str(path)
+            raise ConfigError(f"{where}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
+
+
 def _with_defaults(cls):
     validate_props = cls.VALIDATORS["properties"]
 
@@ -147,9 +158,9 @@ def _protocol_errors(cfg: dict) -> list[str]:
             msgs.append(f"config key {key}: got {path!r}, allowed: a YAML file under {ROOT} (no such file)")
             continue
         try:
-            over = yaml.safe_load(f.read_text()) or {}
-        except yaml.YAMLError as e:
-            msgs.append(f"config key {key}: {path} is not valid YAML ({e})")
+            over = read_yaml(f) or {}
+        except ConfigError as e:
+            msgs.append(f"config key {key}: got {path!r}, allowed: a YAML file ({e})")
             continue
         if not isinstance(over, dict) or set(over) - {"model", "analysis"}:
             msgs.append(f"config key {key}: {path} may set only the sections 'model' and 'analysis', got {sorted(over) if isinstance(over, dict) else type(over).__name__}")
@@ -412,7 +423,7 @@ def sensitivity_variants(cfg: dict) -> dict:
     for bw in s["psi_bin_rad"]:
         raw[f"psibin{bw:g}"] = ("P(psi_c) bin width (rad)", f"{bw:g}", {"analysis": {"psi_bin_rad": bw}})
     for name, path in s["protocols"].items():
-        over = yaml.safe_load((ROOT / path).read_text()) or {}
+        over = read_yaml(ROOT / path) or {}
         raw[f"protocol_{name}"] = ("protocol", name, over)
     out = {}
     for name, (choice, label, over) in raw.items():
@@ -510,3 +521,32 @@ def git_commit() -> str:
 
 def finite(x) -> bool:
     return isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m replicate.config [OVERRIDE.yaml ...]``: check config.yaml merged with the overrides
+    (in order, as ``--configfile`` merges them) exactly as the workflow will, without running anything.
+
+    Snakemake's own loader reports a YAML syntax error in a ``--configfile`` without the file or the
+    line ("Config file is not valid JSON or YAML"); this names both.
+    """
+    import sys
+
+    files = [ROOT / "config.yaml"] + [Path(a) for a in (sys.argv[1:] if argv is None else argv)]
+    try:
+        cfg: dict = {}
+        for f in files:
+            over = read_yaml(f)
+            if not isinstance(over, dict):
+                raise ConfigError(f"{f}: allowed: a mapping of config keys at the top level, got {type(over).__name__}")
+            cfg = _merge(cfg, over)
+        p = plan(load(cfg))
+    except (ConfigError, OSError) as e:
+        print(e, file=sys.stderr)
+        return 1
+    print(f"valid: {', '.join(map(str, files))} -> {len(p['experiments'])} runs for {len(p['targets'])} targets")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -14,6 +14,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from . import simio  # noqa: E402
+
 
 PAPER_STYLE = dict(color="tab:red", ls="--", lw=1.2)
 BAND = dict(color="tab:red", alpha=0.15, lw=0)
@@ -300,7 +302,9 @@ def provenance(target: str, metrics: dict) -> dict:
 def save(fig, png: str, pdf: str, target: str, metrics: dict) -> None:
     """Write PNG and PDF with provenance metadata (PNG text chunks; PDF Subject and Keywords)."""
     prov = provenance(target, metrics)
-    fig.savefig(png, metadata={"Title": f"replicate {target}", **{k.replace("_", " ").title(): v for k, v in prov.items()}})
-    fig.savefig(pdf, metadata={"Title": f"replicate {target}", "Subject": f"Kapadia & Kudrolli replica {target}; commit {prov['git_commit']}; config {prov['config_hash']}",
-                               "Keywords": "; ".join(f"{k}={v}" for k, v in prov.items())})
+    png_meta = {"Title": f"replicate {target}", **{k.replace("_", " ").title(): v for k, v in prov.items()}}
+    pdf_meta = {"Title": f"replicate {target}", "Subject": f"Kapadia & Kudrolli replica {target}; commit {prov['git_commit']}; config {prov['config_hash']}",
+                "Keywords": "; ".join(f"{k}={v}" for k, v in prov.items())}
+    simio.atomic_write(png, lambda tmp: fig.savefig(tmp, format="png", metadata=png_meta))
+    simio.atomic_write(pdf, lambda tmp: fig.savefig(tmp, format="pdf", metadata=pdf_meta))
     plt.close(fig)

@@ -7,6 +7,7 @@ failed job).
 """
 from __future__ import annotations
 
+import glob
 import json
 import os
 import tempfile
@@ -35,9 +36,35 @@ def _umask() -> int:
 FILE_MODE = 0o666 & ~_umask()
 
 
-def _atomic(path: Path, writer) -> None:
+#: Temporary files of :func:`atomic_write`: ``.{name}.{random}.part`` next to the output.
+PART_GLOB = ".*.part"
+
+
+def remove_stale_parts(root) -> list[Path]:
+    """Remove every temporary file a killed writer left under ``root`` (SIGKILL runs no cleanup).
+
+    Called by the workflow's ``onstart`` hook, i.e. with Snakemake's lock on the directory held
+    and before any job of the run starts, so no live writer of this workflow owns such a file.
+    """
+    gone = []
+    for f in Path(root).rglob(PART_GLOB):
+        if f.is_file():
+            f.unlink(missing_ok=True)
+            gone.append(f)
+    return gone
+
+
+def atomic_write(path, writer) -> None:
+    """Write ``path`` through ``writer(tmp)`` into a temporary file, then rename it into place.
+
+    A reader never sees a half-written output.  Leftovers of an earlier, killed write of the same
+    path are removed first (a path has one writer at a time: one job per output, and Snakemake's
+    lock keeps a second workflow process out of the directory).
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    for old in path.parent.glob(f".{glob.escape(path.name)}.*.part"):
+        old.unlink(missing_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
     os.close(fd)
     try:
@@ -55,7 +82,7 @@ def save_npz(path, **arrays) -> None:
         with open(tmp, "wb") as fh:
             np.savez(fh, **arrays)
 
-    _atomic(Path(path), w)
+    atomic_write(path, w)
 
 
 def save_json(path, obj) -> None:
@@ -64,7 +91,7 @@ def save_json(path, obj) -> None:
             json.dump(obj, fh, indent=2, sort_keys=False, default=_jsonable)
             fh.write("\n")
 
-    _atomic(Path(path), w)
+    atomic_write(path, w)
 
 
 def save_text(path, text: str) -> None:
@@ -72,7 +99,7 @@ def save_text(path, text: str) -> None:
         with open(tmp, "w") as fh:
             fh.write(text)
 
-    _atomic(Path(path), w)
+    atomic_write(path, w)
 
 
 def _jsonable(x):

@@ -1,19 +1,8 @@
 import os
 import re
-import sys
 from pathlib import Path
 
 from snakemake.logging import logger
-
-# This checkout's package, in this process and in every job: jobs are new Python processes that
-# inherit the environment, and PYTHONPATH comes before site-packages, so a job imports this
-# workflow's src/replicate even when the venv's editable install points at another checkout
-# (with one venv and two clones, the second clone's jobs used to run the first clone's code).
-_SRC = str(Path(workflow.basedir) / "src")
-sys.path.insert(0, _SRC)
-os.environ["PYTHONPATH"] = os.pathsep.join([_SRC] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != _SRC])
-
-from replicate import config as rconfig
 
 # Validated once, defaults filled in, before any rule is defined (bad config -> clear error, no job runs).
 try:
@@ -194,3 +183,12 @@ def _outdate_damaged_shards():
 
 if workflow.is_main_process:
     _outdate_damaged_shards()
+
+
+onstart:
+    # Temporary files a killed job left (SIGKILL runs no cleanup): with the lock held and before
+    # any job of this run starts, none of them has a live writer (simio.remove_stale_parts).
+    from replicate import simio
+
+    for _f in simio.remove_stale_parts("results") if os.path.isdir("results") else []:
+        logger.info(f"removed {_f}, left by an interrupted write")

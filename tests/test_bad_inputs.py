@@ -1,0 +1,79 @@
+"""Bad-input suite (issue 12): every case under tests/bad_inputs/ is refused up front.
+
+Each ``tests/bad_inputs/NN_name.yaml`` is an override file exactly as a user would pass it
+(``snakemake --configfile config.yaml tests/tiny.yaml tests/bad_inputs/NN_name.yaml``); its
+``# expect:`` comment lines are the words the refusal must contain (the key, the value and what is
+allowed).  For every case the real command line is run, with a real target (``all_figures``, not a
+dry run), and the test asserts: a non-zero exit, every expected phrase, no Python ``Traceback``, no
+job started (no rule in the log, no ``results/`` folder).
+
+The cases run two at a time, each in a forked child of one process that imported Snakemake once
+(``tests/refusals.py``: the same ``snakemake.cli.main`` the ``snakemake`` command calls).
+``python tests/test_bad_inputs.py`` prints the tally for a closing note.
+"""
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+import tempfile
+from functools import lru_cache
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+CASES = sorted((ROOT / "tests" / "bad_inputs").glob("*.yaml"))
+
+
+def expected(case: Path) -> list[str]:
+    return [m.group(1).strip() for m in re.finditer(r"^# expect: (.+)$", case.read_text(), re.M)]
+
+
+@lru_cache(maxsize=1)
+def outcomes() -> dict:
+    """case file name -> {"rc", "out", "results", "jobs"}: the real command line per case (tests/refusals.py)."""
+    with tempfile.TemporaryDirectory() as d:
+        r = subprocess.run([sys.executable, str(ROOT / "tests" / "refusals.py"), d, *map(str, CASES)],
+                           capture_output=True, text=True, timeout=600, cwd=ROOT)
+    assert r.returncode == 0, r.stderr[-3000:]
+    rows = {}
+    for line in r.stdout.splitlines():
+        o = json.loads(line)
+        o["jobs"] = re.findall(r"^(?:local)?rule (\w+):", o["out"], re.M)
+        rows[o.pop("case")] = o
+    assert sorted(rows) == [c.name for c in CASES]
+    return rows
+
+
+def test_every_case_states_what_its_refusal_must_say():
+    assert len(CASES) >= 50
+    for case in CASES:
+        assert len(expected(case)) >= 2, f"{case.name}: give at least the key and what is allowed as '# expect:' lines"
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.stem for c in CASES])
+def test_bad_input_is_refused_before_any_job(case):
+    o = outcomes()[case.name]
+    assert o["rc"] != 0, o["out"][-2000:]
+    for words in expected(case):
+        assert words in o["out"], f"missing {words!r} in:\n{o['out'][-2000:]}"
+    assert "Traceback" not in o["out"], o["out"][-3000:]
+    assert not o["jobs"] and not o["results"], f"jobs started: {o['jobs']}"
+
+
+def tally() -> str:
+    rows = outcomes()
+    refused = sum(o["rc"] != 0 and all(w in o["out"] for w in expected(ROOT / "tests" / "bad_inputs" / n)) for n, o in rows.items())
+    tb = sum("Traceback" in o["out"] for o in rows.values())
+    started = sum(bool(o["jobs"] or o["results"]) for o in rows.values())
+    return f"bad inputs tried: {len(rows)}, refused clearly: {refused}, tracebacks: {tb}, jobs wrongly started: {started}"
+
+
+if __name__ == "__main__":
+    print(tally())
+    for n, o in outcomes().items():
+        missing = [w for w in expected(ROOT / "tests" / "bad_inputs" / n) if w not in o["out"]]
+        if o["rc"] == 0 or missing or "Traceback" in o["out"] or o["jobs"]:
+            print(f"--- {n}: rc={o['rc']} missing={missing} jobs={o['jobs']}\n{o['out'][-1500:]}")

@@ -1,0 +1,21 @@
+import os
+import sys
+from pathlib import Path
+
+# This checkout's package, in this process and in every job: jobs are new Python processes that
+# inherit the environment, and PYTHONPATH comes before site-packages, so a job imports this
+# workflow's src/replicate even when the venv's editable install points at another checkout
+# (with one venv and two clones, the second clone's jobs used to run the first clone's code).
+_SRC = str(Path(workflow.basedir) / "src")
+sys.path.insert(0, _SRC)
+os.environ["PYTHONPATH"] = os.pathsep.join([_SRC] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != _SRC])
+
+from replicate import config as rconfig
+
+# Snakemake's loader reports a YAML syntax error without file or line; read config.yaml ourselves
+# first (a --configfile is loaded before this file runs: `python -m replicate.config FILE` names it).
+if Path("config.yaml").is_file():
+    try:
+        rconfig.read_yaml("config.yaml")
+    except rconfig.ConfigError as err:
+        raise WorkflowError(str(err)) from None
