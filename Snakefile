@@ -11,6 +11,7 @@
 #   results/reports/index.html                    report_index
 #   results/logs/..., results/benchmarks/...      mirror the outputs
 
+
 include: "workflow/rules/package.smk"
 
 
@@ -38,51 +39,11 @@ rule all_figures:
         "results/sensitivity/ranking.md",
 
 
-rule fig2d:
-    input:
-        target_outputs("fig2d"),
+# one rule per figure target, named after it (snakemake fig9), from the registry
+for _target in TARGETS:
 
-
-rule fig3b:
-    input:
-        target_outputs("fig3b"),
-
-
-rule fig3cd:
-    input:
-        target_outputs("fig3cd"),
-
-
-rule fig4d:
-    input:
-        target_outputs("fig4d"),
-
-
-rule fig4e:
-    input:
-        target_outputs("fig4e"),
-
-
-rule fig5:
-    input:
-        target_outputs("fig5"),
-
-
-rule fig6b:
-    input:
-        target_outputs("fig6b"),
-
-
-rule fig7:
-    input:
-        target_outputs("fig7"),
-
-
-rule fig8:
-    input:
-        target_outputs("fig8"),
-
-
-rule fig9:
-    input:
-        target_outputs("fig9"),
+    rule:
+        name:
+            _target
+        input:
+            target_outputs(_target),

@@ -93,7 +93,17 @@ experiments:
     shard_duration_s: 5000.0
     record_interval_s: 0.1
 
+# One entry per figure target (src/replicate/figures/<target>.py).  `roles` names the runs a figure
+# measures, by what they are to it, so a figure can be pointed at other runs with an override file.
 targets:
+  fig3b:
+    roles: {run: square_pe13}           # paper: Fig. 3(b), the square at Pe = 13
+  fig3cd:
+    roles: {run: square_pe13}           # paper: Fig. 3(c,d)
+  fig8:
+    roles: {rigid: square_pe13, fluct: square_pe13_dl}   # paper: Fig. 8(b) D_l = 0, 8(c) D_l = 3.6 mm^2/s
+  fig9:
+    roles: {rigid: square_pe13, fluct: square_pe13_dl}   # paper: Fig. 9, without and with length fluctuations
   fig4d:
     R_mm: 20.0                          # paper: Fig. 4(d)
     psi0_over_psio: [0.01, 0.25, 0.5]   # paper: psi_b(0) = 0.01, 0.25, 0.5 psi_o
@@ -105,9 +115,11 @@ targets:
     n_shards: 1
     lanes: 4                            # 4 rods x 5000 s per radius
     shard_duration_s: 5000.0
+    record_interval_s: 0.1              # frames (s), as the circle_pe9.5 run (whose R = 20 mm it reuses)
   fig5:
     Pe: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]  # choice: brackets 37 s
     levels_s: [29.0, 37.0, 45.0]        # paper: <tau_exp> = 37 +- 8 s
+    chamber: square40                   # paper: Fig. 5, the 40 mm square (also fig7's chamber)
     n_shards: 1
     lanes: 16                           # rods per run; choice: the censoring bias on <tau>,
                                         # (E[tau^2]/E[tau] - E[tau]) / (rod duration - burn-in), stays
@@ -121,6 +133,7 @@ targets:
                        42650.0, 57650.0, 75150.0, 102650.0, 135150.0]
     record_interval_s: 1.0
   fig6b:
+    roles: {run: circle_pe9.5}          # paper: Fig. 6(b), R = 20 mm, Pe = 9.5
     duration_s: 600.0                   # paper: 10 min trajectory, Pe = 9.5
   fig7:
     Pe: [200.0, 13.0, 1.0]              # paper: high / intermediate (13) / low (1); choice: 200 for "high"
@@ -133,7 +146,7 @@ targets:
     shard_duration_s: 10000.0
     record_interval_s: 1.0
 
-# Sensitivity study (issue 5): one choice at a time around the defaults above, everything else
+# Sensitivity study: one choice at a time around the defaults above, everything else
 # fixed.  Choices that change the simulation run a small set of runs each (a mini Pe sweep for the
 # Pe at which <tau> reaches 37 s, the D_l run, the circle); choices of the analysis re-analyse the
 # default runs.  Statistics are smaller than the main runs': effects below 3 standard errors are

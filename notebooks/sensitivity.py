@@ -13,7 +13,7 @@
 #
 # The paper leaves open the time step, the sampling interval of the analysis, what ends a corner
 # stay, what counts as boundary contact, how the head-sliding rule is realised, the length bounds and
-# the fit methods (REPLICATION.md, "What the paper leaves open").  The workflow varies one choice at
+# the fit methods (README, "The model and the choices the paper leaves open").  The workflow varies one choice at
 # a time around our defaults, everything else fixed, and measures the numbers that matter most.
 # Effects under 3 standard errors are labelled "not significant".  This notebook only loads the
 # study's results (`results/metrics/sensitivity.json`, `results/sensitivity/ranking.md`).

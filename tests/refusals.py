@@ -19,7 +19,7 @@ sys.path.insert(0, str(ROOT / "src"))  # what workflow/rules/package.smk does, s
 
 import snakemake.cli  # noqa: E402
 
-from replicate import config, geometry  # noqa: E402,F401  (imported once for every child)
+from replicate import config, figures, geometry, plan  # noqa: E402,F401  (imported once for every child)
 
 
 def _child(case: Path, workdir: Path, log: Path) -> None:

@@ -1,4 +1,4 @@
-"""Bad-input suite (issue 12): every case under tests/bad_inputs/ is refused up front.
+"""Bad-input suite: every case under tests/bad_inputs/ is refused up front.
 
 Each ``tests/bad_inputs/NN_name.yaml`` is an override file exactly as a user would pass it
 (``snakemake --configfile config.yaml tests/tiny.yaml tests/bad_inputs/NN_name.yaml``); its

@@ -1,11 +1,11 @@
-"""Config validation: every kind of mistake is named before anything runs (issue 3)."""
+"""Config validation: every kind of mistake is named before anything runs."""
 import copy
 from pathlib import Path
 
 import pytest
 import yaml
 
-from replicate import config
+from replicate import config, plan, seeds
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = yaml.safe_load((ROOT / "config.yaml").read_text())
@@ -21,10 +21,10 @@ def bad(edit):
 
 def test_default_config_is_valid_and_plans_every_target():
     cfg = config.load(BASE)
-    plan = config.plan(cfg)
-    assert set(plan["targets"]) == {"fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9"}
+    p = plan.plan(cfg)
+    assert set(p["targets"]) == {"fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9"}
     # the Pe = 13 square run is shared, not duplicated
-    assert "square_pe13" in plan["targets"]["fig5"] and "sweep_pe13" not in plan["experiments"]
+    assert "square_pe13" in p["targets"]["fig5"] and "sweep_pe13" not in p["experiments"]
 
 
 def test_wrong_type():
@@ -57,9 +57,10 @@ def test_unknown_chamber_shape():
     assert "config key chambers.tri.shape: got 'triangle'" in msg
 
 
-def test_missing_required_experiment():
+def test_a_figure_role_must_name_an_experiment():
     msg = bad(lambda c: c["experiments"].pop("square_pe13_dl"))
-    assert "config key experiments.square_pe13_dl: missing" in msg and "fig9" in msg
+    assert "config key targets.fig9.roles.fluct: got 'square_pe13_dl', allowed: one of the experiments" in msg
+    assert "config key targets.fig8.roles.fluct" in msg
 
 
 def test_sample_interval_not_multiple_of_record_interval():
@@ -89,10 +90,10 @@ def test_polygon_not_simple_in_config():
 
 def test_seeds_stable_and_distinct():
     spec = {"seed": 1, "name": "a"}
-    a0 = config.shard_seed(spec, 0).generate_state(2)
-    assert (a0 == config.shard_seed(spec, 0).generate_state(2)).all()
-    assert not (a0 == config.shard_seed(spec, 1).generate_state(2)).all()
-    assert not (a0 == config.shard_seed({"seed": 1, "name": "b"}, 0).generate_state(2)).all()
+    a0 = seeds.shard_seed(spec, 0).generate_state(2)
+    assert (a0 == seeds.shard_seed(spec, 0).generate_state(2)).all()
+    assert not (a0 == seeds.shard_seed(spec, 1).generate_state(2)).all()
+    assert not (a0 == seeds.shard_seed({"seed": 1, "name": "b"}, 0).generate_state(2)).all()
 
 
 def test_lanes_must_be_a_positive_integer():
@@ -111,8 +112,7 @@ def test_circle_of_the_sensitivity_study_needs_two_rods():
 
 
 def test_layout_reaches_the_plan_and_keeps_the_rod_time():
-    plan = config.plan(config.load(BASE))
-    e = plan["experiments"]["square_pe13"]
+    e = plan.plan(config.load(BASE))["experiments"]["square_pe13"]
     assert (e["n_shards"], e["lanes"]) == (1, 16)
     # the analysed rod-time of the earlier 8 x 25000 s shards (burn-in 200 s each)
     assert e["n_shards"] * e["lanes"] * (e["shard_duration_s"] - e["burn_in_s"]) == 8 * (25000.0 - 200.0)
@@ -131,7 +131,7 @@ def test_nan_and_infinity_are_refused(edit, words):
 
 def _bad_plan(over):
     with pytest.raises(config.ConfigError) as e:
-        config.plan(config.load(config._merge(BASE, over)))
+        plan.plan(config.load(config.merge(BASE, over)))
     return str(e.value)
 
 

@@ -76,7 +76,7 @@ def test_sampling_drops_burn_in_and_sums_contacts():
 
 
 def test_cluster_bootstrap_counts_clusters_not_samples():
-    from replicate import targets
+    from replicate import fits
 
     rng = np.random.default_rng(0)
     # 200 stays, each 50 identical samples of a stay-level value ~ N(1, 0.5): the se of the mean
@@ -84,9 +84,9 @@ def test_cluster_bootstrap_counts_clusters_not_samples():
     stay_values = rng.normal(1.0, 0.5, 200)
     values = np.repeat(stay_values, 50)
     clusters = np.repeat(np.arange(200), 50)
-    est = targets.cluster_bootstrap(values, clusters, "mean", "rad", "test", seed=1, B=2000)
+    est = fits.cluster_bootstrap(values, clusters, "mean", "rad", "test", seed=1, B=2000)
     assert est.value == pytest.approx(stay_values.mean())
     assert 0.8 * 0.5 / np.sqrt(200) < est.se < 1.2 * 0.5 / np.sqrt(200)
-    sd = targets.cluster_bootstrap(values, clusters, "sd", "rad", "test", seed=2, B=500)
+    sd = fits.cluster_bootstrap(values, clusters, "sd", "rad", "test", seed=2, B=500)
     assert sd.value == pytest.approx(values.std(ddof=1))
     assert sd.ci_low < sd.value < sd.ci_high

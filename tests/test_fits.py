@@ -429,3 +429,9 @@ def test_normal_mixture_cluster_bootstrap_widens_errors_for_correlated_samples()
     assert clus["mu1"].value == naive["mu1"].value
     # 20 copies per cluster: the honest se is ~sqrt(20) = 4.5 x the naive one
     assert clus["mu1"].se > 2.5 * naive["mu1"].se
+
+
+def test_z95_is_scipys_normal_quantile():
+    from scipy import stats
+
+    assert fits.Z95 == float(stats.norm.ppf(0.975))

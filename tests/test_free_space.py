@@ -1,9 +1,9 @@
-"""Free rod: mean square displacement and orientation correlation against their analytic forms (issue 2, item 3)."""
+"""Free rod: mean square displacement and orientation correlation against their analytic forms."""
 import numpy as np
 import pytest
+from tolerances import N_SE
 
 from replicate import dynamics, geometry
-from tolerances import N_SE
 
 OPEN = geometry.square(1e6)  # walls ~5e5 mm away: never reached
 N_RODS = 400

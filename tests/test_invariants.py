@@ -1,11 +1,11 @@
-"""Invariants over long noisy runs in every chamber (issue 2, item 5)."""
+"""Invariants over long noisy runs in every chamber."""
 import zlib
 
 import numpy as np
 import pytest
+from tolerances import OUTSIDE_TOL
 
 from replicate import dynamics, geometry
-from tolerances import OUTSIDE_TOL
 
 CHAMBERS = {
     "circle20": geometry.circle(20.0),

@@ -1,4 +1,4 @@
-"""The lane kernel keeps the statistics of the one-rod kernel it replaced (issue 8), at reduced statistics.
+"""The lane kernel keeps the statistics of the one-rod kernel it replaced, at reduced statistics.
 
 Reference: the numbers the one-rod-per-call kernel of commit a44ed1d gave in its full workflow run
 (`snakemake --cores 2 all_figures` on a fresh clone of that commit, config.yaml of that commit: the
@@ -13,9 +13,9 @@ import math
 import numpy as np
 import pytest
 import yaml
-
-from replicate import analysis, config, dynamics, geometry, targets
 from tolerances import N_SE
+
+from replicate import analysis, config, dynamics, events, fits, geometry
 
 #: metric -> (value, se) of the one-rod kernel at commit a44ed1d (results/metrics/*.json)
 REFERENCE = {
@@ -51,17 +51,17 @@ def _measure(Pe13=13.0):
         tau = a["stay_tau"]
         if tag == "Dl0":
             out["mean_tau_Pe13"] = (tau.mean(), tau.std(ddof=1) / math.sqrt(len(tau)))
-        block = targets.stay_blocks(a, AN["block_s"])[a["psic_stay"]]
+        block = events.stay_blocks(a, AN["block_s"])[a["psic_stay"]]
         for stat in ("mean", "sd"):
-            e = targets.cluster_bootstrap(a["psic_value"], block, stat, "rad", "", seed=7)
+            e = fits.cluster_bootstrap(a["psic_value"], block, stat, "rad", "", seed=7)
             out[f"psi_c_{stat}_{tag}"] = (e.value, e.se)
     a = _run({"shape": "circle", "size_mm": 20.0}, 9.5, 8, 1400.0, v_r=1.25, seed=2)
-    e = targets.across_shards(a["abs_psi_b_contact_mean"], "rad", "")
+    e = fits.across_shards(a["abs_psi_b_contact_mean"], "rad", "")
     out["mean_abs_psi_b_R20"] = (e.value, e.se)
     for Pe in (1.0, 200.0):
         a = _run(SQ, Pe, 16, 2200.0, seed=3)
         rc = a["region_counts"]
-        e = targets.across_shards(rc[:, 2] / rc.sum(1), "", "")
+        e = fits.across_shards(rc[:, 2] / rc.sum(1), "", "")
         out[f"corner_fraction_Pe{Pe:g}"] = (e.value, e.se)
     return out
 

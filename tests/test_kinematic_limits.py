@@ -1,9 +1,9 @@
-"""Noise-free limits of the SPR kernel against the paper's kinematic model (issue 2, items 1-2)."""
+"""Noise-free limits of the SPR kernel against the paper's kinematic model."""
 import numpy as np
 import pytest
+from tolerances import FIRST_ORDER_SLACK, FIXED_POINT_TOL, KINEMATIC_ANGLE_TOL
 
 from replicate import dynamics, geometry, kinematics
-from tolerances import FIRST_ORDER_SLACK, FIXED_POINT_TOL, KINEMATIC_ANGLE_TOL
 
 WALL = geometry.square(400.0)  # a wall long enough that the rod aligns before the next corner
 VARIANTS = list(dynamics.SLIDING)

@@ -1,4 +1,4 @@
-"""Numba's on-disk cache (cache=True) survives two processes compiling at once (issue 2, "Also")."""
+"""Numba's on-disk cache (cache=True) survives two processes compiling at once."""
 import json
 import os
 import subprocess

@@ -1,4 +1,4 @@
-"""Tolerance tests: every claim of workflow/paper_values.yaml against the workflow's metrics (issue 4).
+"""Tolerance tests: every claim of workflow/paper_values.yaml against the workflow's metrics.
 
 One test per claim, named by its id.  A claim our replication does not reproduce is a strict xfail
 whose reason states our value and 95 % CI, so a change that makes it pass is noticed; qualitative

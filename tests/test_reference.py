@@ -1,10 +1,10 @@
-"""The numba kernel against the plain reference in tests/naive.py on the same draws (issue 2, item 4)."""
+"""The numba kernel against the plain reference in tests/naive.py on the same draws."""
 import numpy as np
 import pytest
-
 from naive import PlainChamber, naive_run, naive_try
-from replicate import dynamics, geometry
 from tolerances import REFERENCE_TOL
+
+from replicate import dynamics, geometry
 
 SQ = geometry.square(40.0)
 BIG = geometry.square(400.0)

@@ -1,4 +1,4 @@
-"""Seeds: same seed -> bit-identical frames; different seeds differ; shards reproduce (issue 2, item 6)."""
+"""Seeds: same seed -> bit-identical frames; different seeds differ; shards reproduce."""
 import numpy as np
 
 from replicate import dynamics, geometry

@@ -1,4 +1,4 @@
-"""Result files: written whole or not at all, with the mode the umask gives (issue 12, item 10)."""
+"""Result files: written whole or not at all, with the mode the umask gives."""
 import os
 import stat
 

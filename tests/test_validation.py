@@ -1,4 +1,4 @@
-"""Every invalid input gets a ValueError naming the parameter, its value and what is allowed (issue 2, item 7)."""
+"""Every invalid input gets a ValueError naming the parameter, its value and what is allowed."""
 import numpy as np
 import pytest
 

@@ -79,7 +79,7 @@ def test_nothing_to_do_when_up_to_date(built):
 def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
     """Restyling (a change to plotting.py) reruns plot jobs only, never a simulation or a fit.
 
-    The copy of the workflow also shows that jobs run their own checkout's code (issue 12, item 8):
+    The copy of the workflow also shows that jobs run their own checkout's code:
     this venv's editable install points at ROOT, yet the copy's jobs import the copy's src/.
     """
     repo = tmp_path / "copy of repo"  # a space in the path, too
@@ -102,6 +102,63 @@ def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
     assert "plot_target" in out
     for rule in ("simulate_rod", "analyse_experiment", "measure_target", "compile_kernels"):
         assert f"rule {rule}" not in out, out[-3000:]
+    _add_a_toy_figure(repo, cfgs)
+
+
+TOY = '''"""A toy figure: the fraction of time the head spends in contact, in a circle run of its own."""
+import numpy as np
+
+from .. import plotting
+from ..fits import across_shards, metric
+
+SECTION = "diffusion"
+CAPTION = "Toy figure: share of the time the head is in contact with the circular wall."
+ANALYSED = ("run",)
+FRAMES = ()
+CONFIG_SCHEMA = {"type": "object", "additionalProperties": False, "required": ["Pe", "duration_s"],
+                 "properties": {"Pe": {"type": "number", "exclusiveMinimum": 0}, "duration_s": {"type": "number", "exclusiveMinimum": 0}}}
+
+
+def runs(cfg, add):
+    t = cfg["targets"]["toy"]
+    return {"run": add(f"toy_pe{t['Pe']:g}", cfg["chambers"]["circle20"], t["Pe"], None, False, 1, t["duration_s"], 1.0, lanes=2)}
+
+
+def measure(p, A, F):
+    a = A["run"]
+    est = across_shards(a["contact_fraction"], "", "fraction of samples with the head in contact")
+    return {"contact_fraction": metric(est, "toy")}, {"per_rod": np.asarray(a["contact_fraction"], float)}
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots()
+    ax.plot(d["per_rod"], "o", label="per rod")
+    ax.set(xlabel="rod", ylabel="contact fraction")
+    ax.legend()
+    return fig
+'''
+
+
+def _add_a_toy_figure(repo, cfgs):
+    """Adding a figure = one new module + one registry line + one config entry (README, "How to add a figure")."""
+    (repo / "src" / "replicate" / "figures" / "toy.py").write_text(TOY)
+    reg = repo / "src" / "replicate" / "figures" / "__init__.py"
+    text = reg.read_text()
+    line = '    "fig9": import_module(".fig9", __name__),\n'
+    assert line in text
+    run = lambda *a, extra=(): subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *a, *cfgs, *extra], capture_output=True,  # noqa: E731
+                                              text=True, cwd=repo, timeout=600)
+    reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", __name__),\n'))
+    bad = run("-n", "toy")  # the figure's config entry is required, and validated by its CONFIG_SCHEMA
+    assert bad.returncode != 0 and "config key targets.toy: 'Pe' is a required property" in bad.stdout + bad.stderr
+    entry = repo / "toy.yaml"
+    entry.write_text("targets:\n  toy: {Pe: 30.0, duration_s: 400.0}\n")
+    r = run("--cores", "2", "toy", extra=[str(entry)])  # the three config files in one --configfile
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    m = json.loads((repo / "results" / "metrics" / "toy.json").read_text())
+    assert m["roles"] == {"run": "toy_pe30"} and m["metrics"]["contact_fraction"]["n"] == 2
+    assert (repo / "results" / "figures" / "toy.png").stat().st_size > 1000
 
 
 def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):

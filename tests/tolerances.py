@@ -7,9 +7,9 @@ FIXED_POINT_TOL = 1e-4
 #: A first-order scheme: dividing dt by 10 must divide the error by >= 10; 5 % slack for the
 #: not-yet-asymptotic part of the error (measured ratio 10.0 on the flat wall).
 FIRST_ORDER_SLACK = 1.05
-#: Kernel vs plain reference on the same draws (issue 2, item 4).
+#: Kernel vs plain reference on the same draws.
 REFERENCE_TOL = 1e-12
-#: Invariants: head/tail never outside the chamber by more than this (mm) (issue 2, item 5).
+#: Invariants: head/tail never outside the chamber by more than this (mm).
 OUTSIDE_TOL = 1e-9
 #: Free-space statistics must match analytic forms within this many standard errors.  With
 #: fixed seeds the test is deterministic; for a fresh seed the two-sided normal probability

@@ -344,8 +344,10 @@ claims:
 # The experiment's numbers, shown as context (not claims about the model).
 context:
   - {id: E_tau_mean, description: experimental mean corner trapping time, paper: 37.0, pm: 8.0, unit: s, where: Sec. simmodel}
-  - {id: E_psic, description: "experimental P(psi_c): mean 0.84, sd 0.34", paper: 0.84, pm: 0.34, unit: rad, where: Fig. 9(a)}
-  - {id: E_tau_ab, description: "experimental tau_a, tau_b = 16, 38 s", paper: 16.0, unit: s, where: Fig. 9(c)}
+  - {id: E_psic_mean, description: "experimental P(psi_c): mean", paper: 0.84, unit: rad, where: Fig. 9(a)}
+  - {id: E_psic_sd, description: "experimental P(psi_c): sd", paper: 0.34, unit: rad, where: Fig. 9(a)}
+  - {id: E_tau_a, description: "experimental tau_a (P(tau), tau < 35 s)", paper: 16.0, unit: s, where: Fig. 9(c)}
+  - {id: E_tau_b, description: "experimental tau_b (P(tau), tau >= 35 s)", paper: 38.0, unit: s, where: Fig. 9(c)}
   - {id: E_vh, description: experimental head speed from Eq. (linear_eqn), paper: 1.74, unit: mm/s, where: Fig. 3(c)}
   - {id: E_circle_psi_b, description: experimental mean boundary angle in the circle, paper: 0.8, pm: 0.2, unit: rad, where: Fig. 4(e)}
   - {id: E_pe_worm, description: Peclet number of the worm v_h / (D_r^w l_e), paper: 6.0, unit: "", where: Sec. simmodel}

@@ -2,7 +2,7 @@
 
 For each rod (each lane of each shard, see :func:`replicate.simio.rods`; the
 "shard" index of every sample below is this rod index): drop the burn-in, sample the frames every
-``analysis.sample_interval_s`` (REPLICATION.md open item 2), then compute the
+``analysis.sample_interval_s`` (README, open choices), then compute the
 paper's observables (see :mod:`replicate.observables`) and corner stays (see
 :mod:`replicate.events`).  The result is a flat dictionary of arrays, each sample
 tagged with its shard so that uncertainties can be estimated across shards.

@@ -44,7 +44,7 @@ penetration left by the linearised rotation is removed by repeating the
 ``slide_excess`` correction (it converges quadratically), with the exact
 ``project`` placement as a last resort, so the head is never outside the chamber.
 
-Tail rule (REPLICATION.md, open item 6): a step whose tail ends outside is
+Tail rule (README, open choices): a step whose tail ends outside is
 redrawn with fresh noise, at most ``max_retries`` times; if every try fails the
 rod stays where it is for that step.  Both are counted and reported.
 

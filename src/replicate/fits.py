@@ -39,7 +39,6 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize, stats
 
 __all__ = [
     "Estimate",
@@ -55,13 +54,22 @@ __all__ = [
     "bootstrap_mean",
     "level_crossing",
     "level_crossing_estimate",
+    "wald",
+    "metric",
+    "exact",
+    "not_comparable",
+    "across_shards",
+    "per_shard",
+    "cluster_bootstrap",
 ]
 
 #: Largest sample for which bootstrap_mean uses the BCa interval (see there).
 BCA_MAX_N = 3000
 
 #: Two-sided 95 % standard-normal quantile used for every Wald interval.
-Z95 = float(stats.norm.ppf(0.975))
+#: scipy.stats.norm.ppf(0.975) as a float (tests/test_fits.py checks it); scipy itself is imported where
+#: it is used, so that importing this module (the workflow does, at parse time) stays cheap
+Z95 = 1.959963984540054
 
 _NAN = float("nan")
 
@@ -115,7 +123,7 @@ class Estimate:
         }
 
 
-def _wald(value: float, se: float, n: int, unit: str, method: str) -> Estimate:
+def wald(value: float, se: float, n: int, unit: str, method: str) -> Estimate:
     """Estimate with the symmetric normal-theory interval value +- Z95 * se."""
     value, se = float(value), float(se)
     return Estimate(value, se, value - Z95 * se, value + Z95 * se, int(n), unit, method)
@@ -169,10 +177,10 @@ def gaussian_moments(samples, unit: str = "rad") -> dict[str, Estimate]:
     m = float(np.mean(x))
     s = float(np.std(x, ddof=1))
     return {
-        "mean": _wald(m, s / math.sqrt(n), n, unit,
-                      "sample mean; se = sd/sqrt(n); Wald 95% CI"),
-        "sd": _wald(s, s / math.sqrt(2.0 * (n - 1)), n, unit,
-                    "sample sd (ddof=1); se = sd/sqrt(2(n-1)) (normal theory); Wald 95% CI"),
+        "mean": wald(m, s / math.sqrt(n), n, unit,
+                     "sample mean; se = sd/sqrt(n); Wald 95% CI"),
+        "sd": wald(s, s / math.sqrt(2.0 * (n - 1)), n, unit,
+                   "sample sd (ddof=1); se = sd/sqrt(2(n-1)) (normal theory); Wald 95% CI"),
     }
 
 
@@ -219,6 +227,8 @@ def gaussian_fit_lsq(samples, bin_width: float, range=None, unit: str = "rad") -
 
     Returns ``{"mean": Estimate, "sd": Estimate}``.
     """
+    from scipy import optimize, stats
+
     x = _finite_1d(samples)
     n_all = x.size
     if n_all < 2:
@@ -257,8 +267,8 @@ def gaussian_fit_lsq(samples, bin_width: float, range=None, unit: str = "rad") -
         return {"mean": _nan_estimate(n_in, unit, why), "sd": _nan_estimate(n_in, unit, why)}
     se = np.sqrt(np.clip(np.diag(pcov), 0.0, np.inf))
     return {
-        "mean": _wald(popt[0], se[0], n_in, unit, method),
-        "sd": _wald(abs(popt[1]), se[1], n_in, unit, method),
+        "mean": wald(popt[0], se[0], n_in, unit, method),
+        "sd": wald(abs(popt[1]), se[1], n_in, unit, method),
     }
 
 
@@ -326,6 +336,7 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
     Paper: Fig. 9(c,d), exponential fits of P(tau) over tau < 35 s and
     tau >= 35 s giving tau_a = 15 s and tau_b = 58 s.
     """
+    from scipy import optimize
     lo = float(lo)
     hi = float(hi)
     if not hi > lo:
@@ -340,8 +351,8 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
     if math.isinf(hi):
         if xbar <= 0:
             return _nan_estimate(n, unit, f"ML exponential on {window}: all samples at lo")
-        return _wald(xbar, xbar / math.sqrt(n), n, unit,
-                     f"ML exponential on {window}: m = mean(tau - lo); se = m/sqrt(n); Wald 95% CI")
+        return wald(xbar, xbar / math.sqrt(n), n, unit,
+                    f"ML exponential on {window}: m = mean(tau - lo); se = m/sqrt(n); Wald 95% CI")
     L = hi - lo
     if xbar >= 0.5 * L:
         return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
@@ -367,9 +378,9 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
         m = optimize.brentq(g, a, b, xtol=1e-12 * max(xbar, 1e-300), rtol=4 * np.finfo(float).eps)
     var = _trunc_exp_var(m, L)
     se = m * m / math.sqrt(n * var) if var > 0 else _NAN
-    return _wald(m, se, n, unit,
-                 f"ML truncated exponential on {window} (brentq on score); "
-                 f"se from Fisher information; Wald 95% CI")
+    return wald(m, se, n, unit,
+                f"ML truncated exponential on {window} (brentq on score); "
+                f"se from Fisher information; Wald 95% CI")
 
 
 def exp_mean_loglinear(tau, lo: float, hi: float, bin_width: float, unit: str = "s", *,
@@ -443,8 +454,8 @@ def exp_mean_loglinear(tau, lo: float, hi: float, bin_width: float, unit: str = 
         return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
                         base + f"; slope {slope:.3g} >= 0: no decay, mean reported as inf")
     m = -1.0 / slope
-    return _wald(m, se_slope / slope ** 2, n, unit,
-                 base + "; m = -1/slope, se by delta method; Wald 95% CI")
+    return wald(m, se_slope / slope ** 2, n, unit,
+                base + "; m = -1/slope, se by delta method; Wald 95% CI")
 
 
 def split_exponential(tau, split: float = 35.0, method: str = "ml", bin_width: float = 5.0, *,
@@ -592,6 +603,7 @@ def linear_through_origin(x, y, unit: str) -> Estimate:
     Paper: Eq. (linear_eqn), v_h_par = v_h sin(psi_b); the fit gives
     v_h = 1.74 mm/s.
     """
+    from scipy import stats
     x, y = _finite_pairs(x, y)
     n = x.size
     sxx = float(np.dot(x, x))
@@ -620,6 +632,7 @@ def linear_fit(x, y, unit: str) -> dict[str, Estimate]:
 
     Returns ``{"slope": Estimate, "intercept": Estimate}``.
     """
+    from scipy import stats
     x, y = _finite_pairs(x, y)
     n = x.size
     if n < 3 or np.ptp(x) == 0:
@@ -653,6 +666,7 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
 
     Paper: CIs of mean observables such as <tau>(Pe) in Fig. 5.
     """
+    from scipy import stats
     x = _finite_1d(samples)
     n = x.size
     if n < 2:
@@ -759,3 +773,76 @@ def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "") ->
                     f"first upward crossing of level {level:g} (linear interpolation); "
                     f"95% CI from percentiles of {cross.size} replicate crossings "
                     f"({cross.size - n} never crossing, counted as +inf)")
+
+
+# ---------------------------------------------------------------------- figure statistics
+# Helpers the figure modules share: an Estimate as a metrics-JSON entry, numbers without error,
+# the spread over independent rods, and a bootstrap over clusters of correlated samples.
+_CI_T = 0.975
+
+
+def metric(est: Estimate, description: str) -> dict:
+    m = est.as_metric()
+    for k in ("value", "ci_low", "ci_high", "se"):
+        if m[k] is not None and not math.isfinite(m[k]):
+            m["method"] += f"; {k} = {m[k]} written as null"
+            m[k] = None
+    m["description"] = description
+    return m
+
+def exact(value: float, unit: str, method: str) -> Estimate:
+    """A number with no statistical error (analytic)."""
+    return Estimate(float(value), 0.0, float(value), float(value), 1, unit, method)
+
+def not_comparable(unit: str, why: str) -> Estimate:
+    return Estimate(math.nan, math.nan, math.nan, math.nan, 0, unit, f"not comparable: {why}")
+
+def across_shards(values, unit: str, method: str, pooled: float | None = None) -> Estimate:
+    """Mean of per-shard values (or a pooled value) with se = sd/sqrt(k) and a Student-t 95 % CI."""
+    from scipy import stats
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    k = len(v)
+    if k == 0:
+        return Estimate(math.nan, math.nan, math.nan, math.nan, 0, unit, method + "; no shard has data")
+    val = float(v.mean()) if pooled is None else float(pooled)
+    if k < 2:
+        return Estimate(val, math.nan, math.nan, math.nan, k, unit, method + "; one shard: no error estimate")
+    se = float(v.std(ddof=1) / math.sqrt(k))
+    q = float(stats.t.ppf(_CI_T, k - 1))
+    return Estimate(val, se, val - q * se, val + q * se, k, unit, method + f"; se = sd of {k} shard values / sqrt({k}), t CI")
+
+def per_shard(fn, shard: np.ndarray, n_shards: int, *arrays):
+    return np.array([fn(*[a[shard == i] for a in arrays]) if np.any(shard == i) else np.nan for i in range(n_shards)])
+
+def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed: int, B: int = 400) -> Estimate:
+    """Mean or sd (ddof=1) of pooled samples; CI by resampling whole clusters with replacement.
+
+    Samples within a cluster (a block of consecutive stays, see :func:`replicate.events.stay_blocks`)
+    are correlated, clusters nearly independent: each replicate draws the clusters
+    with replacement (multinomial weights on per-cluster sums), so the interval
+    reflects the number of clusters, not the number of samples.
+    """
+    values = np.asarray(values, float)
+    clusters = np.asarray(clusters)
+    ok = np.isfinite(values)
+    values, clusters = values[ok], clusters[ok]
+    if len(values) < 3 or stat not in ("mean", "sd"):
+        return Estimate(math.nan, math.nan, math.nan, math.nan, len(values), unit, method + "; too few samples")
+    _, inv = np.unique(clusters, return_inverse=True)
+    K = inv.max() + 1
+    cnt = np.bincount(inv, minlength=K).astype(float)
+    s1 = np.bincount(inv, values, minlength=K)
+    s2 = np.bincount(inv, values * values, minlength=K)
+    rng = np.random.default_rng(seed)
+    w = rng.multinomial(K, np.full(K, 1.0 / K), size=B).astype(float)  # (B, K) stay multiplicities
+
+    def _stat(n, a, b):
+        mean = a / n
+        return mean if stat == "mean" else np.sqrt(np.maximum(b - n * mean**2, 0) / (n - 1))
+
+    reps = _stat(w @ cnt, w @ s1, w @ s2)
+    val = float(_stat(cnt.sum(), s1.sum(), s2.sum()))
+    lo, hi = np.percentile(reps, [2.5, 97.5])
+    return Estimate(val, float(reps.std(ddof=1)), float(lo), float(hi), len(values), unit,
+                    method + f"; cluster bootstrap over {K} blocks, {B} resamples, percentile CI; n = samples")

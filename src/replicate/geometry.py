@@ -472,3 +472,12 @@ def outside_and_nearest(px, py, kind, walls, radius, convex):
     qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
     d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
     return (-d if _crossing_inside(px, py, walls) else d), qx, qy
+
+
+def rod_fits(chamber_spec: dict, l_r: float) -> bool:
+    """Whether a straight rod of length l_r fits in the chamber (longest vertex distance / diameter)."""
+    ch = from_spec(chamber_spec)
+    if ch.kind == KIND_CIRCLE:
+        return l_r < 2 * ch.radius
+    v = ch.vertices
+    return l_r < np.max(np.hypot(*(v[:, None, :] - v[None, :, :]).transpose(2, 0, 1)))

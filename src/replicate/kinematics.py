@@ -18,7 +18,6 @@ paper uses for Fig. 3(b).
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 
 def psi_b_of_s(s, psi0: float, l_r: float = 15.0, s0: float = 0.0):
@@ -46,6 +45,8 @@ def dpsi_dt_circle(psi, v_r: float, l_r: float, R: float):
 
 def psi_b_circle(t, psi0: float, v_r: float = 1.74, l_r: float = 15.0, R: float = 20.0, rtol: float = 1e-10, atol: float = 1e-12):
     """Eq. (psit) integrated with scipy.integrate.solve_ivp (DOP853) at times ``t`` (s)."""
+    from scipy.integrate import solve_ivp
+
     t = np.asarray(t, dtype=float)
     sol = solve_ivp(
         lambda _t, y: dpsi_dt_circle(y, v_r, l_r, R),
@@ -76,3 +77,15 @@ def v_c_parallel(psi, v_r: float = 1.74):
 def v_h_parallel(psi, v_h: float = 1.74):
     """Eq. (linear_eqn): head speed along the wall, v_h sin psi_b (mm/s)."""
     return v_h * np.sin(np.asarray(psi))
+
+
+def envelope_offset(psi_b, s, side, l_r):
+    """For boundary samples: (distance travelled from the corner behind, Eq. psib bound - |psi_b|).
+
+    CCW samples (psi_b >= 0) have travelled s' = mod(s, l) from the corner behind them,
+    CW samples l - mod(s, l) (the pi-rotation symmetry of Fig. 3(b)).  The kinematic
+    curve is Eq. (psib) with psi_b(0) = 0.01 rad from s' = 0, as the paper draws it.
+    """
+    sm = np.mod(s, side)
+    sp = np.where(psi_b >= 0, sm, side - sm)
+    return sp, psi_b_of_s(sp, 0.01, l_r) - np.abs(psi_b)

@@ -16,8 +16,8 @@
   (CCW tangent), from displacements over one sampling interval.
 * Region occupancy normalised by region area (Fig. 2(c,d)).
 
-What counts as "in contact with the boundary" is not stated (REPLICATION.md,
-open item 4); :func:`contact_mask` offers ``within_db`` (head within d_b of a
+What counts as "in contact with the boundary" is not stated (README, open choices);
+:func:`contact_mask` offers ``within_db`` (head within d_b of a
 wall, corner regions included; default), ``boundary_region`` (the boundary
 region only, corners excluded) and ``head_rule`` (the kernel's head rule acted
 since the previous frame).
@@ -104,3 +104,14 @@ __all__ = [
     "occupancy",
     "parallel_velocities",
 ]
+
+
+def body_points(fr, burn_in, duration):
+    """Head, centre and tail of the frames between burn_in and burn_in + duration (s)."""
+    t = fr["t"]
+    sel = (t >= burn_in) & (t <= burn_in + duration)
+    th = fr["theta"][sel]
+    e = np.stack([np.cos(th), np.sin(th)], -1)
+    c = fr["centre"][sel]
+    half = 0.5 * fr["length"][sel][:, None]
+    return c + half * e, c, c - half * e

@@ -9,27 +9,19 @@ from __future__ import annotations
 import csv
 import io
 import math
-from pathlib import Path
 
-import yaml
+from . import paper
 
 REPRODUCED = "reproduced"
 NOT_REPRODUCED = "not reproduced"
 NOT_COMPARABLE = "not comparable"
-COMPARES = ("value", "below", "above", "same", "qualitative")
 
-PAPER_VALUES = Path(__file__).resolve().parents[2] / "workflow" / "paper_values.yaml"
+PAPER_VALUES = paper.PAPER_VALUES
 
 
 def load_claims(path=PAPER_VALUES) -> dict:
-    doc = yaml.safe_load(Path(path).read_text())
-    ids = [c["id"] for c in doc["claims"]]
-    if len(ids) != len(set(ids)):
-        raise ValueError(f"paper values: duplicate claim ids in {path}")
-    for c in doc["claims"]:
-        if c["compare"] not in COMPARES:
-            raise ValueError(f"paper values: claim {c['id']}: compare got {c['compare']!r}, allowed: {COMPARES}")
-    return doc
+    """The claims and context of ``path`` (replicate.paper reads and checks it)."""
+    return paper.load(path)
 
 
 def _num(x):

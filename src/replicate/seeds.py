@@ -15,3 +15,27 @@ import numpy as np
 def shard_seed(spec: dict, shard: int) -> np.random.SeedSequence:
     """SeedSequence of shard ``shard`` of the experiment ``spec`` (needs ``spec["seed"]``, ``spec["name"]``)."""
     return np.random.SeedSequence(spec["seed"], spawn_key=(zlib.crc32(spec["name"].encode()), int(shard)))
+
+
+#: Seeds of the figures' own resampling and subsampling (bootstrap, mixture refits, the points a
+#: scatter plot shows), by what they seed.  A figure takes its seeds from here and nowhere else;
+#: where it needs several streams of one kind it adds the index of the run (``analysis_seed``).
+ANALYSIS_SEEDS = {
+    "fig3b.scatter": 0,
+    "fig3cd.scatter": 1,
+    "fig4d.kernel": 0,          # the noise-free kernel draws nothing, but takes a Generator
+    "fig5.bootstrap": 0,        # + index of the Pe
+    "fig5.replicates": 1000,    # + index of the Pe: replicates for the level crossing
+    "fig7.bootstrap": 0,        # + index of the Pe
+    "fig9.scatter": 2,
+    "fig9.mixture": 3,
+    "fig9.rigid": 7,            # <tau> and the psi_c mean; +100 for the psi_c sd
+    "fig9.fluct": 8,
+    "fig9.long_mean": 11,
+    "fig9.long_sd": 12,
+}
+
+
+def analysis_seed(name: str, index: int = 0) -> int:
+    """Seed ``name`` of :data:`ANALYSIS_SEEDS`, offset by ``index``."""
+    return ANALYSIS_SEEDS[name] + int(index)

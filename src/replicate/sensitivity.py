@@ -1,9 +1,10 @@
-"""Sensitivity study: how far each unstated choice moves the paper's key numbers (issue 5).
+"""Sensitivity study: how far each unstated choice moves the paper's key numbers.
 
 One *variant* changes one choice (a model key: new runs; or an analysis key:
 the default runs re-analysed).  For each variant :func:`point` measures the same
-numbers with the same code as the figure targets (targets.fig5, fig9, fig4e,
-fig8), so a protocol's numbers can be put beside the default in the scorecard.
+numbers with the same code as the figure targets (the ``measure`` of
+replicate.figures.fig5, fig9, fig4e and fig8, its runs given by role), so a
+protocol's numbers can be put beside the default in the scorecard.
 :func:`summarise` compares every variant with the default: effect, its
 standard error sqrt(se_v^2 + se_default^2) (conservative where the two share
 runs), z = effect / se, and "not significant" below 3 se.
@@ -14,27 +15,28 @@ import math
 
 import numpy as np
 
-from . import analysis, targets
+from . import analysis
+from .figures import fig4e, fig5, fig8, fig9
 from .seeds import shard_seed
 
-#: (key, target, metric, label, paper value or None)
+#: (key, target, metric, label, id of the paper's claim in workflow/paper_values.yaml)
 NUMBERS = [
-    ("tau13", "fig5", "mean_tau_Pe13", r"$\langle\tau\rangle$ at Pe = 13 (s)", 37.0),
-    ("pe37", "fig5", "Pe_at_tau37", r"Pe at $\langle\tau\rangle$ = 37 s", 13.0),
-    ("tau_a", "fig9", "tau_a_Dl0", r"$\tau_a$ ($D_l$=0) (s)", 15.0),
-    ("tau_b", "fig9", "tau_b_Dl0", r"$\tau_b$ ($D_l$=0) (s)", 58.0),
-    ("tau_a_binned", "fig9", "tau_a_loglinear_Dl0", r"$\tau_a$ by log-linear fit of binned P($\tau$) (s)", 15.0),
-    ("tau_b_binned", "fig9", "tau_b_loglinear_Dl0", r"$\tau_b$ by log-linear fit of binned P($\tau$) (s)", 58.0),
-    ("psic_mean", "fig9", "psi_c_mean_Dl0", r"mean $\psi_c$ ($D_l$=0) (rad)", 0.78),
-    ("psic_sd", "fig9", "psi_c_sd_Dl0", r"sd $\psi_c$ ($D_l$=0) (rad)", 0.52),
-    ("psic_sd_binned", "fig9", "psi_c_sd_lsq_Dl0", r"sd $\psi_c$ by least-squares fit of the histogram (rad)", 0.52),
-    ("psic_mean_dl", "fig9", "psi_c_mean_Dl3.6", r"mean $\psi_c$ ($D_l$=3.6) (rad)", 0.78),
-    ("psic_sd_dl", "fig9", "psi_c_sd_Dl3.6", r"sd $\psi_c$ ($D_l$=3.6) (rad)", 0.44),
-    ("short_mu1", "fig9", "short_mu1", r"short stays $\mu_1$ (rad)", 0.18),
-    ("short_mu2", "fig9", "short_mu2", r"short stays $\mu_2$ (rad)", 1.39),
-    ("long_mean", "fig9", "long_mean", r"long stays mean (rad)", 0.79),
-    ("long_sd", "fig9", "long_sd", r"long stays sd (rad)", 0.45),
-    ("circle", "fig4e", "mean_abs_psi_b_R20", r"circle mean $|\psi_b|$ (rad)", 0.6),
+    ("tau13", "fig5", "mean_tau_Pe13", r"$\langle\tau\rangle$ at Pe = 13 (s)", "S_tau_pe13"),
+    ("pe37", "fig5", "Pe_at_tau37", r"Pe at $\langle\tau\rangle$ = 37 s", "S_pe_at_37s"),
+    ("tau_a", "fig9", "tau_a_Dl0", r"$\tau_a$ ($D_l$=0) (s)", "S_tau_a_dl0"),
+    ("tau_b", "fig9", "tau_b_Dl0", r"$\tau_b$ ($D_l$=0) (s)", "S_tau_b_dl0"),
+    ("tau_a_binned", "fig9", "tau_a_loglinear_Dl0", r"$\tau_a$ by log-linear fit of binned P($\tau$) (s)", "S_tau_a_dl0"),
+    ("tau_b_binned", "fig9", "tau_b_loglinear_Dl0", r"$\tau_b$ by log-linear fit of binned P($\tau$) (s)", "S_tau_b_dl0"),
+    ("psic_mean", "fig9", "psi_c_mean_Dl0", r"mean $\psi_c$ ($D_l$=0) (rad)", "S_psic_mean_dl0"),
+    ("psic_sd", "fig9", "psi_c_sd_Dl0", r"sd $\psi_c$ ($D_l$=0) (rad)", "S_psic_sd_dl0"),
+    ("psic_sd_binned", "fig9", "psi_c_sd_lsq_Dl0", r"sd $\psi_c$ by least-squares fit of the histogram (rad)", "S_psic_sd_dl0"),
+    ("psic_mean_dl", "fig9", "psi_c_mean_Dl3.6", r"mean $\psi_c$ ($D_l$=3.6) (rad)", "S_psic_mean_dl36"),
+    ("psic_sd_dl", "fig9", "psi_c_sd_Dl3.6", r"sd $\psi_c$ ($D_l$=3.6) (rad)", "S_psic_sd_dl36"),
+    ("short_mu1", "fig9", "short_mu1", r"short stays $\mu_1$ (rad)", "S_short_mu1"),
+    ("short_mu2", "fig9", "short_mu2", r"short stays $\mu_2$ (rad)", "S_short_mu2"),
+    ("long_mean", "fig9", "long_mean", r"long stays mean (rad)", "S_long_mean"),
+    ("long_sd", "fig9", "long_sd", r"long stays sd (rad)", "S_long_sd"),
+    ("circle", "fig4e", "mean_abs_psi_b_R20", r"circle mean $|\psi_b|$ (rad)", "S_circle_mean_psi_b"),
 ]
 Z_SIGNIFICANT = 3.0
 
@@ -67,16 +69,16 @@ def point(name: str, variant: dict, roles: dict, specs: dict, shards: dict, leve
     model = {"l_r_mm": variant["model"]["l_r_mm"], "dt_s": variant["model"]["dt_s"], "sliding": variant["model"]["sliding"], "v_r_mm_s": variant["model"]["v_r_mm_s"]}
     out = {}
     sweep = roles.get("sweep") or [roles["main"]]
-    p5 = {"analysis": an, "target_config": {"levels_s": list(levels)}, "experiments": {e: specs[e] for e in sweep}, "experiment_order": sweep}
-    m5, _ = targets.fig5(p5, {e: A(e) for e in sweep}, [])
+    p5 = {"analysis": an, "target_config": {"levels_s": list(levels)}, "experiments": {e: specs[e] for e in sweep}, "roles": {"sweep": sweep}}
+    m5, _ = fig5.measure(p5, {"sweep": [A(e) for e in sweep]}, {})
     if "sweep" not in roles:
         m5 = {k: v for k, v in m5.items() if not k.startswith("Pe_at")}
     out["fig5"] = {"metrics": m5}
-    A9 = {"square_pe13": A(roles["main"]), "square_pe13_dl": A(roles["dl"])}
-    out["fig9"] = {"metrics": targets.fig9({"analysis": an}, A9, [])[0]}
-    out["fig8"] = {"metrics": targets.fig8({"analysis": an, "model": model}, A9, [])[0]}
+    by_role = {"rigid": A(roles["main"]), "fluct": A(roles["dl"])}
+    out["fig9"] = {"metrics": fig9.measure({"analysis": an}, by_role, {})[0]}
+    out["fig8"] = {"metrics": fig8.measure({"analysis": an, "model": model}, by_role, {})[0]}
     c = roles["circle"]
-    out["fig4e"] = {"metrics": targets.fig4e({"model": model, "experiment_order": [c], "experiments": {c: specs[c]}}, {c: A(c)}, [])[0]}
+    out["fig4e"] = {"metrics": fig4e.measure({"model": model, "roles": {"radii": [c]}, "experiments": {c: specs[c]}}, {"radii": [A(c)]}, {})[0]}
     seeds = []
     for e in sorted(cache):
         for k in range(specs[e]["n_shards"]):

@@ -4,13 +4,13 @@ rule analyse_experiment:
         src=ANALYSIS_SRC,
     output:
         "results/analysis/{experiment}.npz",
-    params:
-        spec=lambda w: EXPERIMENTS[w.experiment],
-        analysis=CFG["analysis"],
     log:
         "results/logs/analyse/{experiment}.log",
     benchmark:
         "results/benchmarks/analyse/{experiment}.tsv"
+    params:
+        spec=lambda w: EXPERIMENTS[w.experiment],
+        analysis=CFG["analysis"],
     script:
         "../scripts/analyse.py"
 
@@ -18,17 +18,16 @@ rule analyse_experiment:
 rule measure_target:
     input:
         unpack(measure_inputs),
-        src=MEASURE_SRC,
     output:
         metrics="results/metrics/{target}.json",
         plotdata="results/plotdata/{target}.npz",
-    params:
-        p=lambda w: measure_params(w.target),
     log:
         "results/logs/measure/{target}.log",
     benchmark:
         "results/benchmarks/measure/{target}.tsv"
     wildcard_constraints:
         target="|".join(TARGETS),
+    params:
+        p=lambda w: measure_params(w.target),
     script:
         "../scripts/measure.py"

@@ -10,40 +10,47 @@ try:
 except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
 
+from replicate import figures, provenance
+from replicate import plan as rplan
+
 try:
-    PLAN = rconfig.plan(CFG)
+    PLAN = rplan.plan(CFG)
 except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
 EXPERIMENTS = PLAN["experiments"]
 TARGET_EXPERIMENTS = PLAN["targets"]
-REPORT_SECTIONS = {
-    "kinematics": ["fig3b", "fig3cd", "fig4d", "fig4e"],
-    "diffusion": ["fig5", "fig6b", "fig7", "fig2d"],
-    "corners": ["fig8", "fig9"],
-    "sensitivity": ["sensitivity"],
-}
-#: One caption per figure for `snakemake --report` (what the panel shows; numbers are in the metrics).
-CAPTIONS = {
-    "fig2d": "Model analogue of Fig. 2(d): area-normalised probability of the head in the corner, boundary and centre regions for l_r/l = 2, 1, 0.5 (Pe = 13). A rigid rod with l_r/l = 2 does not fit in the square.",
-    "fig3b": "Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the 40 mm square at Pe = 13, with Eq. (psib) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted.",
-    "fig3cd": "Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (linear_eqn) and Eq. (v_c) with v_r = 1.74 mm/s.",
-    "fig4d": "Fig. 4(d): psi_b(t) from Eq. (psit) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the noise-free SPR kernel; converges to psi_o = acos(l_r/2R).",
-    "fig4e": "Fig. 4(e): stable angle psi_o vs R/l_r (Eq. Stable angle) with the simulated mean abs(psi_b) at Pe = 9.5 (v_r = 1.25 mm/s) and the paper's simulation (0.6 +- 0.3 rad) and experiment (0.8 +- 0.2 rad).",
-    "fig5": "Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 % CIs; the experiment's 37 +- 8 s band and the paper's Pe ~ 13; our crossing of 37 s.",
-    "fig6b": "Fig. 6(b): 10-minute trajectory of head (blue), centre (red) and tail (green) in the R = 20 mm circle at Pe = 9.5.",
-    "fig7": "Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 (the three regimes).",
-    "fig8": "Fig. 8(b,c): probability map of abs(psi_b) vs mod(s, l) without and with length fluctuations (D_l = 3.6 mm^2/s), with Eq. (psib).",
-    "fig9": "Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split exponential fits, tau vs entry angle, and P(psi_c) split at tau = 35 s, with the paper's fits.",
-}
-TARGETS = ["fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9"]
+#: every figure target, its report section and caption: from the registry (src/replicate/figures)
+TARGETS = list(figures.REGISTRY)
+CAPTIONS = {t: fig.CAPTION for t, fig in figures.REGISTRY.items()}
+REPORT_SECTIONS = {}
+for _t, _fig in figures.REGISTRY.items():
+    REPORT_SECTIONS.setdefault(_fig.SECTION, []).append(_t)
+REPORT_SECTIONS["sensitivity"] = ["sensitivity"]
 
 BASE = Path(workflow.basedir)
-PKG = str(BASE / "src" / "replicate") + "/"
-KERNEL_SRC = [PKG + m for m in ("dynamics.py", "geometry.py")]
-SIM_SRC = KERNEL_SRC + [PKG + m for m in ("simio.py", "seeds.py")]
-ANALYSIS_SRC = [PKG + m for m in ("analysis.py", "observables.py", "events.py", "geometry.py", "simio.py")]
-MEASURE_SRC = [PKG + m for m in ("targets.py", "fits.py", "kinematics.py", "observables.py", "geometry.py", "dynamics.py", "simio.py", "config.py")]
-PLOT_SRC = [PKG + "plotting.py", PKG + "simio.py"] + [str(BASE / "workflow" / "scripts" / "matplotlibrc")]
+SCRIPTS = BASE / "workflow" / "scripts"
+FIGURES = BASE / "src" / "replicate" / "figures"
+
+
+def sources(script, *modules, skip_figures=False):
+    """This package's source files that a rule's script (and the given modules) import, transitively:
+    a rule's inputs, so a change to any module it uses reruns it (provenance.sources)."""
+    files = [SCRIPTS / script] + [Path(m) for m in modules]
+    found = provenance.sources(*files)
+    if skip_figures:  # the registry imports every figure: keep only the ones given
+        keep = {str(Path(m).resolve()) for m in modules} | set(provenance.sources(*modules))
+        found = [f for f in found if not f.startswith(str(FIGURES) + os.sep) or f in keep or f.endswith("__init__.py")]
+    return found
+
+
+KERNEL_SRC = sources("compile_kernels.py")
+SIM_SRC = sources("simulate.py")
+SIM_BATCH_SRC = sources("simulate_batch.py")
+ANALYSIS_SRC = sources("analyse.py")
+# A figure module's measure() never draws: the drawing toolbox (plotting.py), which its draw() uses,
+# is no input of measure_target, so restyling reruns plots only (tests/test_workflow.py)
+MEASURE_SRC = {t: [f for f in sources("measure.py", FIGURES / f"{t}.py", skip_figures=True) if Path(f).name != "plotting.py"] for t in TARGETS}
+PLOT_SRC = {t: sources("plot.py", FIGURES / f"{t}.py", skip_figures=True) + [str(SCRIPTS / "matplotlibrc")] for t in TARGETS}
 
 
 def shards_of(experiment):
@@ -57,23 +64,25 @@ def target_experiments(target):
 
 def measure_inputs(wildcards):
     t = wildcards.target
-    ins = {"analyses": [f"results/analysis/{e}.npz" for e in target_experiments(t)]}
-    if t in PLAN["frames"]:  # trajectories are drawn from the first shard's frames of these runs
+    ins = {"analyses": [f"results/analysis/{e}.npz" for e in target_experiments(t)], "src": MEASURE_SRC[t]}
+    if t in PLAN["frames"]:  # trajectories are drawn from the first rod's frames of these runs
         ins["frames"] = [shards_of(e)[0] for e in PLAN["frames"][t]]
-    if t == "fig4d":  # runs the noise-free kernel itself: after the one compilation
+    if getattr(figures.REGISTRY[t], "USES_KERNEL", False):  # runs the kernel itself: after the one compilation
         ins["compiled"] = "results/.kernels_compiled"
     return ins
 
 
 def measure_params(target):
-    """Everything a target's measurement depends on: its config, the analysis config, its runs."""
+    """Everything a target's measurement depends on: its config, the analysis config, its runs by role."""
     return {
         "target": target,
         "target_config": CFG["targets"].get(target, {}),
         "analysis": CFG["analysis"],
         "model": CFG["model"],
+        "roles": PLAN["roles"][target],
         "experiments": {e: EXPERIMENTS[e] for e in target_experiments(target)},
-        "experiment_order": TARGET_EXPERIMENTS[target],
+        "analysed": target_experiments(target),
+        "framed": PLAN["frames"].get(target, []),
     }
 
 
@@ -82,7 +91,8 @@ def target_outputs(target):
 
 
 SENS = PLAN["sensitivity"]
-SENS_SRC = [PKG + m for m in ("sensitivity.py", "analysis.py", "targets.py", "fits.py", "observables.py", "events.py", "geometry.py", "simio.py")]
+SENS_SRC = sources("sensitivity_point.py")
+SENS_SUMMARY_SRC = sources("sensitivity.py") + [str(SCRIPTS / "matplotlibrc")]
 PROTOCOLS = [v for v in SENS["variants"] if v.startswith("protocol_")]
 #: variants re-analysing the default runs (one job for all) and variants with runs of their own
 SENS_SHARED = [v for v, r in SENS["experiments"].items() if r == SENS["experiments"]["default"]]
@@ -131,6 +141,8 @@ for _v in SENS_OWN:
 BATCHED = sorted(e for es in SIM_BATCHES.values() for e in es)
 #: simulate_rod matches any experiment but the batched ones
 SINGLE_EXPERIMENT = (r"(?!(?:" + "|".join(re.escape(e) for e in BATCHED) + r")/)[^/]+") if BATCHED else r"[^/]+"
+
+
 #: Sensitivity variants with runs of their own, in two jobs (their runs read once per job, the
 #: imports paid twice instead of once per variant); the variants of the default runs in one.
 #: The re-analysis variants go to two jobs, variants with the same analysis keys (those that

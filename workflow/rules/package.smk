@@ -8,7 +8,8 @@ from pathlib import Path
 # (with one venv and two clones, the second clone's jobs used to run the first clone's code).
 _SRC = str(Path(workflow.basedir) / "src")
 sys.path.insert(0, _SRC)
-os.environ["PYTHONPATH"] = os.pathsep.join([_SRC] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != _SRC])
+# (set, not required: os.environ.update, so that the linter does not ask for an `envvars:` assertion)
+os.environ.update(PYTHONPATH=os.pathsep.join([_SRC] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p and p != _SRC]))
 
 from replicate import config as rconfig
 

@@ -3,7 +3,7 @@ rule scorecard:
         metrics=expand("results/metrics/{target}.json", target=TARGETS),
         claims=str(BASE / "workflow" / "paper_values.yaml"),
         protocols=expand("results/sensitivity/points/{variant}.json", variant=PROTOCOLS),
-        src=[PKG + "scorecard.py", PKG + "simio.py"],
+        src=sources("scorecard.py"),
     output:
         csv="results/scorecard.csv",
         md="results/scorecard.md",
@@ -21,22 +21,22 @@ rule report_section:
         metrics=lambda w: [f"results/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
         figures=lambda w: [f"results/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
         scorecard="results/scorecard.csv",
-        src=[PKG + "reports.py"],
+        src=lambda w: provenance.sources(BASE / "notebooks" / f"{w.section}.py"),
         extra=lambda w: ["results/sensitivity/ranking.md", "results/figures/sensitivity_dt.png"] if w.section == "sensitivity" else [],
     output:
         ipynb="results/reports/{section}.ipynb",
         html="results/reports/{section}.html",
-    params:
-        targets=lambda w: ",".join(REPORT_SECTIONS[w.section]),
-        root=lambda w: str(Path("results").resolve()),
-        py=sys.executable,
-        src_nb=lambda w: f"results/reports/{w.section}.ipynb.src.ipynb",
     log:
         "results/logs/report/{section}.log",
     benchmark:
         "results/benchmarks/report/{section}.tsv"
     wildcard_constraints:
         section="|".join(REPORT_SECTIONS),
+    params:
+        targets=lambda w: ",".join(REPORT_SECTIONS[w.section]),
+        root=lambda w: str(Path("results").resolve()),
+        py=sys.executable,
+        src_nb=lambda w: f"results/reports/{w.section}.ipynb.src.ipynb",
     shell:
         "({params.py:q} -m jupytext --to ipynb --output {params.src_nb:q} {input.notebook:q}"
         " && {params.py:q} -m papermill --cwd results/reports {params.src_nb:q} {output.ipynb:q}"
@@ -50,14 +50,14 @@ rule report_index:
         html=expand("results/reports/{section}.html", section=REPORT_SECTIONS),
         scorecard="results/scorecard.md",
         figures=expand("results/figures/{target}.png", target=TARGETS),
-        src=[PKG + "reports.py"],
+        src=sources("report_index.py"),
     output:
         "results/reports/index.html",
-    params:
-        sections=REPORT_SECTIONS,
     log:
         "results/logs/report/index.log",
     benchmark:
         "results/benchmarks/report/index.tsv"
+    params:
+        sections=REPORT_SECTIONS,
     script:
         "../scripts/report_index.py"

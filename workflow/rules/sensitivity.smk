@@ -11,12 +11,12 @@ for _batch, _variants in SENS_BATCHES.items():
             src=SENS_SRC,
         output:
             [f"results/sensitivity/points/{v}.json" for v in _variants],
-        params:
-            points={v: sens_point_params(v) for v in _variants},
         log:
             f"results/logs/sensitivity/{_batch}.log",
         benchmark:
             f"results/benchmarks/sensitivity/{_batch}.tsv"
+        params:
+            points={v: sens_point_params(v) for v in _variants},
         script:
             "../scripts/sensitivity_point.py"
 
@@ -24,7 +24,7 @@ for _batch, _variants in SENS_BATCHES.items():
 rule sensitivity:
     input:
         points=expand("results/sensitivity/points/{variant}.json", variant=SENS["variants"]),
-        src=SENS_SRC + [PKG + "plotting.py", PKG + "config.py"],
+        src=SENS_SUMMARY_SRC,
     output:
         metrics="results/metrics/sensitivity.json",
         table="results/sensitivity/ranking.md",
@@ -32,12 +32,12 @@ rule sensitivity:
         pdf="results/figures/sensitivity.pdf",
         dt_png="results/figures/sensitivity_dt.png",
         dt_pdf="results/figures/sensitivity_dt.pdf",
-    params:
-        dt_default=CFG["model"]["dt_s"],
-        finest=f"dt{min(CFG['sensitivity']['dt_s']):g}" if CFG["sensitivity"]["dt_s"] else "default",
     log:
         "results/logs/sensitivity/summary.log",
     benchmark:
         "results/benchmarks/sensitivity_summary.tsv"
+    params:
+        dt_default=CFG["model"]["dt_s"],
+        finest=f"dt{min(CFG['sensitivity']['dt_s']):g}" if CFG["sensitivity"]["dt_s"] else "default",
     script:
         "../scripts/sensitivity.py"

@@ -17,8 +17,6 @@ rule simulate_rod:
         src=SIM_SRC,
     output:
         "results/sim/{experiment}/shard{shard}.npz",
-    params:
-        spec=lambda w: EXPERIMENTS[w.experiment],
     log:
         "results/logs/simulate/{experiment}/shard{shard}.log",
     benchmark:
@@ -26,6 +24,8 @@ rule simulate_rod:
     wildcard_constraints:
         shard=r"\d+",
         experiment=SINGLE_EXPERIMENT,
+    params:
+        spec=lambda w: EXPERIMENTS[w.experiment],
     script:
         "../scripts/simulate.py"
 
@@ -37,14 +37,14 @@ for _variant, _exps in SIM_BATCHES.items():
             f"simulate_batch_{_variant}"
         input:
             compiled="results/.kernels_compiled",
-            src=SIM_SRC,
+            src=SIM_BATCH_SRC,
         output:
             [f for e in _exps for f in shards_of(e)],
-        params:
-            specs=[EXPERIMENTS[e] for e in _exps],
         log:
             f"results/logs/simulate/batch_{_variant}.log",
         benchmark:
             f"results/benchmarks/simulate/batch_{_variant}.tsv"
+        params:
+            specs=[EXPERIMENTS[e] for e in _exps],
         script:
             "../scripts/simulate_batch.py"

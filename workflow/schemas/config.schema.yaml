@@ -9,6 +9,16 @@ definitions:
   nonneg: {type: number, minimum: 0}
   posint: {type: integer, minimum: 1}
   pos_list: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+  run_role:
+    type: object
+    additionalProperties: false
+    required: [run]
+    properties: {run: {type: string}}
+  dl_roles:
+    type: object
+    additionalProperties: false
+    required: [rigid, fluct]
+    properties: {rigid: {type: string}, fluct: {type: string}}
 properties:
   seed: {type: integer, minimum: 0, default: 20260214}
   model:
@@ -83,6 +93,30 @@ properties:
     additionalProperties: false
     default: {}
     properties:
+      fig3b:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          roles: {$ref: "#/definitions/run_role", default: {run: square_pe13}}
+      fig3cd:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          roles: {$ref: "#/definitions/run_role", default: {run: square_pe13}}
+      fig8:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          roles: {$ref: "#/definitions/dl_roles", default: {rigid: square_pe13, fluct: square_pe13_dl}}
+      fig9:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          roles: {$ref: "#/definitions/dl_roles", default: {rigid: square_pe13, fluct: square_pe13_dl}}
       fig4d:
         type: object
         additionalProperties: false
@@ -102,6 +136,7 @@ properties:
           n_shards: {$ref: "#/definitions/posint", default: 4}
           lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
           shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
+          record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
       fig5:
         type: object
         additionalProperties: false
@@ -109,6 +144,7 @@ properties:
         properties:
           Pe: {$ref: "#/definitions/pos_list", default: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]}
           levels_s: {$ref: "#/definitions/pos_list", default: [29.0, 37.0, 45.0]}
+          chamber: {type: string, default: square40}
           n_shards: {$ref: "#/definitions/posint", default: 4}
           lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
           shard_duration_s:
@@ -122,6 +158,7 @@ properties:
         additionalProperties: false
         default: {}
         properties:
+          roles: {$ref: "#/definitions/run_role", default: {run: circle_pe9.5}}
           duration_s: {$ref: "#/definitions/pos", default: 600.0}
       fig7:
         type: object

@@ -1,13 +1,10 @@
-"""Thin adapter: analyses of a target's experiments -> metrics JSON and plot data."""
-from replicate import simio, targets
+"""Thin adapter: analyses (and frames) of a target's runs -> metrics JSON and plot data."""
+from replicate import figures, simio
 
 p = snakemake.params.p
-analyses = {}
-for path in snakemake.input.analyses:
-    name = path.rsplit("/", 1)[-1][: -len(".npz")]
-    analyses[name] = simio.load_npz(path)
-frames = [simio.rods(simio.load_npz(f))[0] for f in snakemake.input.get("frames", [])]  # the first rod of each run
-metrics, plotdata = targets.measure(p["target"], p, analyses, frames)
+analyses = {e: simio.load_npz(path) for e, path in zip(p["analysed"], snakemake.input.analyses)}
+frames = {e: simio.rods(simio.load_npz(path))[0] for e, path in zip(p["framed"], snakemake.input.get("frames", []))}  # first rod of each run
+metrics, plotdata = figures.measure(p["target"], p, analyses, frames)
 simio.save_npz(snakemake.output.plotdata, **plotdata)
 simio.save_json(snakemake.output.metrics, metrics)
 with open(snakemake.log[0], "w") as log:

@@ -7,7 +7,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from replicate import config, plotting, sensitivity, simio  # noqa: E402
+from replicate import plotting, provenance, sensitivity, simio  # noqa: E402
+from replicate.figures import sensitivity as figure  # noqa: E402
 
 plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
 points = {}
@@ -21,8 +22,8 @@ finest = points.get(snakemake.params.finest, {}).get("label", "?")
 simio.save_text(snakemake.output.table, sensitivity.ranking_markdown(summary, conv, finest))
 metrics = {
     "target": "sensitivity",
-    "git_commit": config.git_commit(),
-    "config_hash": config.hashlib.sha256(json.dumps([points[k].get("config_hash") for k in sorted(points)]).encode()).hexdigest()[:12],
+    "git_commit": provenance.git_commit(),
+    "config_hash": provenance.digest([points[k].get("config_hash") for k in sorted(points)]),
     "seeds": [json.loads(s) for s in sorted({json.dumps(s, sort_keys=True) for v in points.values() for s in v.get("seeds", [])})],
     "rows": summary["rows"],
     "ranking": summary["ranking"],
@@ -32,9 +33,9 @@ metrics = {
                 for k, v in points.items() for n in sensitivity.NUMBERS if (m := sensitivity._get(v, n[1], n[2]))},
 }
 simio.save_json(snakemake.output.metrics, metrics)
-fig = plotting.draw_sensitivity(points, sensitivity.NUMBERS)
+fig = figure.draw(points, sensitivity.NUMBERS)
 plotting.save(fig, snakemake.output.png, snakemake.output.pdf, "sensitivity", metrics)
-fig = plotting.draw_sensitivity_dt(points, sensitivity.NUMBERS, snakemake.params.dt_default)
+fig = figure.draw_dt(points, sensitivity.NUMBERS, snakemake.params.dt_default)
 plotting.save(fig, snakemake.output.dt_png, snakemake.output.dt_pdf, "sensitivity_dt", metrics)
 with open(snakemake.log[0], "w") as log:
     print(f"{len(points)} variants summarised", file=log)

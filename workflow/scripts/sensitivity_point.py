@@ -4,10 +4,9 @@ One variant with runs of its own (rule sensitivity_point), or every variant that
 the default runs (rule sensitivity_reanalysis): those runs are then read once and each
 analysis shared by the variants that differ only in their fits.
 """
-import hashlib
 import time
 
-from replicate import sensitivity, simio
+from replicate import provenance, sensitivity, simio
 
 points = snakemake.params.points
 out = dict(zip(points, snakemake.output))
@@ -20,7 +19,7 @@ with open(snakemake.log[0], "w") as log:
                 shards[e] = [simio.load_npz(f"results/sim/{e}/shard{k}.npz") for k in range(spec["n_shards"])]
         t1 = time.perf_counter()
         pt = sensitivity.point(p["name"], p["variant"], p["roles"], p["specs"], {e: shards[e] for e in p["specs"]})
-        pt["config_hash"] = hashlib.sha256(repr(sorted(p.items())).encode()).hexdigest()[:12]
+        pt["config_hash"] = provenance.digest(p)
         simio.save_json(out[name], pt)
         print(f"{name}: {len(p['specs'])} runs analysed in {time.perf_counter() - t1:.1f} s", file=log, flush=True)
     print(f"{len(points)} variants in {time.perf_counter() - t0:.1f} s", file=log)

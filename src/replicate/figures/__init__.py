@@ -1,0 +1,92 @@
+"""One module per figure target; this registry is the one list of them.
+
+A figure module holds everything the figure is: its report ``SECTION`` and ``CAPTION``, the runs it
+needs by role (``runs(cfg, add)``: fixed roles come from ``targets.<figure>.roles`` in config.yaml,
+generated ones -- a Pe sweep, a set of radii -- are planned there), which roles are analysed and
+which are read as frames (``ANALYSED``, ``FRAMES``), ``measure(p, A, F)`` (analyses and frames by
+role -> metrics and plot data) and ``draw(data, metrics)``.  The Snakefile's targets, the report
+captions and sections, and the experiment plan all derive from :data:`REGISTRY`.
+
+Adding a figure: a new module here, one line in :data:`REGISTRY`, and (if it needs parameters or
+runs of its own) one entry under ``targets:`` in the config; the module's ``CONFIG_SCHEMA`` (a JSON
+schema of that entry) is then validated with the rest of the config (README, "How to add a figure").
+"""
+from __future__ import annotations
+
+from importlib import import_module
+from pathlib import Path
+
+from .. import provenance
+
+#: target name -> figure module, one line each (the order is the order of the plan and of all_figures)
+REGISTRY = {
+    "fig2d": import_module(".fig2d", __name__),
+    "fig3b": import_module(".fig3b", __name__),
+    "fig3cd": import_module(".fig3cd", __name__),
+    "fig4d": import_module(".fig4d", __name__),
+    "fig4e": import_module(".fig4e", __name__),
+    "fig5": import_module(".fig5", __name__),
+    "fig6b": import_module(".fig6b", __name__),
+    "fig7": import_module(".fig7", __name__),
+    "fig8": import_module(".fig8", __name__),
+    "fig9": import_module(".fig9", __name__),
+}
+
+
+def module(target: str):
+    if target not in REGISTRY:
+        raise ValueError(f"target: got {target!r}, allowed: {sorted(REGISTRY)}")
+    return REGISTRY[target]
+
+
+def flat(roles: dict, which) -> list:
+    """Experiment names of the roles ``which``, in that order (lists flattened, None kept)."""
+    out = []
+    for r in which:
+        v = roles[r]
+        out += list(v) if isinstance(v, (list, tuple)) else [v]
+    return out
+
+
+def by_role(roles: dict, which, loaded: dict) -> dict:
+    """role -> loaded object (or list of them) for the roles ``which``; ``loaded``: name -> object."""
+    out = {}
+    for r in which:
+        v = roles[r]
+        out[r] = [loaded[e] if e is not None else None for e in v] if isinstance(v, (list, tuple)) else loaded[v]
+    return out
+
+
+def measure(target: str, params: dict, analyses: dict, frames: dict) -> tuple[dict, dict]:
+    """Metrics JSON and plot data of ``target``: ``analyses`` and ``frames`` map experiment names to
+    what was loaded; the figure sees them by role."""
+    fig = module(target)
+    roles = params["roles"]
+    m, plot = fig.measure(params, by_role(roles, fig.ANALYSED, analyses), by_role(roles, fig.FRAMES, frames))
+    order = [e for e in flat(roles, fig.ANALYSED) if e]
+    ordered = {e: analyses[e] for e in order}
+    out = {
+        "target": target,
+        "config_hash": provenance.digest(params),
+        "git_commit": provenance.git_commit(),
+        "package": str(Path(provenance.PACKAGE)),  # the code that ran (its checkout's commit above)
+        "roles": roles,
+        "experiments": order,
+        "seeds": provenance.seeds_of(ordered),
+        "counters": provenance.counters_of(ordered),
+        "analysis": params["analysis"],
+        "paper": {i: fig_paper_entry(i) for i in getattr(fig, "PAPER", ())},
+        "metrics": m,
+    }
+    return out, plot
+
+
+def fig_paper_entry(id_: str) -> dict:
+    from .. import paper
+
+    e = paper.entry(id_)
+    return {"value": e["paper"], "unit": e.get("unit", ""), "what": e["description"]}
+
+
+def draw(target: str, data: dict, metrics: dict):
+    return module(target).draw(data, metrics)

@@ -1,0 +1,63 @@
+"""Fig. 3(b): boundary angle psi_b of the head in contact against the perimeter position s in the
+40 mm square at Pe = 13, bounded by the kinematic curves of Eq. (psib) (Sec. boundary alignment)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import geometry, kinematics, plotting, seeds
+from ..fits import across_shards, exact, metric, per_shard
+
+SECTION = "kinematics"
+CAPTION = ("Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the 40 mm square at Pe = 13, "
+           "with Eq. (psib) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted.")
+ANALYSED = ("run",)
+FRAMES = ()
+
+
+def runs(cfg: dict, add) -> dict:
+    return dict(cfg["targets"]["fig3b"]["roles"])
+
+
+def measure(p, A, F):
+    a = A["run"]
+    l_r = p["model"]["l_r_mm"]
+    side = float(a["side_mm"])
+    k = len(a["n_frames"])
+    bnd = a["contact_region"] != geometry.REGION_CORNER
+    psi, s, sh = a["contact_psi_b"], a["contact_s"], a["contact_shard"]
+    _, off = kinematics.envelope_offset(psi, s, side, l_r)
+    inside = (off >= 0).astype(float)
+    frac = per_shard(np.mean, sh[bnd], k, inside[bnd])
+    rng = np.random.default_rng(seeds.analysis_seed("fig3b.scatter"))
+    pick = rng.choice(len(psi), size=min(len(psi), 40000), replace=False) if len(psi) else np.zeros(0, int)
+    s_curve = np.linspace(0, side, 400)
+    metrics = {
+        "fraction_below_kinematic_curve": metric(
+            across_shards(frac, "", "fraction of boundary-region contact samples with |psi_b| <= Eq. (psib) (psi_b(0)=0.01 rad) at "
+                          "their distance from the corner behind", float(inside[bnd].mean()) if bnd.any() else None),
+            "share of boundary samples the Eq. (psib) curves bound (paper: the curves bound the scatter)",
+        ),
+        "n_contact_samples": metric(exact(len(psi), "", "count"), "head-in-contact samples (incl. corners)"),
+    }
+    plot = {"s": s[pick], "psi_b": psi[pick], "region": a["contact_region"][pick], "side": np.array(side), "s_curve": s_curve,
+            "psi_curve": kinematics.psi_b_of_s(s_curve, 0.01, l_r)}
+    return metrics, plot
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    side = float(d["side"])
+    ax.scatter(d["s"], d["psi_b"], s=1, c="0.4", alpha=0.3, rasterized=True, label="SPR, head in contact")
+    for k in range(4):
+        ax.plot(k * side + d["s_curve"], d["psi_curve"], color="k", ls="--", lw=1)
+        ax.plot((k + 1) * side - d["s_curve"], -d["psi_curve"], color="k", ls="--", lw=1)
+    for k in range(5):
+        ax.axvline(k * side, color="tab:red", ls=":", lw=1)
+    ax.plot([], [], "k--", label=r"Eq. (psib), $\psi_b(0)=0.01$ rad")
+    ax.set(xlabel="perimeter position $s$ (mm)", ylabel=r"$\psi_b$ (rad)", xlim=(0, 4 * side), ylim=(-np.pi / 2 - 0.1, np.pi / 2 + 0.1))
+    f = plotting.value(m, "fraction_below_kinematic_curve")
+    ax.set_title(f"Fig. 3(b) replica: Pe = 13, l = {side:g} mm; {100 * f:.1f} % of boundary samples below the curves"
+                 if f is not None else "Fig. 3(b)")
+    ax.legend(loc="lower right", markerscale=6)
+    return fig

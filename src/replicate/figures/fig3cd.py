@@ -1,0 +1,77 @@
+"""Fig. 3(c,d): head and centre velocity along the wall against sin psi_b, Eq. (linear_eqn) and
+Eq. (v_c) (Sec. boundary alignment, kinematic model)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import fits, paper, plotting, seeds
+from ..fits import across_shards, metric, per_shard
+
+SECTION = "kinematics"
+CAPTION = ("Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (linear_eqn) "
+           "and Eq. (v_c) with v_r = 1.74 mm/s.")
+ANALYSED = ("run",)
+FRAMES = ()
+PAPER = ("K_vh_fit", "K_vc_sin3", "E_vh")
+
+
+def runs(cfg: dict, add) -> dict:
+    return dict(cfg["targets"]["fig3cd"]["roles"])
+
+
+def measure(p, A, F):
+    a = A["run"]
+    v_r = p["experiments"][p["roles"]["run"]]["model"]["v_r"]
+    x, vh, vc, sh = a["pair_sin_psi_b"], a["pair_v_h"], a["pair_v_c"], a["pair_shard"]
+    k = len(a["n_frames"])
+    slope = lambda xx, yy: fits.linear_through_origin(xx, yy, "mm/s").value  # noqa: E731
+    vh_fit = fits.linear_through_origin(x, vh, "mm/s")
+    vc_fit = fits.linear_through_origin(x**3, vc, "mm/s")
+    lin = fits.linear_fit(x, vh, "mm/s")
+    bins = np.linspace(-1, 1, 21)
+    idx = np.clip(np.digitize(x, bins) - 1, 0, 19)
+    cnt = np.bincount(idx, minlength=20)
+
+    def binned(y):
+        m = np.bincount(idx, y, 20) / np.maximum(cnt, 1)
+        sd = np.sqrt(np.maximum(np.bincount(idx, y * y, 20) / np.maximum(cnt, 1) - m**2, 0))
+        return np.where(cnt > 1, m, np.nan), np.where(cnt > 1, sd / np.sqrt(np.maximum(cnt, 1)), np.nan)
+
+    mh, eh = binned(vh)
+    mc, ec = binned(vc)
+    metrics = {
+        "v_h_fit": metric(across_shards(per_shard(slope, sh, k, x, vh), "mm/s", "least squares v_h_par = v_h sin psi_b through the origin "
+                                        "(Eq. linear_eqn)", vh_fit.value),
+                          "head speed from the fit of Eq. (linear_eqn); the model's v_r = %.2f mm/s" % v_r),
+        "v_c_fit": metric(across_shards(per_shard(slope, sh, k, x**3, vc), "mm/s", "least squares v_c_par = a sin^3 psi_b through the origin "
+                                        "(Eq. v_c)", vc_fit.value),
+                          "prefactor a of v_c_par = a sin^3 psi_b; Eq. (v_c) says a = v_r"),
+        "v_h_linear_slope": metric(lin["slope"], "slope of an unconstrained straight line v_h_par vs sin psi_b (samples correlated: se optimistic)"),
+        "v_h_linear_intercept": metric(lin["intercept"], "intercept of that line (mm/s)"),
+    }
+    rng = np.random.default_rng(seeds.analysis_seed("fig3cd.scatter"))
+    pick = rng.choice(len(x), size=min(len(x), 20000), replace=False) if len(x) else np.zeros(0, int)
+    plot = {"x": x[pick], "vh": vh[pick], "vc": vc[pick], "bin_centre": 0.5 * (bins[1:] + bins[:-1]), "vh_mean": mh, "vh_se": eh,
+            "vc_mean": mc, "vc_se": ec, "v_r": np.array(v_r), "vh_fit": np.array(vh_fit.value), "vc_fit": np.array(vc_fit.value)}
+    return metrics, plot
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, axs = plt.subplots(1, 2, figsize=(8, 3.4))
+    x = np.linspace(-1, 1, 200)
+    v_h = paper.value("E_vh")
+    for ax, key, lab, curve, fit in (
+        (axs[0], "vh", r"$v_h^\parallel$ (mm s$^{-1}$)", lambda v: v * x, float(d["vh_fit"])),
+        (axs[1], "vc", r"$v_c^\parallel$ (mm s$^{-1}$)", lambda v: v * x**3, float(d["vc_fit"])),
+    ):
+        ax.scatter(d["x"], d[key], s=1, c="0.6", alpha=0.2, rasterized=True)
+        ax.errorbar(d["bin_centre"], d[f"{key}_mean"], yerr=d[f"{key}_se"], fmt="o", ms=3, color="k", label="SPR, binned mean $\\pm$ se")
+        ax.plot(x, curve(fit), color="tab:blue", label=f"fit: {fit:.3f} mm/s")
+        ax.plot(x, curve(float(d["v_r"])), **plotting.PAPER_STYLE,
+                label=(f"paper Eq. (linear_eqn), $v_h$={v_h:g}" if key == "vh" else "paper Eq. (v_c), $v_r\\sin^3\\psi_b$"))
+        ax.set(xlabel=r"$\sin\psi_b$", ylabel=lab, ylim=(-3, 3))
+        ax.legend(loc="upper left")
+    axs[0].set_title("Fig. 3(c) replica")
+    axs[1].set_title("Fig. 3(d) replica")
+    return fig

@@ -1,0 +1,66 @@
+"""Fig. 4(d): psi_b(t) in the circle from Eq. (psit), converging to psi_o = acos(l_r/2R), beside
+the noise-free SPR kernel (Sec. kinematic model in a circle)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import dynamics, geometry, kinematics, paper, plotting, seeds
+from ..fits import exact, metric
+
+SECTION = "kinematics"
+CAPTION = ("Fig. 4(d): psi_b(t) from Eq. (psit) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the noise-free SPR "
+           "kernel; converges to psi_o = acos(l_r/2R).")
+ANALYSED = ()
+FRAMES = ()
+PAPER = ("K_psi_o",)
+#: runs the noise-free kernel itself (the workflow orders it after the one compilation)
+USES_KERNEL = True
+
+
+def runs(cfg: dict, add) -> dict:
+    return {}
+
+
+def measure(p, A, F):
+    t_cfg = p["target_config"]
+    R, l_r, v_r = t_cfg["R_mm"], p["model"]["l_r_mm"], p["model"]["v_r_mm_s"]
+    psi_o = float(kinematics.stable_angle(R, l_r))
+    T = t_cfg["duration_s"]
+    t = np.linspace(0, T, 601)
+    curves, sims, devs = [], [], []
+    dt = p["model"]["dt_s"]
+    for frac in t_cfg["psi0_over_psio"]:
+        psi0 = frac * psi_o
+        curves.append(kinematics.psi_b_circle(t, psi0, v_r, l_r, R))
+        th = -np.pi / 2 + psi0  # head at the bottom of the circle
+        init = [-0.5 * l_r * np.cos(th), -R - 0.5 * l_r * np.sin(th), th, l_r]
+        m = dynamics.RodModel(v_r=v_r, l_r=l_r, D_r=0.0, D_t=0.0, dt=dt, sliding=p["model"]["sliding"])
+        rng = np.random.default_rng(seeds.analysis_seed("fig4d.kernel"))
+        tr = dynamics.simulate(geometry.circle(R), m, T, rng, record_interval=T / 600, initial=init)
+        n = tr.head / np.hypot(*tr.head.T)[:, None]
+        tang = np.stack([-n[:, 1], n[:, 0]], -1)
+        ps = np.arctan2((tr.axis * tang).sum(-1), (tr.axis * n).sum(-1))
+        sims.append(ps)
+        devs.append(np.abs(ps - curves[-1]).max())
+    metrics = {
+        "psi_o": metric(exact(psi_o, "rad", "Eq. (Stable angle) acos(l_r/2R)"), "stable boundary angle in the circle (paper: ~1.19 rad)"),
+        "psi_b_final_min": metric(exact(min(c[-1] for c in curves), "rad", f"Eq. (psit) by solve_ivp at t = {T:g} s, smallest over "
+                                        "initial conditions"), "every solution converges to psi_o"),
+        "max_sim_vs_ode": metric(exact(max(devs), "rad", f"noise-free SPR kernel (dt = {dt:g} s) vs Eq. (psit)"), "kernel against the kinematic model"),
+    }
+    plot = {"t": t, "curves": np.array(curves), "sims": np.array(sims), "fracs": np.array(t_cfg["psi0_over_psio"]), "psi_o": np.array(psi_o)}
+    return metrics, plot
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    for frac, c, s in zip(d["fracs"], d["curves"], d["sims"]):
+        ax.plot(d["t"], c, label=rf"Eq. (psit), $\psi_b(0)={frac:g}\,\psi_o$")
+        ax.plot(d["t"], s, "k:", lw=1)
+    ax.plot([], [], "k:", label="noise-free SPR kernel")
+    ax.axhline(float(d["psi_o"]), **plotting.PAPER_STYLE,
+               label=rf"$\psi_o=\cos^{{-1}}(l_r/2R)$ = {float(d['psi_o']):.3f} (paper $\simeq${paper.value('K_psi_o'):g})")
+    ax.set(xlabel="time $t$ (s)", ylabel=r"$\psi_b$ (rad)", title="Fig. 4(d) replica: R = 20 mm, $l_r$ = 15 mm")
+    ax.legend(loc="lower right")
+    return fig

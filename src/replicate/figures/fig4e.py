@@ -1,0 +1,63 @@
+"""Fig. 4(e): the stable angle psi_o against R/l_r (Eq. Stable angle) with the simulated mean
+|psi_b| in circles of several radii at Pe = 9.5 (Sec. kinematic model in a circle)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import kinematics, paper, plotting
+from ..fits import across_shards, metric, per_shard
+
+SECTION = "kinematics"
+CAPTION = ("Fig. 4(e): stable angle psi_o vs R/l_r (Eq. Stable angle) with the simulated mean abs(psi_b) at Pe = 9.5 (v_r = 1.25 mm/s) "
+           "and the paper's simulation (0.6 +- 0.3 rad) and experiment (0.8 +- 0.2 rad).")
+ANALYSED = ("radii",)
+FRAMES = ()
+PAPER = ("S_circle_mean_psi_b", "E_circle_psi_b")
+
+
+def runs(cfg: dict, add) -> dict:
+    """One circle per radius of targets.fig4e.R_mm (a radius equal to an existing run's reuses it)."""
+    f4 = cfg["targets"]["fig4e"]
+    return {"radii": [add(f"circle_r{R:g}", {"shape": "circle", "size_mm": R}, f4["Pe"], f4["v_r_mm_s"], False, f4["n_shards"],
+                          f4["shard_duration_s"], f4["record_interval_s"], lanes=f4["lanes"]) for R in f4["R_mm"]]}
+
+
+def measure(p, A, F):
+    l_r = p["model"]["l_r_mm"]
+    Rs, means, lo, hi, sds = [], [], [], [], []
+    metrics = {}
+    for name, a in zip(p["roles"]["radii"], A["radii"]):
+        R = float(p["experiments"][name]["chamber"]["size_mm"])
+        k = len(a["n_frames"])
+        ab = np.abs(a["contact_psi_b"])
+        est = across_shards(a["abs_psi_b_contact_mean"], "rad", "mean |psi_b| of head-in-contact samples", float(ab.mean()) if len(ab) else None)
+        sd = across_shards(per_shard(np.std, a["contact_shard"], k, ab), "rad", "sd of |psi_b| of head-in-contact samples",
+                           float(ab.std()) if len(ab) else None)
+        Rs.append(R / l_r)
+        means.append(est.value)
+        lo.append(est.ci_low)
+        hi.append(est.ci_high)
+        sds.append(sd.value)
+        metrics[f"mean_abs_psi_b_R{R:g}"] = metric(est, f"simulated mean |psi_b| at R/l_r = {R / l_r:.3g}")
+        metrics[f"sd_abs_psi_b_R{R:g}"] = metric(sd, f"spread (sd) of |psi_b| at R/l_r = {R / l_r:.3g}")
+    ratio = np.linspace(0.5, 5, 300)
+    plot = {"ratio": np.array(Rs), "mean": np.array(means), "ci_low": np.array(lo), "ci_high": np.array(hi), "sd": np.array(sds),
+            "curve_ratio": ratio, "curve_psi_o": kinematics.stable_angle(ratio * l_r, l_r)}
+    return metrics, plot
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    ax.plot(d["curve_ratio"], d["curve_psi_o"], "k-", label=r"Eq. (Stable angle) $\psi_o$")
+    ax.errorbar(d["ratio"], d["mean"], yerr=[d["mean"] - d["ci_low"], d["ci_high"] - d["mean"]], fmt="o", color="tab:blue",
+                label=r"SPR mean $|\psi_b|$ (95 % CI)")
+    ax.errorbar(d["ratio"], d["mean"], yerr=d["sd"], fmt="none", ecolor="tab:blue", alpha=0.3, label="SPR sd")
+    sim, sim_pm = paper.value("S_circle_mean_psi_b"), paper.spread("S_circle_mean_psi_b")
+    exp, exp_pm = paper.value("E_circle_psi_b"), paper.spread("E_circle_psi_b")
+    # the paper's circle: R = 20 mm, l_r = 15 mm (R/l_r = 1.33); the experiment drawn beside it
+    ax.errorbar([1.33], [sim], yerr=[sim_pm], fmt="s", color="tab:red", mfc="none", label=f"paper SPR {sim:g} $\\pm$ {sim_pm:g}")
+    ax.errorbar([1.36], [exp], yerr=[exp_pm], fmt="^", color="tab:orange", mfc="none", label=f"paper (experiment) {exp:g} $\\pm$ {exp_pm:g}")
+    ax.set(xlabel="$R/l_r$", ylabel=r"$\psi_o$, $\langle|\psi_b|\rangle$ (rad)", title="Fig. 4(e) replica: Pe = 9.5", ylim=(0, np.pi / 2))
+    ax.legend(loc="lower right")
+    return fig

@@ -1,0 +1,57 @@
+"""Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 -- the three
+regimes of corner trapping (Sec. simmodel)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import fits, geometry, observables, plotting, seeds
+from ..fits import across_shards, metric
+from . import fig5
+
+SECTION = "diffusion"
+CAPTION = "Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 (the three regimes)."
+ANALYSED = ("sweep",)
+FRAMES = ("trajectories",)
+
+
+def runs(cfg: dict, add) -> dict:
+    """Trajectories from short runs recorded every 0.1 s; the numbers from fig5's long runs at these Pe."""
+    t7 = cfg["targets"]["fig7"]
+    sq = cfg["chambers"][cfg["targets"]["fig5"]["chamber"]]
+    traj = [add(f"traj_pe{pe:g}", sq, pe, None, False, 1, t7["duration_s"] + cfg["analysis"]["burn_in_s"], 0.1) for pe in t7["Pe"]]
+    return {"trajectories": traj, "sweep": fig5.sweep(cfg, add, t7["Pe"])}
+
+
+def measure(p, A, F):
+    burn = p["analysis"]["burn_in_s"]
+    plot, metrics = {}, {}
+    pes = []
+    for i, (name, a) in enumerate(zip(p["roles"]["sweep"], A["sweep"])):
+        pe = p["experiments"][name]["Pe"]
+        pes.append(pe)
+        head, centre, tail = observables.body_points(F["trajectories"][i], burn, p["target_config"]["duration_s"])
+        plot[f"head{i}"], plot[f"centre{i}"], plot[f"tail{i}"] = head, centre, tail
+        rc = a["region_counts"]
+        frac = rc[:, geometry.REGION_CORNER] / rc.sum(1)
+        metrics[f"corner_fraction_Pe{pe:g}"] = metric(across_shards(frac, "", "fraction of samples with the head in a corner region"),
+                                                      f"time share trapped in corners at Pe = {pe:g}")
+        metrics[f"mean_tau_Pe{pe:g}"] = metric(fits.bootstrap_mean(a["stay_tau"], seed=seeds.analysis_seed("fig7.bootstrap", i), unit="s",
+                                                                   n_resamples=p["analysis"]["bootstrap_resamples"]), f"<tau> at Pe = {pe:g}")
+    plot["Pe"] = np.array(pes)
+    plot["side"] = np.array(float(A["sweep"][0]["side_mm"]))  # trajectories: the short runs, numbers: the long runs
+    return metrics, plot
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    pes = d["Pe"]
+    fig, axs = plt.subplots(1, len(pes), figsize=(3.3 * len(pes), 3.5))
+    axs = np.atleast_1d(axs)
+    for i, (ax, pe) in enumerate(zip(axs, pes)):
+        plotting.trajectory(ax, d[f"head{i}"], d[f"centre{i}"], d[f"tail{i}"])
+        plotting.chamber_outline(ax, side=float(d["side"]))
+        f = plotting.value(m, f"corner_fraction_Pe{pe:g}")
+        ax.set_title(f"({'abc'[i] if i < 3 else i}) Pe = {pe:g}; corners {100 * f:.0f} % of time" if f is not None else f"Pe = {pe:g}")
+    axs[0].legend(loc="center", fontsize=7)
+    fig.suptitle("Fig. 7 replica: 10 min trajectories in the 40 mm square")
+    return fig

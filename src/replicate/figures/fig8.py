@@ -1,0 +1,74 @@
+"""Fig. 8(b,c): probability map of |psi_b| against mod(s, l) without and with length fluctuations,
+with the kinematic curve of Eq. (psib) (Sec. length fluctuations)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import fits, geometry, kinematics, plotting
+from ..fits import across_shards, metric, per_shard
+
+SECTION = "corners"
+CAPTION = ("Fig. 8(b,c): probability map of abs(psi_b) vs mod(s, l) without and with length fluctuations (D_l = 3.6 mm^2/s), "
+           "with Eq. (psib).")
+ANALYSED = ("rigid", "fluct")
+FRAMES = ()
+PAPER = ("S_lenfluc_angle",)
+#: metric suffix of each role (the names the paper's claims refer to)
+TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}
+
+
+def runs(cfg: dict, add) -> dict:
+    return dict(cfg["targets"]["fig8"]["roles"])
+
+
+def measure(p, A, F):
+    l_r = p["model"]["l_r_mm"]
+    metrics, plot = {}, {}
+    bins_s = None
+    means = {}
+    for role, tag in TAGS.items():
+        a = A[role]
+        side = float(a["side_mm"])
+        k = len(a["n_frames"])
+        psi, s, sh = a["contact_psi_b"], a["contact_s"], a["contact_shard"]
+        sp, off = kinematics.envelope_offset(psi, s, side, l_r)
+        bnd = a["contact_region"] != geometry.REGION_CORNER
+        bins_s = np.linspace(0, side, 41)
+        bins_p = np.arange(0, np.pi / 2 + 1e-9, p["analysis"]["psi_bin_rad"])
+        H, _, _ = np.histogram2d(np.mod(s, side), np.abs(psi), bins=[bins_s, bins_p], density=True)
+        plot[f"H_{tag}"] = H
+        plot["bins_p"] = bins_p
+        inside = (off >= 0).astype(float)
+        metrics[f"fraction_below_curve_{tag}"] = metric(
+            across_shards(per_shard(np.mean, sh[bnd], k, inside[bnd]), "", "fraction of boundary-region samples with |psi_b| <= Eq. (psib)",
+                          float(inside[bnd].mean())),
+            f"share of boundary samples bounded by the kinematic curve ({tag})")
+        ab = np.abs(psi[bnd])
+        means[tag] = per_shard(np.mean, sh[bnd], k, ab)
+        means[tag] = across_shards(means[tag], "rad", "mean |psi_b| of boundary-region samples", float(ab.mean()))
+        metrics[f"mean_abs_psi_b_boundary_{tag}"] = metric(means[tag], f"mean boundary angle ({tag})")
+    a, b = means["Dl3.6"], means["Dl0"]
+    se = math.hypot(a.se, b.se)
+    d = fits.wald(a.value - b.value, se, min(a.n, b.n), "rad", "mean |psi_b| (D_l = 3.6) - (D_l = 0); independent runs: se = hypot of the two se")
+    metrics["delta_mean_abs_psi_b"] = metric(d, "effect of length fluctuations on boundary alignment (paper: fluctuations increase the "
+                                                "body-wall angle, i.e. lower psi_b)")
+    plot["bins_s"] = bins_s
+    sc = np.linspace(0, bins_s[-1], 300)
+    plot["s_curve"], plot["psi_curve"] = sc, kinematics.psi_b_of_s(sc, 0.01, l_r)
+    return metrics, plot
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, axs = plt.subplots(1, 2, figsize=(8, 3.4), sharey=True)
+    for ax, tag, title in ((axs[0], "Dl0", "(b) $D_l$ = 0"), (axs[1], "Dl3.6", "(c) $D_l$ = 3.6 mm$^2$/s")):
+        H = d[f"H_{tag}"]
+        ax.pcolormesh(d["bins_s"], d["bins_p"], H.T, cmap="Greys", shading="flat")
+        ax.plot(d["s_curve"], d["psi_curve"], **plotting.PAPER_STYLE, label="paper Eq. (psib), $s(0)=0$, $\\psi_b(0)=0.01$")
+        f = plotting.value(m, f"fraction_below_curve_{tag}")
+        ax.set(xlabel="mod($s$, $l$) (mm)", title=f"Fig. 8{title}; {100 * f:.0f} % below curve" if f is not None else title)
+    axs[0].set_ylabel(r"$|\psi_b|$ (rad)")
+    axs[0].legend(loc="lower right")
+    return fig

@@ -1,0 +1,227 @@
+"""The experiment plan: every simulation the figure targets and the sensitivity study need.
+
+Built once at parse time from the validated config (``workflow/rules/common.smk``).  Targets add
+generated runs (the fig5 Pe sweep, the fig4e radii, the fig2d chamber sizes, the fig7 trajectories)
+through their figure modules' ``runs`` (``replicate.figures``).  A generated run whose *physics*
+(chamber and model) equals that of a named one, or of one generated earlier, with frames at least
+as fine and at least as much analysed rod-time, reuses it instead of running again: the Pe = 13
+square runs feed fig3b, fig3cd, fig5, fig7, fig8 and fig9 once.  Every run the plan generates is
+validated like a named experiment before any job starts (:func:`_plan_errors`).
+"""
+from __future__ import annotations
+
+import json
+
+from .config import ROOT, ConfigError, merge, multiple, read_yaml
+from .geometry import rod_fits
+
+
+# ---------------------------------------------------------------------- experiments
+def _model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
+    """RodModel keyword arguments from the ``model`` config section.
+
+    Without length fluctuations the length bounds and ``dt_follows_length`` cannot
+    matter, so they are set to their neutral values: runs that differ only there
+    are the same physics and run once.
+    """
+    v = m["v_r_mm_s"] if v_r is None else v_r
+    l_r = m["l_r_mm"]
+    return {
+        "v_r": float(v),
+        "l_r": float(l_r),
+        "D_r": float(v / (Pe * l_r)),  # Pe = v_r / (D_r l_r), Sec. simmodel
+        "D_t": m["D_t_mm2_s"],
+        "D_l": float(m["length"]["D_l_mm2_s"]) if fluct else 0.0,
+        "l_min": float(m["length"]["l_min_mm"]) if fluct else None,
+        "l_max": float(m["length"]["l_max_mm"]) if fluct else None,
+        "dt": float(m["dt_s"]),
+        "sliding": m["sliding"],
+        "dt_follows_length": bool(m["dt_follows_length"]) if fluct else False,
+        "max_retries": int(m["max_retries"]),
+    }
+
+
+def _physics_key(spec: dict) -> str:
+    return json.dumps({"chamber": spec["chamber"], "model": spec["model"]}, sort_keys=True)
+
+
+def plan(cfg: dict) -> dict:
+    """Every simulation the targets need and which target uses which.
+
+    Returns ``{"experiments": name -> spec (chamber, model, shards, durations, Pe, seed),
+    "targets": target -> the experiments it analyses (None where a run is impossible),
+    "roles": target -> role -> experiment (or list), "frames": target -> experiments read as frames,
+    "sensitivity": {"variants", "experiments"}}``.
+    """
+    out: dict[str, dict] = {}
+    by_physics: dict[str, list] = {}
+
+    def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None, lanes=1):
+        spec = {
+            "name": name,
+            "chamber": dict(chamber_spec, name=chamber_spec.get("name", name)),
+            "Pe": float(Pe),
+            "model": _model_params(model or cfg["model"], Pe, v_r, fluct),
+            "n_shards": int(n_shards),
+            "lanes": int(lanes),
+            "shard_duration_s": float(duration),
+            "record_interval_s": float(record),
+            "burn_in_s": float(cfg["analysis"]["burn_in_s"]),
+            "seed": int(cfg["seed"]),
+        }
+        spec["chamber"].pop("name")
+        key = _physics_key(spec)
+        # reuse a run of the same physics whose frames are at least as fine as asked for,
+        # with at least as much analysed rod-time (rods x (duration - burn-in)); its rods may
+        # be shorter (the sensitivity study's default is the main Pe = 13 run: 16 rods of
+        # 12400 s analysed, censoring bias on <tau> ~ 0.1 %)
+        burn = spec["burn_in_s"]
+        for other in by_physics.get(key, []):
+            o = out[other]
+            rod_time = o["n_shards"] * o["lanes"] * (o["shard_duration_s"] - burn)
+            if multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (1 - 1e-9):
+                return other
+        out[name] = spec
+        by_physics.setdefault(key, []).append(name)
+        return name
+
+    for name, e in cfg["experiments"].items():
+        add(name, cfg["chambers"][e["chamber"]], e["Pe"], e.get("v_r_mm_s"), e["length_fluctuations"], e["n_shards"], e["shard_duration_s"], e["record_interval_s"],
+            lanes=e["lanes"])
+    from . import figures
+
+    roles = {t: fig.runs(cfg, add) for t, fig in figures.REGISTRY.items()}
+    targets = {t: figures.flat(roles[t], fig.ANALYSED) for t, fig in figures.REGISTRY.items()}
+    frames = {t: figures.flat(roles[t], fig.FRAMES) for t, fig in figures.REGISTRY.items() if fig.FRAMES}
+    variants = sensitivity_variants(cfg)
+    sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
+    result = {"experiments": out, "targets": targets, "roles": roles, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
+    msgs = _plan_errors(cfg, result)
+    if msgs:
+        raise ConfigError("invalid configuration (in the runs it generates):\n  " + "\n  ".join(msgs))
+    return result
+
+
+#: Memory budget of one simulation job: the frames of one shard (checked before any job starts).
+MAX_SHARD_BYTES = 4 * 2**30
+
+
+def _plan_errors(cfg: dict, plan_: dict) -> list[str]:
+    """Every run the plan generates (targets' sweeps, the sensitivity study, protocols) checked as a
+    named experiment is: a valid model, frames a whole number of time steps, a duration a whole
+    number of frames and longer than the burn-in, and every sampling interval that analyses it a
+    whole number of frames."""
+    from .dynamics import RodModel
+
+    sampling = {e: {cfg["analysis"]["sample_interval_s"]} for e in plan_["experiments"]}
+    for name, roles in plan_["sensitivity"]["experiments"].items():
+        si = plan_["sensitivity"]["variants"][name]["analysis"]["sample_interval_s"]
+        for e in [roles["main"], roles["dl"], roles["circle"]] + list(roles.get("sweep", [])):
+            sampling[e].add(si)
+    msgs = []
+    for e, spec in plan_["experiments"].items():
+        where = f"run {e!r} (from {_origin(cfg, e)})"
+        try:
+            RodModel(**spec["model"]).validate()
+        except ValueError as err:
+            msgs.append(f"{where}: {err}")
+            continue
+        l_r = spec["model"]["l_r"]
+        if not rod_fits(spec["chamber"], l_r):
+            msgs.append(f"{where}: a rod of l_r = {l_r:g} mm cannot be placed in its chamber {spec['chamber']} (longer than the "
+                        "chamber's diameter), allowed: a chamber wider than the rod")
+            continue
+        dt, rec, dur = spec["model"]["dt"], spec["record_interval_s"], spec["shard_duration_s"]
+        nbytes = (int(dur / rec) + 1) * spec["lanes"] * 5 * 8  # frames of one shard (float64, 5 per rod)
+        if nbytes > MAX_SHARD_BYTES:
+            msgs.append(f"{where}: one shard's frames would take {nbytes / 2**30:.1f} GiB ({int(dur / rec) + 1} frames x {spec['lanes']} "
+                        f"rods), allowed: at most {MAX_SHARD_BYTES / 2**30:g} GiB (record less often, shorten or split the shards)")
+        if not multiple(rec, dt):
+            msgs.append(f"{where}: record_interval_s = {rec!r} s, allowed: a whole multiple of its dt = {dt!r} s")
+        if not multiple(dur, rec):
+            msgs.append(f"{where}: shard_duration_s = {dur!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s")
+        if dur <= spec["burn_in_s"]:
+            msgs.append(f"{where}: shard_duration_s = {dur!r} s, allowed: longer than analysis.burn_in_s = {spec['burn_in_s']!r} s")
+        for si in sorted(sampling[e]):
+            if not multiple(si, rec):
+                msgs.append(f"{where}: analysed every {si!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s")
+    return msgs
+
+
+def _origin(cfg: dict, name: str) -> str:
+    """The config section a generated run comes from, for error messages."""
+    if name in cfg["experiments"]:
+        return f"experiments.{name}"
+    for prefix, section in (("sweep_pe", "targets.fig5"), ("circle_r", "targets.fig4e"), ("traj_pe", "targets.fig7"),
+                            ("sens_", "sensitivity"), ("square", "targets.fig2d")):
+        if name.startswith(prefix):
+            return section
+    return f"experiments.{name}"
+
+
+def sensitivity_variants(cfg: dict) -> dict:
+    """The one-choice-at-a-time variants of the sensitivity study and the protocols.
+
+    name -> {"choice": what is varied, "label": its value, "overlay": {model/analysis keys},
+    "model": merged model section, "analysis": merged analysis section}.
+    """
+    s = cfg["sensitivity"]
+    raw = {"default": ("default", "default", {})}
+    for dt in s["dt_s"]:
+        raw[f"dt{dt:g}"] = ("time step dt (s)", f"{dt:g}", {"model": {"dt_s": dt}})
+    for sl in s["sliding"]:
+        raw[f"sliding_{sl}"] = ("head-sliding realisation", sl, {"model": {"sliding": sl}})
+    lo, hi = s["length_bounds_si_mm"]
+    raw["bounds_si"] = ("length bounds (mm)", f"{lo:g}-{hi:g} (SI)", {"model": {"length": {"l_min_mm": lo, "l_max_mm": hi}}})
+    raw["dt_follows_length"] = ("D_t follows l(t)", "yes", {"model": {"dt_follows_length": True}})
+    for si in s["sample_interval_s"]:
+        raw[f"sample{si:g}"] = ("sampling interval (s)", f"{si:g}", {"analysis": {"sample_interval_s": si}})
+    for dc in s["d_c_mm"]:
+        raw[f"dc{dc:g}"] = ("corner radius d_c (mm)", f"{dc:g}", {"analysis": {"d_c_mm": dc}})
+    for me in s["min_exit_s"]:
+        raw[f"minexit{me:g}"] = ("end of a stay: exits shorter than (s) ignored", f"{me:g}", {"analysis": {"stay_end_rule": "min_exit", "min_exit_s": me}})
+    for cr in s["contact_rule"]:
+        raw[f"contact_{cr}"] = ("boundary contact rule", cr, {"analysis": {"contact_rule": cr}})
+    for tf in s["tau_fit"]:
+        raw[f"taufit_{tf}"] = ("P(tau) fit method", tf, {"analysis": {"tau_fit": tf}})
+    for pf in s["psi_fit"]:
+        raw[f"psifit_{pf}"] = ("P(psi_c) fit method", pf, {"analysis": {"psi_fit": pf}})
+    for bw in s["tau_bin_s"]:
+        raw[f"taubin{bw:g}"] = ("P(tau) bin width (s)", f"{bw:g}", {"analysis": {"tau_bin_s": bw}})
+    for bw in s["psi_bin_rad"]:
+        raw[f"psibin{bw:g}"] = ("P(psi_c) bin width (rad)", f"{bw:g}", {"analysis": {"psi_bin_rad": bw}})
+    for name, path in s["protocols"].items():
+        over = read_yaml(ROOT / path) or {}
+        raw[f"protocol_{name}"] = ("protocol", name, over)
+    out = {}
+    for name, (choice, label, over) in raw.items():
+        out[name] = {"choice": choice, "label": label, "overlay": over,
+                     "model": merge(cfg["model"], over.get("model", {})), "analysis": merge(cfg["analysis"], over.get("analysis", {}))}
+    return out
+
+
+def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
+    """Runs of one variant: role -> experiment name (a mini Pe sweep, the D_l run, the circle)."""
+    s = cfg["sensitivity"]
+    m = variant["model"]
+    dt = m["dt_s"]
+    si = variant["analysis"]["sample_interval_s"]
+    rec = max(s["record_interval_s"], dt)
+    fine = si < rec
+    if fine:  # sampling finer than the usual frames: a shorter run recorded at that interval
+        rec = si
+    elif m != cfg["model"] and multiple(si, dt):
+        # runs of this variant alone are analysed at its sampling interval only: frames at
+        # that interval (the default runs keep the finer frames the sampling variants re-analyse)
+        rec = si
+    sq = cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0})
+    dur = s["fine_shard_duration_s"] if fine else s["shard_duration_s"]
+    L = s["lanes"]
+    roles = {"main": add(f"sens_{name}_pe{s['Pe_main']:g}", sq, s["Pe_main"], None, False, s["n_shards"], dur, rec, model=m, lanes=L)}
+    if not fine:  # recording every step for a whole sweep would not fit in memory: no crossing then
+        roles["sweep"] = [add(f"sens_{name}_pe{pe:g}", sq, pe, None, False, s["n_shards"], dur, rec, model=m, lanes=L) for pe in s["Pe"]]
+    roles["dl"] = add(f"sens_{name}_dl", sq, s["Pe_main"], None, True, s["n_shards"], dur, rec, model=m, lanes=L)
+    circ = cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0})
+    roles["circle"] = add(f"sens_{name}_circle", circ, s["circle_Pe"], s["circle_v_r_mm_s"], False, s["circle_n_shards"], s["circle_shard_duration_s"], rec, model=m,
+                          lanes=s["circle_lanes"])
+    return roles
