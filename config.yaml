@@ -15,11 +15,17 @@ model:
   D_t_mm2_s: null         # D_t (mm^2/s); null = D_r l_r^2 / 4, paper: Sec. simmodel
   dt_s: 0.005             # dt, Euler-Maruyama step (s); choice (not stated): v_r dt = 0.0006 l_r.
                           # Noise-free, the error is first order (3e-4 rad at dt = 0.01 s, tests).
-                          # With noise the wall rule converges slowly; measured at Pe = 13, square,
-                          # 8 x 25000 s per dt: <tau> = 10.24, 9.80, 9.79, 9.46 s (se 0.13) and
-                          # <tau>(D_l=3.6) = 7.16, 7.02, 6.88, 6.86 s (se 0.07) at dt = 0.01, 0.005,
-                          # 0.0025, 0.00125 s.  0.005 s is within 2 se of 0.00125 s for every
-                          # number measured (0.01 s is not: 4 se on <tau>); see the sensitivity study
+                          # With noise the wall rule converges as sqrt(dt) (order 1/2, as Euler
+                          # schemes with a boundary rule do).  Measured at Pe = 13 in the 40 mm
+                          # square, 5 independent runs of 16 rods x 12400 s per dt (python -m
+                          # replicate.convergence), <tau> = 9.91, 9.81, 9.65,
+                          # 9.55 s (se 0.06) at dt = 0.01, 0.005, 0.0025, 0.00125 s; a + b sqrt(dt)
+                          # extrapolates to 9.37 +- 0.08 s at dt -> 0.  D_l = 3.6: 7.17, 7.06, 6.95,
+                          # 6.83 s (se 0.03) -> 6.67 +- 0.05 s.  So <tau> at the default dt is 4.7 %
+                          # (rigid) and 5.8 % (D_l) above its dt -> 0 limit: small beside the factor
+                          # 3.8 between our <tau> and the paper's 37 s, not negligible beside the
+                          # se of one run (1.3 %).  Kept for cost: each halving costs 2x and gains
+                          # ~1.5 %; see also the sensitivity study's dt rows
   sliding: slide_excess   # head-sliding realisation (open item 5): slide_excess | slide_all | project;
                           # choice, see replicate.dynamics docstring
   dt_follows_length: false  # D_t = D_r l(t)^2/4 with the fluctuating length (open item 7); choice: no

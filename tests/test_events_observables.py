@@ -90,3 +90,19 @@ def test_cluster_bootstrap_counts_clusters_not_samples():
     sd = fits.cluster_bootstrap(values, clusters, "sd", "rad", "test", seed=2, B=500)
     assert sd.value == pytest.approx(values.std(ddof=1))
     assert sd.ci_low < sd.value < sd.ci_high
+
+
+def test_head_rule_contact_is_flagged_at_the_sample_that_ends_its_interval():
+    """A contact in the step ending at t = 1.2 s belongs to the sampling interval (1, 2] s: flagged at
+    t = 2.0 with 1 s sampling of 0.1 s frames (it used to be flagged at t = 1.0)."""
+    t = np.round(np.arange(0, 50) * 0.1, 10)
+    steps = np.zeros(50, int)
+    steps[12] = 3  # frame at t = 1.2 s: steps in (1.1, 1.2]
+    steps[20] = 1  # frame at t = 2.0 s: still the interval (1, 2]
+    steps[21] = 2  # t = 2.1 s: the interval (2, 3]
+    data = {"t": t, "centre": np.zeros((50, 2)), "theta": np.zeros(50), "length": np.full(50, 15.0), "contact_steps": steps}
+    out = analysis.sample(data, burn_in_s=0.0, sample_interval_s=1.0)
+    assert list(out["t"]) == [0.0, 1.0, 2.0, 3.0, 4.0]
+    assert list(out["contact_steps"]) == [0, 0, 4, 2, 0]
+    assert list(analysis.sample(data, burn_in_s=2.0, sample_interval_s=1.0)["contact_steps"]) == [4, 2, 0]  # t = 2, 3, 4
+    assert list(analysis.sample(data, burn_in_s=1.5, sample_interval_s=1.0)["contact_steps"]) == [3, 3, 0, 0]  # t = 1.5 ... 4.5

@@ -435,3 +435,27 @@ def test_z95_is_scipys_normal_quantile():
     from scipy import stats
 
     assert fits.Z95 == float(stats.norm.ppf(0.975))
+
+
+@pytest.mark.parametrize("mean", [8.0, 15.0])
+@pytest.mark.parametrize("step", [1.0, 2.5])
+def test_lattice_ml_recovers_the_mean_of_sampled_exponential_stays(mean, step):
+    """Stays of exponential duration sampled every `step` s (random phase; stays with no sample are
+    never seen) are whole numbers of samples: the geometric likelihood recovers the mean within 2 se
+    on [0, 35) and [35, inf), where the continuous fit is biased (8 s -> 8.6 s at 1 s, 9.7 s at 2.5 s)."""
+    rng = np.random.default_rng(int(10 * mean + step))
+    T = rng.exponential(mean, 300_000)
+    N = np.floor(T / step + rng.uniform(size=T.size))
+    tau = N[N >= 1] * step
+    for lo, hi in ((0.0, 35.0), (35.0, np.inf)):
+        e = fits.exp_mean_lattice(tau, lo, hi, step)
+        assert abs(e.value - mean) < 2 * e.se, (lo, e)
+    biased = fits.exp_mean_ml(tau, 0.0, 35.0)
+    assert biased.value - mean > 10 * biased.se  # what the continuous fit does with the same data
+    sp = fits.split_exponential(tau, 35.0, "ml", step=step)
+    assert sp["tau_a"].value == fits.exp_mean_lattice(tau, 0.0, 35.0, step).value
+
+
+def test_lattice_ml_refuses_durations_off_the_lattice():
+    with pytest.raises(ValueError, match="not on the lattice of step 1 s"):
+        fits.exp_mean_lattice([1.0, 2.5, 3.0], 0.0, 35.0, 1.0)

@@ -63,3 +63,20 @@ def test_regions_and_areas():
     assert a[2] == pytest.approx(corner_area, rel=5e-3)
     assert a[1] == pytest.approx(boundary_area, rel=5e-3)
     assert a.sum() == pytest.approx(1600, rel=1e-3)
+
+
+def test_region_areas_are_exact_where_they_can_be_and_the_grid_error_is_stated():
+    """The 30 mm square's boundary strip is 208.28 mm^2 (d_c = 3 mm); the grid at its default
+    0.05 mm makes it 1.05 % too small, which is why squares and circles use the closed form."""
+    sq = geometry.square(30.0)
+    exact = sq.region_areas(3.0)
+    assert exact[1] == pytest.approx(208.28, abs=0.01) and exact.sum() == pytest.approx(900.0)
+    grid = sq._region_areas(3.0, 0.05)
+    assert (grid[1] - exact[1]) / exact[1] == pytest.approx(-0.0105, abs=0.001)
+    fine = sq._region_areas(3.0, 0.01)
+    assert np.allclose(fine, exact, rtol=3e-3)
+    c = geometry.circle(20.0)
+    a = c.region_areas(3.0)
+    assert a[2] == 0 and a[1] == pytest.approx(np.pi * (400 - (20 - 3 / np.sqrt(2)) ** 2))
+    assert np.allclose(c._region_areas(3.0, 0.02), a, rtol=5e-3)
+    assert geometry.l_shape(40.0).exact_region_areas(3.0) is None  # not a rectangle: counted on the grid

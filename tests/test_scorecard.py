@@ -34,3 +34,17 @@ def test_claims_file_is_complete():
         if c["compare"] == "value":
             assert c["tolerance"] > 0 and c["tolerance_reason"], c["id"]
         assert c["where"] and c["target"] and c["metric"], c["id"]
+
+
+def test_z_distance_combines_tolerance_and_se():
+    r = sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(9.7)}}})
+    assert abs(r["z"] - (9.7 - 37.0) / (8.0**2 + 0.1**2) ** 0.5) < 1e-12
+
+
+def test_a_verdict_that_flips_with_the_method_is_marked():
+    claim = dict(CLAIM, alternatives=["a_lsq", "a_other"])
+    rows = sc.scorecard({"claims": [claim]}, {"t": {"metrics": {"a": m(40.0), "a_lsq": m(50.0), "a_other": m(36.0)}}})
+    assert rows[0]["verdict"] == sc.REPRODUCED
+    assert rows[0]["method_check"].startswith("METHOD-DEPENDENT: a_lsq = 50: not reproduced") and "a_other = 36: reproduced" in rows[0]["method_check"]
+    rows = sc.scorecard({"claims": [claim]}, {"t": {"metrics": {"a": m(40.0), "a_lsq": m(39.0), "a_other": m(36.0)}}})
+    assert rows[0]["method_check"].startswith("same verdict with")

@@ -9,6 +9,8 @@
 # Tolerance rule where the paper gives no +-: 10 % of the value ("rel10"), our stated criterion for
 # agreement of a stochastic simulation whose protocol the paper leaves open; where the paper quotes
 # +- (a spread or an experimental band) that is the tolerance.
+# alternatives: metrics of the same quantity by the other analysis methods (fit methods); the scorecard
+#           evaluates the claim with each and marks it METHOD-DEPENDENT where a verdict flips.
 # expected: the verdict our default replication gives (checked by the tests as a strict xfail where
 # it is "not reproduced", so a change that alters it is noticed); `measured` records what we saw.
 claims:
@@ -125,6 +127,7 @@ claims:
     where: Fig. 9(b)
     target: fig9
     metric: psi_c_mean_Dl0
+    alternatives: [psi_c_mean_lsq_Dl0]  # the same quantity by the other analysis methods
     compare: value
     tolerance: 0.078
     tolerance_reason: rel10
@@ -136,6 +139,7 @@ claims:
     where: Fig. 9(b)
     target: fig9
     metric: psi_c_sd_Dl0
+    alternatives: [psi_c_sd_lsq_Dl0]  # the same quantity by the other analysis methods
     compare: value
     tolerance: 0.052
     tolerance_reason: rel10
@@ -147,6 +151,7 @@ claims:
     where: Fig. 9(b), Sec. lenfluc
     target: fig9
     metric: psi_c_mean_Dl3.6
+    alternatives: [psi_c_mean_lsq_Dl3.6]  # the same quantity by the other analysis methods
     compare: value
     tolerance: 0.078
     tolerance_reason: rel10
@@ -158,6 +163,7 @@ claims:
     where: Fig. 9(b), Sec. lenfluc
     target: fig9
     metric: psi_c_sd_Dl3.6
+    alternatives: [psi_c_sd_lsq_Dl3.6]  # the same quantity by the other analysis methods
     compare: value
     tolerance: 0.044
     tolerance_reason: rel10
@@ -179,6 +185,7 @@ claims:
     where: Fig. 9(d)
     target: fig9
     metric: tau_a_Dl0
+    alternatives: [tau_a_ml_Dl0, tau_a_loglinear_Dl0]  # the same quantity by the other analysis methods
     compare: value
     tolerance: 1.5
     tolerance_reason: rel10
@@ -190,6 +197,7 @@ claims:
     where: Fig. 9(d)
     target: fig9
     metric: tau_b_Dl0
+    alternatives: [tau_b_ml_Dl0, tau_b_loglinear_Dl0]  # the same quantity by the other analysis methods
     compare: value
     tolerance: 5.8
     tolerance_reason: rel10
@@ -201,6 +209,7 @@ claims:
     where: Fig. 9(d)
     target: fig9
     metric: tau_a_Dl3.6
+    alternatives: [tau_a_ml_Dl3.6, tau_a_loglinear_Dl3.6]  # the same quantity by the other analysis methods
     compare: value
     tolerance: 1.4
     tolerance_reason: rel10
@@ -212,6 +221,7 @@ claims:
     where: Fig. 9(d)
     target: fig9
     metric: tau_b_Dl3.6
+    alternatives: [tau_b_ml_Dl3.6, tau_b_loglinear_Dl3.6]  # the same quantity by the other analysis methods
     compare: value
     tolerance: 5.6
     tolerance_reason: rel10
@@ -294,6 +304,28 @@ claims:
     tolerance: 0.045
     tolerance_reason: rel10
     expected: reproduced
+  - id: S_entry_angle_tau
+    description: stays that enter near the corner bisector last longer, those entering along a wall end quickly (Fig. 9(e))
+    paper: null
+    unit: ""
+    where: Sec. entry angles, Fig. 9(e)
+    target: fig9
+    metric: tau_vs_entry_offset
+    compare: below
+    reference: 0.0
+    tolerance_reason: the paper states a tendency, no number; our test is a rank correlation of tau with the entry angle's distance from pi/4 whose 95 % CI lies below 0
+    expected: reproduced
+  - id: S_short_bisector_negligible
+    description: P(psi_c) of short stays (tau < 35 s) at psi_c = pi/4 is negligible, nearly zero (Fig. 9(f))
+    paper: null
+    unit: ""
+    where: Sec. entry angles, Fig. 9(f) and its caption
+    target: fig9
+    metric: short_density_at_bisector
+    compare: below
+    reference: 0.1
+    tolerance_reason: our reading of "negligible" -- below a tenth of the density a uniform law on [0, pi/2] would have there (the paper gives no number)
+    expected: not reproduced
   - id: S_lenfluc_angle
     description: length fluctuations lower psi_b along the boundary ("increase the angle between the body and the boundary")
     paper: null

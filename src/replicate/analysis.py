@@ -21,14 +21,18 @@ def sample(data: dict, burn_in_s: float, sample_interval_s: float) -> dict:
     every = max(1, int(round(sample_interval_s / rec)))
     first = int(np.searchsorted(t, burn_in_s - 1e-9))
     sl = slice(first, None, every)
-    # contact_steps: the head rule acted in any step since the previous *sampled* frame
-    cs = np.add.reduceat(data["contact_steps"][first:], np.arange(0, len(t) - first, every)) if len(t) > first else np.zeros(0, int)
+    # contact_steps: the head rule acted in any step since the previous *sampled* frame.  A frame's
+    # contact_steps count the steps ending in (t[j-1], t[j]], so sampled frame s sums frames
+    # (s - every, s]; the first sampled frame the interval of that length before it.
+    idx = np.arange(first, len(t), every)
+    csum = np.concatenate([[0], np.cumsum(data["contact_steps"])])
+    cs = csum[idx + 1] - csum[np.maximum(idx - every, -1) + 1]
     return {
         "t": t[sl],
         "centre": data["centre"][sl],
         "theta": data["theta"][sl],
         "length": data["length"][sl],
-        "contact_steps": cs[: len(t[sl])],
+        "contact_steps": cs,
     }
 
 

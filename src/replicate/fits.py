@@ -47,6 +47,7 @@ __all__ = [
     "gaussian_fit_lsq",
     "exp_mean_ml",
     "exp_mean_loglinear",
+    "exp_mean_lattice",
     "split_exponential",
     "normal_mixture",
     "linear_through_origin",
@@ -61,6 +62,7 @@ __all__ = [
     "across_shards",
     "per_shard",
     "cluster_bootstrap",
+    "spearman",
 ]
 
 #: Largest sample for which bootstrap_mean uses the BCa interval (see there).
@@ -383,6 +385,76 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
                 f"se from Fisher information; Wald 95% CI")
 
 
+def _trunc_geom_mean(q: float, K: float) -> float:
+    """Mean of k on {0, ..., K-1} with P(k) proportional to q^k (K may be inf)."""
+    if math.isinf(K):
+        return q / (1.0 - q)
+    return q / (1.0 - q) - K * q ** K / (1.0 - q ** K)
+
+
+def _trunc_geom_var(q: float, K: float) -> float:
+    """Variance of that truncated geometric law."""
+    if math.isinf(K):
+        return q / (1.0 - q) ** 2
+    return q / (1.0 - q) ** 2 - K * K * q ** K / (1.0 - q ** K) ** 2
+
+
+def exp_mean_lattice(tau, lo: float, hi: float, step: float, unit: str = "s") -> Estimate:
+    """ML mean of an exponential duration observed on a sampling lattice, truncated to [lo, hi).
+
+    A stay is measured as tau = N * step, N >= 1 the number of samples inside it (the analysis
+    samples every ``step`` s; stays without a sample are never seen).  For an exponential
+    duration T of mean m and a sampling phase uniform over [0, step), N = floor(T/step + U) with
+    U uniform on [0, 1), so for n >= 1 ``P(N >= n) = q^n (e^{step/m} - 1)/(step/m)`` with
+    ``q = exp(-step/m)``, and given N >= 1, N is geometric: ``P(N = n) = (1 - q) q^(n-1)``.  On the
+    window lo <= tau < hi, k = N - n_lo (n_lo the first lattice point in the window, at least 1)
+    follows the geometric law truncated to k < K, which is an exponential family in log q: its ML
+    estimate solves ``mean(k) = E_q[k]`` (closed form q = k/(1+k) when hi = inf; brentq otherwise),
+    and m = -step / log q.  se from the Fisher information, n Var_q(k), by the delta method.
+
+    The continuous fit (:func:`exp_mean_ml`) applied to lattice data is biased upwards: a true mean
+    of 8 s sampled every 1 s comes back as about 8.6 s (tests/test_fits.py).
+
+    Paper: Fig. 9(c,d), the exponential fits of P(tau) over tau < 35 s and tau >= 35 s.
+    """
+    from scipy import optimize
+
+    lo, hi, step = float(lo), float(hi), float(step)
+    if not hi > lo:
+        raise ValueError(f"need hi > lo, got lo={lo}, hi={hi}")
+    if not (step > 0 and math.isfinite(step)):
+        raise ValueError(f"step: got {step!r}, allowed: a finite sampling interval > 0 s")
+    t = _finite_1d(tau)
+    n_all = np.rint(t / step)
+    if t.size and np.max(np.abs(t - n_all * step)) > 1e-6 * step + 1e-9 * np.max(np.abs(t)):
+        raise ValueError(f"tau: not on the lattice of step {step:g} s (a duration is a whole number of samples)")
+    n_lo = max(1, math.ceil(lo / step - 1e-9))
+    n_hi = math.ceil(hi / step - 1e-9) if math.isfinite(hi) else math.inf  # tau < hi  <=>  N < hi / step
+    N = n_all[(n_all >= n_lo) & (n_all < n_hi)]
+    n = N.size
+    window = f"[{lo:g}, {hi:g}), lattice {step:g} s"
+    if n == 0:
+        return _nan_estimate(0, unit, f"ML geometric (lattice) on {window}: no samples")
+    k = N - n_lo
+    kbar = float(np.mean(k))
+    K = n_hi - n_lo
+    if kbar <= 0:
+        return _nan_estimate(n, unit, f"ML geometric (lattice) on {window}: all stays at the first lattice point")
+    if math.isinf(K):
+        q = kbar / (1.0 + kbar)
+    else:
+        if kbar >= 0.5 * (K - 1):
+            return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
+                            f"ML truncated geometric (lattice) on {window} diverged: mean k = {kbar:.4g} >= (K-1)/2 = {0.5 * (K - 1):.4g}")
+        q = optimize.brentq(lambda qq: _trunc_geom_mean(qq, K) - kbar, 1e-12, 1.0 - 1e-12, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+    theta = math.log(q)
+    m = -step / theta
+    var = _trunc_geom_var(q, K)
+    se = (step / theta ** 2) / math.sqrt(n * var) if var > 0 else _NAN
+    return wald(m, se, n, unit, f"ML {'truncated ' if math.isfinite(K) else ''}geometric on the sampling lattice {window}: "
+                f"m = -step/log q; se from Fisher information; Wald 95% CI")
+
+
 def exp_mean_loglinear(tau, lo: float, hi: float, bin_width: float, unit: str = "s", *,
                        min_count: int = 1, contiguous: bool = False) -> Estimate:
     """Decay constant from a straight line through log(histogram) -- the semi-log plot method.
@@ -459,11 +531,12 @@ def exp_mean_loglinear(tau, lo: float, hi: float, bin_width: float, unit: str = 
 
 
 def split_exponential(tau, split: float = 35.0, method: str = "ml", bin_width: float = 5.0, *,
-                      min_count: int = 1, contiguous: bool = False) -> dict[str, Estimate]:
+                      min_count: int = 1, contiguous: bool = False, step: float | None = None) -> dict[str, Estimate]:
     """Two exponential decay constants, below and above ``split``.
 
     ``tau_a`` is fit on [0, split) and ``tau_b`` on [split, inf), each with
-    :func:`exp_mean_ml` (``method="ml"``) or :func:`exp_mean_loglinear`
+    :func:`exp_mean_lattice` (``method="ml"`` with the sampling interval ``step``: durations that are
+    whole numbers of samples), :func:`exp_mean_ml` (``method="ml"`` without ``step``) or :func:`exp_mean_loglinear`
     (``method="loglinear"``, bins of ``bin_width`` starting at 0 and at
     ``split``; ``min_count`` and ``contiguous`` are passed on, see there for the
     tail bias of that method).  ``tau_b`` is the decay constant of the tail, i.e. the
@@ -475,6 +548,8 @@ def split_exponential(tau, split: float = 35.0, method: str = "ml", bin_width: f
     Returns ``{"tau_a": Estimate, "tau_b": Estimate}``.
     """
     split = float(split)
+    if method == "ml" and step is not None:  # durations on the sampling lattice: the discrete likelihood
+        return {"tau_a": exp_mean_lattice(tau, 0.0, split, step), "tau_b": exp_mean_lattice(tau, split, np.inf, step)}
     if method == "ml":
         return {"tau_a": exp_mean_ml(tau, 0.0, split), "tau_b": exp_mean_ml(tau, split, np.inf)}
     if method == "loglinear":
@@ -846,3 +921,21 @@ def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed:
     lo, hi = np.percentile(reps, [2.5, 97.5])
     return Estimate(val, float(reps.std(ddof=1)), float(lo), float(hi), len(values), unit,
                     method + f"; cluster bootstrap over {K} blocks, {B} resamples, percentile CI; n = samples")
+
+
+def spearman(x, y, seed: int, unit: str = "", n_resamples: int = 1000) -> Estimate:
+    """Spearman rank correlation of paired samples, with a percentile bootstrap CI over the pairs
+    (:func:`scipy.stats.bootstrap`, paired resampling): for independent pairs (corner stays)."""
+    from scipy import stats
+
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    x, y = x[ok], y[ok]
+    n = len(x)
+    if n < 3:
+        return _nan_estimate(n, unit, "Spearman rank correlation: fewer than 3 pairs")
+    rho = float(stats.spearmanr(x, y).statistic)
+    res = stats.bootstrap((x, y), lambda a, b: stats.spearmanr(a, b).statistic, paired=True, vectorized=False, n_resamples=int(n_resamples),
+                          method="percentile", random_state=np.random.default_rng(seed))
+    return Estimate(rho, float(res.standard_error), float(res.confidence_interval.low), float(res.confidence_interval.high), n, unit,
+                    f"Spearman rank correlation; scipy.stats.bootstrap over pairs, {int(n_resamples)} resamples, percentile 95% CI")

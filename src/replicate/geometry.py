@@ -209,17 +209,48 @@ class Chamber:
         return reg, corner
 
     def region_areas(self, d_c: float, resolution: float = 0.05) -> np.ndarray:
-        """Areas (mm^2) of the centre, boundary and corner regions, on a grid of ``resolution`` mm.
+        """Areas (mm^2) of the centre, boundary and corner regions.
 
-        Used to normalise occupancy by area (paper Fig. 2(c,d)).  The grid error is
-        O(resolution / region width): tested against the exact square values to 0.5 %.
-        A pure function of the chamber's geometry, d_c and the resolution: computed once
-        per process for each (a re-analysis of many runs in one chamber pays it once).
+        Used to normalise occupancy by area (paper Fig. 2(c,d)).  Exact for a circle (an annulus
+        of width d_b) and for a rectangle whose four corners are all corner regions with discs
+        that do not reach another wall (:meth:`exact_region_areas`: every chamber of the paper);
+        for any other chamber counted on a grid of ``resolution`` mm, whose error is
+        O(resolution / region width): at the default 0.05 mm the boundary strip (d_b = 2.12 mm) of
+        a 30 mm square comes out 1.05 % too small (tests/test_geometry.py).  A pure function of the
+        chamber's geometry, d_c and the resolution: computed once per process for each.
         """
         key = (self.kind, self.vertices.tobytes(), float(self.radius), float(d_c), float(resolution))
         if key not in _AREAS:
-            _AREAS[key] = self._region_areas(d_c, resolution)
+            exact = self.exact_region_areas(d_c)
+            _AREAS[key] = exact if exact is not None else self._region_areas(d_c, resolution)
         return _AREAS[key].copy()
+
+    def exact_region_areas(self, d_c: float) -> np.ndarray | None:
+        """Exact (centre, boundary, corner) areas where they have a closed form, else None.
+
+        Circle of radius R: boundary = the annulus R - d_b < r < R, no corners.  Rectangle with a
+        corner region at each 90-degree vertex, d_c at most half the shortest side: each corner is a
+        quarter disc (pi d_c^2 / 4); each side's strip of width d_b = d_c / sqrt(2) loses at each end
+        its overlap with the quarter disc, int_0^d_b sqrt(d_c^2 - y^2) dy = d_b sqrt(d_c^2 - d_b^2) / 2
+        + d_c^2 asin(d_b / d_c) / 2 (the d_b x d_b square where two strips meet lies inside the disc).
+        """
+        d_b = d_c / np.sqrt(2.0)
+        if self.kind == KIND_CIRCLE:
+            if d_b >= self.radius:
+                return None
+            boundary = np.pi * (self.radius**2 - (self.radius - d_b) ** 2)
+            return np.array([self.area - boundary, boundary, 0.0])
+        v = self.vertices
+        if len(v) != 4 or len(self.corners) != 4:
+            return None
+        e = np.roll(v, -1, axis=0) - v
+        sides = np.hypot(e[:, 0], e[:, 1])
+        if np.max(np.abs((e * np.roll(e, -1, axis=0)).sum(1))) > 1e-9 * sides.max() ** 2 or d_c > 0.5 * sides.min():
+            return None
+        ends = d_b * np.sqrt(d_c**2 - d_b**2) / 2 + d_c**2 * np.arcsin(d_b / d_c) / 2
+        corner = 4 * np.pi * d_c**2 / 4
+        boundary = d_b * sides.sum() - 8 * ends
+        return np.array([self.area - corner - boundary, boundary, corner])
 
     def _region_areas(self, d_c: float, resolution: float) -> np.ndarray:
         x0, y0, x1, y1 = self.bounding_box

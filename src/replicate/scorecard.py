@@ -44,8 +44,10 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         "ci_high": None,
         "n": None,
         "tolerance": None,
+        "z": None,
         "verdict": NOT_COMPARABLE,
         "why": "",
+        "method_check": "",
     }
     if m is None:
         row["why"] = f"metric {claim['metric']} not measured for {claim['target']}"
@@ -59,10 +61,12 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         row["why"] = m.get("method", "no value")
         return row
     v = m["value"]
+    se = m["se"] if _num(m.get("se")) else 0.0
     if cmp_ == "value":
         tol = claim["tolerance"]
         row["tolerance"] = f"+- {tol:g} ({claim.get('tolerance_reason', '')})"
         row["verdict"] = REPRODUCED if abs(v - claim["paper"]) <= tol else NOT_REPRODUCED
+        row["z"] = _z(v - claim["paper"], tol, se)
         return row
     ref = claim.get("reference")
     ref_name = f"{ref:g}" if ref is not None else claim.get("reference_metric")
@@ -79,6 +83,7 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         tol = claim["tolerance_rel"] * abs(ref)
         row["tolerance"] = f"+- {tol:.3g} ({claim.get('tolerance_reason', '')})"
         row["verdict"] = REPRODUCED if abs(v - ref) <= tol else NOT_REPRODUCED
+        row["z"] = _z(v - ref, tol, se)
         return row
     lo, hi = m["ci_low"], m["ci_high"]
     if not (_num(lo) and _num(hi)):
@@ -87,7 +92,28 @@ def evaluate(claim: dict, metrics: dict) -> dict:
     row["tolerance"] = "95 % CI wholly " + cmp_
     ok = hi < ref if cmp_ == "below" else lo > ref
     row["verdict"] = REPRODUCED if ok else NOT_REPRODUCED
+    row["z"] = _z(v - ref, 0.0, se)
     return row
+
+
+def _z(diff: float, tol: float, se: float) -> float | None:
+    """z-distance (ours - paper) / sqrt(tolerance^2 + se^2): how far from the paper, in its own
+    tolerance and our error combined (None where both are zero)."""
+    d = math.hypot(tol, se)
+    return diff / d if d > 0 else None
+
+
+def method_check(claim: dict, metrics: dict, verdict: str) -> str:
+    """The claim evaluated with each alternative analysis method (``alternatives:`` in
+    paper_values.yaml: other metrics of the same quantity); names every one that flips the verdict."""
+    flips, same = [], []
+    for alt in claim.get("alternatives", []):
+        r = evaluate(dict(claim, metric=alt, alternatives=[]), metrics)
+        txt = f"{alt} = {_fmt(r['value'])}: {r['verdict']}"
+        (flips if r["verdict"] != verdict else same).append(txt)
+    if flips:
+        return "METHOD-DEPENDENT: " + "; ".join(flips + same)
+    return ("same verdict with " + "; ".join(same)) if same else ""
 
 
 def scorecard(claims: dict, metrics: dict, protocols: dict | None = None) -> list[dict]:
@@ -95,6 +121,7 @@ def scorecard(claims: dict, metrics: dict, protocols: dict | None = None) -> lis
     rows = []
     for c in claims["claims"]:
         row = evaluate(c, metrics)
+        row["method_check"] = method_check(c, metrics, row["verdict"])
         for name, pm in (protocols or {}).items():
             r = evaluate(c, pm)
             row[f"value[{name}]"] = r["value"]
@@ -140,13 +167,14 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
         lines.append(f"- protocol `{p}`: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} not reproduced, {sp[NOT_COMPARABLE]} not comparable")
     if protocols:
         lines.append("")
-    head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "verdict", "target"] + [f"{p}" for p in protocols or []]
+    head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods", "target"] + [f"{p}" for p in protocols or []]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         ci = f"[{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]" if r["ci_low"] is not None else ""
         verdict = r["verdict"] + (f" ({r['why']})" if r["why"] and r["verdict"] == NOT_COMPARABLE else "")
         cells = [r["id"], r["description"], _fmt(r["paper"]) + (f" {r['unit']}" if r["unit"] and isinstance(r["paper"], (int, float)) else ""),
-                 _fmt(r["value"]), ci, _fmt(r["n"]), r["tolerance"] or "", verdict, r["target"]]
+                 _fmt(r["value"]), ci, _fmt(r["n"]), r["tolerance"] or "", f"{r['z']:+.1f}" if r["z"] is not None else "", verdict,
+                 r["method_check"], r["target"]]
         cells += [f"{_fmt(r[f'value[{p}]'])}: {r[f'verdict[{p}]']}" for p in protocols or []]
         lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
     if context:

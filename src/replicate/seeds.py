@@ -33,6 +33,8 @@ ANALYSIS_SEEDS = {
     "fig9.fluct": 8,
     "fig9.long_mean": 11,
     "fig9.long_sd": 12,
+    "fig9.entry": 13,          # bootstrap of the entry-angle correlation (Fig. 9(e))
+    "fig9.bisector": 14,       # short stays' density at pi/4 (Fig. 9(f))
 }
 
 

@@ -18,6 +18,9 @@ PAPER = ("S_psic_mean_dl0", "S_psic_sd_dl0", "S_psic_mean_dl36", "S_psic_sd_dl36
          "E_tau_a", "E_tau_b")
 #: metric suffix of each role (the names the paper's claims refer to)
 TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}
+#: half-width (rad) of the window at pi/4 in which the short stays' P(psi_c) is measured; choice:
+#: one bin of the paper's histograms (about 0.2 rad wide, Fig. 9(f))
+BISECTOR_HALF_WIDTH = 0.1
 
 
 def runs(cfg: dict, add) -> dict:
@@ -46,7 +49,8 @@ def measure(p, A, F):
         metrics[f"psi_c_mean_lsq_{tag}"] = metric(lsq["mean"], f"mean of P(psi_c), least-squares Gaussian fit to the histogram ({tag}); samples "
                                                   "correlated within stays: se optimistic")
         metrics[f"psi_c_sd_lsq_{tag}"] = metric(lsq["sd"], f"sd of P(psi_c), least-squares Gaussian fit ({tag}); se optimistic")
-        se_kw = {"bin_width": an["tau_bin_s"]}
+        # tau is a whole number of samples: the ML fits use the lattice likelihood (fits.exp_mean_lattice)
+        se_kw = {"bin_width": an["tau_bin_s"], "step": an["sample_interval_s"]}
         sp = fits.split_exponential(tau, split, method=an["tau_fit"], **se_kw)
         metrics[f"tau_a_{tag}"] = metric(sp["tau_a"], f"exponential mean of P(tau) over tau < {split:g} s by {an['tau_fit']} ({tag})")
         metrics[f"tau_b_{tag}"] = metric(sp["tau_b"], f"exponential mean of P(tau) over tau >= {split:g} s by {an['tau_fit']} ({tag})")
@@ -75,6 +79,20 @@ def measure(p, A, F):
                                    seeds.analysis_seed("fig9.long_mean"))
             ls = cluster_bootstrap(psic[~short], block[~short], "sd", "rad", "sd of psi_c in stays with tau >= split",
                                    seeds.analysis_seed("fig9.long_sd"))
+            # Fig. 9(e): stays entering near the bisector last longer (rank correlation of tau with the
+            # entry angle's distance from pi/4, over stays: independent, lag-1 correlation of log tau -0.02)
+            far = np.abs(np.abs(a["stay_psi_ci"]) - np.pi / 4)
+            metrics["tau_vs_entry_offset"] = metric(
+                fits.spearman(tau, far, seeds.analysis_seed("fig9.entry"), n_resamples=min(an["bootstrap_resamples"], 500)),
+                "Spearman correlation of tau with | |psi_ci| - pi/4 | (paper Fig. 9(e): long stays enter near the bisector, short ones "
+                "near the walls: negative)")
+            # Fig. 9(f): P(psi_c) of short stays at the bisector, relative to a uniform density on [0, pi/2]
+            w = BISECTOR_HALF_WIDTH
+            at_bisector = (np.abs(psic[short] - np.pi / 4) < w) * (np.pi / 2) / (2 * w)
+            metrics["short_density_at_bisector"] = metric(
+                cluster_bootstrap(at_bisector, block[short], "mean", "", f"share of short-stay psi_c samples within {w:g} rad of pi/4, "
+                                  f"divided by that of a uniform law on [0, pi/2] (blocks of {an['block_s']:g} s)", seeds.analysis_seed("fig9.bisector")),
+                f"P(psi_c) of stays with tau < {split:g} s at pi/4, relative to uniform (paper Fig. 9(f): 'negligible')")
             metrics["long_mean"] = metric(lm, f"mean psi_c of long stays (tau >= {split:g} s)")
             metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
             plot["Ppsic_short"], _ = np.histogram(psic[short], bins=bins_psi, density=True)
@@ -105,7 +123,8 @@ def draw(d, m):
             label=f"paper SPR {P('S_psic_mean_dl0'):g}, sd {P('S_psic_sd_dl0'):g} / {P('S_psic_sd_dl36'):g}")
     ax.plot(xs, gauss(xs, P("S_psic_mean_dl36"), P("S_psic_sd_dl36")), color="tab:red", ls="-.", lw=1)
     ax.set(xlabel=r"$\psi_c$ (rad)", ylabel=r"$P(\psi_c)$ (rad$^{-1}$)", title="(b) orientation at the corner")
-    ax.legend(fontsize=7)
+    ax.set_ylim(0, 1.45 * max(np.nanmax(d["Ppsic_Dl0"]), np.nanmax(d["Ppsic_Dl3.6"]), 1.0))  # room above the curves for the legend
+    ax.legend(fontsize=7, loc="upper left")
     ax = axs[0, 1]
     split = float(d["split"])
     for tag, c in (("Dl0", "k"), ("Dl3.6", "tab:blue")):
