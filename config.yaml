@@ -28,6 +28,11 @@ model:
                           # ~1.5 %; see also the sensitivity study's dt rows
   sliding: slide_excess   # head-sliding realisation (open item 5): slide_excess | slide_all | project;
                           # choice, see replicate.dynamics docstring
+  wall_rule: excess       # what a head hitting a wall loses: excess (the motion beyond the wall, the
+                          # head lands on it) | zero_normal (the paper's words, Sec. simmodel: "the
+                          # velocity component normal to the boundary, at the head-end, is set to
+                          # zero": the head keeps its gap); choice: excess, the kinematic model's
+                          # reading (Sec. kinematic model); zero_normal is a sensitivity variant
   dt_follows_length: false  # D_t = D_r l(t)^2/4 with the fluctuating length (open item 7); choice: no
   max_retries: 100        # redraws of a step whose tail would leave (open item 6); choice
   length:                 # Sec. lenfluc (used by experiments with length_fluctuations: true)
@@ -173,6 +178,7 @@ sensitivity:
   record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
   dt_s: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
   sliding: [slide_all, project]
+  wall_rule: [zero_normal]      # the paper's literal wall rule (Sec. simmodel)
   length_bounds_si_mm: [10.0, 20.0]   # SI: l_e min, max
   sample_interval_s: [0.01, 0.1, 0.5, 2.5, 5.0]   # every step .. beyond 1 s
   d_c_mm: [2.0, 4.0]

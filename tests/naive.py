@@ -37,6 +37,20 @@ class PlainChamber:
                 best = (d, q)
         return best[1]
 
+    def normal(self, hx, hy, qx, qy):
+        """Outward normal at boundary point q (nearest the escaped head h)."""
+        if self.is_circle:
+            return qx / self.R, qy / self.R
+        for (ax, ay), (bx, by) in self._segments():
+            dx, dy = bx - ax, by - ay
+            t = ((qx - ax) * dx + (qy - ay) * dy) / (dx * dx + dy * dy)
+            on = math.hypot(qx - ax - t * dx, qy - ay - t * dy) < 1e-9
+            if on and 1e-9 < t < 1 - 1e-9:  # inside a wall: its normal (outward for CCW vertices)
+                L = math.hypot(dx, dy)
+                return dy / L, -dx / L
+        d = math.hypot(hx - qx, hy - qy)  # at a vertex
+        return (hx - qx) / d, (hy - qy) / d
+
     def inside(self, px, py):
         if self.is_circle:
             return math.hypot(px, py) - self.R <= ON_WALL
@@ -99,6 +113,14 @@ def naive_try(ch: PlainChamber, m, state, z):
     if not ch.inside(hx, hy):
         status = 1
         qx, qy = ch.nearest(hx, hy)
+        if getattr(m, "wall_rule", "excess") == "zero_normal":
+            # the paper's literal words: remove the head's whole velocity component normal to the
+            # boundary (a wall's outward normal; at a vertex the direction from it to the head)
+            nx, ny = ch.normal(hx, hy, qx, qy)
+            old_hx, old_hy = _head(x, y, th, l)
+            dn = (hx - old_hx) * nx + (hy - old_hy) * ny
+            if dn > 0:
+                qx, qy = hx - dn * nx, hy - dn * ny
         if m.sliding == "slide_excess":
             x1, y1, th1 = _slide(x1, y1, th1, l1, qx - hx, qy - hy)
         elif m.sliding == "slide_all":

@@ -38,3 +38,17 @@ def test_rod_stays_inside(name, Pe, D_l, sliding):
     assert c["tail_rejections"] <= (m.max_retries + 1) * c["steps"]
     assert c["tail_failures"] <= 1e-3 * c["steps"], c
     assert c["contact_steps"] > 0
+
+
+@pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
+@pytest.mark.parametrize("Pe", [1.0, 13.0, 100.0])
+@pytest.mark.parametrize("name", list(CHAMBERS))
+def test_rod_stays_inside_under_the_literal_wall_rule(name, Pe, sliding):
+    """wall_rule = zero_normal (the head's whole normal velocity removed) keeps the rod inside too."""
+    ch = CHAMBERS[name]
+    m = dynamics.RodModel.from_peclet(Pe, dt=0.01, sliding=sliding, wall_rule="zero_normal")
+    seed = zlib.crc32(repr((name, Pe, sliding, "zero_normal")).encode())
+    tr = dynamics.simulate(ch, m, 500.0, np.random.default_rng(seed), record_interval=0.01)
+    for end in (tr.head, tr.tail):
+        assert ch.signed_distance(end).max() <= OUTSIDE_TOL
+    assert tr.counters["contact_steps"] > 0 and tr.counters["tail_failures"] <= 1e-3 * tr.counters["steps"]

@@ -30,13 +30,18 @@ CASES = {
 }
 
 
-def _model(over, sliding):
-    kw = dict(D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding)
+#: every head-sliding realisation under both readings of what a wall hit removes
+RULES = [f"{sl}/{w}" for w in dynamics.WALL_RULES for sl in dynamics.SLIDING]
+
+
+def _model(over, rule):
+    sliding, wall_rule = rule.split("/")
+    kw = dict(D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding, wall_rule=wall_rule)
     kw.update(over)
     return dynamics.RodModel.from_peclet(13.0).with_(**kw)
 
 
-@pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
+@pytest.mark.parametrize("sliding", RULES)
 @pytest.mark.parametrize("case", list(CASES))
 def test_single_tries_match(case, sliding):
     chamber, init, over = CASES[case]
@@ -56,7 +61,7 @@ def test_single_tries_match(case, sliding):
         assert -1 in statuses, "the case must exercise the tail rule"
 
 
-@pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
+@pytest.mark.parametrize("sliding", RULES)
 @pytest.mark.parametrize("case", list(CASES))
 def test_runs_match(case, sliding):
     """Whole runs, with redraws and the far-from-wall shortcut of the kernel, step by step."""
@@ -76,7 +81,7 @@ def test_runs_match(case, sliding):
         assert tr.counters["tail_rejections"] > 0
 
 
-@pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
+@pytest.mark.parametrize("sliding", RULES)
 @pytest.mark.parametrize("case", list(CASES))
 def test_lanes_match_reference_lane_by_lane(case, sliding):
     """The lane kernel (several rods per call, vectorised free step) against the reference, lane by lane.

@@ -19,6 +19,7 @@ sensitivity:
   circle_shard_duration_s: 800.0
   dt_s: [0.02]
   sliding: [project]
+  wall_rule: [zero_normal]
   sample_interval_s: [0.01, 2.5]
   d_c_mm: [2.0]
   min_exit_s: [2.5]

@@ -39,6 +39,13 @@ removed.  Three realisations, selected by ``sliding``:
     wall and the rod re-aimed from its new centre at the projected head, the
     centre re-placed l/2 behind it.
 
+What a hit removes, selected by ``wall_rule``: ``"excess"`` (default, all three realisations
+above) removes only the part of the motion that would carry the head through the wall, so the head
+lands on it; ``"zero_normal"`` reads the paper literally, removing the head's whole velocity
+component normal to the boundary (the normal from the nearest boundary point to the escaped head),
+so the head keeps its distance to the wall; each realisation then moves the head to that point
+instead of the wall point.  The two differ under noise (the first lets the head sit on the wall).
+
 All three coincide to first order in dt without noise.  Any second-order residual
 penetration left by the linearised rotation is removed by repeating the
 ``slide_excess`` correction (it converges quadratically), with the exact
@@ -69,13 +76,16 @@ from numba import njit
 from .geometry import KIND_CIRCLE, ON_WALL_TOL, Chamber, _foot, _most_violated, outside_and_nearest, outside_distance
 
 SLIDING = {"slide_excess": 0, "slide_all": 1, "project": 2}
+#: What a wall hit removes (module docstring): the motion beyond the wall, or the paper's literal
+#: words, the head's whole velocity component normal to the boundary
+WALL_RULES = {"excess": 0, "zero_normal": 1}
 
 #: Repetitions of the second-order residual correction before the exact placement.
 MAX_FIXUPS = 8
 
 # indices into the float parameter vector handed to the kernel
-P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR = range(10)
-N_PARAMS = 10
+P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR, P_WALL = range(11)
+N_PARAMS = 11
 
 #: A wall check is skipped only when the end is certainly farther than this (mm) inside.
 SAFE_MARGIN = 1e-9
@@ -98,6 +108,8 @@ class RodModel:
     l_min, l_max   length bounds (mm); None -> 0.5 l_r, 1.5 l_r (main text; SI: 10, 20)
     dt    time step (s), not stated in the paper
     sliding        head-sliding realisation, see module docstring
+    wall_rule      what a wall hit removes: "excess" (the motion beyond the wall) or
+                   "zero_normal" (the head's whole normal velocity component), module docstring
     dt_follows_length   D_t = D_r l(t)^2/4 with the fluctuating length
     max_retries    redraws of a step whose tail would leave the chamber
     """
@@ -113,6 +125,7 @@ class RodModel:
     sliding: str = "slide_excess"
     dt_follows_length: bool = False
     max_retries: int = 100
+    wall_rule: str = "excess"
 
     @classmethod
     def from_peclet(cls, Pe: float, v_r: float = 1.74, l_r: float = 15.0, **kw) -> "RodModel":
@@ -158,6 +171,7 @@ class RodModel:
         need("D_l", finite(self.D_l) and self.D_l >= 0, "a finite value >= 0 mm^2/s")
         need("dt", finite(self.dt) and self.dt > 0, "a finite time step > 0 s")
         need("sliding", self.sliding in SLIDING, f"one of {sorted(SLIDING)}")
+        need("wall_rule", self.wall_rule in WALL_RULES, f"one of {sorted(WALL_RULES)}")
         need("max_retries", isinstance(self.max_retries, (int, np.integer)) and 0 <= self.max_retries <= 10_000, "an integer in [0, 10000]")
         lo, hi = self.bounds
         need("l_min", finite(lo) and 0 < lo <= self.l_r, f"a length in (0, l_r={self.l_r}] mm")
@@ -177,6 +191,7 @@ class RodModel:
         p[P_SLIDING] = SLIDING[self.sliding]
         p[P_FOLLOW] = 1.0 if self.dt_follows_length else 0.0
         p[P_LR] = self.l_r
+        p[P_WALL] = WALL_RULES[self.wall_rule]
         return p
 
 
@@ -315,6 +330,52 @@ def _place_on(x, y, th, l, qx, qy):
     return qx - 0.5 * l * c, qy - 0.5 * l * s, th_new, c, s
 
 
+#: a nearest boundary point closer than this (as a fraction of the wall) to a wall's end is its vertex
+VERTEX_FRACTION = 1e-9
+
+
+@njit(cache=True)
+def _outward_normal(hx, hy, qx, qy, kind, walls, radius):
+    """Outward normal of the boundary at its point q nearest the escaped head h: the circle's radial
+    direction, a wall's normal, or at a vertex the direction from the vertex to the head (taken
+    from the geometry, not from h - q, which is ill-conditioned for a head just beyond a wall)."""
+    if kind == KIND_CIRCLE:
+        return qx / radius, qy / radius
+    best = 1e300
+    kb = 0
+    tb = 0.0
+    for k in range(walls.shape[0]):
+        t = min(1.0, max(0.0, _foot(qx, qy, walls, k)))
+        fx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
+        fy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
+        d = (qx - fx) ** 2 + (qy - fy) ** 2
+        if d < best:
+            best = d
+            kb = k
+            tb = t
+    if VERTEX_FRACTION < tb < 1.0 - VERTEX_FRACTION:
+        return walls[kb, 4], walls[kb, 5]
+    nx = hx - qx
+    ny = hy - qy
+    nn = math.sqrt(nx * nx + ny * ny)
+    if nn <= 0.0:
+        return walls[kb, 4], walls[kb, 5]
+    return nx / nn, ny / nn
+
+
+@njit(cache=True)
+def _zero_normal_target(h0x, h0y, hx, hy, qx, qy, kind, walls, radius):
+    """Where the head goes under the literal rule: its proposed motion h0 -> h with the whole
+    component along the boundary's outward normal at q (:func:`_outward_normal`) removed.  The head
+    keeps its gap to the wall instead of landing on it.  Falls back to q if the motion has no
+    outward part."""
+    nx, ny = _outward_normal(hx, hy, qx, qy, kind, walls, radius)
+    dn = (hx - h0x) * nx + (hy - h0y) * ny
+    if dn <= 0.0:
+        return qx, qy
+    return hx - dn * nx, hy - dn * ny
+
+
 @njit(cache=True)
 def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex):
     """The head would leave the chamber: apply the sliding rule (module docstring).
@@ -323,6 +384,8 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, ki
     free proposal whose head (hx, hy) is outside, (qx, qy) the boundary point
     nearest that head.  Returns (x, y, theta, cos, sin, exact).
     """
+    if p[P_WALL] == 1.0:  # zero_normal: the head keeps its old coordinate along the outward normal
+        qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius)
     mode = int(p[P_SLIDING])
     if mode == 0:  # slide_excess: remove the escaping part only
         x1, y1, th1, c1, s1 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
@@ -580,7 +643,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
     DH = np.empty(L)
     DT = np.empty(L)
     KH = np.zeros(L)
-    fast_head = int(p[P_SLIDING]) == 0 and exact_inside
+    fast_head = int(p[P_SLIDING]) == 0 and p[P_WALL] == 0.0 and exact_inside
     frame = frame0
     next_frame = every
     for step in range(nsteps):

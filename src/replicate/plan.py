@@ -36,6 +36,7 @@ def _model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
         "l_max": float(m["length"]["l_max_mm"]) if fluct else None,
         "dt": float(m["dt_s"]),
         "sliding": m["sliding"],
+        "wall_rule": m["wall_rule"],
         "dt_follows_length": bool(m["dt_follows_length"]) if fluct else False,
         "max_retries": int(m["max_retries"]),
     }
@@ -171,6 +172,8 @@ def sensitivity_variants(cfg: dict) -> dict:
         raw[f"dt{dt:g}"] = ("time step dt (s)", f"{dt:g}", {"model": {"dt_s": dt}})
     for sl in s["sliding"]:
         raw[f"sliding_{sl}"] = ("head-sliding realisation", sl, {"model": {"sliding": sl}})
+    for wr in s["wall_rule"]:
+        raw[f"wall_{wr}"] = ("what a wall hit removes", wr, {"model": {"wall_rule": wr}})
     lo, hi = s["length_bounds_si_mm"]
     raw["bounds_si"] = ("length bounds (mm)", f"{lo:g}-{hi:g} (SI)", {"model": {"length": {"l_min_mm": lo, "l_max_mm": hi}}})
     raw["dt_follows_length"] = ("D_t follows l(t)", "yes", {"model": {"dt_follows_length": True}})

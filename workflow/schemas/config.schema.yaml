@@ -31,6 +31,7 @@ properties:
       D_t_mm2_s: {type: ["number", "null"], minimum: 0, default: null}
       dt_s: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.005}
       sliding: {enum: [slide_excess, slide_all, project], default: slide_excess}
+      wall_rule: {enum: [excess, zero_normal], default: excess}
       dt_follows_length: {type: boolean, default: false}
       max_retries: {type: integer, minimum: 0, maximum: 10000, default: 100}
       length:
@@ -197,6 +198,7 @@ properties:
       record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
       dt_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
       sliding: {type: array, items: {enum: [slide_excess, slide_all, project]}, default: []}
+      wall_rule: {type: array, items: {enum: [excess, zero_normal]}, default: []}
       length_bounds_si_mm: {type: array, items: {$ref: "#/definitions/pos"}, minItems: 2, maxItems: 2, default: [10.0, 20.0]}
       sample_interval_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
       d_c_mm: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
