@@ -191,3 +191,45 @@ sensitivity:
   protocols:                    # named overlays (also usable as --configfile); one scorecard column each
     converged: protocols/converged.yaml
     bodylength_exit: protocols/bodylength_exit.yaml
+    best_reading: protocols/best_reading.yaml   # the readings search's answer (README, target readings)
+
+# Which reading of the paper reproduces it (target `readings`, not part of all_figures; README).
+# Fixed before any search was run: the space (every open choice, with its range and reason), the
+# design, the score and which claims calibrate and which are held out.
+readings:
+  simulation:                   # dimensions that need new runs
+    dt_s: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 4.0]   # converged (0.005 s, 0.0006 l_r/v_r) up
+                                # to 4 s = 0.46 l_r/v_r, where one step moves the rod half its length
+    sliding: [slide_excess, slide_all, project]   # the head-sliding realisations (replicate.dynamics)
+    wall_rule: [excess, zero_normal]              # what a wall hit removes (zero_normal: the paper's words)
+  analysis:                     # dimensions evaluated by re-analysing the same runs
+    sample_s: [frames, 0.5, 1.0, 2.5, 5.0]   # sampling interval (s): every frame (every step for dt >=
+                                # runs.frames_s) or a grid, rounded up to whole frames; paper: not stated
+    min_exit_s: [0.0, 10.0]     # a stay ends at an exit longer than m (s), m uniform in this range;
+                                # m = 0 is "any exit" (paper: not stated; 10 s ~ a body length at v_r)
+    d_c_mm: [2.0, 4.0]          # corner region radius d_c (mm); paper: 3 mm (Sec. simmodel), range
+                                # +-1 mm because the paper's region boundaries are drawn, not specified
+    tau_fit: [ml, loglinear]    # P(tau) fit methods (replicate.fits)
+    psi_fit: [moments, lsq]     # P(psi_c) fit methods
+  design:
+    n_simulation: 16            # Sobol points over the simulation dimensions (a power of 2)
+    n_analysis: 8               # Sobol points over the analysis dimensions, per simulation point
+    seed: 11                    # Sobol scrambling: SeedSequence(seed of the config, this) (choice)
+  refine:
+    keep: 4                     # the readings with the lowest calibration score are run again ...
+    factor: 4                   # ... with this many times the rods, fresh random streams
+  runs:                         # each reading's runs (screening statistics: se(<tau>) ~ 4 % at Pe 13)
+    Pe: [13.0, 30.0, 60.0, 120.0]   # mini sweep for the Pe at which <tau> reaches 37 s
+    Pe_main: 13.0               # where <tau>, P(psi_c), P(tau) are compared; paper: Pe = 13
+    circle_Pe: 9.5              # paper: circle simulations
+    circle_v_r_mm_s: 1.25
+    lanes: 2                    # rods per run
+    shard_duration_s: 5000.0    # per rod, burn-in included (a whole multiple of every frame interval)
+    frames_s: 0.1               # frame interval (s) for steps finer than this
+  # Calibration: the claims the paper itself used to set its model (Sec. simmodel: Pe chosen so that
+  # <tau_sim> matches the experiment's 37 +- 8 s).  Everything else is held out.
+  calibration: [S_tau_pe13, S_pe_at_37s]
+  validation: [S_tau_a_dl0, S_tau_b_dl0, S_tau_a_dl36, S_tau_b_dl36, S_psic_mean_dl0, S_psic_sd_dl0, S_psic_mean_dl36, S_psic_sd_dl36,
+               S_psic_narrower_with_dl, S_tau_same_with_dl, S_short_mu1, S_short_mu2, S_short_sd1, S_short_sd2, S_long_mean, S_long_sd,
+               S_circle_mean_psi_b, S_circle_below_psi_o, S_lenfluc_angle, S_entry_angle_tau, S_short_bisector_negligible]
+

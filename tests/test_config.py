@@ -183,3 +183,11 @@ def test_yaml_syntax_error_names_file_line_and_column(tmp_path, capsys):
     assert "valid:" in capsys.readouterr().out
     f.write_text("- 1\n")
     assert config.main([str(f)]) == 1 and "allowed: a mapping of config keys at the top level, got list" in capsys.readouterr().err
+
+
+def test_the_check_command_runs_as_a_module():
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "replicate.config", str(ROOT / "tests" / "tiny.yaml")], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout.startswith("valid:"), r.stderr[-2000:]

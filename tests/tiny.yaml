@@ -28,3 +28,8 @@ sensitivity:
   psi_fit: []
   tau_bin_s: []
   psi_bin_rad: []
+readings:
+  simulation: {dt_s: [0.02, 0.5], sliding: [slide_excess, project], wall_rule: [excess, zero_normal]}
+  design: {n_simulation: 2, n_analysis: 2}
+  refine: {keep: 1, factor: 2}
+  runs: {Pe: [13.0, 60.0], lanes: 2, shard_duration_s: 1000.0}

@@ -162,7 +162,9 @@ def _protocol_errors(cfg: dict) -> list[str]:
         merged = merge({k: v for k, v in cfg.items() if k != "sensitivity"}, over)
         merged["sensitivity"] = dict(cfg["sensitivity"], protocols={})
         sub = _nonfinite(over) or _schema_errors(merged)
-        sub = sub or _semantic_errors(merged)
+        # an overlay sets model and analysis only: the errors it can cause are about those keys (how the
+        # protocol's own runs tile their frames is checked with every generated run, plan._plan_errors)
+        sub = sub or [m for m in _semantic_errors(merged) if m.startswith(("config key model", "config key analysis"))]
         msgs += [f"{m} (in protocol {name!r}, {path})" for m in sub]
     return msgs
 
@@ -216,6 +218,7 @@ def _semantic_errors(cfg: dict) -> list[str]:
     if s["circle_n_shards"] * s["circle_lanes"] < 2:
         msgs.append(f"config key sensitivity.circle_lanes: got circle_n_shards={s['circle_n_shards']} x circle_lanes={s['circle_lanes']} rods, "
                     "allowed: at least 2 rods (the circle's mean |psi_b| takes its se from the spread over rods)")
+    msgs += _readings_errors(cfg)
     t = cfg["targets"]
     half = 0.5 * m["l_r_mm"]
     if not t["fig4d"]["R_mm"] > half:
@@ -238,6 +241,35 @@ def merge(base: dict, over: dict) -> dict:
     for k, v in over.items():
         out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
     return out
+
+
+def _readings_errors(cfg: dict) -> list[str]:
+    """The readings search (replicate.readings): known claim ids, Pe_main in the sweep, and for every
+    time step of the space frames that tile the runs and the burn-in."""
+    from . import paper
+    from .readings import record_interval
+
+    rc = cfg["readings"]
+    msgs = []
+    ids = {c["id"] for c in paper.load()["claims"]}
+    for key in ("calibration", "validation"):
+        for i in rc[key]:
+            if i not in ids:
+                msgs.append(f"config key readings.{key}: got {i!r}, allowed: a claim id of workflow/paper_values.yaml")
+    r = rc["runs"]
+    if r["Pe_main"] not in r["Pe"]:
+        msgs.append(f"config key readings.runs.Pe_main: got {r['Pe_main']!r}, allowed: one of readings.runs.Pe {r['Pe']}")
+    burn = cfg["analysis"]["burn_in_s"]
+    for dt in rc["simulation"]["dt_s"]:
+        rec = record_interval(dt, r["frames_s"])
+        for what, v in (("shard_duration_s", r["shard_duration_s"]), ("analysis.burn_in_s", burn)):
+            if v and not multiple(v, rec):
+                msgs.append(f"config key readings.runs.{what if what != 'analysis.burn_in_s' else 'frames_s'}: {what} = {v!r} s is not a whole "
+                            f"number of frames of {rec:g} s at dt = {dt:g} s, allowed: durations that are multiples of every frame interval")
+        if r["shard_duration_s"] <= burn:
+            msgs.append(f"config key readings.runs.shard_duration_s: got {r['shard_duration_s']!r}, allowed: longer than analysis.burn_in_s={burn}")
+            break
+    return msgs
 
 
 def main(argv: list[str] | None = None) -> int:

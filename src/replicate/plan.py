@@ -114,7 +114,10 @@ def _plan_errors(cfg: dict, plan_: dict) -> list[str]:
     whole number of frames."""
     from .dynamics import RodModel
 
-    sampling = {e: {cfg["analysis"]["sample_interval_s"]} for e in plan_["experiments"]}
+    # the figure targets analyse their runs at the config's sampling interval; a sensitivity
+    # variant (or protocol) its own runs at its own (trajectory runs are read as frames only)
+    analysed = {e for es in plan_["targets"].values() for e in es if e}
+    sampling = {e: ({cfg["analysis"]["sample_interval_s"]} if e in analysed else set()) for e in plan_["experiments"]}
     for name, roles in plan_["sensitivity"]["experiments"].items():
         si = plan_["sensitivity"]["variants"][name]["analysis"]["sample_interval_s"]
         for e in [roles["main"], roles["dl"], roles["circle"]] + list(roles.get("sweep", [])):

@@ -209,4 +209,56 @@ properties:
       tau_bin_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
       psi_bin_rad: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
       protocols: {type: object, additionalProperties: {type: string}, default: {}}
+  readings:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      simulation:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          dt_s: {$ref: "#/definitions/pos_list", default: [0.005, 0.05, 0.5]}
+          sliding: {type: array, minItems: 1, items: {enum: [slide_excess, slide_all, project]}, default: [slide_excess]}
+          wall_rule: {type: array, minItems: 1, items: {enum: [excess, zero_normal]}, default: [excess]}
+      analysis:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          sample_s: {type: array, minItems: 1, items: {oneOf: [{const: frames}, {type: number, exclusiveMinimum: 0}]}, default: [frames]}
+          min_exit_s: {type: array, items: {$ref: "#/definitions/nonneg"}, minItems: 2, maxItems: 2, default: [0.0, 0.0]}
+          d_c_mm: {type: array, items: {$ref: "#/definitions/pos"}, minItems: 2, maxItems: 2, default: [3.0, 3.0]}
+          tau_fit: {type: array, minItems: 1, items: {enum: [ml, loglinear]}, default: [ml]}
+          psi_fit: {type: array, minItems: 1, items: {enum: [moments, lsq]}, default: [moments]}
+      design:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n_simulation: {type: integer, minimum: 1, maximum: 1024, default: 4}
+          n_analysis: {type: integer, minimum: 1, maximum: 1024, default: 2}
+          seed: {type: integer, minimum: 0, default: 11}
+      refine:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          keep: {type: integer, minimum: 0, maximum: 64, default: 1}
+          factor: {type: integer, minimum: 1, maximum: 64, default: 4}
+      runs:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          Pe: {$ref: "#/definitions/pos_list", default: [13.0, 30.0, 60.0, 120.0]}
+          Pe_main: {$ref: "#/definitions/pos", default: 13.0}
+          circle_Pe: {$ref: "#/definitions/pos", default: 9.5}
+          circle_v_r_mm_s: {$ref: "#/definitions/pos", default: 1.25}
+          lanes: {type: integer, minimum: 2, maximum: 4096, default: 2}
+          shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
+          frames_s: {$ref: "#/definitions/pos", default: 0.1}
+      calibration: {type: array, items: {type: string}, minItems: 1, default: [S_tau_pe13, S_pe_at_37s]}
+      validation: {type: array, items: {type: string}, default: []}
 required: [chambers, experiments]

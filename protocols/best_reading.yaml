@@ -1,0 +1,15 @@
+# Best reading of the readings search: leader2/a0 (calibration sum z^2 = 0.00643).
+# Its step (dt = 4 s = 0.46 l_r/v_r) makes this match a numerical artefact of the discretisation (results/readings/summary.md);
+# kept as the search's pre-registered answer (lowest calibration score after refinement), shown as a scorecard column.
+# Found by: snakemake --cores 2 readings   (config.yaml readings: section), with the code of the commit that adds this file
+analysis:
+  d_c_mm: 2.0957781430333853
+  min_exit_s: 3.168514659628272
+  psi_fit: moments
+  sample_interval_s: 4.0
+  stay_end_rule: min_exit
+  tau_fit: ml
+model:
+  dt_s: 4.0
+  sliding: project
+  wall_rule: zero_normal
