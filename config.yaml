@@ -202,6 +202,9 @@ readings:
                                 # to 4 s = 0.46 l_r/v_r, where one step moves the rod half its length
     sliding: [slide_excess, slide_all, project]   # the head-sliding realisations (replicate.dynamics)
     wall_rule: [excess, zero_normal]              # what a wall hit removes (zero_normal: the paper's words)
+    length_bounds_mm: [[7.5, 22.5], [10.0, 20.0]]   # l(t) bounds (mm): main text 0.5-1.5 l_r, or the SI's
+                                # 10-20 mm (act on the D_l run only)
+    dt_follows_length: [false, true]   # D_t = D_r l(t)^2/4 with the fluctuating length (D_l run only)
   analysis:                     # dimensions evaluated by re-analysing the same runs
     sample_s: [frames, 0.5, 1.0, 2.5, 5.0]   # sampling interval (s): every frame (every step for dt >=
                                 # runs.frames_s) or a grid, rounded up to whole frames; paper: not stated

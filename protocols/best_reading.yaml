@@ -1,4 +1,4 @@
-# Best reading of the readings search: leader2/a0 (calibration sum z^2 = 0.00643).
+# Best reading of the readings search: leader3/a0 (calibration sum z^2 = 0.00284).
 # Its step (dt = 4 s = 0.46 l_r/v_r) makes this match a numerical artefact of the discretisation (results/readings/summary.md);
 # kept as the search's pre-registered answer (lowest calibration score after refinement), shown as a scorecard column.
 # Found by: snakemake --cores 2 readings   (config.yaml readings: section), with the code of the commit that adds this file
@@ -10,6 +10,10 @@ analysis:
   stay_end_rule: min_exit
   tau_fit: ml
 model:
+  dt_follows_length: true
   dt_s: 4.0
+  length:
+    l_max_mm: 20.0
+    l_min_mm: 10.0
   sliding: project
   wall_rule: zero_normal

@@ -1,7 +1,8 @@
 """Which reading of the paper reproduces the paper?  A joint search over its open choices.
 
 A *reading* fixes every choice the paper leaves open: the simulation's (time step dt, the head's
-sliding realisation, what a wall hit removes) and the analysis' (sampling interval, what ends a
+sliding realisation, what a wall hit removes, the length bounds -- main text or SI -- and whether D_t
+follows l(t)) and the analysis' (sampling interval, what ends a
 corner stay, the corner radius d_c, the fit methods).  The space, the score, the calibration and
 the held-out claims are fixed in ``config.yaml`` (``readings:``) before any search is run.
 
@@ -49,11 +50,23 @@ def _pick(u: float, values: list):
     return values[min(int(u * len(values)), len(values) - 1)]
 
 
-def simulation_design(rc: dict, seed: int) -> list[dict]:
-    """The simulation points: {"dt_s", "sliding", "wall_rule"} for each of ``design.n_simulation``."""
+def simulation_design(rc: dict, seed) -> list[dict]:
+    """The simulation points: {"dt_s", "sliding", "wall_rule", "length_bounds", "dt_follows_length"} for
+    each of ``design.n_simulation`` (the last two act on the D_l run only)."""
     sim = rc["simulation"]
-    u = _sobol(3, rc["design"]["n_simulation"], seed)
-    return [{"dt_s": float(_pick(a, sim["dt_s"])), "sliding": _pick(b, sim["sliding"]), "wall_rule": _pick(c, sim["wall_rule"])} for a, b, c in u]
+    u = _sobol(5, rc["design"]["n_simulation"], seed)
+    return [{"dt_s": float(_pick(a, sim["dt_s"])), "sliding": _pick(b, sim["sliding"]), "wall_rule": _pick(c, sim["wall_rule"]),
+             "length_bounds": list(_pick(d, sim["length_bounds_mm"])), "dt_follows_length": bool(_pick(e, sim["dt_follows_length"]))} for a, b, c, d, e in u]
+
+
+def model_of(cfg: dict, sim: dict) -> dict:
+    """The model section of a simulation point: the config's, with the point's choices."""
+    m = dict(cfg["model"], dt_s=sim["dt_s"], sliding=sim["sliding"], wall_rule=sim["wall_rule"],
+             dt_follows_length=sim.get("dt_follows_length", cfg["model"]["dt_follows_length"]))
+    if sim.get("length_bounds") is not None:
+        lo, hi = sim["length_bounds"]
+        m["length"] = dict(m["length"], l_min_mm=float(lo), l_max_mm=float(hi))
+    return m
 
 
 def record_interval(dt: float, frames_s: float) -> float:
@@ -141,7 +154,7 @@ def evaluate_point(cfg: dict, name: str, sim: dict, analyses: list[dict], lanes:
     import tempfile
 
     rc = cfg["readings"]
-    model = dict(cfg["model"], dt_s=sim["dt_s"], sliding=sim["sliding"], wall_rule=sim["wall_rule"])
+    model = model_of(cfg, sim)
     rec = record_interval(sim["dt_s"], rc["runs"]["frames_s"])
     roles, specs = runs_of(cfg, name, model, rec, lanes)
     calib, valid = claims(rc)
@@ -173,17 +186,21 @@ def leaders(rows: list[dict], keep: int) -> list[dict]:
 def as_protocol(row: dict) -> dict:
     """A reading as a protocol overlay (model and analysis sections) for ``protocols/``."""
     sim, an = row["simulation"], dict(row["analysis"])
-    return {"model": {"dt_s": sim["dt_s"], "sliding": sim["sliding"], "wall_rule": sim["wall_rule"]}, "analysis": an}
+    model = {"dt_s": sim["dt_s"], "sliding": sim["sliding"], "wall_rule": sim["wall_rule"], "dt_follows_length": sim.get("dt_follows_length", False)}
+    if sim.get("length_bounds") is not None:
+        model["length"] = {"l_min_mm": float(sim["length_bounds"][0]), "l_max_mm": float(sim["length_bounds"][1])}
+    return {"model": model, "analysis": an}
 
 
 def table_markdown(rows: list[dict], calib: list[dict], valid: list[dict]) -> str:
     ids = [c["id"] for c in calib + valid]
-    head = ["reading", "dt (s)", "sliding", "wall rule", "sampling (s)", "min exit (s)", "d_c (mm)", "tau fit", "psi fit", "calibration sum z^2",
+    head = ["reading", "dt (s)", "sliding", "wall rule", "l bounds (mm)", "D_t follows l", "sampling (s)", "min exit (s)", "d_c (mm)", "tau fit", "psi fit", "calibration sum z^2",
             "validation sum z^2"] + ids
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         s, a, sc = r["simulation"], r["analysis"], r["score"]
-        cells = [r["reading"], f"{s['dt_s']:g}", s["sliding"], s["wall_rule"], f"{a['sample_interval_s']:g}", f"{a['min_exit_s']:.2f}",
+        cells = [r["reading"], f"{s['dt_s']:g}", s["sliding"], s["wall_rule"], "-".join(f"{b:g}" for b in s["length_bounds"]) if s.get("length_bounds") else "", str(s.get("dt_follows_length", False)),
+                 f"{a['sample_interval_s']:g}", f"{a['min_exit_s']:.2f}",
                  f"{a['d_c_mm']:.2f}", a["tau_fit"], a["psi_fit"], f"{sc['calibration']:.3g}", f"{sc['validation']:.3g}"]
         cells += [f"{sc['z'][i]:+.1f}" if i in sc["z"] else "" for i in ids]
         lines.append("| " + " | ".join(cells) + " |")

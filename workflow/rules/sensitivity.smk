@@ -30,12 +30,29 @@ rule sensitivity:
         table="results/sensitivity/ranking.md",
         png="results/figures/sensitivity.png",
         pdf="results/figures/sensitivity.pdf",
-        dt_png="results/figures/sensitivity_dt.png",
-        dt_pdf="results/figures/sensitivity_dt.pdf",
     log:
         "results/logs/sensitivity/summary.log",
     benchmark:
         "results/benchmarks/sensitivity_summary.tsv"
+    params:
+        dt_default=CFG["model"]["dt_s"],
+        finest=f"dt{min(CFG['sensitivity']['dt_s']):g}" if CFG["sensitivity"]["dt_s"] else "default",
+    script:
+        "../scripts/sensitivity.py"
+
+
+rule sensitivity_dt:
+    """The convergence-in-dt figure, beside the summary (the two figures take seconds each to draw)."""
+    input:
+        points=expand("results/sensitivity/points/{variant}.json", variant=SENS["variants"]),
+        src=SENS_SUMMARY_SRC,
+    output:
+        png="results/figures/sensitivity_dt.png",
+        pdf="results/figures/sensitivity_dt.pdf",
+    log:
+        "results/logs/sensitivity/dt.log",
+    benchmark:
+        "results/benchmarks/sensitivity_dt.tsv"
     params:
         dt_default=CFG["model"]["dt_s"],
         finest=f"dt{min(CFG['sensitivity']['dt_s']):g}" if CFG["sensitivity"]["dt_s"] else "default",

@@ -222,6 +222,12 @@ properties:
           dt_s: {$ref: "#/definitions/pos_list", default: [0.005, 0.05, 0.5]}
           sliding: {type: array, minItems: 1, items: {enum: [slide_excess, slide_all, project]}, default: [slide_excess]}
           wall_rule: {type: array, minItems: 1, items: {enum: [excess, zero_normal]}, default: [excess]}
+          length_bounds_mm:
+            type: array
+            minItems: 1
+            items: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/definitions/pos"}}
+            default: [[7.5, 22.5]]
+          dt_follows_length: {type: array, minItems: 1, items: {type: boolean}, default: [false]}
       analysis:
         type: object
         additionalProperties: false

@@ -30,12 +30,12 @@ simio.save_text(snakemake.output.table, "\n".join(md))
 buf = io.StringIO()
 ids = [c["id"] for c in calib + valid]
 w = csv.writer(buf)
-w.writerow(["stage", "reading", "dt_s", "sliding", "wall_rule", "sample_interval_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit", "calibration",
+w.writerow(["stage", "reading", "dt_s", "sliding", "wall_rule", "length_bounds", "dt_follows_length", "sample_interval_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit", "calibration",
             "validation", "validation_n"] + [f"z[{i}]" for i in ids])
 for stage, rows in (("refined", refined), ("screening", screened)):
     for r in rows:
         s, a, sc = r["simulation"], r["analysis"], r["score"]
-        w.writerow([stage, r["reading"], s["dt_s"], s["sliding"], s["wall_rule"], a["sample_interval_s"], a["min_exit_s"], a["d_c_mm"], a["tau_fit"],
+        w.writerow([stage, r["reading"], s["dt_s"], s["sliding"], s["wall_rule"], s.get("length_bounds"), s.get("dt_follows_length"), a["sample_interval_s"], a["min_exit_s"], a["d_c_mm"], a["tau_fit"],
                     a["psi_fit"], sc["calibration"], sc["validation"], sc["validation_n"]] + [sc["z"].get(i, "") for i in ids])
 simio.save_text(snakemake.output.csv, buf.getvalue())
 
@@ -64,7 +64,10 @@ for r in refined[:4]:
     ax.errorbar(pes, [v["value"] if v else float("nan") for v in vals], yerr=[1.96 * (v["se"] or 0) if v else 0 for v in vals], fmt="o-", ms=3,
                 label=f"{r['reading']} (dt {r['simulation']['dt_s']:g} s)")
 ax.set(xscale="log", yscale="log", xlabel="Pe", ylabel=r"$\langle\tau\rangle$ (s)", title="leaders vs Fig. 5")
-ax.legend(fontsize=6, loc="lower right")
+pes = rc["runs"]["Pe"]
+ax.set_xticks(pes, [f"{p:g}" for p in pes])
+ax.minorticks_off()
+ax.legend(fontsize=6, loc="upper left", framealpha=0.9)
 ax = axs[1, 3]
 ax.scatter([r["score"]["calibration"] for r in screened], [r["score"]["validation"] for r in screened], s=10, c="0.4")
 ax.scatter([r["score"]["calibration"] for r in refined], [r["score"]["validation"] for r in refined], s=30, marker="*", c="tab:red")
