@@ -102,6 +102,19 @@ def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
     assert "plot_target" in out
     for rule in ("simulate_rod", "analyse_experiment", "measure_target", "compile_kernels"):
         assert f"rule {rule}" not in out, out[-3000:]
+    # a change to a figure's module reruns that figure's measurement and plot, nothing else
+    r = run("--cores", "2", "fig6b")
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    module = repo / "src" / "replicate" / "figures" / "fig6b.py"
+    module.write_text(module.read_text() + "\n# edited\n")
+    out = run("-n", "fig6b").stdout
+    assert "wildcards: target=fig6b" in out and "rule measure_target" in out and "rule plot_target" in out, out[-3000:]
+    assert "rule simulate_rod" not in out and "rule analyse_experiment" not in out, out[-3000:]
+    from replicate import provenance  # the other figures' rules do not depend on it (this checkout's package)
+
+    figs = ROOT / "src" / "replicate" / "figures"
+    assert str((figs / "fig6b.py").resolve()) not in provenance.sources(figs / "fig5.py")
+    assert str((figs / "fig5.py").resolve()) in provenance.sources(figs / "fig7.py")  # fig7 uses fig5's sweep
     _add_a_toy_figure(repo, cfgs)
 
 

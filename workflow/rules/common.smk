@@ -33,12 +33,14 @@ FIGURES = BASE / "src" / "replicate" / "figures"
 
 
 def sources(script, *modules, skip_figures=False):
-    """This package's source files that a rule's script (and the given modules) import, transitively:
-    a rule's inputs, so a change to any module it uses reruns it (provenance.sources)."""
-    files = [SCRIPTS / script] + [Path(m) for m in modules]
-    found = provenance.sources(*files)
-    if skip_figures:  # the registry imports every figure: keep only the ones given
-        keep = {str(Path(m).resolve()) for m in modules} | set(provenance.sources(*modules))
+    """This package's source files that a rule's script imports, transitively, and the given modules
+    with what they import: a rule's inputs, so a change to any module it uses reruns it
+    (provenance.sources).  The given modules are inputs themselves: the registry loads a figure's
+    module by name, which no import statement shows."""
+    given = {str(Path(m).resolve()) for m in modules}
+    found = sorted(set(provenance.sources(SCRIPTS / script, *modules)) | given)
+    if skip_figures:  # a figure's rules depend on its own module, not on the other figures'
+        keep = given | set(provenance.sources(*modules))
         found = [f for f in found if not f.startswith(str(FIGURES) + os.sep) or f in keep or f.endswith("__init__.py")]
     return found
 

@@ -59,5 +59,5 @@ def draw(d, m):
     f = plotting.value(m, "fraction_below_kinematic_curve")
     ax.set_title(f"Fig. 3(b) replica: Pe = 13, l = {side:g} mm; {100 * f:.1f} % of boundary samples below the curves"
                  if f is not None else "Fig. 3(b)")
-    ax.legend(loc="lower right", markerscale=6)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, markerscale=6)  # below the axes: the points fill them
     return fig

@@ -59,7 +59,7 @@ def measure(p, A, F):
 
 def draw(d, m):
     plt = plotting.pyplot()
-    fig, ax = plt.subplots(figsize=(4.8, 3.6))
+    fig, ax = plt.subplots(figsize=(7.4, 3.6))
     tau, pm, pe = paper.value("E_tau_mean"), paper.spread("E_tau_mean"), paper.value("S_pe_at_37s")
     ax.axhspan(tau - pm, tau + pm, **plotting.BAND, label=f"paper (experiment) {tau:g} $\\pm$ {pm:g} s")
     ax.axhline(tau, **plotting.PAPER_STYLE)
@@ -73,5 +73,5 @@ def draw(d, m):
         ax.axvline(pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]")
     ax.set(xscale="log", yscale="log", xlabel="Péclet number Pe", ylabel=r"mean trapping time $\langle\tau\rangle$ (s)",
            title="Fig. 5 replica: 40 mm square")
-    ax.legend(loc="upper left")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))  # beside the axes: the band spans them
     return fig

@@ -133,11 +133,23 @@ def draw(d, m):
         ok = Pt > 0
         ax.semilogy(0.5 * (b[1:] + b[:-1])[ok], Pt[ok], "o", ms=3, color=c,
                     label=f"SPR {tag}: " + r"$\tau_a$=%.3g, $\tau_b$=%.3g s" % tuple(d[f"fit_{tag}"][2:]))
+        # the fitted exponentials, each scaled to the P(tau) mass on its side of the split
+        ta, tb = d[f"fit_{tag}"][2:]
+        centres = 0.5 * (b[1:] + b[:-1])
+        width = b[1] - b[0]
+        below, above = centres < split, centres >= split
+        for sel, m in ((below, ta), (above, tb)):
+            if np.isfinite(m) and m > 0 and sel.any() and Pt[sel].sum() > 0:
+                shape = np.exp(-centres[sel] / m)
+                ax.semilogy(centres[sel], shape * Pt[sel].sum() * width / (shape.sum() * width), color=c, ls="-", lw=0.8)
     ax.axvline(split, color="0.5", ls=":", lw=1)
     ax.plot([], [], " ", label=rf"paper SPR: $\tau_a$={P('S_tau_a_dl0'):g}, $\tau_b$={P('S_tau_b_dl0'):g} s")
     ax.plot([], [], " ", label=rf"paper experiment: $\tau_a$={P('E_tau_a'):g}, $\tau_b$={P('E_tau_b'):g} s")
+    ax.plot([], [], "k-", lw=0.8, label=r"fitted exponentials ($\tau<35$ s, $\tau\geq35$ s)")
     ax.set(xlabel=r"$\tau$ (s)", ylabel=r"$P(\tau)$ (s$^{-1}$)", title="(d) trapping times", xlim=(0, 250))
-    ax.legend(fontsize=7)
+    lowest = min((d[f"Ptau_{t}"][d[f"Ptau_{t}"] > 0].min() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()), default=1e-6)
+    ax.set_ylim(lowest / 5, None)  # the data's range: the fitted lines continue below it
+    ax.legend(fontsize=7, loc="upper right")  # the decay leaves that corner empty
     ax = axs[1, 0]
     ax.scatter(d["scatter_psi_ci"], d["scatter_tau"], s=2, c="k", alpha=0.3, rasterized=True)
     ax.axhline(split, color="0.5", ls=":", lw=1)
