@@ -49,19 +49,61 @@ def figure(results_dir, target):
     return Image(filename=str(Path(results_dir) / "figures" / f"{target}.png"))
 
 
-def index_html(sections: dict, scorecard_md: str) -> str:
-    """A static page linking every report, figure and the scorecard."""
+VERDICT_COLOURS = {"reproduced": "#d9f2d9", "not reproduced": "#f8d7d7", "not comparable": "#eeeeee"}
+
+
+def _cell(x) -> str:
+    if x is None or (isinstance(x, float) and x != x):
+        return ""
+    if isinstance(x, float):
+        return f"{x:.4g}"
+    return html.escape(str(x))
+
+
+def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = None, captions: dict | None = None) -> str:
+    """The reader's entry page: the scorecard as a table (verdicts coloured, z, the other methods and
+    the protocol columns), a thumbnail of every figure linking to its PDF and metrics, and the
+    section reports.  All links are relative, so the folder can be copied or served as it is."""
     md = Path(scorecard_md).read_text()
     summary = next((ln for ln in md.splitlines() if ln.endswith("(default protocol).")), "")
-    parts = ["<!doctype html><html><head><meta charset='utf-8'><title>replicate: Kapadia &amp; Kudrolli</title></head><body>",
+    protocols = [ln for ln in md.splitlines() if ln.startswith("- protocol `")]
+    style = ("body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}table{border-collapse:collapse;font-size:12px}"
+             "td,th{border:1px solid #ccc;padding:2px 5px;vertical-align:top}th{background:#f4f4f4}"
+             ".figs{display:flex;flex-wrap:wrap;gap:12px}.fig{width:300px;font-size:12px}.fig img{width:300px;border:1px solid #ddd}")
+    parts = ["<!doctype html><html lang='en'><head><meta charset='utf-8'><title>replicate: Kapadia &amp; Kudrolli</title>",
+             f"<style>{style}</style></head><body>",
              "<h1>Replication of Kapadia &amp; Kudrolli, SPR simulations</h1>",
-             f"<p>{html.escape(summary).replace('**', '')}</p>",
-             "<p><a href='../scorecard.md'>scorecard (markdown)</a> · <a href='../scorecard.csv'>scorecard (CSV)</a></p>",
-             "<h2>Reports</h2><ul>"]
-    for s, targets in sections.items():
-        figs = " ".join(f"<a href='../figures/{t}.png'>{t}</a> (<a href='../figures/{t}.pdf'>pdf</a>, <a href='../metrics/{t}.json'>metrics</a>)" for t in targets)
-        parts.append(f"<li><a href='{s}.html'>{html.escape(SECTION_TITLES.get(s, s))}</a><br>{figs}</li>")
-    parts.append("</ul></body></html>")
+             f"<p>{html.escape(summary).replace('**', '')}</p>"]
+    if protocols:
+        parts.append("<ul>" + "".join(f"<li>{html.escape(ln[2:]).replace('`', '')}</li>" for ln in protocols) + "</ul>")
+    parts.append("<p><a href='../scorecard.md'>scorecard (markdown)</a> · <a href='../scorecard.csv'>scorecard (CSV)</a></p>")
+    parts.append("<h2>Reports</h2><ul>")
+    for sec in sections:
+        parts.append(f"<li><a href='{sec}.html'>{html.escape(SECTION_TITLES.get(sec, sec))}</a></li>")
+    parts.append("</ul>")
+    targets = [t for ts in sections.values() for t in ts]
+    parts.append("<h2>Figures</h2><div class='figs'>")
+    for t in targets:
+        cap = html.escape((captions or {}).get(t, ""))
+        parts.append(f"<div class='fig'><a href='../figures/{t}.pdf'><img src='../figures/{t}.png' alt='{t}'></a><br><b>{t}</b> "
+                     f"(<a href='../figures/{t}.pdf'>pdf</a>, <a href='../metrics/{t}.json'>metrics</a>) {cap}</div>")
+    parts.append("</div>")
+    if scorecard_csv is not None:
+        df = pd.read_csv(scorecard_csv, keep_default_na=False, na_values=[""])
+        prot = [c[len("verdict["):-1] for c in df.columns if c.startswith("verdict[")]
+        head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods", "target"] + prot
+        parts.append("<h2>Scorecard</h2><table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head) + "</tr>")
+        for r in df.to_dict("records"):
+            ci = f"[{_cell(r['ci_low'])}, {_cell(r['ci_high'])}]" if r["ci_low"] == r["ci_low"] and r["ci_low"] is not None else ""
+            v = r["verdict"]
+            cells = [_cell(r["id"]), _cell(r["description"]), _cell(r["paper"]), _cell(r["value"]), ci, _cell(r["n"]), _cell(r["tolerance"]),
+                     f"{r['z']:+.1f}" if isinstance(r["z"], float) and r["z"] == r["z"] else "",
+                     f"<td style='background:{VERDICT_COLOURS.get(v, '#fff')}'>{html.escape(str(v))}</td>", _cell(r["method_check"]),
+                     _cell(r["target"])]
+            cells += [f"<td style='background:{VERDICT_COLOURS.get(r[f'verdict[{q}]'], '#fff')}'>{_cell(r[f'value[{q}]'])}</td>" for q in prot]
+            parts.append("<tr>" + "".join(c if c.startswith("<td") else f"<td>{c}</td>" for c in cells) + "</tr>")
+        parts.append("</table>")
+    parts.append("</body></html>")
     return "\n".join(parts) + "\n"
 
 

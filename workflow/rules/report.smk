@@ -49,6 +49,7 @@ rule report_index:
     input:
         html=expand("results/reports/{section}.html", section=REPORT_SECTIONS),
         scorecard="results/scorecard.md",
+        scorecard_csv="results/scorecard.csv",
         figures=expand("results/figures/{target}.png", target=TARGETS),
         src=sources("report_index.py"),
     output:
@@ -59,5 +60,6 @@ rule report_index:
         "results/benchmarks/report/index.tsv"
     params:
         sections=REPORT_SECTIONS,
+        captions=CAPTIONS,
     script:
         "../scripts/report_index.py"

@@ -70,5 +70,5 @@ def draw(d, m):
         f = plotting.value(m, f"fraction_below_curve_{tag}")
         ax.set(xlabel="mod($s$, $l$) (mm)", title=f"Fig. 8{title}; {100 * f:.0f} % below curve" if f is not None else title)
     axs[0].set_ylabel(r"$|\psi_b|$ (rad)")
-    axs[0].legend(loc="lower right")
+    fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center")  # below the panels: the map fills them
     return fig

@@ -1,0 +1,105 @@
+"""The reports as a reader opens them: every page in a real headless browser (Debian's chromium).
+
+For each page under results/reports/: every relative link and source must name a file that exists,
+every image must have loaded in the browser (checked from a wrapper page that loads the report in an
+iframe and reads ``img.complete`` and ``naturalWidth``; videos by ``readyState``), and a screenshot is
+saved under results/reports/screens/ for a person to look at.  chromium is installed with apt-get
+where it is missing; the test is skipped only when REPLICATE_SKIP_BROWSER=1 is set (CI does not).
+"""
+from __future__ import annotations
+
+import html.parser
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+REPORTS = ROOT / "results" / "reports"
+
+pytestmark = pytest.mark.skipif(os.environ.get("REPLICATE_SKIP_BROWSER") == "1", reason="REPLICATE_SKIP_BROWSER=1")
+
+
+def chromium() -> str:
+    found = shutil.which("chromium")
+    if found:
+        return found
+    sudo = [] if os.geteuid() == 0 else ["sudo", "-n"]  # as root (CI), else passwordless sudo
+    for cmd in (sudo + ["apt-get", "update", "-q"], sudo + ["apt-get", "install", "-y", "-q", "chromium"]):
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"))
+        assert r.returncode == 0, f"{' '.join(cmd)} failed:\n{r.stderr[-2000:]}"
+    found = shutil.which("chromium")
+    assert found, "chromium is not on the PATH after apt-get install chromium"
+    return found
+
+
+@pytest.fixture(scope="module")
+def pages():
+    """The built reports (all_figures has built them in CI; otherwise Snakemake brings them up to date)."""
+    r = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "results/reports/index.html", "--quiet"], cwd=ROOT,
+                       capture_output=True, text=True, timeout=3000)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    found = sorted(REPORTS.glob("*.html"))
+    assert any(p.name == "index.html" for p in found) and len(found) >= 5
+    return found
+
+
+class _Refs(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.refs = []
+
+    def handle_starttag(self, tag, attrs):
+        for k, v in attrs:
+            if k in ("href", "src", "poster") and v:
+                self.refs.append((tag, k, v))
+
+
+def local_refs(page: Path) -> list[tuple[str, str, str]]:
+    p = _Refs()
+    p.feed(page.read_text())
+    return [r for r in p.refs if not re.match(r"^(https?:|data:|mailto:|#|javascript:)", r[2])]
+
+
+def test_every_link_and_source_names_a_file(pages):
+    broken = []
+    for page in pages:
+        for tag, attr, ref in local_refs(page):
+            target = (page.parent / ref.split("#")[0]).resolve()
+            if not target.exists():
+                broken.append(f"{page.name}: <{tag} {attr}='{ref}'>")
+    assert not broken, broken
+
+
+def test_every_page_renders_with_its_images_in_a_real_browser(pages, tmp_path):
+    exe = chromium()
+    screens = REPORTS / "screens"
+    screens.mkdir(exist_ok=True)
+    for page in pages:
+        wrapper = tmp_path / f"check_{page.stem}.html"
+        wrapper.write_text(
+            "<!doctype html><html><body><iframe id='f' src='" + page.as_uri() + "' width='1400' height='900'></iframe><pre id='out'>pending</pre>"
+            "<script>const f=document.getElementById('f');f.onload=()=>{const d=f.contentDocument;const bad=[];"
+            "for(const im of d.images){if(!(im.complete&&im.naturalWidth>0))bad.push(im.getAttribute('src').slice(0,80));}"
+            "for(const v of d.querySelectorAll('video')){if(v.readyState<1)bad.push('video '+v.currentSrc);}"
+            "document.getElementById('out').textContent='RESULT'+JSON.stringify({images:d.images.length,bad:bad});};</script></body></html>")
+        # as root, on a machine with a closed network: no sandbox, no background connections, an empty profile
+        base = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+                "--disable-component-update", "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}"]
+        flags = base + ["--allow-file-access-from-files", "--virtual-time-budget=10000"]
+        r = subprocess.run([exe, *flags, "--dump-dom", wrapper.as_uri()], capture_output=True, text=True, timeout=120)
+        m = re.search(r"RESULT(\{.*?\})</pre>", r.stdout)
+        assert m, f"{page.name}: the browser did not load the page:\n{r.stdout[-1000:]}{r.stderr[-1000:]}"
+        res = json.loads(m.group(1))
+        assert not res["bad"], f"{page.name}: not loaded in the browser: {res['bad']}"
+        if page.name == "index.html":
+            assert res["images"] >= 10, res  # a thumbnail of every figure
+        shot = screens / f"{page.stem}.png"
+        r = subprocess.run([exe, *base, "--window-size=1400,2400", f"--screenshot={shot}", page.as_uri()], capture_output=True, text=True,
+                           timeout=120)
+        assert shot.stat().st_size > 10_000, r.stderr[-1000:]
