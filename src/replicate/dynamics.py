@@ -541,7 +541,7 @@ def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radi
         qx = radius * hx / r
         qy = radius * hy / r
     else:
-        k = int(kh)
+        k = kh
         t = _foot(hx, hy, walls, k)
         if not (t >= 0.0 and t <= 1.0):
             return 0
@@ -636,14 +636,11 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
     S1 = np.empty(L)
     R = np.empty(L)
     BIG = np.empty(L)
-    HX = np.empty(L)
-    HY = np.empty(L)
-    TX = np.empty(L)
-    TY = np.empty(L)
-    DH = np.empty(L)
-    DT = np.empty(L)
-    KH = np.zeros(L)
+    M = np.empty(L)  # max over the walls of how far an end lies beyond a wall (convex); |end|^2 - R^2 (circle)
+    OK = np.empty(L)  # 1.0: the lane takes its free step as proposed
+    IDX = np.empty(L, dtype=np.int64)  # the other lanes, in lane order
     fast_head = int(p[P_SLIDING]) == 0 and p[P_WALL] == 0.0 and exact_inside
+    r2 = radius * radius
     frame = frame0
     next_frame = every
     for step in range(nsteps):
@@ -687,58 +684,73 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
             S1[i] = s1
             R[i] = avdt + st * (abs(z0) + abs(z1)) + 0.5 * l1 * ad + 0.5 * abs(l1 - l)
             BIG[i] = 0.0 if ad < BIG_ROTATION else 1.0
-        for i in range(L):
-            hl = 0.5 * L1[i]
-            HX[i] = X1[i] + hl * C1[i]
-            HY[i] = Y1[i] + hl * S1[i]
-            TX[i] = X1[i] - hl * C1[i]
-            TY[i] = Y1[i] - hl * S1[i]
-        # (3a) which ends are certainly inside
+        # (3a) which lanes are certainly inside: both ends (head and tail at centre +- (l/2) e).
+        # Circle and convex polygon: the exact test up to rounding (~1e-14 mm, far below
+        # ON_WALL_TOL, so a lane taken as inside is one that the full step leaves free too);
+        # for a wall k, n.(x +- (l/2) e) - c = a +- b, the larger end a + |b|.  Other
+        # polygons: the last exact distances less the bound on the motion since.
         if kind == KIND_CIRCLE:
             for i in range(L):
-                DH[i] = np.sqrt(HX[i] * HX[i] + HY[i] * HY[i]) - radius
-                DT[i] = np.sqrt(TX[i] * TX[i] + TY[i] * TY[i]) - radius
+                hl = 0.5 * L1[i]
+                ax = X1[i]
+                ay = Y1[i]
+                far = ax * ax + ay * ay + hl * hl + 2.0 * hl * abs(ax * C1[i] + ay * S1[i]) - r2  # |end|^2 - R^2
+                OK[i] = 1.0 if far <= 0.0 and BIG[i] == 0.0 else 0.0
         elif convex:
             for i in range(L):
-                DH[i] = -1e300
-                DT[i] = -1e300
+                M[i] = -1e300
             for k in range(nw):
                 nx = walls[k, 4]
                 ny = walls[k, 5]
                 off = walls[k, 6]
-                fk = float(k)
                 for i in range(L):
-                    v = nx * HX[i] + ny * HY[i] - off
-                    KH[i] = fk if v > DH[i] else KH[i]  # the most violated wall (first of equals)
-                    DH[i] = v if v > DH[i] else DH[i]
-                    v = nx * TX[i] + ny * TY[i] - off
-                    DT[i] = v if v > DT[i] else DT[i]
-        # (3b) take the free step; or the head rule's common case without the general
-        # machinery (slide_excess, the head beyond one wall or the circle, one correction
-        # enough, the tail inside: _fast_head_rule); or redo the step in full (its first
-        # proposal reused unless BIG)
+                    v = nx * X1[i] + ny * Y1[i] - off + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
+                    M[i] = v if v > M[i] else M[i]
+            for i in range(L):
+                OK[i] = 1.0 if M[i] <= 0.0 and BIG[i] == 0.0 else 0.0
+        else:
+            for i in range(L):
+                OK[i] = 1.0 if MH[i] - R[i] > SAFE_MARGIN and MT[i] - R[i] > SAFE_MARGIN and BIG[i] == 0.0 else 0.0
+        # (3b) every lane inside takes its free step (selects, no branches: this loop
+        # vectorises); the others are listed in lane order
         for i in range(L):
-            if exact_inside:
-                ok = DH[i] <= 0.0 and DT[i] <= 0.0 and BIG[i] == 0.0
-            else:
-                ok = MH[i] - R[i] > SAFE_MARGIN and MT[i] - R[i] > SAFE_MARGIN and BIG[i] == 0.0
-            if not ok and fast_head and DH[i] > ON_WALL_TOL and BIG[i] == 0.0:
-                if _fast_head_rule(S, i, HX[i], HY[i], KH[i], X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], kind, walls, radius):
+            ok = OK[i] > 0.0
+            X[i] = X1[i] if ok else X[i]
+            Y[i] = Y1[i] if ok else Y[i]
+            TH[i] = TH1[i] if ok else TH[i]
+            LL[i] = L1[i] if ok else LL[i]
+            C[i] = C1[i] if ok else C[i]
+            SN[i] = S1[i] if ok else SN[i]
+        if not exact_inside:
+            for i in range(L):
+                ok = OK[i] > 0.0
+                MH[i] = MH[i] - R[i] if ok else MH[i]
+                MT[i] = MT[i] - R[i] if ok else MT[i]
+        n = 0
+        for i in range(L):
+            IDX[n] = i
+            n += 0 if OK[i] > 0.0 else 1
+        # (3c) the listed lanes: the head rule's common case without the general machinery
+        # (slide_excess, the head beyond one wall or the circle, one correction enough, the
+        # tail inside: _fast_head_rule), or the step in full (its first proposal reused
+        # unless BIG); redraws from the Generator in lane order
+        for j in range(n):
+            i = IDX[j]
+            if fast_head and BIG[i] == 0.0:
+                hl = 0.5 * L1[i]
+                hx = X1[i] + hl * C1[i]
+                hy = Y1[i] + hl * S1[i]
+                if kind == KIND_CIRCLE:
+                    dh = np.sqrt(hx * hx + hy * hy) - radius
+                    kh = 0
+                else:
+                    dh, kh = _most_violated(hx, hy, walls)
+                if dh > ON_WALL_TOL and _fast_head_rule(S, i, hx, hy, kh, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], kind, walls, radius):
                     csince[i] += 1
                     counters[i, C_CONTACT] += 1
                     continue
-            if ok:
-                X[i] = X1[i]
-                Y[i] = Y1[i]
-                TH[i] = TH1[i]
-                LL[i] = L1[i]
-                C[i] = C1[i]
-                SN[i] = S1[i]
-                MH[i] = MH[i] - R[i]
-                MT[i] = MT[i] - R[i]
-            else:
-                csince[i] += _full_step(S, i, Z0[i], Z1[i], Z2[i], Z3[i], BIG[i] == 0.0, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p, kind,
-                                        walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters)
+            csince[i] += _full_step(S, i, Z0[i], Z1[i], Z2[i], Z3[i], BIG[i] == 0.0, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p, kind,
+                                    walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters)
         if step + 1 == next_frame:
             next_frame += every
             frame += 1
