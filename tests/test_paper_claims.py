@@ -7,11 +7,10 @@ out of date, the session fixture brings the scorecard up to date with Snakemake 
 is current), so `pytest` alone is a complete check.
 """
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from conftest import build_in_checkout
 
 from replicate import scorecard
 
@@ -21,7 +20,7 @@ CLAIMS = scorecard.load_claims()
 
 @pytest.fixture(scope="session")
 def metrics():
-    r = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "scorecard"], cwd=ROOT, capture_output=True, text=True, timeout=3600)
+    r = build_in_checkout("scorecard")
     assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
     out = {}
     for f in (ROOT / "results" / "metrics").glob("*.json"):

@@ -14,10 +14,10 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from conftest import build_in_checkout
 
 ROOT = Path(__file__).resolve().parents[1]
 REPORTS = ROOT / "results" / "reports"
@@ -41,8 +41,7 @@ def chromium() -> str:
 @pytest.fixture(scope="module")
 def pages():
     """The built reports (all_figures has built them in CI; otherwise Snakemake brings them up to date)."""
-    r = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "results/reports/index.html", "--quiet"], cwd=ROOT,
-                       capture_output=True, text=True, timeout=3000)
+    r = build_in_checkout("results/reports/index.html", timeout=3000)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     found = sorted(REPORTS.glob("*.html"))
     assert any(p.name == "index.html" for p in found) and len(found) >= 5

@@ -76,7 +76,7 @@ def test_nothing_to_do_when_up_to_date(built):
     assert "Nothing to be done" in r.stdout + r.stderr
 
 
-def test_plot_only_change_reruns_only_the_plot(built, tmp_path):
+def test_plot_only_change_reruns_only_the_plot(tmp_path):
     """Restyling (a change to plotting.py) reruns plot jobs only, never a simulation or a fit.
 
     The copy of the workflow also shows that jobs run their own checkout's code:

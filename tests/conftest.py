@@ -1,0 +1,56 @@
+"""Shared test plumbing: building this checkout's results once, and how pytest-xdist splits the suite.
+
+`pytest` runs on two workers (``-n 2 --dist loadgroup`` in pyproject.toml; ``-n 0`` for one
+process).  Every test is put in a group, its module's, so that a module-scoped fixture (the tiny
+workflow ``built`` in test_workflow.py, the browser's pages) runs once, on one worker; the
+workflow copy test has a group of its own, so it runs beside ``built`` instead of after it.  The
+groups that take longest are collected first, and xdist hands groups out in collection order
+(longest first is the usual greedy schedule: measured on the 2-core machine, the suite took
+129 s in one process and the numbers in README.md's speed section with two workers).
+"""
+import fcntl
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: groups that take longest, in that order (seconds measured on the 2-core machine, one process):
+#: the workflow copy 29, the tiny workflow 30, bad inputs 11, readings 9, browser 10, numba cache 8
+FIRST = ("workflow_copy", "test_workflow", "test_bad_inputs", "test_readings", "test_reports_browser", "test_numba_cache",
+         "test_kinematic_limits", "test_validation")
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        group = "workflow_copy" if item.name.startswith("test_plot_only_change") else item.module.__name__.rsplit(".", 1)[-1]
+        item.add_marker(pytest.mark.xdist_group(group))
+    rank = {g: k for k, g in enumerate(FIRST)}
+
+    def key(item):
+        g = next(item.iter_markers("xdist_group")).args[0]
+        return rank.get(g, len(FIRST))
+
+    items.sort(key=key)  # stable: the order within a group and among the rest is pytest's
+
+
+def build_in_checkout(*targets: str, timeout: int = 3600) -> subprocess.CompletedProcess:
+    """``snakemake --cores 2 TARGETS`` in this checkout, one worker at a time.
+
+    Fixtures of several modules bring results/ up to date (the scorecard, the reports); with two
+    workers they could start at once, and the second Snakemake would find the directory locked.
+    An exclusive lock on results/.pytest-build.lock serialises them: the second then finds
+    everything up to date.
+    """
+    lock = ROOT / "results" / ".pytest-build.lock"
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    with open(lock, "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            return subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *targets, "--quiet"], cwd=ROOT, capture_output=True,
+                                  text=True, timeout=timeout)
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
