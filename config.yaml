@@ -33,6 +33,10 @@ model:
                           # velocity component normal to the boundary, at the head-end, is set to
                           # zero": the head keeps its gap); choice: excess, the kinematic model's
                           # reading (Sec. kinematic model); zero_normal is a sensitivity variant
+  body_rule: redraw       # a step whose body a wall would cross (only possible at a convex corner of a
+                          # non-convex chamber, the L-shape's notch) is redrawn like a tail outside |
+                          # none (ends only: the body may pass through the corner); paper: silent (it
+                          # checks head and tail), choice: the rod is rigid (issue 13, target polygon)
   dt_follows_length: false  # D_t = D_r l(t)^2/4 with the fluctuating length (open item 7); choice: no
   max_retries: 100        # redraws of a step whose tail would leave (open item 6); choice
   length:                 # Sec. lenfluc (used by experiments with length_fluctuations: true)
@@ -149,6 +153,14 @@ targets:
   fig7:
     Pe: [200.0, 13.0, 1.0]              # paper: high / intermediate (13) / low (1); choice: 200 for "high"
     duration_s: 600.0                   # choice: 10 min, as Fig. 2(a)
+  polygon:                              # model analogue of Fig. 1(d) / Movie S3 (no paper numbers)
+    chamber: lshape40                   # choice: the L-shape (the paper's polygon is unspecified)
+    Pe: [1.0, 13.0, 100.0]              # choice: the three regimes, as the invariant tests
+    n_shards: 1
+    lanes: 16                           # 16 rods x 4000 s analysed per Pe and rule
+    shard_duration_s: 4200.0
+    record_interval_s: 1.0              # frames at the analysis interval (s)
+    duration_s: 600.0                   # the trajectory drawn in panel (a): 10 min, as Fig. 6(b)
   fig2d:
     lr_over_l: [2.0, 1.0, 0.5]          # paper: l_w / l = 2, 1, 0.5 (Fig. 2(d)); l = l_r / ratio here
     Pe: 13.0

@@ -2,7 +2,7 @@
 
 Written from the paper's text and the rules documented in replicate.dynamics,
 not by calling the kernel: free Euler-Maruyama step, head rule (three sliding
-realisations), tail rejection, length reflection.  Every wall check is done in
+realisations), tail rejection, body rule (a wall through the body: redrawn), length reflection.  Every wall check is done in
 full on every try.  Geometry here is also re-implemented plainly.
 """
 from __future__ import annotations
@@ -51,6 +51,21 @@ class PlainChamber:
         d = math.hypot(hx - qx, hy - qy)  # at a vertex
         return (hx - qx) / d, (hy - qy) / d
 
+    def body_crossed(self, t, h, tol=1e-9):
+        """A wall properly crosses the segment t-h: each pair of ends strictly on either side of the other's line."""
+        if self.is_circle:
+            return False
+        L = math.hypot(h[0] - t[0], h[1] - t[1])
+        for (ax, ay), (bx, by) in self._segments():
+            W = math.hypot(bx - ax, by - ay)
+            side_t = ((bx - ax) * (t[1] - ay) - (by - ay) * (t[0] - ax)) / W  # > 0: left of the wall (inside, CCW)
+            side_h = ((bx - ax) * (h[1] - ay) - (by - ay) * (h[0] - ax)) / W
+            side_a = ((h[0] - t[0]) * (ay - t[1]) - (h[1] - t[1]) * (ax - t[0])) / L
+            side_b = ((h[0] - t[0]) * (by - t[1]) - (h[1] - t[1]) * (bx - t[0])) / L
+            if min(side_t, side_h) < -tol and max(side_t, side_h) > tol and min(side_a, side_b) < -tol and max(side_a, side_b) > tol:
+                return True
+        return False
+
     def inside(self, px, py):
         if self.is_circle:
             return math.hypot(px, py) - self.R <= ON_WALL
@@ -89,7 +104,7 @@ def _aim(x, y, th, l, qx, qy):
 
 
 def naive_try(ch: PlainChamber, m, state, z):
-    """One try: returns (new_state, status) with status 0 free, 1 head rule, -1 tail out."""
+    """One try: returns (new_state, status) with status 0 free, 1 head rule, -1 tail out, -2 a wall through the body."""
     x, y, th, l = state
     dt = m.dt
     lo, hi = m.bounds
@@ -139,6 +154,8 @@ def naive_try(ch: PlainChamber, m, state, z):
                 x1, y1, th1 = _aim(x1, y1, th1, l1, qx, qy)
     if not ch.inside(*_tail(x1, y1, th1, l1)):
         return (x, y, th, l), -1
+    if getattr(m, "body_rule", "redraw") == "redraw" and ch.body_crossed(_tail(x1, y1, th1, l1), _head(x1, y1, th1, l1)):
+        return (x, y, th, l), -2  # a wall through the body: redrawn like the tail (body rule)
     return (x1, y1, th1, l1), status
 
 
@@ -158,12 +175,12 @@ def naive_run(ch: PlainChamber, m, state, noise, nsteps, restart_from=None):
         while True:
             new, status = naive_try(ch, m, state, noise[k])
             k += 1
-            if status != -1:
+            if status >= 0:
                 break
             tries += 1
             if tries > m.max_retries:
                 break
-        if status != -1:
+        if status >= 0:
             state = new
         out.append(state)
     return out, k

@@ -106,3 +106,20 @@ def test_head_rule_contact_is_flagged_at_the_sample_that_ends_its_interval():
     assert list(out["contact_steps"]) == [0, 0, 4, 2, 0]
     assert list(analysis.sample(data, burn_in_s=2.0, sample_interval_s=1.0)["contact_steps"]) == [4, 2, 0]  # t = 2, 3, 4
     assert list(analysis.sample(data, burn_in_s=1.5, sample_interval_s=1.0)["contact_steps"]) == [3, 3, 0, 0]  # t = 1.5 ... 4.5
+
+
+def test_notch_passages_follow_round_or_leave():
+    """observables.notch_passages: a head sliding along the wall y = 20 (from x = 30) to the notch
+    (20, 20) and on up the wall x = 20 follows round; one that loses contact there leaves; one
+    never in contact makes no passage; a convex chamber has none."""
+    L = geometry.l_shape(40.0)
+    along = np.column_stack([np.linspace(30.0, 20.2, 50), np.full(50, 19.9)])
+    up = np.column_stack([np.full(50, 19.9), np.linspace(19.8, 30.0, 50)])
+    path = np.vstack([along, up])
+    contact = np.ones(len(path), dtype=bool)
+    assert observables.notch_passages(L, path, contact, 3.0) == (1, 1)
+    lost = contact.copy()
+    lost[np.hypot(path[:, 0] - 20, path[:, 1] - 20) < 1.0] = False
+    assert observables.notch_passages(L, path, lost, 3.0) == (1, 0)
+    assert observables.notch_passages(L, path, np.zeros(len(path), dtype=bool), 3.0) == (0, 0)
+    assert observables.notch_passages(geometry.square(40.0), path, contact, 3.0) == (0, 0)

@@ -52,3 +52,29 @@ def test_rod_stays_inside_under_the_literal_wall_rule(name, Pe, sliding):
     for end in (tr.head, tr.tail):
         assert ch.signed_distance(end).max() <= OUTSIDE_TOL
     assert tr.counters["contact_steps"] > 0 and tr.counters["tail_failures"] <= 1e-3 * tr.counters["steps"]
+
+
+@pytest.mark.parametrize("Pe", [1.0, 13.0, 100.0])
+def test_no_wall_crosses_the_body_in_the_l_shape(Pe):
+    """The body rule (dynamics, "Body rule"): in the L-shape no wall ever crosses the rod's body
+    (the notch, its reflex vertex, cannot cut it), every step recorded; without the rule it does."""
+    ch = CHAMBERS["lshape40"]
+    seed = zlib.crc32(repr(("body", Pe)).encode())
+    depth = {}
+    for rule in ("redraw", "none"):
+        m = dynamics.RodModel.from_peclet(Pe, dt=0.01, body_rule=rule)
+        run = dynamics.simulate_lanes(ch, m, 2000.0, np.random.default_rng(seed), 8, record_interval=0.01)
+        f = run.frames
+        e = np.stack([np.cos(f[..., 2]), np.sin(f[..., 2])], axis=-1)
+        head = f[..., :2] + 0.5 * f[..., 3:4] * e
+        tail = f[..., :2] - 0.5 * f[..., 3:4] * e
+        for end in (head, tail):
+            assert ch.signed_distance(end).max() <= OUTSIDE_TOL
+        depth[rule] = ch.body_depth(tail, head)
+        c = run.counter_totals()
+        if rule == "redraw":
+            assert c["body_rejections"] > 0 and c["tail_failures"] <= 1e-3 * c["steps"], c
+        else:
+            assert c["body_rejections"] == 0
+    assert depth["redraw"].max() == 0.0, f"a wall crossed the body in {np.count_nonzero(depth['redraw'])} frames"
+    assert depth["none"].max() > 0.1, "without the rule the notch cuts the body: the check must be able to fail"

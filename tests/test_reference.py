@@ -23,6 +23,8 @@ CASES = {
     "grazing": (SQ, rod((20.0, 0.001), -np.pi / 2 + 1.5), {}),
     "concave_corner": (SQ, rod((39.9, 0.1), -np.pi / 4), {}),
     "convex_corner": (LSH, rod((19.95, 19.9), np.pi / 4), {}),
+    # the body just inside the L-shape's notch (the reflex vertex (20, 20)), its ends far from any wall
+    "body_at_convex_corner": (LSH, [19.96, 19.96, -np.pi / 4, 15.0], {}),
     "circle_wall": (CIRC, rod((0.0, -19.95), -np.pi / 2 + 0.6), {}),
     "tail_rejection": (SQ, rod((20.0, 15.0 + 0.002), np.pi / 2), {"D_r": 2.0}),
     "length_bounds": (SQ, [20.0, 20.0, 0.1, 22.4], {"D_l": 50.0}),
@@ -59,6 +61,8 @@ def test_single_tries_match(case, sliding):
         assert 1 in statuses, "the case must exercise the head rule"
     if case == "tail_rejection":
         assert -1 in statuses, "the case must exercise the tail rule"
+    if case == "body_at_convex_corner":
+        assert -2 in statuses and 0 in statuses, "the case must exercise the body rule"
 
 
 @pytest.mark.parametrize("sliding", RULES)
@@ -79,6 +83,8 @@ def test_runs_match(case, sliding):
         assert np.isclose(tr.length, hi, atol=0.5).any() and (tr.length <= hi).all()
     if case == "tail_rejection":
         assert tr.counters["tail_rejections"] > 0
+    if case == "body_at_convex_corner":
+        assert tr.counters["body_rejections"] > 0
 
 
 @pytest.mark.parametrize("sliding", RULES)

@@ -54,6 +54,9 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
     psi_c = observables.corner_angle(chamber, corner, axis)
     member = events.stay_membership(len(fr["t"]), stays)
     in_stay = (member >= 0) & (corner >= 0)
+    # the body rule's check on the samples (zero in convex chambers) and the passages of convex corners
+    depth = chamber.body_depth(fr["centre"] - 0.5 * fr["length"][:, None] * axis, head)
+    entered, followed = observables.notch_passages(chamber, head, contact, d_c)
     return {
         "contact_psi_b": psi_b[contact],
         "contact_s": s[contact],
@@ -72,6 +75,10 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
         "n_frames": np.array([len(fr["t"])]),
         "abs_psi_b_contact_mean": np.array([np.abs(psi_b[contact]).mean() if contact.any() else np.nan]),
         "contact_fraction": np.array([contact.mean() if len(contact) else np.nan]),
+        "body_cut_fraction": np.array([(depth > 0).mean() if len(depth) else np.nan]),
+        "body_depth_max": np.array([depth.max() if len(depth) else np.nan]),
+        "notch_entered": np.array([entered]),
+        "notch_followed": np.array([followed]),
     }
 
 
@@ -86,7 +93,8 @@ _SAMPLES = {
     "psic": ("psic_value", "psic_stay"),
 }
 #: Per-shard arrays (one row per shard).
-_PER_SHARD = ("region_counts", "censored", "n_frames", "abs_psi_b_contact_mean", "contact_fraction")
+_PER_SHARD = ("region_counts", "censored", "n_frames", "abs_psi_b_contact_mean", "contact_fraction", "body_cut_fraction", "body_depth_max",
+              "notch_entered", "notch_followed")
 
 
 def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:

@@ -55,6 +55,15 @@ Tail rule (README, open choices): a step whose tail ends outside is
 redrawn with fresh noise, at most ``max_retries`` times; if every try fails the
 rod stays where it is for that step.  Both are counted and reported.
 
+Body rule (our choice, issue 13; the paper checks the two ends only): the rod is a rigid
+segment, so no wall may cross its body.  In a convex chamber that follows from the ends; at a
+convex corner of a non-convex chamber (a reflex vertex: the notch of the L-shape) the body could
+otherwise pass through the corner while both ends stay inside.  With ``body_rule="redraw"``
+(default) a step whose body a wall would cross (``geometry.body_crosses_wall``) is redrawn
+exactly as a step whose tail leaves (same ``max_retries``, counted as ``body_rejections``): the
+rod cannot cut the corner, it leaves the wall there (as the worm in the paper's Movie S3 does).
+``body_rule="none"`` is the ends-only rule, kept for comparison (target ``polygon``).
+
 Lanes: :func:`simulate_lanes` advances L independent rods together (one lane
 each, a structure of arrays) from one Generator; ``_advance_lanes`` documents how
 a step is split into a vectorised free step, a short exact route for the common
@@ -73,27 +82,40 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 from numba import njit
 
-from .geometry import KIND_CIRCLE, ON_WALL_TOL, Chamber, _foot, _most_violated, outside_and_nearest, outside_distance
+from .geometry import (
+    KIND_CIRCLE,
+    ON_WALL_TOL,
+    Chamber,
+    _foot,
+    _most_violated,
+    body_crosses_wall,
+    outside_and_nearest,
+    outside_distance,
+    reflex_clearance,
+)
 
 SLIDING = {"slide_excess": 0, "slide_all": 1, "project": 2}
 #: What a wall hit removes (module docstring): the motion beyond the wall, or the paper's literal
 #: words, the head's whole velocity component normal to the boundary
 WALL_RULES = {"excess": 0, "zero_normal": 1}
 
+#: What happens to a step whose body a wall would cross (module docstring, "Body rule").
+BODY_RULES = {"none": 0, "redraw": 1}
+
 #: Repetitions of the second-order residual correction before the exact placement.
 MAX_FIXUPS = 8
 
 # indices into the float parameter vector handed to the kernel
-P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR, P_WALL = range(11)
-N_PARAMS = 11
+P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR, P_WALL, P_BODY = range(12)
+N_PARAMS = 12
 
 #: A wall check is skipped only when the end is certainly farther than this (mm) inside.
 SAFE_MARGIN = 1e-9
 # counters returned by the kernel
-C_STEPS, C_CONTACT, C_REJECT, C_FAIL, C_EXACT = range(5)
-N_COUNTERS = 5
+C_STEPS, C_CONTACT, C_REJECT, C_FAIL, C_EXACT, C_BODY = range(6)
+N_COUNTERS = 6
 
-STATUS_FREE, STATUS_CONTACT, STATUS_TAIL_OUT = 0, 1, -1
+STATUS_FREE, STATUS_CONTACT, STATUS_TAIL_OUT, STATUS_BODY_OUT = 0, 1, -1, -2
 
 
 @dataclass(frozen=True)
@@ -111,7 +133,8 @@ class RodModel:
     wall_rule      what a wall hit removes: "excess" (the motion beyond the wall) or
                    "zero_normal" (the head's whole normal velocity component), module docstring
     dt_follows_length   D_t = D_r l(t)^2/4 with the fluctuating length
-    max_retries    redraws of a step whose tail would leave the chamber
+    max_retries    redraws of a step whose tail would leave the chamber (or, see body_rule, whose body a wall would cross)
+    body_rule      "redraw" (a step whose body a wall would cross is redrawn) or "none" (ends only), module docstring
     """
 
     v_r: float = 1.74
@@ -126,6 +149,7 @@ class RodModel:
     dt_follows_length: bool = False
     max_retries: int = 100
     wall_rule: str = "excess"
+    body_rule: str = "redraw"
 
     @classmethod
     def from_peclet(cls, Pe: float, v_r: float = 1.74, l_r: float = 15.0, **kw) -> "RodModel":
@@ -172,6 +196,7 @@ class RodModel:
         need("dt", finite(self.dt) and self.dt > 0, "a finite time step > 0 s")
         need("sliding", self.sliding in SLIDING, f"one of {sorted(SLIDING)}")
         need("wall_rule", self.wall_rule in WALL_RULES, f"one of {sorted(WALL_RULES)}")
+        need("body_rule", self.body_rule in BODY_RULES, f"one of {sorted(BODY_RULES)}")
         need("max_retries", isinstance(self.max_retries, (int, np.integer)) and 0 <= self.max_retries <= 10_000, "an integer in [0, 10000]")
         lo, hi = self.bounds
         need("l_min", finite(lo) and 0 < lo <= self.l_r, f"a length in (0, l_r={self.l_r}] mm")
@@ -192,6 +217,7 @@ class RodModel:
         p[P_FOLLOW] = 1.0 if self.dt_follows_length else 0.0
         p[P_LR] = self.l_r
         p[P_WALL] = WALL_RULES[self.wall_rule]
+        p[P_BODY] = BODY_RULES[self.body_rule]
         return p
 
 
@@ -415,7 +441,8 @@ def _attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
     """One try of a step from given standard normals, every wall check done in full.
 
     Returns (x, y, theta, l, cos, sin, status, exact): status 0 free, 1 head
-    rule applied, -1 tail outside (the caller redraws; the state is unchanged).
+    rule applied, -1 tail outside, -2 a wall through the body (body rule; the caller
+    redraws in both cases; the state is unchanged).
     This is the whole step rule; the lane kernel takes a cheaper route to the
     same numbers wherever a rod is certainly away from the walls.
     """
@@ -430,6 +457,9 @@ def _attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
         x1, y1, th1, c1, s1, exact = _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex)
     if outside_distance(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, kind, walls, radius, convex) > ON_WALL_TOL:
         return x, y, th, l, c, s, STATUS_TAIL_OUT, 0
+    if p[P_BODY] > 0.0 and kind != KIND_CIRCLE and not convex:
+        if body_crosses_wall(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, x1 + 0.5 * l1 * c1, y1 + 0.5 * l1 * s1, walls):
+            return x, y, th, l, c, s, STATUS_BODY_OUT, 0
     return x1, y1, th1, l1, c1, s1, status, exact
 
 
@@ -450,8 +480,8 @@ def _draw(rng, noise, use_noise, kn, i, with_len):
 
 
 @njit(cache=True, inline="always")
-def _store(S, i, x, y, th, l, c, s, mh, mt):
-    """Lane i's new state into S (rows x, y, theta, l, cos, sin, head margin, tail margin)."""
+def _store(S, i, x, y, th, l, c, s, mh, mt, mb):
+    """Lane i's new state into S (rows x, y, theta, l, cos, sin, head margin, tail margin, body margin)."""
     S[0, i] = x
     S[1, i] = y
     S[2, i] = th
@@ -460,6 +490,7 @@ def _store(S, i, x, y, th, l, c, s, mh, mt):
     S[5, i] = s
     S[6, i] = mh
     S[7, i] = mt
+    S[8, i] = mb
 
 
 @njit(cache=True)
@@ -468,10 +499,11 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
 
     The first try uses (z0, z1, z2, z3), already drawn; if ``pre``, its free
     proposal (x1, y1, th1, l1, c1, s1) was already computed (the same arithmetic as
-    ``_free_step``).  Redraws take the lane's next numbers.  Returns 1 if the head
-    rule acted, else 0.  Rows 6 and 7 of S (lower bounds on the head's and tail's
-    distance inside the walls, used only for non-convex polygons) are set to the
-    exact distances.
+    ``_free_step``).  Redraws take the lane's next numbers (a tail outside, or
+    under the body rule a wall through the body).  Returns 1 if the head rule acted,
+    else 0.  Rows 6 and 7 of S (lower bounds on the head's and tail's distance inside
+    the walls) and row 8 (on the body's distance from the reflex vertices, under the
+    body rule), used only for non-convex polygons, are set to the exact distances.
     """
     x = S[0, i]
     y = S[1, i]
@@ -479,6 +511,7 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
     l = S[3, i]
     c = S[4, i]
     s = S[5, i]
+    body = p[P_BODY] > 0.0 and kind != KIND_CIRCLE and not convex  # the body rule can act (a reflex vertex)
     tries = 0
     while True:
         if not pre:
@@ -494,21 +527,31 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
             status = STATUS_CONTACT
             x1, y1, th1, c1, s1, exact = _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex)
             mh1 = 0.0  # the head is on the wall (or inside it): distance >= 0
-        od = outside_distance(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, kind, walls, radius, convex)
+        tx = x1 - 0.5 * l1 * c1
+        ty = y1 - 0.5 * l1 * s1
+        od = outside_distance(tx, ty, kind, walls, radius, convex)
         mt1 = -od
+        mb1 = 0.0
         if od > ON_WALL_TOL:
             status = STATUS_TAIL_OUT
-        if status != STATUS_TAIL_OUT:
+        elif body:
+            hx = x1 + 0.5 * l1 * c1
+            hy = y1 + 0.5 * l1 * s1
+            if body_crosses_wall(tx, ty, hx, hy, walls):
+                status = STATUS_BODY_OUT
+            else:
+                mb1 = reflex_clearance(tx, ty, hx, hy, walls)
+        if status != STATUS_TAIL_OUT and status != STATUS_BODY_OUT:
             break
-        counters[i, C_REJECT] += 1
+        counters[i, C_REJECT if status == STATUS_TAIL_OUT else C_BODY] += 1
         tries += 1
         if tries > max_retries:
             break
         z0, z1, z2, z3 = _draw(rng, noise, use_noise, kn, i, with_len)
-    if status == STATUS_TAIL_OUT:
+    if status == STATUS_TAIL_OUT or status == STATUS_BODY_OUT:
         counters[i, C_FAIL] += 1  # every redraw failed: the rod stays for this step
         return 0
-    _store(S, i, x1, y1, th1, l1, c1, s1, mh1, mt1)
+    _store(S, i, x1, y1, th1, l1, c1, s1, mh1, mt1, mb1)
     if status == STATUS_CONTACT:
         counters[i, C_CONTACT] += 1
         counters[i, C_EXACT] += exact
@@ -568,7 +611,7 @@ def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radi
         mt, _ = _most_violated(tx2, ty2, walls)
         if not (mt <= 0.0):
             return 0
-    _store(S, i, x2, y2, th2, l1, c2, s2, 0.0, 0.0)
+    _store(S, i, x2, y2, th2, l1, c2, s2, 0.0, 0.0, 0.0)
     return 1
 
 
@@ -580,8 +623,8 @@ BIG_ROTATION = 0.25
 def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max_retries, rng, noise, use_noise, kn, out, counters, csince):
     """Advance L independent rods ("lanes") by ``nsteps`` steps, recording every ``every`` steps.
 
-    S (8, L): rows x, y, theta, l, cos theta, sin theta, head margin, tail margin
-    (structure of arrays, updated in place).  Frames go to ``out[frame0 + 1 + j, lane]``
+    S (9, L): rows x, y, theta, l, cos theta, sin theta, head margin, tail margin,
+    body margin (structure of arrays, updated in place).  Frames go to ``out[frame0 + 1 + j, lane]``
     as (x, y, theta, l, head-rule steps since the previous frame); ``csince`` (L,)
     carries those step counts across calls, ``counters`` (L, N_COUNTERS) the totals.
 
@@ -596,7 +639,9 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
     (drawn after the step's first tries, in lane order) and every counter.  "Certainly
     inside": circle and convex polygon, the exact test of ``outside_distance`` (<= 0);
     other polygons, the last exact distance minus the bound ``reach`` on the end's
-    motion since (distance is 1-Lipschitz) exceeding SAFE_MARGIN.  Both give exactly
+    motion since (distance is 1-Lipschitz) exceeding SAFE_MARGIN, and under the body rule
+    the same for the body's distance from the reflex vertices (every point of the rod
+    moves by at most ``reach``).  Both give exactly
     the numbers of doing every step in full (``_attempt``).
     """
     L = S.shape[1]
@@ -608,6 +653,8 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
     SN = S[5]
     MH = S[6]
     MT = S[7]
+    MB = S[8]
+    body = p[P_BODY] > 0.0
     with_len = p[P_DL] > 0.0
     vdt = p[P_VDT]
     sr = p[P_SR]
@@ -711,6 +758,9 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
         else:
             for i in range(L):
                 OK[i] = 1.0 if MH[i] - R[i] > SAFE_MARGIN and MT[i] - R[i] > SAFE_MARGIN and BIG[i] == 0.0 else 0.0
+            if body:  # and the body stays clear of the reflex vertices (geometry.reflex_clearance)
+                for i in range(L):
+                    OK[i] = OK[i] if MB[i] - R[i] > SAFE_MARGIN else 0.0
         # (3b) every lane inside takes its free step (selects, no branches: this loop
         # vectorises); the others are listed in lane order
         for i in range(L):
@@ -726,6 +776,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
                 ok = OK[i] > 0.0
                 MH[i] = MH[i] - R[i] if ok else MH[i]
                 MT[i] = MT[i] - R[i] if ok else MT[i]
+                MB[i] = MB[i] - R[i] if ok else MB[i]
         n = 0
         for i in range(L):
             IDX[n] = i
@@ -806,7 +857,8 @@ def _steps(duration: float, dt: float, name: str) -> int:
 
 
 def random_initial_state(chamber: Chamber, model: RodModel, rng: np.random.Generator, max_tries: int = 100_000) -> np.ndarray:
-    """Uniform centre in the bounding box and uniform angle, redrawn until head and tail are inside."""
+    """Uniform centre in the bounding box and uniform angle, redrawn until head and tail are inside
+    (and, under the body rule, no wall crosses the body)."""
     x0, y0, x1, y1 = chamber.bounding_box
     half = 0.5 * model.l_r
     for _ in range(max_tries):
@@ -815,7 +867,7 @@ def random_initial_state(chamber: Chamber, model: RodModel, rng: np.random.Gener
         th = rng.uniform(-np.pi, np.pi)
         e = np.array([np.cos(th), np.sin(th)])
         ends = np.array([[cx, cy] + half * e, [cx, cy] - half * e])
-        if np.all(chamber.contains(ends, tol=0.0)):
+        if np.all(chamber.contains(ends, tol=0.0)) and not _body_out(chamber, model, ends):
             return np.array([cx, cy, th, model.l_r])
     raise ValueError(
         f"l_r: got {model.l_r!r} mm, a rod of this length cannot be placed in chamber {chamber.name!r} "
@@ -834,7 +886,17 @@ def _check_initial(chamber: Chamber, model: RodModel, initial) -> np.ndarray:
     ends = np.array([state[:2] + 0.5 * state[3] * e, state[:2] - 0.5 * state[3] * e])
     if not np.all(chamber.contains(ends)):
         raise ValueError(f"initial: got {initial!r}, allowed: a rod with head and tail inside chamber {chamber.name!r}")
+    if _body_out(chamber, model, ends):
+        raise ValueError(f"initial: got {initial!r}, allowed: a rod whose body no wall of chamber {chamber.name!r} crosses (body_rule)")
     return state
+
+
+def _body_out(chamber: Chamber, model: RodModel, ends: np.ndarray) -> bool:
+    """A wall crosses the body of the rod with these ends [head, tail], under the body rule."""
+    if model.body_rule == "none" or chamber.kind == KIND_CIRCLE or chamber.convex:
+        return False
+    (hx, hy), (tx, ty) = ends
+    return bool(body_crosses_wall(float(tx), float(ty), float(hx), float(hy), chamber.walls))
 
 
 @dataclass
@@ -847,9 +909,9 @@ class Lanes:
     t: np.ndarray
     frames: np.ndarray
     final_state: np.ndarray  # (L, 4)
-    counters: np.ndarray  # (L, N_COUNTERS): steps, contact_steps, tail_rejections, tail_failures, exact_placements
+    counters: np.ndarray  # (L, N_COUNTERS): steps, contact_steps, tail_rejections, tail_failures, exact_placements, body_rejections
 
-    COUNTER_NAMES = ("steps", "contact_steps", "tail_rejections", "tail_failures", "exact_placements")
+    COUNTER_NAMES = ("steps", "contact_steps", "tail_rejections", "tail_failures", "exact_placements", "body_rejections")
 
     @property
     def n_lanes(self) -> int:
@@ -934,7 +996,7 @@ def simulate_lanes(
     if use_noise and (noise_arr.ndim != 3 or noise_arr.shape[0] != lanes or noise_arr.shape[2] != 4):
         raise ValueError(f"noise: got shape {noise_arr.shape}, allowed: ({lanes}, M, 4) standard normals")
     kind, walls, radius, convex = chamber.kernel_args()
-    S = np.empty((8, lanes))
+    S = np.empty((9, lanes))
     S[:4] = init.T
     S[4] = np.cos(init[:, 2])
     S[5] = np.sin(init[:, 2])
@@ -943,6 +1005,7 @@ def simulate_lanes(
         tx, ty = init[i, 0] - 0.5 * init[i, 3] * S[4, i], init[i, 1] - 0.5 * init[i, 3] * S[5, i]
         S[6, i] = -outside_distance(hx, hy, kind, walls, radius, convex)
         S[7, i] = -outside_distance(tx, ty, kind, walls, radius, convex)
+        S[8, i] = reflex_clearance(tx, ty, hx, hy, walls) if kind != KIND_CIRCLE else 1e300
     nframes = nsteps // every + 1
     out = np.empty((nframes, lanes, 5))
     out[0, :, :4] = init

@@ -116,11 +116,47 @@ class Chamber:
             return np.zeros((0, 2))
         return self.vertices[self.corners]
 
+    @property
+    def reflex(self) -> np.ndarray:
+        """Indices of the reflex vertices (interior angle > pi): the convex corners of the chamber's
+        outline that a rod can pass but not be trapped in (the L-shape's notch).  Vertex i starts wall i."""
+        if self.kind == KIND_CIRCLE:
+            return np.zeros(0, dtype=np.int64)
+        d = self.walls[:, 2:4] - self.walls[:, 0:2]
+        din = np.roll(d, 1, axis=0)
+        return np.flatnonzero(din[:, 0] * d[:, 1] - din[:, 1] * d[:, 0] < -1e-12)
+
     def kernel_args(self):
         """The tuple of arrays/scalars the numba kernels take: (kind, walls, radius, convex)."""
         return (np.int64(self.kind), self.walls, float(self.radius), bool(self.convex))
 
     # ------------------------------------------------------------------ vectorised queries
+    def body_depth(self, tail: np.ndarray, head: np.ndarray, tol: float = 1e-9) -> np.ndarray:
+        """How far (mm) walls reach into the bodies of rods with these ends (..., 2); 0 where none does.
+
+        A wall crosses a body as in :func:`body_crosses_wall` (a proper crossing, each side by
+        more than ``tol``); the depth is then the distance from the rod's line of the crossing
+        wall's nearer end (the reflex vertex the body cut through).  Always 0 in a circle or a
+        convex polygon.  The frames-level check of the body rule (tests, target ``polygon``).
+        """
+        t = np.asarray(tail, dtype=float)
+        h = np.asarray(head, dtype=float)
+        depth = np.zeros(t.shape[:-1])
+        if self.kind == KIND_CIRCLE or self.convex:
+            return depth
+        u = h - t
+        ul = np.hypot(u[..., 0], u[..., 1])
+        ul = np.where(ul > 0, ul, np.inf)
+        for ax, ay, bx, by, nx, ny, off, _ in self.walls:
+            et = nx * t[..., 0] + ny * t[..., 1] - off
+            eh = nx * h[..., 0] + ny * h[..., 1] - off
+            da = (u[..., 0] * (ay - t[..., 1]) - u[..., 1] * (ax - t[..., 0])) / ul
+            db = (u[..., 0] * (by - t[..., 1]) - u[..., 1] * (bx - t[..., 0])) / ul
+            cross = (np.minimum(et, eh) < -tol) & (np.maximum(et, eh) > tol) & (np.minimum(da, db) < -tol) & (np.maximum(da, db) > tol)
+            d = np.minimum(np.abs(da), np.abs(db))
+            depth = np.where(cross, np.maximum(depth, d), depth)
+        return depth
+
     def signed_distance(self, p: np.ndarray) -> np.ndarray:
         """Signed distance (mm) of points ``p`` (..., 2) to the boundary: < 0 inside."""
         p = np.asarray(p, dtype=float)
@@ -452,6 +488,72 @@ def outside_distance(px, py, kind, walls, radius, convex):
     qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
     d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
     return -d if inside else d
+
+
+#: the body rule's tolerance (mm): a wall crosses the rod's body when the body's two sides of
+#: the wall, and the wall's two ends on either side of the rod's line, are each farther than this
+#: from the other line; a rod whose end rests on a wall (within ON_WALL_TOL) does not cross it
+BODY_TOL = 1e-9
+
+
+@njit(cache=True)
+def body_crosses_wall(tx, ty, hx, hy, walls):
+    """Does a wall cross the rod's body, the open segment from tail t to head h?  (Polygons.)
+
+    A proper crossing of segment t-h with a wall a-b: t and h on strictly opposite sides of the
+    wall's line, a and b on strictly opposite sides of the rod's line, each by more than
+    BODY_TOL (mm).  With both ends inside a simple polygon this is what a rod whose body passes
+    through a wall looks like: for a convex polygon it cannot happen; at a convex vertex of a
+    non-convex one (reflex, interior angle > 180 degrees, the notch of the L-shape) the body
+    enters the vertex's exterior wedge through one of its walls.  Exact up to BODY_TOL for any
+    simple polygon (issue 13, part 1).
+    """
+    ux = hx - tx
+    uy = hy - ty
+    ul = np.sqrt(ux * ux + uy * uy)
+    if ul <= 0.0:
+        return False
+    ux /= ul
+    uy /= ul
+    for k in range(walls.shape[0]):
+        et = walls[k, 4] * tx + walls[k, 5] * ty - walls[k, 6]  # signed distances of t, h from the wall's line
+        eh = walls[k, 4] * hx + walls[k, 5] * hy - walls[k, 6]
+        if not ((et > BODY_TOL and eh < -BODY_TOL) or (et < -BODY_TOL and eh > BODY_TOL)):
+            continue
+        da = ux * (walls[k, 1] - ty) - uy * (walls[k, 0] - tx)  # signed distances of a, b from the rod's line
+        db = ux * (walls[k, 3] - ty) - uy * (walls[k, 2] - tx)
+        if (da > BODY_TOL and db < -BODY_TOL) or (da < -BODY_TOL and db > BODY_TOL):
+            return True
+    return False
+
+
+@njit(cache=True)
+def reflex_clearance(tx, ty, hx, hy, walls):
+    """Distance (mm) from the segment t-h to the nearest reflex vertex (interior angle > 180
+    degrees) of a CCW polygon; 1e300 if it has none.
+
+    Along a step every point of the rod moves by at most the kernel's bound on its ends' motion,
+    and a rod whose ends stay inside can only come to cross a wall by passing a reflex vertex
+    first; so the lane kernel takes a step without the body test while this clearance, less the
+    motion since it was measured, stays positive.
+    """
+    best = 1e300
+    n = walls.shape[0]
+    ux = hx - tx
+    uy = hy - ty
+    uu = ux * ux + uy * uy
+    for k in range(n):
+        j = k - 1 if k > 0 else n - 1  # wall j ends where wall k starts: the vertex a_k
+        cross = (walls[j, 2] - walls[j, 0]) * (walls[k, 3] - walls[k, 1]) - (walls[j, 3] - walls[j, 1]) * (walls[k, 2] - walls[k, 0])
+        if cross >= 0.0:  # a left turn (CCW): a convex corner of the interior, not reflex
+            continue
+        vx = walls[k, 0]
+        vy = walls[k, 1]
+        s = ((vx - tx) * ux + (vy - ty) * uy) / uu if uu > 0.0 else 0.0
+        s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
+        d = np.sqrt((tx + s * ux - vx) ** 2 + (ty + s * uy - vy) ** 2)
+        best = d if d < best else best
+    return best
 
 
 @njit(cache=True)

@@ -115,3 +115,33 @@ def body_points(fr, burn_in, duration):
     c = fr["centre"][sel]
     half = 0.5 * fr["length"][sel][:, None]
     return c + half * e, c, c - half * e
+
+
+def notch_passages(chamber, head: np.ndarray, contact: np.ndarray, d_c: float) -> tuple[int, int]:
+    """Passages of the head past the chamber's convex corners (reflex vertices): (entered, followed).
+
+    A passage is a run of consecutive samples with the head within ``d_c`` (mm) of a reflex
+    vertex.  It is *entered along a wall* when its first sample is in contact (``contact``)
+    with the head nearest one of the vertex's two walls, and *followed round* when, besides,
+    every sample of it is in contact and its last sample is nearest the other of those walls:
+    the rod slid round the corner from one wall onto the next instead of leaving the wall
+    there (the paper's Movie S3 and Fig. 1(d): the worm follows the boundary but not across
+    the convex corner).  Our operational definition (issue 13); 0, 0 where there is no such vertex.
+    """
+    entered = followed = 0
+    if not len(chamber.reflex) or not len(head):
+        return 0, 0
+    nearest, _, _ = chamber.nearest_wall(head)
+    nw = len(chamber.walls)
+    for j in chamber.reflex:
+        v = chamber.vertices[j]
+        walls = ((j - 1) % nw, j)  # the wall ending at the vertex, the wall starting there
+        near = np.hypot(head[:, 0] - v[0], head[:, 1] - v[1]) < d_c
+        edges = np.diff(np.concatenate([[0], near.astype(np.int8), [0]]))
+        for s, e in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1):
+            if not (contact[s] and nearest[s] in walls):
+                continue
+            entered += 1
+            if contact[s:e + 1].all() and nearest[e] in walls and nearest[e] != nearest[s]:
+                followed += 1
+    return entered, followed

@@ -27,6 +27,7 @@ ANALYSIS_SEEDS = {
     "fig5.bootstrap": 0,        # + index of the Pe
     "fig5.replicates": 1000,    # + index of the Pe: replicates for the level crossing
     "fig7.bootstrap": 0,        # + index of the Pe
+    "polygon.bootstrap": 0,     # + index of the Pe
     "fig9.scatter": 2,
     "fig9.mixture": 3,
     "fig9.rigid": 7,            # <tau> and the psi_c mean; +100 for the psi_c sd

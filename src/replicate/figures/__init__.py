@@ -30,6 +30,7 @@ REGISTRY = {
     "fig7": import_module(".fig7", __name__),
     "fig8": import_module(".fig8", __name__),
     "fig9": import_module(".fig9", __name__),
+    "polygon": import_module(".polygon", __name__),
 }
 
 

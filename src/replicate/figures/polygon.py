@@ -1,0 +1,135 @@
+"""The polygon chamber (model analogue of Fig. 1(d) and Movie S3): the rod follows the walls, is
+trapped at the concave corners and does not cut across the convex one -- and what the body rule
+(``dynamics`` module docstring, "Body rule") changes there.
+
+The paper's polygon is not specified beyond "long sides 4 cm, concave and convex corners"; ours is
+the L-shape of ``geometry.l_shape`` (config.yaml ``chambers.lshape40``).  Each Pe is run twice, with
+the same seeds' streams: under the body rule (a step whose body a wall would cross is redrawn, the
+default) and under the ends-only rule (only head and tail checked, as every earlier version of
+this code).  Metrics per rule and Pe: time share of the head in the concave corners, <tau> there,
+how often a wall cut the body (share of samples, deepest cut), and how often the head, arriving
+along a wall at the convex corner, follows round it onto the next wall
+(``observables.notch_passages``).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import fits, geometry, observables, plotting, seeds
+from ..fits import Estimate, across_shards, metric
+
+SECTION = "corners"
+CAPTION = ("Polygon (L-shaped) chamber, model analogue of Fig. 1(d) and Movie S3: (a) 10 min of the head and body under the body rule "
+           "at Pe = 13; (b) time share in the concave corners, (c) <tau> there and (d) the share of convex-corner passages followed "
+           "round onto the next wall, each with the body rule (no wall may cross the rod) and with the ends-only rule, against Pe.")
+ANALYSED = ("body_rule", "ends_only")
+FRAMES = ("trajectory",)
+RULES = {"body_rule": "redraw", "ends_only": "none"}
+CONFIG_SCHEMA = {
+    "type": "object", "additionalProperties": False,
+    "required": ["chamber", "Pe", "n_shards", "lanes", "shard_duration_s", "record_interval_s", "duration_s"],
+    "properties": {
+        "chamber": {"type": "string"},
+        "Pe": {"type": "array", "minItems": 1, "items": {"type": "number", "exclusiveMinimum": 0}},
+        "n_shards": {"type": "integer", "minimum": 1},
+        "lanes": {"type": "integer", "minimum": 1},
+        "shard_duration_s": {"type": "number", "exclusiveMinimum": 0},
+        "record_interval_s": {"type": "number", "exclusiveMinimum": 0},
+        "duration_s": {"type": "number", "exclusiveMinimum": 0},
+    },
+}
+
+
+def runs(cfg: dict, add) -> dict:
+    """Per Pe one run under each rule (same name stem, so the ends-only run is its own stream)."""
+    t = cfg["targets"]["polygon"]
+    ch = cfg["chambers"][t["chamber"]]
+    out = {}
+    for role, rule in RULES.items():
+        model = dict(cfg["model"], body_rule=rule)
+        suffix = "" if role == "body_rule" else "_ends_only"
+        out[role] = [add(f"{t['chamber']}_pe{pe:g}{suffix}", ch, pe, None, False, t["n_shards"], t["shard_duration_s"], t["record_interval_s"],
+                         model=model, lanes=t["lanes"]) for pe in t["Pe"]]
+    pe_traj = 13.0 if 13.0 in t["Pe"] else t["Pe"][0]
+    out["trajectory"] = out["body_rule"][t["Pe"].index(pe_traj)]
+    return out
+
+
+def _passages(a) -> Estimate:
+    k, n = int(np.sum(a["notch_followed"])), int(np.sum(a["notch_entered"]))
+    if n == 0:
+        return Estimate(math.nan, math.nan, math.nan, math.nan, 0, "", "no passage of the convex corner entered along a wall")
+    from scipy import stats
+
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    p = k / n
+    return Estimate(p, math.sqrt(p * (1 - p) / n), float(ci.low), float(ci.high), n, "",
+                    f"{k} of {n} passages (observables.notch_passages), pooled over rods; Wilson 95 % CI, se = sqrt(p(1-p)/n)")
+
+
+def measure(p, A, F):
+    metrics, plot = {}, {}
+    pes = [p["experiments"][e]["Pe"] for e in p["roles"]["body_rule"]]
+    for role in RULES:
+        for i, (pe, a) in enumerate(zip(pes, A[role])):
+            tag = f"{role}_Pe{pe:g}"
+            rc = a["region_counts"]
+            metrics[f"corner_fraction_{tag}"] = metric(
+                across_shards(rc[:, geometry.REGION_CORNER] / rc.sum(1), "", "fraction of samples with the head in a concave-corner region"),
+                f"time share in the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}")
+            metrics[f"mean_tau_{tag}"] = metric(
+                fits.bootstrap_mean(a["stay_tau"], seed=seeds.analysis_seed("polygon.bootstrap", i), unit="s",
+                                    n_resamples=p["analysis"]["bootstrap_resamples"]),
+                f"<tau> at the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}")
+            metrics[f"body_cut_fraction_{tag}"] = metric(
+                across_shards(a["body_cut_fraction"], "", "fraction of samples in which a wall crosses the rod's body (Chamber.body_depth > 0)"),
+                f"how often the convex corner cuts the body, {role.replace('_', ' ')}, Pe = {pe:g}")
+            depth = a["body_depth_max"]
+            metrics[f"body_depth_max_{tag}"] = metric(
+                Estimate(float(np.max(depth)), math.nan, math.nan, math.nan, int(len(depth)), "mm",
+                         f"deepest cut of the body by a wall over the samples of {len(depth)} rods (a maximum: no error estimate)"),
+                f"deepest cut, {role.replace('_', ' ')}, Pe = {pe:g}")
+            metrics[f"follow_round_{tag}"] = metric(_passages(a), f"share of convex-corner passages followed round, {role.replace('_', ' ')}, Pe = {pe:g}")
+    head, centre, tail = observables.body_points(F["trajectory"], p["analysis"]["burn_in_s"], p["target_config"]["duration_s"])
+    plot.update(head=head, centre=centre, tail=tail, Pe=np.array(pes),
+                vertices=geometry.from_spec(p["experiments"][p["roles"]["trajectory"]]["chamber"]).vertices)
+    return metrics, plot
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, axs = plt.subplots(1, 4, figsize=(14, 3.6))
+    ax = axs[0]
+    v = np.vstack([d["vertices"], d["vertices"][:1]])
+    step = max(1, len(d["head"]) // 60)
+    for h, t in zip(d["head"][::step], d["tail"][::step]):  # the body every few seconds
+        ax.plot([t[0], h[0]], [t[1], h[1]], color="0.75", lw=0.6, zorder=1)
+    ax.plot(d["head"][:, 0], d["head"][:, 1], color="tab:blue", lw=0.6, label="head", zorder=2)
+    ax.plot(v[:, 0], v[:, 1], "k-", lw=1.5, zorder=3)
+    ax.set_aspect("equal")
+    ax.set(xlabel="$x$ (mm)", ylabel="$y$ (mm)", title="(a) 10 min, Pe = 13, body rule\n(grey: the rod every few s)")
+    pes = d["Pe"]
+    styles = {"body_rule": ("tab:blue", "o", "body rule (redraw)"), "ends_only": ("tab:orange", "s", "ends only")}
+    for ax, (name, label, title) in zip(axs[1:], [("corner_fraction", "time share in concave corners", "(b) corners"),
+                                                 ("mean_tau", r"$\langle\tau\rangle$ at concave corners (s)", r"(c) $\langle\tau\rangle$"),
+                                                 ("follow_round", "passages followed round", "(d) round the convex corner")]):
+        for k, (role, (c, mk, lab)) in enumerate(styles.items()):
+            val, lo, hi = [], [], []
+            for pe in pes:
+                e = m["metrics"].get(f"{name}_{role}_Pe{pe:g}", {})
+                val.append(np.nan if e.get("value") is None else e["value"])
+                lo.append(np.nan if e.get("ci_low") is None else e["ci_low"])
+                hi.append(np.nan if e.get("ci_high") is None else e["ci_high"])
+            val, lo, hi = map(np.array, (val, lo, hi))
+            x = pes * (1.06 if k else 1 / 1.06)  # side by side
+            ax.errorbar(x, val, yerr=[val - lo, hi - val], color=c, marker=mk, ls="-", lw=1, capsize=2, label=lab)
+        ax.set_xscale("log")
+        ax.set(xlabel="Pe", ylabel=label, title=title)
+    axs[1].set_ylim(bottom=0)
+    axs[3].set_ylim(0, 1)
+    fig.legend(*axs[1].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=8)
+    axs[0].legend(loc="upper right", fontsize=7)
+    fig.suptitle("Polygon chamber (L-shape, long sides 40 mm): boundary following, corner trapping and the body rule")
+    return fig
