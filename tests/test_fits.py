@@ -270,6 +270,27 @@ def test_normal_mixture_recovers_two_components_fast():
     assert elapsed < 4.0  # brief asks < 2 s; 2x margin for slower machines
 
 
+@pytest.mark.parametrize("n, gap, seed", [(3000, 0.4, 7), (40000, 1.2, 3)])
+def test_normal_mixture_em_is_sklearns_gaussian_mixture(n, gap, seed):
+    """The numba EM is sklearn's algorithm: the full-data fit (k-means starts, n_init=5) and a
+    bootstrap refit from given parameters agree with GaussianMixture to 1e-9 (measured ~1e-13)."""
+    from sklearn.mixture import GaussianMixture
+
+    rng = np.random.default_rng(311)
+    x = np.where(rng.random(n) < 0.4, rng.normal(0.18, 0.23, n), rng.normal(0.18 + gap, 0.3, n))
+    gm = GaussianMixture(2, covariance_type="full", n_init=5, random_state=seed).fit(x.reshape(-1, 1))
+    w, mu, v = fits._mixture_ml(x, 2, seed, n_init=5)
+    np.testing.assert_allclose(np.r_[w, mu, v], np.r_[gm.weights_, gm.means_.ravel(), gm.covariances_.ravel()],
+                               rtol=0, atol=1e-9)
+    xb = x[rng.integers(0, n, n)]
+    ref = GaussianMixture(2, covariance_type="full", n_init=1, weights_init=w, means_init=mu.reshape(-1, 1),
+                          precisions_init=(1.0 / v).reshape(-1, 1, 1), random_state=seed).fit(xb.reshape(-1, 1))
+    bw, bmu, bv, iters = fits._em_normal_1d(xb, w, mu, v, fits.EM_TOL, fits.EM_MAX_ITER, fits.EM_REG_COVAR)[:4]
+    assert iters == ref.n_iter_
+    np.testing.assert_allclose(np.r_[bw, bmu, bv], np.r_[ref.weights_, ref.means_.ravel(), ref.covariances_.ravel()],
+                               rtol=0, atol=1e-9)
+
+
 def test_normal_mixture_is_reproducible_for_a_seed():
     rng = np.random.default_rng(302)
     x = two_normals(rng, 1000)
@@ -459,3 +480,35 @@ def test_lattice_ml_recovers_the_mean_of_sampled_exponential_stays(mean, step):
 def test_lattice_ml_refuses_durations_off_the_lattice():
     with pytest.raises(ValueError, match="not on the lattice of step 1 s"):
         fits.exp_mean_lattice([1.0, 2.5, 3.0], 0.0, 35.0, 1.0)
+
+
+# --------------------------------------------------------------------------- #
+# Spearman rank correlation (Fig. 9, entry distance vs tau)
+# --------------------------------------------------------------------------- #
+def test_spearman_bootstrap_is_scipys_row_by_row_bootstrap():
+    """The vectorised statistic gives scipy's spearmanr on each resample: same se and CI as the
+    row-by-row bootstrap with the same seed."""
+    from scipy import stats
+
+    rng = np.random.default_rng(501)
+    x = rng.normal(size=400)
+    y = 0.3 * x + rng.normal(size=400)
+    y[:40] = np.round(y[:40])  # ties: average ranks
+    e = fits.spearman(x, y, seed=9, n_resamples=200)
+    ref = stats.bootstrap((x, y), lambda a, b: stats.spearmanr(a, b).statistic, paired=True, vectorized=False,
+                          n_resamples=200, method="percentile", random_state=np.random.default_rng(9))
+    assert e.value == pytest.approx(stats.spearmanr(x, y).statistic, abs=1e-14)
+    assert e.se == pytest.approx(ref.standard_error, abs=1e-12)
+    assert (e.ci_low, e.ci_high) == pytest.approx((ref.confidence_interval.low, ref.confidence_interval.high), abs=1e-12)
+    assert e.n == 400 and e.ci_low < e.value < e.ci_high
+
+
+def test_spearman_recovers_a_known_rank_correlation():
+    # bivariate normal with Pearson r: Spearman's rho = (6/pi) asin(r/2)
+    rng = np.random.default_rng(502)
+    r = 0.6
+    x = rng.normal(size=3000)
+    y = r * x + math.sqrt(1 - r * r) * rng.normal(size=3000)
+    e = fits.spearman(x, y, seed=1, n_resamples=300)
+    truth = 6 / math.pi * math.asin(r / 2)
+    assert abs(e.value - truth) < 4 * e.se, (e, truth)

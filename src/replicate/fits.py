@@ -39,6 +39,7 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 __all__ = [
     "Estimate",
@@ -562,26 +563,124 @@ def split_exponential(tau, split: float = 35.0, method: str = "ml", bin_width: f
 # --------------------------------------------------------------------------- #
 # 6. Normal mixture -- Fig. 9(f)
 # --------------------------------------------------------------------------- #
-def _gmm_params(gm) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    mu = gm.means_.ravel()
-    sd = np.sqrt(gm.covariances_.ravel())
-    w = gm.weights_.ravel()
+#: EM settings, sklearn.mixture.GaussianMixture's defaults (the fit below is that algorithm):
+#: stop when the mean log-likelihood per sample changes by less than EM_TOL; EM_REG_COVAR is added
+#: to every variance (keeps a component from collapsing onto one sample); at most EM_MAX_ITER steps.
+EM_TOL = 1e-3
+EM_REG_COVAR = 1e-6
+EM_MAX_ITER = 100
+_EPS10 = 10.0 * float(np.finfo(float).eps)   # sklearn adds this to each component's weight sum
+_LOG_2PI = math.log(2.0 * math.pi)
+
+
+@njit(cache=True)
+def _em_normal_1d(x, weights, means, variances, tol, max_iter, reg_covar):
+    """EM for a 1-D mixture of normals, each with its own variance (arithmetic only).
+
+    The steps of sklearn's GaussianMixture(covariance_type="full") for one feature, in one loop:
+    E-step r_ik = w_k N(x_i; mu_k, v_k) / sum_j w_j N(x_i; mu_j, v_j) and the mean
+    log-likelihood L; M-step n_k = sum_i r_ik + 10 eps, mu_k = sum_i r_ik x_i / n_k,
+    v_k = sum_i r_ik (x_i - mu_k)^2 / n_k + reg_covar, w_k = n_k / sum_j n_j; stop after the
+    M-step once |L - L_previous| < tol.  Returns (w, mu, v, iterations, converged, L)."""
+    n = x.size
+    K = means.size
+    w = weights.copy()
+    mu = means.copy()
+    v = variances.copy()
+    resp = np.empty((K, n))
+    lp = np.empty(K)
+    prec = np.empty(K)
+    lnorm = np.empty(K)
+    lower = -np.inf
+    converged = False
+    it = 0
+    for it in range(1, max_iter + 1):
+        prev = lower
+        for k in range(K):
+            prec[k] = 1.0 / math.sqrt(v[k])
+            lnorm[k] = math.log(prec[k]) + math.log(w[k])
+        total = 0.0
+        for i in range(n):
+            m = -np.inf
+            for k in range(K):
+                y = (x[i] - mu[k]) * prec[k]
+                lp[k] = -0.5 * (_LOG_2PI + y * y) + lnorm[k]
+                if lp[k] > m:
+                    m = lp[k]
+            s = 0.0
+            for k in range(K):
+                s += math.exp(lp[k] - m)
+            lse = m + math.log(s)
+            total += lse
+            for k in range(K):
+                resp[k, i] = math.exp(lp[k] - lse)
+        lower = total / n
+        wsum = 0.0
+        for k in range(K):
+            nk = 0.0
+            sx = 0.0
+            for i in range(n):
+                nk += resp[k, i]
+                sx += resp[k, i] * x[i]
+            nk += _EPS10
+            mu[k] = sx / nk
+            sv = 0.0
+            for i in range(n):
+                d = x[i] - mu[k]
+                sv += resp[k, i] * d * d
+            v[k] = sv / nk + reg_covar
+            w[k] = nk
+            wsum += nk
+        for k in range(K):
+            w[k] /= wsum
+        if abs(lower - prev) < tol:
+            converged = True
+            break
+    return w, mu, v, it, converged, lower
+
+
+def _sorted_by_mean(w, mu, v) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     order = np.argsort(mu, kind="stable")
-    return mu[order], sd[order], w[order]
+    return mu[order], np.sqrt(v[order]), w[order]
+
+
+def _mixture_ml(x: np.ndarray, K: int, seed: int, n_init: int):
+    """Full-data fit: n_init k-means starts (sklearn KMeans, one RandomState(seed) drawn in turn,
+    as GaussianMixture(init_params="kmeans", n_init, random_state=seed) does), EM from each, the
+    largest likelihood kept.  Equal to GaussianMixture's fit to ~1e-13 (tests/test_fits.py)."""
+    from sklearn.cluster import KMeans
+
+    rs = np.random.RandomState(seed)
+    X = x.reshape(-1, 1)
+    best = None
+    for _ in range(int(n_init)):
+        lab = KMeans(n_clusters=K, n_init=1, random_state=rs).fit(X).labels_
+        nk = np.bincount(lab, minlength=K) + _EPS10
+        mu = np.bincount(lab, weights=x, minlength=K) / nk
+        v = np.bincount(lab, weights=(x - mu[lab]) ** 2, minlength=K) / nk + EM_REG_COVAR
+        fit = _em_normal_1d(x, nk / x.size, mu, v, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)
+        if best is None or fit[5] > best[5]:
+            best = fit
+    if not best[4]:
+        warnings.warn(f"normal mixture: EM did not converge in {EM_MAX_ITER} iterations (n={x.size})",
+                      RuntimeWarning, stacklevel=3)
+    return best[0], best[1], best[2]
 
 
 def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "rad",
                    n_boot: int = 100, clusters=None) -> dict[str, Estimate]:
     """Maximum-likelihood mixture of ``n_components`` normals (1-D).
 
-    Fit by EM with :class:`sklearn.mixture.GaussianMixture` (each component its
-    own variance, ``n_init=5``, ``random_state=seed``); components are sorted by
-    mean, so ``mu1 < mu2 < ...``.
+    Fit by EM, each component its own variance: the algorithm of
+    :class:`sklearn.mixture.GaussianMixture` (k-means initialisation, ``n_init=5``,
+    ``random_state=seed``, tol 1e-3, reg_covar 1e-6), run in a numba loop
+    (:func:`_em_normal_1d`, ~6x faster on 630 000 samples; equal to sklearn's fit to ~1e-13,
+    tests/test_fits.py).  Components are sorted by mean, so ``mu1 < mu2 < ...``.
 
     Uncertainty by non-parametric bootstrap: ``n_boot`` (default B = 100)
     resamples of the data with replacement (``numpy`` Generator seeded with
     ``seed``), each refit by EM started from the full-data solution
-    (``n_init=1``; this keeps the refits fast and the component labels aligned)
+    (one start; this keeps the refits fast and the component labels aligned)
     and re-sorted by mean.  ``se`` = sd (ddof=1) of the bootstrap replicates;
     CI = value +- 1.96 se; ``value`` = full-data fit; ``n`` =
     number of samples.
@@ -601,8 +700,6 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
     (mixture weights, unit ""; the last weight is 1 - sum of the others).  For
     K = 2: ``mu1, mu2, sd1, sd2, w1``.
     """
-    from sklearn.mixture import GaussianMixture
-
     K = int(n_components)
     raw = np.asarray(samples, dtype=float).ravel()
     ok = np.isfinite(raw)
@@ -625,18 +722,12 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
         why = f"{K}-component normal mixture: too few samples (n={n})"
         return {k: _nan_estimate(n, u, why) for k, u in zip(keys, units)}
 
-    X = x.reshape(-1, 1)
-    gm = GaussianMixture(n_components=K, covariance_type="full", n_init=5,
-                         random_state=seed).fit(X)
-    mu, sd, w = _gmm_params(gm)
+    w_full, mu_full, v_full = _mixture_ml(x, K, seed, n_init=5)
+    mu, sd, w = _sorted_by_mean(w_full, mu_full, v_full)
     point = np.concatenate([mu, sd, w[:-1]])
 
     rng = np.random.default_rng(seed)
     reps = np.empty((int(n_boot), point.size))
-    boot = GaussianMixture(n_components=K, covariance_type="full", n_init=1,
-                           weights_init=w, means_init=mu.reshape(-1, 1),
-                           precisions_init=(1.0 / sd ** 2).reshape(-1, 1, 1),
-                           random_state=seed)
     for b in range(int(n_boot)):
         if groups is None:
             idx = rng.integers(0, n, n)
@@ -646,8 +737,8 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
             c = counts[pick]
             ends = np.cumsum(c)
             idx = order[np.arange(ends[-1]) - np.repeat(ends - c, c) + np.repeat(starts[pick], c)]
-        boot.fit(X[idx])
-        bm, bs, bw = _gmm_params(boot)
+        bw, bmu, bv = _em_normal_1d(x[idx], w, mu, sd ** 2, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)[:3]
+        bm, bs, bw = _sorted_by_mean(bw, bmu, bv)
         reps[b] = np.concatenate([bm, bs, bw[:-1]])
 
     se = reps.std(axis=0, ddof=1) if n_boot > 1 else np.full(point.size, _NAN)
@@ -655,8 +746,8 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
     # their distribution can sit slightly off the point value and a percentile interval may
     # then exclude it
     lo, hi = point - Z95 * se, point + Z95 * se
-    method = (f"{K}-normal mixture by EM (sklearn GaussianMixture, n_init=5), sorted by mean; "
-              f"se from {int(n_boot)} non-parametric bootstrap refits, CI = value +- 1.96 se"
+    method = (f"{K}-normal mixture by EM (sklearn GaussianMixture's algorithm: k-means init, n_init=5), "
+              f"sorted by mean; se from {int(n_boot)} non-parametric bootstrap refits, CI = value +- 1.96 se"
               + (f" resampling {groups[1].size} clusters" if groups is not None else ""))
     return {k: Estimate(float(point[i]), float(se[i]), float(lo[i]), float(hi[i]), n, u, method)
             for i, (k, u) in enumerate(zip(keys, units))}
@@ -935,7 +1026,16 @@ def spearman(x, y, seed: int, unit: str = "", n_resamples: int = 1000) -> Estima
     if n < 3:
         return _nan_estimate(n, unit, "Spearman rank correlation: fewer than 3 pairs")
     rho = float(stats.spearmanr(x, y).statistic)
-    res = stats.bootstrap((x, y), lambda a, b: stats.spearmanr(a, b).statistic, paired=True, vectorized=False, n_resamples=int(n_resamples),
+
+    def rho_rows(a, b, axis=-1):
+        # Spearman's rho = Pearson's r of the average ranks (what spearmanr computes), one
+        # resample per row: vectorised, the same resamples as a row-by-row call
+        ra, rb = stats.rankdata(a, axis=axis), stats.rankdata(b, axis=axis)
+        ra = ra - ra.mean(axis=axis, keepdims=True)
+        rb = rb - rb.mean(axis=axis, keepdims=True)
+        return (ra * rb).sum(axis=axis) / np.sqrt((ra * ra).sum(axis=axis) * (rb * rb).sum(axis=axis))
+
+    res = stats.bootstrap((x, y), rho_rows, paired=True, vectorized=True, n_resamples=int(n_resamples),
                           method="percentile", random_state=np.random.default_rng(seed))
     return Estimate(rho, float(res.standard_error), float(res.confidence_interval.low), float(res.confidence_interval.high), n, unit,
                     f"Spearman rank correlation; scipy.stats.bootstrap over pairs, {int(n_resamples)} resamples, percentile 95% CI")
