@@ -6,6 +6,7 @@
 #   results/metrics/{target}.json                 measure_target     (fits, uncertainties)
 #   results/plotdata/{target}.npz                 measure_target     (what the figure draws)
 #   results/figures/{target}.{png,pdf}            plot_target
+#   results/movies/{movie}.{mp4,png,json}         render_movie       (movies S4-S6 from the movies target's frames)
 #   results/scorecard.{csv,md}                    scorecard (every claim of workflow/paper_values.yaml)
 #   results/reports/{section}.{ipynb,html}        report_section (papermill + nbconvert of notebooks/)
 #   results/reports/index.html                    report_index
@@ -25,6 +26,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/movies.smk"
 include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/readings.smk"

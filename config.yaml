@@ -161,6 +161,17 @@ targets:
     shard_duration_s: 4200.0
     record_interval_s: 1.0              # frames at the analysis interval (s)
     duration_s: 600.0                   # the trajectory drawn in panel (a): 10 min, as Fig. 6(b)
+  movies:                               # Movies S4-S6 (SI, "Movies"), target movies (README, "Movies")
+    movies:                             # one rod each; paper: S4 circle R = 2 cm, S5 square l = 4 cm,
+      S4: {chamber: circle20, Pe: 9.5, v_r_mm_s: 1.25}   # S6 polygon, l_r = 15 mm; Pe not stated:
+      S5: {chamber: square40, Pe: 13.0}                  # choice: each chamber's main simulations'
+      S6: {chamber: lshape40, Pe: 13.0}
+    duration_s: 600.0                   # simulated time shown (s), after the burn-in; paper: 600 s
+    frame_interval_s: 0.25              # s of simulated time per frame; paper: 4 fps
+    fps: 40.0                           # frames per second of movie; paper: played at 40 fps
+    trail_s: 30.0                       # fading trail of the head (s); choice: ~4 body lengths at v_r
+    px_per_mm: 10.0                     # resolution (px/mm): 448 x 480 px for the 40 mm chambers; choice
+    block_s: 60.0                       # blocks for the se of the movies' time shares (s); choice
   fig2d:
     lr_over_l: [2.0, 1.0, 0.5]          # paper: l_w / l = 2, 1, 0.5 (Fig. 2(d)); l = l_r / ratio here
     Pe: 13.0

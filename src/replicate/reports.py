@@ -11,6 +11,7 @@ SECTION_TITLES = {
     "kinematics": "Boundary alignment: the kinematic model and the SPR at the wall (Figs. 3, 4)",
     "diffusion": "Rod dynamics with diffusion: Pe sweep, trajectories, spatial distribution (Figs. 2(d), 5, 6, 7)",
     "corners": "Length fluctuations and corner trapping (Figs. 8, 9)",
+    "movies": "Movies S4-S6: the SPR model in the circle, the square and the polygon",
 }
 
 
@@ -60,10 +61,13 @@ def _cell(x) -> str:
     return html.escape(str(x))
 
 
-def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = None, captions: dict | None = None) -> str:
+def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = None, captions: dict | None = None,
+               movies: list | None = None) -> str:
     """The reader's entry page: the scorecard as a table (verdicts coloured, z, the other methods and
-    the protocol columns), a thumbnail of every figure linking to its PDF and metrics, and the
-    section reports.  All links are relative, so the folder can be copied or served as it is."""
+    the protocol columns), a thumbnail of every figure linking to its PDF and metrics, the movies
+    (``movies``: paths of their JSON files, results/movies/S*.json) as ``<video>`` elements with
+    their poster frames, and the section reports.  All links are relative, so the folder can be
+    copied or served as it is."""
     md = Path(scorecard_md).read_text()
     summary = next((ln for ln in md.splitlines() if ln.endswith("(default protocol).")), "")
     protocols = [ln for ln in md.splitlines() if ln.startswith("- protocol `")]
@@ -88,6 +92,16 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
         parts.append(f"<div class='fig'><a href='../figures/{t}.pdf'><img src='../figures/{t}.png' alt='{t}'></a><br><b>{t}</b> "
                      f"(<a href='../figures/{t}.pdf'>pdf</a>, <a href='../metrics/{t}.json'>metrics</a>) {cap}</div>")
     parts.append("</div>")
+    if movies:
+        parts.append("<h2>Movies</h2><div class='figs'>")
+        for f in movies:
+            m = json.loads(Path(f).read_text())
+            name = html.escape(m["movie"])
+            parts.append(f"<div class='fig'><video controls preload='metadata' width='300' poster='../movies/{name}.png' "
+                         f"src='../movies/{name}.mp4'></video><br><b>{name}</b> (<a href='../movies/{name}.mp4'>mp4</a>) "
+                         f"{m['read_back_frames']} frames, {m['read_back_s']:.1f} s at {m['fps']:g} fps; "
+                         f"{m['simulated_s']:g} s of simulated time</div>")
+        parts.append("</div>")
     if scorecard_csv is not None:
         df = pd.read_csv(scorecard_csv, keep_default_na=False, na_values=[""])
         prot = [c[len("verdict["):-1] for c in df.columns if c.startswith("verdict[")]

@@ -52,6 +52,8 @@ ANALYSIS_SRC = sources("analyse.py")
 # A figure module's measure() never draws: the drawing toolbox (plotting.py), which its draw() uses,
 # is no input of measure_target, so restyling reruns plots only (tests/test_workflow.py)
 MEASURE_SRC = {t: [f for f in sources("measure.py", FIGURES / f"{t}.py", skip_figures=True) if Path(f).name != "plotting.py"] for t in TARGETS}
+MOVIES = list(figures.REGISTRY["movies"].MOVIES) if "movies" in figures.REGISTRY else []
+MOVIE_SRC = sources("render_movie.py", FIGURES / "movies.py", skip_figures=True)
 PLOT_SRC = {t: sources("plot.py", FIGURES / f"{t}.py", skip_figures=True) + [str(SCRIPTS / "matplotlibrc")] for t in TARGETS}
 
 
@@ -82,14 +84,20 @@ def measure_params(target):
         "analysis": CFG["analysis"],
         "model": CFG["model"],
         "roles": PLAN["roles"][target],
-        "experiments": {e: EXPERIMENTS[e] for e in target_experiments(target)},
+        "experiments": {e: EXPERIMENTS[e] for e in target_experiments(target) + PLAN["frames"].get(target, [])},
         "analysed": target_experiments(target),
         "framed": PLAN["frames"].get(target, []),
     }
 
 
+def target_extra_outputs(target):
+    """What a target builds besides its figure and metrics (a module's ``outputs(cfg)``: the movies)."""
+    fig = figures.REGISTRY.get(target)  # (the sensitivity section's "target" is no figure module)
+    return fig.outputs(CFG) if hasattr(fig, "outputs") else []
+
+
 def target_outputs(target):
-    return [f"results/figures/{target}.png", f"results/figures/{target}.pdf", f"results/metrics/{target}.json"]
+    return [f"results/figures/{target}.png", f"results/figures/{target}.pdf", f"results/metrics/{target}.json"] + target_extra_outputs(target)
 
 
 SENS = PLAN["sensitivity"]

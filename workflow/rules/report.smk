@@ -22,7 +22,8 @@ rule report_section:
         figures=lambda w: [f"results/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
         scorecard="results/scorecard.csv",
         src=lambda w: provenance.sources(BASE / "notebooks" / f"{w.section}.py"),
-        extra=lambda w: ["results/sensitivity/ranking.md", "results/figures/sensitivity_dt.png"] if w.section == "sensitivity" else [],
+        extra=lambda w: (["results/sensitivity/ranking.md", "results/figures/sensitivity_dt.png"] if w.section == "sensitivity" else [])
+        + [f for t in REPORT_SECTIONS[w.section] for f in target_extra_outputs(t)],
     output:
         ipynb="results/reports/{section}.ipynb",
         html="results/reports/{section}.html",
@@ -51,6 +52,7 @@ rule report_index:
         scorecard="results/scorecard.md",
         scorecard_csv="results/scorecard.csv",
         figures=expand("results/figures/{target}.png", target=TARGETS),
+        movies=[f for t in TARGETS for f in target_extra_outputs(t)],
         src=sources("report_index.py"),
     output:
         "results/reports/index.html",

@@ -16,7 +16,7 @@ from __future__ import annotations
 from importlib import import_module
 from pathlib import Path
 
-from .. import provenance
+from .. import provenance, seeds
 
 #: target name -> figure module, one line each (the order is the order of the plan and of all_figures)
 REGISTRY = {
@@ -31,6 +31,7 @@ REGISTRY = {
     "fig8": import_module(".fig8", __name__),
     "fig9": import_module(".fig9", __name__),
     "polygon": import_module(".polygon", __name__),
+    "movies": import_module(".movies", __name__),
 }
 
 
@@ -58,6 +59,11 @@ def by_role(roles: dict, which, loaded: dict) -> dict:
     return out
 
 
+def _frame_seed(name: str, spec: dict) -> dict:
+    ss = seeds.shard_seed(spec, 0)
+    return {"experiment": name, "shard": 0, "entropy": ss.entropy, "spawn_key": list(ss.spawn_key)}
+
+
 def measure(target: str, params: dict, analyses: dict, frames: dict) -> tuple[dict, dict]:
     """Metrics JSON and plot data of ``target``: ``analyses`` and ``frames`` map experiment names to
     what was loaded; the figure sees them by role."""
@@ -73,7 +79,10 @@ def measure(target: str, params: dict, analyses: dict, frames: dict) -> tuple[di
         "package": str(Path(provenance.PACKAGE)),  # the code that ran (its checkout's commit above)
         "roles": roles,
         "experiments": order,
-        "seeds": provenance.seeds_of(ordered),
+        # the analysed runs' streams (from their shards), then those of runs read as frames only
+        # (the first rod of shard 0: the stream seeds.shard_seed gives it)
+        "seeds": provenance.seeds_of(ordered) + [_frame_seed(e, params["experiments"][e]) for e in flat(roles, fig.FRAMES)
+                                                  if e and e not in ordered and e in params.get("experiments", {})],
         "counters": provenance.counters_of(ordered),
         "analysis": params["analysis"],
         "paper": {i: fig_paper_entry(i) for i in getattr(fig, "PAPER", ())},

@@ -1,0 +1,136 @@
+"""Movies S4-S6 (SI, "Movies"): animations of the SPR model in the circle (R = 20 mm), the square
+(l = 40 mm) and the polygon, l_r = 15 mm, 600 s of simulated time at 4 frames per second, played
+at 40 fps.
+
+The movies are drawn from frames a simulation recorded (``replicate.animation``; nothing is
+simulated again to draw them): one rod per movie, a run of its own (burn-in plus 600 s, frames every
+0.25 s, a fraction of a second of kernel time; the main runs record every 0.1 s, which has no frame
+at t = 200.25 s).  The plan would reuse any run of the same physics whose frames contain the
+movie's.  Pe: the paper does not say at which Pe its animations ran; we use each chamber's main
+simulations' (circle: Pe = 9.5 at v_r = 1.25 mm/s as the paper's circle simulations; square and
+polygon: Pe = 13), set in config.yaml ``targets.movies``.
+
+This module measures what a viewer sees in each movie (time share of the head in the corner and
+boundary regions over the 600 s, with an error from the spread over 60 s blocks of the one rod) and
+draws the contact sheet (the three poster frames, figure ``movies``); the movies are encoded by
+the rule ``render_movie`` (workflow/rules/movies.smk) from this target's plot data.
+"""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+from .. import animation, geometry, observables, plotting
+from ..fits import Estimate, metric
+
+SECTION = "movies"
+CAPTION = ("Movies S4-S6: the SPR model in the circle (R = 20 mm, Pe = 9.5), the square (l = 40 mm, Pe = 13) and the polygon "
+           "(L-shape, long sides 40 mm, Pe = 13), l_r = 15 mm; 600 s at 4 fps, played at 40 fps.  Poster frames (the last frame of "
+           "each movie): the rod (black) with its head (red), the head's trail over the last 30 s, boundary region blue, concave-corner "
+           "regions orange.")
+ANALYSED = ()
+FRAMES = ("S4", "S5", "S6")
+MOVIES = FRAMES
+_NAMES = {"circle": "circle", "square": "square", "lshape": "polygon"}
+CONFIG_SCHEMA = {
+    "type": "object", "additionalProperties": False,
+    "required": ["movies", "duration_s", "frame_interval_s", "fps", "trail_s", "px_per_mm", "block_s"],
+    "properties": {
+        "movies": {
+            "type": "object", "additionalProperties": False, "required": list(MOVIES),
+            "properties": {m: {
+                "type": "object", "additionalProperties": False, "required": ["chamber", "Pe"],
+                "properties": {"chamber": {"type": "string"}, "Pe": {"type": "number", "exclusiveMinimum": 0},
+                               "v_r_mm_s": {"type": "number", "exclusiveMinimum": 0}}} for m in MOVIES},
+        },
+        "duration_s": {"type": "number", "exclusiveMinimum": 0},
+        "frame_interval_s": {"type": "number", "exclusiveMinimum": 0},
+        "fps": {"type": "number", "exclusiveMinimum": 0},
+        "trail_s": {"type": "number", "exclusiveMinimum": 0},
+        "px_per_mm": {"type": "number", "minimum": 2, "maximum": 40},
+        "block_s": {"type": "number", "exclusiveMinimum": 0},
+    },
+}
+
+
+def runs(cfg: dict, add) -> dict:
+    """One single-rod run per movie, burn-in plus the movie's duration, frames at its interval; the
+    plan reuses a run of the same physics recorded at least as finely (the circle's and square's)."""
+    t = cfg["targets"]["movies"]
+    burn = cfg["analysis"]["burn_in_s"]
+    out = {}
+    for m in MOVIES:
+        mv = t["movies"][m]
+        out[m] = add(f"movie_{mv['chamber']}_pe{mv['Pe']:g}", cfg["chambers"][mv["chamber"]], mv["Pe"], mv.get("v_r_mm_s"), False,
+                     1, burn + t["duration_s"], t["frame_interval_s"])
+    return out
+
+
+def outputs(cfg: dict) -> list[str]:
+    """The files besides the figure and metrics that this target builds (rule render_movie)."""
+    return [f"results/movies/{m}.{ext}" for m in MOVIES for ext in ("mp4", "png", "json")]
+
+
+def _share(region: np.ndarray, which: int, per_block: int) -> Estimate:
+    """Time share of samples in region ``which``; se from the spread of the share over blocks."""
+    inside = (region == which).astype(float)
+    k = len(inside) // per_block
+    if k < 2:
+        return Estimate(float(inside.mean()), math.nan, math.nan, math.nan, len(inside), "", "fewer than 2 blocks: no error")
+    b = inside[: k * per_block].reshape(k, per_block).mean(1)
+    se = float(b.std(ddof=1) / math.sqrt(k))
+    v = float(inside.mean())
+    return Estimate(v, se, v - 1.96 * se, v + 1.96 * se, len(inside), "",
+                    f"share of the {len(inside)} movie frames; se from {k} blocks of {per_block} frames (one rod, so blocks are the only replicates)")
+
+
+def measure(p, A, F):
+    t = p["target_config"]
+    burn, dur, dt = p["analysis"]["burn_in_s"], t["duration_s"], t["frame_interval_s"]
+    d_c = p["analysis"]["d_c_mm"]
+    metrics, plot = {}, {}
+    for m in MOVIES:
+        exp = p["roles"][m]
+        spec = p["experiments"][exp]
+        fr = F[m]
+        idx = animation.frames_at(fr["t"], burn, dur, dt)
+        sub = {k: fr[k][idx] for k in ("t", "theta", "centre", "length")}
+        head, _, tail = observables.body_points(sub, burn, dur)
+        ch = geometry.from_spec(spec["chamber"])
+        reg, _ = ch.region(head, d_c)
+        per_block = max(1, int(round(t["block_s"] / dt)))
+        metrics[f"{m}_corner_share"] = metric(_share(reg, geometry.REGION_CORNER, per_block), f"{m}: time share of the head in the concave-corner regions")
+        metrics[f"{m}_boundary_share"] = metric(_share(reg, geometry.REGION_BOUNDARY, per_block), f"{m}: time share of the head in the boundary region")
+        metrics[f"{m}_frames"] = metric(Estimate(float(len(idx)), 0.0, float(len(idx)), float(len(idx)), len(idx), "",
+                                                 f"frames of the movie: every {dt:g} s from t = {burn:g} s for {dur:g} s (exact)"), f"{m}: frames")
+        plot[f"{m}_head"], plot[f"{m}_tail"], plot[f"{m}_t"] = head, tail, sub["t"]
+        plot[f"{m}_chamber"] = np.array(json.dumps(spec["chamber"]))
+        plot[f"{m}_title"] = np.array(f"{m}: {_NAMES.get(spec['chamber']['shape'], spec['chamber']['shape'])}, "
+                                      f"Pe = {spec['Pe']:g}, l_r = {spec['model']['l_r']:g} mm")
+    plot.update(interval=np.array(dt), d_c=np.array(d_c), trail_s=np.array(t["trail_s"]), px_per_mm=np.array(t["px_per_mm"]))
+    return metrics, plot
+
+
+def scene(d, movie: str) -> animation.Scene:
+    """The movie's frames as rule render_movie and the contact sheet draw them."""
+    ch = geometry.from_spec(json.loads(str(d[f"{movie}_chamber"])))
+    return animation.scene(ch, d[f"{movie}_head"], d[f"{movie}_tail"], float(d["interval"]), float(d["d_c"]), str(d[f"{movie}_title"]),
+                           px_per_mm=float(d["px_per_mm"]), trail_s=float(d["trail_s"]))
+
+
+def draw(d, m):
+    """Contact sheet: the three poster frames (the last frame of each movie, trail included)."""
+    plt = plotting.pyplot()
+    fig, axs = plt.subplots(1, 3, figsize=(12, 4.6))
+    for ax, mv in zip(axs, MOVIES):
+        sc = scene(d, mv)
+        ax.imshow(sc.frame(len(sc.head) - 1), interpolation="antialiased")
+        ax.set_axis_off()
+        cs, bs = m["metrics"][f"{mv}_corner_share"], m["metrics"][f"{mv}_boundary_share"]
+        ax.set_title(f"{mv}: corners {cs['value']:.2f} ± {cs['se']:.2f}, boundary {bs['value']:.2f} ± {bs['se']:.2f}\n"
+                     "(time shares of the head over the 600 s)", fontsize=9)
+    fig.suptitle("Movies S4-S6: poster frames (t = 600 s; rod black, head red, head trail of the last 30 s; "
+                 "boundary region blue, concave corners orange)", fontsize=10)
+    return fig
