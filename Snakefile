@@ -6,7 +6,7 @@
 #   results/metrics/{target}.json                 measure_target     (fits, uncertainties)
 #   results/plotdata/{target}.npz                 measure_target     (what the figure draws)
 #   results/figures/{target}.{png,pdf}            plot_target
-#   results/movies/{movie}.{mp4,png,json}         render_movie       (movies S4-S6 from the movies target's frames)
+#   results/movies/{movie}.{mp4,png,json}         render_movies      (movies S4-S6 from the movies target's frames)
 #   results/scorecard.{csv,md}                    scorecard (every claim of workflow/paper_values.yaml)
 #   results/reports/{section}.{ipynb,html}        report_section (papermill + nbconvert of notebooks/)
 #   results/reports/index.html                    report_index

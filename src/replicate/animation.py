@@ -13,7 +13,7 @@ played at 40 fps, so a 60 s movie).  Each frame shows
 
 Speed: the background (regions, outline, title) is drawn once; per frame a numba kernel blends
 the trail, rod and head (antialiased by distance to the segment) and the time's glyphs (rendered
-once with Pillow) onto a copy of it, and the frame is piped to the ffmpeg binary that
+once with Pillow) onto a copy of it (~0.2 ms), and the frame is piped to the ffmpeg binary that
 ``imageio-ffmpeg`` ships (libx264, yuv420p, one encoder thread, so the cost measured is one
 core's).  All three movies together take well under a minute on one core (README, "Movies").
 
@@ -142,9 +142,17 @@ def _blend_mask(img, mask, col, row, rgb):
 
 # ---------------------------------------------------------------------- per-frame kernels
 @njit(cache=True)
+def _blend(img, row, col, a, r, g, b):
+    """img[row, col] += a (colour - img[row, col]), rounded to the nearest of 0..255."""
+    for k, c in ((0, r), (1, g), (2, b)):
+        v = img[row, col, k] + a * (c - img[row, col, k]) + 0.5
+        img[row, col, k] = 255 if v >= 255.0 else (0 if v <= 0.0 else np.uint8(v))
+
+
+@njit(cache=True)
 def _segment(img, x0, y0, x1, y1, half, r, g, b, alpha):
     """Blend a segment of half-width ``half`` px (antialiased: coverage = half + 0.5 - distance)
-    from (x0, y0) to (x1, y1) (column, row) onto img (float RGB) with opacity ``alpha``."""
+    from (x0, y0) to (x1, y1) (column, row) onto img (uint8 RGB) with opacity ``alpha``."""
     H, W = img.shape[0], img.shape[1]
     c0 = max(0, int(math.floor(min(x0, x1) - half - 1)))
     c1 = min(W - 1, int(math.ceil(max(x0, x1) + half + 1)))
@@ -162,34 +170,25 @@ def _segment(img, x0, y0, x1, y1, half, r, g, b, alpha):
                 s = min(1.0, max(0.0, s))
             ex, ey = px - (x0 + s * dx), py - (y0 + s * dy)
             cov = half + 0.5 - math.sqrt(ex * ex + ey * ey)
-            if cov <= 0.0:
-                continue
-            a = alpha * min(1.0, cov)
-            img[row, col, 0] += a * (r - img[row, col, 0])
-            img[row, col, 1] += a * (g - img[row, col, 1])
-            img[row, col, 2] += a * (b - img[row, col, 2])
+            if cov > 0.0:
+                _blend(img, row, col, alpha * min(1.0, cov), r, g, b)
 
 
 @njit(cache=True)
-def draw_frame(out, bg, head, tail, i, trail_n, colours, widths_px, clock, atlas, gw, clock_col, clock_row):
-    """Frame ``i`` into ``out`` (uint8, shape of ``bg``): background, head trail of the previous
-    ``trail_n`` frames (opacity falling linearly to 0), rod, head, clock text.
-
-    head, tail: (n, 2) pixel coordinates; colours: rows trail, rod, head, text (RGB 0-255);
-    widths_px: trail, rod half-widths and head radius; clock: glyph indices; atlas, gw: glyphs."""
-    H, W = bg.shape[0], bg.shape[1]
-    img = np.empty((H, W, 3))
-    for row in range(H):
-        for col in range(W):
-            for k in range(3):
-                img[row, col, k] = bg[row, col, k]
+def draw_frame(out, head, tail, i, trail_n, colours, widths_px, clock, atlas, gw, clock_col, clock_row):
+    """Draw frame ``i`` onto ``out`` (uint8 RGB, holding the background): the head's trail over the
+    previous ``trail_n`` frames (opacity falling linearly from 0.85 to 0), the rod, the head and
+    the clock text.  head, tail: (n, 2) pixel coordinates; colours: rows trail, rod, head, text
+    (RGB 0-255); widths_px: trail and rod half-widths, head radius; clock: glyph indices; atlas,
+    gw: the glyphs (:func:`glyph_atlas`).  Each element is blended onto the 8-bit image in turn."""
+    H, W = out.shape[0], out.shape[1]
     first = max(1, i - trail_n + 1)
     for j in range(first, i + 1):
         a = 0.85 * (1.0 - (i - j) / trail_n)
-        _segment(img, head[j - 1, 0], head[j - 1, 1], head[j, 0], head[j, 1], widths_px[0],
+        _segment(out, head[j - 1, 0], head[j - 1, 1], head[j, 0], head[j, 1], widths_px[0],
                  colours[0, 0], colours[0, 1], colours[0, 2], a)
-    _segment(img, tail[i, 0], tail[i, 1], head[i, 0], head[i, 1], widths_px[1], colours[1, 0], colours[1, 1], colours[1, 2], 1.0)
-    _segment(img, head[i, 0], head[i, 1], head[i, 0], head[i, 1], widths_px[2], colours[2, 0], colours[2, 1], colours[2, 2], 1.0)
+    _segment(out, tail[i, 0], tail[i, 1], head[i, 0], head[i, 1], widths_px[1], colours[1, 0], colours[1, 1], colours[1, 2], 1.0)
+    _segment(out, head[i, 0], head[i, 1], head[i, 0], head[i, 1], widths_px[2], colours[2, 0], colours[2, 1], colours[2, 2], 1.0)
     col0 = clock_col
     for g in clock:
         for row in range(atlas.shape[1]):
@@ -198,18 +197,9 @@ def draw_frame(out, bg, head, tail, i, trail_n, colours, widths_px, clock, atlas
                 break
             for c in range(gw[g]):
                 cc = col0 + c
-                if cc >= W:
-                    break
-                a = atlas[g, row, c]
-                if a > 0.0:
-                    for k in range(3):
-                        img[rr, cc, k] += a * (colours[3, k] - img[rr, cc, k])
+                if cc < W and atlas[g, row, c] > 0.0:
+                    _blend(out, rr, cc, atlas[g, row, c], colours[3, 0], colours[3, 1], colours[3, 2])
         col0 += gw[g]
-    for row in range(H):
-        for col in range(W):
-            for k in range(3):
-                v = img[row, col, k] + 0.5
-                out[row, col, k] = 255 if v >= 255.0 else (0 if v <= 0.0 else np.uint8(v))
 
 
 def clock_indices(t: float) -> np.ndarray:
@@ -248,7 +238,8 @@ class Scene:
     def frame(self, i: int, out: np.ndarray | None = None) -> np.ndarray:
         """Frame ``i`` (RGB uint8, height x width x 3)."""
         out = np.empty_like(self.background) if out is None else out
-        draw_frame(out, self.background, self.head, self.tail, i, self.trail_n, self.colours, self.widths,
+        np.copyto(out, self.background)
+        draw_frame(out, self.head, self.tail, i, self.trail_n, self.colours, self.widths,
                    clock_indices(i * self.interval), self.atlas, self.glyph_widths, self.clock_col, self.clock_row)
         return out
 

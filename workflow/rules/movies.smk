@@ -1,21 +1,21 @@
-rule render_movie:
-    """Movie S4, S5 or S6 (H.264) and its poster frame, from the frames in the movies target's plot
-    data (replicate.animation); the JSON beside it holds what ffmpeg reads back (frames, duration)."""
+rule render_movies:
+    """Movies S4-S6 (H.264), their poster frames and what ffmpeg reads back (frames, duration), from
+    the frames in the movies target's plot data (replicate.animation).  One job for the three: the
+    drawing kernels load once, and each movie takes a few seconds."""
     input:
         plotdata="results/plotdata/movies.npz",
         metrics="results/metrics/movies.json",
         src=MOVIE_SRC,
     output:
-        mp4="results/movies/{movie}.mp4",
-        poster="results/movies/{movie}.png",
-        meta="results/movies/{movie}.json",
+        mp4=expand("results/movies/{movie}.mp4", movie=MOVIES),
+        poster=expand("results/movies/{movie}.png", movie=MOVIES),
+        meta=expand("results/movies/{movie}.json", movie=MOVIES),
     log:
-        "results/logs/movies/{movie}.log",
+        "results/logs/movies/render.log",
     benchmark:
-        "results/benchmarks/movies/{movie}.tsv"
-    wildcard_constraints:
-        movie="|".join(MOVIES),
+        "results/benchmarks/movies/render.tsv"
     params:
+        movies=MOVIES,
         fps=CFG["targets"]["movies"]["fps"],
     script:
         "../scripts/render_movie.py"

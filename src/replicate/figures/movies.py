@@ -13,7 +13,7 @@ polygon: Pe = 13), set in config.yaml ``targets.movies``.
 This module measures what a viewer sees in each movie (time share of the head in the corner and
 boundary regions over the 600 s, with an error from the spread over 60 s blocks of the one rod) and
 draws the contact sheet (the three poster frames, figure ``movies``); the movies are encoded by
-the rule ``render_movie`` (workflow/rules/movies.smk) from this target's plot data.
+the rule ``render_movies`` (workflow/rules/movies.smk) from this target's plot data.
 """
 from __future__ import annotations
 
@@ -69,7 +69,7 @@ def runs(cfg: dict, add) -> dict:
 
 
 def outputs(cfg: dict) -> list[str]:
-    """The files besides the figure and metrics that this target builds (rule render_movie)."""
+    """The files besides the figure and metrics that this target builds (rule render_movies)."""
     return [f"results/movies/{m}.{ext}" for m in MOVIES for ext in ("mp4", "png", "json")]
 
 
@@ -114,7 +114,7 @@ def measure(p, A, F):
 
 
 def scene(d, movie: str) -> animation.Scene:
-    """The movie's frames as rule render_movie and the contact sheet draw them."""
+    """The movie's frames as rule render_movies and the contact sheet draw them."""
     ch = geometry.from_spec(json.loads(str(d[f"{movie}_chamber"])))
     return animation.scene(ch, d[f"{movie}_head"], d[f"{movie}_tail"], float(d["interval"]), float(d["d_c"]), str(d[f"{movie}_title"]),
                            px_per_mm=float(d["px_per_mm"]), trail_s=float(d["trail_s"]))
