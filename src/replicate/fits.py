@@ -1014,9 +1014,40 @@ def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed:
                     method + f"; cluster bootstrap over {K} blocks, {B} resamples, percentile CI; n = samples")
 
 
+def _spearman_of_resamples(x: np.ndarray, y: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """Spearman's rho of each resample ``(x[idx[b]], y[idx[b]])`` without sorting it again.
+
+    In a resample, element i appears c_i times; every copy of a value shares the average rank of
+    its tie group, C_< + (c_group + 1) / 2, where C_< counts the resample's smaller values
+    (cumulative counts over the values in sorted order, computed once).  rho is then Pearson's r
+    of these ranks weighted by c_i, which is what spearmanr computes on the resample itself
+    (tests/test_fits.py checks the two agree), at O(n) per resample instead of O(n log n)."""
+    n = x.size
+    ux, ix = np.unique(x, return_inverse=True)
+    uy, iy = np.unique(y, return_inverse=True)
+    out = np.empty(len(idx))
+    for b, row in enumerate(idx):
+        c = np.bincount(row, minlength=n).astype(float)
+        gx = np.bincount(ix, weights=c, minlength=ux.size)
+        gy = np.bincount(iy, weights=c, minlength=uy.size)
+        rx = (np.cumsum(gx) - gx + (gx + 1.0) / 2.0)[ix]
+        ry = (np.cumsum(gy) - gy + (gy + 1.0) / 2.0)[iy]
+        w = c / n
+        dx, dy = rx - w @ rx, ry - w @ ry
+        wdx = w * dx
+        den = math.sqrt((wdx @ dx) * ((w * dy) @ dy))
+        out[b] = (wdx @ dy) / den if den > 0 else _NAN
+    return out
+
+
 def spearman(x, y, seed: int, unit: str = "", n_resamples: int = 1000) -> Estimate:
-    """Spearman rank correlation of paired samples, with a percentile bootstrap CI over the pairs
-    (:func:`scipy.stats.bootstrap`, paired resampling): for independent pairs (corner stays)."""
+    """Spearman rank correlation of paired samples, with a percentile bootstrap CI over the pairs:
+    for independent pairs (corner stays).
+
+    The bootstrap is :func:`scipy.stats.bootstrap`'s (paired, percentile, ``rng =
+    numpy.random.default_rng(seed)``): the same resamples (``rng.integers(0, n, (B, n))``), the
+    same percentile interval and ``se`` = sd (ddof=1) of the replicates; each replicate computed by
+    :func:`_spearman_of_resamples` (no re-sort; equal to scipy's to ~1e-15, tests/test_fits.py)."""
     from scipy import stats
 
     x, y = np.asarray(x, float), np.asarray(y, float)
@@ -1026,16 +1057,8 @@ def spearman(x, y, seed: int, unit: str = "", n_resamples: int = 1000) -> Estima
     if n < 3:
         return _nan_estimate(n, unit, "Spearman rank correlation: fewer than 3 pairs")
     rho = float(stats.spearmanr(x, y).statistic)
-
-    def rho_rows(a, b, axis=-1):
-        # Spearman's rho = Pearson's r of the average ranks (what spearmanr computes), one
-        # resample per row: vectorised, the same resamples as a row-by-row call
-        ra, rb = stats.rankdata(a, axis=axis), stats.rankdata(b, axis=axis)
-        ra = ra - ra.mean(axis=axis, keepdims=True)
-        rb = rb - rb.mean(axis=axis, keepdims=True)
-        return (ra * rb).sum(axis=axis) / np.sqrt((ra * ra).sum(axis=axis) * (rb * rb).sum(axis=axis))
-
-    res = stats.bootstrap((x, y), rho_rows, paired=True, vectorized=True, n_resamples=int(n_resamples),
-                          method="percentile", random_state=np.random.default_rng(seed))
-    return Estimate(rho, float(res.standard_error), float(res.confidence_interval.low), float(res.confidence_interval.high), n, unit,
-                    f"Spearman rank correlation; scipy.stats.bootstrap over pairs, {int(n_resamples)} resamples, percentile 95% CI")
+    B = int(n_resamples)
+    reps = _spearman_of_resamples(x, y, np.random.default_rng(seed).integers(0, n, (B, n)))
+    lo, hi = np.percentile(reps, [2.5, 97.5])
+    return Estimate(rho, float(np.std(reps, ddof=1)), float(lo), float(hi), n, unit,
+                    f"Spearman rank correlation; bootstrap over pairs, {B} resamples, percentile 95% CI")
