@@ -1,3 +1,4 @@
+import math
 import os
 import re
 from pathlib import Path
@@ -55,6 +56,23 @@ MEASURE_SRC = {t: [f for f in sources("measure.py", FIGURES / f"{t}.py", skip_fi
 MOVIES = list(figures.REGISTRY["movies"].MOVIES) if "movies" in figures.REGISTRY else []
 MOVIE_SRC = sources("render_movie.py", FIGURES / "movies.py", skip_figures=True)
 PLOT_SRC = {t: sources("plot.py", FIGURES / f"{t}.py", skip_figures=True) + [str(SCRIPTS / "matplotlibrc")] for t in TARGETS}
+
+
+#: Cluster runtime of simulation jobs (profiles/slurm): ns per rod-step asked for, against 27-60 ns
+#: measured on the 2-core machine (README, "Speed"), a margin for a slower node and a busy one
+SIM_NS_PER_ROD_STEP = 250.0
+
+
+def sim_runtime_min(experiments, per_shard=False):
+    """Minutes to ask a scheduler for the simulation of ``experiments`` (one shard each if
+    ``per_shard``, else all their shards): rod-steps x SIM_NS_PER_ROD_STEP + 1 min for the start,
+    at least 5.  Local runs ignore it."""
+    steps = 0.0
+    for e in experiments:
+        spec = EXPERIMENTS[e]
+        shards = 1 if per_shard else spec["n_shards"]
+        steps += shards * spec["lanes"] * spec["shard_duration_s"] / spec["model"]["dt"]
+    return max(5, math.ceil(steps * SIM_NS_PER_ROD_STEP * 1e-9 / 60.0 + 1.0))
 
 
 def shards_of(experiment):

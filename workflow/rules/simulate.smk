@@ -24,6 +24,8 @@ rule simulate_rod:
     wildcard_constraints:
         shard=r"\d+",
         experiment=SINGLE_EXPERIMENT,
+    resources:
+        runtime=lambda w: sim_runtime_min([w.experiment], per_shard=True),
     params:
         spec=lambda w: EXPERIMENTS[w.experiment],
     script:
@@ -44,6 +46,8 @@ for _variant, _exps in SIM_BATCHES.items():
             f"results/logs/simulate/batch_{_variant}.log",
         benchmark:
             f"results/benchmarks/simulate/batch_{_variant}.tsv"
+        resources:
+            runtime=sim_runtime_min(_exps),
         params:
             specs=[EXPERIMENTS[e] for e in _exps],
         script:

@@ -1,0 +1,38 @@
+# The workflow on a Slurm cluster: `snakemake --profile profiles/slurm fig5` (README, "Running on
+# a cluster").  Needs snakemake-executor-plugin-slurm (requirements.txt).  Partition and account
+# are the user's, never set here:
+#   snakemake --profile profiles/slurm fig5 --default-resources slurm_partition=short slurm_account=myproject
+# (or --slurm-no-account where the cluster has none).  Seeds and shard layout come only from the
+# config, so a target built here has the metrics of a local build (tests/slurm_ci.sh checks it).
+executor: slurm
+jobs: 64                      # Slurm jobs in flight at once
+latency-wait: 60              # s to wait for an output to appear on a shared file system
+retries: 0                    # a failing job is a bug here (deterministic), not bad luck: no retries
+printshellcmds: false
+
+# Sized by `python -m replicate.resources results/benchmarks` from a full local build (2-core
+# machine): every job is one process on one core; the longest job took 25 s (a Pe-sweep point),
+# the largest peak 944 MB (a sensitivity batch).  runtime = max(5, 4 x the longest job of the rule)
+# minutes, mem_mb = max(1024, 2 x its peak RSS).  Simulation jobs ask for a runtime from their
+# rod-steps instead (rule simulate_rod, workflow/rules/simulate.smk), so bigger overrides ask for more.
+default-resources:
+  runtime: 5                  # minutes
+  mem_mb: 1024
+  cpus_per_task: 1
+set-resources:
+  measure_target: {mem_mb: 1792}              # 12 jobs, peak 787 MB (fig9's mixture bootstrap)
+  sensitivity_reanalysis_a: {mem_mb: 2048}    # the re-analysis batches read the default runs' frames:
+  sensitivity_reanalysis_b: {mem_mb: 2048}    # peak 944 MB
+  sensitivity_own_a: {mem_mb: 2048}
+  sensitivity_own_b: {mem_mb: 2048}
+
+# Short jobs in group jobs (one Slurm job each), so the scheduler is not flooded with seconds-long
+# jobs: each takes 0.3-6 s (results/benchmarks).
+groups:
+  analyse_experiment: analyses
+  plot_target: plots
+  report_section: reports
+group-components:
+  analyses: 8
+  plots: 12
+  reports: 6
