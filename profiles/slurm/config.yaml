@@ -11,20 +11,22 @@ retries: 0                    # a failing job is a bug here (deterministic), not
 printshellcmds: false
 
 # Sized by `python -m replicate.resources results/benchmarks` from a full local build (2-core
-# machine): every job is one process on one core; the longest job took 25 s (a Pe-sweep point),
-# the largest peak 944 MB (a sensitivity batch).  runtime = max(5, 4 x the longest job of the rule)
-# minutes, mem_mb = max(1024, 2 x its peak RSS).  Simulation jobs ask for a runtime from their
-# rod-steps instead (rule simulate_rod, workflow/rules/simulate.smk), so bigger overrides ask for more.
+# machine): every job is one process on one core; the longest job took 25-26 s (a Pe-sweep point),
+# the largest peaks 787-961 MB (measure_target) and 934-944 MB (a sensitivity batch) in two builds.
+# runtime = max(5, 4 x the longest job of the rule) minutes, mem_mb = max(1024, 2 x its peak RSS),
+# and 3 GB for the two rules near 1 GB: peaks vary by ~20 % from build to build.  Simulation jobs
+# ask for a runtime from their rod-steps instead (sim_runtime_min, workflow/rules/common.smk), so
+# bigger overrides ask for more.
 default-resources:
   runtime: 5                  # minutes
   mem_mb: 1024
   cpus_per_task: 1
 set-resources:
-  measure_target: {mem_mb: 1792}              # 12 jobs, peak 787 MB (fig9's mixture bootstrap)
-  sensitivity_reanalysis_a: {mem_mb: 2048}    # the re-analysis batches read the default runs' frames:
-  sensitivity_reanalysis_b: {mem_mb: 2048}    # peak 944 MB
-  sensitivity_own_a: {mem_mb: 2048}
-  sensitivity_own_b: {mem_mb: 2048}
+  measure_target: {mem_mb: 3072}              # 12 jobs, peak 787-961 MB (fig9's mixture bootstrap)
+  sensitivity_reanalysis_a: {mem_mb: 3072}    # the re-analysis batches read the default runs' frames:
+  sensitivity_reanalysis_b: {mem_mb: 3072}    # peak 934-944 MB
+  sensitivity_own_a: {mem_mb: 3072}
+  sensitivity_own_b: {mem_mb: 3072}
 
 # Short jobs in group jobs (one Slurm job each), so the scheduler is not flooded with seconds-long
 # jobs: each takes 0.3-6 s (results/benchmarks).

@@ -64,6 +64,20 @@ exactly as a step whose tail leaves (same ``max_retries``, counted as ``body_rej
 rod cannot cut the corner, it leaves the wall there (as the worm in the paper's Movie S3 does).
 ``body_rule="none"`` is the ends-only rule, kept for comparison (target ``polygon``).
 
+Point mode (``particle="point"``; not the paper's model: an exact limit to test the corner
+machinery against, module ``replicate.pinning``): an active point particle, position r and
+heading theta, no length, so no wall-induced turning.  Each step
+
+    r' = r + v_r e dt + sqrt(2 D_t dt) (e eta_par + e_perp eta_perp),  theta' = theta + sqrt(2 D_r dt) xi
+
+(the rod's free step with l = 0, the same three normals per step), and a proposal r' outside the
+chamber is replaced by its nearest boundary point ("excess": the motion beyond the wall is
+removed; in a convex chamber this is the projection onto the chamber).  The heading never feels
+the wall.  At a vertex V of interior angle alpha the projection returns r' to V exactly when the
+heading lies in V's normal cone (between the two walls' outward normals, width pi - alpha): the
+particle is pinned there while its freely diffusing heading stays in that cone.  Only
+``wall_rule="excess"`` and ``D_l = 0`` are defined for a point; tail and body rules do not apply.
+
 Lanes: :func:`simulate_lanes` advances L independent rods together (one lane
 each, a structure of arrays) from one Generator; ``_advance_lanes`` documents how
 a step is split into a vectorised free step, a short exact route for the common
@@ -102,6 +116,9 @@ WALL_RULES = {"excess": 0, "zero_normal": 1}
 #: What happens to a step whose body a wall would cross (module docstring, "Body rule").
 BODY_RULES = {"none": 0, "redraw": 1}
 
+#: The rod of the paper, or the point particle of the exact corner limit (module docstring).
+PARTICLES = ("rod", "point")
+
 #: Repetitions of the second-order residual correction before the exact placement.
 MAX_FIXUPS = 8
 
@@ -135,6 +152,8 @@ class RodModel:
     dt_follows_length   D_t = D_r l(t)^2/4 with the fluctuating length
     max_retries    redraws of a step whose tail would leave the chamber (or, see body_rule, whose body a wall would cross)
     body_rule      "redraw" (a step whose body a wall would cross is redrawn) or "none" (ends only), module docstring
+    particle       "rod" (the paper's model) or "point" (module docstring, "Point mode": no length, no
+                   wall-induced turning; give D_t, since D_r l_r^2/4 is the rod's)
     """
 
     v_r: float = 1.74
@@ -150,6 +169,7 @@ class RodModel:
     max_retries: int = 100
     wall_rule: str = "excess"
     body_rule: str = "redraw"
+    particle: str = "rod"
 
     @classmethod
     def from_peclet(cls, Pe: float, v_r: float = 1.74, l_r: float = 15.0, **kw) -> "RodModel":
@@ -197,6 +217,10 @@ class RodModel:
         need("sliding", self.sliding in SLIDING, f"one of {sorted(SLIDING)}")
         need("wall_rule", self.wall_rule in WALL_RULES, f"one of {sorted(WALL_RULES)}")
         need("body_rule", self.body_rule in BODY_RULES, f"one of {sorted(BODY_RULES)}")
+        need("particle", self.particle in PARTICLES, f"one of {sorted(PARTICLES)}")
+        if self.particle == "point":
+            need("wall_rule", self.wall_rule == "excess", "'excess' for a point particle (module docstring, Point mode)")
+            need("D_l", self.D_l == 0, "0 for a point particle (it has no length)")
         need("max_retries", isinstance(self.max_retries, (int, np.integer)) and 0 <= self.max_retries <= 10_000, "an integer in [0, 10000]")
         lo, hi = self.bounds
         need("l_min", finite(lo) and 0 < lo <= self.l_r, f"a length in (0, l_r={self.l_r}] mm")
@@ -817,6 +841,52 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
     return frame
 
 
+@njit(cache=True)
+def _advance_points(S, nsteps, every, frame0, p, kind, walls, radius, convex, rng, noise, use_noise, kn, out, counters, csince):
+    """Point mode (module docstring): advance L point particles by ``nsteps`` steps, recording
+    every ``every`` steps, with the state, frames and counters of :func:`_advance_lanes` (rows x,
+    y, theta, l = 0, cos, sin of S; a frame's last column the steps at a wall since the previous
+    frame).  Normals: three per lane and step, lane by lane, as the rod's first tries."""
+    L = S.shape[1]
+    vdt = p[P_VDT]
+    sr = p[P_SR]
+    st = p[P_ST]
+    frame = frame0
+    next_frame = every
+    for step in range(nsteps):
+        for i in range(L):
+            z0, z1, z2, _ = _draw(rng, noise, use_noise, kn, i, False)
+            c = S[4, i]
+            s = S[5, i]
+            x = S[0, i] + vdt * c + st * (c * z0 - s * z1)
+            y = S[1, i] + vdt * s + st * (s * z0 + c * z1)
+            d, qx, qy = outside_and_nearest(x, y, kind, walls, radius, convex)
+            if d > 0.0:  # beyond a wall: its nearest boundary point
+                x = qx
+                y = qy
+                csince[i] += 1
+                counters[i, C_CONTACT] += 1
+            th = S[2, i] + sr * z2
+            S[0, i] = x
+            S[1, i] = y
+            S[2, i] = th
+            S[4, i] = math.cos(th)
+            S[5, i] = math.sin(th)
+        if step + 1 == next_frame:
+            next_frame += every
+            frame += 1
+            for i in range(L):
+                out[frame, i, 0] = S[0, i]
+                out[frame, i, 1] = S[1, i]
+                out[frame, i, 2] = S[2, i]
+                out[frame, i, 3] = 0.0
+                out[frame, i, 4] = csince[i]
+                csince[i] = 0
+    for i in range(L):
+        counters[i, C_STEPS] += nsteps
+    return frame
+
+
 # ====================================================================== public wrapper
 @dataclass
 class Trajectory:
@@ -860,6 +930,13 @@ def random_initial_state(chamber: Chamber, model: RodModel, rng: np.random.Gener
     """Uniform centre in the bounding box and uniform angle, redrawn until head and tail are inside
     (and, under the body rule, no wall crosses the body)."""
     x0, y0, x1, y1 = chamber.bounding_box
+    if model.particle == "point":  # uniform position inside, uniform heading; length 0
+        for _ in range(max_tries):
+            pos = np.array([rng.uniform(x0, x1), rng.uniform(y0, y1)])
+            th = rng.uniform(-np.pi, np.pi)
+            if chamber.contains(pos[None], tol=0.0)[0]:
+                return np.array([pos[0], pos[1], th, 0.0])
+        raise ValueError(f"chamber {chamber.name!r}: no point inside found in {max_tries} uniform tries")
     half = 0.5 * model.l_r
     for _ in range(max_tries):
         cx = rng.uniform(x0, x1)
@@ -879,6 +956,12 @@ def _check_initial(chamber: Chamber, model: RodModel, initial) -> np.ndarray:
     state = np.array(initial, dtype=float).copy()
     if state.shape != (4,) or not np.all(np.isfinite(state)):
         raise ValueError(f"initial: got {initial!r}, allowed: finite [x, y, theta, l]")
+    if model.particle == "point":
+        if state[3] != 0.0:
+            raise ValueError(f"initial: got length {state[3]!r} mm, allowed: 0 for a point particle")
+        if not chamber.contains(state[None, :2])[0]:
+            raise ValueError(f"initial: got {initial!r}, allowed: a point inside chamber {chamber.name!r} (or on its wall)")
+        return state
     lo, hi = model.bounds
     if not lo <= state[3] <= hi:
         raise ValueError(f"initial: length {state[3]!r} mm outside [l_min, l_max] = [{lo}, {hi}] mm")
@@ -1020,7 +1103,11 @@ def simulate_lanes(
     frame = 0
     while done < nsteps:
         n = min(nsteps - done, frames_per_call * every)
-        frame = _advance_lanes(S, n, every, frame, p, kind, walls, radius, convex, int(model.max_retries), rng, noise_arr, use_noise, kn, out, counters, csince)
+        if model.particle == "point":
+            frame = _advance_points(S, n, every, frame, p, kind, walls, radius, convex, rng, noise_arr, use_noise, kn, out, counters, csince)
+        else:
+            frame = _advance_lanes(S, n, every, frame, p, kind, walls, radius, convex, int(model.max_retries), rng, noise_arr, use_noise, kn,
+                                   out, counters, csince)
         done += n
         if progress is not None:
             progress(done * lanes, nsteps * lanes)
