@@ -101,7 +101,8 @@ def measure(p, A, F):
         ch = geometry.from_spec(spec["chamber"])
         reg, _ = ch.region(head, d_c)
         per_block = max(1, int(round(t["block_s"] / dt)))
-        metrics[f"{m}_corner_share"] = metric(_share(reg, geometry.REGION_CORNER, per_block), f"{m}: time share of the head in the concave-corner regions")
+        if len(ch.corner_points):  # (a circle has none)
+            metrics[f"{m}_corner_share"] = metric(_share(reg, geometry.REGION_CORNER, per_block), f"{m}: time share of the head in the concave-corner regions")
         metrics[f"{m}_boundary_share"] = metric(_share(reg, geometry.REGION_BOUNDARY, per_block), f"{m}: time share of the head in the boundary region")
         metrics[f"{m}_frames"] = metric(Estimate(float(len(idx)), 0.0, float(len(idx)), float(len(idx)), len(idx), "",
                                                  f"frames of the movie: every {dt:g} s from t = {burn:g} s for {dur:g} s (exact)"), f"{m}: frames")
@@ -128,8 +129,9 @@ def draw(d, m):
         sc = scene(d, mv)
         ax.imshow(sc.frame(len(sc.head) - 1), interpolation="antialiased")
         ax.set_axis_off()
-        cs, bs = m["metrics"][f"{mv}_corner_share"], m["metrics"][f"{mv}_boundary_share"]
-        ax.set_title(f"{mv}: corners {cs['value']:.2f} ± {cs['se']:.2f}, boundary {bs['value']:.2f} ± {bs['se']:.2f}\n"
+        cs, bs = m["metrics"].get(f"{mv}_corner_share"), m["metrics"][f"{mv}_boundary_share"]
+        corners = f"corners {cs['value']:.2f} ± {cs['se']:.2f}" if cs else "no corners"
+        ax.set_title(f"{mv}: {corners}, boundary {bs['value']:.2f} ± {bs['se']:.2f}\n"
                      "(time shares of the head over the 600 s)", fontsize=9)
     fig.suptitle("Movies S4-S6: poster frames (t = 600 s; rod black, head red, head trail of the last 30 s; "
                  "boundary region blue, concave corners orange)", fontsize=10)
