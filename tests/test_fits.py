@@ -512,3 +512,19 @@ def test_spearman_recovers_a_known_rank_correlation():
     e = fits.spearman(x, y, seed=1, n_resamples=300)
     truth = 6 / math.pi * math.asin(r / 2)
     assert abs(e.value - truth) < 4 * e.se, (e, truth)
+
+
+def test_memoised_fits_return_what_a_fresh_call_returns_and_see_every_changed_sample():
+    rng = np.random.default_rng(601)
+    x = two_normals(rng, 800)
+    fits.normal_mixture.cache.clear()
+    a = fits.normal_mixture(x, 2, seed=3, n_boot=20)
+    b = fits.normal_mixture(x.copy(), 2, seed=3, n_boot=20)  # equal bytes: from the memo
+    assert a == b and a is not b and len(fits.normal_mixture.cache) == 1
+    fits.normal_mixture.cache.clear()
+    assert fits.normal_mixture(x, 2, seed=3, n_boot=20) == a  # recomputed: the same
+    y = x.copy()
+    y[0] += 1e-9
+    assert fits.normal_mixture(y, 2, seed=3, n_boot=20) != a  # one sample changed: a new fit
+    assert fits.normal_mixture(x, 2, seed=4, n_boot=20) != a  # another seed: a new fit
+    assert len(fits.normal_mixture.cache) == 3

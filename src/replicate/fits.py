@@ -77,6 +77,38 @@ Z95 = 1.959963984540054
 _NAN = float("nan")
 
 
+def _memo(fn):
+    """Remember the last results of a pure, costly fit by its arguments (arrays by their bytes).
+
+    The sensitivity study re-measures the same samples under many variants that differ only in
+    other fits (tau fit, bin widths): the same mixture and bootstrap come back from here instead of
+    being recomputed.  The function must be deterministic in its arguments (a seed among them); its
+    results are returned as they are (Estimate is frozen; dicts are copied)."""
+    import functools
+    import hashlib
+
+    cache: dict = {}
+
+    def key_of(v):
+        if isinstance(v, np.ndarray) or (isinstance(v, (list, tuple)) and v and not isinstance(v[0], str)):
+            a = np.ascontiguousarray(v)
+            return ("array", a.dtype.str, a.shape, hashlib.sha1(a.tobytes()).hexdigest())
+        return repr(v)
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kw):
+        key = (tuple(key_of(a) for a in args), tuple(sorted((k, key_of(v)) for k, v in kw.items())))
+        if key not in cache:
+            if len(cache) >= 64:
+                cache.pop(next(iter(cache)))
+            cache[key] = fn(*args, **kw)
+        out = cache[key]
+        return dict(out) if isinstance(out, dict) else out
+
+    wrapper.cache = cache
+    return wrapper
+
+
 # --------------------------------------------------------------------------- #
 # Result container
 # --------------------------------------------------------------------------- #
@@ -667,6 +699,7 @@ def _mixture_ml(x: np.ndarray, K: int, seed: int, n_init: int):
     return best[0], best[1], best[2]
 
 
+@_memo
 def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "rad",
                    n_boot: int = 100, clusters=None) -> dict[str, Estimate]:
     """Maximum-likelihood mixture of ``n_components`` normals (1-D).
@@ -818,6 +851,7 @@ def linear_fit(x, y, unit: str) -> dict[str, Estimate]:
 # --------------------------------------------------------------------------- #
 # 9. Bootstrap mean
 # --------------------------------------------------------------------------- #
+@_memo
 def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Estimate:
     """Sample mean with a BCa bootstrap 95 % CI.
 
