@@ -160,12 +160,34 @@ def _users():
 
 _USERS = _users()
 #: A sensitivity variant's runs that nothing else uses are simulated in one job per variant
-#: (rule simulate_batch_<variant>); every other run has its own simulate_rod job per shard.
+#: (rule simulate_batch_<variant>); so are a target's small runs (below); every other run has its
+#: own simulate_rod job per shard.
 SIM_BATCHES = {}
 for _v in SENS_OWN:
     _own = [e for e in sens_experiments(_v) if _USERS[e] == {("sensitivity", _v)}]
     if len(_own) > 1:
         SIM_BATCHES[_v] = _own
+#: A figure target's small runs that nothing else uses, likewise in one job per target (rule
+#: simulate_batch_target_<target>): a simulation job pays ~0.5 s to start (imports, loading the
+#: kernel from numba's cache), more than a small run's kernel time.  Small: one shard of at most
+#: SMALL_RUN_ROD_STEPS rod-steps (~0.5 s in the kernel).  Same shards as simulate_rod's (run_shard).
+SMALL_RUN_ROD_STEPS = 2.0e7
+
+
+def rod_steps(experiment):
+    spec = EXPERIMENTS[experiment]
+    return spec["n_shards"] * spec["lanes"] * spec["shard_duration_s"] / spec["model"]["dt"]
+
+
+for _t in TARGETS:
+    _mine = {("target", _t), ("frames", _t)}
+    _own = sorted(
+        e
+        for e in set(target_experiments(_t)) | set(PLAN["frames"].get(_t, []))
+        if _USERS[e] <= _mine and EXPERIMENTS[e]["n_shards"] == 1 and rod_steps(e) <= SMALL_RUN_ROD_STEPS
+    )
+    if len(_own) > 1:
+        SIM_BATCHES[f"target_{_t}"] = _own
 BATCHED = sorted(e for es in SIM_BATCHES.values() for e in es)
 #: simulate_rod matches any experiment but the batched ones
 SINGLE_EXPERIMENT = (r"(?!(?:" + "|".join(re.escape(e) for e in BATCHED) + r")/)[^/]+") if BATCHED else r"[^/]+"
