@@ -54,6 +54,7 @@ ANALYSIS_SRC = sources("analyse.py")
 # is no input of measure_target, so restyling reruns plots only (tests/test_workflow.py)
 MEASURE_SRC = {t: [f for f in sources("measure.py", FIGURES / f"{t}.py", skip_figures=True) if Path(f).name != "plotting.py"] for t in TARGETS}
 MOVIES = list(figures.REGISTRY["movies"].MOVIES) if "movies" in figures.REGISTRY else []
+REPORT_SRC = sources("report_section.py")
 MOVIE_SRC = sources("render_movie.py", FIGURES / "movies.py", skip_figures=True)
 PLOT_SRC = {t: sources("plot.py", FIGURES / f"{t}.py", skip_figures=True) + [str(SCRIPTS / "matplotlibrc")] for t in TARGETS}
 

@@ -21,7 +21,7 @@ rule report_section:
         metrics=lambda w: [f"results/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
         figures=lambda w: [f"results/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
         scorecard="results/scorecard.csv",
-        src=lambda w: provenance.sources(BASE / "notebooks" / f"{w.section}.py"),
+        src=lambda w: sorted(set(provenance.sources(BASE / "notebooks" / f"{w.section}.py")) | set(REPORT_SRC)),
         extra=lambda w: (["results/sensitivity/ranking.md", "results/figures/sensitivity_dt.png"] if w.section == "sensitivity" else [])
         + [f for t in REPORT_SECTIONS[w.section] for f in target_extra_outputs(t)],
     output:
@@ -36,14 +36,8 @@ rule report_section:
     params:
         targets=lambda w: ",".join(REPORT_SECTIONS[w.section]),
         root=lambda w: str(Path("results").resolve()),
-        py=sys.executable,
-        src_nb=lambda w: f"results/reports/{w.section}.ipynb.src.ipynb",
-    shell:
-        "({params.py:q} -m jupytext --to ipynb --output {params.src_nb:q} {input.notebook:q}"
-        " && {params.py:q} -m papermill --cwd results/reports {params.src_nb:q} {output.ipynb:q}"
-        " -p results_dir {params.root:q} -p targets {params.targets:q}"
-        " && {params.py:q} -m nbconvert --to html --no-input --output-dir results/reports {output.ipynb:q}"
-        " && rm -f {params.src_nb:q}) > {log:q} 2>&1"
+    script:
+        "../scripts/report_section.py"
 
 
 rule report_index:
