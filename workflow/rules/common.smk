@@ -190,8 +190,20 @@ for _t in TARGETS:
     if len(_own) > 1:
         SIM_BATCHES[f"target_{_t}"] = _own
 BATCHED = sorted(e for es in SIM_BATCHES.values() for e in es)
-#: simulate_rod matches any experiment but the batched ones
-SINGLE_EXPERIMENT = (r"(?!(?:" + "|".join(re.escape(e) for e in BATCHED) + r")/)[^/]+") if BATCHED else r"[^/]+"
+#: Runs of at least this many rod-steps per shard (~4 s in the kernel) are "long": rule
+#: simulate_rod_long, started first (workflow/rules/simulate.smk); so are batches this big.
+LONG_ROD_STEPS = 1.0e8
+LONG = sorted(e for e in EXPERIMENTS if e not in BATCHED and rod_steps(e) / EXPERIMENTS[e]["n_shards"] >= LONG_ROD_STEPS)
+
+
+def _any_of(names):
+    return "(?:" + "|".join(re.escape(e) for e in names) + ")"
+
+
+#: simulate_rod matches any experiment but the batched and the long ones; simulate_rod_long the long
+_NOT_SINGLE = BATCHED + LONG
+SINGLE_EXPERIMENT = "(?!{}/)[^/]+".format(_any_of(_NOT_SINGLE)) if _NOT_SINGLE else r"[^/]+"
+LONG_EXPERIMENT = _any_of(LONG) if LONG else r"(?!)"
 
 
 #: Sensitivity variants with runs of their own, in two jobs (their runs read once per job, the

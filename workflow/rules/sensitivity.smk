@@ -15,6 +15,7 @@ for _batch, _variants in SENS_BATCHES.items():
             f"results/logs/sensitivity/{_batch}.log",
         benchmark:
             f"results/benchmarks/sensitivity/{_batch}.tsv"
+        priority: 5  # 6-20 s each: started as soon as their runs exist, not left for the end
         params:
             points={v: sens_point_params(v) for v in _variants},
         script:

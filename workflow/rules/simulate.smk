@@ -11,25 +11,33 @@ rule compile_kernels:
         "../scripts/compile_kernels.py"
 
 
-rule simulate_rod:
-    input:
-        compiled="results/.kernels_compiled",
-        src=SIM_SRC,
-    output:
-        "results/sim/{experiment}/shard{shard}.npz",
-    log:
-        "results/logs/simulate/{experiment}/shard{shard}.log",
-    benchmark:
-        "results/benchmarks/simulate/{experiment}/shard{shard}.tsv"
-    wildcard_constraints:
-        shard=r"\d+",
-        experiment=SINGLE_EXPERIMENT,
-    resources:
-        runtime=lambda w: sim_runtime_min([w.experiment], per_shard=True),
-    params:
-        spec=lambda w: EXPERIMENTS[w.experiment],
-    script:
-        "../scripts/simulate.py"
+# One shard per job; the long runs in a rule of their own with a higher priority, so that Snakemake
+# (which does not know how long a job takes) starts them first and the short jobs fill the cores
+# around them, instead of one long run left alone at the end (measured: 20 s with one core idle).
+for _name, _experiments, _priority in (("simulate_rod", SINGLE_EXPERIMENT, 0), ("simulate_rod_long", LONG_EXPERIMENT, 10)):
+
+    rule:
+        name:
+            _name
+        input:
+            compiled="results/.kernels_compiled",
+            src=SIM_SRC,
+        output:
+            "results/sim/{experiment}/shard{shard}.npz",
+        log:
+            "results/logs/simulate/{experiment}/shard{shard}.log",
+        benchmark:
+            "results/benchmarks/simulate/{experiment}/shard{shard}.tsv"
+        wildcard_constraints:
+            shard=r"\d+",
+            experiment=_experiments,
+        priority: _priority
+        resources:
+            runtime=lambda w: sim_runtime_min([w.experiment], per_shard=True),
+        params:
+            spec=lambda w: EXPERIMENTS[w.experiment],
+        script:
+            "../scripts/simulate.py"
 
 
 for _variant, _exps in SIM_BATCHES.items():
