@@ -161,6 +161,27 @@ targets:
     shard_duration_s: 4200.0
     record_interval_s: 1.0              # frames at the analysis interval (s)
     duration_s: 600.0                   # the trajectory drawn in panel (a): 10 min, as Fig. 6(b)
+  corner_angle:                         # beyond the paper (issue 14; README, "Corner angle"): no paper numbers
+    sides: [3, 4, 5, 6, 8, 12]          # regular n-gons: interior angles 60, 90, 108, 120, 135, 150 deg; choice
+    side_mm: 40.0                       # every polygon's side (mm); choice: the paper's square (n = 4 is it), so the
+                                        # wall run between corners is the same for every angle (module docstring)
+    square_chamber: square40            # the chamber whose runs n = 4 reuses (must be the square of side side_mm)
+    Pe: [1.0, 13.0, 60.0]               # low, the paper's, and where our square's <tau> reaches 37 s (fig5); choice
+    lanes: 16                           # rods per run
+    shard_duration_s: [1700.0, 2200.0, 3200.0]  # per rod and Pe, burn-in included; choice: ~1000 stays per run
+                                        # at Pe 13 in the square (se(<tau>) ~ 3 %); n = 4 reuses the longer main runs
+    record_interval_s: 1.0              # frames at the analysis interval (s)
+    noise:                              # which noise frees the rod: alpha = 90 deg (the 40 mm square)
+      Pe: 13.0                          # paper: Pe = 13
+      D_t_factors: [0.0, 0.25, 0.5, 1.0, 2.0]   # D_t / (D_r l_r^2/4) at the default D_r (issue: 0 to 2x)
+      D_r_factors: [0.25, 0.5, 1.0, 2.0, 4.0]   # D_r / D_r(Pe 13) at the default D_t (factor 1: the main run)
+      lanes: 16
+      shard_duration_s: 2200.0          # per rod (s), burn-in included
+    vertex:                             # rods started at a vertex on its bisector (D_t = 0 and default), every angle
+      Pe: 13.0
+      lanes: 16
+      duration_s: 300.0                 # followed from t = 0 (s); choice: 30 x the default <tau> at 90 deg
+      record_interval_s: 0.1            # s; resolution of the first exit times
   movies:                               # Movies S4-S6 (SI, "Movies"), target movies (README, "Movies")
     movies:                             # one rod each; paper: S4 circle R = 2 cm, S5 square l = 4 cm,
       S4: {chamber: circle20, Pe: 9.5, v_r_mm_s: 1.25}   # S6 polygon, l_r = 15 mm; Pe not stated:

@@ -45,6 +45,23 @@ reports.figure(results_dir, "fig8")
 reports.figure(results_dir, "fig9")
 
 # %% [markdown]
+# ## The polygon chamber, and beyond the paper: the corner's interior angle
+#
+# The polygon (L-shape) is the model analogue of Fig. 1(d); `corner_angle` asks what the paper leaves
+# open: how trapping depends on the corner's interior angle (regular polygons of side 40 mm, 60-150
+# degrees), and which noise frees the rod (README, "Beyond the paper: the corner's angle").  No paper
+# numbers: the scorecard lists ours in its "beyond the paper" section, shown below.
+
+# %%
+from replicate import figures
+
+for t in targets:
+    if t not in ("fig8", "fig9"):
+        display(Markdown(f"**{t}**: {figures.module(t).CAPTION}"))
+        display(reports.figure(results_dir, t))
+display(Markdown(reports.beyond_markdown(results_dir)))
+
+# %% [markdown]
 # ## Every number of this section
 
 # %%

@@ -22,7 +22,7 @@ def bad(edit):
 def test_default_config_is_valid_and_plans_every_target():
     cfg = config.load(BASE)
     p = plan.plan(cfg)
-    assert set(p["targets"]) == {"fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9", "polygon", "movies"}
+    assert set(p["targets"]) == {"fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9", "polygon", "corner_angle", "movies"}
     # the Pe = 13 square run is shared, not duplicated
     assert "square_pe13" in p["targets"]["fig5"] and "sweep_pe13" not in p["experiments"]
 

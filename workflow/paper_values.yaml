@@ -384,3 +384,22 @@ context:
   - {id: E_circle_psi_b, description: experimental mean boundary angle in the circle, paper: 0.8, pm: 0.2, unit: rad, where: Fig. 4(e)}
   - {id: E_pe_worm, description: Peclet number of the worm v_h / (D_r^w l_e), paper: 6.0, unit: "", where: Sec. simmodel}
   - {id: E_corner_88, description: head in the corners over 88 % of the time (one trajectory), paper: 0.88, unit: "", where: Fig. 2(c)}
+
+# Beyond the paper: numbers the paper does not give (target corner_angle, issue 14), shown in the
+# scorecard's own section with our value and 95 % CI; no verdict (there is nothing to compare with).
+beyond:
+  - {id: B_tau_a60_pe13, description: "<tau> at a 60 deg corner (triangle, side 40 mm), Pe = 13", target: corner_angle, metric: mean_tau_a60_Pe13, unit: s}
+  - {id: B_tau_a90_pe13, description: "<tau> at a 90 deg corner (the 40 mm square), Pe = 13", target: corner_angle, metric: mean_tau_a90_Pe13, unit: s}
+  - {id: B_tau_a120_pe13, description: "<tau> at a 120 deg corner (hexagon), Pe = 13", target: corner_angle, metric: mean_tau_a120_Pe13, unit: s}
+  - {id: B_tau_a150_pe13, description: "<tau> at a 150 deg corner (12-gon), Pe = 13", target: corner_angle, metric: mean_tau_a150_Pe13, unit: s}
+  - {id: B_taub_a60_pe13, description: "long-stay decay time tau_b at 60 deg, Pe = 13", target: corner_angle, metric: tau_b_a60_Pe13, unit: s}
+  - {id: B_taub_a90_pe13, description: "long-stay decay time tau_b at 90 deg, Pe = 13", target: corner_angle, metric: tau_b_a90_Pe13, unit: s}
+  - {id: B_tau_a60_pe60, description: "<tau> at 60 deg, Pe = 60 (no stay ends: a lower bound)", target: corner_angle, metric: mean_tau_a60_Pe60, unit: s}
+  - {id: B_psic_sd_a60_pe13, description: "sd of psi_c at 60 deg, Pe = 13", target: corner_angle, metric: psi_c_sd_a60_Pe13, unit: rad}
+  - {id: B_psic_sd_a150_pe13, description: "sd of psi_c at 150 deg, Pe = 13", target: corner_angle, metric: psi_c_sd_a150_Pe13, unit: rad}
+  - {id: B_tau_dt0, description: "<tau> at 90 deg, Pe = 13, D_t = 0 (rotational noise only)", target: corner_angle, metric: mean_tau_D_t0x, unit: s}
+  - {id: B_tau_dt2, description: "<tau> at 90 deg, Pe = 13, D_t twice the default", target: corner_angle, metric: mean_tau_D_t2x, unit: s}
+  - {id: B_tau_dr4, description: "<tau> at 90 deg, D_r four times the default at the default D_t", target: corner_angle, metric: mean_tau_D_r4x, unit: s}
+  - {id: B_left_a60_dt0, description: "share of rods started at a 60 deg vertex with D_t = 0 that leave it within the run", target: corner_angle, metric: left_share_a60_Dt0, unit: ""}
+  - {id: B_left_a90_dt0, description: "share of rods started at a 90 deg vertex with D_t = 0 that leave it within the run", target: corner_angle, metric: left_share_a90_Dt0, unit: ""}
+  - {id: B_exit_a120_dt0, description: "mean first exit time from a 120 deg vertex with D_t = 0", target: corner_angle, metric: first_exit_a120_Dt0, unit: s}

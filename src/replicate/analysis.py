@@ -115,3 +115,16 @@ def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
     out["region_areas"] = chamber.region_areas(params["d_c_mm"])
     out["side_mm"] = np.array(chamber.perimeter / max(1, len(chamber.walls)) if chamber.kind != geometry.KIND_CIRCLE else chamber.radius)
     return out
+
+
+def analyse_files(spec: dict, shard_paths: list, params: dict, out_path) -> str:
+    """Load an experiment's shard files, analyse them (:func:`analyse_experiment`) and write
+    ``out_path`` (results/analysis/{experiment}.npz, with every shard's meta); returns the log line.
+    What rules analyse_experiment (one experiment) and analyse_batch_* (several) run."""
+    import json
+
+    shards = [simio.load_npz(p) for p in shard_paths]
+    out = analyse_experiment(spec, shards, params)
+    out["shard_meta"] = np.array(json.dumps([simio.shard_meta(d) for d in shards]))
+    simio.save_npz(out_path, **out)
+    return f"{spec['name']}: {len(shards)} shards, {int(out['n_frames'].sum())} sampled frames, {len(out['stay_tau'])} corner stays"

@@ -952,6 +952,40 @@ def random_initial_state(chamber: Chamber, model: RodModel, rng: np.random.Gener
     )
 
 
+#: How a run's rods may start (an experiment's ``start``): uniform (default, random_initial_state),
+#: or at a corner's vertex (vertex_state)
+STARTS = ("uniform", "vertex")
+
+
+def vertex_state(chamber: Chamber, model: RodModel, corner: int = 0, inset: float = 1e-6) -> np.ndarray:
+    """A rod (or point) with its head at concave corner ``corner``'s vertex, on the corner's bisector
+    pointing into the vertex, ``inset`` mm inside; length l_r (0 for a point).  The start of the
+    trapping-from-the-vertex runs (target corner_angle: with D_t = 0, does the rod ever leave?)."""
+    if len(chamber.corners) == 0:
+        raise ValueError(f"start: 'vertex' needs a chamber with a concave corner; {chamber.name!r} has none")
+    k = int(chamber.corners[corner])
+    n = len(chamber.vertices)
+    v = chamber.vertices[k]
+    a = chamber.vertices[(k - 1) % n] - v
+    b = chamber.vertices[(k + 1) % n] - v
+    bis = a / np.linalg.norm(a) + b / np.linalg.norm(b)  # into the chamber along the bisector
+    bis /= np.linalg.norm(bis)
+    th = math.atan2(-bis[1], -bis[0])  # the rod points at the vertex
+    length = 0.0 if model.particle == "point" else model.l_r
+    head = v + inset * bis
+    centre = head + 0.5 * length * bis
+    return _check_initial(chamber, model, [centre[0], centre[1], th, length])
+
+
+def start_states(chamber: Chamber, model: RodModel, start: str | None, lanes: int) -> np.ndarray | None:
+    """The (lanes, 4) start states of ``start`` (STARTS); None for "uniform" (drawn by simulate_lanes)."""
+    if start in (None, "uniform"):
+        return None
+    if start == "vertex":
+        return np.tile(vertex_state(chamber, model), (lanes, 1))
+    raise ValueError(f"start: got {start!r}, allowed: {STARTS}")
+
+
 def _check_initial(chamber: Chamber, model: RodModel, initial) -> np.ndarray:
     state = np.array(initial, dtype=float).copy()
     if state.shape != (4,) or not np.all(np.isfinite(state)):

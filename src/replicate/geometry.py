@@ -362,6 +362,31 @@ def l_shape(long_side: float = 40.0, name: str | None = None) -> Chamber:
     return polygon([(0, 0), (a, 0), (a, h), (h, h), (h, a), (0, a)], name=name or f"lshape{a:g}")
 
 
+def regular_vertices(n: int, side: float) -> np.ndarray:
+    """CCW vertices (mm) of the regular n-gon of side ``side``, its first edge (0, 0) -> (side, 0).
+
+    Every vertex has interior angle (n - 2) pi / n (60, 90, 108, 120, 135, 150 degrees for n = 3,
+    4, 5, 6, 8, 12): the chambers of target corner_angle.  Vertex k is the sum of the first k edge
+    vectors side (cos 2 pi j / n, sin 2 pi j / n).
+    """
+    if not (isinstance(n, (int, np.integer)) and n >= 3):
+        raise ValueError(f"regular polygon: got n = {n!r} sides, allowed: an integer >= 3")
+    if not side > 0:
+        raise ValueError(f"regular polygon side: got {side!r}, need a positive length in mm")
+    ang = 2.0 * np.pi * np.arange(n) / n
+    edges = float(side) * np.stack([np.cos(ang), np.sin(ang)], -1)
+    return np.vstack([np.zeros((1, 2)), np.cumsum(edges[:-1], axis=0)])
+
+
+def interior_angles(chamber: Chamber) -> np.ndarray:
+    """Interior angle (rad) at each vertex of a polygon chamber (CCW)."""
+    v = chamber.vertices
+    a = np.roll(v, 1, axis=0) - v
+    b = np.roll(v, -1, axis=0) - v
+    turn = np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], (a * b).sum(1))  # angle from b to a, CCW positive
+    return np.mod(-turn, 2.0 * np.pi)
+
+
 def circle(radius: float = 20.0, name: str | None = None) -> Chamber:
     """Circular chamber of radius R centred on the origin (paper: R = 20 mm, Fig. 4, Fig. 6)."""
     if not radius > 0:

@@ -19,7 +19,7 @@ COMPARES = ("value", "below", "above", "same", "qualitative")
 def load(path: str | Path = PAPER_VALUES) -> dict:
     """The whole file, checked: unique ids, known comparisons."""
     doc = yaml.safe_load(Path(path).read_text())
-    ids = [c["id"] for c in doc["claims"] + doc.get("context", [])]
+    ids = [c["id"] for c in doc["claims"] + doc.get("context", []) + doc.get("beyond", [])]
     if len(ids) != len(set(ids)):
         raise ValueError(f"paper values: duplicate ids in {path}")
     for c in doc["claims"]:

@@ -44,7 +44,10 @@ def _model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
 
 
 def _physics_key(spec: dict) -> str:
-    return json.dumps({"chamber": spec["chamber"], "model": spec["model"]}, sort_keys=True)
+    key = {"chamber": spec["chamber"], "model": spec["model"]}
+    if spec.get("start") not in (None, "uniform"):  # a run started at a vertex is other physics
+        key["start"] = spec["start"]
+    return json.dumps(key, sort_keys=True)
 
 
 def plan(cfg: dict) -> dict:
@@ -58,7 +61,7 @@ def plan(cfg: dict) -> dict:
     out: dict[str, dict] = {}
     by_physics: dict[str, list] = {}
 
-    def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None, lanes=1):
+    def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None, lanes=1, start=None):
         spec = {
             "name": name,
             "chamber": dict(chamber_spec, name=chamber_spec.get("name", name)),
@@ -71,6 +74,8 @@ def plan(cfg: dict) -> dict:
             "burn_in_s": float(cfg["analysis"]["burn_in_s"]),
             "seed": int(cfg["seed"]),
         }
+        if start not in (None, "uniform"):  # how the rods start (dynamics.STARTS); default uniform
+            spec["start"] = start
         spec["chamber"].pop("name")
         key = _physics_key(spec)
         # reuse a run of the same physics whose frames are at least as fine as asked for,

@@ -10,7 +10,7 @@ import pandas as pd
 SECTION_TITLES = {
     "kinematics": "Boundary alignment: the kinematic model and the SPR at the wall (Figs. 3, 4)",
     "diffusion": "Rod dynamics with diffusion: Pe sweep, trajectories, spatial distribution (Figs. 2(d), 5, 6, 7)",
-    "corners": "Length fluctuations and corner trapping (Figs. 8, 9)",
+    "corners": "Length fluctuations and corner trapping (Figs. 8, 9), the polygon, and beyond the paper: the corner's angle",
     "movies": "Movies S4-S6: the SPR model in the circle, the square and the polygon",
 }
 
@@ -117,8 +117,41 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
             cells += [f"<td style='background:{VERDICT_COLOURS.get(r[f'verdict[{q}]'], '#fff')}'>{_cell(r[f'value[{q}]'])}</td>" for q in prot]
             parts.append("<tr>" + "".join(c if c.startswith("<td") else f"<td>{c}</td>" for c in cells) + "</tr>")
         parts.append("</table>")
+    parts += _beyond_html(md)
     parts.append("</body></html>")
     return "\n".join(parts) + "\n"
+
+
+def beyond_markdown(results_dir) -> str:
+    """The scorecard's "beyond the paper" section, as markdown ('' if it has none)."""
+    from .scorecard import BEYOND_HEADER
+
+    md = (Path(results_dir) / "scorecard.md").read_text()
+    if BEYOND_HEADER not in md:
+        return ""
+    part = md[md.index(BEYOND_HEADER):]
+    nxt = part.find("\n## ", 1)
+    return part if nxt < 0 else part[:nxt]
+
+
+def _beyond_html(md: str) -> list[str]:
+    """The scorecard's "beyond the paper" section (its markdown table) as HTML, if it has one."""
+    from .scorecard import BEYOND_HEADER
+
+    lines = md.splitlines()
+    if BEYOND_HEADER not in lines:
+        return []
+    rows = []
+    for ln in lines[lines.index(BEYOND_HEADER) + 1:]:
+        if ln.startswith("## "):
+            break
+        if ln.startswith("|") and not ln.startswith("|---"):
+            rows.append([c.strip() for c in ln.strip("|").split("|")])
+    if not rows:
+        return []
+    out = [f"<h2>{html.escape(BEYOND_HEADER[3:])}</h2><table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in rows[0]) + "</tr>"]
+    out += ["<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in rows[1:]]
+    return out + ["</table>"]
 
 
 def sensitivity_summary(results_dir) -> dict:

@@ -130,6 +130,23 @@ def scorecard(claims: dict, metrics: dict, protocols: dict | None = None) -> lis
     return rows
 
 
+def beyond_rows(entries: list[dict], metrics: dict) -> list[dict]:
+    """The "beyond the paper" rows (paper_values.yaml ``beyond``): our value, 95 % CI and n, no
+    paper value and no verdict; ``why`` says what the metric's method says where it has no value."""
+    rows = []
+    for b in entries or []:
+        m = metrics.get(b["target"], {}).get("metrics", {}).get(b["metric"])
+        row = {"id": b["id"], "description": b["description"], "target": b["target"], "metric": b["metric"], "unit": b.get("unit", ""),
+               "value": None, "ci_low": None, "ci_high": None, "n": None, "why": f"metric {b['metric']} not measured for {b['target']}"}
+        if m is not None:
+            row.update(value=m["value"], ci_low=m["ci_low"], ci_high=m["ci_high"], n=m["n"], why="" if _num(m["value"]) else m["method"])
+        rows.append(row)
+    return rows
+
+
+BEYOND_HEADER = "## Beyond the paper (no paper value: our value, 95 % CI and sample size)"
+
+
 def _fmt(x, unit=""):
     if x is None:
         return ""
@@ -153,7 +170,8 @@ def summary(rows: list[dict], column: str = "verdict") -> dict:
     return out
 
 
-def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: list[str] | None = None) -> str:
+def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: list[str] | None = None,
+                beyond: list[dict] | None = None) -> str:
     s = summary(rows)
     lines = [
         "# Scorecard: Kapadia & Kudrolli SPR model vs this replication",
@@ -177,6 +195,12 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
                  r["method_check"], r["target"]]
         cells += [f"{_fmt(r[f'value[{p}]'])}: {r[f'verdict[{p}]']}" for p in protocols or []]
         lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
+    if beyond:
+        lines += ["", BEYOND_HEADER, "", "| id | what | ours | 95 % CI | n | unit | note | target |", "|---|---|---|---|---|---|---|---|"]
+        for r in beyond:
+            ci = f"[{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]" if r["ci_low"] is not None else ""
+            cells = [r["id"], r["description"], _fmt(r["value"]), ci, _fmt(r["n"]), r["unit"], r["why"], r["target"]]
+            lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
     if context:
         lines += ["", "## The experiment (context, not claims about the model)", "", "| id | what | value | where |", "|---|---|---|---|"]
         for c in context:

@@ -28,6 +28,9 @@ ANALYSIS_SEEDS = {
     "fig5.replicates": 1000,    # + index of the Pe: replicates for the level crossing
     "fig7.bootstrap": 0,        # + index of the Pe
     "polygon.bootstrap": 0,     # + index of the Pe
+    "corner_angle.bootstrap": 0,  # + index of the run (angles: Pe-major; noise runs from 1000)
+    "corner_angle.psi": 20,       # + index of the run; +100 for the sd
+    "corner_angle.exit": 40,      # + index of the angle; +100 for the default-D_t starts
     "fig9.scatter": 2,
     "fig9.mixture": 3,
     "fig9.rigid": 7,            # <tau> and the psi_c mean; +100 for the psi_c sd

@@ -200,7 +200,8 @@ def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:
         log(f"{spec['name']} shard {shard}: {rod_s:.4g} of {rod_s_total:.4g} rod-s ({100 * done / max(steps_total, 1):5.1f} %), "
             f"{rate:.4g} rod-s/s ({done / el:.3e} steps/s), about {left:.0f} s left")
 
-    run = dynamics.simulate_lanes(chamber, model, total, rng, lanes, record_interval=rec, progress=progress)
+    initial = dynamics.start_states(chamber, model, spec.get("start"), lanes)
+    run = dynamics.simulate_lanes(chamber, model, total, rng, lanes, record_interval=rec, initial=initial, progress=progress)
     wall = time.perf_counter() - t_wall
     counters = run.counter_totals()
     meta = {

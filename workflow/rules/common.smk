@@ -50,6 +50,7 @@ KERNEL_SRC = sources("compile_kernels.py")
 SIM_SRC = sources("simulate.py")
 SIM_BATCH_SRC = sources("simulate_batch.py")
 ANALYSIS_SRC = sources("analyse.py")
+ANALYSIS_BATCH_SRC = sources("analyse_batch.py")
 # A figure module's measure() never draws: the drawing toolbox (plotting.py), which its draw() uses,
 # is no input of measure_target, so restyling reruns plots only (tests/test_workflow.py)
 MEASURE_SRC = {t: [f for f in sources("measure.py", FIGURES / f"{t}.py", skip_figures=True) if Path(f).name != "plotting.py"] for t in TARGETS}
@@ -204,6 +205,20 @@ def _any_of(names):
 _NOT_SINGLE = BATCHED + LONG
 SINGLE_EXPERIMENT = "(?!{}/)[^/]+".format(_any_of(_NOT_SINGLE)) if _NOT_SINGLE else r"[^/]+"
 LONG_EXPERIMENT = _any_of(LONG) if LONG else r"(?!)"
+
+
+#: The analysed runs of a simulation batch are analysed in one job too, by analyse_batch_<batch>;
+#: an analysis job pays the same ~0.5 s start as a simulation job.  Every other run has its own
+#: analyse_experiment job.
+_ANALYSED = {e for _t in TARGETS for e in target_experiments(_t)}
+ANALYSIS_BATCHES = {}
+for _v, _exps in SIM_BATCHES.items():
+    _own = [e for e in _exps if e in _ANALYSED]
+    if len(_own) > 1:
+        ANALYSIS_BATCHES[_v] = _own
+ANALYSIS_BATCHED = sorted(e for es in ANALYSIS_BATCHES.values() for e in es)
+#: analyse_experiment matches any experiment but those
+SINGLE_ANALYSIS = r"(?!{}\.npz$)[^/]+".format(_any_of(ANALYSIS_BATCHED)) if ANALYSIS_BATCHED else r"[^/]+"
 
 
 #: Sensitivity variants with runs of their own, in two jobs (their runs read once per job, the

@@ -21,6 +21,7 @@ rule report_section:
         metrics=lambda w: [f"results/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
         figures=lambda w: [f"results/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
         scorecard="results/scorecard.csv",
+        scorecard_md="results/scorecard.md",
         src=lambda w: sorted(set(provenance.sources(BASE / "notebooks" / f"{w.section}.py")) | set(REPORT_SRC)),
         extra=lambda w: (["results/sensitivity/ranking.md", "results/figures/sensitivity_dt.png"] if w.section == "sensitivity" else [])
         + [f for t in REPORT_SECTIONS[w.section] for f in target_extra_outputs(t)],

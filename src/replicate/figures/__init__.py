@@ -31,6 +31,7 @@ REGISTRY = {
     "fig8": import_module(".fig8", __name__),
     "fig9": import_module(".fig9", __name__),
     "polygon": import_module(".polygon", __name__),
+    "corner_angle": import_module(".corner_angle", __name__),
     "movies": import_module(".movies", __name__),
 }
 
