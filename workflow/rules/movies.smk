@@ -14,6 +14,7 @@ rule render_movies:
         "results/logs/movies/render.log",
     benchmark:
         "results/benchmarks/movies/render.tsv"
+    priority: 5  # ~20 s in one job: started as soon as its frames exist, not left for the end
     params:
         movies=MOVIES,
         fps=CFG["targets"]["movies"]["fps"],

@@ -14,7 +14,10 @@ rule compile_kernels:
 # One shard per job; the long runs in a rule of their own with a higher priority, so that Snakemake
 # (which does not know how long a job takes) starts them first and the short jobs fill the cores
 # around them, instead of one long run left alone at the end (measured: 20 s with one core idle).
-for _name, _experiments, _priority in (("simulate_rod", SINGLE_EXPERIMENT, 0), ("simulate_rod_long", LONG_EXPERIMENT, 10)):
+# Every simulation ranks above the analyses, plots and reports (priority 0), which wait for them
+# anyway: a batch of small runs started last held up its target's whole chain (measured in a fresh
+# clone: fig5's batch started at 160 s, and all_figures ended 23 s later, one core mostly idle).
+for _name, _experiments, _priority in (("simulate_rod", SINGLE_EXPERIMENT, 1), ("simulate_rod_long", LONG_EXPERIMENT, 10)):
 
     rule:
         name:
@@ -54,6 +57,7 @@ for _variant, _exps in SIM_BATCHES.items():
             f"results/logs/simulate/batch_{_variant}.log",
         benchmark:
             f"results/benchmarks/simulate/batch_{_variant}.tsv"
+        priority: 10 if sum(rod_steps(e) for e in _exps) >= LONG_ROD_STEPS else 5
         resources:
             runtime=sim_runtime_min(_exps),
         params:
