@@ -96,3 +96,22 @@ def test_region_areas_are_exact_where_they_can_be_and_the_grid_error_is_stated()
     assert a[2] == 0 and a[1] == pytest.approx(np.pi * (400 - (20 - 3 / np.sqrt(2)) ** 2))
     assert np.allclose(c._region_areas(3.0, 0.02), a, rtol=5e-3)
     assert geometry.l_shape(40.0).exact_region_areas(3.0) is None  # not a rectangle: counted on the grid
+
+
+@pytest.mark.parametrize("n, resolution, rtol", [(3, 0.02, 4e-3), (5, 0.02, 3e-3), (8, 0.05, 6e-3)])
+def test_convex_polygon_region_areas_in_closed_form_agree_with_the_grid(n, resolution, rtol):
+    """Regular polygons (target corner_angle): the closed form of Chamber._convex_region_areas against
+    the grid count, within the grid's error (O(resolution / region width), as the square above)."""
+    ch = geometry.polygon(geometry.regular_vertices(n, 40.0))
+    exact = ch.exact_region_areas(3.0)
+    assert exact is not None and exact.sum() == pytest.approx(ch.area, rel=1e-12)
+    assert exact[2] == pytest.approx(n * np.pi * (n - 2) / n * 9.0 / 2, rel=1e-12)  # n sectors of angle alpha
+    assert np.allclose(ch._region_areas(3.0, resolution), exact, rtol=rtol)
+
+
+def test_convex_closed_form_is_the_rectangles_and_refuses_what_it_does_not_cover():
+    sq = geometry.square(40.0)
+    assert np.allclose(sq._convex_region_areas(3.0), sq.exact_region_areas(3.0), rtol=1e-12)
+    thin = geometry.polygon([(0, 0), (40, 0), (20, 4)])  # a vertex's disc reaches the opposite wall
+    assert thin._convex_region_areas(3.0) is None
+    assert geometry.polygon(geometry.regular_vertices(6, 5.0))._convex_region_areas(3.0) is None  # discs meet

@@ -278,7 +278,7 @@ class Chamber:
             return np.array([self.area - boundary, boundary, 0.0])
         v = self.vertices
         if len(v) != 4 or len(self.corners) != 4:
-            return None
+            return self._convex_region_areas(d_c)
         e = np.roll(v, -1, axis=0) - v
         sides = np.hypot(e[:, 0], e[:, 1])
         if np.max(np.abs((e * np.roll(e, -1, axis=0)).sum(1))) > 1e-9 * sides.max() ** 2 or d_c > 0.5 * sides.min():
@@ -287,6 +287,51 @@ class Chamber:
         corner = 4 * np.pi * d_c**2 / 4
         boundary = d_b * sides.sum() - 8 * ends
         return np.array([self.area - corner - boundary, boundary, corner])
+
+    def _convex_region_areas(self, d_c: float) -> np.ndarray | None:
+        """Exact (centre, boundary, corner) areas of a convex polygon whose corner discs see only their
+        own two walls; None otherwise (then counted on the grid).
+
+        With d_b = d_c / sqrt 2, interior angles alpha_i, perimeter P and area A:
+
+        * corner i: the sector alpha_i d_c^2 / 2 (the disc of radius d_c about vertex i inside the
+          polygon, when no other wall comes within d_c + d_b of the vertex and discs do not meet);
+        * the strip within d_b of the boundary: A - A_in, with the inner parallel polygon's area
+          A_in = A - P d_b + d_b^2 sum_i cot(alpha_i / 2) (every side keeps a positive length);
+        * the part of sector i farther than d_b from both walls: points at angle phi from the
+          bisector and distance r from the vertex are d_b from the walls at r = d_b / sin(alpha/2 - |phi|),
+          so it is int (d_c^2 - d_b^2 / sin^2(alpha/2 - |phi|)) dphi over |phi| < phi_m =
+          alpha/2 - asin(d_b/d_c): d_c^2 phi_m - d_b^2 (cot u_0 - cot(alpha/2)), u_0 = asin(d_b/d_c)
+          (zero when phi_m <= 0, e.g. the square: its quarter discs lie inside the strip);
+
+        so corner = sum of sectors, centre = A_in - sum of those inner parts, boundary = the rest.
+        For a rectangle it equals the closed form above (tests/test_geometry.py).
+        """
+        if not self.convex or len(self.corners) != len(self.vertices):
+            return None
+        d_b = d_c / np.sqrt(2.0)
+        v = self.vertices
+        n = len(v)
+        alpha = interior_angles(self)
+        sides = np.hypot(*(np.roll(v, -1, 0) - v).T)
+        half_cot = 1.0 / np.tan(alpha / 2)
+        # the inner parallel polygon keeps every side; no two corner discs meet
+        if np.any(sides - d_b * (half_cot + np.roll(half_cot, -1)) <= 0) or np.any(sides < 2 * d_c):
+            return None
+        for i in range(n):  # no other wall within d_c + d_b of a vertex
+            for k in range(n):
+                if k in (i, (i - 1) % n):
+                    continue
+                w = self.walls[k]
+                if w[4] * v[i, 0] + w[5] * v[i, 1] - w[6] > -(d_c + d_b):
+                    return None
+        corner = float(np.sum(alpha) * d_c**2 / 2)
+        inner = self.area - self.perimeter * d_b + d_b**2 * float(np.sum(half_cot))
+        u0 = np.arcsin(d_b / d_c)
+        phi_m = alpha / 2 - u0
+        deep = np.where(phi_m > 0, d_c**2 * phi_m - d_b**2 * (1 / np.tan(u0) - half_cot), 0.0)
+        centre = inner - float(np.sum(deep))
+        return np.array([centre, self.area - centre - corner, corner])
 
     def _region_areas(self, d_c: float, resolution: float) -> np.ndarray:
         x0, y0, x1, y1 = self.bounding_box
