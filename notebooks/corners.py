@@ -53,11 +53,9 @@ reports.figure(results_dir, "fig9")
 # numbers: the scorecard lists ours in its "beyond the paper" section, shown below.
 
 # %%
-from replicate import figures
-
 for t in targets:
     if t not in ("fig8", "fig9"):
-        display(Markdown(f"**{t}**: {figures.module(t).CAPTION}"))
+        display(Markdown(f"**{t}**: {reports.caption(t)}"))
         display(reports.figure(results_dir, t))
 display(Markdown(reports.beyond_markdown(results_dir)))
 

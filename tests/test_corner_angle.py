@@ -159,3 +159,16 @@ def test_every_beyond_row_names_a_metric_the_target_writes():
             continue
         m = re.fullmatch(r"(left_share|first_exit)_a(\d+)_(Dt0|Dt1x)", b["metric"])
         assert m and m.group(2) in alphas, b
+
+
+def test_report_text_shows_angle_brackets_as_text(tmp_path):
+    """Markdown passes raw HTML through: "<tau>" in a caption or a beyond row would vanish as an
+    unknown tag in the corners report unless escaped (it did, before reports.caption)."""
+    from replicate import reports
+
+    assert "&lt;tau&gt;" in reports.caption("corner_angle") and "<tau>" not in reports.caption("corner_angle")
+    rows = [{"id": "B_x", "description": "<tau> at 60 deg", "value": 1.0, "ci_low": 0.9, "ci_high": 1.1, "n": 5, "unit": "s", "why": "",
+             "target": "corner_angle"}]
+    (tmp_path / "scorecard.md").write_text(scorecard.to_markdown([], None, None, rows))
+    md = reports.beyond_markdown(tmp_path)
+    assert "&lt;tau&gt; at 60 deg" in md and "<tau>" not in md

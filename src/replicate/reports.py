@@ -131,7 +131,15 @@ def beyond_markdown(results_dir) -> str:
         return ""
     part = md[md.index(BEYOND_HEADER):]
     nxt = part.find("\n## ", 1)
-    return part if nxt < 0 else part[:nxt]
+    part = part if nxt < 0 else part[:nxt]
+    return part.replace("<", "&lt;").replace(">", "&gt;")  # "<tau>" is text, not an HTML tag
+
+
+def caption(target: str) -> str:
+    """A figure's caption as markdown text (its "<tau>" shown, not taken for an HTML tag)."""
+    from . import figures
+
+    return html.escape(figures.module(target).CAPTION, quote=False)
 
 
 def _beyond_html(md: str) -> list[str]:
