@@ -85,7 +85,19 @@ def test_plan_reuses_the_square_runs_and_keeps_vertex_starts_apart():
 def test_durations_must_match_the_pe_list():
     cfg = copy.deepcopy(BASE)
     cfg["targets"]["corner_angle"]["shard_duration_s"] = [1000.0]
-    with pytest.raises(ValueError, match=r"targets.corner_angle.shard_duration_s: got 1 durations, allowed: one per Pe \(3\)"):
+    with pytest.raises(config.ConfigError, match=r"targets.corner_angle.shard_duration_s: got 1 durations, allowed: one per Pe \(3\)"):
+        plan.plan(config.load(cfg))
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda t: t.__setitem__("sides", [2, 4]), r"config key targets.corner_angle.sides.0: got 2, allowed: a number >= 3"),
+    (lambda t: t.__setitem__("square_chamber", "circle20"), r"targets.corner_angle.square_chamber: got 'circle20' .*shape square"),
+    (lambda t: t.__setitem__("side_mm", 30.0), r"targets.corner_angle.square_chamber: got 'square40' .*size_mm = side_mm \(30\)"),
+])
+def test_bad_corner_angle_settings_are_named(edit, message):
+    cfg = copy.deepcopy(BASE)
+    edit(cfg["targets"]["corner_angle"])
+    with pytest.raises(config.ConfigError, match=message):
         plan.plan(config.load(cfg))
 
 

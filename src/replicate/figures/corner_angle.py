@@ -116,11 +116,24 @@ def default_D_t(cfg: dict, Pe: float) -> float:
     return m["v_r_mm_s"] / (Pe * m["l_r_mm"]) * m["l_r_mm"] ** 2 / 4.0
 
 
-def runs(cfg: dict, add) -> dict:
+def _check(cfg: dict) -> None:
+    """What the schema cannot say: one duration per Pe, and a square_chamber that is the square of
+    side side_mm (n = 4 must be the polygon it stands for)."""
+    from ..config import ConfigError
+
     t = cfg["targets"]["corner_angle"]
+    key = "config key targets.corner_angle"
     if len(t["shard_duration_s"]) != len(t["Pe"]):
-        raise ValueError(f"config key targets.corner_angle.shard_duration_s: got {len(t['shard_duration_s'])} durations, "
-                         f"allowed: one per Pe ({len(t['Pe'])})")
+        raise ConfigError(f"{key}.shard_duration_s: got {len(t['shard_duration_s'])} durations, allowed: one per Pe ({len(t['Pe'])})")
+    sq = cfg["chambers"].get(t["square_chamber"])
+    if sq is None or sq.get("shape") != "square" or sq.get("size_mm") != t["side_mm"]:
+        raise ConfigError(f"{key}.square_chamber: got {t['square_chamber']!r} ({sq}), allowed: a chamber of chambers: with shape square "
+                          f"and size_mm = side_mm ({t['side_mm']:g})")
+
+
+def runs(cfg: dict, add) -> dict:
+    _check(cfg)
+    t = cfg["targets"]["corner_angle"]
     rec = t["record_interval_s"]
     angles = [add(f"ngon{n}_pe{pe:g}", chamber_spec(cfg, n), pe, None, False, 1, dur, rec, lanes=t["lanes"])
               for pe, dur in zip(t["Pe"], t["shard_duration_s"]) for n in t["sides"]]
