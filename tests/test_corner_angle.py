@@ -91,14 +91,29 @@ def test_durations_must_match_the_pe_list():
 
 @pytest.mark.parametrize("edit, message", [
     (lambda t: t.__setitem__("sides", [2, 4]), r"config key targets.corner_angle.sides.0: got 2, allowed: a number >= 3"),
-    (lambda t: t.__setitem__("square_chamber", "circle20"), r"targets.corner_angle.square_chamber: got 'circle20' .*shape square"),
-    (lambda t: t.__setitem__("side_mm", 30.0), r"targets.corner_angle.square_chamber: got 'square40' .*size_mm = side_mm \(30\)"),
+    (lambda t: t.__setitem__("square_chamber", "square30"), r"targets.corner_angle.square_chamber: got 'square30', allowed: one of chambers: "),
 ])
 def test_bad_corner_angle_settings_are_named(edit, message):
     cfg = copy.deepcopy(BASE)
     edit(cfg["targets"]["corner_angle"])
     with pytest.raises(config.ConfigError, match=message):
         plan.plan(config.load(cfg))
+
+
+@pytest.mark.parametrize("edit", [lambda c: c["targets"]["corner_angle"].__setitem__("side_mm", 30.0),
+                                  lambda c: c["targets"]["corner_angle"].__setitem__("square_chamber", "circle20"),
+                                  lambda c: c["chambers"]["square40"].__setitem__("size_mm", 30.0)])
+def test_a_square_chamber_that_is_not_the_40_mm_square_is_not_reused(edit):
+    """n = 4 reuses the main runs only when square_chamber is the square of side side_mm; else it
+    gets a square of its own of side side_mm (a user who resizes the paper's square changes no angle)."""
+    cfg = copy.deepcopy(BASE)
+    edit(cfg)
+    p = plan.plan(config.load(cfg))
+    t = cfg["targets"]["corner_angle"]
+    name = p["roles"]["corner_angle"]["angles"][t["sides"].index(4) + len(t["sides"]) * t["Pe"].index(13.0)]
+    assert name == "ngon4_pe13"
+    ch = geometry.from_spec(p["experiments"][name]["chamber"])
+    np.testing.assert_allclose(np.hypot(*(np.roll(ch.vertices, -1, 0) - ch.vertices).T), t["side_mm"], rtol=1e-12)
 
 
 def _vertex_run(n, D_t, lanes, duration, seed):

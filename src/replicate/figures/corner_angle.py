@@ -101,10 +101,13 @@ def alpha_deg(n: int) -> float:
 
 
 def chamber_spec(cfg: dict, n: int) -> dict:
-    """The n-gon of side side_mm as a chamber spec; n = 4 is the config's square (so its runs are reused)."""
+    """The n-gon of side side_mm as a chamber spec.  n = 4 is the config's ``square_chamber`` when
+    that is the square of side side_mm (so the main runs are reused), else a square of its own."""
     t = cfg["targets"]["corner_angle"]
     if n == 4:
-        return dict(cfg["chambers"][t["square_chamber"]])
+        sq = cfg["chambers"][t["square_chamber"]]
+        if sq.get("shape") == "square" and sq.get("size_mm") == t["side_mm"]:
+            return dict(sq)
     return {"shape": "polygon", "vertices": geometry.regular_vertices(n, t["side_mm"]).tolist()}
 
 
@@ -117,18 +120,15 @@ def default_D_t(cfg: dict, Pe: float) -> float:
 
 
 def _check(cfg: dict) -> None:
-    """What the schema cannot say: one duration per Pe, and a square_chamber that is the square of
-    side side_mm (n = 4 must be the polygon it stands for)."""
+    """What the schema cannot say: one duration per Pe, and a square_chamber that names a chamber."""
     from ..config import ConfigError
 
     t = cfg["targets"]["corner_angle"]
     key = "config key targets.corner_angle"
     if len(t["shard_duration_s"]) != len(t["Pe"]):
         raise ConfigError(f"{key}.shard_duration_s: got {len(t['shard_duration_s'])} durations, allowed: one per Pe ({len(t['Pe'])})")
-    sq = cfg["chambers"].get(t["square_chamber"])
-    if sq is None or sq.get("shape") != "square" or sq.get("size_mm") != t["side_mm"]:
-        raise ConfigError(f"{key}.square_chamber: got {t['square_chamber']!r} ({sq}), allowed: a chamber of chambers: with shape square "
-                          f"and size_mm = side_mm ({t['side_mm']:g})")
+    if t["square_chamber"] not in cfg["chambers"]:
+        raise ConfigError(f"{key}.square_chamber: got {t['square_chamber']!r}, allowed: one of chambers: {sorted(cfg['chambers'])}")
 
 
 def runs(cfg: dict, add) -> dict:
