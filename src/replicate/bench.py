@@ -63,6 +63,61 @@ def _best_run(chamber, model, duration, lanes, record, repeats):
     return best, run.counter_totals()
 
 
+#: a benchmark file's rule, by its path under results/benchmarks/ (first folder, or the file's stem)
+RULE_GROUPS = {"simulate": "simulation", "sensitivity": "sensitivity points", "measure": "measure_target", "plot": "plot_target",
+               "movies": "render_movies", "analyse": "analyse_experiment, analyse_batch_*", "report": "report_section, report_index",
+               "sensitivity_summary": "sensitivity (summary and figures)", "sensitivity_dt": "sensitivity (summary and figures)",
+               "compile_kernels": "compile_kernels", "scorecard": "scorecard", "readings": "readings"}
+
+
+def _job_seconds(tsv) -> float:
+    return float(tsv.read_text().splitlines()[1].split("\t")[0])
+
+
+def workflow_time(results="results") -> dict:
+    """Time of a workflow run from its benchmark files and logs: job seconds by rule, seconds in the kernel.
+
+    ``python -m replicate.bench --workflow results`` prints it.  Job seconds are Snakemake's
+    ``benchmark:`` wall times, summed over every file under ``results/benchmarks/`` (so a results
+    folder that has also built other targets, e.g. ``readings``, counts them too: measure a fresh
+    clone's ``all_figures``).  Kernel seconds are the simulation jobs' "done in" lines: the time in
+    ``simio.run_shard`` from the initial states to the last frame (numba's cache load of ~0.3 s per
+    job included, file writing excluded).  ``share_outside_kernel`` = 1 - kernel s / job s: the share
+    of the work that is not the simulation itself (process starts, imports, I/O, analysis, fits,
+    plots, reports).
+    """
+    from pathlib import Path
+
+    root = Path(results)
+    by_rule: dict[str, list] = {}
+    for f in sorted((root / "benchmarks").rglob("*.tsv")):
+        rel = f.relative_to(root / "benchmarks").parts
+        key = rel[0] if len(rel) > 1 else f.stem
+        row = by_rule.setdefault(RULE_GROUPS.get(key, key), [0, 0.0])
+        row[0] += 1
+        row[1] += _job_seconds(f)
+    sim_s = sum(_job_seconds(f) for f in (root / "benchmarks" / "simulate").rglob("*.tsv"))
+    kernel_s = 0.0
+    for f in (root / "logs" / "simulate").rglob("*.log"):
+        for line in f.read_text().splitlines():
+            if " done in " in line:
+                kernel_s += float(line.split(" done in ")[1].split(" s")[0])
+    job_s = sum(v[1] for v in by_rule.values())
+    return {"job_s": round(job_s, 1), "simulate_job_s": round(sim_s, 1), "inside_run_shard_s": round(kernel_s, 1),
+            "share_outside_kernel": round(1.0 - kernel_s / job_s, 3) if job_s > 0 else float("nan"),
+            "by_rule": {k: {"jobs": n, "job_s": round(t, 1)} for k, (n, t) in sorted(by_rule.items(), key=lambda kv: -kv[1][1])}}
+
+
+def print_workflow_time(results: str) -> None:
+    w = workflow_time(results)
+    print("| rule | jobs | job s |\n|---|---|---|")
+    for k, v in w["by_rule"].items():
+        print(f"| {k} | {v['jobs']} | {v['job_s']:.1f} |")
+    print(f"| all | {sum(v['jobs'] for v in w['by_rule'].values())} | {w['job_s']:.1f} |")
+    print(f"in the kernel (simio.run_shard): {w['inside_run_shard_s']:.1f} s of the simulation jobs' {w['simulate_job_s']:.1f} s; "
+          f"share of job time outside the kernel: {100 * w['share_outside_kernel']:.1f} %")
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rod-steps", type=float, default=2e7, help="rod-steps per measurement (default 2e7)")
@@ -71,7 +126,11 @@ def main(argv=None) -> None:
     ap.add_argument("--pe", type=float, default=13.0)
     ap.add_argument("--lanes", type=int, default=16, help="lanes of the headline figure (workflow: 16)")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--workflow", metavar="RESULTS", help="instead: job time by rule and the share outside the kernel of a built results folder")
     a = ap.parse_args(argv)
+    if a.workflow:
+        print_workflow_time(a.workflow)
+        return
     chamber = geometry.square(40.0)
     model = dynamics.RodModel.from_peclet(a.pe, dt=a.dt)
     dynamics.simulate_lanes(chamber, model, 10 * a.dt, np.random.default_rng(0), 2, record_interval=a.dt)  # compile
@@ -101,22 +160,3 @@ def main(argv=None) -> None:
 
 if __name__ == "__main__":
     main()
-
-
-def workflow_time(results="results") -> dict:
-    """Time of a workflow run from its benchmark files and logs: job seconds vs seconds in the kernel.
-
-    ``python -c "from replicate.bench import workflow_time; print(workflow_time())"``
-    """
-    from pathlib import Path
-
-    root = Path(results)
-    job_s = 0.0
-    for f in (root / "benchmarks" / "simulate").rglob("*.tsv"):
-        job_s += float(f.read_text().splitlines()[1].split("\t")[0])
-    kernel_s = 0.0
-    for f in (root / "logs" / "simulate").rglob("*.log"):
-        for line in f.read_text().splitlines():
-            if " done in " in line:
-                kernel_s += float(line.split(" done in ")[1].split(" s")[0])
-    return {"simulate_job_s": round(job_s, 1), "inside_run_shard_s": round(kernel_s, 1)}

@@ -1,0 +1,31 @@
+"""The workflow-time summary of `python -m replicate.bench --workflow RESULTS` (issue 8's breakdown by rule)."""
+import pytest
+
+from replicate import bench
+
+
+def _tsv(path, seconds):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"s\th:m:s\tmax_rss\n{seconds}\t0:00:01\t100.0\n")
+
+
+def test_job_time_by_rule_and_the_share_outside_the_kernel(tmp_path, capsys):
+    b = tmp_path / "benchmarks"
+    _tsv(b / "simulate" / "sweep_pe13" / "shard0.tsv", 10.0)
+    _tsv(b / "simulate" / "batch_target_fig5.tsv", 6.0)
+    _tsv(b / "plot" / "fig5.tsv", 2.0)
+    _tsv(b / "measure" / "fig5.tsv", 1.5)
+    _tsv(b / "compile_kernels.tsv", 0.5)
+    logs = tmp_path / "logs" / "simulate"
+    logs.mkdir(parents=True)
+    (logs / "sweep_pe13.log").write_text("sweep_pe13 shard 0: 1 of 2 rod-s (50 %)\nsweep_pe13 shard 0: done in 8.00 s, 16 lanes, counters {}\n")
+    (logs / "batch.log").write_text("a shard 0: done in 2.50 s, 2 lanes\nb shard 0: done in 1.50 s, 2 lanes\n")
+    w = bench.workflow_time(str(tmp_path))
+    assert w["job_s"] == 20.0 and w["simulate_job_s"] == 16.0 and w["inside_run_shard_s"] == 12.0
+    assert w["share_outside_kernel"] == pytest.approx(1 - 12.0 / 20.0)
+    assert w["by_rule"]["simulation"] == {"jobs": 2, "job_s": 16.0}
+    assert w["by_rule"]["plot_target"] == {"jobs": 1, "job_s": 2.0}
+    assert list(w["by_rule"])[0] == "simulation"  # the costliest rule first
+    bench.main(["--workflow", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert "| simulation | 2 | 16.0 |" in out and "| all | 5 | 20.0 |" in out and "40.0 %" in out
