@@ -102,6 +102,7 @@ from .geometry import (
     Chamber,
     _foot,
     _most_violated,
+    _nearest_branch_free,
     body_crosses_wall,
     outside_and_nearest,
     outside_distance,
@@ -596,12 +597,17 @@ def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radi
     proposal (x1, ...) at (hx, hy) more than ON_WALL_TOL beyond the wall: the nearest
     boundary point is the foot of the perpendicular on the most violated wall ``kh``
     if that foot lies on the wall (see ``geometry.outside_distance``; on the circle,
-    R h/|h|); one ``_slide_correction`` towards it; then, if the new head is on the
-    wall or inside (the test of ``_head_rule``'s first fix-up round) and the new tail
-    strictly inside, the step is done: S[:, i] is updated and 1 returned.  In any
-    other case (the head beyond a vertex, a second fix-up round, the tail at or
-    beyond a wall) nothing is changed and 0 returned: the caller then does the whole
-    step with ``_full_step``.  Same arithmetic as that path, so the same numbers.
+    R h/|h|), else (the head beyond a vertex) the nearest point of all walls'
+    (``geometry._nearest_branch_free``, as ``outside_and_nearest`` finds it); one
+    ``_slide_correction`` towards it; then, if the new head is on the wall or inside
+    (the test of ``_head_rule``'s first fix-up round) and the new tail strictly
+    inside, the step is done: S[:, i] is updated and 1 returned.  In any other case
+    (a second fix-up round, the new head beyond a vertex, the tail at or beyond a
+    wall) nothing is changed and 0 returned: the caller then does the whole step
+    with ``_full_step``.  Same arithmetic as that path, so the same numbers.
+
+    The head beyond a vertex was a full step until 3f5248b: at Pe = 200 in the square
+    that was 5.5 % of all steps (rods held in a corner), ~250 ns each.
     """
     if kind == KIND_CIRCLE:
         r = np.sqrt(hx * hx + hy * hy)
@@ -610,10 +616,11 @@ def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radi
     else:
         k = kh
         t = _foot(hx, hy, walls, k)
-        if not (t >= 0.0 and t <= 1.0):
-            return 0
-        qx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
-        qy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
+        if t >= 0.0 and t <= 1.0:
+            qx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
+            qy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
+        else:  # the head beyond a vertex: its nearest boundary point as outside_and_nearest finds it
+            qx, qy = _nearest_branch_free(hx, hy, walls)
     x2, y2, th2, c2, s2 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
     hx2 = x2 + 0.5 * l1 * c2
     hy2 = y2 + 0.5 * l1 * s2
@@ -806,7 +813,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
             IDX[n] = i
             n += 0 if OK[i] > 0.0 else 1
         # (3c) the listed lanes: the head rule's common case without the general machinery
-        # (slide_excess, the head beyond one wall or the circle, one correction enough, the
+        # (slide_excess, the head beyond one wall, a vertex or the circle, one correction enough, the
         # tail inside: _fast_head_rule), or the step in full (its first proposal reused
         # unless BIG); redraws from the Generator in lane order
         for j in range(n):
