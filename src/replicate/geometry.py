@@ -29,6 +29,7 @@ convex corners"; :func:`l_shape` is our choice (documented in config.yaml).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -186,23 +187,18 @@ class Chamber:
         return inside
 
     def _nearest_segment(self, p):
-        """Index of the nearest wall, distance to it and the nearest point on it (loop over walls)."""
-        x, y = p[..., 0], p[..., 1]
-        best = np.full(x.shape, np.inf)
-        k = np.zeros(x.shape, dtype=np.int64)
-        qx = np.zeros(x.shape)
-        qy = np.zeros(x.shape)
-        for i, (ax, ay, bx, by, *_rest) in enumerate(self.walls):
-            dx, dy = bx - ax, by - ay
-            t = np.clip(((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0)
-            cx, cy = ax + t * dx, ay + t * dy
-            d = np.hypot(x - cx, y - cy)
-            closer = d < best
-            best = np.where(closer, d, best)
-            k = np.where(closer, i, k)
-            qx = np.where(closer, cx, qx)
-            qy = np.where(closer, cy, qy)
-        return k, best, np.stack([qx, qy], -1)
+        """Index of the nearest wall, distance to it and the nearest point on it (the first of equal ones).
+
+        One pass over the points in numba (:func:`_nearest_segments`); the analysis asks this of
+        every sampled head and centre, and the NumPy loop over walls it replaces (15 temporaries
+        per wall) was a third of an analysis job's time.  The same arithmetic, so the same numbers.
+        """
+        p = np.asarray(p, dtype=float)
+        shape = p.shape[:-1]
+        x = np.ascontiguousarray(p[..., 0]).reshape(-1)
+        y = np.ascontiguousarray(p[..., 1]).reshape(-1)
+        k, best, q = _nearest_segments(x, y, np.ascontiguousarray(self.walls[:, :4]))
+        return k.reshape(shape), best.reshape(shape), q.reshape(shape + (2,))
 
     def nearest_wall(self, p: np.ndarray):
         """Nearest wall of each point: (wall index or -1 for the circle, distance (mm), outward normal (...,2))."""
@@ -497,6 +493,47 @@ def _foot(px, py, walls, k):
     ax = walls[k, 0]
     ay = walls[k, 1]
     return ((px - ax) * (walls[k, 2] - ax) + (py - ay) * (walls[k, 3] - ay)) * walls[k, 7]
+
+
+@njit(cache=True)
+def _nearest_segments(x, y, walls):
+    """For each point (x[j], y[j]): the nearest wall k, the distance to it and the nearest point on it.
+
+    Walls (K, 4) as (ax, ay, bx, by); the first of equally near walls.  The arithmetic of the NumPy
+    loop it replaced in :meth:`Chamber._nearest_segment`: t = ((p - a).(b - a)) / |b - a|^2
+    clipped to [0, 1], q = a + t (b - a), d = hypot(p - q).
+    """
+    n = x.shape[0]
+    kk = np.zeros(n, dtype=np.int64)
+    best = np.full(n, np.inf)
+    q = np.zeros((n, 2))
+    for j in range(n):
+        px = x[j]
+        py = y[j]
+        bd = np.inf
+        bk = 0
+        bx = 0.0
+        by = 0.0
+        for i in range(walls.shape[0]):
+            ax = walls[i, 0]
+            ay = walls[i, 1]
+            dx = walls[i, 2] - ax
+            dy = walls[i, 3] - ay
+            t = ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)
+            t = min(max(t, 0.0), 1.0)
+            cx = ax + t * dx
+            cy = ay + t * dy
+            d = math.hypot(px - cx, py - cy)
+            if d < bd:
+                bd = d
+                bk = i
+                bx = cx
+                by = cy
+        kk[j] = bk
+        best[j] = bd
+        q[j, 0] = bx
+        q[j, 1] = by
+    return kk, best, q
 
 
 @njit(cache=True)
