@@ -42,10 +42,11 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
     d_b = d_c / np.sqrt(2.0)
     axis = observables.axis_of(fr["theta"])
     head = fr["centre"] + 0.5 * fr["length"][:, None] * axis
-    region, corner = chamber.region(head, d_c)
-    psi_b, wall_dist, normal = observables.boundary_angle(chamber, head, axis)
+    near = chamber.nearest_segment(head) if chamber.kind != geometry.KIND_CIRCLE else None  # once for the three
+    region, corner = chamber.region(head, d_c, near)
+    psi_b, wall_dist, normal = observables.boundary_angle(chamber, head, axis, near)
     contact = observables.contact_mask(params["contact_rule"], region, wall_dist, d_b, fr["contact_steps"])
-    s = chamber.perimeter_coordinate(head)
+    s = chamber.perimeter_coordinate(head, near)
     # velocities along the wall between consecutive samples, both in contact outside corners (Fig. 3(c,d))
     dt = params["sample_interval_s"]
     vh, vc = observables.parallel_velocities(head, fr["centre"], normal, dt)

@@ -163,7 +163,7 @@ class Chamber:
         p = np.asarray(p, dtype=float)
         if self.kind == KIND_CIRCLE:
             return np.hypot(p[..., 0], p[..., 1]) - self.radius
-        _, d, _ = self._nearest_segment(p)
+        _, d, _ = self.nearest_segment(p)
         return np.where(self.contains(p, tol=0.0), -d, d)
 
     def contains(self, p: np.ndarray, tol: float = ON_WALL_TOL) -> np.ndarray:
@@ -182,11 +182,11 @@ class Chamber:
                 xc = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
             inside ^= cond & (x < xc)
         if tol > 0:
-            _, d, _ = self._nearest_segment(p)
+            _, d, _ = self.nearest_segment(p)
             inside |= d <= tol
         return inside
 
-    def _nearest_segment(self, p):
+    def nearest_segment(self, p):
         """Index of the nearest wall, distance to it and the nearest point on it (the first of equal ones).
 
         One pass over the points in numba (:func:`_nearest_segments`); the analysis asks this of
@@ -200,8 +200,12 @@ class Chamber:
         k, best, q = _nearest_segments(x, y, np.ascontiguousarray(self.walls[:, :4]))
         return k.reshape(shape), best.reshape(shape), q.reshape(shape + (2,))
 
-    def nearest_wall(self, p: np.ndarray):
-        """Nearest wall of each point: (wall index or -1 for the circle, distance (mm), outward normal (...,2))."""
+    def nearest_wall(self, p: np.ndarray, nearest=None):
+        """Nearest wall of each point: (wall index or -1 for the circle, distance (mm), outward normal (...,2)).
+
+        ``nearest``: :meth:`nearest_segment` of the same points where the caller already has it (the
+        analysis asks for the heads' nearest wall three times; a polygon's only).
+        """
         p = np.asarray(p, dtype=float)
         if self.kind == KIND_CIRCLE:
             r = np.hypot(p[..., 0], p[..., 1])
@@ -209,23 +213,23 @@ class Chamber:
                 n = p / r[..., None]
             n = np.where(r[..., None] > 0, n, np.array([1.0, 0.0]))
             return np.full(r.shape, -1), np.abs(self.radius - r), n
-        k, d, _ = self._nearest_segment(p)
+        k, d, _ = self.nearest_segment(p) if nearest is None else nearest
         return k, d, self.walls[k][..., 4:6]
 
-    def perimeter_coordinate(self, p: np.ndarray) -> np.ndarray:
-        """Perimeter coordinate s (mm) of the nearest boundary point, CCW from the bottom-left vertex."""
+    def perimeter_coordinate(self, p: np.ndarray, nearest=None) -> np.ndarray:
+        """Perimeter coordinate s (mm) of the nearest boundary point, CCW from the bottom-left vertex (``nearest``: as :meth:`nearest_wall`)."""
         p = np.asarray(p, dtype=float)
         if self.kind == KIND_CIRCLE:
             phi = np.arctan2(p[..., 1], p[..., 0])
             return self.radius * np.mod(phi - 1.25 * np.pi, 2 * np.pi)
-        k, _, q = self._nearest_segment(p)
+        k, _, q = self.nearest_segment(p) if nearest is None else nearest
         w = self.walls
         seglen = np.hypot(w[:, 2] - w[:, 0], w[:, 3] - w[:, 1])
         start = np.concatenate([[0.0], np.cumsum(seglen)[:-1]])
         return start[k] + np.hypot(q[..., 0] - w[k, 0], q[..., 1] - w[k, 1])
 
-    def region(self, p: np.ndarray, d_c: float) -> tuple[np.ndarray, np.ndarray]:
-        """Region code of each point (REGION_*) and the index (into ``corners``) of its corner, -1 if none."""
+    def region(self, p: np.ndarray, d_c: float, nearest=None) -> tuple[np.ndarray, np.ndarray]:
+        """Region code of each point (REGION_*) and the index (into ``corners``) of its corner, -1 if none (``nearest``: as :meth:`nearest_wall`)."""
         p = np.asarray(p, dtype=float)
         d_b = d_c / np.sqrt(2.0)
         cp = self.corner_points
@@ -235,7 +239,7 @@ class Chamber:
             kmin = np.argmin(dc, axis=-1)
             near = np.take_along_axis(dc, kmin[..., None], -1)[..., 0] < d_c
             corner = np.where(near, kmin, -1)
-        _, dw, _ = self.nearest_wall(p)
+        _, dw, _ = self.nearest_wall(p, nearest)
         reg = np.where(dw < d_b, REGION_BOUNDARY, REGION_CENTRE)
         reg = np.where(corner >= 0, REGION_CORNER, reg)
         return reg, corner
@@ -500,7 +504,7 @@ def _nearest_segments(x, y, walls):
     """For each point (x[j], y[j]): the nearest wall k, the distance to it and the nearest point on it.
 
     Walls (K, 4) as (ax, ay, bx, by); the first of equally near walls.  The arithmetic of the NumPy
-    loop it replaced in :meth:`Chamber._nearest_segment`: t = ((p - a).(b - a)) / |b - a|^2
+    loop it replaced in :meth:`Chamber.nearest_segment`: t = ((p - a).(b - a)) / |b - a|^2
     clipped to [0, 1], q = a + t (b - a), d = hypot(p - q).
     """
     n = x.shape[0]

@@ -35,9 +35,9 @@ def axis_of(theta: np.ndarray) -> np.ndarray:
     return np.stack([np.cos(theta), np.sin(theta)], -1)
 
 
-def boundary_angle(chamber: Chamber, head: np.ndarray, axis: np.ndarray):
-    """psi_b (rad, CCW positive), wall distance of the head (mm) and the wall's outward normal."""
-    _, dist, n = chamber.nearest_wall(head)
+def boundary_angle(chamber: Chamber, head: np.ndarray, axis: np.ndarray, nearest=None):
+    """psi_b (rad, CCW positive), wall distance of the head (mm) and the wall's outward normal (``nearest``: see Chamber.nearest_wall)."""
+    _, dist, n = chamber.nearest_wall(head, nearest)
     t = np.stack([-n[..., 1], n[..., 0]], -1)
     psi = np.arctan2((axis * t).sum(-1), (axis * n).sum(-1))
     return psi, dist, n
