@@ -590,24 +590,28 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
 # the general geometry queries) stays a call: inlining it too cost 15 s of compilation instead of
 # 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).
 @njit(cache=True, inline="always")
-def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radius):
+def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, p, kind, walls, radius):
     """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
 
-    For ``slide_excess`` in a circle or a convex polygon, with the head of the free
+    In a circle or a convex polygon, with the head of the free
     proposal (x1, ...) at (hx, hy) more than ON_WALL_TOL beyond the wall: the nearest
     boundary point is the foot of the perpendicular on the most violated wall ``kh``
     if that foot lies on the wall (see ``geometry.outside_distance``; on the circle,
     R h/|h|), else (the head beyond a vertex) the nearest point of all walls'
-    (``geometry._nearest_branch_free``, as ``outside_and_nearest`` finds it); one
-    ``_slide_correction`` towards it; then, if the new head is on the wall or inside
+    (``geometry._nearest_branch_free``, as ``outside_and_nearest`` finds it); the first
+    correction of ``_head_rule`` towards it for the run's realisation (``zero_normal``'s
+    target first where that is the wall rule; then slide_excess's or slide_all's
+    ``_slide_correction``, or project's ``_place_on``); then, if the new head is on the wall or inside
     (the test of ``_head_rule``'s first fix-up round) and the new tail strictly
     inside, the step is done: S[:, i] is updated and 1 returned.  In any other case
     (a second fix-up round, the new head beyond a vertex, the tail at or beyond a
     wall) nothing is changed and 0 returned: the caller then does the whole step
     with ``_full_step``.  Same arithmetic as that path, so the same numbers.
 
-    The head beyond a vertex was a full step until 3f5248b: at Pe = 200 in the square
-    that was 5.5 % of all steps (rods held in a corner), ~250 ns each.
+    The head beyond a vertex took the full step before f3b310a (at Pe = 200 in the square
+    5.5 % of all steps, rods held in a corner, ~250 ns each); slide_all, project and
+    zero_normal took it at every contact up to a64ab9d (at Pe = 60 in the square: 85, 85 and
+    59 ns per step, now 39, 51 and 36; slide_excess 38).
     """
     if kind == KIND_CIRCLE:
         r = np.sqrt(hx * hx + hy * hy)
@@ -621,7 +625,23 @@ def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, kind, walls, radi
             qy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
         else:  # the head beyond a vertex: its nearest boundary point as outside_and_nearest finds it
             qx, qy = _nearest_branch_free(hx, hy, walls)
-    x2, y2, th2, c2, s2 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
+    # the first correction of _head_rule, for each realisation: the lane's state before the step is
+    # still in S (only lanes that took their free step were committed)
+    x = S[0, i]
+    y = S[1, i]
+    th = S[2, i]
+    c = S[4, i]
+    s = S[5, i]
+    if p[P_WALL] == 1.0:  # zero_normal
+        l = S[3, i]
+        qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius)
+    mode = int(p[P_SLIDING])
+    if mode == 0:  # slide_excess
+        x2, y2, th2, c2, s2 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
+    elif mode == 1:  # slide_all
+        x2, y2, th2, c2, s2 = _slide_correction(x, y, th, l1, c, s, qx - (x + 0.5 * l1 * c), qy - (y + 0.5 * l1 * s))
+    else:  # project
+        x2, y2, th2, c2, s2 = _place_on(x1, y1, th1, l1, qx, qy)
     hx2 = x2 + 0.5 * l1 * c2
     hy2 = y2 + 0.5 * l1 * s2
     tx2 = x2 - 0.5 * l1 * c2
@@ -717,7 +737,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
     M = np.empty(L)  # max over the walls of how far an end lies beyond a wall (convex); |end|^2 - R^2 (circle)
     OK = np.empty(L)  # 1.0: the lane takes its free step as proposed
     IDX = np.empty(L, dtype=np.int64)  # the other lanes, in lane order
-    fast_head = int(p[P_SLIDING]) == 0 and p[P_WALL] == 0.0 and exact_inside
+    fast_head = exact_inside
     r2 = radius * radius
     frame = frame0
     next_frame = every
@@ -813,7 +833,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
             IDX[n] = i
             n += 0 if OK[i] > 0.0 else 1
         # (3c) the listed lanes: the head rule's common case without the general machinery
-        # (slide_excess, the head beyond one wall, a vertex or the circle, one correction enough, the
+        # (the head beyond one wall, a vertex or the circle, one correction enough, the
         # tail inside: _fast_head_rule), or the step in full (its first proposal reused
         # unless BIG); redraws from the Generator in lane order
         for j in range(n):
@@ -827,7 +847,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
                     kh = 0
                 else:
                     dh, kh = _most_violated(hx, hy, walls)
-                if dh > ON_WALL_TOL and _fast_head_rule(S, i, hx, hy, kh, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], kind, walls, radius):
+                if dh > ON_WALL_TOL and _fast_head_rule(S, i, hx, hy, kh, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p, kind, walls, radius):
                     csince[i] += 1
                     counters[i, C_CONTACT] += 1
                     continue
