@@ -115,3 +115,37 @@ def test_convex_closed_form_is_the_rectangles_and_refuses_what_it_does_not_cover
     thin = geometry.polygon([(0, 0), (40, 0), (20, 4)])  # a vertex's disc reaches the opposite wall
     assert thin._convex_region_areas(3.0) is None
     assert geometry.polygon(geometry.regular_vertices(6, 5.0))._convex_region_areas(3.0) is None  # discs meet
+
+
+def test_convex_cover_of_a_one_notch_polygon():
+    """The lane kernel's "certainly inside" pieces (Chamber.convex_cover): the L-shape's two arms; every
+    piece convex and inside the chamber; none for a circle, a convex polygon or several notches."""
+    from replicate import geometry as G
+
+    cover = G.l_shape(40.0).convex_cover
+    assert cover.shape[0] == 2
+    boxes = []
+    for piece in cover:
+        rows = piece[piece[:, 2] < 1e300]
+        # the box [x0, x1] x [y0, y1] of axis-aligned half-planes n.p <= off
+        x1 = min(o for nx, ny, o in rows if nx > 0.5)
+        x0 = -min(o for nx, ny, o in rows if nx < -0.5)
+        y1 = min(o for nx, ny, o in rows if ny > 0.5)
+        y0 = -min(o for nx, ny, o in rows if ny < -0.5)
+        boxes.append((round(x0, 9), round(x1, 9), round(y0, 9), round(y1, 9)))
+    assert sorted(boxes) == [(0.0, 20.0, 0.0, 40.0), (0.0, 40.0, 0.0, 20.0)]
+    rng = np.random.default_rng(0)
+    for ch in (G.l_shape(40.0), G.polygon([(0, 0), (40, 0), (20, 8), (40, 40), (0, 40)])):
+        cover = ch.convex_cover
+        assert len(cover) >= 2
+        p = rng.uniform(-1, 41, (20000, 2))
+        for piece in cover:
+            inside = np.all(p @ piece[:, :2].T - piece[:, 2] <= 0, axis=1)
+            assert inside.any() and ch.contains(p[inside], tol=1e-9).all(), "a piece reaches outside the chamber"
+        covered = np.zeros(len(p), bool)
+        for piece in cover:
+            covered |= np.all(p @ piece[:, :2].T - piece[:, 2] <= 0, axis=1)
+        assert covered.sum() == ch.contains(p, tol=0.0).sum(), "the pieces together are the chamber"
+    assert G.square(40.0).convex_cover.shape[0] == 0 and G.circle(20.0).convex_cover.shape[0] == 0
+    two_notches = G.polygon([(0, 0), (40, 0), (40, 40), (30, 40), (30, 20), (20, 20), (20, 40), (0, 40)])
+    assert len(two_notches.reflex) == 2 and two_notches.convex_cover.shape[0] == 0

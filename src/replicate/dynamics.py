@@ -671,7 +671,8 @@ BIG_ROTATION = 0.25
 
 
 @njit(cache=True)
-def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max_retries, rng, noise, use_noise, kn, out, counters, csince):
+def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cover, max_retries, rng, noise, use_noise, kn, out, counters,
+                   csince):
     """Advance L independent rods ("lanes") by ``nsteps`` steps, recording every ``every`` steps.
 
     S (9, L): rows x, y, theta, l, cos theta, sin theta, head margin, tail margin,
@@ -692,7 +693,12 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
     other polygons, the last exact distance minus the bound ``reach`` on the end's
     motion since (distance is 1-Lipschitz) exceeding SAFE_MARGIN, and under the body rule
     the same for the body's distance from the reflex vertices (every point of the rod
-    moves by at most ``reach``).  Both give exactly
+    moves by at most ``reach``); or, where the chamber has convex pieces
+    (``cover`` = ``Chamber.convex_cover``, (P, K, 3) half-planes: a polygon with one
+    notch), both ends at least SAFE_MARGIN inside one piece, the convex test of each
+    piece (then the body is inside that piece too: inside the chamber, clear of every
+    wall; near a wall the margins run out every few steps, and before 8335b60 such
+    lanes took the full step).  All give exactly
     the numbers of doing every step in full (``_attempt``).
     """
     L = S.shape[1]
@@ -812,6 +818,20 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, max
             if body:  # and the body stays clear of the reflex vertices (geometry.reflex_clearance)
                 for i in range(L):
                     OK[i] = OK[i] if MB[i] - R[i] > SAFE_MARGIN else 0.0
+            # or both ends inside one convex piece of the chamber (Chamber.convex_cover): then so is
+            # the body, inside the chamber and clear of every wall, as the convex test above
+            for q in range(cover.shape[0]):
+                for i in range(L):
+                    M[i] = -1e300
+                for k in range(cover.shape[1]):
+                    nx = cover[q, k, 0]
+                    ny = cover[q, k, 1]
+                    off = cover[q, k, 2]
+                    for i in range(L):
+                        v = nx * X1[i] + ny * Y1[i] - off + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
+                        M[i] = v if v > M[i] else M[i]
+                for i in range(L):
+                    OK[i] = 1.0 if M[i] <= -SAFE_MARGIN and BIG[i] == 0.0 else OK[i]
         # (3b) every lane inside takes its free step (selects, no branches: this loop
         # vectorises); the others are listed in lane order
         for i in range(L):
@@ -1158,6 +1178,7 @@ def simulate_lanes(
     csince = np.zeros(lanes, dtype=np.int64)
     kn = np.zeros(lanes, dtype=np.int64)
     p = model.kernel_params()
+    cover = chamber.convex_cover
     # calls of whole frames, about STEPS_PER_CALL rod-steps each; a tail of steps after the last frame at the end
     frames_per_call = max(1, STEPS_PER_CALL // max(1, every * lanes))
     done = 0
@@ -1167,8 +1188,8 @@ def simulate_lanes(
         if model.particle == "point":
             frame = _advance_points(S, n, every, frame, p, kind, walls, radius, convex, rng, noise_arr, use_noise, kn, out, counters, csince)
         else:
-            frame = _advance_lanes(S, n, every, frame, p, kind, walls, radius, convex, int(model.max_retries), rng, noise_arr, use_noise, kn,
-                                   out, counters, csince)
+            frame = _advance_lanes(S, n, every, frame, p, kind, walls, radius, convex, cover, int(model.max_retries), rng, noise_arr, use_noise,
+                                   kn, out, counters, csince)
         done += n
         if progress is not None:
             progress(done * lanes, nsteps * lanes)

@@ -50,6 +50,64 @@ ON_WALL_TOL = 1e-12
 _AREAS: dict = {}
 
 
+_COVERS: dict = {}
+
+
+def _one_notch_cover(ch: "Chamber") -> np.ndarray:
+    """:attr:`Chamber.convex_cover` (computed once per geometry)."""
+    none = np.zeros((0, 0, 3))
+    if ch.kind == KIND_CIRCLE or ch.convex or len(ch.reflex) != 1:
+        return none
+    v = ch.vertices
+    n = len(v)
+    j = int(ch.reflex[0])
+    r = v[j]
+    pieces = []
+    for d in (r - v[(j - 1) % n], r - v[(j + 1) % n]):  # the wall ending at r, the wall starting there, extended beyond r
+        d = d / np.hypot(*d)
+        best, hit = np.inf, None
+        for k in range(n):
+            if k in ((j - 1) % n, j):
+                continue
+            a, b = v[k], v[(k + 1) % n]
+            e = b - a
+            den = d[0] * e[1] - d[1] * e[0]
+            if abs(den) < 1e-12:
+                continue
+            w = a - r
+            t = (w[0] * e[1] - w[1] * e[0]) / den  # along the ray
+            u = (w[0] * d[1] - w[1] * d[0]) / den  # along the wall
+            if t > 1e-9 and -1e-12 <= u <= 1 + 1e-12 and t < best:
+                best, hit = t, (k, r + t * d)
+        if hit is None:
+            return none
+        k, a = hit
+        # CCW: from the hit point a along the walls to r, and from r along the walls back to a
+        one = [a] + [v[(k + 1 + i) % n] for i in range((j - k - 1) % n + 1)]
+        two = [v[(j + i) % n] for i in range((k - j) % n + 1)] + [a]
+        for pts in (one, two):
+            pts = [q for i, q in enumerate(pts) if np.hypot(*(q - pts[i - 1])) > 1e-9]
+            piece = polygon(pts)
+            if not piece.convex:
+                return none
+            pieces.append(piece)
+    def inside(p, q):  # every vertex of p inside q
+        return all((q.walls[:, 4] * x + q.walls[:, 5] * y - q.walls[:, 6] <= 1e-9).all() for x, y in p.vertices)
+    keep = [p for i, p in enumerate(pieces) if not any(inside(p, q) and (not inside(q, p) or m < i) for m, q in enumerate(pieces) if m != i)]
+    halfplanes = []
+    for p in keep:  # each line once (r, a vertex on a straight edge of its piece, gives a line twice)
+        rows = []
+        for row in p.walls[:, 4:7]:
+            if not any(np.allclose(row, q, rtol=0.0, atol=1e-12) for q in rows):
+                rows.append(row)
+        halfplanes.append(rows)
+    out = np.zeros((len(keep), max(len(h) for h in halfplanes), 3))
+    out[:, :, 2] = 1e300
+    for i, rows in enumerate(halfplanes):
+        out[i, : len(rows)] = rows
+    return out
+
+
 def _segments_intersect(p1, p2, q1, q2) -> bool:
     """Proper or touching intersection of closed segments p1p2 and q1q2."""
 
@@ -126,6 +184,25 @@ class Chamber:
         d = self.walls[:, 2:4] - self.walls[:, 0:2]
         din = np.roll(d, 1, axis=0)
         return np.flatnonzero(din[:, 0] * d[:, 1] - din[:, 1] * d[:, 0] < -1e-12)
+
+    @property
+    def convex_cover(self) -> np.ndarray:
+        """Convex pieces of a non-convex polygon with one reflex vertex, as half-planes: (P, K, 3) of
+        (n_x, n_y, offset), a piece's points p having n.p - offset <= 0 for each of its K rows (rows
+        past a piece's own walls are (0, 0, 1e300), never violated).  (0, 0, 3) for a circle, a convex
+        polygon, or a polygon with several reflex vertices.
+
+        Each wall at the reflex vertex, extended into the chamber until it meets the boundary, cuts
+        the polygon into two convex pieces; of the four, those not inside another are kept (the
+        L-shape's two arms).  A rod with both ends inside one piece has its body inside it too, so
+        within the chamber and clear of every wall: the lane kernel's cheap "certainly inside" test
+        for such chambers (dynamics._advance_lanes), where the margins of the general test run out
+        every few steps near a wall.
+        """
+        key = (self.kind, self.vertices.tobytes())
+        if key not in _COVERS:
+            _COVERS[key] = _one_notch_cover(self)
+        return _COVERS[key]
 
     def kernel_args(self):
         """The tuple of arrays/scalars the numba kernels take: (kind, walls, radius, convex)."""
