@@ -87,7 +87,10 @@ def _one_notch_cover(ch: "Chamber") -> np.ndarray:
         two = [v[(j + i) % n] for i in range((k - j) % n + 1)] + [a]
         for pts in (one, two):
             pts = [q for i, q in enumerate(pts) if np.hypot(*(q - pts[i - 1])) > 1e-9]
-            piece = polygon(pts)
+            try:
+                piece = polygon(pts)
+            except ValueError:  # a degenerate piece (the cut along a wall): no cover, the general test alone
+                return none
             if not piece.convex:
                 return none
             pieces.append(piece)
