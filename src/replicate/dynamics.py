@@ -697,7 +697,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
     (``cover`` = ``Chamber.convex_cover``, (P, K, 3) half-planes: a polygon with one
     notch), both ends at least SAFE_MARGIN inside one piece, the convex test of each
     piece (then the body is inside that piece too: inside the chamber, clear of every
-    wall; near a wall the margins run out every few steps, and before 8335b60 such
+    wall; near a wall the margins run out every few steps, and until 04e7c03 such
     lanes took the full step).  All give exactly
     the numbers of doing every step in full (``_attempt``).
     """
