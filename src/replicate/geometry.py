@@ -585,7 +585,9 @@ def _nearest_segments(x, y, walls):
 
     Walls (K, 4) as (ax, ay, bx, by); the first of equally near walls.  The arithmetic of the NumPy
     loop it replaced in :meth:`Chamber.nearest_segment`: t = ((p - a).(b - a)) / |b - a|^2
-    clipped to [0, 1], q = a + t (b - a), d = hypot(p - q).
+    clipped to [0, 1], q = a + t (b - a), d = hypot(p - q).  Not :func:`_nearest_branch_free`,
+    whose shape it shares: that is the kernel's arithmetic (times the stored 1/|b - a|^2,
+    squared distances compared), and each keeps the numbers of the code it stands for.
     """
     n = x.shape[0]
     kk = np.zeros(n, dtype=np.int64)
