@@ -590,23 +590,27 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
 # the general geometry queries) stays a call: inlining it too cost 15 s of compilation instead of
 # 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).
 @njit(cache=True, inline="always")
-def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, p, kind, walls, radius):
+def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius):
     """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
 
-    In a circle or a convex polygon, with the head of the free
-    proposal (x1, ...) at (hx, hy) more than ON_WALL_TOL beyond the wall: the nearest
-    boundary point is the foot of the perpendicular on the most violated wall ``kh``
-    if that foot lies on the wall (see ``geometry.outside_distance``; on the circle,
-    R h/|h|), else (the head beyond a vertex) the nearest point of all walls'
-    (``geometry._nearest_branch_free``, as ``outside_and_nearest`` finds it); the first
-    correction of ``_head_rule`` towards it for the run's realisation (``zero_normal``'s
-    target first where that is the wall rule; then slide_excess's or slide_all's
-    ``_slide_correction``, or project's ``_place_on``); then, if the new head is on the wall or inside
-    (the test of ``_head_rule``'s first fix-up round) and the new tail strictly
-    inside, the step is done: S[:, i] is updated and 1 returned.  In any other case
-    (a second fix-up round, the new head beyond a vertex, the tail at or beyond a
-    wall) nothing is changed and 0 returned: the caller then does the whole step
-    with ``_full_step``.  Same arithmetic as that path, so the same numbers.
+    In a circle or a convex polygon, the lane's state before the step (x, y, th, l, c, s) and its
+    free proposal (x1, ...) with the head at (hx, hy) more than ON_WALL_TOL beyond the wall: the
+    nearest boundary point is the foot of the perpendicular on the most violated wall ``kh`` if
+    that foot lies on the wall (see ``geometry.outside_distance``; on the circle, R h/|h|), else
+    (the head beyond a vertex) the nearest point of all walls' (``geometry._nearest_branch_free``,
+    as ``outside_and_nearest`` finds it); the first correction of ``_head_rule`` towards it for
+    realisation ``mode`` (``zero_normal``'s target first where that is the wall rule; then
+    slide_excess's or slide_all's ``_slide_correction``, or project's ``_place_on``).  Returns
+    (ok, x2, y2, th2, c2, s2): ok if the new head is on the wall or inside (the test of
+    ``_head_rule``'s first fix-up round) and the new tail strictly inside; then the step is done
+    with that state.  Otherwise (a second fix-up round, the new head beyond a vertex, the tail at
+    or beyond a wall) the caller does the whole step with ``_full_step``.  Same arithmetic as that
+    path, so the same numbers.
+
+    It takes the state and the run's parameters as numbers, not the arrays S and p, and has one
+    exit: an array argument of an inlined function costs an atomic incref/decref pair per call,
+    which numba's reference-count pruner did not remove here (three pairs per wall step until
+    this change; the one left is ``walls``'; square at Pe = 13: 28.4 -> 27.3 ns per step).
 
     The head beyond a vertex took the full step before f3b310a (at Pe = 200 in the square
     5.5 % of all steps, rods held in a corner, ~250 ns each); slide_all, project and
@@ -618,24 +622,14 @@ def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, p, kind, walls, r
         qx = radius * hx / r
         qy = radius * hy / r
     else:
-        k = kh
-        t = _foot(hx, hy, walls, k)
+        t = _foot(hx, hy, walls, kh)
         if t >= 0.0 and t <= 1.0:
-            qx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
-            qy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
+            qx = walls[kh, 0] + t * (walls[kh, 2] - walls[kh, 0])
+            qy = walls[kh, 1] + t * (walls[kh, 3] - walls[kh, 1])
         else:  # the head beyond a vertex: its nearest boundary point as outside_and_nearest finds it
             qx, qy = _nearest_branch_free(hx, hy, walls)
-    # the first correction of _head_rule, for each realisation: the lane's state before the step is
-    # still in S (only lanes that took their free step were committed)
-    x = S[0, i]
-    y = S[1, i]
-    th = S[2, i]
-    c = S[4, i]
-    s = S[5, i]
-    if p[P_WALL] == 1.0:  # zero_normal
-        l = S[3, i]
+    if zero_normal:
         qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius)
-    mode = int(p[P_SLIDING])
     if mode == 0:  # slide_excess
         x2, y2, th2, c2, s2 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
     elif mode == 1:  # slide_all
@@ -647,23 +641,13 @@ def _fast_head_rule(S, i, hx, hy, kh, x1, y1, th1, l1, c1, s1, p, kind, walls, r
     tx2 = x2 - 0.5 * l1 * c2
     ty2 = y2 - 0.5 * l1 * s2
     if kind == KIND_CIRCLE:
-        if not (np.sqrt(hx2 * hx2 + hy2 * hy2) - radius <= ON_WALL_TOL):
-            return 0
-        if not (np.sqrt(tx2 * tx2 + ty2 * ty2) - radius <= 0.0):
-            return 0
-    else:
+        ok = np.sqrt(hx2 * hx2 + hy2 * hy2) - radius <= ON_WALL_TOL and np.sqrt(tx2 * tx2 + ty2 * ty2) - radius <= 0.0
+    else:  # head: inside, or on the wall within ON_WALL_TOL with its foot on it; tail: inside
         m2, k2 = _most_violated(hx2, hy2, walls)
-        if m2 > 0.0:
-            if m2 > ON_WALL_TOL:
-                return 0
-            t2 = _foot(hx2, hy2, walls, k2)
-            if not (t2 >= 0.0 and t2 <= 1.0):
-                return 0
+        t2 = _foot(hx2, hy2, walls, k2)
         mt, _ = _most_violated(tx2, ty2, walls)
-        if not (mt <= 0.0):
-            return 0
-    _store(S, i, x2, y2, th2, l1, c2, s2, 0.0, 0.0, 0.0)
-    return 1
+        ok = (m2 <= 0.0 or (m2 <= ON_WALL_TOL and t2 >= 0.0 and t2 <= 1.0)) and mt <= 0.0
+    return ok, x2, y2, th2, c2, s2
 
 
 #: Rotation steps at least this large (rad) take the exact cos/sin (see ``_rotate``).
@@ -744,6 +728,8 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
     OK = np.empty(L)  # 1.0: the lane takes its free step as proposed
     IDX = np.empty(L, dtype=np.int64)  # the other lanes, in lane order
     fast_head = exact_inside
+    mode = int(p[P_SLIDING])
+    zero_normal = p[P_WALL] == 1.0
     r2 = radius * radius
     frame = frame0
     next_frame = every
@@ -867,10 +853,14 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
                     kh = 0
                 else:
                     dh, kh = _most_violated(hx, hy, walls)
-                if dh > ON_WALL_TOL and _fast_head_rule(S, i, hx, hy, kh, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p, kind, walls, radius):
-                    csince[i] += 1
-                    counters[i, C_CONTACT] += 1
-                    continue
+                if dh > ON_WALL_TOL:
+                    ok, x2, y2, th2, c2, s2 = _fast_head_rule(X[i], Y[i], TH[i], LL[i], C[i], SN[i], hx, hy, kh, X1[i], Y1[i], TH1[i], L1[i],
+                                                              C1[i], S1[i], mode, zero_normal, kind, walls, radius)
+                    if ok:
+                        _store(S, i, x2, y2, th2, L1[i], c2, s2, 0.0, 0.0, 0.0)
+                        csince[i] += 1
+                        counters[i, C_CONTACT] += 1
+                        continue
             csince[i] += _full_step(S, i, Z0[i], Z1[i], Z2[i], Z3[i], BIG[i] == 0.0, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p, kind,
                                     walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters)
         if step + 1 == next_frame:
