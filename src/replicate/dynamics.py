@@ -95,13 +95,15 @@ from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 from numba import njit
+from numba.extending import intrinsic
+from numba.np.arrayobj import make_array, populate_array
 
 from .geometry import (
     KIND_CIRCLE,
     ON_WALL_TOL,
     Chamber,
     _foot,
-    _most_violated,
+    _most_violated_of,
     _nearest_branch_free,
     body_crosses_wall,
     outside_and_nearest,
@@ -257,6 +259,26 @@ def translational_diffusion(D_r: float, l_r: float) -> float:
 
 
 # ====================================================================== kernels
+@intrinsic
+def _borrowed(typingctx, arr):
+    """A view of ``arr`` without its reference count (meminfo NULL), for the kernel's hot loop.
+
+    Numba increfs an array bound to an argument of an inlined function and decrefs it after its
+    last use there; where its reference-count pruner does not pair the two (``_fast_head_rule``'s
+    ``walls``), each wall step paid two atomic operations, ~6 ns (measured in isolation, 49 vs 55
+    ns per call).  On a view without meminfo, NRT_incref/decref return at once.  Safe only while
+    the array it views is alive and never handed out: used inside ``_advance_lanes`` on its own
+    argument, never returned or stored.
+    """
+    def codegen(context, builder, sig, args):
+        src = make_array(sig.args[0])(context, builder, value=args[0])
+        out = make_array(sig.return_type)(context, builder)
+        populate_array(out, data=src.data, shape=src.shape, strides=src.strides, itemsize=src.itemsize, meminfo=None)
+        return out._getvalue()
+
+    return arr(arr), codegen
+
+
 @njit(cache=True, inline="always")
 def _reflect_length(l, lo, hi):
     """Reflect a length into [lo, hi] (reflecting walls of the length diffusion)."""
@@ -590,7 +612,7 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
 # the general geometry queries) stays a call: inlining it too cost 15 s of compilation instead of
 # 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).
 @njit(cache=True, inline="always")
-def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius):
+def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius, nw):
     """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
 
     In a circle or a convex polygon, the lane's state before the step (x, y, th, l, c, s) and its
@@ -610,7 +632,9 @@ def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode
     It takes the state and the run's parameters as numbers, not the arrays S and p, and has one
     exit: an array argument of an inlined function costs an atomic incref/decref pair per call,
     which numba's reference-count pruner did not remove here (three pairs per wall step until
-    this change; the one left is ``walls``'; square at Pe = 13: 28.4 -> 27.3 ns per step).
+    this change; the one left, ``walls``', is gone with ``_borrowed``; square at Pe = 13: 28.4 -> 27.3
+    ns per step).  ``nw`` = walls.shape[0], a literal 4 from the caller in a four-walled chamber
+    (``geometry._most_violated_of``).
 
     The head beyond a vertex took the full step before f3b310a (at Pe = 200 in the square
     5.5 % of all steps, rods held in a corner, ~250 ns each); slide_all, project and
@@ -643,11 +667,28 @@ def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode
     if kind == KIND_CIRCLE:
         ok = np.sqrt(hx2 * hx2 + hy2 * hy2) - radius <= ON_WALL_TOL and np.sqrt(tx2 * tx2 + ty2 * ty2) - radius <= 0.0
     else:  # head: inside, or on the wall within ON_WALL_TOL with its foot on it; tail: inside
-        m2, k2 = _most_violated(hx2, hy2, walls)
+        m2, k2 = _most_violated_of(hx2, hy2, walls, nw)
         t2 = _foot(hx2, hy2, walls, k2)
-        mt, _ = _most_violated(tx2, ty2, walls)
+        mt, _ = _most_violated_of(tx2, ty2, walls, nw)
         ok = (m2 <= 0.0 or (m2 <= ON_WALL_TOL and t2 >= 0.0 and t2 <= 1.0)) and mt <= 0.0
     return ok, x2, y2, th2, c2, s2
+
+
+@njit(cache=True, inline="always")
+def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius, nw):
+    """A listed lane's try of ``_fast_head_rule`` (circle or convex polygon): its head (hx, hy) from the
+    free proposal, and if the head lies more than ON_WALL_TOL beyond the wall, the fast head rule.
+    Returns (ok, x2, y2, th2, c2, s2); not ok: the caller does the step in full."""
+    hx = x1 + 0.5 * l1 * c1
+    hy = y1 + 0.5 * l1 * s1
+    if kind == KIND_CIRCLE:
+        dh = np.sqrt(hx * hx + hy * hy) - radius
+        kh = 0
+    else:
+        dh, kh = _most_violated_of(hx, hy, walls, nw)
+    if dh > ON_WALL_TOL:
+        return _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius, nw)
+    return False, x1, y1, th1, c1, s1
 
 
 #: Rotation steps at least this large (rad) take the exact cos/sin (see ``_rotate``).
@@ -730,6 +771,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
     fast_head = exact_inside
     mode = int(p[P_SLIDING])
     zero_normal = p[P_WALL] == 1.0
+    walls_view = _borrowed(walls)  # the fast head rule's walls, without two atomics per call (_borrowed)
     r2 = radius * radius
     frame = frame0
     next_frame = every
@@ -845,22 +887,17 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
         for j in range(n):
             i = IDX[j]
             if fast_head and BIG[i] == 0.0:
-                hl = 0.5 * L1[i]
-                hx = X1[i] + hl * C1[i]
-                hy = Y1[i] + hl * S1[i]
-                if kind == KIND_CIRCLE:
-                    dh = np.sqrt(hx * hx + hy * hy) - radius
-                    kh = 0
+                if nw == 4:  # four walls (the square): a literal count, so LLVM unrolls the wall loops
+                    ok, x2, y2, th2, c2, s2 = _fast_lane(X[i], Y[i], TH[i], LL[i], C[i], SN[i], X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], mode,
+                                                         zero_normal, kind, walls_view, radius, 4)
                 else:
-                    dh, kh = _most_violated(hx, hy, walls)
-                if dh > ON_WALL_TOL:
-                    ok, x2, y2, th2, c2, s2 = _fast_head_rule(X[i], Y[i], TH[i], LL[i], C[i], SN[i], hx, hy, kh, X1[i], Y1[i], TH1[i], L1[i],
-                                                              C1[i], S1[i], mode, zero_normal, kind, walls, radius)
-                    if ok:
-                        _store(S, i, x2, y2, th2, L1[i], c2, s2, 0.0, 0.0, 0.0)
-                        csince[i] += 1
-                        counters[i, C_CONTACT] += 1
-                        continue
+                    ok, x2, y2, th2, c2, s2 = _fast_lane(X[i], Y[i], TH[i], LL[i], C[i], SN[i], X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], mode,
+                                                         zero_normal, kind, walls_view, radius, nw)
+                if ok:
+                    _store(S, i, x2, y2, th2, L1[i], c2, s2, 0.0, 0.0, 0.0)
+                    csince[i] += 1
+                    counters[i, C_CONTACT] += 1
+                    continue
             csince[i] += _full_step(S, i, Z0[i], Z1[i], Z2[i], Z3[i], BIG[i] == 0.0, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p, kind,
                                     walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters)
         if step + 1 == next_frame:

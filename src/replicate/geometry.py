@@ -562,9 +562,17 @@ def _crossing_inside(px, py, walls):
 @njit(cache=True, inline="always")
 def _most_violated(px, py, walls):
     """max_k (n_k.p - c_k) and its wall k (the first of equal ones)."""
+    return _most_violated_of(px, py, walls, walls.shape[0])
+
+
+@njit(cache=True, inline="always")
+def _most_violated_of(px, py, walls, n):
+    """``_most_violated`` over walls 0..n-1, n = walls.shape[0]: where the caller passes a literal n
+    (the kernel's square, n = 4), LLVM unrolls the loop (a wall step of the kernel's fast head rule:
+    47.6 -> 40.2 ns in isolation)."""
     m = -1e300
     kb = 0
-    for k in range(walls.shape[0]):
+    for k in range(n):
         v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
         kb = k if v > m else kb
         m = v if v > m else m
