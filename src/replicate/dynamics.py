@@ -828,6 +828,15 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
                 ay = Y1[i]
                 far = ax * ax + ay * ay + hl * hl + 2.0 * hl * abs(ax * C1[i] + ay * S1[i]) - r2  # |end|^2 - R^2
                 OK[i] = 1.0 if far <= 0.0 and BIG[i] == 0.0 else 0.0
+        elif convex and nw == 4:  # four walls (the square): the same test lane by lane, the wall loop
+            for i in range(L):       # unrolled (a literal count), so the lane loop is the one that vectorises
+                m = -1e300
+                for k in range(4):
+                    nx = walls[k, 4]
+                    ny = walls[k, 5]
+                    v = nx * X1[i] + ny * Y1[i] - walls[k, 6] + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
+                    m = v if v > m else m
+                OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
         elif convex:
             for i in range(L):
                 M[i] = -1e300
