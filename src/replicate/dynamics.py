@@ -771,7 +771,14 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
     fast_head = exact_inside
     mode = int(p[P_SLIDING])
     zero_normal = p[P_WALL] == 1.0
-    walls_view = _borrowed(walls)  # the fast head rule's walls, without two atomics per call (_borrowed)
+    # the arrays handed to the fast head rule and the full step, without reference counts (_borrowed):
+    # each call would otherwise incref and decref them, two atomic operations per array
+    walls_view = _borrowed(walls)
+    S_view = _borrowed(S)
+    p_view = _borrowed(p)
+    noise_view = _borrowed(noise)
+    kn_view = _borrowed(kn)
+    counters_view = _borrowed(counters)
     r2 = radius * radius
     frame = frame0
     next_frame = every
@@ -907,8 +914,8 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
                     csince[i] += 1
                     counters[i, C_CONTACT] += 1
                     continue
-            csince[i] += _full_step(S, i, Z0[i], Z1[i], Z2[i], Z3[i], BIG[i] == 0.0, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p, kind,
-                                    walls, radius, convex, max_retries, rng, noise, use_noise, kn, with_len, counters)
+            csince[i] += _full_step(S_view, i, Z0[i], Z1[i], Z2[i], Z3[i], BIG[i] == 0.0, X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], p_view,
+                                    kind, walls_view, radius, convex, max_retries, rng, noise_view, use_noise, kn_view, with_len, counters_view)
         if step + 1 == next_frame:
             next_frame += every
             frame += 1
