@@ -725,6 +725,10 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
     wall; near a wall the margins run out every few steps, and until 04e7c03 such
     lanes took the full step).  All give exactly
     the numbers of doing every step in full (``_attempt``).
+
+    In a four-walled chamber (the square) the inside test and the fast route get the wall count
+    as a literal 4 (LLVM unrolls their wall loops; the test then runs lane by lane); the fast
+    route and the full step see the arrays through views without reference counts (``_borrowed``).
     """
     L = S.shape[1]
     X = S[0]
