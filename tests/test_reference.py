@@ -10,10 +10,21 @@ SQ = geometry.square(40.0)
 BIG = geometry.square(400.0)
 LSH = geometry.l_shape(40.0)
 CIRC = geometry.circle(20.0)
+#: convex polygons with other wall counts than four: the kernel's fast route with a run-time count
+HEX = geometry.polygon(geometry.regular_vertices(6, 25.0))
+TRI = geometry.polygon(geometry.regular_vertices(3, 40.0))
 
 
 def rod(head, th, l=15.0):
     return [head[0] - 0.5 * l * np.cos(th), head[1] - 0.5 * l * np.sin(th), th, l]
+
+
+def at_wall(chamber, k, inset, turn):
+    """A rod whose head is ``inset`` mm inside the middle of wall k, heading ``turn`` rad off its outward normal."""
+    a, b = chamber.vertices[k], chamber.vertices[(k + 1) % len(chamber.vertices)]
+    t = (b - a) / np.linalg.norm(b - a)
+    n = np.array([t[1], -t[0]])  # outward for counter-clockwise vertices
+    return rod(0.5 * (a + b) - inset * n, np.arctan2(n[1], n[0]) + turn)
 
 
 #: name -> (chamber, initial state, model overrides)
@@ -26,6 +37,10 @@ CASES = {
     # the body just inside the L-shape's notch (the reflex vertex (20, 20)), its ends far from any wall
     "body_at_convex_corner": (LSH, [19.96, 19.96, -np.pi / 4, 15.0], {}),
     "circle_wall": (CIRC, rod((0.0, -19.95), -np.pi / 2 + 0.6), {}),
+    "hexagon_wall": (HEX, at_wall(HEX, 2, 0.05, 0.4), {}),
+    # the head near the triangle's vertex 1 (40, 0) (60 degrees), pointing into the corner (its
+    # outward bisector is at -30 degrees) and a little down, onto the bottom wall
+    "triangle_corner": (TRI, rod(TRI.vertices[1] + [-0.3, 0.1], np.deg2rad(-40.0)), {}),
     "tail_rejection": (SQ, rod((20.0, 15.0 + 0.002), np.pi / 2), {"D_r": 2.0}),
     "length_bounds": (SQ, [20.0, 20.0, 0.1, 22.4], {"D_l": 50.0}),
     "length_follow": (SQ, rod((39.0, 1.0), -0.7, 20.0), {"D_l": 3.6, "dt_follows_length": True}),
@@ -57,7 +72,7 @@ def test_single_tries_match(case, sliding):
         assert st_k == st_n
         np.testing.assert_allclose(got, want, rtol=0, atol=REFERENCE_TOL)
         statuses.add(st_k)
-    if case in ("flat_wall", "concave_corner", "convex_corner", "circle_wall", "grazing"):
+    if case in ("flat_wall", "concave_corner", "convex_corner", "circle_wall", "grazing", "hexagon_wall", "triangle_corner"):
         assert 1 in statuses, "the case must exercise the head rule"
     if case == "tail_rejection":
         assert -1 in statuses, "the case must exercise the tail rule"
@@ -113,7 +128,7 @@ def test_lanes_match_reference_lane_by_lane(case, sliding):
         states, _ = naive_run(PlainChamber(chamber), m, inits[i], noise[i], n, restart_from=got[:-1])
         np.testing.assert_allclose(got[1:], np.array(states), rtol=0, atol=REFERENCE_TOL)
         contact += tr.counters["contact_steps"]
-    if case in ("flat_wall", "concave_corner", "circle_wall", "grazing"):
+    if case in ("flat_wall", "concave_corner", "circle_wall", "grazing", "hexagon_wall", "triangle_corner"):
         assert contact > 0, "the case must exercise the head rule"
 
 
@@ -121,3 +136,20 @@ def geometry_ok(chamber, s):
     e = np.array([np.cos(s[2]), np.sin(s[2])])
     ends = np.array([s[:2] + 0.5 * s[3] * e, s[:2] - 0.5 * s[3] * e])
     return bool(np.all(chamber.contains(ends)))
+
+
+def test_a_borrowed_view_is_the_array_without_its_reference_count():
+    """dynamics._borrowed (the kernel's views of its own arguments): the same memory, shape and
+    strides, so reads and writes go to the array itself."""
+    from numba import njit
+
+    @njit
+    def probe(a):
+        v = dynamics._borrowed(a)
+        v[1, 2] = -1.0
+        return v.sum(), v.shape[0], v.shape[1], v[2, 0]
+
+    a = np.arange(12.0).reshape(3, 4)
+    total, rows, cols, x = probe(a)
+    assert (rows, cols) == (3, 4) and x == 8.0
+    assert a[1, 2] == -1.0 and total == a.sum()
