@@ -279,7 +279,7 @@ def _borrowed(typingctx, arr):
     return arr(arr), codegen
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _reflect_length(l, lo, hi):
     """Reflect a length into [lo, hi] (reflecting walls of the length diffusion)."""
     if l > hi:
@@ -315,7 +315,7 @@ def _rotate(c, s, d):
     return _rotate_free(c, s, d)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _rotate_free(c, s, d):
     """``_rotate`` for the free step's rotational noise: the full series for every |d| < 0.25.
 
@@ -330,7 +330,7 @@ def _rotate_free(c, s, d):
     return _turn(c, s, cd, sd)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _cos_sin_series(d):
     """cos d and sin d from their Taylor series to order 12/13 in Horner form (for |d| < 0.25)."""
     d2 = d * d
@@ -339,7 +339,7 @@ def _cos_sin_series(d):
     return cd, sd
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _turn(c, s, cd, sd):
     """(cos, sin) of theta + d from those of theta and of d, with one Newton step back onto the unit circle."""
     c1 = c * cd - s * sd
@@ -610,7 +610,12 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
 # rule and its wall queries) are inlined at numba IR level (``inline="always"``): with calls the
 # head rule cost twice as much.  The rare full step (_full_step, _head_rule, _place_on, _draw and
 # the general geometry queries) stays a call: inlining it too cost 15 s of compilation instead of
-# 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).
+# 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).  The
+# scalar helpers of the free step (_cos_sin_series, _turn, _rotate_free, _reflect_length) are plain
+# numba functions, which LLVM inlines (the free-step loop still vectorises, the numbers are the
+# same): numba's own IR inlining of them cost 1.8 s of the kernels' 12 s compilation, for no
+# measurable speed (square, 16 lanes: Pe = 13 24.6-24.9 against 24.6-25.1 ns per step; Pe = 200
+# 40.1-41.0 against 39.2-40.6).
 @njit(cache=True, inline="always")
 def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius, nw):
     """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
