@@ -11,7 +11,8 @@ the two, so it is the honest overhead of the physics over the noise.
 
 Before the last line: ns per free step (the same rods in a 4 m square, where no step
 meets a wall) and ns per wall step (the rest of the Pe = 13 run's time divided by its
-wall steps: head-rule steps plus redrawn tries), for 1, 8, 16, 64 and 256 lanes.
+wall steps: head-rule steps plus redrawn tries), for 1, 8, 16, 64 and 256 lanes; and the
+cost of the kernel's fast head-rule route alone (:func:`fast_route_ns`).
 Each figure is the best of ``--repeats`` runs (this is a shared machine: the spread
 between runs is often 20 %).  The last line is machine-readable:
 
@@ -61,6 +62,63 @@ def _best_run(chamber, model, duration, lanes, record, repeats):
         run = dynamics.simulate_lanes(chamber, model, duration, rng, lanes, record_interval=record)
         best = min(best, time.perf_counter() - t0)
     return best, run.counter_totals()
+
+
+def _fast_route_runner(borrow: bool, literal4: bool):
+    # not cached: the three closures share one qualified name and source line, numba's cache key
+    @njit(cache=False)
+    def run(reps, x, y, th, c, s, x1, y1, th1, c1, s1, l, walls, radius, kind):
+        w = dynamics._borrowed(walls) if borrow else walls
+        nw = walls.shape[0]
+        acc = 0.0
+        for _ in range(reps):
+            for i in range(x.shape[0]):
+                if literal4:
+                    ok, x2, y2, th2, c2, s2 = dynamics._fast_lane(x[i], y[i], th[i], l, c[i], s[i], x1[i], y1[i], th1[i], l, c1[i], s1[i], 0,
+                                                                  False, kind, w, radius, 4)
+                else:
+                    ok, x2, y2, th2, c2, s2 = dynamics._fast_lane(x[i], y[i], th[i], l, c[i], s[i], x1[i], y1[i], th1[i], l, c1[i], s1[i], 0,
+                                                                  False, kind, w, radius, nw)
+                acc += x2 + y2 + c2 + ok
+        return acc
+    return run
+
+
+_FAST_ROUTE_RUNNERS = {"walls array, run-time wall count": _fast_route_runner(False, False),
+                       "borrowed view, run-time wall count": _fast_route_runner(True, False),
+                       "borrowed view, literal 4 (the kernel's square)": _fast_route_runner(True, True)}
+
+
+def fast_route_ns(n: int = 4096, reps: int = 200, repeats: int = 5) -> dict:
+    """ns per call of the kernel's fast head-rule route (``dynamics._fast_lane``: the head test and the
+    slide_excess correction and checks) in isolation, at full throughput: n independent rods of 15 mm
+    in the 40 mm square [0, 40]^2 whose free proposals put the head 1e-6 to 0.01 mm beyond the right
+    wall (every call takes the route and accepts).  Three ways of calling it: with the walls array
+    (numba increfs and decrefs it around each call: two atomic operations), through the kernel's
+    borrowed view (``dynamics._borrowed``), and with the wall count a literal 4 (the kernel's square:
+    LLVM unrolls the wall loops).  Best of ``repeats``."""
+    ch = geometry.square(40.0)
+    kind, walls, radius, _ = ch.kernel_args()
+    rng = np.random.default_rng(1)
+    l = 15.0
+    th = rng.uniform(-1.2, 1.2, n)
+    c, s = np.cos(th), np.sin(th)
+    y = rng.uniform(10.0, 30.0, n)
+    x = 40.0 - 0.5 * l * c - rng.uniform(0.0, 0.01, n)
+    th1 = th + 0.0094 * rng.standard_normal(n)  # rotational noise of Pe = 13, dt = 0.005 s
+    c1, s1 = np.cos(th1), np.sin(th1)
+    y1 = y + 0.0087 * s + 0.02 * rng.standard_normal(n)
+    x1 = 40.0 + rng.uniform(1e-6, 0.01, n) - 0.5 * l * c1  # the head beyond x = 40
+    out = {}
+    for name, run in _FAST_ROUTE_RUNNERS.items():
+        run(1, x, y, th, c, s, x1, y1, th1, c1, s1, l, walls, radius, kind)
+        best = np.inf
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            run(reps, x, y, th, c, s, x1, y1, th1, c1, s1, l, walls, radius, kind)
+            best = min(best, time.perf_counter() - t0)
+        out[name] = best / (reps * n) * 1e9
+    return out
 
 
 #: a benchmark file's rule, by its path under results/benchmarks/ (first folder, or the file's stem)
@@ -155,6 +213,8 @@ def main(argv=None) -> None:
     print(f"square 40 mm, Pe={a.pe:g}, dt={a.dt:g} s, record every {a.record:g} s, {a.lanes} lanes, {steps} steps, counters {counters}")
     print(f"rng per normal: numpy vectorised {vec:.2f} ns, numba scalar {scal:.2f} ns; {per_try} normals per try, {tries / steps:.4f} tries per step")
     print(f"ratio against NumPy's vectorised draws: {kernel_ns / (vec * per_try * tries / steps):.2f}")
+    for name, ns in fast_route_ns(repeats=a.repeats).items():
+        print(f"fast head-rule route in isolation ({name}): {ns:.1f} ns per call")
     print(f"bench: kernel_ns_per_step={kernel_ns:.2f} rng_ns_per_step={rng_ns:.2f} ratio={kernel_ns / rng_ns:.2f} steps_per_s={1e9 / kernel_ns:.3e}")
 
 

@@ -265,8 +265,8 @@ def _borrowed(typingctx, arr):
 
     Numba increfs an array bound to an argument of an inlined function and decrefs it after its
     last use there; where its reference-count pruner does not pair the two (``_fast_head_rule``'s
-    ``walls``), each wall step paid two atomic operations, ~6 ns (measured in isolation, 49 vs 55
-    ns per call).  On a view without meminfo, NRT_incref/decref return at once.  Safe only while
+    ``walls``), each wall step paid two atomic operations, ~6 ns (the fast route in isolation,
+    ``bench.fast_route_ns``: 37 ns per call with the array, 30 through this view).  On a view without meminfo, NRT_incref/decref return at once.  Safe only while
     the array it views is alive and never handed out: used inside ``_advance_lanes`` on its own
     argument, never returned or stored.
     """

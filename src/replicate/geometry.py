@@ -568,8 +568,8 @@ def _most_violated(px, py, walls):
 @njit(cache=True, inline="always")
 def _most_violated_of(px, py, walls, n):
     """``_most_violated`` over walls 0..n-1, n = walls.shape[0]: where the caller passes a literal n
-    (the kernel's square, n = 4), LLVM unrolls the loop (a wall step of the kernel's fast head rule:
-    47.6 -> 40.2 ns in isolation)."""
+    (the kernel's square, n = 4), LLVM unrolls the loop (the kernel's fast head-rule route in
+    isolation, ``bench.fast_route_ns``: 30 -> 27 ns per call)."""
     m = -1e300
     kb = 0
     for k in range(n):
