@@ -16,23 +16,9 @@ from pathlib import Path
 import yaml
 from jsonschema import Draft7Validator, validators
 
-ROOT = Path(__file__).resolve().parents[2]
+from .base import ROOT, ConfigError, merge, multiple, read_yaml  # noqa: F401  (re-exported: the ground floor)
+
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
-
-
-class ConfigError(ValueError):
-    """An invalid configuration: the message names the key, the value and what is allowed."""
-
-
-def read_yaml(path) -> object:
-    """Parse one YAML file; a syntax error becomes a ConfigError naming the file, the line and the column."""
-    with open(path, encoding="utf-8") as fh:
-        try:
-            return yaml.safe_load(fh)
-        except yaml.YAMLError as e:
-            mark = getattr(e, "problem_mark", None)
-            where = f"{path}, line {mark.line + 1}, column {mark.column + 1}" if mark is not None else str(path)
-            raise ConfigError(f"{where}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
 
 
 def _with_defaults(cls):
@@ -107,12 +93,6 @@ def _schema_errors(cfg: dict) -> list[str]:
         else:
             msgs.append(f"config key {_key(path)}: got {err.instance!r}, allowed: {_allowed(err)}")
     return msgs
-
-
-def multiple(x: float, of: float) -> bool:
-    """Whether ``x`` is a whole multiple (>= 1) of ``of``, to a relative 1e-9."""
-    n = x / of
-    return abs(n - round(n)) <= 1e-9 * max(1.0, n) and round(n) >= 1
 
 
 def load(config: dict) -> dict:
@@ -233,14 +213,6 @@ def _semantic_errors(cfg: dict) -> list[str]:
         if not multiple(a["sample_interval_s"], ri):
             msgs.append(f"config key targets.{tgt}.record_interval_s: got {ri!r}, allowed: a divisor of analysis.sample_interval_s={a['sample_interval_s']}")
     return msgs
-
-
-def merge(base: dict, over: dict) -> dict:
-    """``over`` deep-merged into a copy of ``base`` (as Snakemake merges --configfile files)."""
-    out = copy.deepcopy(base)
-    for k, v in over.items():
-        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
-    return out
 
 
 def _readings_errors(cfg: dict) -> list[str]:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 
-from .config import ROOT, ConfigError, merge, multiple, read_yaml
+from .base import ROOT, ConfigError, merge, multiple, read_yaml
 from .geometry import rod_fits
 
 

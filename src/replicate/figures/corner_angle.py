@@ -121,7 +121,7 @@ def default_D_t(cfg: dict, Pe: float) -> float:
 
 def _check(cfg: dict) -> None:
     """What the schema cannot say: one duration per Pe, and a square_chamber that names a chamber."""
-    from ..config import ConfigError
+    from ..base import ConfigError
 
     t = cfg["targets"]["corner_angle"]
     key = "config key targets.corner_angle"

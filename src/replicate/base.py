@@ -1,0 +1,72 @@
+"""The package's ground floor: what every other module may import, importing nothing of the project.
+
+The config error, reading one YAML file, the deep merge of overrides, the whole-multiple test of
+intervals, the repository root, and what makes a name a safe path component.  Everything above
+(config validation, the plan, the scenarios, the figures) imports from here, so no import of a
+helper can close a loop (``tests/test_imports.py`` checks the package's import graph, imports
+inside functions included).
+"""
+from __future__ import annotations
+
+import copy
+import re
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+class ConfigError(ValueError):
+    """An invalid configuration: the message names the key, the value and what is allowed."""
+
+
+def read_yaml(path) -> object:
+    """Parse one YAML file; a syntax error becomes a ConfigError naming the file, the line and the column."""
+    with open(path, encoding="utf-8") as fh:
+        try:
+            return yaml.safe_load(fh)
+        except yaml.YAMLError as e:
+            mark = getattr(e, "problem_mark", None)
+            where = f"{path}, line {mark.line + 1}, column {mark.column + 1}" if mark is not None else str(path)
+            raise ConfigError(f"{where}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
+
+
+def merge(base: dict, over: dict) -> dict:
+    """``over`` deep-merged into a copy of ``base`` (as Snakemake merges --configfile files)."""
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
+    return out
+
+
+def multiple(x: float, of: float) -> bool:
+    """Whether ``x`` is a whole multiple (>= 1) of ``of``, to a relative 1e-9."""
+    n = x / of
+    return abs(n - round(n)) <= 1e-9 * max(1.0, n) and round(n) >= 1
+
+
+#: A name that becomes one path component (a scenario's folder): letters, digits, ``_ . -``, at
+#: most 64 characters, not ``.`` or ``..`` and not starting with a dot (no hidden folders).
+SAFE_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
+
+
+def safe_name_error(name, key: str) -> str | None:
+    """Why ``name`` (found at config key ``key``) is no safe path component, or None."""
+    if isinstance(name, str) and SAFE_NAME.fullmatch(name) and name not in (".", ".."):
+        return None
+    return (f"config key {key}: got {name!r}, allowed: a name of 1-64 characters from [A-Za-z0-9_.-], not starting with '.' "
+            "(it becomes a folder under results/scenarios/: no '/', no '..')")
+
+
+def differences(base, over, path=()) -> list[str]:
+    """Dotted config keys whose values differ between ``base`` and ``over`` (leaves only)."""
+    if isinstance(base, dict) and isinstance(over, dict):
+        out = []
+        for k in sorted(set(base) | set(over), key=str):
+            if k not in over or k not in base:
+                out.append(".".join(map(str, path + (k,))))
+            else:
+                out += differences(base[k], over[k], path + (k,))
+        return out
+    return [] if base == over else [".".join(map(str, path)) or "(top level)"]

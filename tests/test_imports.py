@@ -1,0 +1,87 @@
+"""The package's floors (issue 23, item 5): its import graph, imports inside functions included, has no cycle.
+
+Edges: every ``import``/``from ... import`` anywhere in a module (functions too, where a cycle hides),
+``from . import x`` as an import of the module ``x``, and the figure registry's
+``import_module(".x", __name__)`` calls.  Importing ``P.x`` runs the package ``P``'s ``__init__``
+first, so it is an edge to ``P`` as well, except from inside ``P`` itself (its own ``__init__`` is
+already running).
+"""
+import ast
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[1] / "src" / "replicate"
+
+
+def _module_of(path: Path) -> str:
+    parts = list(path.relative_to(PACKAGE.parent).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _graph() -> dict[str, set[str]]:
+    files = {_module_of(f): f for f in PACKAGE.rglob("*.py")}
+    graph = {}
+    for mod, f in files.items():
+        pkg = mod.split(".") if f.name == "__init__.py" else mod.split(".")[:-1]
+        found = set()
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                if node.level:
+                    base = pkg[: len(pkg) - node.level + 1]
+                    target = base + (node.module.split(".") if node.module else [])
+                elif node.module and node.module.split(".")[0] == "replicate":
+                    target = node.module.split(".")
+                else:
+                    continue
+                found.add(".".join(target))
+                found.update(".".join(target + [a.name]) for a in node.names)
+            elif isinstance(node, ast.Import):
+                found.update(a.name for a in node.names if a.name.split(".")[0] == "replicate")
+            elif (isinstance(node, ast.Call) and getattr(node.func, "id", getattr(node.func, "attr", None)) == "import_module"
+                  and node.args and isinstance(node.args[0], ast.Constant) and str(node.args[0].value).startswith(".")):
+                found.add(".".join(pkg) + node.args[0].value)
+        edges = set()
+        for m in found:
+            parts = m.split(".")
+            for i in range(2, len(parts) + 1):  # the module and every package above it that runs first
+                name = ".".join(parts[:i])
+                if name in files and name != mod and not mod.startswith(name + "."):
+                    edges.add(name)
+        graph[mod] = edges
+    return graph
+
+
+def _cycle(graph):
+    state, stack = {}, []
+
+    def visit(n):
+        state[n] = 1
+        stack.append(n)
+        for m in sorted(graph.get(n, ())):
+            if state.get(m) == 1:
+                return stack[stack.index(m):] + [m]
+            if m not in state:
+                c = visit(m)
+                if c:
+                    return c
+        state[n] = 2
+        stack.pop()
+        return None
+
+    for n in sorted(graph):
+        if n not in state:
+            c = visit(n)
+            if c:
+                return c
+    return None
+
+
+def test_the_package_import_graph_has_no_cycle():
+    g = _graph()
+    assert "replicate.base" in g and not g["replicate.base"], "the ground floor imports nothing of the project"
+    cycle = _cycle(g)
+    assert cycle is None, " -> ".join(cycle)
+
+
+def test_the_cycle_finder_finds_a_cycle():
+    assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert _cycle({"a": {"b"}, "b": set()}) is None
