@@ -201,6 +201,16 @@ targets:
     shard_duration_s: 10000.0
     record_interval_s: 1.0
 
+# Named scenarios (replicate.scenarios; README, "Scenarios"): each a file of model/analysis overrides
+# (a path inside the repository).  `snakemake --cores 2 all_figures --config scenario=NAME` builds every
+# figure, the scorecard and the reports of one into results/scenarios/NAME/ (runs shared through
+# results/sim/ with every other scenario of the same physics).  The sensitivity study also measures each
+# at its own small statistics: one column each in the default scorecard.
+scenarios:
+  converged: protocols/converged.yaml             # the default at dt / 4
+  bodylength_exit: protocols/bodylength_exit.yaml # a stay ends after an exit of one body length's travel
+  best_reading: protocols/best_reading.yaml       # the readings search's answer (README, target readings)
+
 # Sensitivity study: one choice at a time around the defaults above, everything else
 # fixed.  Choices that change the simulation run a small set of runs each (a mini Pe sweep for the
 # Pe at which <tau> reaches 37 s, the D_l run, the circle); choices of the analysis re-analyse the
@@ -232,10 +242,6 @@ sensitivity:
   psi_fit: [lsq]
   tau_bin_s: [2.5, 10.0]
   psi_bin_rad: [0.05, 0.2]
-  protocols:                    # named overlays (also usable as --configfile); one scorecard column each
-    converged: protocols/converged.yaml
-    bodylength_exit: protocols/bodylength_exit.yaml
-    best_reading: protocols/best_reading.yaml   # the readings search's answer (README, target readings)
 
 # Which reading of the paper reproduces it (target `readings`, not part of all_figures; README).
 # Fixed before any search was run: the space (every open choice, with its range and reason), the

@@ -144,17 +144,19 @@ def test_generated_runs_are_validated_before_any_job():
            "record_interval_s = 0.1 s" in _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 1500.07}}})
 
 
-def test_protocol_overlays_are_validated_like_the_config(tmp_path):
-    """Issue 12, item 5: a missing file, an unknown key and a bad value in a protocol are refused."""
-    missing = bad(lambda c: c["sensitivity"]["protocols"].__setitem__("gone", "protocols/gone.yaml"))
-    assert "config key sensitivity.protocols.gone: got 'protocols/gone.yaml'" in missing and "no such file" in missing
-    typo = tmp_path / "typo.yaml"
-    typo.write_text("model:\n  dt_ss: 0.001\n")
-    msg = bad(lambda c: c["sensitivity"]["protocols"].__setitem__("typo", str(typo)))
-    assert "config key model.dt_ss: unknown key" in msg and "in protocol 'typo'" in msg
-    neg = tmp_path / "neg.yaml"
-    neg.write_text("model:\n  dt_s: -1\n")
-    assert "config key model.dt_s: got -1, allowed: a number > 0 (in protocol 'neg'" in bad(lambda c: c["sensitivity"]["protocols"].__setitem__("neg", str(neg)))
+def test_scenario_overlays_are_validated_like_the_config():
+    """Issue 12, item 5 (protocols, now declared scenarios): a missing file, an unknown key and a bad
+    value are refused; issue 23: so are a name that is no safe folder and a file outside the repository."""
+    missing = bad(lambda c: c["scenarios"].__setitem__("gone", "protocols/gone.yaml"))
+    assert "config key scenarios.gone: got 'protocols/gone.yaml'" in missing and "no such file" in missing
+    msg = bad(lambda c: c["scenarios"].__setitem__("typo", "tests/bad_inputs/protocols/unknown_key.yaml"))
+    assert "config key model.dt_ss: unknown key" in msg and "in scenario 'typo'" in msg
+    msg = bad(lambda c: c["scenarios"].__setitem__("neg", "tests/bad_inputs/protocols/negative_dt.yaml"))
+    assert "config key model.dt_s: got -1, allowed: a number > 0 (in scenario 'neg'" in msg
+    assert "allowed: a relative path inside the repository" in bad(lambda c: c["scenarios"].__setitem__("abs", str(ROOT / "protocols" / "converged.yaml")))
+    assert "allowed: a relative path inside the repository" in bad(lambda c: c["scenarios"].__setitem__("up", "../x.yaml"))
+    for name in ("a/b", "..", ".hidden", "x" * 65, "new\nline"):
+        assert f"config key scenarios: got {name!r}, allowed: a name of 1-64 characters" in bad(lambda c: c["scenarios"].__setitem__(name, "protocols/converged.yaml"))
 
 
 def test_rod_that_cannot_fit_is_refused_before_any_job():

@@ -72,11 +72,9 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     assert set(best) == {"model", "analysis"} and "wall_rule" in best["model"]
     rows = json.loads((out / "refined" / "leader0.json").read_text())
     assert rows[0]["screened_as"] and rows[0]["lanes"] == 2 * CFG["readings"]["runs"]["lanes"]
-    # a valid protocol overlay: the sensitivity study (and the scorecard) can take it as a column
-    with_best = config.merge(yaml.safe_load((ROOT / "config.yaml").read_text()), {"sensitivity": {"protocols": {"best": str(out / "best_reading.yaml")}}})
-    from replicate import plan
-
-    assert "protocol_best" in plan.plan(config.load(with_best))["sensitivity"]["variants"]
+    # a valid overlay: config.yaml with it merged in passes the config's checks, as a declared
+    # scenario's must (a scenario file lies inside the repository: declared by copying it to protocols/)
+    config.load(config.merge(yaml.safe_load((ROOT / "config.yaml").read_text()), best))
 
 
 def test_an_ordering_claim_met_by_a_wide_margin_adds_nothing():

@@ -181,21 +181,23 @@ def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
 
     d = tmp_path / "run"
     shutil.copytree(built[2], d, ignore=shutil.ignore_patterns(".snakemake"))
-    shard = d / "results" / "sim" / "sweep_pe4" / "shard0.npz"
+    (key,) = [p.name for p in (d / "results" / "sim").glob("sweep_pe4-*")]  # the run's cache key (replicate.scenarios)
+    (analysed,) = [p.name for p in (d / "results" / "analysis").glob(f"{key}-a*.npz")]
+    shard = d / "results" / "sim" / key / "shard0.npz"
     st = shard.stat()
     data = shard.read_bytes()
     shard.write_bytes(data[: len(data) // 2])
     os.utime(shard, ns=(st.st_atime_ns, st.st_mtime_ns))
     part = shard.parent / ".shard0.npz.k1ll3d.part"  # what a SIGKILL during a save leaves (item 11)
     part.write_bytes(data[:100])
-    r = smk("--cores", "2", "results/analysis/sweep_pe4.npz", cwd=d)
+    r = smk("--cores", "2", f"results/analysis/{analysed}", cwd=d)
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
-    assert "damaged shard results/sim/sweep_pe4/shard0.npz" in out
-    assert "removed results/sim/sweep_pe4/.shard0.npz.k1ll3d.part, left by an interrupted write" in out and not part.exists()
+    assert f"damaged shard results/sim/{key}/shard0.npz" in out
+    assert f"removed results/sim/{key}/.shard0.npz.k1ll3d.part, left by an interrupted write" in out and not part.exists()
     assert simio.shard_damage(shard) is None
-    a = simio.load_npz(built[2] / "results" / "analysis" / "sweep_pe4.npz")
-    b = simio.load_npz(d / "results" / "analysis" / "sweep_pe4.npz")
+    a = simio.load_npz(built[2] / "results" / "analysis" / analysed)
+    b = simio.load_npz(d / "results" / "analysis" / analysed)
     for k in a:
         if k != "shard_meta":  # holds the run's wall time
             assert np.array_equal(a[k], b[k]), k

@@ -120,7 +120,7 @@ def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
 
 def analyse_files(spec: dict, shard_paths: list, params: dict, out_path) -> str:
     """Load an experiment's shard files, analyse them (:func:`analyse_experiment`) and write
-    ``out_path`` (results/analysis/{experiment}.npz, with every shard's meta); returns the log line.
+    ``out_path`` (results/analysis/{akey}.npz, with every shard's meta); returns the log line.
     What rules analyse_experiment (one experiment) and analyse_batch_* (several) run."""
     import json
 

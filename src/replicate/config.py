@@ -10,13 +10,14 @@ reaches it through Snakemake ``params:`` built from what these return.
 from __future__ import annotations
 
 import copy
+import functools
 import math
 from pathlib import Path
 
 import yaml
 from jsonschema import Draft7Validator, validators
 
-from .base import ROOT, ConfigError, merge, multiple, read_yaml  # noqa: F401  (re-exported: the ground floor)
+from .base import ROOT, ConfigError, merge, multiple, read_yaml, safe_name_error  # noqa: F401  (re-exported: the ground floor)
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -68,10 +69,16 @@ def _key(path) -> str:
 
 def schema() -> dict:
     """The config's JSON schema: workflow/schemas/config.schema.yaml, plus the ``targets.<name>``
-    entry of every figure module that carries its own (``CONFIG_SCHEMA``, replicate.figures)."""
+    entry of every figure module that carries its own (``CONFIG_SCHEMA``, replicate.figures).
+    A new copy each call (the validator fills defaults in from it); the file is parsed once."""
+    return copy.deepcopy(_schema())
+
+
+@functools.lru_cache(maxsize=1)
+def _schema() -> dict:
     from . import figures
 
-    doc = yaml.safe_load(SCHEMA.read_text())
+    doc = yaml.load(SCHEMA.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     targets = doc["properties"]["targets"]["properties"]
     for name, fig in figures.REGISTRY.items():
         if hasattr(fig, "CONFIG_SCHEMA") and name not in targets:
@@ -95,8 +102,10 @@ def _schema_errors(cfg: dict) -> list[str]:
     return msgs
 
 
-def load(config: dict) -> dict:
+def load(config: dict, scenarios: bool = True) -> dict:
     """Validate ``config`` (as Snakemake merged it) and return a new dict with defaults filled in.
+    ``scenarios=False`` skips the check of the declared scenarios' overlays (a scenario's own config,
+    whose overlays the default's check has seen).
 
     Raises ConfigError listing every problem found.
     """
@@ -104,7 +113,7 @@ def load(config: dict) -> dict:
     msgs = _nonfinite(cfg) or _schema_errors(cfg)
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
-    msgs = _semantic_errors(cfg) + _protocol_errors(cfg)
+    msgs = _semantic_errors(cfg) + (_scenario_errors(cfg) if scenarios else [])
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
     return cfg
@@ -121,13 +130,23 @@ def _nonfinite(tree, path=()) -> list[str]:
     return []
 
 
-def _protocol_errors(cfg: dict) -> list[str]:
-    """A protocol overlay is validated as a config: it must exist, and the config with it merged in
-    must pass the same checks (an unknown key, say, would otherwise be dropped silently)."""
+def _scenario_errors(cfg: dict) -> list[str]:
+    """A declared scenario (``scenarios:``, replicate.scenarios) is a safe folder name and a YAML file
+    inside this repository (a relative path, no ``..``: the recorded git commit pins it) setting
+    only ``model`` and ``analysis``; the config with it merged in must pass the same checks (an
+    unknown key, say, would otherwise be dropped silently)."""
     msgs = []
-    for name, path in cfg["sensitivity"]["protocols"].items():
-        key = f"sensitivity.protocols.{name}"
-        f = ROOT / path
+    for name, path in cfg["scenarios"].items():
+        key = f"scenarios.{name}"
+        why = safe_name_error(name, "scenarios")
+        if why:
+            msgs.append(why)
+            continue
+        rel = Path(path)
+        if rel.is_absolute() or ".." in rel.parts or not (ROOT / rel).resolve().is_relative_to(ROOT):
+            msgs.append(f"config key {key}: got {path!r}, allowed: a relative path inside the repository {ROOT} (no '..')")
+            continue
+        f = ROOT / rel
         if not f.is_file():
             msgs.append(f"config key {key}: got {path!r}, allowed: a YAML file under {ROOT} (no such file)")
             continue
@@ -139,13 +158,13 @@ def _protocol_errors(cfg: dict) -> list[str]:
         if not isinstance(over, dict) or set(over) - {"model", "analysis"}:
             msgs.append(f"config key {key}: {path} may set only the sections 'model' and 'analysis', got {sorted(over) if isinstance(over, dict) else type(over).__name__}")
             continue
-        merged = merge({k: v for k, v in cfg.items() if k != "sensitivity"}, over)
-        merged["sensitivity"] = dict(cfg["sensitivity"], protocols={})
+        merged = merge({k: v for k, v in cfg.items() if k != "scenarios"}, over)
+        merged["scenarios"] = {}
         sub = _nonfinite(over) or _schema_errors(merged)
         # an overlay sets model and analysis only: the errors it can cause are about those keys (how the
-        # protocol's own runs tile their frames is checked with every generated run, plan._plan_errors)
+        # scenario's own runs tile their frames is checked with every generated run, plan._plan_errors)
         sub = sub or [m for m in _semantic_errors(merged) if m.startswith(("config key model", "config key analysis"))]
-        msgs += [f"{m} (in protocol {name!r}, {path})" for m in sub]
+        msgs += [f"{m} (in scenario {name!r}, {path})" for m in sub]
     return msgs
 
 

@@ -50,13 +50,14 @@ def _physics_key(spec: dict) -> str:
     return json.dumps(key, sort_keys=True)
 
 
-def plan(cfg: dict) -> dict:
+def plan(cfg: dict, sensitivity: bool = True) -> dict:
     """Every simulation the targets need and which target uses which.
 
     Returns ``{"experiments": name -> spec (chamber, model, shards, durations, Pe, seed),
     "targets": target -> the experiments it analyses (None where a run is impossible),
     "roles": target -> role -> experiment (or list), "frames": target -> experiments read as frames,
-    "sensitivity": {"variants", "experiments"}}``.
+    "sensitivity": {"variants", "experiments"}}`` (empty without ``sensitivity``: a named scenario's
+    plan, whose sensitivity study is not built).
     """
     out: dict[str, dict] = {}
     by_physics: dict[str, list] = {}
@@ -100,7 +101,7 @@ def plan(cfg: dict) -> dict:
     roles = {t: fig.runs(cfg, add) for t, fig in figures.REGISTRY.items()}
     targets = {t: figures.flat(roles[t], fig.ANALYSED) for t, fig in figures.REGISTRY.items()}
     frames = {t: figures.flat(roles[t], fig.FRAMES) for t, fig in figures.REGISTRY.items() if fig.FRAMES}
-    variants = sensitivity_variants(cfg)
+    variants = sensitivity_variants(cfg) if sensitivity else {}
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
     result = {"experiments": out, "targets": targets, "roles": roles, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
     msgs = _plan_errors(cfg, result)
@@ -202,7 +203,7 @@ def sensitivity_variants(cfg: dict) -> dict:
         raw[f"taubin{bw:g}"] = ("P(tau) bin width (s)", f"{bw:g}", {"analysis": {"tau_bin_s": bw}})
     for bw in s["psi_bin_rad"]:
         raw[f"psibin{bw:g}"] = ("P(psi_c) bin width (rad)", f"{bw:g}", {"analysis": {"psi_bin_rad": bw}})
-    for name, path in s["protocols"].items():
+    for name, path in cfg["scenarios"].items():  # the declared scenarios at the study's statistics
         over = read_yaml(ROOT / path) or {}
         raw[f"protocol_{name}"] = ("protocol", name, over)
     out = {}

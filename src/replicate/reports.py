@@ -62,15 +62,17 @@ def _cell(x) -> str:
 
 
 def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = None, captions: dict | None = None,
-               movies: list | None = None) -> str:
+               movies: list | None = None, scenarios: str | None = None) -> str:
     """The reader's entry page: the scorecard as a table (verdicts coloured, z, the other methods and
     the protocol columns), a thumbnail of every figure linking to its PDF and metrics, the movies
     (``movies``: paths of their JSON files, results/movies/S*.json) as ``<video>`` elements with
     their poster frames, and the section reports.  All links are relative, so the folder can be
-    copied or served as it is."""
+    copied or served as it is.  ``scenarios``: the folder of named scenarios (results/scenarios); those
+    built (their scorecard exists when this page is written) are listed with their counts."""
     md = Path(scorecard_md).read_text()
-    summary = next((ln for ln in md.splitlines() if ln.endswith("(default protocol).")), "")
-    protocols = [ln for ln in md.splitlines() if ln.startswith("- protocol `")]
+    summary = next((ln for ln in md.splitlines() if " claims: **" in ln), "")
+    reading = next((ln for ln in md.splitlines() if ln.startswith("Reading: ")), "")
+    protocols = [ln for ln in md.splitlines() if ln.startswith(("- protocol `", "- scenario "))]
     style = ("body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}table{border-collapse:collapse;font-size:12px}"
              "td,th{border:1px solid #ccc;padding:2px 5px;vertical-align:top}th{background:#f4f4f4}"
              ".figs{display:flex;flex-wrap:wrap;gap:12px}.fig{width:300px;font-size:12px}.fig img{width:300px;border:1px solid #ddd}")
@@ -78,9 +80,24 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
              f"<style>{style}</style></head><body>",
              "<h1>Replication of Kapadia &amp; Kudrolli, SPR simulations</h1>",
              f"<p>{html.escape(summary).replace('**', '')}</p>"]
+    if reading:
+        colour = "#fde0dc" if "non-default" in reading else "#eef"
+        parts.append(f"<p class='reading' style='background:{colour};padding:4px'>{html.escape(reading).replace('**', '').replace('`', '')}</p>")
     if protocols:
         parts.append("<ul>" + "".join(f"<li>{html.escape(ln[2:]).replace('`', '')}</li>" for ln in protocols) + "</ul>")
     parts.append("<p><a href='../scorecard.md'>scorecard (markdown)</a> · <a href='../scorecard.csv'>scorecard (CSV)</a></p>")
+    built = [(f.parent.name, f) for f in sorted(Path(scenarios).glob("*/scorecard.md"))] if scenarios else []
+    if scenarios is not None:
+        parts.append("<h2>Scenarios built</h2>")
+        if not built:
+            parts.append("<p>none yet (build one with <code>snakemake --cores 2 all_figures --config scenario=NAME</code>)</p>")
+        else:
+            parts.append("<ul>")
+            for name, f in built:
+                line = next((ln for ln in f.read_text().splitlines() if " claims: **" in ln), "")
+                parts.append(f"<li><a href='../scenarios/{html.escape(name)}/reports/index.html'>{html.escape(name)}</a>: "
+                             f"{html.escape(line).replace('**', '')}</li>")
+            parts.append("</ul>")
     parts.append("<h2>Reports</h2><ul>")
     for sec in sections:
         parts.append(f"<li><a href='{sec}.html'>{html.escape(SECTION_TITLES.get(sec, sec))}</a></li>")

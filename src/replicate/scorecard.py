@@ -170,19 +170,43 @@ def summary(rows: list[dict], column: str = "verdict") -> dict:
     return out
 
 
+def scenario_column(name: str) -> str:
+    """The column of named scenario ``name`` built whole (results/scenarios/<name>/)."""
+    return f"scenario {name}"
+
+
+def reading_line(reading: dict | None) -> str:
+    """Which reading a scorecard (and its index page) shows: the default, config.yaml overridden in
+    place, or a named scenario with its overrides (replicate.scenarios)."""
+    if not reading:
+        return ""
+    if reading.get("scenario"):
+        over = "; ".join(reading.get("overlay") or []) or "no key differs from results/'s config"
+        return f"Reading: scenario `{reading['scenario']}` (results/scenarios/{reading['scenario']}/): {over}."
+    if reading.get("overridden"):
+        return ("Reading: **non-default** -- config.yaml with overrides of " + ", ".join(reading["overridden"])
+                + " (given with --configfile; results/ no longer holds config.yaml's reading).")
+    return "Reading: the default (config.yaml)."
+
+
 def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: list[str] | None = None,
-                beyond: list[dict] | None = None) -> str:
+                beyond: list[dict] | None = None, reading: dict | None = None) -> str:
     s = summary(rows)
+    which = f"({reading['scenario']})" if reading and reading.get("scenario") else "(default protocol)"
     lines = [
         "# Scorecard: Kapadia & Kudrolli SPR model vs this replication",
         "",
         f"{len(rows)} claims: **{s[REPRODUCED]} reproduced**, **{s[NOT_REPRODUCED]} not reproduced**, {s[NOT_COMPARABLE]} not comparable "
-        "(default protocol).",
+        f"{which}.",
         "",
     ]
+    if reading_line(reading):
+        lines += [reading_line(reading), ""]
     for p in protocols or []:
         sp = summary(rows, f"verdict[{p}]")
-        lines.append(f"- protocol `{p}`: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} not reproduced, {sp[NOT_COMPARABLE]} not comparable")
+        kind = (f"- {p} (its own build, results/scenarios/{p.removeprefix('scenario ')}/)" if p.startswith("scenario ")
+                else f"- protocol `{p}` (the sensitivity study's runs)")
+        lines.append(f"{kind}: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} not reproduced, {sp[NOT_COMPARABLE]} not comparable")
     if protocols:
         lines.append("")
     head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods", "target"] + [f"{p}" for p in protocols or []]

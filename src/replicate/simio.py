@@ -165,6 +165,23 @@ def model_from_spec(spec: dict) -> dynamics.RodModel:
     return dynamics.RodModel(**spec["model"])
 
 
+def write_spec(spec: dict, shard_path) -> None:
+    """The run's spec as ``spec.json`` beside its shard ``shard_path`` (results/sim/<key>/): what
+    the cache key stands for, readable.  Written once per key (the same content from every shard)."""
+    path = Path(shard_path).parent / "spec.json"
+    text = json.dumps(spec, indent=1, sort_keys=True) + "\n"
+    if path.is_file() and path.read_text() == text:
+        return
+    # shards of one run may write it at once: each through a temporary file of its own, renamed into
+    # place (not atomic_write, which removes the temporary files of other writers of the same path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".spec.json.", suffix=".part")
+    with os.fdopen(fd, "w") as fh:
+        fh.write(text)
+    os.chmod(tmp, FILE_MODE)
+    os.replace(tmp, path)
+
+
 def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:
     """Simulate shard ``shard`` of experiment ``spec`` and write its frames to ``out_path`` (.npz).
 

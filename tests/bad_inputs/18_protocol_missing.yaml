@@ -1,6 +1,5 @@
-# issue 12 item 5: a protocol file that does not exist
-# expect: config key sensitivity.protocols.gone
+# issue 12 item 5: a declared scenario (protocol) file that does not exist
+# expect: config key scenarios.gone
 # expect: got 'protocols/gone.yaml'
 # expect: no such file
-sensitivity:
-  protocols: {gone: protocols/gone.yaml}
+scenarios: {gone: protocols/gone.yaml}

@@ -1,18 +1,18 @@
 rule analyse_experiment:
     input:
-        shards=lambda w: shards_of(w.experiment),
+        shards=lambda w: shards_of_key(ANALYSES[w.akey]["sim"]),
         src=ANALYSIS_SRC,
     output:
-        "results/analysis/{experiment}.npz",
+        "results/analysis/{akey}.npz",
     log:
-        "results/logs/analyse/{experiment}.log",
+        "results/logs/analyse/{akey}.log",
     benchmark:
-        "results/benchmarks/analyse/{experiment}.tsv"
+        "results/benchmarks/analyse/{akey}.tsv"
     wildcard_constraints:
-        experiment=SINGLE_ANALYSIS,
+        akey=SINGLE_ANALYSIS,
     params:
-        spec=lambda w: EXPERIMENTS[w.experiment],
-        analysis=CFG["analysis"],
+        spec=lambda w: ANALYSES[w.akey]["spec"],
+        analysis=lambda w: ANALYSES[w.akey]["analysis"],
     script:
         "../scripts/analyse.py"
 
@@ -24,17 +24,18 @@ for _batch, _exps in ANALYSIS_BATCHES.items():
         name:
             f"analyse_batch_{_batch}"
         input:
-            shards=[f for e in _exps for f in shards_of(e)],
+            shards=[f for a in _exps for f in shards_of_key(ANALYSES[a]["sim"])],
             src=ANALYSIS_BATCH_SRC,
         output:
-            ["results/analysis/{}.npz".format(e) for e in _exps],
+            ["results/analysis/{}.npz".format(a) for a in _exps],
         log:
             f"results/logs/analyse/batch_{_batch}.log",
         benchmark:
             f"results/benchmarks/analyse/batch_{_batch}.tsv"
         params:
-            specs=[EXPERIMENTS[e] for e in _exps],
-            analysis=CFG["analysis"],
+            specs=[ANALYSES[a]["spec"] for a in _exps],
+            analyses=[ANALYSES[a]["analysis"] for a in _exps],
+            shards=[shards_of_key(ANALYSES[a]["sim"]) for a in _exps],
         script:
             "../scripts/analyse_batch.py"
 
@@ -43,15 +44,16 @@ rule measure_target:
     input:
         unpack(measure_inputs),
     output:
-        metrics="results/metrics/{target}.json",
-        plotdata="results/plotdata/{target}.npz",
+        metrics="{root}/metrics/{target}.json",
+        plotdata="{root}/plotdata/{target}.npz",
     log:
-        "results/logs/measure/{target}.log",
+        "{root}/logs/measure/{target}.log",
     benchmark:
-        "results/benchmarks/measure/{target}.tsv"
+        "{root}/benchmarks/measure/{target}.tsv"
     wildcard_constraints:
         target="|".join(TARGETS),
+        root=ROOT_RE,
     params:
-        p=lambda w: measure_params(w.target),
+        p=lambda w: measure_params(w.target, w.root),
     script:
         "../scripts/measure.py"

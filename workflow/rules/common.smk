@@ -5,19 +5,55 @@ from pathlib import Path
 
 from snakemake.logging import logger
 
-# Validated once, defaults filled in, before any rule is defined (bad config -> clear error, no job runs).
-try:
-    CFG = rconfig.load(config)
-except rconfig.ConfigError as err:
-    raise WorkflowError(str(err)) from None
-
+# Every scenario of this run (replicate.scenarios): results/ and each named reading, validated once,
+# defaults filled in, before any rule is defined (bad config -> clear error, no job runs).
 from replicate import figures, provenance
 from replicate import plan as rplan
+from replicate import scenarios as rscen
 
+DEFAULT_ROOT = rscen.DEFAULT_ROOT
 try:
-    PLAN = rplan.plan(CFG)
+    SCEN = rscen.resolve(config, rconfig.read_yaml(Path(workflow.basedir) / "config.yaml"))
+    #: declared scenarios whose config cannot build every figure (why), left out of this run's roots;
+    #: building one (--config scenario=NAME) fails with that reason
+    UNBUILDABLE = {}
+    CFGS, PLANS = {}, {}
+    for _root, (_name, _raw) in SCEN["roots"].items():
+        try:
+            CFGS[_root] = rconfig.load(_raw, scenarios=_name is None or _root == SCEN["active"])
+            PLANS[_root] = rplan.plan(CFGS[_root], sensitivity=_root == rscen.DEFAULT_ROOT)
+        except rconfig.ConfigError as err:
+            if _name is None or _root == SCEN["active"]:
+                raise rconfig.ConfigError(f"scenario {_name!r}: {err}" if _name else str(err)) from None
+            UNBUILDABLE[_name] = str(err)
+            CFGS.pop(_root, None)
+    for _i, _n in enumerate(CFGS[rscen.DEFAULT_ROOT]["compare_scenarios"]):
+        if _n in UNBUILDABLE:
+            raise rconfig.ConfigError(f"config key compare_scenarios.{_i}: got {_n!r}, allowed: a scenario that can be built; "
+                                      f"{_n!r} cannot: {UNBUILDABLE[_n]}")
 except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
+#: the root folder the targets (fig9, all_figures) build: results/ or results/scenarios/<scenario>
+ACTIVE = SCEN["active"]
+ROOTS = list(PLANS)
+ROOT_RE = "|".join(re.escape(r) for r in ROOTS)
+SCENARIO_OF = {r: SCEN["roots"][r][0] for r in ROOTS}
+CFG = CFGS[ACTIVE]
+PLAN = PLANS[ACTIVE]
+if workflow.is_main_process and SCEN["overridden"]:
+    logger.warning(rscen.notice(SCEN["overridden"]))
+
+#: the shared caches: simulation key -> what its shards depend on; analysis key -> (spec, analysis)
+SPECS, ANALYSES, SIMKEY, ANAKEY = {}, {}, {}, {}
+for _root, _plan in PLANS.items():
+    SIMKEY[_root], ANAKEY[_root] = {}, {}
+    for _e, _spec in _plan["experiments"].items():
+        _k = rscen.sim_key(_spec)
+        SPECS.setdefault(_k, rscen.sim_spec(_spec))
+        SIMKEY[_root][_e] = _k
+        _a = rscen.analysis_key(_spec, CFGS[_root]["analysis"])
+        ANALYSES.setdefault(_a, {"spec": _spec, "analysis": CFGS[_root]["analysis"], "sim": _k})
+        ANAKEY[_root][_e] = _a
 EXPERIMENTS = PLAN["experiments"]
 TARGET_EXPERIMENTS = PLAN["targets"]
 #: every figure target, its report section and caption: from the registry (src/replicate/figures)
@@ -26,7 +62,14 @@ CAPTIONS = {t: fig.CAPTION for t, fig in figures.REGISTRY.items()}
 REPORT_SECTIONS = {}
 for _t, _fig in figures.REGISTRY.items():
     REPORT_SECTIONS.setdefault(_fig.SECTION, []).append(_t)
+#: the sensitivity study is the default reading's (its section is results/'s only)
+SCENARIO_SECTIONS = dict(REPORT_SECTIONS)
 REPORT_SECTIONS["sensitivity"] = ["sensitivity"]
+
+
+def sections_of(root):
+    return REPORT_SECTIONS if root == DEFAULT_ROOT else SCENARIO_SECTIONS
+
 
 BASE = Path(workflow.basedir)
 SCRIPTS = BASE / "workflow" / "scripts"
@@ -65,62 +108,80 @@ PLOT_SRC = {t: sources("plot.py", FIGURES / f"{t}.py", skip_figures=True) + [str
 SIM_NS_PER_ROD_STEP = 250.0
 
 
-def sim_runtime_min(experiments, per_shard=False):
-    """Minutes to ask a scheduler for the simulation of ``experiments`` (one shard each if
+def sim_runtime_min(keys, per_shard=False):
+    """Minutes to ask a scheduler for the simulation of the runs ``keys`` (one shard each if
     ``per_shard``, else all their shards): rod-steps x SIM_NS_PER_ROD_STEP + 1 min for the start,
     at least 5.  Local runs ignore it."""
     steps = 0.0
-    for e in experiments:
-        spec = EXPERIMENTS[e]
+    for k in keys:
+        spec = SPECS[k]
         shards = 1 if per_shard else spec["n_shards"]
         steps += shards * spec["lanes"] * spec["shard_duration_s"] / spec["model"]["dt"]
     return max(5, math.ceil(steps * SIM_NS_PER_ROD_STEP * 1e-9 / 60.0 + 1.0))
 
 
-def shards_of(experiment):
-    spec = EXPERIMENTS[experiment]
-    return [f"results/sim/{experiment}/shard{k}.npz" for k in range(spec["n_shards"])]
+def shards_of(experiment, root=ACTIVE):
+    spec = PLANS[root]["experiments"][experiment]
+    return [f"results/sim/{SIMKEY[root][experiment]}/shard{k}.npz" for k in range(spec["n_shards"])]
 
 
-def target_experiments(target):
-    return [e for e in TARGET_EXPERIMENTS[target] if e is not None]
+def analysis_of(experiment, root=ACTIVE):
+    return f"results/analysis/{ANAKEY[root][experiment]}.npz"
+
+
+def target_experiments(target, root=ACTIVE):
+    return [e for e in PLANS[root]["targets"][target] if e is not None]
 
 
 def measure_inputs(wildcards):
-    t = wildcards.target
-    ins = {"analyses": [f"results/analysis/{e}.npz" for e in target_experiments(t)], "src": MEASURE_SRC[t]}
-    if t in PLAN["frames"]:  # trajectories are drawn from the first rod's frames of these runs
-        ins["frames"] = [shards_of(e)[0] for e in PLAN["frames"][t]]
+    t, root = wildcards.target, wildcards.root
+    ins = {"analyses": [analysis_of(e, root) for e in target_experiments(t, root)], "src": MEASURE_SRC[t]}
+    if t in PLANS[root]["frames"]:  # trajectories are drawn from the first rod's frames of these runs
+        ins["frames"] = [shards_of(e, root)[0] for e in PLANS[root]["frames"][t]]
     if getattr(figures.REGISTRY[t], "USES_KERNEL", False):  # runs the kernel itself: after the one compilation
         ins["compiled"] = "results/.kernels_compiled"
     return ins
 
 
-def measure_params(target):
+def measure_params(target, root=ACTIVE):
     """Everything a target's measurement depends on: its config, the analysis config, its runs by role."""
+    plan, cfg = PLANS[root], CFGS[root]
     return {
         "target": target,
-        "target_config": CFG["targets"].get(target, {}),
-        "analysis": CFG["analysis"],
-        "model": CFG["model"],
-        "roles": PLAN["roles"][target],
-        "experiments": {e: EXPERIMENTS[e] for e in target_experiments(target) + PLAN["frames"].get(target, [])},
-        "analysed": target_experiments(target),
-        "framed": PLAN["frames"].get(target, []),
+        "target_config": cfg["targets"].get(target, {}),
+        "analysis": cfg["analysis"],
+        "model": cfg["model"],
+        "roles": plan["roles"][target],
+        "experiments": {e: plan["experiments"][e] for e in target_experiments(target, root) + plan["frames"].get(target, [])},
+        "analysed": target_experiments(target, root),
+        "framed": plan["frames"].get(target, []),
     }
 
 
-def target_extra_outputs(target):
-    """What a target builds besides its figure and metrics (a module's ``outputs(cfg)``: the movies)."""
+def target_extra_outputs(target, root=ACTIVE):
+    """What a target builds besides its figure and metrics (a module's ``outputs(cfg, root)``: the movies)."""
     fig = figures.REGISTRY.get(target)  # (the sensitivity section's "target" is no figure module)
-    return fig.outputs(CFG) if hasattr(fig, "outputs") else []
+    return fig.outputs(CFGS[root], root) if hasattr(fig, "outputs") else []
 
 
-def target_outputs(target):
-    return [f"results/figures/{target}.png", f"results/figures/{target}.pdf", f"results/metrics/{target}.json"] + target_extra_outputs(target)
+def target_outputs(target, root=ACTIVE):
+    return [f"{root}/figures/{target}.png", f"{root}/figures/{target}.pdf", f"{root}/metrics/{target}.json"] + target_extra_outputs(target, root)
 
 
-SENS = PLAN["sensitivity"]
+def reading(root):
+    """What reading ``root`` holds, for its scorecard and index page (replicate.scenarios)."""
+    name = SCENARIO_OF[root]
+    return {"scenario": name, "overridden": SCEN["overridden"] if root == DEFAULT_ROOT else [],
+            "overlay": rscen.differences_from_default(CFGS[DEFAULT_ROOT], CFGS[root]) if name else []}
+
+
+def scenario_roots_built(root):
+    """The named scenarios whose columns the scorecard of ``root`` is asked for (compare_scenarios)."""
+    names = CFGS[root]["compare_scenarios"] if root == DEFAULT_ROOT else []
+    return [rscen.root(n) for n in names]
+
+
+SENS = PLANS[DEFAULT_ROOT]["sensitivity"]
 SENS_SRC = sources("sensitivity_point.py")
 SENS_SUMMARY_SRC = sources("sensitivity.py") + [str(SCRIPTS / "matplotlibrc")]
 PROTOCOLS = [v for v in SENS["variants"] if v.startswith("protocol_")]
@@ -140,11 +201,14 @@ def sens_point_params(variant):
         "name": variant,
         "variant": SENS["variants"][variant],
         "roles": SENS["experiments"][variant],
-        "specs": {e: EXPERIMENTS[e] for e in sens_experiments(variant)},
+        "specs": {e: PLANS[DEFAULT_ROOT]["experiments"][e] for e in sens_experiments(variant)},
+        "shards": {e: shards_of(e, DEFAULT_ROOT) for e in sens_experiments(variant)},
     }
 
 
 # ---------------------------------------------------------------------- batches (fewer, fatter jobs)
+# Computed for the runs of the active root (and the sensitivity study's, when that is results/), by
+# run name, then turned into cache keys: a batch rule writes the keyed shards of its runs.
 def _users():
     """experiment -> the set of its users: targets, trajectory frames, sensitivity variants."""
     users = {}
@@ -154,9 +218,10 @@ def _users():
     for t, exps in PLAN["frames"].items():
         for e in exps:
             users.setdefault(e, set()).add(("frames", t))
-    for v in SENS["variants"]:
-        for e in sens_experiments(v):
-            users.setdefault(e, set()).add(("sensitivity", v))
+    if ACTIVE == DEFAULT_ROOT:
+        for v in SENS["variants"]:
+            for e in sens_experiments(v):
+                users.setdefault(e, set()).add(("sensitivity", v))
     return users
 
 
@@ -165,10 +230,11 @@ _USERS = _users()
 #: (rule simulate_batch_<variant>); so are a target's small runs (below); every other run has its
 #: own simulate_rod job per shard.
 SIM_BATCHES = {}
-for _v in SENS_OWN:
-    _own = [e for e in sens_experiments(_v) if _USERS[e] == {("sensitivity", _v)}]
-    if len(_own) > 1:
-        SIM_BATCHES[_v] = _own
+if ACTIVE == DEFAULT_ROOT:
+    for _v in SENS_OWN:
+        _own = [e for e in sens_experiments(_v) if _USERS[e] == {("sensitivity", _v)}]
+        if len(_own) > 1:
+            SIM_BATCHES[_v] = _own
 #: A figure target's small runs that nothing else uses, likewise in one job per target (rule
 #: simulate_batch_target_<target>): a simulation job pays ~0.5 s to start (imports, loading the
 #: kernel from numba's cache), more than a small run's kernel time.  Small: one shard of at most
@@ -176,8 +242,7 @@ for _v in SENS_OWN:
 SMALL_RUN_ROD_STEPS = 2.0e7
 
 
-def rod_steps(experiment):
-    spec = EXPERIMENTS[experiment]
+def rod_steps(spec):
     return spec["n_shards"] * spec["lanes"] * spec["shard_duration_s"] / spec["model"]["dt"]
 
 
@@ -186,38 +251,44 @@ for _t in TARGETS:
     _own = sorted(
         e
         for e in set(target_experiments(_t)) | set(PLAN["frames"].get(_t, []))
-        if _USERS[e] <= _mine and EXPERIMENTS[e]["n_shards"] == 1 and rod_steps(e) <= SMALL_RUN_ROD_STEPS
+        if _USERS[e] <= _mine and EXPERIMENTS[e]["n_shards"] == 1 and rod_steps(EXPERIMENTS[e]) <= SMALL_RUN_ROD_STEPS
     )
     if len(_own) > 1:
         SIM_BATCHES[f"target_{_t}"] = _own
-BATCHED = sorted(e for es in SIM_BATCHES.values() for e in es)
+#: batch -> the cache keys of its runs
+SIM_BATCH_KEYS = {b: [SIMKEY[ACTIVE][e] for e in es] for b, es in SIM_BATCHES.items()}
+BATCHED = sorted({k for ks in SIM_BATCH_KEYS.values() for k in ks})
 #: Runs of at least this many rod-steps per shard (~4 s in the kernel) are "long": rule
 #: simulate_rod_long, started first (workflow/rules/simulate.smk); so are batches this big.
 LONG_ROD_STEPS = 1.0e8
-LONG = sorted(e for e in EXPERIMENTS if e not in BATCHED and rod_steps(e) / EXPERIMENTS[e]["n_shards"] >= LONG_ROD_STEPS)
+LONG = sorted(k for k, spec in SPECS.items() if k not in BATCHED and rod_steps(spec) / spec["n_shards"] >= LONG_ROD_STEPS)
+
+
+def shards_of_key(key):
+    return [f"results/sim/{key}/shard{k}.npz" for k in range(SPECS[key]["n_shards"])]
 
 
 def _any_of(names):
     return "(?:" + "|".join(re.escape(e) for e in names) + ")"
 
 
-#: simulate_rod matches any experiment but the batched and the long ones; simulate_rod_long the long
+#: simulate_rod matches any key but the batched and the long ones; simulate_rod_long the long
 _NOT_SINGLE = BATCHED + LONG
 SINGLE_EXPERIMENT = "(?!{}/)[^/]+".format(_any_of(_NOT_SINGLE)) if _NOT_SINGLE else r"[^/]+"
 LONG_EXPERIMENT = _any_of(LONG) if LONG else r"(?!)"
 
 
 #: The analysed runs of a simulation batch are analysed in one job too, by analyse_batch_<batch>;
-#: an analysis job pays the same ~0.5 s start as a simulation job.  Every other run has its own
-#: analyse_experiment job.
+#: an analysis job pays the same ~0.5 s start as a simulation job.  Every other analysis has its
+#: own analyse_experiment job.
 _ANALYSED = {e for _t in TARGETS for e in target_experiments(_t)}
 ANALYSIS_BATCHES = {}
 for _v, _exps in SIM_BATCHES.items():
-    _own = [e for e in _exps if e in _ANALYSED]
+    _own = [ANAKEY[ACTIVE][e] for e in _exps if e in _ANALYSED]
     if len(_own) > 1:
         ANALYSIS_BATCHES[_v] = _own
-ANALYSIS_BATCHED = sorted(e for es in ANALYSIS_BATCHES.values() for e in es)
-#: analyse_experiment matches any experiment but those
+ANALYSIS_BATCHED = sorted({a for es in ANALYSIS_BATCHES.values() for a in es})
+#: analyse_experiment matches any analysis key but those
 SINGLE_ANALYSIS = r"(?!{}\.npz$)[^/]+".format(_any_of(ANALYSIS_BATCHED)) if ANALYSIS_BATCHED else r"[^/]+"
 
 
@@ -251,7 +322,7 @@ SENS_BATCHES = {k: v for k, v in SENS_BATCHES.items() if v}
 
 
 def sens_batch_shards(batch):
-    return sorted({s for v in SENS_BATCHES[batch] for e in sens_experiments(v) for s in shards_of(e)})
+    return sorted({s for v in SENS_BATCHES[batch] for e in sens_experiments(v) for s in shards_of(e, DEFAULT_ROOT)})
 
 
 # ---------------------------------------------------------------------- damaged shards
@@ -262,8 +333,8 @@ def _outdate_damaged_shards():
     not rebuild a missing intermediate file whose dependants are up to date.)"""
     from replicate import simio
 
-    for e in EXPERIMENTS:
-        for path in shards_of(e):
+    for key in SPECS:
+        for path in shards_of_key(key):
             if os.path.exists(path):
                 why = simio.shard_damage(path)
                 if why:

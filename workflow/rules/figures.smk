@@ -1,17 +1,18 @@
 rule plot_target:
     input:
-        plotdata="results/plotdata/{target}.npz",
-        metrics="results/metrics/{target}.json",
+        plotdata="{root}/plotdata/{target}.npz",
+        metrics="{root}/metrics/{target}.json",
         src=lambda w: PLOT_SRC[w.target],
     output:
-        png=report("results/figures/{target}.png", caption="../report/figure.rst", category="Figures"),
-        pdf="results/figures/{target}.pdf",
+        png=report("{root}/figures/{target}.png", caption="../report/figure.rst", category="Figures"),
+        pdf="{root}/figures/{target}.pdf",
     log:
-        "results/logs/plot/{target}.log",
+        "{root}/logs/plot/{target}.log",
     benchmark:
-        "results/benchmarks/plot/{target}.tsv"
+        "{root}/benchmarks/plot/{target}.tsv"
     wildcard_constraints:
         target="|".join(TARGETS),
+        root=ROOT_RE,
     params:
         caption=lambda w: CAPTIONS[w.target],
     script:

@@ -3,20 +3,22 @@ rule render_movies:
     the frames in the movies target's plot data (replicate.animation).  One job for the three: the
     drawing kernels load once, and each movie takes a few seconds."""
     input:
-        plotdata="results/plotdata/movies.npz",
-        metrics="results/metrics/movies.json",
+        plotdata="{root}/plotdata/movies.npz",
+        metrics="{root}/metrics/movies.json",
         src=MOVIE_SRC,
     output:
-        mp4=expand("results/movies/{movie}.mp4", movie=MOVIES),
-        poster=expand("results/movies/{movie}.png", movie=MOVIES),
-        meta=expand("results/movies/{movie}.json", movie=MOVIES),
+        mp4=expand("{root}/movies/{movie}.mp4", movie=MOVIES, allow_missing=True),
+        poster=expand("{root}/movies/{movie}.png", movie=MOVIES, allow_missing=True),
+        meta=expand("{root}/movies/{movie}.json", movie=MOVIES, allow_missing=True),
     log:
-        "results/logs/movies/render.log",
+        "{root}/logs/movies/render.log",
     benchmark:
-        "results/benchmarks/movies/render.tsv"
+        "{root}/benchmarks/movies/render.tsv"
+    wildcard_constraints:
+        root=ROOT_RE,
     priority: 5  # ~20 s in one job: started as soon as its frames exist, not left for the end
     params:
         movies=MOVIES,
-        fps=CFG["targets"]["movies"]["fps"],
+        fps=lambda w: CFGS[w.root]["targets"]["movies"]["fps"],
     script:
         "../scripts/render_movie.py"

@@ -1,16 +1,25 @@
 rule scorecard:
+    """Every claim of the paper against the metrics of one root (results/ or a scenario's folder);
+    results/'s also carries the sensitivity study's protocol columns and, where asked for
+    (compare_scenarios), a column per named scenario from that scenario's own build."""
     input:
-        metrics=expand("results/metrics/{target}.json", target=TARGETS),
+        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in TARGETS],
         claims=str(BASE / "workflow" / "paper_values.yaml"),
-        protocols=expand("results/sensitivity/points/{variant}.json", variant=PROTOCOLS),
+        protocols=lambda w: (expand("results/sensitivity/points/{variant}.json", variant=PROTOCOLS) if w.root == DEFAULT_ROOT else []),
+        scenarios=lambda w: [f"{r}/metrics/{t}.json" for r in scenario_roots_built(w.root) for t in TARGETS],
         src=sources("scorecard.py"),
     output:
-        csv="results/scorecard.csv",
-        md="results/scorecard.md",
+        csv="{root}/scorecard.csv",
+        md="{root}/scorecard.md",
     log:
-        "results/logs/scorecard.log",
+        "{root}/logs/scorecard.log",
     benchmark:
-        "results/benchmarks/scorecard.tsv"
+        "{root}/benchmarks/scorecard.tsv"
+    wildcard_constraints:
+        root=ROOT_RE,
+    params:
+        reading=lambda w: reading(w.root),
+        scenarios=lambda w: {SCENARIO_OF[r]: [f"{r}/metrics/{t}.json" for t in TARGETS] for r in scenario_roots_built(w.root)},
     script:
         "../scripts/scorecard.py"
 
@@ -18,45 +27,52 @@ rule scorecard:
 rule report_section:
     input:
         notebook=str(BASE / "notebooks" / "{section}.py"),
-        metrics=lambda w: [f"results/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
-        figures=lambda w: [f"results/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
-        scorecard="results/scorecard.csv",
-        scorecard_md="results/scorecard.md",
+        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
+        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
+        scorecard="{root}/scorecard.csv",
+        scorecard_md="{root}/scorecard.md",
         src=lambda w: sorted(set(provenance.sources(BASE / "notebooks" / f"{w.section}.py")) | set(REPORT_SRC)),
         extra=lambda w: (["results/sensitivity/ranking.md", "results/figures/sensitivity_dt.png"] if w.section == "sensitivity" else [])
-        + [f for t in REPORT_SECTIONS[w.section] for f in target_extra_outputs(t)],
+        + [f for t in REPORT_SECTIONS[w.section] for f in target_extra_outputs(t, w.root)],
     output:
-        ipynb="results/reports/{section}.ipynb",
-        html="results/reports/{section}.html",
+        ipynb="{root}/reports/{section}.ipynb",
+        html="{root}/reports/{section}.html",
     log:
-        "results/logs/report/{section}.log",
+        "{root}/logs/report/{section}.log",
     benchmark:
-        "results/benchmarks/report/{section}.tsv"
+        "{root}/benchmarks/report/{section}.tsv"
     wildcard_constraints:
         section="|".join(REPORT_SECTIONS),
+        root=ROOT_RE,
     params:
         targets=lambda w: ",".join(REPORT_SECTIONS[w.section]),
-        root=lambda w: str(Path("results").resolve()),
+        root=lambda w: str(Path(w.root).resolve()),
     script:
         "../scripts/report_section.py"
 
 
 rule report_index:
     input:
-        html=expand("results/reports/{section}.html", section=REPORT_SECTIONS),
-        scorecard="results/scorecard.md",
-        scorecard_csv="results/scorecard.csv",
-        figures=expand("results/figures/{target}.png", target=TARGETS),
-        movies=[f for t in TARGETS for f in target_extra_outputs(t)],
+        html=lambda w: [f"{w.root}/reports/{s}.html" for s in sections_of(w.root)],
+        scorecard="{root}/scorecard.md",
+        scorecard_csv="{root}/scorecard.csv",
+        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in TARGETS],
+        movies=lambda w: [f for t in TARGETS for f in target_extra_outputs(t, w.root)],
         src=sources("report_index.py"),
     output:
-        "results/reports/index.html",
+        "{root}/reports/index.html",
     log:
-        "results/logs/report/index.log",
+        "{root}/logs/report/index.log",
     benchmark:
-        "results/benchmarks/report/index.tsv"
+        "{root}/benchmarks/report/index.tsv"
+    wildcard_constraints:
+        root=ROOT_RE,
     params:
-        sections=REPORT_SECTIONS,
+        sections=lambda w: sections_of(w.root),
         captions=CAPTIONS,
+        reading=lambda w: reading(w.root),
+        # the scenarios built so far (their scorecards, read when this page is written; not inputs:
+        # building a scenario does not rebuild results/'s page, the next build of it lists it)
+        scenarios=lambda w: f"{DEFAULT_ROOT}/scenarios" if w.root == DEFAULT_ROOT else "",
     script:
         "../scripts/report_index.py"

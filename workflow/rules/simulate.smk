@@ -11,7 +11,7 @@ rule compile_kernels:
         "../scripts/compile_kernels.py"
 
 
-# One shard per job; the long runs in a rule of their own with a higher priority, so that Snakemake
+# One shard per job, keyed by what it computes (replicate.scenarios.sim_key: shared by every scenario); the long runs in a rule of their own with a higher priority, so that Snakemake
 # (which does not know how long a job takes) starts them first and the short jobs fill the cores
 # around them, instead of one long run left alone at the end (measured: 20 s with one core idle).
 # Every simulation ranks above the analyses, plots and reports (priority 0), which wait for them
@@ -26,24 +26,24 @@ for _name, _experiments, _priority in (("simulate_rod", SINGLE_EXPERIMENT, 1), (
             compiled="results/.kernels_compiled",
             src=SIM_SRC,
         output:
-            "results/sim/{experiment}/shard{shard}.npz",
+            "results/sim/{key}/shard{shard}.npz",
         log:
-            "results/logs/simulate/{experiment}/shard{shard}.log",
+            "results/logs/simulate/{key}/shard{shard}.log",
         benchmark:
-            "results/benchmarks/simulate/{experiment}/shard{shard}.tsv"
+            "results/benchmarks/simulate/{key}/shard{shard}.tsv"
         wildcard_constraints:
             shard=r"\d+",
-            experiment=_experiments,
+            key=_experiments,
         priority: _priority
         resources:
-            runtime=lambda w: sim_runtime_min([w.experiment], per_shard=True),
+            runtime=lambda w: sim_runtime_min([w.key], per_shard=True),
         params:
-            spec=lambda w: EXPERIMENTS[w.experiment],
+            spec=lambda w: SPECS[w.key],
         script:
             "../scripts/simulate.py"
 
 
-for _variant, _exps in SIM_BATCHES.items():
+for _variant, _keys in SIM_BATCH_KEYS.items():
 
     rule:
         name:
@@ -52,15 +52,16 @@ for _variant, _exps in SIM_BATCHES.items():
             compiled="results/.kernels_compiled",
             src=SIM_BATCH_SRC,
         output:
-            [f for e in _exps for f in shards_of(e)],
+            [f for k in _keys for f in shards_of_key(k)],
         log:
             f"results/logs/simulate/batch_{_variant}.log",
         benchmark:
             f"results/benchmarks/simulate/batch_{_variant}.tsv"
-        priority: 10 if sum(rod_steps(e) for e in _exps) >= LONG_ROD_STEPS else 5
+        priority: 10 if sum(rod_steps(SPECS[k]) for k in _keys) >= LONG_ROD_STEPS else 5
         resources:
-            runtime=sim_runtime_min(_exps),
+            runtime=sim_runtime_min(_keys),
         params:
-            specs=[EXPERIMENTS[e] for e in _exps],
+            specs=[SPECS[k] for k in _keys],
+            shards=[shards_of_key(k) for k in _keys],
         script:
             "../scripts/simulate_batch.py"

@@ -180,6 +180,8 @@ properties:
           lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
           shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
           record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
+  scenarios: {type: object, additionalProperties: {type: string}, default: {}}
+  compare_scenarios: {type: array, items: {type: string}, default: []}
   sensitivity:
     type: object
     additionalProperties: false
@@ -209,7 +211,6 @@ properties:
       psi_fit: {type: array, items: {enum: [moments, lsq]}, default: []}
       tau_bin_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
       psi_bin_rad: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
-      protocols: {type: object, additionalProperties: {type: string}, default: {}}
   readings:
     type: object
     additionalProperties: false

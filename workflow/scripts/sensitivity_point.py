@@ -16,7 +16,7 @@ with open(snakemake.log[0], "w") as log:
     for name, p in points.items():
         for e, spec in p["specs"].items():
             if e not in shards:
-                shards[e] = [simio.load_npz(f"results/sim/{e}/shard{k}.npz") for k in range(spec["n_shards"])]
+                shards[e] = [simio.load_npz(path) for path in p["shards"][e]]
         t1 = time.perf_counter()
         pt = sensitivity.point(p["name"], p["variant"], p["roles"], p["specs"], {e: shards[e] for e in p["specs"]})
         pt["config_hash"] = provenance.digest(p)

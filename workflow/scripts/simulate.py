@@ -1,7 +1,8 @@
-"""Thin adapter: one shard of one experiment -> results/sim/{experiment}/shard{k}.npz."""
+"""Thin adapter: one shard of one run -> results/sim/{key}/shard{k}.npz (its spec beside it)."""
 from replicate import simio
 
 with open(snakemake.log[0], "w") as log:
+    simio.write_spec(snakemake.params.spec, snakemake.output[0])
     simio.run_shard(
         snakemake.params.spec,
         int(snakemake.wildcards.shard),

@@ -1,7 +1,8 @@
-"""Thin adapter: every shard of several experiments (one sensitivity variant's runs) in one job."""
+"""Thin adapter: every shard of several runs (one sensitivity variant's, or a target's small runs) in one job."""
 from replicate import simio
 
 with open(snakemake.log[0], "w") as log:
-    for spec in snakemake.params.specs:
-        for k in range(spec["n_shards"]):
-            simio.run_shard(spec, k, f"results/sim/{spec['name']}/shard{k}.npz", log=lambda msg: print(msg, file=log, flush=True))
+    for spec, paths in zip(snakemake.params.specs, snakemake.params.shards):
+        simio.write_spec(spec, paths[0])
+        for k, path in enumerate(paths):
+            simio.run_shard(spec, k, path, log=lambda msg: print(msg, file=log, flush=True))

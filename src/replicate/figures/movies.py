@@ -68,9 +68,9 @@ def runs(cfg: dict, add) -> dict:
     return out
 
 
-def outputs(cfg: dict) -> list[str]:
-    """The files besides the figure and metrics that this target builds (rule render_movies)."""
-    return [f"results/movies/{m}.{ext}" for m in MOVIES for ext in ("mp4", "png", "json")]
+def outputs(cfg: dict, root: str = "results") -> list[str]:
+    """The files besides the figure and metrics that this target builds under ``root`` (rule render_movies)."""
+    return [f"{root}/movies/{m}.{ext}" for m in MOVIES for ext in ("mp4", "png", "json")]
 
 
 def _share(region: np.ndarray, which: int, per_block: int) -> Estimate:

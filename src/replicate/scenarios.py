@@ -1,0 +1,149 @@
+"""Scenarios: named readings of the paper, each built into a results folder of its own.
+
+A *scenario* is a named set of overrides of ``config.yaml``.  Its figures, metrics, scorecard and
+reports go to ``results/scenarios/<name>/``, laid out as ``results/`` is; its simulations and
+analyses go to the shared caches ``results/sim/<key>/`` and ``results/analysis/<key>.npz``, keyed
+by what they compute, so two scenarios that differ only in analysis choices simulate nothing new,
+and two with the same analysis of the same runs analyse it once.
+
+Where the scenarios come from (:func:`resolve`):
+
+* ``--config scenario=NAME`` (with any ``--configfile``): the *active* scenario is ``NAME``, its
+  config ``config.yaml`` + the ``--configfile`` overrides (+ the declared overlay of ``NAME``, if
+  ``config.yaml`` declares one).  ``results/`` keeps the plain ``config.yaml`` reading, untouched.
+* no ``scenario=``: ``results/`` is built from ``config.yaml`` + the ``--configfile`` overrides, in
+  place, as Snakemake users expect; :func:`notice` names the keys that differ, and the scorecard
+  and the index page say so.
+* ``scenarios:`` in ``config.yaml``: named overlays (the protocols), each on top of the config that
+  builds ``results/``; ``snakemake all_figures --config scenario=converged`` builds one whole.
+
+Keys.  A simulation's key (:func:`sim_key`) is its run name (the seed's stream follows it:
+``replicate.seeds``), made a safe path component, and a hash of everything the shards depend on:
+chamber, Pe, model, shards, rods, duration, frame interval, start, seed.  The analysis burn-in is
+not part of it (the shards do not depend on it).  An analysis's key (:func:`analysis_key`) adds a
+hash of the analysis keys the observables depend on (``replicate.analysis.ANALYSIS_KEYS``).  The
+run's spec is written beside its shards (``spec.json``), so a key can be read back.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+
+from .base import ConfigError, differences, merge, read_yaml, safe_name_error, ROOT
+
+#: The root folder of the default reading, and of scenario ``name``
+DEFAULT_ROOT = "results"
+
+
+def root(name: str | None) -> str:
+    return DEFAULT_ROOT if name is None else f"{DEFAULT_ROOT}/scenarios/{name}"
+
+
+#: Keys of a run's spec that its shards do not depend on (analysis settings carried in the spec)
+_NOT_SIMULATED = ("burn_in_s",)
+#: The analysis keys the observables and stays depend on (replicate.analysis.ANALYSIS_KEYS: the rest
+#: only enter the fits); repeated here so the planner needs no numerics (a test checks they agree)
+ANALYSIS_KEYS = ("d_c_mm", "sample_interval_s", "contact_rule", "stay_end_rule", "min_exit_s", "burn_in_s")
+
+
+def _digest(obj, n: int) -> str:
+    return hashlib.sha256(json.dumps(obj, sort_keys=True, default=float).encode()).hexdigest()[:n]
+
+
+def _readable(name: str) -> str:
+    s = re.sub(r"[^A-Za-z0-9_.-]", "_", str(name))[:48].lstrip(".")
+    return s or "run"
+
+
+def sim_spec(spec: dict) -> dict:
+    """What a run's shards depend on: its spec without the analysis settings it carries."""
+    return {k: v for k, v in spec.items() if k not in _NOT_SIMULATED}
+
+
+def sim_key(spec: dict) -> str:
+    """``<run name>-<hash of what its shards depend on>``: the folder of its shards."""
+    return f"{_readable(spec['name'])}-{_digest(sim_spec(spec), 12)}"
+
+
+def analysis_key(spec: dict, analysis: dict) -> str:
+    """``<sim key>-a<hash of the analysis keys>``: the file of the run's analysis under ``analysis``."""
+    return f"{sim_key(spec)}-a{_digest({k: analysis[k] for k in ANALYSIS_KEYS}, 8)}"
+
+
+def declared(cfg: dict) -> dict:
+    """name -> overlay (a dict with ``model``/``analysis`` sections) of every scenario ``config.yaml``
+    declares under ``scenarios:`` (validated by replicate.config)."""
+    out = {}
+    for name, path in (cfg.get("scenarios") or {}).items():
+        out[name] = read_yaml(ROOT / path) or {}
+    return out
+
+
+def resolve(config: dict, base: dict) -> dict:
+    """Every scenario of this workflow run: ``{"active": root of what the targets build,
+    "roots": {root: (name or None, raw config)}, "overridden": keys that differ in place}``.
+
+    ``config`` is Snakemake's merged config (``config.yaml`` + ``--configfile`` + ``--config``),
+    ``base`` the raw ``config.yaml``.  Raw configs are validated by the caller (replicate.config).
+    """
+    config = dict(config)
+    name = config.pop("scenario", None)
+    if name is not None:
+        why = safe_name_error(name, "scenario")
+        if why:
+            raise ConfigError(why)
+    overlays = declared(base if name is not None else config)
+    # the scorecard columns asked for change no reading
+    if name is None:
+        default_cfg = config
+        overridden = [k for k in differences(base, config) if k.split(".")[0] not in _NO_READING]
+    else:
+        default_cfg = base
+        overridden = []
+    for i, n in enumerate(_as_list(default_cfg.get("compare_scenarios", []))):
+        if n not in overlays and n != name:
+            raise ConfigError(f"config key compare_scenarios.{i}: got {n!r}, allowed: one of the scenarios "
+                              f"{sorted(set(overlays) | ({name} if name else set()))} (declared under scenarios: in config.yaml)")
+    if "compare_scenarios" in default_cfg:
+        default_cfg = dict(default_cfg, compare_scenarios=_as_list(default_cfg["compare_scenarios"]))
+    roots = {DEFAULT_ROOT: (None, default_cfg)}
+    for n, over in overlays.items():
+        if n != name:
+            roots[root(n)] = (n, merge(default_cfg, over))
+    if name is not None:
+        roots[root(name)] = (name, merge(config, overlays.get(name, {})))
+    return {"active": root(name), "name": name, "roots": roots, "overridden": overridden}
+
+
+#: top-level keys that choose what is built or shown, not the reading
+_NO_READING = ("compare_scenarios",)
+
+
+def _as_list(v):
+    """``--config compare_scenarios=a,b`` arrives as the string 'a,b'; a YAML list as a list."""
+    if isinstance(v, str):
+        return [x.strip() for x in v.split(",") if x.strip()]
+    return list(v) if isinstance(v, (list, tuple)) else [v]
+
+
+def differences_from_default(default: dict, cfg: dict) -> list[str]:
+    """``key = value`` for every config leaf of scenario config ``cfg`` that differs from ``default``."""
+    out = []
+    for k in differences(default, cfg):
+        if k.split(".")[0] in ("scenarios",) + _NO_READING:
+            continue
+        v = cfg
+        for part in k.split("."):
+            v = v.get(part) if isinstance(v, dict) else None
+        out.append(f"{k} = {v!r}")
+    return out
+
+
+def notice(overridden: list[str]) -> str | None:
+    """The one line printed when ``results/`` holds a reading other than ``config.yaml``'s."""
+    if not overridden:
+        return None
+    keys = ", ".join(overridden[:12]) + (f" and {len(overridden) - 12} more" if len(overridden) > 12 else "")
+    return (f"results/ now holds a non-default reading: these config keys differ from config.yaml: {keys} "
+            "(to keep results/ as config.yaml's, build the overrides as a scenario: --config scenario=NAME)")
