@@ -118,13 +118,18 @@ def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
     return out
 
 
-def analyse_files(spec: dict, shard_paths: list, params: dict, out_path) -> str:
+def analyse_files(spec: dict, shard_paths: list, params: dict, out_path, loaded: dict | None = None) -> str:
     """Load an experiment's shard files, analyse them (:func:`analyse_experiment`) and write
     ``out_path`` (results/analysis/{akey}.npz, with every shard's meta); returns the log line.
-    What rules analyse_experiment (one experiment) and analyse_batch_* (several) run."""
+    What rules analyse_experiment (one experiment) and analyse_batch_* (several) run; ``loaded``
+    (path -> shard), if given, keeps the shards read for the next analysis of the same run."""
     import json
 
-    shards = [simio.load_npz(p) for p in shard_paths]
+    loaded = {} if loaded is None else loaded
+    for p in shard_paths:
+        if p not in loaded:
+            loaded[p] = simio.load_npz(p)
+    shards = [loaded[p] for p in shard_paths]
     out = analyse_experiment(spec, shards, params)
     out["shard_meta"] = np.array(json.dumps([simio.shard_meta(d) for d in shards]))
     simio.save_npz(out_path, **out)

@@ -89,6 +89,8 @@ def resolve(config: dict, base: dict) -> dict:
     """
     config = dict(config)
     name = config.pop("scenario", None)
+    if isinstance(name, int) and not isinstance(name, bool):  # --config scenario=2024 arrives as a number
+        name = str(name)
     if name is not None:
         why = safe_name_error(name, "scenario")
         if why:

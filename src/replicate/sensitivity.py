@@ -13,9 +13,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from . import analysis
 from .figures import fig4e, fig5, fig8, fig9
 from .seeds import shard_seed
 
@@ -40,31 +37,22 @@ NUMBERS = [
 ]
 Z_SIGNIFICANT = 3.0
 
-#: Analyses of runs done in this process, by (experiment, the variant's ANALYSIS_KEYS values).
-_ANALYSES: dict = {}
 
-
-def point(name: str, variant: dict, roles: dict, specs: dict, shards: dict, levels=(29.0, 37.0, 45.0)) -> dict:
+def point(name: str, variant: dict, roles: dict, specs: dict, analyses: dict, levels=(29.0, 37.0, 45.0)) -> dict:
     """Numbers of one variant.
 
     roles:  {"main": exp, "sweep": [exp, ...] (optional), "dl": exp, "circle": exp}
-    specs:  experiment name -> spec;  shards: experiment name -> list of loaded shard dicts
+    specs:  experiment name -> spec;  analyses: experiment name -> its analysis under the variant's
+    analysis choices (results/analysis/<akey>.npz, made by the workflow's analysis rules)
     """
     # the study's resampling is lighter than the figures' (many variants): 500 bootstrap
     # resamples, 30 refits for the mixture's errors
     an = dict(variant["analysis"], bootstrap_resamples=min(500, variant["analysis"]["bootstrap_resamples"]), mixture_bootstrap=30)
-    cache: dict[str, dict] = {}
-    akey = tuple(an[k] for k in analysis.ANALYSIS_KEYS)
+    used: set = set()
 
     def A(exp):
-        # variants that differ only in their fits share one analysis of a run (in this process)
-        if exp not in cache:
-            if (exp, akey) not in _ANALYSES:
-                a = analysis.analyse_experiment(specs[exp], shards[exp], an)
-                a["shard_meta"] = np.array("[]")
-                _ANALYSES[(exp, akey)] = a
-            cache[exp] = _ANALYSES[(exp, akey)]
-        return cache[exp]
+        used.add(exp)
+        return analyses[exp]
 
     model = {"l_r_mm": variant["model"]["l_r_mm"], "dt_s": variant["model"]["dt_s"], "sliding": variant["model"]["sliding"], "v_r_mm_s": variant["model"]["v_r_mm_s"]}
     out = {}
@@ -80,12 +68,12 @@ def point(name: str, variant: dict, roles: dict, specs: dict, shards: dict, leve
     c = roles["circle"]
     out["fig4e"] = {"metrics": fig4e.measure({"model": model, "roles": {"radii": [c]}, "experiments": {c: specs[c]}}, {"radii": [A(c)]}, {})[0]}
     seeds = []
-    for e in sorted(cache):
+    for e in sorted(used):
         for k in range(specs[e]["n_shards"]):
             ss = shard_seed(specs[e], k)
             seeds.append({"experiment": e, "shard": k, "entropy": int(ss.entropy), "spawn_key": list(ss.spawn_key)})
     return {"variant": name, "choice": variant["choice"], "label": variant["label"], "overlay": variant["overlay"], "metrics": out,
-            "experiments": sorted(cache), "seeds": seeds}
+            "experiments": sorted(used), "seeds": seeds}
 
 
 def _get(pt, target, metric):

@@ -202,7 +202,7 @@ def sens_point_params(variant):
         "variant": SENS["variants"][variant],
         "roles": SENS["experiments"][variant],
         "specs": {e: PLANS[DEFAULT_ROOT]["experiments"][e] for e in sens_experiments(variant)},
-        "shards": {e: shards_of(e, DEFAULT_ROOT) for e in sens_experiments(variant)},
+        "analyses": {e: f"results/analysis/{SENS_AKEY[(variant, e)]}.npz" for e in sens_experiments(variant)},
     }
 
 
@@ -288,41 +288,42 @@ for _v, _exps in SIM_BATCHES.items():
     if len(_own) > 1:
         ANALYSIS_BATCHES[_v] = _own
 ANALYSIS_BATCHED = sorted({a for es in ANALYSIS_BATCHES.values() for a in es})
-#: analyse_experiment matches any analysis key but those
-SINGLE_ANALYSIS = r"(?!{}\.npz$)[^/]+".format(_any_of(ANALYSIS_BATCHED)) if ANALYSIS_BATCHED else r"[^/]+"
+#: The sensitivity study's analyses: each (variant, run) is the run under the variant's analysis
+#: choices, keyed like every analysis (shared with any scenario that needs the same).  Those no
+#: target uses are made in groups, one job each: the default runs' re-analyses by run (its frames
+#: read once for every re-analysis variant), a variant's own runs by variant.
+SENS_AKEY = {}
+for _v, _variant in SENS["variants"].items():
+    for _e in sens_experiments(_v):
+        _spec = PLANS[DEFAULT_ROOT]["experiments"][_e]
+        _a = rscen.analysis_key(_spec, _variant["analysis"])
+        ANALYSES.setdefault(_a, {"spec": _spec, "analysis": _variant["analysis"], "sim": SIMKEY[DEFAULT_ROOT][_e]})
+        SENS_AKEY[(_v, _e)] = _a
+_ROOT_AKEYS = {ANAKEY[r][e] for r in ROOTS for t in TARGETS for e in target_experiments(t, r)}  # what the figures analyse
+SENS_ANALYSIS_GROUPS = {}
+_claimed = set()
+for _v in SENS["variants"]:
+    for _e in sens_experiments(_v):
+        _a = SENS_AKEY[(_v, _e)]
+        if _a in _ROOT_AKEYS or _a in _claimed:
+            continue
+        _group = f"sens_{_v}" if _v in SENS_OWN else f"sens_run_{_e}"
+        SENS_ANALYSIS_GROUPS.setdefault(_group, []).append(_a)
+        _claimed.add(_a)
+#: analyse_experiment matches any analysis key but those made in batches or groups
+_NOT_SINGLE_ANALYSIS = sorted(set(ANALYSIS_BATCHED) | _claimed)
+SINGLE_ANALYSIS = r"(?!{}\.npz$)[^/]+".format(_any_of(_NOT_SINGLE_ANALYSIS)) if _NOT_SINGLE_ANALYSIS else r"[^/]+"
 
 
-#: Sensitivity variants with runs of their own, in two jobs (their runs read once per job, the
-#: imports paid twice instead of once per variant); the variants of the default runs in one.
-#: The re-analysis variants go to two jobs, variants with the same analysis keys (those that
-#: differ only in their fits, which share one analysis of each run) to the same job.
-def _reanalysis_batches():
-    from replicate.analysis import ANALYSIS_KEYS
-
-    groups = {}
-    for v in SENS_SHARED:
-        key = tuple(str(SENS["variants"][v]["analysis"][k]) for k in ANALYSIS_KEYS)
-        groups.setdefault(key, []).append(v)
-    # cost of a group ~ one fit per variant + one analysis whose samples scale as 1 / sampling
-    # interval (measured: 1-1.5 s per fit, 21 s for the 0.1 s sampling); longest first, each to
-    # the lighter job
-    cost = lambda g: len(g) + 1.0 / SENS["variants"][g[0]]["analysis"]["sample_interval_s"]  # noqa: E731
-    a, b, ca, cb = [], [], 0.0, 0.0
-    for g in sorted(groups.values(), key=cost, reverse=True):
-        if ca <= cb:
-            a, ca = a + g, ca + cost(g)
-        else:
-            b, cb = b + g, cb + cost(g)
-    return a, b
-
-
-_RA, _RB = _reanalysis_batches()
-SENS_BATCHES = {"reanalysis_a": _RA, "reanalysis_b": _RB, "own_a": SENS_OWN[0::2], "own_b": SENS_OWN[1::2]}
+#: Sensitivity points (fits only: their analyses come from the rules above) in four jobs, the
+#: imports paid four times instead of once per variant: the re-analysis variants split by cost (a
+#: fit per variant, ~1-1.5 s), the variants with runs of their own alternately.
+SENS_BATCHES = {"reanalysis_a": SENS_SHARED[0::2], "reanalysis_b": SENS_SHARED[1::2], "own_a": SENS_OWN[0::2], "own_b": SENS_OWN[1::2]}
 SENS_BATCHES = {k: v for k, v in SENS_BATCHES.items() if v}
 
 
-def sens_batch_shards(batch):
-    return sorted({s for v in SENS_BATCHES[batch] for e in sens_experiments(v) for s in shards_of(e, DEFAULT_ROOT)})
+def sens_batch_analyses(batch):
+    return sorted({f"results/analysis/{SENS_AKEY[(v, e)]}.npz" for v in SENS_BATCHES[batch] for e in sens_experiments(v)})
 
 
 # ---------------------------------------------------------------------- damaged shards

@@ -1,13 +1,37 @@
+# the study's analyses that no target uses, in groups (common.smk, SENS_ANALYSIS_GROUPS)
+for _group, _akeys in SENS_ANALYSIS_GROUPS.items():
+
+    rule:
+        name:
+            f"analyse_{_group}"
+        input:
+            shards=sorted({f for a in _akeys for f in shards_of_key(ANALYSES[a]["sim"])}),
+            src=ANALYSIS_BATCH_SRC,
+        output:
+            [f"results/analysis/{a}.npz" for a in _akeys],
+        log:
+            f"results/logs/analyse/{_group}.log",
+        benchmark:
+            f"results/benchmarks/analyse/{_group}.tsv"
+        priority: 5
+        params:
+            specs=[ANALYSES[a]["spec"] for a in _akeys],
+            analyses=[ANALYSES[a]["analysis"] for a in _akeys],
+            shards=[shards_of_key(ANALYSES[a]["sim"]) for a in _akeys],
+        script:
+            "../scripts/analyse_batch.py"
+
+
 for _batch, _variants in SENS_BATCHES.items():
 
     rule:
-        """Points of several variants in one job: "reanalysis" re-analyses the default runs
-        (read once; analyses shared by variants that differ only in their fits), "own_*" the
-        variants with runs of their own."""
+        """Points of several variants in one job: the numbers of each from the analyses of its runs
+        (the same measure functions as the figures'); "reanalysis" the variants of the default
+        runs, "own_*" the variants with runs of their own."""
         name:
             f"sensitivity_{_batch}"
         input:
-            shards=sens_batch_shards(_batch),
+            analyses=sens_batch_analyses(_batch),
             src=SENS_SRC,
         output:
             [f"results/sensitivity/points/{v}.json" for v in _variants],

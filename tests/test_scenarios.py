@@ -1,0 +1,143 @@
+"""Scenarios (issue 23): named readings in results/scenarios/NAME/, shared simulation and analysis caches,
+and a notice for overrides in place.  Workflow cases run on tests/tiny.yaml."""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from replicate import analysis, base, config, plan, scenarios
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
+TINY = [str(ROOT / "config.yaml"), str(ROOT / "tests" / "tiny.yaml")]
+BASE = yaml.safe_load((ROOT / "config.yaml").read_text())
+
+
+def smk(d, *args, configs=(), extra=()):
+    cmd = SNAKEMAKE + ["--directory", str(d), "--configfile", *TINY, *configs, *args, *extra]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=900, cwd=ROOT)
+
+
+def jobs(out: str) -> set[str]:
+    return {ln.split()[1].rstrip(":") for ln in out.splitlines() if ln.startswith(("rule ", "localrule "))}
+
+
+# ---------------------------------------------------------------------- keys and resolution
+def _spec():
+    cfg = config.load(BASE)
+    return plan.plan(cfg, sensitivity=False)["experiments"]["square_pe13"], cfg
+
+
+def test_the_planner_and_the_analysis_agree_on_the_analysis_keys():
+    assert scenarios.ANALYSIS_KEYS == analysis.ANALYSIS_KEYS
+
+
+def test_a_run_is_keyed_by_what_its_shards_depend_on():
+    spec, cfg = _spec()
+    k = scenarios.sim_key(spec)
+    assert k.startswith("square_pe13-") and base.SAFE_NAME.fullmatch(k)
+    assert scenarios.sim_key(dict(spec, burn_in_s=500.0)) == k  # the burn-in is the analysis's
+    for change in ({"Pe": 20.0}, {"lanes": 8}, {"seed": 1}, {"shard_duration_s": 1e4}, {"model": dict(spec["model"], dt=0.01)}, {"name": "other"}):
+        assert scenarios.sim_key(dict(spec, **change)) != k, change
+    a = scenarios.analysis_key(spec, cfg["analysis"])
+    assert a.startswith(k + "-a")
+    assert scenarios.analysis_key(spec, dict(cfg["analysis"], tau_fit="loglinear")) == a  # a fit choice: same analysis
+    assert scenarios.analysis_key(spec, dict(cfg["analysis"], d_c_mm=2.5)) != a
+    # a name that is no safe path component still gives a safe key (issue 27, item 1)
+    assert base.SAFE_NAME.fullmatch(scenarios.sim_key(dict(spec, name="../../../../tmp/x\n")))
+
+
+def test_resolve_in_place_and_named():
+    over = config.merge(BASE, {"analysis": {"d_c_mm": 2.5}})
+    r = scenarios.resolve(over, BASE)
+    assert r["active"] == "results" and r["overridden"] == ["analysis.d_c_mm"]
+    assert "analysis.d_c_mm" in scenarios.notice(r["overridden"]) and scenarios.notice([]) is None
+    assert set(r["roots"]) == {"results"} | {f"results/scenarios/{n}" for n in BASE["scenarios"]}
+    r = scenarios.resolve(dict(over, scenario="dc25"), BASE)
+    assert r["active"] == "results/scenarios/dc25" and r["overridden"] == []
+    assert r["roots"]["results"][1] == BASE  # results/ keeps config.yaml's reading
+    assert r["roots"]["results/scenarios/dc25"][1]["analysis"]["d_c_mm"] == 2.5
+    r = scenarios.resolve(dict(BASE, scenario="converged"), BASE)  # a declared one: its overlay
+    assert r["roots"]["results/scenarios/converged"][1]["model"]["dt_s"] == 0.00125
+    assert scenarios.resolve(dict(BASE, scenario=40), BASE)["active"] == "results/scenarios/40"  # --config scenario=40
+    for name in ("a/b", "..", "x" * 65, ".x", True, ["a"]):
+        with pytest.raises(base.ConfigError, match="config key scenario: got"):
+            scenarios.resolve(dict(BASE, scenario=name), BASE)
+    with pytest.raises(base.ConfigError, match="config key compare_scenarios.0: got 'nosuch'"):
+        scenarios.resolve(dict(BASE, compare_scenarios=["nosuch"]), BASE)
+    assert scenarios.resolve(dict(BASE, compare_scenarios="converged,bodylength_exit"), BASE)["overridden"] == []
+
+
+# ---------------------------------------------------------------------- the workflow
+@pytest.fixture(scope="module")
+def default_fig9(tmp_path_factory):
+    d = tmp_path_factory.mktemp("scenarios")
+    r = smk(d, "--cores", "2", "fig9")
+    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
+    return d
+
+
+def test_an_analysis_scenario_simulates_nothing_and_leaves_results_alone(default_fig9, tmp_path):
+    """The issue's "done when": fig9 of a d_c = 2.5 mm scenario reuses every shard; results/ is untouched."""
+    d = default_fig9
+    before = {p: p.read_bytes() for p in (d / "results" / "metrics").glob("*.json")}
+    over = tmp_path / "dc25.yaml"
+    over.write_text("analysis:\n  d_c_mm: 2.5\n")
+    r = smk(d, "--cores", "2", "fig9", configs=[str(over)], extra=["--config", "scenario=dc25"])
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-4000:]
+    ran = jobs(out)
+    assert "measure_target" in ran and "analyse_experiment" in ran, ran
+    assert not {j for j in ran if j.startswith(("simulate", "compile"))}, ran
+    assert {p: p.read_bytes() for p in (d / "results" / "metrics").glob("*.json")} == before
+    m = json.loads((d / "results" / "scenarios" / "dc25" / "metrics" / "fig9.json").read_text())
+    assert m["analysis"]["d_c_mm"] == 2.5
+    default = json.loads((d / "results" / "metrics" / "fig9.json").read_text())
+    assert default["analysis"]["d_c_mm"] == 3.0 and m["seeds"] == default["seeds"]  # the same runs
+    assert (d / "results" / "scenarios" / "dc25" / "figures" / "fig9.png").stat().st_size > 1000
+    # every run's spec is readable beside its shards
+    for spec in (d / "results" / "sim").glob("*/spec.json"):
+        s = json.loads(spec.read_text())
+        assert spec.parent.name == scenarios.sim_key(s)
+
+
+def test_an_override_in_place_is_announced(default_fig9, tmp_path):
+    d = default_fig9
+    over = tmp_path / "dc.yaml"
+    over.write_text("analysis:\n  d_c_mm: 2.5\n")
+    r = smk(d, "-n", "fig9", configs=[str(over)])
+    assert r.returncode == 0
+    assert "results/ now holds a non-default reading: these config keys differ from config.yaml: analysis.d_c_mm" in r.stdout + r.stderr
+    r = smk(d, "-n", "fig9")  # tiny.yaml itself differs from config.yaml: named too
+    assert "results/ now holds a non-default reading" in r.stdout + r.stderr and "targets.fig5" in r.stdout + r.stderr
+
+
+def test_a_scenario_built_alone_or_beside_the_default_gives_the_same_numbers(default_fig9, tmp_path):
+    """bodylength_exit built whole as the active scenario, and as a column of results/'s scorecard."""
+    alone = tmp_path / "alone"
+    r = smk(alone, "--cores", "2", "fig9", extra=["--config", "scenario=bodylength_exit"])
+    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
+    a = json.loads((alone / "results" / "scenarios" / "bodylength_exit" / "metrics" / "fig9.json").read_text())
+    d = default_fig9
+    r = smk(d, "--cores", "2", "scorecard", extra=["--config", "compare_scenarios=[bodylength_exit]"])
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-4000:]
+    b = json.loads((d / "results" / "scenarios" / "bodylength_exit" / "metrics" / "fig9.json").read_text())
+    assert a["metrics"] == b["metrics"] and a["seeds"] == b["seeds"]
+    assert a["analysis"]["min_exit_s"] == 8.6
+    md = (d / "results" / "scorecard.md").read_text()
+    assert "- scenario bodylength_exit (its own build, results/scenarios/bodylength_exit/)" in md
+    assert "| scenario bodylength_exit |" in md  # its column
+    assert "Reading: **non-default**" in md  # tiny.yaml differs from config.yaml
+
+
+def test_a_scenario_that_cannot_build_every_figure_says_why(tmp_path):
+    """best_reading (dt = 4 s) cannot tile the figures' 0.1 s frames: it does not block results/, and
+    building it names the reason."""
+    r = smk(tmp_path, "-n", "fig9", extra=["--config", "scenario=best_reading"])
+    assert r.returncode != 0
+    assert "scenario 'best_reading': invalid configuration" in r.stdout + r.stderr and "whole multiple of model.dt_s=4.0" in r.stdout + r.stderr
+    assert smk(tmp_path, "-n", "fig9").returncode == 0
