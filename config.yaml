@@ -201,6 +201,121 @@ targets:
     shard_duration_s: 10000.0
     record_interval_s: 1.0
 
+# The choices the paper leaves open, each declared once (replicate.choices).  Per choice: `key`, the
+# config key it sets (its default is that key's value above); `what` it is (and its unit); what the
+# `paper` says (a quote, or "silent"); whether it `needs` new runs or only a re-analysis of the same
+# runs; `values`, the alternatives the sensitivity study tries one at a time (a list, or a mapping
+# variant name -> value; a variant is named `variant` with the value: dt0.01, sliding_project, ...);
+# `also`, keys every alternative sets with it; `search`, the readings search's grid (a list) or range
+# ({range: [lo, hi]}), if it searches the choice.  The sensitivity study, the readings search and the
+# protocols (declared scenarios, which set these keys) all derive from here: adding a choice is one
+# entry here, plus its implementation (the config key in the schema and the code that reads it).
+choices:
+  dt_s:
+    key: model.dt_s
+    what: time step dt (s)
+    paper: silent
+    needs: runs
+    variant: dt
+    values: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
+    search: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 4.0]   # converged (0.005 s, 0.0006 l_r/v_r) up
+                                # to 4 s = 0.46 l_r/v_r, where one step moves the rod half its length
+  sliding:
+    key: model.sliding
+    what: head-sliding realisation
+    paper: "silent (Sec. simmodel: the head 'slides' along the wall)"
+    needs: runs
+    variant: sliding_
+    values: [slide_all, project]
+    search: [slide_excess, slide_all, project]
+  wall_rule:
+    key: model.wall_rule
+    what: what a wall hit removes
+    paper: "Sec. simmodel: 'the velocity component normal to the boundary, at the head-end, is set to zero'"
+    needs: runs
+    variant: wall_
+    values: [zero_normal]       # the paper's literal wall rule
+    search: [excess, zero_normal]
+  length_bounds_mm:
+    key: model.length
+    what: length bounds (mm)
+    paper: "main text: 0.5-1.5 l_r; SI: l_e between 10 and 20 mm"
+    needs: runs                 # acts on the D_l run only
+    values: {bounds_si: {l_min_mm: 10.0, l_max_mm: 20.0}}   # the SI's l_e min, max
+    labels: {bounds_si: 10-20 (SI)}
+    search: [{l_min_mm: 7.5, l_max_mm: 22.5}, {l_min_mm: 10.0, l_max_mm: 20.0}]
+  dt_follows_length:
+    key: model.dt_follows_length
+    what: D_t follows l(t)
+    paper: silent
+    needs: runs                 # acts on the D_l run only
+    values: {dt_follows_length: true}
+    labels: {dt_follows_length: "yes"}
+    search: [false, true]
+  sample_s:
+    key: analysis.sample_interval_s
+    what: sampling interval (s)
+    paper: "silent (SI: lengths sampled every 1 s)"
+    needs: analysis
+    variant: sample
+    values: [0.01, 0.1, 0.5, 2.5, 5.0]   # every step .. beyond 1 s
+    search: [frames, 0.5, 1.0, 2.5, 5.0]   # every frame (every step for dt >= readings.runs.frames_s) or a
+                                # grid, rounded up to whole frames
+  d_c_mm:
+    key: analysis.d_c_mm
+    what: corner radius d_c (mm)
+    paper: "d_c = 3 mm (Sec. spatial distribution); the region boundaries are drawn, not specified"
+    needs: analysis
+    variant: dc
+    values: [2.0, 4.0]
+    search: {range: [2.0, 4.0]}   # +-1 mm around the paper's 3 mm
+  min_exit_s:
+    key: analysis.min_exit_s
+    what: "end of a stay: exits shorter than (s) ignored"
+    paper: "silent (Sec. spatial distribution: a brief loss of contact still counts as interaction)"
+    needs: analysis
+    variant: minexit
+    also: {analysis.stay_end_rule: min_exit}
+    values: [1.0, 2.5, 5.0, 10.0]
+    search: {range: [0.0, 10.0]}  # m = 0 is "any exit"; 10 s ~ a body length at v_r
+  contact_rule:
+    key: analysis.contact_rule
+    what: boundary contact rule
+    paper: silent
+    needs: analysis
+    variant: contact_
+    values: [boundary_region, head_rule]
+  tau_fit:
+    key: analysis.tau_fit
+    what: P(tau) fit method
+    paper: "silent (Fig. 9(c,d): exponential fits)"
+    needs: analysis
+    variant: taufit_
+    values: [loglinear]
+    search: [ml, loglinear]
+  psi_fit:
+    key: analysis.psi_fit
+    what: P(psi_c) fit method
+    paper: "silent (Fig. 9(a,b): Gaussian fits)"
+    needs: analysis
+    variant: psifit_
+    values: [lsq]
+    search: [moments, lsq]
+  tau_bin_s:
+    key: analysis.tau_bin_s
+    what: P(tau) bin width (s)
+    paper: silent
+    needs: analysis
+    variant: taubin
+    values: [2.5, 10.0]
+  psi_bin_rad:
+    key: analysis.psi_bin_rad
+    what: P(psi_c) bin width (rad)
+    paper: silent
+    needs: analysis
+    variant: psibin
+    values: [0.05, 0.2]
+
 # Named scenarios (replicate.scenarios; README, "Scenarios"): each a file of model/analysis overrides
 # (a path inside the repository).  `snakemake --cores 2 all_figures --config scenario=NAME` builds every
 # figure, the scorecard and the reports of one into results/scenarios/NAME/ (runs shared through
@@ -211,8 +326,8 @@ scenarios:
   bodylength_exit: protocols/bodylength_exit.yaml # a stay ends after an exit of one body length's travel
   best_reading: protocols/best_reading.yaml       # the readings search's answer (README, target readings)
 
-# Sensitivity study: one choice at a time around the defaults above, everything else
-# fixed.  Choices that change the simulation run a small set of runs each (a mini Pe sweep for the
+# Sensitivity study: one choice at a time around the defaults above (every alternative of choices:),
+# everything else fixed.  Choices that change the simulation run a small set of runs each (a mini Pe sweep for the
 # Pe at which <tau> reaches 37 s, the D_l run, the circle); choices of the analysis re-analyse the
 # default runs.  Statistics are smaller than the main runs': effects below 3 standard errors are
 # labelled "not significant" in results/sensitivity/ranking.md.
@@ -230,40 +345,14 @@ sensitivity:
                                 # spread over rods (t interval), so more than 2 of them
   circle_shard_duration_s: 5000.0
   record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
-  dt_s: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
-  sliding: [slide_all, project]
-  wall_rule: [zero_normal]      # the paper's literal wall rule (Sec. simmodel)
-  length_bounds_si_mm: [10.0, 20.0]   # SI: l_e min, max
-  sample_interval_s: [0.01, 0.1, 0.5, 2.5, 5.0]   # every step .. beyond 1 s
-  d_c_mm: [2.0, 4.0]
-  min_exit_s: [1.0, 2.5, 5.0, 10.0]
-  contact_rule: [boundary_region, head_rule]
-  tau_fit: [loglinear]
-  psi_fit: [lsq]
-  tau_bin_s: [2.5, 10.0]
-  psi_bin_rad: [0.05, 0.2]
+                                # (the choices it varies, one at a time: choices: above)
 
 # Which reading of the paper reproduces it (target `readings`, not part of all_figures; README).
 # Fixed before any search was run: the space (every open choice, with its range and reason), the
 # design, the score and which claims calibrate and which are held out.
 readings:
-  simulation:                   # dimensions that need new runs
-    dt_s: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 4.0]   # converged (0.005 s, 0.0006 l_r/v_r) up
-                                # to 4 s = 0.46 l_r/v_r, where one step moves the rod half its length
-    sliding: [slide_excess, slide_all, project]   # the head-sliding realisations (replicate.dynamics)
-    wall_rule: [excess, zero_normal]              # what a wall hit removes (zero_normal: the paper's words)
-    length_bounds_mm: [[7.5, 22.5], [10.0, 20.0]]   # l(t) bounds (mm): main text 0.5-1.5 l_r, or the SI's
-                                # 10-20 mm (act on the D_l run only)
-    dt_follows_length: [false, true]   # D_t = D_r l(t)^2/4 with the fluctuating length (D_l run only)
-  analysis:                     # dimensions evaluated by re-analysing the same runs
-    sample_s: [frames, 0.5, 1.0, 2.5, 5.0]   # sampling interval (s): every frame (every step for dt >=
-                                # runs.frames_s) or a grid, rounded up to whole frames; paper: not stated
-    min_exit_s: [0.0, 10.0]     # a stay ends at an exit longer than m (s), m uniform in this range;
-                                # m = 0 is "any exit" (paper: not stated; 10 s ~ a body length at v_r)
-    d_c_mm: [2.0, 4.0]          # corner region radius d_c (mm); paper: 3 mm (Sec. simmodel), range
-                                # +-1 mm because the paper's region boundaries are drawn, not specified
-    tau_fit: [ml, loglinear]    # P(tau) fit methods (replicate.fits)
-    psi_fit: [moments, lsq]     # P(psi_c) fit methods
+  # the space: every choice of choices: (above) with a `search` grid or range; those that need runs
+  # are the simulation dimensions, the others the analysis dimensions
   design:
     n_simulation: 16            # Sobol points over the simulation dimensions (a power of 2)
     n_analysis: 8               # Sobol points over the analysis dimensions, per simulation point

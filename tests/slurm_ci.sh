@@ -181,6 +181,32 @@ assert a["seeds"] == b["seeds"] and a["config_hash"] == b["config_hash"], "seeds
 print(f"slurm: {len(a['metrics'])} metrics of {a['target']} equal to the local build's (seeds and config hash too)")
 EOF
 
+# ---- one figure of one named scenario through the profile (issue 23): its runs are the cached
+# shards of the build above, its outputs under results/scenarios/<name>/, its metrics a local build's
+SCEN=bodylength_exit
+say "local and Slurm builds of $TARGET of scenario $SCEN"
+(cd "$W/local" && "$PY" -m snakemake --profile profiles/local "$TARGET" --configfile tests/tiny.yaml --config scenario=$SCEN --quiet \
+    >"$W/local_scen.log" 2>&1) || { tail -30 "$W/local_scen.log"; exit 1; }
+TS=$(date +%s)
+(cd "$W/slurm" && "$PY" -m snakemake --profile profiles/slurm "$TARGET" --configfile tests/tiny.yaml --config scenario=$SCEN "${SLURM_FLAGS[@]}" \
+    >"$W/slurm_scen.log" 2>&1) || {
+    tail -40 "$W/slurm_scen.log"
+    find "$W/slurm/.snakemake/slurm_logs" -name "*.log" -newer "$W/slurm.log" -exec sh -c 'echo "----- $1"; tail -30 "$1"' _ {} \; 2>/dev/null
+    exit 1
+}
+grep -q "SLURM jobid" "$W/slurm_scen.log" || { echo "slurm: the scenario's build shows no submission to Slurm" >&2; tail -40 "$W/slurm_scen.log"; exit 1; }
+if grep -q "rule simulate" "$W/slurm_scen.log"; then
+    echo "slurm: the scenario (analysis choices only) simulated again instead of reusing the cached shards" >&2
+    exit 1
+fi
+"$PY" - "$W/local/results/scenarios/$SCEN/metrics/$TARGET.json" "$W/slurm/results/scenarios/$SCEN/metrics/$TARGET.json" <<'EOF'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["metrics"] and a["metrics"] == b["metrics"] and a["seeds"] == b["seeds"], "the scenario's metrics differ between local and Slurm"
+print(f"slurm: scenario {sys.argv[1].split('/scenarios/')[1].split('/')[0]}: {len(a['metrics'])} metrics of {a['target']} equal to the local build's")
+EOF
+say "scenario $SCEN built under Slurm in $(($(date +%s) - TS)) s ($(grep -c "SLURM jobid" "$W/slurm_scen.log" || true) Slurm jobs)"
+
 # ---- a rule that fails is reported as failed
 mkdir -p "$W/fail"
 cat >"$W/fail/Snakefile" <<'EOF'

@@ -193,3 +193,31 @@ def test_the_check_command_runs_as_a_module():
 
     r = subprocess.run([sys.executable, "-m", "replicate.config", str(ROOT / "tests" / "tiny.yaml")], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and r.stdout.startswith("valid:"), r.stderr[-2000:]
+
+
+def test_every_open_choice_is_declared_once_and_the_studies_derive_from_it():
+    """Issue 23, item 1: the sensitivity study's variants and the readings search's space come from
+    choices: alone; a new choice there is a new sensitivity variant and (with a search) a new dimension."""
+    from replicate import choices, plan
+
+    cfg = config.load(BASE)
+    variants = plan.sensitivity_variants(cfg)
+    for name, c in cfg["choices"].items():
+        for vname, label, value in choices.alternatives(c):
+            v = variants[vname]
+            assert v["choice"] == c["what"] and v["label"] == label
+            section, *path = c["key"].split(".")
+            node = v[section]
+            for p in path:
+                node = node[p]
+            assert node == (config.merge(cfg[section][path[0]], value) if isinstance(value, dict) else value), vname
+    assert cfg["readings"]["simulation"]["dt_s"] == cfg["choices"]["dt_s"]["search"]
+    assert cfg["readings"]["analysis"]["d_c_mm"] == cfg["choices"]["d_c_mm"]["search"]["range"]
+    assert cfg["readings"]["simulation"]["length_bounds_mm"] == [[7.5, 22.5], [10.0, 20.0]]
+    # one new entry: a new variant, nothing else to edit
+    more = copy.deepcopy(BASE)
+    more["choices"]["burn_in_s"] = {"key": "analysis.burn_in_s", "what": "burn-in (s)", "paper": "silent", "needs": "analysis",
+                                    "variant": "burnin", "values": [400.0]}
+    v = plan.sensitivity_variants(config.load(more))["burnin400"]
+    assert v["analysis"]["burn_in_s"] == 400.0 and v["choice"] == "burn-in (s)"
+    assert "config key choices.sliding.search: missing" in bad(lambda c: c["choices"]["sliding"].pop("search"))

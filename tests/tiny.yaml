@@ -17,19 +17,19 @@ sensitivity:
   shard_duration_s: 1500.0
   fine_shard_duration_s: 500.0
   circle_shard_duration_s: 800.0
-  dt_s: [0.02]
-  sliding: [project]
-  wall_rule: [zero_normal]
-  sample_interval_s: [0.01, 2.5]
-  d_c_mm: [2.0]
-  min_exit_s: [2.5]
-  contact_rule: []
-  tau_fit: [loglinear]
-  psi_fit: []
-  tau_bin_s: []
-  psi_bin_rad: []
+choices:                # the sensitivity study's alternatives (values) and the readings search's grids (search)
+  dt_s: {values: [0.02], search: [0.02, 0.5]}
+  sliding: {values: [project], search: [slide_excess, project]}
+  wall_rule: {values: [zero_normal], search: [excess, zero_normal]}
+  sample_s: {values: [0.01, 2.5]}
+  d_c_mm: {values: [2.0]}
+  min_exit_s: {values: [2.5]}
+  contact_rule: {values: []}
+  tau_fit: {values: [loglinear]}
+  psi_fit: {values: []}
+  tau_bin_s: {values: []}
+  psi_bin_rad: {values: []}
 readings:
-  simulation: {dt_s: [0.02, 0.5], sliding: [slide_excess, project], wall_rule: [excess, zero_normal]}
   design: {n_simulation: 2, n_analysis: 2}
   refine: {keep: 1, factor: 2}
   runs: {Pe: [13.0, 60.0], lanes: 2, shard_duration_s: 1000.0}

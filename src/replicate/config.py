@@ -17,6 +17,7 @@ from pathlib import Path
 import yaml
 from jsonschema import Draft7Validator, validators
 
+from . import choices
 from .base import ROOT, ConfigError, merge, multiple, read_yaml, safe_name_error  # noqa: F401  (re-exported: the ground floor)
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -61,6 +62,25 @@ def _allowed(err) -> str:
     if v == "oneOf":
         return "a positive number or a list of positive numbers"
     return f"{v} {val!r}"
+
+
+def _leaf_check(key: str):
+    """A check of one value of config key ``key`` (dotted) against its schema: value -> why it is
+    refused, or None; None if the schema has no such key."""
+    doc = _schema()
+    node = doc
+    for part in key.split("."):
+        props = node.get("properties", {})
+        if part not in props:
+            return None
+        node = props[part]
+    v = Draft7Validator(dict(node, definitions=doc.get("definitions", {})))
+
+    def check(value):
+        errs = sorted(v.iter_errors(value), key=lambda e: list(map(str, e.absolute_path)))
+        return "; ".join(_allowed(e) for e in errs) or None
+
+    return check
 
 
 def _key(path) -> str:
@@ -110,13 +130,31 @@ def load(config: dict, scenarios: bool = True) -> dict:
     Raises ConfigError listing every problem found.
     """
     cfg = copy.deepcopy(dict(config))
+    given = _pop_derived(cfg)
     msgs = _nonfinite(cfg) or _schema_errors(cfg)
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
+    msgs = choices.errors(cfg, _leaf_check)
+    if msgs:
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
+    # the readings search's space, derived from choices: (readings.simulation / readings.analysis)
+    cfg["readings"].update(choices.readings_space(cfg))
+    for k, v in given.items():  # a config loaded before (its derived space) is loaded again as it was
+        if v != cfg["readings"][k]:
+            raise ConfigError(f"invalid configuration:\n  config key readings.{k}: got {v!r}, allowed: nothing (the readings search's "
+                              f"space is derived from choices: set choices.<name>.search instead)")
     msgs = _semantic_errors(cfg) + (_scenario_errors(cfg) if scenarios else [])
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
     return cfg
+
+
+def _pop_derived(cfg: dict) -> dict:
+    """Remove (and return) what :func:`load` derives: readings.simulation and readings.analysis."""
+    r = cfg.get("readings")
+    if not isinstance(r, dict):
+        return {}
+    return {k: r.pop(k) for k in ("simulation", "analysis") if k in r}
 
 
 def _nonfinite(tree, path=()) -> list[str]:
@@ -160,7 +198,10 @@ def _scenario_errors(cfg: dict) -> list[str]:
             continue
         merged = merge({k: v for k, v in cfg.items() if k != "scenarios"}, over)
         merged["scenarios"] = {}
+        _pop_derived(merged)
         sub = _nonfinite(over) or _schema_errors(merged)
+        if not sub:
+            merged["readings"].update(choices.readings_space(merged))
         # an overlay sets model and analysis only: the errors it can cause are about those keys (how the
         # scenario's own runs tile their frames is checked with every generated run, plan._plan_errors)
         sub = sub or [m for m in _semantic_errors(merged) if m.startswith(("config key model", "config key analysis"))]

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 
+from . import choices
 from .base import ROOT, ConfigError, merge, multiple, read_yaml
 from .geometry import rod_fits
 
@@ -171,38 +172,15 @@ def _origin(cfg: dict, name: str) -> str:
 
 
 def sensitivity_variants(cfg: dict) -> dict:
-    """The one-choice-at-a-time variants of the sensitivity study and the protocols.
+    """The one-choice-at-a-time variants of the sensitivity study (every alternative of ``choices:``,
+    replicate.choices) and the declared scenarios at the study's statistics (``protocol_<name>``).
 
     name -> {"choice": what is varied, "label": its value, "overlay": {model/analysis keys},
     "model": merged model section, "analysis": merged analysis section}.
     """
-    s = cfg["sensitivity"]
     raw = {"default": ("default", "default", {})}
-    for dt in s["dt_s"]:
-        raw[f"dt{dt:g}"] = ("time step dt (s)", f"{dt:g}", {"model": {"dt_s": dt}})
-    for sl in s["sliding"]:
-        raw[f"sliding_{sl}"] = ("head-sliding realisation", sl, {"model": {"sliding": sl}})
-    for wr in s["wall_rule"]:
-        raw[f"wall_{wr}"] = ("what a wall hit removes", wr, {"model": {"wall_rule": wr}})
-    lo, hi = s["length_bounds_si_mm"]
-    raw["bounds_si"] = ("length bounds (mm)", f"{lo:g}-{hi:g} (SI)", {"model": {"length": {"l_min_mm": lo, "l_max_mm": hi}}})
-    raw["dt_follows_length"] = ("D_t follows l(t)", "yes", {"model": {"dt_follows_length": True}})
-    for si in s["sample_interval_s"]:
-        raw[f"sample{si:g}"] = ("sampling interval (s)", f"{si:g}", {"analysis": {"sample_interval_s": si}})
-    for dc in s["d_c_mm"]:
-        raw[f"dc{dc:g}"] = ("corner radius d_c (mm)", f"{dc:g}", {"analysis": {"d_c_mm": dc}})
-    for me in s["min_exit_s"]:
-        raw[f"minexit{me:g}"] = ("end of a stay: exits shorter than (s) ignored", f"{me:g}", {"analysis": {"stay_end_rule": "min_exit", "min_exit_s": me}})
-    for cr in s["contact_rule"]:
-        raw[f"contact_{cr}"] = ("boundary contact rule", cr, {"analysis": {"contact_rule": cr}})
-    for tf in s["tau_fit"]:
-        raw[f"taufit_{tf}"] = ("P(tau) fit method", tf, {"analysis": {"tau_fit": tf}})
-    for pf in s["psi_fit"]:
-        raw[f"psifit_{pf}"] = ("P(psi_c) fit method", pf, {"analysis": {"psi_fit": pf}})
-    for bw in s["tau_bin_s"]:
-        raw[f"taubin{bw:g}"] = ("P(tau) bin width (s)", f"{bw:g}", {"analysis": {"tau_bin_s": bw}})
-    for bw in s["psi_bin_rad"]:
-        raw[f"psibin{bw:g}"] = ("P(psi_c) bin width (rad)", f"{bw:g}", {"analysis": {"psi_bin_rad": bw}})
+    for name, what, label, over in choices.sensitivity_variants(cfg):  # every alternative of choices:
+        raw[name] = (what, label, over)
     for name, path in cfg["scenarios"].items():  # the declared scenarios at the study's statistics
         over = read_yaml(ROOT / path) or {}
         raw[f"protocol_{name}"] = ("protocol", name, over)

@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from . import paper, scorecard, sensitivity, simio
+from . import analysis, paper, scorecard, sensitivity, simio
 from .plan import _model_params
 
 #: the sampling value meaning "every frame of the run"
@@ -166,16 +166,20 @@ def evaluate_point(cfg: dict, name: str, sim: dict, analyses: list[dict], lanes:
             shards[e] = [simio.load_npz(path)]
             log(f"{name}: simulated {e}")
     rows = []
+    done: dict = {}  # analyses by (run, analysis key): points that differ only in their fits share one
     for k, over in enumerate(analyses):
         an = dict(cfg["analysis"], **over)
         variant = {"choice": "reading", "label": f"{name}/a{k}", "overlay": {"model": sim, "analysis": over}, "model": model, "analysis": an}
-        pt = sensitivity.point(f"{name}_a{k}", variant, roles, specs, shards)
+        akey = tuple(an[key] for key in analysis.ANALYSIS_KEYS)
+        for e in specs:
+            if (e, akey) not in done:
+                done[(e, akey)] = analysis.analyse_experiment(specs[e], shards[e], an)
+        pt = sensitivity.point(f"{name}_a{k}", variant, roles, specs, {e: done[(e, akey)] for e in specs})
         sc = score(pt["metrics"], calib, valid)
         rows.append({"reading": f"{name}/a{k}", "simulation": sim, "analysis": over, "record_interval_s": rec, "lanes": lanes, "score": sc,
                      "numbers": {key: sensitivity._get(pt, tgt, met) for key, tgt, met, _, _ in sensitivity.NUMBERS}, "seeds": pt["seeds"],
                      "tau_of_pe": {f"{pe:g}": sensitivity._get(pt, "fig5", f"mean_tau_Pe{pe:g}") for pe in rc["runs"]["Pe"]}})
         log(f"{name}/a{k}: calibration {sc['calibration']:.3g}, validation {sc['validation']:.3g}")
-    sensitivity._ANALYSES.clear()
     return rows
 
 

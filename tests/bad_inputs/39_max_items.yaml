@@ -1,6 +1,6 @@
 # schema maxItems
-# expect: config key sensitivity.length_bounds_si_mm
-# expect: got [10.0, 15.0, 20.0]
+# expect: config key chambers.tri.vertices.0
+# expect: got [0.0, 0.0, 1.0]
 # expect: allowed: a list with at most 2 items
-sensitivity:
-  length_bounds_si_mm: [10.0, 15.0, 20.0]
+chambers:
+  tri: {shape: polygon, vertices: [[0.0, 0.0, 1.0], [10.0, 0.0], [0.0, 10.0]]}

@@ -185,6 +185,9 @@ SENS = PLANS[DEFAULT_ROOT]["sensitivity"]
 SENS_SRC = sources("sensitivity_point.py")
 SENS_SUMMARY_SRC = sources("sensitivity.py") + [str(SCRIPTS / "matplotlibrc")]
 PROTOCOLS = [v for v in SENS["variants"] if v.startswith("protocol_")]
+#: the study's finest time step, against which the default's convergence is judged
+_DT_VALUES = (CFGS[DEFAULT_ROOT]["choices"].get("dt_s") or {}).get("values") or []
+SENS_FINEST_DT = f"dt{min(_DT_VALUES):g}" if _DT_VALUES else "default"
 #: variants re-analysing the default runs (one job for all) and variants with runs of their own
 SENS_SHARED = [v for v, r in SENS["experiments"].items() if r == SENS["experiments"]["default"]]
 SENS_OWN = [v for v in SENS["variants"] if v not in SENS_SHARED]

@@ -60,8 +60,8 @@ rule sensitivity:
     benchmark:
         "results/benchmarks/sensitivity_summary.tsv"
     params:
-        dt_default=CFG["model"]["dt_s"],
-        finest=f"dt{min(CFG['sensitivity']['dt_s']):g}" if CFG["sensitivity"]["dt_s"] else "default",
+        dt_default=CFGS[DEFAULT_ROOT]["model"]["dt_s"],
+        finest=SENS_FINEST_DT,
     script:
         "../scripts/sensitivity.py"
 
@@ -79,7 +79,7 @@ rule sensitivity_dt:
     benchmark:
         "results/benchmarks/sensitivity_dt.tsv"
     params:
-        dt_default=CFG["model"]["dt_s"],
-        finest=f"dt{min(CFG['sensitivity']['dt_s']):g}" if CFG["sensitivity"]["dt_s"] else "default",
+        dt_default=CFGS[DEFAULT_ROOT]["model"]["dt_s"],
+        finest=SENS_FINEST_DT,
     script:
         "../scripts/sensitivity.py"

@@ -181,6 +181,26 @@ properties:
           shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
           record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
   scenarios: {type: object, additionalProperties: {type: string}, default: {}}
+  choices:
+    type: object
+    default: {}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [key, what, paper, needs]
+      properties:
+        key: {type: string}
+        what: {type: string}
+        paper: {type: string}
+        needs: {enum: [runs, analysis]}
+        variant: {type: string}
+        values: {type: [array, object]}
+        labels: {type: object, additionalProperties: {type: string}}
+        also: {type: object}
+        search:
+          oneOf:
+            - {type: array, minItems: 1}
+            - {type: object, additionalProperties: false, required: [range], properties: {range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}}}
   compare_scenarios: {type: array, items: {type: string}, default: []}
   sensitivity:
     type: object
@@ -199,47 +219,11 @@ properties:
       circle_lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
       circle_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
       record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
-      dt_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
-      sliding: {type: array, items: {enum: [slide_excess, slide_all, project]}, default: []}
-      wall_rule: {type: array, items: {enum: [excess, zero_normal]}, default: []}
-      length_bounds_si_mm: {type: array, items: {$ref: "#/definitions/pos"}, minItems: 2, maxItems: 2, default: [10.0, 20.0]}
-      sample_interval_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
-      d_c_mm: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
-      min_exit_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
-      contact_rule: {type: array, items: {enum: [within_db, boundary_region, head_rule]}, default: []}
-      tau_fit: {type: array, items: {enum: [ml, loglinear]}, default: []}
-      psi_fit: {type: array, items: {enum: [moments, lsq]}, default: []}
-      tau_bin_s: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
-      psi_bin_rad: {type: array, items: {$ref: "#/definitions/pos"}, default: []}
   readings:
     type: object
     additionalProperties: false
     default: {}
     properties:
-      simulation:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          dt_s: {$ref: "#/definitions/pos_list", default: [0.005, 0.05, 0.5]}
-          sliding: {type: array, minItems: 1, items: {enum: [slide_excess, slide_all, project]}, default: [slide_excess]}
-          wall_rule: {type: array, minItems: 1, items: {enum: [excess, zero_normal]}, default: [excess]}
-          length_bounds_mm:
-            type: array
-            minItems: 1
-            items: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/definitions/pos"}}
-            default: [[7.5, 22.5]]
-          dt_follows_length: {type: array, minItems: 1, items: {type: boolean}, default: [false]}
-      analysis:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          sample_s: {type: array, minItems: 1, items: {oneOf: [{const: frames}, {type: number, exclusiveMinimum: 0}]}, default: [frames]}
-          min_exit_s: {type: array, items: {$ref: "#/definitions/nonneg"}, minItems: 2, maxItems: 2, default: [0.0, 0.0]}
-          d_c_mm: {type: array, items: {$ref: "#/definitions/pos"}, minItems: 2, maxItems: 2, default: [3.0, 3.0]}
-          tau_fit: {type: array, minItems: 1, items: {enum: [ml, loglinear]}, default: [ml]}
-          psi_fit: {type: array, minItems: 1, items: {enum: [moments, lsq]}, default: [moments]}
       design:
         type: object
         additionalProperties: false

@@ -1,0 +1,112 @@
+"""The choices the paper leaves open, declared once (``choices:`` in config.yaml).
+
+Each choice names the config key it sets, what it is, what the paper says, whether it needs new runs
+or only a re-analysis, its alternatives for the sensitivity study (``values``; one variant each,
+one choice at a time) and, optionally, the readings search's grid or range (``search``).  Derived
+from here: the sensitivity study's variants (:func:`sensitivity_variants`, through
+``replicate.plan``), the readings search's space (:func:`readings_space`, filled into
+``readings.simulation`` / ``readings.analysis`` by :func:`replicate.config.load`), and the check
+that a declared scenario (a protocol) sets only keys that are choices or model/analysis keys.
+
+Adding a choice: one entry under ``choices:``, plus its implementation (the config key in
+``workflow/schemas/config.schema.yaml`` and the code that reads it).
+"""
+from __future__ import annotations
+
+from .base import ConfigError
+
+NEEDS = ("runs", "analysis")
+#: the readings search's dimension names for the choices whose readings format differs
+_PAIR = "length_bounds_mm"  # {l_min_mm, l_max_mm} -> [lo, hi] in the readings search
+
+
+def overlay(choice: dict, value) -> dict:
+    """The config overlay that sets ``choice`` to ``value`` (with the keys it sets ``also``)."""
+    out: dict = {}
+    for key, v in [(choice["key"], value)] + list((choice.get("also") or {}).items()):
+        node = out
+        *head, last = key.split(".")
+        for part in head:
+            node = node.setdefault(part, {})
+        node[last] = v
+    return out
+
+
+def _label(v) -> str:
+    return f"{v:g}" if isinstance(v, (int, float)) and not isinstance(v, bool) else str(v)
+
+
+def alternatives(choice: dict) -> list[tuple[str, str, object]]:
+    """(variant name, label, value) of every alternative the sensitivity study tries."""
+    vals = choice.get("values") or []
+    labels = choice.get("labels") or {}
+    if isinstance(vals, dict):
+        return [(name, str(labels.get(name, _label(v))), v) for name, v in vals.items()]
+    prefix = choice.get("variant", "")
+    return [(f"{prefix}{_label(v)}", _label(v), v) for v in vals]
+
+
+def sensitivity_variants(cfg: dict) -> list[tuple[str, str, str, dict]]:
+    """(variant name, what is varied, its label, overlay) for every alternative of every choice, in
+    the order of ``choices:``."""
+    return [(name, c["what"], label, overlay(c, v)) for c in cfg["choices"].values() for name, label, v in alternatives(c)]
+
+
+def readings_space(cfg: dict) -> dict:
+    """The readings search's space: ``{"simulation": {dim: grid}, "analysis": {dim: grid or [lo, hi]}}``
+    from every choice with a ``search``; the dimension is the choice's name."""
+    out = {"simulation": {}, "analysis": {}}
+    for name, c in cfg["choices"].items():
+        s = c.get("search")
+        if s is None:
+            continue
+        grid = list(s["range"]) if isinstance(s, dict) else list(s)
+        if name == _PAIR:
+            grid = [[float(b["l_min_mm"]), float(b["l_max_mm"])] for b in grid]
+        out["simulation" if c["needs"] == "runs" else "analysis"][name] = grid
+    return out
+
+
+#: the readings search's dimensions (replicate.readings reads these names)
+READINGS_DIMENSIONS = {"simulation": ("dt_s", "sliding", "wall_rule", "length_bounds_mm", "dt_follows_length"),
+                       "analysis": ("sample_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit")}
+
+
+def errors(cfg: dict, leaf_schema) -> list[str]:
+    """Every problem of ``choices:``: an unknown config key, ``needs`` that does not match the key's
+    section, an alternative the key's schema refuses (``leaf_schema(key)`` -> its JSON schema or None),
+    a search dimension the readings search does not know, or one it needs that is missing."""
+    msgs = []
+    for name, c in cfg["choices"].items():
+        where = f"config key choices.{name}"
+        section = c["key"].split(".")[0]
+        if section not in ("model", "analysis"):
+            msgs.append(f"{where}.key: got {c['key']!r}, allowed: a key of the model or analysis section")
+            continue
+        if (c["needs"] == "runs") != (section == "model"):
+            msgs.append(f"{where}.needs: got {c['needs']!r}, allowed: {'runs' if section == 'model' else 'analysis'} "
+                        f"(a {section} key {'needs new runs' if section == 'model' else 're-analyses the same runs'})")
+        sub = leaf_schema(c["key"])
+        if sub is None:
+            msgs.append(f"{where}.key: got {c['key']!r}, allowed: a config key of the schema")
+            continue
+        for vname, _, v in alternatives(c):
+            why = sub(v)
+            if why:
+                msgs.append(f"{where}.values ({vname}): got {v!r}, allowed: {why}")
+        if c.get("search") is not None:
+            dims = READINGS_DIMENSIONS["simulation" if c["needs"] == "runs" else "analysis"]
+            if name not in dims:
+                msgs.append(f"{where}.search: the readings search has no dimension {name!r}, allowed: a choice named one of {list(dims)}")
+    have = {n for n, c in cfg["choices"].items() if c.get("search") is not None}
+    for kind, dims in READINGS_DIMENSIONS.items():
+        for d in dims:
+            if d not in have:
+                msgs.append(f"config key choices.{d}.search: missing, allowed: a grid or range (the readings search's {kind} dimension {d!r})")
+    return msgs
+
+
+def check(cfg: dict, leaf_schema) -> None:
+    msgs = errors(cfg, leaf_schema)
+    if msgs:
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))

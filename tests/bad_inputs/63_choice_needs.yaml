@@ -1,0 +1,4 @@
+# issue 23: an analysis key re-analyses the same runs: it cannot "need runs"
+# expect: config key choices.d_c_mm.needs: got 'runs', allowed: analysis
+choices:
+  d_c_mm: {needs: runs}
