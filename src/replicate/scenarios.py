@@ -30,7 +30,7 @@ import hashlib
 import json
 import re
 
-from .base import ConfigError, differences, merge, read_yaml, safe_name_error, ROOT
+from .base import ROOT, ConfigError, differences, merge, read_yaml, safe_name_error
 
 #: The root folder of the default reading, and of scenario ``name``
 DEFAULT_ROOT = "results"

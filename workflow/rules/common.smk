@@ -29,8 +29,9 @@ try:
             CFGS.pop(_root, None)
     for _i, _n in enumerate(CFGS[rscen.DEFAULT_ROOT]["compare_scenarios"]):
         if _n in UNBUILDABLE:
-            raise rconfig.ConfigError(f"config key compare_scenarios.{_i}: got {_n!r}, allowed: a scenario that can be built; "
-                                      f"{_n!r} cannot: {UNBUILDABLE[_n]}")
+            raise rconfig.ConfigError(
+                f"config key compare_scenarios.{_i}: got {_n!r}, allowed: a scenario that can be built; " f"{_n!r} cannot: {UNBUILDABLE[_n]}"
+            )
 except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
 #: the root folder the targets (fig9, all_figures) build: results/ or results/scenarios/<scenario>
@@ -171,8 +172,11 @@ def target_outputs(target, root=ACTIVE):
 def reading(root):
     """What reading ``root`` holds, for its scorecard and index page (replicate.scenarios)."""
     name = SCENARIO_OF[root]
-    return {"scenario": name, "overridden": SCEN["overridden"] if root == DEFAULT_ROOT else [],
-            "overlay": rscen.differences_from_default(CFGS[DEFAULT_ROOT], CFGS[root]) if name else []}
+    return {
+        "scenario": name,
+        "overridden": SCEN["overridden"] if root == DEFAULT_ROOT else [],
+        "overlay": rscen.differences_from_default(CFGS[DEFAULT_ROOT], CFGS[root]) if name else [],
+    }
 
 
 def scenario_roots_built(root):
