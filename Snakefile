@@ -35,6 +35,11 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/readings.smk"
 
 
+# every run is planned (the readings search's too): a damaged shard of any is rebuilt (common.smk)
+if workflow.is_main_process:
+    outdate_damaged_shards()
+
+
 # every figure, the scorecard and the reports of the active root: results/, or with
 # --config scenario=NAME results/scenarios/NAME/ (the sensitivity study is results/'s only)
 rule all_figures:

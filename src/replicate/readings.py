@@ -9,7 +9,10 @@ the held-out claims are fixed in ``config.yaml`` (``readings:``) before any sear
 Search (:func:`simulation_design`, :func:`analysis_design`): a scrambled Sobol design
 (:class:`scipy.stats.qmc.Sobol`) over the simulation dimensions; for each simulation point its runs
 (a mini Pe sweep, the D_l run, the circle) are simulated once and every point of a second Sobol
-design over the analysis dimensions re-analyses them (no new simulation).  Refinement: the
+design over the analysis dimensions re-analyses them (no new simulation).  The workflow simulates
+and analyses every run with its own rules, through the shared caches of replicate.scenarios
+(workflow/rules/readings.smk); this module plans the points (:func:`screening`,
+:func:`refinement`) and scores them (:func:`score_point`).  Refinement: the
 ``refine.keep`` readings with the lowest calibration score are run again with ``refine.factor``
 times the rods and fresh random streams, and ranked on those numbers.
 
@@ -25,7 +28,7 @@ import math
 
 import numpy as np
 
-from . import analysis, paper, scorecard, sensitivity, simio
+from . import paper, scorecard, sensitivity
 from .plan import _model_params
 
 #: the sampling value meaning "every frame of the run"
@@ -149,35 +152,48 @@ def score(metrics: dict, calib: list[dict], valid: list[dict]) -> dict:
             "validation": s_val, "validation_n": n_ok, "verdicts": verdicts}
 
 
-def evaluate_point(cfg: dict, name: str, sim: dict, analyses: list[dict], lanes: int, log=print) -> list[dict]:
-    """Simulate one simulation point's runs and score every analysis point on them."""
-    import tempfile
-
+def point_plan(cfg: dict, name: str, sim: dict, analyses: list[dict], lanes: int) -> dict:
+    """One simulation point of the search: its runs (roles and specs, named after ``name``: their
+    random streams follow the names) and its analysis points (overlays, and the full analysis
+    sections).  The workflow simulates and analyses the runs with its own rules, through the shared
+    caches (replicate.scenarios); :func:`score_point` then fits and scores."""
     rc = cfg["readings"]
     model = model_of(cfg, sim)
     rec = record_interval(sim["dt_s"], rc["runs"]["frames_s"])
     roles, specs = runs_of(cfg, name, model, rec, lanes)
+    return {"name": name, "simulation": sim, "analyses": analyses, "analysis_configs": [dict(cfg["analysis"], **over) for over in analyses],
+            "record_interval_s": rec, "lanes": lanes, "model": model, "roles": roles, "specs": specs}
+
+
+def screening(cfg: dict) -> list[dict]:
+    """The screening's simulation points (:func:`point_plan`), from the Sobol designs."""
+    rc = cfg["readings"]
+    out = []
+    for i, sim in enumerate(simulation_design(rc, design_seed(cfg))):
+        rec = record_interval(sim["dt_s"], rc["runs"]["frames_s"])
+        out.append(point_plan(cfg, f"reading{i}", sim, analysis_design(rc, design_seed(cfg, i), rec), rc["runs"]["lanes"]))
+    return out
+
+
+def refinement(cfg: dict, lead: dict, k: int) -> dict:
+    """Leader ``k`` of the screening again: ``refine.factor`` times the rods, fresh streams (new names)."""
+    rc = cfg["readings"]
+    return point_plan(cfg, f"leader{k}", lead["simulation"], [lead["analysis"]], rc["runs"]["lanes"] * rc["refine"]["factor"])
+
+
+def score_point(cfg: dict, pp: dict, analysed: list[dict], log=print) -> list[dict]:
+    """Score every analysis point of the simulation point ``pp``: ``analysed[k]`` maps each run to its
+    analysis under analysis point k (made by the workflow's analysis rules)."""
+    rc = cfg["readings"]
     calib, valid = claims(rc)
-    shards = {}
-    with tempfile.TemporaryDirectory() as d:
-        for e, spec in specs.items():
-            path = f"{d}/{e}.npz"
-            simio.run_shard(spec, 0, path, log=lambda m: None)
-            shards[e] = [simio.load_npz(path)]
-            log(f"{name}: simulated {e}")
+    name, sim = pp["name"], pp["simulation"]
     rows = []
-    done: dict = {}  # analyses by (run, analysis key): points that differ only in their fits share one
-    for k, over in enumerate(analyses):
-        an = dict(cfg["analysis"], **over)
-        variant = {"choice": "reading", "label": f"{name}/a{k}", "overlay": {"model": sim, "analysis": over}, "model": model, "analysis": an}
-        akey = tuple(an[key] for key in analysis.ANALYSIS_KEYS)
-        for e in specs:
-            if (e, akey) not in done:
-                done[(e, akey)] = analysis.analyse_experiment(specs[e], shards[e], an)
-        pt = sensitivity.point(f"{name}_a{k}", variant, roles, specs, {e: done[(e, akey)] for e in specs})
+    for k, (over, an) in enumerate(zip(pp["analyses"], pp["analysis_configs"])):
+        variant = {"choice": "reading", "label": f"{name}/a{k}", "overlay": {"model": sim, "analysis": over}, "model": pp["model"], "analysis": an}
+        pt = sensitivity.point(f"{name}_a{k}", variant, pp["roles"], pp["specs"], analysed[k])
         sc = score(pt["metrics"], calib, valid)
-        rows.append({"reading": f"{name}/a{k}", "simulation": sim, "analysis": over, "record_interval_s": rec, "lanes": lanes, "score": sc,
-                     "numbers": {key: sensitivity._get(pt, tgt, met) for key, tgt, met, _, _ in sensitivity.NUMBERS}, "seeds": pt["seeds"],
+        rows.append({"reading": f"{name}/a{k}", "simulation": sim, "analysis": over, "record_interval_s": pp["record_interval_s"], "lanes": pp["lanes"],
+                     "score": sc, "numbers": {key: sensitivity._get(pt, tgt, met) for key, tgt, met, _, _ in sensitivity.NUMBERS}, "seeds": pt["seeds"],
                      "tau_of_pe": {f"{pe:g}": sensitivity._get(pt, "fig5", f"mean_tau_Pe{pe:g}") for pe in rc["runs"]["Pe"]}})
         log(f"{name}/a{k}: calibration {sc['calibration']:.3g}, validation {sc['validation']:.3g}")
     return rows

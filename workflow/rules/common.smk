@@ -334,7 +334,7 @@ def sens_batch_analyses(batch):
 
 
 # ---------------------------------------------------------------------- damaged shards
-def _outdate_damaged_shards():
+def outdate_damaged_shards():
     """A shard that cannot be trusted (truncated, arrays missing) is named and its mtime set to
     1970, older than its inputs, so that this run rebuilds it and everything built from it.
     (Its mtime alone would make Snakemake trust it; removing it would not do: Snakemake does
@@ -348,10 +348,6 @@ def _outdate_damaged_shards():
                 if why:
                     logger.warning(f"damaged shard {path} ({why}): marked out of date, it will be rebuilt")
                     os.utime(path, (0, 0))
-
-
-if workflow.is_main_process:
-    _outdate_damaged_shards()
 
 
 onstart:

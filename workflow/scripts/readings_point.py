@@ -1,23 +1,20 @@
-"""Thin adapter: one simulation point of the readings search (or one refined leader) -> JSON rows."""
-import json
-
+"""Thin adapter: one simulation point of the readings search (or one refined leader): the analyses of
+its runs (made by the workflow's analysis rules) -> scored readings, JSON rows."""
 from replicate import readings, simio
 
 cfg = snakemake.params.cfg
-rc = cfg["readings"]
+pp, files = snakemake.params.point, snakemake.params.files
+loaded: dict = {}
 with open(snakemake.log[0], "w") as log:
-    say = lambda m: print(m, file=log, flush=True)  # noqa: E731
-    if snakemake.rule == "readings_point":
-        i = int(snakemake.wildcards.i)
-        sim = readings.simulation_design(rc, readings.design_seed(cfg))[i]
-        rec = readings.record_interval(sim["dt_s"], rc["runs"]["frames_s"])
-        analyses = readings.analysis_design(rc, readings.design_seed(cfg, i), rec)
-        rows = readings.evaluate_point(cfg, f"reading{i}", sim, analyses, rc["runs"]["lanes"], log=say)
-    else:  # a leader of the screening, again with more rods and fresh streams (new run names)
-        k = int(snakemake.wildcards.k)
-        screened = [r for p in snakemake.input.points for r in json.load(open(p))]
-        lead = readings.leaders(screened, rc["refine"]["keep"])[k]
-        rows = readings.evaluate_point(cfg, f"leader{k}", lead["simulation"], [lead["analysis"]], rc["runs"]["lanes"] * rc["refine"]["factor"], log=say)
+    analysed = []
+    for per in files:
+        for path in per.values():
+            if path not in loaded:
+                loaded[path] = simio.load_npz(path)
+        analysed.append({e: loaded[path] for e, path in per.items()})
+    rows = readings.score_point(cfg, pp, analysed, log=lambda m: print(m, file=log, flush=True))
+    if snakemake.rule == "readings_refine":  # a leader of the screening, again with more rods and fresh streams
+        lead = snakemake.params.lead
         rows[0]["screened_as"] = lead["reading"]
         rows[0]["screening_score"] = lead["score"]
 simio.save_json(snakemake.output[0], rows)
