@@ -139,7 +139,7 @@ def test_generated_runs_are_validated_before_any_job():
     """Issue 12, items 2 and 6: runs that targets and the sensitivity study generate are checked too."""
     assert "run 'sweep_pe1' (from targets.fig5): record_interval_s = 0.0125 s, allowed: a whole multiple of its dt = 0.005 s" in \
         _bad_plan({"targets": {"fig5": {"record_interval_s": 0.0125}}})
-    assert "run 'sens_dt0.003_pe13' (from sensitivity): record_interval_s = 0.1 s" in _bad_plan({"sensitivity": {"dt_s": [0.003]}})
+    assert "run 'sens_dt0.003_pe13' (from sensitivity): record_interval_s = 0.1 s" in _bad_plan({"choices": {"dt_s": {"values": [0.003]}}})
     assert "run 'square_pe13' (from experiments.square_pe13): shard_duration_s = 1500.07 s, allowed: a whole multiple of its " \
            "record_interval_s = 0.1 s" in _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 1500.07}}})
 

@@ -72,9 +72,9 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     assert set(best) == {"model", "analysis"} and "wall_rule" in best["model"]
     rows = json.loads((out / "refined" / "leader0.json").read_text())
     assert rows[0]["screened_as"] and rows[0]["lanes"] == 2 * CFG["readings"]["runs"]["lanes"]
-    # a valid overlay: config.yaml with it merged in passes the config's checks, as a declared
-    # scenario's must (a scenario file lies inside the repository: declared by copying it to protocols/)
-    config.load(config.merge(yaml.safe_load((ROOT / "config.yaml").read_text()), best))
+    # a valid overlay: it passes the checks of a declared scenario's file (copied to protocols/ and
+    # declared under scenarios:, it is a scorecard column at the sensitivity study's statistics)
+    assert config.overlay_errors(config.load(yaml.safe_load((ROOT / "config.yaml").read_text())), best) == []
 
 
 def test_an_ordering_claim_met_by_a_wide_margin_adds_nothing():

@@ -51,24 +51,29 @@ def test_a_run_is_keyed_by_what_its_shards_depend_on():
 
 
 def test_resolve_in_place_and_named():
+    load = lambda raw, active: config.load(raw, scenarios=active)  # noqa: E731
     over = config.merge(BASE, {"analysis": {"d_c_mm": 2.5}})
-    r = scenarios.resolve(over, BASE)
+    r = scenarios.resolve(over, BASE, load)
     assert r["active"] == "results" and r["overridden"] == ["analysis.d_c_mm"]
     assert "analysis.d_c_mm" in scenarios.notice(r["overridden"]) and scenarios.notice([]) is None
-    assert set(r["roots"]) == {"results"} | {f"results/scenarios/{n}" for n in BASE["scenarios"]}
-    r = scenarios.resolve(dict(over, scenario="dc25"), BASE)
+    assert set(r["configs"]) | {f"results/scenarios/{n}" for n in r["unbuildable"]} == \
+        {"results"} | {f"results/scenarios/{n}" for n in BASE["scenarios"]}
+    assert "best_reading" in r["unbuildable"] and "whole multiple of model.dt_s=4.0" in r["unbuildable"]["best_reading"]
+    r = scenarios.resolve(dict(over, scenario="dc25"), BASE, load)
     assert r["active"] == "results/scenarios/dc25" and r["overridden"] == []
-    assert r["roots"]["results"][1] == BASE  # results/ keeps config.yaml's reading
-    assert r["roots"]["results/scenarios/dc25"][1]["analysis"]["d_c_mm"] == 2.5
-    r = scenarios.resolve(dict(BASE, scenario="converged"), BASE)  # a declared one: its overlay
-    assert r["roots"]["results/scenarios/converged"][1]["model"]["dt_s"] == 0.00125
-    assert scenarios.resolve(dict(BASE, scenario=40), BASE)["active"] == "results/scenarios/40"  # --config scenario=40
+    assert r["configs"]["results"]["analysis"]["d_c_mm"] == 3.0  # results/ keeps config.yaml's reading
+    assert r["configs"]["results/scenarios/dc25"]["analysis"]["d_c_mm"] == 2.5
+    r = scenarios.resolve(dict(BASE, scenario="converged"), BASE, load)  # a declared one: its overlay
+    assert r["configs"]["results/scenarios/converged"]["model"]["dt_s"] == 0.00125
+    assert scenarios.resolve(dict(BASE, scenario=40), BASE, load)["active"] == "results/scenarios/40"  # --config scenario=40
     for name in ("a/b", "..", "x" * 65, ".x", True, ["a"]):
         with pytest.raises(base.ConfigError, match="config key scenario: got"):
-            scenarios.resolve(dict(BASE, scenario=name), BASE)
+            scenarios.resolve(dict(BASE, scenario=name), BASE, load)
     with pytest.raises(base.ConfigError, match="config key compare_scenarios.0: got 'nosuch'"):
-        scenarios.resolve(dict(BASE, compare_scenarios=["nosuch"]), BASE)
-    assert scenarios.resolve(dict(BASE, compare_scenarios="converged,bodylength_exit"), BASE)["overridden"] == []
+        scenarios.resolve(dict(BASE, compare_scenarios=["nosuch"]), BASE, load)
+    with pytest.raises(base.ConfigError, match="'best_reading' cannot"):
+        scenarios.resolve(dict(BASE, compare_scenarios=["best_reading"]), BASE, load)
+    assert scenarios.resolve(dict(BASE, compare_scenarios="converged,bodylength_exit"), BASE, load)["overridden"] == []
 
 
 # ---------------------------------------------------------------------- the workflow
@@ -110,28 +115,42 @@ def test_an_override_in_place_is_announced(default_fig9, tmp_path):
     over.write_text("analysis:\n  d_c_mm: 2.5\n")
     r = smk(d, "-n", "fig9", configs=[str(over)])
     assert r.returncode == 0
-    assert "results/ now holds a non-default reading: these config keys differ from config.yaml: analysis.d_c_mm" in r.stdout + r.stderr
+    (line,) = [ln for ln in (r.stdout + r.stderr).splitlines() if "results/ now holds a non-default reading" in ln]
+    assert "these config keys differ from config.yaml:" in line and "analysis.d_c_mm" in line
     r = smk(d, "-n", "fig9")  # tiny.yaml itself differs from config.yaml: named too
-    assert "results/ now holds a non-default reading" in r.stdout + r.stderr and "targets.fig5" in r.stdout + r.stderr
+    assert "results/ now holds a non-default reading" in r.stdout + r.stderr and "analysis.burn_in_s" in r.stdout + r.stderr
 
 
 def test_a_scenario_built_alone_or_beside_the_default_gives_the_same_numbers(default_fig9, tmp_path):
-    """bodylength_exit built whole as the active scenario, and as a column of results/'s scorecard."""
-    alone = tmp_path / "alone"
-    r = smk(alone, "--cores", "2", "fig9", extra=["--config", "scenario=bodylength_exit"])
-    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
-    a = json.loads((alone / "results" / "scenarios" / "bodylength_exit" / "metrics" / "fig9.json").read_text())
+    """bodylength_exit's fig9 built as the active scenario (on the cached runs of results/), and in a
+    fresh folder beside results/'s fig9 in one run (by file targets): the same numbers."""
     d = default_fig9
-    r = smk(d, "--cores", "2", "scorecard", extra=["--config", "compare_scenarios=[bodylength_exit]"])
-    out = r.stdout + r.stderr
-    assert r.returncode == 0, out[-4000:]
-    b = json.loads((d / "results" / "scenarios" / "bodylength_exit" / "metrics" / "fig9.json").read_text())
+    r = smk(d, "--cores", "2", "fig9", extra=["--config", "scenario=bodylength_exit"])
+    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
+    a = json.loads((d / "results" / "scenarios" / "bodylength_exit" / "metrics" / "fig9.json").read_text())
+    beside = tmp_path / "beside"
+    r = smk(beside, "--cores", "2", "results/metrics/fig9.json", "results/scenarios/bodylength_exit/metrics/fig9.json")
+    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
+    b = json.loads((beside / "results" / "scenarios" / "bodylength_exit" / "metrics" / "fig9.json").read_text())
     assert a["metrics"] == b["metrics"] and a["seeds"] == b["seeds"]
-    assert a["analysis"]["min_exit_s"] == 8.6
-    md = (d / "results" / "scorecard.md").read_text()
-    assert "- scenario bodylength_exit (its own build, results/scenarios/bodylength_exit/)" in md
-    assert "| scenario bodylength_exit |" in md  # its column
-    assert "Reading: **non-default**" in md  # tiny.yaml differs from config.yaml
+    assert a["analysis"]["min_exit_s"] == 8.6 and a["analysis"]["stay_end_rule"] == "min_exit"
+    # results/'s scorecard asked for the scenario's column builds the scenario's metrics too
+    r = smk(d, "-n", "scorecard", extra=["--config", "compare_scenarios=[bodylength_exit]"])
+    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
+    assert "results/scenarios/bodylength_exit/metrics/fig5.json" in r.stdout
+
+
+def test_the_scorecard_names_its_reading_and_its_scenario_columns():
+    from replicate import scorecard
+
+    claims = scorecard.load_claims()
+    rows = scorecard.scorecard(claims, {}, {scorecard.scenario_column("converged"): {}})
+    md = scorecard.to_markdown(rows, protocols=[scorecard.scenario_column("converged")], reading={"scenario": None, "overridden": ["analysis.d_c_mm"]})
+    assert "- scenario converged (its own build, results/scenarios/converged/)" in md and "| scenario converged |" in md
+    assert "Reading: **non-default** -- config.yaml with overrides of analysis.d_c_mm" in md
+    md = scorecard.to_markdown(rows, reading={"scenario": "dc25", "overlay": ["analysis.d_c_mm = 2.5"]})
+    assert "(dc25)." in md and "Reading: scenario `dc25` (results/scenarios/dc25/): analysis.d_c_mm = 2.5." in md
+    assert "Reading: the default (config.yaml)." in scorecard.to_markdown(rows, reading={"scenario": None, "overridden": []})
 
 
 def test_a_scenario_that_cannot_build_every_figure_says_why(tmp_path):

@@ -108,7 +108,7 @@ def test_plot_only_change_reruns_only_the_plot(tmp_path):
     module = repo / "src" / "replicate" / "figures" / "fig6b.py"
     module.write_text(module.read_text() + "\n# edited\n")
     out = run("-n", "fig6b").stdout
-    assert "wildcards: target=fig6b" in out and "rule measure_target" in out and "rule plot_target" in out, out[-3000:]
+    assert "target=fig6b" in out and "rule measure_target" in out and "rule plot_target" in out, out[-3000:]
     assert "rule simulate_rod" not in out and "rule analyse_experiment" not in out, out[-3000:]
     from replicate import provenance  # the other figures' rules do not depend on it (this checkout's package)
 

@@ -84,8 +84,8 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
             msgs.append(f"{where}.key: got {c['key']!r}, allowed: a key of the model or analysis section")
             continue
         if (c["needs"] == "runs") != (section == "model"):
-            msgs.append(f"{where}.needs: got {c['needs']!r}, allowed: {'runs' if section == 'model' else 'analysis'} "
-                        f"(a {section} key {'needs new runs' if section == 'model' else 're-analyses the same runs'})")
+            why = "(a model key needs new runs)" if section == "model" else "(an analysis key re-analyses the same runs)"
+            msgs.append(f"{where}.needs: got {c['needs']!r}, allowed: {'runs' if section == 'model' else 'analysis'} {why}")
         sub = leaf_schema(c["key"])
         if sub is None:
             msgs.append(f"{where}.key: got {c['key']!r}, allowed: a config key of the schema")

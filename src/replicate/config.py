@@ -196,17 +196,21 @@ def _scenario_errors(cfg: dict) -> list[str]:
         if not isinstance(over, dict) or set(over) - {"model", "analysis"}:
             msgs.append(f"config key {key}: {path} may set only the sections 'model' and 'analysis', got {sorted(over) if isinstance(over, dict) else type(over).__name__}")
             continue
-        merged = merge({k: v for k, v in cfg.items() if k != "scenarios"}, over)
-        merged["scenarios"] = {}
-        _pop_derived(merged)
-        sub = _nonfinite(over) or _schema_errors(merged)
-        if not sub:
-            merged["readings"].update(choices.readings_space(merged))
-        # an overlay sets model and analysis only: the errors it can cause are about those keys (how the
-        # scenario's own runs tile their frames is checked with every generated run, plan._plan_errors)
-        sub = sub or [m for m in _semantic_errors(merged) if m.startswith(("config key model", "config key analysis"))]
-        msgs += [f"{m} (in scenario {name!r}, {path})" for m in sub]
+        msgs += [f"{m} (in scenario {name!r}, {path})" for m in overlay_errors(cfg, over)]
     return msgs
+
+
+def overlay_errors(cfg: dict, over: dict) -> list[str]:
+    """What is wrong with the model/analysis overlay ``over`` on the validated ``cfg``: its values
+    and keys checked as the config's are.  Only errors about model and analysis keys count (how a
+    scenario's own runs tile their frames is checked with every run it plans, plan._plan_errors)."""
+    merged = merge({k: v for k, v in cfg.items() if k != "scenarios"}, over)
+    merged["scenarios"] = {}
+    _pop_derived(merged)
+    sub = _nonfinite(over) or _schema_errors(merged)
+    if not sub:
+        merged["readings"].update(choices.readings_space(merged))
+    return sub or [m for m in _semantic_errors(merged) if m.startswith(("config key model", "config key analysis"))]
 
 
 def _semantic_errors(cfg: dict) -> list[str]:

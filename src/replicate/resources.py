@@ -29,7 +29,7 @@ MIN_MEM_MB = 1024
 FAMILIES = {"simulate": "simulate_rod", "analyse": "analyse_experiment", "measure": "measure_target", "plot": "plot_target",
             "report": "report_section", "movies": "render_movies", "readings": "readings", "sensitivity": "sensitivity_*",
             "sensitivity_summary": "sensitivity", "sensitivity_dt": "sensitivity_dt", "compile_kernels": "compile_kernels",
-            "scorecard": "scorecard"}
+            "scorecard": "scorecard_table"}
 
 
 def read(root) -> dict[str, list[tuple[str, float, float]]]:

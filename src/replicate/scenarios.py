@@ -72,20 +72,21 @@ def analysis_key(spec: dict, analysis: dict) -> str:
 
 
 def declared(cfg: dict) -> dict:
-    """name -> overlay (a dict with ``model``/``analysis`` sections) of every scenario ``config.yaml``
-    declares under ``scenarios:`` (validated by replicate.config)."""
-    out = {}
-    for name, path in (cfg.get("scenarios") or {}).items():
-        out[name] = read_yaml(ROOT / path) or {}
-    return out
+    """name -> overlay (a dict with ``model``/``analysis`` sections) of every scenario a *validated*
+    config declares under ``scenarios:`` (replicate.config checks the files first)."""
+    return {name: read_yaml(ROOT / path) or {} for name, path in (cfg.get("scenarios") or {}).items()}
 
 
-def resolve(config: dict, base: dict) -> dict:
-    """Every scenario of this workflow run: ``{"active": root of what the targets build,
-    "roots": {root: (name or None, raw config)}, "overridden": keys that differ in place}``.
+def resolve(config: dict, base: dict, load) -> dict:
+    """Every scenario of this workflow run, validated: ``{"active": root the targets build, "name":
+    its scenario (None for results/), "configs": root -> validated config, "names": root -> scenario
+    name or None, "overridden": keys that differ from config.yaml in place, "unbuildable": declared
+    scenario -> why its config cannot build every figure}``.
 
     ``config`` is Snakemake's merged config (``config.yaml`` + ``--configfile`` + ``--config``),
-    ``base`` the raw ``config.yaml``.  Raw configs are validated by the caller (replicate.config).
+    ``base`` the raw ``config.yaml``; ``load(raw, active)`` validates one root's config (checking
+    the declared scenarios' files where ``active``) and raises ConfigError.  results/'s config is
+    validated first, so a bad scenario file is named before anything reads it.
     """
     config = dict(config)
     name = config.pop("scenario", None)
@@ -95,27 +96,36 @@ def resolve(config: dict, base: dict) -> dict:
         why = safe_name_error(name, "scenario")
         if why:
             raise ConfigError(why)
-    overlays = declared(base if name is not None else config)
-    # the scorecard columns asked for change no reading
-    if name is None:
-        default_cfg = config
-        overridden = [k for k in differences(base, config) if k.split(".")[0] not in _NO_READING]
-    else:
-        default_cfg = base
-        overridden = []
-    for i, n in enumerate(_as_list(default_cfg.get("compare_scenarios", []))):
-        if n not in overlays and n != name:
-            raise ConfigError(f"config key compare_scenarios.{i}: got {n!r}, allowed: one of the scenarios "
-                              f"{sorted(set(overlays) | ({name} if name else set()))} (declared under scenarios: in config.yaml)")
-    if "compare_scenarios" in default_cfg:
-        default_cfg = dict(default_cfg, compare_scenarios=_as_list(default_cfg["compare_scenarios"]))
-    roots = {DEFAULT_ROOT: (None, default_cfg)}
-    for n, over in overlays.items():
-        if n != name:
-            roots[root(n)] = (n, merge(default_cfg, over))
+    raw_default = config if name is None else base
+    if "compare_scenarios" in raw_default:
+        raw_default = dict(raw_default, compare_scenarios=_as_list(raw_default["compare_scenarios"]))
     if name is not None:
-        roots[root(name)] = (name, merge(config, overlays.get(name, {})))
-    return {"active": root(name), "name": name, "roots": roots, "overridden": overridden}
+        config.pop("compare_scenarios", None)  # the columns are results/'s scorecard's
+    default = load(raw_default, True)
+    overlays = declared(default)
+    configs, names, unbuildable = {DEFAULT_ROOT: default}, {DEFAULT_ROOT: None}, {}
+    for n, over in overlays.items():
+        if n == name:
+            continue
+        try:
+            configs[root(n)] = load(merge(raw_default, over), False)
+            names[root(n)] = n
+        except ConfigError as err:  # left out of this run; building it names why
+            unbuildable[n] = str(err)
+    if name is not None:
+        try:
+            configs[root(name)] = load(merge(config, overlays.get(name, {})), True)
+        except ConfigError as err:
+            raise ConfigError(f"scenario {name!r}: {err}") from None
+        names[root(name)] = name
+    for i, n in enumerate(default["compare_scenarios"]):
+        if n in unbuildable:
+            raise ConfigError(f"config key compare_scenarios.{i}: got {n!r}, allowed: a scenario that can be built; {n!r} cannot: {unbuildable[n]}")
+        if n not in overlays:
+            raise ConfigError(f"config key compare_scenarios.{i}: got {n!r}, allowed: one of the scenarios {sorted(overlays)} "
+                              "(declared under scenarios: in config.yaml)")
+    overridden = [k for k in differences(base, config) if k.split(".")[0] not in _NO_READING] if name is None else []
+    return {"active": root(name), "name": name, "configs": configs, "names": names, "overridden": overridden, "unbuildable": unbuildable}
 
 
 #: top-level keys that choose what is built or shown, not the reading

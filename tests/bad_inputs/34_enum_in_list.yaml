@@ -1,6 +1,6 @@
-# schema enum inside a list
-# expect: config key sensitivity.sliding.0
+# schema enum inside a list (an alternative of an open choice, checked against its key's schema)
+# expect: config key choices.sliding.values (sliding_bounce)
 # expect: got 'bounce'
 # expect: allowed: one of
-sensitivity:
-  sliding: [bounce]
+choices:
+  sliding: {values: [bounce]}

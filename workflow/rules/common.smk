@@ -13,32 +13,27 @@ from replicate import scenarios as rscen
 
 DEFAULT_ROOT = rscen.DEFAULT_ROOT
 try:
-    SCEN = rscen.resolve(config, rconfig.read_yaml(Path(workflow.basedir) / "config.yaml"))
+    SCEN = rscen.resolve(config, rconfig.read_yaml(Path(workflow.basedir) / "config.yaml"), lambda raw, active: rconfig.load(raw, scenarios=active))
     #: declared scenarios whose config cannot build every figure (why), left out of this run's roots;
     #: building one (--config scenario=NAME) fails with that reason
-    UNBUILDABLE = {}
+    UNBUILDABLE = SCEN["unbuildable"]
     CFGS, PLANS = {}, {}
-    for _root, (_name, _raw) in SCEN["roots"].items():
+    for _root, _cfg in SCEN["configs"].items():
         try:
-            CFGS[_root] = rconfig.load(_raw, scenarios=_name is None or _root == SCEN["active"])
-            PLANS[_root] = rplan.plan(CFGS[_root], sensitivity=_root == rscen.DEFAULT_ROOT)
+            PLANS[_root] = rplan.plan(_cfg, sensitivity=_root == rscen.DEFAULT_ROOT)
+            CFGS[_root] = _cfg
         except rconfig.ConfigError as err:
+            _name = SCEN["names"][_root]
             if _name is None or _root == SCEN["active"]:
                 raise rconfig.ConfigError(f"scenario {_name!r}: {err}" if _name else str(err)) from None
             UNBUILDABLE[_name] = str(err)
-            CFGS.pop(_root, None)
-    for _i, _n in enumerate(CFGS[rscen.DEFAULT_ROOT]["compare_scenarios"]):
-        if _n in UNBUILDABLE:
-            raise rconfig.ConfigError(
-                f"config key compare_scenarios.{_i}: got {_n!r}, allowed: a scenario that can be built; " f"{_n!r} cannot: {UNBUILDABLE[_n]}"
-            )
 except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
 #: the root folder the targets (fig9, all_figures) build: results/ or results/scenarios/<scenario>
 ACTIVE = SCEN["active"]
 ROOTS = list(PLANS)
 ROOT_RE = "|".join(re.escape(r) for r in ROOTS)
-SCENARIO_OF = {r: SCEN["roots"][r][0] for r in ROOTS}
+SCENARIO_OF = SCEN["names"]
 CFG = CFGS[ACTIVE]
 PLAN = PLANS[ACTIVE]
 if workflow.is_main_process and SCEN["overridden"]:
@@ -331,6 +326,31 @@ SENS_BATCHES = {k: v for k, v in SENS_BATCHES.items() if v}
 
 def sens_batch_analyses(batch):
     return sorted({f"results/analysis/{SENS_AKEY[(v, e)]}.npz" for v in SENS_BATCHES[batch] for e in sens_experiments(v)})
+
+
+# ---------------------------------------------------------------------- the readings search (readings.smk)
+def readings_register(pp):
+    """Put one simulation point's runs and analyses in the caches; returns, per analysis point, run
+    -> its analysis file."""
+    files = []
+    for an in pp["analysis_configs"]:
+        per = {}
+        for e, spec in pp["specs"].items():
+            k = rscen.sim_key(spec)
+            SPECS.setdefault(k, rscen.sim_spec(spec))
+            a = rscen.analysis_key(spec, an)
+            ANALYSES.setdefault(a, {"spec": spec, "analysis": an, "sim": k})
+            per[e] = f"results/analysis/{a}.npz"
+        files.append(per)
+    return files
+
+
+def readings_refined(k):
+    """Leader k's point plan and its analysis files (after the checkpoint readings_leaders)."""
+    with open(checkpoints.readings_leaders.get().output[0]) as fh:
+        lead = json.load(fh)[k]
+    pp = rreadings.refinement(READINGS_CFG, lead, k)
+    return pp, readings_register(pp), lead
 
 
 # ---------------------------------------------------------------------- damaged shards

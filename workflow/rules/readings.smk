@@ -14,32 +14,8 @@ READINGS_CFG = {k: CFG[k] for k in ("seed", "model", "analysis", "chambers", "re
 READINGS_LEADERS = "results/readings/leaders.json"
 
 
-def readings_register(pp):
-    """Put one simulation point's runs and analyses in the caches; returns, per analysis point, run
-    -> its analysis file."""
-    files = []
-    for an in pp["analysis_configs"]:
-        per = {}
-        for e, spec in pp["specs"].items():
-            k = rscen.sim_key(spec)
-            SPECS.setdefault(k, rscen.sim_spec(spec))
-            a = rscen.analysis_key(spec, an)
-            ANALYSES.setdefault(a, {"spec": spec, "analysis": an, "sim": k})
-            per[e] = f"results/analysis/{a}.npz"
-        files.append(per)
-    return files
-
-
 READINGS_POINTS = rreadings.screening(READINGS_CFG)
 READINGS_FILES = [readings_register(pp) for pp in READINGS_POINTS]
-
-
-def readings_refined(k):
-    """Leader k's point plan and its analysis files (after the checkpoint readings_leaders)."""
-    with open(checkpoints.readings_leaders.get().output[0]) as fh:
-        lead = json.load(fh)[k]
-    pp = rreadings.refinement(READINGS_CFG, lead, k)
-    return pp, readings_register(pp), lead
 
 
 if os.path.exists(READINGS_LEADERS):  # a cluster job parses the workflow again: the refined runs' specs

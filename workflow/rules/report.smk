@@ -1,4 +1,11 @@
 rule scorecard:
+    """The scorecard of the active root (results/, or a scenario's folder under --config scenario=NAME)."""
+    input:
+        f"{ACTIVE}/scorecard.csv",
+        f"{ACTIVE}/scorecard.md",
+
+
+rule scorecard_table:
     """Every claim of the paper against the metrics of one root (results/ or a scenario's folder);
     results/'s also carries the sensitivity study's protocol columns and, where asked for
     (compare_scenarios), a column per named scenario from that scenario's own build."""
