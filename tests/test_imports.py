@@ -85,3 +85,18 @@ def test_the_package_import_graph_has_no_cycle():
 def test_the_cycle_finder_finds_a_cycle():
     assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
     assert _cycle({"a": {"b"}, "b": set()}) is None
+
+
+def test_a_rule_depends_on_the_kernel_only_where_it_runs_it():
+    """Issue 23, item 5: file I/O (simio) and running a shard (shards) are apart, so editing the kernel
+    reruns no plot, no fit and no analysis of a figure that does not run the kernel itself."""
+    from replicate import provenance
+
+    scripts = PACKAGE.parents[1] / "workflow" / "scripts"
+    figs = PACKAGE / "figures"
+    kernel = str(PACKAGE / "dynamics.py")
+    for script, module in (("plot.py", "fig9.py"), ("measure.py", "fig9.py"), ("plot.py", "fig5.py"), ("analyse.py", None),
+                           ("sensitivity_point.py", None), ("scorecard.py", None)):
+        deps = provenance.sources(scripts / script, *([figs / module] if module else []))
+        assert kernel not in deps, (script, module)
+    assert kernel in provenance.sources(scripts / "simulate.py")  # (the check can fail)

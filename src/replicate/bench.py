@@ -139,7 +139,7 @@ def workflow_time(results="results") -> dict:
     ``benchmark:`` wall times, summed over every file under ``results/benchmarks/`` (so a results
     folder that has also built other targets, e.g. ``readings``, counts them too: measure a fresh
     clone's ``all_figures``).  Kernel seconds are the simulation jobs' "done in" lines: the time in
-    ``simio.run_shard`` from the initial states to the last frame (numba's cache load of ~0.3 s per
+    ``shards.run_shard`` from the initial states to the last frame (numba's cache load of ~0.3 s per
     job included, file writing excluded).  ``share_outside_kernel`` = 1 - kernel s / job s: the share
     of the work that is not the simulation itself (process starts, imports, I/O, analysis, fits,
     plots, reports).
@@ -172,7 +172,7 @@ def print_workflow_time(results: str) -> None:
     for k, v in w["by_rule"].items():
         print(f"| {k} | {v['jobs']} | {v['job_s']:.1f} |")
     print(f"| all | {sum(v['jobs'] for v in w['by_rule'].values())} | {w['job_s']:.1f} |")
-    print(f"in the kernel (simio.run_shard): {w['inside_run_shard_s']:.1f} s of the simulation jobs' {w['simulate_job_s']:.1f} s; "
+    print(f"in the kernel (shards.run_shard): {w['inside_run_shard_s']:.1f} s of the simulation jobs' {w['simulate_job_s']:.1f} s; "
           f"share of job time outside the kernel: {100 * w['share_outside_kernel']:.1f} %")
 
 

@@ -1,4 +1,4 @@
-"""Running one simulation shard and reading/writing results atomically.
+"""Reading and writing results atomically (running a shard: replicate.shards).
 
 Every file is written to a temporary name in the same folder and moved into
 place with ``os.replace`` only when complete, so an interrupted run never leaves
@@ -11,18 +11,11 @@ import glob
 import json
 import os
 import tempfile
-import time
 import zipfile
 import zlib
 from pathlib import Path
 
 import numpy as np
-
-from . import dynamics, geometry
-from .seeds import shard_seed
-
-#: Seconds of wall time between two progress lines in a shard's log (and one at the end).
-PROGRESS_EVERY_S = 10.0
 
 
 def _umask() -> int:
@@ -159,92 +152,6 @@ def shard_damage(path) -> str | None:
         if info.header_offset + info.compress_size > size:
             return f"member {info.filename} runs past the end of the file ({size} bytes)"
     return None
-
-
-def model_from_spec(spec: dict) -> dynamics.RodModel:
-    return dynamics.RodModel(**spec["model"])
-
-
-def write_spec(spec: dict, shard_path) -> None:
-    """The run's spec as ``spec.json`` beside its shard ``shard_path`` (results/sim/<key>/): what
-    the cache key stands for, readable.  Written once per key (the same content from every shard)."""
-    path = Path(shard_path).parent / "spec.json"
-    text = json.dumps(spec, indent=1, sort_keys=True) + "\n"
-    if path.is_file() and path.read_text() == text:
-        return
-    # shards of one run may write it at once: each through a temporary file of its own, renamed into
-    # place (not atomic_write, which removes the temporary files of other writers of the same path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".spec.json.", suffix=".part")
-    with os.fdopen(fd, "w") as fh:
-        fh.write(text)
-    os.chmod(tmp, FILE_MODE)
-    os.replace(tmp, path)
-
-
-def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:
-    """Simulate shard ``shard`` of experiment ``spec`` and write its frames to ``out_path`` (.npz).
-
-    A shard is ``spec["lanes"]`` independent rods (lanes) advanced together by the lane
-    kernel from one Generator, each for ``shard_duration_s`` (burn-in included); each
-    rod is one statistical unit of the analysis.  Progress (rod-seconds done, rate and
-    an estimate of the time left) goes to ``log`` every PROGRESS_EVERY_S seconds of wall
-    time; how the run is cut into kernel calls does not change its numbers.
-
-    File: t (F,), centre (F, L, 2), theta (F, L), length (F, L), contact_steps (F, L)
-    and ``meta`` (JSON: seed, spec, counters per lane and in total, timing).
-    """
-    chamber = geometry.from_spec(spec["chamber"])
-    model = model_from_spec(spec)
-    ss = shard_seed(spec, shard)
-    rng = np.random.default_rng(ss)
-    lanes = int(spec.get("lanes", 1))
-    total = spec["shard_duration_s"]
-    rec = spec["record_interval_s"]
-    rod_s_total = lanes * total
-    t_wall = time.perf_counter()
-    last = [t_wall]
-
-    def progress(done, steps_total):
-        now = time.perf_counter()
-        if now - last[0] < PROGRESS_EVERY_S and done < steps_total:
-            return
-        last[0] = now
-        el = max(now - t_wall, 1e-9)
-        rod_s = rod_s_total * done / max(steps_total, 1)
-        rate = rod_s / el
-        left = (rod_s_total - rod_s) / rate if rate > 0 else float("nan")
-        log(f"{spec['name']} shard {shard}: {rod_s:.4g} of {rod_s_total:.4g} rod-s ({100 * done / max(steps_total, 1):5.1f} %), "
-            f"{rate:.4g} rod-s/s ({done / el:.3e} steps/s), about {left:.0f} s left")
-
-    initial = dynamics.start_states(chamber, model, spec.get("start"), lanes)
-    run = dynamics.simulate_lanes(chamber, model, total, rng, lanes, record_interval=rec, initial=initial, progress=progress)
-    wall = time.perf_counter() - t_wall
-    counters = run.counter_totals()
-    meta = {
-        "experiment": spec["name"],
-        "shard": shard,
-        "lanes": lanes,
-        "seed_entropy": int(ss.entropy),
-        "seed_spawn_key": list(ss.spawn_key),
-        "spec": spec,
-        "counters": counters,
-        "lane_counters": {k: run.counters[:, j].tolist() for j, k in enumerate(run.COUNTER_NAMES)},
-        "wall_s": wall,
-        "steps_per_s": counters["steps"] / max(wall, 1e-9),
-    }
-    f = run.frames
-    save_npz(
-        out_path,
-        t=run.t,
-        centre=f[:, :, :2],
-        theta=f[:, :, 2],
-        length=f[:, :, 3],
-        contact_steps=f[:, :, 4].astype(np.int32),
-        meta=np.array(json.dumps(meta)),
-    )
-    log(f"{spec['name']} shard {shard}: done in {wall:.2f} s, {lanes} lanes, counters {counters}")
-    return meta
 
 
 def rods(data: dict) -> list[dict]:

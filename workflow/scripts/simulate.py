@@ -1,9 +1,9 @@
 """Thin adapter: one shard of one run -> results/sim/{key}/shard{k}.npz (its spec beside it)."""
-from replicate import simio
+from replicate import shards
 
 with open(snakemake.log[0], "w") as log:
-    simio.write_spec(snakemake.params.spec, snakemake.output[0])
-    simio.run_shard(
+    shards.write_spec(snakemake.params.spec, snakemake.output[0])
+    shards.run_shard(
         snakemake.params.spec,
         int(snakemake.wildcards.shard),
         snakemake.output[0],
