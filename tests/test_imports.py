@@ -9,6 +9,8 @@ already running).
 import ast
 from pathlib import Path
 
+from replicate import provenance
+
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "replicate"
 
 
@@ -22,22 +24,10 @@ def _graph() -> dict[str, set[str]]:
     graph = {}
     for mod, f in files.items():
         pkg = mod.split(".") if f.name == "__init__.py" else mod.split(".")[:-1]
-        found = set()
+        found = set(provenance._imports(f))  # every import statement, functions included
         for node in ast.walk(ast.parse(f.read_text())):
-            if isinstance(node, ast.ImportFrom):
-                if node.level:
-                    base = pkg[: len(pkg) - node.level + 1]
-                    target = base + (node.module.split(".") if node.module else [])
-                elif node.module and node.module.split(".")[0] == "replicate":
-                    target = node.module.split(".")
-                else:
-                    continue
-                found.add(".".join(target))
-                found.update(".".join(target + [a.name]) for a in node.names)
-            elif isinstance(node, ast.Import):
-                found.update(a.name for a in node.names if a.name.split(".")[0] == "replicate")
-            elif (isinstance(node, ast.Call) and getattr(node.func, "id", getattr(node.func, "attr", None)) == "import_module"
-                  and node.args and isinstance(node.args[0], ast.Constant) and str(node.args[0].value).startswith(".")):
+            if (isinstance(node, ast.Call) and getattr(node.func, "id", getattr(node.func, "attr", None)) == "import_module"
+                    and node.args and isinstance(node.args[0], ast.Constant) and str(node.args[0].value).startswith(".")):
                 found.add(".".join(pkg) + node.args[0].value)
         edges = set()
         for m in found:
@@ -90,8 +80,6 @@ def test_the_cycle_finder_finds_a_cycle():
 def test_a_rule_depends_on_the_kernel_only_where_it_runs_it():
     """Issue 23, item 5: file I/O (simio) and running a shard (shards) are apart, so editing the kernel
     reruns no plot, no fit and no analysis of a figure that does not run the kernel itself."""
-    from replicate import provenance
-
     scripts = PACKAGE.parents[1] / "workflow" / "scripts"
     figs = PACKAGE / "figures"
     kernel = str(PACKAGE / "dynamics.py")
