@@ -27,6 +27,8 @@ set-resources:
   sensitivity_reanalysis_b: {mem_mb: 3072}    # peak 934-944 MB
   sensitivity_own_a: {mem_mb: 3072}
   sensitivity_own_b: {mem_mb: 3072}
+  render_movies: {runtime: 10}                # one job for the three movies: 12-20 s on the 2-core machine of the
+                                              # earlier builds, 71-89 s on a slower one (2026-12-18): 4 x 89 s > 5 min
 
 # Short jobs in group jobs (one Slurm job each), so the scheduler is not flooded with seconds-long
 # jobs: each takes 0.3-6 s (results/benchmarks).
