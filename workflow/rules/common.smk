@@ -302,16 +302,40 @@ for _v, _variant in SENS["variants"].items():
         ANALYSES.setdefault(_a, {"spec": _spec, "analysis": _variant["analysis"], "sim": SIMKEY[DEFAULT_ROOT][_e]})
         SENS_AKEY[(_v, _e)] = _a
 _ROOT_AKEYS = {ANAKEY[r][e] for r in ROOTS for t in TARGETS for e in target_experiments(t, r)}  # what the figures analyse
-SENS_ANALYSIS_GROUPS = {}
+#: a run -> its analyses that nothing else makes, in the order of the variants
+_BY_RUN = {}
 _claimed = set()
 for _v in SENS["variants"]:
     for _e in sens_experiments(_v):
         _a = SENS_AKEY[(_v, _e)]
         if _a in _ROOT_AKEYS or _a in _claimed:
             continue
-        _group = f"sens_{_v}" if _v in SENS_OWN else f"sens_run_{_e}"
-        SENS_ANALYSIS_GROUPS.setdefault(_group, []).append(_a)
+        _BY_RUN.setdefault(("own" if _v in SENS_OWN else "default", _e), []).append(_a)
         _claimed.add(_a)
+#: in four jobs (a job pays ~1-2 s to start and read its runs): the default runs' re-analyses and the
+#: variants' own runs, each split in two by cost (samples ~ rod-time / sampling interval), a run's
+#: analyses kept together so its shards are read once
+SENS_ANALYSIS_GROUPS = {}
+for _kind in ("default", "own"):
+    _jobs, _cost = ([], []), [0.0, 0.0]
+    for (_k, _e), _akeys in sorted(
+        _BY_RUN.items(),
+        key=lambda kv: -sum(
+            rod_steps(SPECS[ANALYSES[a]["sim"]]) * SPECS[ANALYSES[a]["sim"]]["model"]["dt"] / ANALYSES[a]["analysis"]["sample_interval_s"]
+            for a in kv[1]
+        ),
+    ):
+        if _k != _kind:
+            continue
+        _j = 0 if _cost[0] <= _cost[1] else 1
+        _jobs[_j].extend(_akeys)
+        _cost[_j] += sum(
+            rod_steps(SPECS[ANALYSES[a]["sim"]]) * SPECS[ANALYSES[a]["sim"]]["model"]["dt"] / ANALYSES[a]["analysis"]["sample_interval_s"]
+            for a in _akeys
+        )
+    for _j, _name in enumerate(("a", "b")):
+        if _jobs[_j]:
+            SENS_ANALYSIS_GROUPS[f"sens_{_kind}_{_name}"] = _jobs[_j]
 #: analyse_experiment matches any analysis key but those made in batches or groups
 _NOT_SINGLE_ANALYSIS = sorted(set(ANALYSIS_BATCHED) | _claimed)
 SINGLE_ANALYSIS = r"(?!{}\.npz$)[^/]+".format(_any_of(_NOT_SINGLE_ANALYSIS)) if _NOT_SINGLE_ANALYSIS else r"[^/]+"
@@ -319,8 +343,21 @@ SINGLE_ANALYSIS = r"(?!{}\.npz$)[^/]+".format(_any_of(_NOT_SINGLE_ANALYSIS)) if 
 
 #: Sensitivity points (fits only: their analyses come from the rules above) in four jobs, the
 #: imports paid four times instead of once per variant: the re-analysis variants split by cost (a
-#: fit per variant, ~1-1.5 s), the variants with runs of their own alternately.
-SENS_BATCHES = {"reanalysis_a": SENS_SHARED[0::2], "reanalysis_b": SENS_SHARED[1::2], "own_a": SENS_OWN[0::2], "own_b": SENS_OWN[1::2]}
+#: fit per variant, ~1-1.5 s, its samples scaling as 1 / sampling interval: measured 21 s for the
+#: 0.1 s sampling), the variants with runs of their own alternately.
+def _reanalysis_batches():
+    cost = lambda v: 1.0 + 1.0 / SENS["variants"][v]["analysis"]["sample_interval_s"]  # noqa: E731
+    a, b, ca, cb = [], [], 0.0, 0.0
+    for v in sorted(SENS_SHARED, key=cost, reverse=True):
+        if ca <= cb:
+            a, ca = a + [v], ca + cost(v)
+        else:
+            b, cb = b + [v], cb + cost(v)
+    return a, b
+
+
+_RA, _RB = _reanalysis_batches()
+SENS_BATCHES = {"reanalysis_a": _RA, "reanalysis_b": _RB, "own_a": SENS_OWN[0::2], "own_b": SENS_OWN[1::2]}
 SENS_BATCHES = {k: v for k, v in SENS_BATCHES.items() if v}
 
 
