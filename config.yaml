@@ -33,6 +33,10 @@ model:
                           # velocity component normal to the boundary, at the head-end, is set to
                           # zero": the head keeps its gap); choice: excess, the kinematic model's
                           # reading (Sec. kinematic model); zero_normal is a sensitivity variant
+  corner_normal: vertex   # under zero_normal, the normals a corner removes: vertex (one, the direction
+                          # from the vertex to the head) | per_wall (each crossed wall's: the head's
+                          # motion projected onto the chamber's tangent cone); paper: silent (a corner
+                          # has two normals); must be vertex under excess (replicate.dynamics docstring)
   body_rule: redraw       # a step whose body a wall would cross (only possible at a convex corner of a
                           # non-convex chamber, the L-shape's notch) is redrawn like a tail outside |
                           # none (ends only: the body may pass through the corner); paper: silent (it
@@ -236,6 +240,16 @@ choices:
     variant: wall_
     values: [zero_normal]       # the paper's literal wall rule
     search: [excess, zero_normal]
+  corner_normal:
+    key: model.corner_normal
+    what: normals a corner removes (literal wall rule)
+    paper: "silent: at a corner the boundary has two normals (Sec. simmodel speaks of one)"
+    needs: runs
+    variant: corner_
+    also: {model.wall_rule: zero_normal}
+    values: [per_wall]
+    applies: {model.wall_rule: zero_normal}   # a search dimension only where this holds (vertex elsewhere)
+    search: [vertex, per_wall]
   length_bounds_mm:
     key: model.length
     what: length bounds (mm)

@@ -51,6 +51,59 @@ class PlainChamber:
         d = math.hypot(hx - qx, hy - qy)  # at a vertex
         return (hx - qx) / d, (hy - qy) / d
 
+    def per_wall(self, h0, h, q):
+        """The head's motion h - h0 projected onto the cone of the walls it would cross (corner_normal
+        = per_wall): the wall nearest q and its two neighbours, those whose line h lies beyond.  Plain
+        enumeration: at a reflex joint (a right turn) one wall's component only, the smaller positive;
+        else every subset of the active walls' constraints, the nearest feasible motion."""
+        segs = self._segments()
+        n = len(segs)
+
+        def unit_normal(k):
+            (ax, ay), (bx, by) = segs[k]
+            L = math.hypot(bx - ax, by - ay)
+            return (by - ay) / L, -(bx - ax) / L, ((by - ay) * ax - (bx - ax) * ay) / L
+
+        def seg_dist(k, px, py):
+            (ax, ay), (bx, by) = segs[k]
+            dx, dy = bx - ax, by - ay
+            t = min(1.0, max(0.0, ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)))
+            return math.hypot(px - ax - t * dx, py - ay - t * dy)
+
+        kb = min(range(n), key=lambda k: seg_dist(k, *q))
+        d = (h[0] - h0[0], h[1] - h0[1])
+        active = []
+        for k in ((kb - 1) % n, kb, (kb + 1) % n):
+            nx, ny, c = unit_normal(k)
+            if nx * h[0] + ny * h[1] - c > ON_WALL and k not in [a for a, _ in active]:
+                active.append((k, d[0] * nx + d[1] * ny))
+        comp = dict(active)
+        for j, k in (((kb - 1) % n, kb), (kb, (kb + 1) % n)):
+            if j in comp and k in comp:
+                (ax, ay), (bx, by) = segs[j]
+                (cx, cy), (ex, ey) = segs[k]
+                if (bx - ax) * (ey - cy) - (by - ay) * (ex - cx) < 0:  # reflex joint: the union, one wall
+                    pos = [(comp[w], w) for w in (j, k) if comp[w] > 0]
+                    if not pos:
+                        return q
+                    c, w = min(pos)
+                    nx, ny, _ = unit_normal(w)
+                    return h[0] - c * nx, h[1] - c * ny
+        if not any(c > 0 for _, c in active):
+            return q
+        best = None
+        for k, c in active:
+            if c <= 0:
+                continue
+            nx, ny, _ = unit_normal(k)
+            e = (d[0] - c * nx, d[1] - c * ny)
+            if all(e[0] * unit_normal(j)[0] + e[1] * unit_normal(j)[1] <= 0 for j, _ in active if j != k) and (best is None or c < best[0]):
+                best = (c, nx, ny)
+        if best is None:  # the cone's apex: the head keeps its place
+            return h[0] - d[0], h[1] - d[1]
+        c, nx, ny = best
+        return h[0] - c * nx, h[1] - c * ny
+
     def body_crossed(self, t, h, tol=1e-9):
         """A wall properly crosses the segment t-h: each pair of ends strictly on either side of the other's line."""
         if self.is_circle:
@@ -130,12 +183,20 @@ def naive_try(ch: PlainChamber, m, state, z):
         qx, qy = ch.nearest(hx, hy)
         if getattr(m, "wall_rule", "excess") == "zero_normal":
             # the paper's literal words: remove the head's whole velocity component normal to the
-            # boundary (a wall's outward normal; at a vertex the direction from it to the head)
-            nx, ny = ch.normal(hx, hy, qx, qy)
+            # boundary (a wall's outward normal; at a vertex the direction from it to the head, or
+            # with corner_normal = per_wall every crossed wall's; on the circle the radial part)
             old_hx, old_hy = _head(x, y, th, l)
-            dn = (hx - old_hx) * nx + (hy - old_hy) * ny
-            if dn > 0:
-                qx, qy = hx - dn * nx, hy - dn * ny
+            if ch.is_circle:
+                r, r0 = math.hypot(hx, hy), math.hypot(old_hx, old_hy)
+                if r > r0:
+                    qx, qy = hx * r0 / r, hy * r0 / r
+            elif getattr(m, "corner_normal", "vertex") == "per_wall":
+                qx, qy = ch.per_wall((old_hx, old_hy), (hx, hy), (qx, qy))
+            else:
+                nx, ny = ch.normal(hx, hy, qx, qy)
+                dn = (hx - old_hx) * nx + (hy - old_hy) * ny
+                if dn > 0:
+                    qx, qy = hx - dn * nx, hy - dn * ny
         if m.sliding == "slide_excess":
             x1, y1, th1 = _slide(x1, y1, th1, l1, qx - hx, qy - hy)
         elif m.sliding == "slide_all":
@@ -143,6 +204,16 @@ def naive_try(ch: PlainChamber, m, state, z):
             x1, y1, th1 = _slide(x, y, th, l1, qx - h0x, qy - h0y)
         else:
             x1, y1, th1 = _aim(x1, y1, th1, l1, qx, qy)
+        if getattr(m, "wall_rule", "excess") == "zero_normal" and m.sliding != "project":
+            # the literal rule: the head exactly at its target (the correction repeated, else placed)
+            for it in range(9):
+                hx, hy = _head(x1, y1, th1, l1)
+                if (qx - hx) ** 2 + (qy - hy) ** 2 <= ON_WALL**2:
+                    break
+                if it < 8:
+                    x1, y1, th1 = _slide(x1, y1, th1, l1, qx - hx, qy - hy)
+                else:
+                    x1, y1, th1 = _aim(x1, y1, th1, l1, qx, qy)
         for it in range(9):
             hx, hy = _head(x1, y1, th1, l1)
             if ch.inside(hx, hy):

@@ -40,14 +40,16 @@ def test_rod_stays_inside(name, Pe, D_l, sliding):
     assert c["contact_steps"] > 0
 
 
+@pytest.mark.parametrize("corner", list(dynamics.CORNER_NORMALS))
 @pytest.mark.parametrize("sliding", list(dynamics.SLIDING))
 @pytest.mark.parametrize("Pe", [1.0, 13.0, 100.0])
 @pytest.mark.parametrize("name", list(CHAMBERS))
-def test_rod_stays_inside_under_the_literal_wall_rule(name, Pe, sliding):
-    """wall_rule = zero_normal (the head's whole normal velocity removed) keeps the rod inside too."""
+def test_rod_stays_inside_under_the_literal_wall_rule(name, Pe, sliding, corner):
+    """wall_rule = zero_normal (the head's whole normal velocity removed) keeps the rod inside too,
+    with either corner normal."""
     ch = CHAMBERS[name]
-    m = dynamics.RodModel.from_peclet(Pe, dt=0.01, sliding=sliding, wall_rule="zero_normal")
-    seed = zlib.crc32(repr((name, Pe, sliding, "zero_normal")).encode())
+    m = dynamics.RodModel.from_peclet(Pe, dt=0.01, sliding=sliding, wall_rule="zero_normal", corner_normal=corner)
+    seed = zlib.crc32(repr((name, Pe, sliding, "zero_normal") + ((corner,) if corner != "vertex" else ())).encode())
     tr = dynamics.simulate(ch, m, 500.0, np.random.default_rng(seed), record_interval=0.01)
     for end in (tr.head, tr.tail):
         assert ch.signed_distance(end).max() <= OUTSIDE_TOL

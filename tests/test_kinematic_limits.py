@@ -1,7 +1,7 @@
 """Noise-free limits of the SPR kernel against the paper's kinematic model."""
 import numpy as np
 import pytest
-from tolerances import FIRST_ORDER_SLACK, FIXED_POINT_TOL, KINEMATIC_ANGLE_TOL
+from tolerances import FIRST_ORDER_SLACK, FIXED_POINT_RULES_TOL, FIXED_POINT_TOL, KINEMATIC_ANGLE_TOL
 
 from replicate import dynamics, geometry, kinematics
 
@@ -45,13 +45,13 @@ def test_flat_wall_centre_speed_is_v_sin3(sliding):
     assert np.abs(vh - kinematics.v_h_parallel(psi_mid, 1.74)).max() < 2e-3
 
 
-def _circle_error(frac, dt, sliding, T=200.0):
-    R, l = 20.0, 15.0
+def _circle_error(frac, dt, sliding, T=200.0, R=20.0, **rule):
+    l = 15.0
     psi_o = float(kinematics.stable_angle(R, l))
     psi0 = frac * psi_o
     th = -np.pi / 2 + psi0  # head at the bottom of the circle, (0, -R)
     init = [-0.5 * l * np.cos(th), -R - 0.5 * l * np.sin(th), th, l]
-    m = dynamics.RodModel(D_r=0.0, D_t=0.0, dt=dt, sliding=sliding, v_r=1.74, l_r=l)
+    m = dynamics.RodModel(D_r=0.0, D_t=0.0, dt=dt, sliding=sliding, v_r=1.74, l_r=l, **rule)
     tr = dynamics.simulate(geometry.circle(R), m, T, np.random.default_rng(0), initial=init, record_interval=0.1)
     n = tr.head / np.hypot(*tr.head.T)[:, None]
     t = np.stack([-n[:, 1], n[:, 0]], -1)
@@ -66,6 +66,18 @@ def test_circle_follows_eq_psit_and_stable_angle(frac, sliding):
     err, final = _circle_error(frac, 0.01, sliding)
     assert err < KINEMATIC_ANGLE_TOL, f"psi_b(t) off Eq. (psit) by {err:.2e} rad"
     assert abs(final) < FIXED_POINT_TOL, f"psi_b(200 s) - acos(l_r/2R) = {final:.2e} rad"
+
+
+@pytest.mark.parametrize("rule", [("excess", "vertex"), ("zero_normal", "vertex"), ("zero_normal", "per_wall")])
+@pytest.mark.parametrize("sliding", VARIANTS)
+@pytest.mark.parametrize("R", [12.0, 20.0])
+def test_circle_fixed_point_under_every_rule(R, sliding, rule):
+    """Issue 24: the noise-free circle converges to acos(l_r/2R) within 1e-6 rad at dt = 0.005 s under
+    every wall rule and corner normal (the literal rule was 6e-5 off at R = 12 mm, its head drifting
+    off the curved wall)."""
+    wall_rule, corner = rule
+    _, final = _circle_error(0.5, 0.005, sliding, T=300.0, R=R, wall_rule=wall_rule, corner_normal=corner)
+    assert abs(final) < FIXED_POINT_RULES_TOL, f"psi_b(300 s) - acos(l_r/2R) = {final:.2e} rad"
 
 
 @pytest.mark.parametrize("sliding", VARIANTS)

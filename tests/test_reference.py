@@ -47,13 +47,14 @@ CASES = {
 }
 
 
-#: every head-sliding realisation under both readings of what a wall hit removes
-RULES = [f"{sl}/{w}" for w in dynamics.WALL_RULES for sl in dynamics.SLIDING]
+#: every head-sliding realisation under both readings of what a wall hit removes, the literal one
+#: with either corner normal
+RULES = [f"{sl}/{w}" for w in ("excess", "zero_normal/vertex", "zero_normal/per_wall") for sl in dynamics.SLIDING]
 
 
 def _model(over, rule):
-    sliding, wall_rule = rule.split("/")
-    kw = dict(D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding, wall_rule=wall_rule)
+    sliding, wall_rule, *corner = rule.split("/")
+    kw = dict(D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding, wall_rule=wall_rule, corner_normal=(corner or ["vertex"])[0])
     kw.update(over)
     return dynamics.RodModel.from_peclet(13.0).with_(**kw)
 
@@ -153,3 +154,30 @@ def test_a_borrowed_view_is_the_array_without_its_reference_count():
     total, rows, cols, x = probe(a)
     assert (rows, cols) == (3, 4) and x == 8.0
     assert a[1, 2] == -1.0 and total == a.sum()
+
+
+def test_corner_normals_differ_at_a_corner_only():
+    """corner_normal acts where the head is beyond two walls (the square's corner, the triangle's) and
+    nowhere else: on a flat wall and on the circle the two readings are the same computation."""
+    rng = np.random.default_rng(3)
+    draws = rng.standard_normal((300, 4)) * 3.0
+    for case, differs in (("concave_corner", True), ("triangle_corner", True), ("flat_wall", False), ("circle_wall", False), ("hexagon_wall", False)):
+        chamber, init, over = CASES[case]
+        got = {c: np.array([dynamics.step_once(chamber, _model(over, f"slide_excess/zero_normal/{c}"), init, z)[0] for z in draws])
+               for c in dynamics.CORNER_NORMALS}
+        gap = np.abs(got["vertex"] - got["per_wall"]).max()
+        assert (gap > 1e-6) == differs, f"{case}: the corner normals differ by {gap:.2e}"
+
+
+def test_per_wall_stops_the_head_that_pushes_into_both_walls():
+    """The square's corner: a head whose motion points out through both walls keeps its place under
+    per_wall (the tangent cone's apex), and slides along the bisector's normal under vertex."""
+    m = dynamics.RodModel(D_r=0.0, D_t=0.0, dt=0.5, wall_rule="zero_normal", sliding="project")
+    init = rod((39.9, 39.95), np.pi / 4)  # head 0.1 and 0.05 mm from the corner (40, 40)'s walls, aimed into it
+    h0 = np.array([39.9, 39.95])
+    for corner, still in (("per_wall", True), ("vertex", False)):
+        new, status = dynamics.step_once(SQ, m.with_(corner_normal=corner), init, np.zeros(4))
+        x, y, th, l = new
+        head = np.array([x + 0.5 * l * np.cos(th), y + 0.5 * l * np.sin(th)])
+        assert status == 1
+        assert np.allclose(head, h0, atol=1e-12) == still, f"{corner}: head {head} from {h0}"

@@ -4,6 +4,9 @@
 KINEMATIC_ANGLE_TOL = 2e-3
 #: Issue 2, item 2: the noise-free circle converges to psi_o = acos(l_r/2R) within this (rad).
 FIXED_POINT_TOL = 1e-4
+#: Issue 24, item 1: at dt = 0.005 s the noise-free circle's fixed point holds within this (rad) under
+#: every sliding realisation, wall rule and corner normal (measured: 4.5e-7 at most, R = 12 and 20 mm).
+FIXED_POINT_RULES_TOL = 1e-6
 #: A first-order scheme: dividing dt by 10 must divide the error by >= 10; 5 % slack for the
 #: not-yet-asymptotic part of the error (measured ratio 10.0 on the flat wall).
 FIRST_ORDER_SLACK = 1.05

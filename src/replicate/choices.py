@@ -8,6 +8,9 @@ from here: the sensitivity study's variants (:func:`sensitivity_variants`, throu
 ``readings.simulation`` / ``readings.analysis`` by :func:`replicate.config.load`), and the check
 that a declared scenario (a protocol) sets only keys that are choices or model/analysis keys.
 
+A choice that only means something where another holds (the corner normal of the literal wall rule)
+says so in ``applies`` (config key -> value): elsewhere the readings search keeps it at its default.
+
 Adding a choice: one entry under ``choices:``, plus its implementation (the config key in
 ``workflow/schemas/config.schema.yaml`` and the code that reads it).
 """
@@ -68,7 +71,7 @@ def readings_space(cfg: dict) -> dict:
 
 
 #: the readings search's dimensions (replicate.readings reads these names)
-READINGS_DIMENSIONS = {"simulation": ("dt_s", "sliding", "wall_rule", "length_bounds_mm", "dt_follows_length"),
+READINGS_DIMENSIONS = {"simulation": ("dt_s", "sliding", "wall_rule", "corner_normal", "length_bounds_mm", "dt_follows_length"),
                        "analysis": ("sample_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit")}
 
 
@@ -94,6 +97,9 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
             why = sub(v)
             if why:
                 msgs.append(f"{where}.values ({vname}): got {v!r}, allowed: {why}")
+        for akey in c.get("applies") or {}:
+            if leaf_schema(akey) is None:
+                msgs.append(f"{where}.applies: got key {akey!r}, allowed: a config key of the schema")
         if c.get("search") is not None:
             dims = READINGS_DIMENSIONS["simulation" if c["needs"] == "runs" else "analysis"]
             if name not in dims:

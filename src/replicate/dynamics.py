@@ -116,6 +116,10 @@ SLIDING = {"slide_excess": 0, "slide_all": 1, "project": 2}
 #: words, the head's whole velocity component normal to the boundary
 WALL_RULES = {"excess": 0, "zero_normal": 1}
 
+#: Which normals the literal rule removes at a corner (module docstring, "Corner normal"): the
+#: one vertex direction, or the outward normal of every wall the proposed head is beyond.
+CORNER_NORMALS = {"vertex": 0, "per_wall": 1}
+
 #: What happens to a step whose body a wall would cross (module docstring, "Body rule").
 BODY_RULES = {"none": 0, "redraw": 1}
 
@@ -126,8 +130,8 @@ PARTICLES = ("rod", "point")
 MAX_FIXUPS = 8
 
 # indices into the float parameter vector handed to the kernel
-P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR, P_WALL, P_BODY = range(12)
-N_PARAMS = 12
+P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR, P_WALL, P_BODY, P_CORNER = range(13)
+N_PARAMS = 13
 
 #: A wall check is skipped only when the end is certainly farther than this (mm) inside.
 SAFE_MARGIN = 1e-9
@@ -152,6 +156,8 @@ class RodModel:
     sliding        head-sliding realisation, see module docstring
     wall_rule      what a wall hit removes: "excess" (the motion beyond the wall) or
                    "zero_normal" (the head's whole normal velocity component), module docstring
+    corner_normal  under "zero_normal", which normals a corner removes: "vertex" (one, the vertex
+                   direction) or "per_wall" (every wall the head is beyond), module docstring
     dt_follows_length   D_t = D_r l(t)^2/4 with the fluctuating length
     max_retries    redraws of a step whose tail would leave the chamber (or, see body_rule, whose body a wall would cross)
     body_rule      "redraw" (a step whose body a wall would cross is redrawn) or "none" (ends only), module docstring
@@ -172,6 +178,7 @@ class RodModel:
     max_retries: int = 100
     wall_rule: str = "excess"
     body_rule: str = "redraw"
+    corner_normal: str = "vertex"
     particle: str = "rod"
 
     @classmethod
@@ -220,6 +227,9 @@ class RodModel:
         need("sliding", self.sliding in SLIDING, f"one of {sorted(SLIDING)}")
         need("wall_rule", self.wall_rule in WALL_RULES, f"one of {sorted(WALL_RULES)}")
         need("body_rule", self.body_rule in BODY_RULES, f"one of {sorted(BODY_RULES)}")
+        need("corner_normal", self.corner_normal in CORNER_NORMALS, f"one of {sorted(CORNER_NORMALS)}")
+        need("corner_normal", self.corner_normal == "vertex" or self.wall_rule == "zero_normal",
+             "'vertex' unless wall_rule is 'zero_normal' (the excess rule has no normal to choose)")
         need("particle", self.particle in PARTICLES, f"one of {sorted(PARTICLES)}")
         if self.particle == "point":
             need("wall_rule", self.wall_rule == "excess", "'excess' for a point particle (module docstring, Point mode)")
@@ -245,6 +255,7 @@ class RodModel:
         p[P_LR] = self.l_r
         p[P_WALL] = WALL_RULES[self.wall_rule]
         p[P_BODY] = BODY_RULES[self.body_rule]
+        p[P_CORNER] = CORNER_NORMALS[self.corner_normal]
         return p
 
 
@@ -386,6 +397,26 @@ def _slide_correction(x, y, th, l, c, s, cx, cy):
     return x + a * c, y + a * s, th + d, c1, s1
 
 
+@njit(cache=True, inline="always")
+def _onto_target(x, y, th, l, c, s, tx, ty):
+    """Repeat the slide correction until the head is at the literal rule's target (tx, ty) within
+    ON_WALL_TOL (the linearised rotation leaves a second-order residual; it converges quadratically).
+
+    Without it the head would land inside its target by ~(b^2/l) per contact (b the head's normal
+    excess), a gap the literal rule then keeps: the head drifts off the wall and the noise-free
+    circle's fixed point moved by 2e-5 rad at R = 12 mm, dt = 0.005 s (issue 24).  Returns (x, y,
+    theta, cos, sin, done); not done after MAX_FIXUPS rounds: the caller places the head exactly."""
+    for it in range(MAX_FIXUPS):
+        ex = tx - (x + 0.5 * l * c)
+        ey = ty - (y + 0.5 * l * s)
+        if ex * ex + ey * ey <= ON_WALL_TOL * ON_WALL_TOL:
+            return x, y, th, c, s, True
+        x, y, th, c, s = _slide_correction(x, y, th, l, c, s, ex, ey)
+    ex = tx - (x + 0.5 * l * c)
+    ey = ty - (y + 0.5 * l * s)
+    return x, y, th, c, s, ex * ex + ey * ey <= ON_WALL_TOL * ON_WALL_TOL
+
+
 @njit(cache=True)
 def _place_on(x, y, th, l, qx, qy):
     """Re-aim the rod from its centre at boundary point q and put its head there (``project``).
@@ -437,11 +468,119 @@ def _outward_normal(hx, hy, qx, qy, kind, walls, radius):
 
 
 @njit(cache=True)
-def _zero_normal_target(h0x, h0y, hx, hy, qx, qy, kind, walls, radius):
-    """Where the head goes under the literal rule: its proposed motion h0 -> h with the whole
-    component along the boundary's outward normal at q (:func:`_outward_normal`) removed.  The head
-    keeps its gap to the wall instead of landing on it.  Falls back to q if the motion has no
-    outward part."""
+def _per_wall_target(h0x, h0y, hx, hy, qx, qy, walls):
+    """The literal rule with ``corner_normal="per_wall"`` (module docstring, "Corner normal"): the head's
+    proposed motion d = h - h0 projected onto the cone {d . n_k <= 0} of the walls k it would cross.
+
+    The walls it would cross: the wall holding q, the boundary point nearest the proposed head, and
+    its two neighbours, those of them whose line the head h lies beyond (more than ON_WALL_TOL).  On a
+    wall's interior that is the one wall (the vertex reading's normal); at a concave corner both walls.
+    The projection is simultaneous (the Euclidean projection onto the intersection of the half-planes,
+    the chamber's tangent cone there), not sequential: one wall's component removed after the other's
+    could re-create the first where the walls are not perpendicular.  In 2D it is the single-wall
+    removal that satisfies every wall, the smallest if several do, else the cone's apex (the head
+    stays where it was).  At a reflex vertex (a convex corner of the chamber: the L-shape's notch) the
+    chamber is the union of the two half-planes, and the projection onto the union removes one wall's
+    component only, the smaller.  Falls back to q if the motion has no outward part."""
+    n = walls.shape[0]
+    best = 1e300
+    kb = 0
+    for k in range(n):
+        t = min(1.0, max(0.0, _foot(qx, qy, walls, k)))
+        fx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
+        fy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
+        d = (qx - fx) ** 2 + (qy - fy) ** 2
+        if d < best:
+            best = d
+            kb = k
+    dx = hx - h0x
+    dy = hy - h0y
+    # the candidate walls (kb - 1, kb, kb + 1) and d's outward component on each the head is beyond
+    act0 = False
+    act1 = False
+    act2 = False
+    c0 = 0.0
+    c1 = 0.0
+    c2 = 0.0
+    k0 = (kb + n - 1) % n
+    k2 = (kb + 1) % n
+    if walls[k0, 4] * hx + walls[k0, 5] * hy - walls[k0, 6] > ON_WALL_TOL and k0 != kb:
+        c0 = dx * walls[k0, 4] + dy * walls[k0, 5]
+        act0 = True
+    if walls[kb, 4] * hx + walls[kb, 5] * hy - walls[kb, 6] > ON_WALL_TOL:
+        c1 = dx * walls[kb, 4] + dy * walls[kb, 5]
+        act1 = True
+    if walls[k2, 4] * hx + walls[k2, 5] * hy - walls[k2, 6] > ON_WALL_TOL and k2 != kb and k2 != k0:
+        c2 = dx * walls[k2, 4] + dy * walls[k2, 5]
+        act2 = True
+    # a reflex joint among the active walls: the union's projection, one component only
+    if act1 and (act0 or act2):
+        for side in range(2):
+            if side == 0 and not act0:
+                continue
+            if side == 1 and not act2:
+                continue
+            j = k0 if side == 0 else kb  # the wall ending at the joint
+            k = kb if side == 0 else k2  # the wall starting there
+            cross = (walls[j, 2] - walls[j, 0]) * (walls[k, 3] - walls[k, 1]) - (walls[j, 3] - walls[j, 1]) * (walls[k, 2] - walls[k, 0])
+            if cross < 0.0:  # a right turn of the counter-clockwise boundary: a reflex vertex
+                ca = c0 if side == 0 else c1
+                cb = c1 if side == 0 else c2
+                if ca <= 0.0 and cb <= 0.0:
+                    return qx, qy
+                if ca > 0.0 and (cb <= 0.0 or ca <= cb):
+                    return hx - ca * walls[j, 4], hy - ca * walls[j, 5]
+                return hx - cb * walls[k, 4], hy - cb * walls[k, 5]
+    if not ((act0 and c0 > 0.0) or (act1 and c1 > 0.0) or (act2 and c2 > 0.0)):
+        return qx, qy
+    # convex cone: the smallest single-wall removal that leaves no active wall's component outward
+    bestr = 1e300
+    rx = dx  # none works: the apex, the whole motion removed
+    ry = dy
+    for i in range(3):
+        if i == 0:
+            ok, ci, k = act0, c0, k0
+        elif i == 1:
+            ok, ci, k = act1, c1, kb
+        else:
+            ok, ci, k = act2, c2, k2
+        if not ok or ci <= 0.0:
+            continue
+        ex = dx - ci * walls[k, 4]
+        ey = dy - ci * walls[k, 5]
+        feasible = True
+        if act0 and k != k0 and ex * walls[k0, 4] + ey * walls[k0, 5] > 0.0:
+            feasible = False
+        if act1 and k != kb and ex * walls[kb, 4] + ey * walls[kb, 5] > 0.0:
+            feasible = False
+        if act2 and k != k2 and ex * walls[k2, 4] + ey * walls[k2, 5] > 0.0:
+            feasible = False
+        if feasible and ci < bestr:
+            bestr = ci
+            rx = ci * walls[k, 4]
+            ry = ci * walls[k, 5]
+    return hx - rx, hy - ry
+
+
+@njit(cache=True)
+def _zero_normal_target(h0x, h0y, hx, hy, qx, qy, kind, walls, radius, per_wall):
+    """Where the head goes under the literal rule: its proposed motion h0 -> h with the component along
+    the boundary's outward normal removed, so the head keeps its gap to the wall instead of landing on
+    it.  A flat wall: the component along its normal (at a vertex :func:`_outward_normal`'s one
+    direction, or with ``per_wall`` :func:`_per_wall_target`).  The circle: the radial component, the
+    head keeps its distance from the centre (h scaled back to |h0|); removing the component along
+    the fixed normal at q instead moves the head a second-order distance off the curved wall each
+    step, which shifted the noise-free fixed point by 6e-5 rad at R = 12 mm, dt = 0.005 s (issue
+    24).  Falls back to q if the motion has no outward part."""
+    if kind == KIND_CIRCLE:
+        r = math.sqrt(hx * hx + hy * hy)
+        r0 = math.sqrt(h0x * h0x + h0y * h0y)
+        if r <= r0:
+            return qx, qy
+        f = r0 / r
+        return hx * f, hy * f
+    if per_wall:
+        return _per_wall_target(h0x, h0y, hx, hy, qx, qy, walls)
     nx, ny = _outward_normal(hx, hy, qx, qy, kind, walls, radius)
     dn = (hx - h0x) * nx + (hy - h0y) * ny
     if dn <= 0.0:
@@ -458,7 +597,7 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, ki
     nearest that head.  Returns (x, y, theta, cos, sin, exact).
     """
     if p[P_WALL] == 1.0:  # zero_normal: the head keeps its old coordinate along the outward normal
-        qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius)
+        qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius, p[P_CORNER] == 1.0)
     mode = int(p[P_SLIDING])
     if mode == 0:  # slide_excess: remove the escaping part only
         x1, y1, th1, c1, s1 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
@@ -467,8 +606,13 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, ki
         x1, y1, th1, c1, s1 = _slide_correction(x, y, th, l1, c, s, qx - (x + 0.5 * l1 * c), qy - (y + 0.5 * l1 * s))
     else:  # project
         x1, y1, th1, c1, s1 = _place_on(x1, y1, th1, l1, qx, qy)
-    # second-order residual: repeat the minimal correction, then place exactly
     exact = 0
+    if p[P_WALL] == 1.0 and mode != 2:  # the literal rule: the head exactly at its target
+        x1, y1, th1, c1, s1, done = _onto_target(x1, y1, th1, l1, c1, s1, qx, qy)
+        if not done:
+            x1, y1, th1, c1, s1 = _place_on(x1, y1, th1, l1, qx, qy)
+            exact = 1
+    # second-order residual: repeat the minimal correction, then place exactly
     for it in range(MAX_FIXUPS + 1):
         hx = x1 + 0.5 * l1 * c1
         hy = y1 + 0.5 * l1 * s1
@@ -617,7 +761,7 @@ def _full_step(S, i, z0, z1, z2, z3, pre, x1, y1, th1, l1, c1, s1, p, kind, wall
 # measurable speed (square, 16 lanes: Pe = 13 24.6-24.9 against 24.6-25.1 ns per step; Pe = 200
 # 40.1-41.0 against 39.2-40.6).
 @njit(cache=True, inline="always")
-def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius, nw):
+def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw):
     """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
 
     In a circle or a convex polygon, the lane's state before the step (x, y, th, l, c, s) and its
@@ -658,13 +802,16 @@ def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode
         else:  # the head beyond a vertex: its nearest boundary point as outside_and_nearest finds it
             qx, qy = _nearest_branch_free(hx, hy, walls)
     if zero_normal:
-        qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius)
+        qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius, per_wall)
     if mode == 0:  # slide_excess
         x2, y2, th2, c2, s2 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
     elif mode == 1:  # slide_all
         x2, y2, th2, c2, s2 = _slide_correction(x, y, th, l1, c, s, qx - (x + 0.5 * l1 * c), qy - (y + 0.5 * l1 * s))
     else:  # project
         x2, y2, th2, c2, s2 = _place_on(x1, y1, th1, l1, qx, qy)
+    done = True
+    if zero_normal and mode != 2:  # the literal rule: the head exactly at its target (as _head_rule)
+        x2, y2, th2, c2, s2, done = _onto_target(x2, y2, th2, l1, c2, s2, qx, qy)
     hx2 = x2 + 0.5 * l1 * c2
     hy2 = y2 + 0.5 * l1 * s2
     tx2 = x2 - 0.5 * l1 * c2
@@ -676,11 +823,12 @@ def _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode
         t2 = _foot(hx2, hy2, walls, k2)
         mt, _ = _most_violated_of(tx2, ty2, walls, nw)
         ok = (m2 <= 0.0 or (m2 <= ON_WALL_TOL and t2 >= 0.0 and t2 <= 1.0)) and mt <= 0.0
+    ok = ok and done
     return ok, x2, y2, th2, c2, s2
 
 
 @njit(cache=True, inline="always")
-def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius, nw):
+def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw):
     """A listed lane's try of ``_fast_head_rule`` (circle or convex polygon): its head (hx, hy) from the
     free proposal, and if the head lies more than ON_WALL_TOL beyond the wall, the fast head rule.
     Returns (ok, x2, y2, th2, c2, s2); not ok: the caller does the step in full."""
@@ -692,7 +840,7 @@ def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, ki
     else:
         dh, kh = _most_violated_of(hx, hy, walls, nw)
     if dh > ON_WALL_TOL:
-        return _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, kind, walls, radius, nw)
+        return _fast_head_rule(x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw)
     return False, x1, y1, th1, c1, s1
 
 
@@ -780,6 +928,7 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
     fast_head = exact_inside
     mode = int(p[P_SLIDING])
     zero_normal = p[P_WALL] == 1.0
+    per_wall = p[P_CORNER] == 1.0
     # the arrays handed to the fast head rule and the full step, without reference counts (_borrowed):
     # each call would otherwise incref and decref them, two atomic operations per array
     walls_view = _borrowed(walls)
@@ -914,10 +1063,10 @@ def _advance_lanes(S, nsteps, every, frame0, p, kind, walls, radius, convex, cov
             if fast_head and BIG[i] == 0.0:
                 if nw == 4:  # four walls (the square): a literal count, so LLVM unrolls the wall loops
                     ok, x2, y2, th2, c2, s2 = _fast_lane(X[i], Y[i], TH[i], LL[i], C[i], SN[i], X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], mode,
-                                                         zero_normal, kind, walls_view, radius, 4)
+                                                         zero_normal, per_wall, kind, walls_view, radius, 4)
                 else:
                     ok, x2, y2, th2, c2, s2 = _fast_lane(X[i], Y[i], TH[i], LL[i], C[i], SN[i], X1[i], Y1[i], TH1[i], L1[i], C1[i], S1[i], mode,
-                                                         zero_normal, kind, walls_view, radius, nw)
+                                                         zero_normal, per_wall, kind, walls_view, radius, nw)
                 if ok:
                     _store(S, i, x2, y2, th2, L1[i], c2, s2, 0.0, 0.0, 0.0)
                     csince[i] += 1

@@ -38,6 +38,7 @@ def _model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
         "dt": float(m["dt_s"]),
         "sliding": m["sliding"],
         "wall_rule": m["wall_rule"],
+        "corner_normal": m["corner_normal"],
         "body_rule": m["body_rule"],
         "dt_follows_length": bool(m["dt_follows_length"]) if fluct else False,
         "max_retries": int(m["max_retries"]),

@@ -32,6 +32,7 @@ properties:
       dt_s: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.005}
       sliding: {enum: [slide_excess, slide_all, project], default: slide_excess}
       wall_rule: {enum: [excess, zero_normal], default: excess}
+      corner_normal: {enum: [vertex, per_wall], default: vertex}
       body_rule: {enum: [redraw, none], default: redraw}
       dt_follows_length: {type: boolean, default: false}
       max_retries: {type: integer, minimum: 0, maximum: 10000, default: 100}
@@ -197,6 +198,7 @@ properties:
         values: {type: [array, object]}
         labels: {type: object, additionalProperties: {type: string}}
         also: {type: object}
+        applies: {type: object}
         search:
           oneOf:
             - {type: array, minItems: 1}
