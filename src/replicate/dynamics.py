@@ -45,6 +45,21 @@ lands on it; ``"zero_normal"`` reads the paper literally, removing the head's wh
 component normal to the boundary (the normal from the nearest boundary point to the escaped head),
 so the head keeps its distance to the wall; each realisation then moves the head to that point
 instead of the wall point.  The two differ under noise (the first lets the head sit on the wall).
+The literal rule keeps the gap exactly: on the circle it removes the radial component (the head
+keeps its distance from the centre), and the linearised correction is repeated until the head is at
+its target (else it would land a second-order distance inside it, a gap the rule then keeps).
+
+Corner normal (``corner_normal``, under ``zero_normal`` only; issue 24): at a corner the boundary has
+two normals.  ``"vertex"`` takes one, the direction from the vertex to the escaped head.
+``"per_wall"`` removes the outward component for every wall the proposed head is beyond (the wall
+holding its nearest boundary point and that wall's neighbours, those whose line it has crossed):
+the Euclidean projection of the head's motion onto the intersection of those walls' half-planes,
+simultaneous, not one wall after the other (sequential removal can re-create the first component
+where the walls are not perpendicular).  At a square corner with the motion out through both walls
+that is the cone's apex: the head keeps its place.  At a convex corner of the chamber (a reflex
+vertex: the L-shape's notch) the chamber is the union of the two half-planes, and only the smaller
+outward component is removed (the projection onto the union).  On a flat wall and on the circle the
+two are the same computation.
 
 All three coincide to first order in dt without noise.  Any second-order residual
 penetration left by the linearised rotation is removed by repeating the
