@@ -123,3 +123,55 @@ def test_notch_passages_follow_round_or_leave():
     assert observables.notch_passages(L, path, lost, 3.0) == (1, 0)
     assert observables.notch_passages(L, path, np.zeros(len(path), dtype=bool), 3.0) == (0, 0)
     assert observables.notch_passages(geometry.square(40.0), path, contact, 3.0) == (0, 0)
+
+
+def _stays_run_by_run(t, corner, rule, min_exit_s):
+    """The stay rule written out run by run (the implementation before it was vectorised)."""
+    change = np.flatnonzero(np.diff(corner) != 0) + 1
+    rs, re = np.concatenate([[0], change]), np.concatenate([change, [len(corner)]])
+    lab = corner[rs]
+    out, censored, i, n = [], 0, 0, len(rs)
+    while i < n:
+        if lab[i] < 0:
+            i += 1
+            continue
+        s, c, j = rs[i], lab[i], i
+        while rule == "min_exit" and j + 2 < n and lab[j + 1] < 0 and lab[j + 2] == c and t[re[j + 1]] - t[rs[j + 1]] < min_exit_s - 1e-9:
+            j += 2
+        e = re[j]
+        if s == 0 or e >= len(corner):
+            censored += 1
+        else:
+            out.append((s, e, c))
+        i = j + 1
+    return out, censored
+
+
+def test_vectorised_stays_equal_the_run_by_run_rule():
+    rng = np.random.default_rng(4)
+    for trial in range(300):
+        F = int(rng.integers(1, 400))
+        t = np.cumsum(rng.choice([0.5, 1.0], F))
+        # sticky labels: corners 0..2 and -1 outside, in runs
+        corner = np.repeat(rng.integers(-1, 3, F), rng.integers(1, 6, F))[:F]
+        corner = np.where(rng.random(F) < 0.1, -1, corner)
+        for rule, m in (("any_exit", 0.0), ("min_exit", 0.0), ("min_exit", 1.0), ("min_exit", 2.5), ("min_exit", 100.0)):
+            got = events.corner_stays(t, corner, rule, m)
+            want, cens = _stays_run_by_run(t, corner, rule, m)
+            assert got.censored == cens
+            assert list(zip(got.start.tolist(), got.end.tolist(), got.corner.tolist())) == [tuple(int(v) for v in w) for w in want]
+            assert np.array_equal(got.tau, t[got.end] - t[got.start])
+
+
+def test_an_exit_of_exactly_the_minimum_ends_the_stay_whatever_the_rounding():
+    """Sample times 0.1 s apart: an exit from frame 33 to 43 lasts 1 s, but t[43] - t[33] comes out
+    0.9999999999999998 s (one from 10 to 20 exactly 1.0); a minimum exit of 1 s treats both alike:
+    an exit of 1 s is not shorter than 1 s, so both end their stays, as under any exit."""
+    t = np.arange(100) * 0.1
+    assert t[43] - t[33] < 1.0 and t[20] - t[10] == 1.0
+    corner = np.full(100, -1)
+    corner[2:10] = 0  # a stay, an exit of 10 frames (10-19), back in corner 0 ...
+    corner[20:33] = 0  # ... and again out for 10 frames (33-42), back in
+    corner[43:60] = 0
+    a, b = events.corner_stays(t, corner, "min_exit", 1.0), events.corner_stays(t, corner, "any_exit")
+    assert len(b) == 3 and np.array_equal(a.tau, b.tau)

@@ -36,13 +36,20 @@ def sample(data: dict, burn_in_s: float, sample_interval_s: float) -> dict:
     }
 
 
+def heads(chamber: geometry.Chamber, fr: dict) -> tuple:
+    """Axis, head position and (polygons) the nearest wall of every sampled frame: what the corner
+    regions, the boundary angle and the perimeter coordinate are computed from."""
+    axis = observables.axis_of(fr["theta"])
+    head = fr["centre"] + 0.5 * fr["length"][:, None] * axis
+    near = chamber.nearest_segment(head) if chamber.kind != geometry.KIND_CIRCLE else None  # once for the three
+    return axis, head, near
+
+
 def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
     """Observables of one sampled shard."""
     d_c = params["d_c_mm"]
     d_b = d_c / np.sqrt(2.0)
-    axis = observables.axis_of(fr["theta"])
-    head = fr["centre"] + 0.5 * fr["length"][:, None] * axis
-    near = chamber.nearest_segment(head) if chamber.kind != geometry.KIND_CIRCLE else None  # once for the three
+    axis, head, near = heads(chamber, fr)
     region, corner = chamber.region(head, d_c, near)
     psi_b, wall_dist, normal = observables.boundary_angle(chamber, head, axis, near)
     contact = observables.contact_mask(params["contact_rule"], region, wall_dist, d_b, fr["contact_steps"])

@@ -6,7 +6,7 @@ not stated (README, open choices).  Two rules:
 
 ``any_exit``   a stay ends at the first sampled frame with the head outside the
                corner region.
-``min_exit``   a stay ends only at an exit that lasts at least ``min_exit_s``;
+``min_exit``   a stay ends only at an exit that lasts at least ``min_exit_s`` (to EXIT_TOL_S);
                shorter excursions followed by a return to the *same* corner are
                part of the stay (the paper's d_c is chosen so that "brief loss of
                contact" still counts as interaction with the corner).
@@ -24,6 +24,12 @@ from dataclasses import dataclass
 import numpy as np
 
 END_RULES = ("any_exit", "min_exit")
+
+#: An exit is "shorter than min_exit_s" when it is shorter by more than this (s).  Exit lengths are
+#: whole numbers of sampling intervals computed as differences of sample times, so an exit of exactly
+#: min_exit_s came out either side of it by rounding (measured: 2.5 - 1.5000000000000002 < 1.0); the
+#: rule is then exact: a minimum exit m merges the exits of k samples with k sample intervals < m.
+EXIT_TOL_S = 1e-9
 
 
 @dataclass
@@ -61,33 +67,28 @@ def corner_stays(t: np.ndarray, corner: np.ndarray, rule: str = "any_exit", min_
     rs = np.concatenate([[0], change])
     re = np.concatenate([change, [F]])
     lab = corner[rs]
-    starts, ends, corners = [], [], []
-    i = 0
-    censored = 0
     n = len(rs)
-    while i < n:
-        if lab[i] < 0:
-            i += 1
-            continue
-        s, c = rs[i], lab[i]
-        j = i
-        # merge short exits back into the same corner
-        while rule == "min_exit" and j + 2 < n and lab[j + 1] < 0 and lab[j + 2] == c and t[re[j + 1]] - t[rs[j + 1]] < min_exit_s:
-            j += 2
-        e = re[j]
-        if s == 0 or e >= F:
-            censored += 1
-        else:
-            starts.append(s)
-            ends.append(e)
-            corners.append(c)
-        i = j + 1
-    if not starts:
+    # an exit (a run outside every corner) is a bridge when it is short and the head returns to the
+    # corner it left: the runs it joins are one stay (min_exit); vectorised, the same arithmetic as a
+    # run-by-run merge (tests/test_events_observables.py checks it against one)
+    bridge = np.zeros(n, dtype=bool)
+    if rule == "min_exit" and n >= 3:
+        g = np.arange(1, n - 1)
+        short = (lab[g] < 0) & (lab[g - 1] >= 0) & (lab[g + 1] == lab[g - 1]) & (t[re[g]] - t[rs[g]] < min_exit_s - EXIT_TOL_S)
+        bridge[g[short]] = True
+    inside = lab >= 0
+    after_bridge = np.concatenate([[False], bridge[:-1]])
+    before_bridge = np.concatenate([bridge[1:], [False]])
+    first = np.flatnonzero(inside & ~after_bridge)  # the first run of each stay
+    last = np.flatnonzero(inside & ~before_bridge)  # its last run
+    st, en = rs[first], re[last]
+    cut = (st == 0) | (en >= F)
+    censored = int(cut.sum())
+    if cut.all():
         empty.censored = censored
         return empty
-    st = np.array(starts)
-    en = np.array(ends)
-    return Stays(st, en, np.array(corners), t[en] - t[st], censored)
+    st, en = st[~cut], en[~cut]
+    return Stays(st, en, lab[first][~cut], t[en] - t[st], censored)
 
 
 def stay_membership(n_frames: int, stays: Stays) -> np.ndarray:
