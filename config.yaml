@@ -222,8 +222,10 @@ choices:
     needs: runs
     variant: dt
     values: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
-    search: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 4.0]   # converged (0.005 s, 0.0006 l_r/v_r) up
-                                # to 4 s = 0.46 l_r/v_r, where one step moves the rod half its length
+    search: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 0.86207, 1.0, 1.72414, 2.0, 4.0]   # converged (0.005 s,
+                                # 0.0006 l_r/v_r) up to 4 s = 0.46 l_r/v_r, where one step moves the rod half
+                                # its length; 0.86207 and 1.72414 s are 0.1 and 0.2 l_r/v_r (issue 24), where
+                                # the discretisation itself starts to act
   sliding:
     key: model.sliding
     what: head-sliding realisation
@@ -282,7 +284,7 @@ choices:
     needs: analysis
     variant: dc
     values: [2.0, 4.0]
-    search: {range: [2.0, 4.0]}   # +-1 mm around the paper's 3 mm
+    search: [2.0, 2.5, 3.0, 3.5, 4.0]   # +-1 mm around the paper's 3 mm
   min_exit_s:
     key: analysis.min_exit_s
     what: "end of a stay: exits shorter than (s) ignored"
@@ -291,7 +293,7 @@ choices:
     variant: minexit
     also: {analysis.stay_end_rule: min_exit}
     values: [1.0, 2.5, 5.0, 10.0]
-    search: {range: [0.0, 10.0]}  # m = 0 is "any exit"; 10 s ~ a body length at v_r
+    search: [0.0, 1.0, 2.5, 5.0, 10.0]  # m = 0 is "any exit"; 10 s ~ a body length at v_r
   contact_rule:
     key: analysis.contact_rule
     what: boundary contact rule
@@ -362,26 +364,35 @@ sensitivity:
                                 # (the choices it varies, one at a time: choices: above)
 
 # Which reading of the paper reproduces it (target `readings`, not part of all_figures; README).
-# Fixed before any search was run: the space (every open choice, with its range and reason), the
-# design, the score and which claims calibrate and which are held out.
+# Fixed before the search is run: the space (every choice of choices: above with a `search` grid, in a
+# full factorial: replicate.readings), the score, what counts as calibrated and which claims are held
+# out.  Cost on the 2-core machine: README, "Readings".
 readings:
-  # the space: every choice of choices: (above) with a `search` grid or range; those that need runs
-  # are the simulation dimensions, the others the analysis dimensions
-  design:
-    n_simulation: 16            # Sobol points over the simulation dimensions (a power of 2)
-    n_analysis: 8               # Sobol points over the analysis dimensions, per simulation point
-    seed: 11                    # Sobol scrambling: SeedSequence(seed of the config, this) (choice)
-  refine:
-    keep: 4                     # the readings with the lowest calibration score are run again ...
-    factor: 4                   # ... with this many times the rods, fresh random streams
-  runs:                         # each reading's runs (screening statistics: se(<tau>) ~ 4 % at Pe 13)
-    Pe: [13.0, 30.0, 60.0, 120.0]   # mini sweep for the Pe at which <tau> reaches 37 s
+  screening:
+    repeats: 2                  # independent screenings with fresh random streams: every headline of the
+                                # summary is recomputed on the second and marked unstable where they differ
+    lanes: 4                    # rods per run of the Pe sweep
+    shard_duration_s: 10000.0   # per rod, burn-in included (rounded up to whole frames): 4 x 9800 rod-s,
+                                # se(<tau>) <= 5 % at Pe 13 asked for every reading (issue 24; checked:
+                                # readings above it are counted in the summary)
+    max_rel_se: 0.05            # se(<tau>) / <tau> at Pe_main asked for every reading (issue 24)
+    bootstrap_resamples: 400    # of each <tau> (its se, and the replicates of the Pe at 37 s); choice
+  calibrated_score: 2.0         # calibrated: calibration sum of z^2 <= this (each of the 2 calibration
+                                # claims within about one z); pre-registered (as in the first search)
+  refine:                       # every calibrated reading's cell, re-run with fresh streams
+    min_long_stays: 300         # tau_b to rest on >= this many stays >= analysis.tau_split_s ...
+    max_rel_se_tau_b: 0.10      # ... or on se(tau_b) / tau_b <= this (issue 24), at D_l = 0 and with D_l
+    safety: 1.5                 # rods planned = (what the screening's rate of long stays says) x this
+    min_lanes: 4
+    max_lanes: 128              # a cell whose calibrated readings have almost no long stays gets this many
+    shard_duration_s: 10000.0   # per rod, burn-in included
+  runs:
+    Pe: [6.5, 13.0, 30.0, 60.0, 120.0]   # Pe sweep for the Pe at which <tau> reaches 37 s: brackets 13 on
+                                # both sides (a reading with <tau>(13) > 37 s crosses below 13)
     Pe_main: 13.0               # where <tau>, P(psi_c), P(tau) are compared; paper: Pe = 13
     circle_Pe: 9.5              # paper: circle simulations
     circle_v_r_mm_s: 1.25
-    lanes: 2                    # rods per run
-    shard_duration_s: 5000.0    # per rod, burn-in included (a whole multiple of every frame interval)
-    frames_s: 0.1               # frame interval (s) for steps finer than this
+    frames_s: 0.1               # frame interval (s) for steps finer than this ("every frame" sampling)
   # Calibration: the claims the paper itself used to set its model (Sec. simmodel: Pe chosen so that
   # <tau_sim> matches the experiment's 37 +- 8 s).  Everything else is held out.
   calibration: [S_tau_pe13, S_pe_at_37s]

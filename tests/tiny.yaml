@@ -18,18 +18,19 @@ sensitivity:
   fine_shard_duration_s: 500.0
   circle_shard_duration_s: 800.0
 choices:                # the sensitivity study's alternatives (values) and the readings search's grids (search)
-  dt_s: {values: [0.02], search: [0.02, 0.5]}
-  sliding: {values: [project], search: [slide_excess, project]}
+  dt_s: {values: [0.02], search: [0.5]}
+  sliding: {values: [project], search: [slide_excess]}
   wall_rule: {values: [zero_normal], search: [excess, zero_normal]}
-  sample_s: {values: [0.01, 2.5]}
-  d_c_mm: {values: [2.0]}
-  min_exit_s: {values: [2.5]}
+  sample_s: {values: [0.01, 2.5], search: [frames, 2.5]}
+  d_c_mm: {values: [2.0], search: [3.0]}
+  min_exit_s: {values: [2.5], search: [0.0, 0.5, 2.5]}   # 0.5 s at 0.5-s frames: any exit (merged)
   contact_rule: {values: []}
   tau_fit: {values: [loglinear]}
   psi_fit: {values: []}
   tau_bin_s: {values: []}
   psi_bin_rad: {values: []}
-readings:
-  design: {n_simulation: 2, n_analysis: 2}
-  refine: {keep: 1, factor: 2}
-  runs: {Pe: [13.0, 60.0], lanes: 2, shard_duration_s: 1000.0}
+readings:               # 3 cells (excess, zero_normal with either corner normal) x 4 distinct analyses
+  screening: {repeats: 2, lanes: 2, shard_duration_s: 1000.0, bootstrap_resamples: 100}
+  calibrated_score: 1.0e+9   # every reading "calibrates": the refinement runs end to end
+  refine: {min_lanes: 2, max_lanes: 2, shard_duration_s: 1000.0}
+  runs: {Pe: [13.0, 60.0]}

@@ -2,7 +2,8 @@
 
 Each choice names the config key it sets, what it is, what the paper says, whether it needs new runs
 or only a re-analysis, its alternatives for the sensitivity study (``values``; one variant each,
-one choice at a time) and, optionally, the readings search's grid or range (``search``).  Derived
+one choice at a time) and, optionally, the readings search's grid (``search``: every value of it is
+evaluated, in a full factorial with the other choices').  Derived
 from here: the sensitivity study's variants (:func:`sensitivity_variants`, through
 ``replicate.plan``), the readings search's space (:func:`readings_space`, filled into
 ``readings.simulation`` / ``readings.analysis`` by :func:`replicate.config.load`), and the check
@@ -56,14 +57,14 @@ def sensitivity_variants(cfg: dict) -> list[tuple[str, str, str, dict]]:
 
 
 def readings_space(cfg: dict) -> dict:
-    """The readings search's space: ``{"simulation": {dim: grid}, "analysis": {dim: grid or [lo, hi]}}``
+    """The readings search's space: ``{"simulation": {dim: grid}, "analysis": {dim: grid}}``
     from every choice with a ``search``; the dimension is the choice's name."""
     out = {"simulation": {}, "analysis": {}}
     for name, c in cfg["choices"].items():
         s = c.get("search")
         if s is None:
             continue
-        grid = list(s["range"]) if isinstance(s, dict) else list(s)
+        grid = list(s)
         if name == _PAIR:
             grid = [[float(b["l_min_mm"]), float(b["l_max_mm"])] for b in grid]
         out["simulation" if c["needs"] == "runs" else "analysis"][name] = grid
@@ -108,7 +109,7 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
     for kind, dims in READINGS_DIMENSIONS.items():
         for d in dims:
             if d not in have:
-                msgs.append(f"config key choices.{d}.search: missing, allowed: a grid or range (the readings search's {kind} dimension {d!r})")
+                msgs.append(f"config key choices.{d}.search: missing, allowed: a grid (the readings search's {kind} dimension {d!r})")
     return msgs
 
 

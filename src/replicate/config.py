@@ -280,10 +280,9 @@ def _semantic_errors(cfg: dict) -> list[str]:
 
 
 def _readings_errors(cfg: dict) -> list[str]:
-    """The readings search (replicate.readings): known claim ids, Pe_main in the sweep, and for every
-    time step of the space frames that tile the runs and the burn-in."""
+    """The readings search (replicate.readings): known claim ids, Pe_main in the sweep, runs longer
+    than the burn-in."""
     from . import paper
-    from .readings import record_interval
 
     rc = cfg["readings"]
     msgs = []
@@ -295,16 +294,17 @@ def _readings_errors(cfg: dict) -> list[str]:
     r = rc["runs"]
     if r["Pe_main"] not in r["Pe"]:
         msgs.append(f"config key readings.runs.Pe_main: got {r['Pe_main']!r}, allowed: one of readings.runs.Pe {r['Pe']}")
+    # durations are rounded up to whole frames and sampling intervals to whole frames
+    # (replicate.readings), and the burn-in ends at the first frame at or after it: what is left
+    # to check is that a run outlasts it
     burn = cfg["analysis"]["burn_in_s"]
-    for dt in rc["simulation"]["dt_s"]:
-        rec = record_interval(dt, r["frames_s"])
-        for what, v in (("shard_duration_s", r["shard_duration_s"]), ("analysis.burn_in_s", burn)):
-            if v and not multiple(v, rec):
-                msgs.append(f"config key readings.runs.{what if what != 'analysis.burn_in_s' else 'frames_s'}: {what} = {v!r} s is not a whole "
-                            f"number of frames of {rec:g} s at dt = {dt:g} s, allowed: durations that are multiples of every frame interval")
-        if r["shard_duration_s"] <= burn:
-            msgs.append(f"config key readings.runs.shard_duration_s: got {r['shard_duration_s']!r}, allowed: longer than analysis.burn_in_s={burn}")
-            break
+    for sec in ("screening", "refine"):
+        if rc[sec]["shard_duration_s"] <= burn:
+            msgs.append(f"config key readings.{sec}.shard_duration_s: got {rc[sec]['shard_duration_s']!r}, allowed: longer than "
+                        f"analysis.burn_in_s={burn}")
+    if rc["refine"]["min_lanes"] > rc["refine"]["max_lanes"]:
+        msgs.append(f"config key readings.refine.min_lanes: got {rc['refine']['min_lanes']!r}, allowed: at most readings.refine.max_lanes="
+                    f"{rc['refine']['max_lanes']}")
     return msgs
 
 

@@ -1,74 +1,123 @@
-"""Which reading of the paper reproduces the paper?  A joint search over its open choices.
+"""Which reading of the paper reproduces the paper?  Every combination of its open choices.
 
-A *reading* fixes every choice the paper leaves open: the simulation's (time step dt, the head's
-sliding realisation, what a wall hit removes, the length bounds -- main text or SI -- and whether D_t
-follows l(t)) and the analysis' (sampling interval, what ends a
-corner stay, the corner radius d_c, the fit methods).  The space, the score, the calibration and
-the held-out claims are fixed in ``config.yaml`` (``readings:``) before any search is run.
+A *reading* fixes every choice the paper leaves open that has a ``search`` grid under ``choices:`` in
+config.yaml: the simulation's (time step dt, the head's sliding realisation, what a wall hit removes
+and, for the literal rule, the corner's normal; for the D_l run the length bounds and whether D_t
+follows l(t)) and the analysis' (sampling interval, what ends a corner stay, the corner radius d_c,
+the fit methods).  The space, the score, what counts as calibrated and which claims are held out are
+fixed in ``config.yaml`` (``choices:``, ``readings:``) before any search is run.
 
-Search (:func:`simulation_design`, :func:`analysis_design`): a scrambled Sobol design
-(:class:`scipy.stats.qmc.Sobol`) over the simulation dimensions; for each simulation point its runs
-(a mini Pe sweep, the D_l run, the circle) are simulated once and every point of a second Sobol
-design over the analysis dimensions re-analyses them (no new simulation).  The workflow simulates
-and analyses every run with its own rules, through the shared caches of replicate.scenarios
-(workflow/rules/readings.smk); this module plans the points (:func:`screening`,
-:func:`refinement`) and scores them (:func:`score_point`).  Refinement: the
-``refine.keep`` readings with the lowest calibration score are run again with ``refine.factor``
-times the rods and fresh random streams, and ranked on those numbers.
+Design (issue 24): a full factorial, no sampling of the space.
 
-Score (:func:`score`): for every claim its z-distance (ours - paper) / sqrt(tolerance^2 + se^2),
-as the scorecard computes it (``replicate.scorecard``); the calibration score is the sum of z^2
-(one-sided for an ordering claim, :func:`discrepancy`) over the calibration claims (those the paper itself used to set its model: <tau> at Pe = 13 and the
-Pe at which <tau> reaches 37 s), the validation score the same over the held-out claims.  Both sums
-and every term are reported.
+- *Cells* (:func:`cells`): every combination of the simulation choices of the square and the
+  circle.  A choice with ``applies`` is a dimension only where that holds (the corner normal under
+  the literal wall rule) and keeps its default elsewhere.
+- *D_l variants* (:func:`dl_variants`): every combination of the D_l run's own choices.
+- *Analyses* (:func:`analysis_grid`): every combination of sampling, stay end and d_c.  The fit
+  methods enter held-out claims only and are evaluated for every calibrated reading.
+
+The same computation is evaluated once and listed once (:func:`analysis_grid`, ``stands_for``):
+a sampling interval is rounded up to whole frames of the run, so intervals that round alike are one;
+an exit lasts a whole number k >= 1 of sampling intervals Delta (from its first sample outside the
+corner to the first back in, ``replicate.events``), and a minimum exit m merges the exits with
+k Delta < m, so minimum exits with the same number of merged lengths ceil(m / Delta) - 1 are one
+computation, and m <= Delta is "any exit".
+
+Stages, each run by the workflow's own rules (workflow/rules/readings.smk; the runs are simulated
+by simulate rules into the shared shard cache, ``replicate.scenarios``; no job simulates inside an
+analysis):
+
+1. *Screening* (:func:`screening_runs`, :func:`screen`), ``screening.repeats`` times with fresh
+   random streams (the run names carry the screening's index): each cell's Pe sweep in the square,
+   every distinct analysis of it -> the calibration claims (<tau> at Pe 13 and the Pe at which
+   <tau> reaches 37 s, by the same code as Fig. 5), with standard errors, scored by the scorecard's z.
+2. *Calibrated*: calibration sum of z^2 <= ``readings.calibrated_score`` (every calibration claim
+   within about one z).  The readings calibrated in any screening are refined; stable are those
+   calibrated in every screening.
+3. *Refinement* (:func:`refinement_plan`, :func:`refine`): every calibrated reading's cell is re-run
+   with fresh streams, its Pe-13 run, its D_l runs (every D_l variant) and its circle, with the rods
+   its long stays need (planned from the screening's count of stays >= tau_split_s so that tau_b
+   rests on enough of them, then checked); every calibrated reading is evaluated there with every
+   fit method and D_l variant: the held-out claims, their verdicts from these runs only.
+4. The summary (replicate.readings_summary) is written from the tables by code.
+
+Score (:func:`score`): for every claim its z-distance (ours - paper) / sqrt(tolerance^2 + se^2), as
+the scorecard computes it; the calibration score is the sum of z^2 (one-sided for an ordering
+claim, :func:`discrepancy`) over the calibration claims, the validation score the same over the
+held-out claims.
 """
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
 
-from . import paper, scorecard, sensitivity
+from . import analysis, events, geometry, paper, scorecard, simio
+from .figures import fig4e, fig5, fig8, fig9
 from .plan import _model_params
 
 #: the sampling value meaning "every frame of the run"
 FRAMES = "frames"
+#: the simulation dimensions of a cell, in the order their ``applies`` conditions are read
+CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal")
+#: the D_l run's own dimensions
+DL_DIMS = ("length_bounds_mm", "dt_follows_length")
+#: fit methods (held-out claims only): choice -> the fig9 metric name part of each method
+FITS = ("tau_fit", "psi_fit")
 
 
-def design_seed(cfg: dict, index: int | None = None) -> np.random.SeedSequence:
-    """The Sobol scrambling seed: from the config's seed and readings.design.seed (and the index of
-    the simulation point for its analysis design), never from --cores or the order of jobs."""
-    key = [cfg["readings"]["design"]["seed"]] + ([] if index is None else [int(index)])
-    return np.random.SeedSequence(cfg["seed"], spawn_key=tuple(key))
+def _get_key(cfg: dict, key: str):
+    node = cfg
+    for part in key.split("."):
+        node = node[part]
+    return node
 
 
-def _sobol(d: int, n: int, seed) -> np.ndarray:
-    from scipy.stats import qmc
-
-    m = max(0, math.ceil(math.log2(max(n, 1))))
-    return qmc.Sobol(d, scramble=True, seed=np.random.default_rng(seed)).random_base2(m)[:n]
-
-
-def _pick(u: float, values: list):
-    return values[min(int(u * len(values)), len(values) - 1)]
-
-
-def simulation_design(rc: dict, seed) -> list[dict]:
-    """The simulation points: {"dt_s", "sliding", "wall_rule", "length_bounds", "dt_follows_length"} for
-    each of ``design.n_simulation`` (the last two act on the D_l run only)."""
-    sim = rc["simulation"]
-    u = _sobol(5, rc["design"]["n_simulation"], seed)
-    return [{"dt_s": float(_pick(a, sim["dt_s"])), "sliding": _pick(b, sim["sliding"]), "wall_rule": _pick(c, sim["wall_rule"]),
-             "length_bounds": list(_pick(d, sim["length_bounds_mm"])), "dt_follows_length": bool(_pick(e, sim["dt_follows_length"]))} for a, b, c, d, e in u]
+def cells(cfg: dict) -> list[dict]:
+    """Every combination of the cell dimensions' grids (``readings.simulation``), a choice with
+    ``applies`` only where its condition holds (else at its default)."""
+    sim, ch = cfg["readings"]["simulation"], cfg["choices"]
+    key_dim = {ch[d]["key"]: d for d in CELL_DIMS}
+    out = [{}]
+    for d in CELL_DIMS:
+        cond = ch[d].get("applies") or {}
+        grown = []
+        for cell in out:
+            ok = all(cell.get(key_dim.get(k), _get_key(cfg, k)) == v for k, v in cond.items())
+            for v in (sim[d] if ok else [_get_key(cfg, ch[d]["key"])]):
+                grown.append({**cell, d: v})
+        out = grown
+    return out
 
 
-def model_of(cfg: dict, sim: dict) -> dict:
-    """The model section of a simulation point: the config's, with the point's choices."""
-    m = dict(cfg["model"], dt_s=sim["dt_s"], sliding=sim["sliding"], wall_rule=sim["wall_rule"],
-             dt_follows_length=sim.get("dt_follows_length", cfg["model"]["dt_follows_length"]))
-    if sim.get("length_bounds") is not None:
-        lo, hi = sim["length_bounds"]
+def dl_variants(cfg: dict) -> list[dict]:
+    sim = cfg["readings"]["simulation"]
+    return [{"length_bounds": [float(b[0]), float(b[1])], "dt_follows_length": bool(f)}
+            for b, f in itertools.product(sim["length_bounds_mm"], sim["dt_follows_length"])]
+
+
+def cell_name(cfg: dict, cell: dict) -> str:
+    """A short name (part of the run names, so of their random streams): dt, sliding, wall rule and
+    the corner normal where it is not the default."""
+    name = f"dt{cell['dt_s']:g}-{cell['sliding']}-{cell['wall_rule']}"
+    if cell["corner_normal"] != cfg["model"]["corner_normal"]:
+        name += f"-{cell['corner_normal']}"
+    return name
+
+
+def dl_name(v: dict) -> str:
+    lo, hi = v["length_bounds"]
+    return f"l{lo:g}-{hi:g}" + ("-dtl" if v["dt_follows_length"] else "")
+
+
+def model_of(cfg: dict, cell: dict, dl: dict | None = None) -> dict:
+    """The model section of a cell (and D_l variant): the config's, with the reading's choices."""
+    m = dict(cfg["model"], **{d: cell[d] for d in CELL_DIMS})
+    if dl is not None:
+        lo, hi = dl["length_bounds"]
         m["length"] = dict(m["length"], l_min_mm=float(lo), l_max_mm=float(hi))
+        m["dt_follows_length"] = dl["dt_follows_length"]
     return m
 
 
@@ -78,43 +127,104 @@ def record_interval(dt: float, frames_s: float) -> float:
     return dt if dt >= frames_s else dt * math.ceil(frames_s / dt - 1e-9)
 
 
-def analysis_design(rc: dict, seed: int, rec: float) -> list[dict]:
-    """The analysis points of one simulation point (frames every ``rec`` s): analysis overlays.
+def whole_frames(duration: float, rec: float) -> float:
+    """``duration`` rounded up to a whole number of frames (a step of 0.862 s does not tile 10000 s)."""
+    return rec * math.ceil(duration / rec - 1e-9)
 
-    A sampling interval is rounded up to a whole number of frames; "frames" is every frame."""
-    an = rc["analysis"]
-    u = _sobol(5, rc["design"]["n_analysis"], seed)
-    out = []
-    for a, b, c, d, e in u:
-        s = _pick(a, an["sample_s"])
+
+def merged_exit_lengths(min_exit_s: float, si: float) -> int:
+    """How many exit lengths (k = 1, 2, ... sampling intervals) a minimum exit merges: k si < m
+    (to events.EXIT_TOL_S); 0 is any exit."""
+    return max(0, math.ceil((min_exit_s - events.EXIT_TOL_S) / si - 1e-9) - 1) if min_exit_s > events.EXIT_TOL_S else 0
+
+
+def analysis_grid(cfg: dict, rec: float) -> list[dict]:
+    """The distinct analyses of a run recorded every ``rec`` s: every (sampling, stay end, d_c) of the
+    grid, those that are the same computation once, with the grid values each ``stands_for``."""
+    an = cfg["readings"]["analysis"]
+    rows: dict = {}
+    for s, m, d_c in itertools.product(an["sample_s"], an["min_exit_s"], an["d_c_mm"]):
         si = rec if s == FRAMES else rec * math.ceil(float(s) / rec - 1e-9)
-        lo, hi = an["min_exit_s"]
-        m = lo + b * (hi - lo)
-        dlo, dhi = an["d_c_mm"]
-        out.append({"sample_interval_s": si, "stay_end_rule": "min_exit", "min_exit_s": m, "d_c_mm": dlo + c * (dhi - dlo),
-                    "tau_fit": _pick(d, an["tau_fit"]), "psi_fit": _pick(e, an["psi_fit"])})
+        k = merged_exit_lengths(float(m), si)
+        key = (round(si, 9), k, float(d_c))
+        if key not in rows:
+            rows[key] = {"sample_interval_s": si, "stay_end_rule": "min_exit", "min_exit_s": float(m), "d_c_mm": float(d_c), "merged_exits": k,
+                         "stands_for": []}
+        rows[key]["stands_for"].append({"sample_s": s, "min_exit_s": float(m)})
+    return list(rows.values())
+
+
+def combinations(cfg: dict) -> int:
+    """How many combinations of the screening's discrete choices there are (before merging): cells x
+    sampling x minimum exits x d_c."""
+    an = cfg["readings"]["analysis"]
+    return len(cells(cfg)) * len(an["sample_s"]) * len(an["min_exit_s"]) * len(an["d_c_mm"])
+
+
+def _run(cfg: dict, name: str, chamber: dict, Pe: float, model: dict, v_r, fluct: bool, lanes: int, duration: float, rec: float) -> dict:
+    return {"name": name, "chamber": dict(chamber), "Pe": float(Pe), "model": _model_params(model, Pe, v_r, fluct), "n_shards": 1,
+            "lanes": int(lanes), "shard_duration_s": float(whole_frames(duration, rec)), "record_interval_s": float(rec),
+            "burn_in_s": float(cfg["analysis"]["burn_in_s"]), "seed": int(cfg["seed"])}
+
+
+def _chambers(cfg: dict) -> tuple[dict, dict]:
+    return (cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0}), cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0}))
+
+
+#: run names of the screening start with this and the screening's index (workflow: simulated in batches)
+SCREEN_PREFIX = "rd"
+#: run names of the refinement
+REFINE_PREFIX = "rf"
+
+
+def screening_runs(cfg: dict, cell: dict, rep: int) -> dict:
+    """The Pe sweep of one cell in screening ``rep``: run name -> spec (named after the cell and the
+    screening: each screening draws its own streams)."""
+    rc = cfg["readings"]
+    sc, r = rc["screening"], rc["runs"]
+    rec = record_interval(cell["dt_s"], r["frames_s"])
+    sq, _ = _chambers(cfg)
+    model = model_of(cfg, cell)
+    out = {}
+    for pe in r["Pe"]:
+        name = f"{SCREEN_PREFIX}{rep}-{cell_name(cfg, cell)}-pe{pe:g}"
+        out[name] = _run(cfg, name, sq, pe, model, None, False, sc["lanes"], sc["shard_duration_s"], rec)
     return out
 
 
-def runs_of(cfg: dict, name: str, model: dict, rec: float, lanes: int) -> tuple[dict, dict]:
-    """Roles and specs of one reading's runs (the sensitivity study's roles: main, sweep, dl, circle)."""
+def screening_groups(cfg: dict) -> list[dict]:
+    """The screening's jobs: one per (screening, dt), its cells and their runs."""
     rc = cfg["readings"]
-    r = rc["runs"]
-    sq = cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0})
-    circ = cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0})
-    specs = {}
+    out = []
+    all_cells = cells(cfg)
+    for rep in range(rc["screening"]["repeats"]):
+        for dt in rc["simulation"]["dt_s"]:
+            mine = [c for c in all_cells if c["dt_s"] == dt]
+            out.append({"name": f"s{rep}-dt{dt:g}", "screening": rep, "dt_s": dt, "cells": mine, "runs": [screening_runs(cfg, c, rep) for c in mine]})
+    return out
 
-    def add(run, chamber, Pe, v_r, fluct, duration):
-        specs[run] = {"name": run, "chamber": dict(chamber), "Pe": float(Pe), "model": _model_params(model, Pe, v_r, fluct), "n_shards": 1,
-                      "lanes": int(lanes), "shard_duration_s": float(duration), "record_interval_s": float(rec),
-                      "burn_in_s": float(cfg["analysis"]["burn_in_s"]), "seed": int(cfg["seed"])}
-        return run
 
-    dur = r["shard_duration_s"]
-    sweep = [add(f"{name}_pe{pe:g}", sq, pe, None, False, dur) for pe in r["Pe"]]
-    roles = {"main": sweep[r["Pe"].index(r["Pe_main"])], "sweep": sweep, "dl": add(f"{name}_dl", sq, r["Pe_main"], None, True, dur),
-             "circle": add(f"{name}_circle", circ, r["circle_Pe"], r["circle_v_r_mm_s"], False, dur)}
-    return roles, specs
+def _stays_grid(spec: dict, shards: list[dict], grid: list[dict], burn_in_s: float) -> tuple[list[np.ndarray], float]:
+    """The stays of one run under every analysis of ``grid``: tau arrays (concatenated over rods), and
+    the rod-seconds analysed.  Each sampling interval's heads are computed once, each d_c's corner
+    labels once (analysis.heads, Chamber.region), then every stay end rule on them."""
+    chamber = geometry.from_spec(spec["chamber"])
+    taus: list[list] = [[] for _ in grid]
+    rod_s = 0.0
+    by_si: dict = {}
+    for i, a in enumerate(grid):
+        by_si.setdefault(a["sample_interval_s"], {}).setdefault(a["d_c_mm"], []).append(i)
+    for data in shards:
+        for rod in simio.rods(data):
+            rod_s += max(0.0, float(rod["t"][-1]) - burn_in_s)
+            for si, by_dc in by_si.items():
+                fr = analysis.sample(rod, burn_in_s, si)
+                _, head, near = analysis.heads(chamber, fr)
+                for d_c, ids in by_dc.items():
+                    _, corner = chamber.region(head, d_c, near)
+                    for i in ids:
+                        taus[i].append(events.corner_stays(fr["t"], corner, grid[i]["stay_end_rule"], grid[i]["min_exit_s"]).tau)
+    return [np.concatenate(t) if t else np.zeros(0) for t in taus], rod_s
 
 
 def claims(rc: dict) -> tuple[list[dict], list[dict]]:
@@ -135,93 +245,200 @@ def discrepancy(claim: dict, z: float) -> float:
 
 
 def score(metrics: dict, calib: list[dict], valid: list[dict]) -> dict:
-    """z of every claim, and the two sums of z^2 (a claim without a z, e.g. not measured, counts as
-    missing and is listed)."""
-    terms, missing = {}, []
+    """z and verdict of every claim, and the two sums of z^2 (a claim without a z, e.g. not measured,
+    counts as missing and is listed; a reading missing a calibration claim scores inf)."""
+    terms, missing, verdicts = {}, [], {}
     for c in calib + valid:
-        z = scorecard.evaluate(c, metrics)["z"]
+        ev = scorecard.evaluate(c, metrics)
+        verdicts[c["id"]] = ev["verdict"]
+        z = ev["z"]
         if z is None or not math.isfinite(z):
             missing.append(c["id"])
         else:
             terms[c["id"]] = z
     s_cal = sum(discrepancy(c, terms[c["id"]]) for c in calib if c["id"] in terms)
     s_val = sum(discrepancy(c, terms[c["id"]]) for c in valid if c["id"] in terms)
-    n_ok = sum(c["id"] in terms for c in valid)
-    verdicts = {c["id"]: scorecard.evaluate(c, metrics)["verdict"] for c in calib + valid}
     return {"z": terms, "missing": missing, "calibration": s_cal if all(c["id"] in terms for c in calib) else math.inf,
-            "validation": s_val, "validation_n": n_ok, "verdicts": verdicts}
+            "validation": s_val, "validation_n": sum(c["id"] in terms for c in valid), "verdicts": verdicts}
 
 
-def point_plan(cfg: dict, name: str, sim: dict, analyses: list[dict], lanes: int) -> dict:
-    """One simulation point of the search: its runs (roles and specs, named after ``name``: their
-    random streams follow the names) and its analysis points (overlays, and the full analysis
-    sections).  The workflow simulates and analyses the runs with its own rules, through the shared
-    caches (replicate.scenarios); :func:`score_point` then fits and scores."""
+def _num(m: dict | None) -> dict | None:
+    return None if m is None else {k: m.get(k) for k in ("value", "se", "ci_low", "ci_high", "n")}
+
+
+def screen(cfg: dict, group: dict, loaded: dict, log=print) -> list[dict]:
+    """Every distinct analysis of every cell of one screening job: its calibration numbers and score.
+
+    ``loaded``: run name -> its shards (loaded).  A row per (cell, analysis), with <tau> at every Pe
+    (its se and number of stays), the Pe at 37 s, the calibration z's and sum, se(<tau>)/<tau> at
+    Pe_main and the count and rate of stays >= analysis.tau_split_s there (for the refinement)."""
     rc = cfg["readings"]
-    model = model_of(cfg, sim)
-    rec = record_interval(sim["dt_s"], rc["runs"]["frames_s"])
-    roles, specs = runs_of(cfg, name, model, rec, lanes)
-    return {"name": name, "simulation": sim, "analyses": analyses, "analysis_configs": [dict(cfg["analysis"], **over) for over in analyses],
-            "record_interval_s": rec, "lanes": lanes, "model": model, "roles": roles, "specs": specs}
-
-
-def screening(cfg: dict) -> list[dict]:
-    """The screening's simulation points (:func:`point_plan`), from the Sobol designs."""
-    rc = cfg["readings"]
-    out = []
-    for i, sim in enumerate(simulation_design(rc, design_seed(cfg))):
-        rec = record_interval(sim["dt_s"], rc["runs"]["frames_s"])
-        out.append(point_plan(cfg, f"reading{i}", sim, analysis_design(rc, design_seed(cfg, i), rec), rc["runs"]["lanes"]))
-    return out
-
-
-def refinement(cfg: dict, lead: dict, k: int) -> dict:
-    """Leader ``k`` of the screening again: ``refine.factor`` times the rods, fresh streams (new names)."""
-    rc = cfg["readings"]
-    return point_plan(cfg, f"leader{k}", lead["simulation"], [lead["analysis"]], rc["runs"]["lanes"] * rc["refine"]["factor"])
-
-
-def score_point(cfg: dict, pp: dict, analysed: list[dict], log=print) -> list[dict]:
-    """Score every analysis point of the simulation point ``pp``: ``analysed[k]`` maps each run to its
-    analysis under analysis point k (made by the workflow's analysis rules)."""
-    rc = cfg["readings"]
-    calib, valid = claims(rc)
-    name, sim = pp["name"], pp["simulation"]
+    r, sc = rc["runs"], rc["screening"]
+    calib, _ = claims(rc)
+    burn = cfg["analysis"]["burn_in_s"]
+    split = cfg["analysis"]["tau_split_s"]
+    levels = list(cfg["targets"]["fig5"]["levels_s"])
     rows = []
-    for k, (over, an) in enumerate(zip(pp["analyses"], pp["analysis_configs"])):
-        variant = {"choice": "reading", "label": f"{name}/a{k}", "overlay": {"model": sim, "analysis": over}, "model": pp["model"], "analysis": an}
-        pt = sensitivity.point(f"{name}_a{k}", variant, pp["roles"], pp["specs"], analysed[k])
-        sc = score(pt["metrics"], calib, valid)
-        rows.append({"reading": f"{name}/a{k}", "simulation": sim, "analysis": over, "record_interval_s": pp["record_interval_s"], "lanes": pp["lanes"],
-                     "score": sc, "numbers": {key: sensitivity._get(pt, tgt, met) for key, tgt, met, _, _ in sensitivity.NUMBERS}, "seeds": pt["seeds"],
-                     "tau_of_pe": {f"{pe:g}": sensitivity._get(pt, "fig5", f"mean_tau_Pe{pe:g}") for pe in rc["runs"]["Pe"]}})
-        log(f"{name}/a{k}: calibration {sc['calibration']:.3g}, validation {sc['validation']:.3g}")
+    for cell, runs in zip(group["cells"], group["runs"]):
+        rec = record_interval(cell["dt_s"], r["frames_s"])
+        grid = analysis_grid(cfg, rec)
+        names = list(runs)
+        taus, rod_s = {}, {}
+        for e in names:
+            taus[e], rod_s[e] = _stays_grid(runs[e], loaded[e], grid, burn)
+        main = names[r["Pe"].index(r["Pe_main"])]
+        for i, a in enumerate(grid):
+            p5 = {"analysis": {"bootstrap_resamples": sc["bootstrap_resamples"]}, "target_config": {"levels_s": levels},
+                  "experiments": {e: runs[e] for e in names}, "roles": {"sweep": names}}
+            m5, _ = fig5.measure(p5, {"sweep": [{"stay_tau": taus[e][i]} for e in names]}, {})
+            s = score({"fig5": {"metrics": m5}}, calib, [])
+            t13 = m5[f"mean_tau_Pe{r['Pe_main']:g}"]
+            tau_main = taus[main][i]
+            rel = t13["se"] / t13["value"] if t13["value"] and t13["se"] is not None else math.inf
+            n_long = int((tau_main >= split).sum())
+            rows.append({"screening": group["screening"], "cell": cell, "cell_name": cell_name(cfg, cell), "record_interval_s": rec,
+                         "analysis": {k: a[k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm", "merged_exits")},
+                         "stands_for": a["stands_for"], "score": s, "calibration": s["calibration"],
+                         "tau_of_pe": {f"{pe:g}": _num(m5[f"mean_tau_Pe{pe:g}"]) for pe in r["Pe"]},
+                         "pe37": _num(m5.get("Pe_at_tau37")), "rel_se_main": rel, "n_stays_main": int(len(tau_main)),
+                         "n_long_main": n_long, "long_rate_main": n_long / rod_s[main] if rod_s[main] else 0.0, "rod_s_main": rod_s[main],
+                         "runs": names})
+        log(f"{cell_name(cfg, cell)}: {len(grid)} analyses, best calibration {min(x['calibration'] for x in rows[-len(grid):]):.3g}")
     return rows
 
 
-def leaders(rows: list[dict], keep: int) -> list[dict]:
-    return sorted(rows, key=lambda r: (r["score"]["calibration"], r["score"]["validation"]))[:keep]
+def reading_key(row: dict) -> tuple:
+    """What identifies a screened reading across screenings: its cell and its analysis."""
+    c, a = row["cell"], row["analysis"]
+    return tuple(c[d] for d in CELL_DIMS) + (round(a["sample_interval_s"], 9), a["merged_exits"], a["d_c_mm"])
 
 
-def as_protocol(row: dict) -> dict:
-    """A reading as a protocol overlay (model and analysis sections) for ``protocols/``."""
-    sim, an = row["simulation"], dict(row["analysis"])
-    model = {"dt_s": sim["dt_s"], "sliding": sim["sliding"], "wall_rule": sim["wall_rule"], "dt_follows_length": sim.get("dt_follows_length", False)}
-    if sim.get("length_bounds") is not None:
-        model["length"] = {"l_min_mm": float(sim["length_bounds"][0]), "l_max_mm": float(sim["length_bounds"][1])}
+def calibrated(rows: list[dict], rc: dict) -> list[dict]:
+    return [r for r in rows if r["calibration"] <= rc["calibrated_score"]]
+
+
+def refinement_plan(cfg: dict, screened: list[dict]) -> list[dict]:
+    """The refinement's cells: every cell with a reading calibrated in any screening, its readings
+    (the union over screenings, each with the screenings it calibrated in) and its runs.
+
+    Rods: enough that tau_b rests on min(refine.min_long_stays, 1 / refine.max_rel_se_tau_b^2) stays
+    >= tau_split_s, times refine.safety, from the screening's rate of such stays at Pe_main (the
+    lowest over the cell's calibrated readings; the D_l runs are assumed to have the same rate: the
+    paper finds <tau> unchanged by length fluctuations), within [min_lanes, max_lanes]."""
+    rc = cfg["readings"]
+    ref = rc["refine"]
+    by_key: dict = {}
+    for r in calibrated(screened, rc):
+        k = reading_key(r)
+        e = by_key.setdefault(k, {"cell": r["cell"], "cell_name": r["cell_name"], "analysis": r["analysis"], "stands_for": r["stands_for"],
+                                  "record_interval_s": r["record_interval_s"], "screenings": {}})
+        e["screenings"][str(r["screening"])] = {"calibration": r["calibration"], "z": r["score"]["z"], "long_rate_main": r["long_rate_main"],
+                                                "tau13": r["tau_of_pe"][f"{rc['runs']['Pe_main']:g}"], "pe37": r["pe37"]}
+    need = min(ref["min_long_stays"], math.ceil(1.0 / ref["max_rel_se_tau_b"] ** 2)) * ref["safety"]
+    burn = cfg["analysis"]["burn_in_s"]
+    per_rod = ref["shard_duration_s"] - burn
+    plans: dict = {}
+    for k, e in sorted(by_key.items(), key=lambda kv: kv[0]):
+        p = plans.setdefault(e["cell_name"], {"cell": e["cell"], "cell_name": e["cell_name"], "readings": [], "lanes": ref["min_lanes"]})
+        rate = min(s["long_rate_main"] for s in e["screenings"].values())
+        lanes = ref["max_lanes"] if rate <= 0 else math.ceil(need / (rate * per_rod))
+        p["lanes"] = int(min(ref["max_lanes"], max(p["lanes"], lanes)))
+        p["readings"].append(e)
+    out = []
+    for p in plans.values():
+        p["runs"] = refinement_runs(cfg, p["cell"], p["lanes"])
+        out.append(p)
+    return out
+
+
+def refinement_runs(cfg: dict, cell: dict, lanes: int) -> dict:
+    """Roles and specs of a refined cell's runs: Pe_main in the square (rigid), one D_l run per D_l
+    variant, the circle (fresh streams: named with the refinement's prefix)."""
+    rc = cfg["readings"]
+    r, ref = rc["runs"], rc["refine"]
+    rec = record_interval(cell["dt_s"], r["frames_s"])
+    sq, circ = _chambers(cfg)
+    base = f"{REFINE_PREFIX}-{cell_name(cfg, cell)}"
+    dur = ref["shard_duration_s"]
+    specs = {}
+    main = f"{base}-main"
+    specs[main] = _run(cfg, main, sq, r["Pe_main"], model_of(cfg, cell), None, False, lanes, dur, rec)
+    dl = {}
+    for v in dl_variants(cfg):
+        n = f"{base}-dl-{dl_name(v)}"
+        specs[n] = _run(cfg, n, sq, r["Pe_main"], model_of(cfg, cell, v), None, True, lanes, dur, rec)
+        dl[dl_name(v)] = n
+    circle = f"{base}-circle"
+    specs[circle] = _run(cfg, circle, circ, r["circle_Pe"], model_of(cfg, cell), r["circle_v_r_mm_s"], False, max(4, lanes // 4), dur, rec)
+    return {"roles": {"main": main, "dl": dl, "circle": circle}, "specs": specs}
+
+
+def refit(m9: dict, tau_fit: str, psi_fit: str) -> dict:
+    """Fig. 9's metrics under other fit methods, from one measurement that computed every method
+    (tau: ml and loglinear always; psi_c: moments, with lsq always beside it)."""
+    out = dict(m9)
+    for tag in fig9.TAGS.values():
+        out[f"tau_a_{tag}"] = m9[f"tau_a_{tau_fit}_{tag}"]
+        out[f"tau_b_{tag}"] = m9[f"tau_b_{tau_fit}_{tag}"]
+        if psi_fit == "lsq":
+            out[f"psi_c_mean_{tag}"] = m9[f"psi_c_mean_lsq_{tag}"]
+            out[f"psi_c_sd_{tag}"] = m9[f"psi_c_sd_lsq_{tag}"]
+    return out
+
+
+def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
+    """Every calibrated reading of one refined cell, with every fit method and D_l variant: the
+    held-out claims on the refined runs (``loaded``: run name -> its shards), and whether tau_b rests
+    on the statistics asked for (refine.min_long_stays stays >= tau_split_s, or se(tau_b)/tau_b <=
+    refine.max_rel_se_tau_b, at D_l = 0 and with D_l)."""
+    rc = cfg["readings"]
+    ref = rc["refine"]
+    _, valid = claims(rc)
+    roles, specs = plan_cell["runs"]["roles"], plan_cell["runs"]["specs"]
+    split = cfg["analysis"]["tau_split_s"]
+    fit_values = [rc["analysis"][f] for f in FITS]
+    model = model_of(cfg, plan_cell["cell"])
+    fmodel = {"l_r_mm": model["l_r_mm"], "dt_s": model["dt_s"], "sliding": model["sliding"], "v_r_mm_s": model["v_r_mm_s"]}
+    n_fits = math.prod(len(v) for v in fit_values)
+    rows = []
+    for reading in plan_cell["readings"]:
+        params = dict(cfg["analysis"], **{k: reading["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")})
+        # the study's resampling (replicate.sensitivity.point): lighter than the figures'
+        an = dict(params, tau_fit="ml", psi_fit="moments", bootstrap_resamples=min(500, params["bootstrap_resamples"]), mixture_bootstrap=30)
+        A = {e: analysis.analyse_experiment(specs[e], loaded[e], params) for e in specs}
+        c = roles["circle"]
+        m4, _ = fig4e.measure({"model": fmodel, "roles": {"radii": [c]}, "experiments": {c: specs[c]}}, {"radii": [A[c]]}, {})
+        for dname, dl_run in roles["dl"].items():
+            by_role = {"rigid": A[roles["main"]], "fluct": A[dl_run]}
+            m9, _ = fig9.measure({"analysis": an}, by_role, {})
+            m8, _ = fig8.measure({"analysis": an, "model": fmodel}, by_role, {})
+            n_long = {tag: int((A[e]["stay_tau"] >= split).sum()) for tag, e in (("Dl0", roles["main"]), ("Dl3.6", dl_run))}
+            for tf, pf in itertools.product(*fit_values):
+                m = refit(m9, tf, pf)
+                s = score({"fig9": {"metrics": m}, "fig8": {"metrics": m8}, "fig4e": {"metrics": m4}}, [], valid)
+                rel = {}
+                for tag in n_long:
+                    tb = m[f"tau_b_{tag}"]
+                    rel[tag] = tb["se"] / tb["value"] if tb and tb.get("value") and tb.get("se") is not None else math.inf
+                enough = all(n_long[t] >= ref["min_long_stays"] or rel[t] <= ref["max_rel_se_tau_b"] for t in n_long)
+                rows.append({"cell": plan_cell["cell"], "cell_name": plan_cell["cell_name"], "analysis": reading["analysis"],
+                             "record_interval_s": reading["record_interval_s"],
+                             "stands_for": reading["stands_for"], "screenings": reading["screenings"], "dl": dname, "tau_fit": tf, "psi_fit": pf,
+                             "lanes": plan_cell["lanes"], "score": s, "validation": s["validation"], "n_long": n_long, "rel_se_tau_b": rel,
+                             "statistics_met": enough,
+                             "numbers": {k: _num(m.get(k)) for k in ("tau_a_Dl0", "tau_b_Dl0", "tau_a_Dl3.6", "tau_b_Dl3.6", "psi_c_mean_Dl0",
+                                                                        "psi_c_sd_Dl0")}})
+        log(f"{plan_cell['cell_name']} {reading['analysis']}: best validation {min(x['validation'] for x in rows[-len(roles['dl']) * n_fits:]):.3g}")
+    return rows
+
+
+def as_protocol(cfg: dict, row: dict) -> dict:
+    """A reading as a scenario overlay (model and analysis sections) for ``protocols/``."""
+    model = {d: row["cell"][d] for d in CELL_DIMS}
+    an = {k: row["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")}
+    if "dl" in row:
+        v = next(v for v in dl_variants(cfg) if dl_name(v) == row["dl"])
+        model["length"] = {"l_min_mm": v["length_bounds"][0], "l_max_mm": v["length_bounds"][1]}
+        model["dt_follows_length"] = v["dt_follows_length"]
+        an.update(tau_fit=row["tau_fit"], psi_fit=row["psi_fit"])
     return {"model": model, "analysis": an}
-
-
-def table_markdown(rows: list[dict], calib: list[dict], valid: list[dict]) -> str:
-    ids = [c["id"] for c in calib + valid]
-    head = ["reading", "dt (s)", "sliding", "wall rule", "l bounds (mm)", "D_t follows l", "sampling (s)", "min exit (s)", "d_c (mm)", "tau fit", "psi fit", "calibration sum z^2",
-            "validation sum z^2"] + ids
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for r in rows:
-        s, a, sc = r["simulation"], r["analysis"], r["score"]
-        cells = [r["reading"], f"{s['dt_s']:g}", s["sliding"], s["wall_rule"], "-".join(f"{b:g}" for b in s["length_bounds"]) if s.get("length_bounds") else "", str(s.get("dt_follows_length", False)),
-                 f"{a['sample_interval_s']:g}", f"{a['min_exit_s']:.2f}",
-                 f"{a['d_c_mm']:.2f}", a["tau_fit"], a["psi_fit"], f"{sc['calibration']:.3g}", f"{sc['validation']:.3g}"]
-        cells += [f"{sc['z'][i]:+.1f}" if i in sc["z"] else "" for i in ids]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"

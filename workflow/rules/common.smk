@@ -1,3 +1,4 @@
+import json
 import math
 import os
 import re
@@ -9,6 +10,7 @@ from snakemake.logging import logger
 # defaults filled in, before any rule is defined (bad config -> clear error, no job runs).
 from replicate import figures, provenance
 from replicate import plan as rplan
+from replicate import readings as rreadings
 from replicate import scenarios as rscen
 
 DEFAULT_ROOT = rscen.DEFAULT_ROOT
@@ -274,9 +276,11 @@ def _any_of(names):
     return "(?:" + "|".join(re.escape(e) for e in names) + ")"
 
 
-#: simulate_rod matches any key but the batched and the long ones; simulate_rod_long the long
+#: simulate_rod matches any key but the batched and the long ones, and the readings search's screening
+#: runs (named rd<screening>-..., simulated in batches by workflow/rules/readings.smk); simulate_rod_long the long
 _NOT_SINGLE = BATCHED + LONG
-SINGLE_EXPERIMENT = "(?!{}/)[^/]+".format(_any_of(_NOT_SINGLE)) if _NOT_SINGLE else r"[^/]+"
+_SCREENING = re.escape(rreadings.SCREEN_PREFIX) + r"\d+-"
+SINGLE_EXPERIMENT = "(?!{}/)(?!{})[^/]+".format(_any_of(_NOT_SINGLE), _SCREENING) if _NOT_SINGLE else f"(?!{_SCREENING})[^/]+"
 LONG_EXPERIMENT = _any_of(LONG) if LONG else r"(?!)"
 
 
@@ -366,28 +370,23 @@ def sens_batch_analyses(batch):
 
 
 # ---------------------------------------------------------------------- the readings search (readings.smk)
-def readings_register(pp):
-    """Put one simulation point's runs and analyses in the caches; returns, per analysis point, run
-    -> its analysis file."""
-    files = []
-    for an in pp["analysis_configs"]:
-        per = {}
-        for e, spec in pp["specs"].items():
-            k = rscen.sim_key(spec)
-            SPECS.setdefault(k, rscen.sim_spec(spec))
-            a = rscen.analysis_key(spec, an)
-            ANALYSES.setdefault(a, {"spec": spec, "analysis": an, "sim": k})
-            per[e] = f"results/analysis/{a}.npz"
-        files.append(per)
-    return files
+def readings_register(specs):
+    """Put runs (name -> spec) in the shard cache; returns name -> its shard files."""
+    out = {}
+    for e, spec in specs.items():
+        k = rscen.sim_key(spec)
+        SPECS.setdefault(k, rscen.sim_spec(spec))
+        out[e] = shards_of_key(k)
+    return out
 
 
-def readings_refined(k):
-    """Leader k's point plan and its analysis files (after the checkpoint readings_leaders)."""
-    with open(checkpoints.readings_leaders.get().output[0]) as fh:
-        lead = json.load(fh)[k]
-    pp = rreadings.refinement(READINGS_CFG, lead, k)
-    return pp, readings_register(pp), lead
+def readings_plan():
+    """The refinement's cells (after the checkpoint readings_calibrated), their runs registered."""
+    with open(checkpoints.readings_calibrated.get().output[0]) as fh:
+        plan = json.load(fh)
+    for p in plan:
+        readings_register(p["runs"]["specs"])
+    return plan
 
 
 # ---------------------------------------------------------------------- damaged shards

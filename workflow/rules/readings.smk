@@ -1,120 +1,118 @@
 # The readings search (replicate.readings): not part of all_figures.  Every reading's runs are
-# simulated by the simulate rules and analysed by analysis rules, through the shared caches
-# (results/sim/<key>/, results/analysis/<akey>.npz): no job simulates inside an analysis or a fit.
-# Screening: one analysis job per simulation point (its runs under every analysis point), one fit
-# job per point; the leaders are chosen by a checkpoint, then refined (their runs planned when the
-# checkpoint has run: also at parse time, for the jobs of a cluster, once its output exists).
+# simulated by simulate rules into the shared shard cache (results/sim/<key>/): no job simulates
+# inside an analysis or a fit.
+# Screening: per (screening, dt) one job simulates its cells' Pe sweeps (readings_simulate_*) and one
+# analyses them under every distinct analysis (readings_screen_*).  The calibrated readings are chosen
+# by a checkpoint (readings_calibrated), which plans the refinement: per cell, runs simulated by
+# simulate_rod (registered when the checkpoint has run: also at parse time, for the jobs of a
+# cluster, once its output exists) and one job evaluating its calibrated readings (readings_refine).
 import json
 
-from replicate import readings as rreadings
-
-READINGS = CFG["readings"]
-READINGS_KEEP = READINGS["refine"]["keep"]
-READINGS_CFG = {k: CFG[k] for k in ("seed", "model", "analysis", "chambers", "readings")}
-READINGS_LEADERS = "results/readings/leaders.json"
-
-
-READINGS_POINTS = rreadings.screening(READINGS_CFG)
-READINGS_FILES = [readings_register(pp) for pp in READINGS_POINTS]
+READINGS_CFG = {k: CFG[k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
+READINGS_CALIBRATED = "results/readings/calibrated.json"
+READINGS_GROUPS = rreadings.screening_groups(READINGS_CFG)
+READINGS_SHARDS = [readings_register({e: s for runs in g["runs"] for e, s in runs.items()}) for g in READINGS_GROUPS]
+READINGS_SCREENS = [f"results/readings/screen/{g['name']}.json" for g in READINGS_GROUPS]
+READINGS_SRC = sources("readings_refine.py")
+READINGS_SCREEN_SRC = sources("readings_screen.py")
 
 
-if os.path.exists(READINGS_LEADERS):  # a cluster job parses the workflow again: the refined runs' specs
-    with open(READINGS_LEADERS) as _fh:
-        for _k, _lead in enumerate(json.load(_fh)):
-            readings_register(rreadings.refinement(READINGS_CFG, _lead, _k))
+if os.path.exists(READINGS_CALIBRATED):  # a cluster job parses the workflow again: the refined runs' specs
+    with open(READINGS_CALIBRATED) as _fh:
+        for _p in json.load(_fh):
+            readings_register(_p["runs"]["specs"])
 
 
-for _i, _files in enumerate(READINGS_FILES):
-    _akeys = sorted({p for per in _files for p in per.values()})
+for _i, _g in enumerate(READINGS_GROUPS):
+    _files = READINGS_SHARDS[_i]
+    _specs = {e: s for runs in _g["runs"] for e, s in runs.items()}
 
     rule:
         name:
-            f"readings_analyse_{_i}"
+            f"readings_simulate_{_g['name']}"
         input:
-            shards=sorted({f for p in _akeys for f in shards_of_key(ANALYSES[Path(p).stem]["sim"])}),
-            src=ANALYSIS_BATCH_SRC,
+            compiled="results/.kernels_compiled",
+            src=SIM_BATCH_SRC,
         output:
-            _akeys,
+            [f for e in _specs for f in _files[e]],
         log:
-            f"results/logs/readings/analyse{_i}.log",
+            f"results/logs/readings/simulate_{_g['name']}.log",
         benchmark:
-            f"results/benchmarks/readings/analyse{_i}.tsv"
+            f"results/benchmarks/readings/simulate_{_g['name']}.tsv"
+        priority: 5
+        resources:
+            runtime=sim_runtime_min([rscen.sim_key(s) for s in _specs.values()]),
         params:
-            specs=[ANALYSES[Path(p).stem]["spec"] for p in _akeys],
-            analyses=[ANALYSES[Path(p).stem]["analysis"] for p in _akeys],
-            shards=[shards_of_key(ANALYSES[Path(p).stem]["sim"]) for p in _akeys],
+            specs=list(_specs.values()),
+            shards=[_files[e] for e in _specs],
         script:
-            "../scripts/analyse_batch.py"
+            "../scripts/simulate_batch.py"
+
+    rule:
+        name:
+            f"readings_screen_{_g['name']}"
+        input:
+            shards=[f for e in _specs for f in _files[e]],
+            src=READINGS_SCREEN_SRC,
+        output:
+            READINGS_SCREENS[_i],
+        log:
+            f"results/logs/readings/screen_{_g['name']}.log",
+        benchmark:
+            f"results/benchmarks/readings/screen_{_g['name']}.tsv"
+        params:
+            cfg=READINGS_CFG,
+            group=_g,
+            shards=_files,
+        script:
+            "../scripts/readings_screen.py"
 
 
-READINGS_SRC = sources("readings_point.py")
-
-
-rule readings_point:
+checkpoint readings_calibrated:
+    """Every reading calibrated in any screening, by cell: the refinement's plan (replicate.readings.refinement_plan)."""
     input:
-        analyses=lambda w: sorted({p for per in READINGS_FILES[int(w.i)] for p in per.values()}),
+        screens=READINGS_SCREENS,
         src=READINGS_SRC,
     output:
-        "results/readings/points/sim{i}.json",
+        READINGS_CALIBRATED,
     log:
-        "results/logs/readings/sim{i}.log",
-    benchmark:
-        "results/benchmarks/readings/sim{i}.tsv"
-    wildcard_constraints:
-        i=r"\d+",
+        "results/logs/readings/calibrated.log",
     params:
         cfg=READINGS_CFG,
-        point=lambda w: READINGS_POINTS[int(w.i)],
-        files=lambda w: READINGS_FILES[int(w.i)],
     script:
-        "../scripts/readings_point.py"
-
-
-checkpoint readings_leaders:
-    """The screening's best readings by calibration score (pre-registered: replicate.readings.leaders)."""
-    input:
-        points=expand("results/readings/points/sim{i}.json", i=range(len(READINGS_POINTS))),
-        src=READINGS_SRC,
-    output:
-        READINGS_LEADERS,
-    log:
-        "results/logs/readings/leaders.log",
-    params:
-        keep=READINGS_KEEP,
-    script:
-        "../scripts/readings_leaders.py"
+        "../scripts/readings_calibrated.py"
 
 
 rule readings_refine:
     input:
-        leaders=READINGS_LEADERS,
-        analyses=lambda w: sorted(readings_refined(int(w.k))[1][0].values()),
+        plan=READINGS_CALIBRATED,
+        shards=lambda w: sorted(f for fs in readings_register(readings_plan()[int(w.c)]["runs"]["specs"]).values() for f in fs),
         src=READINGS_SRC,
     output:
-        "results/readings/refined/leader{k}.json",
+        "results/readings/refined/cell{c}.json",
     log:
-        "results/logs/readings/leader{k}.log",
+        "results/logs/readings/refine{c}.log",
     benchmark:
-        "results/benchmarks/readings/leader{k}.tsv"
+        "results/benchmarks/readings/refine{c}.tsv"
     wildcard_constraints:
-        k=r"\d+",
+        c=r"\d+",
     params:
         cfg=READINGS_CFG,
-        point=lambda w: readings_refined(int(w.k))[0],
-        files=lambda w: readings_refined(int(w.k))[1],
-        lead=lambda w: readings_refined(int(w.k))[2],
+        cell=lambda w: readings_plan()[int(w.c)],
+        shards=lambda w: readings_register(readings_plan()[int(w.c)]["runs"]["specs"]),
     script:
-        "../scripts/readings_point.py"
+        "../scripts/readings_refine.py"
 
 
 rule readings:
     input:
-        points=expand("results/readings/points/sim{i}.json", i=range(len(READINGS_POINTS))),
-        refined=expand("results/readings/refined/leader{k}.json", k=range(READINGS_KEEP)),
+        screens=READINGS_SCREENS,
+        plan=READINGS_CALIBRATED,
+        refined=lambda w: [f"results/readings/refined/cell{c}.json" for c in range(len(readings_plan()))],
         src=sources("readings.py"),
     output:
-        table="results/readings/table.md",
         csv="results/readings/table.csv",
+        refined="results/readings/refined.csv",
         summary="results/readings/summary.md",
         best="results/readings/best_reading.yaml",
         png="results/figures/readings.png",

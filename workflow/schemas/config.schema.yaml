@@ -199,10 +199,7 @@ properties:
         labels: {type: object, additionalProperties: {type: string}}
         also: {type: object}
         applies: {type: object}
-        search:
-          oneOf:
-            - {type: array, minItems: 1}
-            - {type: object, additionalProperties: false, required: [range], properties: {range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}}}
+        search: {type: array, minItems: 1}
   compare_scenarios: {type: array, items: {type: string}, default: []}
   sensitivity:
     type: object
@@ -226,32 +223,37 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      design:
+      screening:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          n_simulation: {type: integer, minimum: 1, maximum: 1024, default: 4}
-          n_analysis: {type: integer, minimum: 1, maximum: 1024, default: 2}
-          seed: {type: integer, minimum: 0, default: 11}
+          repeats: {type: integer, minimum: 1, maximum: 8, default: 2}
+          lanes: {type: integer, minimum: 1, maximum: 4096, default: 4}
+          shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
+          max_rel_se: {$ref: "#/definitions/pos", default: 0.05}
+          bootstrap_resamples: {type: integer, minimum: 50, maximum: 100000, default: 400}
+      calibrated_score: {$ref: "#/definitions/pos", default: 2.0}
       refine:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          keep: {type: integer, minimum: 0, maximum: 64, default: 1}
-          factor: {type: integer, minimum: 1, maximum: 64, default: 4}
+          min_long_stays: {type: integer, minimum: 1, default: 300}
+          max_rel_se_tau_b: {$ref: "#/definitions/pos", default: 0.10}
+          safety: {type: number, minimum: 1, default: 1.5}
+          min_lanes: {type: integer, minimum: 1, maximum: 4096, default: 4}
+          max_lanes: {type: integer, minimum: 1, maximum: 4096, default: 128}
+          shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
       runs:
         type: object
         additionalProperties: false
         default: {}
         properties:
-          Pe: {$ref: "#/definitions/pos_list", default: [13.0, 30.0, 60.0, 120.0]}
+          Pe: {$ref: "#/definitions/pos_list", default: [6.5, 13.0, 30.0, 60.0, 120.0]}
           Pe_main: {$ref: "#/definitions/pos", default: 13.0}
           circle_Pe: {$ref: "#/definitions/pos", default: 9.5}
           circle_v_r_mm_s: {$ref: "#/definitions/pos", default: 1.25}
-          lanes: {type: integer, minimum: 2, maximum: 4096, default: 2}
-          shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
           frames_s: {$ref: "#/definitions/pos", default: 0.1}
       calibration: {type: array, items: {type: string}, minItems: 1, default: [S_tau_pe13, S_pe_at_37s]}
       validation: {type: array, items: {type: string}, default: []}

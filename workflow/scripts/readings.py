@@ -1,6 +1,5 @@
-"""Thin adapter: every scored reading -> table, figures, summary and the best reading as a protocol."""
-import csv
-import io
+"""Thin adapter: every screened and refined reading -> tables, figure, summary (written by code,
+replicate.readings_summary) and the best reading by calibration as a scenario overlay."""
 import json
 import os
 
@@ -8,123 +7,72 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from replicate import paper, plotting, provenance, readings, simio  # noqa: E402
+from replicate import readings_summary as summary  # noqa: E402
 
 plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
 cfg = snakemake.params.cfg
 rc = cfg["readings"]
 calib, valid = readings.claims(rc)
-screened = [r for p in snakemake.input.points for r in json.load(open(p))]
-refined = [r for p in snakemake.input.refined for r in json.load(open(p))]
-order = lambda rows: sorted(rows, key=lambda r: (r["score"]["calibration"], r["score"]["validation"]))  # noqa: E731
-screened, refined = order(screened), order(refined)
+screened = [r for p in snakemake.input.screens for r in json.load(open(p))]
+refined = summary.with_calibration([r for p in snakemake.input.refined for r in json.load(open(p))])
 
-# table: every evaluated reading, screening and refinement
-md = ["# Every evaluated reading", "", f"Calibration claims: {', '.join(c['id'] for c in calib)}; held out: {len(valid)} claims. "
-      "Each cell right of the scores is that claim's z = (ours - paper) / sqrt(tolerance^2 + se^2).", "",
-      "## Refined leaders (more rods, fresh random streams)", "", readings.table_markdown(refined, calib, valid),
-      "## Screening", "", readings.table_markdown(screened, calib, valid)]
-simio.save_text(snakemake.output.table, "\n".join(md))
-buf = io.StringIO()
-ids = [c["id"] for c in calib + valid]
-w = csv.writer(buf)
-w.writerow(["stage", "reading", "dt_s", "sliding", "wall_rule", "length_bounds", "dt_follows_length", "sample_interval_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit", "calibration",
-            "validation", "validation_n"] + [f"z[{i}]" for i in ids])
-for stage, rows in (("refined", refined), ("screening", screened)):
-    for r in rows:
-        s, a, sc = r["simulation"], r["analysis"], r["score"]
-        w.writerow([stage, r["reading"], s["dt_s"], s["sliding"], s["wall_rule"], s.get("length_bounds"), s.get("dt_follows_length"), a["sample_interval_s"], a["min_exit_s"], a["d_c_mm"], a["tau_fit"],
-                    a["psi_fit"], sc["calibration"], sc["validation"], sc["validation_n"]] + [sc["z"].get(i, "") for i in ids])
-simio.save_text(snakemake.output.csv, buf.getvalue())
+simio.save_text(snakemake.output.csv, summary.screening_csv(cfg, screened, calib))
+simio.save_text(snakemake.output.refined, summary.refined_csv(refined, valid))
+text, best = summary.markdown(cfg, screened, refined)
+simio.save_text(snakemake.output.summary, text)
 
-# figure: calibration score against each dimension; the leaders' <tau>(Pe) against Fig. 5
-fig, axs = plt.subplots(2, 4, figsize=(15, 7))
-dims = [("dt (s)", lambda r: r["simulation"]["dt_s"], "log"), ("sampling interval (s)", lambda r: r["analysis"]["sample_interval_s"], "log"),
-        ("min exit m (s)", lambda r: r["analysis"]["min_exit_s"], "linear"), ("d_c (mm)", lambda r: r["analysis"]["d_c_mm"], "linear"),
-        ("sliding", lambda r: ["slide_excess", "slide_all", "project"].index(r["simulation"]["sliding"]), "linear"),
-        ("wall rule", lambda r: ["excess", "zero_normal"].index(r["simulation"]["wall_rule"]), "linear")]
-for ax, (lab, f, scale) in zip(axs.ravel(), dims):
-    ax.scatter([f(r) for r in screened], [r["score"]["calibration"] for r in screened], s=10, c="0.4", label="screening")
-    ax.scatter([f(r) for r in refined], [r["score"]["calibration"] for r in refined], s=30, marker="*", c="tab:red", label="refined")
-    ax.set(xscale=scale, yscale="log", xlabel=lab, ylabel="calibration sum of z$^2$")
-    if lab == "sliding":
-        ax.set_xticks([0, 1, 2], ["excess", "all", "project"])
-    if lab == "wall rule":
-        ax.set_xticks([0, 1], ["excess", "zero_normal"])
-axs[0, 0].legend(loc="lower left", fontsize=7)
-ax = axs[1, 2]
+# figure: (a) the two calibration numbers of every reading of screening 1; (b) screening 1 against 2;
+# (c) the refined readings' calibration against validation
+thr = rc["calibrated_score"]
+main = f"{rc['runs']['Pe_main']:g}"
+fig, axs = plt.subplots(1, 3, figsize=(16, 5))
+ax = axs[0]
+first = [r for r in screened if r["screening"] == 0]
+colours = {name: c for (_, name), c in zip(summary.STEP_CLASSES, ("tab:blue", "tab:orange", "tab:red"))}
+for name, col in colours.items():
+    pts = [(r["pe37"]["value"], r["tau_of_pe"][main]["value"]) for r in first if summary.step_class(cfg, r["cell"]["dt_s"]) == name
+           and r["pe37"] and r["pe37"]["value"] is not None and r["tau_of_pe"][main]]
+    if pts:
+        x, y = np.array(pts).T
+        ax.scatter(x, y, s=4, c=col, alpha=0.5, label=f"{name} ({len(pts)})")
 tau, pm = paper.value("E_tau_mean"), paper.spread("E_tau_mean")
 ax.axhspan(tau - pm, tau + pm, **plotting.BAND, label=f"paper (experiment) {tau:g} $\\pm$ {pm:g} s")
-ax.axvline(paper.value("S_pe_at_37s"), color="tab:red", ls=":", lw=1, label="paper: match at Pe $\\approx$ 13")
-for r in refined[:4]:
-    pes = sorted(float(p) for p in r["tau_of_pe"])
-    vals = [r["tau_of_pe"][f"{p:g}"] for p in pes]
-    ax.errorbar(pes, [v["value"] if v else float("nan") for v in vals], yerr=[1.96 * (v["se"] or 0) if v else 0 for v in vals], fmt="o-", ms=3,
-                label=f"{r['reading']} (dt {r['simulation']['dt_s']:g} s)")
-ax.set(xscale="log", yscale="log", xlabel="Pe", ylabel=r"$\langle\tau\rangle$ (s)", title="leaders vs Fig. 5")
-pes = rc["runs"]["Pe"]
-ax.set_xticks(pes, [f"{p:g}" for p in pes])
-ax.minorticks_off()
-ax.legend(fontsize=6, loc="upper left", framealpha=0.9)
-ax = axs[1, 3]
-ax.scatter([r["score"]["calibration"] for r in screened], [r["score"]["validation"] for r in screened], s=10, c="0.4")
-ax.scatter([r["score"]["calibration"] for r in refined], [r["score"]["validation"] for r in refined], s=30, marker="*", c="tab:red")
-ax.set(xscale="log", yscale="log", xlabel="calibration sum of z$^2$", ylabel="validation sum of z$^2$", title="held-out claims")
-fig.suptitle("Readings of the paper: a Sobol search over its open choices (lower is closer to the paper)")
-meta = {"target": "readings", "git_commit": provenance.git_commit(), "config_hash": provenance.digest(cfg),
-        "seeds": [s for r in refined for s in r["seeds"]]}
+ax.axvline(paper.value("S_pe_at_37s"), color="k", ls=":", lw=1, label=f"paper: Pe $\\approx$ {paper.value('S_pe_at_37s'):g} at 37 s")
+ax.set(xscale="log", yscale="log", xlabel="Pe at which $\\langle\\tau\\rangle$ reaches 37 s", ylabel=f"$\\langle\\tau\\rangle$ at Pe = {main} (s)",
+       title="screening 1: every reading (with a crossing)")
+ax.legend(fontsize=7, loc="lower right", framealpha=0.9)
+ax = axs[1]
+by = {}
+for r in screened:
+    by.setdefault(readings.reading_key(r), {})[r["screening"]] = r["calibration"]
+pairs = np.array([(v[0], v[1]) for v in by.values() if 0 in v and 1 in v and np.isfinite(v[0]) and np.isfinite(v[1])])
+if len(pairs):
+    ax.scatter(np.maximum(pairs[:, 0], 1e-3), np.maximum(pairs[:, 1], 1e-3), s=3, c="0.3", alpha=0.4)
+ax.axvline(thr, color="tab:red", lw=1, label=f"calibrated: sum of z$^2$ $\\leq$ {thr:g}")
+ax.axhline(thr, color="tab:red", lw=1)
+ax.set(xscale="log", yscale="log", xlabel="calibration sum of z$^2$, screening 1", ylabel="calibration sum of z$^2$, screening 2",
+       title="stability: the same readings, fresh streams")
+ax.legend(fontsize=7, loc="upper left")
+ax = axs[2]
+if refined:
+    ax.scatter([max(r["calibration_score"], 1e-3) for r in refined], [r["validation"] for r in refined], s=6, c="0.4", label=f"refined ({len(refined)})")
+    front = summary.pareto(refined)
+    ax.plot([max(r["calibration_score"], 1e-3) for r in front], [r["validation"] for r in front], "o-", c="tab:red", ms=3, label="Pareto front")
+    ax.legend(fontsize=7)
+else:
+    ax.text(0.5, 0.5, "no calibrated reading: nothing refined", ha="center", transform=ax.transAxes)
+ax.set(xscale="log", yscale="log", xlabel="calibration sum of z$^2$ (screening)", ylabel="validation sum of z$^2$ (refined runs)",
+       title="held-out claims of the calibrated readings")
+fig.suptitle("Readings of the paper: every combination of its open choices (lower is closer to the paper)")
+meta = {"target": "readings", "git_commit": provenance.git_commit(), "config_hash": provenance.digest(cfg), "seed": cfg["seed"]}
 plotting.save(fig, snakemake.output.png, snakemake.output.pdf, "readings", meta)
 
-# summary
-best = refined[0] if refined else screened[0]
-n_all = refined + screened
-never = [c["id"] for c in calib + valid if not any(r["score"]["verdicts"].get(c["id"]) == "reproduced" for r in n_all)]
-lines = ["# Which reading of the paper reproduces the paper?", "",
-         f"{len(screened)} readings screened ({rc['design']['n_simulation']} simulation points x {rc['design']['n_analysis']} analysis points), "
-         f"the {len(refined)} best re-run with {rc['refine']['factor']}x the rods and fresh random streams.", "",
-         "## The best readings (refined)", "", "| reading | dt (s) | v_r dt / l_r | sliding | wall rule | sampling (s) | min exit (s) | d_c (mm) | "
-         "calibration sum z^2 | validation sum z^2 | <tau>(Pe 13) (s) | Pe at 37 s | held-out reproduced |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-v_r, l_r = cfg["model"]["v_r_mm_s"], cfg["model"]["l_r_mm"]
-for r in refined:
-    s, a, sc, num = r["simulation"], r["analysis"], r["score"], r["numbers"]
-    ok = [c["id"] for c in valid if sc["verdicts"].get(c["id"]) == "reproduced"]
-    t13 = num.get("tau13") or {}
-    p37 = num.get("pe37") or {}
-    fmt = lambda m: f"{m['value']:.3g} +- {1.96 * m['se']:.2g}" if m and m.get("value") is not None and m.get("se") is not None else "n/a"  # noqa: E731
-    lines.append(f"| {r['reading']} (screened as {r.get('screened_as', '')}) | {s['dt_s']:g} | {v_r * s['dt_s'] / l_r:.3g} | {s['sliding']} | "
-                 f"{s['wall_rule']} | {a['sample_interval_s']:g} | {a['min_exit_s']:.2f} | {a['d_c_mm']:.2f} | {sc['calibration']:.3g} | "
-                 f"{sc['validation']:.3g} | {fmt(t13)} | {fmt(p37)} | {len(ok)} of {len(valid)}: {', '.join(ok) or 'none'} |")
-sep = [abs(refined[i]["score"]["calibration"] - refined[i + 1]["score"]["calibration"]) for i in range(len(refined) - 1)]
-calibrated = [r for r in screened if r["score"]["calibration"] <= len(calib)]  # every calibration claim within about 1 z
-lines += ["", "## Claims that no evaluated reading reproduces", "", ", ".join(never) if never else "none", "",
-          "## Is the best reading physically plausible?", "",
-          f"The best reading steps dt = {best['simulation']['dt_s']:g} s: the rod moves v_r dt = {v_r * best['simulation']['dt_s']:.3g} mm "
-          f"= {v_r * best['simulation']['dt_s'] / l_r:.2g} l_r per step, {best['simulation']['dt_s'] / 0.005:.0f} times the step at which "
-          "our numbers are converged to a few per cent (dt = 0.005 s, config.yaml). "
-          + ("At such a step the wall rule acts on moves that are a sizeable fraction of the rod, and what it does per step, not the "
-             "model's equations, sets the numbers: a match that needs it is a numerical artefact of the discretisation, not the paper's model."
-             if best["simulation"]["dt_s"] > 0.05 else "That is a fine step: the match does not come from the discretisation of the dynamics.")
-          + f" Its analysis reads the record every {best['analysis']['sample_interval_s']:g} s and ends a stay only at an exit longer than "
-          f"{best['analysis']['min_exit_s']:.2g} s: with those, the stays counted are not the model's single visits to a corner.",
-          "", "Separation of the refined leaders' calibration scores (consecutive differences): "
-          + (", ".join(f"{x:.3g}" for x in sep) if sep else "one leader only") + ". Scores are sums of z^2 with 2 calibration claims: "
-          "a difference below ~2 is within the statistical noise of the refined runs"
-          + (", so the refined leaders are NOT separated by the calibration: which of them is 'best' is chance, and the held-out "
-             "claims (validation score) are what distinguishes them." if sep and max(sep) < 2 else "."), "",
-          f"{len(calibrated)} of {len(screened)} screened readings meet both calibration claims to within about one z "
-          "(calibration sum z^2 <= 2): the paper's two calibration numbers do not single out a reading.", "",
-          "## Held-out claims across the calibrated readings", "", "| claim | reproduced by (of the calibrated screened readings) |", "|---|---|"]
-for c in valid:
-    k = sum(r["score"]["verdicts"].get(c["id"]) == "reproduced" for r in calibrated)
-    lines.append(f"| {c['id']} | {k} of {len(calibrated)} |")
-lines += ["",
-          "The best reading as a protocol overlay: results/readings/best_reading.yaml (copy it to protocols/ to add it as a scorecard column)."]
-simio.save_text(snakemake.output.summary, "\n".join(lines) + "\n")
-prot = readings.as_protocol(best)
-header = (f"# Best reading of the readings search: {best['reading']} (calibration sum z^2 = {best['score']['calibration']:.3g}).\n"
-          "# Found by: snakemake --cores 2 readings   (config.yaml readings: section; commit " + provenance.git_commit() + ")\n")
-simio.save_text(snakemake.output.best, header + yaml.safe_dump(prot, sort_keys=True))
+head = ["# The readings search's best reading by calibration (pre-registered: lowest calibration sum of z^2 in screening 1);",
+        "# results/readings/summary.md says how stable it is and which groups calibrate.  Written by snakemake --cores 2 readings."]
+simio.save_text(snakemake.output.best, "\n".join(head) + "\n" + yaml.safe_dump(readings.as_protocol(cfg, best) if best else {}, sort_keys=True))
 with open(snakemake.log[0], "w") as log:
-    print(f"{len(screened)} screened, {len(refined)} refined; best {best['reading']}", file=log)
+    print(f"{len(screened)} screened, {len(refined)} refined", file=log)
