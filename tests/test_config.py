@@ -212,7 +212,7 @@ def test_every_open_choice_is_declared_once_and_the_studies_derive_from_it():
                 node = node[p]
             assert node == (config.merge(cfg[section][path[0]], value) if isinstance(value, dict) else value), vname
     assert cfg["readings"]["simulation"]["dt_s"] == cfg["choices"]["dt_s"]["search"]
-    assert cfg["readings"]["analysis"]["d_c_mm"] == cfg["choices"]["d_c_mm"]["search"]["range"]
+    assert cfg["readings"]["analysis"]["d_c_mm"] == cfg["choices"]["d_c_mm"]["search"]
     assert cfg["readings"]["simulation"]["length_bounds_mm"] == [[7.5, 22.5], [10.0, 20.0]]
     # one new entry: a new variant, nothing else to edit
     more = copy.deepcopy(BASE)

@@ -526,3 +526,12 @@ def test_memoised_fits_return_what_a_fresh_call_returns_and_see_every_changed_sa
     assert fits.normal_mixture(y, 2, seed=3, n_boot=20) != a  # one sample changed: a new fit
     assert fits.normal_mixture(x, 2, seed=4, n_boot=20) != a  # another seed: a new fit
     assert len(fits.normal_mixture.cache) == 3
+
+
+def test_resampled_means_are_the_loop_of_single_resamples():
+    """fits.resampled_means draws in blocks of rows: the same numbers as one resample at a time."""
+    x = np.random.default_rng(1).exponential(10.0, 1234)
+    a, b = np.random.default_rng(5), np.random.default_rng(5)
+    loop = np.array([x[a.integers(0, len(x), len(x))].mean() for _ in range(300)])
+    assert np.array_equal(fits.resampled_means(x, 300, b, chunk_values=50_000), loop)
+    assert np.isnan(fits.resampled_means(np.zeros(0), 4, b)).all()

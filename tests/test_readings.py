@@ -1,39 +1,102 @@
-"""The readings search: its design is fixed by the config, its score is the scorecard's z, and the
-target runs end to end on the tiny config."""
+"""The readings search (issue 24): a full factorial fixed by the config, the same computation once,
+the scorecard's z as its score, fits re-read exactly, a summary that states only what it evaluated,
+and the target end to end on the tiny config."""
 import copy
+import csv
+import io
+import itertools
 import json
 import math
 from pathlib import Path
 
+import numpy as np
 import yaml
 
-from replicate import config, readings
+from replicate import analysis, config, events, readings, readings_summary, shards, simio
+from replicate.figures import fig9
 
 ROOT = Path(__file__).resolve().parents[1]
+FULL = config.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
 CFG = config.load(config.merge(yaml.safe_load((ROOT / "config.yaml").read_text()), yaml.safe_load((ROOT / "tests" / "tiny.yaml").read_text())))
 
 
-def test_design_is_reproducible_from_the_config_alone():
-    rc = CFG["readings"]
-    a = readings.simulation_design(rc, readings.design_seed(CFG))
-    assert a == readings.simulation_design(rc, readings.design_seed(CFG)) and len(a) == rc["design"]["n_simulation"]
-    other = copy.deepcopy(CFG)
-    other["readings"]["design"]["seed"] += 1
-    full = config.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
-    d = readings.simulation_design(full["readings"], readings.design_seed(full))
-    assert len({(p["dt_s"], p["sliding"], p["wall_rule"]) for p in d}) > len(d) // 2  # space-filling, not one corner
-    assert {p["wall_rule"] for p in d} == {"excess", "zero_normal"}
+def test_every_combination_of_the_simulation_choices_is_a_cell():
+    """Counted against config.yaml's choices: dt x sliding x (excess, zero_normal with each corner
+    normal), the corner normal a dimension only under the literal rule (its `applies`)."""
+    ch = FULL["choices"]
+    walls = [(w, c) for w in ch["wall_rule"]["search"] for c in ch["corner_normal"]["search"] if w == "zero_normal" or c == FULL["model"]["corner_normal"]]
+    want = {(dt, sl, w, c) for dt, sl, (w, c) in itertools.product(ch["dt_s"]["search"], ch["sliding"]["search"], walls)}
+    got = [tuple(c[d] for d in readings.CELL_DIMS) for c in readings.cells(FULL)]
+    assert len(got) == len(set(got)) == len(want) == 108 and set(got) == want
+    v_r, l_r = FULL["model"]["v_r_mm_s"], FULL["model"]["l_r_mm"]
+    assert any(abs(v_r * dt / l_r - 0.1) < 1e-4 for dt in ch["dt_s"]["search"]) and any(abs(v_r * dt / l_r - 0.2) < 1e-4 for dt in ch["dt_s"]["search"])
+    assert len(readings.dl_variants(FULL)) == len(ch["length_bounds_mm"]["search"]) * len(ch["dt_follows_length"]["search"])
 
 
-def test_sampling_is_whole_frames_and_frames_follow_the_step():
-    assert readings.record_interval(0.005, 0.1) == 0.1 and readings.record_interval(0.5, 0.1) == 0.5
-    assert abs(readings.record_interval(0.03, 0.1) - 0.12) < 1e-12
-    rc = copy.deepcopy(CFG["readings"])
-    rc["analysis"]["sample_s"] = ["frames", 0.7]
-    rc["design"]["n_analysis"] = 8
-    for a in readings.analysis_design(rc, readings.design_seed(CFG, 0), 0.5):
-        assert a["sample_interval_s"] in (0.5, 1.0)  # 0.7 s rounded up to whole 0.5 s frames
-        assert 0.0 <= a["min_exit_s"] <= 10.0 or rc["analysis"]["min_exit_s"] == [0.0, 0.0]
+def test_the_analysis_grid_covers_every_combination_once():
+    an = FULL["readings"]["analysis"]
+    for dt in FULL["readings"]["simulation"]["dt_s"]:
+        rec = readings.record_interval(dt, FULL["readings"]["runs"]["frames_s"])
+        grid = readings.analysis_grid(FULL, rec)
+        covered = [(s["sample_s"], s["min_exit_s"], a["d_c_mm"]) for a in grid for s in a["stands_for"]]
+        assert sorted(covered, key=str) == sorted(itertools.product(an["sample_s"], map(float, an["min_exit_s"]), map(float, an["d_c_mm"])), key=str)
+        for a in grid:  # whole frames; "any exit" exactly where no exit length is merged
+            assert abs(a["sample_interval_s"] / rec - round(a["sample_interval_s"] / rec)) < 1e-9
+            assert (a["merged_exits"] == 0) == (a["min_exit_s"] <= a["sample_interval_s"] + 1e-12)
+
+
+def test_readings_merged_as_one_computation_give_the_same_stays():
+    """The merging convention against the stay rule itself: on random sampled records, every grid
+    value a distinct analysis stands for finds exactly the stays its representative finds."""
+    rng = np.random.default_rng(8)
+    rec = 0.5
+    grid = readings.analysis_grid(FULL, rec)
+    for a in grid:
+        si = a["sample_interval_s"]
+        t = np.arange(4000) * si + 100.0
+        corner = np.repeat(rng.integers(-1, 4, 4000), rng.integers(1, 12, 4000))[:4000]
+        ref = events.corner_stays(t, corner, "min_exit", a["min_exit_s"])
+        for s in a["stands_for"]:
+            other = events.corner_stays(t, corner, "min_exit", s["min_exit_s"])
+            assert np.array_equal(other.tau, ref.tau) and np.array_equal(other.start, ref.start)
+    # and two analyses kept apart differ somewhere (the grid does not merge too much)
+    by_si = {}
+    for a in grid:
+        by_si.setdefault(round(a["sample_interval_s"], 9), set()).add(a["merged_exits"])
+    assert all(len(v) > 1 for v in by_si.values())
+
+
+def test_screenings_draw_fresh_streams_of_the_same_physics():
+    cell = readings.cells(FULL)[5]
+    a, b = readings.screening_runs(FULL, cell, 0), readings.screening_runs(FULL, cell, 1)
+    assert set(a).isdisjoint(b) and len(a) == len(FULL["readings"]["runs"]["Pe"])
+    for (na, sa), (nb, sb) in zip(a.items(), b.items()):
+        assert {k: v for k, v in sa.items() if k != "name"} == {k: v for k, v in sb.items() if k != "name"}
+    spec = next(iter(a.values()))
+    assert spec["model"]["wall_rule"] == cell["wall_rule"] and spec["model"]["corner_normal"] == cell["corner_normal"]
+    assert spec["lanes"] * (spec["shard_duration_s"] - FULL["analysis"]["burn_in_s"]) >= 39_000  # 4 x 9800 rod-s
+
+
+def test_refit_reads_other_fit_methods_exactly(tmp_path):
+    """Fig. 9 measured once (every fit method computed) and re-read under each method equals Fig. 9
+    measured with that method."""
+    cell = {"dt_s": 0.05, "sliding": "slide_excess", "wall_rule": "excess", "corner_normal": "vertex"}
+    runs = readings.refinement_runs(CFG, cell, 2)
+    specs = runs["specs"]
+    main, dl = runs["roles"]["main"], next(iter(runs["roles"]["dl"].values()))
+    A = {}
+    for e in (main, dl):
+        spec = dict(specs[e], shard_duration_s=1500.0)
+        shards.run_shard(spec, 0, tmp_path / f"{e}.npz", log=lambda m: None)
+        A[e] = analysis.analyse_experiment(spec, [simio.load_npz(tmp_path / f"{e}.npz")], CFG["analysis"])
+    by_role = {"rigid": A[main], "fluct": A[dl]}
+    an = dict(CFG["analysis"], mixture_bootstrap=10)
+    once = fig9.measure({"analysis": dict(an, tau_fit="ml", psi_fit="moments")}, by_role, {})[0]
+    for tf, pf in itertools.product(("ml", "loglinear"), ("moments", "lsq")):
+        direct = fig9.measure({"analysis": dict(an, tau_fit=tf, psi_fit=pf)}, by_role, {})[0]
+        re = readings.refit(once, tf, pf)
+        for k in ("tau_a_Dl0", "tau_b_Dl3.6", "psi_c_mean_Dl0", "psi_c_sd_Dl3.6"):
+            assert (re[k]["value"], re[k]["se"]) == (direct[k]["value"], direct[k]["se"]), (tf, pf, k)
 
 
 def test_score_is_the_scorecards_z_summed_over_calibration_and_held_out_claims():
@@ -44,6 +107,42 @@ def test_score_is_the_scorecards_z_summed_over_calibration_and_held_out_claims()
     assert math.isclose(sc["z"]["S_tau_pe13"], 1.0) and math.isclose(sc["z"]["S_pe_at_37s"], 0.0)
     assert math.isclose(sc["calibration"], 1.0) and sc["validation_n"] == 0 and "S_tau_a_dl0" in sc["missing"]
     assert readings.score({}, calib, valid)["calibration"] == math.inf  # a reading without the calibration numbers ranks last
+
+
+def test_an_ordering_claim_met_by_a_wide_margin_adds_nothing():
+    below = {"compare": "below"}
+    assert readings.discrepancy(below, -40.0) == 0.0 and readings.discrepancy(below, 2.0) == 4.0
+    assert readings.discrepancy({"compare": "above"}, -3.0) == 9.0 and readings.discrepancy({"compare": "value"}, -3.0) == 9.0
+
+
+def _fake_rows(cfg, calibrated_when):
+    rows = []
+    for rep in range(cfg["readings"]["screening"]["repeats"]):
+        for cell in readings.cells(cfg):
+            rec = readings.record_interval(cell["dt_s"], cfg["readings"]["runs"]["frames_s"])
+            for a in readings.analysis_grid(cfg, rec):
+                r = {"screening": rep, "cell": cell, "record_interval_s": rec, "analysis": a, "stands_for": a["stands_for"]}
+                r["calibration"] = 0.5 if calibrated_when(rep, r) else 50.0
+                rows.append(r)
+    return rows
+
+
+def test_no_reading_statements_need_every_combination_evaluated():
+    """"No reading with X calibrates" is printed only when every combination with X was evaluated in
+    every screening; a screening that calibrates where the other does not is marked unstable."""
+    cfg = copy.deepcopy(CFG)
+    cfg["readings"]["calibrated_score"] = 2.0
+    rows = _fake_rows(cfg, lambda rep, r: r["cell"]["wall_rule"] == "excess" and (rep == 0 or r["analysis"]["sample_interval_s"] == r["record_interval_s"]))
+    st = {(s["dimension"], s["value"]): s["statement"] for s in readings_summary.value_statements(cfg, rows)}
+    assert st[("wall rule", "zero_normal/vertex")].startswith("no reading with wall rule = zero_normal/vertex calibrates (")
+    assert st[("wall rule", "excess")].startswith("calibrates in")
+    assert st[("sampling (s)", 2.5)].startswith("**unstable**") and st[("sampling (s)", "frames")].startswith("calibrates in")
+    missing = [r for r in rows if not (r["screening"] == 1 and r["cell"]["corner_normal"] == "per_wall")]
+    st = {(s["dimension"], s["value"]): s["statement"] for s in readings_summary.value_statements(cfg, missing)}
+    assert st[("wall rule", "zero_normal/per_wall")].startswith("not evaluated in full")
+    full = {("wall rule", "excess"), ("wall rule", "zero_normal/vertex")}  # the only values without a per_wall row
+    assert all(s.startswith("not evaluated in full") for k, s in st.items() if k not in full)
+    assert st[("wall rule", "zero_normal/vertex")].startswith("no reading")
 
 
 def test_unknown_claim_ids_are_refused():
@@ -66,18 +165,21 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     out = tmp_path / "results" / "readings"
     summary = (out / "summary.md").read_text()
-    assert "## The best readings (refined)" in summary and "## Claims that no evaluated reading reproduces" in summary
+    for head in ("## Which readings calibrate", "### Every value of every choice", "## Held-out claims (refined runs only)", "Pareto front",
+                 "## What nothing reconciles"):
+        assert head in summary, head
+    # table.csv: every combination of the screening's discrete choices, in every screening, once
+    table = list(csv.DictReader(io.StringIO((out / "table.csv").read_text())))
+    reps = CFG["readings"]["screening"]["repeats"]
+    assert sum(len(row["stands_for"].split("; ")) for row in table) == readings.combinations(CFG) * reps
+    keys = [(row["screening"], row["dt_s"], row["wall_rule"], row["corner_normal"], row["sample_interval_s"], row["merged_exits"], row["d_c_mm"]) for row in table]
+    assert len(keys) == len(set(keys))
+    # refined.csv: every calibrated reading x D_l variant x fit methods
+    refined = list(csv.DictReader(io.StringIO((out / "refined.csv").read_text())))
+    n_cal = len({readings.reading_key(p) for c in json.loads((out / "calibrated.json").read_text()) for p in
+                 [dict(x, cell=c["cell"]) for x in c["readings"]]})
+    assert len(refined) == n_cal * len(readings.dl_variants(CFG)) * 4 > 0
     assert (tmp_path / "results" / "figures" / "readings.png").stat().st_size > 1000
     best = yaml.safe_load((out / "best_reading.yaml").read_text())
-    assert set(best) == {"model", "analysis"} and "wall_rule" in best["model"]
-    rows = json.loads((out / "refined" / "leader0.json").read_text())
-    assert rows[0]["screened_as"] and rows[0]["lanes"] == 2 * CFG["readings"]["runs"]["lanes"]
-    # a valid overlay: it passes the checks of a declared scenario's file (copied to protocols/ and
-    # declared under scenarios:, it is a scorecard column at the sensitivity study's statistics)
+    assert set(best) == {"model", "analysis"} and "corner_normal" in best["model"]
     assert config.overlay_errors(config.load(yaml.safe_load((ROOT / "config.yaml").read_text())), best) == []
-
-
-def test_an_ordering_claim_met_by_a_wide_margin_adds_nothing():
-    below = {"compare": "below"}
-    assert readings.discrepancy(below, -40.0) == 0.0 and readings.discrepancy(below, 2.0) == 4.0
-    assert readings.discrepancy({"compare": "above"}, -3.0) == 9.0 and readings.discrepancy({"compare": "value"}, -3.0) == 9.0

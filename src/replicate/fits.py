@@ -896,6 +896,18 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
 # --------------------------------------------------------------------------- #
 # 10. Level crossing -- Fig. 5
 # --------------------------------------------------------------------------- #
+def resampled_means(x: np.ndarray, n_resamples: int, rng: np.random.Generator, chunk_values: int = 10_000_000) -> np.ndarray:
+    """Means of ``n_resamples`` resamples of ``x`` with replacement (NaN where x is empty), drawn in
+    blocks of rows: the same numbers as one ``rng.integers(0, n, n)`` per resample (the Generator's
+    stream is consumed in the same order; checked in tests/test_fits.py), without a Python loop."""
+    n = len(x)
+    if n == 0:
+        return np.full(n_resamples, np.nan)
+    rows = max(1, chunk_values // n)
+    out = [x[rng.integers(0, n, (min(rows, n_resamples - k), n))].mean(axis=1) for k in range(0, n_resamples, rows)]
+    return np.concatenate(out)
+
+
 def level_crossing(x, y, level: float) -> float | None:
     """First x at which the piecewise-linear interpolant of y(x) reaches ``level`` from below.
 

@@ -277,7 +277,7 @@ def screen(cfg: dict, group: dict, loaded: dict, log=print) -> list[dict]:
     calib, _ = claims(rc)
     burn = cfg["analysis"]["burn_in_s"]
     split = cfg["analysis"]["tau_split_s"]
-    levels = list(cfg["targets"]["fig5"]["levels_s"])
+    levels = [paper.value("E_tau_mean")]  # the calibration claim's level: the experiment's <tau> (37 s)
     rows = []
     for cell, runs in zip(group["cells"], group["runs"]):
         rec = record_interval(cell["dt_s"], r["frames_s"])

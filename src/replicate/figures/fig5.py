@@ -45,8 +45,7 @@ def measure(p, A, F):
         hi.append(est.ci_high)
         ns.append(len(tau))
         rng = np.random.default_rng(seeds.analysis_seed("fig5.replicates", i))
-        reps.append(np.array([tau[rng.integers(0, len(tau), len(tau))].mean() for _ in range(min(B, 1000))]) if len(tau)
-                    else np.full(min(B, 1000), np.nan))
+        reps.append(fits.resampled_means(tau, min(B, 1000), rng))
         metrics[f"mean_tau_Pe{spec['Pe']:g}"] = metric(est, f"mean corner trapping time <tau> at Pe = {spec['Pe']:g}")
     reps = np.array(reps).T  # (B, n_pe)
     for level in p["target_config"]["levels_s"]:
