@@ -183,3 +183,12 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     best = yaml.safe_load((out / "best_reading.yaml").read_text())
     assert set(best) == {"model", "analysis"} and "corner_normal" in best["model"]
     assert config.overlay_errors(config.load(yaml.safe_load((ROOT / "config.yaml").read_text())), best) == []
+
+
+def test_pareto_front_is_the_set_no_reading_beats_on_both():
+    rng = np.random.default_rng(2)
+    rows = [{"calibration_score": float(c), "validation": float(v)} for c, v in rng.integers(0, 30, (300, 2))]
+    front = readings_summary.pareto(rows)
+    dominated = lambda r: any(o["calibration_score"] <= r["calibration_score"] and o["validation"] <= r["validation"]  # noqa: E731
+                              and (o["calibration_score"], o["validation"]) != (r["calibration_score"], r["validation"]) for o in rows)
+    assert {(r["calibration_score"], r["validation"]) for r in front} == {(r["calibration_score"], r["validation"]) for r in rows if not dominated(r)}

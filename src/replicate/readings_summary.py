@@ -134,9 +134,14 @@ def groups(cfg: dict, screened: list[dict]) -> list[dict]:
 def pareto(rows: list[dict]) -> list[dict]:
     """The refined readings no other beats on both the calibration (screening) and the validation
     (refinement) sum of z^2."""
-    pts = [(r["calibration_score"], r["validation"], r) for r in rows]
-    front = [r for c, v, r in pts if not any((c2 <= c and v2 <= v) and (c2 < c or v2 < v) for c2, v2, _ in pts)]
-    return sorted(front, key=lambda r: r["calibration_score"])
+    front, best = [], math.inf
+    # sorted by calibration (then validation): a reading is on the front when its validation is below
+    # every one before it (equal pairs: the first only)
+    for r in sorted(rows, key=lambda r: (r["calibration_score"], r["validation"])):
+        if r["validation"] < best:
+            front.append(r)
+            best = r["validation"]
+    return front
 
 
 def _cal_score(row: dict) -> float:
