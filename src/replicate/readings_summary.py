@@ -108,7 +108,8 @@ def value_statements(cfg: dict, screened: list[dict]) -> list[dict]:
 
 
 def groups(cfg: dict, screened: list[dict]) -> list[dict]:
-    """The calibrated readings grouped by the classes of their choices, per screening."""
+    """The readings grouped by the classes of their choices (every group of the design, also those
+    of which none calibrates), with the calibrated ones per screening."""
     rc = cfg["readings"]
     per = _by_screening(screened)
     keyed = {k: {readings.reading_key(r): r for r in rows if r["calibration"] <= rc["calibrated_score"]} for k, rows in per.items()}
@@ -121,8 +122,6 @@ def groups(cfg: dict, screened: list[dict]) -> list[dict]:
         cal = {k: [r for r in keyed[k].values() if group_of(cfg, r) == g] for k in per}
         both = set.intersection(*[{readings.reading_key(r) for r in v} for v in cal.values()]) if cal else set()
         members = [r for v in cal.values() for r in v]
-        if not members:
-            continue
         out.append({"group": g, "evaluated": len(evaluated[g]), "calibrated": {k: len(v) for k, v in cal.items()}, "stable": len(both),
                     "dt": sorted({r["cell"]["dt_s"] for r in members}), "sliding": sorted({r["cell"]["sliding"] for r in members}),
                     "wall": sorted({wall_label(r["cell"]) for r in members}),
@@ -260,10 +259,15 @@ def markdown(cfg: dict, screened: list[dict], refined: list[dict], timing: dict 
     lines += ["", "## Which readings calibrate", "",
               ", ".join(f"Screening {k + 1}: {len(v)} of {len(per[k])} readings calibrate" for k, v in cal.items())
               + f"; {len(both)} in every screening (stable), {len(set.union(*keys.values())) if keys else 0} in any (all refined).", "",
-              "### Groups (the choices they share)", "", "| group | calibrated, per screening | in every screening | evaluated | dt (s) | sliding | "
+              "### Groups (the choices they share)", "",
+              "Every group of the design; the choices listed are those of its calibrated readings.", "",
+              "| group | calibrated, per screening | in every screening | readings evaluated | dt (s) | sliding | "
               "wall rule | sampling (s) | minimum exit (s) | d_c (mm) |", "|---|---|---|---|---|---|---|---|---|---|"]
     grp = groups(cfg, screened)
     for g in grp:
+        if not any(g["calibrated"].values()):
+            lines.append(f"| {g['group']} | none in any screening | 0 | {g['evaluated']} | | | | | | |")
+            continue
         lines.append(f"| {g['group']} | {' / '.join(str(g['calibrated'][k]) for k in per)} | {g['stable']} | {g['evaluated']} | "
                      f"{', '.join(f'{x:g}' for x in g['dt'])} | {', '.join(g['sliding'])} | {', '.join(g['wall'])} | "
                      f"{', '.join(f'{x:g}' for x in g['sampling'])} | {', '.join(f'{x:g}' for x in g['min_exit'])} | {', '.join(f'{x:g}' for x in g['d_c'])} |")
@@ -295,7 +299,9 @@ def markdown(cfg: dict, screened: list[dict], refined: list[dict], timing: dict 
                                                                                                "statistics_met = False: their verdicts on tau_b are weak)."),
                   "", "| claim | reproduced by (group: reproducing / evaluated) | stable across screenings |", "|---|---|---|"]
         for h in heldout(cfg, refined, valid):
-            g = "; ".join(f"{n}: {v[0]} / {v[1]}" for n, v in sorted(h["groups"].items())) or f"none ({h['evaluated']} evaluated)"
+            total = sum(v[0] for v in h["groups"].values())
+            g = (f"{total} of {h['evaluated']} evaluations, {len(h['groups'])} groups: " + "; ".join(f"{n}: {v[0]} / {v[1]}" for n, v in sorted(h["groups"].items()))
+                 if h["groups"] else f"none ({h['evaluated']} evaluated)")
             lines.append(f"| {h['claim']} | {g} | {'yes' if h['stable'] else '**unstable**'} |")
         front = pareto(refined)
         lines += ["", "### Calibration against validation: the Pareto front", "",
