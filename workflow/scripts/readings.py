@@ -44,7 +44,7 @@ ax.axhspan(tau - pm, tau + pm, **plotting.BAND, label=f"paper (experiment) {tau:
 ax.axvline(paper.value("S_pe_at_37s"), color="k", ls=":", lw=1, label=f"paper: Pe $\\approx$ {paper.value('S_pe_at_37s'):g} at 37 s")
 ax.set(xscale="log", yscale="log", xlabel="Pe at which $\\langle\\tau\\rangle$ reaches 37 s", ylabel=f"$\\langle\\tau\\rangle$ at Pe = {main} (s)",
        title="screening 1: every reading (with a crossing)")
-ax.legend(fontsize=7, loc="lower right", framealpha=0.9)
+ax.legend(fontsize=7, loc="upper right", framealpha=0.9)  # the upper right is empty: <tau> falls with Pe
 ax = axs[1]
 by = {}
 for r in screened:
@@ -54,7 +54,8 @@ if len(pairs):
     ax.scatter(np.maximum(pairs[:, 0], 1e-3), np.maximum(pairs[:, 1], 1e-3), s=3, c="0.3", alpha=0.4)
 ax.axvline(thr, color="tab:red", lw=1, label=f"calibrated: sum of z$^2$ $\\leq$ {thr:g}")
 ax.axhline(thr, color="tab:red", lw=1)
-ax.set(xscale="log", yscale="log", xlabel="calibration sum of z$^2$, screening 1", ylabel="calibration sum of z$^2$, screening 2",
+ax.set(xscale="log", yscale="log", xlabel="calibration sum of z$^2$, screening 1 (below 10$^{-3}$: at 10$^{-3}$)",
+       ylabel="calibration sum of z$^2$, screening 2",
        title="stability: the same readings, fresh streams")
 ax.legend(fontsize=7, loc="upper left")
 ax = axs[2]
@@ -65,7 +66,7 @@ if refined:
     ax.legend(fontsize=7)
 else:
     ax.text(0.5, 0.5, "no calibrated reading: nothing refined", ha="center", transform=ax.transAxes)
-ax.set(xscale="log", yscale="log", xlabel="calibration sum of z$^2$ (screening)", ylabel="validation sum of z$^2$ (refined runs)",
+ax.set(xscale="log", yscale="log", xlabel="calibration sum of z$^2$ (screening; below 10$^{-3}$: at 10$^{-3}$)", ylabel="validation sum of z$^2$ (refined runs)",
        title="held-out claims of the calibrated readings")
 fig.suptitle("Readings of the paper: every combination of its open choices (lower is closer to the paper)")
 meta = {"target": "readings", "git_commit": provenance.git_commit(), "config_hash": provenance.digest(cfg), "seed": cfg["seed"]}
