@@ -454,12 +454,8 @@ VERTEX_FRACTION = 1e-9
 
 
 @njit(cache=True)
-def _outward_normal(hx, hy, qx, qy, kind, walls, radius):
-    """Outward normal of the boundary at its point q nearest the escaped head h: the circle's radial
-    direction, a wall's normal, or at a vertex the direction from the vertex to the head (taken
-    from the geometry, not from h - q, which is ill-conditioned for a head just beyond a wall)."""
-    if kind == KIND_CIRCLE:
-        return qx / radius, qy / radius
+def _wall_holding(qx, qy, walls):
+    """The wall nearest the boundary point q (the first of equals) and q's position along it (0..1)."""
     best = 1e300
     kb = 0
     tb = 0.0
@@ -472,6 +468,17 @@ def _outward_normal(hx, hy, qx, qy, kind, walls, radius):
             best = d
             kb = k
             tb = t
+    return kb, tb
+
+
+@njit(cache=True)
+def _outward_normal(hx, hy, qx, qy, kind, walls, radius):
+    """Outward normal of the boundary at its point q nearest the escaped head h: the circle's radial
+    direction, a wall's normal, or at a vertex the direction from the vertex to the head (taken
+    from the geometry, not from h - q, which is ill-conditioned for a head just beyond a wall)."""
+    if kind == KIND_CIRCLE:
+        return qx / radius, qy / radius
+    kb, tb = _wall_holding(qx, qy, walls)
     if VERTEX_FRACTION < tb < 1.0 - VERTEX_FRACTION:
         return walls[kb, 4], walls[kb, 5]
     nx = hx - qx
@@ -498,16 +505,7 @@ def _per_wall_target(h0x, h0y, hx, hy, qx, qy, walls):
     chamber is the union of the two half-planes, and the projection onto the union removes one wall's
     component only, the smaller.  Falls back to q if the motion has no outward part."""
     n = walls.shape[0]
-    best = 1e300
-    kb = 0
-    for k in range(n):
-        t = min(1.0, max(0.0, _foot(qx, qy, walls, k)))
-        fx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
-        fy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
-        d = (qx - fx) ** 2 + (qy - fy) ** 2
-        if d < best:
-            best = d
-            kb = k
+    kb, _ = _wall_holding(qx, qy, walls)
     dx = hx - h0x
     dy = hy - h0y
     # the candidate walls (kb - 1, kb, kb + 1) and d's outward component on each the head is beyond
