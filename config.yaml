@@ -340,9 +340,9 @@ choices:
 scenarios:
   converged: protocols/converged.yaml             # the default at dt / 4
   bodylength_exit: protocols/bodylength_exit.yaml # a stay ends after an exit of one body length's travel
-  best_reading: protocols/best_reading.yaml       # the first readings search's answer, withdrawn (issue 24:
-                                                  # its design missed most of the space); kept as the record
-                                                  # of what it claimed, and as a scenario that cannot build
+  search_best: protocols/search_best.yaml         # the full-factorial readings search's best reading by
+                                                  # calibration (issue 24; the file says what that means)
+# (protocols/withdrawn/ keeps the first search's answer as the record: not declared, it cannot build)
 
 # Sensitivity study: one choice at a time around the defaults above (every alternative of choices:),
 # everything else fixed.  Choices that change the simulation run a small set of runs each (a mini Pe sweep for the

@@ -6,6 +6,7 @@ import pytest
 import yaml
 
 from replicate import config, plan, seeds
+from replicate.base import read_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = yaml.safe_load((ROOT / "config.yaml").read_text())
@@ -221,3 +222,36 @@ def test_every_open_choice_is_declared_once_and_the_studies_derive_from_it():
     v = plan.sensitivity_variants(config.load(more))["burnin400"]
     assert v["analysis"]["burn_in_s"] == 400.0 and v["choice"] == "burn-in (s)"
     assert "config key choices.sliding.search: missing" in bad(lambda c: c["choices"]["sliding"].pop("search"))
+
+
+def test_each_feature_checks_its_own_section():
+    """Issue 23: a figure's, the sensitivity study's and the readings search's checks live in their own
+    modules (``config_errors``); config.py names none of their keys, and each hook does refuse."""
+    from replicate import figures, readings, sensitivity
+
+    src = (Path(config.__file__)).read_text()
+    for name in figures.REGISTRY:
+        assert f"targets.{name}" not in src and f'["{name}"]' not in src, name
+    for key in ("sensitivity.circle_lanes", "readings.runs", "readings.refine", "readings.calibration"):
+        assert key not in src, key
+    cfg = config.load(read_yaml(ROOT / "config.yaml"))
+    assert figures.config_errors(cfg) == sensitivity.config_errors(cfg) == readings.config_errors(cfg) == []
+    cfg["targets"]["fig4d"]["R_mm"] = 5.0
+    cfg["targets"]["fig5"]["shard_duration_s"] = [1000.0]
+    cfg["sensitivity"]["circle_lanes"] = 1
+    cfg["readings"]["runs"]["Pe_main"] = 7.0
+    got = figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
+    for key in ("targets.fig4d.R_mm", "targets.fig5.shard_duration_s", "sensitivity.circle_lanes", "readings.runs.Pe_main"):
+        assert sum(f"config key {key}:" in m for m in got) == 1, (key, got)
+
+
+def test_a_role_naming_a_folded_run_gets_the_run_it_was_folded_into():
+    """Issue 27, item 3: a user run with the physics of an earlier one runs once; a figure role naming
+    it resolves to that run (a KeyError at parse time before), and a name asked for twice with other
+    settings is refused (tests/bad_inputs/69, 70)."""
+    raw = read_yaml(ROOT / "config.yaml")
+    raw["experiments"]["copy13"] = dict(raw["experiments"]["square_pe13"], lanes=2, shard_duration_s=1000.0)
+    raw["targets"]["fig9"]["roles"]["rigid"] = "copy13"
+    p = plan.plan(config.load(raw), sensitivity=False)
+    assert "copy13" not in p["experiments"] and p["roles"]["fig9"]["rigid"] == "square_pe13"
+    assert p["targets"]["fig9"][0] == "square_pe13"

@@ -88,3 +88,17 @@ def test_a_rule_depends_on_the_kernel_only_where_it_runs_it():
         deps = provenance.sources(scripts / script, *([figs / module] if module else []))
         assert kernel not in deps, (script, module)
     assert kernel in provenance.sources(scripts / "simulate.py")  # (the check can fail)
+
+
+def test_a_drawing_is_an_input_of_its_plot_only():
+    """Issue 23: editing fig9's drawing reruns fig9's plot, not its measurement, another figure's plot or
+    a sensitivity point."""
+    scripts = PACKAGE.parents[1] / "workflow" / "scripts"
+    figs, drawings = PACKAGE / "figures", PACKAGE / "drawings"
+    drawing = str(drawings / "fig9.py")
+    for script, modules in (("measure.py", [figs / "fig9.py"]), ("sensitivity_point.py", []), ("sensitivity.py", []),
+                            ("readings_refine.py", []), ("scorecard.py", []), ("analyse.py", [])):
+        assert drawing not in provenance.sources(scripts / script, *modules), script
+    assert str(PACKAGE / "plotting.py") in provenance.sources(drawings / "fig9.py")  # (the check can fail)
+    for f in figs.glob("*.py"):  # no figure module draws: matplotlib's toolbox is the drawings' only
+        assert str(PACKAGE / "plotting.py") not in provenance.sources(f), f.name

@@ -58,7 +58,12 @@ def test_resolve_in_place_and_named():
     assert "analysis.d_c_mm" in scenarios.notice(r["overridden"]) and scenarios.notice([]) is None
     assert set(r["configs"]) | {f"results/scenarios/{n}" for n in r["unbuildable"]} == \
         {"results"} | {f"results/scenarios/{n}" for n in BASE["scenarios"]}
-    assert "best_reading" in r["unbuildable"] and "whole multiple of model.dt_s=4.0" in r["unbuildable"]["best_reading"]
+    assert r["unbuildable"] == {}  # every scenario config.yaml declares builds every figure (issue 23)
+    coarse = config.merge(BASE, {"scenarios": {"coarse": "tests/protocols/coarse_step.yaml"}})
+    rc = scenarios.resolve(coarse, coarse, load)
+    assert "coarse" in rc["unbuildable"] and "whole multiple of model.dt_s=4.0" in rc["unbuildable"]["coarse"]
+    with pytest.raises(base.ConfigError, match="'coarse' cannot"):
+        scenarios.resolve(dict(coarse, compare_scenarios=["coarse"]), coarse, load)
     r = scenarios.resolve(dict(over, scenario="dc25"), BASE, load)
     assert r["active"] == "results/scenarios/dc25" and r["overridden"] == []
     assert r["configs"]["results"]["analysis"]["d_c_mm"] == 3.0  # results/ keeps config.yaml's reading
@@ -71,8 +76,6 @@ def test_resolve_in_place_and_named():
             scenarios.resolve(dict(BASE, scenario=name), BASE, load)
     with pytest.raises(base.ConfigError, match="config key compare_scenarios.0: got 'nosuch'"):
         scenarios.resolve(dict(BASE, compare_scenarios=["nosuch"]), BASE, load)
-    with pytest.raises(base.ConfigError, match="'best_reading' cannot"):
-        scenarios.resolve(dict(BASE, compare_scenarios=["best_reading"]), BASE, load)
     assert scenarios.resolve(dict(BASE, compare_scenarios="converged,bodylength_exit"), BASE, load)["overridden"] == []
 
 
@@ -154,9 +157,11 @@ def test_the_scorecard_names_its_reading_and_its_scenario_columns():
 
 
 def test_a_scenario_that_cannot_build_every_figure_says_why(tmp_path):
-    """best_reading (dt = 4 s) cannot tile the figures' 0.1 s frames: it does not block results/, and
-    building it names the reason."""
-    r = smk(tmp_path, "-n", "fig9", extra=["--config", "scenario=best_reading"])
+    """A scenario with dt = 4 s cannot tile the figures' 0.1 s frames: building it names the reason,
+    and declared, it does not block results/."""
+    r = smk(tmp_path, "-n", "fig9", configs=[str(ROOT / "tests" / "protocols" / "coarse_step.yaml")], extra=["--config", "scenario=coarse"])
     assert r.returncode != 0
-    assert "scenario 'best_reading': invalid configuration" in r.stdout + r.stderr and "whole multiple of model.dt_s=4.0" in r.stdout + r.stderr
-    assert smk(tmp_path, "-n", "fig9").returncode == 0
+    assert "scenario 'coarse': invalid configuration" in r.stdout + r.stderr and "whole multiple of model.dt_s=4.0" in r.stdout + r.stderr
+    decl = tmp_path / "coarse.yaml"
+    decl.write_text("scenarios: {coarse: tests/protocols/coarse_step.yaml}\n")
+    assert smk(tmp_path, "-n", "fig9", configs=[str(decl)]).returncode == 0

@@ -102,6 +102,15 @@ def test_plot_only_change_reruns_only_the_plot(tmp_path):
     assert "plot_target" in out
     for rule in ("simulate_rod", "analyse_experiment", "measure_target", "compile_kernels"):
         assert f"rule {rule}" not in out, out[-3000:]
+    # so does a change to the figure's drawing (issue 23: the drawing is no input of its measurement)
+    r = run("--cores", "2", "fig6b")
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    drawing = repo / "src" / "replicate" / "drawings" / "fig6b.py"
+    drawing.write_text(drawing.read_text() + "\n# restyled\n")
+    out = run("-n", "fig6b").stdout
+    assert "rule plot_target" in out, out[-3000:]
+    for rule in ("simulate_rod", "analyse_experiment", "measure_target"):
+        assert f"rule {rule}" not in out, out[-3000:]
     # a change to a figure's module reruns that figure's measurement and plot, nothing else
     r = run("--cores", "2", "fig6b")
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
@@ -121,7 +130,6 @@ def test_plot_only_change_reruns_only_the_plot(tmp_path):
 TOY = '''"""A toy figure: the fraction of time the head spends in contact, in a circle run of its own."""
 import numpy as np
 
-from .. import plotting
 from ..fits import across_shards, metric
 
 SECTION = "diffusion"
@@ -141,6 +149,10 @@ def measure(p, A, F):
     a = A["run"]
     est = across_shards(a["contact_fraction"], "", "fraction of samples with the head in contact")
     return {"contact_fraction": metric(est, "toy")}, {"per_rod": np.asarray(a["contact_fraction"], float)}
+'''
+
+TOY_DRAWING = '''"""How the toy figure is drawn."""
+from .. import plotting
 
 
 def draw(d, m):
@@ -154,8 +166,9 @@ def draw(d, m):
 
 
 def _add_a_toy_figure(repo, cfgs):
-    """Adding a figure = one new module + one registry line + one config entry (README, "How to add a figure")."""
+    """Adding a figure = its module, its drawing, one registry line and one config entry (README, "How to add a figure")."""
     (repo / "src" / "replicate" / "figures" / "toy.py").write_text(TOY)
+    (repo / "src" / "replicate" / "drawings" / "toy.py").write_text(TOY_DRAWING)
     reg = repo / "src" / "replicate" / "figures" / "__init__.py"
     text = reg.read_text()
     line = '    "fig9": import_module(".fig9", __name__),\n'
@@ -200,6 +213,38 @@ def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
     b = simio.load_npz(d / "results" / "analysis" / analysed)
     for k in a:
         if k != "shard_meta":  # holds the run's wall time
+            assert np.array_equal(a[k], b[k]), k
+
+
+def test_a_late_writer_of_other_physics_cannot_change_a_later_run(built, tmp_path):
+    """Issue 27, item 2: a shard that a killed run's orphaned job wrote for other physics (here: another
+    run's shard moved over it, its old mtime kept) is checked against the plan's spec at parse time:
+    named, rebuilt, and the analysis is the genuine one, sample for sample.  Read directly, the
+    analysis refuses it."""
+    from replicate import analysis, simio
+
+    d = tmp_path / "run"
+    shutil.copytree(built[2], d, ignore=shutil.ignore_patterns(".snakemake"))
+    (key,) = [p.name for p in (d / "results" / "sim").glob("sweep_pe4-*")]
+    (other,) = [p.name for p in (d / "results" / "sim").glob("sweep_pe60-*")]
+    (analysed,) = [p.name for p in (d / "results" / "analysis").glob(f"{key}-a*.npz")]
+    shard = d / "results" / "sim" / key / "shard0.npz"
+    st = shard.stat()
+    shutil.copyfile(d / "results" / "sim" / other / "shard0.npz", shard)
+    os.utime(shard, ns=(st.st_atime_ns, st.st_mtime_ns))
+    spec = json.loads((shard.parent / "spec.json").read_text())
+    assert "other settings than the plan's run 'sweep_pe4'" in simio.shard_damage(shard, spec, 0)
+    with pytest.raises(ValueError, match="is not shard 0 of run 'sweep_pe4'"):
+        analysis.analyse_files(spec, [str(shard)], {}, tmp_path / "x.npz")
+    r = smk("--cores", "2", f"results/analysis/{analysed}", cwd=d)
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    assert f"damaged shard results/sim/{key}/shard0.npz (it holds run 'sweep_pe60'" in out, out[-3000:]
+    assert simio.shard_damage(shard, spec, 0) is None
+    a = simio.load_npz(built[2] / "results" / "analysis" / analysed)
+    b = simio.load_npz(d / "results" / "analysis" / analysed)
+    for k in a:
+        if k != "shard_meta":
             assert np.array_equal(a[k], b[k]), k
 
 

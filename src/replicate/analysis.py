@@ -137,6 +137,10 @@ def analyse_files(spec: dict, shard_paths: list, params: dict, out_path, loaded:
         if p not in loaded:
             loaded[p] = simio.load_npz(p)
     shards = [loaded[p] for p in shard_paths]
+    for k, (p, d) in enumerate(zip(shard_paths, shards)):  # a shard of other physics is never analysed as this run's
+        why = simio.spec_mismatch(simio.shard_meta(d), spec, k)
+        if why:
+            raise ValueError(f"shard {p} is not shard {k} of run {spec['name']!r}: {why}; remove it and rerun to rebuild it")
     out = analyse_experiment(spec, shards, params)
     out["shard_meta"] = np.array(json.dumps([simio.shard_meta(d) for d in shards]))
     simio.save_npz(out_path, **out)

@@ -49,14 +49,17 @@ def multiple(x: float, of: float) -> bool:
 #: A name that becomes one path component (a scenario's folder): letters, digits, ``_ . -``, at
 #: most 64 characters, not ``.`` or ``..`` and not starting with a dot (no hidden folders).
 SAFE_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
+_SAFE_CHARS = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 
 
-def safe_name_error(name, key: str) -> str | None:
-    """Why ``name`` (found at config key ``key``) is no safe path component, or None."""
-    if isinstance(name, str) and SAFE_NAME.fullmatch(name) and name not in (".", ".."):
+def safe_name_error(name, key: str, max_len: int = 64) -> str | None:
+    """Why ``name`` (found at config key ``key``) is no safe path component, or None: a string of
+    1-``max_len`` characters from [A-Za-z0-9_.-], not starting with '.' (64 for a scenario, whose
+    name becomes a folder under results/scenarios/; 100 for a run or a chamber)."""
+    if isinstance(name, str) and len(name) <= max_len and _SAFE_CHARS.fullmatch(name):
         return None
-    return (f"config key {key}: got {name!r}, allowed: a name of 1-64 characters from [A-Za-z0-9_.-], not starting with '.' "
-            "(it becomes a folder under results/scenarios/: no '/', no '..')")
+    return (f"config key {key}: got {name!r}, allowed: a name of 1-{max_len} characters from [A-Za-z0-9_.-], not starting with '.' "
+            "(names become file and folder names under results/: no '/', no '..', no spaces, a string)")
 
 
 def differences(base, over, path=()) -> list[str]:

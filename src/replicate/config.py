@@ -3,7 +3,9 @@
 The workflow calls :func:`load` once at parse time (``workflow/rules/common.smk``), so a bad config
 fails before any job starts, with a message naming the key, the value and what is allowed:
 finiteness, the JSON schema (``workflow/schemas/config.schema.yaml``, defaults filled in), semantic
-checks (chambers, experiments, the runs figures name by role, intervals, protocol overlays).  The
+checks (chambers, experiments, the runs figures name by role, intervals, protocol overlays), and
+each feature's own checks of its section (``config_errors`` of replicate.figures, .sensitivity and
+.readings).  The
 runs the config implies are planned and validated by :mod:`replicate.plan`.  Everything a job needs
 reaches it through Snakemake ``params:`` built from what these return.
 """
@@ -36,7 +38,14 @@ def _with_defaults(cls):
     return validators.extend(cls, {"properties": set_defaults})
 
 
-_Validator = _with_defaults(Draft7Validator)
+def _is_integer(checker, instance) -> bool:
+    """JSON Schema draft 7 counts 2.0 as an integer; here an integer is an int (not a bool), so a
+    whole-number float where a count is asked for is refused, not passed on to fail in a job."""
+    return isinstance(instance, int) and not isinstance(instance, bool)
+
+
+_Validator = validators.extend(_with_defaults(Draft7Validator),
+                               type_checker=Draft7Validator.TYPE_CHECKER.redefine("integer", _is_integer))
 
 
 def _allowed(err) -> str:
@@ -168,10 +177,15 @@ def _nonfinite(tree, path=()) -> list[str]:
     return []
 
 
+#: what a declared scenario's file may set: the reading (model, analysis) and, where a reading
+#: needs finer frames than a figure records, that figure's target settings (its record interval)
+SCENARIO_SECTIONS = ("model", "analysis", "targets")
+
+
 def _scenario_errors(cfg: dict) -> list[str]:
     """A declared scenario (``scenarios:``, replicate.scenarios) is a safe folder name and a YAML file
     inside this repository (a relative path, no ``..``: the recorded git commit pins it) setting
-    only ``model`` and ``analysis``; the config with it merged in must pass the same checks (an
+    only the :data:`SCENARIO_SECTIONS`; the config with it merged in must pass the same checks (an
     unknown key, say, would otherwise be dropped silently)."""
     msgs = []
     for name, path in cfg["scenarios"].items():
@@ -193,28 +207,33 @@ def _scenario_errors(cfg: dict) -> list[str]:
         except ConfigError as e:
             msgs.append(f"config key {key}: got {path!r}, allowed: a YAML file ({e})")
             continue
-        if not isinstance(over, dict) or set(over) - {"model", "analysis"}:
-            msgs.append(f"config key {key}: {path} may set only the sections 'model' and 'analysis', got {sorted(over) if isinstance(over, dict) else type(over).__name__}")
+        if not isinstance(over, dict) or set(over) - set(SCENARIO_SECTIONS):
+            msgs.append(f"config key {key}: {path} may set only the sections {', '.join(map(repr, SCENARIO_SECTIONS))}, got "
+                        f"{sorted(over) if isinstance(over, dict) else type(over).__name__}")
             continue
         msgs += [f"{m} (in scenario {name!r}, {path})" for m in overlay_errors(cfg, over)]
     return msgs
 
 
 def overlay_errors(cfg: dict, over: dict) -> list[str]:
-    """What is wrong with the model/analysis overlay ``over`` on the validated ``cfg``: its values
-    and keys checked as the config's are.  Only errors about model and analysis keys count (how a
-    scenario's own runs tile their frames is checked with every run it plans, plan._plan_errors)."""
+    """What is wrong with the overlay ``over`` itself on the validated ``cfg``: its keys and values
+    checked by the schema, and the model's own consistency (length bounds around l_r).  How its
+    values fit the rest of the config (a sampling interval against an experiment's frames, its runs'
+    tiling: plan._plan_errors) is not its fault: a scenario that does not fit is left out of the
+    run as unbuildable and named when asked for (replicate.scenarios.resolve), so a declared
+    scenario never blocks results/ because of a user's own experiment."""
     merged = merge({k: v for k, v in cfg.items() if k != "scenarios"}, over)
     merged["scenarios"] = {}
     _pop_derived(merged)
     sub = _nonfinite(over) or _schema_errors(merged)
     if not sub:
         merged["readings"].update(choices.readings_space(merged))
-    return sub or [m for m in _semantic_errors(merged) if m.startswith(("config key model", "config key analysis"))]
+    return sub or [m for m in _semantic_errors(merged) if m.startswith("config key model.")]
 
 
 def _semantic_errors(cfg: dict) -> list[str]:
     from . import geometry
+    from .plan import RUN_NAME_MAX
 
     msgs = []
     m = cfg["model"]
@@ -225,6 +244,13 @@ def _semantic_errors(cfg: dict) -> list[str]:
             f"config key model.length: got l_min_mm={L['l_min_mm']}, l_max_mm={L['l_max_mm']} with l_r_mm={m['l_r_mm']}, "
             "allowed: l_min_mm <= l_r_mm <= l_max_mm"
         )
+    for section in ("chambers", "experiments"):  # names become file names: safe ones only (issue 27)
+        for name in cfg[section]:
+            why = safe_name_error(name, f"{section}.{name}", RUN_NAME_MAX)
+            if why:
+                msgs.append(why)
+    if msgs:
+        return msgs
     for name, spec in cfg["chambers"].items():
         key = f"chambers.{name}"
         if spec["shape"] == "polygon" and "vertices" not in spec:
@@ -258,54 +284,10 @@ def _semantic_errors(cfg: dict) -> list[str]:
             )
         if a["burn_in_s"] >= e["shard_duration_s"]:
             msgs.append(f"config key {key}.shard_duration_s: got {e['shard_duration_s']!r}, allowed: longer than analysis.burn_in_s={a['burn_in_s']}")
-    s = cfg["sensitivity"]
-    if s["circle_n_shards"] * s["circle_lanes"] < 2:
-        msgs.append(f"config key sensitivity.circle_lanes: got circle_n_shards={s['circle_n_shards']} x circle_lanes={s['circle_lanes']} rods, "
-                    "allowed: at least 2 rods (the circle's mean |psi_b| takes its se from the spread over rods)")
-    msgs += _readings_errors(cfg)
-    t = cfg["targets"]
-    half = 0.5 * m["l_r_mm"]
-    if not t["fig4d"]["R_mm"] > half:
-        msgs.append(f"config key targets.fig4d.R_mm: got {t['fig4d']['R_mm']!r}, allowed: a radius > l_r/2 = {half:g} mm "
-                    "(Eq. (Stable angle) psi_o = acos(l_r/2R) needs l_r < 2R)")
-    f5 = t["fig5"]
-    d5 = f5["shard_duration_s"]
-    if isinstance(d5, list) and len(d5) != len(f5["Pe"]):
-        msgs.append(f"config key targets.fig5.shard_duration_s: got {len(d5)} values, allowed: one number or one per targets.fig5.Pe ({len(f5['Pe'])})")
-    for tgt in ("fig5", "fig2d"):
-        ri = t[tgt]["record_interval_s"]
-        if not multiple(a["sample_interval_s"], ri):
-            msgs.append(f"config key targets.{tgt}.record_interval_s: got {ri!r}, allowed: a divisor of analysis.sample_interval_s={a['sample_interval_s']}")
-    return msgs
+    from . import figures, readings, sensitivity
 
-
-def _readings_errors(cfg: dict) -> list[str]:
-    """The readings search (replicate.readings): known claim ids, Pe_main in the sweep, runs longer
-    than the burn-in."""
-    from . import paper
-
-    rc = cfg["readings"]
-    msgs = []
-    ids = {c["id"] for c in paper.load()["claims"]}
-    for key in ("calibration", "validation"):
-        for i in rc[key]:
-            if i not in ids:
-                msgs.append(f"config key readings.{key}: got {i!r}, allowed: a claim id of workflow/paper_values.yaml")
-    r = rc["runs"]
-    if r["Pe_main"] not in r["Pe"]:
-        msgs.append(f"config key readings.runs.Pe_main: got {r['Pe_main']!r}, allowed: one of readings.runs.Pe {r['Pe']}")
-    # durations are rounded up to whole frames and sampling intervals to whole frames
-    # (replicate.readings), and the burn-in ends at the first frame at or after it: what is left
-    # to check is that a run outlasts it
-    burn = cfg["analysis"]["burn_in_s"]
-    for sec in ("screening", "refine"):
-        if rc[sec]["shard_duration_s"] <= burn:
-            msgs.append(f"config key readings.{sec}.shard_duration_s: got {rc[sec]['shard_duration_s']!r}, allowed: longer than "
-                        f"analysis.burn_in_s={burn}")
-    if rc["refine"]["min_lanes"] > rc["refine"]["max_lanes"]:
-        msgs.append(f"config key readings.refine.min_lanes: got {rc['refine']['min_lanes']!r}, allowed: at most readings.refine.max_lanes="
-                    f"{rc['refine']['max_lanes']}")
-    return msgs
+    # each feature checks its own section (what its schema cannot say)
+    return msgs + figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -13,8 +13,11 @@ from __future__ import annotations
 import json
 
 from . import choices
-from .base import ROOT, ConfigError, merge, multiple, read_yaml
+from .base import ROOT, ConfigError, differences, merge, multiple, read_yaml, safe_name_error
 from .geometry import rod_fits
+
+#: longest run name (a generated one; a user's experiment name: replicate.config)
+RUN_NAME_MAX = 100
 
 
 # ---------------------------------------------------------------------- experiments
@@ -63,6 +66,10 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
     """
     out: dict[str, dict] = {}
     by_physics: dict[str, list] = {}
+    origins: dict[str, str] = {}  # run -> the config section that asked for it first (error messages)
+    asked_by = ["experiments"]
+    folded: dict[str, str] = {}  # named experiment -> the run of the same physics it was folded into
+    clashes: list[str] = []  # one name asked for with two different settings
 
     def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None, lanes=1, start=None):
         spec = {
@@ -91,22 +98,41 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
             rod_time = o["n_shards"] * o["lanes"] * (o["shard_duration_s"] - burn)
             if multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (1 - 1e-9):
                 return other
+        if name in out:  # a name is one run: the same name with other settings is refused, never replaced
+            if json.dumps(out[name], sort_keys=True) != json.dumps(spec, sort_keys=True):
+                diff = differences(json.loads(json.dumps(out[name])), json.loads(json.dumps(spec)))
+                clashes.append(f"run {name!r}: asked for by {origins[name]} and by {asked_by[0]} with other settings (differing: "
+                               f"{', '.join(diff[:6])}), allowed: distinct run names (rename the experiment, or values that "
+                               "format differently: run names use 6 significant digits)")
+            return name
+        why = safe_name_error(name, f"{asked_by[0]} (the run it generates)", RUN_NAME_MAX)
+        if why:
+            clashes.append(why)
         out[name] = spec
         by_physics.setdefault(key, []).append(name)
+        origins.setdefault(name, asked_by[0])
         return name
 
     for name, e in cfg["experiments"].items():
-        add(name, cfg["chambers"][e["chamber"]], e["Pe"], e.get("v_r_mm_s"), e["length_fluctuations"], e["n_shards"], e["shard_duration_s"], e["record_interval_s"],
+        asked_by[0] = f"experiments.{name}"
+        got = add(name, cfg["chambers"][e["chamber"]], e["Pe"], e.get("v_r_mm_s"), e["length_fluctuations"], e["n_shards"], e["shard_duration_s"], e["record_interval_s"],
             lanes=e["lanes"])
+        if got != name:  # the same physics as an earlier run: a role naming it gets that run
+            folded[name] = got
     from . import figures
 
-    roles = {t: fig.runs(cfg, add) for t, fig in figures.REGISTRY.items()}
+    roles = {}
+    for t, fig in figures.REGISTRY.items():
+        asked_by[0] = f"targets.{t}"
+        roles[t] = {r: ([folded.get(e, e) for e in v] if isinstance(v, (list, tuple)) else folded.get(v, v))
+                    for r, v in fig.runs(cfg, add).items()}
     targets = {t: figures.flat(roles[t], fig.ANALYSED) for t, fig in figures.REGISTRY.items()}
     frames = {t: figures.flat(roles[t], fig.FRAMES) for t, fig in figures.REGISTRY.items() if fig.FRAMES}
+    asked_by[0] = "sensitivity"
     variants = sensitivity_variants(cfg) if sensitivity else {}
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
     result = {"experiments": out, "targets": targets, "roles": roles, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
-    msgs = _plan_errors(cfg, result)
+    msgs = clashes + _plan_errors(cfg, result, origins)
     if msgs:
         raise ConfigError("invalid configuration (in the runs it generates):\n  " + "\n  ".join(msgs))
     return result
@@ -116,7 +142,7 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
 MAX_SHARD_BYTES = 4 * 2**30
 
 
-def _plan_errors(cfg: dict, plan_: dict) -> list[str]:
+def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
     """Every run the plan generates (targets' sweeps, the sensitivity study, protocols) checked as a
     named experiment is: a valid model, frames a whole number of time steps, a duration a whole
     number of frames and longer than the burn-in, and every sampling interval that analyses it a
@@ -133,7 +159,7 @@ def _plan_errors(cfg: dict, plan_: dict) -> list[str]:
             sampling[e].add(si)
     msgs = []
     for e, spec in plan_["experiments"].items():
-        where = f"run {e!r} (from {_origin(cfg, e)})"
+        where = f"run {e!r} (from {origins[e]})"
         try:
             RodModel(**spec["model"]).validate()
         except ValueError as err:
@@ -159,17 +185,6 @@ def _plan_errors(cfg: dict, plan_: dict) -> list[str]:
             if not multiple(si, rec):
                 msgs.append(f"{where}: analysed every {si!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s")
     return msgs
-
-
-def _origin(cfg: dict, name: str) -> str:
-    """The config section a generated run comes from, for error messages."""
-    if name in cfg["experiments"]:
-        return f"experiments.{name}"
-    for prefix, section in (("sweep_pe", "targets.fig5"), ("circle_r", "targets.fig4e"), ("traj_pe", "targets.fig7"),
-                            ("sens_", "sensitivity"), ("square", "targets.fig2d")):
-        if name.startswith(prefix):
-            return section
-    return f"experiments.{name}"
 
 
 def sensitivity_variants(cfg: dict) -> dict:

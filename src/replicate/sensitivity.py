@@ -16,6 +16,16 @@ import math
 from .figures import fig4e, fig5, fig8, fig9
 from .seeds import shard_seed
 
+
+def config_errors(cfg: dict) -> list[str]:
+    """What the schema cannot say of ``sensitivity:``: the circle's se needs at least two rods."""
+    s = cfg["sensitivity"]
+    if s["circle_n_shards"] * s["circle_lanes"] < 2:
+        return [f"config key sensitivity.circle_lanes: got circle_n_shards={s['circle_n_shards']} x circle_lanes={s['circle_lanes']} rods, "
+                "allowed: at least 2 rods (the circle's mean |psi_b| takes its se from the spread over rods)"]
+    return []
+
+
 #: (key, target, metric, label, id of the paper's claim in workflow/paper_values.yaml)
 NUMBERS = [
     ("tau13", "fig5", "mean_tau_Pe13", r"$\langle\tau\rangle$ at Pe = 13 (s)", "S_tau_pe13"),

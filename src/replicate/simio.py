@@ -132,12 +132,15 @@ def load_npz(path) -> dict:
 SHARD_ARRAYS = ("t", "centre", "theta", "length", "contact_steps", "meta")
 
 
-def shard_damage(path) -> str | None:
-    """Why the shard file at ``path`` cannot be trusted, or None; cheap (reads the zip directory only).
+def shard_damage(path, spec: dict | None = None, shard: int | None = None) -> str | None:
+    """Why the shard file at ``path`` cannot be trusted, or None; cheap (reads the zip directory,
+    and with ``spec`` its small ``meta`` member).
 
     Catches truncation and missing arrays (the zip directory sits at the file's end, and every
     member must lie inside the file); corruption inside a member is caught by its CRC-32 when
-    the file is read (``load_npz``).
+    the file is read (``load_npz``).  Given the planned ``spec`` (and ``shard``, its index), a shard
+    written for other physics is untrusted too (:func:`spec_mismatch`): a late writer of an older
+    plan, say, whose job outlived a killed Snakemake.
     """
     try:
         size = os.path.getsize(path)
@@ -151,6 +154,32 @@ def shard_damage(path) -> str | None:
     for info in infos.values():
         if info.header_offset + info.compress_size > size:
             return f"member {info.filename} runs past the end of the file ({size} bytes)"
+    if spec is None:
+        return None
+    try:
+        with zipfile.ZipFile(path) as z, z.open("meta.npy") as fh:
+            meta = json.loads(str(np.lib.format.read_array(fh, allow_pickle=False)))
+    except (zipfile.BadZipFile, OSError, ValueError, KeyError) as e:
+        return f"its meta cannot be read ({type(e).__name__}: {e})"
+    return spec_mismatch(meta, spec, shard)
+
+
+def spec_mismatch(meta: dict, spec: dict, shard: int | None = None) -> str | None:
+    """Why a shard whose ``meta`` (:func:`shard_meta`) was read is not shard ``shard`` of the run
+    ``spec`` the plan asks for, or None.  Compared: everything the shards depend on
+    (``scenarios.sim_spec``: chamber, model, Pe, rods, durations, frames, start, seed, name)."""
+    from .base import differences
+    from .scenarios import sim_spec
+
+    got = meta.get("spec") if isinstance(meta, dict) else None
+    if not isinstance(got, dict):
+        return "it carries no run spec"
+    diff = differences(json.loads(json.dumps(sim_spec(spec))), json.loads(json.dumps(sim_spec(got))))
+    if diff:
+        return (f"it holds run {got.get('name')!r} with other settings than the plan's run {spec.get('name')!r} "
+                f"(differing: {', '.join(diff[:6])}{' ...' if len(diff) > 6 else ''})")
+    if shard is not None and meta.get("shard") != shard:
+        return f"it holds shard {meta.get('shard')!r} of the run, not shard {shard}"
     return None
 
 

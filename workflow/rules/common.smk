@@ -72,6 +72,7 @@ def sections_of(root):
 BASE = Path(workflow.basedir)
 SCRIPTS = BASE / "workflow" / "scripts"
 FIGURES = BASE / "src" / "replicate" / "figures"
+DRAWINGS = BASE / "src" / "replicate" / "drawings"
 
 
 def sources(script, *modules, skip_figures=False):
@@ -81,9 +82,10 @@ def sources(script, *modules, skip_figures=False):
     module by name, which no import statement shows."""
     given = {str(Path(m).resolve()) for m in modules}
     found = sorted(set(provenance.sources(SCRIPTS / script, *modules)) | given)
-    if skip_figures:  # a figure's rules depend on its own module, not on the other figures'
+    if skip_figures:  # a figure's rules depend on its own modules, not on the other figures'
         keep = given | set(provenance.sources(*modules))
-        found = [f for f in found if not f.startswith(str(FIGURES) + os.sep) or f in keep or f.endswith("__init__.py")]
+        rooms = tuple(str(d) + os.sep for d in (FIGURES, DRAWINGS))
+        found = [f for f in found if not f.startswith(rooms) or f in keep or f.endswith("__init__.py")]
     return found
 
 
@@ -92,13 +94,13 @@ SIM_SRC = sources("simulate.py")
 SIM_BATCH_SRC = sources("simulate_batch.py")
 ANALYSIS_SRC = sources("analyse.py")
 ANALYSIS_BATCH_SRC = sources("analyse_batch.py")
-# A figure module's measure() never draws: the drawing toolbox (plotting.py), which its draw() uses,
-# is no input of measure_target, so restyling reruns plots only (tests/test_workflow.py)
-MEASURE_SRC = {t: [f for f in sources("measure.py", FIGURES / f"{t}.py", skip_figures=True) if Path(f).name != "plotting.py"] for t in TARGETS}
+# A figure module (replicate.figures) measures only; its drawing (replicate.drawings) is an input of
+# its plot job alone, so restyling reruns plots only (tests/test_workflow.py)
+MEASURE_SRC = {t: sources("measure.py", FIGURES / f"{t}.py", skip_figures=True) for t in TARGETS}
 MOVIES = list(figures.REGISTRY["movies"].MOVIES) if "movies" in figures.REGISTRY else []
 REPORT_SRC = sources("report_section.py")
 MOVIE_SRC = sources("render_movie.py", FIGURES / "movies.py", skip_figures=True)
-PLOT_SRC = {t: sources("plot.py", FIGURES / f"{t}.py", skip_figures=True) + [str(SCRIPTS / "matplotlibrc")] for t in TARGETS}
+PLOT_SRC = {t: sources("plot.py", DRAWINGS / f"{t}.py", skip_figures=True) + [str(SCRIPTS / "matplotlibrc")] for t in TARGETS}
 
 
 #: Cluster runtime of simulation jobs (profiles/slurm): ns per rod-step asked for, against 27-60 ns
@@ -391,16 +393,17 @@ def readings_plan():
 
 # ---------------------------------------------------------------------- damaged shards
 def outdate_damaged_shards():
-    """A shard that cannot be trusted (truncated, arrays missing) is named and its mtime set to
-    1970, older than its inputs, so that this run rebuilds it and everything built from it.
+    """A shard that cannot be trusted (truncated, arrays missing, written for other physics than
+    its run's planned spec: simio.shard_damage) is named and its mtime set to 1970, older than its
+    inputs, so that this run rebuilds it and everything built from it.
     (Its mtime alone would make Snakemake trust it; removing it would not do: Snakemake does
     not rebuild a missing intermediate file whose dependants are up to date.)"""
     from replicate import simio
 
     for key in SPECS:
-        for path in shards_of_key(key):
+        for k, path in enumerate(shards_of_key(key)):
             if os.path.exists(path):
-                why = simio.shard_damage(path)
+                why = simio.shard_damage(path, SPECS[key], k)
                 if why:
                     logger.warning(f"damaged shard {path} ({why}): marked out of date, it will be rebuilt")
                     os.utime(path, (0, 0))

@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from replicate import plotting, provenance, sensitivity, simio  # noqa: E402
-from replicate.figures import sensitivity as figure  # noqa: E402
+from replicate.drawings import sensitivity as figure  # noqa: E402
 
 plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
 points = {}

@@ -4,10 +4,11 @@ A figure module holds everything the figure is: its report ``SECTION`` and ``CAP
 needs by role (``runs(cfg, add)``: fixed roles come from ``targets.<figure>.roles`` in config.yaml,
 generated ones -- a Pe sweep, a set of radii -- are planned there), which roles are analysed and
 which are read as frames (``ANALYSED``, ``FRAMES``), ``measure(p, A, F)`` (analyses and frames by
-role -> metrics and plot data) and ``draw(data, metrics)``.  The Snakefile's targets, the report
+role -> metrics and plot data).  How it is drawn lives apart, in ``replicate.drawings.<target>``, so
+a restyled panel reruns no measurement.  The Snakefile's targets, the report
 captions and sections, and the experiment plan all derive from :data:`REGISTRY`.
 
-Adding a figure: a new module here, one line in :data:`REGISTRY`, and (if it needs parameters or
+Adding a figure: a new module here and its drawing in ``replicate.drawings``, one line in :data:`REGISTRY`, and (if it needs parameters or
 runs of its own) one entry under ``targets:`` in the config; the module's ``CONFIG_SCHEMA`` (a JSON
 schema of that entry) is then validated with the rest of the config (README, "How to add a figure").
 """
@@ -40,6 +41,12 @@ def module(target: str):
     if target not in REGISTRY:
         raise ValueError(f"target: got {target!r}, allowed: {sorted(REGISTRY)}")
     return REGISTRY[target]
+
+
+def config_errors(cfg: dict) -> list[str]:
+    """Every figure's own checks of its ``targets.<name>`` entry, beyond its schema (a module's
+    optional ``config_errors(cfg) -> list[str]``): each feature validates its own section."""
+    return [m for fig in REGISTRY.values() if hasattr(fig, "config_errors") for m in fig.config_errors(cfg)]
 
 
 def flat(roles: dict, which) -> list:
@@ -97,7 +104,3 @@ def fig_paper_entry(id_: str) -> dict:
 
     e = paper.entry(id_)
     return {"value": e["paper"], "unit": e.get("unit", ""), "what": e["description"]}
-
-
-def draw(target: str, data: dict, metrics: dict):
-    return module(target).draw(data, metrics)

@@ -44,7 +44,7 @@ import math
 
 import numpy as np
 
-from .. import events, fits, geometry, observables, pinning, plotting, seeds
+from .. import events, fits, geometry, observables, pinning, seeds
 from ..fits import Estimate, across_shards, cluster_bootstrap, metric
 
 SECTION = "corners"
@@ -119,20 +119,20 @@ def default_D_t(cfg: dict, Pe: float) -> float:
     return m["v_r_mm_s"] / (Pe * m["l_r_mm"]) * m["l_r_mm"] ** 2 / 4.0
 
 
-def _check(cfg: dict) -> None:
-    """What the schema cannot say: one duration per Pe, and a square_chamber that names a chamber."""
-    from ..base import ConfigError
-
+def config_errors(cfg: dict) -> list[str]:
+    """What the schema cannot say of ``targets.corner_angle``: one duration per Pe, and a
+    square_chamber that names a chamber."""
     t = cfg["targets"]["corner_angle"]
     key = "config key targets.corner_angle"
+    msgs = []
     if len(t["shard_duration_s"]) != len(t["Pe"]):
-        raise ConfigError(f"{key}.shard_duration_s: got {len(t['shard_duration_s'])} durations, allowed: one per Pe ({len(t['Pe'])})")
+        msgs.append(f"{key}.shard_duration_s: got {len(t['shard_duration_s'])} durations, allowed: one per Pe ({len(t['Pe'])})")
     if t["square_chamber"] not in cfg["chambers"]:
-        raise ConfigError(f"{key}.square_chamber: got {t['square_chamber']!r}, allowed: one of chambers: {sorted(cfg['chambers'])}")
+        msgs.append(f"{key}.square_chamber: got {t['square_chamber']!r}, allowed: one of chambers: {sorted(cfg['chambers'])}")
+    return msgs
 
 
 def runs(cfg: dict, add) -> dict:
-    _check(cfg)
     t = cfg["targets"]["corner_angle"]
     rec = t["record_interval_s"]
     angles = [add(f"ngon{n}_pe{pe:g}", chamber_spec(cfg, n), pe, None, False, 1, dur, rec, lanes=t["lanes"])
@@ -297,73 +297,6 @@ def measure(p, A, F):
     return metrics, plot
 
 
-def _series(m, names):
-    val, lo, hi = [], [], []
-    for k in names:
-        e = m["metrics"].get(k, {})
-        val.append(np.nan if e.get("value") is None else e["value"])
-        lo.append(np.nan if e.get("ci_low") is None else e["ci_low"])
-        hi.append(np.nan if e.get("ci_high") is None else e["ci_high"])
-    return np.array(val), np.array(lo), np.array(hi)
-
-
-def draw(d, m):
-    plt = plotting.pyplot()
-    fig, axs = plt.subplots(2, 3, figsize=(14, 8))
-    al, pes = d["alpha_deg"], d["Pe"]
-    colours = plt.cm.viridis(np.linspace(0.0, 0.85, len(pes)))
-    for ax, key, j, title, ylab in ((axs[0, 0], "mean_tau", 0, r"(a) mean trapping time", r"$\langle\tau\rangle$ (s)"),
-                                    (axs[0, 1], "tau_b", 1, r"(b) long-stay decay time", r"$\tau_b$ (s)")):
-        for c, pe in zip(colours, pes):
-            v, lo, hi = _series(m, [f"{key}_a{a:g}_Pe{pe:g}" for a in al])
-            ax.errorbar(al, v, yerr=[v - lo, hi - v], color=c, marker="o", ms=4, capsize=2, label=f"rod, Pe = {pe:g}")
-            if key == "mean_tau":  # no stay ended: the lower bound (the analysed time per rod)
-                lb = np.array([d[f"lower_bound_a{a:g}_Pe{pe:g}"] for a in al], dtype=float)
-                if np.isfinite(lb).any():
-                    ax.plot(al, lb, color=c, marker="^", ls="none", ms=8, label=f"rod, Pe = {pe:g}: no stay ended (lower bound)")
-            pt = np.array([d[f"point_a{a:g}_Pe{pe:g}"][j] for a in al])
-            ax.plot(al, pt, color=c, ls="--", lw=1, label=f"point, exact, Pe = {pe:g}")
-        ax.set(yscale="log", xlabel=r"interior angle $\alpha$ (deg)", ylabel=ylab, title=title)
-        ax.set_xticks(al)
-    ax = axs[0, 2]
-    pe13 = 13.0 if 13.0 in pes else pes[0]
-    cm = plt.cm.plasma(np.linspace(0.0, 0.85, len(al)))
-    b = d["bins_psi"]
-    mid = 0.5 * (b[1:] + b[:-1])
-    for c, a in zip(cm, al):
-        ax.plot(mid, d[f"Ppsic_a{a:g}_Pe{pe13:g}"], color=c, lw=1.2, label=fr"$\alpha$ = {a:g}$^\circ$")
-    ax.axvline(0.0, color="0.5", lw=0.8, ls=":")
-    ax.set(xlabel=r"$\psi_c - \psi_{bis}$ (rad), $\psi_{bis} = (\pi - \alpha)/2$", ylabel=r"$P(\psi_c)$ (1/rad)",
-           title=f"(c) orientation in the corner, Pe = {pe13:g}", xlim=(-1.6, 1.6))
-    ax.legend(fontsize=7)
-    ax = axs[1, 0]
-    for c, pe in zip(colours, pes):
-        v, lo, hi = _series(m, [f"corner_fraction_a{a:g}_Pe{pe:g}" for a in al])
-        ax.errorbar(al, v, yerr=[v - lo, hi - v], color=c, marker="o", ms=4, capsize=2, label=f"Pe = {pe:g}")
-    ax.set(xlabel=r"interior angle $\alpha$ (deg)", ylabel="time share in the corner regions", title="(d) time in the corners", ylim=(0, 1))
-    ax.set_xticks(al)
-    ax.legend(fontsize=7)
-    ax = axs[1, 1]
-    for label, mk, c in (("D_t", "o", "tab:blue"), ("D_r", "s", "tab:orange")):
-        f = d[f"factors_{label}"]
-        v, lo, hi = _series(m, [f"mean_tau_{label}{x:g}x" for x in f])
-        ax.errorbar(f, v, yerr=[v - lo, hi - v], color=c, marker=mk, ms=5, capsize=2,
-                    label=f"${label[0]}_{label[2]}$ scaled" + (" at the default $D_r$" if label == "D_t" else " at the default $D_t$"))
-    ax.set(xlabel="factor on the default coefficient", ylabel=r"$\langle\tau\rangle$ (s)", yscale="log",
-           title=r"(e) which noise frees the rod, $\alpha$ = 90$^\circ$, Pe = 13")
-    ax.legend(fontsize=7)
-    ax = axs[1, 2]
-    tv = d["t_vertex"]
-    for c, a, s0, s1 in zip(cm, al, d["still_vertex_dt0"], d["still_vertex_dt1"]):
-        ax.plot(tv, s0, color=c, lw=1.4, label=fr"$\alpha$ = {a:g}$^\circ$")
-        ax.plot(tv, s1, color=c, lw=1, ls="--")
-    ax.set(xlabel="time since the start at the vertex (s)", ylabel=r"share of rods never farther than $d_c$", ylim=(-0.02, 1.02),
-           title="(f) started at the vertex: $D_t$ = 0 (solid), default (dashed);\ncolours as (c)")
-    fig.legend(*axs[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=4, fontsize=8)
-    fig.suptitle("Beyond the paper: trapping against the corner's interior angle (regular polygons, side 40 mm) and the kind of noise")
-    return fig
-
-
 def vertex_escapes_by_dt(n: int = 4, dts=(0.01, 0.005, 0.0025, 0.00125), lanes: int = 64, duration: float = 300.0, seed: int = 7,
                          Pe: float = 13.0, d_c: float = 3.0) -> list[dict]:
     """How many rods started at the vertex with D_t = 0 leave the corner region within ``duration``,
@@ -389,3 +322,4 @@ if __name__ == "__main__":
     for row in vertex_escapes_by_dt():
         print(f"dt = {row['dt']:g} s: {row['left']} of {row['lanes']} rods left within 300 s, share {row['share']:.3f} "
               f"[{row['ci'][0]:.3f}, {row['ci'][1]:.3f}]")
+

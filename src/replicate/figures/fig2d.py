@@ -6,15 +6,20 @@ import math
 
 import numpy as np
 
-from .. import plotting
 from ..fits import across_shards, metric, not_comparable
 from ..geometry import rod_fits
+from .fig5 import record_interval_errors
 
 SECTION = "diffusion"
 CAPTION = ("Model analogue of Fig. 2(d): area-normalised probability of the head in the corner, boundary and centre regions for "
            "l_r/l = 2, 1, 0.5 (Pe = 13). A rigid rod with l_r/l = 2 does not fit in the square.")
 ANALYSED = ("squares",)
 FRAMES = ()
+
+
+def config_errors(cfg: dict) -> list[str]:
+    """What the schema cannot say of ``targets.fig2d``: frames that the sampling interval is a whole number of."""
+    return record_interval_errors(cfg, "fig2d")
 
 
 def runs(cfg: dict, add) -> dict:
@@ -63,21 +68,3 @@ def measure(p, A, F):
     plot = {"ratios": np.array(ratios), "P": np.array(probs), "lo": np.array(los), "hi": np.array(his)}
     return metrics, plot
 
-
-def draw(d, m):
-    plt = plotting.pyplot()
-    fig, ax = plt.subplots(figsize=(5, 3.4))
-    names = ("centre", "boundary", "corner")
-    w = 0.25
-    for i, r in enumerate(d["ratios"]):
-        P, lo, hi = d["P"][i], d["lo"][i], d["hi"][i]
-        x = np.arange(3) + (i - 1) * w
-        if np.all(np.isnan(P)):
-            ax.text(x[1], 0.05, "rod does\nnot fit", ha="center", fontsize=7, rotation=90)
-            continue
-        ax.bar(x, P, width=w, yerr=[P - lo, hi - P], capsize=2, label=f"$l_r/l$ = {r:g}")
-    ax.set_xticks(range(3), names)
-    ax.set(ylabel="area-normalised probability of the head", title="Fig. 2(d), model analogue (Pe = 13)", ylim=(0, 1))
-    ax.text(2, 0.95, "paper (experiment):\nhead localised at corners", ha="center", va="top", fontsize=7, color="tab:red")
-    ax.legend(loc="upper left")
-    return fig

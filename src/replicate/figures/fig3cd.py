@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import fits, paper, plotting, seeds
+from .. import fits, seeds
 from ..fits import across_shards, metric, per_shard
 
 SECTION = "kinematics"
@@ -55,23 +55,3 @@ def measure(p, A, F):
             "vc_mean": mc, "vc_se": ec, "v_r": np.array(v_r), "vh_fit": np.array(vh_fit.value), "vc_fit": np.array(vc_fit.value)}
     return metrics, plot
 
-
-def draw(d, m):
-    plt = plotting.pyplot()
-    fig, axs = plt.subplots(1, 2, figsize=(8, 3.4))
-    x = np.linspace(-1, 1, 200)
-    v_h = paper.value("E_vh")
-    for ax, key, lab, curve, fit in (
-        (axs[0], "vh", r"$v_h^\parallel$ (mm s$^{-1}$)", lambda v: v * x, float(d["vh_fit"])),
-        (axs[1], "vc", r"$v_c^\parallel$ (mm s$^{-1}$)", lambda v: v * x**3, float(d["vc_fit"])),
-    ):
-        ax.scatter(d["x"], d[key], s=1, c="0.6", alpha=0.2, rasterized=True)
-        ax.errorbar(d["bin_centre"], d[f"{key}_mean"], yerr=d[f"{key}_se"], fmt="o", ms=3, color="k", label="SPR, binned mean $\\pm$ se")
-        ax.plot(x, curve(fit), color="tab:blue", label=f"fit: {fit:.3f} mm/s")
-        ax.plot(x, curve(float(d["v_r"])), **plotting.PAPER_STYLE,
-                label=(f"paper Eq. (linear_eqn), $v_h$={v_h:g}" if key == "vh" else "paper Eq. (v_c), $v_r\\sin^3\\psi_b$"))
-        ax.set(xlabel=r"$\sin\psi_b$", ylabel=lab, ylim=(-3, 3))
-        ax.legend(loc="upper left")
-    axs[0].set_title("Fig. 3(c) replica")
-    axs[1].set_title("Fig. 3(d) replica")
-    return fig

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import dynamics, geometry, kinematics, paper, plotting, seeds
+from .. import dynamics, geometry, kinematics, seeds
 from ..fits import exact, metric
 
 SECTION = "kinematics"
@@ -15,6 +15,16 @@ FRAMES = ()
 PAPER = ("K_psi_o",)
 #: runs the noise-free kernel itself (the workflow orders it after the one compilation)
 USES_KERNEL = True
+
+
+def config_errors(cfg: dict) -> list[str]:
+    """What the schema cannot say of ``targets.fig4d``: the circle is wide enough for a stable angle."""
+    half = 0.5 * cfg["model"]["l_r_mm"]
+    R = cfg["targets"]["fig4d"]["R_mm"]
+    if not R > half:
+        return [f"config key targets.fig4d.R_mm: got {R!r}, allowed: a radius > l_r/2 = {half:g} mm "
+                "(Eq. (Stable angle) psi_o = acos(l_r/2R) needs l_r < 2R)"]
+    return []
 
 
 def runs(cfg: dict, add) -> dict:
@@ -51,16 +61,3 @@ def measure(p, A, F):
     plot = {"t": t, "curves": np.array(curves), "sims": np.array(sims), "fracs": np.array(t_cfg["psi0_over_psio"]), "psi_o": np.array(psi_o)}
     return metrics, plot
 
-
-def draw(d, m):
-    plt = plotting.pyplot()
-    fig, ax = plt.subplots(figsize=(4.5, 3.4))
-    for frac, c, s in zip(d["fracs"], d["curves"], d["sims"]):
-        ax.plot(d["t"], c, label=rf"Eq. (psit), $\psi_b(0)={frac:g}\,\psi_o$")
-        ax.plot(d["t"], s, "k:", lw=1)
-    ax.plot([], [], "k:", label="noise-free SPR kernel")
-    ax.axhline(float(d["psi_o"]), **plotting.PAPER_STYLE,
-               label=rf"$\psi_o=\cos^{{-1}}(l_r/2R)$ = {float(d['psi_o']):.3f} (paper $\simeq${paper.value('K_psi_o'):g})")
-    ax.set(xlabel="time $t$ (s)", ylabel=r"$\psi_b$ (rad)", title="Fig. 4(d) replica: R = 20 mm, $l_r$ = 15 mm")
-    ax.legend(loc="lower right")
-    return fig

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import fits, paper, plotting, seeds
+from .. import fits, seeds
+from ..base import multiple
 from ..fits import metric
 
 SECTION = "diffusion"
@@ -24,6 +25,25 @@ def sweep(cfg: dict, add, pes) -> list:
     sq = cfg["chambers"][f5["chamber"]]
     return [add(f"sweep_pe{pe:g}", sq, pe, None, False, f5["n_shards"], d5_of.get(pe, max(d5)), f5["record_interval_s"], lanes=f5["lanes"])
             for pe in pes]
+
+
+def config_errors(cfg: dict) -> list[str]:
+    """What the schema cannot say of ``targets.fig5``: one duration per Pe, and frames that the
+    analysis's sampling interval is a whole number of."""
+    f5 = cfg["targets"]["fig5"]
+    d5 = f5["shard_duration_s"]
+    msgs = []
+    if isinstance(d5, list) and len(d5) != len(f5["Pe"]):
+        msgs.append(f"config key targets.fig5.shard_duration_s: got {len(d5)} values, allowed: one number or one per targets.fig5.Pe ({len(f5['Pe'])})")
+    return msgs + record_interval_errors(cfg, "fig5")
+
+
+def record_interval_errors(cfg: dict, target: str) -> list[str]:
+    """``targets.<target>.record_interval_s`` divides ``analysis.sample_interval_s``."""
+    ri, si = cfg["targets"][target]["record_interval_s"], cfg["analysis"]["sample_interval_s"]
+    if not multiple(si, ri):
+        return [f"config key targets.{target}.record_interval_s: got {ri!r}, allowed: a divisor of analysis.sample_interval_s={si}"]
+    return []
 
 
 def runs(cfg: dict, add) -> dict:
@@ -55,22 +75,3 @@ def measure(p, A, F):
     plot = {"Pe": np.array(pes), "mean": np.array(means), "ci_low": np.array(lo), "ci_high": np.array(hi), "n": np.array(ns)}
     return metrics, plot
 
-
-def draw(d, m):
-    plt = plotting.pyplot()
-    fig, ax = plt.subplots(figsize=(7.4, 3.6))
-    tau, pm, pe = paper.value("E_tau_mean"), paper.spread("E_tau_mean"), paper.value("S_pe_at_37s")
-    ax.axhspan(tau - pm, tau + pm, **plotting.BAND, label=f"paper (experiment) {tau:g} $\\pm$ {pm:g} s")
-    ax.axhline(tau, **plotting.PAPER_STYLE)
-    ax.axvline(pe, color="tab:red", ls=":", lw=1, label=f"paper: match at Pe $\\approx$ {pe:g}")
-    ax.errorbar(d["Pe"], d["mean"], yerr=[d["mean"] - d["ci_low"], d["ci_high"] - d["mean"]], fmt="o-", color="k", ms=4,
-                label=r"SPR $\langle\tau\rangle$ (95 % CI)")
-    pe37 = plotting.value(m, "Pe_at_tau37")
-    if pe37 is not None:
-        mm = m["metrics"]["Pe_at_tau37"]
-        hi = mm["ci_high"] if mm["ci_high"] is not None else float("inf")
-        ax.axvline(pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]")
-    ax.set(xscale="log", yscale="log", xlabel="Péclet number Pe", ylabel=r"mean trapping time $\langle\tau\rangle$ (s)",
-           title="Fig. 5 replica: 40 mm square")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))  # beside the axes: the band spans them
-    return fig

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import observables, plotting
+from .. import observables
 from ..fits import across_shards, metric
 
 SECTION = "diffusion"
@@ -30,13 +30,3 @@ def measure(p, A, F):
     plot = {"head": head, "centre": centre, "tail": tail, "R": np.array(p["experiments"][p["roles"]["run"]]["chamber"]["size_mm"])}
     return metrics, plot
 
-
-def draw(d, m):
-    plt = plotting.pyplot()
-    fig, ax = plt.subplots(figsize=(4, 4))
-    plotting.trajectory(ax, d["head"], d["centre"], d["tail"])
-    plotting.chamber_outline(ax, R=float(d["R"]))
-    f = plotting.value(m, "contact_fraction")
-    ax.set_title(f"Fig. 6(b) replica: 10 min, Pe = 9.5\nhead in contact {100 * f:.0f} % of the time" if f is not None else "Fig. 6(b)")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7)  # beside the chamber: the trajectory fills it
-    return fig

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import fits, geometry, observables, plotting, seeds
+from .. import fits, geometry, observables, seeds
 from ..fits import across_shards, metric
 from . import fig5
 
@@ -41,17 +41,3 @@ def measure(p, A, F):
     plot["side"] = np.array(float(A["sweep"][0]["side_mm"]))  # trajectories: the short runs, numbers: the long runs
     return metrics, plot
 
-
-def draw(d, m):
-    plt = plotting.pyplot()
-    pes = d["Pe"]
-    fig, axs = plt.subplots(1, len(pes), figsize=(3.3 * len(pes), 3.5))
-    axs = np.atleast_1d(axs)
-    for i, (ax, pe) in enumerate(zip(axs, pes)):
-        plotting.trajectory(ax, d[f"head{i}"], d[f"centre{i}"], d[f"tail{i}"])
-        plotting.chamber_outline(ax, side=float(d["side"]))
-        f = plotting.value(m, f"corner_fraction_Pe{pe:g}")
-        ax.set_title(f"({'abc'[i] if i < 3 else i}) Pe = {pe:g}; corners {100 * f:.0f} % of time" if f is not None else f"Pe = {pe:g}")
-    fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=7)  # below: the trajectories fill the panels
-    fig.suptitle("Fig. 7 replica: 10 min trajectories in the 40 mm square")
-    return fig

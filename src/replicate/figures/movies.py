@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from .. import animation, geometry, observables, plotting
+from .. import animation, geometry, observables
 from ..fits import Estimate, metric
 
 SECTION = "movies"
@@ -120,19 +120,3 @@ def scene(d, movie: str) -> animation.Scene:
     return animation.scene(ch, d[f"{movie}_head"], d[f"{movie}_tail"], float(d["interval"]), float(d["d_c"]), str(d[f"{movie}_title"]),
                            px_per_mm=float(d["px_per_mm"]), trail_s=float(d["trail_s"]))
 
-
-def draw(d, m):
-    """Contact sheet: the three poster frames (the last frame of each movie, trail included)."""
-    plt = plotting.pyplot()
-    fig, axs = plt.subplots(1, 3, figsize=(12, 4.6))
-    for ax, mv in zip(axs, MOVIES):
-        sc = scene(d, mv)
-        ax.imshow(sc.frame(len(sc.head) - 1), interpolation="antialiased")
-        ax.set_axis_off()
-        cs, bs = m["metrics"].get(f"{mv}_corner_share"), m["metrics"][f"{mv}_boundary_share"]
-        corners = f"corners {cs['value']:.2f} ± {cs['se']:.2f}" if cs else "no corners"
-        ax.set_title(f"{mv}: {corners}, boundary {bs['value']:.2f} ± {bs['se']:.2f}\n"
-                     "(time shares of the head over the 600 s)", fontsize=9)
-    fig.suptitle("Movies S4-S6: poster frames (t = 600 s; rod black, head red, head trail of the last 30 s; "
-                 "boundary region blue, concave corners orange)", fontsize=10)
-    return fig

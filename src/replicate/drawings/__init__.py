@@ -1,0 +1,27 @@
+"""How each figure target is drawn: one module per target of :data:`replicate.figures.REGISTRY`,
+named after it, holding ``draw(data, metrics) -> matplotlib Figure``.
+
+The drawing is kept apart from the measurement (``replicate.figures.<target>.measure``) so that each
+rule's inputs are exactly the code it runs: restyling a panel reruns that figure's plot job only,
+never its measurement or a sensitivity point (``workflow/rules/common.smk``: ``PLOT_SRC`` and
+``MEASURE_SRC``; ``tests/test_workflow.py`` checks both).  ``sensitivity`` draws the sensitivity
+study's summary figures.
+"""
+from __future__ import annotations
+
+from importlib import import_module
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+
+def module_file(target: str) -> Path:
+    """The file holding ``target``'s ``draw`` (a rule input of its plot job)."""
+    return HERE / f"{target}.py"
+
+
+def draw(target: str, data: dict, metrics: dict):
+    """``target``'s figure from its plot data and metrics JSON."""
+    if not module_file(target).is_file():
+        raise ValueError(f"target: got {target!r}, allowed: a target with a drawing module in {HERE}")
+    return import_module(f".{target}", __name__).draw(data, metrics)

@@ -1,0 +1,28 @@
+"""How the fig2d target is drawn: its plot data and metrics (replicate.figures.fig2d.measure) -> a matplotlib figure.
+
+Apart from the measurement, so restyling a panel reruns the plot only."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import plotting
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots(figsize=(5, 3.4))
+    names = ("centre", "boundary", "corner")
+    w = 0.25
+    for i, r in enumerate(d["ratios"]):
+        P, lo, hi = d["P"][i], d["lo"][i], d["hi"][i]
+        x = np.arange(3) + (i - 1) * w
+        if np.all(np.isnan(P)):
+            ax.text(x[1], 0.05, "rod does\nnot fit", ha="center", fontsize=7, rotation=90)
+            continue
+        ax.bar(x, P, width=w, yerr=[P - lo, hi - P], capsize=2, label=f"$l_r/l$ = {r:g}")
+    ax.set_xticks(range(3), names)
+    ax.set(ylabel="area-normalised probability of the head", title="Fig. 2(d), model analogue (Pe = 13)", ylim=(0, 1))
+    ax.text(2, 0.95, "paper (experiment):\nhead localised at corners", ha="center", va="top", fontsize=7, color="tab:red")
+    ax.legend(loc="upper left")
+    return fig
+

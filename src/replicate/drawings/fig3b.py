@@ -1,0 +1,28 @@
+"""How the fig3b target is drawn: its plot data and metrics (replicate.figures.fig3b.measure) -> a matplotlib figure.
+
+Apart from the measurement, so restyling a panel reruns the plot only."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import plotting
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    side = float(d["side"])
+    ax.scatter(d["s"], d["psi_b"], s=1, c="0.4", alpha=0.3, rasterized=True, label="SPR, head in contact")
+    for k in range(4):
+        ax.plot(k * side + d["s_curve"], d["psi_curve"], color="k", ls="--", lw=1)
+        ax.plot((k + 1) * side - d["s_curve"], -d["psi_curve"], color="k", ls="--", lw=1)
+    for k in range(5):
+        ax.axvline(k * side, color="tab:red", ls=":", lw=1)
+    ax.plot([], [], "k--", label=r"Eq. (psib), $\psi_b(0)=0.01$ rad")
+    ax.set(xlabel="perimeter position $s$ (mm)", ylabel=r"$\psi_b$ (rad)", xlim=(0, 4 * side), ylim=(-np.pi / 2 - 0.1, np.pi / 2 + 0.1))
+    f = plotting.value(m, "fraction_below_kinematic_curve")
+    ax.set_title(f"Fig. 3(b) replica: Pe = 13, l = {side:g} mm; {100 * f:.1f} % of boundary samples below the curves"
+                 if f is not None else "Fig. 3(b)")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, markerscale=6)  # below the axes: the points fill them
+    return fig
+

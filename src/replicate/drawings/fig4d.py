@@ -1,0 +1,21 @@
+"""How the fig4d target is drawn: its plot data and metrics (replicate.figures.fig4d.measure) -> a matplotlib figure.
+
+Apart from the measurement, so restyling a panel reruns the plot only."""
+from __future__ import annotations
+
+from .. import paper, plotting
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    for frac, c, s in zip(d["fracs"], d["curves"], d["sims"]):
+        ax.plot(d["t"], c, label=rf"Eq. (psit), $\psi_b(0)={frac:g}\,\psi_o$")
+        ax.plot(d["t"], s, "k:", lw=1)
+    ax.plot([], [], "k:", label="noise-free SPR kernel")
+    ax.axhline(float(d["psi_o"]), **plotting.PAPER_STYLE,
+               label=rf"$\psi_o=\cos^{{-1}}(l_r/2R)$ = {float(d['psi_o']):.3f} (paper $\simeq${paper.value('K_psi_o'):g})")
+    ax.set(xlabel="time $t$ (s)", ylabel=r"$\psi_b$ (rad)", title="Fig. 4(d) replica: R = 20 mm, $l_r$ = 15 mm")
+    ax.legend(loc="lower right")
+    return fig
+

@@ -1,0 +1,27 @@
+"""How the fig5 target is drawn: its plot data and metrics (replicate.figures.fig5.measure) -> a matplotlib figure.
+
+Apart from the measurement, so restyling a panel reruns the plot only."""
+from __future__ import annotations
+
+from .. import paper, plotting
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots(figsize=(7.4, 3.6))
+    tau, pm, pe = paper.value("E_tau_mean"), paper.spread("E_tau_mean"), paper.value("S_pe_at_37s")
+    ax.axhspan(tau - pm, tau + pm, **plotting.BAND, label=f"paper (experiment) {tau:g} $\\pm$ {pm:g} s")
+    ax.axhline(tau, **plotting.PAPER_STYLE)
+    ax.axvline(pe, color="tab:red", ls=":", lw=1, label=f"paper: match at Pe $\\approx$ {pe:g}")
+    ax.errorbar(d["Pe"], d["mean"], yerr=[d["mean"] - d["ci_low"], d["ci_high"] - d["mean"]], fmt="o-", color="k", ms=4,
+                label=r"SPR $\langle\tau\rangle$ (95 % CI)")
+    pe37 = plotting.value(m, "Pe_at_tau37")
+    if pe37 is not None:
+        mm = m["metrics"]["Pe_at_tau37"]
+        hi = mm["ci_high"] if mm["ci_high"] is not None else float("inf")
+        ax.axvline(pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]")
+    ax.set(xscale="log", yscale="log", xlabel="Péclet number Pe", ylabel=r"mean trapping time $\langle\tau\rangle$ (s)",
+           title="Fig. 5 replica: 40 mm square")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))  # beside the axes: the band spans them
+    return fig
+

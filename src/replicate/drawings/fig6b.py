@@ -1,0 +1,18 @@
+"""How the fig6b target is drawn: its plot data and metrics (replicate.figures.fig6b.measure) -> a matplotlib figure.
+
+Apart from the measurement, so restyling a panel reruns the plot only."""
+from __future__ import annotations
+
+from .. import plotting
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    fig, ax = plt.subplots(figsize=(4, 4))
+    plotting.trajectory(ax, d["head"], d["centre"], d["tail"])
+    plotting.chamber_outline(ax, R=float(d["R"]))
+    f = plotting.value(m, "contact_fraction")
+    ax.set_title(f"Fig. 6(b) replica: 10 min, Pe = 9.5\nhead in contact {100 * f:.0f} % of the time" if f is not None else "Fig. 6(b)")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7)  # beside the chamber: the trajectory fills it
+    return fig
+

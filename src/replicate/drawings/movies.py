@@ -1,0 +1,25 @@
+"""How the movies target is drawn: its plot data and metrics (replicate.figures.movies.measure) -> a matplotlib figure.
+
+Apart from the measurement, so restyling a panel reruns the plot only."""
+from __future__ import annotations
+
+from .. import plotting
+from ..figures import movies as spec
+
+
+def draw(d, m):
+    """Contact sheet: the three poster frames (the last frame of each movie, trail included)."""
+    plt = plotting.pyplot()
+    fig, axs = plt.subplots(1, 3, figsize=(12, 4.6))
+    for ax, mv in zip(axs, spec.MOVIES):
+        sc = spec.scene(d, mv)
+        ax.imshow(sc.frame(len(sc.head) - 1), interpolation="antialiased")
+        ax.set_axis_off()
+        cs, bs = m["metrics"].get(f"{mv}_corner_share"), m["metrics"][f"{mv}_boundary_share"]
+        corners = f"corners {cs['value']:.2f} ± {cs['se']:.2f}" if cs else "no corners"
+        ax.set_title(f"{mv}: {corners}, boundary {bs['value']:.2f} ± {bs['se']:.2f}\n"
+                     "(time shares of the head over the 600 s)", fontsize=9)
+    fig.suptitle("Movies S4-S6: poster frames (t = 600 s; rod black, head red, head trail of the last 30 s; "
+                 "boundary region blue, concave corners orange)", fontsize=10)
+    return fig
+
