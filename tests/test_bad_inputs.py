@@ -63,6 +63,29 @@ def test_bad_input_is_refused_before_any_job(case):
     assert not o["jobs"] and not o["results"], f"jobs started: {o['jobs']}"
 
 
+def test_the_checker_agrees_with_the_workflow_on_every_case():
+    """Issue 27, item 7: ``python -m replicate.config`` (config.main, the same checks as the workflow's
+    parse: config.resolve_all) refuses every case with the same words and no traceback.  Where
+    Snakemake words a refusal itself (a YAML syntax error in a --configfile), the case's ``# checker:``
+    lines give the checker's words instead."""
+    import contextlib
+    import io
+
+    from replicate import config
+
+    wrong = []
+    for case in CASES:
+        words = [m.group(1).strip() for m in re.finditer(r"^# checker: (.+)$", case.read_text(), re.M)] or expected(case)
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(err):
+            rc = config.main([str(ROOT / "tests" / "tiny.yaml"), str(case)])
+        missing = [w for w in words if w not in err.getvalue()]
+        if rc != 1 or missing or "Traceback" in err.getvalue():
+            wrong.append(f"{case.name}: rc {rc}, missing {missing}: {err.getvalue()[-500:]}")
+    assert not wrong, "\n".join(wrong)
+    assert config.main([str(ROOT / "tests" / "tiny.yaml")]) == 0  # (the check can pass)
+
+
 def tally() -> str:
     rows = outcomes()
     refused = sum(o["rc"] != 0 and all(w in o["out"] for w in expected(ROOT / "tests" / "bad_inputs" / n)) for n, o in rows.items())

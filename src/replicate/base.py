@@ -21,15 +21,54 @@ class ConfigError(ValueError):
     """An invalid configuration: the message names the key, the value and what is allowed."""
 
 
+#: most aliases (``*name``) one config file may hold: a file of nested aliases (a "billion laughs")
+#: expands exponentially when merged and validated; a config needs none
+MAX_ALIASES = 100
+_SEXAGESIMAL = re.compile(r"[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?")
+_OCTAL = re.compile(r"[-+]?0[0-9_]+")
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """YAML's safe loader, refusing what YAML 1.1 reads silently otherwise: a key given twice in one
+    mapping (the last one would win), sexagesimal numbers (``1:40`` read as 100) and leading-zero
+    octals (``012`` read as 10).  Each refusal carries the line (ConstructorError, problem_mark)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(None, None, f"the key {key!r} is given twice in one mapping (first on line "
+                                                        f"{seen[key] + 1}): YAML would keep the last silently", key_node.start_mark)
+            seen[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep)
+
+    def _number(self, node, kind):
+        text = str(node.value)
+        if _SEXAGESIMAL.fullmatch(text) or (kind == "int" and _OCTAL.fullmatch(text) and text.strip("+-0_")):
+            raise yaml.constructor.ConstructorError(None, None, f"{text!r} is read by YAML 1.1 as a base-60 or octal number; "
+                                                    f"write the number in decimal, or quote it for a string", node.start_mark)
+        return (self.construct_yaml_int if kind == "int" else self.construct_yaml_float)(node)
+
+
+_StrictLoader.add_constructor("tag:yaml.org,2002:int", lambda loader, node: loader._number(node, "int"))
+_StrictLoader.add_constructor("tag:yaml.org,2002:float", lambda loader, node: loader._number(node, "float"))
+
+
 def read_yaml(path) -> object:
-    """Parse one YAML file; a syntax error becomes a ConfigError naming the file, the line and the column."""
+    """Parse one YAML file strictly (:class:`_StrictLoader`, at most :data:`MAX_ALIASES` aliases); a
+    syntax error or a refusal becomes a ConfigError naming the file, the line and the column."""
     with open(path, encoding="utf-8") as fh:
-        try:
-            return yaml.safe_load(fh)
-        except yaml.YAMLError as e:
-            mark = getattr(e, "problem_mark", None)
-            where = f"{path}, line {mark.line + 1}, column {mark.column + 1}" if mark is not None else str(path)
-            raise ConfigError(f"{where}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
+        text = fh.read()
+    try:
+        aliases = sum(isinstance(t, yaml.AliasToken) for t in yaml.scan(text, Loader=yaml.SafeLoader)) if "*" in text else 0
+        if aliases > MAX_ALIASES:
+            raise ConfigError(f"{path}: {aliases} YAML aliases, allowed: at most {MAX_ALIASES} (nested aliases expand exponentially)")
+        return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 -- a safe loader
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{path}, line {mark.line + 1}, column {mark.column + 1}" if mark is not None else str(path)
+        raise ConfigError(f"{where}: not valid YAML: {getattr(e, 'problem', None) or e}") from None
 
 
 def merge(base: dict, over: dict) -> dict:

@@ -290,16 +290,56 @@ def _semantic_errors(cfg: dict) -> list[str]:
     return msgs + figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
 
 
+def resolve_all(config: dict, base: dict) -> dict:
+    """Every parse-time check of the workflow, in one place: what ``workflow/rules/common.smk`` runs
+    before any rule is defined, and what ``python -m replicate.config`` runs (so the two agree).
+
+    ``config`` is Snakemake's merged config (``config.yaml`` + ``--configfile`` + ``--config``),
+    ``base`` the raw ``config.yaml``.  Resolves the scenarios (replicate.scenarios.resolve:
+    results/'s config validated first, then every declared one) and plans every root's runs
+    (replicate.plan).  A declared scenario whose config or runs cannot be built is left out and
+    named in ``unbuildable``; the active root's failing is a ConfigError.
+
+    Returns resolve()'s dict plus ``plans`` (root -> plan) and ``cfgs`` (root -> validated config,
+    the roots planned)."""
+    from . import plan as plan_
+    from . import scenarios
+
+    scen = scenarios.resolve(config, base, lambda raw, active: load(raw, scenarios=active))
+    cfgs, plans = {}, {}
+    for root, cfg in scen["configs"].items():
+        try:
+            plans[root] = plan_.plan(cfg, sensitivity=root == scenarios.DEFAULT_ROOT)
+            cfgs[root] = cfg
+        except ConfigError as err:
+            name = scen["names"][root]
+            if name is None or root == scen["active"]:
+                raise ConfigError(f"scenario {name!r}: {err}" if name else str(err)) from None
+            scen["unbuildable"][name] = str(err)
+    return dict(scen, plans=plans, cfgs=cfgs)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """``python -m replicate.config [OVERRIDE.yaml ...]``: check config.yaml merged with the overrides
-    (in order, as ``--configfile`` merges them) exactly as the workflow will, without running anything.
+    """``python -m replicate.config [OVERRIDE.yaml ...] [--config scenario=NAME]``: check config.yaml
+    merged with the overrides (in order, as ``--configfile`` merges them) exactly as the workflow
+    will (:func:`resolve_all`), without running anything.
 
     Snakemake's own loader reports a YAML syntax error in a ``--configfile`` without the file or the
     line ("Config file is not valid JSON or YAML"); this names both.
     """
     import sys
 
-    files = [ROOT / "config.yaml"] + [Path(a) for a in (sys.argv[1:] if argv is None else argv)]
+    args = list(sys.argv[1:] if argv is None else argv)
+    given = {}  # --config KEY=VALUE pairs, as Snakemake reads them (scenario=NAME, compare_scenarios=[...])
+    while "--config" in args:
+        k = args.index("--config")
+        for pair in args[k + 1:]:
+            if pair.startswith("--") or "=" not in pair:
+                break
+            key, value = pair.split("=", 1)
+            given[key] = yaml.safe_load(value)
+        args = args[:k] + [a for a in args[k + 1:] if a.startswith("--") or "=" not in a]
+    files = [ROOT / "config.yaml"] + [Path(a) for a in args]
     try:
         cfg: dict = {}
         for f in files:
@@ -307,13 +347,13 @@ def main(argv: list[str] | None = None) -> int:
             if not isinstance(over, dict):
                 raise ConfigError(f"{f}: allowed: a mapping of config keys at the top level, got {type(over).__name__}")
             cfg = merge(cfg, over)
-        from .plan import plan
-
-        p = plan(load(cfg))
+        r = resolve_all(dict(cfg, **given), read_yaml(ROOT / "config.yaml"))
     except (ConfigError, OSError) as e:
         print(e, file=sys.stderr)
         return 1
-    print(f"valid: {', '.join(map(str, files))} -> {len(p['experiments'])} runs for {len(p['targets'])} targets")
+    p = r["plans"][r["active"]]
+    left = "".join(f"\n  scenario {n!r} cannot be built (left out of the run): {why.splitlines()[-1].strip()}" for n, why in r["unbuildable"].items())
+    print(f"valid: {', '.join(map(str, files))} -> {r['active']}: {len(p['experiments'])} runs for {len(p['targets'])} targets{left}")
     return 0
 
 

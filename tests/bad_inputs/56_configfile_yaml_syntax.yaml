@@ -3,6 +3,7 @@
 # `python -m replicate.config FILE` names both (tests/test_config.py).  Refused, no traceback, no job.
 # expect: Config file is not valid JSON or YAML
 # expect: In case of YAML
+# checker: 56_configfile_yaml_syntax.yaml, line 9, column 9: not valid YAML
 model:
   dt_s: [0.01
 analysis:

@@ -9,28 +9,18 @@ from snakemake.logging import logger
 # Every scenario of this run (replicate.scenarios): results/ and each named reading, validated once,
 # defaults filled in, before any rule is defined (bad config -> clear error, no job runs).
 from replicate import figures, provenance
-from replicate import plan as rplan
 from replicate import readings as rreadings
 from replicate import scenarios as rscen
 
 DEFAULT_ROOT = rscen.DEFAULT_ROOT
 try:
-    SCEN = rscen.resolve(config, rconfig.read_yaml(Path(workflow.basedir) / "config.yaml"), lambda raw, active: rconfig.load(raw, scenarios=active))
-    #: declared scenarios whose config cannot build every figure (why), left out of this run's roots;
-    #: building one (--config scenario=NAME) fails with that reason
-    UNBUILDABLE = SCEN["unbuildable"]
-    CFGS, PLANS = {}, {}
-    for _root, _cfg in SCEN["configs"].items():
-        try:
-            PLANS[_root] = rplan.plan(_cfg, sensitivity=_root == rscen.DEFAULT_ROOT)
-            CFGS[_root] = _cfg
-        except rconfig.ConfigError as err:
-            _name = SCEN["names"][_root]
-            if _name is None or _root == SCEN["active"]:
-                raise rconfig.ConfigError(f"scenario {_name!r}: {err}" if _name else str(err)) from None
-            UNBUILDABLE[_name] = str(err)
+    SCEN = rconfig.resolve_all(config, rconfig.read_yaml(Path(workflow.basedir) / "config.yaml"))
 except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
+#: declared scenarios whose config cannot build every figure (why), left out of this run's roots;
+#: building one (--config scenario=NAME) fails with that reason
+UNBUILDABLE = SCEN["unbuildable"]
+CFGS, PLANS = SCEN["cfgs"], SCEN["plans"]
 #: the root folder the targets (fig9, all_figures) build: results/ or results/scenarios/<scenario>
 ACTIVE = SCEN["active"]
 ROOTS = list(PLANS)

@@ -13,10 +13,13 @@ os.environ.update(PYTHONPATH=os.pathsep.join([_SRC] + [p for p in os.environ.get
 
 from replicate import config as rconfig
 
-# Snakemake's loader reports a YAML syntax error without file or line; read config.yaml ourselves
-# first (a --configfile is loaded before this file runs: `python -m replicate.config FILE` names it).
-if Path("config.yaml").is_file():
-    try:
-        rconfig.read_yaml("config.yaml")
-    except rconfig.ConfigError as err:
-        raise WorkflowError(str(err)) from None
+# Snakemake's loader reports a YAML syntax error without file or line, and takes what YAML 1.1 reads
+# silently (a key given twice, 1:40 as 100, 012 as 10): read config.yaml and every --configfile
+# ourselves first, strictly (replicate.base.read_yaml; a syntax error in a --configfile is met by
+# Snakemake before this file runs: `python -m replicate.config FILE` names its line).
+for _f in dict.fromkeys(["config.yaml"] + [str(f) for f in workflow.configfiles]):
+    if Path(_f).is_file():
+        try:
+            rconfig.read_yaml(_f)
+        except rconfig.ConfigError as err:
+            raise WorkflowError(str(err)) from None
