@@ -26,3 +26,41 @@ def test_two_processes_compile_into_one_cache(tmp_path):
     out = subprocess.run([sys.executable, "-c", SCRIPT], env=env, capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout.strip().splitlines()[-1]) == results[0]
+
+
+KMOD = """
+from numba import njit
+
+
+@njit(cache=True)
+def f(x):
+    return x * 2.0 + 1.0
+"""
+
+HEAL = r"""
+import sys
+sys.path.insert(0, sys.argv[1])
+import kmod
+from replicate import kernel_cache
+print(kernel_cache.call(kmod.f, 2.0, modules=[kmod]))
+"""
+
+
+def test_a_damaged_kernel_cache_heals_itself(tmp_path):
+    """Issue 27, item 9: a cache file cut short or overwritten made every later call fail with numba's
+    raw pickle error; replicate.kernel_cache empties the index, warns in one line and compiles again."""
+    (tmp_path / "kmod.py").write_text(KMOD)
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))
+    run = lambda code: subprocess.run([sys.executable, "-c", code, str(tmp_path)], env=env, capture_output=True, text=True, timeout=300)  # noqa: E731
+    assert run(HEAL).stdout.strip() == "5.0"
+    for damage in (b"", b"\x80\x04garbage"):
+        for f in (tmp_path / "cache").rglob("*.nbi"):
+            f.write_bytes(damage)
+        plain = run("import sys; sys.path.insert(0, sys.argv[1]); import kmod; kmod.f(2.0)")
+        assert plain.returncode != 0 and "caching.py" in plain.stderr  # the failure healed below (the check can fail)
+        healed = run(HEAL)
+        assert healed.returncode == 0, healed.stderr
+        lines = healed.stdout.strip().splitlines()
+        assert len(lines) == 2 and lines[0].startswith("warning: numba's kernel cache could not be read (") and lines[1] == "5.0", lines
+        assert lines[0].endswith("emptied the cache index of 1 kernels, compiling them again")
+        assert run(HEAL).stdout.strip() == "5.0"  # rewritten: the next process loads it again

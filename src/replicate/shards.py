@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import dynamics, geometry
+from . import dynamics, geometry, kernel_cache
 from .seeds import shard_seed
 from .simio import FILE_MODE, save_npz
 
@@ -58,7 +58,6 @@ def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:
     chamber = geometry.from_spec(spec["chamber"])
     model = model_from_spec(spec)
     ss = shard_seed(spec, shard)
-    rng = np.random.default_rng(ss)
     lanes = int(spec.get("lanes", 1))
     total = spec["shard_duration_s"]
     rec = spec["record_interval_s"]
@@ -78,8 +77,14 @@ def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:
         log(f"{spec['name']} shard {shard}: {rod_s:.4g} of {rod_s_total:.4g} rod-s ({100 * done / max(steps_total, 1):5.1f} %), "
             f"{rate:.4g} rod-s/s ({done / el:.3e} steps/s), about {left:.0f} s left")
 
-    initial = dynamics.start_states(chamber, model, spec.get("start"), lanes)
-    run = dynamics.simulate_lanes(chamber, model, total, rng, lanes, record_interval=rec, initial=initial, progress=progress)
+    def simulate():
+        initial = dynamics.start_states(chamber, model, spec.get("start"), lanes)
+        return dynamics.simulate_lanes(chamber, model, total, np.random.default_rng(ss), lanes, record_interval=rec, initial=initial,
+                                       progress=progress)
+
+    # a damaged numba cache is emptied and the kernels compiled again (kernel_cache); the stream is
+    # fresh for the second call (the failure comes from loading a kernel, before any draw)
+    run = kernel_cache.call(simulate, log=log)
     wall = time.perf_counter() - t_wall
     counters = run.counter_totals()
     meta = {
