@@ -23,6 +23,9 @@ from . import choices
 from .base import ROOT, ConfigError, merge, multiple, read_yaml, safe_name_error  # noqa: F401  (re-exported: the ground floor)
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+#: most bins of a histogram the analysis draws: memory, not resolution, bounds them; P(psi_c)'s bin is
+#: also an axis of the 2-D psi_b maps (so a square of it), P(tau)'s a 1-D histogram (80 MB at 1e7)
+MAX_BINS = {"psi": 100_000, "tau": 10_000_000}
 
 
 def _with_defaults(cls):
@@ -284,6 +287,14 @@ def _semantic_errors(cfg: dict) -> list[str]:
             )
         if a["burn_in_s"] >= e["shard_duration_s"]:
             msgs.append(f"config key {key}.shard_duration_s: got {e['shard_duration_s']!r}, allowed: longer than analysis.burn_in_s={a['burn_in_s']}")
+    # histogram bins (P(psi_c) over [-pi/2, pi], the psi_b maps; P(tau) up to the longest run): a
+    # bin of 1e-9 asked for 14 and 261 GiB inside a job (issue 27, item 5)
+    longest = max([e["shard_duration_s"] for e in cfg["experiments"].values()] + [1.0])
+    for key, span, most, what in (("psi_bin_rad", 1.5 * math.pi, MAX_BINS["psi"], "rad of P(psi_c) (also an axis of the 2-D psi_b maps)"),
+                                  ("tau_bin_s", longest, MAX_BINS["tau"], "s of P(tau), up to the longest named experiment")):
+        if span / a[key] > most:
+            msgs.append(f"config key analysis.{key}: got {a[key]!r}, allowed: at least {span / most:.3g} (at most {most:,} bins over "
+                        f"the {span:.4g} {what})")
     from . import figures, readings, sensitivity
 
     # each feature checks its own section (what its schema cannot say)

@@ -29,6 +29,7 @@ convex corners"; :func:`l_shape` is our choice (documented in config.yaml).
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -45,6 +46,12 @@ REGION_NAMES = ("centre", "boundary", "corner")
 
 #: Points this close outside a wall (mm) count as on the wall (round-off only).
 ON_WALL_TOL = 1e-12
+#: a vertex is a (trapping) corner when the wall turns there by at least this much (rad): a 179.994-degree
+#: vertex in the middle of a wall is a straight wall, not a corner; choice: 1 degree (the paper's
+#: corners turn by 90 degrees, the corner-angle study's by 30 or more)
+MIN_CORNER_TURN_RAD = math.radians(1.0)
+#: largest vertex coordinate accepted (mm): 1 km, far beyond any chamber, far below overflow
+MAX_COORD_MM = 1e6
 
 #: Region areas already computed in this process: (geometry, d_c, resolution) -> areas.
 _AREAS: dict = {}
@@ -434,6 +441,8 @@ def polygon(vertices, name: str = "polygon") -> Chamber:
         raise ValueError(f"polygon vertices: got shape {v.shape}, need (N, 2) with N >= 3")
     if not np.all(np.isfinite(v)):
         raise ValueError("polygon vertices: all coordinates must be finite")
+    if np.abs(v).max() > MAX_COORD_MM:  # 1e200 overflowed the area to NaN, which passed
+        raise ValueError(f"polygon vertices: got a coordinate of {np.abs(v).max():.3g} mm, allowed: |x|, |y| <= {MAX_COORD_MM:g} mm")
     n = len(v)
     for i in range(n):
         if np.allclose(v[i], v[(i + 1) % n]):
@@ -449,6 +458,10 @@ def polygon(vertices, name: str = "polygon") -> Chamber:
                 )
     x, y = v[:, 0], v[:, 1]
     area2 = float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+    extent = float(np.ptp(v, axis=0).max())
+    if abs(area2) <= 1e-12 * extent**2:  # relative to the polygon's size
+        raise ValueError(f"polygon vertices: area {area2 / 2:.3g} mm^2 is zero at the scale of the polygon ({extent:.3g} mm): its vertices lie "
+                         "on one line, allowed: a polygon that encloses an area")
     if area2 <= 0:
         raise ValueError(f"polygon vertices: signed area {area2 / 2:.6g} mm^2 <= 0; vertices must be counter-clockwise")
     key = np.lexsort((v[:, 1], v[:, 0] + v[:, 1]))
@@ -462,8 +475,9 @@ def polygon(vertices, name: str = "polygon") -> Chamber:
     # interior angle < pi  <=>  left turn at the vertex (cross of incoming, outgoing > 0)
     din = a - np.roll(a, 1, axis=0)
     cross = din[:, 0] * d[:, 1] - din[:, 1] * d[:, 0]
-    corners = np.flatnonzero(cross > 1e-12)
-    convex = bool(np.all(cross > -1e-12))
+    turn = cross / (np.hypot(din[:, 0], din[:, 1]) * L)  # sin of the turn at the vertex: relative, not mm^2
+    corners = np.flatnonzero(turn > math.sin(MIN_CORNER_TURN_RAD))
+    convex = bool(np.all(turn > -1e-12))
     return Chamber(name=name, kind=KIND_POLYGON, vertices=v, walls=walls, convex=convex, corners=corners)
 
 
@@ -808,10 +822,45 @@ def outside_and_nearest(px, py, kind, walls, radius, convex):
     return (-d if _crossing_inside(px, py, walls) else d), qx, qy
 
 
+#: a chamber fits a rod when a uniform placement (random_initial_state's: centre in the bounding box,
+#: uniform angle) puts both ends inside at least this often: its 100,000 tries then fail with a
+#: probability below e^-10; a rod that fits only along a diagonal (a 10.61-mm square for 15 mm)
+#: is refused before any job instead of failing after them
+MIN_PLACEMENT_SHARE = 1e-4
+#: uniform placements drawn to estimate the share (fixed stream: the verdict is reproducible)
+PLACEMENT_SAMPLES = 100_000
+
+
+def placement_share(chamber_spec: dict, l_r: float) -> float:
+    """Share of uniform placements (centre in the bounding box, angle uniform) with both ends of a rod
+    of length ``l_r`` inside the chamber: a Monte Carlo estimate from a fixed stream."""
+    import json
+
+    return _placement_share(json.dumps(chamber_spec, sort_keys=True), float(l_r))
+
+
+@functools.lru_cache(maxsize=256)
+def _placement_share(spec_json: str, l_r: float) -> float:
+    import json
+
+    ch = from_spec(json.loads(spec_json))
+    rng = np.random.default_rng(20261219)  # fixed: a feasibility estimate, not a simulation stream
+    x0, y0, x1, y1 = ch.bounding_box
+    n = PLACEMENT_SAMPLES
+    c = np.stack([rng.uniform(x0, x1, n), rng.uniform(y0, y1, n)], -1)
+    th = rng.uniform(-np.pi, np.pi, n)
+    e = 0.5 * l_r * np.stack([np.cos(th), np.sin(th)], -1)
+    return float(np.mean(ch.contains(c + e, tol=0.0) & ch.contains(c - e, tol=0.0)))
+
+
 def rod_fits(chamber_spec: dict, l_r: float) -> bool:
-    """Whether a straight rod of length l_r fits in the chamber (longest vertex distance / diameter)."""
+    """Whether a straight rod of length l_r can be placed in the chamber: shorter than its diameter
+    (longest vertex distance) and placed with both ends inside by at least
+    :data:`MIN_PLACEMENT_SHARE` of uniform placements (:func:`placement_share`)."""
     ch = from_spec(chamber_spec)
     if ch.kind == KIND_CIRCLE:
-        return l_r < 2 * ch.radius
-    v = ch.vertices
-    return l_r < np.max(np.hypot(*(v[:, None, :] - v[None, :, :]).transpose(2, 0, 1)))
+        longest = 2 * ch.radius
+    else:
+        v = ch.vertices
+        longest = np.max(np.hypot(*(v[:, None, :] - v[None, :, :]).transpose(2, 0, 1)))
+    return bool(l_r < longest) and placement_share(chamber_spec, l_r) >= MIN_PLACEMENT_SHARE

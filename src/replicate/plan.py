@@ -14,7 +14,7 @@ import json
 
 from . import choices
 from .base import ROOT, ConfigError, differences, merge, multiple, read_yaml, safe_name_error
-from .geometry import rod_fits
+from .geometry import MIN_PLACEMENT_SHARE, placement_share, rod_fits
 
 #: longest run name (a generated one; a user's experiment name: replicate.config)
 RUN_NAME_MAX = 100
@@ -132,7 +132,7 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
     variants = sensitivity_variants(cfg) if sensitivity else {}
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
     result = {"experiments": out, "targets": targets, "roles": roles, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
-    msgs = clashes + _plan_errors(cfg, result, origins)
+    msgs = clashes + figures.role_errors(cfg, roles, out) + _plan_errors(cfg, result, origins)
     if msgs:
         raise ConfigError("invalid configuration (in the runs it generates):\n  " + "\n  ".join(msgs))
     return result
@@ -167,8 +167,10 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
             continue
         l_r = spec["model"]["l_r"]
         if not rod_fits(spec["chamber"], l_r):
+            share = placement_share(spec["chamber"], l_r)
             msgs.append(f"{where}: a rod of l_r = {l_r:g} mm cannot be placed in its chamber {spec['chamber']} (longer than the "
-                        "chamber's diameter), allowed: a chamber wider than the rod")
+                        f"chamber's diameter, or both ends inside in only {share:.2g} of uniform placements), allowed: a chamber wider "
+                        f"than the rod, where at least {MIN_PLACEMENT_SHARE:g} of uniform placements fit")
             continue
         dt, rec, dur = spec["model"]["dt"], spec["record_interval_s"], spec["shard_duration_s"]
         nbytes = (int(dur / rec) + 1) * spec["lanes"] * 5 * 8  # frames of one shard (float64, 5 per rod)

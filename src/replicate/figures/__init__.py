@@ -49,6 +49,36 @@ def config_errors(cfg: dict) -> list[str]:
     return [m for fig in REGISTRY.values() if hasattr(fig, "config_errors") for m in fig.config_errors(cfg)]
 
 
+def role_errors(cfg: dict, roles: dict, experiments: dict) -> list[str]:
+    """Every role whose run is not what its figure needs (a module's optional ``ROLE_NEEDS``: role ->
+    ``shape`` (the chamber shapes allowed), ``length_fluctuations`` (True or False), ``outlasts``
+    (a key of ``targets.<figure>`` whose duration the run's rods must outlast after the burn-in))."""
+    msgs = []
+    for t, fig in REGISTRY.items():
+        for role, need in getattr(fig, "ROLE_NEEDS", {}).items():
+            names = roles.get(t, {}).get(role)
+            for name in names if isinstance(names, (list, tuple)) else [names]:
+                spec = experiments.get(name) if name is not None else None
+                if spec is None:
+                    continue
+                where = f"config key targets.{t}.roles.{role}" if name in cfg["experiments"] else f"run {name!r} of targets.{t} ({role})"
+                shape = spec["chamber"]["shape"]
+                if "shape" in need and shape not in need["shape"]:
+                    msgs.append(f"{where}: got {name!r}, a run in a {shape} chamber, allowed: a run in a {' or '.join(need['shape'])} chamber "
+                                f"(what {t} measures)")
+                fluct = spec["model"]["D_l"] > 0
+                if "length_fluctuations" in need and fluct != need["length_fluctuations"]:
+                    msgs.append(f"{where}: got {name!r}, a run {'with' if fluct else 'without'} length fluctuations, allowed: a run "
+                                f"{'with' if need['length_fluctuations'] else 'without'} them")
+                if "outlasts" in need:
+                    want = cfg["targets"][t][need["outlasts"]]
+                    have = spec["shard_duration_s"] - spec["burn_in_s"]
+                    if want > have * (1 + 1e-9):
+                        msgs.append(f"config key targets.{t}.{need['outlasts']}: got {want!r} s, allowed: at most the {have:g} s that the run "
+                                    f"{name!r} records after the burn-in (its shard_duration_s minus analysis.burn_in_s)")
+    return msgs
+
+
 def flat(roles: dict, which) -> list:
     """Experiment names of the roles ``which``, in that order (lists flattened, None kept)."""
     out = []

@@ -12,6 +12,8 @@ CAPTION = ("Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter 
            "with Eq. (psib) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted.")
 ANALYSED = ("run",)
 FRAMES = ()
+#: what each role's run must be (replicate.figures.role_errors, checked before any job)
+ROLE_NEEDS = {"run": {"shape": ("square",)}}  # the fraction below the kinematic curve is of the square's walls
 
 
 def runs(cfg: dict, add) -> dict:

@@ -12,6 +12,8 @@ CAPTION = ("Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, b
            "and Eq. (v_c) with v_r = 1.74 mm/s.")
 ANALYSED = ("run",)
 FRAMES = ()
+#: what each role's run must be (replicate.figures.role_errors, checked before any job)
+ROLE_NEEDS = {"run": {"shape": ("square",), "length_fluctuations": False}}  # flat walls, a rigid rod (Eq. (linear_eqn))
 PAPER = ("K_vh_fit", "K_vc_sin3", "E_vh")
 
 

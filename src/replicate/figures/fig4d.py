@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import dynamics, geometry, kinematics, seeds
+from ..base import multiple
 from ..fits import exact, metric
 
 SECTION = "kinematics"
@@ -15,16 +16,23 @@ FRAMES = ()
 PAPER = ("K_psi_o",)
 #: runs the noise-free kernel itself (the workflow orders it after the one compilation)
 USES_KERNEL = True
+#: frames of psi_b(t) drawn (the ODE's and the kernel's, every duration / FRAMES_DRAWN s)
+FRAMES_DRAWN = 600
 
 
 def config_errors(cfg: dict) -> list[str]:
     """What the schema cannot say of ``targets.fig4d``: the circle is wide enough for a stable angle."""
     half = 0.5 * cfg["model"]["l_r_mm"]
-    R = cfg["targets"]["fig4d"]["R_mm"]
-    if not R > half:
-        return [f"config key targets.fig4d.R_mm: got {R!r}, allowed: a radius > l_r/2 = {half:g} mm "
-                "(Eq. (Stable angle) psi_o = acos(l_r/2R) needs l_r < 2R)"]
-    return []
+    t = cfg["targets"]["fig4d"]
+    msgs = []
+    if not t["R_mm"] > half:
+        msgs.append(f"config key targets.fig4d.R_mm: got {t['R_mm']!r}, allowed: a radius > l_r/2 = {half:g} mm "
+                    "(Eq. (Stable angle) psi_o = acos(l_r/2R) needs l_r < 2R)")
+    dt = cfg["model"]["dt_s"]
+    if not multiple(t["duration_s"] / FRAMES_DRAWN, dt):  # the kernel records every duration / 600 s
+        msgs.append(f"config key targets.fig4d.duration_s: got {t['duration_s']!r}, allowed: {FRAMES_DRAWN} x a whole multiple of "
+                    f"model.dt_s={dt} (the noise-free run is recorded {FRAMES_DRAWN} times)")
+    return msgs
 
 
 def runs(cfg: dict, add) -> dict:
@@ -36,7 +44,7 @@ def measure(p, A, F):
     R, l_r, v_r = t_cfg["R_mm"], p["model"]["l_r_mm"], p["model"]["v_r_mm_s"]
     psi_o = float(kinematics.stable_angle(R, l_r))
     T = t_cfg["duration_s"]
-    t = np.linspace(0, T, 601)
+    t = np.linspace(0, T, FRAMES_DRAWN + 1)
     curves, sims, devs = [], [], []
     dt = p["model"]["dt_s"]
     for frac in t_cfg["psi0_over_psio"]:
@@ -44,9 +52,11 @@ def measure(p, A, F):
         curves.append(kinematics.psi_b_circle(t, psi0, v_r, l_r, R))
         th = -np.pi / 2 + psi0  # head at the bottom of the circle
         init = [-0.5 * l_r * np.cos(th), -R - 0.5 * l_r * np.sin(th), th, l_r]
-        m = dynamics.RodModel(v_r=v_r, l_r=l_r, D_r=0.0, D_t=0.0, dt=dt, sliding=p["model"]["sliding"])
+        # the configured wall and body rules (issue 27, item 8), without noise
+        m = dynamics.RodModel(v_r=v_r, l_r=l_r, D_r=0.0, D_t=0.0, dt=dt, sliding=p["model"]["sliding"], wall_rule=p["model"]["wall_rule"],
+                              corner_normal=p["model"]["corner_normal"], body_rule=p["model"]["body_rule"])
         rng = np.random.default_rng(seeds.analysis_seed("fig4d.kernel"))
-        tr = dynamics.simulate(geometry.circle(R), m, T, rng, record_interval=T / 600, initial=init)
+        tr = dynamics.simulate(geometry.circle(R), m, T, rng, record_interval=T / FRAMES_DRAWN, initial=init)
         n = tr.head / np.hypot(*tr.head.T)[:, None]
         tang = np.stack([-n[:, 1], n[:, 0]], -1)
         ps = np.arctan2((tr.axis * tang).sum(-1), (tr.axis * n).sum(-1))

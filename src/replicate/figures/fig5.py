@@ -13,6 +13,8 @@ CAPTION = ("Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 
            "Pe ~ 13; our crossing of 37 s.")
 ANALYSED = ("sweep",)
 FRAMES = ()
+#: what each role's run must be (replicate.figures.role_errors, checked before any job)
+ROLE_NEEDS = {"sweep": {"shape": ("square",), "length_fluctuations": False}}  # corner stays of Fig. 5's square
 PAPER = ("S_tau_pe13", "S_pe_at_37s", "E_tau_mean")
 
 

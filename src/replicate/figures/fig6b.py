@@ -11,6 +11,8 @@ SECTION = "diffusion"
 CAPTION = "Fig. 6(b): 10-minute trajectory of head (blue), centre (red) and tail (green) in the R = 20 mm circle at Pe = 9.5."
 ANALYSED = ("run",)
 FRAMES = ("run",)
+#: what each role's run must be (replicate.figures.role_errors, checked before any job)
+ROLE_NEEDS = {"run": {"shape": ("circle",), "outlasts": "duration_s"}}  # a trajectory in a circle, targets.fig6b.duration_s long
 
 
 def runs(cfg: dict, add) -> dict:

@@ -12,6 +12,8 @@ SECTION = "diffusion"
 CAPTION = "Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 (the three regimes)."
 ANALYSED = ("sweep",)
 FRAMES = ("trajectories",)
+#: what each role's run must be (replicate.figures.role_errors, checked before any job)
+ROLE_NEEDS = {"sweep": {"shape": ("square",)}, "trajectories": {"shape": ("square",)}}  # drawn in the square
 
 
 def runs(cfg: dict, add) -> dict:

@@ -14,6 +14,9 @@ CAPTION = ("Fig. 8(b,c): probability map of abs(psi_b) vs mod(s, l) without and 
            "with Eq. (psib).")
 ANALYSED = ("rigid", "fluct")
 FRAMES = ()
+#: what each role's run must be (replicate.figures.role_errors, checked before any job)
+ROLE_NEEDS = {"rigid": {"shape": ("square",), "length_fluctuations": False},
+              "fluct": {"shape": ("square",), "length_fluctuations": True}}
 PAPER = ("S_lenfluc_angle",)
 #: metric suffix of each role (the names the paper's claims refer to)
 TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}

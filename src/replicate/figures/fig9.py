@@ -13,6 +13,9 @@ CAPTION = ("Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split expo
            "tau = 35 s, with the paper's fits.")
 ANALYSED = ("rigid", "fluct")
 FRAMES = ()
+#: what each role's run must be (replicate.figures.role_errors, checked before any job)
+ROLE_NEEDS = {"rigid": {"shape": ("square",), "length_fluctuations": False},
+              "fluct": {"shape": ("square",), "length_fluctuations": True}}
 PAPER = ("S_psic_mean_dl0", "S_psic_sd_dl0", "S_psic_mean_dl36", "S_psic_sd_dl36", "S_tau_a_dl0", "S_tau_b_dl0", "S_tau_a_dl36",
          "S_tau_b_dl36", "S_short_mu1", "S_short_mu2", "S_short_sd1", "S_long_mean", "S_long_sd", "E_psic_mean", "E_psic_sd",
          "E_tau_a", "E_tau_b")
