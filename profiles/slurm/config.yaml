@@ -23,10 +23,12 @@ default-resources:
   cpus_per_task: 1
 set-resources:
   measure_target: {mem_mb: 3072}              # 12 jobs, peak 787-961 MB (fig9's mixture bootstrap)
-  sensitivity_reanalysis_a: {mem_mb: 3072}    # the re-analysis batches read the default runs' frames:
-  sensitivity_reanalysis_b: {mem_mb: 3072}    # peak 934-944 MB
-  sensitivity_own_a: {mem_mb: 3072}
-  sensitivity_own_b: {mem_mb: 3072}
+  sensitivity_reanalysis_a: {mem_mb: 3072, runtime: 10}  # the re-analysis batches read the default runs' frames:
+  sensitivity_reanalysis_b: {mem_mb: 3072, runtime: 10}  # peak 934-944 MB; 76 s on the loaded 2-core VM of
+  sensitivity_own_a: {mem_mb: 3072, runtime: 10}         # 2026-12-19 (CI beside other builds): 4 x 76 s > 5 min
+  sensitivity_own_b: {mem_mb: 3072, runtime: 10}
+  sensitivity: {runtime: 10}                  # the study's summary: 83 s there (4 x 83 s > 5 min)
+  sensitivity_dt: {runtime: 10}               # 63 s there
   render_movies: {runtime: 10}                # one job for the three movies: 12-20 s on the 2-core machine of the
                                               # earlier builds, 71-89 s on a slower one (2026-12-18): 4 x 89 s > 5 min
 
