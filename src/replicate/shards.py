@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import dynamics, geometry, kernel_cache
+from . import dynamics, geometry, kernel_cache, lifeline
 from .seeds import shard_seed
 from .simio import FILE_MODE, save_npz
 
@@ -40,6 +40,9 @@ def write_spec(spec: dict, shard_path) -> None:
     with os.fdopen(fd, "w") as fh:
         fh.write(text)
     os.chmod(tmp, FILE_MODE)
+    if not lifeline.alive():
+        os.unlink(tmp)
+        raise lifeline.Orphaned(f"{path}: not moved into place, the Snakemake run that started this job is gone")
     os.replace(tmp, path)
 
 
@@ -55,6 +58,8 @@ def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:
     File: t (F,), centre (F, L, 2), theta (F, L), length (F, L), contact_steps (F, L)
     and ``meta`` (JSON: seed, spec, counters per lane and in total, timing).
     """
+    if lifeline.hold():  # a job of a killed Snakemake run is killed too, not left to write later
+        log(f"{spec['name']} shard {shard}: dies with Snakemake process {lifeline.holder()} (replicate.lifeline)")
     chamber = geometry.from_spec(spec["chamber"])
     model = model_from_spec(spec)
     ss = shard_seed(spec, shard)

@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from . import lifeline
+
 
 def _umask() -> int:
     mask = os.umask(0)
@@ -52,9 +54,11 @@ def atomic_write(path, writer) -> None:
 
     A reader never sees a half-written output.  Leftovers of an earlier, killed write of the same
     path are removed first (a path has one writer at a time: one job per output, and Snakemake's
-    lock keeps a second workflow process out of the directory).
+    lock keeps a second workflow process out of the directory).  A job whose Snakemake process has
+    died (killed with SIGKILL) does not move its file into place: replicate.lifeline.
     """
     path = Path(path)
+    lifeline.hold()
     path.parent.mkdir(parents=True, exist_ok=True)
     for old in path.parent.glob(f".{glob.escape(path.name)}.*.part"):
         old.unlink(missing_ok=True)
@@ -63,6 +67,8 @@ def atomic_write(path, writer) -> None:
     try:
         writer(tmp)
         os.chmod(tmp, FILE_MODE)
+        if not lifeline.alive():
+            raise lifeline.Orphaned(f"{path}: not moved into place, the Snakemake run that started this job is gone")
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

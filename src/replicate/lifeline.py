@@ -1,0 +1,113 @@
+"""A job dies with the Snakemake process that started it (issue 27, item 2).
+
+Killed with SIGKILL, Snakemake runs no cleanup: its jobs (``script:`` runs ``python`` under a
+shell) keep running and would later move their outputs into place over whatever a new run wrote
+meanwhile.  ``PR_SET_PDEATHSIG`` on the job would fire when the *shell* dies, which outlives
+Snakemake, so the job watches the Snakemake process itself:
+
+- :func:`hold` finds the nearest ancestor whose command line runs Snakemake (the ``snakemake``
+  script, ``python -m snakemake``; on Slurm the job step's own Snakemake) and starts a small
+  watchdog process that polls it every :data:`POLL_S` seconds.  When that ancestor is gone (or its
+  PID now belongs to another process: the start time is compared), the watchdog sends SIGKILL to
+  the job.  A separate process, because a numba kernel holds the GIL for a whole call, so a thread
+  of the job could not act until the call returned; SIGKILL needs no cooperation.
+- :func:`alive` is asked by :func:`replicate.simio.atomic_write` right before a finished file is
+  renamed into place, which closes the window between two polls for the one step that matters.
+
+Linux only (``/proc``); elsewhere, and where no Snakemake ancestor exists (a script run by hand,
+a test), both are no-ops and :func:`alive` is True.  The temporary file a killed job leaves
+(``.name.*.part``) is removed by the next run's ``onstart`` hook (simio.remove_stale_parts).
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+#: Seconds between two looks of the watchdog at the Snakemake process (and at the job).
+POLL_S = 0.5
+
+_held: dict = {}
+
+
+def _stat(pid: int) -> tuple[int, int] | None:
+    """(parent PID, start time in clock ticks) of ``pid`` from /proc, or None if it is gone."""
+    try:
+        text = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return None
+    fields = text[text.rindex(")") + 2:].split()  # the name in parentheses may hold spaces
+    return int(fields[1]), int(fields[19])
+
+
+def _runs_snakemake(pid: int) -> bool:
+    try:
+        argv = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+    except OSError:
+        return False
+    return any(os.path.basename(a.decode(errors="replace")).startswith("snakemake") for a in argv[:3])
+
+
+def snakemake_ancestor(pid: int | None = None) -> tuple[int, int] | None:
+    """(PID, start time) of the nearest ancestor of ``pid`` (default: this process) running Snakemake."""
+    seen = set()
+    st = _stat(pid or os.getpid())
+    while st is not None and st[0] > 1 and st[0] not in seen:
+        seen.add(st[0])
+        if _runs_snakemake(st[0]):
+            parent = _stat(st[0])
+            return (st[0], parent[1]) if parent else None
+        st = _stat(st[0])
+    return None
+
+
+def alive() -> bool:
+    """False once the Snakemake process this job was started by has died (True when there is none)."""
+    anc = _held.get("ancestor")
+    if anc is None:
+        return True
+    st = _stat(anc[0])
+    return st is not None and st[1] == anc[1]
+
+
+_WATCHDOG = """
+import os, signal, sys, time
+from pathlib import Path
+job, anc, start, poll = int(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
+def start_of(pid):
+    try:
+        t = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return None
+    return int(t[t.rindex(")") + 2:].split()[19])
+job_start = start_of(job)
+while start_of(job) == job_start:
+    if start_of(anc) != start:
+        os.kill(job, signal.SIGKILL)
+        break
+    time.sleep(poll)
+"""
+
+
+def hold() -> bool:
+    """Tie this process's life to its Snakemake ancestor's (once per process).  True if one was found."""
+    if "ancestor" in _held:
+        return _held["ancestor"] is not None
+    anc = snakemake_ancestor() if sys.platform.startswith("linux") else None
+    _held["ancestor"] = anc
+    if anc is not None:
+        _held["watchdog"] = subprocess.Popen(
+            [sys.executable, "-S", "-c", _WATCHDOG, str(os.getpid()), str(anc[0]), str(anc[1]), str(POLL_S)],
+            stdin=subprocess.DEVNULL, close_fds=True, start_new_session=True)
+    return anc is not None
+
+
+def holder() -> int | None:
+    """PID of the Snakemake process this job dies with (None: none, or :func:`hold` not called)."""
+    anc = _held.get("ancestor")
+    return anc[0] if anc else None
+
+
+class Orphaned(RuntimeError):
+    """The Snakemake process that started this job is gone: its output must not be moved into place."""
