@@ -14,6 +14,7 @@ The cases run two at a time, each in a forked child of one process that imported
 from __future__ import annotations
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -31,13 +32,47 @@ def expected(case: Path) -> list[str]:
     return [m.group(1).strip() for m in re.finditer(r"^# expect: (.+)$", case.read_text(), re.M)]
 
 
+OUTSIDE: dict = {}
+
+
+def _outside_paths(work: Path | None = None) -> list[Path]:
+    """Every path outside the repository (and outside ``work``, the suite's folder) that a case names
+    (a name or path with '..' or a leading '/'), resolved from the places a name becomes a path: the
+    working directory (the repository, and the case's own under ``work``), results/, results/sim/
+    and results/scenarios/."""
+    out = set()
+    for case in CASES:
+        roots = [ROOT] + ([work / case.stem] if work else [])
+        for m in re.finditer(r"(?<![\w.])((?:\.\./)+[\w./-]*|/(?:tmp|etc|var|home)/[\w./-]*)", case.read_text()):
+            s = m.group(1)
+            for base in [r / sub for r in roots for sub in ("", "results", "results/sim", "results/scenarios")]:
+                for cand in (s, s + ".npz", s + ".json", s + ".yaml"):
+                    p = Path(os.path.normpath(base / cand))
+                    inside = [r for r in [ROOT] + ([work] if work else []) if p == r or r in p.parents]
+                    if not inside and str(p) not in ("/", "/tmp", "/etc", "/var", "/home"):
+                        out.add(p)
+    return sorted(out)
+
+
 @lru_cache(maxsize=1)
 def outcomes() -> dict:
     """case file name -> {"rc", "out", "results", "jobs"}: the real command line per case (tests/refusals.py)."""
     with tempfile.TemporaryDirectory() as d:
+        named = _outside_paths(Path(d))
+        escapes = [p for p in named if p.exists()]  # already there: not the suite's doing
         r = subprocess.run([sys.executable, str(ROOT / "tests" / "refusals.py"), d, *map(str, CASES)],
                            capture_output=True, text=True, timeout=600, cwd=ROOT)
+        # the sentinel: each case ran in d/<case>/ (its --directory); anything else written under d
+        # came from a path that left its working directory
+        stray = sorted(str(p.relative_to(d)) for p in Path(d).rglob("*")
+                       if not (p.suffix == ".log" and p.parent == Path(d)) and p.relative_to(d).parts[0] + ".yaml" not in
+                       {c.name for c in CASES})
+        stray += sorted(str(p.relative_to(d)) for p in Path(d).glob("*/*")
+                        if p.name not in (".snakemake",) and p.parent.name + ".yaml" in {c.name for c in CASES})
     assert r.returncode == 0, r.stderr[-3000:]
+    OUTSIDE["stray"] = stray
+    OUTSIDE["named"] = named
+    OUTSIDE["written"] = [str(p) for p in named if p.exists() and p not in escapes]
     rows = {}
     for line in r.stdout.splitlines():
         o = json.loads(line)
@@ -61,6 +96,16 @@ def test_bad_input_is_refused_before_any_job(case):
         assert words in o["out"], f"missing {words!r} in:\n{o['out'][-2000:]}"
     assert "Traceback" not in o["out"], o["out"][-3000:]
     assert not o["jobs"] and not o["results"], f"jobs started: {o['jobs']}"
+
+
+def test_nothing_is_written_outside_the_repository():
+    """Issue 27, item 1: no case writes outside its working directory (the sentinel: the suite's
+    temporary folder holds only the cases' folders and logs), nor at any path outside the repository
+    that a case names (/tmp/relpwn_rigid and the like, checked before and after)."""
+    outcomes()
+    assert len(OUTSIDE["named"]) >= 20, "the cases name no path outside the repository: the check would check nothing"
+    assert not OUTSIDE["stray"], f"written outside the cases' working directories: {OUTSIDE['stray'][:20]}"
+    assert not OUTSIDE["written"], f"written outside the repository: {OUTSIDE['written']}"
 
 
 def test_the_checker_agrees_with_the_workflow_on_every_case():

@@ -17,7 +17,7 @@ Adding a choice: one entry under ``choices:``, plus its implementation (the conf
 """
 from __future__ import annotations
 
-from .base import ConfigError
+from .base import ConfigError, safe_name_error
 
 NEEDS = ("runs", "analysis")
 #: the readings search's dimension names for the choices whose readings format differs
@@ -95,6 +95,11 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
             msgs.append(f"{where}.key: got {c['key']!r}, allowed: a config key of the schema")
             continue
         for vname, _, v in alternatives(c):
+            # a variant's name becomes part of its runs' names (sens_<variant>_pe13): a path component
+            bad = safe_name_error(vname, f"choices.{name}.{'values' if isinstance(c.get('values'), dict) else 'variant'}", max_len=64)
+            if bad:
+                msgs.append(bad + f" (the name of the sensitivity variant for value {v!r})")
+                continue
             why = sub(v)
             if why:
                 msgs.append(f"{where}.values ({vname}): got {v!r}, allowed: {why}")

@@ -56,7 +56,14 @@ def _allowed(err) -> str:
     if v == "enum":
         return "one of " + ", ".join(repr(x) for x in val)
     if v == "type":
-        return f"a value of type {val}"
+        hint = ""
+        if isinstance(err.instance, str) and "number" in (val if isinstance(val, list) else [val]):
+            try:
+                float(err.instance)
+                hint = f" (YAML 1.1 reads {err.instance} as text: write it with a decimal point, e.g. 1.0e9)"
+            except ValueError:
+                pass
+        return f"a value of type {val}{hint}"
     if v == "minimum":
         return f"a number >= {val}"
     if v == "exclusiveMinimum":
@@ -65,6 +72,8 @@ def _allowed(err) -> str:
         return f"a number <= {val}"
     if v == "exclusiveMaximum":
         return f"a number < {val}"
+    if v == "uniqueItems":
+        return "a list without repeated values (each value is one run or one curve)"
     if v in ("minItems", "maxItems"):
         return f"a list with {'at least' if v == 'minItems' else 'at most'} {val} items"
     if v == "required":
@@ -145,10 +154,10 @@ def load(config: dict, scenarios: bool = True) -> dict:
     given = _pop_derived(cfg)
     msgs = _nonfinite(cfg) or _schema_errors(cfg)
     if msgs:
-        raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
     msgs = choices.errors(cfg, _leaf_check)
     if msgs:
-        raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
     # the readings search's space, derived from choices: (readings.simulation / readings.analysis)
     cfg["readings"].update(choices.readings_space(cfg))
     for k, v in given.items():  # a config loaded before (its derived space) is loaded again as it was
@@ -157,7 +166,7 @@ def load(config: dict, scenarios: bool = True) -> dict:
                               f"space is derived from choices: set choices.<name>.search instead)")
     msgs = _semantic_errors(cfg) + (_scenario_errors(cfg) if scenarios else [])
     if msgs:
-        raise ConfigError("invalid configuration:\n  " + "\n  ".join(msgs))
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
     return cfg
 
 

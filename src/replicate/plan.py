@@ -132,9 +132,9 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
     variants = sensitivity_variants(cfg) if sensitivity else {}
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
     result = {"experiments": out, "targets": targets, "roles": roles, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
-    msgs = clashes + figures.role_errors(cfg, roles, out) + _plan_errors(cfg, result, origins)
+    msgs = clashes + figures.role_errors(cfg, roles, out, folded) + _plan_errors(cfg, result, origins)
     if msgs:
-        raise ConfigError("invalid configuration (in the runs it generates):\n  " + "\n  ".join(msgs))
+        raise ConfigError("invalid configuration (in the runs it generates):\n  " + "\n  ".join(dict.fromkeys(msgs)))
     return result
 
 

@@ -7,8 +7,12 @@ additionalProperties: false
 definitions:
   pos: {type: number, exclusiveMinimum: 0}
   nonneg: {type: number, minimum: 0}
-  posint: {type: integer, minimum: 1}
-  pos_list: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+  # a run's shards: one job each; planning costs ~7 ms a shard, so 20000 took 141 s (issue 27): 1000 at most
+  posint: {type: integer, minimum: 1, maximum: 1000}
+  # a list of values a figure sweeps: each value is one run (or curve), so a repeated value is refused
+  pos_list: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, uniqueItems: true}
+  # a list of per-value settings (one per entry of a pos_list): repeats allowed
+  pos_values: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
   run_role:
     type: object
     additionalProperties: false
@@ -26,7 +30,7 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      v_r_mm_s: {$ref: "#/definitions/nonneg", default: 1.74}
+      v_r_mm_s: {$ref: "#/definitions/pos", default: 1.74}  # v_r = 0 freezes every rod (D_r = v_r / (Pe l_r) = 0 too)
       l_r_mm: {$ref: "#/definitions/pos", default: 15.0}
       D_t_mm2_s: {type: ["number", "null"], minimum: 0, default: null}
       dt_s: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.005}
@@ -85,7 +89,7 @@ properties:
       properties:
         chamber: {type: string}
         Pe: {$ref: "#/definitions/pos"}
-        v_r_mm_s: {$ref: "#/definitions/nonneg"}
+        v_r_mm_s: {$ref: "#/definitions/pos"}
         length_fluctuations: {type: boolean, default: false}
         n_shards: {$ref: "#/definitions/posint", default: 4}
         lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
@@ -135,7 +139,7 @@ properties:
         properties:
           R_mm: {$ref: "#/definitions/pos_list", default: [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]}
           Pe: {$ref: "#/definitions/pos", default: 9.5}
-          v_r_mm_s: {$ref: "#/definitions/nonneg", default: 1.25}
+          v_r_mm_s: {$ref: "#/definitions/pos", default: 1.25}
           n_shards: {$ref: "#/definitions/posint", default: 4}
           lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
           shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
@@ -153,7 +157,7 @@ properties:
           shard_duration_s:
             oneOf:
               - {$ref: "#/definitions/pos"}
-              - {$ref: "#/definitions/pos_list"}
+              - {$ref: "#/definitions/pos_values"}
             default: 50000.0
           record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
       fig6b:

@@ -49,11 +49,15 @@ def config_errors(cfg: dict) -> list[str]:
     return [m for fig in REGISTRY.values() if hasattr(fig, "config_errors") for m in fig.config_errors(cfg)]
 
 
-def role_errors(cfg: dict, roles: dict, experiments: dict) -> list[str]:
+def role_errors(cfg: dict, roles: dict, experiments: dict, folded: dict | None = None) -> list[str]:
     """Every role whose run is not what its figure needs (a module's optional ``ROLE_NEEDS``: role ->
     ``shape`` (the chamber shapes allowed), ``length_fluctuations`` (True or False), ``outlasts``
-    (a key of ``targets.<figure>`` whose duration the run's rods must outlast after the burn-in))."""
+    (a key of ``targets.<figure>`` whose duration the run's rods must outlast after the burn-in)).
+    ``folded``: experiment name -> the run of the same physics it was folded into (named in the message)."""
     msgs = []
+    into: dict = {}
+    for user, run in (folded or {}).items():
+        into.setdefault(run, []).append(user)
     for t, fig in REGISTRY.items():
         for role, need in getattr(fig, "ROLE_NEEDS", {}).items():
             names = roles.get(t, {}).get(role)
@@ -62,13 +66,14 @@ def role_errors(cfg: dict, roles: dict, experiments: dict) -> list[str]:
                 if spec is None:
                     continue
                 where = f"config key targets.{t}.roles.{role}" if name in cfg["experiments"] else f"run {name!r} of targets.{t} ({role})"
+                shown = repr(name) + (f" (the run {', '.join(map(repr, into[name]))} was folded into: the same physics)" if name in into else "")
                 shape = spec["chamber"]["shape"]
                 if "shape" in need and shape not in need["shape"]:
-                    msgs.append(f"{where}: got {name!r}, a run in a {shape} chamber, allowed: a run in a {' or '.join(need['shape'])} chamber "
+                    msgs.append(f"{where}: got {shown}, a run in a {shape} chamber, allowed: a run in a {' or '.join(need['shape'])} chamber "
                                 f"(what {t} measures)")
                 fluct = spec["model"]["D_l"] > 0
                 if "length_fluctuations" in need and fluct != need["length_fluctuations"]:
-                    msgs.append(f"{where}: got {name!r}, a run {'with' if fluct else 'without'} length fluctuations, allowed: a run "
+                    msgs.append(f"{where}: got {shown}, a run {'with' if fluct else 'without'} length fluctuations, allowed: a run "
                                 f"{'with' if need['length_fluctuations'] else 'without'} them")
                 if "outlasts" in need:
                     want = cfg["targets"][t][need["outlasts"]]

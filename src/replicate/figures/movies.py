@@ -55,6 +55,22 @@ CONFIG_SCHEMA = {
 }
 
 
+def config_errors(cfg: dict) -> list[str]:
+    """What the schema cannot say of ``targets.movies``: each movie's chamber is declared, and the
+    error of a share needs at least two blocks of at least one frame each."""
+    t, msgs = cfg["targets"]["movies"], []
+    for m in MOVIES:
+        ch = t["movies"][m]["chamber"]
+        if ch not in cfg["chambers"]:
+            msgs.append(f"config key targets.movies.movies.{m}.chamber: got {ch!r}, allowed: a chamber declared under chambers: "
+                        f"{sorted(cfg['chambers'])}")
+    if not t["frame_interval_s"] <= t["block_s"] <= t["duration_s"] / 2:
+        msgs.append(f"config key targets.movies.block_s: got {t['block_s']!r} s, allowed: from targets.movies.frame_interval_s = "
+                    f"{t['frame_interval_s']!r} s to half of targets.movies.duration_s = {t['duration_s']!r} s (the shares' error is "
+                    "the spread over at least two blocks of at least one frame)")
+    return msgs
+
+
 def runs(cfg: dict, add) -> dict:
     """One single-rod run per movie, burn-in plus the movie's duration, frames at its interval; the
     plan reuses a run of the same physics recorded at least as finely (the circle's and square's)."""

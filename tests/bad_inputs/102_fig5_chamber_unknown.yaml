@@ -1,0 +1,5 @@
+# a figure's chamber is one declared under chambers:
+# expect: config key targets.fig5.chamber: got 'nowhere'
+# expect: allowed: one of the chambers ['circle20', 'lshape40', 'square40']
+targets:
+  fig5: {chamber: nowhere}

@@ -1,0 +1,4 @@
+# YAML 1.1 reads 1e3 (no decimal point) as text: refused with a hint
+# expect: config key analysis.min_exit_s: got '1e3'
+# expect: allowed: a value of type number (YAML 1.1 reads 1e3 as text: write it
+analysis: {min_exit_s: 1e3}
