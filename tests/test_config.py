@@ -255,3 +255,17 @@ def test_a_role_naming_a_folded_run_gets_the_run_it_was_folded_into():
     p = plan.plan(config.load(raw), sensitivity=False)
     assert "copy13" not in p["experiments"] and p["roles"]["fig9"]["rigid"] == "square_pe13"
     assert p["targets"]["fig9"][0] == "square_pe13"
+
+
+def test_an_override_removes_an_entry_with_null():
+    """Issue 27, item 8: a deep merge cannot drop anything, so ``null`` removes an entry of
+    experiments, chambers, scenarios or choices (base.REMOVABLE); what named it is then refused."""
+    from replicate.base import merge
+
+    tiny = merge(BASE, read_yaml(ROOT / "tests" / "tiny.yaml"))
+    r = config.resolve_all(merge(tiny, {"scenarios": {"search_best": None, "bodylength_exit": None}}), BASE)
+    assert [n for n in r["names"].values() if n] == ["converged"]
+    with pytest.raises(config.ConfigError, match=r"targets.fig8.roles.fluct: got 'square_pe13_dl', allowed: one of the experiments"):
+        config.resolve_all(merge(tiny, {"experiments": {"square_pe13_dl": None}}), BASE)
+    with pytest.raises(config.ConfigError, match=r"config key analysis.burn_in_s: got None"):
+        config.resolve_all(merge(tiny, {"analysis": {"burn_in_s": None}}), BASE)  # not a removable section: refused

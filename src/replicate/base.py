@@ -79,6 +79,20 @@ def merge(base: dict, over: dict) -> dict:
     return out
 
 
+#: Sections whose entries an override may remove by giving ``null`` (``scenarios: {search_best: null}``):
+#: a deep merge can add and change, never drop (issue 27, item 8).
+REMOVABLE = ("experiments", "chambers", "scenarios", "choices")
+
+
+def without_removed(cfg: dict) -> dict:
+    """``cfg`` without the entries set to ``null`` in the sections of :data:`REMOVABLE`."""
+    out = dict(cfg)
+    for sec in REMOVABLE:
+        if isinstance(out.get(sec), dict) and any(v is None for v in out[sec].values()):
+            out[sec] = {k: v for k, v in out[sec].items() if v is not None}
+    return out
+
+
 def multiple(x: float, of: float) -> bool:
     """Whether ``x`` is a whole multiple (>= 1) of ``of``, to a relative 1e-9."""
     n = x / of

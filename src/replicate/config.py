@@ -20,7 +20,7 @@ import yaml
 from jsonschema import Draft7Validator, validators
 
 from . import choices
-from .base import ROOT, ConfigError, merge, multiple, read_yaml, safe_name_error  # noqa: F401  (re-exported: the ground floor)
+from .base import ROOT, ConfigError, merge, multiple, read_yaml, safe_name_error, without_removed  # noqa: F401  (re-exported: the ground floor)
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 #: most bins of a histogram the analysis draws: memory, not resolution, bounds them; P(psi_c)'s bin is
@@ -325,7 +325,8 @@ def resolve_all(config: dict, base: dict) -> dict:
     from . import plan as plan_
     from . import scenarios
 
-    scen = scenarios.resolve(config, base, lambda raw, active: load(raw, scenarios=active))
+    # an override removes an experiment, chamber, scenario or choice by setting it to null (base.REMOVABLE)
+    scen = scenarios.resolve(without_removed(config), base, lambda raw, active: load(raw, scenarios=active))
     cfgs, plans = {}, {}
     for root, cfg in scen["configs"].items():
         try:
