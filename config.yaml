@@ -157,6 +157,7 @@ targets:
   fig7:
     Pe: [200.0, 13.0, 1.0]              # paper: high / intermediate (13) / low (1); choice: 200 for "high"
     duration_s: 600.0                   # choice: 10 min, as Fig. 2(a)
+    record_interval_s: 0.1              # s, the trajectories' frames (choice: smooth paths; was fixed in code)
   polygon:                              # model analogue of Fig. 1(d) / Movie S3 (no paper numbers)
     chamber: lshape40                   # choice: the L-shape (the paper's polygon is unspecified)
     Pe: [1.0, 13.0, 100.0]              # choice: the three regimes, as the invariant tests

@@ -140,6 +140,9 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
 
 #: Memory budget of one simulation job: the frames of one shard (checked before any job starts).
 MAX_SHARD_BYTES = 4 * 2**30
+#: Memory budget of one analysis job: the frames of all of a run's shards, which it holds at once
+#: (analysis.analyse_files); 8 shards x 4096 lanes passed the per-shard budget and asked for 18 GiB.
+MAX_RUN_BYTES = 8 * 2**30
 
 
 def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
@@ -177,6 +180,10 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
         if nbytes > MAX_SHARD_BYTES:
             msgs.append(f"{where}: one shard's frames would take {nbytes / 2**30:.1f} GiB ({int(dur / rec) + 1} frames x {spec['lanes']} "
                         f"rods), allowed: at most {MAX_SHARD_BYTES / 2**30:g} GiB (record less often, shorten or split the shards)")
+        elif nbytes * spec["n_shards"] > MAX_RUN_BYTES:
+            msgs.append(f"{where}: its {spec['n_shards']} shards' frames, which its analysis reads at once, would take "
+                        f"{nbytes * spec['n_shards'] / 2**30:.1f} GiB, allowed: at most {MAX_RUN_BYTES / 2**30:g} GiB "
+                        "(record less often, or fewer or shorter shards)")
         if not multiple(rec, dt):
             msgs.append(f"{where}: record_interval_s = {rec!r} s, allowed: a whole multiple of its dt = {dt!r} s")
         if not multiple(dur, rec):

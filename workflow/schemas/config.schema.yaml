@@ -174,6 +174,7 @@ properties:
         properties:
           Pe: {$ref: "#/definitions/pos_list", default: [200.0, 13.0, 1.0]}
           duration_s: {$ref: "#/definitions/pos", default: 600.0}
+          record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
       fig2d:
         type: object
         additionalProperties: false

@@ -17,10 +17,12 @@ ROLE_NEEDS = {"sweep": {"shape": ("square",)}, "trajectories": {"shape": ("squar
 
 
 def runs(cfg: dict, add) -> dict:
-    """Trajectories from short runs recorded every 0.1 s; the numbers from fig5's long runs at these Pe."""
+    """Trajectories from short runs recorded every ``targets.fig7.record_interval_s`` (0.1 s); the numbers
+    from fig5's long runs at these Pe."""
     t7 = cfg["targets"]["fig7"]
     sq = cfg["chambers"][cfg["targets"]["fig5"]["chamber"]]
-    traj = [add(f"traj_pe{pe:g}", sq, pe, None, False, 1, t7["duration_s"] + cfg["analysis"]["burn_in_s"], 0.1) for pe in t7["Pe"]]
+    traj = [add(f"traj_pe{pe:g}", sq, pe, None, False, 1, t7["duration_s"] + cfg["analysis"]["burn_in_s"],
+                t7["record_interval_s"]) for pe in t7["Pe"]]
     return {"trajectories": traj, "sweep": fig5.sweep(cfg, add, t7["Pe"])}
 
 
