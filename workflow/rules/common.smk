@@ -8,7 +8,7 @@ from snakemake.logging import logger
 
 # Every scenario of this run (replicate.scenarios): results/ and each named reading, validated once,
 # defaults filled in, before any rule is defined (bad config -> clear error, no job runs).
-from replicate import figures, provenance
+from replicate import batching, figures, provenance
 from replicate import readings as rreadings
 from replicate import scenarios as rscen
 
@@ -203,61 +203,16 @@ def sens_point_params(variant):
 
 
 # ---------------------------------------------------------------------- batches (fewer, fatter jobs)
-# Computed for the runs of the active root (and the sensitivity study's, when that is results/), by
-# run name, then turned into cache keys: a batch rule writes the keyed shards of its runs.
-def _users():
-    """experiment -> the set of its users: targets, trajectory frames, sensitivity variants."""
-    users = {}
-    for t in TARGETS:
-        for e in target_experiments(t):
-            users.setdefault(e, set()).add(("target", t))
-    for t, exps in PLAN["frames"].items():
-        for e in exps:
-            users.setdefault(e, set()).add(("frames", t))
-    if ACTIVE == DEFAULT_ROOT:
-        for v in SENS["variants"]:
-            for e in sens_experiments(v):
-                users.setdefault(e, set()).add(("sensitivity", v))
-    return users
-
-
-_USERS = _users()
-#: A sensitivity variant's runs that nothing else uses are simulated in one job per variant
-#: (rule simulate_batch_<variant>); so are a target's small runs (below); every other run has its
-#: own simulate_rod job per shard.
-SIM_BATCHES = {}
-if ACTIVE == DEFAULT_ROOT:
-    for _v in SENS_OWN:
-        _own = [e for e in sens_experiments(_v) if _USERS[e] == {("sensitivity", _v)}]
-        if len(_own) > 1:
-            SIM_BATCHES[_v] = _own
-#: A figure target's small runs that nothing else uses, likewise in one job per target (rule
-#: simulate_batch_target_<target>): a simulation job pays ~0.5 s to start (imports, loading the
-#: kernel from numba's cache), more than a small run's kernel time.  Small: one shard of at most
-#: SMALL_RUN_ROD_STEPS rod-steps (~0.5 s in the kernel).  Same shards as simulate_rod's (run_shard).
-SMALL_RUN_ROD_STEPS = 2.0e7
-
-
-def rod_steps(spec):
-    return spec["n_shards"] * spec["lanes"] * spec["shard_duration_s"] / spec["model"]["dt"]
-
-
-for _t in TARGETS:
-    _mine = {("target", _t), ("frames", _t)}
-    _own = sorted(
-        e
-        for e in set(target_experiments(_t)) | set(PLAN["frames"].get(_t, []))
-        if _USERS[e] <= _mine and EXPERIMENTS[e]["n_shards"] == 1 and rod_steps(EXPERIMENTS[e]) <= SMALL_RUN_ROD_STEPS
-    )
-    if len(_own) > 1:
-        SIM_BATCHES[f"target_{_t}"] = _own
+# Decided by replicate.batching from the active root's plan (and the sensitivity study's, when that
+# is results/), by run name, then turned into cache keys: a batch rule writes the keyed shards of its runs.
+_SENS_RUNS = {v: sens_experiments(v) for v in SENS["variants"]} if ACTIVE == DEFAULT_ROOT else {}
+_TARGET_RUNS = {t: target_experiments(t) for t in TARGETS}
+SIM_BATCHES = batching.simulation_batches(_TARGET_RUNS, PLAN["frames"], _SENS_RUNS, SENS_OWN if _SENS_RUNS else [], EXPERIMENTS)
+rod_steps, LONG_ROD_STEPS = batching.rod_steps, batching.LONG_ROD_STEPS
 #: batch -> the cache keys of its runs
 SIM_BATCH_KEYS = {b: [SIMKEY[ACTIVE][e] for e in es] for b, es in SIM_BATCHES.items()}
 BATCHED = sorted({k for ks in SIM_BATCH_KEYS.values() for k in ks})
-#: Runs of at least this many rod-steps per shard (~4 s in the kernel) are "long": rule
-#: simulate_rod_long, started first (workflow/rules/simulate.smk); so are batches this big.
-LONG_ROD_STEPS = 1.0e8
-LONG = sorted(k for k, spec in SPECS.items() if k not in BATCHED and rod_steps(spec) / spec["n_shards"] >= LONG_ROD_STEPS)
+LONG = batching.long_keys(SPECS, BATCHED)
 
 
 def shards_of_key(key):
@@ -277,14 +232,8 @@ LONG_EXPERIMENT = _any_of(LONG) if LONG else r"(?!)"
 
 
 #: The analysed runs of a simulation batch are analysed in one job too, by analyse_batch_<batch>;
-#: an analysis job pays the same ~0.5 s start as a simulation job.  Every other analysis has its
-#: own analyse_experiment job.
-_ANALYSED = {e for _t in TARGETS for e in target_experiments(_t)}
-ANALYSIS_BATCHES = {}
-for _v, _exps in SIM_BATCHES.items():
-    _own = [ANAKEY[ACTIVE][e] for e in _exps if e in _ANALYSED]
-    if len(_own) > 1:
-        ANALYSIS_BATCHES[_v] = _own
+#: every other analysis has its own analyse_experiment job.
+ANALYSIS_BATCHES = batching.analysis_batches(SIM_BATCHES, {e for _t in TARGETS for e in target_experiments(_t)}, ANAKEY[ACTIVE])
 ANALYSIS_BATCHED = sorted({a for es in ANALYSIS_BATCHES.values() for a in es})
 #: The sensitivity study's analyses: each (variant, run) is the run under the variant's analysis
 #: choices, keyed like every analysis (shared with any scenario that needs the same).  Those no
@@ -308,30 +257,10 @@ for _v in SENS["variants"]:
             continue
         _BY_RUN.setdefault(("own" if _v in SENS_OWN else "default", _e), []).append(_a)
         _claimed.add(_a)
-#: in four jobs (a job pays ~1-2 s to start and read its runs): the default runs' re-analyses and the
-#: variants' own runs, each split in two by cost (samples ~ rod-time / sampling interval), a run's
-#: analyses kept together so its shards are read once
-SENS_ANALYSIS_GROUPS = {}
-for _kind in ("default", "own"):
-    _jobs, _cost = ([], []), [0.0, 0.0]
-    for (_k, _e), _akeys in sorted(
-        _BY_RUN.items(),
-        key=lambda kv: -sum(
-            rod_steps(SPECS[ANALYSES[a]["sim"]]) * SPECS[ANALYSES[a]["sim"]]["model"]["dt"] / ANALYSES[a]["analysis"]["sample_interval_s"]
-            for a in kv[1]
-        ),
-    ):
-        if _k != _kind:
-            continue
-        _j = 0 if _cost[0] <= _cost[1] else 1
-        _jobs[_j].extend(_akeys)
-        _cost[_j] += sum(
-            rod_steps(SPECS[ANALYSES[a]["sim"]]) * SPECS[ANALYSES[a]["sim"]]["model"]["dt"] / ANALYSES[a]["analysis"]["sample_interval_s"]
-            for a in _akeys
-        )
-    for _j, _name in enumerate(("a", "b")):
-        if _jobs[_j]:
-            SENS_ANALYSIS_GROUPS[f"sens_{_kind}_{_name}"] = _jobs[_j]
+#: in four jobs (a job pays ~1-2 s to start and read its runs): replicate.batching
+SENS_ANALYSIS_GROUPS = batching.sensitivity_analysis_groups(
+    _BY_RUN, lambda a: rod_steps(SPECS[ANALYSES[a]["sim"]]) * SPECS[ANALYSES[a]["sim"]]["model"]["dt"] / ANALYSES[a]["analysis"]["sample_interval_s"]
+)
 #: analyse_experiment matches any analysis key but those made in batches or groups
 _NOT_SINGLE_ANALYSIS = sorted(set(ANALYSIS_BATCHED) | _claimed)
 SINGLE_ANALYSIS = r"(?!{}\.npz$)[^/]+".format(_any_of(_NOT_SINGLE_ANALYSIS)) if _NOT_SINGLE_ANALYSIS else r"[^/]+"
@@ -341,18 +270,7 @@ SINGLE_ANALYSIS = r"(?!{}\.npz$)[^/]+".format(_any_of(_NOT_SINGLE_ANALYSIS)) if 
 #: imports paid four times instead of once per variant: the re-analysis variants split by cost (a
 #: fit per variant, ~1-1.5 s, its samples scaling as 1 / sampling interval: measured 21 s for the
 #: 0.1 s sampling), the variants with runs of their own alternately.
-def _reanalysis_batches():
-    cost = lambda v: 1.0 + 1.0 / SENS["variants"][v]["analysis"]["sample_interval_s"]  # noqa: E731
-    a, b, ca, cb = [], [], 0.0, 0.0
-    for v in sorted(SENS_SHARED, key=cost, reverse=True):
-        if ca <= cb:
-            a, ca = a + [v], ca + cost(v)
-        else:
-            b, cb = b + [v], cb + cost(v)
-    return a, b
-
-
-_RA, _RB = _reanalysis_batches()
+_RA, _RB = batching.two_bins(SENS_SHARED, lambda v: 1.0 + 1.0 / SENS["variants"][v]["analysis"]["sample_interval_s"])
 SENS_BATCHES = {"reanalysis_a": _RA, "reanalysis_b": _RB, "own_a": SENS_OWN[0::2], "own_b": SENS_OWN[1::2]}
 SENS_BATCHES = {k: v for k, v in SENS_BATCHES.items() if v}
 
