@@ -122,7 +122,7 @@ def _schema() -> dict:
     doc = yaml.load(SCHEMA.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     targets = doc["properties"]["targets"]["properties"]
     for name, fig in figures.REGISTRY.items():
-        if hasattr(fig, "CONFIG_SCHEMA") and name not in targets:
+        if fig.CONFIG_SCHEMA is not None and name not in targets:
             targets[name] = dict(fig.CONFIG_SCHEMA, default=fig.CONFIG_SCHEMA.get("default", {}))
     return doc
 

@@ -87,7 +87,7 @@ ANALYSIS_BATCH_SRC = sources("analyse_batch.py")
 # A figure module (replicate.figures) measures only; its drawing (replicate.drawings) is an input of
 # its plot job alone, so restyling reruns plots only (tests/test_workflow.py)
 MEASURE_SRC = {t: sources("measure.py", FIGURES / f"{t}.py", skip_figures=True) for t in TARGETS}
-MOVIES = list(figures.REGISTRY["movies"].MOVIES) if "movies" in figures.REGISTRY else []
+MOVIES = list(figures.REGISTRY["movies"].module.MOVIES) if "movies" in figures.REGISTRY else []
 REPORT_SRC = sources("report_section.py")
 MOVIE_SRC = sources("render_movie.py", FIGURES / "movies.py", skip_figures=True)
 PLOT_SRC = {t: sources("plot.py", DRAWINGS / f"{t}.py", skip_figures=True) + [str(SCRIPTS / "matplotlibrc")] for t in TARGETS}
@@ -128,7 +128,7 @@ def measure_inputs(wildcards):
     ins = {"analyses": [analysis_of(e, root) for e in target_experiments(t, root)], "src": MEASURE_SRC[t]}
     if t in PLANS[root]["frames"]:  # trajectories are drawn from the first rod's frames of these runs
         ins["frames"] = [shards_of(e, root)[0] for e in PLANS[root]["frames"][t]]
-    if getattr(figures.REGISTRY[t], "USES_KERNEL", False):  # runs the kernel itself: after the one compilation
+    if figures.REGISTRY[t].USES_KERNEL:  # runs the kernel itself: after the one compilation
         ins["compiled"] = "results/.kernels_compiled"
     return ins
 
@@ -151,7 +151,7 @@ def measure_params(target, root=ACTIVE):
 def target_extra_outputs(target, root=ACTIVE):
     """What a target builds besides its figure and metrics (a module's ``outputs(cfg, root)``: the movies)."""
     fig = figures.REGISTRY.get(target)  # (the sensitivity section's "target" is no figure module)
-    return fig.outputs(CFGS[root], root) if hasattr(fig, "outputs") else []
+    return fig.outputs(CFGS[root], root) if fig is not None and fig.outputs is not None else []
 
 
 def target_outputs(target, root=ACTIVE):

@@ -14,13 +14,16 @@ schema of that entry) is then validated with the rest of the config (README, "Ho
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import MISSING, dataclass, field, fields
 from importlib import import_module
 from pathlib import Path
+from types import ModuleType
 
 from .. import provenance, seeds
 
 #: target name -> figure module, one line each (the order is the order of the plan and of all_figures)
-REGISTRY = {
+_MODULES = {
     "fig2d": import_module(".fig2d", __name__),
     "fig3b": import_module(".fig3b", __name__),
     "fig3cd": import_module(".fig3cd", __name__),
@@ -37,6 +40,54 @@ REGISTRY = {
 }
 
 
+
+
+@dataclass(frozen=True)
+class Figure:
+    """The figure contract: every attribute of a figure module the workflow may read.
+
+    Required (a module without one is refused at import, naming the module and the attribute):
+    ``SECTION`` (its report page), ``CAPTION``, ``ANALYSED`` and ``FRAMES`` (its roles analysed and
+    read as frames), ``runs(cfg, add) -> role -> run(s)`` and ``measure(p, A, F) -> (metrics, plot
+    data)``.  Optional, with the default a module that leaves them out gets: ``PAPER`` (the claim ids
+    it measures), ``CONFIG_SCHEMA`` (JSON schema of ``targets.<name>``), ``ROLE_NEEDS`` (what each
+    role's run must be: :func:`role_errors`), ``USES_KERNEL`` (its measurement runs the kernel),
+    ``FRAMES_ALL_RODS`` (every rod's frames, not the first's), ``outputs(cfg, root)`` (files beyond
+    its figure and metrics) and ``config_errors(cfg)`` (checks of its section the schema cannot say).
+    The module itself stays reachable as ``module`` (for names of its own, such as the movies').
+    """
+
+    name: str
+    module: ModuleType
+    SECTION: str
+    CAPTION: str
+    ANALYSED: tuple
+    FRAMES: tuple
+    runs: Callable
+    measure: Callable
+    PAPER: tuple = ()
+    CONFIG_SCHEMA: dict | None = None
+    ROLE_NEEDS: dict = field(default_factory=dict)
+    USES_KERNEL: bool = False
+    FRAMES_ALL_RODS: bool = False
+    outputs: Callable | None = None
+    config_errors: Callable | None = None
+
+    @classmethod
+    def of(cls, name: str, mod: ModuleType) -> "Figure":
+        given = {}
+        for f in fields(cls)[2:]:
+            if f.name in vars(mod):
+                given[f.name] = vars(mod)[f.name]
+            elif f.default is MISSING and f.default_factory is MISSING:
+                raise TypeError(f"figure module {mod.__name__}: missing {f.name} (the figure contract: replicate.figures.Figure)")
+        return cls(name=name, module=mod, **given)
+
+
+#: target name -> its Figure (the contract's attributes, defaults filled in)
+REGISTRY = {name: Figure.of(name, mod) for name, mod in _MODULES.items()}
+
+
 def module(target: str):
     if target not in REGISTRY:
         raise ValueError(f"target: got {target!r}, allowed: {sorted(REGISTRY)}")
@@ -46,7 +97,7 @@ def module(target: str):
 def config_errors(cfg: dict) -> list[str]:
     """Every figure's own checks of its ``targets.<name>`` entry, beyond its schema (a module's
     optional ``config_errors(cfg) -> list[str]``): each feature validates its own section."""
-    return [m for fig in REGISTRY.values() if hasattr(fig, "config_errors") for m in fig.config_errors(cfg)]
+    return [m for fig in REGISTRY.values() if fig.config_errors is not None for m in fig.config_errors(cfg)]
 
 
 def role_errors(cfg: dict, roles: dict, experiments: dict, folded: dict | None = None) -> list[str]:
@@ -59,7 +110,7 @@ def role_errors(cfg: dict, roles: dict, experiments: dict, folded: dict | None =
     for user, run in (folded or {}).items():
         into.setdefault(run, []).append(user)
     for t, fig in REGISTRY.items():
-        for role, need in getattr(fig, "ROLE_NEEDS", {}).items():
+        for role, need in fig.ROLE_NEEDS.items():
             names = roles.get(t, {}).get(role)
             for name in names if isinstance(names, (list, tuple)) else [names]:
                 spec = experiments.get(name) if name is not None else None
@@ -128,7 +179,7 @@ def measure(target: str, params: dict, analyses: dict, frames: dict) -> tuple[di
                                                   if e and e not in ordered and e in params.get("experiments", {})],
         "counters": provenance.counters_of(ordered),
         "analysis": params["analysis"],
-        "paper": {i: fig_paper_entry(i) for i in getattr(fig, "PAPER", ())},
+        "paper": {i: fig_paper_entry(i) for i in fig.PAPER},
         "metrics": m,
     }
     return out, plot

@@ -42,7 +42,7 @@ def measure(p, A, F):
         seed = seeds.analysis_seed(f"fig9.{role}")
         if an["psi_fit"] == "moments":
             mean = cluster_bootstrap(psic, block, "mean", "rad", f"sample mean of psi_c in corner stays (blocks of {an['block_s']:g} s)", seed)
-            sd = cluster_bootstrap(psic, block, "sd", "rad", f"sample sd of psi_c in corner stays (blocks of {an['block_s']:g} s)", seed + 100)
+            sd = cluster_bootstrap(psic, block, "sd", "rad", f"sample sd of psi_c in corner stays (blocks of {an['block_s']:g} s)", seeds.analysis_seed(f"fig9.{role}", 100))
         else:
             g = fits.gaussian_fit_lsq(psic, an["psi_bin_rad"])
             mean, sd = g["mean"], g["sd"]
