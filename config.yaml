@@ -18,7 +18,7 @@ model:
                           # With noise the wall rule converges as sqrt(dt) (order 1/2, as Euler
                           # schemes with a boundary rule do).  Measured at Pe = 13 in the 40 mm
                           # square, 5 independent runs of 16 rods x 12400 s per dt (python -m
-                          # replicate.convergence), <tau> = 9.91, 9.81, 9.65,
+                          # replicate.dev.convergence), <tau> = 9.91, 9.81, 9.65,
                           # 9.55 s (se 0.06) at dt = 0.01, 0.005, 0.0025, 0.00125 s; a + b sqrt(dt)
                           # extrapolates to 9.37 +- 0.08 s at dt -> 0.  D_l = 3.6: 7.17, 7.06, 6.95,
                           # 6.83 s (se 0.03) -> 6.67 +- 0.05 s.  So <tau> at the default dt is 4.7 %

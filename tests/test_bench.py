@@ -1,7 +1,7 @@
-"""The workflow-time summary of `python -m replicate.bench --workflow RESULTS` (issue 8's breakdown by rule)."""
+"""The workflow-time summary of `python -m replicate.dev.bench --workflow RESULTS` (issue 8's breakdown by rule)."""
 import pytest
 
-from replicate import bench
+from replicate.dev import bench
 
 
 def _tsv(path, seconds):

@@ -12,7 +12,7 @@ import pytest
 import yaml
 from conftest import ROOT
 
-from replicate import resources
+from replicate.dev import resources
 
 SLURM = yaml.safe_load((ROOT / "profiles" / "slurm" / "config.yaml").read_text())
 LOCAL = yaml.safe_load((ROOT / "profiles" / "local" / "config.yaml").read_text())
@@ -62,7 +62,7 @@ def test_resources_are_sized_from_the_longest_job_and_the_largest_peak(tmp_path)
 
 def test_the_slurm_profile_asks_for_at_least_what_the_rules_measured():
     """A full local build's benchmarks (all_figures has run before pytest in CI) sized as
-    `python -m replicate.resources` does: the profile must ask for at least that, per rule, or its
+    `python -m replicate.dev.resources` does: the profile must ask for at least that, per rule, or its
     defaults must; a rule that grows past its resources fails here, not on the cluster."""
     bench = ROOT / "results" / "benchmarks"
     if not (bench / "compile_kernels.tsv").exists():

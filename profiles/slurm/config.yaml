@@ -10,7 +10,7 @@ latency-wait: 60              # s to wait for an output to appear on a shared fi
 retries: 0                    # a failing job is a bug here (deterministic), not bad luck: no retries
 printshellcmds: false
 
-# Sized by `python -m replicate.resources results/benchmarks` from a full local build (2-core
+# Sized by `python -m replicate.dev.resources results/benchmarks` from a full local build (2-core
 # machine): every job is one process on one core; the longest job took 25-26 s (a Pe-sweep point),
 # the largest peaks 787-961 MB (measure_target) and 934-944 MB (a sensitivity batch) in two builds.
 # runtime = max(5, 4 x the longest job of the rule) minutes, mem_mb = max(1024, 2 x its peak RSS),

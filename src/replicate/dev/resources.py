@@ -1,6 +1,6 @@
 """Cluster resources per rule, sized from what the rules measured (their ``benchmark:`` files).
 
-``python -m replicate.resources [results/benchmarks]`` reads every benchmark TSV of a full build
+``python -m replicate.dev.resources [results/benchmarks]`` reads every benchmark TSV of a full build
 (Snakemake writes wall seconds ``s`` and peak resident memory ``max_rss`` in MB), groups them by
 rule and prints the ``set-resources`` block of ``profiles/slurm/config.yaml``:
 
@@ -69,7 +69,7 @@ def main(argv=None) -> int:
     if not measured:
         print(f"no benchmark files under {root}: build first (snakemake --cores 2 all_figures)", file=sys.stderr)
         return 1
-    print(f"# sized by `python -m replicate.resources {root}`: runtime = max({MIN_RUNTIME_MIN}, ceil({RUNTIME_FACTOR:g} x longest "
+    print(f"# sized by `python -m replicate.dev.resources {root}`: runtime = max({MIN_RUNTIME_MIN}, ceil({RUNTIME_FACTOR:g} x longest "
           f"job / 60)) min, mem_mb = max({MIN_MEM_MB}, {MEM_FACTOR:g} x peak RSS)")
     for rule, jobs in sorted(measured.items()):
         r = size(jobs)

@@ -1,4 +1,4 @@
-"""Speed benchmark of the SPR lane kernel: ``python -m replicate.bench``.
+"""Speed benchmark of the SPR lane kernel: ``python -m replicate.dev.bench``.
 
 Runs the 40 mm square at Pe = 13 with the workflow's recording interval and lane
 count (16 rods per kernel call, as the Pe = 13 runs of config.yaml) and compares the
@@ -26,7 +26,7 @@ import time
 import numpy as np
 from numba import njit
 
-from . import dynamics, geometry
+from .. import dynamics, geometry
 
 
 @njit(cache=True)
@@ -135,7 +135,7 @@ def _job_seconds(tsv) -> float:
 def workflow_time(results="results") -> dict:
     """Time of a workflow run from its benchmark files and logs: job seconds by rule, seconds in the kernel.
 
-    ``python -m replicate.bench --workflow results`` prints it.  Job seconds are Snakemake's
+    ``python -m replicate.dev.bench --workflow results`` prints it.  Job seconds are Snakemake's
     ``benchmark:`` wall times, summed over every file under ``results/benchmarks/`` (so a results
     folder that has also built other targets, e.g. ``readings``, counts them too: measure a fresh
     clone's ``all_figures``).  Kernel seconds are the simulation jobs' "done in" lines: the time in

@@ -1,4 +1,4 @@
-"""Convergence of <tau> in the time step: ``python -m replicate.convergence [--seeds 5]``.
+"""Convergence of <tau> in the time step: ``python -m replicate.dev.convergence [--seeds 5]``.
 
 Runs the square_pe13 and square_pe13_dl experiments of config.yaml (their layout: rods x duration,
 burn-in) at dt = 0.01, 0.005, 0.0025, 0.00125 s, each with ``--seeds`` independent random streams
@@ -17,7 +17,7 @@ import tempfile
 import numpy as np
 import yaml
 
-from . import analysis, config, plan, shards, simio
+from .. import analysis, config, plan, shards, simio
 
 DTS = (0.01, 0.005, 0.0025, 0.00125)
 
