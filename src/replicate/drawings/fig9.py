@@ -47,7 +47,7 @@ def draw(d, m):
     ax.axvline(split, color="0.5", ls=":", lw=1)
     ax.plot([], [], " ", label=rf"paper SPR: $\tau_a$={P('S_tau_a_dl0'):g}, $\tau_b$={P('S_tau_b_dl0'):g} s")
     ax.plot([], [], " ", label=rf"paper experiment: $\tau_a$={P('E_tau_a'):g}, $\tau_b$={P('E_tau_b'):g} s")
-    ax.plot([], [], "k-", lw=0.8, label=r"fitted exponentials ($\tau<35$ s, $\tau\geq35$ s)")
+    ax.plot([], [], "k-", lw=0.8, label=rf"fitted exponentials ($\tau<{split:g}$ s, $\tau\geq{split:g}$ s)")
     ax.set(xlabel=r"$\tau$ (s)", ylabel=r"$P(\tau)$ (s$^{-1}$)", title="(d) trapping times", xlim=(0, 250))
     lowest = min((d[f"Ptau_{t}"][d[f"Ptau_{t}"] > 0].min() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()), default=1e-6)
     ax.set_ylim(lowest / 5, None)  # the data's range: the fitted lines continue below it
@@ -67,7 +67,7 @@ def draw(d, m):
     ax.plot(xs, 0.5 * gauss(xs, m1, s1) + 0.5 * gauss(xs, m2, s1), **plotting.PAPER_STYLE, label=f"paper short: {m1:g}/{m2:g}, sd {s1:g}")
     ax.plot(xs, gauss(xs, P("S_long_mean"), P("S_long_sd")), color="tab:red", ls="-.", lw=1,
             label=f"paper long: {P('S_long_mean'):g}, sd {P('S_long_sd'):g}")
-    ax.set(xlabel=r"$\psi_c$ (rad)", ylabel=r"$P(\psi_c)$ (rad$^{-1}$)", title="(f) split at $\\tau$ = 35 s ($D_l$=0)")
+    ax.set(xlabel=r"$\psi_c$ (rad)", ylabel=r"$P(\psi_c)$ (rad$^{-1}$)", title=rf"(f) split at $\tau$ = {split:g} s ($D_l$=0)")
     top = max(np.nanmax(d["Ppsic_short"]), np.nanmax(d["Ppsic_long"]), 1.0)
     ax.set_ylim(0, 1.45 * top)  # room above the curves for the legend
     ax.legend(fontsize=7, loc="upper left", ncol=1)

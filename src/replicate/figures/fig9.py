@@ -10,7 +10,7 @@ from ..fits import cluster_bootstrap, metric
 
 SECTION = "corners"
 CAPTION = ("Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split exponential fits, tau vs entry angle, and P(psi_c) split at "
-           "tau = 35 s, with the paper's fits.")
+           "tau = analysis.tau_split_s (the paper's 35 s), with the paper's fits.")
 ANALYSED = ("rigid", "fluct")
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
