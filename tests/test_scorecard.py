@@ -48,3 +48,29 @@ def test_a_verdict_that_flips_with_the_method_is_marked():
     assert rows[0]["method_check"].startswith("METHOD-DEPENDENT: a_lsq = 50: not reproduced") and "a_other = 36: reproduced" in rows[0]["method_check"]
     rows = sc.scorecard({"claims": [claim]}, {"t": {"metrics": {"a": m(40.0), "a_lsq": m(39.0), "a_other": m(36.0)}}})
     assert rows[0]["method_check"].startswith("same verdict with")
+
+
+def test_the_scorecard_explains_itself():
+    """Issue 25, item 2: the verdict rule at the top, codes spelled out, units on our values, and one
+    line per claim not reproduced saying which way it misses and by how much."""
+    claims = [dict(CLAIM, id="MISS", tolerance_reason="rel10"), dict(CLAIM, id="HIT", tolerance_reason="the paper's +- 8 s"),
+              dict(CLAIM, id="ORDER", compare="below", reference=1.0, paper=None)]
+    metrics = {"t": {"metrics": {"a": m(9.7)}}}
+    rows = [sc.evaluate(c, metrics) for c in claims[:2]]
+    rows.append(sc.evaluate(claims[2], {"t": {"metrics": {"a": m(0.9, 0.8, 1.05)}}}))
+    for r in rows:
+        r["method_check"] = ""
+    md = sc.to_markdown(rows)
+    assert md.index("**Verdict rule.**") < md.index("| id |")
+    assert "rel10" not in md.split("**Verdict rule.**")[1].split("\n", 1)[1]  # spelled out below the rule
+    assert "10 % of the paper's value" in md and "| 9.7 s |" in md
+    assert "- **MISS**: ours 9.7 s is 27.3 s below the paper's 37 s, 19.3 s beyond the tolerance of +- 8 s." in md
+    assert "- **ORDER**: the paper says it lies below 1; our 95 % CI [0.8, 1.05] s does not." in md
+    assert "**Not reproduced** (3)" in md  # MISS and HIT (9.7 against 37 +- 8) and ORDER
+
+
+def test_a_protocol_column_says_how_many_claims_it_evaluates():
+    rows = [sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(40.0)}}})]
+    rows[0].update({"method_check": "", "value[p]": None, "verdict[p]": sc.NOT_COMPARABLE})
+    md = sc.to_markdown(rows, protocols=["p"])
+    assert "protocol `p` (the sensitivity study's runs): evaluates 0 of 1 claims" in md

@@ -61,6 +61,15 @@ def _cell(x) -> str:
     return html.escape(str(x))
 
 
+def _md_inline(text: str) -> str:
+    """Escaped HTML of one Markdown line: **bold** and *italic* kept, backticks dropped."""
+    import re
+
+    out = html.escape(text).replace("`", "")
+    out = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", out)
+    return re.sub(r"(?<![*\w])\*(?!\s)(.+?)(?<!\s)\*(?![*\w])", r"<i>\1</i>", out)
+
+
 def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = None, captions: dict | None = None,
                movies: list | None = None, scenarios: str | None = None) -> str:
     """The reader's entry page: the scorecard as a table (verdicts coloured, z, the other methods and
@@ -73,6 +82,8 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     summary = next((ln for ln in md.splitlines() if " claims: **" in ln), "")
     reading = next((ln for ln in md.splitlines() if ln.startswith("Reading: ")), "")
     protocols = [ln for ln in md.splitlines() if ln.startswith(("- protocol `", "- scenario "))]
+    rule = next((ln for ln in md.splitlines() if ln.startswith("**Verdict rule.**")), "")
+    missed = [ln for ln in md.splitlines() if ln.startswith("- **")]  # scorecard.miss_line: one per claim not reproduced
     style = ("body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}table{border-collapse:collapse;font-size:12px}"
              "td,th{border:1px solid #ccc;padding:2px 5px;vertical-align:top}th{background:#f4f4f4}"
              ".figs{display:flex;flex-wrap:wrap;gap:12px}.fig{width:300px;font-size:12px}.fig img{width:300px;border:1px solid #ddd}")
@@ -83,8 +94,13 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     if reading:
         colour = "#fde0dc" if "non-default" in reading else "#eef"
         parts.append(f"<p class='reading' style='background:{colour};padding:4px'>{html.escape(reading).replace('**', '').replace('`', '')}</p>")
+    if rule:
+        parts.append(f"<p class='rule'>{_md_inline(rule)}</p>")
     if protocols:
         parts.append("<ul>" + "".join(f"<li>{html.escape(ln[2:]).replace('`', '')}</li>" for ln in protocols) + "</ul>")
+    if missed:
+        parts.append(f"<details><summary>Not reproduced ({len(missed)}): why, one line each</summary><ul>"
+                     + "".join(f"<li>{_md_inline(ln[2:])}</li>" for ln in missed) + "</ul></details>")
     parts.append("<p><a href='../scorecard.md'>scorecard (markdown)</a> · <a href='../scorecard.csv'>scorecard (CSV)</a></p>")
     built = [(f.parent.name, f) for f in sorted(Path(scenarios).glob("*/scorecard.md"))] if scenarios else []
     if scenarios is not None:

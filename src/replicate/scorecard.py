@@ -44,6 +44,8 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         "ci_high": None,
         "n": None,
         "tolerance": None,
+        "tol": None,
+        "ref": None,
         "z": None,
         "verdict": NOT_COMPARABLE,
         "why": "",
@@ -64,7 +66,8 @@ def evaluate(claim: dict, metrics: dict) -> dict:
     se = m["se"] if _num(m.get("se")) else 0.0
     if cmp_ == "value":
         tol = claim["tolerance"]
-        row["tolerance"] = f"+- {tol:g} ({claim.get('tolerance_reason', '')})"
+        row["tol"] = tol
+        row["tolerance"] = f"+- {tol:g} ({_spell(claim.get('tolerance_reason', ''))})"
         row["verdict"] = REPRODUCED if abs(v - claim["paper"]) <= tol else NOT_REPRODUCED
         row["z"] = _z(v - claim["paper"], tol, se)
         return row
@@ -79,9 +82,11 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         row["paper"] = f"{cmp_} {claim['reference_metric']} ({ref:.4g})"
     else:
         row["paper"] = f"{cmp_} {ref_name}"
+    row["ref"] = ref
     if cmp_ == "same":
         tol = claim["tolerance_rel"] * abs(ref)
-        row["tolerance"] = f"+- {tol:.3g} ({claim.get('tolerance_reason', '')})"
+        row["tol"] = tol
+        row["tolerance"] = f"+- {tol:.3g} ({_spell(claim.get('tolerance_reason', ''))})"
         row["verdict"] = REPRODUCED if abs(v - ref) <= tol else NOT_REPRODUCED
         row["z"] = _z(v - ref, tol, se)
         return row
@@ -144,6 +149,48 @@ def beyond_rows(entries: list[dict], metrics: dict) -> list[dict]:
     return rows
 
 
+#: The verdict rule, printed at the top of every scorecard (the same as paper_values.yaml's header)
+VERDICT_RULE = (
+    "**Verdict rule.** A claim with a paper value is *reproduced* when |ours - paper| <= its tolerance; an ordering "
+    "claim (below / above a reference) when our 95 % CI lies wholly on the claimed side; a claim without a number is "
+    "*not comparable* (our number is shown).  The tolerance is the paper's own +- where it quotes one, else 10 % of the "
+    "paper's value (\"rel10\": our criterion for a stochastic simulation whose protocol the paper leaves open), else the "
+    "precision of a quoted number.  z = (ours - paper) / sqrt(tolerance^2 + se^2) is shown for scale only: it does not "
+    "decide the verdict, so z = +1.2 can be reproduced or not depending on how much of it is our se.")
+
+#: the short codes of paper_values.yaml's tolerance reasons, spelled out in the scorecard
+TOLERANCE_CODES = {"rel10": "10 % of the paper's value"}
+
+
+def _spell(reason: str) -> str:
+    """A tolerance reason with its short code spelled out ("rel10 of the D_l = 0 value" -> "10 % of ...")."""
+    for code, words in TOLERANCE_CODES.items():
+        if reason == code or reason.startswith(code + " ("):
+            return words + reason[len(code):]
+        if reason.startswith(code + " of "):
+            return words.split(" of ")[0] + reason[len(code):]
+    return reason
+
+
+def miss_line(r: dict) -> str:
+    """One line on a claim not reproduced: which way ours misses and by how much beyond the tolerance."""
+    v, unit = r["value"], (" " + r["unit"]) if r["unit"] else ""
+    paper_ = r["paper"]
+    if isinstance(paper_, (int, float)) and _num(v) and r.get("tol") is not None:
+        side = "above" if v > paper_ else "below"
+        beyond = abs(v - paper_) - r["tol"]
+        return (f"- **{r['id']}**: ours {_fmt(v)}{unit} is {_fmt(abs(v - paper_))}{unit} {side} the paper's {_fmt(paper_)}{unit}, "
+                f"{_fmt(beyond)}{unit} beyond the tolerance of +- {r['tol']:.3g}{unit}.")
+    if r["tolerance"] and r["tolerance"].startswith("95 % CI wholly") and _num(r["ci_low"]) and _num(r["ci_high"]):
+        return (f"- **{r['id']}**: the paper says it lies {r['paper']}; our 95 % CI [{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]{unit} "
+                "does not.")
+    if r.get("tol") is not None and _num(v) and _num(r.get("ref")):
+        side = "above" if v > r["ref"] else "below"
+        return (f"- **{r['id']}**: ours {_fmt(v)}{unit} is {_fmt(abs(v - r['ref']))}{unit} {side} the reference "
+                f"{r['paper'].removeprefix('same ')}, beyond the tolerance of +- {r['tol']:.3g}{unit}.")
+    return f"- **{r['id']}**: {r['verdict']}."
+
+
 BEYOND_HEADER = "## Beyond the paper (no paper value: our value, 95 % CI and sample size)"
 
 
@@ -202,20 +249,29 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
     ]
     if reading_line(reading):
         lines += [reading_line(reading), ""]
+    lines += [VERDICT_RULE, ""]
+    if protocols:
+        lines += ["Other readings, one column each (a protocol column is measured on the sensitivity study's smaller runs, so it "
+                  "evaluates only the claims those runs measure; a scenario column is that scenario's own whole build):", ""]
     for p in protocols or []:
         sp = summary(rows, f"verdict[{p}]")
         kind = (f"- {p} (its own build, results/scenarios/{p.removeprefix('scenario ')}/)" if p.startswith("scenario ")
                 else f"- protocol `{p}` (the sensitivity study's runs)")
-        lines.append(f"{kind}: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} not reproduced, {sp[NOT_COMPARABLE]} not comparable")
+        evaluated = sp[REPRODUCED] + sp[NOT_REPRODUCED]
+        lines.append(f"{kind}: evaluates {evaluated} of {len(rows)} claims: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} not "
+                     f"reproduced; {sp[NOT_COMPARABLE]} not comparable (no number in the paper, or not measured by these runs)")
     if protocols:
         lines.append("")
+    missed = [r for r in rows if r["verdict"] == NOT_REPRODUCED]
+    if missed:
+        lines += [f"**Not reproduced** ({len(missed)}), each in one line:", ""] + [miss_line(r) for r in missed] + [""]
     head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods", "target"] + [f"{p}" for p in protocols or []]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         ci = f"[{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]" if r["ci_low"] is not None else ""
         verdict = r["verdict"] + (f" ({r['why']})" if r["why"] and r["verdict"] == NOT_COMPARABLE else "")
         cells = [r["id"], r["description"], _fmt(r["paper"]) + (f" {r['unit']}" if r["unit"] and isinstance(r["paper"], (int, float)) else ""),
-                 _fmt(r["value"]), ci, _fmt(r["n"]), r["tolerance"] or "", f"{r['z']:+.1f}" if r["z"] is not None else "", verdict,
+                 _fmt(r["value"]) + (f" {r['unit']}" if r["unit"] and r["value"] is not None else ""), ci, _fmt(r["n"]), r["tolerance"] or "", f"{r['z']:+.1f}" if r["z"] is not None else "", verdict,
                  r["method_check"], r["target"]]
         cells += [f"{_fmt(r[f'value[{p}]'])}: {r[f'verdict[{p}]']}" for p in protocols or []]
         lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
