@@ -147,7 +147,7 @@ def dt_convergence(points: dict, dt_default: float, finest: str) -> list[dict]:
 def ranking_markdown(summary: dict, conv: list[dict], finest_label: str) -> str:
     lines = ["# Sensitivity of the paper's numbers to the choices it leaves open", "",
              f"Effects relative to the default protocol; se = sqrt(se_variant^2 + se_default^2); |z| < {Z_SIGNIFICANT:g} is labelled not significant.", "",
-             "## Ranking of the choices (largest |effect| / se over all numbers)", "", "| choice | max |z| | numbers moved (|z| >= 3) | largest effect |", "|---|---|---|---|"]
+             "## Ranking of the choices (largest |effect| / se over all numbers)", "", "| choice | max abs(z) | numbers moved (abs(z) >= 3) | largest effect |", "|---|---|---|---|"]
     for c in summary["ranking"]:
         lines.append(f"| {c['choice']} | {c['max_abs_z']:.1f} | {', '.join(c['numbers_moved']) or 'none'} | {c['largest']} |")
     lines += ["", f"## Convergence in dt: default against dt = {finest_label} s", "", "| number | default | finest dt | difference | se | z | within 2 se |", "|---|---|---|---|---|---|---|"]
