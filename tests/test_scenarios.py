@@ -112,6 +112,14 @@ def test_an_analysis_scenario_simulates_nothing_and_leaves_results_alone(default
         assert spec.parent.name == scenarios.sim_key(s)
 
 
+def test_snakemakes_report_works_after_a_partial_build(default_fig9, tmp_path):
+    """Issue 25, item 6: the README's command, with the target built, after a build of fig9 alone."""
+    out = tmp_path / "report.html"
+    r = smk(default_fig9, "--report", str(out), "fig9")
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    assert out.stat().st_size > 10_000 and "fig9" in out.read_text(errors="replace")
+
+
 def test_an_override_in_place_is_announced(default_fig9, tmp_path):
     d = default_fig9
     over = tmp_path / "dc.yaml"
