@@ -22,6 +22,15 @@ def draw(d, m):
         ax.axvline(pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]")
     ax.set(xscale="log", yscale="log", xlabel="Péclet number Pe", ylabel=r"mean trapping time $\langle\tau\rangle$ (s)",
            title="Fig. 5 replica: 40 mm square")
+    # labelled ticks at 1-2-5 steps on both log axes (the default labels only the decades: none below 10)
+    from matplotlib.ticker import FixedLocator, NullFormatter, ScalarFormatter
+
+    for axis in (ax.xaxis, ax.yaxis):
+        lo, hi = (ax.get_xlim() if axis is ax.xaxis else ax.get_ylim())
+        ticks = [k * 10.0**e for e in range(-3, 5) for k in (1, 2, 5) if lo <= k * 10.0**e <= hi]
+        axis.set_major_locator(FixedLocator(ticks))
+        axis.set_major_formatter(ScalarFormatter())
+        axis.set_minor_formatter(NullFormatter())
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))  # beside the axes: the band spans them
     return fig
 

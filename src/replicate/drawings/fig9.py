@@ -44,11 +44,18 @@ def draw(d, m):
             if np.isfinite(m) and m > 0 and sel.any() and Pt[sel].sum() > 0:
                 shape = np.exp(-centres[sel] / m)
                 ax.semilogy(centres[sel], shape * Pt[sel].sum() * width / (shape.sum() * width), color=c, ls="-", lw=0.8)
+        if tag == "Dl0":  # the paper's SPR decay times, scaled like ours to our D_l = 0 mass on each side of the split
+            for sel, m in ((below, P("S_tau_a_dl0")), (above, P("S_tau_b_dl0"))):
+                if sel.any() and Pt[sel].sum() > 0:
+                    shape = np.exp(-centres[sel] / m)
+                    ax.semilogy(centres[sel], shape * Pt[sel].sum() / shape.sum(), **dict(plotting.PAPER_STYLE, lw=1.0))
     ax.axvline(split, color="0.5", ls=":", lw=1)
-    ax.plot([], [], " ", label=rf"paper SPR: $\tau_a$={P('S_tau_a_dl0'):g}, $\tau_b$={P('S_tau_b_dl0'):g} s")
+    ax.plot([], [], **dict(plotting.PAPER_STYLE, lw=1.0),
+            label=rf"paper SPR: $\tau_a$={P('S_tau_a_dl0'):g}, $\tau_b$={P('S_tau_b_dl0'):g} s (scaled to ours)")
     ax.plot([], [], " ", label=rf"paper experiment: $\tau_a$={P('E_tau_a'):g}, $\tau_b$={P('E_tau_b'):g} s")
     ax.plot([], [], "k-", lw=0.8, label=rf"fitted exponentials ($\tau<{split:g}$ s, $\tau\geq{split:g}$ s)")
-    ax.set(xlabel=r"$\tau$ (s)", ylabel=r"$P(\tau)$ (s$^{-1}$)", title="(d) trapping times", xlim=(0, 250))
+    last = max((d[f"bins_tau_{t}"][1:][d[f"Ptau_{t}"] > 0].max() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()), default=250.0)
+    ax.set(xlabel=r"$\tau$ (s)", ylabel=r"$P(\tau)$ (s$^{-1}$)", title="(d) trapping times", xlim=(0, max(1.15 * last, 1.2 * split)))
     lowest = min((d[f"Ptau_{t}"][d[f"Ptau_{t}"] > 0].min() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()), default=1e-6)
     ax.set_ylim(lowest / 5, None)  # the data's range: the fitted lines continue below it
     ax.legend(fontsize=7, loc="upper right")  # the decay leaves that corner empty
