@@ -19,29 +19,33 @@ def _number(pt, tgt, met):
 
 
 def draw(points: dict, numbers) -> object:
-    """One panel per number: every variant's value +- 1.96 se, the default as a band, the paper's value."""
+    """One panel per number, as a forest plot: every variant's value +- 1.96 se on its own row (the
+    variants named once, on the left of each row of panels), the default as a grey band and the
+    paper's value as a dashed line named in the panel's title (no legend over the data)."""
     plt = plotting.pyplot()
     names = ["default"] + [k for k in points if k != "default"]
     n = len(numbers)
     cols = 4
     rows = int(np.ceil(n / cols))
-    fig, axs = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows), squeeze=False)
-    x = np.arange(len(names))
-    labels = [f"{points[k]['choice'][:22]}: {points[k]['label']}" if k != "default" else "DEFAULT" for k in names]
+    fig, axs = plt.subplots(rows, cols, figsize=(3.3 * cols + 2.6, 0.12 * len(names) * rows + 1.2), squeeze=False, sharey=True)
+    y = np.arange(len(names))[::-1]  # the default on top
+    labels = [f"{points[k]['choice'][:30]}: {points[k]['label']}" if k != "default" else "DEFAULT" for k in names]
     for ax, (key, tgt, met, label, claim) in zip(axs.ravel(), numbers):
         ref = paper.value(claim) if claim else None
         vals = np.array([_number(points[k], tgt, met) for k in names])
         v, se = vals[:, 0], vals[:, 1]
-        ax.axhspan(v[0] - 1.96 * se[0], v[0] + 1.96 * se[0], color="0.85", lw=0)
-        ax.errorbar(x, v, yerr=1.96 * se, fmt="o", ms=3, color="k", ecolor="0.3", lw=0.8)
+        ax.axvspan(v[0] - 1.96 * se[0], v[0] + 1.96 * se[0], color="0.85", lw=0)
+        ax.errorbar(v, y, xerr=1.96 * se, fmt="o", ms=2.5, color="k", ecolor="0.3", lw=0.8)
         if ref is not None:
-            ax.axhline(ref, **plotting.PAPER_STYLE, label=f"paper {ref:g}")
-            ax.legend(loc="best", fontsize=6)
-        ax.set_title(label, fontsize=9)
-        ax.set_xticks(x, labels, rotation=90, fontsize=5)
+            ax.axvline(ref, **plotting.PAPER_STYLE)
+        ax.set_title(label + (f"\n(red dashed: paper {ref:g})" if ref is not None else ""), fontsize=8)
+        ax.tick_params(axis="x", labelsize=7)
+        ax.grid(axis="y", color="0.93", lw=0.5)
+    for ax in axs[:, 0]:
+        ax.set_yticks(y, labels, fontsize=6)
     for ax in axs.ravel()[n:]:
         ax.set_visible(False)
-    fig.suptitle("Sensitivity: one choice at a time (error bars 95 %, grey band: default)")
+    fig.suptitle("Sensitivity: one choice at a time (error bars 95 %, grey band: the default's 95 %)")
     return fig
 
 
