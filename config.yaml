@@ -10,9 +10,9 @@
 seed: 20260214
 
 model:
-  v_r_mm_s: 1.74          # v_r, propulsion speed (mm/s); paper: fit of Eq. (linear_eqn), Fig. 3(c)
+  v_r_mm_s: 1.74          # v_r, propulsion speed (mm/s); paper: fit of Eq. (1), Fig. 3(c)
   l_r_mm: 15.0            # l_r, rod length = mean end-to-end length l_e (mm); paper: Sec. kinematic model
-  D_t_mm2_s: null         # D_t (mm^2/s); null = D_r l_r^2 / 4, paper: Sec. simmodel
+  D_t_mm2_s: null         # D_t (mm^2/s); null = D_r l_r^2 / 4, paper: Sec. IV B
   dt_s: 0.005             # dt, Euler-Maruyama step (s); choice (not stated): v_r dt = 0.0006 l_r.
                           # Noise-free, the error is first order (3e-4 rad at dt = 0.01 s, tests).
                           # With noise the wall rule converges as sqrt(dt) (order 1/2, as Euler
@@ -29,7 +29,7 @@ model:
   sliding: slide_excess   # head-sliding realisation (open item 5): slide_excess | slide_all | project;
                           # choice, see replicate.dynamics docstring
   wall_rule: excess       # what a head hitting a wall loses: excess (the motion beyond the wall, the
-                          # head lands on it) | zero_normal (the paper's words, Sec. simmodel: "the
+                          # head lands on it) | zero_normal (the paper's words, Sec. IV B: "the
                           # velocity component normal to the boundary, at the head-end, is set to
                           # zero": the head keeps its gap); choice: excess, the kinematic model's
                           # reading (Sec. kinematic model); zero_normal is a sensitivity variant
@@ -43,8 +43,8 @@ model:
                           # checks head and tail), choice: the rod is rigid (issue 13, target polygon)
   dt_follows_length: false  # D_t = D_r l(t)^2/4 with the fluctuating length (open item 7); choice: no
   max_retries: 100        # redraws of a step whose tail would leave (open item 6); choice
-  length:                 # Sec. lenfluc (used by experiments with length_fluctuations: true)
-    D_l_mm2_s: 3.6        # D_l (mm^2/s); paper: Sec. lenfluc, SI Fig. "Length fluctuations"
+  length:                 # Sec. IV E (used by experiments with length_fluctuations: true)
+    D_l_mm2_s: 3.6        # D_l (mm^2/s); paper: Sec. IV E, SI Fig. "Length fluctuations"
     l_min_mm: 7.5         # l_min = 0.5 l_r (mm); paper main text (the SI says 10 mm)
     l_max_mm: 22.5        # l_max = 1.5 l_r (mm); paper main text (the SI says 20 mm)
 
@@ -83,7 +83,7 @@ analysis:
 # analysed as one independent unit; the layout comes from here, never from --cores.
 # The Pe = 13 square runs feed fig3b, fig3cd, fig5, fig8 and fig9 and run once.
 experiments:
-  square_pe13:              # paper: Pe = 13 matches the experiment (Sec. simmodel)
+  square_pe13:              # paper: Pe = 13 matches the experiment (Sec. IV B)
     chamber: square40
     Pe: 13.0
     length_fluctuations: false
@@ -94,7 +94,7 @@ experiments:
                               # same as the earlier 8 x (25000 - 200) s; SE(<tau>) = 1.5 % (n = 7600 stays).
                               # Censoring bias on <tau> ~ (E[tau^2]/E[tau] - E[tau]) / 12400 s = 0.1 %
     record_interval_s: 0.1
-  square_pe13_dl:           # paper: Sec. lenfluc, D_l = 3.6 mm^2/s
+  square_pe13_dl:           # paper: Sec. IV E, D_l = 3.6 mm^2/s
     chamber: square40
     Pe: 13.0
     length_fluctuations: true
@@ -102,7 +102,7 @@ experiments:
     lanes: 16
     shard_duration_s: 12600.0
     record_interval_s: 0.1
-  circle_pe9.5:             # paper: circle, v_h = 1.25 mm/s gives Pe = 9.5 (Sec. simmodel)
+  circle_pe9.5:             # paper: circle, v_h = 1.25 mm/s gives Pe = 9.5 (Sec. IV B)
     chamber: circle20
     Pe: 9.5
     v_r_mm_s: 1.25
@@ -230,7 +230,7 @@ choices:
   sliding:
     key: model.sliding
     what: head-sliding realisation
-    paper: "silent (Sec. simmodel: the head 'slides' along the wall)"
+    paper: "silent (Sec. IV B: the head 'slides' along the wall)"
     needs: runs
     variant: sliding_
     values: [slide_all, project]
@@ -238,7 +238,7 @@ choices:
   wall_rule:
     key: model.wall_rule
     what: what a wall hit removes
-    paper: "Sec. simmodel: 'the velocity component normal to the boundary, at the head-end, is set to zero'"
+    paper: "Sec. IV B: 'the velocity component normal to the boundary, at the head-end, is set to zero'"
     needs: runs
     variant: wall_
     values: [zero_normal]       # the paper's literal wall rule
@@ -246,7 +246,7 @@ choices:
   corner_normal:
     key: model.corner_normal
     what: normals a corner removes (literal wall rule)
-    paper: "silent: at a corner the boundary has two normals (Sec. simmodel speaks of one)"
+    paper: "silent: at a corner the boundary has two normals (Sec. IV B speaks of one)"
     needs: runs
     variant: corner_
     also: {model.wall_rule: zero_normal}
@@ -396,7 +396,7 @@ readings:
     circle_Pe: 9.5              # paper: circle simulations
     circle_v_r_mm_s: 1.25
     frames_s: 0.1               # frame interval (s) for steps finer than this ("every frame" sampling)
-  # Calibration: the claims the paper itself used to set its model (Sec. simmodel: Pe chosen so that
+  # Calibration: the claims the paper itself used to set its model (Sec. IV B: Pe chosen so that
   # <tau_sim> matches the experiment's 37 +- 8 s).  Everything else is held out.
   calibration: [S_tau_pe13, S_pe_at_37s]
   validation: [S_tau_a_dl0, S_tau_b_dl0, S_tau_a_dl36, S_tau_b_dl36, S_psic_mean_dl0, S_psic_sd_dl0, S_psic_mean_dl36, S_psic_sd_dl36,

@@ -12,11 +12,11 @@
 # # Boundary alignment: the kinematic model and the SPR at the wall
 #
 # **What the paper claims.** A rigid self-propelled rod whose head slides without friction along a
-# wall rotates about its centre at dψ_b/dt = (v_r/l_r) sin 2ψ_b, so ψ_b(s) follows Eq. (psib) and the
-# centre moves along the wall at v_r sin³ψ_b (Eq. v_c); the head moves at v_h sin ψ_b (Eq. linear_eqn).
+# wall rotates about its centre at dψ_b/dt = (v_r/l_r) sin 2ψ_b, so ψ_b(s) follows Eq. (5) and the
+# centre moves along the wall at v_r sin³ψ_b (Eq. (6)); the head moves at v_h sin ψ_b (Eq. (1)).
 # In a circle of radius R the angle converges to ψ_o = acos(l_r/2R) ≈ 1.19 rad for R = 20 mm
 # (Fig. 4(d)); with noise (Pe = 9.5) the simulated mean angle is 0.6 ± 0.3 rad, lower than ψ_o
-# (Fig. 4(e)).  The Eq. (psib) curves from each corner bound the ψ_b(s) scatter (Fig. 3(b)).
+# (Fig. 4(e)).  The Eq. (5) curves from each corner bound the ψ_b(s) scatter (Fig. 3(b)).
 #
 # This notebook only loads what the workflow computed (`results/metrics`, `results/scorecard.csv`)
 # and shows it.
@@ -49,7 +49,7 @@ reports.figure(results_dir, "fig3b")
 reports.figure(results_dir, "fig3cd")
 
 # %% [markdown]
-# ## Fig. 4(d): ψ_b(t) in the circle from Eq. (psit), with the noise-free kernel
+# ## Fig. 4(d): ψ_b(t) in the circle from Eq. (7), with the noise-free kernel
 
 # %%
 reports.figure(results_dir, "fig4d")

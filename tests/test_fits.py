@@ -298,7 +298,7 @@ def test_normal_mixture_is_reproducible_for_a_seed():
 
 
 # --------------------------------------------------------------------------- #
-# Linear fits (Eq. linear_eqn)
+# Linear fits (Eq. (1))
 # --------------------------------------------------------------------------- #
 def test_linear_through_origin_recovers_slope():
     rng = np.random.default_rng(401)

@@ -27,14 +27,14 @@ def _flat_wall_error(psi0, dt, sliding, T=40.0):
 @pytest.mark.parametrize("psi0", [0.01, 0.3, 0.8, 1.2])
 def test_flat_wall_follows_eq_psib_and_converges(psi0, sliding):
     err, _, _ = _flat_wall_error(psi0, 0.01, sliding)
-    assert err < KINEMATIC_ANGLE_TOL, f"psi_b(s) off Eq. (psib) by {err:.2e} rad at dt=0.01"
+    assert err < KINEMATIC_ANGLE_TOL, f"psi_b(s) off Eq. (5) by {err:.2e} rad at dt=0.01"
     err_fine, _, _ = _flat_wall_error(psi0, 0.001, sliding)
     assert err_fine <= err / 10 * FIRST_ORDER_SLACK, f"error {err:.2e} -> {err_fine:.2e} when dt/10: not first order"
 
 
 @pytest.mark.parametrize("sliding", VARIANTS)
 def test_flat_wall_centre_speed_is_v_sin3(sliding):
-    """Eq. (v_c): the centre moves along the wall at v_r sin^3 psi_b; the head at v_r sin psi_b (Eq. linear_eqn)."""
+    """Eq. (6): the centre moves along the wall at v_r sin^3 psi_b; the head at v_r sin psi_b (Eq. (1))."""
     _, tr, psi = _flat_wall_error(0.3, 0.001, sliding, T=20.0)
     dt_rec = tr.t[1] - tr.t[0]
     vc = np.diff(tr.centre[:, 0]) / dt_rec
@@ -64,7 +64,7 @@ def _circle_error(frac, dt, sliding, T=200.0, R=20.0, **rule):
 @pytest.mark.parametrize("frac", [0.25, 0.5])
 def test_circle_follows_eq_psit_and_stable_angle(frac, sliding):
     err, final = _circle_error(frac, 0.01, sliding)
-    assert err < KINEMATIC_ANGLE_TOL, f"psi_b(t) off Eq. (psit) by {err:.2e} rad"
+    assert err < KINEMATIC_ANGLE_TOL, f"psi_b(t) off Eq. (7) by {err:.2e} rad"
     assert abs(final) < FIXED_POINT_TOL, f"psi_b(200 s) - acos(l_r/2R) = {final:.2e} rad"
 
 
@@ -95,7 +95,7 @@ def test_circle_grazing_incidence_first_order(sliding):
 
 
 def test_closed_forms_agree():
-    """psi_b(t) closed form and Eq. (psib) describe the same motion with ds/dt = v_r sin psi_b."""
+    """psi_b(t) closed form and Eq. (5) describe the same motion with ds/dt = v_r sin psi_b."""
     t = np.linspace(0, 20, 2001)
     psi_t = kinematics.psi_b_of_t(t, 0.3)
     s = np.concatenate([[0.0], np.cumsum(0.5 * (np.sin(psi_t[1:]) + np.sin(psi_t[:-1])) * np.diff(t) * 1.74)])

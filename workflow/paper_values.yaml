@@ -15,7 +15,7 @@
 # it is "not reproduced", so a change that alters it is noticed); `measured` records what we saw.
 claims:
   - id: K_psi_o
-    description: stable boundary angle in the R = 20 mm circle, l_r = 15 mm (Eq. Stable angle)
+    description: stable boundary angle in the R = 20 mm circle, l_r = 15 mm (Eq. (8))
     paper: 1.19
     unit: rad
     where: Sec. kinematic model, Fig. 4(d)
@@ -26,7 +26,7 @@ claims:
     tolerance_reason: the paper quotes 1.19 to two decimals (half a unit of the last digit)
     expected: reproduced
   - id: K_convergence
-    description: psi_b(t) of Eq. (psit) converges to psi_o from psi_b(0) = 0.01, 0.25, 0.5 psi_o
+    description: psi_b(t) of Eq. (7) converges to psi_o from psi_b(0) = 0.01, 0.25, 0.5 psi_o
     paper: 1.19
     unit: rad
     where: Fig. 4(d)
@@ -37,10 +37,10 @@ claims:
     tolerance_reason: two-decimal value plus the distance still left at t = 60 s (~2e-3 rad)
     expected: reproduced
   - id: K_vh_fit
-    description: head speed along the wall v_h_par = v_h sin psi_b with v_h = v_r = 1.74 mm/s (Eq. linear_eqn; model)
+    description: head speed along the wall v_h_par = v_h sin psi_b with v_h = v_r = 1.74 mm/s (Eq. (1); model)
     paper: 1.74
     unit: mm/s
-    where: Fig. 3(c), Eq. (linear_eqn)
+    where: Fig. 3(c), Eq. (1)
     target: fig3cd
     metric: v_h_fit
     compare: value
@@ -48,10 +48,10 @@ claims:
     tolerance_reason: rel10 (no +- for the model's fit)
     expected: reproduced
   - id: K_vc_sin3
-    description: centre speed along the wall v_c_par = v_r sin^3 psi_b with v_r = 1.74 mm/s (Eq. v_c)
+    description: centre speed along the wall v_c_par = v_r sin^3 psi_b with v_r = 1.74 mm/s (Eq. (6))
     paper: 1.74
     unit: mm/s
-    where: Fig. 3(d), Eq. (v_c)
+    where: Fig. 3(d), Eq. (6)
     target: fig3cd
     metric: v_c_fit
     compare: value
@@ -59,7 +59,7 @@ claims:
     tolerance_reason: rel10
     expected: reproduced
   - id: K_curves_bound_scatter
-    description: Eq. (psib) curves from each corner bound the psi_b(s) scatter of the head in contact
+    description: Eq. (5) curves from each corner bound the psi_b(s) scatter of the head in contact
     paper: null
     unit: ""
     where: Fig. 3(b)
@@ -71,7 +71,7 @@ claims:
     description: mean corner trapping time at Pe = 13 matches the experiment's 37 +- 8 s
     paper: 37.0
     unit: s
-    where: Sec. simmodel, Fig. 5
+    where: Sec. IV B, Fig. 5
     target: fig5
     metric: mean_tau_Pe13
     compare: value
@@ -82,7 +82,7 @@ claims:
     description: the Pe at which <tau_sim> reaches 37 s is about 13
     paper: 13.0
     unit: ""
-    where: Sec. simmodel, Fig. 5
+    where: Sec. IV B, Fig. 5
     target: fig5
     metric: Pe_at_tau37
     compare: value
@@ -103,7 +103,7 @@ claims:
     description: simulated mean boundary angle in the circle at R/l_r ~ 1.3, Pe = 9.5 is 0.6 +- 0.3 rad
     paper: 0.6
     unit: rad
-    where: Sec. simmodel, Fig. 4(e)
+    where: Sec. IV B, Fig. 4(e)
     target: fig4e
     metric: mean_abs_psi_b_R20
     compare: value
@@ -115,7 +115,7 @@ claims:
     paper: null
     reference: 1.186
     unit: rad
-    where: Sec. simmodel, Fig. 4(e)
+    where: Sec. IV B, Fig. 4(e)
     target: fig4e
     metric: mean_abs_psi_b_R20
     compare: below
@@ -148,7 +148,7 @@ claims:
     description: P(psi_c) Gaussian fit mean, D_l = 3.6 mm^2/s
     paper: 0.78
     unit: rad
-    where: Fig. 9(b), Sec. lenfluc
+    where: Fig. 9(b), Sec. IV E
     target: fig9
     metric: psi_c_mean_Dl3.6
     alternatives: [psi_c_mean_lsq_Dl3.6]  # the same quantity by the other analysis methods
@@ -160,7 +160,7 @@ claims:
     description: P(psi_c) Gaussian fit standard deviation, D_l = 3.6 mm^2/s
     paper: 0.44
     unit: rad
-    where: Fig. 9(b), Sec. lenfluc
+    where: Fig. 9(b), Sec. IV E
     target: fig9
     metric: psi_c_sd_Dl3.6
     alternatives: [psi_c_sd_lsq_Dl3.6]  # the same quantity by the other analysis methods
@@ -173,7 +173,7 @@ claims:
     paper: null
     reference_metric: psi_c_sd_Dl0
     unit: rad
-    where: Sec. lenfluc
+    where: Sec. IV E
     target: fig9
     metric: psi_c_sd_Dl3.6
     compare: below
@@ -231,7 +231,7 @@ claims:
     paper: null
     reference_metric: mean_tau_Dl0
     unit: s
-    where: Sec. lenfluc
+    where: Sec. IV E
     target: fig9
     metric: mean_tau_Dl3.6
     compare: same
@@ -331,7 +331,7 @@ claims:
     paper: null
     reference: 0.0
     unit: rad
-    where: Sec. lenfluc, Fig. 8(b,c)
+    where: Sec. IV E, Fig. 8(b,c)
     target: fig8
     metric: delta_mean_abs_psi_b
     compare: below
@@ -375,14 +375,14 @@ claims:
 
 # The experiment's numbers, shown as context (not claims about the model).
 context:
-  - {id: E_tau_mean, description: experimental mean corner trapping time, paper: 37.0, pm: 8.0, unit: s, where: Sec. simmodel}
+  - {id: E_tau_mean, description: experimental mean corner trapping time, paper: 37.0, pm: 8.0, unit: s, where: Sec. IV B}
   - {id: E_psic_mean, description: "experimental P(psi_c): mean", paper: 0.84, unit: rad, where: Fig. 9(a)}
   - {id: E_psic_sd, description: "experimental P(psi_c): sd", paper: 0.34, unit: rad, where: Fig. 9(a)}
   - {id: E_tau_a, description: "experimental tau_a (P(tau), tau < 35 s)", paper: 16.0, unit: s, where: Fig. 9(c)}
   - {id: E_tau_b, description: "experimental tau_b (P(tau), tau >= 35 s)", paper: 38.0, unit: s, where: Fig. 9(c)}
-  - {id: E_vh, description: experimental head speed from Eq. (linear_eqn), paper: 1.74, unit: mm/s, where: Fig. 3(c)}
+  - {id: E_vh, description: experimental head speed from Eq. (1), paper: 1.74, unit: mm/s, where: Fig. 3(c)}
   - {id: E_circle_psi_b, description: experimental mean boundary angle in the circle, paper: 0.8, pm: 0.2, unit: rad, where: Fig. 4(e)}
-  - {id: E_pe_worm, description: Peclet number of the worm v_h / (D_r^w l_e), paper: 6.0, unit: "", where: Sec. simmodel}
+  - {id: E_pe_worm, description: Peclet number of the worm v_h / (D_r^w l_e), paper: 6.0, unit: "", where: Sec. IV B}
   - {id: E_corner_88, description: head in the corners over 88 % of the time (one trajectory), paper: 0.88, unit: "", where: Fig. 2(c)}
 
 # Beyond the paper: numbers the paper does not give (target corner_angle, issue 14), shown in the
@@ -403,3 +403,12 @@ beyond:
   - {id: B_left_a60_dt0, description: "share of rods started at a 60 deg vertex with D_t = 0 that leave it within the run", target: corner_angle, metric: left_share_a60_Dt0, unit: ""}
   - {id: B_left_a90_dt0, description: "share of rods started at a 90 deg vertex with D_t = 0 that leave it within the run", target: corner_angle, metric: left_share_a90_Dt0, unit: ""}
   - {id: B_exit_a120_dt0, description: "mean first exit time from a 120 deg vertex with D_t = 0", target: corner_angle, metric: first_exit_a120_Dt0, unit: s}
+
+# The paper's published numbering, counted once from its LaTeX source (revtex4-2, aps/pre): sections
+# I-V with subsections A, B, ...; equations numbered in order of their equation/align environments
+# (eq. 3 and 4 have no label).  Code, captions, claims and config comments cite these numbers; the
+# LaTeX label is only the key here.  tests/test_paper_numbering.py checks that no label is cited and,
+# where the source is at hand (../shared/paper/), recounts the numbers.
+numbering:
+  equations: {linear_eqn: 1, vs: 2, psib: 5, v_c: 6, psit: 7, Stable angle: 8}
+  sections: {boundaryinter: III A, simmodel: IV B, lenfluc: IV E}

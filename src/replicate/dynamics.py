@@ -9,16 +9,16 @@ time step dt, rod centre r, orientation theta (head = r + l/2 e, e = (cos, sin))
     dl     = sqrt(2 D_l dt) zeta,   l kept in [l_min, l_max] by reflection
 
 with independent standard normals eta_par, eta_perp, xi, zeta.  D_t = D_r l_r^2/4
-(Sec. simmodel) unless given; with ``dt_follows_length`` it is D_r l(t)^2/4.
+(Sec. IV B) unless given; with ``dt_follows_length`` it is D_r l(t)^2/4.
 
-Boundary rule (Sec. simmodel, "if the head end of the rod extends beyond the
+Boundary rule (Sec. IV B, "if the head end of the rod extends beyond the
 confinement, the velocity component normal to the boundary, at the head-end, is
 set to zero ... If the tail end of the rod extends beyond the confinement, the
 time step is rejected and repeated"), realised as the kinematic model of Sec.
 "Kinematic model of boundary alignment": the head's remaining motion is a
 translation of the centre along the axis plus a rotation about the centre with
-lever arm l/2 (Eq. vs), which gives dpsi_b/dt = (v_r/l_r) sin 2 psi_b and
-v_c_par = v_r sin^3 psi_b (Eq. v_c).  At a concave corner the nearest boundary
+lever arm l/2 (Eq. (2)), which gives dpsi_b/dt = (v_r/l_r) sin 2 psi_b and
+v_c_par = v_r sin^3 psi_b (Eq. (6)).  At a concave corner the nearest boundary
 point of the escaped head is the vertex, so both walls' normal components are
 removed.  Three realisations, selected by ``sliding``:
 
@@ -161,11 +161,11 @@ STATUS_FREE, STATUS_CONTACT, STATUS_TAIL_OUT, STATUS_BODY_OUT = 0, 1, -1, -2
 class RodModel:
     """Parameters of the SPR model, in the paper's units.
 
-    v_r   propulsion speed (mm/s)                       paper: 1.74 mm/s (Eq. linear_eqn fit)
+    v_r   propulsion speed (mm/s)                       paper: 1.74 mm/s (Eq. (1) fit)
     l_r   rod length (mm), mean end-to-end length l_e   paper: 15 mm
-    D_r   rotational diffusion (1/s);  Pe = v_r/(D_r l_r) (Sec. simmodel)
-    D_t   translational diffusion (mm^2/s); None -> D_r l_r^2/4 (Sec. simmodel)
-    D_l   length diffusion (mm^2/s)                     paper: 0 or 3.6 (Sec. lenfluc)
+    D_r   rotational diffusion (1/s);  Pe = v_r/(D_r l_r) (Sec. IV B)
+    D_t   translational diffusion (mm^2/s); None -> D_r l_r^2/4 (Sec. IV B)
+    D_l   length diffusion (mm^2/s)                     paper: 0 or 3.6 (Sec. IV E)
     l_min, l_max   length bounds (mm); None -> 0.5 l_r, 1.5 l_r (main text; SI: 10, 20)
     dt    time step (s), not stated in the paper
     sliding        head-sliding realisation, see module docstring
@@ -198,7 +198,7 @@ class RodModel:
 
     @classmethod
     def from_peclet(cls, Pe: float, v_r: float = 1.74, l_r: float = 15.0, **kw) -> "RodModel":
-        """D_r from the rotational Peclet number Pe = v_r / (D_r l_r) (Sec. simmodel)."""
+        """D_r from the rotational Peclet number Pe = v_r / (D_r l_r) (Sec. IV B)."""
         if not (isinstance(Pe, (int, float)) and math.isfinite(Pe) and Pe > 0):
             raise ValueError(f"Pe: got {Pe!r}, need a finite number > 0")
         return cls(v_r=v_r, l_r=l_r, D_r=v_r / (Pe * l_r), **kw)
@@ -275,12 +275,12 @@ class RodModel:
 
 
 def peclet(v_r: float, D_r: float, l_r: float) -> float:
-    """Rotational Peclet number Pe = v_r / (D_r l_r) (Sec. simmodel)."""
+    """Rotational Peclet number Pe = v_r / (D_r l_r) (Sec. IV B)."""
     return v_r / (D_r * l_r)
 
 
 def translational_diffusion(D_r: float, l_r: float) -> float:
-    """D_t = D_r l_r^2 / 4 (Sec. simmodel, after Baskaran & Marchetti)."""
+    """D_t = D_r l_r^2 / 4 (Sec. IV B, after Baskaran & Marchetti)."""
     return 0.25 * D_r * l_r * l_r
 
 
@@ -376,7 +376,7 @@ def _turn(c, s, cd, sd):
 
 @njit(cache=True, inline="always")
 def _free_step(x, y, th, l, c, s, z0, z1, z2, z3, p):
-    """The unconstrained Euler-Maruyama step (Sec. simmodel; Sec. lenfluc for l).
+    """The unconstrained Euler-Maruyama step (Sec. IV B; Sec. IV E for l).
 
     Returns the proposed (x, y, theta, l, cos, sin) and ``reach``, an upper bound
     on how far the head or the tail moved (used to skip wall checks far from walls).
@@ -401,7 +401,7 @@ def _free_step(x, y, th, l, c, s, z0, z1, z2, z3, p):
 def _slide_correction(x, y, th, l, c, s, cx, cy):
     """Realise a head displacement (cx, cy) as an axial translation plus a rotation about the centre.
 
-    Kinematic model (Eq. vs): the part along the axis e = (c, s) moves the centre
+    Kinematic model (Eq. (2)): the part along the axis e = (c, s) moves the centre
     along e, the part perpendicular to it rotates the rod with lever arm l/2.
     Returns (x, y, theta, cos, sin) after the correction.
     """

@@ -2,14 +2,14 @@
 
 Sec. "Kinematic model of boundary alignment":
 
-* Eq. (vs):        dpsi_b/dt = v_h_par cos(psi_b) / (l_r/2),  v_h_par = v_r sin(psi_b)
+* Eq. (2):        dpsi_b/dt = v_h_par cos(psi_b) / (l_r/2),  v_h_par = v_r sin(psi_b)
                    => dpsi_b/dt = (v_r/l_r) sin(2 psi_b)         (flat wall)
 * closed form:     psi_b(t) = atan(tan(psi_b(0)) exp(2 v_r t / l_r))
-* Eq. (psib):      psi_b(s) = asin((K e^{4(s-s0)/l_r} - 1) / (K e^{4(s-s0)/l_r} + 1)),
+* Eq. (5):      psi_b(s) = asin((K e^{4(s-s0)/l_r} - 1) / (K e^{4(s-s0)/l_r} + 1)),
                    K = (1 + sin psi_b(0)) / (1 - sin psi_b(0))
-* Eq. (v_c):       v_c_par = v_r sin^3(psi_b);  Eq. (linear_eqn): v_h_par = v_h sin(psi_b)
-* Eq. (psit):      dpsi_b/dt = (v_r/l_r) sin(2 psi_b) - (v_r/R) sin(psi_b)   (circle)
-* Eq. (Stable angle): psi_o = acos(l_r / (2R))
+* Eq. (6):       v_c_par = v_r sin^3(psi_b);  Eq. (1): v_h_par = v_h sin(psi_b)
+* Eq. (7):      dpsi_b/dt = (v_r/l_r) sin(2 psi_b) - (v_r/R) sin(psi_b)   (circle)
+* Eq. (8): psi_o = acos(l_r / (2R))
 
 Angles in rad, lengths in mm, times in s.  psi_b >= 0 is the counter-clockwise
 branch; the clockwise branch is -psi_b(-(s - s0)) by the pi-rotation symmetry the
@@ -21,7 +21,7 @@ import numpy as np
 
 
 def psi_b_of_s(s, psi0: float, l_r: float = 15.0, s0: float = 0.0):
-    """Eq. (psib): boundary angle psi_b (rad) at head position s (mm) along a flat wall."""
+    """Eq. (5): boundary angle psi_b (rad) at head position s (mm) along a flat wall."""
     K = (1.0 + np.sin(psi0)) / (1.0 - np.sin(psi0))
     E = K * np.exp(4.0 * (np.asarray(s, dtype=float) - s0) / l_r)
     return np.arcsin((E - 1.0) / (E + 1.0))
@@ -33,18 +33,18 @@ def psi_b_of_t(t, psi0: float, v_r: float = 1.74, l_r: float = 15.0):
 
 
 def dpsi_dt_flat(psi, v_r: float = 1.74, l_r: float = 15.0):
-    """Flat-wall rate (v_r/l_r) sin 2 psi_b (from Eq. vs)."""
+    """Flat-wall rate (v_r/l_r) sin 2 psi_b (from Eq. (2))."""
     return v_r / l_r * np.sin(2.0 * np.asarray(psi))
 
 
 def dpsi_dt_circle(psi, v_r: float, l_r: float, R: float):
-    """Eq. (psit): rate of psi_b inside a circle of radius R."""
+    """Eq. (7): rate of psi_b inside a circle of radius R."""
     psi = np.asarray(psi)
     return v_r / l_r * np.sin(2.0 * psi) - v_r / R * np.sin(psi)
 
 
 def psi_b_circle(t, psi0: float, v_r: float = 1.74, l_r: float = 15.0, R: float = 20.0, rtol: float = 1e-10, atol: float = 1e-12):
-    """Eq. (psit) integrated with scipy.integrate.solve_ivp (DOP853) at times ``t`` (s)."""
+    """Eq. (7) integrated with scipy.integrate.solve_ivp (DOP853) at times ``t`` (s)."""
     from scipy.integrate import solve_ivp
 
     t = np.asarray(t, dtype=float)
@@ -58,33 +58,33 @@ def psi_b_circle(t, psi0: float, v_r: float = 1.74, l_r: float = 15.0, R: float 
         atol=atol,
     )
     if not sol.success:
-        raise RuntimeError(f"solve_ivp failed for Eq. (psit): {sol.message}")
+        raise RuntimeError(f"solve_ivp failed for Eq. (7): {sol.message}")
     return sol.y[0]
 
 
 def stable_angle(R, l_r: float = 15.0):
-    """Eq. (Stable angle): psi_o = acos(l_r / 2R) (rad); NaN where l_r > 2R (no fixed point)."""
+    """Eq. (8): psi_o = acos(l_r / 2R) (rad); NaN where l_r > 2R (no fixed point)."""
     x = l_r / (2.0 * np.asarray(R, dtype=float))
     with np.errstate(invalid="ignore"):
         return np.where(x <= 1.0, np.arccos(np.minimum(x, 1.0)), np.nan)
 
 
 def v_c_parallel(psi, v_r: float = 1.74):
-    """Eq. (v_c): centre speed along the wall, v_r sin^3 psi_b (mm/s)."""
+    """Eq. (6): centre speed along the wall, v_r sin^3 psi_b (mm/s)."""
     return v_r * np.sin(np.asarray(psi)) ** 3
 
 
 def v_h_parallel(psi, v_h: float = 1.74):
-    """Eq. (linear_eqn): head speed along the wall, v_h sin psi_b (mm/s)."""
+    """Eq. (1): head speed along the wall, v_h sin psi_b (mm/s)."""
     return v_h * np.sin(np.asarray(psi))
 
 
 def envelope_offset(psi_b, s, side, l_r):
-    """For boundary samples: (distance travelled from the corner behind, Eq. psib bound - |psi_b|).
+    """For boundary samples: (distance travelled from the corner behind, Eq. (5) bound - |psi_b|).
 
     CCW samples (psi_b >= 0) have travelled s' = mod(s, l) from the corner behind them,
     CW samples l - mod(s, l) (the pi-rotation symmetry of Fig. 3(b)).  The kinematic
-    curve is Eq. (psib) with psi_b(0) = 0.01 rad from s' = 0, as the paper draws it.
+    curve is Eq. (5) with psi_b(0) = 0.01 rad from s' = 0, as the paper draws it.
     """
     sm = np.mod(s, side)
     sp = np.where(psi_b >= 0, sm, side - sm)

@@ -33,7 +33,7 @@ def _model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
     return {
         "v_r": float(v),
         "l_r": float(l_r),
-        "D_r": float(v / (Pe * l_r)),  # Pe = v_r / (D_r l_r), Sec. simmodel
+        "D_r": float(v / (Pe * l_r)),  # Pe = v_r / (D_r l_r), Sec. IV B
         "D_t": m["D_t_mm2_s"],
         "D_l": float(m["length"]["D_l_mm2_s"]) if fluct else 0.0,
         "l_min": float(m["length"]["l_min_mm"]) if fluct else None,

@@ -18,7 +18,7 @@ def draw(d, m):
         ax.plot((k + 1) * side - d["s_curve"], -d["psi_curve"], color="k", ls="--", lw=1)
     for k in range(5):
         ax.axvline(k * side, color="tab:red", ls=":", lw=1)
-    ax.plot([], [], "k--", label=r"Eq. (psib), $\psi_b(0)=0.01$ rad")
+    ax.plot([], [], "k--", label=r"Eq. (5), $\psi_b(0)=0.01$ rad")
     ax.set(xlabel="perimeter position $s$ (mm)", ylabel=r"$\psi_b$ (rad)", xlim=(0, 4 * side), ylim=(-np.pi / 2 - 0.1, np.pi / 2 + 0.1))
     f = plotting.value(m, "fraction_below_kinematic_curve")
     ax.set_title(f"Fig. 3(b) replica: Pe = 13, l = {side:g} mm; {100 * f:.1f} % of boundary samples below the curves"

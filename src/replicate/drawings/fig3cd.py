@@ -21,7 +21,7 @@ def draw(d, m):
         ax.errorbar(d["bin_centre"], d[f"{key}_mean"], yerr=d[f"{key}_se"], fmt="o", ms=3, color="k", label="SPR, binned mean $\\pm$ se")
         ax.plot(x, curve(fit), color="tab:blue", label=f"fit: {fit:.3f} mm/s")
         ax.plot(x, curve(float(d["v_r"])), **plotting.PAPER_STYLE,
-                label=(f"paper Eq. (linear_eqn), $v_h$={v_h:g}" if key == "vh" else "paper Eq. (v_c), $v_r\\sin^3\\psi_b$"))
+                label=(f"paper Eq. (1), $v_h$={v_h:g}" if key == "vh" else "paper Eq. (6), $v_r\\sin^3\\psi_b$"))
         ax.set(xlabel=r"$\sin\psi_b$", ylabel=lab, ylim=(-3, 3))
         ax.legend(loc="upper left")
     axs[0].set_title("Fig. 3(c) replica")

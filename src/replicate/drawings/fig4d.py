@@ -10,7 +10,7 @@ def draw(d, m):
     plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(4.5, 3.4))
     for frac, c, s in zip(d["fracs"], d["curves"], d["sims"]):
-        ax.plot(d["t"], c, label=rf"Eq. (psit), $\psi_b(0)={frac:g}\,\psi_o$")
+        ax.plot(d["t"], c, label=rf"Eq. (7), $\psi_b(0)={frac:g}\,\psi_o$")
         ax.plot(d["t"], s, "k:", lw=1)
     ax.plot([], [], "k:", label="noise-free SPR kernel")
     ax.axhline(float(d["psi_o"]), **plotting.PAPER_STYLE,

@@ -11,7 +11,7 @@ from .. import paper, plotting
 def draw(d, m):
     plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(4.5, 3.4))
-    ax.plot(d["curve_ratio"], d["curve_psi_o"], "k-", label=r"Eq. (Stable angle) $\psi_o$")
+    ax.plot(d["curve_ratio"], d["curve_psi_o"], "k-", label=r"Eq. (8) $\psi_o$")
     ax.errorbar(d["ratio"], d["mean"], yerr=[d["mean"] - d["ci_low"], d["ci_high"] - d["mean"]], fmt="o", color="tab:blue",
                 label=r"SPR mean $|\psi_b|$ (95 % CI)")
     ax.errorbar(d["ratio"], d["mean"], yerr=d["sd"], fmt="none", ecolor="tab:blue", alpha=0.3, label="SPR sd")

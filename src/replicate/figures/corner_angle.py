@@ -112,7 +112,7 @@ def chamber_spec(cfg: dict, n: int) -> dict:
 
 
 def default_D_t(cfg: dict, Pe: float) -> float:
-    """D_t = D_r l_r^2 / 4 at Pe (Sec. simmodel), D_r = v_r / (Pe l_r)."""
+    """D_t = D_r l_r^2 / 4 at Pe (Sec. IV B), D_r = v_r / (Pe l_r)."""
     m = cfg["model"]
     if m["D_t_mm2_s"] is not None:
         return float(m["D_t_mm2_s"])

@@ -1,5 +1,5 @@
 """Fig. 3(b): boundary angle psi_b of the head in contact against the perimeter position s in the
-40 mm square at Pe = 13, bounded by the kinematic curves of Eq. (psib) (Sec. boundary alignment)."""
+40 mm square at Pe = 13, bounded by the kinematic curves of Eq. (5) (Sec. boundary alignment)."""
 from __future__ import annotations
 
 import numpy as np
@@ -9,7 +9,7 @@ from ..fits import across_shards, exact, metric, per_shard
 
 SECTION = "kinematics"
 CAPTION = ("Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the 40 mm square at Pe = 13, "
-           "with Eq. (psib) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted.")
+           "with Eq. (5) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted.")
 ANALYSED = ("run",)
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
@@ -35,9 +35,9 @@ def measure(p, A, F):
     s_curve = np.linspace(0, side, 400)
     metrics = {
         "fraction_below_kinematic_curve": metric(
-            across_shards(frac, "", "fraction of boundary-region contact samples with |psi_b| <= Eq. (psib) (psi_b(0)=0.01 rad) at "
+            across_shards(frac, "", "fraction of boundary-region contact samples with |psi_b| <= Eq. (5) (psi_b(0)=0.01 rad) at "
                           "their distance from the corner behind", float(inside[bnd].mean()) if bnd.any() else None),
-            "share of boundary samples the Eq. (psib) curves bound (paper: the curves bound the scatter)",
+            "share of boundary samples the Eq. (5) curves bound (paper: the curves bound the scatter)",
         ),
         "n_contact_samples": metric(exact(len(psi), "", "count"), "head-in-contact samples (incl. corners)"),
     }

@@ -1,5 +1,5 @@
-"""Fig. 3(c,d): head and centre velocity along the wall against sin psi_b, Eq. (linear_eqn) and
-Eq. (v_c) (Sec. boundary alignment, kinematic model)."""
+"""Fig. 3(c,d): head and centre velocity along the wall against sin psi_b, Eq. (1) and
+Eq. (6) (Sec. boundary alignment, kinematic model)."""
 from __future__ import annotations
 
 import numpy as np
@@ -8,12 +8,12 @@ from .. import fits, seeds
 from ..fits import across_shards, metric, per_shard
 
 SECTION = "kinematics"
-CAPTION = ("Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (linear_eqn) "
-           "and Eq. (v_c) with v_r = 1.74 mm/s.")
+CAPTION = ("Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (1) "
+           "and Eq. (6) with v_r = 1.74 mm/s.")
 ANALYSED = ("run",)
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
-ROLE_NEEDS = {"run": {"shape": ("square",), "length_fluctuations": False}}  # flat walls, a rigid rod (Eq. (linear_eqn))
+ROLE_NEEDS = {"run": {"shape": ("square",), "length_fluctuations": False}}  # flat walls, a rigid rod (Eq. (1))
 PAPER = ("K_vh_fit", "K_vc_sin3", "E_vh")
 
 
@@ -43,11 +43,11 @@ def measure(p, A, F):
     mc, ec = binned(vc)
     metrics = {
         "v_h_fit": metric(across_shards(per_shard(slope, sh, k, x, vh), "mm/s", "least squares v_h_par = v_h sin psi_b through the origin "
-                                        "(Eq. linear_eqn)", vh_fit.value),
-                          "head speed from the fit of Eq. (linear_eqn); the model's v_r = %.2f mm/s" % v_r),
+                                        "(Eq. (1))", vh_fit.value),
+                          "head speed from the fit of Eq. (1); the model's v_r = %.2f mm/s" % v_r),
         "v_c_fit": metric(across_shards(per_shard(slope, sh, k, x**3, vc), "mm/s", "least squares v_c_par = a sin^3 psi_b through the origin "
-                                        "(Eq. v_c)", vc_fit.value),
-                          "prefactor a of v_c_par = a sin^3 psi_b; Eq. (v_c) says a = v_r"),
+                                        "(Eq. (6))", vc_fit.value),
+                          "prefactor a of v_c_par = a sin^3 psi_b; Eq. (6) says a = v_r"),
         "v_h_linear_slope": metric(lin["slope"], "slope of an unconstrained straight line v_h_par vs sin psi_b (samples correlated: se optimistic)"),
         "v_h_linear_intercept": metric(lin["intercept"], "intercept of that line (mm/s)"),
     }

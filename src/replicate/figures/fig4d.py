@@ -1,4 +1,4 @@
-"""Fig. 4(d): psi_b(t) in the circle from Eq. (psit), converging to psi_o = acos(l_r/2R), beside
+"""Fig. 4(d): psi_b(t) in the circle from Eq. (7), converging to psi_o = acos(l_r/2R), beside
 the noise-free SPR kernel (Sec. kinematic model in a circle)."""
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from ..base import multiple
 from ..fits import exact, metric
 
 SECTION = "kinematics"
-CAPTION = ("Fig. 4(d): psi_b(t) from Eq. (psit) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the noise-free SPR "
+CAPTION = ("Fig. 4(d): psi_b(t) from Eq. (7) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the noise-free SPR "
            "kernel; converges to psi_o = acos(l_r/2R).")
 ANALYSED = ()
 FRAMES = ()
@@ -27,7 +27,7 @@ def config_errors(cfg: dict) -> list[str]:
     msgs = []
     if not t["R_mm"] > half:
         msgs.append(f"config key targets.fig4d.R_mm: got {t['R_mm']!r}, allowed: a radius > l_r/2 = {half:g} mm "
-                    "(Eq. (Stable angle) psi_o = acos(l_r/2R) needs l_r < 2R)")
+                    "(Eq. (8) psi_o = acos(l_r/2R) needs l_r < 2R)")
     dt = cfg["model"]["dt_s"]
     if not multiple(t["duration_s"] / FRAMES_DRAWN, dt):  # the kernel records every duration / 600 s
         msgs.append(f"config key targets.fig4d.duration_s: got {t['duration_s']!r}, allowed: {FRAMES_DRAWN} x a whole multiple of "
@@ -63,10 +63,10 @@ def measure(p, A, F):
         sims.append(ps)
         devs.append(np.abs(ps - curves[-1]).max())
     metrics = {
-        "psi_o": metric(exact(psi_o, "rad", "Eq. (Stable angle) acos(l_r/2R)"), "stable boundary angle in the circle (paper: ~1.19 rad)"),
-        "psi_b_final_min": metric(exact(min(c[-1] for c in curves), "rad", f"Eq. (psit) by solve_ivp at t = {T:g} s, smallest over "
+        "psi_o": metric(exact(psi_o, "rad", "Eq. (8) acos(l_r/2R)"), "stable boundary angle in the circle (paper: ~1.19 rad)"),
+        "psi_b_final_min": metric(exact(min(c[-1] for c in curves), "rad", f"Eq. (7) by solve_ivp at t = {T:g} s, smallest over "
                                         "initial conditions"), "every solution converges to psi_o"),
-        "max_sim_vs_ode": metric(exact(max(devs), "rad", f"noise-free SPR kernel (dt = {dt:g} s) vs Eq. (psit)"), "kernel against the kinematic model"),
+        "max_sim_vs_ode": metric(exact(max(devs), "rad", f"noise-free SPR kernel (dt = {dt:g} s) vs Eq. (7)"), "kernel against the kinematic model"),
     }
     plot = {"t": t, "curves": np.array(curves), "sims": np.array(sims), "fracs": np.array(t_cfg["psi0_over_psio"]), "psi_o": np.array(psi_o)}
     return metrics, plot

@@ -1,4 +1,4 @@
-"""Fig. 4(e): the stable angle psi_o against R/l_r (Eq. Stable angle) with the simulated mean
+"""Fig. 4(e): the stable angle psi_o against R/l_r (Eq. (8)) with the simulated mean
 |psi_b| in circles of several radii at Pe = 9.5 (Sec. kinematic model in a circle)."""
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from .. import kinematics
 from ..fits import across_shards, metric, per_shard
 
 SECTION = "kinematics"
-CAPTION = ("Fig. 4(e): stable angle psi_o vs R/l_r (Eq. Stable angle) with the simulated mean abs(psi_b) at Pe = 9.5 (v_r = 1.25 mm/s) "
+CAPTION = ("Fig. 4(e): stable angle psi_o vs R/l_r (Eq. (8)) with the simulated mean abs(psi_b) at Pe = 9.5 (v_r = 1.25 mm/s) "
            "and the paper's simulation (0.6 +- 0.3 rad) and experiment (0.8 +- 0.2 rad).")
 ANALYSED = ("radii",)
 FRAMES = ()

@@ -1,5 +1,5 @@
 """Fig. 5: mean corner trapping time <tau> against the Peclet number in the 40 mm square, and the Pe
-at which it reaches the experiment's 37 +- 8 s (Sec. simmodel, corner trapping)."""
+at which it reaches the experiment's 37 +- 8 s (Sec. IV B, corner trapping)."""
 from __future__ import annotations
 
 import numpy as np

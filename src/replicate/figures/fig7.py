@@ -1,5 +1,5 @@
 """Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 -- the three
-regimes of corner trapping (Sec. simmodel)."""
+regimes of corner trapping (Sec. IV B)."""
 from __future__ import annotations
 
 import numpy as np

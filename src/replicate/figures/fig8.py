@@ -1,5 +1,5 @@
 """Fig. 8(b,c): probability map of |psi_b| against mod(s, l) without and with length fluctuations,
-with the kinematic curve of Eq. (psib) (Sec. length fluctuations)."""
+with the kinematic curve of Eq. (5) (Sec. length fluctuations)."""
 from __future__ import annotations
 
 import math
@@ -11,7 +11,7 @@ from ..fits import across_shards, metric, per_shard
 
 SECTION = "corners"
 CAPTION = ("Fig. 8(b,c): probability map of abs(psi_b) vs mod(s, l) without and with length fluctuations (D_l = 3.6 mm^2/s), "
-           "with Eq. (psib).")
+           "with Eq. (5).")
 ANALYSED = ("rigid", "fluct")
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
@@ -45,7 +45,7 @@ def measure(p, A, F):
         plot["bins_p"] = bins_p
         inside = (off >= 0).astype(float)
         metrics[f"fraction_below_curve_{tag}"] = metric(
-            across_shards(per_shard(np.mean, sh[bnd], k, inside[bnd]), "", "fraction of boundary-region samples with |psi_b| <= Eq. (psib)",
+            across_shards(per_shard(np.mean, sh[bnd], k, inside[bnd]), "", "fraction of boundary-region samples with |psi_b| <= Eq. (5)",
                           float(inside[bnd].mean())),
             f"share of boundary samples bounded by the kinematic curve ({tag})")
         ab = np.abs(psi[bnd])

@@ -19,7 +19,7 @@ Where each function is used in the paper
   P(tau) over tau < 35 s and tau >= 35 s (tau_a = 15 s, tau_b = 58 s).
 * :func:`normal_mixture` -- Fig. 9(f): the corner orientation psi_c in short stays
   (tau < 35 s) fit by two normals with means 0.18 and 1.39 rad, sd 0.23 rad.
-* :func:`linear_through_origin` -- Eq. (linear_eqn): v_h_par = v_h sin(psi_b),
+* :func:`linear_through_origin` -- Eq. (1): v_h_par = v_h sin(psi_b),
   fit gives v_h = 1.74 mm/s.  :func:`linear_fit` -- general straight-line fits.
 * :func:`bootstrap_mean` -- CIs of mean observables (e.g. <tau> in Fig. 5).
 * :func:`level_crossing`, :func:`level_crossing_estimate` -- Fig. 5: the mean

@@ -136,7 +136,7 @@ def _grid_edges(lo: float, hi: float, width: float, include_hi: bool) -> np.ndar
 
 
 # --------------------------------------------------------------------------- #
-# 7, 8. Straight lines -- Eq. (linear_eqn)
+# 7, 8. Straight lines -- Eq. (1)
 # --------------------------------------------------------------------------- #
 def linear_through_origin(x, y, unit: str) -> Estimate:
     """Least-squares slope ``a`` of ``y = a x`` (no intercept).
@@ -148,7 +148,7 @@ def linear_through_origin(x, y, unit: str) -> Estimate:
     Assumptions: the line passes through the origin; homoscedastic,
     independent errors in y only; x exact.
 
-    Paper: Eq. (linear_eqn), v_h_par = v_h sin(psi_b); the fit gives
+    Paper: Eq. (1), v_h_par = v_h sin(psi_b); the fit gives
     v_h = 1.74 mm/s.
     """
     from scipy import stats
