@@ -29,7 +29,8 @@ def config_errors(cfg: dict) -> list[str]:
 #: (key, target, metric, label, id of the paper's claim in workflow/paper_values.yaml)
 NUMBERS = [
     ("tau13", "fig5", "mean_tau_Pe13", r"$\langle\tau\rangle$ at Pe = 13 (s)", "S_tau_pe13"),
-    ("pe37", "fig5", "Pe_at_tau37", r"Pe at $\langle\tau\rangle$ = 37 s", "S_pe_at_37s"),
+    # the study's own mini sweep (sensitivity.Pe, fewer rods): not fig5's Pe sweep, so its default differs from fig5's value
+    ("pe37", "fig5", "Pe_at_tau37", r"Pe at $\langle\tau\rangle$ = 37 s (the study's mini Pe sweep)", "S_pe_at_37s"),
     ("tau_a", "fig9", "tau_a_Dl0", r"$\tau_a$ ($D_l$=0) (s)", "S_tau_a_dl0"),
     ("tau_b", "fig9", "tau_b_Dl0", r"$\tau_b$ ($D_l$=0) (s)", "S_tau_b_dl0"),
     ("tau_a_binned", "fig9", "tau_a_loglinear_Dl0", r"$\tau_a$ by log-linear fit of binned P($\tau$) (s)", "S_tau_a_dl0"),

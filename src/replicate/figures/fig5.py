@@ -10,7 +10,7 @@ from ..fits import metric
 
 SECTION = "diffusion"
 CAPTION = ("Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 % CIs; the experiment's 37 +- 8 s band and the paper's "
-           "Pe ~ 13; our crossing of 37 s.")
+           "Pe ~ 13; our crossing of 37 s (interpolated in this figure's Pe sweep; the sensitivity study's mini sweep gives its own value).")
 ANALYSED = ("sweep",)
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
