@@ -375,19 +375,24 @@ readings:
     repeats: 2                  # independent screenings with fresh random streams: every headline of the
                                 # summary is recomputed on the second and marked unstable where they differ
     lanes: 4                    # rods per run of the Pe sweep
-    shard_duration_s: 10000.0   # per rod, burn-in included (rounded up to whole frames): 4 x 9800 rod-s,
-                                # se(<tau>) <= 5 % at Pe 13 asked for every reading (issue 24; checked:
-                                # readings above it are counted in the summary)
-    max_rel_se: 0.05            # se(<tau>) / <tau> at Pe_main asked for every reading (issue 24)
+    shard_duration_s: 10000.0   # per rod, burn-in included (rounded up to whole frames): 4 x 9800 rod-s
+    max_rel_se: 0.05            # se(<tau>) / <tau> at Pe_main asked for every reading (issue 24): a reading
+                                # above it after the 4 rods is topped up (second stage, readings.topup_plan)
+    topup_safety: 1.5           # top-up rods = 4 x ((rel se / max_rel_se)^2 x this - 1), from the cell's worst
+                                # reading (the se falls as 1/sqrt(rod-s)); our choice, as refine.safety
+    topup_max_lanes: 128        # most top-up rods per cell: a reading still above max_rel_se after them is
+                                # counted in the summary (our cost bound, not the paper's)
     bootstrap_resamples: 400    # of each <tau> (its se, and the replicates of the Pe at 37 s); choice
   calibrated_score: 2.0         # calibrated: calibration sum of z^2 <= this (each of the 2 calibration
                                 # claims within about one z); pre-registered (as in the first search)
   refine:                       # every calibrated reading's cell, re-run with fresh streams
     min_long_stays: 300         # tau_b to rest on >= this many stays >= analysis.tau_split_s ...
     max_rel_se_tau_b: 0.10      # ... or on se(tau_b) / tau_b <= this (issue 24), at D_l = 0 and with D_l
-    safety: 1.5                 # rods planned = (what the screening's rate of long stays says) x this
+    safety: 1.5                 # rods planned = (what the screening's rate of long stays says) x this; the
+                                # second round's rods = (how far short the furthest-short evaluation is) x this
     min_lanes: 4
     max_lanes: 128              # a cell whose calibrated readings have almost no long stays gets this many
+                                # (and a second round at most this many more: readings.refine_more_plan)
     shard_duration_s: 10000.0   # per rod, burn-in included
   runs:
     Pe: [6.5, 13.0, 30.0, 60.0, 120.0]   # Pe sweep for the Pe at which <tau> reaches 37 s: brackets 13 on

@@ -99,6 +99,66 @@ def test_refit_reads_other_fit_methods_exactly(tmp_path):
             assert (re[k]["value"], re[k]["se"]) == (direct[k]["value"], direct[k]["se"]), (tf, pf, k)
 
 
+def test_a_topped_up_reading_is_the_screening_of_both_stages_rods_together(tmp_path):
+    """The screening's second stage: the rows rescreen() gives a reading above max_rel_se equal those
+    screen() gives when its Pe_main run holds the first stage's rods and the top-up's together; the
+    readings within it keep their first-stage rows; the top-up is a run of its own (fresh streams)."""
+    cfg = copy.deepcopy(CFG)
+    group = readings.screening_groups(cfg)[0]
+    group = dict(group, cells=group["cells"][:1], runs=group["runs"][:1])
+    runs = group["runs"][0]
+    loaded = {}
+    for e, spec in runs.items():
+        shards.run_shard(spec, 0, tmp_path / f"{e}.npz", log=lambda m: None)
+        loaded[e] = [simio.load_npz(tmp_path / f"{e}.npz")]
+    rels = sorted(r["rel_se_main"] for r in readings.screen(cfg, group, loaded, log=lambda m: None)[0])
+    cfg["readings"]["screening"]["max_rel_se"] = thr = (rels[0] + rels[-1]) / 2  # some readings above it, some not
+    rows, kept = readings.screen(cfg, group, loaded, log=lambda m: None)
+    over = [i for i, r in enumerate(rows) if r["rel_se_main"] > thr]
+    assert over and len(over) < len(rows), [r["rel_se_main"] for r in rows]
+    plan = readings.topup_plan(cfg, rows)
+    assert len(plan) == 1 and plan[0]["run"] not in runs and plan[0]["lanes"] == cfg["readings"]["screening"]["topup_max_lanes"]
+    t = plan[0]
+    shards.run_shard(t["spec"], 0, tmp_path / "top.npz", log=lambda m: None)
+    top = [simio.load_npz(tmp_path / "top.npz")]
+    again = readings.rescreen(cfg, group, rows, kept, plan, {t["run"]: top}, log=lambda m: None)
+    main = next(e for e, s in runs.items() if s["Pe"] == cfg["readings"]["runs"]["Pe_main"])
+    both, _ = readings.screen(cfg, group, dict(loaded, **{main: loaded[main] + top}), log=lambda m: None)
+    for i, (a, r, b) in enumerate(zip(again, rows, both)):
+        if i in over:
+            assert a["topup_lanes"] == t["lanes"] and a["rel_se_main_first"] == r["rel_se_main"]
+            for k in ("tau_of_pe", "pe37", "calibration", "rel_se_main", "n_stays_main", "n_long_main", "rod_s_main"):
+                assert a[k] == b[k], (i, k)
+            assert a["rod_s_main"] > r["rod_s_main"]
+        else:
+            assert a == r
+
+
+def test_the_plans_ask_for_rods_by_how_far_short_the_worst_is():
+    """Top-up: rods x ((rel se / max)^2 x safety) - rods, from the cell's worst reading, capped; a cell
+    whose readings all meet it gets none.  Second round: by the nearer of the two tau_b criteria."""
+    sc = FULL["readings"]["screening"]
+    cell = readings.cells(FULL)[0]
+    name = readings.cell_name(FULL, cell)
+    row = lambda rel, rep=0: {"screening": rep, "cell_name": name, "cell": cell, "rel_se_main": rel}  # noqa: E731
+    plan = readings.topup_plan(FULL, [row(0.04), row(0.10), row(0.07), row(0.01, 1)])
+    assert len(plan) == 1 and plan[0]["worst_rel_se"] == 0.10 and plan[0]["screening"] == 0
+    assert plan[0]["lanes"] == math.ceil(sc["lanes"] * 4 * sc["topup_safety"]) - sc["lanes"]
+    assert readings.topup_plan(FULL, [row(math.inf)])[0]["lanes"] == sc["topup_max_lanes"]
+    assert readings.topup_plan(FULL, [row(0.05), row(0.01)]) == []
+    ref = FULL["readings"]["refine"]
+    short = {"n_long": {"Dl0": 150, "Dl3.6": 400}, "rel_se_tau_b": {"Dl0": 0.12, "Dl3.6": 0.2}}
+    assert readings._short_factor(short, ref) == min(2.0, 1.44)  # Dl3.6 is met by its 400 long stays
+    assert readings._short_factor(dict(short, n_long={"Dl0": 0, "Dl3.6": 0}, rel_se_tau_b={"Dl0": None, "Dl3.6": 0.05}), ref) == math.inf
+    plan_cell = {"cell": cell, "cell_name": name, "lanes": 10, "runs": readings.refinement_runs(FULL, cell, 10)}
+    met = dict(short, statistics_met=True)
+    assert readings.refine_more_plan(FULL, [plan_cell], [[met]]) == []
+    more = readings.refine_more_plan(FULL, [plan_cell], [[met, dict(short, statistics_met=False)]])
+    assert more[0]["c"] == 0 and more[0]["extra_lanes"] == math.ceil(10 * 1.44 * ref["safety"]) - 10
+    assert "circle" not in more[0]["runs"]["roles"] and set(more[0]["adds_to"]) == set(plan_cell["runs"]["specs"]) - {plan_cell["runs"]["roles"]["circle"]}
+    assert set(more[0]["runs"]["specs"]).isdisjoint(plan_cell["runs"]["specs"])
+
+
 def test_score_is_the_scorecards_z_summed_over_calibration_and_held_out_claims():
     calib, valid = readings.claims(CFG["readings"])
     m = {"fig5": {"metrics": {"mean_tau_Pe13": {"value": 37.0 + 8.0, "se": 0.0, "ci_low": 45.0, "ci_high": 45.0, "n": 1},
@@ -179,6 +239,19 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     n_cal = len({readings.reading_key(p) for c in json.loads((out / "calibrated.json").read_text()) for p in
                  [dict(x, cell=c["cell"]) for x in c["readings"]]})
     assert len(refined) == n_cal * len(readings.dl_variants(CFG)) * 4 > 0
+    # the screening's second stage: every reading above max_rel_se after the first stage, and only those, evaluated again
+    first = [r for p in sorted((out / "screen").glob("*.json")) for r in json.loads(p.read_text())]
+    final = [r for p in sorted((out / "screen" / "final").glob("*.json")) for r in json.loads(p.read_text())]
+    assert len(first) == len(final) == len(table)
+    over = [r["rel_se_main"] > CFG["readings"]["screening"]["max_rel_se"] for r in first]
+    assert any(over) and [bool(r["topup_lanes"]) for r in final] == over
+    # the refinement's second round: the cells short after the first, their rows from both rounds' rods
+    more = json.loads((out / "refine_more.json").read_text())
+    assert more and sorted(int(p.stem[4:]) for p in (out / "refined2").glob("cell*.json")) == sorted(m["c"] for m in more)
+    for m in more:
+        rows2 = json.loads((out / "refined2" / f"cell{m['c']}.json").read_text())
+        assert rows2 and all(r["round"] == 2 and r["lanes"] == m["lanes"] + m["extra_lanes"] for r in rows2)
+    assert sum(r["round"] == "2" for r in refined) == sum(len(json.loads((out / "refined2" / f"cell{m['c']}.json").read_text())) for m in more)
     assert (tmp_path / "results" / "figures" / "readings.png").stat().st_size > 1000
     best = yaml.safe_load((out / "best_reading.yaml").read_text())
     assert set(best) == {"model", "analysis"} and "corner_normal" in best["model"]

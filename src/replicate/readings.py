@@ -219,6 +219,11 @@ def screening_runs(cfg: dict, cell: dict, rep: int) -> dict:
     return out
 
 
+def group_name(rep: int, dt: float) -> str:
+    """The name of screening ``rep``'s job at step ``dt`` (its files under results/readings/screen/)."""
+    return f"s{rep}-dt{dt:g}"
+
+
 def screening_groups(cfg: dict) -> list[dict]:
     """The screening's jobs: one per (screening, dt), its cells and their runs."""
     rc = cfg["readings"]
@@ -227,7 +232,7 @@ def screening_groups(cfg: dict) -> list[dict]:
     for rep in range(rc["screening"]["repeats"]):
         for dt in rc["simulation"]["dt_s"]:
             mine = [c for c in all_cells if c["dt_s"] == dt]
-            out.append({"name": f"s{rep}-dt{dt:g}", "screening": rep, "dt_s": dt, "cells": mine, "runs": [screening_runs(cfg, c, rep) for c in mine]})
+            out.append({"name": group_name(rep, dt), "screening": rep, "dt_s": dt, "cells": mine, "runs": [screening_runs(cfg, c, rep) for c in mine]})
     return out
 
 
@@ -293,45 +298,130 @@ def _num(m: dict | None) -> dict | None:
     return None if m is None else {k: m.get(k) for k in ("value", "se", "ci_low", "ci_high", "n")}
 
 
-def screen(cfg: dict, group: dict, loaded: dict, log=print) -> list[dict]:
+def _screen_row(cfg: dict, group: dict, cell: dict, runs: dict, a: dict, taus: list[np.ndarray], rod_s_main: float) -> dict:
+    """One reading of a screening: the calibration numbers of analysis ``a`` of ``cell`` from its
+    stays at every Pe of the sweep (``taus``, in the order of ``runs``), by the same code as Fig. 5."""
+    rc = cfg["readings"]
+    r, sc = rc["runs"], rc["screening"]
+    calib, _ = claims(rc)
+    names = list(runs)
+    levels = [paper.value("E_tau_mean")]  # the calibration claim's level: the experiment's <tau> (37 s)
+    p5 = {"analysis": {"bootstrap_resamples": sc["bootstrap_resamples"]}, "target_config": {"levels_s": levels},
+          "experiments": {e: runs[e] for e in names}, "roles": {"sweep": names}}
+    m5, _ = fig5.measure(p5, {"sweep": [{"stay_tau": t} for t in taus]}, {})
+    s = score({"fig5": {"metrics": m5}}, calib, [])
+    t13 = m5[f"mean_tau_Pe{r['Pe_main']:g}"]
+    tau_main = taus[r["Pe"].index(r["Pe_main"])]
+    rel = t13["se"] / t13["value"] if t13["value"] and t13["se"] is not None else math.inf
+    n_long = int((tau_main >= cfg["analysis"]["tau_split_s"]).sum())
+    return {"screening": group["screening"], "cell": cell, "cell_name": cell_name(cfg, cell), "record_interval_s": record_interval(cell["dt_s"], r["frames_s"]),
+            "analysis": {k: a[k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm", "merged_exits")},
+            "stands_for": a["stands_for"], "score": s, "calibration": s["calibration"],
+            "tau_of_pe": {f"{pe:g}": _num(m5[f"mean_tau_Pe{pe:g}"]) for pe in r["Pe"]},
+            "pe37": _num(m5.get("Pe_at_tau37")), "rel_se_main": rel, "n_stays_main": int(len(tau_main)),
+            "n_long_main": n_long, "long_rate_main": n_long / rod_s_main if rod_s_main else 0.0, "rod_s_main": rod_s_main,
+            "runs": names, "topup_lanes": 0}
+
+
+def _stays_key(i: int, pe: float) -> str:
+    return f"row{i}_pe{pe:g}"
+
+
+def screen(cfg: dict, group: dict, loaded: dict, log=print) -> tuple[list[dict], dict]:
     """Every distinct analysis of every cell of one screening job: its calibration numbers and score.
 
     ``loaded``: run name -> its shards (loaded).  A row per (cell, analysis), with <tau> at every Pe
     (its se and number of stays), the Pe at 37 s, the calibration z's and sum, se(<tau>)/<tau> at
-    Pe_main and the count and rate of stays >= analysis.tau_split_s there (for the refinement)."""
+    Pe_main and the count and rate of stays >= analysis.tau_split_s there (for the refinement).
+    Also the stays (every Pe) of each reading whose se(<tau>)/<tau> at Pe_main exceeds
+    ``screening.max_rel_se``: the top-up (:func:`topup_plan`, :func:`rescreen`) adds rods to its
+    Pe_main run and evaluates it again from them."""
     rc = cfg["readings"]
-    r, sc = rc["runs"], rc["screening"]
-    calib, _ = claims(rc)
+    r = rc["runs"]
     burn = cfg["analysis"]["burn_in_s"]
-    split = cfg["analysis"]["tau_split_s"]
-    levels = [paper.value("E_tau_mean")]  # the calibration claim's level: the experiment's <tau> (37 s)
-    rows = []
+    rows, kept = [], {}
     for cell, runs in zip(group["cells"], group["runs"]):
-        rec = record_interval(cell["dt_s"], r["frames_s"])
-        grid = analysis_grid(cfg, rec)
+        grid = analysis_grid(cfg, record_interval(cell["dt_s"], r["frames_s"]))
         names = list(runs)
         taus, rod_s = {}, {}
         for e in names:
             taus[e], rod_s[e] = _stays_grid(runs[e], loaded[e], grid, burn)
         main = names[r["Pe"].index(r["Pe_main"])]
         for i, a in enumerate(grid):
-            p5 = {"analysis": {"bootstrap_resamples": sc["bootstrap_resamples"]}, "target_config": {"levels_s": levels},
-                  "experiments": {e: runs[e] for e in names}, "roles": {"sweep": names}}
-            m5, _ = fig5.measure(p5, {"sweep": [{"stay_tau": taus[e][i]} for e in names]}, {})
-            s = score({"fig5": {"metrics": m5}}, calib, [])
-            t13 = m5[f"mean_tau_Pe{r['Pe_main']:g}"]
-            tau_main = taus[main][i]
-            rel = t13["se"] / t13["value"] if t13["value"] and t13["se"] is not None else math.inf
-            n_long = int((tau_main >= split).sum())
-            rows.append({"screening": group["screening"], "cell": cell, "cell_name": cell_name(cfg, cell), "record_interval_s": rec,
-                         "analysis": {k: a[k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm", "merged_exits")},
-                         "stands_for": a["stands_for"], "score": s, "calibration": s["calibration"],
-                         "tau_of_pe": {f"{pe:g}": _num(m5[f"mean_tau_Pe{pe:g}"]) for pe in r["Pe"]},
-                         "pe37": _num(m5.get("Pe_at_tau37")), "rel_se_main": rel, "n_stays_main": int(len(tau_main)),
-                         "n_long_main": n_long, "long_rate_main": n_long / rod_s[main] if rod_s[main] else 0.0, "rod_s_main": rod_s[main],
-                         "runs": names})
+            row = _screen_row(cfg, group, cell, runs, a, [taus[e][i] for e in names], rod_s[main])
+            if row["rel_se_main"] > rc["screening"]["max_rel_se"]:
+                for pe, e in zip(r["Pe"], names):
+                    kept[_stays_key(len(rows), pe)] = taus[e][i]
+            rows.append(row)
         log(f"{cell_name(cfg, cell)}: {len(grid)} analyses, best calibration {min(x['calibration'] for x in rows[-len(grid):]):.3g}")
-    return rows
+    return rows, kept
+
+
+def _extra_lanes(have: int, factor: float, safety: float, cap: int) -> int:
+    """Rods to add to ``have`` rods so that an error falling as 1/sqrt(rods) falls by sqrt(factor)
+    more, with ``safety``: ceil(have x factor x safety) - have, at least 1 and at most ``cap`` (also
+    where the factor is unknown: no stay, no error estimate)."""
+    if not math.isfinite(factor):
+        return int(cap)
+    return int(min(cap, max(1, math.ceil(have * factor * safety) - have)))
+
+
+#: run names of the screening's top-up runs (fresh streams: a name of their own)
+TOPUP_PREFIX = "rx"
+
+
+def topup_plan(cfg: dict, screened: list[dict]) -> list[dict]:
+    """The screening's second stage: every (screening, cell) with a reading whose se(<tau>)/<tau> at
+    Pe_main exceeds ``screening.max_rel_se`` gets one more Pe_main run with fresh streams, its rods
+    planned from the worst such reading (the se falls as 1/sqrt(rod-seconds): rods x
+    (rel se / max_rel_se)^2 x topup_safety, at most topup_max_lanes more).  The readings within it
+    keep their first-stage numbers."""
+    rc = cfg["readings"]
+    sc, r = rc["screening"], rc["runs"]
+    worst: dict = {}  # (screening, cell name) -> (largest rel se above max_rel_se, the cell)
+    for row in screened:
+        k = (row["screening"], row["cell_name"])
+        if row["rel_se_main"] > sc["max_rel_se"] and row["rel_se_main"] > worst.get(k, (0.0, None))[0]:
+            worst[k] = (row["rel_se_main"], row["cell"])
+    out = []
+    sq, _ = _chambers(cfg)
+    for (rep, name), (rel, cell) in sorted(worst.items(), key=lambda kv: kv[0]):
+        lanes = _extra_lanes(sc["lanes"], (rel / sc["max_rel_se"]) ** 2, sc["topup_safety"], sc["topup_max_lanes"])
+        run = f"{TOPUP_PREFIX}{rep}-{name}-pe{r['Pe_main']:g}"
+        spec = _run(cfg, run, sq, r["Pe_main"], model_of(cfg, cell), None, False, lanes, sc["shard_duration_s"], record_interval(cell["dt_s"], r["frames_s"]))
+        out.append({"group": group_name(rep, cell["dt_s"]), "screening": rep, "cell_name": name, "worst_rel_se": rel, "lanes": lanes,
+                    "run": run, "spec": spec})
+    return out
+
+
+def rescreen(cfg: dict, group: dict, rows: list[dict], kept: dict, topups: list[dict], loaded: dict, log=print) -> list[dict]:
+    """The screening job's rows after its top-up runs (``topups``: this group's entries of
+    :func:`topup_plan`, ``loaded``: run -> its shards): every reading above ``max_rel_se`` is
+    evaluated again, its Pe_main stays those of the first stage and of the top-up run together.
+    The rows of the others are unchanged."""
+    rc = cfg["readings"]
+    r = rc["runs"]
+    burn = cfg["analysis"]["burn_in_s"]
+    by_cell = {t["cell_name"]: t for t in topups}
+    cells_of = {cell_name(cfg, c): (c, runs) for c, runs in zip(group["cells"], group["runs"])}
+    out = list(rows)
+    todo: dict = {}
+    for i, row in enumerate(rows):
+        if _stays_key(i, r["Pe_main"]) in kept:
+            todo.setdefault(row["cell_name"], []).append(i)
+    for name, ids in todo.items():
+        t = by_cell[name]
+        cell, runs = cells_of[name]
+        grid = [dict(rows[i]["analysis"], stands_for=rows[i]["stands_for"]) for i in ids]
+        extra, rod_s = _stays_grid(t["spec"], loaded[t["run"]], grid, burn)
+        for j, i in enumerate(ids):
+            taus = [kept[_stays_key(i, pe)] for pe in r["Pe"]]
+            k = r["Pe"].index(r["Pe_main"])
+            taus[k] = np.concatenate([taus[k], extra[j]])
+            row = _screen_row(cfg, group, cell, runs, grid[j], taus, rows[i]["rod_s_main"] + rod_s)
+            out[i] = dict(row, topup_lanes=t["lanes"], rel_se_main_first=rows[i]["rel_se_main"], runs=rows[i]["runs"] + [t["run"]])
+        log(f"{name}: {len(ids)} readings topped up with {t['lanes']} rods; largest rel se now {max(out[i]['rel_se_main'] for i in ids):.1%}")
+    return out
 
 
 def reading_key(row: dict) -> tuple:
@@ -378,14 +468,14 @@ def refinement_plan(cfg: dict, screened: list[dict]) -> list[dict]:
     return out
 
 
-def refinement_runs(cfg: dict, cell: dict, lanes: int) -> dict:
+def refinement_runs(cfg: dict, cell: dict, lanes: int, prefix: str = None, circle: bool = True) -> dict:
     """Roles and specs of a refined cell's runs: Pe_main in the square (rigid), one D_l run per D_l
-    variant, the circle (fresh streams: named with the refinement's prefix)."""
+    variant, the circle (fresh streams: named with the refinement's prefix, or ``prefix``)."""
     rc = cfg["readings"]
     r, ref = rc["runs"], rc["refine"]
     rec = record_interval(cell["dt_s"], r["frames_s"])
     sq, circ = _chambers(cfg)
-    base = f"{REFINE_PREFIX}-{cell_name(cfg, cell)}"
+    base = f"{prefix or REFINE_PREFIX}-{cell_name(cfg, cell)}"
     dur = ref["shard_duration_s"]
     specs = {}
     main = f"{base}-main"
@@ -395,9 +485,50 @@ def refinement_runs(cfg: dict, cell: dict, lanes: int) -> dict:
         n = f"{base}-dl-{dl_name(v)}"
         specs[n] = _run(cfg, n, sq, r["Pe_main"], model_of(cfg, cell, v), None, True, lanes, dur, rec)
         dl[dl_name(v)] = n
-    circle = f"{base}-circle"
-    specs[circle] = _run(cfg, circle, circ, r["circle_Pe"], model_of(cfg, cell), r["circle_v_r_mm_s"], False, max(4, lanes // 4), dur, rec)
-    return {"roles": {"main": main, "dl": dl, "circle": circle}, "specs": specs}
+    roles = {"main": main, "dl": dl}
+    if circle:
+        roles["circle"] = f"{base}-circle"
+        specs[roles["circle"]] = _run(cfg, roles["circle"], circ, r["circle_Pe"], model_of(cfg, cell), r["circle_v_r_mm_s"], False, max(4, lanes // 4), dur, rec)
+    return {"roles": roles, "specs": specs}
+
+
+#: run names of the refinement's second round
+REFINE2_PREFIX = "rf2"
+
+
+def _short_factor(row: dict, ref: dict) -> float:
+    """How many times the rods a refined evaluation short of the statistics needs, by whichever
+    criterion is nearer: min(min_long_stays / long stays, (se(tau_b)/tau_b / max_rel_se_tau_b)^2),
+    the worst of D_l = 0 and with D_l (0 where both are met)."""
+    f = 0.0
+    for tag, n in row["n_long"].items():
+        rel = row["rel_se_tau_b"][tag]
+        rel = math.inf if rel is None else rel
+        if n >= ref["min_long_stays"] or rel <= ref["max_rel_se_tau_b"]:
+            continue
+        f = max(f, min(ref["min_long_stays"] / n if n else math.inf, (rel / ref["max_rel_se_tau_b"]) ** 2))
+    return f
+
+
+def refine_more_plan(cfg: dict, plan: list[dict], refined: list[list[dict]]) -> list[dict]:
+    """The refinement's second round: every refined cell (index ``c`` of ``plan``, its first-round
+    rows ``refined[c]``) with an evaluation short of the statistics gets more rods for its Pe_main
+    and D_l runs, fresh streams, planned from the evaluation furthest short (:func:`_short_factor`,
+    x refine.safety, at most refine.max_lanes more).  Its readings are then evaluated on both rounds'
+    rods together (:func:`refine`; the circle keeps its first-round rods)."""
+    ref = cfg["readings"]["refine"]
+    out = []
+    for c, (p, rows) in enumerate(zip(plan, refined)):
+        f = max((_short_factor(r, ref) for r in rows if not r["statistics_met"]), default=0.0)
+        if f == 0.0:
+            continue
+        extra = _extra_lanes(p["lanes"], f, ref["safety"], ref["max_lanes"])
+        runs = refinement_runs(cfg, p["cell"], extra, prefix=REFINE2_PREFIX, circle=False)
+        first = p["runs"]["roles"]
+        pairs = {first["main"]: runs["roles"]["main"], **{first["dl"][d]: runs["roles"]["dl"][d] for d in first["dl"]}}
+        out.append({"c": c, "cell_name": p["cell_name"], "lanes": p["lanes"], "extra_lanes": extra, "factor": f,
+                    "short": sum(not r["statistics_met"] for r in rows), "of": len(rows), "runs": runs, "adds_to": pairs})
+    return out
 
 
 def refit(m9: dict, tau_fit: str, psi_fit: str) -> dict:
@@ -451,7 +582,7 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
                 rows.append({"cell": plan_cell["cell"], "cell_name": plan_cell["cell_name"], "analysis": reading["analysis"],
                              "record_interval_s": reading["record_interval_s"],
                              "stands_for": reading["stands_for"], "screenings": reading["screenings"], "dl": dname, "tau_fit": tf, "psi_fit": pf,
-                             "lanes": plan_cell["lanes"], "score": s, "validation": s["validation"], "n_long": n_long, "rel_se_tau_b": rel,
+                             "lanes": plan_cell["lanes"], "round": plan_cell.get("round", 1), "score": s, "validation": s["validation"], "n_long": n_long, "rel_se_tau_b": rel,
                              "statistics_met": enough,
                              "numbers": {k: _num(m.get(k)) for k in ("tau_a_Dl0", "tau_b_Dl0", "tau_a_Dl3.6", "tau_b_Dl3.6", "psi_c_mean_Dl0",
                                                                         "psi_c_sd_Dl0")}})

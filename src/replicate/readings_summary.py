@@ -183,7 +183,7 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
     ids = [c["id"] for c in calib]
     w.writerow(["screening", "dt_s", "sliding", "wall_rule", "corner_normal", "record_interval_s", "sample_interval_s", "min_exit_s", "merged_exits",
                 "d_c_mm", "stands_for", "calibration", "calibrated", "tau_pe13", "tau_pe13_se", "rel_se_tau_pe13", "n_stays_pe13",
-                "n_long_pe13", "pe_at_37s", "pe_at_37s_se"] + [f"z[{i}]" for i in ids])
+                "n_long_pe13", "rod_s_pe13", "topup_lanes", "rel_se_tau_pe13_first_stage", "pe_at_37s", "pe_at_37s_se"] + [f"z[{i}]" for i in ids])
     for r in sorted(screened, key=lambda r: (r["screening"], readings.reading_key(r))):
         c, a = r["cell"], r["analysis"]
         t13 = r["tau_of_pe"].get(main) or {}
@@ -191,9 +191,16 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
         sf = "; ".join(f"sampling {s['sample_s']}, min exit {s['min_exit_s']:g}" for s in r["stands_for"])
         w.writerow([r["screening"] + 1, c["dt_s"], c["sliding"], c["wall_rule"], c["corner_normal"], r["record_interval_s"], a["sample_interval_s"],
                     a["min_exit_s"], a["merged_exits"], a["d_c_mm"], sf, r["calibration"], r["calibration"] <= thr,
-                    t13.get("value"), t13.get("se"), r["rel_se_main"], r["n_stays_main"], r["n_long_main"], p.get("value"), p.get("se")]
+                    t13.get("value"), t13.get("se"), r["rel_se_main"], r["n_stays_main"], r["n_long_main"],
+                    r["rod_s_main"], r.get("topup_lanes", 0), r.get("rel_se_main_first", r["rel_se_main"]), p.get("value"), p.get("se")]
                    + [r["score"]["z"].get(i, "") for i in ids])
     return buf.getvalue()
+
+
+def _span(values) -> str:
+    """'a to b' of some numbers, or 'a' where they are all one."""
+    v = sorted(values)
+    return f"{v[0]:g}" if v[0] == v[-1] else f"{v[0]:g} to {v[-1]:g}"
 
 
 def refined_csv(refined: list[dict], valid: list[dict]) -> str:
@@ -202,13 +209,13 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
     ids = [c["id"] for c in valid]
     w.writerow(["dt_s", "sliding", "wall_rule", "corner_normal", "sample_interval_s", "min_exit_s", "merged_exits", "d_c_mm", "dl_variant", "tau_fit",
                 "psi_fit", "calibrated_in_screenings", "calibration", "validation", "lanes", "n_long_Dl0", "n_long_Dl3.6", "rel_se_tau_b_Dl0",
-                "rel_se_tau_b_Dl3.6", "statistics_met"] + [f"z[{i}]" for i in ids] + [f"verdict[{i}]" for i in ids])
+                "rel_se_tau_b_Dl3.6", "statistics_met", "round"] + [f"z[{i}]" for i in ids] + [f"verdict[{i}]" for i in ids])
     for r in refined:
         c, a = r["cell"], r["analysis"]
         w.writerow([c["dt_s"], c["sliding"], c["wall_rule"], c["corner_normal"], a["sample_interval_s"], a["min_exit_s"], a["merged_exits"], a["d_c_mm"],
                     r["dl"], r["tau_fit"], r["psi_fit"], " ".join(str(int(k) + 1) for k in sorted(r["screenings"])), r["calibration_score"],
                     r["validation"], r["lanes"], r["n_long"]["Dl0"], r["n_long"]["Dl3.6"], r["rel_se_tau_b"]["Dl0"], r["rel_se_tau_b"]["Dl3.6"],
-                    r["statistics_met"]] + [r["score"]["z"].get(i, "") for i in ids] + [r["score"]["verdicts"].get(i, "") for i in ids])
+                    r["statistics_met"], r.get("round", 1)] + [r["score"]["z"].get(i, "") for i in ids] + [r["score"]["verdicts"].get(i, "") for i in ids])
     return buf.getvalue()
 
 
@@ -244,12 +251,17 @@ def markdown(cfg: dict, screened: list[dict], refined: list[dict], timing: dict 
              f"- **Calibrated**: calibration sum of z^2 <= {thr:g} over {', '.join(c['id'] for c in calib)} (pre-registered).",
              "- The D_l run's choices (length bounds, D_t rule) and the fit methods do not enter the calibration claims: they are "
              "evaluated, every combination, for every calibrated reading in the refinement."]
+    sc = rc["screening"]
     for k, rows in per.items():
         rel = sorted(r["rel_se_main"] for r in rows)
-        over = sum(x > rc["screening"]["max_rel_se"] for x in rel)
-        lines.append(f"- Screening {k + 1}: se(<tau>)/<tau> at Pe {rc['runs']['Pe_main']:g}: median {rel[len(rel) // 2]:.1%}, largest "
-                     f"{rel[-1]:.1%}; {over} of {len(rel)} readings above the {rc['screening']['max_rel_se']:.0%} asked for"
-                     + (" (table.csv, rel_se_tau_pe13: their calibration verdicts are less certain)" if over else "") + ".")
+        over = sum(x > sc["max_rel_se"] for x in rel)
+        up = [r for r in rows if r.get("topup_lanes")]
+        top = (f"{len(up)} readings of {len({r['cell_name'] for r in up})} cells were above it after the first {sc['lanes']} rods and were "
+               f"evaluated again with {_span(r['topup_lanes'] for r in up)} more rods at Pe "
+               f"{rc['runs']['Pe_main']:g} (fresh streams); " if up else "no reading was above it after the first stage; ")
+        lines.append(f"- Screening {k + 1}: se(<tau>)/<tau> at Pe {rc['runs']['Pe_main']:g} asked for every reading: at most "
+                     f"{sc['max_rel_se']:.0%}; {top}now median {rel[len(rel) // 2]:.1%}, largest {rel[-1]:.1%}, {over} of {len(rel)} readings "
+                     f"above {sc['max_rel_se']:.0%}" + (" (table.csv, rel_se_tau_pe13: their calibration verdicts are less certain)" if over else "") + ".")
     if timing:
         lines.append(f"- Cost: {timing}")
     # calibration
@@ -292,11 +304,14 @@ def markdown(cfg: dict, screened: list[dict], refined: list[dict], timing: dict 
     lines += ["", "## Held-out claims (refined runs only)", ""]
     if refined:
         met = sum(r["statistics_met"] for r in refined)
+        second = sorted({r["cell_name"] for r in refined if r.get("round", 1) == 2})
         lines += [f"{len(refined)} refined evaluations ({len({(readings.reading_key(r)) for r in refined})} calibrated readings x "
                   f"{len(readings.dl_variants(cfg))} D_l variants x {math.prod(len(an[f]) for f in readings.FITS)} fit methods); "
                   f"tau_b rests on >= {rc['refine']['min_long_stays']} long stays or se(tau_b) <= {rc['refine']['max_rel_se_tau_b']:.0%} at "
                   f"D_l = 0 and with D_l in {met} of them" + ("." if met == len(refined) else " (the others are listed in refined.csv, "
-                                                                                               "statistics_met = False: their verdicts on tau_b are weak)."),
+                                                                                               "statistics_met = False: their verdicts on tau_b are weak).")
+                  + (f" {len(second)} cells were short after the first round and were given a second round of rods (fresh streams; "
+                     "their evaluations rest on both rounds)." if second else " No cell needed a second round."),
                   "", "| claim | reproduced by (group: reproducing / evaluated) | stable across screenings |", "|---|---|---|"]
         for h in heldout(cfg, refined, valid):
             total = sum(v[0] for v in h["groups"].values())

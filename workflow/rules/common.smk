@@ -279,26 +279,6 @@ def sens_batch_analyses(batch):
     return sorted({f"results/analysis/{SENS_AKEY[(v, e)]}.npz" for v in SENS_BATCHES[batch] for e in sens_experiments(v)})
 
 
-# ---------------------------------------------------------------------- the readings search (readings.smk)
-def readings_register(specs):
-    """Put runs (name -> spec) in the shard cache; returns name -> its shard files."""
-    out = {}
-    for e, spec in specs.items():
-        k = rscen.sim_key(spec)
-        SPECS.setdefault(k, rscen.sim_spec(spec))
-        out[e] = shards_of_key(k)
-    return out
-
-
-def readings_plan():
-    """The refinement's cells (after the checkpoint readings_calibrated), their runs registered."""
-    with open(checkpoints.readings_calibrated.get().output[0]) as fh:
-        plan = json.load(fh)
-    for p in plan:
-        readings_register(p["runs"]["specs"])
-    return plan
-
-
 # ---------------------------------------------------------------------- damaged shards
 def outdate_damaged_shards():
     """A shard that cannot be trusted (truncated, arrays missing, written for other physics than

@@ -2,25 +2,87 @@
 # simulated by simulate rules into the shared shard cache (results/sim/<key>/): no job simulates
 # inside an analysis or a fit.
 # Screening: per (screening, dt) one job simulates its cells' Pe sweeps (readings_simulate_*) and one
-# analyses them under every distinct analysis (readings_screen_*).  The calibrated readings are chosen
-# by a checkpoint (readings_calibrated), which plans the refinement: per cell, runs simulated by
-# simulate_rod (registered when the checkpoint has run: also at parse time, for the jobs of a
-# cluster, once its output exists) and one job evaluating its calibrated readings (readings_refine).
+# analyses them under every distinct analysis (readings_screen_*).  A checkpoint (readings_topup)
+# gives every cell with a reading above screening.max_rel_se one more Pe_main run (simulate_rod), and
+# readings_rescreen evaluates those readings again with it.  The calibrated readings are chosen by a
+# checkpoint (readings_calibrated), which plans the refinement: per cell, runs simulated by
+# simulate_rod and one job evaluating its calibrated readings (readings_refine).  A last checkpoint
+# (readings_refine_more) gives the cells with an evaluation short of the statistics a second round of
+# rods (readings_refine2, on both rounds' rods).  Runs planned by a checkpoint are registered when it
+# has run: also at parse time, for the jobs of a cluster, once its output exists.
 import json
+
+
+def readings_register(specs):
+    """Put runs (name -> spec) in the shard cache; returns name -> its shard files."""
+    out = {}
+    for e, spec in specs.items():
+        k = rscen.sim_key(spec)
+        SPECS.setdefault(k, rscen.sim_spec(spec))
+        out[e] = shards_of_key(k)
+    return out
+
+
+def readings_plan():
+    """The refinement's cells (after the checkpoint readings_calibrated), their runs registered."""
+    with open(checkpoints.readings_calibrated.get().output[0]) as fh:
+        plan = json.load(fh)
+    for p in plan:
+        readings_register(p["runs"]["specs"])
+    return plan
+
+
+def readings_topups(group):
+    """The top-up runs of one screening job's cells (after the checkpoint readings_topup)."""
+    with open(checkpoints.readings_topup.get().output[0]) as fh:
+        return [t for t in json.load(fh) if t["group"] == group]
+
+
+def readings_more():
+    """The refinement's second round, by cell index (after the checkpoint readings_refine_more)."""
+    with open(checkpoints.readings_refine_more.get().output[0]) as fh:
+        return {m["c"]: m for m in json.load(fh)}
+
+
+def readings_round2(c):
+    """Refined cell ``c`` in its second round: the plan's cell with both rounds' rods, and each run's
+    shards of both rounds (the circle's of the first only)."""
+    cell, more = readings_plan()[c], readings_more()[c]
+    first = readings_register(cell["runs"]["specs"])
+    second = readings_register(more["runs"]["specs"])
+    shards = {e: first[e] + second.get(more["adds_to"].get(e), []) for e in first}
+    return {"cell": dict(cell, lanes=cell["lanes"] + more["extra_lanes"], round=2), "shards": shards}
+
+
+def readings_refined():
+    """The refined rows of every cell: its second round's where it has one."""
+    more = readings_more()
+    return [f"results/readings/refined{'2' if c in more else ''}/cell{c}.json" for c in range(len(readings_plan()))]
+
 
 READINGS_CFG = {k: CFG[k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
 READINGS_CALIBRATED = "results/readings/calibrated.json"
 READINGS_GROUPS = rreadings.screening_groups(READINGS_CFG)
 READINGS_SHARDS = [readings_register({e: s for runs in g["runs"] for e, s in runs.items()}) for g in READINGS_GROUPS]
+READINGS_TOPUP = "results/readings/topup.json"
+READINGS_MORE = "results/readings/refine_more.json"
+READINGS_GROUP = {g["name"]: g for g in READINGS_GROUPS}
 READINGS_SCREENS = [f"results/readings/screen/{g['name']}.json" for g in READINGS_GROUPS]
+READINGS_FINAL = [f"results/readings/screen/final/{g['name']}.json" for g in READINGS_GROUPS]
 READINGS_SRC = sources("readings_refine.py")
 READINGS_SCREEN_SRC = sources("readings_screen.py")
 
 
-if os.path.exists(READINGS_CALIBRATED):  # a cluster job parses the workflow again: the refined runs' specs
-    with open(READINGS_CALIBRATED) as _fh:
-        for _p in json.load(_fh):
-            readings_register(_p["runs"]["specs"])
+# a cluster job parses the workflow again: the runs its checkpoints planned
+if os.path.exists(READINGS_TOPUP):
+    with open(READINGS_TOPUP) as _fh:
+        for _t in json.load(_fh):
+            readings_register({_t["run"]: _t["spec"]})
+for _path in (READINGS_CALIBRATED, READINGS_MORE):
+    if os.path.exists(_path):
+        with open(_path) as _fh:
+            for _p in json.load(_fh):
+                readings_register(_p["runs"]["specs"])
 
 
 for _i, _g in enumerate(READINGS_GROUPS):
@@ -55,7 +117,8 @@ for _i, _g in enumerate(READINGS_GROUPS):
             shards=[f for e in _specs for f in _files[e]],
             src=READINGS_SCREEN_SRC,
         output:
-            READINGS_SCREENS[_i],
+            rows=READINGS_SCREENS[_i],
+            stays=READINGS_SCREENS[_i].replace(".json", ".stays.npz"),
         log:
             f"results/logs/readings/screen_{_g['name']}.log",
         benchmark:
@@ -68,10 +131,49 @@ for _i, _g in enumerate(READINGS_GROUPS):
             "../scripts/readings_screen.py"
 
 
+checkpoint readings_topup:
+    """The cells with a reading above screening.max_rel_se and their top-up runs (replicate.readings.topup_plan)."""
+    input:
+        screens=READINGS_SCREENS,
+        src=READINGS_SCREEN_SRC,
+    output:
+        READINGS_TOPUP,
+    log:
+        "results/logs/readings/topup.log",
+    params:
+        cfg=READINGS_CFG,
+    script:
+        "../scripts/readings_topup.py"
+
+
+rule readings_rescreen:
+    input:
+        rows="results/readings/screen/{g}.json",
+        stays="results/readings/screen/{g}.stays.npz",
+        plan=READINGS_TOPUP,
+        shards=lambda w: sorted(f for fs in readings_register({t["run"]: t["spec"] for t in readings_topups(w.g)}).values() for f in fs),
+        src=READINGS_SCREEN_SRC,
+    output:
+        "results/readings/screen/final/{g}.json",
+    log:
+        "results/logs/readings/rescreen_{g}.log",
+    benchmark:
+        "results/benchmarks/readings/rescreen_{g}.tsv"
+    wildcard_constraints:
+        g="|".join(re.escape(g) for g in READINGS_GROUP),
+    params:
+        cfg=READINGS_CFG,
+        group=lambda w: READINGS_GROUP[w.g],
+        topups=lambda w: readings_topups(w.g),
+        shards=lambda w: readings_register({t["run"]: t["spec"] for t in readings_topups(w.g)}),
+    script:
+        "../scripts/readings_rescreen.py"
+
+
 checkpoint readings_calibrated:
     """Every reading calibrated in any screening, by cell: the refinement's plan (replicate.readings.refinement_plan)."""
     input:
-        screens=READINGS_SCREENS,
+        screens=READINGS_FINAL,
         src=READINGS_SRC,
     output:
         READINGS_CALIBRATED,
@@ -104,11 +206,49 @@ rule readings_refine:
         "../scripts/readings_refine.py"
 
 
-rule readings:
+checkpoint readings_refine_more:
+    """The refined cells with an evaluation short of the statistics and their second round's runs (replicate.readings.refine_more_plan)."""
     input:
-        screens=READINGS_SCREENS,
         plan=READINGS_CALIBRATED,
         refined=lambda w: [f"results/readings/refined/cell{c}.json" for c in range(len(readings_plan()))],
+        src=READINGS_SRC,
+    output:
+        READINGS_MORE,
+    log:
+        "results/logs/readings/refine_more.log",
+    params:
+        cfg=READINGS_CFG,
+    script:
+        "../scripts/readings_refine_more.py"
+
+
+rule readings_refine2:
+    input:
+        plan=READINGS_CALIBRATED,
+        more=READINGS_MORE,
+        shards=lambda w: sorted(f for fs in readings_round2(int(w.c))["shards"].values() for f in fs),
+        src=READINGS_SRC,
+    output:
+        "results/readings/refined2/cell{c}.json",
+    log:
+        "results/logs/readings/refine2_{c}.log",
+    benchmark:
+        "results/benchmarks/readings/refine2_{c}.tsv"
+    wildcard_constraints:
+        c=r"\d+",
+    params:
+        cfg=READINGS_CFG,
+        cell=lambda w: readings_round2(int(w.c))["cell"],
+        shards=lambda w: readings_round2(int(w.c))["shards"],
+    script:
+        "../scripts/readings_refine.py"
+
+
+rule readings:
+    input:
+        screens=READINGS_FINAL,
+        plan=READINGS_CALIBRATED,
+        refined=lambda w: readings_refined(),
         src=sources("readings.py"),
     output:
         csv="results/readings/table.csv",

@@ -1,5 +1,6 @@
-"""Thin adapter: one refined cell of the readings search: its runs' shards (made by the simulate rules)
--> the held-out claims of every calibrated reading of the cell, every fit method and D_l variant."""
+"""Thin adapter: one refined cell of the readings search: its runs' shards (made by the simulate rules;
+in the second round, both rounds' rods of each run together) -> the held-out claims of every
+calibrated reading of the cell, every fit method and D_l variant."""
 from replicate import readings, simio
 
 cfg, cell, shards = snakemake.params.cfg, snakemake.params.cell, snakemake.params.shards
