@@ -26,6 +26,7 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/jobs.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
@@ -35,7 +36,7 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/readings.smk"
 
 
-# every run is planned (the readings search's too): a damaged shard of any is rebuilt (common.smk)
+# every run is planned (the readings search's too): a damaged shard of any is rebuilt (simulate.smk)
 if workflow.is_main_process:
     outdate_damaged_shards()
 

@@ -13,19 +13,10 @@ model:
   v_r_mm_s: 1.74          # v_r, propulsion speed (mm/s); paper: fit of Eq. (1), Fig. 3(c)
   l_r_mm: 15.0            # l_r, rod length = mean end-to-end length l_e (mm); paper: Sec. kinematic model
   D_t_mm2_s: null         # D_t (mm^2/s); null = D_r l_r^2 / 4, paper: Sec. IV B
-  dt_s: 0.005             # dt, Euler-Maruyama step (s); choice (not stated): v_r dt = 0.0006 l_r.
-                          # Noise-free, the error is first order (3e-4 rad at dt = 0.01 s, tests).
-                          # With noise the wall rule converges as sqrt(dt) (order 1/2, as Euler
-                          # schemes with a boundary rule do).  Measured at Pe = 13 in the 40 mm
-                          # square, 5 independent runs of 16 rods x 12400 s per dt (python -m
-                          # replicate.dev.convergence), <tau> = 9.91, 9.81, 9.65,
-                          # 9.55 s (se 0.06) at dt = 0.01, 0.005, 0.0025, 0.00125 s; a + b sqrt(dt)
-                          # extrapolates to 9.37 +- 0.08 s at dt -> 0.  D_l = 3.6: 7.17, 7.06, 6.95,
-                          # 6.83 s (se 0.03) -> 6.67 +- 0.05 s.  So <tau> at the default dt is 4.7 %
-                          # (rigid) and 5.8 % (D_l) above its dt -> 0 limit: small beside the factor
-                          # 3.8 between our <tau> and the paper's 37 s, not negligible beside the
-                          # se of one run (1.3 %).  Kept for cost: each halving costs 2x and gains
-                          # ~1.5 %; see also the sensitivity study's dt rows
+  dt_s: 0.005             # dt, Euler-Maruyama step (s); choice (not stated): v_r dt = 0.0006 l_r.  <tau>
+                          # at Pe 13 is ~5 % above its dt -> 0 limit here (order-1/2 convergence with the
+                          # wall rule; docs/model.md, "Time step"), small beside the factor 3.8 to the
+                          # paper's 37 s; kept for cost (each halving costs 2x for ~1.5 %)
   sliding: slide_excess   # head-sliding realisation (open item 5): slide_excess | slide_all | project;
                           # choice, see replicate.dynamics docstring
   wall_rule: excess       # what a head hitting a wall loses: excess (the motion beyond the wall, the
@@ -166,7 +157,7 @@ targets:
     shard_duration_s: 4200.0
     record_interval_s: 1.0              # frames at the analysis interval (s)
     duration_s: 600.0                   # the trajectory drawn in panel (a): 10 min, as Fig. 6(b)
-  corner_angle:                         # beyond the paper (issue 14; README, "Corner angle"): no paper numbers
+  corner_angle:                         # beyond the paper (issue 14; docs/model.md, "Beyond the paper"): no paper numbers
     sides: [3, 4, 5, 6, 8, 12]          # regular n-gons: interior angles 60, 90, 108, 120, 135, 150 deg; choice
     side_mm: 40.0                       # every polygon's side (mm); choice: the paper's square (n = 4 is it), so the
                                         # wall run between corners is the same for every angle (module docstring)
@@ -187,7 +178,7 @@ targets:
       lanes: 16
       duration_s: 300.0                 # followed from t = 0 (s); choice: 30 x the default <tau> at 90 deg
       record_interval_s: 0.1            # s; resolution of the first exit times
-  movies:                               # Movies S4-S6 (SI, "Movies"), target movies (README, "Movies")
+  movies:                               # Movies S4-S6 (SI, "Movies"), target movies (docs/usage.md, "Movies")
     movies:                             # one rod each; paper: S4 circle R = 2 cm, S5 square l = 4 cm,
       S4: {chamber: circle20, Pe: 9.5, v_r_mm_s: 1.25}   # S6 polygon, l_r = 15 mm; Pe not stated:
       S5: {chamber: square40, Pe: 13.0}                  # choice: each chamber's main simulations'
@@ -333,7 +324,7 @@ choices:
     variant: psibin
     values: [0.05, 0.2]
 
-# Named scenarios (replicate.scenarios; README, "Scenarios"): each a file of model/analysis overrides
+# Named scenarios (replicate.scenarios; docs/design.md, "Scenarios"): each a file of model/analysis overrides
 # (a path inside the repository).  `snakemake --cores 2 all_figures --config scenario=NAME` builds every
 # figure, the scorecard and the reports of one into results/scenarios/NAME/ (runs shared through
 # results/sim/ with every other scenario of the same physics).  The sensitivity study also measures each
@@ -366,10 +357,10 @@ sensitivity:
   record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
                                 # (the choices it varies, one at a time: choices: above)
 
-# Which reading of the paper reproduces it (target `readings`, not part of all_figures; README).
+# Which reading of the paper reproduces it (target `readings`, not part of all_figures; docs/model.md).
 # Fixed before the search is run: the space (every choice of choices: above with a `search` grid, in a
 # full factorial: replicate.readings), the score, what counts as calibrated and which claims are held
-# out.  Cost on the 2-core machine: README, "Readings".
+# out.  Cost on the 2-core machine: docs/model.md, "Which reading of the paper reproduces it".
 readings:
   screening:
     repeats: 2                  # independent screenings with fresh random streams: every headline of the
@@ -380,8 +371,10 @@ readings:
                                 # above it after the 4 rods is topped up (second stage, readings.topup_plan)
     topup_safety: 1.5           # top-up rods = 4 x ((rel se / max_rel_se)^2 x this - 1), from the cell's worst
                                 # reading (the se falls as 1/sqrt(rod-s)); our choice, as refine.safety
-    topup_max_lanes: 128        # most top-up rods per cell: a reading still above max_rel_se after them is
-                                # counted in the summary (our cost bound, not the paper's)
+    topup_max_rod_steps: 4.0e+8 # most top-up rod-steps per cell (rods x steps per rod; our cost bound, ~10 s of
+                                # kernel on one core): 200 rods at dt = 0.005 s ...
+    topup_max_lanes: 2048       # ... and at most this many rods (32 shards of 64; memory of the rescreen job).
+                                # A reading still above max_rel_se after them is counted in the summary
     bootstrap_resamples: 400    # of each <tau> (its se, and the replicates of the Pe at 37 s); choice
   calibrated_score: 2.0         # calibrated: calibration sum of z^2 <= this (each of the 2 calibration
                                 # claims within about one z); pre-registered (as in the first search)

@@ -49,7 +49,7 @@ reports.figure(results_dir, "fig9")
 #
 # The polygon (L-shape) is the model analogue of Fig. 1(d); `corner_angle` asks what the paper leaves
 # open: how trapping depends on the corner's interior angle (regular polygons of side 40 mm, 60-150
-# degrees), and which noise frees the rod (README, "Beyond the paper: the corner's angle").  No paper
+# degrees), and which noise frees the rod (docs/model.md, "Beyond the paper").  No paper
 # numbers: the scorecard lists ours in its "beyond the paper" section, shown below.
 
 # %%

@@ -19,7 +19,7 @@
 # l_w/l = 2, 1, 0.5); we show the model's analogue.
 #
 # **Where we differ, and why to look at the sensitivity study.** Our ⟨τ⟩ depends strongly on choices
-# the paper does not state: the sampling interval and what ends a corner stay (README, "The model and
+# the paper does not state: the sampling interval and what ends a corner stay (docs/model.md, "The model and
 # the choices the paper leaves open").  The numbers below are for the defaults in `config.yaml`.
 
 # %% tags=["parameters"]

@@ -39,10 +39,12 @@ movies = sorted(Path(results_dir, "movies").glob("S*.json"))
 rows = []
 for f in movies:
     m = json.loads(f.read_text())
-    rows.append(f"<figure style='display:inline-block;margin:6px'><video controls preload='metadata' width='360' "
-                f"poster='../movies/{m['movie']}.png' src='../movies/{m['movie']}.mp4'></video>"
-                f"<figcaption>{m['movie']}: {m['read_back_frames']} frames, {m['read_back_s']:.1f} s at {m['fps']:g} fps "
-                f"({m['simulated_s']:g} s simulated, a frame every {m['frame_interval_s']:g} s)</figcaption></figure>")
+    rows.append(
+        f"<figure style='display:inline-block;margin:6px'><video controls preload='metadata' width='360' "
+        f"poster='../movies/{m['movie']}.png' src='../movies/{m['movie']}.mp4'></video>"
+        f"<figcaption>{m['movie']}: {m['read_back_frames']} frames, {m['read_back_s']:.1f} s at {m['fps']:g} fps "
+        f"({m['simulated_s']:g} s simulated, a frame every {m['frame_interval_s']:g} s)</figcaption></figure>"
+    )
 display(HTML("".join(rows)))
 
 # %% [markdown]

@@ -13,7 +13,7 @@
 #
 # The paper leaves open the time step, the sampling interval of the analysis, what ends a corner
 # stay, what counts as boundary contact, how the head-sliding rule is realised, the length bounds and
-# the fit methods (README, "The model and the choices the paper leaves open").  The workflow varies one choice at
+# the fit methods (docs/model.md).  The workflow varies one choice at
 # a time around our defaults, everything else fixed, and measures the numbers that matter most.
 # Effects under 3 standard errors are labelled "not significant".  This notebook only loads the
 # study's results (`results/metrics/sensitivity.json`, `results/sensitivity/ranking.md`).
@@ -32,12 +32,19 @@ from replicate import reports
 sens = reports.sensitivity_summary(results_dir)
 tau = reports.variants_reaching(sens, "tau13", 37.0, 8.0)
 reach = tau[tau["within"]]
-display(Markdown(
-    "**What the model as written gives, and what moves it.** The paper reports ⟨τ⟩ = 37 ± 8 s at Pe = 13. "
-    f"Our default gives {sens['points']['default']['numbers']['tau13']['value']:.3g} s. "
-    + ("Single choices that bring it into the paper's band: " + ", ".join(f"{r.choice} = {r.value} ({r.tau13:.3g} s)" for r in reach.itertuples()) + "."
-       if len(reach) else "No single choice in the study brings it into the paper's band.")
-))
+display(
+    Markdown(
+        "**What the model as written gives, and what moves it.** The paper reports ⟨τ⟩ = 37 ± 8 s at Pe = 13. "
+        f"Our default gives {sens['points']['default']['numbers']['tau13']['value']:.3g} s. "
+        + (
+            "Single choices that bring it into the paper's band: "
+            + ", ".join(f"{r.choice} = {r.value} ({r.tau13:.3g} s)" for r in reach.itertuples())
+            + "."
+            if len(reach)
+            else "No single choice in the study brings it into the paper's band."
+        )
+    )
+)
 tau
 
 # %% [markdown]

@@ -6,7 +6,7 @@ workflow ``built`` in test_workflow.py, the browser's pages) runs once, on one w
 workflow copy test has a group of its own, so it runs beside ``built`` instead of after it.  The
 groups that take longest are collected first, and xdist hands groups out in collection order
 (longest first is the usual greedy schedule: measured on the 2-core machine, the suite took
-129 s in one process and the numbers in README.md's speed section with two workers).
+129 s in one process and the numbers in docs/performance.md with two workers).
 """
 import fcntl
 import subprocess
@@ -19,14 +19,26 @@ ROOT = Path(__file__).resolve().parents[1]
 
 #: groups that take longest, in that order (seconds measured on the 2-core machine, one process):
 #: the workflow copy 29, the tiny workflow 30, bad inputs 11, readings 9, browser 10, numba cache 8
-FIRST = ("workflow_copy", "test_workflow", "test_bad_inputs", "test_readings", "test_reports_browser", "test_numba_cache",
-         "test_kinematic_limits", "test_validation")
+FIRST = (
+    "workflow_copy",
+    "test_workflow",
+    "test_bad_inputs",
+    "test_readings",
+    "test_reports_browser",
+    "test_numba_cache",
+    "test_kinematic_limits",
+    "test_validation",
+)
 
 
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        group = "workflow_copy" if item.name.startswith("test_plot_only_change") else item.module.__name__.rsplit(".", 1)[-1]
+        group = (
+            "workflow_copy"
+            if item.name.startswith("test_plot_only_change")
+            else item.module.__name__.rsplit(".", 1)[-1]
+        )
         item.add_marker(pytest.mark.xdist_group(group))
     rank = {g: k for k, g in enumerate(FIRST)}
 
@@ -50,7 +62,12 @@ def build_in_checkout(*targets: str, timeout: int = 3600) -> subprocess.Complete
     with open(lock, "w") as fh:
         fcntl.flock(fh, fcntl.LOCK_EX)
         try:
-            return subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", *targets, "--quiet"], cwd=ROOT, capture_output=True,
-                                  text=True, timeout=timeout)
+            return subprocess.run(
+                [sys.executable, "-m", "snakemake", "--cores", "2", *targets, "--quiet"],
+                cwd=ROOT,
+                capture_output=True,
+                text=True,
+                timeout=timeout,
+            )
         finally:
             fcntl.flock(fh, fcntl.LOCK_UN)

@@ -2,7 +2,8 @@
 
 Written from the paper's text and the rules documented in replicate.dynamics,
 not by calling the kernel: free Euler-Maruyama step, head rule (three sliding
-realisations), tail rejection, body rule (a wall through the body: redrawn), length reflection.  Every wall check is done in
+realisations), tail rejection, body rule (a wall through the body: redrawn), length reflection.  Every wall check is
+done in
 full on every try.  Geometry here is also re-implemented plainly.
 """
 from __future__ import annotations
@@ -97,7 +98,9 @@ class PlainChamber:
                 continue
             nx, ny, _ = unit_normal(k)
             e = (d[0] - c * nx, d[1] - c * ny)
-            if all(e[0] * unit_normal(j)[0] + e[1] * unit_normal(j)[1] <= 0 for j, _ in active if j != k) and (best is None or c < best[0]):
+            if all(e[0] * unit_normal(j)[0] + e[1] * unit_normal(j)[1] <= 0 for j, _ in active if j != k) and (
+                best is None or c < best[0]
+            ):
                 best = (c, nx, ny)
         if best is None:  # the cone's apex: the head keeps its place
             return h[0] - d[0], h[1] - d[1]
@@ -115,7 +118,12 @@ class PlainChamber:
             side_h = ((bx - ax) * (h[1] - ay) - (by - ay) * (h[0] - ax)) / W
             side_a = ((h[0] - t[0]) * (ay - t[1]) - (h[1] - t[1]) * (ax - t[0])) / L
             side_b = ((h[0] - t[0]) * (by - t[1]) - (h[1] - t[1]) * (bx - t[0])) / L
-            if min(side_t, side_h) < -tol and max(side_t, side_h) > tol and min(side_a, side_b) < -tol and max(side_a, side_b) > tol:
+            if (
+                min(side_t, side_h) < -tol
+                and max(side_t, side_h) > tol
+                and min(side_a, side_b) < -tol
+                and max(side_a, side_b) > tol
+            ):
                 return True
         return False
 
@@ -225,7 +233,9 @@ def naive_try(ch: PlainChamber, m, state, z):
                 x1, y1, th1 = _aim(x1, y1, th1, l1, qx, qy)
     if not ch.inside(*_tail(x1, y1, th1, l1)):
         return (x, y, th, l), -1
-    if getattr(m, "body_rule", "redraw") == "redraw" and ch.body_crossed(_tail(x1, y1, th1, l1), _head(x1, y1, th1, l1)):
+    if getattr(m, "body_rule", "redraw") == "redraw" and ch.body_crossed(
+        _tail(x1, y1, th1, l1), _head(x1, y1, th1, l1)
+    ):
         return (x, y, th, l), -2  # a wall through the body: redrawn like the tail (body rule)
     return (x1, y1, th1, l1), status
 

@@ -2,7 +2,7 @@
 # The workflow on a real Slurm: a single-node cluster on this machine, a tiny target built through
 # `--profile profiles/slurm`, its metrics compared with a local build of the same target, and a
 # failing rule checked to be reported as failed.  Called by .ci/run; skipped only when
-# REPLICATE_SKIP_SLURM=1 (CI does not set it).  README, "Running on a cluster".
+# REPLICATE_SKIP_SLURM=1 (CI does not set it).  docs/cluster.md.
 #
 # Installs Debian's slurm-wlm and munge with apt-get where missing (apt-get update once first).
 # Everything else lives in one temporary folder: munge key and socket, slurm.conf, state, spool,

@@ -64,9 +64,12 @@ def outcomes() -> dict:
                            capture_output=True, text=True, timeout=600, cwd=ROOT)
         # the sentinel: each case ran in d/<case>/ (its --directory); anything else written under d
         # came from a path that left its working directory
-        stray = sorted(str(p.relative_to(d)) for p in Path(d).rglob("*")
-                       if not (p.suffix == ".log" and p.parent == Path(d)) and p.relative_to(d).parts[0] + ".yaml" not in
-                       {c.name for c in CASES})
+        stray = sorted(
+            str(p.relative_to(d))
+            for p in Path(d).rglob("*")
+            if not (p.suffix == ".log" and p.parent == Path(d))
+            and p.relative_to(d).parts[0] + ".yaml" not in {c.name for c in CASES}
+        )
         stray += sorted(str(p.relative_to(d)) for p in Path(d).glob("*/*")
                         if p.name not in (".snakemake",) and p.parent.name + ".yaml" in {c.name for c in CASES})
     assert r.returncode == 0, r.stderr[-3000:]
@@ -120,7 +123,9 @@ def test_the_checker_agrees_with_the_workflow_on_every_case():
 
     wrong = []
     for case in CASES:
-        words = [m.group(1).strip() for m in re.finditer(r"^# checker: (.+)$", case.read_text(), re.M)] or expected(case)
+        words = [m.group(1).strip() for m in re.finditer(r"^# checker: (.+)$", case.read_text(), re.M)] or expected(
+            case
+        )
         err = io.StringIO()
         with contextlib.redirect_stderr(err), contextlib.redirect_stdout(err):
             rc = config.main([str(ROOT / "tests" / "tiny.yaml"), str(case)])
@@ -133,10 +138,15 @@ def test_the_checker_agrees_with_the_workflow_on_every_case():
 
 def tally() -> str:
     rows = outcomes()
-    refused = sum(o["rc"] != 0 and all(w in o["out"] for w in expected(ROOT / "tests" / "bad_inputs" / n)) for n, o in rows.items())
+    refused = sum(
+        o["rc"] != 0 and all(w in o["out"] for w in expected(ROOT / "tests" / "bad_inputs" / n))
+        for n, o in rows.items()
+    )
     tb = sum("Traceback" in o["out"] for o in rows.values())
     started = sum(bool(o["jobs"] or o["results"]) for o in rows.values())
-    return f"bad inputs tried: {len(rows)}, refused clearly: {refused}, tracebacks: {tb}, jobs wrongly started: {started}"
+    return (
+        f"bad inputs tried: {len(rows)}, refused clearly: {refused}, tracebacks: {tb}, jobs wrongly started: {started}"
+    )
 
 
 if __name__ == "__main__":

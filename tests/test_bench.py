@@ -18,7 +18,9 @@ def test_job_time_by_rule_and_the_share_outside_the_kernel(tmp_path, capsys):
     _tsv(b / "compile_kernels.tsv", 0.5)
     logs = tmp_path / "logs" / "simulate"
     logs.mkdir(parents=True)
-    (logs / "sweep_pe13.log").write_text("sweep_pe13 shard 0: 1 of 2 rod-s (50 %)\nsweep_pe13 shard 0: done in 8.00 s, 16 lanes, counters {}\n")
+    (logs / "sweep_pe13.log").write_text(
+        "sweep_pe13 shard 0: 1 of 2 rod-s (50 %)\nsweep_pe13 shard 0: done in 8.00 s, 16 lanes, counters {}\n"
+    )
     (logs / "batch.log").write_text("a shard 0: done in 2.50 s, 2 lanes\nb shard 0: done in 1.50 s, 2 lanes\n")
     w = bench.workflow_time(str(tmp_path))
     assert w["job_s"] == 20.0 and w["simulate_job_s"] == 16.0 and w["inside_run_shard_s"] == 12.0

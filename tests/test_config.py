@@ -23,7 +23,21 @@ def bad(edit):
 def test_default_config_is_valid_and_plans_every_target():
     cfg = config.load(BASE)
     p = plan.plan(cfg)
-    assert set(p["targets"]) == {"fig2d", "fig3b", "fig3cd", "fig4d", "fig4e", "fig5", "fig6b", "fig7", "fig8", "fig9", "polygon", "corner_angle", "movies"}
+    assert set(p["targets"]) == {
+        "fig2d",
+        "fig3b",
+        "fig3cd",
+        "fig4d",
+        "fig4e",
+        "fig5",
+        "fig6b",
+        "fig7",
+        "fig8",
+        "fig9",
+        "polygon",
+        "corner_angle",
+        "movies",
+    }
     # the Pe = 13 square run is shared, not duplicated
     assert "square_pe13" in p["targets"]["fig5"] and "sweep_pe13" not in p["experiments"]
 
@@ -71,7 +85,10 @@ def test_sample_interval_not_multiple_of_record_interval():
 
 def test_record_interval_not_multiple_of_dt():
     msg = bad(lambda c: c["experiments"]["square_pe13"].__setitem__("record_interval_s", 0.0125))
-    assert "config key experiments.square_pe13.record_interval_s: got 0.0125, allowed: a whole multiple of model.dt_s" in msg
+    assert (
+        "config key experiments.square_pe13.record_interval_s: got 0.0125, allowed: a whole multiple of model.dt_s"
+        in msg
+    )
 
 
 def test_fig5_durations_must_match_pe_list():
@@ -85,7 +102,11 @@ def test_length_bounds_around_l_r():
 
 
 def test_polygon_not_simple_in_config():
-    msg = bad(lambda c: c["chambers"].__setitem__("bow", {"shape": "polygon", "vertices": [[0, 0], [10, 10], [10, 0], [0, 10]]}))
+    msg = bad(
+        lambda c: c["chambers"].__setitem__(
+            "bow", {"shape": "polygon", "vertices": [[0, 0], [10, 10], [10, 0], [0, 10]]}
+        )
+    )
     assert "config key chambers.bow" in msg and "not simple" in msg
 
 
@@ -119,12 +140,27 @@ def test_layout_reaches_the_plan_and_keeps_the_rod_time():
     assert e["n_shards"] * e["lanes"] * (e["shard_duration_s"] - e["burn_in_s"]) == 8 * (25000.0 - 200.0)
 
 
-@pytest.mark.parametrize("edit, words", [
-    (lambda c: c["model"].__setitem__("dt_s", float("nan")), "config key model.dt_s: got nan, allowed: a finite number"),
-    (lambda c: c["model"].__setitem__("v_r_mm_s", float("inf")), "config key model.v_r_mm_s: got inf, allowed: a finite number"),
-    (lambda c: c["experiments"]["square_pe13"].__setitem__("Pe", float("nan")), "config key experiments.square_pe13.Pe: got nan"),
-    (lambda c: c["targets"]["fig5"].__setitem__("Pe", [1.0, float("inf")]), "config key targets.fig5.Pe.1: got inf"),
-])
+@pytest.mark.parametrize(
+    "edit, words",
+    [
+        (
+            lambda c: c["model"].__setitem__("dt_s", float("nan")),
+            "config key model.dt_s: got nan, allowed: a finite number",
+        ),
+        (
+            lambda c: c["model"].__setitem__("v_r_mm_s", float("inf")),
+            "config key model.v_r_mm_s: got inf, allowed: a finite number",
+        ),
+        (
+            lambda c: c["experiments"]["square_pe13"].__setitem__("Pe", float("nan")),
+            "config key experiments.square_pe13.Pe: got nan",
+        ),
+        (
+            lambda c: c["targets"]["fig5"].__setitem__("Pe", [1.0, float("inf")]),
+            "config key targets.fig5.Pe.1: got inf",
+        ),
+    ],
+)
 def test_nan_and_infinity_are_refused(edit, words):
     """Issue 12, item 1: every bound check of the schema is false for NaN, so finiteness is checked first."""
     assert words in bad(edit)
@@ -138,11 +174,19 @@ def _bad_plan(over):
 
 def test_generated_runs_are_validated_before_any_job():
     """Issue 12, items 2 and 6: runs that targets and the sensitivity study generate are checked too."""
-    assert "run 'sweep_pe1' (from targets.fig5): record_interval_s = 0.0125 s, allowed: a whole multiple of its dt = 0.005 s" in \
-        _bad_plan({"targets": {"fig5": {"record_interval_s": 0.0125}}})
-    assert "run 'sens_dt0.003_pe13' (from sensitivity): record_interval_s = 0.1 s" in _bad_plan({"choices": {"dt_s": {"values": [0.003]}}})
-    assert "run 'square_pe13' (from experiments.square_pe13): shard_duration_s = 1500.07 s, allowed: a whole multiple of its " \
-           "record_interval_s = 0.1 s" in _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 1500.07}}})
+    assert (
+        "run 'sweep_pe1' (from targets.fig5): record_interval_s = 0.0125 s, allowed: a whole multiple of its dt = "
+        "0.005 s"
+        in _bad_plan({"targets": {"fig5": {"record_interval_s": 0.0125}}})
+    )
+    assert "run 'sens_dt0.003_pe13' (from sensitivity): record_interval_s = 0.1 s" in _bad_plan(
+        {"choices": {"dt_s": {"values": [0.003]}}}
+    )
+    assert (
+        "run 'square_pe13' (from experiments.square_pe13): shard_duration_s = 1500.07 s, allowed: a whole multiple of "
+        "its "
+        "record_interval_s = 0.1 s" in _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 1500.07}}})
+    )
 
 
 def test_scenario_overlays_are_validated_like_the_config():
@@ -154,24 +198,37 @@ def test_scenario_overlays_are_validated_like_the_config():
     assert "config key model.dt_ss: unknown key" in msg and "in scenario 'typo'" in msg
     msg = bad(lambda c: c["scenarios"].__setitem__("neg", "tests/bad_inputs/protocols/negative_dt.yaml"))
     assert "config key model.dt_s: got -1, allowed: a number > 0 (in scenario 'neg'" in msg
-    assert "allowed: a relative path inside the repository" in bad(lambda c: c["scenarios"].__setitem__("abs", str(ROOT / "protocols" / "converged.yaml")))
-    assert "allowed: a relative path inside the repository" in bad(lambda c: c["scenarios"].__setitem__("up", "../x.yaml"))
+    assert "allowed: a relative path inside the repository" in bad(
+        lambda c: c["scenarios"].__setitem__("abs", str(ROOT / "protocols" / "converged.yaml"))
+    )
+    assert "allowed: a relative path inside the repository" in bad(
+        lambda c: c["scenarios"].__setitem__("up", "../x.yaml")
+    )
     for name in ("a/b", "..", ".hidden", "x" * 65, "new\nline"):
-        assert f"config key scenarios: got {name!r}, allowed: a name of 1-64 characters" in bad(lambda c: c["scenarios"].__setitem__(name, "protocols/converged.yaml"))
+        assert f"config key scenarios: got {name!r}, allowed: a name of 1-64 characters" in bad(
+            lambda c: c["scenarios"].__setitem__(name, "protocols/converged.yaml")
+        )
 
 
 def test_rod_that_cannot_fit_is_refused_before_any_job():
     """Issue 12, item 3: found at parse time, not after 100 000 placement tries inside a job."""
     assert "run 'square_pe13' (from experiments.square_pe13): a rod of l_r = 15 mm cannot be placed" in \
         _bad_plan({"chambers": {"square40": {"shape": "square", "size_mm": 10.0}}})
-    assert "run 'circle_r5' (from targets.fig4e): a rod of l_r = 15 mm cannot be placed" in _bad_plan({"targets": {"fig4e": {"R_mm": [5]}}})
-    assert "config key targets.fig4d.R_mm: got 5.0, allowed: a radius > l_r/2 = 7.5 mm" in bad(lambda c: c["targets"]["fig4d"].__setitem__("R_mm", 5.0))
+    assert "run 'circle_r5' (from targets.fig4e): a rod of l_r = 15 mm cannot be placed" in _bad_plan(
+        {"targets": {"fig4e": {"R_mm": [5]}}}
+    )
+    assert "config key targets.fig4d.R_mm: got 5.0, allowed: a radius > l_r/2 = 7.5 mm" in bad(
+        lambda c: c["targets"]["fig4d"].__setitem__("R_mm", 5.0)
+    )
 
 
 def test_plan_over_the_memory_budget_is_refused_with_its_size():
     """Issue 12, item 4: one shard's frames are bounded (config.MAX_SHARD_BYTES), the size is in the message."""
     msg = _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 2.0e6, "record_interval_s": 0.005}}})
-    assert "run 'square_pe13' (from experiments.square_pe13): one shard's frames would take 238.4 GiB" in msg and "at most 4 GiB" in msg
+    assert (
+        "run 'square_pe13' (from experiments.square_pe13): one shard's frames would take 238.4 GiB" in msg
+        and "at most 4 GiB" in msg
+    )
 
 
 def test_yaml_syntax_error_names_file_line_and_column(tmp_path, capsys):
@@ -185,14 +242,22 @@ def test_yaml_syntax_error_names_file_line_and_column(tmp_path, capsys):
     assert config.main([str(ROOT / "tests" / "tiny.yaml")]) == 0
     assert "valid:" in capsys.readouterr().out
     f.write_text("- 1\n")
-    assert config.main([str(f)]) == 1 and "allowed: a mapping of config keys at the top level, got list" in capsys.readouterr().err
+    assert (
+        config.main([str(f)]) == 1
+        and "allowed: a mapping of config keys at the top level, got list" in capsys.readouterr().err
+    )
 
 
 def test_the_check_command_runs_as_a_module():
     import subprocess
     import sys
 
-    r = subprocess.run([sys.executable, "-m", "replicate.config", str(ROOT / "tests" / "tiny.yaml")], capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-m", "replicate.config", str(ROOT / "tests" / "tiny.yaml")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 0 and r.stdout.startswith("valid:"), r.stderr[-2000:]
 
 
@@ -217,8 +282,14 @@ def test_every_open_choice_is_declared_once_and_the_studies_derive_from_it():
     assert cfg["readings"]["simulation"]["length_bounds_mm"] == [[7.5, 22.5], [10.0, 20.0]]
     # one new entry: a new variant, nothing else to edit
     more = copy.deepcopy(BASE)
-    more["choices"]["burn_in_s"] = {"key": "analysis.burn_in_s", "what": "burn-in (s)", "paper": "silent", "needs": "analysis",
-                                    "variant": "burnin", "values": [400.0]}
+    more["choices"]["burn_in_s"] = {
+        "key": "analysis.burn_in_s",
+        "what": "burn-in (s)",
+        "paper": "silent",
+        "needs": "analysis",
+        "variant": "burnin",
+        "values": [400.0],
+    }
     v = plan.sensitivity_variants(config.load(more))["burnin400"]
     assert v["analysis"]["burn_in_s"] == 400.0 and v["choice"] == "burn-in (s)"
     assert "config key choices.sliding.search: missing" in bad(lambda c: c["choices"]["sliding"].pop("search"))
@@ -241,7 +312,12 @@ def test_each_feature_checks_its_own_section():
     cfg["sensitivity"]["circle_lanes"] = 1
     cfg["readings"]["runs"]["Pe_main"] = 7.0
     got = figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
-    for key in ("targets.fig4d.R_mm", "targets.fig5.shard_duration_s", "sensitivity.circle_lanes", "readings.runs.Pe_main"):
+    for key in (
+        "targets.fig4d.R_mm",
+        "targets.fig5.shard_duration_s",
+        "sensitivity.circle_lanes",
+        "readings.runs.Pe_main",
+    ):
         assert sum(f"config key {key}:" in m for m in got) == 1, (key, got)
 
 
@@ -265,7 +341,9 @@ def test_an_override_removes_an_entry_with_null():
     tiny = merge(BASE, read_yaml(ROOT / "tests" / "tiny.yaml"))
     r = config.resolve_all(merge(tiny, {"scenarios": {"search_best": None, "bodylength_exit": None}}), BASE)
     assert [n for n in r["names"].values() if n] == ["converged"]
-    with pytest.raises(config.ConfigError, match=r"targets.fig8.roles.fluct: got 'square_pe13_dl', allowed: one of the experiments"):
+    with pytest.raises(
+        config.ConfigError, match=r"targets.fig8.roles.fluct: got 'square_pe13_dl', allowed: one of the experiments"
+    ):
         config.resolve_all(merge(tiny, {"experiments": {"square_pe13_dl": None}}), BASE)
     with pytest.raises(config.ConfigError, match=r"config key analysis.burn_in_s: got None"):
         config.resolve_all(merge(tiny, {"analysis": {"burn_in_s": None}}), BASE)  # not a removable section: refused

@@ -67,8 +67,9 @@ def _leaves(sch: dict, path: tuple, cfg) -> list[tuple[tuple, dict]]:
 
 LEAVES = [lp for lp in _leaves(SCHEMA, (), TINY) if lp[0]]
 
-NAMES = st.sampled_from(["ok_name", "a.b-c", "", "../../outside", "x" * 101, "bad name", "two\nlines", "/abs"]) | st.sampled_from(
-    sorted(TINY["chambers"]) + sorted(TINY["experiments"]))
+NAMES = st.sampled_from(
+    ["ok_name", "a.b-c", "", "../../outside", "x" * 101, "bad name", "two\nlines", "/abs"]
+) | st.sampled_from(sorted(TINY["chambers"]) + sorted(TINY["experiments"]))
 
 
 def _number(sch: dict, integer: bool):

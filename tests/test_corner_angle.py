@@ -43,7 +43,11 @@ def test_vertex_start_puts_the_head_at_the_vertex_on_the_bisector(n):
     a, b = ch.vertices[(ch.corners[0] - 1) % n] - v, ch.vertices[(ch.corners[0] + 1) % n] - v
     back = -np.array([math.cos(th), math.sin(th)])
     ang = [math.acos(np.dot(back, w) / np.linalg.norm(w)) for w in (a, b)]
-    assert ang[0] == pytest.approx(ang[1], abs=1e-12) == pytest.approx(math.radians(corner_angle.alpha_deg(n)) / 2, abs=1e-12)
+    assert (
+        ang[0]
+        == pytest.approx(ang[1], abs=1e-12)
+        == pytest.approx(math.radians(corner_angle.alpha_deg(n)) / 2, abs=1e-12)
+    )
     assert l == m.l_r
     assert dynamics.start_states(ch, m, "vertex", 3).shape == (3, 4)
     assert dynamics.start_states(ch, m, None, 3) is None
@@ -85,14 +89,25 @@ def test_plan_reuses_the_square_runs_and_keeps_vertex_starts_apart():
 def test_durations_must_match_the_pe_list():
     cfg = copy.deepcopy(BASE)
     cfg["targets"]["corner_angle"]["shard_duration_s"] = [1000.0]
-    with pytest.raises(config.ConfigError, match=r"targets.corner_angle.shard_duration_s: got 1 durations, allowed: one per Pe \(3\)"):
+    with pytest.raises(
+        config.ConfigError, match=r"targets.corner_angle.shard_duration_s: got 1 durations, allowed: one per Pe \(3\)"
+    ):
         plan.plan(config.load(cfg))
 
 
-@pytest.mark.parametrize("edit, message", [
-    (lambda t: t.__setitem__("sides", [2, 4]), r"config key targets.corner_angle.sides.0: got 2, allowed: a number >= 3"),
-    (lambda t: t.__setitem__("square_chamber", "square30"), r"targets.corner_angle.square_chamber: got 'square30', allowed: one of chambers: "),
-])
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (
+            lambda t: t.__setitem__("sides", [2, 4]),
+            r"config key targets.corner_angle.sides.0: got 2, allowed: a number >= 3",
+        ),
+        (
+            lambda t: t.__setitem__("square_chamber", "square30"),
+            r"targets.corner_angle.square_chamber: got 'square30', allowed: one of chambers: ",
+        ),
+    ],
+)
 def test_bad_corner_angle_settings_are_named(edit, message):
     cfg = copy.deepcopy(BASE)
     edit(cfg["targets"]["corner_angle"])
@@ -155,10 +170,20 @@ def test_beyond_rows_carry_our_value_and_say_why_where_there_is_none():
     ids = [c["id"] for c in doc["claims"] + doc["context"] + beyond]
     assert len(ids) == len(set(ids))
     first, second = beyond[0], beyond[1]
-    metrics = {"corner_angle": {"metrics": {
-        first["metric"]: {"value": 57.3, "ci_low": 52.6, "ci_high": 63.0, "n": 509, "method": "bootstrap"},
-        second["metric"]: {"value": None, "ci_low": None, "ci_high": None, "n": 0, "method": "not measurable: no completed stay"},
-    }}}
+    metrics = {
+        "corner_angle": {
+            "metrics": {
+                first["metric"]: {"value": 57.3, "ci_low": 52.6, "ci_high": 63.0, "n": 509, "method": "bootstrap"},
+                second["metric"]: {
+                    "value": None,
+                    "ci_low": None,
+                    "ci_high": None,
+                    "n": 0,
+                    "method": "not measurable: no completed stay",
+                },
+            }
+        }
+    }
     rows = scorecard.beyond_rows(beyond[:3], metrics)
     assert rows[0]["value"] == 57.3 and rows[0]["why"] == ""
     assert rows[1]["value"] is None and rows[1]["why"] == "not measurable: no completed stay"
@@ -194,8 +219,19 @@ def test_report_text_shows_angle_brackets_as_text(tmp_path):
     from replicate import reports
 
     assert "&lt;tau&gt;" in reports.caption("corner_angle") and "<tau>" not in reports.caption("corner_angle")
-    rows = [{"id": "B_x", "description": "<tau> at 60 deg", "value": 1.0, "ci_low": 0.9, "ci_high": 1.1, "n": 5, "unit": "s", "why": "",
-             "target": "corner_angle"}]
+    rows = [
+        {
+            "id": "B_x",
+            "description": "<tau> at 60 deg",
+            "value": 1.0,
+            "ci_low": 0.9,
+            "ci_high": 1.1,
+            "n": 5,
+            "unit": "s",
+            "why": "",
+            "target": "corner_angle",
+        }
+    ]
     (tmp_path / "scorecard.md").write_text(scorecard.to_markdown([], None, None, rows))
     md = reports.beyond_markdown(tmp_path)
     assert "&lt;tau&gt; at 60 deg" in md and "<tau>" not in md

@@ -100,12 +100,27 @@ def test_head_rule_contact_is_flagged_at_the_sample_that_ends_its_interval():
     steps[12] = 3  # frame at t = 1.2 s: steps in (1.1, 1.2]
     steps[20] = 1  # frame at t = 2.0 s: still the interval (1, 2]
     steps[21] = 2  # t = 2.1 s: the interval (2, 3]
-    data = {"t": t, "centre": np.zeros((50, 2)), "theta": np.zeros(50), "length": np.full(50, 15.0), "contact_steps": steps}
+    data = {
+        "t": t,
+        "centre": np.zeros((50, 2)),
+        "theta": np.zeros(50),
+        "length": np.full(50, 15.0),
+        "contact_steps": steps,
+    }
     out = analysis.sample(data, burn_in_s=0.0, sample_interval_s=1.0)
     assert list(out["t"]) == [0.0, 1.0, 2.0, 3.0, 4.0]
     assert list(out["contact_steps"]) == [0, 0, 4, 2, 0]
-    assert list(analysis.sample(data, burn_in_s=2.0, sample_interval_s=1.0)["contact_steps"]) == [4, 2, 0]  # t = 2, 3, 4
-    assert list(analysis.sample(data, burn_in_s=1.5, sample_interval_s=1.0)["contact_steps"]) == [3, 3, 0, 0]  # t = 1.5 ... 4.5
+    assert list(analysis.sample(data, burn_in_s=2.0, sample_interval_s=1.0)["contact_steps"]) == [
+        4,
+        2,
+        0,
+    ]  # t = 2, 3, 4
+    assert list(analysis.sample(data, burn_in_s=1.5, sample_interval_s=1.0)["contact_steps"]) == [
+        3,
+        3,
+        0,
+        0,
+    ]  # t = 1.5 ... 4.5
 
 
 def test_notch_passages_follow_round_or_leave():
@@ -136,7 +151,13 @@ def _stays_run_by_run(t, corner, rule, min_exit_s):
             i += 1
             continue
         s, c, j = rs[i], lab[i], i
-        while rule == "min_exit" and j + 2 < n and lab[j + 1] < 0 and lab[j + 2] == c and t[re[j + 1]] - t[rs[j + 1]] < min_exit_s - 1e-9:
+        while (
+            rule == "min_exit"
+            and j + 2 < n
+            and lab[j + 1] < 0
+            and lab[j + 2] == c
+            and t[re[j + 1]] - t[rs[j + 1]] < min_exit_s - 1e-9
+        ):
             j += 2
         e = re[j]
         if s == 0 or e >= len(corner):
@@ -155,11 +176,19 @@ def test_vectorised_stays_equal_the_run_by_run_rule():
         # sticky labels: corners 0..2 and -1 outside, in runs
         corner = np.repeat(rng.integers(-1, 3, F), rng.integers(1, 6, F))[:F]
         corner = np.where(rng.random(F) < 0.1, -1, corner)
-        for rule, m in (("any_exit", 0.0), ("min_exit", 0.0), ("min_exit", 1.0), ("min_exit", 2.5), ("min_exit", 100.0)):
+        for rule, m in (
+            ("any_exit", 0.0),
+            ("min_exit", 0.0),
+            ("min_exit", 1.0),
+            ("min_exit", 2.5),
+            ("min_exit", 100.0),
+        ):
             got = events.corner_stays(t, corner, rule, m)
             want, cens = _stays_run_by_run(t, corner, rule, m)
             assert got.censored == cens
-            assert list(zip(got.start.tolist(), got.end.tolist(), got.corner.tolist())) == [tuple(int(v) for v in w) for w in want]
+            assert list(zip(got.start.tolist(), got.end.tolist(), got.corner.tolist())) == [
+                tuple(int(v) for v in w) for w in want
+            ]
             assert np.array_equal(got.tau, t[got.end] - t[got.start])
 
 

@@ -497,7 +497,9 @@ def test_spearman_bootstrap_is_scipys_row_by_row_bootstrap():
                           n_resamples=200, method="percentile", random_state=np.random.default_rng(9))
     assert e.value == pytest.approx(stats.spearmanr(x, y).statistic, abs=1e-14)
     assert e.se == pytest.approx(ref.standard_error, abs=1e-12)
-    assert (e.ci_low, e.ci_high) == pytest.approx((ref.confidence_interval.low, ref.confidence_interval.high), abs=1e-12)
+    assert (e.ci_low, e.ci_high) == pytest.approx(
+        (ref.confidence_interval.low, ref.confidence_interval.high), abs=1e-12
+    )
     assert e.n == 400 and e.ci_low < e.value < e.ci_high
 
 

@@ -33,15 +33,19 @@ def test_lshape_corners():
 def test_body_crossing_at_the_notch():
     """A rod whose body passes the L-shape's notch on the outside is cut; one just inside, or with
     its head resting on a wall, is not; convex chambers never cut a body."""
-    tail, head = np.array([[14.0, 25.0], [15.0, 26.0], [10.0, 10.0]]), np.array([[25.0, 14.0], [26.0, 15.0], [40.0, 10.0]])
+    tail, head = (
+        np.array([[14.0, 25.0], [15.0, 26.0], [10.0, 10.0]]),
+        np.array([[25.0, 14.0], [26.0, 15.0], [40.0, 10.0]]),
+    )
     depth = L.body_depth(tail, head)
-    # the first passes (19.5, 19.5), inside; the second (20.5, 20.5), beyond the corner; the third has its head on x = 40
+    # the first passes (19.5, 19.5), inside; the second (20.5, 20.5), beyond the corner; the third has its head on x =
+    # 40
     assert depth[0] == 0.0 and depth[1] > 0.3 and depth[2] == 0.0
     assert depth[1] == pytest.approx(np.sqrt(2) / 2, abs=1e-9)  # distance of (20, 20) from the line x + y = 41
     kind, walls, radius, convex = L.kernel_args()
     for (t, h), d in zip(zip(tail, head), depth):
-        assert geometry.body_crosses_wall(t[0], t[1], h[0], h[1], walls) == (d > 0)
-    assert geometry.reflex_clearance(14.0, 25.0, 25.0, 14.0, walls) == pytest.approx(np.hypot(0.5, 0.5))
+        assert walls.body_crosses_wall(t[0], t[1], h[0], h[1], walls) == (d > 0)
+    assert walls.reflex_clearance(14.0, 25.0, 25.0, 14.0, walls) == pytest.approx(np.hypot(0.5, 0.5))
     assert (SQ.body_depth(tail, head) == 0).all()
 
 
@@ -68,7 +72,13 @@ def test_regions_and_areas():
     d_c = 3.0
     p = np.array([[1.0, 1.0], [20.0, 1.0], [20.0, 20.0], [39.0, 39.5], [20.0, 2.2]])
     reg, corner = SQ.region(p, d_c)
-    assert list(reg) == [geometry.REGION_CORNER, geometry.REGION_BOUNDARY, geometry.REGION_CENTRE, geometry.REGION_CORNER, geometry.REGION_CENTRE]
+    assert list(reg) == [
+        geometry.REGION_CORNER,
+        geometry.REGION_BOUNDARY,
+        geometry.REGION_CENTRE,
+        geometry.REGION_CORNER,
+        geometry.REGION_CENTRE,
+    ]
     assert corner[0] == 0 and corner[3] == 2 and corner[1] == -1
     a = SQ.region_areas(d_c, resolution=0.02)
     d_b = d_c / np.sqrt(2)

@@ -26,8 +26,13 @@ def _graph() -> dict[str, set[str]]:
         pkg = mod.split(".") if f.name == "__init__.py" else mod.split(".")[:-1]
         found = set(provenance._imports(f))  # every import statement, functions included
         for node in ast.walk(ast.parse(f.read_text())):
-            if (isinstance(node, ast.Call) and getattr(node.func, "id", getattr(node.func, "attr", None)) == "import_module"
-                    and node.args and isinstance(node.args[0], ast.Constant) and str(node.args[0].value).startswith(".")):
+            if (
+                isinstance(node, ast.Call)
+                and getattr(node.func, "id", getattr(node.func, "attr", None)) == "import_module"
+                and node.args
+                and isinstance(node.args[0], ast.Constant)
+                and str(node.args[0].value).startswith(".")
+            ):
                 found.add(".".join(pkg) + node.args[0].value)
         edges = set()
         for m in found:
@@ -82,12 +87,19 @@ def test_a_rule_depends_on_the_kernel_only_where_it_runs_it():
     reruns no plot, no fit and no analysis of a figure that does not run the kernel itself."""
     scripts = PACKAGE.parents[1] / "workflow" / "scripts"
     figs = PACKAGE / "figures"
-    kernel = str(PACKAGE / "dynamics.py")
-    for script, module in (("plot.py", "fig9.py"), ("measure.py", "fig9.py"), ("plot.py", "fig5.py"), ("analyse.py", None),
-                           ("sensitivity_point.py", None), ("scorecard.py", None)):
+    kernel = {str(p) for p in (PACKAGE / "dynamics").glob("*.py")}
+    assert len(kernel) >= 5
+    for script, module in (
+        ("plot.py", "fig9.py"),
+        ("measure.py", "fig9.py"),
+        ("plot.py", "fig5.py"),
+        ("analyse.py", None),
+        ("sensitivity_point.py", None),
+        ("scorecard.py", None),
+    ):
         deps = provenance.sources(scripts / script, *([figs / module] if module else []))
-        assert kernel not in deps, (script, module)
-    assert kernel in provenance.sources(scripts / "simulate.py")  # (the check can fail)
+        assert kernel.isdisjoint(deps), (script, module)
+    assert kernel <= set(provenance.sources(scripts / "simulate.py"))  # (the check can fail)
 
 
 def test_a_drawing_is_an_input_of_its_plot_only():

@@ -36,11 +36,25 @@ SQ = {"shape": "square", "size_mm": 40.0}
 
 def _run(chamber, Pe, lanes, duration, D_l=0.0, v_r=1.74, seed=0):
     m = CFG["model"]
-    model = dynamics.RodModel.from_peclet(Pe, v_r=v_r, dt=m["dt_s"], D_l=D_l, l_min=m["length"]["l_min_mm"] if D_l else None,
-                                          l_max=m["length"]["l_max_mm"] if D_l else None)
-    run = dynamics.simulate_lanes(geometry.from_spec(chamber), model, duration, np.random.default_rng(seed), lanes, record_interval=1.0)
+    model = dynamics.RodModel.from_peclet(
+        Pe,
+        v_r=v_r,
+        dt=m["dt_s"],
+        D_l=D_l,
+        l_min=m["length"]["l_min_mm"] if D_l else None,
+        l_max=m["length"]["l_max_mm"] if D_l else None,
+    )
+    run = dynamics.simulate_lanes(
+        geometry.from_spec(chamber), model, duration, np.random.default_rng(seed), lanes, record_interval=1.0
+    )
     f = run.frames
-    shard = {"t": run.t, "centre": f[:, :, :2], "theta": f[:, :, 2], "length": f[:, :, 3], "contact_steps": f[:, :, 4].astype(np.int64)}
+    shard = {
+        "t": run.t,
+        "centre": f[:, :, :2],
+        "theta": f[:, :, 2],
+        "length": f[:, :, 3],
+        "contact_steps": f[:, :, 4].astype(np.int64),
+    }
     return analysis.analyse_experiment({"chamber": chamber}, [shard], AN)
 
 
@@ -79,7 +93,10 @@ def measured():
 @pytest.mark.parametrize("key", list(REFERENCE))
 def test_lane_kernel_agrees_with_the_one_rod_kernel(measured, key):
     z = _z(key, measured)
-    assert abs(z) <= N_SE, f"{key}: lane kernel {measured[key][0]:.4g} +- {measured[key][1]:.2g}, one-rod kernel {REFERENCE[key]}, z = {z:+.2f}"
+    assert abs(z) <= N_SE, (
+        f"{key}: lane kernel {measured[key][0]:.4g} +- {measured[key][1]:.2g}, one-rod kernel {REFERENCE[key]}, z = "
+        f"{z:+.2f}"
+    )
 
 
 def test_the_comparison_rejects_another_peclet_number():

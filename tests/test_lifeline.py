@@ -89,7 +89,9 @@ def test_a_job_of_a_live_snakemake_is_left_alone(tmp_path):
         print(lifeline._held["watchdog"].pid)
     """))
     fake = tmp_path / "snakemake"
-    fake.write_text(f"import subprocess, sys\nsys.exit(subprocess.run(['/bin/sh', '-c', '{sys.executable} {job}']).returncode)\n")
+    fake.write_text(
+        f"import subprocess, sys\nsys.exit(subprocess.run(['/bin/sh', '-c', '{sys.executable} {job}']).returncode)\n"
+    )
     r = subprocess.run([sys.executable, str(fake)], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
     assert out.read_text() == "ok"

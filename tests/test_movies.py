@@ -34,7 +34,12 @@ def test_a_frame_shows_the_rod_its_head_and_the_chamber_where_they_are():
     assert tuple(img[mid[1], mid[0]]) == animation.COLOURS["rod"]  # the body
     # far from rod, trail and text the frame is the background, and the background is the regions
     lay = animation.layout(ch, 8.0, 2.0, 36)
-    for xy, colour in (((20.0, 5.0), "centre"), ((20.0, 0.8), "boundary"), ((0.6, 0.6), "corner"), ((-1.5, 20.0), "outside")):
+    for xy, colour in (
+        ((20.0, 5.0), "centre"),
+        ((20.0, 0.8), "boundary"),
+        ((0.6, 0.6), "corner"),
+        ((-1.5, 20.0), "outside"),
+    ):
         c, r = np.floor(lay.px(np.array(xy))).astype(int)
         assert tuple(img[r, c]) == tuple(sc.background[r, c]) == animation.COLOURS[colour], (xy, colour)
     # the trail: the head's position 10 frames back is drawn in a blend towards the trail colour

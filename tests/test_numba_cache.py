@@ -14,7 +14,12 @@ print(json.dumps([float(tr.centre[-1, 0]), float(tr.theta[-1])]))
 
 def test_two_processes_compile_into_one_cache(tmp_path):
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))
-    procs = [subprocess.Popen([sys.executable, "-c", SCRIPT], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-c", SCRIPT], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        )
+        for _ in range(2)
+    ]
     outs = [p.communicate(timeout=300) for p in procs]
     for p, (out, err) in zip(procs, outs):
         assert p.returncode == 0, err
@@ -51,7 +56,10 @@ def test_a_damaged_kernel_cache_heals_itself(tmp_path):
     raw pickle error; replicate.kernel_cache empties the index, warns in one line and compiles again."""
     (tmp_path / "kmod.py").write_text(KMOD)
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))
-    run = lambda code: subprocess.run([sys.executable, "-c", code, str(tmp_path)], env=env, capture_output=True, text=True, timeout=300)  # noqa: E731
+    def run(code):
+        return subprocess.run(
+            [sys.executable, "-c", code, str(tmp_path)], env=env, capture_output=True, text=True, timeout=300
+        )
     assert run(HEAL).stdout.strip() == "5.0"
     for damage in (b"", b"\x80\x04garbage"):
         for f in (tmp_path / "cache").rglob("*.nbi"):
@@ -61,6 +69,10 @@ def test_a_damaged_kernel_cache_heals_itself(tmp_path):
         healed = run(HEAL)
         assert healed.returncode == 0, healed.stderr
         lines = healed.stdout.strip().splitlines()
-        assert len(lines) == 2 and lines[0].startswith("warning: numba's kernel cache could not be read (") and lines[1] == "5.0", lines
+        assert (
+            len(lines) == 2
+            and lines[0].startswith("warning: numba's kernel cache could not be read (")
+            and lines[1] == "5.0"
+        ), lines
         assert lines[0].endswith("emptied the cache index of 1 kernels, compiling them again")
         assert run(HEAL).stdout.strip() == "5.0"  # rewritten: the next process loads it again

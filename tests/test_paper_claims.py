@@ -33,7 +33,11 @@ def _ours(row):
     u = f" {row['unit']}" if row["unit"] else ""
     if row["value"] is None:
         return "no value"
-    ci = f" [{row['ci_low']:.4g}, {row['ci_high']:.4g}]" if row["ci_low"] is not None and row["ci_high"] is not None else ""
+    ci = (
+        f" [{row['ci_low']:.4g}, {row['ci_high']:.4g}]"
+        if row["ci_low"] is not None and row["ci_high"] is not None
+        else ""
+    )
     return f"ours {row['value']:.4g}{u}{ci} (n = {row['n']})"
 
 
@@ -47,8 +51,15 @@ def test_claim(claim, metrics, request):
         return
     paper = claim.get("paper")
     if expected == scorecard.NOT_REPRODUCED:
-        request.applymarker(pytest.mark.xfail(strict=True, reason=f"not reproduced: {_ours(row)} vs paper {row['paper']} {row['tolerance']}"))
-    assert row["verdict"] == scorecard.REPRODUCED, f"{claim['id']}: {_ours(row)} vs paper {paper if paper is not None else row['paper']}, tolerance {row['tolerance']}"
+        request.applymarker(
+            pytest.mark.xfail(
+                strict=True, reason=f"not reproduced: {_ours(row)} vs paper {row['paper']} {row['tolerance']}"
+            )
+        )
+    assert row["verdict"] == scorecard.REPRODUCED, (
+        f"{claim['id']}: {_ours(row)} vs paper {paper if paper is not None else row['paper']}, tolerance "
+        f"{row['tolerance']}"
+    )
 
 
 def test_every_metric_carries_its_uncertainty(metrics):

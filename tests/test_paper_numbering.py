@@ -12,8 +12,17 @@ NUMBERING = paper.load()["numbering"]
 
 
 def _files():
-    out = [*ROOT.glob("src/**/*.py"), *ROOT.glob("workflow/**/*.py"), *ROOT.glob("workflow/**/*.smk"), ROOT / "Snakefile",
-           *ROOT.glob("notebooks/*.py"), ROOT / "config.yaml", ROOT / "README.md", ROOT / "workflow" / "paper_values.yaml"]
+    out = [
+        *ROOT.glob("src/**/*.py"),
+        *ROOT.glob("workflow/**/*.py"),
+        *ROOT.glob("workflow/**/*.smk"),
+        ROOT / "Snakefile",
+        *ROOT.glob("notebooks/*.py"),
+        ROOT / "config.yaml",
+        ROOT / "README.md",
+        *ROOT.glob("docs/*.md"),
+        ROOT / "workflow" / "paper_values.yaml",
+    ]
     return [f for f in out if f.is_file()]
 
 

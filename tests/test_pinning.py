@@ -69,7 +69,9 @@ def test_the_mean_pinning_time_is_the_exit_time_of_the_heading_from_its_cone(n_s
     T, alpha = pinning_times(n_sides, D_r, start, seed=n_sides * 100 + int(D_r * 10) + (start == "uniform"))
     mean, se = T.mean(), T.std(ddof=1) / math.sqrt(T.size)
     exact = pinning.mean_pinning_time(alpha, D_r, start, DT)
-    assert abs(mean - exact) < 3 * se, f"alpha = {math.degrees(alpha):.0f} deg, D_r = {D_r}: engine {mean:.4f} +- {se:.4f} s, exact {exact:.4f} s"
+    assert abs(mean - exact) < 3 * se, (
+        f"alpha = {math.degrees(alpha):.0f} deg, D_r = {D_r}: engine {mean:.4f} +- {se:.4f} s, exact {exact:.4f} s"
+    )
     # and the continuous-time formula without the discrete-step widening is further off than that
     # only by the known O(sqrt(dt)) amount (a check that the correction is the right size)
     assert pinning.mean_pinning_time(alpha, D_r, start) < exact
@@ -87,7 +89,9 @@ def test_the_tail_of_the_pinning_time_decays_at_the_slowest_rate(n_sides, D_r):
     est = 1.0 / tail.mean()
     se = est / math.sqrt(tail.size)
     assert tail.size > 200
-    assert abs(est - lam) < 3 * se, f"alpha = {math.degrees(alpha):.0f} deg: engine {est:.3f} +- {se:.3f} /s, exact {lam:.3f} /s"
+    assert abs(est - lam) < 3 * se, (
+        f"alpha = {math.degrees(alpha):.0f} deg: engine {est:.3f} +- {se:.3f} /s, exact {lam:.3f} /s"
+    )
 
 
 def test_a_particle_with_its_heading_outside_the_cone_slides_away_at_once():
@@ -96,7 +100,9 @@ def test_a_particle_with_its_heading_outside_the_cone_slides_away_at_once():
     w = pinning.cone_width(math.pi / 2)
     model = dynamics.RodModel(particle="point", v_r=1.0, D_r=0.0, D_t=0.0, dt=DT)
     for th, stays in ((0.0, True), (0.49 * w, True), (0.51 * w, False), (-0.51 * w, False)):
-        run = dynamics.simulate_lanes(ch, model, 10 * DT, np.random.default_rng(0), initial=np.array([[V[0], V[1], th, 0.0]]))
+        run = dynamics.simulate_lanes(
+            ch, model, 10 * DT, np.random.default_rng(0), initial=np.array([[V[0], V[1], th, 0.0]])
+        )
         moved = np.hypot(*(run.frames[-1, 0, :2] - V))
         assert (moved < 1e-12) == stays, (th, moved)
         assert ch.contains(run.frames[:, 0, :2]).all()

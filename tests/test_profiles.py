@@ -19,7 +19,9 @@ LOCAL = yaml.safe_load((ROOT / "profiles" / "local" / "config.yaml").read_text()
 
 
 def rules() -> set[str]:
-    r = subprocess.run([sys.executable, "-m", "snakemake", "--list-rules"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--list-rules"], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
     assert r.returncode == 0, r.stderr[-2000:]
     # one rule per line, "name (docstring...)" where it has one; docstring lines are indented
     return {ln.split(" (")[0] for ln in r.stdout.splitlines() if ln.strip() and not ln[0].isspace()}
@@ -28,7 +30,7 @@ def rules() -> set[str]:
 def test_the_slurm_profile_names_no_partition_or_account_and_only_real_rules():
     assert SLURM["executor"] == "slurm" and LOCAL["cores"] == 2
     text = (ROOT / "profiles" / "slurm" / "config.yaml").read_text()
-    for key in ("slurm_partition", "slurm_account"):  # the user's, on the command line (README)
+    for key in ("slurm_partition", "slurm_account"):  # the user's, on the command line (docs/cluster.md)
         assert key not in SLURM.get("default-resources", {}), key
         assert all(key not in r for r in SLURM.get("set-resources", {}).values()), key
         assert key in text  # ... and the comment says how to give them
@@ -52,7 +54,11 @@ def test_resources_are_sized_from_the_longest_job_and_the_largest_peak(tmp_path)
     _write(tmp_path, "report/index.tsv", 0.5, "-")
     _write(tmp_path, "compile_kernels.tsv", 2.0, 150.0)
     got = resources.sized(tmp_path)
-    assert got["simulate_rod"] == {"runtime": 14, "mem_mb": 1024, "cpus_per_task": 1}  # ceil(4 x 200 / 60); 2 x 300 < 1024
+    assert got["simulate_rod"] == {
+        "runtime": 14,
+        "mem_mb": 1024,
+        "cpus_per_task": 1,
+    }  # ceil(4 x 200 / 60); 2 x 300 < 1024
     assert got["simulate_batch_*"]["runtime"] == resources.MIN_RUNTIME_MIN
     assert got["measure_target"]["mem_mb"] == 2048  # 2 x 900 MB, rounded up to a multiple of 256 MB
     assert got["report_index"]["mem_mb"] == resources.MIN_MEM_MB  # no peak recorded
@@ -91,6 +97,11 @@ def test_the_slurm_profile_asks_for_at_least_what_the_rules_measured():
 @pytest.mark.parametrize("profile", ["local", "slurm"])
 def test_each_profile_plans_a_target(profile):
     extra = ["--slurm-no-account"] if profile == "slurm" else []
-    r = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--profile", f"profiles/{profile}", "fig3cd", *extra], cwd=ROOT,
-                       capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--profile", f"profiles/{profile}", "fig3cd", *extra],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode == 0, (r.stdout + r.stderr)[-2000:]

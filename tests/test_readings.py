@@ -12,25 +12,42 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from replicate import analysis, config, events, readings, readings_summary, shards, simio
+from replicate import analysis, config, events, readings, shards, simio
 from replicate.figures import fig9
+from replicate.figures.context import MeasureContext
+from replicate.readings import summary as readings_summary
 
 ROOT = Path(__file__).resolve().parents[1]
 FULL = config.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
-CFG = config.load(config.merge(yaml.safe_load((ROOT / "config.yaml").read_text()), yaml.safe_load((ROOT / "tests" / "tiny.yaml").read_text())))
+CFG = config.load(
+    config.merge(
+        yaml.safe_load((ROOT / "config.yaml").read_text()), yaml.safe_load((ROOT / "tests" / "tiny.yaml").read_text())
+    )
+)
 
 
 def test_every_combination_of_the_simulation_choices_is_a_cell():
     """Counted against config.yaml's choices: dt x sliding x (excess, zero_normal with each corner
     normal), the corner normal a dimension only under the literal rule (its `applies`)."""
     ch = FULL["choices"]
-    walls = [(w, c) for w in ch["wall_rule"]["search"] for c in ch["corner_normal"]["search"] if w == "zero_normal" or c == FULL["model"]["corner_normal"]]
-    want = {(dt, sl, w, c) for dt, sl, (w, c) in itertools.product(ch["dt_s"]["search"], ch["sliding"]["search"], walls)}
+    walls = [
+        (w, c)
+        for w in ch["wall_rule"]["search"]
+        for c in ch["corner_normal"]["search"]
+        if w == "zero_normal" or c == FULL["model"]["corner_normal"]
+    ]
+    want = {
+        (dt, sl, w, c) for dt, sl, (w, c) in itertools.product(ch["dt_s"]["search"], ch["sliding"]["search"], walls)
+    }
     got = [tuple(c[d] for d in readings.CELL_DIMS) for c in readings.cells(FULL)]
     assert len(got) == len(set(got)) == len(want) == 108 and set(got) == want
     v_r, l_r = FULL["model"]["v_r_mm_s"], FULL["model"]["l_r_mm"]
-    assert any(abs(v_r * dt / l_r - 0.1) < 1e-4 for dt in ch["dt_s"]["search"]) and any(abs(v_r * dt / l_r - 0.2) < 1e-4 for dt in ch["dt_s"]["search"])
-    assert len(readings.dl_variants(FULL)) == len(ch["length_bounds_mm"]["search"]) * len(ch["dt_follows_length"]["search"])
+    assert any(abs(v_r * dt / l_r - 0.1) < 1e-4 for dt in ch["dt_s"]["search"]) and any(
+        abs(v_r * dt / l_r - 0.2) < 1e-4 for dt in ch["dt_s"]["search"]
+    )
+    assert len(readings.dl_variants(FULL)) == len(ch["length_bounds_mm"]["search"]) * len(
+        ch["dt_follows_length"]["search"]
+    )
 
 
 def test_the_analysis_grid_covers_every_combination_once():
@@ -39,7 +56,9 @@ def test_the_analysis_grid_covers_every_combination_once():
         rec = readings.record_interval(dt, FULL["readings"]["runs"]["frames_s"])
         grid = readings.analysis_grid(FULL, rec)
         covered = [(s["sample_s"], s["min_exit_s"], a["d_c_mm"]) for a in grid for s in a["stands_for"]]
-        assert sorted(covered, key=str) == sorted(itertools.product(an["sample_s"], map(float, an["min_exit_s"]), map(float, an["d_c_mm"])), key=str)
+        assert sorted(covered, key=str) == sorted(
+            itertools.product(an["sample_s"], map(float, an["min_exit_s"]), map(float, an["d_c_mm"])), key=str
+        )
         for a in grid:  # whole frames; "any exit" exactly where no exit length is merged
             assert abs(a["sample_interval_s"] / rec - round(a["sample_interval_s"] / rec)) < 1e-9
             assert (a["merged_exits"] == 0) == (a["min_exit_s"] <= a["sample_interval_s"] + 1e-12)
@@ -91,9 +110,9 @@ def test_refit_reads_other_fit_methods_exactly(tmp_path):
         A[e] = analysis.analyse_experiment(spec, [simio.load_npz(tmp_path / f"{e}.npz")], CFG["analysis"])
     by_role = {"rigid": A[main], "fluct": A[dl]}
     an = dict(CFG["analysis"], mixture_bootstrap=10)
-    once = fig9.measure({"analysis": dict(an, tau_fit="ml", psi_fit="moments")}, by_role, {})[0]
+    once = fig9.measure(MeasureContext(analysis=dict(an, tau_fit="ml", psi_fit="moments")), by_role, {})[0]
     for tf, pf in itertools.product(("ml", "loglinear"), ("moments", "lsq")):
-        direct = fig9.measure({"analysis": dict(an, tau_fit=tf, psi_fit=pf)}, by_role, {})[0]
+        direct = fig9.measure(MeasureContext(analysis=dict(an, tau_fit=tf, psi_fit=pf)), by_role, {})[0]
         re = readings.refit(once, tf, pf)
         for k in ("tau_a_Dl0", "tau_b_Dl3.6", "psi_c_mean_Dl0", "psi_c_sd_Dl3.6"):
             assert (re[k]["value"], re[k]["se"]) == (direct[k]["value"], direct[k]["se"]), (tf, pf, k)
@@ -117,7 +136,11 @@ def test_a_topped_up_reading_is_the_screening_of_both_stages_rods_together(tmp_p
     over = [i for i, r in enumerate(rows) if r["rel_se_main"] > thr]
     assert over and len(over) < len(rows), [r["rel_se_main"] for r in rows]
     plan = readings.topup_plan(cfg, rows)
-    assert len(plan) == 1 and plan[0]["run"] not in runs and plan[0]["lanes"] == cfg["readings"]["screening"]["topup_max_lanes"]
+    assert (
+        len(plan) == 1
+        and plan[0]["run"] not in runs
+        and plan[0]["lanes"] == cfg["readings"]["screening"]["topup_max_rod_steps"] // 2000  # rod-steps: 1000 s / 0.5 s
+    )
     t = plan[0]
     shards.run_shard(t["spec"], 0, tmp_path / "top.npz", log=lambda m: None)
     top = [simio.load_npz(tmp_path / "top.npz")]
@@ -144,35 +167,58 @@ def test_the_plans_ask_for_rods_by_how_far_short_the_worst_is():
     plan = readings.topup_plan(FULL, [row(0.04), row(0.10), row(0.07), row(0.01, 1)])
     assert len(plan) == 1 and plan[0]["worst_rel_se"] == 0.10 and plan[0]["screening"] == 0
     assert plan[0]["lanes"] == math.ceil(sc["lanes"] * 4 * sc["topup_safety"]) - sc["lanes"]
-    assert readings.topup_plan(FULL, [row(math.inf)])[0]["lanes"] == sc["topup_max_lanes"]
+    fine = readings.topup_plan(FULL, [row(math.inf)])[0]  # no error estimate: the cost bound, in shards of 64 rods
+    assert fine["lanes"] == sc["topup_max_rod_steps"] // (10000 / 0.005) and fine["spec"]["n_shards"] == 4
+    coarse = next(c for c in readings.cells(FULL) if c["dt_s"] == 4.0)
+    far_row = {"screening": 0, "cell_name": readings.cell_name(FULL, coarse), "cell": coarse, "rel_se_main": 2.0}
+    far = readings.topup_plan(FULL, [far_row])
+    assert far[0]["lanes"] == sc["topup_max_lanes"] and far[0]["spec"]["lanes"] <= readings.TOPUP_SHARD_LANES
     assert readings.topup_plan(FULL, [row(0.05), row(0.01)]) == []
     ref = FULL["readings"]["refine"]
     short = {"n_long": {"Dl0": 150, "Dl3.6": 400}, "rel_se_tau_b": {"Dl0": 0.12, "Dl3.6": 0.2}}
     assert readings._short_factor(short, ref) == min(2.0, 1.44)  # Dl3.6 is met by its 400 long stays
-    assert readings._short_factor(dict(short, n_long={"Dl0": 0, "Dl3.6": 0}, rel_se_tau_b={"Dl0": None, "Dl3.6": 0.05}), ref) == math.inf
+    assert (
+        readings._short_factor(
+            dict(short, n_long={"Dl0": 0, "Dl3.6": 0}, rel_se_tau_b={"Dl0": None, "Dl3.6": 0.05}), ref
+        )
+        == math.inf
+    )
     plan_cell = {"cell": cell, "cell_name": name, "lanes": 10, "runs": readings.refinement_runs(FULL, cell, 10)}
     met = dict(short, statistics_met=True)
     assert readings.refine_more_plan(FULL, [plan_cell], [[met]]) == []
     more = readings.refine_more_plan(FULL, [plan_cell], [[met, dict(short, statistics_met=False)]])
     assert more[0]["c"] == 0 and more[0]["extra_lanes"] == math.ceil(10 * 1.44 * ref["safety"]) - 10
-    assert "circle" not in more[0]["runs"]["roles"] and set(more[0]["adds_to"]) == set(plan_cell["runs"]["specs"]) - {plan_cell["runs"]["roles"]["circle"]}
+    assert "circle" not in more[0]["runs"]["roles"] and set(more[0]["adds_to"]) == set(plan_cell["runs"]["specs"]) - {
+        plan_cell["runs"]["roles"]["circle"]
+    }
     assert set(more[0]["runs"]["specs"]).isdisjoint(plan_cell["runs"]["specs"])
 
 
 def test_score_is_the_scorecards_z_summed_over_calibration_and_held_out_claims():
     calib, valid = readings.claims(CFG["readings"])
-    m = {"fig5": {"metrics": {"mean_tau_Pe13": {"value": 37.0 + 8.0, "se": 0.0, "ci_low": 45.0, "ci_high": 45.0, "n": 1},
-                              "Pe_at_tau37": {"value": 13.0, "se": 1.3, "ci_low": 10.0, "ci_high": 16.0, "n": 1}}}}
+    m = {
+        "fig5": {
+            "metrics": {
+                "mean_tau_Pe13": {"value": 37.0 + 8.0, "se": 0.0, "ci_low": 45.0, "ci_high": 45.0, "n": 1},
+                "Pe_at_tau37": {"value": 13.0, "se": 1.3, "ci_low": 10.0, "ci_high": 16.0, "n": 1},
+            }
+        }
+    }
     sc = readings.score(m, calib, valid)
     assert math.isclose(sc["z"]["S_tau_pe13"], 1.0) and math.isclose(sc["z"]["S_pe_at_37s"], 0.0)
     assert math.isclose(sc["calibration"], 1.0) and sc["validation_n"] == 0 and "S_tau_a_dl0" in sc["missing"]
-    assert readings.score({}, calib, valid)["calibration"] == math.inf  # a reading without the calibration numbers ranks last
+    assert (
+        readings.score({}, calib, valid)["calibration"] == math.inf
+    )  # a reading without the calibration numbers ranks last
 
 
 def test_an_ordering_claim_met_by_a_wide_margin_adds_nothing():
     below = {"compare": "below"}
     assert readings.discrepancy(below, -40.0) == 0.0 and readings.discrepancy(below, 2.0) == 4.0
-    assert readings.discrepancy({"compare": "above"}, -3.0) == 9.0 and readings.discrepancy({"compare": "value"}, -3.0) == 9.0
+    assert (
+        readings.discrepancy({"compare": "above"}, -3.0) == 9.0
+        and readings.discrepancy({"compare": "value"}, -3.0) == 9.0
+    )
 
 
 def _fake_rows(cfg, calibrated_when):
@@ -181,7 +227,13 @@ def _fake_rows(cfg, calibrated_when):
         for cell in readings.cells(cfg):
             rec = readings.record_interval(cell["dt_s"], cfg["readings"]["runs"]["frames_s"])
             for a in readings.analysis_grid(cfg, rec):
-                r = {"screening": rep, "cell": cell, "record_interval_s": rec, "analysis": a, "stands_for": a["stands_for"]}
+                r = {
+                    "screening": rep,
+                    "cell": cell,
+                    "record_interval_s": rec,
+                    "analysis": a,
+                    "stands_for": a["stands_for"],
+                }
                 r["calibration"] = 0.5 if calibrated_when(rep, r) else 50.0
                 rows.append(r)
     return rows
@@ -192,11 +244,21 @@ def test_no_reading_statements_need_every_combination_evaluated():
     every screening; a screening that calibrates where the other does not is marked unstable."""
     cfg = copy.deepcopy(CFG)
     cfg["readings"]["calibrated_score"] = 2.0
-    rows = _fake_rows(cfg, lambda rep, r: r["cell"]["wall_rule"] == "excess" and (rep == 0 or r["analysis"]["sample_interval_s"] == r["record_interval_s"]))
+    rows = _fake_rows(
+        cfg,
+        lambda rep, r: (
+            r["cell"]["wall_rule"] == "excess"
+            and (rep == 0 or r["analysis"]["sample_interval_s"] == r["record_interval_s"])
+        ),
+    )
     st = {(s["dimension"], s["value"]): s["statement"] for s in readings_summary.value_statements(cfg, rows)}
-    assert st[("wall rule", "zero_normal/vertex")].startswith("no reading with wall rule = zero_normal/vertex calibrates (")
+    assert st[("wall rule", "zero_normal/vertex")].startswith(
+        "no reading with wall rule = zero_normal/vertex calibrates ("
+    )
     assert st[("wall rule", "excess")].startswith("calibrates in")
-    assert st[("sampling (s)", 2.5)].startswith("**unstable**") and st[("sampling (s)", "frames")].startswith("calibrates in")
+    assert st[("sampling (s)", 2.5)].startswith("**unstable**") and st[("sampling (s)", "frames")].startswith(
+        "calibrates in"
+    )
     missing = [r for r in rows if not (r["screening"] == 1 and r["cell"]["corner_normal"] == "per_wall")]
     st = {(s["dimension"], s["value"]): s["statement"] for s in readings_summary.value_statements(cfg, missing)}
     assert st[("wall rule", "zero_normal/per_wall")].startswith("not evaluated in full")
@@ -219,27 +281,57 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     import subprocess
     import sys
 
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "--directory", str(tmp_path), "--cores", "2", "readings",
-           "--configfile", str(ROOT / "config.yaml"), str(ROOT / "tests" / "tiny.yaml")]
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-s",
+        str(ROOT / "Snakefile"),
+        "--directory",
+        str(tmp_path),
+        "--cores",
+        "2",
+        "readings",
+        "--configfile",
+        str(ROOT / "config.yaml"),
+        str(ROOT / "tests" / "tiny.yaml"),
+    ]
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     out = tmp_path / "results" / "readings"
     summary = (out / "summary.md").read_text()
-    for head in ("## Which readings calibrate", "### Every value of every choice", "## Held-out claims (refined runs only)", "Pareto front",
-                 "## What nothing reconciles"):
+    for head in (
+        "## Which readings calibrate",
+        "### Every value of every choice",
+        "## Held-out claims (refined runs only)",
+        "Pareto front",
+        "## What nothing reconciles",
+    ):
         assert head in summary, head
     # table.csv: every combination of the screening's discrete choices, in every screening, once
     table = list(csv.DictReader(io.StringIO((out / "table.csv").read_text())))
     reps = CFG["readings"]["screening"]["repeats"]
     assert sum(len(row["stands_for"].split("; ")) for row in table) == readings.combinations(CFG) * reps
-    keys = [(row["screening"], row["dt_s"], row["wall_rule"], row["corner_normal"], row["sample_interval_s"], row["merged_exits"], row["d_c_mm"]) for row in table]
+    keys = [
+        (
+            row["screening"],
+            row["dt_s"],
+            row["wall_rule"],
+            row["corner_normal"],
+            row["sample_interval_s"],
+            row["merged_exits"],
+            row["d_c_mm"],
+        )
+        for row in table
+    ]
     assert len(keys) == len(set(keys))
     # refined.csv: every calibrated reading x D_l variant x fit methods
     refined = list(csv.DictReader(io.StringIO((out / "refined.csv").read_text())))
     n_cal = len({readings.reading_key(p) for c in json.loads((out / "calibrated.json").read_text()) for p in
                  [dict(x, cell=c["cell"]) for x in c["readings"]]})
     assert len(refined) == n_cal * len(readings.dl_variants(CFG)) * 4 > 0
-    # the screening's second stage: every reading above max_rel_se after the first stage, and only those, evaluated again
+    # the screening's second stage: every reading above max_rel_se after the first stage, and only those, evaluated
+    # again
     first = [r for p in sorted((out / "screen").glob("*.json")) for r in json.loads(p.read_text())]
     final = [r for p in sorted((out / "screen" / "final").glob("*.json")) for r in json.loads(p.read_text())]
     assert len(first) == len(final) == len(table)
@@ -247,11 +339,15 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     assert any(over) and [bool(r["topup_lanes"]) for r in final] == over
     # the refinement's second round: the cells short after the first, their rows from both rounds' rods
     more = json.loads((out / "refine_more.json").read_text())
-    assert more and sorted(int(p.stem[4:]) for p in (out / "refined2").glob("cell*.json")) == sorted(m["c"] for m in more)
+    assert more and sorted(int(p.stem[4:]) for p in (out / "refined2").glob("cell*.json")) == sorted(
+        m["c"] for m in more
+    )
     for m in more:
         rows2 = json.loads((out / "refined2" / f"cell{m['c']}.json").read_text())
         assert rows2 and all(r["round"] == 2 and r["lanes"] == m["lanes"] + m["extra_lanes"] for r in rows2)
-    assert sum(r["round"] == "2" for r in refined) == sum(len(json.loads((out / "refined2" / f"cell{m['c']}.json").read_text())) for m in more)
+    assert sum(r["round"] == "2" for r in refined) == sum(
+        len(json.loads((out / "refined2" / f"cell{m['c']}.json").read_text())) for m in more
+    )
     assert (tmp_path / "results" / "figures" / "readings.png").stat().st_size > 1000
     best = yaml.safe_load((out / "best_reading.yaml").read_text())
     assert set(best) == {"model", "analysis"} and "corner_normal" in best["model"]
@@ -262,6 +358,13 @@ def test_pareto_front_is_the_set_no_reading_beats_on_both():
     rng = np.random.default_rng(2)
     rows = [{"calibration_score": float(c), "validation": float(v)} for c, v in rng.integers(0, 30, (300, 2))]
     front = readings_summary.pareto(rows)
-    dominated = lambda r: any(o["calibration_score"] <= r["calibration_score"] and o["validation"] <= r["validation"]  # noqa: E731
-                              and (o["calibration_score"], o["validation"]) != (r["calibration_score"], r["validation"]) for o in rows)
-    assert {(r["calibration_score"], r["validation"]) for r in front} == {(r["calibration_score"], r["validation"]) for r in rows if not dominated(r)}
+    def dominated(r):
+        return any(
+            o["calibration_score"] <= r["calibration_score"]
+            and o["validation"] <= r["validation"]
+            and (o["calibration_score"], o["validation"]) != (r["calibration_score"], r["validation"])
+            for o in rows
+        )
+    assert {(r["calibration_score"], r["validation"]) for r in front} == {
+        (r["calibration_score"], r["validation"]) for r in rows if not dominated(r)
+    }

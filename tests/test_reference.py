@@ -54,7 +54,9 @@ RULES = [f"{sl}/{w}" for w in ("excess", "zero_normal/vertex", "zero_normal/per_
 
 def _model(over, rule):
     sliding, wall_rule, *corner = rule.split("/")
-    kw = dict(D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding, wall_rule=wall_rule, corner_normal=(corner or ["vertex"])[0])
+    kw = dict(
+        D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding, wall_rule=wall_rule, corner_normal=(corner or ["vertex"])[0]
+    )
     kw.update(over)
     return dynamics.RodModel.from_peclet(13.0).with_(**kw)
 
@@ -73,7 +75,15 @@ def test_single_tries_match(case, sliding):
         assert st_k == st_n
         np.testing.assert_allclose(got, want, rtol=0, atol=REFERENCE_TOL)
         statuses.add(st_k)
-    if case in ("flat_wall", "concave_corner", "convex_corner", "circle_wall", "grazing", "hexagon_wall", "triangle_corner"):
+    if case in (
+        "flat_wall",
+        "concave_corner",
+        "convex_corner",
+        "circle_wall",
+        "grazing",
+        "hexagon_wall",
+        "triangle_corner",
+    ):
         assert 1 in statuses, "the case must exercise the head rule"
     if case == "tail_rejection":
         assert -1 in statuses, "the case must exercise the tail rule"
@@ -140,13 +150,13 @@ def geometry_ok(chamber, s):
 
 
 def test_a_borrowed_view_is_the_array_without_its_reference_count():
-    """dynamics._borrowed (the kernel's views of its own arguments): the same memory, shape and
+    """dynamics.lanes._borrowed (the kernel's views of its own arguments): the same memory, shape and
     strides, so reads and writes go to the array itself."""
     from numba import njit
 
     @njit
     def probe(a):
-        v = dynamics._borrowed(a)
+        v = dynamics.lanes._borrowed(a)
         v[1, 2] = -1.0
         return v.sum(), v.shape[0], v.shape[1], v[2, 0]
 
@@ -161,10 +171,20 @@ def test_corner_normals_differ_at_a_corner_only():
     nowhere else: on a flat wall and on the circle the two readings are the same computation."""
     rng = np.random.default_rng(3)
     draws = rng.standard_normal((300, 4)) * 3.0
-    for case, differs in (("concave_corner", True), ("triangle_corner", True), ("flat_wall", False), ("circle_wall", False), ("hexagon_wall", False)):
+    for case, differs in (
+        ("concave_corner", True),
+        ("triangle_corner", True),
+        ("flat_wall", False),
+        ("circle_wall", False),
+        ("hexagon_wall", False),
+    ):
         chamber, init, over = CASES[case]
-        got = {c: np.array([dynamics.step_once(chamber, _model(over, f"slide_excess/zero_normal/{c}"), init, z)[0] for z in draws])
-               for c in dynamics.CORNER_NORMALS}
+        got = {
+            c: np.array(
+                [dynamics.step_once(chamber, _model(over, f"slide_excess/zero_normal/{c}"), init, z)[0] for z in draws]
+            )
+            for c in dynamics.CORNER_NORMALS
+        }
         gap = np.abs(got["vertex"] - got["per_wall"]).max()
         assert (gap > 1e-6) == differs, f"{case}: the corner normals differ by {gap:.2e}"
 

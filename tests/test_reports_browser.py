@@ -31,7 +31,9 @@ def chromium() -> str:
         return found
     sudo = [] if os.geteuid() == 0 else ["sudo", "-n"]  # as root (CI), else passwordless sudo
     for cmd in (sudo + ["apt-get", "update", "-q"], sudo + ["apt-get", "install", "-y", "-q", "chromium"]):
-        r = subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"))
+        r = subprocess.run(
+            cmd, capture_output=True, text=True, timeout=900, env=dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+        )
         assert r.returncode == 0, f"{' '.join(cmd)} failed:\n{r.stderr[-2000:]}"
     found = shutil.which("chromium")
     assert found, "chromium is not on the PATH after apt-get install chromium"
@@ -82,20 +84,35 @@ def test_every_page_renders_with_its_images_in_a_real_browser(pages, tmp_path):
     for page in pages:
         wrapper = tmp_path / f"check_{page.stem}.html"
         wrapper.write_text(
-            "<!doctype html><html><body><iframe id='f' src='" + page.as_uri() + "' width='1400' height='900'></iframe><pre id='out'>pending</pre>"
+            "<!doctype html><html><body><iframe id='f' src='"
+            + page.as_uri()
+            + "' width='1400' height='900'></iframe><pre id='out'>pending</pre>"
             # videos load their metadata after the page's load event: wait (up to 8 s) until each has
             # it (readyState >= 1, HAVE_METADATA) or has failed (v.error: e.g. a codec the browser lacks)
             "<script>const f=document.getElementById('f');f.onload=()=>{const d=f.contentDocument;let tries=0;"
             "const check=()=>{const vids=[...d.querySelectorAll('video')];"
             "if(vids.some(v=>v.readyState<1&&!v.error)&&tries++<80){setTimeout(check,100);return;}"
-            "const bad=[];for(const im of d.images){if(!(im.complete&&im.naturalWidth>0))bad.push(im.getAttribute('src').slice(0,80));}"
-            "for(const v of vids){if(v.readyState<1||v.error||!(v.duration>0))bad.push('video '+v.currentSrc+' readyState '+v.readyState"
+            "const bad=[];for(const im of "
+            "d.images){if(!(im.complete&&im.naturalWidth>0))bad.push(im.getAttribute('src').slice(0,80));}"
+            "for(const v of vids){if(v.readyState<1||v.error||!(v.duration>0))bad.push('video '+v.currentSrc+' "
+            "readyState '+v.readyState"
             "+' error '+(v.error?v.error.code:'none'));}"
-            "document.getElementById('out').textContent='RESULT'+JSON.stringify({images:d.images.length,videos:vids.length,"
-            "durations:vids.map(v=>v.duration),bad:bad});};check();};</script></body></html>")
+            "document.getElementById('out').textContent='RESULT'"
+            "+JSON.stringify({images:d.images.length,videos:vids.length,"
+            "durations:vids.map(v=>v.duration),bad:bad});};check();};</script></body></html>"
+        )
         # as root, on a machine with a closed network: no sandbox, no background connections, an empty profile
-        base = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-                "--disable-component-update", "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}"]
+        base = [
+            "--headless=new",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            f"--user-data-dir={tmp_path / 'profile'}",
+        ]
         flags = base + ["--allow-file-access-from-files", "--virtual-time-budget=10000"]
         r = subprocess.run([exe, *flags, "--dump-dom", wrapper.as_uri()], capture_output=True, text=True, timeout=120)
         m = re.search(r"RESULT(\{.*?\})</pre>", r.stdout)
@@ -107,6 +124,10 @@ def test_every_page_renders_with_its_images_in_a_real_browser(pages, tmp_path):
         if page.name in ("index.html", "movies.html"):
             assert res["videos"] == 3, res  # Movies S4-S6, each played by the browser (metadata read, duration > 0)
         shot = screens / f"{page.stem}.png"
-        r = subprocess.run([exe, *base, "--window-size=1400,2400", f"--screenshot={shot}", page.as_uri()], capture_output=True, text=True,
-                           timeout=120)
+        r = subprocess.run(
+            [exe, *base, "--window-size=1400,2400", f"--screenshot={shot}", page.as_uri()],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
         assert shot.stat().st_size > 10_000, r.stderr[-1000:]

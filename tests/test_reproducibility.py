@@ -41,7 +41,9 @@ def test_consecutive_shards_reproducible_shard_by_shard():
         assert np.array_equal(_frames(a), _frames(b))
     # shard 2 alone, from shard 1's final state and its own spawned seed, is the same shard
     ss = np.random.SeedSequence(2024).spawn(3)[2]
-    alone = dynamics.simulate(SQ, M, 100.0, np.random.default_rng(ss), record_interval=0.1, initial=first[1].final_state)
+    alone = dynamics.simulate(
+        SQ, M, 100.0, np.random.default_rng(ss), record_interval=0.1, initial=first[1].final_state
+    )
     assert np.array_equal(_frames(alone), _frames(first[2]))
     # consecutive shards join: each starts where the previous ended
     assert np.array_equal(_frames(first[1])[0, :4], first[0].final_state)
@@ -52,7 +54,9 @@ def test_lanes_same_seed_identical_and_independent_of_call_size(monkeypatch):
     a = dynamics.simulate_lanes(SQ, M, 200.0, np.random.default_rng(9), 8, record_interval=0.1)
     monkeypatch.setattr(dynamics, "STEPS_PER_CALL", 1000)  # many small calls
     seen = []
-    b = dynamics.simulate_lanes(SQ, M, 200.0, np.random.default_rng(9), 8, record_interval=0.1, progress=lambda d, t: seen.append(d))
+    b = dynamics.simulate_lanes(
+        SQ, M, 200.0, np.random.default_rng(9), 8, record_interval=0.1, progress=lambda d, t: seen.append(d)
+    )
     assert np.array_equal(a.frames, b.frames)
     assert np.array_equal(a.counters, b.counters)
     assert np.array_equal(a.final_state, b.final_state)

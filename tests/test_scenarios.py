@@ -40,7 +40,14 @@ def test_a_run_is_keyed_by_what_its_shards_depend_on():
     k = scenarios.sim_key(spec)
     assert k.startswith("square_pe13-") and base.SAFE_NAME.fullmatch(k)
     assert scenarios.sim_key(dict(spec, burn_in_s=500.0)) == k  # the burn-in is the analysis's
-    for change in ({"Pe": 20.0}, {"lanes": 8}, {"seed": 1}, {"shard_duration_s": 1e4}, {"model": dict(spec["model"], dt=0.01)}, {"name": "other"}):
+    for change in (
+        {"Pe": 20.0},
+        {"lanes": 8},
+        {"seed": 1},
+        {"shard_duration_s": 1e4},
+        {"model": dict(spec["model"], dt=0.01)},
+        {"name": "other"},
+    ):
         assert scenarios.sim_key(dict(spec, **change)) != k, change
     a = scenarios.analysis_key(spec, cfg["analysis"])
     assert a.startswith(k + "-a")
@@ -70,7 +77,9 @@ def test_resolve_in_place_and_named():
     assert r["configs"]["results/scenarios/dc25"]["analysis"]["d_c_mm"] == 2.5
     r = scenarios.resolve(dict(BASE, scenario="converged"), BASE, load)  # a declared one: its overlay
     assert r["configs"]["results/scenarios/converged"]["model"]["dt_s"] == 0.00125
-    assert scenarios.resolve(dict(BASE, scenario=40), BASE, load)["active"] == "results/scenarios/40"  # --config scenario=40
+    assert (
+        scenarios.resolve(dict(BASE, scenario=40), BASE, load)["active"] == "results/scenarios/40"
+    )  # --config scenario=40
     for name in ("a/b", "..", "x" * 65, ".x", True, ["a"]):
         with pytest.raises(base.ConfigError, match="config key scenario: got"):
             scenarios.resolve(dict(BASE, scenario=name), BASE, load)
@@ -129,7 +138,10 @@ def test_an_override_in_place_is_announced(default_fig9, tmp_path):
     (line,) = [ln for ln in (r.stdout + r.stderr).splitlines() if "results/ now holds a non-default reading" in ln]
     assert "these config keys differ from config.yaml:" in line and "analysis.d_c_mm" in line
     r = smk(d, "-n", "fig9")  # tiny.yaml itself differs from config.yaml: named too
-    assert "results/ now holds a non-default reading" in r.stdout + r.stderr and "analysis.burn_in_s" in r.stdout + r.stderr
+    assert (
+        "results/ now holds a non-default reading" in r.stdout + r.stderr
+        and "analysis.burn_in_s" in r.stdout + r.stderr
+    )
 
 
 def test_a_scenario_built_alone_or_beside_the_default_gives_the_same_numbers(default_fig9, tmp_path):
@@ -156,20 +168,35 @@ def test_the_scorecard_names_its_reading_and_its_scenario_columns():
 
     claims = scorecard.load_claims()
     rows = scorecard.scorecard(claims, {}, {scorecard.scenario_column("converged"): {}})
-    md = scorecard.to_markdown(rows, protocols=[scorecard.scenario_column("converged")], reading={"scenario": None, "overridden": ["analysis.d_c_mm"]})
+    md = scorecard.to_markdown(
+        rows,
+        protocols=[scorecard.scenario_column("converged")],
+        reading={"scenario": None, "overridden": ["analysis.d_c_mm"]},
+    )
     assert "- scenario converged (its own build, results/scenarios/converged/)" in md and "| scenario converged |" in md
     assert "Reading: **non-default** -- config.yaml with overrides of analysis.d_c_mm" in md
     md = scorecard.to_markdown(rows, reading={"scenario": "dc25", "overlay": ["analysis.d_c_mm = 2.5"]})
     assert "(dc25)." in md and "Reading: scenario `dc25` (results/scenarios/dc25/): analysis.d_c_mm = 2.5." in md
-    assert "Reading: the default (config.yaml)." in scorecard.to_markdown(rows, reading={"scenario": None, "overridden": []})
+    assert "Reading: the default (config.yaml)." in scorecard.to_markdown(
+        rows, reading={"scenario": None, "overridden": []}
+    )
 
 
 def test_a_scenario_that_cannot_build_every_figure_says_why(tmp_path):
     """A scenario with dt = 4 s cannot tile the figures' 0.1 s frames: building it names the reason,
     and declared, it does not block results/."""
-    r = smk(tmp_path, "-n", "fig9", configs=[str(ROOT / "tests" / "protocols" / "coarse_step.yaml")], extra=["--config", "scenario=coarse"])
+    r = smk(
+        tmp_path,
+        "-n",
+        "fig9",
+        configs=[str(ROOT / "tests" / "protocols" / "coarse_step.yaml")],
+        extra=["--config", "scenario=coarse"],
+    )
     assert r.returncode != 0
-    assert "scenario 'coarse': invalid configuration" in r.stdout + r.stderr and "whole multiple of model.dt_s=4.0" in r.stdout + r.stderr
+    assert (
+        "scenario 'coarse': invalid configuration" in r.stdout + r.stderr
+        and "whole multiple of model.dt_s=4.0" in r.stdout + r.stderr
+    )
     decl = tmp_path / "coarse.yaml"
     decl.write_text("scenarios: {coarse: tests/protocols/coarse_step.yaml}\n")
     assert smk(tmp_path, "-n", "fig9", configs=[str(decl)]).returncode == 0

@@ -3,10 +3,27 @@ from replicate import scorecard as sc
 
 
 def m(value, lo=None, hi=None):
-    return {"value": value, "ci_low": value if lo is None else lo, "ci_high": value if hi is None else hi, "n": 10, "se": 0.1, "unit": "s", "method": "x"}
+    return {
+        "value": value,
+        "ci_low": value if lo is None else lo,
+        "ci_high": value if hi is None else hi,
+        "n": 10,
+        "se": 0.1,
+        "unit": "s",
+        "method": "x",
+    }
 
 
-CLAIM = {"id": "X", "description": "x", "target": "t", "metric": "a", "compare": "value", "paper": 37.0, "tolerance": 8.0, "unit": "s"}
+CLAIM = {
+    "id": "X",
+    "description": "x",
+    "target": "t",
+    "metric": "a",
+    "compare": "value",
+    "paper": 37.0,
+    "tolerance": 8.0,
+    "unit": "s",
+}
 
 
 def test_value_rule():
@@ -45,7 +62,10 @@ def test_a_verdict_that_flips_with_the_method_is_marked():
     claim = dict(CLAIM, alternatives=["a_lsq", "a_other"])
     rows = sc.scorecard({"claims": [claim]}, {"t": {"metrics": {"a": m(40.0), "a_lsq": m(50.0), "a_other": m(36.0)}}})
     assert rows[0]["verdict"] == sc.REPRODUCED
-    assert rows[0]["method_check"].startswith("METHOD-DEPENDENT: a_lsq = 50: not reproduced") and "a_other = 36: reproduced" in rows[0]["method_check"]
+    assert (
+        rows[0]["method_check"].startswith("METHOD-DEPENDENT: a_lsq = 50: not reproduced")
+        and "a_other = 36: reproduced" in rows[0]["method_check"]
+    )
     rows = sc.scorecard({"claims": [claim]}, {"t": {"metrics": {"a": m(40.0), "a_lsq": m(39.0), "a_other": m(36.0)}}})
     assert rows[0]["method_check"].startswith("same verdict with")
 
@@ -53,8 +73,11 @@ def test_a_verdict_that_flips_with_the_method_is_marked():
 def test_the_scorecard_explains_itself():
     """Issue 25, item 2: the verdict rule at the top, codes spelled out, units on our values, and one
     line per claim not reproduced saying which way it misses and by how much."""
-    claims = [dict(CLAIM, id="MISS", tolerance_reason="rel10"), dict(CLAIM, id="HIT", tolerance_reason="the paper's +- 8 s"),
-              dict(CLAIM, id="ORDER", compare="below", reference=1.0, paper=None)]
+    claims = [
+        dict(CLAIM, id="MISS", tolerance_reason="rel10"),
+        dict(CLAIM, id="HIT", tolerance_reason="the paper's +- 8 s"),
+        dict(CLAIM, id="ORDER", compare="below", reference=1.0, paper=None),
+    ]
     metrics = {"t": {"metrics": {"a": m(9.7)}}}
     rows = [sc.evaluate(c, metrics) for c in claims[:2]]
     rows.append(sc.evaluate(claims[2], {"t": {"metrics": {"a": m(0.9, 0.8, 1.05)}}}))

@@ -1,5 +1,5 @@
 """Style: ruff (pyflakes, pycodestyle errors, import order; pyproject.toml) and snakefmt clean, and
-`snakemake --lint` raises nothing but the conda/container lint (this workflow is pip-only: README)."""
+`snakemake --lint` raises nothing but the conda/container lint (this workflow is pip-only: docs/development.md)."""
 import re
 import subprocess
 import sys
@@ -24,6 +24,36 @@ def test_snakefmt_is_clean():
 
 
 def test_snakemake_lint_only_asks_for_conda():
-    r = run(sys.executable, "-m", "snakemake", "--lint", "--configfile", str(ROOT / "config.yaml"), str(ROOT / "tests" / "tiny.yaml"))
+    r = run(
+        sys.executable,
+        "-m",
+        "snakemake",
+        "--lint",
+        "--configfile",
+        str(ROOT / "config.yaml"),
+        str(ROOT / "tests" / "tiny.yaml"),
+    )
     lints = set(re.findall(r"^    \* (.+?):?$", r.stdout + r.stderr, re.M))
     assert lints <= {"Specify a conda environment or container for each rule."}, lints
+
+
+def test_modules_and_functions_stay_small():
+    """Issue 26: no module of src/ over 600 lines, no function over 120; the one exception is the lane
+    kernel, whose docstring says why it is one function."""
+    import ast
+
+    src = Path(__file__).resolve().parents[1] / "src"
+    long_modules, long_functions = [], []
+    for path in src.rglob("*.py"):
+        text = path.read_text()
+        if len(text.splitlines()) > 600:
+            long_modules.append(str(path.relative_to(src)))
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                start = node.decorator_list[0].lineno if node.decorator_list else node.lineno
+                if node.end_lineno - start + 1 > 120:
+                    doc = " ".join((ast.get_docstring(node) or "").split())
+                    if node.name == "_advance_lanes" and "cannot be split" in doc:
+                        continue
+                    long_functions.append(f"{path.relative_to(src)}:{node.name}")
+    assert not long_modules and not long_functions, (long_modules, long_functions)

@@ -51,7 +51,9 @@ def test_duration_not_multiple_of_dt():
 
 
 def test_rod_cannot_be_placed():
-    with pytest.raises(ValueError, match=r"l_r: got 15\.0 mm, a rod of this length cannot be placed in chamber 'square10'"):
+    with pytest.raises(
+        ValueError, match=r"l_r: got 15\.0 mm, a rod of this length cannot be placed in chamber 'square10'"
+    ):
         run(chamber=geometry.square(10.0))
 
 

@@ -83,10 +83,16 @@ def test_plot_only_change_reruns_only_the_plot(tmp_path):
     this venv's editable install points at ROOT, yet the copy's jobs import the copy's src/.
     """
     repo = tmp_path / "copy of repo"  # a space in the path, too
-    ignore = shutil.ignore_patterns(".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache")
+    ignore = shutil.ignore_patterns(
+        ".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache"
+    )
     shutil.copytree(ROOT, repo, ignore=ignore)
     cfgs = ["--configfile", str(repo / "config.yaml"), str(repo / "tests" / "tiny.yaml")]
-    run = lambda *a: subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *cfgs, *a], capture_output=True, text=True, cwd=repo, timeout=600)  # noqa: E731
+    def run(*a):
+        return subprocess.run(
+            SNAKEMAKE + ["-s", str(repo / "Snakefile"), *cfgs, *a],
+            capture_output=True, text=True, cwd=repo, timeout=600,
+        )
     r = run("--cores", "2", "fig6b")
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     m = json.loads((repo / "results" / "metrics" / "fig6b.json").read_text())
@@ -137,15 +143,17 @@ CAPTION = "Toy figure: share of the time the head is in contact with the circula
 ANALYSED = ("run",)
 FRAMES = ()
 CONFIG_SCHEMA = {"type": "object", "additionalProperties": False, "required": ["Pe", "duration_s"],
-                 "properties": {"Pe": {"type": "number", "exclusiveMinimum": 0}, "duration_s": {"type": "number", "exclusiveMinimum": 0}}}
+                 "properties": {"Pe": {"type": "number", "exclusiveMinimum": 0},
+                                "duration_s": {"type": "number", "exclusiveMinimum": 0}}}
 
 
 def runs(cfg, add):
     t = cfg["targets"]["toy"]
-    return {"run": add(f"toy_pe{t['Pe']:g}", cfg["chambers"]["circle20"], t["Pe"], None, False, 1, t["duration_s"], 1.0, lanes=2)}
+    circle = cfg["chambers"]["circle20"]
+    return {"run": add(f"toy_pe{t['Pe']:g}", circle, t["Pe"], None, False, 1, t["duration_s"], 1.0, lanes=2)}
 
 
-def measure(p, A, F):
+def measure(ctx, A, F):
     a = A["run"]
     est = across_shards(a["contact_fraction"], "", "fraction of samples with the head in contact")
     return {"contact_fraction": metric(est, "toy")}, {"per_rod": np.asarray(a["contact_fraction"], float)}
@@ -166,15 +174,22 @@ def draw(d, m):
 
 
 def _add_a_toy_figure(repo, cfgs):
-    """Adding a figure = its module, its drawing, one registry line and one config entry (README, "How to add a figure")."""
+    """Adding a figure = its module, its drawing, one registry line and one config entry (docs/development.md, "Adding a
+    figure")."""
     (repo / "src" / "replicate" / "figures" / "toy.py").write_text(TOY)
     (repo / "src" / "replicate" / "drawings" / "toy.py").write_text(TOY_DRAWING)
     reg = repo / "src" / "replicate" / "figures" / "__init__.py"
     text = reg.read_text()
     line = '    "fig9": import_module(".fig9", __name__),\n'
     assert line in text
-    run = lambda *a, extra=(): subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), *a, *cfgs, *extra], capture_output=True,  # noqa: E731
-                                              text=True, cwd=repo, timeout=600)
+    def run(*a, extra=()):
+        return subprocess.run(
+            SNAKEMAKE + ["-s", str(repo / "Snakefile"), *a, *cfgs, *extra],
+            capture_output=True,
+            text=True,
+            cwd=repo,
+            timeout=600,
+        )
     reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", __name__),\n'))
     bad = run("-n", "toy")  # the figure's config entry is required, and validated by its CONFIG_SCHEMA
     assert bad.returncode != 0 and "config key targets.toy: 'Pe' is a required property" in bad.stdout + bad.stderr
@@ -207,7 +222,9 @@ def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
     assert f"damaged shard results/sim/{key}/shard0.npz" in out
-    assert f"removed results/sim/{key}/.shard0.npz.k1ll3d.part, left by an interrupted write" in out and not part.exists()
+    assert (
+        f"removed results/sim/{key}/.shard0.npz.k1ll3d.part, left by an interrupted write" in out and not part.exists()
+    )
     assert simio.shard_damage(shard) is None
     a = simio.load_npz(built[2] / "results" / "analysis" / analysed)
     b = simio.load_npz(d / "results" / "analysis" / analysed)

@@ -30,7 +30,7 @@ choices:                # the sensitivity study's alternatives (values) and the 
   tau_bin_s: {values: []}
   psi_bin_rad: {values: []}
 readings:               # 3 cells (excess, zero_normal with either corner normal) x 4 distinct analyses
-  screening: {repeats: 2, lanes: 2, shard_duration_s: 1000.0, bootstrap_resamples: 100, topup_max_lanes: 2}
+  screening: {repeats: 2, lanes: 2, shard_duration_s: 1000.0, bootstrap_resamples: 100, topup_max_rod_steps: 4000.0}
   calibrated_score: 1.0e+9   # every reading "calibrates": the refinement runs end to end
   refine: {min_lanes: 2, max_lanes: 2, shard_duration_s: 1000.0}
   runs: {Pe: [13.0, 60.0]}

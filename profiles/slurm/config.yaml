@@ -1,4 +1,4 @@
-# The workflow on a Slurm cluster: `snakemake --profile profiles/slurm fig5` (README, "Running on
+# The workflow on a Slurm cluster: `snakemake --profile profiles/slurm fig5` (docs/cluster.md,
 # a cluster").  Needs snakemake-executor-plugin-slurm (requirements.txt).  Partition and account
 # are the user's, never set here:
 #   snakemake --profile profiles/slurm fig5 --default-resources slurm_partition=short slurm_account=myproject

@@ -2,7 +2,7 @@
 
 For each rod (each lane of each shard, see :func:`replicate.simio.rods`; the
 "shard" index of every sample below is this rod index): drop the burn-in, sample the frames every
-``analysis.sample_interval_s`` (README, open choices), then compute the
+``analysis.sample_interval_s`` (docs/model.md), then compute the
 paper's observables (see :mod:`replicate.observables`) and corner stays (see
 :mod:`replicate.events`).  The result is a flat dictionary of arrays, each sample
 tagged with its shard so that uncertainties can be estimated across shards.
@@ -101,15 +101,28 @@ _SAMPLES = {
     "psic": ("psic_value", "psic_stay"),
 }
 #: Per-shard arrays (one row per shard).
-_PER_SHARD = ("region_counts", "censored", "n_frames", "abs_psi_b_contact_mean", "contact_fraction", "body_cut_fraction", "body_depth_max",
-              "notch_entered", "notch_followed")
+_PER_SHARD = (
+    "region_counts",
+    "censored",
+    "n_frames",
+    "abs_psi_b_contact_mean",
+    "contact_fraction",
+    "body_cut_fraction",
+    "body_depth_max",
+    "notch_entered",
+    "notch_followed",
+)
 
 
 def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
     """Observables of all shards of an experiment, as a flat dict of arrays for ``np.savez``."""
     chamber = geometry.from_spec(spec["chamber"])
     # every rod (lane) of every shard is one unit: its own burn-in, stays censored at its ends
-    parts = [analyse_shard(chamber, sample(r, params["burn_in_s"], params["sample_interval_s"]), params) for d in shards for r in simio.rods(d)]
+    parts = [
+        analyse_shard(chamber, sample(r, params["burn_in_s"], params["sample_interval_s"]), params)
+        for d in shards
+        for r in simio.rods(d)
+    ]
     out: dict[str, np.ndarray] = {}
     stay_offset = np.cumsum([0] + [len(p["stay_tau"]) for p in parts])
     for group, keys in _SAMPLES.items():
@@ -117,11 +130,15 @@ def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
             # psic_stay becomes an index into the concatenated stays
             vals = [p[k] + stay_offset[i] if k == "psic_stay" else p[k] for i, p in enumerate(parts)]
             out[k] = np.concatenate(vals) if vals else np.zeros(0)
-        out[f"{group}_shard"] = np.concatenate([np.full(len(p[keys[0]]), i, dtype=np.int16) for i, p in enumerate(parts)])
+        out[f"{group}_shard"] = np.concatenate(
+            [np.full(len(p[keys[0]]), i, dtype=np.int16) for i, p in enumerate(parts)]
+        )
     for k in _PER_SHARD:
         out[k] = np.concatenate([p[k] for p in parts])
     out["region_areas"] = chamber.region_areas(params["d_c_mm"])
-    out["side_mm"] = np.array(chamber.perimeter / max(1, len(chamber.walls)) if chamber.kind != geometry.KIND_CIRCLE else chamber.radius)
+    out["side_mm"] = np.array(
+        chamber.perimeter / max(1, len(chamber.walls)) if chamber.kind != geometry.KIND_CIRCLE else chamber.radius
+    )
     return out
 
 
@@ -140,8 +157,11 @@ def analyse_files(spec: dict, shard_paths: list, params: dict, out_path, loaded:
     for k, (p, d) in enumerate(zip(shard_paths, shards)):  # a shard of other physics is never analysed as this run's
         why = simio.spec_mismatch(simio.shard_meta(d), spec, k)
         if why:
-            raise ValueError(f"shard {p} is not shard {k} of run {spec['name']!r}: {why}; remove it and rerun to rebuild it")
+            raise ValueError(
+                f"shard {p} is not shard {k} of run {spec['name']!r}: {why}; remove it and rerun to rebuild it"
+            )
     out = analyse_experiment(spec, shards, params)
     out["shard_meta"] = np.array(json.dumps([simio.shard_meta(d) for d in shards]))
     simio.save_npz(out_path, **out)
-    return f"{spec['name']}: {len(shards)} shards, {int(out['n_frames'].sum())} sampled frames, {len(out['stay_tau'])} corner stays"
+    frames, stays = int(out["n_frames"].sum()), len(out["stay_tau"])
+    return f"{spec['name']}: {len(shards)} shards, {frames} sampled frames, {stays} corner stays"

@@ -15,7 +15,7 @@ Speed: the background (regions, outline, title) is drawn once; per frame a numba
 the trail, rod and head (antialiased by distance to the segment) and the time's glyphs (rendered
 once with Pillow) onto a copy of it (~0.2 ms), and the frame is piped to the ffmpeg binary that
 ``imageio-ffmpeg`` ships (libx264, yuv420p, one encoder thread, so the cost measured is one
-core's).  All three movies together take well under a minute on one core (README, "Movies").
+core's).  All three movies together take well under a minute on one core (docs/usage.md, "Movies").
 
 Pixel grid: ``px_per_mm`` pixels per mm, the chamber's bounding box plus ``margin_mm`` on each
 side, a header strip above it for the title and the clock; width and height rounded up to a
@@ -187,8 +187,30 @@ def draw_frame(out, head, tail, i, trail_n, colours, widths_px, clock, atlas, gw
         a = 0.85 * (1.0 - (i - j) / trail_n)
         _segment(out, head[j - 1, 0], head[j - 1, 1], head[j, 0], head[j, 1], widths_px[0],
                  colours[0, 0], colours[0, 1], colours[0, 2], a)
-    _segment(out, tail[i, 0], tail[i, 1], head[i, 0], head[i, 1], widths_px[1], colours[1, 0], colours[1, 1], colours[1, 2], 1.0)
-    _segment(out, head[i, 0], head[i, 1], head[i, 0], head[i, 1], widths_px[2], colours[2, 0], colours[2, 1], colours[2, 2], 1.0)
+    _segment(
+        out,
+        tail[i, 0],
+        tail[i, 1],
+        head[i, 0],
+        head[i, 1],
+        widths_px[1],
+        colours[1, 0],
+        colours[1, 1],
+        colours[1, 2],
+        1.0,
+    )
+    _segment(
+        out,
+        head[i, 0],
+        head[i, 1],
+        head[i, 0],
+        head[i, 1],
+        widths_px[2],
+        colours[2, 0],
+        colours[2, 1],
+        colours[2, 2],
+        1.0,
+    )
     col0 = clock_col
     for g in clock:
         for row in range(atlas.shape[1]):
@@ -214,8 +236,10 @@ def frames_at(t: np.ndarray, start: float, duration: float, interval: float) -> 
     idx = np.clip(np.searchsorted(t, want - 1e-6), 0, len(t) - 1)
     bad = np.abs(t[idx] - want) > 1e-6
     if bad.any():
-        raise ValueError(f"movie frames: no recorded frame at t = {want[bad][0]:g} s (frames every "
-                         f"{np.median(np.diff(t)):g} s from {t[0]:g} to {t[-1]:g} s; the movie needs one every {interval:g} s)")
+        raise ValueError(
+            f"movie frames: no recorded frame at t = {want[bad][0]:g} s (frames every "
+            f"{np.median(np.diff(t)):g} s from {t[0]:g} to {t[-1]:g} s; the movie needs one every {interval:g} s)"
+        )
     return idx
 
 
@@ -244,20 +268,37 @@ class Scene:
         return out
 
 
-def scene(chamber: geometry.Chamber, head_mm: np.ndarray, tail_mm: np.ndarray, interval: float, d_c: float, title: str, *,
-          px_per_mm: float = 10.0, margin_mm: float = 2.0, header_px: int = 36, trail_s: float = 30.0) -> Scene:
+def scene(
+    chamber: geometry.Chamber,
+    head_mm: np.ndarray,
+    tail_mm: np.ndarray,
+    interval: float,
+    d_c: float,
+    title: str,
+    *,
+    px_per_mm: float = 10.0,
+    margin_mm: float = 2.0,
+    header_px: int = 36,
+    trail_s: float = 30.0,
+) -> Scene:
     """Prepare the movie of head_mm, tail_mm ((n, 2) in mm, one pair per ``interval`` s of
     simulated time): background, pixel coordinates, glyphs, sizes (rod half-width 0.16 mm,
     head radius 0.5 mm, trail half-width 0.1 mm, at least 1 px)."""
     lay = layout(chamber, px_per_mm, margin_mm, header_px)
     atlas, gw = glyph_atlas(font_px(lay))
     return Scene(
-        background=background(chamber, d_c, lay, title), head=lay.px(head_mm), tail=lay.px(tail_mm), interval=float(interval),
+        background=background(chamber, d_c, lay, title),
+        head=lay.px(head_mm),
+        tail=lay.px(tail_mm),
+        interval=float(interval),
         trail_n=max(1, int(round(trail_s / interval))),
         colours=np.array([COLOURS[k] for k in ("trail", "rod", "head", "text")], float),
         widths=np.array([max(1.0, 0.1 * px_per_mm), max(1.0, 0.16 * px_per_mm), max(1.5, 0.5 * px_per_mm)]),
-        atlas=atlas, glyph_widths=gw, clock_col=lay.width - int(gw[clock_indices(9999.99)].sum()) - 8,
-        clock_row=max(0, (lay.header - atlas.shape[1]) // 2))
+        atlas=atlas,
+        glyph_widths=gw,
+        clock_col=lay.width - int(gw[clock_indices(9999.99)].sum()) - 8,
+        clock_row=max(0, (lay.header - atlas.shape[1]) // 2),
+    )
 
 
 def render(path: str, poster: str, sc: Scene, fps: float, *, crf: int = 23, poster_index: int | None = None,
@@ -284,11 +325,28 @@ def render(path: str, poster: str, sc: Scene, fps: float, *, crf: int = 23, post
     spent = {"draw": 0.0}
 
     def write_mp4(tmp):
-        w = imageio_ffmpeg.write_frames(tmp, (W, H), fps=fps, codec="libx264", macro_block_size=16, quality=None,
-                                        output_params=["-crf", str(int(crf)), "-preset", "veryfast", "-threads", "1",
-                                                       "-movflags", "+faststart", "-f", "mp4",
-                                                       *[a for k, v in meta.items() for a in ("-metadata", f"{k}={v}")]],
-                                        ffmpeg_log_level="error")
+        w = imageio_ffmpeg.write_frames(
+            tmp,
+            (W, H),
+            fps=fps,
+            codec="libx264",
+            macro_block_size=16,
+            quality=None,
+            output_params=[
+                "-crf",
+                str(int(crf)),
+                "-preset",
+                "veryfast",
+                "-threads",
+                "1",
+                "-movflags",
+                "+faststart",
+                "-f",
+                "mp4",
+                *[a for k, v in meta.items() for a in ("-metadata", f"{k}={v}")],
+            ],
+            ffmpeg_log_level="error",
+        )
         w.send(None)
         for i in range(n):
             s = time.perf_counter()

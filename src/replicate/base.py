@@ -38,16 +38,26 @@ class _StrictLoader(yaml.SafeLoader):
         for key_node, _ in node.value:
             key = self.construct_object(key_node, deep=True)
             if key in seen:
-                raise yaml.constructor.ConstructorError(None, None, f"the key {key!r} is given twice in one mapping (first on line "
-                                                        f"{seen[key] + 1}): YAML would keep the last silently", key_node.start_mark)
+                raise yaml.constructor.ConstructorError(
+                    None,
+                    None,
+                    f"the key {key!r} is given twice in one mapping (first on line "
+                    f"{seen[key] + 1}): YAML would keep the last silently",
+                    key_node.start_mark,
+                )
             seen[key] = key_node.start_mark.line
         return super().construct_mapping(node, deep)
 
     def _number(self, node, kind):
         text = str(node.value)
         if _SEXAGESIMAL.fullmatch(text) or (kind == "int" and _OCTAL.fullmatch(text) and text.strip("+-0_")):
-            raise yaml.constructor.ConstructorError(None, None, f"{text!r} is read by YAML 1.1 as a base-60 or octal number; "
-                                                    f"write the number in decimal, or quote it for a string", node.start_mark)
+            raise yaml.constructor.ConstructorError(
+                None,
+                None,
+                f"{text!r} is read by YAML 1.1 as a base-60 or octal number; "
+                f"write the number in decimal, or quote it for a string",
+                node.start_mark,
+            )
         return (self.construct_yaml_int if kind == "int" else self.construct_yaml_float)(node)
 
 
@@ -61,9 +71,13 @@ def read_yaml(path) -> object:
     with open(path, encoding="utf-8") as fh:
         text = fh.read()
     try:
-        aliases = sum(isinstance(t, yaml.AliasToken) for t in yaml.scan(text, Loader=yaml.SafeLoader)) if "*" in text else 0
+        aliases = (
+            sum(isinstance(t, yaml.AliasToken) for t in yaml.scan(text, Loader=yaml.SafeLoader)) if "*" in text else 0
+        )
         if aliases > MAX_ALIASES:
-            raise ConfigError(f"{path}: {aliases} YAML aliases, allowed: at most {MAX_ALIASES} (nested aliases expand exponentially)")
+            raise ConfigError(
+                f"{path}: {aliases} YAML aliases, allowed: at most {MAX_ALIASES} (nested aliases expand exponentially)"
+            )
         return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 -- a safe loader
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
@@ -111,8 +125,11 @@ def safe_name_error(name, key: str, max_len: int = 64) -> str | None:
     name becomes a folder under results/scenarios/; 100 for a run or a chamber)."""
     if isinstance(name, str) and len(name) <= max_len and _SAFE_CHARS.fullmatch(name):
         return None
-    return (f"config key {key}: got {name!r}, allowed: a name of 1-{max_len} characters from [A-Za-z0-9_.-], not starting with '.' "
-            "(names become file and folder names under results/: no '/', no '..', no spaces, a string)")
+    return (
+        f"config key {key}: got {name!r}, allowed: a name of 1-{max_len} characters from [A-Za-z0-9_.-], not starting "
+        "with '.' "
+        "(names become file and folder names under results/: no '/', no '..', no spaces, a string)"
+    )
 
 
 def differences(base, over, path=()) -> list[str]:

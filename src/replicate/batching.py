@@ -3,11 +3,11 @@
 A job pays ~0.5 s to start (imports, loading the kernels from numba's cache), more than a small
 run's kernel time, so small runs are simulated, and then analysed, several to a job; long runs are
 started first.  Every decision here is a pure function of the plan (replicate.plan) and its cache
-keys; ``workflow/rules/common.smk`` asks these functions and keeps only the rules' input functions
+keys; ``workflow/rules/jobs.smk`` asks these functions and keeps only the rules' input functions
 and wildcard patterns.  Snakemake's own ``group:`` does not do this: it bundles jobs for a cluster
 submission, but each grouped job still starts its own Python process (the cost batching removes).
 
-Inputs, as common.smk builds them: ``targets`` (figure -> its analysed runs, None left out),
+Inputs, as jobs.smk builds them: ``targets`` (figure -> its analysed runs, None left out),
 ``frames`` (figure -> runs whose frames it draws), ``sensitivity`` (variant -> its runs; empty where
 the study is not planned), ``own`` (the variants with runs of their own), ``experiments`` (run ->
 spec), ``simkey`` / ``anakey`` (run -> simulation / analysis cache key), ``specs`` (simulation key
@@ -54,8 +54,13 @@ def simulation_batches(targets: dict, frames: dict, sensitivity: dict, own: list
             out[v] = mine
     for t in targets:
         allowed = {("target", t), ("frames", t)}
-        mine = sorted(e for e in set(targets[t]) | set(frames.get(t, []))
-                      if who[e] <= allowed and experiments[e]["n_shards"] == 1 and rod_steps(experiments[e]) <= SMALL_RUN_ROD_STEPS)
+        mine = sorted(
+            e
+            for e in set(targets[t]) | set(frames.get(t, []))
+            if who[e] <= allowed
+            and experiments[e]["n_shards"] == 1
+            and rod_steps(experiments[e]) <= SMALL_RUN_ROD_STEPS
+        )
         if len(mine) > 1:
             out[f"target_{t}"] = mine
     return out
@@ -64,7 +69,9 @@ def simulation_batches(targets: dict, frames: dict, sensitivity: dict, own: list
 def long_keys(specs: dict, batched) -> list[str]:
     """Simulation keys of the long runs (rule simulate_rod_long), batched ones excepted."""
     batched = set(batched)
-    return sorted(k for k, spec in specs.items() if k not in batched and rod_steps(spec) / spec["n_shards"] >= LONG_ROD_STEPS)
+    return sorted(
+        k for k, spec in specs.items() if k not in batched and rod_steps(spec) / spec["n_shards"] >= LONG_ROD_STEPS
+    )
 
 
 def analysis_batches(sim_batches: dict, analysed, anakey: dict) -> dict:

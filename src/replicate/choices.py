@@ -53,7 +53,9 @@ def alternatives(choice: dict) -> list[tuple[str, str, object]]:
 def sensitivity_variants(cfg: dict) -> list[tuple[str, str, str, dict]]:
     """(variant name, what is varied, its label, overlay) for every alternative of every choice, in
     the order of ``choices:``."""
-    return [(name, c["what"], label, overlay(c, v)) for c in cfg["choices"].values() for name, label, v in alternatives(c)]
+    return [
+        (name, c["what"], label, overlay(c, v)) for c in cfg["choices"].values() for name, label, v in alternatives(c)
+    ]
 
 
 def readings_space(cfg: dict) -> dict:
@@ -72,8 +74,10 @@ def readings_space(cfg: dict) -> dict:
 
 
 #: the readings search's dimensions (replicate.readings reads these names)
-READINGS_DIMENSIONS = {"simulation": ("dt_s", "sliding", "wall_rule", "corner_normal", "length_bounds_mm", "dt_follows_length"),
-                       "analysis": ("sample_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit")}
+READINGS_DIMENSIONS = {
+    "simulation": ("dt_s", "sliding", "wall_rule", "corner_normal", "length_bounds_mm", "dt_follows_length"),
+    "analysis": ("sample_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit"),
+}
 
 
 def errors(cfg: dict, leaf_schema) -> list[str]:
@@ -88,15 +92,21 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
             msgs.append(f"{where}.key: got {c['key']!r}, allowed: a key of the model or analysis section")
             continue
         if (c["needs"] == "runs") != (section == "model"):
-            why = "(a model key needs new runs)" if section == "model" else "(an analysis key re-analyses the same runs)"
-            msgs.append(f"{where}.needs: got {c['needs']!r}, allowed: {'runs' if section == 'model' else 'analysis'} {why}")
+            why = (
+                "(a model key needs new runs)" if section == "model" else "(an analysis key re-analyses the same runs)"
+            )
+            msgs.append(
+                f"{where}.needs: got {c['needs']!r}, allowed: {'runs' if section == 'model' else 'analysis'} {why}"
+            )
         sub = leaf_schema(c["key"])
         if sub is None:
             msgs.append(f"{where}.key: got {c['key']!r}, allowed: a config key of the schema")
             continue
         for vname, _, v in alternatives(c):
             # a variant's name becomes part of its runs' names (sens_<variant>_pe13): a path component
-            bad = safe_name_error(vname, f"choices.{name}.{'values' if isinstance(c.get('values'), dict) else 'variant'}", max_len=64)
+            bad = safe_name_error(
+                vname, f"choices.{name}.{'values' if isinstance(c.get('values'), dict) else 'variant'}", max_len=64
+            )
             if bad:
                 msgs.append(bad + f" (the name of the sensitivity variant for value {v!r})")
                 continue
@@ -109,12 +119,18 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
         if c.get("search") is not None:
             dims = READINGS_DIMENSIONS["simulation" if c["needs"] == "runs" else "analysis"]
             if name not in dims:
-                msgs.append(f"{where}.search: the readings search has no dimension {name!r}, allowed: a choice named one of {list(dims)}")
+                msgs.append(
+                    f"{where}.search: the readings search has no dimension {name!r}, allowed: a choice named one of "
+                    f"{list(dims)}"
+                )
     have = {n for n, c in cfg["choices"].items() if c.get("search") is not None}
     for kind, dims in READINGS_DIMENSIONS.items():
         for d in dims:
             if d not in have:
-                msgs.append(f"config key choices.{d}.search: missing, allowed: a grid (the readings search's {kind} dimension {d!r})")
+                msgs.append(
+                    f"config key choices.{d}.search: missing, allowed: a grid (the readings search's {kind} dimension "
+                    f"{d!r})"
+                )
     return msgs
 
 

@@ -20,7 +20,9 @@ import yaml
 from jsonschema import Draft7Validator, validators
 
 from . import choices
-from .base import ROOT, ConfigError, merge, multiple, read_yaml, safe_name_error, without_removed  # noqa: F401  (re-exported: the ground floor)
+
+# re-exported: the ground floor
+from .base import ROOT, ConfigError, merge, multiple, read_yaml, safe_name_error, without_removed  # noqa: F401
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 #: most bins of a histogram the analysis draws: memory, not resolution, bounds them; P(psi_c)'s bin is
@@ -162,8 +164,11 @@ def load(config: dict, scenarios: bool = True) -> dict:
     cfg["readings"].update(choices.readings_space(cfg))
     for k, v in given.items():  # a config loaded before (its derived space) is loaded again as it was
         if v != cfg["readings"][k]:
-            raise ConfigError(f"invalid configuration:\n  config key readings.{k}: got {v!r}, allowed: nothing (the readings search's "
-                              f"space is derived from choices: set choices.<name>.search instead)")
+            raise ConfigError(
+                f"invalid configuration:\n  config key readings.{k}: got {v!r}, allowed: nothing (the readings "
+                "search's "
+                f"space is derived from choices: set choices.<name>.search instead)"
+            )
     msgs = _semantic_errors(cfg) + (_scenario_errors(cfg) if scenarios else [])
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
@@ -208,7 +213,9 @@ def _scenario_errors(cfg: dict) -> list[str]:
             continue
         rel = Path(path)
         if rel.is_absolute() or ".." in rel.parts or not (ROOT / rel).resolve().is_relative_to(ROOT):
-            msgs.append(f"config key {key}: got {path!r}, allowed: a relative path inside the repository {ROOT} (no '..')")
+            msgs.append(
+                f"config key {key}: got {path!r}, allowed: a relative path inside the repository {ROOT} (no '..')"
+            )
             continue
         f = ROOT / rel
         if not f.is_file():
@@ -220,8 +227,10 @@ def _scenario_errors(cfg: dict) -> list[str]:
             msgs.append(f"config key {key}: got {path!r}, allowed: a YAML file ({e})")
             continue
         if not isinstance(over, dict) or set(over) - set(SCENARIO_SECTIONS):
-            msgs.append(f"config key {key}: {path} may set only the sections {', '.join(map(repr, SCENARIO_SECTIONS))}, got "
-                        f"{sorted(over) if isinstance(over, dict) else type(over).__name__}")
+            msgs.append(
+                f"config key {key}: {path} may set only the sections {', '.join(map(repr, SCENARIO_SECTIONS))}, got "
+                f"{sorted(over) if isinstance(over, dict) else type(over).__name__}"
+            )
             continue
         msgs += [f"{m} (in scenario {name!r}, {path})" for m in overlay_errors(cfg, over)]
     return msgs
@@ -253,7 +262,8 @@ def _semantic_errors(cfg: dict) -> list[str]:
     L = m["length"]
     if not L["l_min_mm"] <= m["l_r_mm"] <= L["l_max_mm"]:
         msgs.append(
-            f"config key model.length: got l_min_mm={L['l_min_mm']}, l_max_mm={L['l_max_mm']} with l_r_mm={m['l_r_mm']}, "
+            f"config key model.length: got l_min_mm={L['l_min_mm']}, l_max_mm={L['l_max_mm']} with "
+            f"l_r_mm={m['l_r_mm']}, "
             "allowed: l_min_mm <= l_r_mm <= l_max_mm"
         )
     for section in ("chambers", "experiments"):  # names become file names: safe ones only (issue 27)
@@ -266,10 +276,14 @@ def _semantic_errors(cfg: dict) -> list[str]:
     for name, spec in cfg["chambers"].items():
         key = f"chambers.{name}"
         if spec["shape"] == "polygon" and "vertices" not in spec:
-            msgs.append(f"config key {key}.vertices: missing, allowed: a list of [x, y] vertices (mm) for shape 'polygon'")
+            msgs.append(
+                f"config key {key}.vertices: missing, allowed: a list of [x, y] vertices (mm) for shape 'polygon'"
+            )
             continue
         if spec["shape"] != "polygon" and "size_mm" not in spec:
-            msgs.append(f"config key {key}.size_mm: missing, allowed: a positive length (mm) for shape {spec['shape']!r}")
+            msgs.append(
+                f"config key {key}.size_mm: missing, allowed: a positive length (mm) for shape {spec['shape']!r}"
+            )
             continue
         try:
             geometry.from_spec(spec)
@@ -278,14 +292,23 @@ def _semantic_errors(cfg: dict) -> list[str]:
     for tgt, t_cfg in cfg["targets"].items():  # the runs a figure names by role must exist
         for role, exp in t_cfg.get("roles", {}).items():
             if exp not in cfg["experiments"]:
-                msgs.append(f"config key targets.{tgt}.roles.{role}: got {exp!r}, allowed: one of the experiments {sorted(cfg['experiments'])}")
+                msgs.append(
+                    f"config key targets.{tgt}.roles.{role}: got {exp!r}, allowed: one of the experiments "
+                    f"{sorted(cfg['experiments'])}"
+                )
         if "chamber" in t_cfg and t_cfg["chamber"] not in cfg["chambers"]:
-            msgs.append(f"config key targets.{tgt}.chamber: got {t_cfg['chamber']!r}, allowed: one of the chambers {sorted(cfg['chambers'])}")
+            msgs.append(
+                f"config key targets.{tgt}.chamber: got {t_cfg['chamber']!r}, allowed: one of the chambers "
+                f"{sorted(cfg['chambers'])}"
+            )
     a = cfg["analysis"]
     for name, e in cfg["experiments"].items():
         key = f"experiments.{name}"
         if e["chamber"] not in cfg["chambers"]:
-            msgs.append(f"config key {key}.chamber: got {e['chamber']!r}, allowed: one of the chambers {sorted(cfg['chambers'])}")
+            msgs.append(
+                f"config key {key}.chamber: got {e['chamber']!r}, allowed: one of the chambers "
+                f"{sorted(cfg['chambers'])}"
+            )
         for k in ("record_interval_s", "shard_duration_s"):
             if not multiple(e[k], dt):
                 msgs.append(f"config key {key}.{k}: got {e[k]!r}, allowed: a whole multiple of model.dt_s={dt}")
@@ -295,15 +318,23 @@ def _semantic_errors(cfg: dict) -> list[str]:
                 f"experiments.{name}.record_interval_s={e['record_interval_s']}"
             )
         if a["burn_in_s"] >= e["shard_duration_s"]:
-            msgs.append(f"config key {key}.shard_duration_s: got {e['shard_duration_s']!r}, allowed: longer than analysis.burn_in_s={a['burn_in_s']}")
+            msgs.append(
+                f"config key {key}.shard_duration_s: got {e['shard_duration_s']!r}, allowed: longer than "
+                f"analysis.burn_in_s={a['burn_in_s']}"
+            )
     # histogram bins (P(psi_c) over [-pi/2, pi], the psi_b maps; P(tau) up to the longest run): a
     # bin of 1e-9 asked for 14 and 261 GiB inside a job (issue 27, item 5)
     longest = max([e["shard_duration_s"] for e in cfg["experiments"].values()] + [1.0])
-    for key, span, most, what in (("psi_bin_rad", 1.5 * math.pi, MAX_BINS["psi"], "rad of P(psi_c) (also an axis of the 2-D psi_b maps)"),
-                                  ("tau_bin_s", longest, MAX_BINS["tau"], "s of P(tau), up to the longest named experiment")):
+    for key, span, most, what in (
+        ("psi_bin_rad", 1.5 * math.pi, MAX_BINS["psi"], "rad of P(psi_c) (also an axis of the 2-D psi_b maps)"),
+        ("tau_bin_s", longest, MAX_BINS["tau"], "s of P(tau), up to the longest named experiment"),
+    ):
         if span / a[key] > most:
-            msgs.append(f"config key analysis.{key}: got {a[key]!r}, allowed: at least {span / most:.3g} (at most {most:,} bins over "
-                        f"the {span:.4g} {what})")
+            msgs.append(
+                f"config key analysis.{key}: got {a[key]!r}, allowed: at least {span / most:.3g} (at most {most:,} "
+                "bins over "
+                f"the {span:.4g} {what})"
+            )
     from . import figures, readings, sensitivity
 
     # each feature checks its own section (what its schema cannot say)
@@ -373,8 +404,14 @@ def main(argv: list[str] | None = None) -> int:
         print(e, file=sys.stderr)
         return 1
     p = r["plans"][r["active"]]
-    left = "".join(f"\n  scenario {n!r} cannot be built (left out of the run): {why.splitlines()[-1].strip()}" for n, why in r["unbuildable"].items())
-    print(f"valid: {', '.join(map(str, files))} -> {r['active']}: {len(p['experiments'])} runs for {len(p['targets'])} targets{left}")
+    left = "".join(
+        f"\n  scenario {n!r} cannot be built (left out of the run): {why.splitlines()[-1].strip()}"
+        for n, why in r["unbuildable"].items()
+    )
+    print(
+        f"valid: {', '.join(map(str, files))} -> {r['active']}: {len(p['experiments'])} runs for {len(p['targets'])} "
+        f"targets{left}"
+    )
     return 0
 
 

@@ -2,7 +2,7 @@
 
 Sec. "Corner trapping and escape": the trapping time tau is how long the head
 stays in a corner region (within d_c of a concave corner).  What ends a stay is
-not stated (README, open choices).  Two rules:
+not stated (docs/model.md).  Two rules:
 
 ``any_exit``   a stay ends at the first sampled frame with the head outside the
                corner region.
@@ -74,7 +74,12 @@ def corner_stays(t: np.ndarray, corner: np.ndarray, rule: str = "any_exit", min_
     bridge = np.zeros(n, dtype=bool)
     if rule == "min_exit" and n >= 3:
         g = np.arange(1, n - 1)
-        short = (lab[g] < 0) & (lab[g - 1] >= 0) & (lab[g + 1] == lab[g - 1]) & (t[re[g]] - t[rs[g]] < min_exit_s - EXIT_TOL_S)
+        short = (
+            (lab[g] < 0)
+            & (lab[g - 1] >= 0)
+            & (lab[g + 1] == lab[g - 1])
+            & (t[re[g]] - t[rs[g]] < min_exit_s - EXIT_TOL_S)
+        )
         bridge[g[short]] = True
     inside = lab >= 0
     after_bridge = np.concatenate([[False], bridge[:-1]])

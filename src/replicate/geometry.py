@@ -29,23 +29,17 @@ convex corners"; :func:`l_shape` is our choice (documented in config.yaml).
 """
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
 
-KIND_POLYGON = 0
-KIND_CIRCLE = 1
+from .walls import KIND_CIRCLE, KIND_POLYGON, ON_WALL_TOL, nearest_segments
 
 REGION_CENTRE = 0
 REGION_BOUNDARY = 1
 REGION_CORNER = 2
 REGION_NAMES = ("centre", "boundary", "corner")
-
-#: Points this close outside a wall (mm) count as on the wall (round-off only).
-ON_WALL_TOL = 1e-12
 #: a vertex is a (trapping) corner when the wall turns there by at least this much (rad): a 179.994-degree
 #: vertex in the middle of a wall is a straight wall, not a corner; choice: 1 degree (the paper's
 #: corners turn by 90 degrees, the corner-angle study's by 30 or more)
@@ -70,7 +64,10 @@ def _one_notch_cover(ch: "Chamber") -> np.ndarray:
     j = int(ch.reflex[0])
     r = v[j]
     pieces = []
-    for d in (r - v[(j - 1) % n], r - v[(j + 1) % n]):  # the wall ending at r, the wall starting there, extended beyond r
+    for d in (
+        r - v[(j - 1) % n],
+        r - v[(j + 1) % n],
+    ):  # the wall ending at r, the wall starting there, extended beyond r
         d = d / np.hypot(*d)
         best, hit = np.inf, None
         for k in range(n):
@@ -103,7 +100,12 @@ def _one_notch_cover(ch: "Chamber") -> np.ndarray:
             pieces.append(piece)
     def inside(p, q):  # every vertex of p inside q
         return all((q.walls[:, 4] * x + q.walls[:, 5] * y - q.walls[:, 6] <= 1e-9).all() for x, y in p.vertices)
-    keep = [p for i, p in enumerate(pieces) if not any(inside(p, q) and (not inside(q, p) or m < i) for m, q in enumerate(pieces) if m != i)]
+
+    keep = [
+        p
+        for i, p in enumerate(pieces)
+        if not any(inside(p, q) and (not inside(q, p) or m < i) for m, q in enumerate(pieces) if m != i)
+    ]
     halfplanes = []
     for p in keep:  # each line once (r, a vertex on a straight edge of its piece, gives a line twice)
         rows = []
@@ -206,7 +208,7 @@ class Chamber:
         the polygon into two convex pieces; of the four, those not inside another are kept (the
         L-shape's two arms).  A rod with both ends inside one piece has its body inside it too, so
         within the chamber and clear of every wall: the lane kernel's cheap "certainly inside" test
-        for such chambers (dynamics._advance_lanes), where the margins of the general test run out
+        for such chambers (dynamics.lanes._advance_lanes), where the margins of the general test run out
         every few steps near a wall.
         """
         key = (self.kind, self.vertices.tobytes())
@@ -240,7 +242,12 @@ class Chamber:
             eh = nx * h[..., 0] + ny * h[..., 1] - off
             da = (u[..., 0] * (ay - t[..., 1]) - u[..., 1] * (ax - t[..., 0])) / ul
             db = (u[..., 0] * (by - t[..., 1]) - u[..., 1] * (bx - t[..., 0])) / ul
-            cross = (np.minimum(et, eh) < -tol) & (np.maximum(et, eh) > tol) & (np.minimum(da, db) < -tol) & (np.maximum(da, db) > tol)
+            cross = (
+                (np.minimum(et, eh) < -tol)
+                & (np.maximum(et, eh) > tol)
+                & (np.minimum(da, db) < -tol)
+                & (np.maximum(da, db) > tol)
+            )
             d = np.minimum(np.abs(da), np.abs(db))
             depth = np.where(cross, np.maximum(depth, d), depth)
         return depth
@@ -276,7 +283,7 @@ class Chamber:
     def nearest_segment(self, p):
         """Index of the nearest wall, distance to it and the nearest point on it (the first of equal ones).
 
-        One pass over the points in numba (:func:`_nearest_segments`); the analysis asks this of
+        One pass over the points in numba (:func:`nearest_segments`); the analysis asks this of
         every sampled head and centre, and the NumPy loop over walls it replaces (15 temporaries
         per wall) was a third of an analysis job's time.  The same arithmetic, so the same numbers.
         """
@@ -284,7 +291,7 @@ class Chamber:
         shape = p.shape[:-1]
         x = np.ascontiguousarray(p[..., 0]).reshape(-1)
         y = np.ascontiguousarray(p[..., 1]).reshape(-1)
-        k, best, q = _nearest_segments(x, y, np.ascontiguousarray(self.walls[:, :4]))
+        k, best, q = nearest_segments(x, y, np.ascontiguousarray(self.walls[:, :4]))
         return k.reshape(shape), best.reshape(shape), q.reshape(shape + (2,))
 
     def nearest_wall(self, p: np.ndarray, nearest=None):
@@ -304,7 +311,8 @@ class Chamber:
         return k, d, self.walls[k][..., 4:6]
 
     def perimeter_coordinate(self, p: np.ndarray, nearest=None) -> np.ndarray:
-        """Perimeter coordinate s (mm) of the nearest boundary point, CCW from the bottom-left vertex (``nearest``: as :meth:`nearest_wall`)."""
+        """Perimeter coordinate s (mm) of the nearest boundary point, CCW from the bottom-left vertex (``nearest``: as
+        :meth:`nearest_wall`)."""
         p = np.asarray(p, dtype=float)
         if self.kind == KIND_CIRCLE:
             phi = np.arctan2(p[..., 1], p[..., 0])
@@ -316,7 +324,8 @@ class Chamber:
         return start[k] + np.hypot(q[..., 0] - w[k, 0], q[..., 1] - w[k, 1])
 
     def region(self, p: np.ndarray, d_c: float, nearest=None) -> tuple[np.ndarray, np.ndarray]:
-        """Region code of each point (REGION_*) and the index (into ``corners``) of its corner, -1 if none (``nearest``: as :meth:`nearest_wall`)."""
+        """Region code of each point (REGION_*) and the index (into ``corners``) of its corner, -1 if none
+        (``nearest``: as :meth:`nearest_wall`)."""
         p = np.asarray(p, dtype=float)
         d_b = d_c / np.sqrt(2.0)
         cp = self.corner_points
@@ -442,11 +451,15 @@ def polygon(vertices, name: str = "polygon") -> Chamber:
     if not np.all(np.isfinite(v)):
         raise ValueError("polygon vertices: all coordinates must be finite")
     if np.abs(v).max() > MAX_COORD_MM:  # 1e200 overflowed the area to NaN, which passed
-        raise ValueError(f"polygon vertices: got a coordinate of {np.abs(v).max():.3g} mm, allowed: |x|, |y| <= {MAX_COORD_MM:g} mm")
+        raise ValueError(
+            f"polygon vertices: got a coordinate of {np.abs(v).max():.3g} mm, allowed: |x|, |y| <= {MAX_COORD_MM:g} mm"
+        )
     n = len(v)
     for i in range(n):
         if np.allclose(v[i], v[(i + 1) % n]):
-            raise ValueError(f"polygon vertices: vertex {i} repeats vertex {(i + 1) % n}; a simple polygon needs distinct vertices")
+            raise ValueError(
+                f"polygon vertices: vertex {i} repeats vertex {(i + 1) % n}; a simple polygon needs distinct vertices"
+            )
     for i in range(n):
         for j in range(i + 1, n):
             if j == i + 1 or (i == 0 and j == n - 1):
@@ -460,8 +473,11 @@ def polygon(vertices, name: str = "polygon") -> Chamber:
     area2 = float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
     extent = float(np.ptp(v, axis=0).max())
     if abs(area2) <= 1e-12 * extent**2:  # relative to the polygon's size
-        raise ValueError(f"polygon vertices: area {area2 / 2:.3g} mm^2 is zero at the scale of the polygon ({extent:.3g} mm): its vertices lie "
-                         "on one line, allowed: a polygon that encloses an area")
+        raise ValueError(
+            f"polygon vertices: area {area2 / 2:.3g} mm^2 is zero at the scale of the polygon ({extent:.3g} mm): its "
+            "vertices lie "
+            "on one line, allowed: a polygon that encloses an area"
+        )
     if area2 <= 0:
         raise ValueError(f"polygon vertices: signed area {area2 / 2:.6g} mm^2 <= 0; vertices must be counter-clockwise")
     key = np.lexsort((v[:, 1], v[:, 0] + v[:, 1]))
@@ -542,7 +558,8 @@ def circle(radius: float = 20.0, name: str | None = None) -> Chamber:
 
 
 def from_spec(spec: dict) -> Chamber:
-    """Build a chamber from a config entry ``{"shape": ..., "size_mm": ...}`` or ``{"shape": "polygon", "vertices": ...}``."""
+    """Build a chamber from a config entry ``{"shape": ..., "size_mm": ...}`` or ``{"shape": "polygon", "vertices":
+    ...}``."""
     shape = spec.get("shape")
     name = spec.get("name")
     if shape == "circle":
@@ -554,313 +571,3 @@ def from_spec(spec: dict) -> Chamber:
     if shape == "polygon":
         return polygon(spec["vertices"], name or "polygon")
     raise ValueError(f"chamber shape: got {shape!r}, allowed: 'circle', 'square', 'lshape', 'polygon'")
-
-
-# ---------------------------------------------------------------------- numba kernels
-@njit(cache=True)
-def _crossing_inside(px, py, walls):
-    """Point in polygon by the crossing number (any simple polygon)."""
-    inside = False
-    for k in range(walls.shape[0]):
-        x0 = walls[k, 0]
-        y0 = walls[k, 1]
-        x1 = walls[k, 2]
-        y1 = walls[k, 3]
-        if (y0 > py) != (y1 > py):
-            xc = x0 + (py - y0) * (x1 - x0) / (y1 - y0)
-            if px < xc:
-                inside = not inside
-    return inside
-
-
-@njit(cache=True, inline="always")
-def _most_violated(px, py, walls):
-    """max_k (n_k.p - c_k) and its wall k (the first of equal ones)."""
-    return _most_violated_of(px, py, walls, walls.shape[0])
-
-
-@njit(cache=True, inline="always")
-def _most_violated_of(px, py, walls, n):
-    """``_most_violated`` over walls 0..n-1, n = walls.shape[0]: where the caller passes a literal n
-    (the kernel's square, n = 4), LLVM unrolls the loop (the kernel's fast head-rule route in
-    isolation, ``bench.fast_route_ns``: 30 -> 27 ns per call)."""
-    m = -1e300
-    kb = 0
-    for k in range(n):
-        v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
-        kb = k if v > m else kb
-        m = v if v > m else m
-    return m, kb
-
-
-@njit(cache=True, inline="always")
-def _foot(px, py, walls, k):
-    """Parameter t of the foot of the perpendicular from p on wall k's line (t in [0, 1] on the wall)."""
-    ax = walls[k, 0]
-    ay = walls[k, 1]
-    return ((px - ax) * (walls[k, 2] - ax) + (py - ay) * (walls[k, 3] - ay)) * walls[k, 7]
-
-
-@njit(cache=True)
-def _nearest_segments(x, y, walls):
-    """For each point (x[j], y[j]): the nearest wall k, the distance to it and the nearest point on it.
-
-    Walls (K, 4) as (ax, ay, bx, by); the first of equally near walls.  The arithmetic of the NumPy
-    loop it replaced in :meth:`Chamber.nearest_segment`: t = ((p - a).(b - a)) / |b - a|^2
-    clipped to [0, 1], q = a + t (b - a), d = hypot(p - q).  Not :func:`_nearest_branch_free`,
-    whose shape it shares: that is the kernel's arithmetic (times the stored 1/|b - a|^2,
-    squared distances compared), and each keeps the numbers of the code it stands for.
-    """
-    n = x.shape[0]
-    kk = np.zeros(n, dtype=np.int64)
-    best = np.full(n, np.inf)
-    q = np.zeros((n, 2))
-    for j in range(n):
-        px = x[j]
-        py = y[j]
-        bd = np.inf
-        bk = 0
-        bx = 0.0
-        by = 0.0
-        for i in range(walls.shape[0]):
-            ax = walls[i, 0]
-            ay = walls[i, 1]
-            dx = walls[i, 2] - ax
-            dy = walls[i, 3] - ay
-            t = ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)
-            t = min(max(t, 0.0), 1.0)
-            cx = ax + t * dx
-            cy = ay + t * dy
-            d = math.hypot(px - cx, py - cy)
-            if d < bd:
-                bd = d
-                bk = i
-                bx = cx
-                by = cy
-        kk[j] = bk
-        best[j] = bd
-        q[j, 0] = bx
-        q[j, 1] = by
-    return kk, best, q
-
-
-@njit(cache=True)
-def _nearest_branch_free(px, py, walls):
-    """Nearest point of a polygon's boundary: every wall, selects instead of branches.
-
-    The arithmetic per wall is that of :func:`nearest_boundary_point` (same result).
-    """
-    best = 1e300
-    bx = 0.0
-    by = 0.0
-    for k in range(walls.shape[0]):
-        ax = walls[k, 0]
-        ay = walls[k, 1]
-        dx = walls[k, 2] - ax
-        dy = walls[k, 3] - ay
-        t = ((px - ax) * dx + (py - ay) * dy) * walls[k, 7]
-        t = 0.0 if t < 0.0 else t
-        t = 1.0 if t > 1.0 else t
-        qx = ax + t * dx
-        qy = ay + t * dy
-        d = (px - qx) ** 2 + (py - qy) ** 2
-        closer = d < best
-        best = d if closer else best
-        bx = qx if closer else bx
-        by = qy if closer else by
-    return bx, by
-
-
-@njit(cache=True)
-def outside_distance(px, py, kind, walls, radius, convex):
-    """How far (mm) the point lies outside the chamber; <= 0 means inside or on the wall.
-
-    For convex polygons inside points return m = max_k (n_k.p - c_k) <= 0 (cheap);
-    an outside point whose foot of the perpendicular on the most violated wall k*
-    lies on that wall returns m as well (its distance to the polygon is at least m,
-    the polygon lying in wall k*'s half plane, and the foot is at distance m); any
-    other outside point (beyond a vertex) the distance to its nearest boundary point.
-    """
-    if kind == KIND_CIRCLE:
-        return np.sqrt(px * px + py * py) - radius
-    if convex:
-        m, kb = _most_violated(px, py, walls)
-        if m <= 0.0:
-            return m
-        t = _foot(px, py, walls, kb)
-        if t >= 0.0 and t <= 1.0:  # the foot on the most violated wall is the nearest point
-            return m
-        qx, qy = _nearest_branch_free(px, py, walls)
-        return np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
-    m = -1e300
-    for k in range(walls.shape[0]):
-        v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
-        if v > m:
-            m = v
-    if m <= 0.0:  # inside every wall's half plane => inside
-        return m
-    inside = _crossing_inside(px, py, walls)  # general simple polygon
-    qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
-    d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
-    return -d if inside else d
-
-
-#: the body rule's tolerance (mm): a wall crosses the rod's body when the body's two sides of
-#: the wall, and the wall's two ends on either side of the rod's line, are each farther than this
-#: from the other line; a rod whose end rests on a wall (within ON_WALL_TOL) does not cross it
-BODY_TOL = 1e-9
-
-
-@njit(cache=True)
-def body_crosses_wall(tx, ty, hx, hy, walls):
-    """Does a wall cross the rod's body, the open segment from tail t to head h?  (Polygons.)
-
-    A proper crossing of segment t-h with a wall a-b: t and h on strictly opposite sides of the
-    wall's line, a and b on strictly opposite sides of the rod's line, each by more than
-    BODY_TOL (mm).  With both ends inside a simple polygon this is what a rod whose body passes
-    through a wall looks like: for a convex polygon it cannot happen; at a convex vertex of a
-    non-convex one (reflex, interior angle > 180 degrees, the notch of the L-shape) the body
-    enters the vertex's exterior wedge through one of its walls.  Exact up to BODY_TOL for any
-    simple polygon (issue 13, part 1).
-    """
-    ux = hx - tx
-    uy = hy - ty
-    ul = np.sqrt(ux * ux + uy * uy)
-    if ul <= 0.0:
-        return False
-    ux /= ul
-    uy /= ul
-    for k in range(walls.shape[0]):
-        et = walls[k, 4] * tx + walls[k, 5] * ty - walls[k, 6]  # signed distances of t, h from the wall's line
-        eh = walls[k, 4] * hx + walls[k, 5] * hy - walls[k, 6]
-        if not ((et > BODY_TOL and eh < -BODY_TOL) or (et < -BODY_TOL and eh > BODY_TOL)):
-            continue
-        da = ux * (walls[k, 1] - ty) - uy * (walls[k, 0] - tx)  # signed distances of a, b from the rod's line
-        db = ux * (walls[k, 3] - ty) - uy * (walls[k, 2] - tx)
-        if (da > BODY_TOL and db < -BODY_TOL) or (da < -BODY_TOL and db > BODY_TOL):
-            return True
-    return False
-
-
-@njit(cache=True)
-def reflex_clearance(tx, ty, hx, hy, walls):
-    """Distance (mm) from the segment t-h to the nearest reflex vertex (interior angle > 180
-    degrees) of a CCW polygon; 1e300 if it has none.
-
-    Along a step every point of the rod moves by at most the kernel's bound on its ends' motion,
-    and a rod whose ends stay inside can only come to cross a wall by passing a reflex vertex
-    first; so the lane kernel takes a step without the body test while this clearance, less the
-    motion since it was measured, stays positive.
-    """
-    best = 1e300
-    n = walls.shape[0]
-    ux = hx - tx
-    uy = hy - ty
-    uu = ux * ux + uy * uy
-    for k in range(n):
-        j = k - 1 if k > 0 else n - 1  # wall j ends where wall k starts: the vertex a_k
-        cross = (walls[j, 2] - walls[j, 0]) * (walls[k, 3] - walls[k, 1]) - (walls[j, 3] - walls[j, 1]) * (walls[k, 2] - walls[k, 0])
-        if cross >= 0.0:  # a left turn (CCW): a convex corner of the interior, not reflex
-            continue
-        vx = walls[k, 0]
-        vy = walls[k, 1]
-        s = ((vx - tx) * ux + (vy - ty) * uy) / uu if uu > 0.0 else 0.0
-        s = 0.0 if s < 0.0 else (1.0 if s > 1.0 else s)
-        d = np.sqrt((tx + s * ux - vx) ** 2 + (ty + s * uy - vy) ** 2)
-        best = d if d < best else best
-    return best
-
-
-@njit(cache=True)
-def nearest_boundary_point(px, py, kind, walls, radius):
-    """Nearest point of the chamber boundary (a wall point or, at a corner, the vertex)."""
-    if kind == KIND_CIRCLE:
-        r = np.sqrt(px * px + py * py)
-        if r == 0.0:
-            return radius, 0.0
-        return radius * px / r, radius * py / r
-    return _nearest_branch_free(px, py, walls)
-
-
-@njit(cache=True)
-def outside_and_nearest(px, py, kind, walls, radius, convex):
-    """``outside_distance`` and the nearest boundary point in one pass.
-
-    Returns (d, qx, qy) with d exactly what :func:`outside_distance` returns; the
-    point q is :func:`nearest_boundary_point` wherever d > 0 (for a point of a
-    convex polygon inside every wall's half plane it is not needed and returned as
-    (px, py)).  The kernels' head rule needs both for the same point.  Convex
-    polygons take a short route (see :func:`outside_distance`); the general search
-    near a vertex visits every wall without data-dependent branches.
-    """
-    if kind == KIND_CIRCLE:
-        r = np.sqrt(px * px + py * py)
-        if r == 0.0:
-            return r - radius, radius, 0.0
-        return r - radius, radius * px / r, radius * py / r
-    if convex:
-        m, kb = _most_violated(px, py, walls)
-        if m <= 0.0:  # inside every wall's half plane: inside
-            return m, px, py
-        t = _foot(px, py, walls, kb)
-        if t >= 0.0 and t <= 1.0:
-            # the foot of the perpendicular on the most violated wall lies on that wall: it is
-            # the nearest boundary point (the polygon lies in that wall's half plane, so no
-            # point of it is nearer than m), and m is the distance
-            return m, walls[kb, 0] + t * (walls[kb, 2] - walls[kb, 0]), walls[kb, 1] + t * (walls[kb, 3] - walls[kb, 1])
-        qx, qy = _nearest_branch_free(px, py, walls)
-        return np.sqrt((px - qx) ** 2 + (py - qy) ** 2), qx, qy
-    m = -1e300
-    for k in range(walls.shape[0]):
-        v = walls[k, 4] * px + walls[k, 5] * py - walls[k, 6]
-        if v > m:
-            m = v
-    if m <= 0.0:  # inside every wall's half plane => inside
-        return m, px, py
-    qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
-    d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
-    return (-d if _crossing_inside(px, py, walls) else d), qx, qy
-
-
-#: a chamber fits a rod when a uniform placement (random_initial_state's: centre in the bounding box,
-#: uniform angle) puts both ends inside at least this often: its 100,000 tries then fail with a
-#: probability below e^-10; a rod that fits only along a diagonal (a 10.61-mm square for 15 mm)
-#: is refused before any job instead of failing after them
-MIN_PLACEMENT_SHARE = 1e-4
-#: uniform placements drawn to estimate the share (fixed stream: the verdict is reproducible)
-PLACEMENT_SAMPLES = 100_000
-
-
-def placement_share(chamber_spec: dict, l_r: float) -> float:
-    """Share of uniform placements (centre in the bounding box, angle uniform) with both ends of a rod
-    of length ``l_r`` inside the chamber: a Monte Carlo estimate from a fixed stream."""
-    import json
-
-    return _placement_share(json.dumps(chamber_spec, sort_keys=True), float(l_r))
-
-
-@functools.lru_cache(maxsize=256)
-def _placement_share(spec_json: str, l_r: float) -> float:
-    import json
-
-    ch = from_spec(json.loads(spec_json))
-    rng = np.random.default_rng(20261219)  # fixed: a feasibility estimate, not a simulation stream
-    x0, y0, x1, y1 = ch.bounding_box
-    n = PLACEMENT_SAMPLES
-    c = np.stack([rng.uniform(x0, x1, n), rng.uniform(y0, y1, n)], -1)
-    th = rng.uniform(-np.pi, np.pi, n)
-    e = 0.5 * l_r * np.stack([np.cos(th), np.sin(th)], -1)
-    return float(np.mean(ch.contains(c + e, tol=0.0) & ch.contains(c - e, tol=0.0)))
-
-
-def rod_fits(chamber_spec: dict, l_r: float) -> bool:
-    """Whether a straight rod of length l_r can be placed in the chamber: shorter than its diameter
-    (longest vertex distance) and placed with both ends inside by at least
-    :data:`MIN_PLACEMENT_SHARE` of uniform placements (:func:`placement_share`)."""
-    ch = from_spec(chamber_spec)
-    if ch.kind == KIND_CIRCLE:
-        longest = 2 * ch.radius
-    else:
-        v = ch.vertices
-        longest = np.max(np.hypot(*(v[:, None, :] - v[None, :, :]).transpose(2, 0, 1)))
-    return bool(l_r < longest) and placement_share(chamber_spec, l_r) >= MIN_PLACEMENT_SHARE

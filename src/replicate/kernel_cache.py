@@ -33,7 +33,11 @@ def flush(modules=None) -> int:
     from numba.core.dispatcher import Dispatcher
 
     if modules is None:
-        modules = [m for n, m in list(sys.modules.items()) if (n == "replicate" or n.startswith("replicate.")) and m is not None]
+        modules = [
+            m
+            for n, m in list(sys.modules.items())
+            if (n == "replicate" or n.startswith("replicate.")) and m is not None
+        ]
     n = 0
     for mod in modules:
         for v in list(vars(mod).values()):
@@ -52,6 +56,9 @@ def call(fn, *args, log=print, modules=None, **kwargs):
         if not from_cache(err):
             raise
         n = flush(modules)
-        log(f"warning: numba's kernel cache could not be read ({type(err).__name__}: {err}); emptied the cache index of {n} kernels, "
-            "compiling them again")
+        log(
+            f"warning: numba's kernel cache could not be read ({type(err).__name__}: {err}); emptied the cache index "
+            f"of {n} kernels, "
+            "compiling them again"
+        )
         return fn(*args, **kwargs)

@@ -43,7 +43,9 @@ def dpsi_dt_circle(psi, v_r: float, l_r: float, R: float):
     return v_r / l_r * np.sin(2.0 * psi) - v_r / R * np.sin(psi)
 
 
-def psi_b_circle(t, psi0: float, v_r: float = 1.74, l_r: float = 15.0, R: float = 20.0, rtol: float = 1e-10, atol: float = 1e-12):
+def psi_b_circle(
+    t, psi0: float, v_r: float = 1.74, l_r: float = 15.0, R: float = 20.0, rtol: float = 1e-10, atol: float = 1e-12
+):
     """Eq. (7) integrated with scipy.integrate.solve_ivp (DOP853) at times ``t`` (s)."""
     from scipy.integrate import solve_ivp
 

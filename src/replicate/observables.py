@@ -16,7 +16,7 @@
   (CCW tangent), from displacements over one sampling interval.
 * Region occupancy normalised by region area (Fig. 2(c,d)).
 
-What counts as "in contact with the boundary" is not stated (README, open choices);
+What counts as "in contact with the boundary" is not stated (docs/model.md);
 :func:`contact_mask` offers ``within_db`` (head within d_b of a
 wall, corner regions included; default), ``boundary_region`` (the boundary
 region only, corners excluded) and ``head_rule`` (the kernel's head rule acted
@@ -36,7 +36,8 @@ def axis_of(theta: np.ndarray) -> np.ndarray:
 
 
 def boundary_angle(chamber: Chamber, head: np.ndarray, axis: np.ndarray, nearest=None):
-    """psi_b (rad, CCW positive), wall distance of the head (mm) and the wall's outward normal (``nearest``: see Chamber.nearest_wall)."""
+    """psi_b (rad, CCW positive), wall distance of the head (mm) and the wall's outward normal (``nearest``: see
+    Chamber.nearest_wall)."""
     _, dist, n = chamber.nearest_wall(head, nearest)
     t = np.stack([-n[..., 1], n[..., 0]], -1)
     psi = np.arctan2((axis * t).sum(-1), (axis * n).sum(-1))
@@ -57,7 +58,9 @@ def corner_angle(chamber: Chamber, corner: np.ndarray, axis: np.ndarray) -> np.n
     return psi
 
 
-def contact_mask(rule: str, region: np.ndarray, wall_dist: np.ndarray, d_b: float, contact_steps: np.ndarray) -> np.ndarray:
+def contact_mask(
+    rule: str, region: np.ndarray, wall_dist: np.ndarray, d_b: float, contact_steps: np.ndarray
+) -> np.ndarray:
     """Frames counted as "head in contact with the boundary" under ``rule`` (see module docstring)."""
     if rule == "within_db":
         return wall_dist < d_b

@@ -14,7 +14,7 @@ import json
 
 from . import choices
 from .base import ROOT, ConfigError, differences, merge, multiple, read_yaml, safe_name_error
-from .geometry import MIN_PLACEMENT_SHARE, placement_share, rod_fits
+from .placement import MIN_PLACEMENT_SHARE, placement_share, rod_fits
 
 #: longest run name (a generated one; a user's experiment name: replicate.config)
 RUN_NAME_MAX = 100
@@ -96,14 +96,18 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
         for other in by_physics.get(key, []):
             o = out[other]
             rod_time = o["n_shards"] * o["lanes"] * (o["shard_duration_s"] - burn)
-            if multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (1 - 1e-9):
+            if multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (
+                1 - 1e-9
+            ):
                 return other
         if name in out:  # a name is one run: the same name with other settings is refused, never replaced
             if json.dumps(out[name], sort_keys=True) != json.dumps(spec, sort_keys=True):
                 diff = differences(json.loads(json.dumps(out[name])), json.loads(json.dumps(spec)))
-                clashes.append(f"run {name!r}: asked for by {origins[name]} and by {asked_by[0]} with other settings (differing: "
-                               f"{', '.join(diff[:6])}), allowed: distinct run names (rename the experiment, or values that "
-                               "format differently: run names use 6 significant digits)")
+                clashes.append(
+                    f"run {name!r}: asked for by {origins[name]} and by {asked_by[0]} with other settings (differing: "
+                    f"{', '.join(diff[:6])}), allowed: distinct run names (rename the experiment, or values that "
+                    "format differently: run names use 6 significant digits)"
+                )
             return name
         why = safe_name_error(name, f"{asked_by[0]} (the run it generates)", RUN_NAME_MAX)
         if why:
@@ -115,8 +119,17 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
 
     for name, e in cfg["experiments"].items():
         asked_by[0] = f"experiments.{name}"
-        got = add(name, cfg["chambers"][e["chamber"]], e["Pe"], e.get("v_r_mm_s"), e["length_fluctuations"], e["n_shards"], e["shard_duration_s"], e["record_interval_s"],
-            lanes=e["lanes"])
+        got = add(
+            name,
+            cfg["chambers"][e["chamber"]],
+            e["Pe"],
+            e.get("v_r_mm_s"),
+            e["length_fluctuations"],
+            e["n_shards"],
+            e["shard_duration_s"],
+            e["record_interval_s"],
+            lanes=e["lanes"],
+        )
         if got != name:  # the same physics as an earlier run: a role naming it gets that run
             folded[name] = got
     from . import figures
@@ -131,7 +144,13 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
     asked_by[0] = "sensitivity"
     variants = sensitivity_variants(cfg) if sensitivity else {}
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
-    result = {"experiments": out, "targets": targets, "roles": roles, "frames": frames, "sensitivity": {"variants": variants, "experiments": sens}}
+    result = {
+        "experiments": out,
+        "targets": targets,
+        "roles": roles,
+        "frames": frames,
+        "sensitivity": {"variants": variants, "experiments": sens},
+    }
     msgs = clashes + figures.role_errors(cfg, roles, out, folded) + _plan_errors(cfg, result, origins)
     if msgs:
         raise ConfigError("invalid configuration (in the runs it generates):\n  " + "\n  ".join(dict.fromkeys(msgs)))
@@ -171,15 +190,23 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
         l_r = spec["model"]["l_r"]
         if not rod_fits(spec["chamber"], l_r):
             share = placement_share(spec["chamber"], l_r)
-            msgs.append(f"{where}: a rod of l_r = {l_r:g} mm cannot be placed in its chamber {spec['chamber']} (longer than the "
-                        f"chamber's diameter, or both ends inside in only {share:.2g} of uniform placements), allowed: a chamber wider "
-                        f"than the rod, where at least {MIN_PLACEMENT_SHARE:g} of uniform placements fit")
+            msgs.append(
+                f"{where}: a rod of l_r = {l_r:g} mm cannot be placed in its chamber {spec['chamber']} (longer than "
+                "the "
+                f"chamber's diameter, or both ends inside in only {share:.2g} of uniform placements), allowed: a "
+                "chamber wider "
+                f"than the rod, where at least {MIN_PLACEMENT_SHARE:g} of uniform placements fit"
+            )
             continue
         dt, rec, dur = spec["model"]["dt"], spec["record_interval_s"], spec["shard_duration_s"]
         nbytes = (int(dur / rec) + 1) * spec["lanes"] * 5 * 8  # frames of one shard (float64, 5 per rod)
         if nbytes > MAX_SHARD_BYTES:
-            msgs.append(f"{where}: one shard's frames would take {nbytes / 2**30:.1f} GiB ({int(dur / rec) + 1} frames x {spec['lanes']} "
-                        f"rods), allowed: at most {MAX_SHARD_BYTES / 2**30:g} GiB (record less often, shorten or split the shards)")
+            msgs.append(
+                f"{where}: one shard's frames would take {nbytes / 2**30:.1f} GiB ({int(dur / rec) + 1} frames x "
+                f"{spec['lanes']} "
+                f"rods), allowed: at most {MAX_SHARD_BYTES / 2**30:g} GiB (record less often, shorten or split the "
+                "shards)"
+            )
         elif nbytes * spec["n_shards"] > MAX_RUN_BYTES:
             msgs.append(f"{where}: its {spec['n_shards']} shards' frames, which its analysis reads at once, would take "
                         f"{nbytes * spec['n_shards'] / 2**30:.1f} GiB, allowed: at most {MAX_RUN_BYTES / 2**30:g} GiB "
@@ -187,12 +214,19 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
         if not multiple(rec, dt):
             msgs.append(f"{where}: record_interval_s = {rec!r} s, allowed: a whole multiple of its dt = {dt!r} s")
         if not multiple(dur, rec):
-            msgs.append(f"{where}: shard_duration_s = {dur!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s")
+            msgs.append(
+                f"{where}: shard_duration_s = {dur!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s"
+            )
         if dur <= spec["burn_in_s"]:
-            msgs.append(f"{where}: shard_duration_s = {dur!r} s, allowed: longer than analysis.burn_in_s = {spec['burn_in_s']!r} s")
+            msgs.append(
+                f"{where}: shard_duration_s = {dur!r} s, allowed: longer than analysis.burn_in_s = "
+                f"{spec['burn_in_s']!r} s"
+            )
         for si in sorted(sampling[e]):
             if not multiple(si, rec):
-                msgs.append(f"{where}: analysed every {si!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s")
+                msgs.append(
+                    f"{where}: analysed every {si!r} s, allowed: a whole multiple of its record_interval_s = {rec!r} s"
+                )
     return msgs
 
 
@@ -211,8 +245,13 @@ def sensitivity_variants(cfg: dict) -> dict:
         raw[f"protocol_{name}"] = ("protocol", name, over)
     out = {}
     for name, (choice, label, over) in raw.items():
-        out[name] = {"choice": choice, "label": label, "overlay": over,
-                     "model": merge(cfg["model"], over.get("model", {})), "analysis": merge(cfg["analysis"], over.get("analysis", {}))}
+        out[name] = {
+            "choice": choice,
+            "label": label,
+            "overlay": over,
+            "model": merge(cfg["model"], over.get("model", {})),
+            "analysis": merge(cfg["analysis"], over.get("analysis", {})),
+        }
     return out
 
 
@@ -233,11 +272,28 @@ def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
     sq = cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0})
     dur = s["fine_shard_duration_s"] if fine else s["shard_duration_s"]
     L = s["lanes"]
-    roles = {"main": add(f"sens_{name}_pe{s['Pe_main']:g}", sq, s["Pe_main"], None, False, s["n_shards"], dur, rec, model=m, lanes=L)}
+    roles = {
+        "main": add(
+            f"sens_{name}_pe{s['Pe_main']:g}", sq, s["Pe_main"], None, False, s["n_shards"], dur, rec, model=m, lanes=L
+        )
+    }
     if not fine:  # recording every step for a whole sweep would not fit in memory: no crossing then
-        roles["sweep"] = [add(f"sens_{name}_pe{pe:g}", sq, pe, None, False, s["n_shards"], dur, rec, model=m, lanes=L) for pe in s["Pe"]]
+        roles["sweep"] = [
+            add(f"sens_{name}_pe{pe:g}", sq, pe, None, False, s["n_shards"], dur, rec, model=m, lanes=L)
+            for pe in s["Pe"]
+        ]
     roles["dl"] = add(f"sens_{name}_dl", sq, s["Pe_main"], None, True, s["n_shards"], dur, rec, model=m, lanes=L)
     circ = cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0})
-    roles["circle"] = add(f"sens_{name}_circle", circ, s["circle_Pe"], s["circle_v_r_mm_s"], False, s["circle_n_shards"], s["circle_shard_duration_s"], rec, model=m,
-                          lanes=s["circle_lanes"])
+    roles["circle"] = add(
+        f"sens_{name}_circle",
+        circ,
+        s["circle_Pe"],
+        s["circle_v_r_mm_s"],
+        False,
+        s["circle_n_shards"],
+        s["circle_shard_duration_s"],
+        rec,
+        model=m,
+        lanes=s["circle_lanes"],
+    )
     return roles

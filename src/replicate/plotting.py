@@ -66,8 +66,11 @@ def save(fig, png: str, pdf: str, target: str, metrics: dict) -> None:
     """Write PNG and PDF with provenance metadata (PNG text chunks; PDF Subject and Keywords)."""
     prov = provenance(target, metrics)
     png_meta = {"Title": f"replicate {target}", **{k.replace("_", " ").title(): v for k, v in prov.items()}}
-    pdf_meta = {"Title": f"replicate {target}", "Subject": f"Kapadia & Kudrolli replica {target}; commit {prov['git_commit']}; config {prov['config_hash']}",
-                "Keywords": "; ".join(f"{k}={v}" for k, v in prov.items())}
+    pdf_meta = {
+        "Title": f"replicate {target}",
+        "Subject": f"Kapadia & Kudrolli replica {target}; commit {prov['git_commit']}; config {prov['config_hash']}",
+        "Keywords": "; ".join(f"{k}={v}" for k, v in prov.items()),
+    }
     simio.atomic_write(png, lambda tmp: fig.savefig(tmp, format="png", metadata=png_meta))
     simio.atomic_write(pdf, lambda tmp: fig.savefig(tmp, format="pdf", metadata=pdf_meta))
     pyplot().close(fig)

@@ -21,9 +21,16 @@ def digest(obj) -> str:
 def git_commit() -> str:
     """HEAD commit of the checkout, with '-dirty' when tracked files differ; 'unknown' outside git."""
     try:
-        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, timeout=10).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True, text=True,
-                               timeout=10).stdout.strip()
+        head = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, timeout=10
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            timeout=10,
+        ).stdout.strip()
         return (head or "unknown") + ("-dirty" if dirty else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
@@ -34,7 +41,14 @@ def seeds_of(analyses: dict) -> list:
     out = []
     for name, a in analyses.items():
         for m in json.loads(str(a["shard_meta"])):
-            out.append({"experiment": name, "shard": m["shard"], "entropy": m["seed_entropy"], "spawn_key": m["seed_spawn_key"]})
+            out.append(
+                {
+                    "experiment": name,
+                    "shard": m["shard"],
+                    "entropy": m["seed_entropy"],
+                    "spawn_key": m["seed_spawn_key"],
+                }
+            )
     return out
 
 

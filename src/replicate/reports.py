@@ -10,7 +10,8 @@ import pandas as pd
 SECTION_TITLES = {
     "kinematics": "Boundary alignment: the kinematic model and the SPR at the wall (Figs. 3, 4)",
     "diffusion": "Rod dynamics with diffusion: Pe sweep, trajectories, spatial distribution (Figs. 2(d), 5, 6, 7)",
-    "corners": "Length fluctuations and corner trapping (Figs. 8, 9), the polygon, and beyond the paper: the corner's angle",
+    "corners": "Length fluctuations and corner trapping (Figs. 8, 9), the polygon, and beyond the paper: the corner's "
+               "angle",
     "movies": "Movies S4-S6: the SPR model in the circle, the square and the polygon",
 }
 
@@ -27,8 +28,19 @@ def metrics_table(metrics: dict) -> pd.DataFrame:
     rows = []
     for t, m in metrics.items():
         for name, v in m["metrics"].items():
-            rows.append({"target": t, "metric": name, "value": v["value"], "ci_low": v["ci_low"], "ci_high": v["ci_high"],
-                         "se": v["se"], "n": v["n"], "unit": v["unit"], "what": v["description"]})
+            rows.append(
+                {
+                    "target": t,
+                    "metric": name,
+                    "value": v["value"],
+                    "ci_low": v["ci_low"],
+                    "ci_high": v["ci_high"],
+                    "se": v["se"],
+                    "n": v["n"],
+                    "unit": v["unit"],
+                    "what": v["description"],
+                }
+            )
     return pd.DataFrame(rows)
 
 
@@ -40,8 +52,10 @@ def claims_table(results_dir, targets) -> pd.DataFrame:
 
 def verdict_sentence(claims: pd.DataFrame) -> str:
     c = claims["verdict"].value_counts()
-    return (f"Of the {len(claims)} claims in this section, {c.get('reproduced', 0)} are reproduced, "
-            f"{c.get('not reproduced', 0)} are not, and {c.get('not comparable', 0)} are qualitative or not comparable.")
+    return (
+        f"Of the {len(claims)} claims in this section, {c.get('reproduced', 0)} are reproduced, "
+        f"{c.get('not reproduced', 0)} are not, and {c.get('not comparable', 0)} are qualitative or not comparable."
+    )
 
 
 def figure(results_dir, target):
@@ -70,6 +84,77 @@ def _md_inline(text: str) -> str:
     return re.sub(r"(?<![*\w])\*(?!\s)(.+?)(?<!\s)\*(?![*\w])", r"<i>\1</i>", out)
 
 
+def _scorecard_table(scorecard_csv) -> list[str]:
+    """The scorecard as an HTML table: verdicts coloured, z, the other methods, the protocol columns."""
+    parts = []
+    df = pd.read_csv(scorecard_csv, keep_default_na=False, na_values=[""])
+    prot = [c[len("verdict["):-1] for c in df.columns if c.startswith("verdict[")]
+    head = [
+        "id",
+        "claim",
+        "paper",
+        "ours",
+        "95 % CI",
+        "n",
+        "tolerance",
+        "z",
+        "verdict",
+        "other methods",
+        "target",
+    ] + prot
+    parts.append("<h2>Scorecard</h2><table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head) + "</tr>")
+    for r in df.to_dict("records"):
+        ci = (
+            f"[{_cell(r['ci_low'])}, {_cell(r['ci_high'])}]"
+            if r["ci_low"] == r["ci_low"] and r["ci_low"] is not None
+            else ""
+        )
+        v = r["verdict"]
+        cells = [
+            _cell(r["id"]),
+            _cell(r["description"]),
+            _cell(r["paper"]),
+            _cell(r["value"]),
+            ci,
+            _cell(r["n"]),
+            _cell(r["tolerance"]),
+            f"{r['z']:+.1f}" if isinstance(r["z"], float) and r["z"] == r["z"] else "",
+            f"<td style='background:{VERDICT_COLOURS.get(v, '#fff')}'>{html.escape(str(v))}</td>",
+            _cell(r["method_check"]),
+            _cell(r["target"]),
+        ]
+        cells += [
+            f"<td style='background:{VERDICT_COLOURS.get(r[f'verdict[{q}]'], '#fff')}'>"
+            f"{_cell(r[f'value[{q}]'])}</td>"
+            for q in prot
+        ]
+        parts.append("<tr>" + "".join(c if c.startswith("<td") else f"<td>{c}</td>" for c in cells) + "</tr>")
+    parts.append("</table>")
+    return parts
+
+
+def _scenarios_html(scenarios) -> list[str]:
+    """The named scenarios built (their scorecard exists), with their counts."""
+    parts = []
+    built = [(f.parent.name, f) for f in sorted(Path(scenarios).glob("*/scorecard.md"))] if scenarios else []
+    if scenarios is not None:
+        parts.append("<h2>Scenarios built</h2>")
+        if not built:
+            parts.append(
+                "<p>none yet (build one with <code>snakemake --cores 2 all_figures --config scenario=NAME</code>)</p>"
+            )
+        else:
+            parts.append("<ul>")
+            for name, f in built:
+                line = next((ln for ln in f.read_text().splitlines() if " claims: **" in ln), "")
+                parts.append(
+                    f"<li><a href='../scenarios/{html.escape(name)}/reports/index.html'>{html.escape(name)}</a>: "
+                    f"{html.escape(line).replace('**', '')}</li>"
+                )
+            parts.append("</ul>")
+    return parts
+
+
 def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = None, captions: dict | None = None,
                movies: list | None = None, scenarios: str | None = None) -> str:
     """The reader's entry page: the scorecard as a table (verdicts coloured, z, the other methods and
@@ -83,17 +168,28 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     reading = next((ln for ln in md.splitlines() if ln.startswith("Reading: ")), "")
     protocols = [ln for ln in md.splitlines() if ln.startswith(("- protocol `", "- scenario "))]
     rule = next((ln for ln in md.splitlines() if ln.startswith("**Verdict rule.**")), "")
-    missed = [ln for ln in md.splitlines() if ln.startswith("- **")]  # scorecard.miss_line: one per claim not reproduced
-    style = ("body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}table{border-collapse:collapse;font-size:12px}"
-             "td,th{border:1px solid #ccc;padding:2px 5px;vertical-align:top}th{background:#f4f4f4}"
-             ".figs{display:flex;flex-wrap:wrap;gap:12px}.fig{width:300px;font-size:12px}.fig img{width:300px;border:1px solid #ddd}")
-    parts = ["<!doctype html><html lang='en'><head><meta charset='utf-8'><title>replicate: Kapadia &amp; Kudrolli</title>",
-             f"<style>{style}</style></head><body>",
-             "<h1>Replication of Kapadia &amp; Kudrolli, SPR simulations</h1>",
-             f"<p>{html.escape(summary).replace('**', '')}</p>"]
+    missed = [
+        ln for ln in md.splitlines() if ln.startswith("- **")
+    ]  # scorecard.miss_line: one per claim not reproduced
+    style = (
+        "body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}"
+        "table{border-collapse:collapse;font-size:12px}"
+        "td,th{border:1px solid #ccc;padding:2px 5px;vertical-align:top}th{background:#f4f4f4}"
+        ".figs{display:flex;flex-wrap:wrap;gap:12px}.fig{width:300px;font-size:12px}.fig img{width:300px;border:1px "
+        "solid #ddd}"
+    )
+    parts = [
+        "<!doctype html><html lang='en'><head><meta charset='utf-8'><title>replicate: Kapadia &amp; Kudrolli</title>",
+        f"<style>{style}</style></head><body>",
+        "<h1>Replication of Kapadia &amp; Kudrolli, SPR simulations</h1>",
+        f"<p>{html.escape(summary).replace('**', '')}</p>",
+    ]
     if reading:
         colour = "#fde0dc" if "non-default" in reading else "#eef"
-        parts.append(f"<p class='reading' style='background:{colour};padding:4px'>{html.escape(reading).replace('**', '').replace('`', '')}</p>")
+        parts.append(
+            "<p class='reading' "
+            f"style='background:{colour};padding:4px'>{html.escape(reading).replace('**', '').replace('`', '')}</p>"
+        )
     if rule:
         parts.append(f"<p class='rule'>{_md_inline(rule)}</p>")
     if protocols:
@@ -101,19 +197,10 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     if missed:
         parts.append(f"<details><summary>Not reproduced ({len(missed)}): why, one line each</summary><ul>"
                      + "".join(f"<li>{_md_inline(ln[2:])}</li>" for ln in missed) + "</ul></details>")
-    parts.append("<p><a href='../scorecard.md'>scorecard (markdown)</a> · <a href='../scorecard.csv'>scorecard (CSV)</a></p>")
-    built = [(f.parent.name, f) for f in sorted(Path(scenarios).glob("*/scorecard.md"))] if scenarios else []
-    if scenarios is not None:
-        parts.append("<h2>Scenarios built</h2>")
-        if not built:
-            parts.append("<p>none yet (build one with <code>snakemake --cores 2 all_figures --config scenario=NAME</code>)</p>")
-        else:
-            parts.append("<ul>")
-            for name, f in built:
-                line = next((ln for ln in f.read_text().splitlines() if " claims: **" in ln), "")
-                parts.append(f"<li><a href='../scenarios/{html.escape(name)}/reports/index.html'>{html.escape(name)}</a>: "
-                             f"{html.escape(line).replace('**', '')}</li>")
-            parts.append("</ul>")
+    parts.append(
+        "<p><a href='../scorecard.md'>scorecard (markdown)</a> · <a href='../scorecard.csv'>scorecard (CSV)</a></p>"
+    )
+    parts += _scenarios_html(scenarios)
     parts.append("<h2>Reports</h2><ul>")
     for sec in sections:
         parts.append(f"<li><a href='{sec}.html'>{html.escape(SECTION_TITLES.get(sec, sec))}</a></li>")
@@ -122,34 +209,25 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     parts.append("<h2>Figures</h2><div class='figs'>")
     for t in targets:
         cap = html.escape((captions or {}).get(t, ""))
-        parts.append(f"<div class='fig'><a href='../figures/{t}.pdf'><img src='../figures/{t}.png' alt='{t}'></a><br><b>{t}</b> "
-                     f"(<a href='../figures/{t}.pdf'>pdf</a>, <a href='../metrics/{t}.json'>metrics</a>) {cap}</div>")
+        parts.append(
+            f"<div class='fig'><a href='../figures/{t}.pdf'><img src='../figures/{t}.png' alt='{t}'></a><br><b>{t}</b> "
+            f"(<a href='../figures/{t}.pdf'>pdf</a>, <a href='../metrics/{t}.json'>metrics</a>) {cap}</div>"
+        )
     parts.append("</div>")
     if movies:
         parts.append("<h2>Movies</h2><div class='figs'>")
         for f in movies:
             m = json.loads(Path(f).read_text())
             name = html.escape(m["movie"])
-            parts.append(f"<div class='fig'><video controls preload='metadata' width='300' poster='../movies/{name}.png' "
-                         f"src='../movies/{name}.mp4'></video><br><b>{name}</b> (<a href='../movies/{name}.mp4'>mp4</a>) "
-                         f"{m['read_back_frames']} frames, {m['read_back_s']:.1f} s at {m['fps']:g} fps; "
-                         f"{m['simulated_s']:g} s of simulated time</div>")
+            parts.append(
+                f"<div class='fig'><video controls preload='metadata' width='300' poster='../movies/{name}.png' "
+                f"src='../movies/{name}.mp4'></video><br><b>{name}</b> (<a href='../movies/{name}.mp4'>mp4</a>) "
+                f"{m['read_back_frames']} frames, {m['read_back_s']:.1f} s at {m['fps']:g} fps; "
+                f"{m['simulated_s']:g} s of simulated time</div>"
+            )
         parts.append("</div>")
     if scorecard_csv is not None:
-        df = pd.read_csv(scorecard_csv, keep_default_na=False, na_values=[""])
-        prot = [c[len("verdict["):-1] for c in df.columns if c.startswith("verdict[")]
-        head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods", "target"] + prot
-        parts.append("<h2>Scorecard</h2><table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head) + "</tr>")
-        for r in df.to_dict("records"):
-            ci = f"[{_cell(r['ci_low'])}, {_cell(r['ci_high'])}]" if r["ci_low"] == r["ci_low"] and r["ci_low"] is not None else ""
-            v = r["verdict"]
-            cells = [_cell(r["id"]), _cell(r["description"]), _cell(r["paper"]), _cell(r["value"]), ci, _cell(r["n"]), _cell(r["tolerance"]),
-                     f"{r['z']:+.1f}" if isinstance(r["z"], float) and r["z"] == r["z"] else "",
-                     f"<td style='background:{VERDICT_COLOURS.get(v, '#fff')}'>{html.escape(str(v))}</td>", _cell(r["method_check"]),
-                     _cell(r["target"])]
-            cells += [f"<td style='background:{VERDICT_COLOURS.get(r[f'verdict[{q}]'], '#fff')}'>{_cell(r[f'value[{q}]'])}</td>" for q in prot]
-            parts.append("<tr>" + "".join(c if c.startswith("<td") else f"<td>{c}</td>" for c in cells) + "</tr>")
-        parts.append("</table>")
+        parts += _scorecard_table(scorecard_csv)
     parts += _beyond_html(md)
     parts.append("</body></html>")
     return "\n".join(parts) + "\n"
@@ -190,7 +268,11 @@ def _beyond_html(md: str) -> list[str]:
             rows.append([c.strip() for c in ln.strip("|").split("|")])
     if not rows:
         return []
-    out = [f"<h2>{html.escape(BEYOND_HEADER[3:])}</h2><table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in rows[0]) + "</tr>"]
+    out = [
+        f"<h2>{html.escape(BEYOND_HEADER[3:])}</h2><table><tr>"
+        + "".join(f"<th>{html.escape(h)}</th>" for h in rows[0])
+        + "</tr>"
+    ]
     out += ["<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in rows[1:]]
     return out + ["</table>"]
 
@@ -206,13 +288,24 @@ def variants_reaching(sens: dict, number: str, paper: float, tol: float) -> pd.D
     for k, v in sens["points"].items():
         m = v["numbers"].get(number)
         if m and m["value"] is not None:
-            rows.append({"variant": k, "choice": v["choice"], "value": v["label"], number: m["value"], "ci_low": m["ci_low"], "ci_high": m["ci_high"],
-                         "within": abs(m["value"] - paper) <= tol})
+            rows.append(
+                {
+                    "variant": k,
+                    "choice": v["choice"],
+                    "value": v["label"],
+                    number: m["value"],
+                    "ci_low": m["ci_low"],
+                    "ci_high": m["ci_high"],
+                    "within": abs(m["value"] - paper) <= tol,
+                }
+            )
     df = pd.DataFrame(rows)
     return df.sort_values(number).reset_index(drop=True) if len(df) else df
 
 
 def scorecard_protocols(results_dir) -> pd.DataFrame:
     df = pd.read_csv(Path(results_dir) / "scorecard.csv")
-    cols = ["id", "paper", "value", "verdict"] + [c for c in df.columns if c.startswith("value[") or c.startswith("verdict[")]
+    cols = ["id", "paper", "value", "verdict"] + [
+        c for c in df.columns if c.startswith("value[") or c.startswith("verdict[")
+    ]
     return df[cols]

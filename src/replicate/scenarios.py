@@ -120,12 +120,24 @@ def resolve(config: dict, base: dict, load) -> dict:
         names[root(name)] = name
     for i, n in enumerate(default["compare_scenarios"]):
         if n in unbuildable:
-            raise ConfigError(f"config key compare_scenarios.{i}: got {n!r}, allowed: a scenario that can be built; {n!r} cannot: {unbuildable[n]}")
+            raise ConfigError(
+                f"config key compare_scenarios.{i}: got {n!r}, allowed: a scenario that can be built; {n!r} cannot: "
+                f"{unbuildable[n]}"
+            )
         if n not in overlays:
-            raise ConfigError(f"config key compare_scenarios.{i}: got {n!r}, allowed: one of the scenarios {sorted(overlays)} "
-                              "(declared under scenarios: in config.yaml)")
+            raise ConfigError(
+                f"config key compare_scenarios.{i}: got {n!r}, allowed: one of the scenarios {sorted(overlays)} "
+                "(declared under scenarios: in config.yaml)"
+            )
     overridden = [k for k in differences(base, config) if k.split(".")[0] not in _NO_READING] if name is None else []
-    return {"active": root(name), "name": name, "configs": configs, "names": names, "overridden": overridden, "unbuildable": unbuildable}
+    return {
+        "active": root(name),
+        "name": name,
+        "configs": configs,
+        "names": names,
+        "overridden": overridden,
+        "unbuildable": unbuildable,
+    }
 
 
 #: top-level keys that choose what is built or shown, not the reading

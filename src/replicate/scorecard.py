@@ -141,10 +141,26 @@ def beyond_rows(entries: list[dict], metrics: dict) -> list[dict]:
     rows = []
     for b in entries or []:
         m = metrics.get(b["target"], {}).get("metrics", {}).get(b["metric"])
-        row = {"id": b["id"], "description": b["description"], "target": b["target"], "metric": b["metric"], "unit": b.get("unit", ""),
-               "value": None, "ci_low": None, "ci_high": None, "n": None, "why": f"metric {b['metric']} not measured for {b['target']}"}
+        row = {
+            "id": b["id"],
+            "description": b["description"],
+            "target": b["target"],
+            "metric": b["metric"],
+            "unit": b.get("unit", ""),
+            "value": None,
+            "ci_low": None,
+            "ci_high": None,
+            "n": None,
+            "why": f"metric {b['metric']} not measured for {b['target']}",
+        }
         if m is not None:
-            row.update(value=m["value"], ci_low=m["ci_low"], ci_high=m["ci_high"], n=m["n"], why="" if _num(m["value"]) else m["method"])
+            row.update(
+                value=m["value"],
+                ci_low=m["ci_low"],
+                ci_high=m["ci_high"],
+                n=m["n"],
+                why="" if _num(m["value"]) else m["method"],
+            )
         rows.append(row)
     return rows
 
@@ -153,10 +169,13 @@ def beyond_rows(entries: list[dict], metrics: dict) -> list[dict]:
 VERDICT_RULE = (
     "**Verdict rule.** A claim with a paper value is *reproduced* when |ours - paper| <= its tolerance; an ordering "
     "claim (below / above a reference) when our 95 % CI lies wholly on the claimed side; a claim without a number is "
-    "*not comparable* (our number is shown).  The tolerance is the paper's own +- where it quotes one, else 10 % of the "
-    "paper's value (\"rel10\": our criterion for a stochastic simulation whose protocol the paper leaves open), else the "
+    "*not comparable* (our number is shown).  The tolerance is the paper's own +- where it quotes one, else 10 % of "
+    "the "
+    'paper\'s value ("rel10": our criterion for a stochastic simulation whose protocol the paper leaves open), else '
+    'the '
     "precision of a quoted number.  z = (ours - paper) / sqrt(tolerance^2 + se^2) is shown for scale only: it does not "
-    "decide the verdict, so z = +1.2 can be reproduced or not depending on how much of it is our se.")
+    "decide the verdict, so z = +1.2 can be reproduced or not depending on how much of it is our se."
+)
 
 #: the short codes of paper_values.yaml's tolerance reasons, spelled out in the scorecard
 TOLERANCE_CODES = {"rel10": "10 % of the paper's value"}
@@ -179,11 +198,17 @@ def miss_line(r: dict) -> str:
     if isinstance(paper_, (int, float)) and _num(v) and r.get("tol") is not None:
         side = "above" if v > paper_ else "below"
         beyond = abs(v - paper_) - r["tol"]
-        return (f"- **{r['id']}**: ours {_fmt(v)}{unit} is {_fmt(abs(v - paper_))}{unit} {side} the paper's {_fmt(paper_)}{unit}, "
-                f"{_fmt(beyond)}{unit} beyond the tolerance of +- {r['tol']:.3g}{unit}.")
+        return (
+            f"- **{r['id']}**: ours {_fmt(v)}{unit} is {_fmt(abs(v - paper_))}{unit} {side} the paper's "
+            f"{_fmt(paper_)}{unit}, "
+            f"{_fmt(beyond)}{unit} beyond the tolerance of +- {r['tol']:.3g}{unit}."
+        )
     if r["tolerance"] and r["tolerance"].startswith("95 % CI wholly") and _num(r["ci_low"]) and _num(r["ci_high"]):
-        return (f"- **{r['id']}**: the paper says it lies {r['paper']}; our 95 % CI [{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]{unit} "
-                "does not.")
+        return (
+            f"- **{r['id']}**: the paper says it lies {r['paper']}; our 95 % CI [{_fmt(r['ci_low'])}, "
+            f"{_fmt(r['ci_high'])}]{unit} "
+            "does not."
+        )
     if r.get("tol") is not None and _num(v) and _num(r.get("ref")):
         side = "above" if v > r["ref"] else "below"
         return (f"- **{r['id']}**: ours {_fmt(v)}{unit} is {_fmt(abs(v - r['ref']))}{unit} {side} the reference "
@@ -243,7 +268,8 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
     lines = [
         "# Scorecard: Kapadia & Kudrolli SPR model vs this replication",
         "",
-        f"{len(rows)} claims: **{s[REPRODUCED]} reproduced**, **{s[NOT_REPRODUCED]} not reproduced**, {s[NOT_COMPARABLE]} not comparable "
+        f"{len(rows)} claims: **{s[REPRODUCED]} reproduced**, **{s[NOT_REPRODUCED]} not reproduced**, "
+        f"{s[NOT_COMPARABLE]} not comparable "
         f"{which}.",
         "",
     ]
@@ -251,38 +277,69 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
         lines += [reading_line(reading), ""]
     lines += [VERDICT_RULE, ""]
     if protocols:
-        lines += ["Other readings, one column each (a protocol column is measured on the sensitivity study's smaller runs, so it "
-                  "evaluates only the claims those runs measure; a scenario column is that scenario's own whole build):", ""]
+        lines += [
+            "Other readings, one column each (a protocol column is measured on the sensitivity study's smaller runs, "
+            "so it "
+            "evaluates only the claims those runs measure; a scenario column is that scenario's own whole build):",
+            "",
+        ]
     for p in protocols or []:
         sp = summary(rows, f"verdict[{p}]")
         kind = (f"- {p} (its own build, results/scenarios/{p.removeprefix('scenario ')}/)" if p.startswith("scenario ")
                 else f"- protocol `{p}` (the sensitivity study's runs)")
         evaluated = sp[REPRODUCED] + sp[NOT_REPRODUCED]
-        lines.append(f"{kind}: evaluates {evaluated} of {len(rows)} claims: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} not "
-                     f"reproduced; {sp[NOT_COMPARABLE]} not comparable (no number in the paper, or not measured by these runs)")
+        lines.append(
+            f"{kind}: evaluates {evaluated} of {len(rows)} claims: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} "
+            "not "
+            f"reproduced; {sp[NOT_COMPARABLE]} not comparable (no number in the paper, or not measured by these runs)"
+        )
     if protocols:
         lines.append("")
     missed = [r for r in rows if r["verdict"] == NOT_REPRODUCED]
     if missed:
         lines += [f"**Not reproduced** ({len(missed)}), each in one line:", ""] + [miss_line(r) for r in missed] + [""]
-    head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods", "target"] + [f"{p}" for p in protocols or []]
+    head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods", "target"] + [
+        f"{p}" for p in protocols or []
+    ]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         ci = f"[{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]" if r["ci_low"] is not None else ""
         verdict = r["verdict"] + (f" ({r['why']})" if r["why"] and r["verdict"] == NOT_COMPARABLE else "")
-        cells = [r["id"], r["description"], _fmt(r["paper"]) + (f" {r['unit']}" if r["unit"] and isinstance(r["paper"], (int, float)) else ""),
-                 _fmt(r["value"]) + (f" {r['unit']}" if r["unit"] and r["value"] is not None else ""), ci, _fmt(r["n"]), r["tolerance"] or "", f"{r['z']:+.1f}" if r["z"] is not None else "", verdict,
-                 r["method_check"], r["target"]]
+        cells = [
+            r["id"],
+            r["description"],
+            _fmt(r["paper"]) + (f" {r['unit']}" if r["unit"] and isinstance(r["paper"], (int, float)) else ""),
+            _fmt(r["value"]) + (f" {r['unit']}" if r["unit"] and r["value"] is not None else ""),
+            ci,
+            _fmt(r["n"]),
+            r["tolerance"] or "",
+            f"{r['z']:+.1f}" if r["z"] is not None else "",
+            verdict,
+            r["method_check"],
+            r["target"],
+        ]
         cells += [f"{_fmt(r[f'value[{p}]'])}: {r[f'verdict[{p}]']}" for p in protocols or []]
         lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
     if beyond:
-        lines += ["", BEYOND_HEADER, "", "| id | what | ours | 95 % CI | n | unit | note | target |", "|---|---|---|---|---|---|---|---|"]
+        lines += [
+            "",
+            BEYOND_HEADER,
+            "",
+            "| id | what | ours | 95 % CI | n | unit | note | target |",
+            "|---|---|---|---|---|---|---|---|",
+        ]
         for r in beyond:
             ci = f"[{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]" if r["ci_low"] is not None else ""
             cells = [r["id"], r["description"], _fmt(r["value"]), ci, _fmt(r["n"]), r["unit"], r["why"], r["target"]]
             lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
     if context:
-        lines += ["", "## The experiment (context, not claims about the model)", "", "| id | what | value | where |", "|---|---|---|---|"]
+        lines += [
+            "",
+            "## The experiment (context, not claims about the model)",
+            "",
+            "| id | what | value | where |",
+            "|---|---|---|---|",
+        ]
         for c in context:
             pm = f" +- {c['pm']:g}" if c.get("pm") is not None else ""
             lines.append(f"| {c['id']} | {c['description']} | {c['paper']:g}{pm} {c.get('unit', '')} | {c['where']} |")

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 
 from .figures import fig4e, fig5, fig8, fig9
+from .figures.context import MeasureContext
 from .seeds import shard_seed
 
 
@@ -21,23 +22,45 @@ def config_errors(cfg: dict) -> list[str]:
     """What the schema cannot say of ``sensitivity:``: the circle's se needs at least two rods."""
     s = cfg["sensitivity"]
     if s["circle_n_shards"] * s["circle_lanes"] < 2:
-        return [f"config key sensitivity.circle_lanes: got circle_n_shards={s['circle_n_shards']} x circle_lanes={s['circle_lanes']} rods, "
-                "allowed: at least 2 rods (the circle's mean |psi_b| takes its se from the spread over rods)"]
+        return [
+            f"config key sensitivity.circle_lanes: got circle_n_shards={s['circle_n_shards']} x "
+            f"circle_lanes={s['circle_lanes']} rods, "
+            "allowed: at least 2 rods (the circle's mean |psi_b| takes its se from the spread over rods)"
+        ]
     return []
 
 
 #: (key, target, metric, label, id of the paper's claim in workflow/paper_values.yaml)
 NUMBERS = [
     ("tau13", "fig5", "mean_tau_Pe13", r"$\langle\tau\rangle$ at Pe = 13 (s)", "S_tau_pe13"),
-    # the study's own mini sweep (sensitivity.Pe, fewer rods): not fig5's Pe sweep, so its default differs from fig5's value
+    # the study's own mini sweep (sensitivity.Pe, fewer rods): not fig5's Pe sweep, so its default differs from fig5's
+    # value
     ("pe37", "fig5", "Pe_at_tau37", r"Pe at $\langle\tau\rangle$ = 37 s (the study's mini Pe sweep)", "S_pe_at_37s"),
     ("tau_a", "fig9", "tau_a_Dl0", r"$\tau_a$ ($D_l$=0) (s)", "S_tau_a_dl0"),
     ("tau_b", "fig9", "tau_b_Dl0", r"$\tau_b$ ($D_l$=0) (s)", "S_tau_b_dl0"),
-    ("tau_a_binned", "fig9", "tau_a_loglinear_Dl0", r"$\tau_a$ by log-linear fit of binned P($\tau$) (s)", "S_tau_a_dl0"),
-    ("tau_b_binned", "fig9", "tau_b_loglinear_Dl0", r"$\tau_b$ by log-linear fit of binned P($\tau$) (s)", "S_tau_b_dl0"),
+    (
+        "tau_a_binned",
+        "fig9",
+        "tau_a_loglinear_Dl0",
+        r"$\tau_a$ by log-linear fit of binned P($\tau$) (s)",
+        "S_tau_a_dl0",
+    ),
+    (
+        "tau_b_binned",
+        "fig9",
+        "tau_b_loglinear_Dl0",
+        r"$\tau_b$ by log-linear fit of binned P($\tau$) (s)",
+        "S_tau_b_dl0",
+    ),
     ("psic_mean", "fig9", "psi_c_mean_Dl0", r"mean $\psi_c$ ($D_l$=0) (rad)", "S_psic_mean_dl0"),
     ("psic_sd", "fig9", "psi_c_sd_Dl0", r"sd $\psi_c$ ($D_l$=0) (rad)", "S_psic_sd_dl0"),
-    ("psic_sd_binned", "fig9", "psi_c_sd_lsq_Dl0", r"sd $\psi_c$ by least-squares fit of the histogram (rad)", "S_psic_sd_dl0"),
+    (
+        "psic_sd_binned",
+        "fig9",
+        "psi_c_sd_lsq_Dl0",
+        r"sd $\psi_c$ by least-squares fit of the histogram (rad)",
+        "S_psic_sd_dl0",
+    ),
     ("psic_mean_dl", "fig9", "psi_c_mean_Dl3.6", r"mean $\psi_c$ ($D_l$=3.6) (rad)", "S_psic_mean_dl36"),
     ("psic_sd_dl", "fig9", "psi_c_sd_Dl3.6", r"sd $\psi_c$ ($D_l$=3.6) (rad)", "S_psic_sd_dl36"),
     ("short_mu1", "fig9", "short_mu1", r"short stays $\mu_1$ (rad)", "S_short_mu1"),
@@ -58,33 +81,58 @@ def point(name: str, variant: dict, roles: dict, specs: dict, analyses: dict, le
     """
     # the study's resampling is lighter than the figures' (many variants): 500 bootstrap
     # resamples, 30 refits for the mixture's errors
-    an = dict(variant["analysis"], bootstrap_resamples=min(500, variant["analysis"]["bootstrap_resamples"]), mixture_bootstrap=30)
+    an = dict(
+        variant["analysis"],
+        bootstrap_resamples=min(500, variant["analysis"]["bootstrap_resamples"]),
+        mixture_bootstrap=30,
+    )
     used: set = set()
 
     def A(exp):
         used.add(exp)
         return analyses[exp]
 
-    model = {"l_r_mm": variant["model"]["l_r_mm"], "dt_s": variant["model"]["dt_s"], "sliding": variant["model"]["sliding"], "v_r_mm_s": variant["model"]["v_r_mm_s"]}
+    model = {
+        "l_r_mm": variant["model"]["l_r_mm"],
+        "dt_s": variant["model"]["dt_s"],
+        "sliding": variant["model"]["sliding"],
+        "v_r_mm_s": variant["model"]["v_r_mm_s"],
+    }
     out = {}
     sweep = roles.get("sweep") or [roles["main"]]
-    p5 = {"analysis": an, "target_config": {"levels_s": list(levels)}, "experiments": {e: specs[e] for e in sweep}, "roles": {"sweep": sweep}}
+    p5 = MeasureContext(
+        analysis=an,
+        target_config={"levels_s": list(levels)},
+        experiments={e: specs[e] for e in sweep},
+        roles={"sweep": sweep},
+    )
     m5, _ = fig5.measure(p5, {"sweep": [A(e) for e in sweep]}, {})
     if "sweep" not in roles:
         m5 = {k: v for k, v in m5.items() if not k.startswith("Pe_at")}
     out["fig5"] = {"metrics": m5}
     by_role = {"rigid": A(roles["main"]), "fluct": A(roles["dl"])}
-    out["fig9"] = {"metrics": fig9.measure({"analysis": an}, by_role, {})[0]}
-    out["fig8"] = {"metrics": fig8.measure({"analysis": an, "model": model}, by_role, {})[0]}
+    out["fig9"] = {"metrics": fig9.measure(MeasureContext(analysis=an), by_role, {})[0]}
+    out["fig8"] = {"metrics": fig8.measure(MeasureContext(analysis=an, model=model), by_role, {})[0]}
     c = roles["circle"]
-    out["fig4e"] = {"metrics": fig4e.measure({"model": model, "roles": {"radii": [c]}, "experiments": {c: specs[c]}}, {"radii": [A(c)]}, {})[0]}
+    out["fig4e"] = {
+        "metrics": fig4e.measure(
+            MeasureContext(model=model, roles={"radii": [c]}, experiments={c: specs[c]}), {"radii": [A(c)]}, {}
+        )[0]
+    }
     seeds = []
     for e in sorted(used):
         for k in range(specs[e]["n_shards"]):
             ss = shard_seed(specs[e], k)
             seeds.append({"experiment": e, "shard": k, "entropy": int(ss.entropy), "spawn_key": list(ss.spawn_key)})
-    return {"variant": name, "choice": variant["choice"], "label": variant["label"], "overlay": variant["overlay"], "metrics": out,
-            "experiments": sorted(used), "seeds": seeds}
+    return {
+        "variant": name,
+        "choice": variant["choice"],
+        "label": variant["label"],
+        "overlay": variant["overlay"],
+        "metrics": out,
+        "experiments": sorted(used),
+        "seeds": seeds,
+    }
 
 
 def _get(pt, target, metric):
@@ -101,21 +149,48 @@ def summarise(points: dict, default: str = "default") -> dict:
         for key, tgt, met, label, paper in NUMBERS:
             mv, md = _get(pt, tgt, met), _get(d, tgt, met)
             if not mv or not md or mv["value"] is None or md["value"] is None:
-                rows.append({"variant": name, "choice": pt["choice"], "label": pt["label"], "number": key, "value": mv["value"] if mv else None,
-                             "default": md["value"] if md else None, "effect": None, "se": None, "z": None, "significant": None,
-                             "note": (mv or {}).get("method", "not measured") if mv else "not measured"})
+                rows.append(
+                    {
+                        "variant": name,
+                        "choice": pt["choice"],
+                        "label": pt["label"],
+                        "number": key,
+                        "value": mv["value"] if mv else None,
+                        "default": md["value"] if md else None,
+                        "effect": None,
+                        "se": None,
+                        "z": None,
+                        "significant": None,
+                        "note": (mv or {}).get("method", "not measured") if mv else "not measured",
+                    }
+                )
                 continue
             se_v, se_d = mv["se"], md["se"]
             se = math.sqrt((se_v or 0) ** 2 + (se_d or 0) ** 2) if se_v is not None and se_d is not None else None
             eff = mv["value"] - md["value"]
             z = eff / se if se else None
-            rows.append({"variant": name, "choice": pt["choice"], "label": pt["label"], "number": key, "value": mv["value"], "default": md["value"],
-                         "effect": eff, "se": se, "z": z, "significant": (abs(z) >= Z_SIGNIFICANT) if z is not None else None, "note": ""})
+            rows.append(
+                {
+                    "variant": name,
+                    "choice": pt["choice"],
+                    "label": pt["label"],
+                    "number": key,
+                    "value": mv["value"],
+                    "default": md["value"],
+                    "effect": eff,
+                    "se": se,
+                    "z": z,
+                    "significant": (abs(z) >= Z_SIGNIFICANT) if z is not None else None,
+                    "note": "",
+                }
+            )
     ranking = {}
     for r in rows:
         if r["z"] is None:
             continue
-        c = ranking.setdefault(r["choice"], {"choice": r["choice"], "max_abs_z": 0.0, "numbers_moved": set(), "largest": None})
+        c = ranking.setdefault(
+            r["choice"], {"choice": r["choice"], "max_abs_z": 0.0, "numbers_moved": set(), "largest": None}
+        )
         if abs(r["z"]) > c["max_abs_z"]:
             c["max_abs_z"] = abs(r["z"])
             c["largest"] = f"{r['number']} by {r['effect']:+.3g} ({r['label']})"
@@ -140,29 +215,66 @@ def dt_convergence(points: dict, dt_default: float, finest: str) -> list[dict]:
             continue
         se = math.sqrt(md["se"] ** 2 + mf["se"] ** 2)
         z = (md["value"] - mf["value"]) / se if se else 0.0
-        out.append({"number": key, "default": md["value"], "finest": mf["value"], "difference": md["value"] - mf["value"], "se": se, "z": z,
-                    "converged": abs(z) <= 2.0})
+        out.append(
+            {
+                "number": key,
+                "default": md["value"],
+                "finest": mf["value"],
+                "difference": md["value"] - mf["value"],
+                "se": se,
+                "z": z,
+                "converged": abs(z) <= 2.0,
+            }
+        )
     return out
 
 
 def ranking_markdown(summary: dict, conv: list[dict], finest_label: str) -> str:
-    lines = ["# Sensitivity of the paper's numbers to the choices it leaves open", "",
-             f"Effects relative to the default protocol; se = sqrt(se_variant^2 + se_default^2); |z| < {Z_SIGNIFICANT:g} is labelled not significant.", "",
-             "## Ranking of the choices (largest |effect| / se over all numbers)", "", "| choice | max abs(z) | numbers moved (abs(z) >= 3) | largest effect |", "|---|---|---|---|"]
+    lines = [
+        "# Sensitivity of the paper's numbers to the choices it leaves open",
+        "",
+        f"Effects relative to the default protocol; se = sqrt(se_variant^2 + se_default^2); |z| < {Z_SIGNIFICANT:g} is "
+        "labelled not significant.",
+        "",
+        "## Ranking of the choices (largest |effect| / se over all numbers)",
+        "",
+        "| choice | max abs(z) | numbers moved (abs(z) >= 3) | largest effect |",
+        "|---|---|---|---|",
+    ]
     for c in summary["ranking"]:
-        lines.append(f"| {c['choice']} | {c['max_abs_z']:.1f} | {', '.join(c['numbers_moved']) or 'none'} | {c['largest']} |")
-    lines += ["", f"## Convergence in dt: default against dt = {finest_label} s", "", "| number | default | finest dt | difference | se | z | within 2 se |", "|---|---|---|---|---|---|---|"]
+        lines.append(
+            f"| {c['choice']} | {c['max_abs_z']:.1f} | {', '.join(c['numbers_moved']) or 'none'} | {c['largest']} |"
+        )
+    lines += [
+        "",
+        f"## Convergence in dt: default against dt = {finest_label} s",
+        "",
+        "| number | default | finest dt | difference | se | z | within 2 se |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for r in conv:
         if r.get("converged") is None:
             lines.append(f"| {r['number']} | | | | | | not measured |")
         else:
-            lines.append(f"| {r['number']} | {r['default']:.4g} | {r['finest']:.4g} | {r['difference']:+.3g} | {r['se']:.2g} | {r['z']:+.1f} | {'yes' if r['converged'] else 'NO'} |")
-    lines += ["", "## Every effect", "", "| choice | value | number | ours | default | effect | se | z | significant |", "|---|---|---|---|---|---|---|---|---|"]
+            lines.append(
+                f"| {r['number']} | {r['default']:.4g} | {r['finest']:.4g} | {r['difference']:+.3g} | {r['se']:.2g} | "
+                f"{r['z']:+.1f} | {'yes' if r['converged'] else 'NO'} |"
+            )
+    lines += [
+        "",
+        "## Every effect",
+        "",
+        "| choice | value | number | ours | default | effect | se | z | significant |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for r in summary["rows"]:
         if r["effect"] is None:
             lines.append(f"| {r['choice']} | {r['label']} | {r['number']} | | | | | | {r['note']} |")
         else:
             z = f"{r['z']:+.1f}" if r["z"] is not None else ""
             sig = "yes" if r["significant"] else "not significant"
-            lines.append(f"| {r['choice']} | {r['label']} | {r['number']} | {r['value']:.4g} | {r['default']:.4g} | {r['effect']:+.3g} | {r['se']:.2g} | {z} | {sig} |")
+            lines.append(
+                f"| {r['choice']} | {r['label']} | {r['number']} | {r['value']:.4g} | {r['default']:.4g} | "
+                f"{r['effect']:+.3g} | {r['se']:.2g} | {z} | {sig} |"
+            )
     return "\n".join(lines) + "\n"

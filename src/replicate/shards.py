@@ -79,13 +79,24 @@ def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:
         rod_s = rod_s_total * done / max(steps_total, 1)
         rate = rod_s / el
         left = (rod_s_total - rod_s) / rate if rate > 0 else float("nan")
-        log(f"{spec['name']} shard {shard}: {rod_s:.4g} of {rod_s_total:.4g} rod-s ({100 * done / max(steps_total, 1):5.1f} %), "
-            f"{rate:.4g} rod-s/s ({done / el:.3e} steps/s), about {left:.0f} s left")
+        log(
+            f"{spec['name']} shard {shard}: {rod_s:.4g} of {rod_s_total:.4g} rod-s "
+            f"({100 * done / max(steps_total, 1):5.1f} %), "
+            f"{rate:.4g} rod-s/s ({done / el:.3e} steps/s), about {left:.0f} s left"
+        )
 
     def simulate():
         initial = dynamics.start_states(chamber, model, spec.get("start"), lanes)
-        return dynamics.simulate_lanes(chamber, model, total, np.random.default_rng(ss), lanes, record_interval=rec, initial=initial,
-                                       progress=progress)
+        return dynamics.simulate_lanes(
+            chamber,
+            model,
+            total,
+            np.random.default_rng(ss),
+            lanes,
+            record_interval=rec,
+            initial=initial,
+            progress=progress,
+        )
 
     # a damaged numba cache is emptied and the kernels compiled again (kernel_cache); the stream is
     # fresh for the second call (the failure comes from loading a kernel, before any draw)

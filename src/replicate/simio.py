@@ -131,7 +131,9 @@ def load_npz(path) -> dict:
             os.unlink(path)
         except OSError:
             pass
-        raise DamagedFile(f"{path}: damaged ({type(e).__name__}: {e}); removed: run the workflow again to rebuild it") from None
+        raise DamagedFile(
+            f"{path}: damaged ({type(e).__name__}: {e}); removed: run the workflow again to rebuild it"
+        ) from None
 
 
 #: Arrays every shard file holds (see run_shard).
@@ -190,7 +192,8 @@ def spec_mismatch(meta: dict, spec: dict, shard: int | None = None) -> str | Non
 
 
 def rods(data: dict) -> list[dict]:
-    """The rods (lanes) of one loaded shard file, each as a dict of 1-D frame arrays (t, centre, theta, length, contact_steps)."""
+    """The rods (lanes) of one loaded shard file, each as a dict of 1-D frame arrays (t, centre, theta, length,
+    contact_steps)."""
     th = data["theta"]
     if th.ndim == 1:  # a one-rod record
         return [data]

@@ -1,4 +1,4 @@
-# the study's analyses that no target uses, in groups (common.smk, SENS_ANALYSIS_GROUPS)
+# the study's analyses that no target uses, in groups (jobs.smk, SENS_ANALYSIS_GROUPS)
 for _group, _akeys in SENS_ANALYSIS_GROUPS.items():
 
     rule:

@@ -238,7 +238,8 @@ properties:
           shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
           max_rel_se: {$ref: "#/definitions/pos", default: 0.05}
           topup_safety: {type: number, minimum: 1, default: 1.5}
-          topup_max_lanes: {type: integer, minimum: 1, maximum: 4096, default: 128}
+          topup_max_rod_steps: {$ref: "#/definitions/pos", default: 4.0e+8}
+          topup_max_lanes: {type: integer, minimum: 1, maximum: 65536, default: 2048}
           bootstrap_resamples: {type: integer, minimum: 50, maximum: 100000, default: 400}
       calibrated_score: {$ref: "#/definitions/pos", default: 2.0}
       refine:

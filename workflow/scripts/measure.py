@@ -5,7 +5,10 @@ p = snakemake.params.p
 analyses = {e: simio.load_npz(path) for e, path in zip(p["analysed"], snakemake.input.analyses)}
 # the first rod of each run, or every rod where the figure asks for them (FRAMES_ALL_RODS)
 all_rods = figures.module(p["target"]).FRAMES_ALL_RODS
-frames = {e: (lambda r: r if all_rods else r[0])(simio.rods(simio.load_npz(path))) for e, path in zip(p["framed"], snakemake.input.get("frames", []))}
+frames = {
+    e: (lambda r: r if all_rods else r[0])(simio.rods(simio.load_npz(path)))
+    for e, path in zip(p["framed"], snakemake.input.get("frames", []))
+}
 metrics, plotdata = figures.measure(p["target"], p, analyses, frames)
 simio.save_npz(snakemake.output.plotdata, **plotdata)
 simio.save_json(snakemake.output.metrics, metrics)

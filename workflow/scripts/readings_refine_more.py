@@ -10,5 +10,9 @@ more = readings.refine_more_plan(snakemake.params.cfg, plan, refined)
 simio.save_json(snakemake.output[0], more)
 with open(snakemake.log[0], "w") as log:
     for m in more:
-        print(f"cell{m['c']} {m['cell_name']}: {m['short']} of {m['of']} evaluations short (x{m['factor']:.3g}); {m['lanes']} + "
-              f"{m['extra_lanes']} rods", file=log)
+        print(
+            f"cell{m['c']} {m['cell_name']}: {m['short']} of {m['of']} evaluations short (x{m['factor']:.3g}); "
+            f"{m['lanes']} + "
+            f"{m['extra_lanes']} rods",
+            file=log,
+        )

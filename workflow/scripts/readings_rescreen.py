@@ -4,7 +4,12 @@ import json
 
 from replicate import readings, simio
 
-cfg, group, topups, shards = snakemake.params.cfg, snakemake.params.group, snakemake.params.topups, snakemake.params.shards
+cfg, group, topups, shards = (
+    snakemake.params.cfg,
+    snakemake.params.group,
+    snakemake.params.topups,
+    snakemake.params.shards,
+)
 rows = json.load(open(snakemake.input.rows))
 kept = simio.load_npz(snakemake.input.stays)
 with open(snakemake.log[0], "w") as log:

@@ -23,7 +23,8 @@ with open(snakemake.log[0], "w") as log:
     finally:
         os.remove(src)
     exporter = HTMLExporter(exclude_input=True, exclude_input_prompt=True, exclude_output_prompt=True)
-    body, _ = exporter.from_notebook_node(nbformat.read(out_ipynb, as_version=4),
-                                          resources={"metadata": {"name": snakemake.wildcards.section}})  # the page title
+    body, _ = exporter.from_notebook_node(
+        nbformat.read(out_ipynb, as_version=4), resources={"metadata": {"name": snakemake.wildcards.section}}
+    )  # the page title
     simio.save_text(out_html, body)
     print(f"{snakemake.wildcards.section}: {out_ipynb}, {out_html}", file=log)

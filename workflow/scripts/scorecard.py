@@ -26,6 +26,9 @@ claims = scorecard.load_claims(snakemake.input.claims)
 rows = scorecard.scorecard(claims, metrics, protocols)
 simio.save_text(snakemake.output.csv, scorecard.to_csv(rows))
 beyond = scorecard.beyond_rows(claims.get("beyond"), metrics)
-simio.save_text(snakemake.output.md, scorecard.to_markdown(rows, claims.get("context"), list(protocols), beyond, snakemake.params.reading))
+simio.save_text(
+    snakemake.output.md,
+    scorecard.to_markdown(rows, claims.get("context"), list(protocols), beyond, snakemake.params.reading),
+)
 with open(snakemake.log[0], "w") as log:
     print(scorecard.summary(rows), file=log)

@@ -22,7 +22,10 @@ provenance_of = {
     "target": "sensitivity",
     "git_commit": provenance.git_commit(),
     "config_hash": provenance.digest([points[k].get("config_hash") for k in sorted(points)]),
-    "seeds": [json.loads(s) for s in sorted({json.dumps(s, sort_keys=True) for v in points.values() for s in v.get("seeds", [])})],
+    "seeds": [
+        json.loads(s)
+        for s in sorted({json.dumps(s, sort_keys=True) for v in points.values() for s in v.get("seeds", [])})
+    ],
 }
 if snakemake.rule == "sensitivity_dt":  # the dt figure, in a job of its own beside the summary
     fig = figure.draw_dt(points, sensitivity.NUMBERS, snakemake.params.dt_default)
@@ -30,14 +33,26 @@ if snakemake.rule == "sensitivity_dt":  # the dt figure, in a job of its own bes
 else:
     finest = points.get(snakemake.params.finest, {}).get("label", "?")
     simio.save_text(snakemake.output.table, sensitivity.ranking_markdown(summary, conv, finest))
-    metrics = dict(provenance_of,
-                   rows=summary["rows"],
-                   ranking=summary["ranking"],
-                   dt_convergence=conv,
-                   points={k: {"choice": v["choice"], "label": v["label"], "numbers": {n[0]: sensitivity._get(v, n[1], n[2]) for n in sensitivity.NUMBERS}}
-                           for k, v in points.items()},
-                   metrics={f"{n[0]}[{k}]": dict(m, description=f"{n[3]} under {v['choice']} = {v['label']}")
-                            for k, v in points.items() for n in sensitivity.NUMBERS if (m := sensitivity._get(v, n[1], n[2]))})
+    metrics = dict(
+        provenance_of,
+        rows=summary["rows"],
+        ranking=summary["ranking"],
+        dt_convergence=conv,
+        points={
+            k: {
+                "choice": v["choice"],
+                "label": v["label"],
+                "numbers": {n[0]: sensitivity._get(v, n[1], n[2]) for n in sensitivity.NUMBERS},
+            }
+            for k, v in points.items()
+        },
+        metrics={
+            f"{n[0]}[{k}]": dict(m, description=f"{n[3]} under {v['choice']} = {v['label']}")
+            for k, v in points.items()
+            for n in sensitivity.NUMBERS
+            if (m := sensitivity._get(v, n[1], n[2]))
+        },
+    )
     simio.save_json(snakemake.output.metrics, metrics)
     fig = figure.draw(points, sensitivity.NUMBERS)
     plotting.save(fig, snakemake.output.png, snakemake.output.pdf, "sensitivity", metrics)

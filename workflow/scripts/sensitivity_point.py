@@ -18,8 +18,12 @@ with open(snakemake.log[0], "w") as log:
             if path not in loaded:
                 loaded[path] = simio.load_npz(path)
         t1 = time.perf_counter()
-        pt = sensitivity.point(p["name"], p["variant"], p["roles"], p["specs"], {e: loaded[path] for e, path in p["analyses"].items()})
+        pt = sensitivity.point(
+            p["name"], p["variant"], p["roles"], p["specs"], {e: loaded[path] for e, path in p["analyses"].items()}
+        )
         pt["config_hash"] = provenance.digest(p)
         simio.save_json(out[name], pt)
-        print(f"{name}: {len(p['specs'])} runs' analyses fitted in {time.perf_counter() - t1:.1f} s", file=log, flush=True)
+        print(
+            f"{name}: {len(p['specs'])} runs' analyses fitted in {time.perf_counter() - t1:.1f} s", file=log, flush=True
+        )
     print(f"{len(points)} variants in {time.perf_counter() - t0:.1f} s", file=log)

@@ -68,17 +68,53 @@ def _fast_route_runner(borrow: bool, literal4: bool):
     # not cached: the three closures share one qualified name and source line, numba's cache key
     @njit(cache=False)
     def run(reps, x, y, th, c, s, x1, y1, th1, c1, s1, l, walls, radius, kind):
-        w = dynamics._borrowed(walls) if borrow else walls
+        w = dynamics.lanes._borrowed(walls) if borrow else walls
         nw = walls.shape[0]
         acc = 0.0
         for _ in range(reps):
             for i in range(x.shape[0]):
                 if literal4:
-                    ok, x2, y2, th2, c2, s2 = dynamics._fast_lane(x[i], y[i], th[i], l, c[i], s[i], x1[i], y1[i], th1[i], l, c1[i], s1[i], 0,
-                                                                  False, kind, w, radius, 4)
+                    ok, x2, y2, th2, c2, s2 = dynamics.lanes._fast_lane(
+                        x[i],
+                        y[i],
+                        th[i],
+                        l,
+                        c[i],
+                        s[i],
+                        x1[i],
+                        y1[i],
+                        th1[i],
+                        l,
+                        c1[i],
+                        s1[i],
+                        0,
+                        False,
+                        kind,
+                        w,
+                        radius,
+                        4,
+                    )
                 else:
-                    ok, x2, y2, th2, c2, s2 = dynamics._fast_lane(x[i], y[i], th[i], l, c[i], s[i], x1[i], y1[i], th1[i], l, c1[i], s1[i], 0,
-                                                                  False, kind, w, radius, nw)
+                    ok, x2, y2, th2, c2, s2 = dynamics.lanes._fast_lane(
+                        x[i],
+                        y[i],
+                        th[i],
+                        l,
+                        c[i],
+                        s[i],
+                        x1[i],
+                        y1[i],
+                        th1[i],
+                        l,
+                        c1[i],
+                        s1[i],
+                        0,
+                        False,
+                        kind,
+                        w,
+                        radius,
+                        nw,
+                    )
                 acc += x2 + y2 + c2 + ok
         return acc
     return run
@@ -90,12 +126,12 @@ _FAST_ROUTE_RUNNERS = {"walls array, run-time wall count": _fast_route_runner(Fa
 
 
 def fast_route_ns(n: int = 4096, reps: int = 200, repeats: int = 5) -> dict:
-    """ns per call of the kernel's fast head-rule route (``dynamics._fast_lane``: the head test and the
+    """ns per call of the kernel's fast head-rule route (``dynamics.lanes._fast_lane``: the head test and the
     slide_excess correction and checks) in isolation, at full throughput: n independent rods of 15 mm
     in the 40 mm square [0, 40]^2 whose free proposals put the head 1e-6 to 0.01 mm beyond the right
     wall (every call takes the route and accepts).  Three ways of calling it: with the walls array
     (numba increfs and decrefs it around each call: two atomic operations), through the kernel's
-    borrowed view (``dynamics._borrowed``), and with the wall count a literal 4 (the kernel's square:
+    borrowed view (``dynamics.lanes._borrowed``), and with the wall count a literal 4 (the kernel's square:
     LLVM unrolls the wall loops).  Best of ``repeats``."""
     ch = geometry.square(40.0)
     kind, walls, radius, _ = ch.kernel_args()
@@ -122,10 +158,20 @@ def fast_route_ns(n: int = 4096, reps: int = 200, repeats: int = 5) -> dict:
 
 
 #: a benchmark file's rule, by its path under results/benchmarks/ (first folder, or the file's stem)
-RULE_GROUPS = {"simulate": "simulation", "sensitivity": "sensitivity points", "measure": "measure_target", "plot": "plot_target",
-               "movies": "render_movies", "analyse": "analyse_experiment, analyse_batch_*", "report": "report_section, report_index",
-               "sensitivity_summary": "sensitivity (summary and figures)", "sensitivity_dt": "sensitivity (summary and figures)",
-               "compile_kernels": "compile_kernels", "scorecard": "scorecard", "readings": "readings"}
+RULE_GROUPS = {
+    "simulate": "simulation",
+    "sensitivity": "sensitivity points",
+    "measure": "measure_target",
+    "plot": "plot_target",
+    "movies": "render_movies",
+    "analyse": "analyse_experiment, analyse_batch_*",
+    "report": "report_section, report_index",
+    "sensitivity_summary": "sensitivity (summary and figures)",
+    "sensitivity_dt": "sensitivity (summary and figures)",
+    "compile_kernels": "compile_kernels",
+    "scorecard": "scorecard",
+    "readings": "readings",
+}
 
 
 def _job_seconds(tsv) -> float:
@@ -161,9 +207,15 @@ def workflow_time(results="results") -> dict:
             if " done in " in line:
                 kernel_s += float(line.split(" done in ")[1].split(" s")[0])
     job_s = sum(v[1] for v in by_rule.values())
-    return {"job_s": round(job_s, 1), "simulate_job_s": round(sim_s, 1), "inside_run_shard_s": round(kernel_s, 1),
-            "share_outside_kernel": round(1.0 - kernel_s / job_s, 3) if job_s > 0 else float("nan"),
-            "by_rule": {k: {"jobs": n, "job_s": round(t, 1)} for k, (n, t) in sorted(by_rule.items(), key=lambda kv: -kv[1][1])}}
+    return {
+        "job_s": round(job_s, 1),
+        "simulate_job_s": round(sim_s, 1),
+        "inside_run_shard_s": round(kernel_s, 1),
+        "share_outside_kernel": round(1.0 - kernel_s / job_s, 3) if job_s > 0 else float("nan"),
+        "by_rule": {
+            k: {"jobs": n, "job_s": round(t, 1)} for k, (n, t) in sorted(by_rule.items(), key=lambda kv: -kv[1][1])
+        },
+    }
 
 
 def print_workflow_time(results: str) -> None:
@@ -172,8 +224,11 @@ def print_workflow_time(results: str) -> None:
     for k, v in w["by_rule"].items():
         print(f"| {k} | {v['jobs']} | {v['job_s']:.1f} |")
     print(f"| all | {sum(v['jobs'] for v in w['by_rule'].values())} | {w['job_s']:.1f} |")
-    print(f"in the kernel (shards.run_shard): {w['inside_run_shard_s']:.1f} s of the simulation jobs' {w['simulate_job_s']:.1f} s; "
-          f"share of job time outside the kernel: {100 * w['share_outside_kernel']:.1f} %")
+    print(
+        f"in the kernel (shards.run_shard): {w['inside_run_shard_s']:.1f} s of the simulation jobs' "
+        f"{w['simulate_job_s']:.1f} s; "
+        f"share of job time outside the kernel: {100 * w['share_outside_kernel']:.1f} %"
+    )
 
 
 def main(argv=None) -> None:
@@ -184,7 +239,11 @@ def main(argv=None) -> None:
     ap.add_argument("--pe", type=float, default=13.0)
     ap.add_argument("--lanes", type=int, default=16, help="lanes of the headline figure (workflow: 16)")
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--workflow", metavar="RESULTS", help="instead: job time by rule and the share outside the kernel of a built results folder")
+    ap.add_argument(
+        "--workflow",
+        metavar="RESULTS",
+        help="instead: job time by rule and the share outside the kernel of a built results folder",
+    )
     a = ap.parse_args(argv)
     if a.workflow:
         print_workflow_time(a.workflow)
@@ -202,20 +261,32 @@ def main(argv=None) -> None:
         wall = c["contact_steps"] + c["tail_rejections"]
         wall_ns = (t_run - (c["steps"] - wall) * free_ns * 1e-9) / max(wall, 1) * 1e9
         rows[lanes] = (t_run / c["steps"] * 1e9, free_ns, wall_ns, wall / c["steps"], c)
-        print(f"lanes {lanes:4d}: {rows[lanes][0]:6.1f} ns/step, free step {free_ns:6.1f} ns, wall step {wall_ns:6.1f} ns "
-              f"({100 * wall / c['steps']:.1f} % of steps)")
+        print(
+            f"lanes {lanes:4d}: {rows[lanes][0]:6.1f} ns/step, free step {free_ns:6.1f} ns, wall step {wall_ns:6.1f} "
+            "ns "
+            f"({100 * wall / c['steps']:.1f} % of steps)"
+        )
     kernel_ns, _, _, _, counters = rows[a.lanes]
     steps = counters["steps"]
     tries = steps + counters["tail_rejections"]
     per_try = 4 if model.D_l > 0 else 3
     vec, scal = rng_cost_ns(per_try * tries)
     rng_ns = min(vec, scal) * per_try * tries / steps
-    print(f"square 40 mm, Pe={a.pe:g}, dt={a.dt:g} s, record every {a.record:g} s, {a.lanes} lanes, {steps} steps, counters {counters}")
-    print(f"rng per normal: numpy vectorised {vec:.2f} ns, numba scalar {scal:.2f} ns; {per_try} normals per try, {tries / steps:.4f} tries per step")
+    print(
+        f"square 40 mm, Pe={a.pe:g}, dt={a.dt:g} s, record every {a.record:g} s, {a.lanes} lanes, {steps} steps, "
+        f"counters {counters}"
+    )
+    print(
+        f"rng per normal: numpy vectorised {vec:.2f} ns, numba scalar {scal:.2f} ns; {per_try} normals per try, "
+        f"{tries / steps:.4f} tries per step"
+    )
     print(f"ratio against NumPy's vectorised draws: {kernel_ns / (vec * per_try * tries / steps):.2f}")
     for name, ns in fast_route_ns(repeats=a.repeats).items():
         print(f"fast head-rule route in isolation ({name}): {ns:.1f} ns per call")
-    print(f"bench: kernel_ns_per_step={kernel_ns:.2f} rng_ns_per_step={rng_ns:.2f} ratio={kernel_ns / rng_ns:.2f} steps_per_s={1e9 / kernel_ns:.3e}")
+    print(
+        f"bench: kernel_ns_per_step={kernel_ns:.2f} rng_ns_per_step={rng_ns:.2f} ratio={kernel_ns / rng_ns:.2f} "
+        f"steps_per_s={1e9 / kernel_ns:.3e}"
+    )
 
 
 if __name__ == "__main__":

@@ -36,7 +36,9 @@ def measure(seeds: int = 5, experiments=("square_pe13", "square_pe13_dl")) -> di
                     shards.run_shard(spec, 0, f"{d}/s.npz", log=lambda m: None)
                     a = analysis.analyse_experiment(spec, [simio.load_npz(f"{d}/s.npz")], cfg["analysis"])
                 tau = a["stay_tau"]
-                out.setdefault(exp, {}).setdefault(dt, []).append((float(tau.mean()), float(tau.std(ddof=1) / np.sqrt(len(tau))), len(tau)))
+                out.setdefault(exp, {}).setdefault(dt, []).append(
+                    (float(tau.mean()), float(tau.std(ddof=1) / np.sqrt(len(tau))), len(tau))
+                )
     return out
 
 
@@ -48,7 +50,15 @@ def extrapolate(by_dt: dict) -> dict:
     w = 1 / se**2
     cov = np.linalg.inv((A * w[:, None]).T @ A)
     coef = cov @ (A * w[:, None]).T @ m
-    return {"dt": dts, "mean": m, "se": se, "a": coef[0], "a_se": float(np.sqrt(cov[0, 0])), "b": coef[1], "b_se": float(np.sqrt(cov[1, 1]))}
+    return {
+        "dt": dts,
+        "mean": m,
+        "se": se,
+        "a": coef[0],
+        "a_se": float(np.sqrt(cov[0, 0])),
+        "b": coef[1],
+        "b_se": float(np.sqrt(cov[1, 1])),
+    }
 
 
 def main(argv=None) -> None:
@@ -58,8 +68,13 @@ def main(argv=None) -> None:
     for exp, by in measure(args.seeds).items():
         e = extrapolate(by)
         for d, m, s in zip(e["dt"], e["mean"], e["se"]):
-            print(f"{exp}  dt = {d:<8g} <tau> = {m:.3f} +- {s:.3f} s  (runs: {', '.join(f'{r[0]:.2f}' for r in by[d])})")
-        print(f"{exp}  <tau> = a + b sqrt(dt): a = {e['a']:.3f} +- {e['a_se']:.3f} s (dt -> 0), b = {e['b']:.2f} +- {e['b_se']:.2f}")
+            print(
+                f"{exp}  dt = {d:<8g} <tau> = {m:.3f} +- {s:.3f} s  (runs: {', '.join(f'{r[0]:.2f}' for r in by[d])})"
+            )
+        print(
+            f"{exp}  <tau> = a + b sqrt(dt): a = {e['a']:.3f} +- {e['a_se']:.3f} s (dt -> 0), b = {e['b']:.2f} +- "
+            f"{e['b_se']:.2f}"
+        )
 
 
 if __name__ == "__main__":

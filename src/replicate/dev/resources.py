@@ -26,10 +26,20 @@ MEM_FACTOR = 2.0       # margin on the peak resident memory
 MIN_MEM_MB = 1024
 
 #: benchmark folder (or file stem) -> rule (or rule family) it measures
-FAMILIES = {"simulate": "simulate_rod", "analyse": "analyse_experiment", "measure": "measure_target", "plot": "plot_target",
-            "report": "report_section", "movies": "render_movies", "readings": "readings", "sensitivity": "sensitivity_*",
-            "sensitivity_summary": "sensitivity", "sensitivity_dt": "sensitivity_dt", "compile_kernels": "compile_kernels",
-            "scorecard": "scorecard_table"}
+FAMILIES = {
+    "simulate": "simulate_rod",
+    "analyse": "analyse_experiment",
+    "measure": "measure_target",
+    "plot": "plot_target",
+    "report": "report_section",
+    "movies": "render_movies",
+    "readings": "readings",
+    "sensitivity": "sensitivity_*",
+    "sensitivity_summary": "sensitivity",
+    "sensitivity_dt": "sensitivity_dt",
+    "compile_kernels": "compile_kernels",
+    "scorecard": "scorecard_table",
+}
 
 
 def read(root) -> dict[str, list[tuple[str, float, float]]]:
@@ -69,8 +79,11 @@ def main(argv=None) -> int:
     if not measured:
         print(f"no benchmark files under {root}: build first (snakemake --cores 2 all_figures)", file=sys.stderr)
         return 1
-    print(f"# sized by `python -m replicate.dev.resources {root}`: runtime = max({MIN_RUNTIME_MIN}, ceil({RUNTIME_FACTOR:g} x longest "
-          f"job / 60)) min, mem_mb = max({MIN_MEM_MB}, {MEM_FACTOR:g} x peak RSS)")
+    print(
+        f"# sized by `python -m replicate.dev.resources {root}`: runtime = max({MIN_RUNTIME_MIN}, "
+        f"ceil({RUNTIME_FACTOR:g} x longest "
+        f"job / 60)) min, mem_mb = max({MIN_MEM_MB}, {MEM_FACTOR:g} x peak RSS)"
+    )
     for rule, jobs in sorted(measured.items()):
         r = size(jobs)
         longest = max(jobs, key=lambda j: j[1])

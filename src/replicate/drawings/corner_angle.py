@@ -1,4 +1,5 @@
-"""How the corner_angle target is drawn: its plot data and metrics (replicate.figures.corner_angle.measure) -> a matplotlib figure.
+"""How the corner_angle target is drawn: its plot data and metrics (replicate.figures.corner_angle.measure) -> a
+matplotlib figure.
 
 Apart from the measurement, so restyling a panel reruns the plot only."""
 from __future__ import annotations
@@ -31,7 +32,15 @@ def draw(d, m):
             if key == "mean_tau":  # no stay ended: the lower bound (the analysed time per rod)
                 lb = np.array([d[f"lower_bound_a{a:g}_Pe{pe:g}"] for a in al], dtype=float)
                 if np.isfinite(lb).any():
-                    ax.plot(al, lb, color=c, marker="^", ls="none", ms=8, label=f"rod, Pe = {pe:g}: no stay ended (lower bound)")
+                    ax.plot(
+                        al,
+                        lb,
+                        color=c,
+                        marker="^",
+                        ls="none",
+                        ms=8,
+                        label=f"rod, Pe = {pe:g}: no stay ended (lower bound)",
+                    )
             pt = np.array([d[f"point_a{a:g}_Pe{pe:g}"][j] for a in al])
             ax.plot(al, pt, color=c, ls="--", lw=1, label=f"point, exact, Pe = {pe:g}")
         ax.set(yscale="log", xlabel=r"interior angle $\alpha$ (deg)", ylabel=ylab, title=title)
@@ -51,15 +60,29 @@ def draw(d, m):
     for c, pe in zip(colours, pes):
         v, lo, hi = _series(m, [f"corner_fraction_a{a:g}_Pe{pe:g}" for a in al])
         ax.errorbar(al, v, yerr=[v - lo, hi - v], color=c, marker="o", ms=4, capsize=2, label=f"Pe = {pe:g}")
-    ax.set(xlabel=r"interior angle $\alpha$ (deg)", ylabel="time share in the corner regions", title="(d) time in the corners", ylim=(0, 1))
+    ax.set(
+        xlabel=r"interior angle $\alpha$ (deg)",
+        ylabel="time share in the corner regions",
+        title="(d) time in the corners",
+        ylim=(0, 1),
+    )
     ax.set_xticks(al)
     ax.legend(fontsize=7)
     ax = axs[1, 1]
     for label, mk, c in (("D_t", "o", "tab:blue"), ("D_r", "s", "tab:orange")):
         f = d[f"factors_{label}"]
         v, lo, hi = _series(m, [f"mean_tau_{label}{x:g}x" for x in f])
-        ax.errorbar(f, v, yerr=[v - lo, hi - v], color=c, marker=mk, ms=5, capsize=2,
-                    label=f"${label[0]}_{label[2]}$ scaled" + (" at the default $D_r$" if label == "D_t" else " at the default $D_t$"))
+        ax.errorbar(
+            f,
+            v,
+            yerr=[v - lo, hi - v],
+            color=c,
+            marker=mk,
+            ms=5,
+            capsize=2,
+            label=f"${label[0]}_{label[2]}$ scaled"
+            + (" at the default $D_r$" if label == "D_t" else " at the default $D_t$"),
+        )
     ax.set(xlabel="factor on the default coefficient", ylabel=r"$\langle\tau\rangle$ (s)", yscale="log",
            title=r"(e) which noise frees the rod, $\alpha$ = 90$^\circ$, Pe = 13")
     ax.legend(fontsize=7)
@@ -68,9 +91,16 @@ def draw(d, m):
     for c, a, s0, s1 in zip(cm, al, d["still_vertex_dt0"], d["still_vertex_dt1"]):
         ax.plot(tv, s0, color=c, lw=1.4, label=fr"$\alpha$ = {a:g}$^\circ$")
         ax.plot(tv, s1, color=c, lw=1, ls="--")
-    ax.set(xlabel="time since the start at the vertex (s)", ylabel=r"share of rods never farther than $d_c$", ylim=(-0.02, 1.02),
-           title="(f) started at the vertex: $D_t$ = 0 (solid), default (dashed);\ncolours as (c)")
+    ax.set(
+        xlabel="time since the start at the vertex (s)",
+        ylabel=r"share of rods never farther than $d_c$",
+        ylim=(-0.02, 1.02),
+        title="(f) started at the vertex: $D_t$ = 0 (solid), default (dashed);\ncolours as (c)",
+    )
     fig.legend(*axs[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=4, fontsize=8)
-    fig.suptitle("Beyond the paper: trapping against the corner's interior angle (regular polygons, side 40 mm) and the kind of noise")
+    fig.suptitle(
+        "Beyond the paper: trapping against the corner's interior angle (regular polygons, side 40 mm) and the kind of "
+        "noise"
+    )
     return fig
 

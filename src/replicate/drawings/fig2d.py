@@ -22,9 +22,13 @@ def draw(d, m):
         ax.bar(x, P, width=w, yerr=[P - lo, hi - P], capsize=2, label=f"$l_r/l$ = {r:g}")
     ax.set_xticks(range(3), names)
     # room above the bars (the corner's reach ~0.93) for the paper's statement, which must not cover them
-    ax.set(ylabel="area-normalised probability of the head", title="Fig. 2(d), model analogue (Pe = 13)", ylim=(0, 1.22))
+    ax.set(
+        ylabel="area-normalised probability of the head", title="Fig. 2(d), model analogue (Pe = 13)", ylim=(0, 1.22)
+    )
     ax.set_yticks(np.arange(0, 1.01, 0.2))
-    ax.text(2, 1.2, "paper (experiment):\nhead localised at corners", ha="center", va="top", fontsize=7, color="tab:red")
+    ax.text(
+        2, 1.2, "paper (experiment):\nhead localised at corners", ha="center", va="top", fontsize=7, color="tab:red"
+    )
     ax.legend(loc="upper left")
     return fig
 

@@ -19,10 +19,17 @@ def draw(d, m):
     for k in range(5):
         ax.axvline(k * side, color="tab:red", ls=":", lw=1)
     ax.plot([], [], "k--", label=r"Eq. (5), $\psi_b(0)=0.01$ rad")
-    ax.set(xlabel="perimeter position $s$ (mm)", ylabel=r"$\psi_b$ (rad)", xlim=(0, 4 * side), ylim=(-np.pi / 2 - 0.1, np.pi / 2 + 0.1))
+    ax.set(
+        xlabel="perimeter position $s$ (mm)",
+        ylabel=r"$\psi_b$ (rad)",
+        xlim=(0, 4 * side),
+        ylim=(-np.pi / 2 - 0.1, np.pi / 2 + 0.1),
+    )
     f = plotting.value(m, "fraction_below_kinematic_curve")
     ax.set_title(f"Fig. 3(b) replica: Pe = 13, l = {side:g} mm; {100 * f:.1f} % of boundary samples below the curves"
                  if f is not None else "Fig. 3(b)")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, markerscale=6)  # below the axes: the points fill them
+    ax.legend(
+        loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, markerscale=6
+    )  # below the axes: the points fill them
     return fig
 

@@ -18,7 +18,15 @@ def draw(d, m):
         (axs[1], "vc", r"$v_c^\parallel$ (mm s$^{-1}$)", lambda v: v * x**3, float(d["vc_fit"])),
     ):
         ax.scatter(d["x"], d[key], s=1, c="0.6", alpha=0.2, rasterized=True)
-        ax.errorbar(d["bin_centre"], d[f"{key}_mean"], yerr=d[f"{key}_se"], fmt="o", ms=3, color="k", label="SPR, binned mean $\\pm$ se")
+        ax.errorbar(
+            d["bin_centre"],
+            d[f"{key}_mean"],
+            yerr=d[f"{key}_se"],
+            fmt="o",
+            ms=3,
+            color="k",
+            label="SPR, binned mean $\\pm$ se",
+        )
         ax.plot(x, curve(fit), color="tab:blue", label=f"fit: {fit:.3f} mm/s")
         ax.plot(x, curve(float(d["v_r"])), **plotting.PAPER_STYLE,
                 label=(f"paper Eq. (1), $v_h$={v_h:g}" if key == "vh" else "paper Eq. (6), $v_r\\sin^3\\psi_b$"))

@@ -13,8 +13,11 @@ def draw(d, m):
         ax.plot(d["t"], c, label=rf"Eq. (7), $\psi_b(0)={frac:g}\,\psi_o$")
         ax.plot(d["t"], s, "k:", lw=1)
     ax.plot([], [], "k:", label="noise-free SPR kernel")
-    ax.axhline(float(d["psi_o"]), **plotting.PAPER_STYLE,
-               label=rf"$\psi_o=\cos^{{-1}}(l_r/2R)$ = {float(d['psi_o']):.3f} (paper $\simeq${paper.value('K_psi_o'):g})")
+    ax.axhline(
+        float(d["psi_o"]),
+        **plotting.PAPER_STYLE,
+        label=rf"$\psi_o=\cos^{{-1}}(l_r/2R)$ = {float(d['psi_o']):.3f} (paper $\simeq${paper.value('K_psi_o'):g})",
+    )
     ax.set(xlabel="time $t$ (s)", ylabel=r"$\psi_b$ (rad)", title="Fig. 4(d) replica: R = 20 mm, $l_r$ = 15 mm")
     ax.legend(loc="lower right")
     return fig

@@ -12,15 +12,36 @@ def draw(d, m):
     plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(4.5, 3.4))
     ax.plot(d["curve_ratio"], d["curve_psi_o"], "k-", label=r"Eq. (8) $\psi_o$")
-    ax.errorbar(d["ratio"], d["mean"], yerr=[d["mean"] - d["ci_low"], d["ci_high"] - d["mean"]], fmt="o", color="tab:blue",
-                label=r"SPR mean $|\psi_b|$ (95 % CI)")
+    ax.errorbar(
+        d["ratio"],
+        d["mean"],
+        yerr=[d["mean"] - d["ci_low"], d["ci_high"] - d["mean"]],
+        fmt="o",
+        color="tab:blue",
+        label=r"SPR mean $|\psi_b|$ (95 % CI)",
+    )
     ax.errorbar(d["ratio"], d["mean"], yerr=d["sd"], fmt="none", ecolor="tab:blue", alpha=0.3, label="SPR sd")
     sim, sim_pm = paper.value("S_circle_mean_psi_b"), paper.spread("S_circle_mean_psi_b")
     exp, exp_pm = paper.value("E_circle_psi_b"), paper.spread("E_circle_psi_b")
     # the paper's circle: R = 20 mm, l_r = 15 mm (R/l_r = 1.33); the experiment drawn beside it
-    ax.errorbar([1.33], [sim], yerr=[sim_pm], fmt="s", color="tab:red", mfc="none", label=f"paper SPR {sim:g} $\\pm$ {sim_pm:g}")
-    ax.errorbar([1.36], [exp], yerr=[exp_pm], fmt="^", color="tab:orange", mfc="none", label=f"paper (experiment) {exp:g} $\\pm$ {exp_pm:g}")
-    ax.set(xlabel="$R/l_r$", ylabel=r"$\psi_o$, $\langle|\psi_b|\rangle$ (rad)", title="Fig. 4(e) replica: Pe = 9.5", ylim=(0, np.pi / 2))
+    ax.errorbar(
+        [1.33], [sim], yerr=[sim_pm], fmt="s", color="tab:red", mfc="none", label=f"paper SPR {sim:g} $\\pm$ {sim_pm:g}"
+    )
+    ax.errorbar(
+        [1.36],
+        [exp],
+        yerr=[exp_pm],
+        fmt="^",
+        color="tab:orange",
+        mfc="none",
+        label=f"paper (experiment) {exp:g} $\\pm$ {exp_pm:g}",
+    )
+    ax.set(
+        xlabel="$R/l_r$",
+        ylabel=r"$\psi_o$, $\langle|\psi_b|\rangle$ (rad)",
+        title="Fig. 4(e) replica: Pe = 9.5",
+        ylim=(0, np.pi / 2),
+    )
     ax.legend(loc="lower right")
     return fig
 

@@ -19,7 +19,9 @@ def draw(d, m):
     if pe37 is not None:
         mm = m["metrics"]["Pe_at_tau37"]
         hi = mm["ci_high"] if mm["ci_high"] is not None else float("inf")
-        ax.axvline(pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]")
+        ax.axvline(
+            pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]"
+        )
     ax.set(xscale="log", yscale="log", xlabel="Péclet number Pe", ylabel=r"mean trapping time $\langle\tau\rangle$ (s)",
            title="Fig. 5 replica: 40 mm square")
     # labelled ticks at 1-2-5 steps on both log axes (the default labels only the decades: none below 10)

@@ -12,7 +12,11 @@ def draw(d, m):
     plotting.trajectory(ax, d["head"], d["centre"], d["tail"])
     plotting.chamber_outline(ax, R=float(d["R"]))
     f = plotting.value(m, "contact_fraction")
-    ax.set_title(f"Fig. 6(b) replica: 10 min, Pe = 9.5\nhead in contact {100 * f:.0f} % of the time" if f is not None else "Fig. 6(b)")
+    ax.set_title(
+        f"Fig. 6(b) replica: 10 min, Pe = 9.5\nhead in contact {100 * f:.0f} % of the time"
+        if f is not None
+        else "Fig. 6(b)"
+    )
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7)  # beside the chamber: the trajectory fills it
     return fig
 

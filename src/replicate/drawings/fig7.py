@@ -17,8 +17,14 @@ def draw(d, m):
         plotting.trajectory(ax, d[f"head{i}"], d[f"centre{i}"], d[f"tail{i}"])
         plotting.chamber_outline(ax, side=float(d["side"]))
         f = plotting.value(m, f"corner_fraction_Pe{pe:g}")
-        ax.set_title(f"({'abc'[i] if i < 3 else i}) Pe = {pe:g}; corners {100 * f:.0f} % of time" if f is not None else f"Pe = {pe:g}")
-    fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=7)  # below: the trajectories fill the panels
+        ax.set_title(
+            f"({'abc'[i] if i < 3 else i}) Pe = {pe:g}; corners {100 * f:.0f} % of time"
+            if f is not None
+            else f"Pe = {pe:g}"
+        )
+    fig.legend(
+        *axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=7
+    )  # below: the trajectories fill the panels
     fig.suptitle("Fig. 7 replica: 10 min trajectories in the 40 mm square")
     return fig
 

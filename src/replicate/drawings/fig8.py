@@ -12,9 +12,13 @@ def draw(d, m):
     for ax, tag, title in ((axs[0], "Dl0", "(b) $D_l$ = 0"), (axs[1], "Dl3.6", "(c) $D_l$ = 3.6 mm$^2$/s")):
         H = d[f"H_{tag}"]
         ax.pcolormesh(d["bins_s"], d["bins_p"], H.T, cmap="Greys", shading="flat")
-        ax.plot(d["s_curve"], d["psi_curve"], **plotting.PAPER_STYLE, label="paper Eq. (5), $s(0)=0$, $\\psi_b(0)=0.01$")
+        ax.plot(
+            d["s_curve"], d["psi_curve"], **plotting.PAPER_STYLE, label="paper Eq. (5), $s(0)=0$, $\\psi_b(0)=0.01$"
+        )
         f = plotting.value(m, f"fraction_below_curve_{tag}")
-        ax.set(xlabel="mod($s$, $l$) (mm)", title=f"Fig. 8{title}; {100 * f:.0f} % below curve" if f is not None else title)
+        ax.set(
+            xlabel="mod($s$, $l$) (mm)", title=f"Fig. 8{title}; {100 * f:.0f} % below curve" if f is not None else title
+        )
     axs[0].set_ylabel(r"$|\psi_b|$ (rad)")
     fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center")  # below the panels: the map fills them
     return fig

@@ -25,7 +25,9 @@ def draw(d, m):
             label=f"paper SPR {P('S_psic_mean_dl0'):g}, sd {P('S_psic_sd_dl0'):g} / {P('S_psic_sd_dl36'):g}")
     ax.plot(xs, gauss(xs, P("S_psic_mean_dl36"), P("S_psic_sd_dl36")), color="tab:red", ls="-.", lw=1)
     ax.set(xlabel=r"$\psi_c$ (rad)", ylabel=r"$P(\psi_c)$ (rad$^{-1}$)", title="(b) orientation at the corner")
-    ax.set_ylim(0, 1.45 * max(np.nanmax(d["Ppsic_Dl0"]), np.nanmax(d["Ppsic_Dl3.6"]), 1.0))  # room above the curves for the legend
+    ax.set_ylim(
+        0, 1.45 * max(np.nanmax(d["Ppsic_Dl0"]), np.nanmax(d["Ppsic_Dl3.6"]), 1.0)
+    )  # room above the curves for the legend
     ax.legend(fontsize=7, loc="upper left")
     ax = axs[0, 1]
     split = float(d["split"])
@@ -43,7 +45,9 @@ def draw(d, m):
         for sel, m in ((below, ta), (above, tb)):
             if np.isfinite(m) and m > 0 and sel.any() and Pt[sel].sum() > 0:
                 shape = np.exp(-centres[sel] / m)
-                ax.semilogy(centres[sel], shape * Pt[sel].sum() * width / (shape.sum() * width), color=c, ls="-", lw=0.8)
+                ax.semilogy(
+                    centres[sel], shape * Pt[sel].sum() * width / (shape.sum() * width), color=c, ls="-", lw=0.8
+                )
         if tag == "Dl0":  # the paper's SPR decay times, scaled like ours to our D_l = 0 mass on each side of the split
             for sel, m in ((below, P("S_tau_a_dl0")), (above, P("S_tau_b_dl0"))):
                 if sel.any() and Pt[sel].sum() > 0:
@@ -54,27 +58,59 @@ def draw(d, m):
             label=rf"paper SPR: $\tau_a$={P('S_tau_a_dl0'):g}, $\tau_b$={P('S_tau_b_dl0'):g} s (scaled to ours)")
     ax.plot([], [], " ", label=rf"paper experiment: $\tau_a$={P('E_tau_a'):g}, $\tau_b$={P('E_tau_b'):g} s")
     ax.plot([], [], "k-", lw=0.8, label=rf"fitted exponentials ($\tau<{split:g}$ s, $\tau\geq{split:g}$ s)")
-    last = max((d[f"bins_tau_{t}"][1:][d[f"Ptau_{t}"] > 0].max() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()), default=250.0)
-    ax.set(xlabel=r"$\tau$ (s)", ylabel=r"$P(\tau)$ (s$^{-1}$)", title="(d) trapping times", xlim=(0, max(1.15 * last, 1.2 * split)))
-    lowest = min((d[f"Ptau_{t}"][d[f"Ptau_{t}"] > 0].min() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()), default=1e-6)
+    last = max(
+        (d[f"bins_tau_{t}"][1:][d[f"Ptau_{t}"] > 0].max() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()),
+        default=250.0,
+    )
+    ax.set(
+        xlabel=r"$\tau$ (s)",
+        ylabel=r"$P(\tau)$ (s$^{-1}$)",
+        title="(d) trapping times",
+        xlim=(0, max(1.15 * last, 1.2 * split)),
+    )
+    lowest = min(
+        (d[f"Ptau_{t}"][d[f"Ptau_{t}"] > 0].min() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()), default=1e-6
+    )
     ax.set_ylim(lowest / 5, None)  # the data's range: the fitted lines continue below it
     ax.legend(fontsize=7, loc="upper right")  # the decay leaves that corner empty
     ax = axs[1, 0]
     ax.scatter(d["scatter_psi_ci"], d["scatter_tau"], s=2, c="k", alpha=0.3, rasterized=True)
     ax.axhline(split, color="0.5", ls=":", lw=1)
-    ax.set(yscale="log", xlabel=r"$|\psi_{ci}|$ (rad)", ylabel=r"$\tau$ (s)", title="(e) trapping time vs entry angle ($D_l$=0)")
+    ax.set(
+        yscale="log",
+        xlabel=r"$|\psi_{ci}|$ (rad)",
+        ylabel=r"$\tau$ (s)",
+        title="(e) trapping time vs entry angle ($D_l$=0)",
+    )
     ax = axs[1, 1]
     mu1, sd1, mu2, sd2, w1 = d["mix"]
-    ax.step(xc, d["Ppsic_short"], where="mid", color="tab:green", label=rf"$\tau<{split:g}$ s: $\mu$={mu1:.2f}/{mu2:.2f}")
+    ax.step(
+        xc, d["Ppsic_short"], where="mid", color="tab:green", label=rf"$\tau<{split:g}$ s: $\mu$={mu1:.2f}/{mu2:.2f}"
+    )
     ax.plot(xs, w1 * gauss(xs, mu1, sd1) + (1 - w1) * gauss(xs, mu2, sd2), color="tab:green", ls=":")
     lm, ls_ = d["long"]
-    ax.step(xc, d["Ppsic_long"], where="mid", color="tab:purple", label=rf"$\tau\geq{split:g}$ s: $\mu$={lm:.2f}, sd {ls_:.2f}")
+    ax.step(
+        xc,
+        d["Ppsic_long"],
+        where="mid",
+        color="tab:purple",
+        label=rf"$\tau\geq{split:g}$ s: $\mu$={lm:.2f}, sd {ls_:.2f}",
+    )
     ax.plot(xs, gauss(xs, lm, ls_), color="tab:purple", ls=":")
     m1, m2, s1 = P("S_short_mu1"), P("S_short_mu2"), P("S_short_sd1")
-    ax.plot(xs, 0.5 * gauss(xs, m1, s1) + 0.5 * gauss(xs, m2, s1), **plotting.PAPER_STYLE, label=f"paper short: {m1:g}/{m2:g}, sd {s1:g}")
+    ax.plot(
+        xs,
+        0.5 * gauss(xs, m1, s1) + 0.5 * gauss(xs, m2, s1),
+        **plotting.PAPER_STYLE,
+        label=f"paper short: {m1:g}/{m2:g}, sd {s1:g}",
+    )
     ax.plot(xs, gauss(xs, P("S_long_mean"), P("S_long_sd")), color="tab:red", ls="-.", lw=1,
             label=f"paper long: {P('S_long_mean'):g}, sd {P('S_long_sd'):g}")
-    ax.set(xlabel=r"$\psi_c$ (rad)", ylabel=r"$P(\psi_c)$ (rad$^{-1}$)", title=rf"(f) split at $\tau$ = {split:g} s ($D_l$=0)")
+    ax.set(
+        xlabel=r"$\psi_c$ (rad)",
+        ylabel=r"$P(\psi_c)$ (rad$^{-1}$)",
+        title=rf"(f) split at $\tau$ = {split:g} s ($D_l$=0)",
+    )
     top = max(np.nanmax(d["Ppsic_short"]), np.nanmax(d["Ppsic_long"]), 1.0)
     ax.set_ylim(0, 1.45 * top)  # room above the curves for the legend
     ax.legend(fontsize=7, loc="upper left", ncol=1)

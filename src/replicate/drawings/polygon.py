@@ -1,4 +1,5 @@
-"""How the polygon target is drawn: its plot data and metrics (replicate.figures.polygon.measure) -> a matplotlib figure.
+"""How the polygon target is drawn: its plot data and metrics (replicate.figures.polygon.measure) -> a matplotlib
+figure.
 
 Apart from the measurement, so restyling a panel reruns the plot only."""
 from __future__ import annotations
@@ -22,9 +23,14 @@ def draw(d, m):
     ax.set(xlabel="$x$ (mm)", ylabel="$y$ (mm)", title="(a) 10 min, Pe = 13, body rule\n(grey: the rod every few s)")
     pes = d["Pe"]
     styles = {"body_rule": ("tab:blue", "o", "body rule (redraw)"), "ends_only": ("tab:orange", "s", "ends only")}
-    for ax, (name, label, title) in zip(axs[1:], [("corner_fraction", "time share in concave corners", "(b) corners"),
-                                                 ("mean_tau", r"$\langle\tau\rangle$ at concave corners (s)", r"(c) $\langle\tau\rangle$"),
-                                                 ("follow_round", "passages followed round", "(d) round the convex corner")]):
+    for ax, (name, label, title) in zip(
+        axs[1:],
+        [
+            ("corner_fraction", "time share in concave corners", "(b) corners"),
+            ("mean_tau", r"$\langle\tau\rangle$ at concave corners (s)", r"(c) $\langle\tau\rangle$"),
+            ("follow_round", "passages followed round", "(d) round the convex corner"),
+        ],
+    ):
         for k, (role, (c, mk, lab)) in enumerate(styles.items()):
             val, lo, hi = [], [], []
             for pe in pes:

@@ -7,8 +7,11 @@ import numpy as np
 from .. import paper, plotting
 
 SECTION = "sensitivity"
-CAPTION = ("Sensitivity study: each of the paper's key numbers under every one-choice-at-a-time variant (95 % error bars; grey band: "
-           "the default; dashed red: the paper).")
+CAPTION = (
+    "Sensitivity study: each of the paper's key numbers under every one-choice-at-a-time variant (95 % error bars; "
+    "grey band: "
+    "the default; dashed red: the paper)."
+)
 
 
 def _number(pt, tgt, met):
@@ -27,7 +30,9 @@ def draw(points: dict, numbers) -> object:
     n = len(numbers)
     cols = 4
     rows = int(np.ceil(n / cols))
-    fig, axs = plt.subplots(rows, cols, figsize=(3.3 * cols + 2.6, 0.12 * len(names) * rows + 1.2), squeeze=False, sharey=True)
+    fig, axs = plt.subplots(
+        rows, cols, figsize=(3.3 * cols + 2.6, 0.12 * len(names) * rows + 1.2), squeeze=False, sharey=True
+    )
     y = np.arange(len(names))[::-1]  # the default on top
     labels = [f"{points[k]['choice'][:30]}: {points[k]['label']}" if k != "default" else "DEFAULT" for k in names]
     for ax, (key, tgt, met, label, claim) in zip(axs.ravel(), numbers):

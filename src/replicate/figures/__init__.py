@@ -3,15 +3,16 @@
 A figure module holds everything the figure is: its report ``SECTION`` and ``CAPTION``, the runs it
 needs by role (``runs(cfg, add)``: fixed roles come from ``targets.<figure>.roles`` in config.yaml,
 generated ones -- a Pe sweep, a set of radii -- are planned there), which roles are analysed and
-which are read as frames (``ANALYSED``, ``FRAMES``), ``measure(p, A, F)`` (analyses and frames by
-role -> metrics and plot data).  How it is drawn lives apart, in ``replicate.drawings.<target>``, so
-a restyled panel reruns no measurement.  The Snakefile's targets, the report
-captions and sections, and the experiment plan all derive from :data:`REGISTRY`.
+which are read as frames (``ANALYSED``, ``FRAMES``), ``measure(ctx, A, F)`` (ctx: a
+``context.MeasureContext``; analyses and frames by role -> metrics and plot data). How it is drawn
+lives apart, in ``replicate.drawings.<target>``, so a restyled panel reruns no measurement. The
+Snakefile's targets, the report captions and sections, and the experiment plan all derive from
+:data:`REGISTRY`.
 
-Adding a figure: a new module here and its drawing in ``replicate.drawings``, one line in :data:`REGISTRY`, and (if it needs parameters or
-runs of its own) one entry under ``targets:`` in the config; the module's ``CONFIG_SCHEMA`` (a JSON
-schema of that entry) is then validated with the rest of the config (README, "How to add a figure").
-"""
+Adding a figure: a new module here and its drawing in ``replicate.drawings``, one line in
+:data:`REGISTRY`, and (if it needs parameters or runs of its own) one entry under ``targets:`` in
+the config; the module's ``CONFIG_SCHEMA`` (a JSON schema of that entry) is then validated with the
+rest of the config (docs/development.md, "Adding a figure")."""
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -21,6 +22,7 @@ from pathlib import Path
 from types import ModuleType
 
 from .. import provenance, seeds
+from .context import MeasureContext
 
 #: target name -> figure module, one line each (the order is the order of the plan and of all_figures)
 _MODULES = {
@@ -48,7 +50,7 @@ class Figure:
 
     Required (a module without one is refused at import, naming the module and the attribute):
     ``SECTION`` (its report page), ``CAPTION``, ``ANALYSED`` and ``FRAMES`` (its roles analysed and
-    read as frames), ``runs(cfg, add) -> role -> run(s)`` and ``measure(p, A, F) -> (metrics, plot
+    read as frames), ``runs(cfg, add) -> role -> run(s)`` and ``measure(ctx, A, F) -> (metrics, plot
     data)``.  Optional, with the default a module that leaves them out gets: ``PAPER`` (the claim ids
     it measures), ``CONFIG_SCHEMA`` (JSON schema of ``targets.<name>``), ``ROLE_NEEDS`` (what each
     role's run must be: :func:`role_errors`), ``USES_KERNEL`` (its measurement runs the kernel),
@@ -80,7 +82,9 @@ class Figure:
             if f.name in vars(mod):
                 given[f.name] = vars(mod)[f.name]
             elif f.default is MISSING and f.default_factory is MISSING:
-                raise TypeError(f"figure module {mod.__name__}: missing {f.name} (the figure contract: replicate.figures.Figure)")
+                raise TypeError(
+                    f"figure module {mod.__name__}: missing {f.name} (the figure contract: replicate.figures.Figure)"
+                )
         return cls(name=name, module=mod, **given)
 
 
@@ -116,22 +120,39 @@ def role_errors(cfg: dict, roles: dict, experiments: dict, folded: dict | None =
                 spec = experiments.get(name) if name is not None else None
                 if spec is None:
                     continue
-                where = f"config key targets.{t}.roles.{role}" if name in cfg["experiments"] else f"run {name!r} of targets.{t} ({role})"
-                shown = repr(name) + (f" (the run {', '.join(map(repr, into[name]))} was folded into: the same physics)" if name in into else "")
+                where = (
+                    f"config key targets.{t}.roles.{role}"
+                    if name in cfg["experiments"]
+                    else f"run {name!r} of targets.{t} ({role})"
+                )
+                shown = repr(name) + (
+                    f" (the run {', '.join(map(repr, into[name]))} was folded into: the same physics)"
+                    if name in into
+                    else ""
+                )
                 shape = spec["chamber"]["shape"]
                 if "shape" in need and shape not in need["shape"]:
-                    msgs.append(f"{where}: got {shown}, a run in a {shape} chamber, allowed: a run in a {' or '.join(need['shape'])} chamber "
-                                f"(what {t} measures)")
+                    msgs.append(
+                        f"{where}: got {shown}, a run in a {shape} chamber, allowed: a run in a "
+                        f"{' or '.join(need['shape'])} chamber "
+                        f"(what {t} measures)"
+                    )
                 fluct = spec["model"]["D_l"] > 0
                 if "length_fluctuations" in need and fluct != need["length_fluctuations"]:
-                    msgs.append(f"{where}: got {shown}, a run {'with' if fluct else 'without'} length fluctuations, allowed: a run "
-                                f"{'with' if need['length_fluctuations'] else 'without'} them")
+                    msgs.append(
+                        f"{where}: got {shown}, a run {'with' if fluct else 'without'} length fluctuations, allowed: a "
+                        "run "
+                        f"{'with' if need['length_fluctuations'] else 'without'} them"
+                    )
                 if "outlasts" in need:
                     want = cfg["targets"][t][need["outlasts"]]
                     have = spec["shard_duration_s"] - spec["burn_in_s"]
                     if want > have * (1 + 1e-9):
-                        msgs.append(f"config key targets.{t}.{need['outlasts']}: got {want!r} s, allowed: at most the {have:g} s that the run "
-                                    f"{name!r} records after the burn-in (its shard_duration_s minus analysis.burn_in_s)")
+                        msgs.append(
+                            f"config key targets.{t}.{need['outlasts']}: got {want!r} s, allowed: at most the {have:g} "
+                            "s that the run "
+                            f"{name!r} records after the burn-in (its shard_duration_s minus analysis.burn_in_s)"
+                        )
     return msgs
 
 
@@ -163,7 +184,8 @@ def measure(target: str, params: dict, analyses: dict, frames: dict) -> tuple[di
     what was loaded; the figure sees them by role."""
     fig = module(target)
     roles = params["roles"]
-    m, plot = fig.measure(params, by_role(roles, fig.ANALYSED, analyses), by_role(roles, fig.FRAMES, frames))
+    ctx = MeasureContext(**params)
+    m, plot = fig.measure(ctx, by_role(roles, fig.ANALYSED, analyses), by_role(roles, fig.FRAMES, frames))
     order = [e for e in flat(roles, fig.ANALYSED) if e]
     ordered = {e: analyses[e] for e in order}
     out = {
@@ -175,8 +197,12 @@ def measure(target: str, params: dict, analyses: dict, frames: dict) -> tuple[di
         "experiments": order,
         # the analysed runs' streams (from their shards), then those of runs read as frames only
         # (the first rod of shard 0: the stream seeds.shard_seed gives it)
-        "seeds": provenance.seeds_of(ordered) + [_frame_seed(e, params["experiments"][e]) for e in flat(roles, fig.FRAMES)
-                                                  if e and e not in ordered and e in params.get("experiments", {})],
+        "seeds": provenance.seeds_of(ordered)
+        + [
+            _frame_seed(e, params["experiments"][e])
+            for e in flat(roles, fig.FRAMES)
+            if e and e not in ordered and e in params.get("experiments", {})
+        ],
         "counters": provenance.counters_of(ordered),
         "analysis": params["analysis"],
         "paper": {i: fig_paper_entry(i) for i in fig.PAPER},

@@ -46,12 +46,18 @@ import numpy as np
 
 from .. import events, fits, geometry, observables, pinning, seeds
 from ..fits import Estimate, across_shards, cluster_bootstrap, metric
+from .context import MeasureContext
 
 SECTION = "corners"
-CAPTION = ("Beyond the paper, corner angle: regular polygons of side 40 mm with interior angle alpha = 60-150 deg. (a) <tau> and (b) the "
-           "long-stay decay time tau_b against alpha at three Pe (dashed: the point particle's exact pinning time); (c) P(psi_c - psi_bis) "
-           "at Pe = 13; (d) time share in the corners; (e) <tau> at 90 deg, Pe = 13, with D_t or D_r scaled; (f) rods started at the vertex "
-           "with D_t = 0 (solid) and the default D_t (dashed): share still within d_c of it.")
+CAPTION = (
+    "Beyond the paper, corner angle: regular polygons of side 40 mm with interior angle alpha = 60-150 deg. (a) <tau> "
+    "and (b) the "
+    "long-stay decay time tau_b against alpha at three Pe (dashed: the point particle's exact pinning time); (c) "
+    "P(psi_c - psi_bis) "
+    "at Pe = 13; (d) time share in the corners; (e) <tau> at 90 deg, Pe = 13, with D_t or D_r scaled; (f) rods started "
+    "at the vertex "
+    "with D_t = 0 (solid) and the default D_t (dashed): share still within d_c of it."
+)
 ANALYSED = ("angles", "noise_dt", "noise_dr")
 FRAMES = ("vertex_dt0", "vertex_dt1")
 #: tau_b is fitted only to at least this many stays >= tau_split_s; choice: below it the exponential
@@ -60,8 +66,19 @@ MIN_TAIL_STAYS = 20
 #: measure() sees every rod of a FRAMES run (a list of rods), not only its first
 FRAMES_ALL_RODS = True
 CONFIG_SCHEMA = {
-    "type": "object", "additionalProperties": False,
-    "required": ["sides", "side_mm", "square_chamber", "Pe", "lanes", "shard_duration_s", "record_interval_s", "noise", "vertex"],
+    "type": "object",
+    "additionalProperties": False,
+    "required": [
+        "sides",
+        "side_mm",
+        "square_chamber",
+        "Pe",
+        "lanes",
+        "shard_duration_s",
+        "record_interval_s",
+        "noise",
+        "vertex",
+    ],
     "properties": {
         "sides": {"type": "array", "minItems": 1, "items": {"type": "integer", "minimum": 3}, "uniqueItems": True},
         "side_mm": {"type": "number", "exclusiveMinimum": 0},
@@ -71,7 +88,8 @@ CONFIG_SCHEMA = {
         "shard_duration_s": {"type": "array", "minItems": 1, "items": {"type": "number", "exclusiveMinimum": 0}},
         "record_interval_s": {"type": "number", "exclusiveMinimum": 0},
         "noise": {
-            "type": "object", "additionalProperties": False,
+            "type": "object",
+            "additionalProperties": False,
             "required": ["Pe", "D_t_factors", "D_r_factors", "lanes", "shard_duration_s"],
             "properties": {
                 "Pe": {"type": "number", "exclusiveMinimum": 0},
@@ -82,7 +100,8 @@ CONFIG_SCHEMA = {
             },
         },
         "vertex": {
-            "type": "object", "additionalProperties": False,
+            "type": "object",
+            "additionalProperties": False,
             "required": ["Pe", "lanes", "duration_s", "record_interval_s"],
             "properties": {
                 "Pe": {"type": "number", "exclusiveMinimum": 0},
@@ -126,9 +145,13 @@ def config_errors(cfg: dict) -> list[str]:
     key = "config key targets.corner_angle"
     msgs = []
     if len(t["shard_duration_s"]) != len(t["Pe"]):
-        msgs.append(f"{key}.shard_duration_s: got {len(t['shard_duration_s'])} durations, allowed: one per Pe ({len(t['Pe'])})")
+        msgs.append(
+            f"{key}.shard_duration_s: got {len(t['shard_duration_s'])} durations, allowed: one per Pe ({len(t['Pe'])})"
+        )
     if t["square_chamber"] not in cfg["chambers"]:
-        msgs.append(f"{key}.square_chamber: got {t['square_chamber']!r}, allowed: one of chambers: {sorted(cfg['chambers'])}")
+        msgs.append(
+            f"{key}.square_chamber: got {t['square_chamber']!r}, allowed: one of chambers: {sorted(cfg['chambers'])}"
+        )
     return msgs
 
 
@@ -152,10 +175,22 @@ def runs(cfg: dict, add) -> dict:
     vx = t["vertex"]
     vertex = {}
     for tag, f in (("vertex_dt0", 0.0), ("vertex_dt1", 1.0)):
-        vertex[tag] = [add(f"ngon{n}_vertex_pe{vx['Pe']:g}_Dt{f:g}x", chamber_spec(cfg, n), vx["Pe"], None, False, 1, vx["duration_s"],
-                           vx["record_interval_s"], lanes=vx["lanes"], start="vertex",
-                           model=dict(cfg["model"], D_t_mm2_s=f * default_D_t(cfg, vx["Pe"])))
-                       for n in t["sides"]]
+        vertex[tag] = [
+            add(
+                f"ngon{n}_vertex_pe{vx['Pe']:g}_Dt{f:g}x",
+                chamber_spec(cfg, n),
+                vx["Pe"],
+                None,
+                False,
+                1,
+                vx["duration_s"],
+                vx["record_interval_s"],
+                lanes=vx["lanes"],
+                start="vertex",
+                model=dict(cfg["model"], D_t_mm2_s=f * default_D_t(cfg, vx["Pe"])),
+            )
+            for n in t["sides"]
+        ]
     return {"angles": angles, "noise_dt": noise_dt, "noise_dr": noise_dr, **vertex}
 
 
@@ -188,24 +223,127 @@ def _left_share(first: np.ndarray, duration: float) -> Estimate:
     k, n = int(np.isfinite(first).sum()), len(first)
     ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
     p = k / n
-    return Estimate(p, math.sqrt(p * (1 - p) / n), float(ci.low), float(ci.high), n, "",
-                    f"{k} of {n} rods started at the vertex left the corner region within {duration:g} s; Wilson 95 % CI")
+    return Estimate(
+        p,
+        math.sqrt(p * (1 - p) / n),
+        float(ci.low),
+        float(ci.high),
+        n,
+        "",
+        f"{k} of {n} rods started at the vertex left the corner region within {duration:g} s; Wilson 95 % CI",
+    )
 
 
 def _first_exit(first: np.ndarray, seed: int, B: int) -> Estimate:
     if not np.all(np.isfinite(first)):
         k = int(np.isfinite(first).sum())
-        return Estimate(math.nan, math.nan, math.nan, math.nan, len(first), "s",
-                        f"not measurable: {len(first) - k} of {len(first)} rods never left within the run (a lower bound only)")
+        return Estimate(
+            math.nan,
+            math.nan,
+            math.nan,
+            math.nan,
+            len(first),
+            "s",
+            f"not measurable: {len(first) - k} of {len(first)} rods never left within the run (a lower bound only)",
+        )
     return fits.bootstrap_mean(first, seed=seed, unit="s", n_resamples=B)
 
 
-def measure(p, A, F):
-    an = p["analysis"]
-    t = p["target_config"]
+def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, name: str, a: dict, k: int, what: str):
+    """<tau>, the censored count, tau_b and the corner share of one run (its analysis ``a``), into
+    ``metrics`` and ``plot`` under ``tag``."""
     B = an["bootstrap_resamples"]
     split = an["tau_split_s"]
-    exps = p["experiments"]
+    tau = a["stay_tau"]
+    cens = int(np.sum(a["censored"]))
+    spec = exps[name]
+    rods = spec["n_shards"] * spec["lanes"]
+    analysed = spec["shard_duration_s"] - spec["burn_in_s"]
+    if len(tau):
+        est = fits.bootstrap_mean(
+            tau, seed=seeds.analysis_seed("corner_angle.bootstrap", k), unit="s", n_resamples=B
+        )
+    else:  # no stay ended inside the runs: only a lower bound
+        est = Estimate(
+            math.nan,
+            math.nan,
+            math.nan,
+            math.nan,
+            0,
+            "s",
+            f"not measurable: no completed stay; {cens} stays censored, so <tau> exceeds ~{analysed:g} s (the "
+            "analysed time per rod)",
+        )
+    metrics[f"mean_tau_{tag}"] = metric(
+        est, f"<tau>, {what} ({cens} stays censored at the runs' ends, not counted)"
+    )
+    plot[f"lower_bound_{tag}"] = np.array(analysed if not len(tau) and cens else np.nan)
+    metrics[f"censored_stays_{tag}"] = metric(
+        Estimate(
+            float(cens),
+            math.nan,
+            math.nan,
+            math.nan,
+            rods,
+            "",
+            f"corner stays running at the start or the end of a rod's analysed {analysed:g} s (a count over {rods} "
+            "rods: "
+            "no error estimate)",
+        ),
+        f"stays cut by the ends of the runs, {what}",
+    )
+    long = int(np.sum(tau >= split))
+    if long >= MIN_TAIL_STAYS:
+        sp = fits.split_exponential(
+            tau, split, method=an["tau_fit"], bin_width=an["tau_bin_s"], step=an["sample_interval_s"]
+        )
+        tb = sp["tau_b"]
+    else:
+        tb = Estimate(math.nan, math.nan, math.nan, math.nan, long, "s",
+                      f"not measurable: {long} stays >= {split:g} s, fewer than MIN_TAIL_STAYS = {MIN_TAIL_STAYS}")
+    metrics[f"tau_b_{tag}"] = metric(tb, f"decay time of P(tau) over tau >= {split:g} s by {an['tau_fit']}, {what}")
+    rc = a["region_counts"]
+    metrics[f"corner_fraction_{tag}"] = metric(
+        across_shards(
+            rc[:, geometry.REGION_CORNER] / rc.sum(1), "", "fraction of samples with the head in a corner region"
+        ),
+        f"time share in the corners, {what}",
+    )
+
+
+def _vertex_metrics(ctx: MeasureContext, F: dict, sides, metrics: dict, plot: dict):
+    """The rods started at the vertex (with and without D_t): the share that left the corner region
+    and the mean first exit time, into ``metrics`` and ``plot``."""
+    an, exps, t = ctx.analysis, ctx.experiments, ctx.target_config
+    B = an["bootstrap_resamples"]
+    vx = t["vertex"]
+    for role in FRAMES:
+        still = []
+        for k, (n, name, fr) in enumerate(zip(sides, ctx.roles[role], F[role])):
+            ch = geometry.from_spec(exps[name]["chamber"])
+            al = alpha_deg(n)
+            first, s = _exits(fr, ch.vertices[ch.corners[0]], an["d_c_mm"])
+            tag = f"a{al:g}_{'Dt0' if role == 'vertex_dt0' else 'Dt1x'}"
+            dt_rule = "D_t = 0" if role == "vertex_dt0" else "default D_t"
+            what = f"rods started at the vertex, alpha = {al:g} deg, Pe = {vx['Pe']:g}, {dt_rule}"
+            metrics[f"left_share_{tag}"] = metric(
+                _left_share(first, vx["duration_s"]), f"share that left the corner region, {what}"
+            )
+            metrics[f"first_exit_{tag}"] = metric(
+                _first_exit(
+                    first, seeds.analysis_seed("corner_angle.exit", k + (100 if role == "vertex_dt1" else 0)), B
+                ),
+                f"mean first exit time from the corner region, {what}",
+            )
+            still.append(s)
+        plot[f"still_{role}"] = np.array(still)
+        plot["t_vertex"] = fr[0]["t"]
+
+
+def measure(ctx: MeasureContext, A, F):
+    an = ctx.analysis
+    t = ctx.target_config
+    exps = ctx.experiments
     metrics, plot = {}, {}
     sides, pes = t["sides"], t["Pe"]
     alphas = np.array([alpha_deg(n) for n in sides])
@@ -214,84 +352,64 @@ def measure(p, A, F):
     bins_psi = np.arange(-np.pi, np.pi + 1e-9, an["psi_bin_rad"])
     plot["bins_psi"] = bins_psi
 
-    def stay_metrics(tag, name, a, k, what):
-        tau = a["stay_tau"]
-        cens = int(np.sum(a["censored"]))
-        spec = exps[name]
-        rods = spec["n_shards"] * spec["lanes"]
-        analysed = spec["shard_duration_s"] - spec["burn_in_s"]
-        if len(tau):
-            est = fits.bootstrap_mean(tau, seed=seeds.analysis_seed("corner_angle.bootstrap", k), unit="s", n_resamples=B)
-        else:  # no stay ended inside the runs: only a lower bound
-            est = Estimate(math.nan, math.nan, math.nan, math.nan, 0, "s",
-                           f"not measurable: no completed stay; {cens} stays censored, so <tau> exceeds ~{analysed:g} s (the analysed time per rod)")
-        metrics[f"mean_tau_{tag}"] = metric(est, f"<tau>, {what} ({cens} stays censored at the runs' ends, not counted)")
-        plot[f"lower_bound_{tag}"] = np.array(analysed if not len(tau) and cens else np.nan)
-        metrics[f"censored_stays_{tag}"] = metric(
-            Estimate(float(cens), math.nan, math.nan, math.nan, rods, "",
-                     f"corner stays running at the start or the end of a rod's analysed {analysed:g} s (a count over {rods} rods: "
-                     "no error estimate)"),
-            f"stays cut by the ends of the runs, {what}")
-        long = int(np.sum(tau >= split))
-        if long >= MIN_TAIL_STAYS:
-            sp = fits.split_exponential(tau, split, method=an["tau_fit"], bin_width=an["tau_bin_s"], step=an["sample_interval_s"])
-            tb = sp["tau_b"]
-        else:
-            tb = Estimate(math.nan, math.nan, math.nan, math.nan, long, "s",
-                          f"not measurable: {long} stays >= {split:g} s, fewer than MIN_TAIL_STAYS = {MIN_TAIL_STAYS}")
-        metrics[f"tau_b_{tag}"] = metric(tb, f"decay time of P(tau) over tau >= {split:g} s by {an['tau_fit']}, {what}")
-        rc = a["region_counts"]
-        metrics[f"corner_fraction_{tag}"] = metric(
-            across_shards(rc[:, geometry.REGION_CORNER] / rc.sum(1), "", "fraction of samples with the head in a corner region"),
-            f"time share in the corners, {what}")
-
-    for k, name in enumerate(p["roles"]["angles"]):
+    for k, name in enumerate(ctx.roles["angles"]):
         n = sides[k % len(sides)]
         pe = pes[k // len(sides)]
         al = alpha_deg(n)
         a = A["angles"][k]
         tag = f"a{al:g}_Pe{pe:g}"
         what = f"alpha = {al:g} deg, Pe = {pe:g}"
-        stay_metrics(tag, name, a, k, what)
+        _stay_metrics(metrics, plot, an, exps, tag, name, a, k, what)
         bis = 0.5 * (math.pi - math.radians(al))
         off, stay = a["psic_value"] - bis, a["psic_stay"]
         block = events.stay_blocks(a, an["block_s"])[stay] if len(stay) else stay
         metrics[f"psi_c_offset_mean_{tag}"] = metric(
-            cluster_bootstrap(off, block, "mean", "rad", f"sample mean of psi_c - (pi - alpha)/2 in corner stays (blocks of {an['block_s']:g} s)",
-                              seeds.analysis_seed("corner_angle.psi", k)),
-            f"mean of psi_c - psi_bis (psi_bis = (pi - alpha)/2, the bisector), {what}")
+            cluster_bootstrap(
+                off,
+                block,
+                "mean",
+                "rad",
+                f"sample mean of psi_c - (pi - alpha)/2 in corner stays (blocks of {an['block_s']:g} s)",
+                seeds.analysis_seed("corner_angle.psi", k),
+            ),
+            f"mean of psi_c - psi_bis (psi_bis = (pi - alpha)/2, the bisector), {what}",
+        )
         metrics[f"psi_c_sd_{tag}"] = metric(
-            cluster_bootstrap(off, block, "sd", "rad", f"sample sd of psi_c in corner stays (blocks of {an['block_s']:g} s)",
-                              seeds.analysis_seed("corner_angle.psi", 100 + k)),
-            f"sd of psi_c, {what}")
+            cluster_bootstrap(
+                off,
+                block,
+                "sd",
+                "rad",
+                f"sample sd of psi_c in corner stays (blocks of {an['block_s']:g} s)",
+                seeds.analysis_seed("corner_angle.psi", 100 + k),
+            ),
+            f"sd of psi_c, {what}",
+        )
         h, _ = np.histogram(off, bins=bins_psi, density=True) if len(off) else (np.zeros(len(bins_psi) - 1), None)
         plot[f"Ppsic_{tag}"] = h
         D_r = exps[name]["model"]["D_r"]
         plot[f"point_{tag}"] = np.array(point_pinning(math.radians(al), D_r))
 
-    for role, factors, label in (("noise_dt", t["noise"]["D_t_factors"], "D_t"), ("noise_dr", t["noise"]["D_r_factors"], "D_r")):
-        for j, (f, name, a) in enumerate(zip(factors, p["roles"][role], A[role])):
+    for role, factors, label in (
+        ("noise_dt", t["noise"]["D_t_factors"], "D_t"),
+        ("noise_dr", t["noise"]["D_r_factors"], "D_r"),
+    ):
+        for j, (f, name, a) in enumerate(zip(factors, ctx.roles[role], A[role])):
             m = exps[name]["model"]
             tag = f"{label}{f:g}x"
-            stay_metrics(tag, name, a, 1000 + 100 * (role == "noise_dr") + j,
-                         f"alpha = 90 deg, {label} x {f:g} (D_t = {m['D_t'] if m['D_t'] is not None else 'D_r l_r^2/4'} mm^2/s, "
-                         f"D_r = {m['D_r']:.4g} 1/s)")
+            _stay_metrics(
+                metrics,
+                plot,
+                an,
+                exps,
+                tag,
+                name,
+                a,
+                1000 + 100 * (role == "noise_dr") + j,
+                f"alpha = 90 deg, {label} x {f:g} (D_t = {m['D_t'] if m['D_t'] is not None else 'D_r l_r^2/4'} mm^2/s, "
+                f"D_r = {m['D_r']:.4g} 1/s)",
+            )
         plot[f"factors_{label}"] = np.array(factors, dtype=float)
 
-    vx = t["vertex"]
-    for role in FRAMES:
-        still = []
-        for k, (n, name, fr) in enumerate(zip(sides, p["roles"][role], F[role])):
-            ch = geometry.from_spec(exps[name]["chamber"])
-            al = alpha_deg(n)
-            first, s = _exits(fr, ch.vertices[ch.corners[0]], an["d_c_mm"])
-            tag = f"a{al:g}_{'Dt0' if role == 'vertex_dt0' else 'Dt1x'}"
-            what = f"rods started at the vertex, alpha = {al:g} deg, Pe = {vx['Pe']:g}, {'D_t = 0' if role == 'vertex_dt0' else 'default D_t'}"
-            metrics[f"left_share_{tag}"] = metric(_left_share(first, vx["duration_s"]), f"share that left the corner region, {what}")
-            metrics[f"first_exit_{tag}"] = metric(
-                _first_exit(first, seeds.analysis_seed("corner_angle.exit", k + (100 if role == "vertex_dt1" else 0)), B),
-                f"mean first exit time from the corner region, {what}")
-            still.append(s)
-        plot[f"still_{role}"] = np.array(still)
-        plot["t_vertex"] = fr[0]["t"]
+    _vertex_metrics(ctx, F, sides, metrics, plot)
     return metrics, plot

@@ -7,12 +7,16 @@ import math
 import numpy as np
 
 from ..fits import across_shards, metric, not_comparable
-from ..geometry import rod_fits
+from ..placement import rod_fits
+from .context import MeasureContext
 from .fig5 import record_interval_errors
 
 SECTION = "diffusion"
-CAPTION = ("Model analogue of Fig. 2(d): area-normalised probability of the head in the corner, boundary and centre regions for "
-           "l_r/l = 2, 1, 0.5 (Pe = 13). A rigid rod with l_r/l = 2 does not fit in the square.")
+CAPTION = (
+    "Model analogue of Fig. 2(d): area-normalised probability of the head in the corner, boundary and centre regions "
+    "for "
+    "l_r/l = 2, 1, 0.5 (Pe = 13). A rigid rod with l_r/l = 2 does not fit in the square."
+)
 ANALYSED = ("squares",)
 FRAMES = ()
 
@@ -30,22 +34,38 @@ def runs(cfg: dict, add) -> dict:
     for ratio in f2["lr_over_l"]:
         side = l_r / ratio
         ch = {"shape": "square", "size_mm": side}
-        out.append(add(f"square{side:g}_pe{f2['Pe']:g}", ch, f2["Pe"], None, False, f2["n_shards"], f2["shard_duration_s"],
-                       f2["record_interval_s"], lanes=f2["lanes"]) if rod_fits(ch, l_r) else None)
+        out.append(
+            add(
+                f"square{side:g}_pe{f2['Pe']:g}",
+                ch,
+                f2["Pe"],
+                None,
+                False,
+                f2["n_shards"],
+                f2["shard_duration_s"],
+                f2["record_interval_s"],
+                lanes=f2["lanes"],
+            )
+            if rod_fits(ch, l_r)
+            else None
+        )
     return {"squares": out}
 
 
-def measure(p, A, F):
-    l_r = p["model"]["l_r_mm"]
+def measure(ctx: MeasureContext, A, F):
+    l_r = ctx.model["l_r_mm"]
     metrics, probs, los, his = {}, [], [], []
-    ratios = p["target_config"]["lr_over_l"]
+    ratios = ctx.target_config["lr_over_l"]
     for ratio, a in zip(ratios, A["squares"]):
         side = l_r / ratio
         if a is None:
-            why = f"a rigid rod of l_r = {l_r:g} mm does not fit in a {side:g} mm square (diagonal {side * math.sqrt(2):.3g} mm)"
+            diag = side * math.sqrt(2)
+            why = f"a rigid rod of l_r = {l_r:g} mm does not fit in a {side:g} mm square (diagonal {diag:.3g} mm)"
             for r in ("corner", "boundary", "centre"):
-                metrics[f"P_{r}_lr_over_l{ratio:g}"] = metric(not_comparable("", why), f"area-normalised probability of the head in the {r} "
-                                                              f"region, l_r/l = {ratio:g}")
+                metrics[f"P_{r}_lr_over_l{ratio:g}"] = metric(
+                    not_comparable("", why),
+                    f"area-normalised probability of the head in the {r} region, l_r/l = {ratio:g}",
+                )
             probs.append([np.nan] * 3)
             los.append([np.nan] * 3)
             his.append([np.nan] * 3)
@@ -57,8 +77,15 @@ def measure(p, A, F):
         pooled = (rc.sum(0) / rc.sum() / areas) / (rc.sum(0) / rc.sum() / areas).sum()
         row, lo_, hi_ = [], [], []
         for j, r in enumerate(("centre", "boundary", "corner")):
-            est = across_shards(pr[:, j], "", f"area-normalised occupancy of the {r} region (fractions / areas, normalised)", float(pooled[j]))
-            metrics[f"P_{r}_lr_over_l{ratio:g}"] = metric(est, f"area-normalised probability of the head in the {r} region, l_r/l = {ratio:g}")
+            est = across_shards(
+                pr[:, j],
+                "",
+                f"area-normalised occupancy of the {r} region (fractions / areas, normalised)",
+                float(pooled[j]),
+            )
+            metrics[f"P_{r}_lr_over_l{ratio:g}"] = metric(
+                est, f"area-normalised probability of the head in the {r} region, l_r/l = {ratio:g}"
+            )
             row.append(est.value)
             lo_.append(est.ci_low)
             hi_.append(est.ci_high)

@@ -6,10 +6,13 @@ import numpy as np
 
 from .. import geometry, kinematics, seeds
 from ..fits import across_shards, exact, metric, per_shard
+from .context import MeasureContext
 
 SECTION = "kinematics"
-CAPTION = ("Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the 40 mm square at Pe = 13, "
-           "with Eq. (5) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted.")
+CAPTION = (
+    "Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the 40 mm square at Pe = 13, "
+    "with Eq. (5) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted."
+)
 ANALYSED = ("run",)
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
@@ -20,9 +23,9 @@ def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig3b"]["roles"])
 
 
-def measure(p, A, F):
+def measure(ctx: MeasureContext, A, F):
     a = A["run"]
-    l_r = p["model"]["l_r_mm"]
+    l_r = ctx.model["l_r_mm"]
     side = float(a["side_mm"])
     k = len(a["n_frames"])
     bnd = a["contact_region"] != geometry.REGION_CORNER
@@ -35,13 +38,24 @@ def measure(p, A, F):
     s_curve = np.linspace(0, side, 400)
     metrics = {
         "fraction_below_kinematic_curve": metric(
-            across_shards(frac, "", "fraction of boundary-region contact samples with |psi_b| <= Eq. (5) (psi_b(0)=0.01 rad) at "
-                          "their distance from the corner behind", float(inside[bnd].mean()) if bnd.any() else None),
+            across_shards(
+                frac,
+                "",
+                "fraction of boundary-region contact samples with |psi_b| <= Eq. (5) (psi_b(0)=0.01 rad) at "
+                "their distance from the corner behind",
+                float(inside[bnd].mean()) if bnd.any() else None,
+            ),
             "share of boundary samples the Eq. (5) curves bound (paper: the curves bound the scatter)",
         ),
         "n_contact_samples": metric(exact(len(psi), "", "count"), "head-in-contact samples (incl. corners)"),
     }
-    plot = {"s": s[pick], "psi_b": psi[pick], "region": a["contact_region"][pick], "side": np.array(side), "s_curve": s_curve,
-            "psi_curve": kinematics.psi_b_of_s(s_curve, 0.01, l_r)}
+    plot = {
+        "s": s[pick],
+        "psi_b": psi[pick],
+        "region": a["contact_region"][pick],
+        "side": np.array(side),
+        "s_curve": s_curve,
+        "psi_curve": kinematics.psi_b_of_s(s_curve, 0.01, l_r),
+    }
     return metrics, plot
 

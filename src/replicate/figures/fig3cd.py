@@ -6,10 +6,13 @@ import numpy as np
 
 from .. import fits, seeds
 from ..fits import across_shards, metric, per_shard
+from .context import MeasureContext
 
 SECTION = "kinematics"
-CAPTION = ("Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (1) "
-           "and Eq. (6) with v_r = 1.74 mm/s.")
+CAPTION = (
+    "Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (1) "
+    "and Eq. (6) with v_r = 1.74 mm/s."
+)
 ANALYSED = ("run",)
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
@@ -21,9 +24,9 @@ def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig3cd"]["roles"])
 
 
-def measure(p, A, F):
+def measure(ctx: MeasureContext, A, F):
     a = A["run"]
-    v_r = p["experiments"][p["roles"]["run"]]["model"]["v_r"]
+    v_r = ctx.experiments[ctx.roles["run"]]["model"]["v_r"]
     x, vh, vc, sh = a["pair_sin_psi_b"], a["pair_v_h"], a["pair_v_c"], a["pair_shard"]
     k = len(a["n_frames"])
     slope = lambda xx, yy: fits.linear_through_origin(xx, yy, "mm/s").value  # noqa: E731
@@ -42,18 +45,44 @@ def measure(p, A, F):
     mh, eh = binned(vh)
     mc, ec = binned(vc)
     metrics = {
-        "v_h_fit": metric(across_shards(per_shard(slope, sh, k, x, vh), "mm/s", "least squares v_h_par = v_h sin psi_b through the origin "
-                                        "(Eq. (1))", vh_fit.value),
-                          "head speed from the fit of Eq. (1); the model's v_r = %.2f mm/s" % v_r),
-        "v_c_fit": metric(across_shards(per_shard(slope, sh, k, x**3, vc), "mm/s", "least squares v_c_par = a sin^3 psi_b through the origin "
-                                        "(Eq. (6))", vc_fit.value),
-                          "prefactor a of v_c_par = a sin^3 psi_b; Eq. (6) says a = v_r"),
-        "v_h_linear_slope": metric(lin["slope"], "slope of an unconstrained straight line v_h_par vs sin psi_b (samples correlated: se optimistic)"),
+        "v_h_fit": metric(
+            across_shards(
+                per_shard(slope, sh, k, x, vh),
+                "mm/s",
+                "least squares v_h_par = v_h sin psi_b through the origin (Eq. (1))",
+                vh_fit.value,
+            ),
+            "head speed from the fit of Eq. (1); the model's v_r = %.2f mm/s" % v_r,
+        ),
+        "v_c_fit": metric(
+            across_shards(
+                per_shard(slope, sh, k, x**3, vc),
+                "mm/s",
+                "least squares v_c_par = a sin^3 psi_b through the origin (Eq. (6))",
+                vc_fit.value,
+            ),
+            "prefactor a of v_c_par = a sin^3 psi_b; Eq. (6) says a = v_r",
+        ),
+        "v_h_linear_slope": metric(
+            lin["slope"],
+            "slope of an unconstrained straight line v_h_par vs sin psi_b (samples correlated: se optimistic)",
+        ),
         "v_h_linear_intercept": metric(lin["intercept"], "intercept of that line (mm/s)"),
     }
     rng = np.random.default_rng(seeds.analysis_seed("fig3cd.scatter"))
     pick = rng.choice(len(x), size=min(len(x), 20000), replace=False) if len(x) else np.zeros(0, int)
-    plot = {"x": x[pick], "vh": vh[pick], "vc": vc[pick], "bin_centre": 0.5 * (bins[1:] + bins[:-1]), "vh_mean": mh, "vh_se": eh,
-            "vc_mean": mc, "vc_se": ec, "v_r": np.array(v_r), "vh_fit": np.array(vh_fit.value), "vc_fit": np.array(vc_fit.value)}
+    plot = {
+        "x": x[pick],
+        "vh": vh[pick],
+        "vc": vc[pick],
+        "bin_centre": 0.5 * (bins[1:] + bins[:-1]),
+        "vh_mean": mh,
+        "vh_se": eh,
+        "vc_mean": mc,
+        "vc_se": ec,
+        "v_r": np.array(v_r),
+        "vh_fit": np.array(vh_fit.value),
+        "vc_fit": np.array(vc_fit.value),
+    }
     return metrics, plot
 

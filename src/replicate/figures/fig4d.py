@@ -7,10 +7,14 @@ import numpy as np
 from .. import dynamics, geometry, kinematics, seeds
 from ..base import multiple
 from ..fits import exact, metric
+from .context import MeasureContext
 
 SECTION = "kinematics"
-CAPTION = ("Fig. 4(d): psi_b(t) from Eq. (7) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the noise-free SPR "
-           "kernel; converges to psi_o = acos(l_r/2R).")
+CAPTION = (
+    "Fig. 4(d): psi_b(t) from Eq. (7) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the "
+    "noise-free SPR "
+    "kernel; converges to psi_o = acos(l_r/2R)."
+)
 ANALYSED = ()
 FRAMES = ()
 PAPER = ("K_psi_o",)
@@ -30,8 +34,11 @@ def config_errors(cfg: dict) -> list[str]:
                     "(Eq. (8) psi_o = acos(l_r/2R) needs l_r < 2R)")
     dt = cfg["model"]["dt_s"]
     if not multiple(t["duration_s"] / FRAMES_DRAWN, dt):  # the kernel records every duration / 600 s
-        msgs.append(f"config key targets.fig4d.duration_s: got {t['duration_s']!r}, allowed: {FRAMES_DRAWN} x a whole multiple of "
-                    f"model.dt_s={dt} (the noise-free run is recorded {FRAMES_DRAWN} times)")
+        msgs.append(
+            f"config key targets.fig4d.duration_s: got {t['duration_s']!r}, allowed: {FRAMES_DRAWN} x a whole multiple "
+            "of "
+            f"model.dt_s={dt} (the noise-free run is recorded {FRAMES_DRAWN} times)"
+        )
     return msgs
 
 
@@ -39,22 +46,31 @@ def runs(cfg: dict, add) -> dict:
     return {}
 
 
-def measure(p, A, F):
-    t_cfg = p["target_config"]
-    R, l_r, v_r = t_cfg["R_mm"], p["model"]["l_r_mm"], p["model"]["v_r_mm_s"]
+def measure(ctx: MeasureContext, A, F):
+    t_cfg = ctx.target_config
+    R, l_r, v_r = t_cfg["R_mm"], ctx.model["l_r_mm"], ctx.model["v_r_mm_s"]
     psi_o = float(kinematics.stable_angle(R, l_r))
     T = t_cfg["duration_s"]
     t = np.linspace(0, T, FRAMES_DRAWN + 1)
     curves, sims, devs = [], [], []
-    dt = p["model"]["dt_s"]
+    dt = ctx.model["dt_s"]
     for frac in t_cfg["psi0_over_psio"]:
         psi0 = frac * psi_o
         curves.append(kinematics.psi_b_circle(t, psi0, v_r, l_r, R))
         th = -np.pi / 2 + psi0  # head at the bottom of the circle
         init = [-0.5 * l_r * np.cos(th), -R - 0.5 * l_r * np.sin(th), th, l_r]
         # the configured wall and body rules (issue 27, item 8), without noise
-        m = dynamics.RodModel(v_r=v_r, l_r=l_r, D_r=0.0, D_t=0.0, dt=dt, sliding=p["model"]["sliding"], wall_rule=p["model"]["wall_rule"],
-                              corner_normal=p["model"]["corner_normal"], body_rule=p["model"]["body_rule"])
+        m = dynamics.RodModel(
+            v_r=v_r,
+            l_r=l_r,
+            D_r=0.0,
+            D_t=0.0,
+            dt=dt,
+            sliding=ctx.model["sliding"],
+            wall_rule=ctx.model["wall_rule"],
+            corner_normal=ctx.model["corner_normal"],
+            body_rule=ctx.model["body_rule"],
+        )
         rng = np.random.default_rng(seeds.analysis_seed("fig4d.kernel"))
         tr = dynamics.simulate(geometry.circle(R), m, T, rng, record_interval=T / FRAMES_DRAWN, initial=init)
         n = tr.head / np.hypot(*tr.head.T)[:, None]
@@ -63,11 +79,28 @@ def measure(p, A, F):
         sims.append(ps)
         devs.append(np.abs(ps - curves[-1]).max())
     metrics = {
-        "psi_o": metric(exact(psi_o, "rad", "Eq. (8) acos(l_r/2R)"), "stable boundary angle in the circle (paper: ~1.19 rad)"),
-        "psi_b_final_min": metric(exact(min(c[-1] for c in curves), "rad", f"Eq. (7) by solve_ivp at t = {T:g} s, smallest over "
-                                        "initial conditions"), "every solution converges to psi_o"),
-        "max_sim_vs_ode": metric(exact(max(devs), "rad", f"noise-free SPR kernel (dt = {dt:g} s) vs Eq. (7)"), "kernel against the kinematic model"),
+        "psi_o": metric(
+            exact(psi_o, "rad", "Eq. (8) acos(l_r/2R)"), "stable boundary angle in the circle (paper: ~1.19 rad)"
+        ),
+        "psi_b_final_min": metric(
+            exact(
+                min(c[-1] for c in curves),
+                "rad",
+                f"Eq. (7) by solve_ivp at t = {T:g} s, smallest over initial conditions",
+            ),
+            "every solution converges to psi_o",
+        ),
+        "max_sim_vs_ode": metric(
+            exact(max(devs), "rad", f"noise-free SPR kernel (dt = {dt:g} s) vs Eq. (7)"),
+            "kernel against the kinematic model",
+        ),
     }
-    plot = {"t": t, "curves": np.array(curves), "sims": np.array(sims), "fracs": np.array(t_cfg["psi0_over_psio"]), "psi_o": np.array(psi_o)}
+    plot = {
+        "t": t,
+        "curves": np.array(curves),
+        "sims": np.array(sims),
+        "fracs": np.array(t_cfg["psi0_over_psio"]),
+        "psi_o": np.array(psi_o),
+    }
     return metrics, plot
 

@@ -7,10 +7,15 @@ import numpy as np
 from .. import fits, seeds
 from ..base import multiple
 from ..fits import metric
+from .context import MeasureContext
 
 SECTION = "diffusion"
-CAPTION = ("Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 % CIs; the experiment's 37 +- 8 s band and the paper's "
-           "Pe ~ 13; our crossing of 37 s (interpolated in this figure's Pe sweep; the sensitivity study's mini sweep gives its own value).")
+CAPTION = (
+    "Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 % CIs; the experiment's 37 +- 8 s band and "
+    "the paper's "
+    "Pe ~ 13; our crossing of 37 s (interpolated in this figure's Pe sweep; the sensitivity study's mini sweep gives "
+    "its own value)."
+)
 ANALYSED = ("sweep",)
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
@@ -25,8 +30,20 @@ def sweep(cfg: dict, add, pes) -> list:
     d5 = d5 if isinstance(d5, list) else [d5] * len(f5["Pe"])
     d5_of = dict(zip(f5["Pe"], d5))
     sq = cfg["chambers"][f5["chamber"]]
-    return [add(f"sweep_pe{pe:g}", sq, pe, None, False, f5["n_shards"], d5_of.get(pe, max(d5)), f5["record_interval_s"], lanes=f5["lanes"])
-            for pe in pes]
+    return [
+        add(
+            f"sweep_pe{pe:g}",
+            sq,
+            pe,
+            None,
+            False,
+            f5["n_shards"],
+            d5_of.get(pe, max(d5)),
+            f5["record_interval_s"],
+            lanes=f5["lanes"],
+        )
+        for pe in pes
+    ]
 
 
 def config_errors(cfg: dict) -> list[str]:
@@ -36,7 +53,10 @@ def config_errors(cfg: dict) -> list[str]:
     d5 = f5["shard_duration_s"]
     msgs = []
     if isinstance(d5, list) and len(d5) != len(f5["Pe"]):
-        msgs.append(f"config key targets.fig5.shard_duration_s: got {len(d5)} values, allowed: one number or one per targets.fig5.Pe ({len(f5['Pe'])})")
+        msgs.append(
+            f"config key targets.fig5.shard_duration_s: got {len(d5)} values, allowed: one number or one per "
+            f"targets.fig5.Pe ({len(f5['Pe'])})"
+        )
     return msgs + record_interval_errors(cfg, "fig5")
 
 
@@ -44,7 +64,10 @@ def record_interval_errors(cfg: dict, target: str) -> list[str]:
     """``targets.<target>.record_interval_s`` divides ``analysis.sample_interval_s``."""
     ri, si = cfg["targets"][target]["record_interval_s"], cfg["analysis"]["sample_interval_s"]
     if not multiple(si, ri):
-        return [f"config key targets.{target}.record_interval_s: got {ri!r}, allowed: a divisor of analysis.sample_interval_s={si}"]
+        return [
+            f"config key targets.{target}.record_interval_s: got {ri!r}, allowed: a divisor of "
+            f"analysis.sample_interval_s={si}"
+        ]
     return []
 
 
@@ -52,13 +75,13 @@ def runs(cfg: dict, add) -> dict:
     return {"sweep": sweep(cfg, add, cfg["targets"]["fig5"]["Pe"])}
 
 
-def measure(p, A, F):
+def measure(ctx: MeasureContext, A, F):
     pes, means, lo, hi, ns = [], [], [], [], []
     reps = []
-    B = p["analysis"]["bootstrap_resamples"]
+    B = ctx.analysis["bootstrap_resamples"]
     metrics = {}
-    for i, (name, a) in enumerate(zip(p["roles"]["sweep"], A["sweep"])):
-        spec = p["experiments"][name]
+    for i, (name, a) in enumerate(zip(ctx.roles["sweep"], A["sweep"])):
+        spec = ctx.experiments[name]
         tau = a["stay_tau"]
         est = fits.bootstrap_mean(tau, seed=seeds.analysis_seed("fig5.bootstrap", i), unit="s", n_resamples=B)
         pes.append(spec["Pe"])
@@ -70,10 +93,19 @@ def measure(p, A, F):
         reps.append(fits.resampled_means(tau, min(B, 1000), rng))
         metrics[f"mean_tau_Pe{spec['Pe']:g}"] = metric(est, f"mean corner trapping time <tau> at Pe = {spec['Pe']:g}")
     reps = np.array(reps).T  # (B, n_pe)
-    for level in p["target_config"]["levels_s"]:
+    for level in ctx.target_config["levels_s"]:
         est = fits.level_crossing_estimate(np.array(pes), np.array(means), reps, level, unit="")
-        metrics[f"Pe_at_tau{level:g}"] = metric(est, f"Pe at which <tau> first reaches {level:g} s (linear interpolation; CI from bootstrap "
-                                                "replicates of every <tau>)")
-    plot = {"Pe": np.array(pes), "mean": np.array(means), "ci_low": np.array(lo), "ci_high": np.array(hi), "n": np.array(ns)}
+        metrics[f"Pe_at_tau{level:g}"] = metric(
+            est,
+            f"Pe at which <tau> first reaches {level:g} s (linear interpolation; CI from bootstrap "
+            "replicates of every <tau>)",
+        )
+    plot = {
+        "Pe": np.array(pes),
+        "mean": np.array(means),
+        "ci_low": np.array(lo),
+        "ci_high": np.array(hi),
+        "n": np.array(ns),
+    }
     return metrics, plot
 

@@ -6,29 +6,45 @@ import numpy as np
 
 from .. import observables
 from ..fits import across_shards, metric
+from .context import MeasureContext
 
 SECTION = "diffusion"
-CAPTION = "Fig. 6(b): 10-minute trajectory of head (blue), centre (red) and tail (green) in the R = 20 mm circle at Pe = 9.5."
+CAPTION = (
+    "Fig. 6(b): 10-minute trajectory of head (blue), centre (red) and tail (green) in the R = 20 mm circle at Pe = 9.5."
+)
 ANALYSED = ("run",)
 FRAMES = ("run",)
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
-ROLE_NEEDS = {"run": {"shape": ("circle",), "outlasts": "duration_s"}}  # a trajectory in a circle, targets.fig6b.duration_s long
+ROLE_NEEDS = {
+    "run": {"shape": ("circle",), "outlasts": "duration_s"}
+}  # a trajectory in a circle, targets.fig6b.duration_s long
 
 
 def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig6b"]["roles"])
 
 
-def measure(p, A, F):
+def measure(ctx: MeasureContext, A, F):
     a = A["run"]
-    burn = p["analysis"]["burn_in_s"]
-    head, centre, tail = observables.body_points(F["run"], burn, p["target_config"]["duration_s"])
+    burn = ctx.analysis["burn_in_s"]
+    head, centre, tail = observables.body_points(F["run"], burn, ctx.target_config["duration_s"])
     metrics = {
-        "contact_fraction": metric(across_shards(a["contact_fraction"], "", "fraction of samples with the head in contact (analysis.contact_rule)"),
-                                   "how much of the time the head follows the circular wall (paper: the rod moves along the boundary)"),
-        "mean_abs_psi_b": metric(across_shards(a["abs_psi_b_contact_mean"], "rad", "mean |psi_b| of head-in-contact samples"),
-                                 "mean boundary angle at R = 20 mm, Pe = 9.5"),
+        "contact_fraction": metric(
+            across_shards(
+                a["contact_fraction"], "", "fraction of samples with the head in contact (analysis.contact_rule)"
+            ),
+            "how much of the time the head follows the circular wall (paper: the rod moves along the boundary)",
+        ),
+        "mean_abs_psi_b": metric(
+            across_shards(a["abs_psi_b_contact_mean"], "rad", "mean |psi_b| of head-in-contact samples"),
+            "mean boundary angle at R = 20 mm, Pe = 9.5",
+        ),
     }
-    plot = {"head": head, "centre": centre, "tail": tail, "R": np.array(p["experiments"][p["roles"]["run"]]["chamber"]["size_mm"])}
+    plot = {
+        "head": head,
+        "centre": centre,
+        "tail": tail,
+        "R": np.array(ctx.experiments[ctx.roles["run"]]["chamber"]["size_mm"]),
+    }
     return metrics, plot
 

@@ -7,6 +7,7 @@ import numpy as np
 from .. import fits, geometry, observables, seeds
 from ..fits import across_shards, metric
 from . import fig5
+from .context import MeasureContext
 
 SECTION = "diffusion"
 CAPTION = "Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 (the three regimes)."
@@ -26,21 +27,30 @@ def runs(cfg: dict, add) -> dict:
     return {"trajectories": traj, "sweep": fig5.sweep(cfg, add, t7["Pe"])}
 
 
-def measure(p, A, F):
-    burn = p["analysis"]["burn_in_s"]
+def measure(ctx: MeasureContext, A, F):
+    burn = ctx.analysis["burn_in_s"]
     plot, metrics = {}, {}
     pes = []
-    for i, (name, a) in enumerate(zip(p["roles"]["sweep"], A["sweep"])):
-        pe = p["experiments"][name]["Pe"]
+    for i, (name, a) in enumerate(zip(ctx.roles["sweep"], A["sweep"])):
+        pe = ctx.experiments[name]["Pe"]
         pes.append(pe)
-        head, centre, tail = observables.body_points(F["trajectories"][i], burn, p["target_config"]["duration_s"])
+        head, centre, tail = observables.body_points(F["trajectories"][i], burn, ctx.target_config["duration_s"])
         plot[f"head{i}"], plot[f"centre{i}"], plot[f"tail{i}"] = head, centre, tail
         rc = a["region_counts"]
         frac = rc[:, geometry.REGION_CORNER] / rc.sum(1)
-        metrics[f"corner_fraction_Pe{pe:g}"] = metric(across_shards(frac, "", "fraction of samples with the head in a corner region"),
-                                                      f"time share trapped in corners at Pe = {pe:g}")
-        metrics[f"mean_tau_Pe{pe:g}"] = metric(fits.bootstrap_mean(a["stay_tau"], seed=seeds.analysis_seed("fig7.bootstrap", i), unit="s",
-                                                                   n_resamples=p["analysis"]["bootstrap_resamples"]), f"<tau> at Pe = {pe:g}")
+        metrics[f"corner_fraction_Pe{pe:g}"] = metric(
+            across_shards(frac, "", "fraction of samples with the head in a corner region"),
+            f"time share trapped in corners at Pe = {pe:g}",
+        )
+        metrics[f"mean_tau_Pe{pe:g}"] = metric(
+            fits.bootstrap_mean(
+                a["stay_tau"],
+                seed=seeds.analysis_seed("fig7.bootstrap", i),
+                unit="s",
+                n_resamples=ctx.analysis["bootstrap_resamples"],
+            ),
+            f"<tau> at Pe = {pe:g}",
+        )
     plot["Pe"] = np.array(pes)
     plot["side"] = np.array(float(A["sweep"][0]["side_mm"]))  # trajectories: the short runs, numbers: the long runs
     return metrics, plot

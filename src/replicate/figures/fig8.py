@@ -8,10 +8,13 @@ import numpy as np
 
 from .. import fits, geometry, kinematics
 from ..fits import across_shards, metric, per_shard
+from .context import MeasureContext
 
 SECTION = "corners"
-CAPTION = ("Fig. 8(b,c): probability map of abs(psi_b) vs mod(s, l) without and with length fluctuations (D_l = 3.6 mm^2/s), "
-           "with Eq. (5).")
+CAPTION = (
+    "Fig. 8(b,c): probability map of abs(psi_b) vs mod(s, l) without and with length fluctuations (D_l = 3.6 mm^2/s), "
+    "with Eq. (5)."
+)
 ANALYSED = ("rigid", "fluct")
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
@@ -26,8 +29,8 @@ def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig8"]["roles"])
 
 
-def measure(p, A, F):
-    l_r = p["model"]["l_r_mm"]
+def measure(ctx: MeasureContext, A, F):
+    l_r = ctx.model["l_r_mm"]
     metrics, plot = {}, {}
     bins_s = None
     means = {}
@@ -39,24 +42,38 @@ def measure(p, A, F):
         sp, off = kinematics.envelope_offset(psi, s, side, l_r)
         bnd = a["contact_region"] != geometry.REGION_CORNER
         bins_s = np.linspace(0, side, 41)
-        bins_p = np.arange(0, np.pi / 2 + 1e-9, p["analysis"]["psi_bin_rad"])
+        bins_p = np.arange(0, np.pi / 2 + 1e-9, ctx.analysis["psi_bin_rad"])
         H, _, _ = np.histogram2d(np.mod(s, side), np.abs(psi), bins=[bins_s, bins_p], density=True)
         plot[f"H_{tag}"] = H
         plot["bins_p"] = bins_p
         inside = (off >= 0).astype(float)
         metrics[f"fraction_below_curve_{tag}"] = metric(
-            across_shards(per_shard(np.mean, sh[bnd], k, inside[bnd]), "", "fraction of boundary-region samples with |psi_b| <= Eq. (5)",
-                          float(inside[bnd].mean())),
-            f"share of boundary samples bounded by the kinematic curve ({tag})")
+            across_shards(
+                per_shard(np.mean, sh[bnd], k, inside[bnd]),
+                "",
+                "fraction of boundary-region samples with |psi_b| <= Eq. (5)",
+                float(inside[bnd].mean()),
+            ),
+            f"share of boundary samples bounded by the kinematic curve ({tag})",
+        )
         ab = np.abs(psi[bnd])
         means[tag] = per_shard(np.mean, sh[bnd], k, ab)
         means[tag] = across_shards(means[tag], "rad", "mean |psi_b| of boundary-region samples", float(ab.mean()))
         metrics[f"mean_abs_psi_b_boundary_{tag}"] = metric(means[tag], f"mean boundary angle ({tag})")
     a, b = means["Dl3.6"], means["Dl0"]
     se = math.hypot(a.se, b.se)
-    d = fits.wald(a.value - b.value, se, min(a.n, b.n), "rad", "mean |psi_b| (D_l = 3.6) - (D_l = 0); independent runs: se = hypot of the two se")
-    metrics["delta_mean_abs_psi_b"] = metric(d, "effect of length fluctuations on boundary alignment (paper: fluctuations increase the "
-                                                "body-wall angle, i.e. lower psi_b)")
+    d = fits.wald(
+        a.value - b.value,
+        se,
+        min(a.n, b.n),
+        "rad",
+        "mean |psi_b| (D_l = 3.6) - (D_l = 0); independent runs: se = hypot of the two se",
+    )
+    metrics["delta_mean_abs_psi_b"] = metric(
+        d,
+        "effect of length fluctuations on boundary alignment (paper: fluctuations increase the "
+        "body-wall angle, i.e. lower psi_b)",
+    )
     plot["bins_s"] = bins_s
     sc = np.linspace(0, bins_s[-1], 300)
     plot["s_curve"], plot["psi_curve"] = sc, kinematics.psi_b_of_s(sc, 0.01, l_r)

@@ -7,18 +7,38 @@ import numpy as np
 
 from .. import events, fits, seeds
 from ..fits import cluster_bootstrap, metric
+from .context import MeasureContext
 
 SECTION = "corners"
-CAPTION = ("Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split exponential fits, tau vs entry angle, and P(psi_c) split at "
-           "tau = analysis.tau_split_s (the paper's 35 s), with the paper's fits.")
+CAPTION = (
+    "Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split exponential fits, tau vs entry angle, and "
+    "P(psi_c) split at "
+    "tau = analysis.tau_split_s (the paper's 35 s), with the paper's fits."
+)
 ANALYSED = ("rigid", "fluct")
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
 ROLE_NEEDS = {"rigid": {"shape": ("square",), "length_fluctuations": False},
               "fluct": {"shape": ("square",), "length_fluctuations": True}}
-PAPER = ("S_psic_mean_dl0", "S_psic_sd_dl0", "S_psic_mean_dl36", "S_psic_sd_dl36", "S_tau_a_dl0", "S_tau_b_dl0", "S_tau_a_dl36",
-         "S_tau_b_dl36", "S_short_mu1", "S_short_mu2", "S_short_sd1", "S_long_mean", "S_long_sd", "E_psic_mean", "E_psic_sd",
-         "E_tau_a", "E_tau_b")
+PAPER = (
+    "S_psic_mean_dl0",
+    "S_psic_sd_dl0",
+    "S_psic_mean_dl36",
+    "S_psic_sd_dl36",
+    "S_tau_a_dl0",
+    "S_tau_b_dl0",
+    "S_tau_a_dl36",
+    "S_tau_b_dl36",
+    "S_short_mu1",
+    "S_short_mu2",
+    "S_short_sd1",
+    "S_long_mean",
+    "S_long_sd",
+    "E_psic_mean",
+    "E_psic_sd",
+    "E_tau_a",
+    "E_tau_b",
+)
 #: metric suffix of each role (the names the paper's claims refer to)
 TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}
 #: half-width (rad) of the window at pi/4 in which the short stays' P(psi_c) is measured; choice:
@@ -30,81 +50,150 @@ def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig9"]["roles"])
 
 
-def measure(p, A, F):
-    an = p["analysis"]
+def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_psi) -> tuple[dict, dict]:
+    """The rigid run's stays split at ``split``: the two-normal mixture of the short stays' psi_c, the
+    long stays' mean and sd, tau against the entry angle (Fig. 9(e)), the short stays' density at the
+    bisector (Fig. 9(f)); metrics and plot data."""
+    metrics, plot = {}, {}
+    short = tau[stay] < split
+    mix = fits.normal_mixture(
+        psic[short],
+        2,
+        seed=seeds.analysis_seed("fig9.mixture"),
+        n_boot=an.get("mixture_bootstrap", 100),
+        clusters=block[short],
+    )
+    for k2, v in mix.items():
+        metrics[f"short_{k2}"] = metric(
+            v,
+            f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}; bootstrap "
+            "over blocks of stays",
+        )
+    lm = cluster_bootstrap(psic[~short], block[~short], "mean", "rad", "mean psi_c in stays with tau >= split",
+                           seeds.analysis_seed("fig9.long_mean"))
+    ls = cluster_bootstrap(psic[~short], block[~short], "sd", "rad", "sd of psi_c in stays with tau >= split",
+                           seeds.analysis_seed("fig9.long_sd"))
+    # Fig. 9(e): stays entering near the bisector last longer (rank correlation of tau with the
+    # entry angle's distance from pi/4, over stays: independent, lag-1 correlation of log tau -0.02)
+    far = np.abs(np.abs(a["stay_psi_ci"]) - np.pi / 4)
+    metrics["tau_vs_entry_offset"] = metric(
+        fits.spearman(
+            tau, far, seeds.analysis_seed("fig9.entry"), n_resamples=min(an["bootstrap_resamples"], 500)
+        ),
+        "Spearman correlation of tau with | |psi_ci| - pi/4 | (paper Fig. 9(e): long stays enter near the "
+        "bisector, short ones "
+        "near the walls: negative)",
+    )
+    # Fig. 9(f): P(psi_c) of short stays at the bisector, relative to a uniform density on [0, pi/2]
+    w = BISECTOR_HALF_WIDTH
+    at_bisector = (np.abs(psic[short] - np.pi / 4) < w) * (np.pi / 2) / (2 * w)
+    metrics["short_density_at_bisector"] = metric(
+        cluster_bootstrap(
+            at_bisector,
+            block[short],
+            "mean",
+            "",
+            f"share of short-stay psi_c samples within {w:g} rad of pi/4, "
+            f"divided by that of a uniform law on [0, pi/2] (blocks of {an['block_s']:g} s)",
+            seeds.analysis_seed("fig9.bisector"),
+        ),
+        f"P(psi_c) of stays with tau < {split:g} s at pi/4, relative to uniform (paper Fig. 9(f): "
+        "'negligible')",
+    )
+    metrics["long_mean"] = metric(lm, f"mean psi_c of long stays (tau >= {split:g} s)")
+    metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
+    plot["Ppsic_short"], _ = np.histogram(psic[short], bins=bins_psi, density=True)
+    plot["Ppsic_long"], _ = np.histogram(psic[~short], bins=bins_psi, density=True)
+    plot["mix"] = np.array(
+        [mix["mu1"].value, mix["sd1"].value, mix["mu2"].value, mix["sd2"].value, mix["w1"].value]
+    )
+    plot["long"] = np.array([lm.value, ls.value])
+    rng = np.random.default_rng(seeds.analysis_seed("fig9.scatter"))
+    pick = rng.choice(len(tau), size=min(len(tau), 8000), replace=False) if len(tau) else np.zeros(0, int)
+    plot["scatter_tau"], plot["scatter_psi_ci"] = tau[pick], np.abs(a["stay_psi_ci"][pick])
+    return metrics, plot
+
+
+def measure(ctx: MeasureContext, A, F):
+    an = ctx.analysis
     split = an["tau_split_s"]
     metrics, plot = {}, {}
     for role, tag in TAGS.items():
         a = A[role]
         psic, stay = a["psic_value"], a["psic_stay"]
         tau = a["stay_tau"]
-        block = events.stay_blocks(a, an["block_s"])[stay] if len(stay) else stay  # resampling unit of the psi_c samples
+        block = (
+            events.stay_blocks(a, an["block_s"])[stay] if len(stay) else stay
+        )  # resampling unit of the psi_c samples
         seed = seeds.analysis_seed(f"fig9.{role}")
         if an["psi_fit"] == "moments":
-            mean = cluster_bootstrap(psic, block, "mean", "rad", f"sample mean of psi_c in corner stays (blocks of {an['block_s']:g} s)", seed)
-            sd = cluster_bootstrap(psic, block, "sd", "rad", f"sample sd of psi_c in corner stays (blocks of {an['block_s']:g} s)", seeds.analysis_seed(f"fig9.{role}", 100))
+            mean = cluster_bootstrap(
+                psic,
+                block,
+                "mean",
+                "rad",
+                f"sample mean of psi_c in corner stays (blocks of {an['block_s']:g} s)",
+                seed,
+            )
+            sd = cluster_bootstrap(
+                psic,
+                block,
+                "sd",
+                "rad",
+                f"sample sd of psi_c in corner stays (blocks of {an['block_s']:g} s)",
+                seeds.analysis_seed(f"fig9.{role}", 100),
+            )
         else:
             g = fits.gaussian_fit_lsq(psic, an["psi_bin_rad"])
             mean, sd = g["mean"], g["sd"]
         metrics[f"psi_c_mean_{tag}"] = metric(mean, f"mean of P(psi_c), Gaussian fit by {an['psi_fit']} ({tag})")
         metrics[f"psi_c_sd_{tag}"] = metric(sd, f"sd of P(psi_c), Gaussian fit by {an['psi_fit']} ({tag})")
         lsq = fits.gaussian_fit_lsq(psic, an["psi_bin_rad"])
-        metrics[f"psi_c_mean_lsq_{tag}"] = metric(lsq["mean"], f"mean of P(psi_c), least-squares Gaussian fit to the histogram ({tag}); samples "
-                                                  "correlated within stays: se optimistic")
-        metrics[f"psi_c_sd_lsq_{tag}"] = metric(lsq["sd"], f"sd of P(psi_c), least-squares Gaussian fit ({tag}); se optimistic")
+        metrics[f"psi_c_mean_lsq_{tag}"] = metric(
+            lsq["mean"],
+            f"mean of P(psi_c), least-squares Gaussian fit to the histogram ({tag}); samples "
+            "correlated within stays: se optimistic",
+        )
+        metrics[f"psi_c_sd_lsq_{tag}"] = metric(
+            lsq["sd"], f"sd of P(psi_c), least-squares Gaussian fit ({tag}); se optimistic"
+        )
         # tau is a whole number of samples: the ML fits use the lattice likelihood (fits.exp_mean_lattice)
         se_kw = {"bin_width": an["tau_bin_s"], "step": an["sample_interval_s"]}
         sp = fits.split_exponential(tau, split, method=an["tau_fit"], **se_kw)
-        metrics[f"tau_a_{tag}"] = metric(sp["tau_a"], f"exponential mean of P(tau) over tau < {split:g} s by {an['tau_fit']} ({tag})")
-        metrics[f"tau_b_{tag}"] = metric(sp["tau_b"], f"exponential mean of P(tau) over tau >= {split:g} s by {an['tau_fit']} ({tag})")
+        metrics[f"tau_a_{tag}"] = metric(
+            sp["tau_a"], f"exponential mean of P(tau) over tau < {split:g} s by {an['tau_fit']} ({tag})"
+        )
+        metrics[f"tau_b_{tag}"] = metric(
+            sp["tau_b"], f"exponential mean of P(tau) over tau >= {split:g} s by {an['tau_fit']} ({tag})"
+        )
         for meth in ("ml", "loglinear"):  # both methods always reported, whichever is the headline
             sp2 = sp if meth == an["tau_fit"] else fits.split_exponential(tau, split, method=meth, **se_kw)
             metrics[f"tau_a_{meth}_{tag}"] = metric(sp2["tau_a"], f"tau_a by {meth} ({tag})")
             metrics[f"tau_b_{meth}_{tag}"] = metric(sp2["tau_b"], f"tau_b by {meth} ({tag})")
-        metrics[f"mean_tau_{tag}"] = metric(fits.bootstrap_mean(tau, seed=seed, unit="s", n_resamples=an["bootstrap_resamples"]), f"<tau> ({tag})")
+        metrics[f"mean_tau_{tag}"] = metric(
+            fits.bootstrap_mean(tau, seed=seed, unit="s", n_resamples=an["bootstrap_resamples"]), f"<tau> ({tag})"
+        )
         bins_psi = np.arange(-np.pi / 2, np.pi + 1e-9, an["psi_bin_rad"])
         plot[f"Ppsic_{tag}"], _ = np.histogram(psic, bins=bins_psi, density=True)
         plot["bins_psi"] = bins_psi
-        bins_tau = np.arange(0, max(200.0, np.percentile(tau, 99.5) if len(tau) else 200) + an["tau_bin_s"], an["tau_bin_s"])
+        bins_tau = np.arange(
+            0, max(200.0, np.percentile(tau, 99.5) if len(tau) else 200) + an["tau_bin_s"], an["tau_bin_s"]
+        )
         h, _ = np.histogram(tau, bins=bins_tau)
         plot[f"Ptau_{tag}"] = h / max(1, len(tau)) / an["tau_bin_s"]
         plot[f"bins_tau_{tag}"] = bins_tau
-        plot[f"fit_{tag}"] = np.array([metrics[f"psi_c_mean_{tag}"]["value"] or np.nan, metrics[f"psi_c_sd_{tag}"]["value"] or np.nan,
-                                       sp["tau_a"].value, sp["tau_b"].value])
+        plot[f"fit_{tag}"] = np.array(
+            [
+                metrics[f"psi_c_mean_{tag}"]["value"] or np.nan,
+                metrics[f"psi_c_sd_{tag}"]["value"] or np.nan,
+                sp["tau_a"].value,
+                sp["tau_b"].value,
+            ]
+        )
         if role == "rigid":
-            short = tau[stay] < split
-            mix = fits.normal_mixture(psic[short], 2, seed=seeds.analysis_seed("fig9.mixture"), n_boot=an.get("mixture_bootstrap", 100),
-                                      clusters=block[short])
-            for k2, v in mix.items():
-                metrics[f"short_{k2}"] = metric(v, f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}; bootstrap "
-                                                "over blocks of stays")
-            lm = cluster_bootstrap(psic[~short], block[~short], "mean", "rad", "mean psi_c in stays with tau >= split",
-                                   seeds.analysis_seed("fig9.long_mean"))
-            ls = cluster_bootstrap(psic[~short], block[~short], "sd", "rad", "sd of psi_c in stays with tau >= split",
-                                   seeds.analysis_seed("fig9.long_sd"))
-            # Fig. 9(e): stays entering near the bisector last longer (rank correlation of tau with the
-            # entry angle's distance from pi/4, over stays: independent, lag-1 correlation of log tau -0.02)
-            far = np.abs(np.abs(a["stay_psi_ci"]) - np.pi / 4)
-            metrics["tau_vs_entry_offset"] = metric(
-                fits.spearman(tau, far, seeds.analysis_seed("fig9.entry"), n_resamples=min(an["bootstrap_resamples"], 500)),
-                "Spearman correlation of tau with | |psi_ci| - pi/4 | (paper Fig. 9(e): long stays enter near the bisector, short ones "
-                "near the walls: negative)")
-            # Fig. 9(f): P(psi_c) of short stays at the bisector, relative to a uniform density on [0, pi/2]
-            w = BISECTOR_HALF_WIDTH
-            at_bisector = (np.abs(psic[short] - np.pi / 4) < w) * (np.pi / 2) / (2 * w)
-            metrics["short_density_at_bisector"] = metric(
-                cluster_bootstrap(at_bisector, block[short], "mean", "", f"share of short-stay psi_c samples within {w:g} rad of pi/4, "
-                                  f"divided by that of a uniform law on [0, pi/2] (blocks of {an['block_s']:g} s)", seeds.analysis_seed("fig9.bisector")),
-                f"P(psi_c) of stays with tau < {split:g} s at pi/4, relative to uniform (paper Fig. 9(f): 'negligible')")
-            metrics["long_mean"] = metric(lm, f"mean psi_c of long stays (tau >= {split:g} s)")
-            metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
-            plot["Ppsic_short"], _ = np.histogram(psic[short], bins=bins_psi, density=True)
-            plot["Ppsic_long"], _ = np.histogram(psic[~short], bins=bins_psi, density=True)
-            plot["mix"] = np.array([mix["mu1"].value, mix["sd1"].value, mix["mu2"].value, mix["sd2"].value, mix["w1"].value])
-            plot["long"] = np.array([lm.value, ls.value])
-            rng = np.random.default_rng(seeds.analysis_seed("fig9.scatter"))
-            pick = rng.choice(len(tau), size=min(len(tau), 8000), replace=False) if len(tau) else np.zeros(0, int)
-            plot["scatter_tau"], plot["scatter_psi_ci"] = tau[pick], np.abs(a["stay_psi_ci"][pick])
+            m2, p2 = _split_stays(a, an, psic, block, tau, stay, split, bins_psi)
+            metrics.update(m2)
+            plot.update(p2)
     plot["split"] = np.array(split)
     return metrics, plot
 

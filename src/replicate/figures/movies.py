@@ -24,12 +24,17 @@ import numpy as np
 
 from .. import animation, geometry, observables
 from ..fits import Estimate, metric
+from .context import MeasureContext
 
 SECTION = "movies"
-CAPTION = ("Movies S4-S6: the SPR model in the circle (R = 20 mm, Pe = 9.5), the square (l = 40 mm, Pe = 13) and the polygon "
-           "(L-shape, long sides 40 mm, Pe = 13), l_r = 15 mm; 600 s at 4 fps, played at 40 fps.  Poster frames (the last frame of "
-           "each movie): the rod (black) with its head (red), the head's trail over the last 30 s, boundary region blue, concave-corner "
-           "regions orange.")
+CAPTION = (
+    "Movies S4-S6: the SPR model in the circle (R = 20 mm, Pe = 9.5), the square (l = 40 mm, Pe = 13) and the polygon "
+    "(L-shape, long sides 40 mm, Pe = 13), l_r = 15 mm; 600 s at 4 fps, played at 40 fps.  Poster frames (the last "
+    "frame of "
+    "each movie): the rod (black) with its head (red), the head's trail over the last 30 s, boundary region blue, "
+    "concave-corner "
+    "regions orange."
+)
 ANALYSED = ()
 FRAMES = ("S4", "S5", "S6")
 MOVIES = FRAMES
@@ -62,12 +67,19 @@ def config_errors(cfg: dict) -> list[str]:
     for m in MOVIES:
         ch = t["movies"][m]["chamber"]
         if ch not in cfg["chambers"]:
-            msgs.append(f"config key targets.movies.movies.{m}.chamber: got {ch!r}, allowed: a chamber declared under chambers: "
-                        f"{sorted(cfg['chambers'])}")
+            msgs.append(
+                f"config key targets.movies.movies.{m}.chamber: got {ch!r}, allowed: a chamber declared under "
+                "chambers: "
+                f"{sorted(cfg['chambers'])}"
+            )
     if not t["frame_interval_s"] <= t["block_s"] <= t["duration_s"] / 2:
-        msgs.append(f"config key targets.movies.block_s: got {t['block_s']!r} s, allowed: from targets.movies.frame_interval_s = "
-                    f"{t['frame_interval_s']!r} s to half of targets.movies.duration_s = {t['duration_s']!r} s (the shares' error is "
-                    "the spread over at least two blocks of at least one frame)")
+        msgs.append(
+            f"config key targets.movies.block_s: got {t['block_s']!r} s, allowed: from targets.movies.frame_interval_s "
+            "= "
+            f"{t['frame_interval_s']!r} s to half of targets.movies.duration_s = {t['duration_s']!r} s (the shares' "
+            "error is "
+            "the spread over at least two blocks of at least one frame)"
+        )
     return msgs
 
 
@@ -79,8 +91,16 @@ def runs(cfg: dict, add) -> dict:
     out = {}
     for m in MOVIES:
         mv = t["movies"][m]
-        out[m] = add(f"movie_{mv['chamber']}_pe{mv['Pe']:g}", cfg["chambers"][mv["chamber"]], mv["Pe"], mv.get("v_r_mm_s"), False,
-                     1, burn + t["duration_s"], t["frame_interval_s"])
+        out[m] = add(
+            f"movie_{mv['chamber']}_pe{mv['Pe']:g}",
+            cfg["chambers"][mv["chamber"]],
+            mv["Pe"],
+            mv.get("v_r_mm_s"),
+            False,
+            1,
+            burn + t["duration_s"],
+            t["frame_interval_s"],
+        )
     return out
 
 
@@ -94,22 +114,32 @@ def _share(region: np.ndarray, which: int, per_block: int) -> Estimate:
     inside = (region == which).astype(float)
     k = len(inside) // per_block
     if k < 2:
-        return Estimate(float(inside.mean()), math.nan, math.nan, math.nan, len(inside), "", "fewer than 2 blocks: no error")
+        return Estimate(
+            float(inside.mean()), math.nan, math.nan, math.nan, len(inside), "", "fewer than 2 blocks: no error"
+        )
     b = inside[: k * per_block].reshape(k, per_block).mean(1)
     se = float(b.std(ddof=1) / math.sqrt(k))
     v = float(inside.mean())
-    return Estimate(v, se, v - 1.96 * se, v + 1.96 * se, len(inside), "",
-                    f"share of the {len(inside)} movie frames; se from {k} blocks of {per_block} frames (one rod, so blocks are the only replicates)")
+    return Estimate(
+        v,
+        se,
+        v - 1.96 * se,
+        v + 1.96 * se,
+        len(inside),
+        "",
+        f"share of the {len(inside)} movie frames; se from {k} blocks of {per_block} frames (one rod, so blocks are "
+        "the only replicates)",
+    )
 
 
-def measure(p, A, F):
-    t = p["target_config"]
-    burn, dur, dt = p["analysis"]["burn_in_s"], t["duration_s"], t["frame_interval_s"]
-    d_c = p["analysis"]["d_c_mm"]
+def measure(ctx: MeasureContext, A, F):
+    t = ctx.target_config
+    burn, dur, dt = ctx.analysis["burn_in_s"], t["duration_s"], t["frame_interval_s"]
+    d_c = ctx.analysis["d_c_mm"]
     metrics, plot = {}, {}
     for m in MOVIES:
-        exp = p["roles"][m]
-        spec = p["experiments"][exp]
+        exp = ctx.roles[m]
+        spec = ctx.experiments[exp]
         fr = F[m]
         idx = animation.frames_at(fr["t"], burn, dur, dt)
         sub = {k: fr[k][idx] for k in ("t", "theta", "centre", "length")}
@@ -118,21 +148,46 @@ def measure(p, A, F):
         reg, _ = ch.region(head, d_c)
         per_block = max(1, int(round(t["block_s"] / dt)))
         if len(ch.corner_points):  # (a circle has none)
-            metrics[f"{m}_corner_share"] = metric(_share(reg, geometry.REGION_CORNER, per_block), f"{m}: time share of the head in the concave-corner regions")
-        metrics[f"{m}_boundary_share"] = metric(_share(reg, geometry.REGION_BOUNDARY, per_block), f"{m}: time share of the head in the boundary region")
-        metrics[f"{m}_frames"] = metric(Estimate(float(len(idx)), 0.0, float(len(idx)), float(len(idx)), len(idx), "",
-                                                 f"frames of the movie: every {dt:g} s from t = {burn:g} s for {dur:g} s (exact)"), f"{m}: frames")
+            metrics[f"{m}_corner_share"] = metric(
+                _share(reg, geometry.REGION_CORNER, per_block),
+                f"{m}: time share of the head in the concave-corner regions",
+            )
+        metrics[f"{m}_boundary_share"] = metric(
+            _share(reg, geometry.REGION_BOUNDARY, per_block), f"{m}: time share of the head in the boundary region"
+        )
+        metrics[f"{m}_frames"] = metric(
+            Estimate(
+                float(len(idx)),
+                0.0,
+                float(len(idx)),
+                float(len(idx)),
+                len(idx),
+                "",
+                f"frames of the movie: every {dt:g} s from t = {burn:g} s for {dur:g} s (exact)",
+            ),
+            f"{m}: frames",
+        )
         plot[f"{m}_head"], plot[f"{m}_tail"], plot[f"{m}_t"] = head, tail, sub["t"]
         plot[f"{m}_chamber"] = np.array(json.dumps(spec["chamber"]))
         plot[f"{m}_title"] = np.array(f"{m}: {_NAMES.get(spec['chamber']['shape'], spec['chamber']['shape'])}, "
                                       f"Pe = {spec['Pe']:g}, l_r = {spec['model']['l_r']:g} mm")
-    plot.update(interval=np.array(dt), d_c=np.array(d_c), trail_s=np.array(t["trail_s"]), px_per_mm=np.array(t["px_per_mm"]))
+    plot.update(
+        interval=np.array(dt), d_c=np.array(d_c), trail_s=np.array(t["trail_s"]), px_per_mm=np.array(t["px_per_mm"])
+    )
     return metrics, plot
 
 
 def scene(d, movie: str) -> animation.Scene:
     """The movie's frames as rule render_movies and the contact sheet draw them."""
     ch = geometry.from_spec(json.loads(str(d[f"{movie}_chamber"])))
-    return animation.scene(ch, d[f"{movie}_head"], d[f"{movie}_tail"], float(d["interval"]), float(d["d_c"]), str(d[f"{movie}_title"]),
-                           px_per_mm=float(d["px_per_mm"]), trail_s=float(d["trail_s"]))
+    return animation.scene(
+        ch,
+        d[f"{movie}_head"],
+        d[f"{movie}_tail"],
+        float(d["interval"]),
+        float(d["d_c"]),
+        str(d[f"{movie}_title"]),
+        px_per_mm=float(d["px_per_mm"]),
+        trail_s=float(d["trail_s"]),
+    )
 

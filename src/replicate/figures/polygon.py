@@ -19,11 +19,17 @@ import numpy as np
 
 from .. import fits, geometry, observables, seeds
 from ..fits import Estimate, across_shards, metric
+from .context import MeasureContext
 
 SECTION = "corners"
-CAPTION = ("Polygon (L-shaped) chamber, model analogue of Fig. 1(d) and Movie S3: (a) 10 min of the head and body under the body rule "
-           "at Pe = 13; (b) time share in the concave corners, (c) <tau> there and (d) the share of convex-corner passages followed "
-           "round onto the next wall, each with the body rule (no wall may cross the rod) and with the ends-only rule, against Pe.")
+CAPTION = (
+    "Polygon (L-shaped) chamber, model analogue of Fig. 1(d) and Movie S3: (a) 10 min of the head and body under the "
+    "body rule "
+    "at Pe = 13; (b) time share in the concave corners, (c) <tau> there and (d) the share of convex-corner passages "
+    "followed "
+    "round onto the next wall, each with the body rule (no wall may cross the rod) and with the ends-only rule, "
+    "against Pe."
+)
 ANALYSED = ("body_rule", "ends_only")
 FRAMES = ("trajectory",)
 RULES = {"body_rule": "redraw", "ends_only": "none"}
@@ -50,8 +56,21 @@ def runs(cfg: dict, add) -> dict:
     for role, rule in RULES.items():
         model = dict(cfg["model"], body_rule=rule)
         suffix = "" if role == "body_rule" else "_ends_only"
-        out[role] = [add(f"{t['chamber']}_pe{pe:g}{suffix}", ch, pe, None, False, t["n_shards"], t["shard_duration_s"], t["record_interval_s"],
-                         model=model, lanes=t["lanes"]) for pe in t["Pe"]]
+        out[role] = [
+            add(
+                f"{t['chamber']}_pe{pe:g}{suffix}",
+                ch,
+                pe,
+                None,
+                False,
+                t["n_shards"],
+                t["shard_duration_s"],
+                t["record_interval_s"],
+                model=model,
+                lanes=t["lanes"],
+            )
+            for pe in t["Pe"]
+        ]
     pe_traj = 13.0 if 13.0 in t["Pe"] else t["Pe"][0]
     out["trajectory"] = out["body_rule"][t["Pe"].index(pe_traj)]
     return out
@@ -60,40 +79,72 @@ def runs(cfg: dict, add) -> dict:
 def _passages(a) -> Estimate:
     k, n = int(np.sum(a["notch_followed"])), int(np.sum(a["notch_entered"]))
     if n == 0:
-        return Estimate(math.nan, math.nan, math.nan, math.nan, 0, "", "no passage of the convex corner entered along a wall")
+        return Estimate(
+            math.nan, math.nan, math.nan, math.nan, 0, "", "no passage of the convex corner entered along a wall"
+        )
     from scipy import stats
 
     ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
     p = k / n
-    return Estimate(p, math.sqrt(p * (1 - p) / n), float(ci.low), float(ci.high), n, "",
-                    f"{k} of {n} passages (observables.notch_passages), pooled over rods; Wilson 95 % CI, se = sqrt(p(1-p)/n)")
+    return Estimate(
+        p,
+        math.sqrt(p * (1 - p) / n),
+        float(ci.low),
+        float(ci.high),
+        n,
+        "",
+        f"{k} of {n} passages (observables.notch_passages), pooled over rods; Wilson 95 % CI, se = sqrt(p(1-p)/n)",
+    )
 
 
-def measure(p, A, F):
+def measure(ctx: MeasureContext, A, F):
     metrics, plot = {}, {}
-    pes = [p["experiments"][e]["Pe"] for e in p["roles"]["body_rule"]]
+    pes = [ctx.experiments[e]["Pe"] for e in ctx.roles["body_rule"]]
     for role in RULES:
         for i, (pe, a) in enumerate(zip(pes, A[role])):
             tag = f"{role}_Pe{pe:g}"
             rc = a["region_counts"]
             metrics[f"corner_fraction_{tag}"] = metric(
-                across_shards(rc[:, geometry.REGION_CORNER] / rc.sum(1), "", "fraction of samples with the head in a concave-corner region"),
-                f"time share in the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}")
+                across_shards(
+                    rc[:, geometry.REGION_CORNER] / rc.sum(1),
+                    "",
+                    "fraction of samples with the head in a concave-corner region",
+                ),
+                f"time share in the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}",
+            )
             metrics[f"mean_tau_{tag}"] = metric(
                 fits.bootstrap_mean(a["stay_tau"], seed=seeds.analysis_seed("polygon.bootstrap", i), unit="s",
-                                    n_resamples=p["analysis"]["bootstrap_resamples"]),
+                                    n_resamples=ctx.analysis["bootstrap_resamples"]),
                 f"<tau> at the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}")
             metrics[f"body_cut_fraction_{tag}"] = metric(
-                across_shards(a["body_cut_fraction"], "", "fraction of samples in which a wall crosses the rod's body (Chamber.body_depth > 0)"),
-                f"how often the convex corner cuts the body, {role.replace('_', ' ')}, Pe = {pe:g}")
+                across_shards(
+                    a["body_cut_fraction"],
+                    "",
+                    "fraction of samples in which a wall crosses the rod's body (Chamber.body_depth > 0)",
+                ),
+                f"how often the convex corner cuts the body, {role.replace('_', ' ')}, Pe = {pe:g}",
+            )
             depth = a["body_depth_max"]
             metrics[f"body_depth_max_{tag}"] = metric(
-                Estimate(float(np.max(depth)), math.nan, math.nan, math.nan, int(len(depth)), "mm",
-                         f"deepest cut of the body by a wall over the samples of {len(depth)} rods (a maximum: no error estimate)"),
-                f"deepest cut, {role.replace('_', ' ')}, Pe = {pe:g}")
-            metrics[f"follow_round_{tag}"] = metric(_passages(a), f"share of convex-corner passages followed round, {role.replace('_', ' ')}, Pe = {pe:g}")
-    head, centre, tail = observables.body_points(F["trajectory"], p["analysis"]["burn_in_s"], p["target_config"]["duration_s"])
+                Estimate(
+                    float(np.max(depth)),
+                    math.nan,
+                    math.nan,
+                    math.nan,
+                    int(len(depth)),
+                    "mm",
+                    f"deepest cut of the body by a wall over the samples of {len(depth)} rods (a maximum: no error "
+                    "estimate)",
+                ),
+                f"deepest cut, {role.replace('_', ' ')}, Pe = {pe:g}",
+            )
+            metrics[f"follow_round_{tag}"] = metric(
+                _passages(a), f"share of convex-corner passages followed round, {role.replace('_', ' ')}, Pe = {pe:g}"
+            )
+    head, centre, tail = observables.body_points(
+        F["trajectory"], ctx.analysis["burn_in_s"], ctx.target_config["duration_s"]
+    )
     plot.update(head=head, centre=centre, tail=tail, Pe=np.array(pes),
-                vertices=geometry.from_spec(p["experiments"][p["roles"]["trajectory"]]["chamber"]).vertices)
+                vertices=geometry.from_spec(ctx.experiments[ctx.roles["trajectory"]]["chamber"]).vertices)
     return metrics, plot
 

@@ -205,7 +205,8 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
     """Sample mean with a BCa bootstrap 95 % CI.
 
     Uses :func:`scipy.stats.bootstrap` with ``method="BCa"`` (bias-corrected and
-    accelerated; the percentile interval above ``BCA_MAX_N`` samples), ``n_resamples`` resamples and ``rng=numpy.random.default_rng(seed)``;
+    accelerated; the percentile interval above ``BCA_MAX_N`` samples), ``n_resamples`` resamples and
+    ``rng=numpy.random.default_rng(seed)``;
     ``se`` is the bootstrap ``standard_error``.  If BCa is undefined (e.g. all
     samples equal) the percentile interval is used instead and ``method``
     says so.
@@ -231,8 +232,14 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
     how = "BCa" if n <= BCA_MAX_N else "percentile (n > %d)" % BCA_MAX_N
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", category=stats.DegenerateDataWarning)
-        res = stats.bootstrap((x,), np.mean, n_resamples=int(n_resamples), method="BCa" if n <= BCA_MAX_N else "percentile",
-                              batch=batch, rng=np.random.default_rng(seed))
+        res = stats.bootstrap(
+            (x,),
+            np.mean,
+            n_resamples=int(n_resamples),
+            method="BCa" if n <= BCA_MAX_N else "percentile",
+            batch=batch,
+            rng=np.random.default_rng(seed),
+        )
     lo, hi = float(res.confidence_interval.low), float(res.confidence_interval.high)
     if not (math.isfinite(lo) and math.isfinite(hi)):
         lo, hi = (float(v) for v in np.percentile(res.bootstrap_distribution, [2.5, 97.5]))
@@ -245,7 +252,9 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
 # --------------------------------------------------------------------------- #
 # 10. Level crossing -- Fig. 5
 # --------------------------------------------------------------------------- #
-def resampled_means(x: np.ndarray, n_resamples: int, rng: np.random.Generator, chunk_values: int = 10_000_000) -> np.ndarray:
+def resampled_means(
+    x: np.ndarray, n_resamples: int, rng: np.random.Generator, chunk_values: int = 10_000_000
+) -> np.ndarray:
     """Means of ``n_resamples`` resamples of ``x`` with replacement (NaN where x is empty), drawn in
     blocks of rows: the same numbers as one ``rng.integers(0, n, n)`` per resample (the Generator's
     stream is consumed in the same order; checked in tests/test_fits.py), without a Python loop."""
@@ -371,7 +380,10 @@ def across_shards(values, unit: str, method: str, pooled: float | None = None) -
         return Estimate(val, math.nan, math.nan, math.nan, k, unit, method + "; one shard: no error estimate")
     se = float(v.std(ddof=1) / math.sqrt(k))
     q = float(stats.t.ppf(_CI_T, k - 1))
-    return Estimate(val, se, val - q * se, val + q * se, k, unit, method + f"; se = sd of {k} shard values / sqrt({k}), t CI")
+    return Estimate(
+        val, se, val - q * se, val + q * se, k, unit, method + f"; se = sd of {k} shard values / sqrt({k}), t CI"
+    )
+
 
 def per_shard(fn, shard: np.ndarray, n_shards: int, *arrays):
     return np.array([fn(*[a[shard == i] for a in arrays]) if np.any(shard == i) else np.nan for i in range(n_shards)])

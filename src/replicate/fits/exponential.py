@@ -179,15 +179,31 @@ def exp_mean_lattice(tau, lo: float, hi: float, step: float, unit: str = "s") ->
         q = kbar / (1.0 + kbar)
     else:
         if kbar >= 0.5 * (K - 1):
-            return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
-                            f"ML truncated geometric (lattice) on {window} diverged: mean k = {kbar:.4g} >= (K-1)/2 = {0.5 * (K - 1):.4g}")
-        q = optimize.brentq(lambda qq: _trunc_geom_mean(qq, K) - kbar, 1e-12, 1.0 - 1e-12, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+            return Estimate(
+                math.inf,
+                _NAN,
+                _NAN,
+                math.inf,
+                n,
+                unit,
+                f"ML truncated geometric (lattice) on {window} diverged: mean k = {kbar:.4g} >= (K-1)/2 = "
+                f"{0.5 * (K - 1):.4g}",
+            )
+        q = optimize.brentq(
+            lambda qq: _trunc_geom_mean(qq, K) - kbar, 1e-12, 1.0 - 1e-12, xtol=1e-15, rtol=4 * np.finfo(float).eps
+        )
     theta = math.log(q)
     m = -step / theta
     var = _trunc_geom_var(q, K)
     se = (step / theta ** 2) / math.sqrt(n * var) if var > 0 else _NAN
-    return wald(m, se, n, unit, f"ML {'truncated ' if math.isfinite(K) else ''}geometric on the sampling lattice {window}: "
-                f"m = -step/log q; se from Fisher information; Wald 95% CI")
+    return wald(
+        m,
+        se,
+        n,
+        unit,
+        f"ML {'truncated ' if math.isfinite(K) else ''}geometric on the sampling lattice {window}: "
+        f"m = -step/log q; se from Fisher information; Wald 95% CI",
+    )
 
 
 def exp_mean_loglinear(tau, lo: float, hi: float, bin_width: float, unit: str = "s", *,

@@ -1,0 +1,541 @@
+"""The lane kernel: L independent rods advanced together (:func:`_advance_lanes`; the point
+particle's :func:`_advance_points`), with a vectorised free step, a short exact route for the common
+head-rule case (:func:`_fast_lane`) and the reference step (:mod:`.step`) for everything else, all
+giving the numbers of :func:`.step._attempt`.  Arithmetic only.  Units: mm, s, rad.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from numba.extending import intrinsic
+from numba.np.arrayobj import make_array, populate_array
+
+from ..walls import KIND_CIRCLE, ON_WALL_TOL, foot, most_violated_of, nearest_branch_free, outside_and_nearest
+from .model import (
+    C_CONTACT,
+    C_STEPS,
+    P_BODY,
+    P_CORNER,
+    P_DL,
+    P_FOLLOW,
+    P_LMAX,
+    P_LMIN,
+    P_LR,
+    P_SL,
+    P_SLIDING,
+    P_SR,
+    P_ST,
+    P_VDT,
+    P_WALL,
+    SAFE_MARGIN,
+)
+from .step import (
+    _cos_sin_series,
+    _draw,
+    _full_step,
+    _onto_target,
+    _place_on,
+    _slide_correction,
+    _store,
+    _turn,
+    _zero_normal_target,
+)
+
+
+# ====================================================================== kernels
+@intrinsic
+def _borrowed(typingctx, arr):
+    """A view of ``arr`` without its reference count (meminfo NULL), for the kernel's hot loop.
+
+    Numba increfs an array bound to an argument of an inlined function and decrefs it after its
+    last use there; where its reference-count pruner does not pair the two (``_fast_head_rule``'s
+    ``walls``), each wall step paid two atomic operations, ~6 ns (the fast route in isolation,
+    ``bench.fast_route_ns``: 37 ns per call with the array, 30 through this view).  On a view without meminfo,
+    NRT_incref/decref return at once.  Safe only while
+    the array it views is alive and never handed out: used inside ``_advance_lanes`` on its own
+    argument, never returned or stored.
+    """
+    def codegen(context, builder, sig, args):
+        src = make_array(sig.args[0])(context, builder, value=args[0])
+        out = make_array(sig.return_type)(context, builder)
+        populate_array(out, data=src.data, shape=src.shape, strides=src.strides, itemsize=src.itemsize, meminfo=None)
+        return out._getvalue()
+
+    return arr(arr), codegen
+
+
+# Inlining: the helpers of the common path (free step, rotation, slide correction, the fast head
+# rule and its wall queries) are inlined at numba IR level (``inline="always"``): with calls the
+# head rule cost twice as much.  The rare full step (_full_step, _head_rule, _place_on, _draw and
+# the general geometry queries) stays a call: inlining it too cost 15 s of compilation instead of
+# 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).  The
+# scalar helpers of the free step (_cos_sin_series, _turn, _rotate_free, _reflect_length) are plain
+# numba functions, which LLVM inlines (the free-step loop still vectorises, the numbers are the
+# same): numba's own IR inlining of them cost 1.8 s of the kernels' 12 s compilation, for no
+# measurable speed (square, 16 lanes: Pe = 13 24.6-24.9 against 24.6-25.1 ns per step; Pe = 200
+# 40.1-41.0 against 39.2-40.6).
+@njit(cache=True, inline="always")
+def _fast_head_rule(
+    x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw
+):
+    """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
+
+    In a circle or a convex polygon, the lane's state before the step (x, y, th, l, c, s) and its
+    free proposal (x1, ...) with the head at (hx, hy) more than ON_WALL_TOL beyond the wall: the
+    nearest boundary point is the foot of the perpendicular on the most violated wall ``kh`` if
+    that foot lies on the wall (see ``geometry.outside_distance``; on the circle, R h/|h|), else
+    (the head beyond a vertex) the nearest point of all walls' (``geometry.nearest_branch_free``,
+    as ``outside_and_nearest`` finds it); the first correction of ``_head_rule`` towards it for
+    realisation ``mode`` (``zero_normal``'s target first where that is the wall rule; then
+    slide_excess's or slide_all's ``_slide_correction``, or project's ``_place_on``).  Returns
+    (ok, x2, y2, th2, c2, s2): ok if the new head is on the wall or inside (the test of
+    ``_head_rule``'s first fix-up round) and the new tail strictly inside; then the step is done
+    with that state.  Otherwise (a second fix-up round, the new head beyond a vertex, the tail at
+    or beyond a wall) the caller does the whole step with ``_full_step``.  Same arithmetic as that
+    path, so the same numbers.
+
+    It takes the state and the run's parameters as numbers, not the arrays S and p, and has one
+    exit: an array argument of an inlined function costs an atomic incref/decref pair per call,
+    which numba's reference-count pruner does not remove here (the one array left, ``walls``, is
+    seen through ``_borrowed``).  ``nw`` = walls.shape[0], a literal 4 from the caller in a
+    four-walled chamber (``walls.most_violated_of``).  A head beyond a vertex, and every contact
+    under slide_all, project and zero_normal, takes this route too (cost per step: docs,
+    Performance).
+    """
+    if kind == KIND_CIRCLE:
+        r = np.sqrt(hx * hx + hy * hy)
+        qx = radius * hx / r
+        qy = radius * hy / r
+    else:
+        t = foot(hx, hy, walls, kh)
+        if t >= 0.0 and t <= 1.0:
+            qx = walls[kh, 0] + t * (walls[kh, 2] - walls[kh, 0])
+            qy = walls[kh, 1] + t * (walls[kh, 3] - walls[kh, 1])
+        else:  # the head beyond a vertex: its nearest boundary point as outside_and_nearest finds it
+            qx, qy = nearest_branch_free(hx, hy, walls)
+    if zero_normal:
+        qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius, per_wall)
+    if mode == 0:  # slide_excess
+        x2, y2, th2, c2, s2 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
+    elif mode == 1:  # slide_all
+        x2, y2, th2, c2, s2 = _slide_correction(x, y, th, l1, c, s, qx - (x + 0.5 * l1 * c), qy - (y + 0.5 * l1 * s))
+    else:  # project
+        x2, y2, th2, c2, s2 = _place_on(x1, y1, th1, l1, qx, qy)
+    done = True
+    if zero_normal and mode != 2:  # the literal rule: the head exactly at its target (as _head_rule)
+        x2, y2, th2, c2, s2, done = _onto_target(x2, y2, th2, l1, c2, s2, qx, qy)
+    hx2 = x2 + 0.5 * l1 * c2
+    hy2 = y2 + 0.5 * l1 * s2
+    tx2 = x2 - 0.5 * l1 * c2
+    ty2 = y2 - 0.5 * l1 * s2
+    if kind == KIND_CIRCLE:
+        ok = np.sqrt(hx2 * hx2 + hy2 * hy2) - radius <= ON_WALL_TOL and np.sqrt(tx2 * tx2 + ty2 * ty2) - radius <= 0.0
+    else:  # head: inside, or on the wall within ON_WALL_TOL with its foot on it; tail: inside
+        m2, k2 = most_violated_of(hx2, hy2, walls, nw)
+        t2 = foot(hx2, hy2, walls, k2)
+        mt, _ = most_violated_of(tx2, ty2, walls, nw)
+        ok = (m2 <= 0.0 or (m2 <= ON_WALL_TOL and t2 >= 0.0 and t2 <= 1.0)) and mt <= 0.0
+    ok = ok and done
+    return ok, x2, y2, th2, c2, s2
+
+
+@njit(cache=True, inline="always")
+def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw):
+    """A listed lane's try of ``_fast_head_rule`` (circle or convex polygon): its head (hx, hy) from the
+    free proposal, and if the head lies more than ON_WALL_TOL beyond the wall, the fast head rule.
+    Returns (ok, x2, y2, th2, c2, s2); not ok: the caller does the step in full."""
+    hx = x1 + 0.5 * l1 * c1
+    hy = y1 + 0.5 * l1 * s1
+    if kind == KIND_CIRCLE:
+        dh = np.sqrt(hx * hx + hy * hy) - radius
+        kh = 0
+    else:
+        dh, kh = most_violated_of(hx, hy, walls, nw)
+    if dh > ON_WALL_TOL:
+        return _fast_head_rule(
+            x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw
+        )
+    return False, x1, y1, th1, c1, s1
+
+
+#: Rotation steps at least this large (rad) take the exact cos/sin (see ``_rotate``).
+BIG_ROTATION = 0.25
+
+
+@njit(cache=True)
+def _advance_lanes(
+    S,
+    nsteps,
+    every,
+    frame0,
+    p,
+    kind,
+    walls,
+    radius,
+    convex,
+    cover,
+    max_retries,
+    rng,
+    noise,
+    use_noise,
+    kn,
+    out,
+    counters,
+    csince,
+):
+    """Advance L independent rods ("lanes") by ``nsteps`` steps, recording every ``every`` steps.
+
+    S (9, L): rows x, y, theta, l, cos theta, sin theta, head margin, tail margin,
+    body margin (structure of arrays, updated in place).  Frames go to ``out[frame0 + 1 + j, lane]``
+    as (x, y, theta, l, head-rule steps since the previous frame); ``csince`` (L,)
+    carries those step counts across calls, ``counters`` (L, N_COUNTERS) the totals.
+
+    Each step: (1) the first try's normals of every lane, lane by lane, from the one
+    Generator (3 per lane, 4 with length fluctuations) or from each lane's rows of
+    ``noise`` (L, M, 4) in order (``kn`` (L,) counts the rows used; tests feed the
+    same draws to the plain reference); (2) the free Euler-Maruyama step of every lane
+    at once, branch-free so that it vectorises (Taylor cos/sin of the rotation, as in
+    ``_rotate``); (3) a lane whose head and tail are certainly inside after that step
+    takes it; any other lane (an end at or beyond a wall, or a rotation step
+    >= BIG_ROTATION) redoes its step with ``_full_step``: the head rule, tail redraws
+    (drawn after the step's first tries, in lane order) and every counter.  "Certainly
+    inside": circle and convex polygon, the exact test of ``outside_distance`` (<= 0);
+    other polygons, the last exact distance minus the bound ``reach`` on the end's
+    motion since (distance is 1-Lipschitz) exceeding SAFE_MARGIN, and under the body rule
+    the same for the body's distance from the reflex vertices (every point of the rod
+    moves by at most ``reach``); or, where the chamber has convex pieces
+    (``cover`` = ``Chamber.convex_cover``, (P, K, 3) half-planes: a polygon with one
+    notch), both ends at least SAFE_MARGIN inside one piece, the convex test of each
+    piece (then the body is inside that piece too: inside the chamber, clear of every
+    wall; near a wall the margins run out every few steps).  All give exactly
+    the numbers of doing every step in full (``_attempt``).
+
+    In a four-walled chamber (the square) the inside test and the fast route get the wall count
+    as a literal 4 (LLVM unrolls their wall loops; the test then runs lane by lane); the fast
+    route and the full step see the arrays through views without reference counts (``_borrowed``).
+
+    Why it cannot be split into functions of at most 120 lines (the project's limit; this is its one
+    exception): the three stages share the lanes' row views (X, Y, TH, ...) and the step's draws inside one loop over
+    steps; LLVM vectorises stage (2) only while those loads and stores sit in the loop that owns
+    the arrays, and a called stage, even inlined by numba, passes them as arguments whose reference
+    counts it then updates each step (the cost ``_borrowed`` exists to remove: ~6 ns of 25 ns per
+    rod-step, ``bench.fast_route_ns``).  The per-lane work is already split out (``_fast_lane``,
+    ``_full_step``, ``_store``); what is left is the loop that schedules them.
+    """
+    L = S.shape[1]
+    X = S[0]
+    Y = S[1]
+    TH = S[2]
+    LL = S[3]
+    C = S[4]
+    SN = S[5]
+    MH = S[6]
+    MT = S[7]
+    MB = S[8]
+    body = p[P_BODY] > 0.0
+    with_len = p[P_DL] > 0.0
+    vdt = p[P_VDT]
+    sr = p[P_SR]
+    st0 = p[P_ST]
+    sl = p[P_SL]
+    lo = p[P_LMIN]
+    hi = p[P_LMAX]
+    # translational amplitude st0 (l ka + kb): st0, or st0 l / l_r when D_t follows l (as _free_step)
+    ka = 1.0 / p[P_LR] if p[P_FOLLOW] > 0.0 else 0.0
+    kb = 0.0 if p[P_FOLLOW] > 0.0 else 1.0
+    avdt = abs(vdt)
+    exact_inside = kind == KIND_CIRCLE or convex
+    nw = walls.shape[0]
+    # Work arrays: the free-step loop reads and writes few enough distinct arrays that
+    # LLVM's runtime alias checks allow it to vectorise (measured: 4 more arrays and it
+    # does not); head and tail positions are filled in a second loop.
+    Z0 = np.zeros(L)
+    Z1 = np.zeros(L)
+    Z2 = np.zeros(L)
+    Z3 = np.zeros(L)
+    X1 = np.empty(L)
+    Y1 = np.empty(L)
+    TH1 = np.empty(L)
+    L1 = np.empty(L)
+    C1 = np.empty(L)
+    S1 = np.empty(L)
+    R = np.empty(L)
+    BIG = np.empty(L)
+    M = np.empty(L)  # max over the walls of how far an end lies beyond a wall (convex); |end|^2 - R^2 (circle)
+    OK = np.empty(L)  # 1.0: the lane takes its free step as proposed
+    IDX = np.empty(L, dtype=np.int64)  # the other lanes, in lane order
+    fast_head = exact_inside
+    mode = int(p[P_SLIDING])
+    zero_normal = p[P_WALL] == 1.0
+    per_wall = p[P_CORNER] == 1.0
+    # the arrays handed to the fast head rule and the full step, without reference counts (_borrowed):
+    # each call would otherwise incref and decref them, two atomic operations per array
+    walls_view = _borrowed(walls)
+    S_view = _borrowed(S)
+    p_view = _borrowed(p)
+    noise_view = _borrowed(noise)
+    kn_view = _borrowed(kn)
+    counters_view = _borrowed(counters)
+    r2 = radius * radius
+    frame = frame0
+    next_frame = every
+    for step in range(nsteps):
+        # (1) first tries' normals
+        if use_noise:
+            for i in range(L):
+                Z0[i], Z1[i], Z2[i], Z3[i] = _draw(rng, noise, use_noise, kn, i, with_len)
+        elif with_len:
+            for i in range(L):
+                Z0[i] = rng.standard_normal()
+                Z1[i] = rng.standard_normal()
+                Z2[i] = rng.standard_normal()
+                Z3[i] = rng.standard_normal()
+        else:
+            for i in range(L):
+                Z0[i] = rng.standard_normal()
+                Z1[i] = rng.standard_normal()
+                Z2[i] = rng.standard_normal()
+        # (2) free step of every lane: the arithmetic of _free_step, branch-free
+        for i in range(L):
+            l = LL[i]
+            l1 = l + sl * Z3[i]
+            l1 = 2.0 * hi - l1 if l1 > hi else l1  # reflecting bounds (_reflect_length)
+            l1 = 2.0 * lo - l1 if l1 < lo else l1
+            l1 = hi if l1 > hi else l1
+            l1 = l1 if with_len else l
+            st = st0 * (l * ka + kb)
+            c = C[i]
+            s = SN[i]
+            z0 = Z0[i]
+            z1 = Z1[i]
+            d = sr * Z2[i]
+            cd, sd = _cos_sin_series(d)
+            c1, s1 = _turn(c, s, cd, sd)
+            ad = abs(d)
+            X1[i] = X[i] + vdt * c + st * (c * z0 - s * z1)
+            Y1[i] = Y[i] + vdt * s + st * (s * z0 + c * z1)
+            TH1[i] = TH[i] + d
+            L1[i] = l1
+            C1[i] = c1
+            S1[i] = s1
+            R[i] = avdt + st * (abs(z0) + abs(z1)) + 0.5 * l1 * ad + 0.5 * abs(l1 - l)
+            BIG[i] = 0.0 if ad < BIG_ROTATION else 1.0
+        # (3a) which lanes are certainly inside: both ends (head and tail at centre +- (l/2) e).
+        # Circle and convex polygon: the exact test up to rounding (~1e-14 mm, far below
+        # ON_WALL_TOL, so a lane taken as inside is one that the full step leaves free too);
+        # for a wall k, n.(x +- (l/2) e) - c = a +- b, the larger end a + |b|.  Other
+        # polygons: the last exact distances less the bound on the motion since.
+        if kind == KIND_CIRCLE:
+            for i in range(L):
+                hl = 0.5 * L1[i]
+                ax = X1[i]
+                ay = Y1[i]
+                far = ax * ax + ay * ay + hl * hl + 2.0 * hl * abs(ax * C1[i] + ay * S1[i]) - r2  # |end|^2 - R^2
+                OK[i] = 1.0 if far <= 0.0 and BIG[i] == 0.0 else 0.0
+        elif convex and nw == 4:  # four walls (the square): the same test lane by lane, the wall loop
+            for i in range(L):       # unrolled (a literal count), so the lane loop is the one that vectorises
+                m = -1e300
+                for k in range(4):
+                    nx = walls[k, 4]
+                    ny = walls[k, 5]
+                    v = nx * X1[i] + ny * Y1[i] - walls[k, 6] + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
+                    m = v if v > m else m
+                OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
+        elif convex:
+            for i in range(L):
+                M[i] = -1e300
+            for k in range(nw):
+                nx = walls[k, 4]
+                ny = walls[k, 5]
+                off = walls[k, 6]
+                for i in range(L):
+                    v = nx * X1[i] + ny * Y1[i] - off + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
+                    M[i] = v if v > M[i] else M[i]
+            for i in range(L):
+                OK[i] = 1.0 if M[i] <= 0.0 and BIG[i] == 0.0 else 0.0
+        else:
+            for i in range(L):
+                OK[i] = 1.0 if MH[i] - R[i] > SAFE_MARGIN and MT[i] - R[i] > SAFE_MARGIN and BIG[i] == 0.0 else 0.0
+            if body:  # and the body stays clear of the reflex vertices (geometry.reflex_clearance)
+                for i in range(L):
+                    OK[i] = OK[i] if MB[i] - R[i] > SAFE_MARGIN else 0.0
+            # or both ends inside one convex piece of the chamber (Chamber.convex_cover): then so is
+            # the body, inside the chamber and clear of every wall, as the convex test above
+            for q in range(cover.shape[0]):
+                for i in range(L):
+                    M[i] = -1e300
+                for k in range(cover.shape[1]):
+                    nx = cover[q, k, 0]
+                    ny = cover[q, k, 1]
+                    off = cover[q, k, 2]
+                    for i in range(L):
+                        v = nx * X1[i] + ny * Y1[i] - off + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
+                        M[i] = v if v > M[i] else M[i]
+                for i in range(L):
+                    OK[i] = 1.0 if M[i] <= -SAFE_MARGIN and BIG[i] == 0.0 else OK[i]
+        # (3b) every lane inside takes its free step (selects, no branches: this loop
+        # vectorises); the others are listed in lane order
+        for i in range(L):
+            ok = OK[i] > 0.0
+            X[i] = X1[i] if ok else X[i]
+            Y[i] = Y1[i] if ok else Y[i]
+            TH[i] = TH1[i] if ok else TH[i]
+            LL[i] = L1[i] if ok else LL[i]
+            C[i] = C1[i] if ok else C[i]
+            SN[i] = S1[i] if ok else SN[i]
+        if not exact_inside:
+            for i in range(L):
+                ok = OK[i] > 0.0
+                MH[i] = MH[i] - R[i] if ok else MH[i]
+                MT[i] = MT[i] - R[i] if ok else MT[i]
+                MB[i] = MB[i] - R[i] if ok else MB[i]
+        n = 0
+        for i in range(L):
+            IDX[n] = i
+            n += 0 if OK[i] > 0.0 else 1
+        # (3c) the listed lanes: the head rule's common case without the general machinery
+        # (the head beyond one wall, a vertex or the circle, one correction enough, the
+        # tail inside: _fast_head_rule), or the step in full (its first proposal reused
+        # unless BIG); redraws from the Generator in lane order
+        for j in range(n):
+            i = IDX[j]
+            if fast_head and BIG[i] == 0.0:
+                if nw == 4:  # four walls (the square): a literal count, so LLVM unrolls the wall loops
+                    ok, x2, y2, th2, c2, s2 = _fast_lane(
+                        X[i],
+                        Y[i],
+                        TH[i],
+                        LL[i],
+                        C[i],
+                        SN[i],
+                        X1[i],
+                        Y1[i],
+                        TH1[i],
+                        L1[i],
+                        C1[i],
+                        S1[i],
+                        mode,
+                        zero_normal,
+                        per_wall,
+                        kind,
+                        walls_view,
+                        radius,
+                        4,
+                    )
+                else:
+                    ok, x2, y2, th2, c2, s2 = _fast_lane(
+                        X[i],
+                        Y[i],
+                        TH[i],
+                        LL[i],
+                        C[i],
+                        SN[i],
+                        X1[i],
+                        Y1[i],
+                        TH1[i],
+                        L1[i],
+                        C1[i],
+                        S1[i],
+                        mode,
+                        zero_normal,
+                        per_wall,
+                        kind,
+                        walls_view,
+                        radius,
+                        nw,
+                    )
+                if ok:
+                    _store(S, i, x2, y2, th2, L1[i], c2, s2, 0.0, 0.0, 0.0)
+                    csince[i] += 1
+                    counters[i, C_CONTACT] += 1
+                    continue
+            csince[i] += _full_step(
+                S_view,
+                i,
+                Z0[i],
+                Z1[i],
+                Z2[i],
+                Z3[i],
+                BIG[i] == 0.0,
+                X1[i],
+                Y1[i],
+                TH1[i],
+                L1[i],
+                C1[i],
+                S1[i],
+                p_view,
+                kind,
+                walls_view,
+                radius,
+                convex,
+                max_retries,
+                rng,
+                noise_view,
+                use_noise,
+                kn_view,
+                with_len,
+                counters_view,
+            )
+        if step + 1 == next_frame:
+            next_frame += every
+            frame += 1
+            for i in range(L):
+                out[frame, i, 0] = X[i]
+                out[frame, i, 1] = Y[i]
+                out[frame, i, 2] = TH[i]
+                out[frame, i, 3] = LL[i]
+                out[frame, i, 4] = csince[i]
+                csince[i] = 0
+    for i in range(L):
+        counters[i, C_STEPS] += nsteps
+    return frame
+
+
+@njit(cache=True)
+def _advance_points(
+    S, nsteps, every, frame0, p, kind, walls, radius, convex, rng, noise, use_noise, kn, out, counters, csince
+):
+    """Point mode (module docstring): advance L point particles by ``nsteps`` steps, recording
+    every ``every`` steps, with the state, frames and counters of :func:`_advance_lanes` (rows x,
+    y, theta, l = 0, cos, sin of S; a frame's last column the steps at a wall since the previous
+    frame).  Normals: three per lane and step, lane by lane, as the rod's first tries."""
+    L = S.shape[1]
+    vdt = p[P_VDT]
+    sr = p[P_SR]
+    st = p[P_ST]
+    frame = frame0
+    next_frame = every
+    for step in range(nsteps):
+        for i in range(L):
+            z0, z1, z2, _ = _draw(rng, noise, use_noise, kn, i, False)
+            c = S[4, i]
+            s = S[5, i]
+            x = S[0, i] + vdt * c + st * (c * z0 - s * z1)
+            y = S[1, i] + vdt * s + st * (s * z0 + c * z1)
+            d, qx, qy = outside_and_nearest(x, y, kind, walls, radius, convex)
+            if d > 0.0:  # beyond a wall: its nearest boundary point
+                x = qx
+                y = qy
+                csince[i] += 1
+                counters[i, C_CONTACT] += 1
+            th = S[2, i] + sr * z2
+            S[0, i] = x
+            S[1, i] = y
+            S[2, i] = th
+            S[4, i] = math.cos(th)
+            S[5, i] = math.sin(th)
+        if step + 1 == next_frame:
+            next_frame += every
+            frame += 1
+            for i in range(L):
+                out[frame, i, 0] = S[0, i]
+                out[frame, i, 1] = S[1, i]
+                out[frame, i, 2] = S[2, i]
+                out[frame, i, 3] = 0.0
+                out[frame, i, 4] = csince[i]
+                csince[i] = 0
+    for i in range(L):
+        counters[i, C_STEPS] += nsteps
+    return frame

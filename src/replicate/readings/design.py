@@ -1,0 +1,251 @@
+"""The readings search's design: the space (cells of the simulation choices, D_l variants, the
+analysis grid, the same computation once), the runs' specs and names, and the score (the
+scorecard's z per claim, summed).  Fixed by ``choices:`` and ``readings:`` in config.yaml.
+"""
+from __future__ import annotations
+
+import itertools
+import math
+
+from .. import events, paper, scorecard
+from ..plan import _model_params
+
+#: the sampling value meaning "every frame of the run"
+FRAMES = "frames"
+#: the simulation dimensions of a cell, in the order their ``applies`` conditions are read
+CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal")
+#: the D_l run's own dimensions
+DL_DIMS = ("length_bounds_mm", "dt_follows_length")
+#: fit methods (held-out claims only): choice -> the fig9 metric name part of each method
+FITS = ("tau_fit", "psi_fit")
+
+
+def config_errors(cfg: dict) -> list[str]:
+    """What the schema cannot say of ``readings:``: known claim ids, Pe_main in the sweep, runs
+    longer than the burn-in, lane bounds in order."""
+    rc = cfg["readings"]
+    msgs = []
+    ids = {c["id"] for c in paper.load()["claims"]}
+    for key in ("calibration", "validation"):
+        for i in rc[key]:
+            if i not in ids:
+                msgs.append(f"config key readings.{key}: got {i!r}, allowed: a claim id of workflow/paper_values.yaml")
+    r = rc["runs"]
+    if r["Pe_main"] not in r["Pe"]:
+        msgs.append(
+            f"config key readings.runs.Pe_main: got {r['Pe_main']!r}, allowed: one of readings.runs.Pe {r['Pe']}"
+        )
+    # durations are rounded up to whole frames and sampling intervals to whole frames
+    # (whole_frames, record_interval), and the burn-in ends at the first frame at or after it:
+    # what is left to check is that a run outlasts it
+    burn = cfg["analysis"]["burn_in_s"]
+    for sec in ("screening", "refine"):
+        if rc[sec]["shard_duration_s"] <= burn:
+            msgs.append(
+                f"config key readings.{sec}.shard_duration_s: got {rc[sec]['shard_duration_s']!r}, allowed: longer "
+                "than "
+                f"analysis.burn_in_s={burn}"
+            )
+    if rc["refine"]["min_lanes"] > rc["refine"]["max_lanes"]:
+        msgs.append(
+            f"config key readings.refine.min_lanes: got {rc['refine']['min_lanes']!r}, allowed: at most "
+            "readings.refine.max_lanes="
+            f"{rc['refine']['max_lanes']}"
+        )
+    return msgs
+
+
+def _get_key(cfg: dict, key: str):
+    node = cfg
+    for part in key.split("."):
+        node = node[part]
+    return node
+
+
+def cells(cfg: dict) -> list[dict]:
+    """Every combination of the cell dimensions' grids (``readings.simulation``), a choice with
+    ``applies`` only where its condition holds (else at its default)."""
+    sim, ch = cfg["readings"]["simulation"], cfg["choices"]
+    key_dim = {ch[d]["key"]: d for d in CELL_DIMS}
+    out = [{}]
+    for d in CELL_DIMS:
+        cond = ch[d].get("applies") or {}
+        grown = []
+        for cell in out:
+            ok = all(cell.get(key_dim.get(k), _get_key(cfg, k)) == v for k, v in cond.items())
+            for v in (sim[d] if ok else [_get_key(cfg, ch[d]["key"])]):
+                grown.append({**cell, d: v})
+        out = grown
+    return out
+
+
+def dl_variants(cfg: dict) -> list[dict]:
+    sim = cfg["readings"]["simulation"]
+    return [{"length_bounds": [float(b[0]), float(b[1])], "dt_follows_length": bool(f)}
+            for b, f in itertools.product(sim["length_bounds_mm"], sim["dt_follows_length"])]
+
+
+def cell_name(cfg: dict, cell: dict) -> str:
+    """A short name (part of the run names, so of their random streams): dt, sliding, wall rule and
+    the corner normal where it is not the default."""
+    name = f"dt{cell['dt_s']:g}-{cell['sliding']}-{cell['wall_rule']}"
+    if cell["corner_normal"] != cfg["model"]["corner_normal"]:
+        name += f"-{cell['corner_normal']}"
+    return name
+
+
+def dl_name(v: dict) -> str:
+    lo, hi = v["length_bounds"]
+    return f"l{lo:g}-{hi:g}" + ("-dtl" if v["dt_follows_length"] else "")
+
+
+def model_of(cfg: dict, cell: dict, dl: dict | None = None) -> dict:
+    """The model section of a cell (and D_l variant): the config's, with the reading's choices."""
+    m = dict(cfg["model"], **{d: cell[d] for d in CELL_DIMS})
+    if dl is not None:
+        lo, hi = dl["length_bounds"]
+        m["length"] = dict(m["length"], l_min_mm=float(lo), l_max_mm=float(hi))
+        m["dt_follows_length"] = dl["dt_follows_length"]
+    return m
+
+
+def record_interval(dt: float, frames_s: float) -> float:
+    """Frames of a reading's runs: every step for a step of at least ``frames_s``, else the smallest
+    multiple of dt at or above it."""
+    return dt if dt >= frames_s else dt * math.ceil(frames_s / dt - 1e-9)
+
+
+def whole_frames(duration: float, rec: float) -> float:
+    """``duration`` rounded up to a whole number of frames (a step of 0.862 s does not tile 10000 s)."""
+    return rec * math.ceil(duration / rec - 1e-9)
+
+
+def merged_exit_lengths(min_exit_s: float, si: float) -> int:
+    """How many exit lengths (k = 1, 2, ... sampling intervals) a minimum exit merges: k si < m
+    (to events.EXIT_TOL_S); 0 is any exit."""
+    return max(0, math.ceil((min_exit_s - events.EXIT_TOL_S) / si - 1e-9) - 1) if min_exit_s > events.EXIT_TOL_S else 0
+
+
+def analysis_grid(cfg: dict, rec: float) -> list[dict]:
+    """The distinct analyses of a run recorded every ``rec`` s: every (sampling, stay end, d_c) of the
+    grid, those that are the same computation once, with the grid values each ``stands_for``."""
+    an = cfg["readings"]["analysis"]
+    rows: dict = {}
+    for s, m, d_c in itertools.product(an["sample_s"], an["min_exit_s"], an["d_c_mm"]):
+        si = rec if s == FRAMES else rec * math.ceil(float(s) / rec - 1e-9)
+        k = merged_exit_lengths(float(m), si)
+        key = (round(si, 9), k, float(d_c))
+        if key not in rows:
+            rows[key] = {
+                "sample_interval_s": si,
+                "stay_end_rule": "min_exit",
+                "min_exit_s": float(m),
+                "d_c_mm": float(d_c),
+                "merged_exits": k,
+                "stands_for": [],
+            }
+        rows[key]["stands_for"].append({"sample_s": s, "min_exit_s": float(m)})
+    return list(rows.values())
+
+
+def combinations(cfg: dict) -> int:
+    """How many combinations of the screening's discrete choices there are (before merging): cells x
+    sampling x minimum exits x d_c."""
+    an = cfg["readings"]["analysis"]
+    return len(cells(cfg)) * len(an["sample_s"]) * len(an["min_exit_s"]) * len(an["d_c_mm"])
+
+
+def _run(
+    cfg: dict,
+    name: str,
+    chamber: dict,
+    Pe: float,
+    model: dict,
+    v_r,
+    fluct: bool,
+    lanes: int,
+    duration: float,
+    rec: float,
+) -> dict:
+    return {
+        "name": name,
+        "chamber": dict(chamber),
+        "Pe": float(Pe),
+        "model": _model_params(model, Pe, v_r, fluct),
+        "n_shards": 1,
+        "lanes": int(lanes),
+        "shard_duration_s": float(whole_frames(duration, rec)),
+        "record_interval_s": float(rec),
+        "burn_in_s": float(cfg["analysis"]["burn_in_s"]),
+        "seed": int(cfg["seed"]),
+    }
+
+
+def _chambers(cfg: dict) -> tuple[dict, dict]:
+    return (
+        cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0}),
+        cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0}),
+    )
+
+
+#: run names of the screening start with this and the screening's index (workflow: simulated in batches)
+SCREEN_PREFIX = "rd"
+#: run names of the refinement
+REFINE_PREFIX = "rf"
+
+
+def claims(rc: dict) -> tuple[list[dict], list[dict]]:
+    """The calibration and the held-out (validation) claims, from workflow/paper_values.yaml."""
+    by_id = {c["id"]: c for c in paper.load()["claims"]}
+    return [by_id[i] for i in rc["calibration"]], [by_id[i] for i in rc["validation"]]
+
+
+def discrepancy(claim: dict, z: float) -> float:
+    """A claim's term of the score: z^2 for a value ("equals the paper within its tolerance"); for an
+    ordering claim ("below"/"above" a reference) only the wrong side counts, max(0, z)^2 or
+    max(0, -z)^2, so a claim met by a wide margin adds nothing."""
+    if claim["compare"] == "below":
+        return max(0.0, z) ** 2
+    if claim["compare"] == "above":
+        return max(0.0, -z) ** 2
+    return z * z
+
+
+def score(metrics: dict, calib: list[dict], valid: list[dict]) -> dict:
+    """z and verdict of every claim, and the two sums of z^2 (a claim without a z, e.g. not measured,
+    counts as missing and is listed; a reading missing a calibration claim scores inf)."""
+    terms, missing, verdicts = {}, [], {}
+    for c in calib + valid:
+        ev = scorecard.evaluate(c, metrics)
+        verdicts[c["id"]] = ev["verdict"]
+        z = ev["z"]
+        if z is None or not math.isfinite(z):
+            missing.append(c["id"])
+        else:
+            terms[c["id"]] = z
+    s_cal = sum(discrepancy(c, terms[c["id"]]) for c in calib if c["id"] in terms)
+    s_val = sum(discrepancy(c, terms[c["id"]]) for c in valid if c["id"] in terms)
+    return {"z": terms, "missing": missing, "calibration": s_cal if all(c["id"] in terms for c in calib) else math.inf,
+            "validation": s_val, "validation_n": sum(c["id"] in terms for c in valid), "verdicts": verdicts}
+
+
+def _num(m: dict | None) -> dict | None:
+    return None if m is None else {k: m.get(k) for k in ("value", "se", "ci_low", "ci_high", "n")}
+
+
+def reading_key(row: dict) -> tuple:
+    """What identifies a screened reading across screenings: its cell and its analysis."""
+    c, a = row["cell"], row["analysis"]
+    return tuple(c[d] for d in CELL_DIMS) + (round(a["sample_interval_s"], 9), a["merged_exits"], a["d_c_mm"])
+
+
+def as_protocol(cfg: dict, row: dict) -> dict:
+    """A reading as a scenario overlay (model and analysis sections) for ``protocols/``."""
+    model = {d: row["cell"][d] for d in CELL_DIMS}
+    an = {k: row["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")}
+    if "dl" in row:
+        v = next(v for v in dl_variants(cfg) if dl_name(v) == row["dl"])
+        model["length"] = {"l_min_mm": v["length_bounds"][0], "l_max_mm": v["length_bounds"][1]}
+        model["dt_follows_length"] = v["dt_follows_length"]
+        an.update(tau_fit=row["tau_fit"], psi_fit=row["psi_fit"])
+    return {"model": model, "analysis": an}
