@@ -50,6 +50,7 @@ rule all_figures:
         f"{ACTIVE}/scorecard.csv",
         f"{ACTIVE}/scorecard.md",
         f"{ACTIVE}/reports/index.html",
+        f"{ACTIVE}/reports/article.html",
         ["results/sensitivity/ranking.md"] if ACTIVE == DEFAULT_ROOT else [],
 
 

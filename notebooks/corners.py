@@ -9,6 +9,9 @@
 # ---
 
 # %% [markdown]
+# [← index: every report, figure and the scorecard](index.html)
+
+# %% [markdown]
 # # Length fluctuations and corner trapping
 #
 # **What the paper claims.** At Pe = 13 the orientation at the corner, P(ψ_c), has Gaussian fits of
@@ -30,7 +33,7 @@ targets = targets.split(",")
 metrics = reports.load_metrics(results_dir, targets)
 claims = reports.claims_table(results_dir, targets)
 display(Markdown("**What we get.** " + reports.verdict_sentence(claims)))
-claims
+reports.html_table(claims)
 
 # %% [markdown]
 # ## Fig. 8(b,c): |ψ_b| vs mod(s, l) without and with length fluctuations
@@ -63,4 +66,4 @@ display(Markdown(reports.beyond_markdown(results_dir)))
 # ## Every number of this section
 
 # %%
-reports.metrics_table(metrics)
+reports.html_table(reports.metrics_table(metrics))

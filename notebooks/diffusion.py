@@ -9,6 +9,9 @@
 # ---
 
 # %% [markdown]
+# [← index: every report, figure and the scorecard](index.html)
+
+# %% [markdown]
 # # Rod dynamics with translational and rotational diffusion
 #
 # **What the paper claims.** With D_t = D_r l_r²/4 and Pe = v_r/(D_r l_r), the mean corner trapping
@@ -35,7 +38,7 @@ targets = targets.split(",")
 metrics = reports.load_metrics(results_dir, targets)
 claims = reports.claims_table(results_dir, targets)
 display(Markdown("**What we get.** " + reports.verdict_sentence(claims)))
-claims
+reports.html_table(claims)
 
 # %% [markdown]
 # ## Fig. 5: mean trapping time vs Pe
@@ -65,4 +68,4 @@ reports.figure(results_dir, "fig2d")
 # ## Every number of this section
 
 # %%
-reports.metrics_table(metrics)
+reports.html_table(reports.metrics_table(metrics))

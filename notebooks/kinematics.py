@@ -9,6 +9,9 @@
 # ---
 
 # %% [markdown]
+# [← index: every report, figure and the scorecard](index.html)
+
+# %% [markdown]
 # # Boundary alignment: the kinematic model and the SPR at the wall
 #
 # **What the paper claims.** A rigid self-propelled rod whose head slides without friction along a
@@ -34,7 +37,7 @@ targets = targets.split(",")
 metrics = reports.load_metrics(results_dir, targets)
 claims = reports.claims_table(results_dir, targets)
 display(Markdown("**What we get.** " + reports.verdict_sentence(claims)))
-claims
+reports.html_table(claims)
 
 # %% [markdown]
 # ## Fig. 3(b): ψ_b along the perimeter of the 40 mm square (Pe = 13)
@@ -64,4 +67,4 @@ reports.figure(results_dir, "fig4e")
 # ## Every number of this section
 
 # %%
-reports.metrics_table(metrics)
+reports.html_table(reports.metrics_table(metrics))

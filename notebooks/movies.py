@@ -9,6 +9,9 @@
 # ---
 
 # %% [markdown]
+# [← index: every report, figure and the scorecard](index.html)
+
+# %% [markdown]
 # # Movies S4-S6: the SPR model in the circle, the square and the polygon
 #
 # **What the paper shows.** Animations of the simulated rod (SI, "Movies"): circle R = 20 mm, square
@@ -57,4 +60,4 @@ reports.figure(results_dir, "movies")
 # ## Every number of this section
 
 # %%
-reports.metrics_table(metrics)
+reports.html_table(reports.metrics_table(metrics))

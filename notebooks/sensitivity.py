@@ -9,6 +9,9 @@
 # ---
 
 # %% [markdown]
+# [← index: every report, figure and the scorecard](index.html)
+
+# %% [markdown]
 # # Which of the paper's unstated choices decide its numbers
 #
 # The paper leaves open the time step, the sampling interval of the analysis, what ends a corner
@@ -45,13 +48,7 @@ display(
         )
     )
 )
-tau
-
-# %% [markdown]
-# ## Ranking of the choices and every effect
-
-# %%
-Markdown(Path(results_dir, "sensitivity", "ranking.md").read_text())
+reports.html_table(tau)
 
 # %% [markdown]
 # ## Every number under every choice
@@ -66,7 +63,13 @@ reports.figure(results_dir, "sensitivity")
 reports.figure(results_dir, "sensitivity_dt")
 
 # %% [markdown]
+# ## Ranking of the choices and every effect
+
+# %%
+reports.markdown_html(Path(results_dir, "sensitivity", "ranking.md").read_text())
+
+# %% [markdown]
 # ## The scorecard under each protocol
 
 # %%
-reports.scorecard_protocols(results_dir)
+reports.html_table(reports.scorecard_protocols(results_dir))

@@ -208,8 +208,9 @@ EOF
 say "scenario $SCEN built under Slurm in $(($(date +%s) - TS)) s ($(grep -c "SLURM jobid" "$W/slurm_scen.log" || true) Slurm jobs)"
 
 # ---- the readings search on the tiny config through the profile (issue 24): its screening batches,
-# its checkpoint, the refined runs it plans (simulate_rod jobs that parse the checkpoint's plan) and
-# the refinement are Slurm jobs; its summary is the local build's, byte for byte
+# its checkpoints (the top-up, the calibrated readings, the refinement's second round), the runs they
+# plan (simulate_rod jobs that parse the checkpoints' plans) and every evaluation are Slurm jobs; its
+# summary is the local build's, byte for byte
 say "local and Slurm builds of the readings search (tests/tiny.yaml)"
 (cd "$W/local" && "$PY" -m snakemake --profile profiles/local readings --configfile tests/tiny.yaml --quiet >"$W/local_readings.log" 2>&1) ||
     { tail -30 "$W/local_readings.log"; exit 1; }
@@ -220,7 +221,7 @@ TS=$(date +%s)
     find "$W/slurm/.snakemake/slurm_logs" -name "*.log" -newer "$W/slurm_scen.log" -exec sh -c 'echo "----- $1"; tail -30 "$1"' _ {} \; 2>/dev/null
     exit 1
 }
-for rule in readings_screen_s0 readings_calibrated readings_refine simulate_rod; do
+for rule in readings_screen_s0 readings_topup readings_rescreen readings_calibrated readings_refine readings_refine_more readings_refine2 simulate_rod; do
     grep -q "rule_$rule" "$W/slurm_readings.log" || { echo "slurm: no Slurm job of rule $rule in the readings build" >&2; exit 1; }
 done
 cmp "$W/local/results/readings/summary.md" "$W/slurm/results/readings/summary.md" ||

@@ -77,6 +77,49 @@ def test_every_link_and_source_names_a_file(pages):
     assert not broken, broken
 
 
+class _Cells(html.parser.HTMLParser):
+    """The text of every table cell of a page (outside <style> and <script>)."""
+
+    def __init__(self):
+        super().__init__()
+        self.cells, self._cell, self._skip = [], None, 0
+
+    def handle_starttag(self, tag, attrs):
+        if tag in ("style", "script"):
+            self._skip += 1
+        elif tag in ("td", "th"):
+            self._cell = []
+
+    def handle_endtag(self, tag):
+        if tag in ("style", "script"):
+            self._skip -= 1
+        elif tag in ("td", "th") and self._cell is not None:
+            self.cells.append("".join(self._cell).strip())
+            self._cell = None
+
+    def handle_data(self, data):
+        if self._cell is not None and not self._skip:
+            self._cell.append(data)
+
+
+def test_every_page_links_to_the_index_and_shows_clean_tables(pages):
+    """Issue 25: every report page links back to the index; no page shows a raw Markdown table; no
+    table cell reads NaN or is cut with an ellipsis."""
+    bad = []
+    for page in pages:
+        text = page.read_text()
+        hrefs = [ref for _, attr, ref in local_refs(page) if attr == "href"]
+        if page.name != "index.html" and "index.html" not in hrefs:
+            bad.append(f"{page.name}: no link to index.html")
+        body = re.sub(r"<(style|script)\b.*?</\1>", "", text, flags=re.S)
+        if "|---|" in body:
+            bad.append(f"{page.name}: a raw Markdown table")
+        p = _Cells()
+        p.feed(text)
+        bad += [f"{page.name}: cell {c!r}" for c in p.cells if c in ("NaN", "nan") or c.endswith(("…", "..."))]
+    assert not bad, bad[:20]
+
+
 def test_every_page_renders_with_its_images_in_a_real_browser(pages, tmp_path):
     exe = chromium()
     screens = REPORTS / "screens"

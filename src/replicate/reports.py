@@ -75,6 +75,88 @@ def _cell(x) -> str:
     return html.escape(str(x))
 
 
+def _decimals(low, high) -> int | None:
+    """Decimals that resolve a 95 % CI [low, high] to two significant digits of its width (None if
+    there is no finite, positive width)."""
+    import math
+
+    try:
+        w = float(high) - float(low)
+    except (TypeError, ValueError):
+        return None
+    if not (math.isfinite(w) and w > 0):
+        return None
+    return int(min(8, max(0, 1 - math.floor(math.log10(w)))))
+
+
+def number(x, decimals: int | None = None) -> str:
+    """A table cell: '' where missing (None, NaN), an integer as an integer, a float with
+    ``decimals`` decimals where its CI gives them, else 4 significant digits."""
+    import math
+
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "" if x is None or x != x else str(x)
+    if isinstance(x, bool):
+        return str(x)
+    if isinstance(x, int) or (isinstance(x, float) and x.is_integer() and abs(x) < 1e15 and decimals in (None, 0)):
+        return str(int(x))
+    if isinstance(x, float):
+        return f"{x:.{decimals}f}" if decimals is not None else f"{x:.4g}"
+    return str(x)
+
+
+#: columns formatted by the row's CI (value, its CI and its se)
+CI_COLUMNS = ("value", "ci_low", "ci_high", "se")
+
+
+def html_table(df: pd.DataFrame):
+    """The whole table as HTML (an IPython ``HTML``): every row and column, no cell cut, numbers as
+    :func:`number` writes them (a row with a 95 % CI gets the decimals its width needs)."""
+    from IPython.display import HTML
+
+    cols = list(df.columns)
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in cols)
+    out = [f"<table class='numbers'><thead><tr>{head}</tr></thead><tbody>"]
+    for r in df.to_dict("records"):
+        dec = _decimals(r.get("ci_low"), r.get("ci_high")) if "ci_low" in r else None
+        cells = [html.escape(number(r[c], dec if c in CI_COLUMNS else None)) for c in cols]
+        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+    out.append("</tbody></table>")
+    return HTML("\n".join(out))
+
+
+def markdown_html(md: str):
+    """Markdown as HTML (an IPython ``HTML``): pipe tables as tables, headings, list items and
+    paragraphs, with **bold** and *italic*; for the pages' generated Markdown (the sensitivity
+    ranking), so that no page shows a raw table."""
+    from IPython.display import HTML
+
+    out, table = [], []
+
+    def flush():
+        if table:
+            rows = [[c.strip() for c in ln.strip().strip("|").split("|")] for ln in table if not set(ln) <= set("|-: ")]
+            head = "".join(f"<th>{_md_inline(c)}</th>" for c in rows[0])
+            body = "".join("<tr>" + "".join(f"<td>{_md_inline(c)}</td>" for c in r) + "</tr>" for r in rows[1:])
+            out.append(f"<table class='numbers'><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")
+            table.clear()
+
+    for ln in md.splitlines():
+        if ln.lstrip().startswith("|"):
+            table.append(ln)
+            continue
+        flush()
+        if ln.startswith("#"):
+            level = min(6, len(ln) - len(ln.lstrip("#")))
+            out.append(f"<h{level}>{_md_inline(ln.lstrip('#').strip())}</h{level}>")
+        elif ln.lstrip().startswith(("- ", "* ")):
+            out.append(f"<ul><li>{_md_inline(ln.lstrip()[2:])}</li></ul>")
+        elif ln.strip():
+            out.append(f"<p>{_md_inline(ln)}</p>")
+    flush()
+    return HTML("\n".join(out))
+
+
 def _md_inline(text: str) -> str:
     """Escaped HTML of one Markdown line: **bold** and *italic* kept, backticks dropped."""
     import re

@@ -99,3 +99,34 @@ rule report_index:
         scenarios=lambda w: f"{DEFAULT_ROOT}/scenarios" if w.root == DEFAULT_ROOT else "",
     script:
         "../scripts/report_index.py"
+
+
+#: the readings search's summary, an input of results/'s article once it has been built (the search is
+#: not part of all_figures: after `snakemake readings`, the next build of the article includes it)
+READINGS_SUMMARY = "results/readings/summary.md"
+
+
+rule article:
+    """The replication article (replicate.article): every number from this root's results."""
+    input:
+        scorecard="{root}/scorecard.csv",
+        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in TARGETS],
+        template=str(BASE / "workflow" / "article" / "article.md.j2"),
+        readings=lambda w: [READINGS_SUMMARY] if w.root == DEFAULT_ROOT and os.path.exists(READINGS_SUMMARY) else [],
+        src=sources("article.py"),
+    output:
+        md="{root}/reports/article.md",
+        html="{root}/reports/article.html",
+    log:
+        "{root}/logs/report/article.log",
+    benchmark:
+        "{root}/benchmarks/report/article.tsv"
+    wildcard_constraints:
+        root=ROOT_RE,
+    params:
+        root=lambda w: w.root,
+        cfg=lambda w: {k: CFGS[w.root][k] for k in ("model", "analysis")},
+        targets=TARGETS,
+        readings_summary=lambda w: READINGS_SUMMARY if w.root == DEFAULT_ROOT and os.path.exists(READINGS_SUMMARY) else "",
+    script:
+        "../scripts/article.py"

@@ -1,0 +1,156 @@
+"""The replication article (target ``article``): a ReScience-C-style text whose every number comes
+from the results.
+
+The text is a Jinja2 template (``workflow/article/article.md.j2``) rendered to Markdown and then to
+HTML (python-markdown, tables extension).  Jinja2 rather than a notebook: the article is prose with
+numbers slotted in, a template keeps the prose readable as prose, and a test can read the template
+and refuse any numeric literal typed into it (``tests/test_article.py``).  The context (:func:`context`)
+holds only what the build wrote: the scorecard's rows, every target's metrics, the config's model
+section, the readings search's summary where it has been built, and provenance.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime
+import json
+import math
+import re
+from pathlib import Path
+
+from . import provenance
+
+TEMPLATE = provenance.PACKAGE.parents[1] / "workflow" / "article" / "article.md.j2"
+#: the paper (names it in the article's header)
+PAPER = {
+    "authors": "S. Kapadia and A. Kudrolli",
+    "title": "Dynamical Boundary Following and Corner Trapping of Undulating Worms",
+    "journal": "Soft Matter",
+    "doi": "10.1039/D5SM01043H",
+    "arxiv": "2501.10783",
+}
+
+
+def num(x, digits: int = 3) -> str:
+    """A number as the article prints it: ``digits`` significant digits, an integer as an integer,
+    '-' where missing."""
+    if x is None or x == "" or (isinstance(x, float) and not math.isfinite(x)):
+        return "-"
+    x = float(x)
+    if x.is_integer() and abs(x) < 1e6:
+        return str(int(x))
+    return f"{x:.{digits}g}"
+
+
+def with_ci(m: dict | None, digits: int = 3) -> str:
+    """'value [low, high]' of a metric or a scorecard row ('value' alone without a CI)."""
+    if not m:
+        return "-"
+    v, lo, hi = m.get("value"), m.get("ci_low"), m.get("ci_high")
+    if lo in (None, "") or hi in (None, "") or float(lo) == float(hi):
+        return num(v, digits)
+    return f"{num(v, digits)} [{num(lo, digits)}, {num(hi, digits)}]"
+
+
+def _float(x):
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        return None
+
+
+def context(root, cfg: dict, targets: list[str], readings_summary=None) -> dict:
+    """Everything the template may print, read from ``root`` (results/ or a scenario's folder)."""
+    root = Path(root)
+    rows = list(csv.DictReader(open(root / "scorecard.csv")))
+    claims = {}
+    for r in rows:
+        claims[r["id"]] = dict(r, **{k: _float(r[k]) for k in ("paper", "value", "ci_low", "ci_high", "z")})
+    counts = {v: sum(r["verdict"] == v for r in rows) for v in ("reproduced", "not reproduced", "not comparable")}
+    metrics = {
+        t: json.load(open(root / "metrics" / f"{t}.json"))["metrics"]
+        for t in targets
+        if (root / "metrics" / f"{t}.json").is_file()
+    }
+    by_target = {t: [] for t in targets}  # in the registry's order
+    for r in rows:
+        by_target.setdefault(r["target"], []).append(claims[r["id"]])
+    by_target = {t: v for t, v in by_target.items() if v}
+    readings = None
+    if readings_summary and Path(readings_summary).is_file():
+        text = Path(readings_summary).read_text()
+        pick = lambda head: next((ln for ln in text.splitlines() if ln.startswith(head)), "")  # noqa: E731
+        after = text.split("## What nothing reconciles", 1)
+        readings = {
+            "calibrate": pick("Screening 1: "),
+            "nothing": after[1].strip().splitlines()[0] if len(after) > 1 else "",
+            "best": next(
+                (
+                    ln
+                    for ln in text.split("### The best reading by calibration", 1)[-1].splitlines()
+                    if ln.strip() and not ln.startswith("(")
+                ),
+                "",
+            ),
+        }
+    corner = []
+    for k, m in metrics.get("corner_angle", {}).items():
+        match = re.fullmatch(r"mean_tau_a([\d.]+)_Pe([\d.]+)", k)
+        if match:
+            corner.append({"alpha": float(match.group(1)), "Pe": float(match.group(2)), "tau": m})
+    pes = sorted({c["Pe"] for c in corner})
+    corner_rows = [
+        {
+            "alpha": a,
+            "by_pe": {pe: next((c["tau"] for c in corner if c["alpha"] == a and c["Pe"] == pe), None) for pe in pes},
+        }
+        for a in sorted({c["alpha"] for c in corner})
+    ]
+    return {
+        "paper": PAPER,
+        "claims": claims,
+        "corner_pes": pes,
+        "corner_rows": corner_rows,
+        "counts": counts,
+        "total": len(rows),
+        "metrics": metrics,
+        "by_target": by_target,
+        "model": cfg["model"],
+        "analysis": cfg["analysis"],
+        "readings": readings,
+        "commit": provenance.git_commit(),
+        "date": datetime.date.today().isoformat(),
+    }
+
+
+def render(ctx: dict, template: Path = TEMPLATE) -> str:
+    """The article as Markdown."""
+    import jinja2
+
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(template.parent)),
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        autoescape=False,
+    )
+    env.filters.update(num=num, ci=with_ci)
+    return env.get_template(template.name).render(**ctx)
+
+
+def html_page(md_text: str) -> str:
+    """The Markdown article as a standalone HTML page with a link back to the index."""
+    import markdown
+
+    body = markdown.markdown(md_text, extensions=["tables", "toc"])
+    style = (
+        "body{font-family:serif;max-width:900px;margin:auto;padding:1em;line-height:1.45}"
+        "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"
+        "img{max-width:100%}"
+    )
+    return (
+        "<!doctype html><html lang='en'><head><meta charset='utf-8'><title>replicate: the replication article</title>"
+        f"<style>{style}</style></head><body>"
+        "<p><a href='index.html'>← index: every report, figure and the scorecard</a></p>"
+        f"{body}</body></html>\n"
+    )

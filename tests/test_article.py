@@ -1,0 +1,77 @@
+"""The replication article (issue 25, item 7): no number typed into its source, every number read
+from the results, rebuilt when they change."""
+
+import csv
+import json
+import re
+from pathlib import Path
+
+import yaml
+
+from replicate import article, config
+
+ROOT = Path(__file__).resolve().parents[1]
+CFG = config.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
+#: what the article's source may spell with digits: references to the paper's figures, equations,
+#: sections and movies, years, the paper's DOI and arXiv id, the CI level, D_t = D_r l_r^2/4 (an
+#: equation's constant), the commands of its code blocks
+ALLOWED = [
+    r"```.*?```",
+    r"\bEqs?\. \(\d+\)(-\(\d+\))?",
+    r"\bFigs?\. \d+(\([a-z, ]+\))?",
+    r"\bSec\. [IVX]+( [A-Z])?\b",
+    r"\bS\d(-S\d)?\b",
+    r"\b(19|20)\d\d\b",
+    re.escape(article.PAPER["doi"]),
+    re.escape(article.PAPER["arxiv"]),
+    r"\b95 %",
+    r"l_r\^2/4",
+]
+
+
+def _literals(text: str) -> list[str]:
+    text = re.sub(r"\{#.*?#\}|\{\{.*?\}\}|\{%.*?%\}", " ", text, flags=re.S)
+    for pattern in ALLOWED:
+        text = re.sub(pattern, " ", text, flags=re.S)
+    return re.findall(r"[^\s]*\d[^\s]*", text)
+
+
+def test_the_articles_source_holds_no_numeric_literal():
+    found = _literals(article.TEMPLATE.read_text())
+    assert not found, found
+    assert _literals("tau = 37 s, as Fig. 5 shows") == ["37"]  # (the check can fail)
+
+
+def _results(tmp_path, tau13: float) -> Path:
+    root = tmp_path / "results"
+    (root / "metrics").mkdir(parents=True)
+    cols = ["id", "description", "target", "unit", "paper", "value", "ci_low", "ci_high", "z", "verdict"]
+    rows = [
+        dict(zip(cols, (i, f"claim {i}", "fig5", "s", 37.0, v, v - 1, v + 1, 0.0, verdict)))
+        for i, v, verdict in (
+            ("S_tau_pe13", tau13, "not reproduced"),
+            ("S_pe_at_37s", 60.25, "not reproduced"),
+            ("S_tau_b_dl0", 11.5, "not reproduced"),
+            ("K_psi_o", 1.19, "reproduced"),
+        )
+    ]
+    with open(root / "scorecard.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, cols)
+        w.writeheader()
+        w.writerows(rows)
+    (root / "metrics" / "corner_angle.json").write_text(
+        json.dumps({"metrics": {"mean_tau_a90_Pe13": {"value": 12.5, "ci_low": 11.0, "ci_high": 14.0}}})
+    )
+    return root
+
+
+def test_every_number_comes_from_the_results_and_follows_them(tmp_path):
+    root = _results(tmp_path, 9.683)
+    md = article.render(article.context(root, CFG, ["fig5", "corner_angle"]))
+    assert "9.68 [8.68, 10.7]" in md and "60.2 [59.2, 61.2]" in md and "**1 are reproduced**" in md
+    assert "12.5 [11, 14]" in md  # the corner-angle table, from corner_angle's metrics
+    root2 = _results(tmp_path / "b", 12.25)
+    md2 = article.render(article.context(root2, CFG, ["fig5", "corner_angle"]))
+    assert "12.2 [11.2, 13.2]" in md2 and "9.68" not in md2
+    html = article.html_page(md)
+    assert "href='index.html'" in html and "<table>" in html and "|---|" not in html
