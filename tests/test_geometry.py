@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from replicate import geometry
+from replicate.walls import body_crosses_wall, reflex_clearance
 
 SQ = geometry.square(40.0)
 L = geometry.l_shape(40.0)
@@ -44,8 +45,8 @@ def test_body_crossing_at_the_notch():
     assert depth[1] == pytest.approx(np.sqrt(2) / 2, abs=1e-9)  # distance of (20, 20) from the line x + y = 41
     kind, walls, radius, convex = L.kernel_args()
     for (t, h), d in zip(zip(tail, head), depth):
-        assert walls.body_crosses_wall(t[0], t[1], h[0], h[1], walls) == (d > 0)
-    assert walls.reflex_clearance(14.0, 25.0, 25.0, 14.0, walls) == pytest.approx(np.hypot(0.5, 0.5))
+        assert body_crosses_wall(t[0], t[1], h[0], h[1], walls) == (d > 0)
+    assert reflex_clearance(14.0, 25.0, 25.0, 14.0, walls) == pytest.approx(np.hypot(0.5, 0.5))
     assert (SQ.body_depth(tail, head) == 0).all()
 
 
