@@ -27,6 +27,7 @@ report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/jobs.smk"
+include: "workflow/rules/inputs.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
@@ -36,7 +37,7 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/readings.smk"
 
 
-# every run is planned (the readings search's too): a damaged shard of any is rebuilt (simulate.smk)
+# every run is planned (the readings search's too): a damaged shard of any is rebuilt (inputs.smk)
 if workflow.is_main_process:
     outdate_damaged_shards()
 

@@ -52,7 +52,7 @@ def test_consecutive_shards_reproducible_shard_by_shard():
 def test_lanes_same_seed_identical_and_independent_of_call_size(monkeypatch):
     """A lane run is its config alone: how it is cut into kernel calls does not change a bit."""
     a = dynamics.simulate_lanes(SQ, M, 200.0, np.random.default_rng(9), 8, record_interval=0.1)
-    monkeypatch.setattr(dynamics, "STEPS_PER_CALL", 1000)  # many small calls
+    monkeypatch.setattr(dynamics.driver, "STEPS_PER_CALL", 1000)  # many small calls
     seen = []
     b = dynamics.simulate_lanes(
         SQ, M, 200.0, np.random.default_rng(9), 8, record_interval=0.1, progress=lambda d, t: seen.append(d)

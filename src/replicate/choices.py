@@ -22,6 +22,8 @@ from .base import ConfigError, safe_name_error
 NEEDS = ("runs", "analysis")
 #: the readings search's dimension names for the choices whose readings format differs
 _PAIR = "length_bounds_mm"  # {l_min_mm, l_max_mm} -> [lo, hi] in the readings search
+#: the sampling value meaning "every frame of the run": a search value of sample_s besides the key's own
+FRAMES = "frames"
 
 
 def overlay(choice: dict, value) -> dict:
@@ -116,6 +118,10 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
         for akey in c.get("applies") or {}:
             if leaf_schema(akey) is None:
                 msgs.append(f"{where}.applies: got key {akey!r}, allowed: a config key of the schema")
+        for v in c.get("search") or []:  # every grid value a value the key accepts ("frames": every frame)
+            why = None if (name == "sample_s" and v == FRAMES) else sub(v)
+            if why:
+                msgs.append(f"{where}.search: got {v!r}, allowed: {why}")
         if c.get("search") is not None:
             dims = READINGS_DIMENSIONS["simulation" if c["needs"] == "runs" else "analysis"]
             if name not in dims:

@@ -1,28 +1,3 @@
-def measure_inputs(wildcards):
-    t, root = wildcards.target, wildcards.root
-    ins = {"analyses": [analysis_of(e, root) for e in target_experiments(t, root)], "src": MEASURE_SRC[t]}
-    if t in PLANS[root]["frames"]:  # trajectories are drawn from the first rod's frames of these runs
-        ins["frames"] = [shards_of(e, root)[0] for e in PLANS[root]["frames"][t]]
-    if figures.REGISTRY[t].USES_KERNEL:  # runs the kernel itself: after the one compilation
-        ins["compiled"] = "results/.kernels_compiled"
-    return ins
-
-
-def measure_params(target, root=ACTIVE):
-    """Everything a target's measurement depends on: its config, the analysis config, its runs by role."""
-    plan, cfg = PLANS[root], CFGS[root]
-    return {
-        "target": target,
-        "target_config": cfg["targets"].get(target, {}),
-        "analysis": cfg["analysis"],
-        "model": cfg["model"],
-        "roles": plan["roles"][target],
-        "experiments": {e: plan["experiments"][e] for e in target_experiments(target, root) + plan["frames"].get(target, [])},
-        "analysed": target_experiments(target, root),
-        "framed": plan["frames"].get(target, []),
-    }
-
-
 rule analyse_experiment:
     input:
         shards=lambda w: shards_of_key(ANALYSES[w.akey]["sim"]),

@@ -12,54 +12,6 @@
 # has run: also at parse time, for the jobs of a cluster, once its output exists.
 import json
 
-
-def readings_register(specs):
-    """Put runs (name -> spec) in the shard cache; returns name -> its shard files."""
-    out = {}
-    for e, spec in specs.items():
-        k = rscen.sim_key(spec)
-        SPECS.setdefault(k, rscen.sim_spec(spec))
-        out[e] = shards_of_key(k)
-    return out
-
-
-def readings_plan():
-    """The refinement's cells (after the checkpoint readings_calibrated), their runs registered."""
-    with open(checkpoints.readings_calibrated.get().output[0]) as fh:
-        plan = json.load(fh)
-    for p in plan:
-        readings_register(p["runs"]["specs"])
-    return plan
-
-
-def readings_topups(group):
-    """The top-up runs of one screening job's cells (after the checkpoint readings_topup)."""
-    with open(checkpoints.readings_topup.get().output[0]) as fh:
-        return [t for t in json.load(fh) if t["group"] == group]
-
-
-def readings_more():
-    """The refinement's second round, by cell index (after the checkpoint readings_refine_more)."""
-    with open(checkpoints.readings_refine_more.get().output[0]) as fh:
-        return {m["c"]: m for m in json.load(fh)}
-
-
-def readings_round2(c):
-    """Refined cell ``c`` in its second round: the plan's cell with both rounds' rods, and each run's
-    shards of both rounds (the circle's of the first only)."""
-    cell, more = readings_plan()[c], readings_more()[c]
-    first = readings_register(cell["runs"]["specs"])
-    second = readings_register(more["runs"]["specs"])
-    shards = {e: first[e] + second.get(more["adds_to"].get(e), []) for e in first}
-    return {"cell": dict(cell, lanes=cell["lanes"] + more["extra_lanes"], round=2), "shards": shards}
-
-
-def readings_refined():
-    """The refined rows of every cell: its second round's where it has one."""
-    more = readings_more()
-    return [f"results/readings/refined{'2' if c in more else ''}/cell{c}.json" for c in range(len(readings_plan()))]
-
-
 READINGS_CFG = {k: CFG[k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
 READINGS_CALIBRATED = "results/readings/calibrated.json"
 READINGS_GROUPS = rreadings.screening_groups(READINGS_CFG)

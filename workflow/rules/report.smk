@@ -1,19 +1,3 @@
-def reading(root):
-    """What reading ``root`` holds, for its scorecard and index page (replicate.scenarios)."""
-    name = SCENARIO_OF[root]
-    return {
-        "scenario": name,
-        "overridden": SCEN["overridden"] if root == DEFAULT_ROOT else [],
-        "overlay": rscen.differences_from_default(CFGS[DEFAULT_ROOT], CFGS[root]) if name else [],
-    }
-
-
-def scenario_roots_built(root):
-    """The named scenarios whose columns the scorecard of ``root`` is asked for (compare_scenarios)."""
-    names = CFGS[root]["compare_scenarios"] if root == DEFAULT_ROOT else []
-    return [rscen.root(n) for n in names]
-
-
 rule scorecard:
     """The scorecard of the active root (results/, or a scenario's folder under --config scenario=NAME)."""
     input:

@@ -67,24 +67,6 @@ for _variant, _keys in SIM_BATCH_KEYS.items():
             "../scripts/simulate_batch.py"
 
 
-# ---------------------------------------------------------------------- damaged shards
-def outdate_damaged_shards():
-    """A shard that cannot be trusted (truncated, arrays missing, written for other physics than
-    its run's planned spec: simio.shard_damage) is named and its mtime set to 1970, older than its
-    inputs, so that this run rebuilds it and everything built from it.
-    (Its mtime alone would make Snakemake trust it; removing it would not do: Snakemake does
-    not rebuild a missing intermediate file whose dependants are up to date.)"""
-    from replicate import simio
-
-    for key in SPECS:
-        for k, path in enumerate(shards_of_key(key)):
-            if os.path.exists(path):
-                why = simio.shard_damage(path, SPECS[key], k)
-                if why:
-                    logger.warning(f"damaged shard {path} ({why}): marked out of date, it will be rebuilt")
-                    os.utime(path, (0, 0))
-
-
 onstart:
     # Temporary files a killed job left (SIGKILL runs no cleanup): with the lock held and before
     # any job of this run starts, none of them has a live writer (simio.remove_stale_parts).

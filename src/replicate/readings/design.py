@@ -7,11 +7,11 @@ from __future__ import annotations
 import itertools
 import math
 
-from .. import events, paper, scorecard
+from .. import choices, events, paper, scorecard
 from ..plan import _model_params
 
-#: the sampling value meaning "every frame of the run"
-FRAMES = "frames"
+#: the sampling value meaning "every frame of the run" (declared with the choices)
+FRAMES = choices.FRAMES
 #: the simulation dimensions of a cell, in the order their ``applies`` conditions are read
 CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal")
 #: the D_l run's own dimensions
