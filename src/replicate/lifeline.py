@@ -80,7 +80,8 @@ def start_of(pid):
         t = Path(f"/proc/{pid}/stat").read_text()
     except OSError:
         return None
-    return int(t[t.rindex(")") + 2:].split()[19])
+    f = t[t.rindex(")") + 2:].split()
+    return None if f[0] in ("Z", "X") else int(f[19])  # a zombie has finished: gone
 job_start = start_of(job)
 while start_of(job) == job_start:
     if start_of(anc) != start:
@@ -99,7 +100,9 @@ def hold() -> bool:
     if anc is not None:
         _held["watchdog"] = subprocess.Popen(
             [sys.executable, "-S", "-c", _WATCHDOG, str(os.getpid()), str(anc[0]), str(anc[1]), str(POLL_S)],
-            stdin=subprocess.DEVNULL, close_fds=True, start_new_session=True)
+            # no pipe of the job's: a caller reading Snakemake's output never waits on the watchdog
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, close_fds=True,
+            start_new_session=True)
     return anc is not None
 
 
