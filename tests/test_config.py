@@ -238,7 +238,10 @@ def test_yaml_syntax_error_names_file_line_and_column(tmp_path, capsys):
     f = tmp_path / "over.yaml"
     f.write_text("model:\n  dt_s: 0.01\n  sliding: [project\nanalysis:\n  d_c_mm: 2.0\n")
     assert config.main([str(f)]) == 1
-    assert f"{f}, line 4, column 9: not valid YAML: expected ',' or ']', but got ':'" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    # libyaml says "did not find expected ',' or ']'", the pure-Python parser "expected ',' or ']', but
+    # got ':'": the place and what was expected are the same
+    assert f"{f}, line 4, column 9: not valid YAML: " in err and "expected ',' or ']'" in err
     assert config.main([str(ROOT / "tests" / "tiny.yaml")]) == 0
     assert "valid:" in capsys.readouterr().out
     f.write_text("- 1\n")

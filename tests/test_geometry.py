@@ -160,3 +160,26 @@ def test_convex_cover_of_a_one_notch_polygon():
     assert G.square(40.0).convex_cover.shape[0] == 0 and G.circle(20.0).convex_cover.shape[0] == 0
     two_notches = G.polygon([(0, 0), (40, 0), (40, 40), (30, 40), (30, 20), (20, 20), (20, 40), (0, 40)])
     assert len(two_notches.reflex) == 2 and two_notches.convex_cover.shape[0] == 0
+
+
+@pytest.mark.parametrize(
+    "spec",
+    [
+        {"shape": "square", "size_mm": 40.0},
+        {"shape": "circle", "size_mm": 20.0},
+        {"shape": "lshape", "size_mm": 40.0},
+        {"shape": "polygon", "vertices": [[0, 0], [30, 0], [0, 4]]},  # a thin wedge: the bound rarely holds
+    ]
+    + [{"shape": "square", "size_mm": s} for s in (10.61, 11.0, 12.0, 15.0, 20.0)],
+)
+def test_rod_fits_shortcut_gives_the_monte_carlo_verdict(spec):
+    """placement.rod_fits skips the Monte Carlo where an inscribed disc already proves the share above
+    the threshold; across rod lengths up to the diameter its verdict is the estimate's own."""
+    from replicate import placement
+
+    ch = geometry.from_spec(spec)
+    v = ch.vertices if ch.kind != geometry.KIND_CIRCLE else None
+    longest = 2 * ch.radius if v is None else np.max(np.hypot(*(v[:, None] - v[None]).transpose(2, 0, 1)))
+    for l_r in np.linspace(0.5, 1.05 * longest, 23):
+        by_estimate = bool(l_r < longest) and placement.placement_share(spec, l_r) >= placement.MIN_PLACEMENT_SHARE
+        assert placement.rod_fits(spec, l_r) == by_estimate, (spec, l_r)

@@ -28,7 +28,12 @@ _SEXAGESIMAL = re.compile(r"[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?")
 _OCTAL = re.compile(r"[-+]?0[0-9_]+")
 
 
-class _StrictLoader(yaml.SafeLoader):
+#: libyaml's parser where PyYAML was built with it (five to ten times faster on config.yaml), the
+#: pure-Python one otherwise: the same documents and error marks (libyaml words its messages its own way)
+_SAFE = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _StrictLoader(_SAFE):
     """YAML's safe loader, refusing what YAML 1.1 reads silently otherwise: a key given twice in one
     mapping (the last one would win), sexagesimal numbers (``1:40`` read as 100) and leading-zero
     octals (``012`` read as 10).  Each refusal carries the line (ConstructorError, problem_mark)."""
@@ -72,7 +77,7 @@ def read_yaml(path) -> object:
         text = fh.read()
     try:
         aliases = (
-            sum(isinstance(t, yaml.AliasToken) for t in yaml.scan(text, Loader=yaml.SafeLoader)) if "*" in text else 0
+            sum(isinstance(t, yaml.AliasToken) for t in yaml.scan(text, Loader=_SAFE)) if "*" in text else 0
         )
         if aliases > MAX_ALIASES:
             raise ConfigError(

@@ -18,7 +18,7 @@ COMPARES = ("value", "below", "above", "same", "qualitative")
 @lru_cache(maxsize=4)
 def load(path: str | Path = PAPER_VALUES) -> dict:
     """The whole file, checked: unique ids, known comparisons."""
-    doc = yaml.safe_load(Path(path).read_text())
+    doc = yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506
     ids = [c["id"] for c in doc["claims"] + doc.get("context", []) + doc.get("beyond", [])]
     if len(ids) != len(set(ids)):
         raise ValueError(f"paper values: duplicate ids in {path}")

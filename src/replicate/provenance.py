@@ -89,6 +89,7 @@ def _imports(path: Path) -> frozenset[str]:
     return frozenset(out)
 
 
+@lru_cache(maxsize=None)
 def _file_of(module: str) -> Path | None:
     parts = module.split(".")[1:]
     f = PACKAGE.joinpath(*parts)
@@ -105,8 +106,14 @@ def sources(*files) -> list[str]:
     A rule lists these as inputs, so a change to any module its script uses reruns it, and only
     those (``workflow/rules/common.smk``).
     """
+    return sorted({str(p) for f in files for p in _closure(Path(f).resolve())})
+
+
+@lru_cache(maxsize=None)
+def _closure(start: Path) -> frozenset[Path]:
+    """The package's files that ``start`` imports, transitively (each module's package too)."""
     seen: set[Path] = set()
-    todo = [Path(f).resolve() for f in files]
+    todo = [start]
     while todo:
         f = todo.pop()
         for m in _imports(f):
@@ -118,4 +125,4 @@ def sources(*files) -> list[str]:
             if parent is not None and parent not in seen:  # a module's package __init__ runs first
                 seen.add(parent)
                 todo.append(parent)
-    return sorted(str(p) for p in seen)
+    return frozenset(seen)
