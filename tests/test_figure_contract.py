@@ -39,3 +39,28 @@ def test_no_figure_attribute_is_probed_outside_the_registry():
     assert len(files) > 40
     found = [f"{f.relative_to(ROOT)}: {m.group(0)}" for f in files for m in probe.finditer(f.read_text())]
     assert not found, found
+
+
+def test_every_figure_the_workflow_draws_is_in_the_registry():
+    """Figure targets (REGISTRY) and study figures (STUDIES): each results/figures/<name>.png a rule
+    writes is one of them, and each study figure's rule writes its png and finds its drawing."""
+    rules = {f: f.read_text() for f in ROOT.glob("workflow/rules/*.smk")}
+    written = {m for text in rules.values() for m in re.findall(r"results/figures/([A-Za-z0-9_]+)\.png", text)}
+    assert written, "no rule writes a named figure: the pattern no longer matches the rule files"
+    assert written <= set(figures.STUDIES) | set(figures.REGISTRY), written - set(figures.STUDIES)
+    for name, study in figures.STUDIES.items():
+        assert isinstance(study, figures.StudyFigure) and study.name == name and study.CAPTION
+        assert study.SECTION is None or study.SECTION in {f.SECTION for f in figures.REGISTRY.values()} | {
+            "sensitivity"
+        }
+        assert callable(study.drawer()) and study.drawing_file().is_file()
+        block = [t for t in rules.values() if re.search(rf"^rule {study.rule}:", t, re.M)]
+        assert len(block) == 1, f"{name}: rule {study.rule} not found once"
+        body = block[0].split(f"rule {study.rule}:", 1)[1].split("\nrule ", 1)[0]
+        assert f"results/figures/{name}.png" in body, f"rule {study.rule} does not write {name}.png"
+
+
+def test_a_study_figure_without_its_drawing_is_refused_by_name():
+    broken = figures.StudyFigure("x", None, "c", "readings", "readings", draw="no_such_function")
+    with pytest.raises(TypeError, match=r"study figure x: replicate.drawings.readings has no function no_such_"):
+        broken.drawer()

@@ -5,8 +5,8 @@
 
 SENS = PLANS[DEFAULT_ROOT]["sensitivity"]
 SENS_SRC = sources("sensitivity_point.py")
-SENS_SUMMARY_SRC = sources("sensitivity.py") + [str(SCRIPTS / "matplotlibrc")]
-PROTOCOLS = [v for v in SENS["variants"] if v.startswith("protocol_")]
+SENS_SUMMARY_SRC = sources("sensitivity.py", figures.STUDIES["sensitivity"].drawing_file()) + [str(SCRIPTS / "matplotlibrc")]
+PROTOCOLS = [v for v, variant in SENS["variants"].items() if variant["choice"] == "protocol"]
 #: the study's finest time step, against which the default's convergence is judged
 _DT_VALUES = (CFGS[DEFAULT_ROOT]["choices"].get("dt_s") or {}).get("values") or []
 SENS_FINEST_DT = f"dt{min(_DT_VALUES):g}" if _DT_VALUES else "default"
@@ -69,11 +69,14 @@ def _any_of(names):
     return "(?:" + "|".join(re.escape(e) for e in names) + ")"
 
 
-#: simulate_rod matches any key but the batched and the long ones, and the readings search's screening
-#: runs (named rd<screening>-..., simulated in batches by workflow/rules/readings.smk); simulate_rod_long the long
-_NOT_SINGLE = BATCHED + LONG
-_SCREENING = re.escape(rreadings.SCREEN_PREFIX) + r"\d+-"
-SINGLE_EXPERIMENT = "(?!{}/)(?!{})[^/]+".format(_any_of(_NOT_SINGLE), _SCREENING) if _NOT_SINGLE else f"(?!{_SCREENING})[^/]+"
+#: The readings search's screening runs, simulated in batches (one job per screening group, rules in
+#: workflow/rules/readings.smk): their cache keys, listed (a run's name carries no meaning decoded here)
+READINGS_CFG = {k: CFG[k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
+READINGS_GROUPS = rreadings.screening_groups(READINGS_CFG)
+SCREEN_KEYS = sorted({rscen.sim_key(s) for _g in READINGS_GROUPS for _runs in _g["runs"] for s in _runs.values()})
+#: simulate_rod matches any key but the batched, the long and the screening ones; simulate_rod_long the long
+_NOT_SINGLE = BATCHED + LONG + SCREEN_KEYS
+SINGLE_EXPERIMENT = "(?!{}/)[^/]+".format(_any_of(_NOT_SINGLE)) if _NOT_SINGLE else "[^/]+"
 LONG_EXPERIMENT = _any_of(LONG) if LONG else r"(?!)"
 
 

@@ -12,9 +12,7 @@
 # has run: also at parse time, for the jobs of a cluster, once its output exists.
 import json
 
-READINGS_CFG = {k: CFG[k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
 READINGS_CALIBRATED = "results/readings/calibrated.json"
-READINGS_GROUPS = rreadings.screening_groups(READINGS_CFG)
 READINGS_SHARDS = [readings_register({e: s for runs in g["runs"] for e, s in runs.items()}) for g in READINGS_GROUPS]
 READINGS_TOPUP = "results/readings/topup.json"
 READINGS_MORE = "results/readings/refine_more.json"
@@ -201,7 +199,7 @@ rule readings:
         screens=READINGS_FINAL,
         plan=READINGS_CALIBRATED,
         refined=lambda w: readings_refined(),
-        src=sources("readings.py"),
+        src=sources("readings.py", figures.STUDIES["readings"].drawing_file()),
     output:
         csv="results/readings/table.csv",
         refined="results/readings/refined.csv",

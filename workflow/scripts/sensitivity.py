@@ -7,8 +7,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from replicate import plotting, provenance, sensitivity, simio  # noqa: E402
-from replicate.drawings import sensitivity as figure  # noqa: E402
+from replicate import figures, plotting, provenance, sensitivity, simio  # noqa: E402
 
 plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
 points = {}
@@ -28,7 +27,7 @@ provenance_of = {
     ],
 }
 if snakemake.rule == "sensitivity_dt":  # the dt figure, in a job of its own beside the summary
-    fig = figure.draw_dt(points, sensitivity.NUMBERS, snakemake.params.dt_default)
+    fig = figures.STUDIES["sensitivity_dt"].drawer()(points, sensitivity.NUMBERS, snakemake.params.dt_default)
     plotting.save(fig, snakemake.output.png, snakemake.output.pdf, "sensitivity_dt", provenance_of)
 else:
     finest = points.get(snakemake.params.finest, {}).get("label", "?")
@@ -54,7 +53,7 @@ else:
         },
     )
     simio.save_json(snakemake.output.metrics, metrics)
-    fig = figure.draw(points, sensitivity.NUMBERS)
+    fig = figures.STUDIES["sensitivity"].drawer()(points, sensitivity.NUMBERS)
     plotting.save(fig, snakemake.output.png, snakemake.output.pdf, "sensitivity", metrics)
 with open(snakemake.log[0], "w") as log:
     print(f"{snakemake.rule}: {len(points)} variants", file=log)

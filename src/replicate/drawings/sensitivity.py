@@ -6,13 +6,6 @@ import numpy as np
 
 from .. import paper, plotting
 
-SECTION = "sensitivity"
-CAPTION = (
-    "Sensitivity study: each of the paper's key numbers under every one-choice-at-a-time variant (95 % error bars; "
-    "grey band: "
-    "the default; dashed red: the paper)."
-)
-
 
 def _number(pt, tgt, met):
     m = pt["metrics"].get(tgt, {}).get("metrics", {}).get(met)

@@ -9,6 +9,12 @@ lives apart, in ``replicate.drawings.<target>``, so a restyled panel reruns no m
 Snakefile's targets, the report captions and sections, and the experiment plan all derive from
 :data:`REGISTRY`.
 
+Two figures are drawn from a study's results rather than from runs of their own: the readings
+search's (``snakemake readings``) and the sensitivity study's two.  They are in the registry too, as
+:class:`StudyFigure` records in :data:`STUDIES` (their caption, report section, the rule that draws
+them and their drawing in ``replicate.drawings``), so this file lists every figure the workflow
+draws.
+
 Adding a figure: a new module here and its drawing in ``replicate.drawings``, one line in
 :data:`REGISTRY`, and (if it needs parameters or runs of its own) one entry under ``targets:`` in
 the config; the module's ``CONFIG_SCHEMA`` (a JSON schema of that entry) is then validated with the
@@ -90,6 +96,67 @@ class Figure:
 
 #: target name -> its Figure (the contract's attributes, defaults filled in)
 REGISTRY = {name: Figure.of(name, mod) for name, mod in _MODULES.items()}
+
+
+@dataclass(frozen=True)
+class StudyFigure:
+    """A figure drawn from a study's results (no runs, no ``measure``): its drawing is
+    ``replicate.drawings.<drawing>.<draw>``, called by the study's own rule ``rule`` with what the
+    study wrote.  ``SECTION`` is the report page that shows it (None: none does)."""
+
+    name: str
+    SECTION: str | None
+    CAPTION: str
+    rule: str
+    drawing: str
+    draw: str = "draw"
+
+    def drawer(self) -> Callable:
+        """The drawing function, imported when the figure is drawn (a measurement imports no drawing)."""
+        mod = import_module(f"..drawings.{self.drawing}", __name__)
+        if not callable(getattr(mod, self.draw, None)):
+            raise TypeError(f"study figure {self.name}: {mod.__name__} has no function {self.draw}")
+        return getattr(mod, self.draw)
+
+    def drawing_file(self) -> Path:
+        """The drawing's source file (an input of the rule that draws it)."""
+        return Path(__file__).resolve().parents[1] / "drawings" / f"{self.drawing}.py"
+
+
+#: figure name -> the study figure: results/figures/<name>.{png,pdf}
+STUDIES = {
+    s.name: s
+    for s in (
+        StudyFigure(
+            "readings",
+            None,
+            "Readings of the paper: (a) every reading of screening 1 by its two calibration numbers, coloured by "
+            "time-step class; (b) each reading's calibration score in screening 1 against screening 2 (fresh "
+            "streams); (c) the refined readings' calibration against the held-out claims, with the Pareto front.",
+            "readings",
+            "readings",
+        ),
+        StudyFigure(
+            "sensitivity",
+            "sensitivity",
+            "Sensitivity study: each of the paper's key numbers under every one-choice-at-a-time variant (95 % error "
+            "bars; grey band: the default; dashed red: the paper).",
+            "sensitivity",
+            "sensitivity",
+        ),
+        StudyFigure(
+            "sensitivity_dt",
+            "sensitivity",
+            "Convergence in the time step: the key numbers against dt, the default's dt marked.",
+            "sensitivity_dt",
+            "sensitivity",
+            "draw_dt",
+        ),
+    )
+}
+_clash = set(STUDIES) & set(REGISTRY)
+if _clash:
+    raise TypeError(f"figure names {sorted(_clash)}: both a figure target and a study figure")
 
 
 def module(target: str):
