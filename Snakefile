@@ -47,7 +47,7 @@ if workflow.is_main_process:
 rule all_figures:
     default_target: True
     input:
-        [target_outputs(t) for t in TARGETS],
+        [target_outputs(t) for t in FIGURE_TARGETS],
         f"{ACTIVE}/scorecard.csv",
         f"{ACTIVE}/scorecard.md",
         f"{ACTIVE}/reports/index.html",

@@ -159,13 +159,23 @@ targets:
     duration_s: 600.0                   # the trajectory drawn in panel (a): 10 min, as Fig. 6(b)
   corner_angle:                         # beyond the paper (issue 14; docs/model.md, "Beyond the paper"): no paper numbers
     sides: [3, 4, 5, 6, 8, 12]          # regular n-gons: interior angles 60, 90, 108, 120, 135, 150 deg; choice
+    apex_angles_deg: [90, 92.5, 95, 97.5, 100, 105, 108]   # hexagons with one corner of this angle (deg) and five of
+                                        # (720 - alpha)/5 = 122-126 deg (geometry.apex_hexagon_vertices): angles no
+                                        # regular polygon has; 90 and 108 repeat the square's and pentagon's in the
+                                        # same family, so the step's width is measured in one chamber shape; 92.5
+                                        # and 97.5 resolve the step where it is sharp (Pe 200: <tau> falls 7x from
+                                        # 90 to 95 deg); choice
+    arrival_bin_deg: 15.0               # bins of the arrival heading psi_c - psi_bis (deg) in the figure; choice
     side_mm: 40.0                       # every polygon's side (mm); choice: the paper's square (n = 4 is it), so the
                                         # wall run between corners is the same for every angle (module docstring)
     square_chamber: square40            # the chamber whose runs n = 4 reuses (must be the square of side side_mm)
-    Pe: [1.0, 13.0, 60.0]               # low, the paper's, and where our square's <tau> reaches 37 s (fig5); choice
+    Pe: [1.0, 13.0, 60.0, 200.0]        # low (its stays, ~1.3 s, sit at the 1 s sampling floor: no claim is made
+                                        # at Pe 1), the paper's, where our square's <tau> reaches 37 s (fig5), and
+                                        # a low-noise one to see the step sharpen; choice
     lanes: 16                           # rods per run
-    shard_duration_s: [1700.0, 2200.0, 3200.0]  # per rod and Pe, burn-in included; choice: ~1000 stays per run
-                                        # at Pe 13 in the square (se(<tau>) ~ 3 %); n = 4 reuses the longer main runs
+    shard_duration_s: [1700.0, 2200.0, 3200.0, 6000.0]  # per rod and Pe, burn-in included; choice: ~1000 stays
+                                        # per run at Pe 13 in the square (se(<tau>) ~ 3 %), longer where stays are
+                                        # longer; n = 4 reuses the longer main runs
     record_interval_s: 1.0              # frames at the analysis interval (s)
     noise:                              # which noise frees the rod: alpha = 90 deg (the 40 mm square)
       Pe: 13.0                          # paper: Pe = 13
@@ -178,6 +188,24 @@ targets:
       lanes: 16
       duration_s: 300.0                 # followed from t = 0 (s); choice: 30 x the default <tau> at 90 deg
       record_interval_s: 0.1            # s; resolution of the first exit times
+      within_mm: 0.5                    # head this close to the vertex (mm): "at the vertex", where the heading's
+                                        # diffusion is measured; choice: 1/6 of d_c, ~ the head's step in 0.1 s
+  corner_escapes:                       # beyond the paper (issue 28; docs/model.md): rods from the 90-degree vertex, D_t = 0
+    chamber: square40                   # the 40 mm square (its vertex 0); the paper's chamber
+    Pe: 13.0                            # paper: Pe = 13
+    lanes: 256                          # rods per rule and dt; issue 28: >= 256
+    duration_s: 1500.0                  # followed from t = 0 (s); choice: ~3x the mean escape under the default
+                                        # rule (~430 s), so most rods escape and the rest are censored
+    record_interval_s: 2.0              # s; exit times to 2 s, against escape times of 10^2-10^3 s
+    dt_s: [0.005, 0.0025, 0.00125, 0.000625]   # time steps (s) for the extrapolation to dt -> 0; choice: the
+                                        # default and 2, 4, 8x finer (slide_all's rate still moves between them;
+                                        # docs/model.md); the finest step costs half the target
+    sliding: [slide_excess, slide_all, project]   # every head-sliding realisation (model.sliding)
+    walls:                              # every wall rule (model.wall_rule) and, under zero_normal, corner normal
+      - {wall_rule: excess}
+      - {wall_rule: zero_normal, corner_normal: vertex}
+      - {wall_rule: zero_normal, corner_normal: per_wall}
+    default_Dt_duration_s: 300.0        # the comparison run with the default D_t (s): its mean escape is ~11 s
   movies:                               # Movies S4-S6 (SI, "Movies"), target movies (docs/usage.md, "Movies")
     movies:                             # one rod each; paper: S4 circle R = 2 cm, S5 square l = 4 cm,
       S4: {chamber: circle20, Pe: 9.5, v_r_mm_s: 1.25}   # S6 polygon, l_r = 15 mm; Pe not stated:

@@ -36,6 +36,7 @@ def test_default_config_is_valid_and_plans_every_target():
         "fig9",
         "polygon",
         "corner_angle",
+        "corner_escapes",
         "movies",
     }
     # the Pe = 13 square run is shared, not duplicated

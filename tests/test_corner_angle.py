@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from replicate import config, dynamics, geometry, paper, plan, scorecard
+from replicate import config, dynamics, geometry, paper, plan, scorecard, trapping
 from replicate.figures import corner_angle
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -89,8 +89,10 @@ def test_plan_reuses_the_square_runs_and_keeps_vertex_starts_apart():
 def test_durations_must_match_the_pe_list():
     cfg = copy.deepcopy(BASE)
     cfg["targets"]["corner_angle"]["shard_duration_s"] = [1000.0]
+    n_pe = len(cfg["targets"]["corner_angle"]["Pe"])
     with pytest.raises(
-        config.ConfigError, match=r"targets.corner_angle.shard_duration_s: got 1 durations, allowed: one per Pe \(3\)"
+        config.ConfigError,
+        match=rf"targets.corner_angle.shard_duration_s: got 1 durations, allowed: one per Pe \({n_pe}\)",
     ):
         plan.plan(config.load(cfg))
 
@@ -138,7 +140,7 @@ def _vertex_run(n, D_t, lanes, duration, seed):
                                   initial=dynamics.start_states(ch, m, "vertex", lanes))
     rods = [run.lane(i) for i in range(lanes)]
     fr = [{"t": r.t, "centre": r.centre, "theta": r.theta, "length": r.length} for r in rods]
-    return corner_angle._exits(fr, ch.vertices[ch.corners[0]], 3.0)
+    return trapping.first_exits(fr, ch.vertices[ch.corners[0]], 3.0)
 
 
 def test_a_60_degree_corner_holds_a_rod_without_translational_noise():
@@ -166,7 +168,7 @@ def test_point_particle_reference_is_the_exact_law():
 def test_beyond_rows_carry_our_value_and_say_why_where_there_is_none():
     doc = paper.load()
     beyond = doc["beyond"]
-    assert beyond and all(b["target"] == "corner_angle" for b in beyond)
+    assert beyond and all(b["target"] in ("corner_angle", "corner_escapes") for b in beyond)
     ids = [c["id"] for c in doc["claims"] + doc["context"] + beyond]
     assert len(ids) == len(set(ids))
     first, second = beyond[0], beyond[1]
@@ -193,24 +195,45 @@ def test_beyond_rows_carry_our_value_and_say_why_where_there_is_none():
 
 
 def test_every_beyond_row_names_a_metric_the_target_writes():
-    """The ids in paper_values.yaml's beyond section are metrics corner_angle.measure writes (by name)."""
-    t = BASE["targets"]["corner_angle"]
-    alphas = {f"{corner_angle.alpha_deg(n):g}" for n in t["sides"]}
-    pes = {f"{pe:g}" for pe in t["Pe"]}
+    """The ids in paper_values.yaml's beyond section are metrics corner_angle.measure and
+    corner_escapes.measure write (by name, from the config's angles, Pe, factors and rules)."""
     import re
 
+    from replicate.figures import corner_escapes
+
+    t = BASE["targets"]["corner_angle"]
+    alphas = {f"{corner_angle.alpha_deg(n):g}" for n in t["sides"]}
+    apexes = {f"{a:g}" for a in t["apex_angles_deg"]}
+    pes = {f"{pe:g}" for pe in t["Pe"]}
+    tags = {tag for tag, _ in corner_escapes.rules(BASE["targets"]["corner_escapes"])}
+    per_angle = ("mean_tau|tau_b|psi_c_sd|corner_fraction|trapped_share|arrival_in_cone_share|trapped_share_in_cone|"
+                 "trapped_share_out_cone|arrival_explained")
+    seen = set()
     for b in paper.load()["beyond"]:
-        m = re.fullmatch(r"(mean_tau|tau_b|psi_c_sd|corner_fraction)_a(\d+)_Pe([\d.]+)", b["metric"])
-        if m:
-            assert m.group(2) in alphas and m.group(3) in pes, b
+        name = b["metric"]
+        if b["target"] == "corner_escapes":
+            m = re.fullmatch(r"escape_(rate|mean)_(.+)_dt0", name)
+            assert name == "escape_mean_default_Dt" or (m and m.group(2) in tags), b
+            seen.add("escapes")
             continue
-        m = re.fullmatch(r"(mean_tau|tau_b)_D_(t|r)([\d.]+)x", b["metric"])
+        m = re.fullmatch(rf"({per_angle})_(a|apex)([\d.]+)_Pe([\d.]+)", name)
+        if m:
+            assert m.group(3) in (alphas if m.group(2) == "a" else apexes) and m.group(4) in pes, b
+            assert not (m.group(1) == "corner_fraction" and m.group(2) == "apex"), b  # the apex's is not measured
+            seen.add(m.group(2))
+            continue
+        m = re.fullmatch(r"transition_width_Pe([\d.]+)", name)
+        if m:
+            assert m.group(1) in pes, b
+            continue
+        m = re.fullmatch(r"(mean_tau|tau_b)_D_(t|r)([\d.]+)x", name)
         if m:
             f = t["noise"]["D_t_factors" if m.group(2) == "t" else "D_r_factors"]
             assert float(m.group(3)) in f, b
             continue
-        m = re.fullmatch(r"(left_share|first_exit)_a(\d+)_(Dt0|Dt1x)", b["metric"])
+        m = re.fullmatch(r"(left_share|first_exit|vertex_heading_D_over_D_r)_a(\d+)_(Dt0|Dt1x)", name)
         assert m and m.group(2) in alphas, b
+    assert seen == {"a", "apex", "escapes"}
 
 
 def test_report_text_shows_angle_brackets_as_text(tmp_path):

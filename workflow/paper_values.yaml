@@ -385,7 +385,8 @@ context:
   - {id: E_pe_worm, description: Peclet number of the worm v_h / (D_r^w l_e), paper: 6.0, unit: "", where: Sec. IV B}
   - {id: E_corner_88, description: head in the corners over 88 % of the time (one trajectory), paper: 0.88, unit: "", where: Fig. 2(c)}
 
-# Beyond the paper: numbers the paper does not give (target corner_angle, issue 14), shown in the
+# Beyond the paper: numbers the paper does not give (targets corner_angle and corner_escapes, issues 14
+# and 28), shown in the
 # scorecard's own section with our value and 95 % CI; no verdict (there is nothing to compare with).
 beyond:
   - {id: B_tau_a60_pe13, description: "<tau> at a 60 deg corner (triangle, side 40 mm), Pe = 13", target: corner_angle, metric: mean_tau_a60_Pe13, unit: s}
@@ -401,8 +402,34 @@ beyond:
   - {id: B_tau_dt2, description: "<tau> at 90 deg, Pe = 13, D_t twice the default", target: corner_angle, metric: mean_tau_D_t2x, unit: s}
   - {id: B_tau_dr4, description: "<tau> at 90 deg, D_r four times the default at the default D_t", target: corner_angle, metric: mean_tau_D_r4x, unit: s}
   - {id: B_left_a60_dt0, description: "share of rods started at a 60 deg vertex with D_t = 0 that leave it within the run", target: corner_angle, metric: left_share_a60_Dt0, unit: ""}
-  - {id: B_left_a90_dt0, description: "share of rods started at a 90 deg vertex with D_t = 0 that leave it within the run", target: corner_angle, metric: left_share_a90_Dt0, unit: ""}
   - {id: B_exit_a120_dt0, description: "mean first exit time from a 120 deg vertex with D_t = 0", target: corner_angle, metric: first_exit_a120_Dt0, unit: s}
+  - {id: B_tau_apex95_pe13, description: "<tau> at a 95 deg corner (apex hexagon), Pe = 13", target: corner_angle, metric: mean_tau_apex95_Pe13, unit: s}
+  - {id: B_tau_apex100_pe13, description: "<tau> at a 100 deg corner (apex hexagon), Pe = 13", target: corner_angle, metric: mean_tau_apex100_Pe13, unit: s}
+  - {id: B_tau_apex105_pe13, description: "<tau> at a 105 deg corner (apex hexagon), Pe = 13", target: corner_angle, metric: mean_tau_apex105_Pe13, unit: s}
+  - {id: B_tau_a90_pe200, description: "<tau> at 90 deg (the square), Pe = 200", target: corner_angle, metric: mean_tau_a90_Pe200, unit: s}
+  - {id: B_tau_apex95_pe200, description: "<tau> at 95 deg (apex hexagon), Pe = 200", target: corner_angle, metric: mean_tau_apex95_Pe200, unit: s}
+  - {id: B_width_pe13, description: "20-80 % width of the fall of <tau> between 90 and 108 deg (apex hexagons), Pe = 13", target: corner_angle, metric: transition_width_Pe13, unit: deg}
+  - {id: B_width_pe60, description: "20-80 % width of the fall of <tau> between 90 and 108 deg (apex hexagons), Pe = 60", target: corner_angle, metric: transition_width_Pe60, unit: deg}
+  - {id: B_width_pe200, description: "20-80 % width of the fall of <tau> between 90 and 108 deg (apex hexagons), Pe = 200", target: corner_angle, metric: transition_width_Pe200, unit: deg}
+  - {id: B_trap_a90_pe60, description: "trapping probability (stays >= 35 s) at 90 deg, Pe = 60", target: corner_angle, metric: trapped_share_a90_Pe60, unit: ""}
+  - {id: B_incone_a90_pe60, description: "share of arrivals with the heading in the holding cone at 90 deg, Pe = 60", target: corner_angle, metric: arrival_in_cone_share_a90_Pe60, unit: ""}
+  - {id: B_incone_apex95_pe60, description: "share of arrivals with the heading in the holding cone at 95 deg, Pe = 60", target: corner_angle, metric: arrival_in_cone_share_apex95_Pe60, unit: ""}
+  - {id: B_trapin_a90_pe60, description: "trapping probability of arrivals in the holding cone, 90 deg, Pe = 60", target: corner_angle, metric: trapped_share_in_cone_a90_Pe60, unit: ""}
+  - {id: B_trapout_a90_pe60, description: "trapping probability of arrivals outside the holding cone, 90 deg, Pe = 60", target: corner_angle, metric: trapped_share_out_cone_a90_Pe60, unit: ""}
+  - {id: B_explained_apex105_pe60, description: "share of the fall of the trapping probability from 90 to 105 deg that the arrival heading explains, Pe = 60", target: corner_angle, metric: arrival_explained_apex105_Pe60, unit: ""}
+  - {id: B_explained_a108_pe13, description: "share of the fall of the trapping probability from 90 to 108 deg that the arrival heading explains, Pe = 13", target: corner_angle, metric: arrival_explained_a108_Pe13, unit: ""}
+  - {id: B_vertexD_a90_dt0, description: "heading diffusion at the 90 deg vertex over D_r, D_t = 0", target: corner_angle, metric: vertex_heading_D_over_D_r_a90_Dt0, unit: ""}
+  - {id: B_vertexD_a90_dt1, description: "heading diffusion at the 90 deg vertex over D_r, default D_t", target: corner_angle, metric: vertex_heading_D_over_D_r_a90_Dt1x, unit: ""}
+  - {id: B_escape_default, description: "mean escape time from the 90 deg vertex, default D_t, rule and dt", target: corner_escapes, metric: escape_mean_default_Dt, unit: s}
+  - {id: B_escape_slide_excess_excess, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, slide excess / excess", target: corner_escapes, metric: escape_mean_slide_excess_excess_dt0, unit: s}
+  - {id: B_escape_slide_excess_zero_normal_vertex, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, slide excess / zero normal vertex", target: corner_escapes, metric: escape_mean_slide_excess_zero_normal_vertex_dt0, unit: s}
+  - {id: B_escape_slide_excess_zero_normal_per_wall, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, slide excess / zero normal per wall", target: corner_escapes, metric: escape_mean_slide_excess_zero_normal_per_wall_dt0, unit: s}
+  - {id: B_escape_slide_all_excess, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, slide all / excess", target: corner_escapes, metric: escape_mean_slide_all_excess_dt0, unit: s}
+  - {id: B_escape_slide_all_zero_normal_vertex, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, slide all / zero normal vertex", target: corner_escapes, metric: escape_mean_slide_all_zero_normal_vertex_dt0, unit: s}
+  - {id: B_escape_slide_all_zero_normal_per_wall, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, slide all / zero normal per wall", target: corner_escapes, metric: escape_mean_slide_all_zero_normal_per_wall_dt0, unit: s}
+  - {id: B_escape_project_excess, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, project / excess", target: corner_escapes, metric: escape_mean_project_excess_dt0, unit: s}
+  - {id: B_escape_project_zero_normal_vertex, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, project / zero normal vertex", target: corner_escapes, metric: escape_mean_project_zero_normal_vertex_dt0, unit: s}
+  - {id: B_escape_project_zero_normal_per_wall, description: "mean escape time from the 90 deg vertex with D_t = 0 at dt -> 0, project / zero normal per wall", target: corner_escapes, metric: escape_mean_project_zero_normal_per_wall_dt0, unit: s}
 
 # The paper's published numbering, counted once from its LaTeX source (revtex4-2, aps/pre): sections
 # I-V with subsections A, B, ...; equations numbered in order of their equation/align environments

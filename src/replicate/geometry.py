@@ -533,6 +533,25 @@ def regular_vertices(n: int, side: float) -> np.ndarray:
     return np.vstack([np.zeros((1, 2)), np.cumsum(edges[:-1], axis=0)])
 
 
+def apex_hexagon_vertices(alpha_deg: float, side: float = 40.0) -> np.ndarray:
+    """A hexagon with one corner of interior angle ``alpha_deg`` (the apex, at the origin) and five
+    equal corners of (720 - alpha)/5 degrees (122-126 for alpha = 90-108), mirror-symmetric about the
+    apex's bisector (the y axis): the apex's two walls and their neighbours have length ``side``
+    (mm), the two walls meeting on the axis the length that closes it.  Regular polygons give only
+    alpha = (n - 2) 180/n; this family gives any alpha in (60, 120) with the wall run into the apex
+    the same as in the regular polygons of side ``side``."""
+    if not 60.0 < alpha_deg < 120.0:  # the other five then exceed 120 degrees and the hexagon closes
+        raise ValueError(f"apex angle: got {alpha_deg!r} deg, allowed: 60 < alpha < 120")
+    al = np.radians(alpha_deg)
+    turn = np.pi - np.radians((720.0 - alpha_deg) / 5.0)  # exterior angle at each of the five
+    d = [np.pi / 2 - al / 2 + k * turn for k in range(3)]  # directions of the right-hand walls
+    v1 = side * np.array([np.cos(d[0]), np.sin(d[0])])
+    v2 = v1 + side * np.array([np.cos(d[1]), np.sin(d[1])])
+    v3 = v2 + (-v2[0] / np.cos(d[2])) * np.array([np.cos(d[2]), np.sin(d[2])])  # onto the axis
+    mirror = np.array([-1.0, 1.0])
+    return np.array([[0.0, 0.0], v1, v2, v3, v2 * mirror, v1 * mirror])
+
+
 def interior_angles(chamber: Chamber) -> np.ndarray:
     """Interior angle (rad) at each vertex of a polygon chamber (CCW)."""
     v = chamber.vertices

@@ -151,7 +151,9 @@ def beyond_rows(entries: list[dict], metrics: dict) -> list[dict]:
             "ci_low": None,
             "ci_high": None,
             "n": None,
-            "why": f"metric {b['metric']} not measured for {b['target']}",
+            "why": f"metric {b['metric']} not measured for {b['target']}"
+            if b["target"] in metrics
+            else f"target {b['target']} not built (snakemake --cores 2 {b['target']}; the scorecard then reads it)",
         }
         if m is not None:
             row.update(

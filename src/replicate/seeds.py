@@ -31,6 +31,11 @@ ANALYSIS_SEEDS = {
     "corner_angle.bootstrap": 0,  # + index of the run (angles: Pe-major; noise runs from 1000)
     "corner_angle.psi": 20,       # + index of the run; +100 for the sd
     "corner_angle.exit": 40,      # + index of the angle; +100 for the default-D_t starts
+    "corner_angle.apex_bootstrap": 5000,  # + index of the apex-hexagon run (Pe-major)
+    "corner_angle.apex_psi": 5200,        # + index of the apex-hexagon run; +100 for the sd
+    "corner_angle.width": 5400,           # + index of the Pe: draws for the step's width
+    "corner_angle.vertex_heading": 5500,  # + index of the angle; +100 for the default-D_t starts
+    "corner_angle.explained": 6000,       # + 100 x index of the Pe + the angle (deg)
     "fig9.scatter": 2,
     "fig9.mixture": 3,
     "fig9.rigid": 7,            # <tau> and the psi_c mean; +100 for the psi_c sd

@@ -46,10 +46,13 @@ EXPERIMENTS = PLAN["experiments"]
 TARGET_EXPERIMENTS = PLAN["targets"]
 #: every figure target, its report section and caption: from the registry (src/replicate/figures)
 TARGETS = list(figures.REGISTRY)
+#: the targets all_figures builds, the scorecard scores and the reports show (a target with
+#: IN_ALL_FIGURES = False is built only by name: snakemake corner_escapes)
+FIGURE_TARGETS = figures.ALL_FIGURES
 CAPTIONS = {t: fig.CAPTION for t, fig in figures.REGISTRY.items()}
 REPORT_SECTIONS = {}
-for _t, _fig in figures.REGISTRY.items():
-    REPORT_SECTIONS.setdefault(_fig.SECTION, []).append(_t)
+for _t in FIGURE_TARGETS:
+    REPORT_SECTIONS.setdefault(figures.REGISTRY[_t].SECTION, []).append(_t)
 #: the sensitivity study is the default reading's (its section is results/'s only)
 SCENARIO_SECTIONS = dict(REPORT_SECTIONS)
 REPORT_SECTIONS["sensitivity"] = ["sensitivity"]

@@ -36,6 +36,12 @@ def target_extra_outputs(target, root=ACTIVE):
     return fig.outputs(CFGS[root], root) if fig is not None and fig.outputs is not None else []
 
 
+def optional_built(root):
+    """The targets outside all_figures (IN_ALL_FIGURES = False) whose metrics ``root`` already has: the
+    scorecard reads them once built (as the article reads the readings summary)."""
+    return [t for t in TARGETS if t not in FIGURE_TARGETS and os.path.exists(f"{root}/metrics/{t}.json")]
+
+
 def target_outputs(target, root=ACTIVE):
     return [f"{root}/figures/{target}.png", f"{root}/figures/{target}.pdf", f"{root}/metrics/{target}.json"] + target_extra_outputs(target, root)
 

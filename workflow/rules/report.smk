@@ -8,12 +8,13 @@ rule scorecard:
 rule scorecard_table:
     """Every claim of the paper against the metrics of one root (results/ or a scenario's folder);
     results/'s also carries the sensitivity study's protocol columns and, where asked for
-    (compare_scenarios), a column per named scenario from that scenario's own build."""
+    (compare_scenarios), a column per named scenario from that scenario's own build.  A target outside
+    all_figures is read once it has been built (its beyond-the-paper rows say how to build it until then)."""
     input:
-        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in TARGETS],
+        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in FIGURE_TARGETS + optional_built(w.root)],
         claims=str(BASE / "workflow" / "paper_values.yaml"),
         protocols=lambda w: (expand("results/sensitivity/points/{variant}.json", variant=PROTOCOLS) if w.root == DEFAULT_ROOT else []),
-        scenarios=lambda w: [f"{r}/metrics/{t}.json" for r in scenario_roots_built(w.root) for t in TARGETS],
+        scenarios=lambda w: [f"{r}/metrics/{t}.json" for r in scenario_roots_built(w.root) for t in FIGURE_TARGETS],
         src=sources("scorecard.py"),
     output:
         csv="{root}/scorecard.csv",
@@ -26,7 +27,7 @@ rule scorecard_table:
         root=ROOT_RE,
     params:
         reading=lambda w: reading(w.root),
-        scenarios=lambda w: {SCENARIO_OF[r]: [f"{r}/metrics/{t}.json" for t in TARGETS] for r in scenario_roots_built(w.root)},
+        scenarios=lambda w: {SCENARIO_OF[r]: [f"{r}/metrics/{t}.json" for t in FIGURE_TARGETS] for r in scenario_roots_built(w.root)},
     script:
         "../scripts/scorecard.py"
 
@@ -63,8 +64,8 @@ rule report_index:
         html=lambda w: [f"{w.root}/reports/{s}.html" for s in sections_of(w.root)],
         scorecard="{root}/scorecard.md",
         scorecard_csv="{root}/scorecard.csv",
-        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in TARGETS],
-        movies=lambda w: [f for t in TARGETS for f in target_extra_outputs(t, w.root)],
+        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in FIGURE_TARGETS],
+        movies=lambda w: [f for t in FIGURE_TARGETS for f in target_extra_outputs(t, w.root)],
         src=sources("report_index.py"),
     output:
         "{root}/reports/index.html",
@@ -94,7 +95,7 @@ rule article:
     """The replication article (replicate.article): every number from this root's results."""
     input:
         scorecard="{root}/scorecard.csv",
-        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in TARGETS],
+        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in FIGURE_TARGETS],
         template=str(BASE / "workflow" / "article" / "article.md.j2"),
         readings=lambda w: [READINGS_SUMMARY] if w.root == DEFAULT_ROOT and os.path.exists(READINGS_SUMMARY) else [],
         src=sources("article.py"),
@@ -110,7 +111,7 @@ rule article:
     params:
         root=lambda w: w.root,
         cfg=lambda w: {k: CFGS[w.root][k] for k in ("model", "analysis")},
-        targets=TARGETS,
+        targets=FIGURE_TARGETS,
         readings_summary=lambda w: READINGS_SUMMARY if w.root == DEFAULT_ROOT and os.path.exists(READINGS_SUMMARY) else "",
     script:
         "../scripts/article.py"

@@ -44,6 +44,7 @@ _MODULES = {
     "fig9": import_module(".fig9", __name__),
     "polygon": import_module(".polygon", __name__),
     "corner_angle": import_module(".corner_angle", __name__),
+    "corner_escapes": import_module(".corner_escapes", __name__),
     "movies": import_module(".movies", __name__),
 }
 
@@ -61,7 +62,9 @@ class Figure:
     it measures), ``CONFIG_SCHEMA`` (JSON schema of ``targets.<name>``), ``ROLE_NEEDS`` (what each
     role's run must be: :func:`role_errors`), ``USES_KERNEL`` (its measurement runs the kernel),
     ``FRAMES_ALL_RODS`` (every rod's frames, not the first's), ``outputs(cfg, root)`` (files beyond
-    its figure and metrics) and ``config_errors(cfg)`` (checks of its section the schema cannot say).
+    its figure and metrics), ``config_errors(cfg)`` (checks of its section the schema cannot say) and
+    ``IN_ALL_FIGURES`` (False: a target built only when asked for by name, left out of all_figures,
+    the scorecard, the reports and the scenarios' builds; for studies too long for every build).
     The module itself stays reachable as ``module`` (for names of its own, such as the movies').
     """
 
@@ -80,6 +83,7 @@ class Figure:
     FRAMES_ALL_RODS: bool = False
     outputs: Callable | None = None
     config_errors: Callable | None = None
+    IN_ALL_FIGURES: bool = True
 
     @classmethod
     def of(cls, name: str, mod: ModuleType) -> "Figure":
@@ -96,6 +100,8 @@ class Figure:
 
 #: target name -> its Figure (the contract's attributes, defaults filled in)
 REGISTRY = {name: Figure.of(name, mod) for name, mod in _MODULES.items()}
+#: the targets all_figures builds (and the scorecard, the reports and a scenario's build read)
+ALL_FIGURES = [name for name, fig in REGISTRY.items() if fig.IN_ALL_FIGURES]
 
 
 @dataclass(frozen=True)
