@@ -196,7 +196,9 @@ targets:
     lanes: 256                          # rods per rule and dt; issue 28: >= 256
     duration_s: 1500.0                  # followed from t = 0 (s); choice: ~3x the mean escape under the default
                                         # rule (~430 s), so most rods escape and the rest are censored
-    record_interval_s: 2.0              # s; exit times to 2 s, against escape times of 10^2-10^3 s
+    record_interval_s: 1.0              # s; the analysis' sampling interval, so an escape is the end of a corner
+                                        # stay as everywhere else (measured, default rule, dt 0.005 s: mean escape
+                                        # 404, 426, 439 s sampled every 0.1, 1, 2 s: brief excursions are missed)
     dt_s: [0.005, 0.0025, 0.00125, 0.000625]   # time steps (s) for the extrapolation to dt -> 0; choice: the
                                         # default and 2, 4, 8x finer (slide_all's rate still moves between them;
                                         # docs/model.md); the finest step costs half the target

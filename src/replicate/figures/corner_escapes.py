@@ -39,7 +39,7 @@ CAPTION = (
     "against the default D_t's."
 )
 ANALYSED = ()
-#: built by name only (snakemake --cores 2 corner_escapes): ~4 min of runs on 2 cores, the length of
+#: built by name only (snakemake --cores 2 corner_escapes): about 5 min of runs on 2 cores, the length of
 #: all_figures itself; the scorecard includes it once built
 IN_ALL_FIGURES = False
 FRAMES = ("escapes", "default_Dt")
