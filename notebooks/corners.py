@@ -52,8 +52,11 @@ reports.figure(results_dir, "fig9")
 #
 # The polygon (L-shape) is the model analogue of Fig. 1(d); `corner_angle` asks what the paper leaves
 # open: how trapping depends on the corner's interior angle (regular polygons of side 40 mm, 60-150
-# degrees), and which noise frees the rod (docs/model.md, "Beyond the paper").  No paper
-# numbers: the scorecard lists ours in its "beyond the paper" section, shown below.
+# degrees, and hexagons with one corner of 90-108 degrees), how the arrival heading enters, and which
+# noise frees the rod (docs/model.md, "Beyond the paper").  The escape from the vertex without
+# translational noise under every wall rule is the target `corner_escapes`, built by name only
+# (`snakemake --cores 2 corner_escapes`); its rows below fill in once it is built.  No paper numbers:
+# the scorecard lists ours in its "beyond the paper" section, shown below.
 
 # %%
 for t in targets:

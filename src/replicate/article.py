@@ -94,23 +94,35 @@ def context(root, cfg: dict, targets: list[str], readings_summary=None) -> dict:
             ),
         }
     corner = []
+    widths = []
     for k, m in metrics.get("corner_angle", {}).items():
-        match = re.fullmatch(r"mean_tau_a([\d.]+)_Pe([\d.]+)", k)
+        match = re.fullmatch(r"mean_tau_(a|apex)([\d.]+)_Pe([\d.]+)", k)
         if match:
-            corner.append({"alpha": float(match.group(1)), "Pe": float(match.group(2)), "tau": m})
+            corner.append({"family": match.group(1), "alpha": float(match.group(2)), "Pe": float(match.group(3)),
+                           "tau": m})
+        match = re.fullmatch(r"transition_width_Pe([\d.]+)", k)
+        if match and m.get("value") is not None:
+            widths.append({"Pe": float(match.group(1)), "width": m})
     pes = sorted({c["Pe"] for c in corner})
+    hexagons = [c["alpha"] for c in corner if c["family"] == "apex"]
     corner_rows = [
         {
             "alpha": a,
-            "by_pe": {pe: next((c["tau"] for c in corner if c["alpha"] == a and c["Pe"] == pe), None) for pe in pes},
+            "hexagon": fam == "apex",
+            "by_pe": {
+                pe: next((c["tau"] for c in corner if (c["family"], c["alpha"], c["Pe"]) == (fam, a, pe)), None)
+                for pe in pes
+            },
         }
-        for a in sorted({c["alpha"] for c in corner})
+        for a, fam in sorted({(c["alpha"], c["family"]) for c in corner})
     ]
     return {
         "paper": PAPER,
         "claims": claims,
         "corner_pes": pes,
         "corner_rows": corner_rows,
+        "corner_widths": sorted(widths, key=lambda w: w["Pe"]),
+        "hexagon_range": [min(hexagons), max(hexagons)] if hexagons else None,
         "counts": counts,
         "total": len(rows),
         "metrics": metrics,

@@ -217,7 +217,8 @@ def runs(cfg: dict, add) -> dict:
     nz = t["noise"]
     sq = chamber_spec(cfg, 4)
     pe0 = nz["Pe"]
-    main = add(f"ngon4_pe{pe0:g}", sq, pe0, None, False, 1, nz["shard_duration_s"], rec, lanes=nz["lanes"])
+    # its own name: at a Pe of the angle sweep, "ngon4_pe<Pe>" is the sweep's run, of another duration
+    main = add(f"ngon4_noise_pe{pe0:g}", sq, pe0, None, False, 1, nz["shard_duration_s"], rec, lanes=nz["lanes"])
     d_t0 = default_D_t(cfg, pe0)
 
     def noise_run(tag, pe, D_t):
