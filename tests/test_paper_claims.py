@@ -50,10 +50,13 @@ def test_claim(claim, metrics, request):
         assert row["verdict"] == scorecard.NOT_COMPARABLE
         return
     paper = claim.get("paper")
-    if expected == scorecard.NOT_REPRODUCED:
+    if expected in (scorecard.NOT_REPRODUCED, scorecard.INCONCLUSIVE):
+        # a strict xfail: the claim must keep exactly this verdict (a change to reproduced, or between
+        # not reproduced and inconclusive, is noticed)
+        assert row["verdict"] == expected, f"{claim['id']}: expected {expected}, got {row['verdict']}: {_ours(row)}"
         request.applymarker(
             pytest.mark.xfail(
-                strict=True, reason=f"not reproduced: {_ours(row)} vs paper {row['paper']} {row['tolerance']}"
+                strict=True, reason=f"{expected}: {_ours(row)} vs paper {row['paper']} {row['tolerance']}"
             )
         )
     assert row["verdict"] == scorecard.REPRODUCED, (
@@ -75,6 +78,31 @@ def test_every_metric_carries_its_uncertainty(metrics):
                 assert "null" in v["method"] or "no error estimate" in v["method"], (t, name, v)
             else:
                 assert v["ci_low"] <= v["value"] <= v["ci_high"], (t, name, v)
+
+
+def test_one_quantity_has_one_estimate(metrics):
+    """Issue 35: <tau> at Pe = 13 in the 40 mm square, measured from the same run by fig5, fig7, fig9
+    and corner_angle, has one value and one CI in every metrics file (its resampling is seeded by
+    the stays, not by the file)."""
+    import math
+
+    seen = {t: metrics[t]["metrics"][k] for t, k in (("fig5", "mean_tau_Pe13"), ("fig7", "mean_tau_Pe13"),
+                                                     ("fig9", "mean_tau_Dl0"), ("corner_angle", "mean_tau_a90_Pe13"))
+            if t in metrics and k in metrics[t]["metrics"]}
+    assert len(seen) >= 3, sorted(seen)
+    first = next(iter(seen.values()))
+    for t, v in seen.items():
+        for k in ("value", "ci_low", "ci_high", "se", "n"):
+            assert math.isclose(v[k], first[k], rel_tol=1e-12), (t, k, v[k], first[k])
+
+
+def test_mirror_twins_get_the_same_verdict(metrics):
+    """Issue 35: mu2 = pi/2 - mu1 and sd2 = sd1 in a mirror-symmetric corner; a verdict rule that
+    respects the symmetry gives each pair one verdict, whatever it is."""
+    rows = {c["id"]: scorecard.evaluate(c, metrics) for c in CLAIMS["claims"]}
+    for c in CLAIMS["claims"]:
+        if c.get("twin_of"):
+            assert rows[c["id"]]["verdict"] == rows[c["twin_of"]]["verdict"], (c["id"], c["twin_of"])
 
 
 def test_scorecard_lists_every_claim(metrics):

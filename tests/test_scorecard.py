@@ -26,35 +26,146 @@ CLAIM = {
 }
 
 
-def test_value_rule():
-    assert sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(40.0)}}})["verdict"] == sc.REPRODUCED
-    assert sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(9.7)}}})["verdict"] == sc.NOT_REPRODUCED
-    assert sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(None)}}})["verdict"] == sc.NOT_COMPARABLE
-    assert sc.evaluate(CLAIM, {"t": {"metrics": {}}})["verdict"] == sc.NOT_COMPARABLE
+def _v(claim, metrics):
+    return sc.evaluate(claim, {"t": {"metrics": metrics}})["verdict"]
+
+
+def test_value_rule_is_an_equivalence_test_on_the_ci():
+    """Issue 35: inside the band 37 +- 8 = [29, 45] -> reproduced; wholly outside -> not; straddling
+    an edge -> inconclusive, whatever the point; the band's edges themselves count as inside."""
+    assert _v(CLAIM, {"a": m(40.0, 39.0, 41.0)}) == sc.REPRODUCED
+    assert _v(CLAIM, {"a": m(9.7, 9.4, 9.9)}) == sc.NOT_REPRODUCED
+    assert _v(CLAIM, {"a": m(46.0, 45.5, 46.5)}) == sc.NOT_REPRODUCED
+    assert _v(CLAIM, {"a": m(44.9, 44.0, 45.2)}) == sc.INCONCLUSIVE  # the point inside, the CI across 45
+    assert _v(CLAIM, {"a": m(45.1, 44.8, 45.9)}) == sc.INCONCLUSIVE  # the point outside, the CI across 45
+    assert _v(CLAIM, {"a": m(28.9, 28.0, 29.5)}) == sc.INCONCLUSIVE  # the lower edge
+    assert _v(CLAIM, {"a": m(37.0, 29.0, 45.0)}) == sc.REPRODUCED  # edges inclusive
+    assert _v(CLAIM, {"a": m(20.0, 10.0, 60.0)}) == sc.INCONCLUSIVE  # wider than the band
+    assert _v(CLAIM, {"a": m(None)}) == sc.NOT_COMPARABLE
+    assert _v(CLAIM, {}) == sc.NOT_COMPARABLE
+    no_ci = dict(m(40.0), ci_low=None, ci_high=None, se=None)
+    assert _v(CLAIM, {"a": no_ci}) == sc.INCONCLUSIVE  # a point alone decides nothing
+
+
+def test_interval_verdict_at_the_edges():
+    inf = float("inf")
+    assert sc.interval_verdict(1.0, 2.0, 1.0, 2.0) == sc.REPRODUCED
+    assert sc.interval_verdict(0.5, 1.0, 1.0, 2.0) == sc.INCONCLUSIVE  # touches the edge from outside
+    assert sc.interval_verdict(0.5, 0.999, 1.0, 2.0) == sc.NOT_REPRODUCED
+    assert sc.interval_verdict(-5.0, -1.0, -inf, 0.0) == sc.REPRODUCED
+    assert sc.interval_verdict(-1.0, 1.0, -inf, 0.0) == sc.INCONCLUSIVE
+    assert sc.interval_verdict(0.1, inf, -inf, 0.0) == sc.NOT_REPRODUCED
 
 
 def test_ordering_rules_use_the_ci():
     below = dict(CLAIM, compare="below", reference=1.0)
-    assert sc.evaluate(below, {"t": {"metrics": {"a": m(0.9, 0.85, 0.95)}}})["verdict"] == sc.REPRODUCED
-    assert sc.evaluate(below, {"t": {"metrics": {"a": m(0.9, 0.8, 1.05)}}})["verdict"] == sc.NOT_REPRODUCED
+    assert _v(below, {"a": m(0.9, 0.85, 0.95)}) == sc.REPRODUCED
+    assert _v(below, {"a": m(0.9, 0.8, 1.05)}) == sc.INCONCLUSIVE
+    assert _v(below, {"a": m(1.2, 1.1, 1.3)}) == sc.NOT_REPRODUCED
+
+
+def test_comparisons_of_two_metrics_use_the_ci_of_the_difference():
+    """Both sides' errors count: a difference of 4 with se 0.1 each is decided; the same difference
+    with se 3 each (se of the difference 4.2) is not."""
     above = dict(CLAIM, compare="above", reference=None, reference_metric="b")
-    assert sc.evaluate(above, {"t": {"metrics": {"a": m(5, 4, 6), "b": m(1)}}})["verdict"] == sc.REPRODUCED
+    assert _v(above, {"a": m(5, 4, 6), "b": m(1)}) == sc.REPRODUCED
+    wide = dict(m(5, 0, 10), se=3.0)
+    assert _v(above, {"a": wide, "b": dict(m(1), se=3.0)}) == sc.INCONCLUSIVE
+    below = dict(CLAIM, compare="below", reference=None, reference_metric="b")
+    r = sc.evaluate(below, {"t": {"metrics": {"a": dict(m(0.5047), se=0.003), "b": dict(m(0.5), se=0.003)}}})
+    assert r["verdict"] == sc.INCONCLUSIVE and abs(r["cmp_value"] - 0.0047) < 1e-12
+    assert abs((r["cmp_high"] - r["cmp_low"]) / 2 - sc.Z95 * (2 * 0.003**2) ** 0.5) < 1e-12
     same = dict(CLAIM, compare="same", reference=None, reference_metric="b", tolerance_rel=0.1)
-    assert sc.evaluate(same, {"t": {"metrics": {"a": m(10.5), "b": m(10.0)}}})["verdict"] == sc.REPRODUCED
-    assert sc.evaluate(same, {"t": {"metrics": {"a": m(7.0), "b": m(10.0)}}})["verdict"] == sc.NOT_REPRODUCED
+    assert _v(same, {"a": m(10.2), "b": m(10.0)}) == sc.REPRODUCED  # diff 0.2 +- 0.28 inside +- 1
+    assert _v(same, {"a": m(7.0), "b": m(10.0)}) == sc.NOT_REPRODUCED
+    assert _v(same, {"a": m(10.9), "b": m(10.0)}) == sc.INCONCLUSIVE  # diff 0.9 +- 0.28 across 1
+    assert _v(same, {"a": dict(m(10.2), se=None), "b": m(10.0)}) == sc.INCONCLUSIVE
+
+
+def test_every_angle_claim_and_its_mirror_image_get_the_same_verdict():
+    """Issue 35: psi -> pi/2 - psi maps an angle claim onto its mirror image; with an absolute
+    tolerance (kind: angle) the verdict cannot change, wherever our CI lies.  A relative tolerance
+    would fail here (0.18 +- 0.018 against 1.39 +- 0.139)."""
+    import math
+
+    claims = [c for c in sc.load_claims()["claims"] if c["kind"] == "angle" and c["compare"] == "value"]
+    assert {c["id"] for c in claims} >= {"S_short_mu1", "S_short_mu2", "S_psic_mean_dl0", "S_long_mean"}
+    for c in claims:
+        # offsets chosen so that no CI bound falls on a band edge (where rounding decides)
+        for centre in (c["paper"] + k * c["tolerance"] for k in (-2.3, -1.1, 0.0, 0.9, 3.1)):
+            for half in (0.001, 0.37 * c["tolerance"], 2.05 * c["tolerance"]):
+                metric = dict(m(centre, centre - half, centre + half), unit="rad")
+                mc, mm = sc.mirrored(c, metric)
+                assert _v(dict(c, target="t"), {c["metric"]: metric}) == _v(dict(mc, target="t"), {c["metric"]: mm}), (
+                    c["id"], centre, half)
+    # the rule that the test guards: a relative tolerance is refused for an angle
+    bad = dict(claims[0], tolerance_reason="rel10")
+    assert bad["kind"] == "angle" and math.isfinite(bad["paper"])
 
 
 def test_claims_file_is_complete():
     doc = sc.load_claims()
     for c in doc["claims"]:
-        assert c["expected"] in (sc.REPRODUCED, sc.NOT_REPRODUCED, sc.NOT_COMPARABLE), c["id"]
+        assert c["expected"] in sc.VERDICTS, c["id"]
+        assert c["class"] in sc.CLASSES and c["kind"] in sc.KINDS, c["id"]
         if c["compare"] == "value":
             assert c["tolerance"] > 0 and c["tolerance_reason"], c["id"]
+        if c["kind"] == "angle":
+            assert not c.get("tolerance_rel") and not str(c.get("tolerance_reason", "")).startswith("rel10"), c["id"]
         assert c["where"] and c["target"] and c["metric"], c["id"]
+    twins = {c["id"]: c["twin_of"] for c in doc["claims"] if c.get("twin_of")}
+    assert twins == {"S_short_mu2": "S_short_mu1", "S_short_sd2": "S_short_sd1"}
+
+
+def test_the_claims_file_refuses_a_relative_tolerance_on_an_angle(tmp_path):
+    import pytest
+    import yaml
+
+    from replicate import paper
+
+    doc = yaml.safe_load(paper.PAPER_VALUES.read_text())
+    c = next(c for c in doc["claims"] if c["id"] == "S_short_mu1")
+    c["tolerance_reason"] = "rel10"
+    f = tmp_path / "pv.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ValueError, match="S_short_mu1: an angle takes an absolute tolerance"):
+        paper.load(f)
+    c["tolerance_reason"], c["class"] = "x", "model_check"
+    f.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ValueError, match="needs class_why"):
+        paper.load(f)
+
+
+def test_the_headline_counts_simulation_results_and_twins_once():
+    rows = []
+    for id_, cls, twin, verdict in (("A", "simulation", "", sc.REPRODUCED), ("A2", "simulation", "A", sc.REPRODUCED),
+                                    ("B", "simulation", "", sc.NOT_REPRODUCED),
+                                    ("C", "simulation", "", sc.INCONCLUSIVE),
+                                    ("C2", "simulation", "C", sc.REPRODUCED),
+                                    ("K", "model_check", "", sc.REPRODUCED),
+                                    ("S", "symmetry_check", "", sc.REPRODUCED)):
+        rows.append({"id": id_, "class": cls, "twin_of": twin, "verdict": verdict})
+    h = sc.headline(rows)
+    assert h["simulation"] == {sc.REPRODUCED: 1, sc.INCONCLUSIVE: 1, sc.NOT_REPRODUCED: 1, sc.NOT_COMPARABLE: 0}
+    assert h["model_check"][sc.REPRODUCED] == 1 and h["symmetry_check"][sc.REPRODUCED] == 1
+    line = sc.headline_line(rows)
+    assert "**1 of 3 reproduced**, **1 inconclusive**, **1 not reproduced**" in line
+    assert "model checks: 1 of 1 reproduced; symmetry checks: 1 of 1 reproduced" in line
+
+
+def test_an_inconclusive_row_says_what_would_decide_it():
+    r = sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(44.0, 43.0, 46.0)}}})
+    assert r["verdict"] == sc.INCONCLUSIVE
+    # ours 1 s inside the upper edge 45, the CI's upper half 2 s: (2/1)^2 = 4 times the data
+    assert r["decide"].startswith("straddles the band's upper edge 45; ours lies 1 inside it, so about 4 times")
+    assert "make it reproduced" in r["decide"]
+    out = sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(46.0, 44.0, 47.0)}}})
+    assert "outside it" in out["decide"] and "make it not reproduced" in out["decide"]
 
 
 def test_z_distance_combines_tolerance_and_se():
     r = sc.evaluate(CLAIM, {"t": {"metrics": {"a": m(9.7)}}})
+    assert r["verdict"] == sc.NOT_REPRODUCED
     assert abs(r["z"] - (9.7 - 37.0) / (8.0**2 + 0.1**2) ** 0.5) < 1e-12
 
 
@@ -87,9 +198,11 @@ def test_the_scorecard_explains_itself():
     assert md.index("**Verdict rule.**") < md.index("| id |")
     assert "rel10" not in md.split("**Verdict rule.**")[1].split("\n", 1)[1]  # spelled out below the rule
     assert "10 % of the paper's value" in md and "| 9.7 s |" in md
-    assert "- **MISS**: ours 9.7 s is 27.3 s below the paper's 37 s, 19.3 s beyond the tolerance of +- 8 s." in md
-    assert "- **ORDER**: the paper says it lies below 1; our 95 % CI [0.8, 1.05] s does not." in md
-    assert "**Not reproduced** (3)" in md  # MISS and HIT (9.7 against 37 +- 8) and ORDER
+    assert ("- **MISS**: ours 9.7 s, 95 % CI [9.7, 9.7] s, against the band [29, 45] s: wholly below it; ours is "
+            "27.3 s below the paper's 37 s, 19.3 s beyond the tolerance of +- 8 s.") in md
+    assert ("- **ORDER**: ours 0.9 s, 95 % CI [0.8, 1.05] s, against the band below 1 s: straddles the band's upper "
+            "edge 1; ours lies 0.1 inside it, so about 2.3 times the data would make it reproduced") in md
+    assert "**Not reproduced** (2)" in md and "**Inconclusive** (1)" in md  # MISS and HIT; ORDER
 
 
 def test_a_protocol_column_says_how_many_claims_it_evaluates():

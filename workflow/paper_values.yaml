@@ -2,20 +2,34 @@
 # metric of ours it is compared with and a tolerance with its reason.  Read by the scorecard target
 # (replicate.scorecard) and by tests/test_paper_claims.py (one test per claim id).
 #
-# compare:  value      reproduced iff |ours - paper| <= tolerance
-#           below      reproduced iff our 95 % CI lies wholly below `reference` (paper's ordering claim)
-#           above      reproduced iff our 95 % CI lies wholly above `reference`
+# compare:  value      our 95 % CI against the band paper +- tolerance
+#           below      our 95 % CI against the half-line below `reference` (or, with `reference_metric`,
+#           above      the CI of the difference ours - reference metric against the half-line below/above 0)
+#           same       the CI of the difference ours - reference metric against +- tolerance_rel x reference
 #           qualitative  not comparable: the paper gives no number; our number is shown
-# Tolerance rule where the paper gives no +-: 10 % of the value ("rel10"), our stated criterion for
-# agreement of a stochastic simulation whose protocol the paper leaves open; where the paper quotes
-# +- (a spread or an experimental band) that is the tolerance.
+# Verdict (replicate.scorecard.interval_verdict): reproduced when the CI lies wholly inside the band,
+# not reproduced when wholly outside, inconclusive when it straddles an edge.  A comparison of two of
+# our metrics states why their errors add in quadrature (`reference_independent`).
+# class:    simulation (a result of the stochastic simulation), model_check (the stated law solved or
+#           imposed by the kernel), symmetry_check (fixed for any mirror-symmetric simulation); a check
+#           says why in `class_why`.  The headline counts simulation results only, a `twin_of` once.
+# kind:     scale (times, speeds, Pe) and spread (the width of an angle's distribution: unchanged by the
+#           mirror psi -> pi/2 - psi) may have the relative tolerance rel10 = 10 % of the paper's value, our
+#           stated criterion for a stochastic simulation whose protocol the paper leaves open; an angle has
+#           an absolute tolerance, the same for a claim and its mirror: angle_pi40 = 10 % of the corner's
+#           half-angle pi/4 = 0.0785 rad (the rel10 criterion taken at the bisector, where the three
+#           bisector claims had it before) or the precision of a quoted number; ordinal: a rank, a ratio or a
+#           share.  Where the paper quotes +- (a spread or an experimental band) that is the tolerance.
 # alternatives: metrics of the same quantity by the other analysis methods (fit methods); the scorecard
 #           evaluates the claim with each and marks it METHOD-DEPENDENT where a verdict flips.
 # expected: the verdict our default replication gives (checked by the tests as a strict xfail where
-# it is "not reproduced", so a change that alters it is noticed); `measured` records what we saw.
+# it is "not reproduced" or "inconclusive", so a change that alters it is noticed); `measured` records what we saw.
 claims:
   - id: K_psi_o
     description: stable boundary angle in the R = 20 mm circle, l_r = 15 mm (Eq. (8))
+    class: model_check
+    class_why: "acos(l_r / 2R) evaluated: the paper's Eq. (8), no simulation"
+    kind: angle
     paper: 1.19
     unit: rad
     where: Sec. kinematic model, Fig. 4(d)
@@ -27,6 +41,9 @@ claims:
     expected: reproduced
   - id: K_convergence
     description: psi_b(t) of Eq. (7) converges to psi_o from psi_b(0) = 0.01, 0.25, 0.5 psi_o
+    class: model_check
+    class_why: "Eq. (7) integrated: the noise-free law, not the stochastic model's result"
+    kind: angle
     paper: 1.19
     unit: rad
     where: Fig. 4(d)
@@ -38,6 +55,9 @@ claims:
     expected: reproduced
   - id: K_vh_fit
     description: head speed along the wall v_h_par = v_h sin psi_b with v_h = v_r = 1.74 mm/s (Eq. (1); model)
+    class: model_check
+    class_why: "the sliding law v_h_par = v_r sin psi_b is what the kernel imposes at the wall"
+    kind: scale
     paper: 1.74
     unit: mm/s
     where: Fig. 3(c), Eq. (1)
@@ -49,6 +69,9 @@ claims:
     expected: reproduced
   - id: K_vc_sin3
     description: centre speed along the wall v_c_par = v_r sin^3 psi_b with v_r = 1.74 mm/s (Eq. (6))
+    class: model_check
+    class_why: "the centre's sin^3 law follows from the imposed sliding law (Eq. (6))"
+    kind: scale
     paper: 1.74
     unit: mm/s
     where: Fig. 3(d), Eq. (6)
@@ -60,6 +83,9 @@ claims:
     expected: reproduced
   - id: K_curves_bound_scatter
     description: Eq. (5) curves from each corner bound the psi_b(s) scatter of the head in contact
+    class: model_check
+    class_why: "Eq. (5) against the noise-free geometry of the wall contact"
+    kind: ordinal
     paper: null
     unit: ""
     where: Fig. 3(b)
@@ -69,6 +95,8 @@ claims:
     expected: not comparable
   - id: S_tau_pe13
     description: mean corner trapping time at Pe = 13 matches the experiment's 37 +- 8 s
+    class: simulation
+    kind: scale
     paper: 37.0
     unit: s
     where: Sec. IV B, Fig. 5
@@ -80,6 +108,8 @@ claims:
     expected: not reproduced
   - id: S_pe_at_37s
     description: the Pe at which <tau_sim> reaches 37 s is about 13
+    class: simulation
+    kind: scale
     paper: 13.0
     unit: ""
     where: Sec. IV B, Fig. 5
@@ -91,7 +121,10 @@ claims:
     expected: not reproduced
   - id: S_tau_rises_with_pe
     description: <tau_sim> increases systematically with Pe (Pe = 200 above Pe = 1)
+    class: simulation
+    kind: scale
     paper: null
+    reference_independent: "the Pe = 200 and Pe = 1 sweeps are separate runs with their own seeds"
     reference_metric: mean_tau_Pe1
     unit: s
     where: Fig. 5
@@ -101,6 +134,8 @@ claims:
     expected: reproduced
   - id: S_circle_mean_psi_b
     description: simulated mean boundary angle in the circle at R/l_r ~ 1.3, Pe = 9.5 is 0.6 +- 0.3 rad
+    class: simulation
+    kind: angle
     paper: 0.6
     unit: rad
     where: Sec. IV B, Fig. 4(e)
@@ -112,6 +147,8 @@ claims:
     expected: not reproduced
   - id: S_circle_below_psi_o
     description: the simulated mean boundary angle is systematically lower than psi_o = 1.19 rad
+    class: simulation
+    kind: angle
     paper: null
     reference: 1.186
     unit: rad
@@ -122,6 +159,9 @@ claims:
     expected: reproduced
   - id: S_psic_mean_dl0
     description: P(psi_c) Gaussian fit mean, D_l = 0
+    class: symmetry_check
+    class_why: "the mean of P(psi_c) is pi/4 for any mirror-symmetric simulation of a 90 deg corner"
+    kind: angle
     paper: 0.78
     unit: rad
     where: Fig. 9(b)
@@ -129,11 +169,13 @@ claims:
     metric: psi_c_mean_Dl0
     alternatives: [psi_c_mean_lsq_Dl0]  # the same quantity by the other analysis methods
     compare: value
-    tolerance: 0.078
-    tolerance_reason: rel10
+    tolerance: 0.0785
+    tolerance_reason: angle_pi40 (an absolute tolerance, the same for this claim and its mirror image pi/2 - psi; the paper quotes no +-)
     expected: reproduced
   - id: S_psic_sd_dl0
     description: P(psi_c) Gaussian fit standard deviation, D_l = 0
+    class: simulation
+    kind: spread
     paper: 0.52
     unit: rad
     where: Fig. 9(b)
@@ -143,9 +185,12 @@ claims:
     compare: value
     tolerance: 0.052
     tolerance_reason: rel10
-    expected: reproduced  # marginal: measured 0.570, 0.050 from the paper (se 0.003)
+    expected: inconclusive
   - id: S_psic_mean_dl36
     description: P(psi_c) Gaussian fit mean, D_l = 3.6 mm^2/s
+    class: symmetry_check
+    class_why: "the mean of P(psi_c) is pi/4 for any mirror-symmetric simulation of a 90 deg corner"
+    kind: angle
     paper: 0.78
     unit: rad
     where: Fig. 9(b), Sec. IV E
@@ -153,11 +198,13 @@ claims:
     metric: psi_c_mean_Dl3.6
     alternatives: [psi_c_mean_lsq_Dl3.6]  # the same quantity by the other analysis methods
     compare: value
-    tolerance: 0.078
-    tolerance_reason: rel10
+    tolerance: 0.0785
+    tolerance_reason: angle_pi40 (an absolute tolerance, the same for this claim and its mirror image pi/2 - psi; the paper quotes no +-)
     expected: reproduced
   - id: S_psic_sd_dl36
     description: P(psi_c) Gaussian fit standard deviation, D_l = 3.6 mm^2/s
+    class: simulation
+    kind: spread
     paper: 0.44
     unit: rad
     where: Fig. 9(b), Sec. IV E
@@ -170,16 +217,21 @@ claims:
     expected: not reproduced
   - id: S_psic_narrower_with_dl
     description: length fluctuations narrow P(psi_c) (sd with D_l = 3.6 below sd with D_l = 0)
+    class: simulation
+    kind: spread
     paper: null
+    reference_independent: "the D_l = 0 and D_l = 3.6 runs (fig9 roles rigid and fluct) are separate runs with their own seeds"
     reference_metric: psi_c_sd_Dl0
     unit: rad
     where: Sec. IV E
     target: fig9
     metric: psi_c_sd_Dl3.6
     compare: below
-    expected: not reproduced
+    expected: inconclusive
   - id: S_tau_a_dl0
     description: exponential mean of P(tau) over tau < 35 s, D_l = 0
+    class: simulation
+    kind: scale
     paper: 15.0
     unit: s
     where: Fig. 9(d)
@@ -192,6 +244,8 @@ claims:
     expected: not reproduced
   - id: S_tau_b_dl0
     description: exponential mean of P(tau) over tau >= 35 s, D_l = 0
+    class: simulation
+    kind: scale
     paper: 58.0
     unit: s
     where: Fig. 9(d)
@@ -204,6 +258,8 @@ claims:
     expected: not reproduced
   - id: S_tau_a_dl36
     description: exponential mean of P(tau) over tau < 35 s, D_l = 3.6 mm^2/s
+    class: simulation
+    kind: scale
     paper: 14.0
     unit: s
     where: Fig. 9(d)
@@ -216,6 +272,8 @@ claims:
     expected: not reproduced
   - id: S_tau_b_dl36
     description: exponential mean of P(tau) over tau >= 35 s, D_l = 3.6 mm^2/s
+    class: simulation
+    kind: scale
     paper: 56.0
     unit: s
     where: Fig. 9(d)
@@ -228,7 +286,10 @@ claims:
     expected: not reproduced
   - id: S_tau_same_with_dl
     description: length fluctuations have little effect on the mean escape time (<tau> with D_l = 3.6 equals <tau> with D_l = 0)
+    class: simulation
+    kind: scale
     paper: null
+    reference_independent: "the D_l = 0 and D_l = 3.6 runs (fig9 roles rigid and fluct) are separate runs with their own seeds"
     reference_metric: mean_tau_Dl0
     unit: s
     where: Sec. IV E
@@ -240,28 +301,35 @@ claims:
     expected: not reproduced
   - id: S_short_mu1
     description: short stays (tau < 35 s), two-normal fit, first mean
+    class: simulation
+    kind: angle
     paper: 0.18
     unit: rad
     where: Fig. 9(f)
     target: fig9
     metric: short_mu1
     compare: value
-    tolerance: 0.018
-    tolerance_reason: rel10
-    expected: not reproduced
+    tolerance: 0.0785
+    tolerance_reason: angle_pi40 (an absolute tolerance, the same for this claim and its mirror image pi/2 - psi; the paper quotes no +-)
+    expected: inconclusive
   - id: S_short_mu2
     description: short stays (tau < 35 s), two-normal fit, second mean
+    class: simulation
+    kind: angle
+    twin_of: S_short_mu1  # mu2 = pi/2 - mu1 in a mirror-symmetric corner: counted once
     paper: 1.39
     unit: rad
     where: Fig. 9(f)
     target: fig9
     metric: short_mu2
     compare: value
-    tolerance: 0.139
-    tolerance_reason: rel10
-    expected: reproduced
+    tolerance: 0.0785
+    tolerance_reason: angle_pi40 (an absolute tolerance, the same for this claim and its mirror image pi/2 - psi; the paper quotes no +-)
+    expected: inconclusive
   - id: S_short_sd1
     description: short stays, two-normal fit, first sd
+    class: simulation
+    kind: spread
     paper: 0.23
     unit: rad
     where: Fig. 9(f)
@@ -273,6 +341,9 @@ claims:
     expected: not reproduced
   - id: S_short_sd2
     description: short stays, two-normal fit, second sd
+    class: simulation
+    kind: spread
+    twin_of: S_short_sd1  # sd2 = sd1 in a mirror-symmetric corner: counted once
     paper: 0.23
     unit: rad
     where: Fig. 9(f)
@@ -284,17 +355,22 @@ claims:
     expected: not reproduced
   - id: S_long_mean
     description: long stays (tau >= 35 s), normal fit mean
+    class: symmetry_check
+    class_why: "the mean of the long stays' psi_c is pi/4 for any mirror-symmetric simulation"
+    kind: angle
     paper: 0.79
     unit: rad
     where: Fig. 9(f)
     target: fig9
     metric: long_mean
     compare: value
-    tolerance: 0.079
-    tolerance_reason: rel10
+    tolerance: 0.0785
+    tolerance_reason: angle_pi40 (an absolute tolerance, the same for this claim and its mirror image pi/2 - psi; the paper quotes no +-)
     expected: reproduced
   - id: S_long_sd
     description: long stays (tau >= 35 s), normal fit sd
+    class: simulation
+    kind: spread
     paper: 0.45
     unit: rad
     where: Fig. 9(f)
@@ -306,6 +382,8 @@ claims:
     expected: reproduced
   - id: S_entry_angle_tau
     description: stays that enter near the corner bisector last longer, those entering along a wall end quickly (Fig. 9(e))
+    class: simulation
+    kind: ordinal
     paper: null
     unit: ""
     where: Sec. entry angles, Fig. 9(e)
@@ -317,6 +395,8 @@ claims:
     expected: reproduced
   - id: S_short_bisector_negligible
     description: P(psi_c) of short stays (tau < 35 s) at psi_c = pi/4 is negligible, nearly zero (Fig. 9(f))
+    class: simulation
+    kind: ordinal
     paper: null
     unit: ""
     where: Sec. entry angles, Fig. 9(f) and its caption
@@ -328,6 +408,8 @@ claims:
     expected: not reproduced
   - id: S_lenfluc_angle
     description: length fluctuations lower psi_b along the boundary ("increase the angle between the body and the boundary")
+    class: simulation
+    kind: angle
     paper: null
     reference: 0.0
     unit: rad
@@ -338,6 +420,8 @@ claims:
     expected: not reproduced
   - id: S_regimes_low_pe
     description: at Pe = 1 the rod neither follows the boundary nor is trapped (corner time share)
+    class: simulation
+    kind: ordinal
     paper: null
     unit: ""
     where: Fig. 7(c)
@@ -347,6 +431,8 @@ claims:
     expected: not comparable
   - id: S_regimes_high_pe
     description: at high Pe the rod is trapped (permanently) in a corner (corner time share)
+    class: simulation
+    kind: ordinal
     paper: null
     unit: ""
     where: Fig. 7(a)
@@ -356,6 +442,8 @@ claims:
     expected: not comparable
   - id: S_circle_follows_wall
     description: in the circle the rod moves along the boundary (time share with the head in contact)
+    class: simulation
+    kind: ordinal
     paper: null
     unit: ""
     where: Fig. 6(b)
@@ -365,6 +453,8 @@ claims:
     expected: not comparable
   - id: S_corner_localisation_lr2
     description: model analogue of Fig. 2(d) at l_r/l = 2 (head localised at corners)
+    class: simulation
+    kind: ordinal
     paper: null
     unit: ""
     where: Fig. 2(d)

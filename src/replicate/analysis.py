@@ -76,6 +76,7 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
         "stay_psi_ci": psi_c[stays.start] if len(stays) else np.zeros(0),
         "stay_corner": stays.corner,
         "stay_t0": fr["t"][stays.start] if len(stays) else np.zeros(0),
+        "cens_tau": stays.right_tau,
         "psic_value": psi_c[in_stay],
         "psic_stay": member[in_stay],
         "region_counts": np.bincount(region, minlength=3)[None, :],
@@ -98,6 +99,7 @@ _SAMPLES = {
     "contact": ("contact_psi_b", "contact_s", "contact_region"),
     "pair": ("pair_sin_psi_b", "pair_v_h", "pair_v_c"),
     "stay": ("stay_tau", "stay_psi_ci", "stay_corner", "stay_t0"),
+    "cens": ("cens_tau",),  # right-censored stays (lower bounds), cens_shard their rods
     "psic": ("psic_value", "psic_stay"),
 }
 #: Per-shard arrays (one row per shard).

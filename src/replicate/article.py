@@ -18,7 +18,7 @@ import math
 import re
 from pathlib import Path
 
-from . import provenance
+from . import provenance, scorecard
 
 TEMPLATE = provenance.PACKAGE.parents[1] / "workflow" / "article" / "article.md.j2"
 #: the paper (names it in the article's header)
@@ -66,7 +66,8 @@ def context(root, cfg: dict, targets: list[str], readings_summary=None) -> dict:
     claims = {}
     for r in rows:
         claims[r["id"]] = dict(r, **{k: _float(r[k]) for k in ("paper", "value", "ci_low", "ci_high", "z")})
-    counts = {v: sum(r["verdict"] == v for r in rows) for v in ("reproduced", "not reproduced", "not comparable")}
+    counts = {v: sum(r["verdict"] == v for r in rows) for v in scorecard.VERDICTS}
+    headline = scorecard.headline(rows)  # simulation results only, twins once; the checks apart
     metrics = {
         t: json.load(open(root / "metrics" / f"{t}.json"))["metrics"]
         for t in targets
@@ -124,6 +125,7 @@ def context(root, cfg: dict, targets: list[str], readings_summary=None) -> dict:
         "corner_widths": sorted(widths, key=lambda w: w["Pe"]),
         "hexagon_range": [min(hexagons), max(hexagons)] if hexagons else None,
         "counts": counts,
+        "headline": headline,
         "total": len(rows),
         "metrics": metrics,
         "by_target": by_target,

@@ -12,10 +12,11 @@ not stated (docs/model.md).  Two rules:
                contact" still counts as interaction with the corner).
 
 tau = t[first frame of the ending exit] - t[first frame inside], so tau is a
-whole number of sampling intervals.  Stays that are still running at the end
-of a shard (right-censored) or already running at its first frame
-(left-censored) are dropped and counted; the bias this puts on <tau> is of
-order (number dropped) / (number kept), reported alongside.
+whole number of sampling intervals.  A stay still running at the end of the record is
+right-censored: it is kept apart (``Stays.right_tau``, the lower bound t[last frame] - t[first frame
+inside] + one sampling interval, the duration it would be given had the head left at the next frame)
+and enters <tau> and the tail fit as a censored observation (replicate.fits.survival, issue 35).  A
+stay already running at the first frame (left-censored: its start is unknown) is dropped and counted.
 """
 from __future__ import annotations
 
@@ -40,7 +41,15 @@ class Stays:
     end: np.ndarray  # first frame of the exit that ends the stay (exclusive end)
     corner: np.ndarray  # corner index (into chamber.corners)
     tau: np.ndarray  # s
-    censored: int  # stays dropped because they touch the start or the end of the record
+    censored: int  # stays that touch the start or the end of the record (not in tau)
+    right_tau: np.ndarray = None  # s: lower bounds of the stays still running at the record's end
+    right_corner: np.ndarray = None  # their corners
+
+    def __post_init__(self):
+        if self.right_tau is None:
+            self.right_tau = np.zeros(0)
+        if self.right_corner is None:
+            self.right_corner = np.zeros(0, int)
 
     def __len__(self) -> int:
         return len(self.tau)
@@ -89,11 +98,13 @@ def corner_stays(t: np.ndarray, corner: np.ndarray, rule: str = "any_exit", min_
     st, en = rs[first], re[last]
     cut = (st == 0) | (en >= F)
     censored = int(cut.sum())
+    right = (st > 0) & (en >= F)  # running at the end: a lower bound on tau
+    step = t[1] - t[0] if F > 1 else 0.0
+    right_tau, right_corner = t[F - 1] - t[st[right]] + step, lab[first][right]
     if cut.all():
-        empty.censored = censored
-        return empty
+        return Stays(empty.start, empty.end, empty.corner, empty.tau, censored, right_tau, right_corner)
     st, en = st[~cut], en[~cut]
-    return Stays(st, en, lab[first][~cut], t[en] - t[st], censored)
+    return Stays(st, en, lab[first][~cut], t[en] - t[st], censored, right_tau, right_corner)
 
 
 def stay_membership(n_frames: int, stays: Stays) -> np.ndarray:

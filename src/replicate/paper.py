@@ -13,6 +13,10 @@ import yaml
 
 PAPER_VALUES = Path(__file__).resolve().parents[2] / "workflow" / "paper_values.yaml"
 COMPARES = ("value", "below", "above", "same", "qualitative")
+#: what a claim tests (only ``simulation`` results count in the headline; replicate.scorecard)
+CLASSES = ("simulation", "model_check", "symmetry_check")
+#: the kind of quantity: only ``scale`` and ``spread`` may carry a relative tolerance ("rel10")
+KINDS = ("scale", "spread", "angle", "ordinal")
 
 
 @lru_cache(maxsize=4)
@@ -22,9 +26,27 @@ def load(path: str | Path = PAPER_VALUES) -> dict:
     ids = [c["id"] for c in doc["claims"] + doc.get("context", []) + doc.get("beyond", [])]
     if len(ids) != len(set(ids)):
         raise ValueError(f"paper values: duplicate ids in {path}")
+    claim_ids = {c["id"] for c in doc["claims"]}
     for c in doc["claims"]:
         if c["compare"] not in COMPARES:
             raise ValueError(f"paper values: claim {c['id']}: compare got {c['compare']!r}, allowed: {COMPARES}")
+        for key, allowed in (("class", CLASSES), ("kind", KINDS)):
+            if c.get(key) not in allowed:
+                raise ValueError(f"paper values: claim {c['id']}: {key} got {c.get(key)!r}, allowed: {allowed}")
+        if c["class"] != "simulation" and not c.get("class_why"):
+            raise ValueError(f"paper values: claim {c['id']}: a {c['class']} needs class_why (what makes it one)")
+        if c.get("twin_of") and c["twin_of"] not in claim_ids:
+            raise ValueError(f"paper values: claim {c['id']}: twin_of {c['twin_of']!r} is not a claim id")
+        if c.get("reference_metric") and not c.get("reference_independent"):
+            raise ValueError(
+                f"paper values: claim {c['id']}: a comparison with reference_metric needs reference_independent "
+                "(why the two metrics' errors add in quadrature)"
+            )
+        if c["kind"] == "angle" and str(c.get("tolerance_reason", "")).startswith("rel10"):
+            raise ValueError(
+                f"paper values: claim {c['id']}: an angle takes an absolute tolerance (its mirror image would get "
+                "another band), not rel10"
+            )
     return doc
 
 

@@ -53,8 +53,10 @@ def claims_table(results_dir, targets) -> pd.DataFrame:
 def verdict_sentence(claims: pd.DataFrame) -> str:
     c = claims["verdict"].value_counts()
     return (
-        f"Of the {len(claims)} claims in this section, {c.get('reproduced', 0)} are reproduced, "
-        f"{c.get('not reproduced', 0)} are not, and {c.get('not comparable', 0)} are qualitative or not comparable."
+        f"Of the {len(claims)} claims in this section (checks of the model's law and of symmetry included; the "
+        f"scorecard's headline counts simulation results only), {c.get('reproduced', 0)} are reproduced, "
+        f"{c.get('inconclusive', 0)} inconclusive, {c.get('not reproduced', 0)} not reproduced, and "
+        f"{c.get('not comparable', 0)} are qualitative or not comparable."
     )
 
 
@@ -64,7 +66,8 @@ def figure(results_dir, target):
     return Image(filename=str(Path(results_dir) / "figures" / f"{target}.png"))
 
 
-VERDICT_COLOURS = {"reproduced": "#d9f2d9", "not reproduced": "#f8d7d7", "not comparable": "#eeeeee"}
+VERDICT_COLOURS = {"reproduced": "#d9f2d9", "not reproduced": "#f8d7d7", "inconclusive": "#fdf1c7",
+                   "not comparable": "#eeeeee"}
 
 
 def _cell(x) -> str:
@@ -174,6 +177,7 @@ def _scorecard_table(scorecard_csv) -> list[str]:
     head = [
         "id",
         "claim",
+        "class",
         "paper",
         "ours",
         "95 % CI",
@@ -195,10 +199,12 @@ def _scorecard_table(scorecard_csv) -> list[str]:
         cells = [
             _cell(r["id"]),
             _cell(r["description"]),
+            _cell(str(r.get("class", "")).replace("_", " ")
+                  + (f" (twin of {r['twin_of']})" if isinstance(r.get("twin_of"), str) and r["twin_of"] else "")),
             _cell(r["paper"]),
             _cell(r["value"]),
             ci,
-            _cell(r["n"]),
+            _cell(r["n"]) + (f" {html.escape(r['n_of'])}" if isinstance(r.get("n_of"), str) and r["n_of"] else ""),
             _cell(r["tolerance"]),
             f"{r['z']:+.1f}" if isinstance(r["z"], float) and r["z"] == r["z"] else "",
             f"<td style='background:{VERDICT_COLOURS.get(v, '#fff')}'>{html.escape(str(v))}</td>",
@@ -246,13 +252,13 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     copied or served as it is.  ``scenarios``: the folder of named scenarios (results/scenarios); those
     built (their scorecard exists when this page is written) are listed with their counts."""
     md = Path(scorecard_md).read_text()
-    summary = next((ln for ln in md.splitlines() if " claims: **" in ln), "")
+    summary = next((ln for ln in md.splitlines() if ln.startswith("Simulation results ")), "")
     reading = next((ln for ln in md.splitlines() if ln.startswith("Reading: ")), "")
     protocols = [ln for ln in md.splitlines() if ln.startswith(("- protocol `", "- scenario "))]
     rule = next((ln for ln in md.splitlines() if ln.startswith("**Verdict rule.**")), "")
     missed = [
         ln for ln in md.splitlines() if ln.startswith("- **")
-    ]  # scorecard.miss_line: one per claim not reproduced
+    ]  # scorecard.miss_line: one per claim not reproduced or inconclusive
     style = (
         "body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}"
         "table{border-collapse:collapse;font-size:12px}"
@@ -277,7 +283,8 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     if protocols:
         parts.append("<ul>" + "".join(f"<li>{html.escape(ln[2:]).replace('`', '')}</li>" for ln in protocols) + "</ul>")
     if missed:
-        parts.append(f"<details><summary>Not reproduced ({len(missed)}): why, one line each</summary><ul>"
+        parts.append(f"<details><summary>Not reproduced or inconclusive ({len(missed)}): why, one line each"
+                     "</summary><ul>"
                      + "".join(f"<li>{_md_inline(ln[2:])}</li>" for ln in missed) + "</ul></details>")
     parts.append(
         "<p><a href='../scorecard.md'>scorecard (markdown)</a> · <a href='../scorecard.csv'>scorecard (CSV)</a></p>"

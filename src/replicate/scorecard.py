@@ -1,8 +1,25 @@
 """The paper-vs-replica scorecard: every claim of workflow/paper_values.yaml against our metrics.
 
-Verdicts: "reproduced", "not reproduced", "not comparable" (qualitative claims,
-or a metric that could not be measured, e.g. a rod that does not fit its
-chamber).  The comparison rules are documented at the top of paper_values.yaml.
+Verdicts (issue 35: an equivalence test decided by the interval, never by the point):
+
+* *reproduced*: our 95 % CI lies wholly inside the claim's band (the paper's value +- its tolerance;
+  for an ordering claim the half-line it names);
+* *not reproduced*: our 95 % CI lies wholly outside the band;
+* *inconclusive*: the CI straddles an edge of the band (each such row says which edge and how much
+  more data would decide it, :func:`decide_line`);
+* *not comparable*: a qualitative claim, or a metric that could not be measured (our number shown).
+
+A claim against another of our metrics (``reference_metric``: "sd with D_l below sd without",
+"<tau> the same with and without D_l") is decided on the CI of the *difference*, with the errors of
+both sides: the two metrics come from independent runs (each claim says why, ``reference_independent``),
+so se(diff) = sqrt(se_a^2 + se_b^2) and the CI is diff +- 1.96 se(diff).
+
+Each claim carries a class (``class``: ``simulation`` result, ``model_check`` of the stated law solved or
+imposed, ``symmetry_check`` fixed for any mirror-symmetric simulation) and a kind of quantity
+(``kind``: ``scale`` -- times, speeds, Pe -- and ``spread`` -- the width of an angle's distribution,
+unchanged by the mirror psi -> pi/2 - psi -- may have relative tolerances; ``angle`` never does, so
+that a claim and its mirror image get the same band).  The headline counts simulation results only,
+a mirror twin (``twin_of``) once.
 """
 from __future__ import annotations
 
@@ -14,7 +31,18 @@ from . import paper
 
 REPRODUCED = "reproduced"
 NOT_REPRODUCED = "not reproduced"
+INCONCLUSIVE = "inconclusive"
 NOT_COMPARABLE = "not comparable"
+VERDICTS = (REPRODUCED, INCONCLUSIVE, NOT_REPRODUCED, NOT_COMPARABLE)
+
+SIMULATION, MODEL_CHECK, SYMMETRY_CHECK = "simulation", "model_check", "symmetry_check"
+CLASSES = (SIMULATION, MODEL_CHECK, SYMMETRY_CHECK)
+CLASS_WORDS = {SIMULATION: "simulation result", MODEL_CHECK: "model check", SYMMETRY_CHECK: "symmetry check"}
+KINDS = ("scale", "spread", "angle", "ordinal")
+
+#: Two-sided 95 % standard-normal quantile (replicate.fits.Z95; written here so that this module
+#: imports nothing heavy)
+Z95 = 1.959963984540054
 
 PAPER_VALUES = paper.PAPER_VALUES
 
@@ -28,6 +56,21 @@ def _num(x):
     return x is not None and isinstance(x, (int, float)) and math.isfinite(x)
 
 
+def _bound(x):
+    """A CI bound as a float: +-inf kept (an interval open on one side), None where missing."""
+    return float(x) if isinstance(x, (int, float)) and not math.isnan(x) else None
+
+
+def interval_verdict(lo: float, hi: float, band_lo: float, band_hi: float) -> str:
+    """The three-level equivalence verdict of the interval [lo, hi] against the band [band_lo, band_hi]
+    (either edge may be infinite): wholly inside, wholly outside, or straddling an edge."""
+    if band_lo <= lo and hi <= band_hi:
+        return REPRODUCED
+    if hi < band_lo or lo > band_hi:
+        return NOT_REPRODUCED
+    return INCONCLUSIVE
+
+
 def evaluate(claim: dict, metrics: dict) -> dict:
     """One scorecard row for ``claim`` given ``metrics`` = {target: metrics JSON}."""
     tgt = metrics.get(claim["target"], {}).get("metrics", {})
@@ -35,6 +78,9 @@ def evaluate(claim: dict, metrics: dict) -> dict:
     row = {
         "id": claim["id"],
         "description": claim["description"],
+        "class": claim.get("class", SIMULATION),
+        "kind": claim.get("kind", ""),
+        "twin_of": claim.get("twin_of", ""),
         "target": claim["target"],
         "metric": claim["metric"],
         "unit": claim.get("unit", ""),
@@ -43,18 +89,26 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         "ci_low": None,
         "ci_high": None,
         "n": None,
+        "n_of": "",
         "tolerance": None,
         "tol": None,
         "ref": None,
+        "compared": "",
+        "cmp_value": None,
+        "cmp_low": None,
+        "cmp_high": None,
+        "band_low": None,
+        "band_high": None,
         "z": None,
         "verdict": NOT_COMPARABLE,
         "why": "",
+        "decide": "",
         "method_check": "",
     }
     if m is None:
         row["why"] = f"metric {claim['metric']} not measured for {claim['target']}"
         return row
-    row.update(value=m["value"], ci_low=m["ci_low"], ci_high=m["ci_high"], n=m["n"])
+    row.update(value=m["value"], ci_low=m["ci_low"], ci_high=m["ci_high"], n=m["n"], n_of=m.get("n_of", ""))
     cmp_ = claim["compare"]
     if cmp_ == "qualitative":
         row["why"] = "the paper gives no number"
@@ -63,49 +117,101 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         row["why"] = m.get("method", "no value")
         return row
     v = m["value"]
-    se = m["se"] if _num(m.get("se")) else 0.0
+    se = m["se"] if _num(m.get("se")) else None
+    lo, hi = _bound(m["ci_low"]), _bound(m["ci_high"])
+    ref = claim.get("reference")
     if cmp_ == "value":
         tol = claim["tolerance"]
         row["tol"] = tol
         row["tolerance"] = f"+- {tol:g} ({_spell(claim.get('tolerance_reason', ''))})"
-        row["verdict"] = REPRODUCED if abs(v - claim["paper"]) <= tol else NOT_REPRODUCED
-        row["z"] = _z(v - claim["paper"], tol, se)
-        return row
-    ref = claim.get("reference")
-    ref_name = f"{ref:g}" if ref is not None else claim.get("reference_metric")
-    if ref is None:
+        band = (claim["paper"] - tol, claim["paper"] + tol)
+        row["z"] = _z(v - claim["paper"], tol, se or 0.0)
+        row["compared"] = "ours"
+        return _decide(row, v, lo, hi, band)
+    if ref is None:  # against another of our metrics: the CI of the difference
         rm = tgt.get(claim["reference_metric"])
-        ref = rm["value"] if rm else None
-        if not _num(ref):
+        if not (rm and _num(rm.get("value"))):
             row["why"] = f"reference metric {claim['reference_metric']} missing"
             return row
+        ref = rm["value"]
         row["paper"] = f"{cmp_} {claim['reference_metric']} ({ref:.4g})"
-    else:
-        row["paper"] = f"{cmp_} {ref_name}"
+        row["ref"] = ref
+        rse = rm["se"] if _num(rm.get("se")) else None
+        if se is None or rse is None:
+            row["verdict"] = INCONCLUSIVE
+            row["why"] = "no standard error on one side of the difference"
+            return row
+        d, dse = v - ref, math.hypot(se, rse)
+        row["compared"] = f"{claim['metric']} - {claim['reference_metric']}"
+        row["z"] = _z(d, 0.0, dse)
+        if cmp_ == "same":
+            tol = claim["tolerance_rel"] * abs(ref)
+            row["tol"] = tol
+            row["tolerance"] = f"difference within +- {tol:.3g} ({_spell(claim.get('tolerance_reason', ''))})"
+            band = (-tol, tol)
+        else:
+            row["tolerance"] = f"95 % CI of the difference wholly {cmp_} 0"
+            band = (-math.inf, 0.0) if cmp_ == "below" else (0.0, math.inf)
+        return _decide(row, d, d - Z95 * dse, d + Z95 * dse, band)
+    row["paper"] = f"{cmp_} {ref:g}"
     row["ref"] = ref
-    if cmp_ == "same":
-        tol = claim["tolerance_rel"] * abs(ref)
-        row["tol"] = tol
-        row["tolerance"] = f"+- {tol:.3g} ({_spell(claim.get('tolerance_reason', ''))})"
-        row["verdict"] = REPRODUCED if abs(v - ref) <= tol else NOT_REPRODUCED
-        row["z"] = _z(v - ref, tol, se)
-        return row
-    lo, hi = m["ci_low"], m["ci_high"]
-    if not (_num(lo) and _num(hi)):
+    row["tolerance"] = f"95 % CI wholly {cmp_} {ref:g}"
+    row["compared"] = "ours"
+    row["z"] = _z(v - ref, 0.0, se or 0.0)
+    band = (-math.inf, ref) if cmp_ == "below" else (ref, math.inf)
+    return _decide(row, v, lo, hi, band)
+
+
+def _decide(row: dict, v: float, lo, hi, band) -> dict:
+    """Fill the compared interval, the band and the verdict of ``row`` (a missing CI: inconclusive)."""
+    row.update(cmp_value=v, cmp_low=lo, cmp_high=hi, band_low=band[0], band_high=band[1])
+    if lo is None or hi is None:
+        row["verdict"] = INCONCLUSIVE
         row["why"] = "no confidence interval"
         return row
-    row["tolerance"] = "95 % CI wholly " + cmp_
-    ok = hi < ref if cmp_ == "below" else lo > ref
-    row["verdict"] = REPRODUCED if ok else NOT_REPRODUCED
-    row["z"] = _z(v - ref, 0.0, se)
+    row["verdict"] = interval_verdict(lo, hi, *band)
+    if row["verdict"] == INCONCLUSIVE:
+        row["decide"] = decide_line(v, lo, hi, band)
     return row
+
+
+def decide_line(v: float, lo: float, hi: float, band) -> str:
+    """What would decide an inconclusive comparison: the band's edge inside [lo, hi], where the
+    estimate lies from it, and how much more data would put the whole CI on that side, if the
+    estimate stays where it is and the CI narrows as 1/sqrt(n) (a statement of scale, not a promise)."""
+    edges = [e for e in band if math.isfinite(e) and lo <= e <= hi]
+    if not edges:
+        return "the CI is not finite"
+    e = min(edges, key=lambda x: abs(x - v))
+    which = "upper" if e == band[1] else "lower"
+    d = abs(v - e)
+    half = (v - lo) if v > e else (hi - v)  # the CI's half on the edge's side
+    inside = band[0] <= v <= band[1]
+    would = REPRODUCED if inside else NOT_REPRODUCED
+    if d == 0 or not math.isfinite(half):
+        return f"straddles the band's {which} edge {e:.4g}, with our estimate on it: no amount of data decides it"
+    factor = (half / d) ** 2
+    return (
+        f"straddles the band's {which} edge {e:.4g}; ours lies {d:.3g} {'inside' if inside else 'outside'} it, "
+        f"so about {max(factor, 1.0):.2g} times the data would make it {would} (if the estimate stays where it is)"
+    )
 
 
 def _z(diff: float, tol: float, se: float) -> float | None:
     """z-distance (ours - paper) / sqrt(tolerance^2 + se^2): how far from the paper, in its own
-    tolerance and our error combined (None where both are zero)."""
+    tolerance and our error combined (None where both are zero).  Shown for scale; the readings
+    search scores with it (replicate.readings.design); it decides no verdict."""
     d = math.hypot(tol, se)
     return diff / d if d > 0 else None
+
+
+def mirrored(claim: dict, m: dict) -> tuple[dict, dict]:
+    """A value claim on an angle and its metric seen in the mirror psi -> pi/2 - psi (the corner's
+    symmetry): the paper's value and our estimate and CI mirrored, the tolerance unchanged.  Used
+    by the tests: a claim and its mirror image must get the same verdict."""
+    c = dict(claim, paper=math.pi / 2 - claim["paper"])
+    mm = dict(m, value=math.pi / 2 - m["value"], ci_low=math.pi / 2 - m["ci_high"], ci_high=math.pi / 2 - m["ci_low"])
+    return c, mm
 
 
 def method_check(claim: dict, metrics: dict, verdict: str) -> str:
@@ -169,18 +275,23 @@ def beyond_rows(entries: list[dict], metrics: dict) -> list[dict]:
 
 #: The verdict rule, printed at the top of every scorecard (the same as paper_values.yaml's header)
 VERDICT_RULE = (
-    "**Verdict rule.** A claim with a paper value is *reproduced* when |ours - paper| <= its tolerance; an ordering "
-    "claim (below / above a reference) when our 95 % CI lies wholly on the claimed side; a claim without a number is "
-    "*not comparable* (our number is shown).  The tolerance is the paper's own +- where it quotes one, else 10 % of "
-    "the "
-    'paper\'s value ("rel10": our criterion for a stochastic simulation whose protocol the paper leaves open), else '
-    'the '
-    "precision of a quoted number.  z = (ours - paper) / sqrt(tolerance^2 + se^2) is shown for scale only: it does not "
-    "decide the verdict, so z = +1.2 can be reproduced or not depending on how much of it is our se."
+    "**Verdict rule.** An equivalence test on our 95 % confidence interval: a claim is *reproduced* when the "
+    "whole CI lies inside the claim's band (the paper's value +- its tolerance, or for an ordering claim the "
+    "side it names), *not reproduced* when the whole CI lies outside it, and *inconclusive* when the CI "
+    "straddles an edge (each such row says which edge, and how much more data would decide it).  A claim "
+    "comparing two of our numbers (A below B, A the same as B) is decided on the CI of the difference A - B, "
+    "with the errors of both sides (independent runs: se = sqrt(se_A^2 + se_B^2)).  The tolerance is the "
+    "paper's own +- where it quotes one; else, for an angle, an absolute tolerance that is the same for a claim "
+    "and its mirror image psi -> pi/2 - psi (10 % of the corner's half-angle pi/4, 0.0785 rad) or the precision "
+    "of a quoted number; for a scale quantity (a time, a speed, Pe, the width of a distribution) 10 % of the "
+    "paper's value (\"rel10\": our criterion for a stochastic simulation whose protocol the paper leaves "
+    "open).  The headline counts simulation results only, a mirror twin once; checks of the model's own law "
+    "and of the corner's mirror symmetry are listed apart.  z = (ours - paper) / sqrt(tolerance^2 + se^2) is "
+    "shown for scale only."
 )
 
 #: the short codes of paper_values.yaml's tolerance reasons, spelled out in the scorecard
-TOLERANCE_CODES = {"rel10": "10 % of the paper's value"}
+TOLERANCE_CODES = {"rel10": "10 % of the paper's value", "angle_pi40": "10 % of the corner's half-angle pi/4"}
 
 
 def _spell(reason: str) -> str:
@@ -193,29 +304,71 @@ def _spell(reason: str) -> str:
     return reason
 
 
+def _band_text(r: dict, unit: str) -> str:
+    lo, hi = r["band_low"], r["band_high"]
+    if lo is not None and math.isinf(lo):
+        return f"below {_fmt(hi)}{unit}"
+    if hi is not None and math.isinf(hi):
+        return f"above {_fmt(lo)}{unit}"
+    return f"[{_fmt(lo)}, {_fmt(hi)}]{unit}"
+
+
 def miss_line(r: dict) -> str:
-    """One line on a claim not reproduced: which way ours misses and by how much beyond the tolerance."""
-    v, unit = r["value"], (" " + r["unit"]) if r["unit"] else ""
-    paper_ = r["paper"]
-    if isinstance(paper_, (int, float)) and _num(v) and r.get("tol") is not None:
-        side = "above" if v > paper_ else "below"
-        beyond = abs(v - paper_) - r["tol"]
-        return (
-            f"- **{r['id']}**: ours {_fmt(v)}{unit} is {_fmt(abs(v - paper_))}{unit} {side} the paper's "
-            f"{_fmt(paper_)}{unit}, "
-            f"{_fmt(beyond)}{unit} beyond the tolerance of +- {r['tol']:.3g}{unit}."
-        )
-    if r["tolerance"] and r["tolerance"].startswith("95 % CI wholly") and _num(r["ci_low"]) and _num(r["ci_high"]):
-        return (
-            f"- **{r['id']}**: the paper says it lies {r['paper']}; our 95 % CI [{_fmt(r['ci_low'])}, "
-            f"{_fmt(r['ci_high'])}]{unit} "
-            "does not."
-        )
-    if r.get("tol") is not None and _num(v) and _num(r.get("ref")):
-        side = "above" if v > r["ref"] else "below"
-        return (f"- **{r['id']}**: ours {_fmt(v)}{unit} is {_fmt(abs(v - r['ref']))}{unit} {side} the reference "
-                f"{r['paper'].removeprefix('same ')}, beyond the tolerance of +- {r['tol']:.3g}{unit}.")
-    return f"- **{r['id']}**: {r['verdict']}."
+    """One line on a claim not reproduced or inconclusive: what was compared, its CI against the band,
+    and (inconclusive) what would decide it."""
+    unit = (" " + r["unit"]) if r["unit"] else ""
+    what = "ours" if r["compared"] in ("", "ours") else f"the difference {r['compared']}"
+    if r["cmp_low"] is None or r["cmp_high"] is None:
+        return f"- **{r['id']}**: {r['verdict']} ({r['why'] or 'no interval'})."
+    ci = f"[{_fmt(r['cmp_low'])}, {_fmt(r['cmp_high'])}]{unit}"
+    head = f"- **{r['id']}**: {what} {_fmt(r['cmp_value'])}{unit}, 95 % CI {ci}, against the band {_band_text(r, unit)}"
+    if r["verdict"] == NOT_REPRODUCED:
+        paper_ = r["paper"]
+        if isinstance(paper_, (int, float)) and r.get("tol") is not None:
+            side = "above" if r["cmp_value"] > paper_ else "below"
+            beyond = abs(r["cmp_value"] - paper_) - r["tol"]
+            return (f"{head}: wholly {side} it; ours is {_fmt(abs(r['cmp_value'] - paper_))}{unit} {side} the "
+                    f"paper's {_fmt(paper_)}{unit}, {_fmt(beyond)}{unit} beyond the tolerance of "
+                    f"+- {r['tol']:.3g}{unit}.")
+        return f"{head}: wholly outside it."
+    if r["verdict"] == INCONCLUSIVE:
+        return f"{head}: {r['decide'] or r['why']}."
+    return f"{head}: {r['verdict']}."
+
+
+def headline(rows: list[dict], column: str = "verdict") -> dict:
+    """The counts the headline states: simulation results only, a mirror twin counted once (a pair
+    whose two verdicts differ counts as inconclusive), and the checks apart, by class."""
+    out = {c: {v: 0 for v in VERDICTS} for c in CLASSES}
+    for r in rows:
+        if r.get("twin_of"):
+            continue
+        v = r[column]
+        twins = [t for t in rows if t.get("twin_of") == r["id"]]
+        if any(t[column] != v for t in twins):
+            v = INCONCLUSIVE
+        out[r.get("class") or SIMULATION][v] += 1
+    return out
+
+
+def headline_line(rows: list[dict], which: str = "(default reading)") -> str:
+    """The scorecard's first sentence (the index page and the article read it from here)."""
+    h = headline(rows)
+    sim = h[SIMULATION]
+    n_sim = sum(sim.values())
+    checks = "; ".join(
+        f"{CLASS_WORDS[c]}s: {h[c][REPRODUCED]} of {sum(h[c].values())} reproduced"
+        + (f", {h[c][INCONCLUSIVE]} inconclusive" if h[c][INCONCLUSIVE] else "")
+        + (f", {h[c][NOT_REPRODUCED]} not" if h[c][NOT_REPRODUCED] else "")
+        for c in (MODEL_CHECK, SYMMETRY_CHECK)
+    )
+    twins = sum(1 for r in rows if r.get("twin_of"))
+    return (
+        f"Simulation results {which}: **{sim[REPRODUCED]} of {n_sim} reproduced**, "
+        f"**{sim[INCONCLUSIVE]} inconclusive**, **{sim[NOT_REPRODUCED]} not reproduced**, "
+        f"{sim[NOT_COMPARABLE]} without a number to compare ({twins} mirror twin{'s' if twins != 1 else ''} "
+        f"counted once; {len(rows)} claims in all).  Not counted: {checks}."
+    )
 
 
 BEYOND_HEADER = "## Beyond the paper (no paper value: our value, 95 % CI and sample size)"
@@ -238,7 +391,7 @@ def to_csv(rows: list[dict]) -> str:
 
 
 def summary(rows: list[dict], column: str = "verdict") -> dict:
-    out = {REPRODUCED: 0, NOT_REPRODUCED: 0, NOT_COMPARABLE: 0}
+    out = {v: 0 for v in VERDICTS}
     for r in rows:
         out[r[column]] += 1
     return out
@@ -265,14 +418,11 @@ def reading_line(reading: dict | None) -> str:
 
 def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: list[str] | None = None,
                 beyond: list[dict] | None = None, reading: dict | None = None) -> str:
-    s = summary(rows)
-    which = f"({reading['scenario']})" if reading and reading.get("scenario") else "(default protocol)"
+    which = f"({reading['scenario']})" if reading and reading.get("scenario") else "(default reading)"
     lines = [
         "# Scorecard: Kapadia & Kudrolli SPR model vs this replication",
         "",
-        f"{len(rows)} claims: **{s[REPRODUCED]} reproduced**, **{s[NOT_REPRODUCED]} not reproduced**, "
-        f"{s[NOT_COMPARABLE]} not comparable "
-        f"{which}.",
+        headline_line(rows, which),
         "",
     ]
     if reading_line(reading):
@@ -289,18 +439,20 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
         sp = summary(rows, f"verdict[{p}]")
         kind = (f"- {p} (its own build, results/scenarios/{p.removeprefix('scenario ')}/)" if p.startswith("scenario ")
                 else f"- protocol `{p}` (the sensitivity study's runs)")
-        evaluated = sp[REPRODUCED] + sp[NOT_REPRODUCED]
+        evaluated = sp[REPRODUCED] + sp[NOT_REPRODUCED] + sp[INCONCLUSIVE]
         lines.append(
-            f"{kind}: evaluates {evaluated} of {len(rows)} claims: {sp[REPRODUCED]} reproduced, {sp[NOT_REPRODUCED]} "
-            "not "
+            f"{kind}: evaluates {evaluated} of {len(rows)} claims: {sp[REPRODUCED]} reproduced, "
+            f"{sp[INCONCLUSIVE]} inconclusive, {sp[NOT_REPRODUCED]} not "
             f"reproduced; {sp[NOT_COMPARABLE]} not comparable (no number in the paper, or not measured by these runs)"
         )
     if protocols:
         lines.append("")
-    missed = [r for r in rows if r["verdict"] == NOT_REPRODUCED]
-    if missed:
-        lines += [f"**Not reproduced** ({len(missed)}), each in one line:", ""] + [miss_line(r) for r in missed] + [""]
-    head = ["id", "claim", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods", "target"] + [
+    for verdict, title in ((NOT_REPRODUCED, "Not reproduced"), (INCONCLUSIVE, "Inconclusive")):
+        missed = [r for r in rows if r["verdict"] == verdict]
+        if missed:
+            lines += [f"**{title}** ({len(missed)}), each in one line:", ""] + [miss_line(r) for r in missed] + [""]
+    head = ["id", "claim", "class", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods",
+            "target"] + [
         f"{p}" for p in protocols or []
     ]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -310,10 +462,11 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
         cells = [
             r["id"],
             r["description"],
+            CLASS_WORDS.get(r["class"], r["class"]) + (f" (mirror twin of {r['twin_of']})" if r["twin_of"] else ""),
             _fmt(r["paper"]) + (f" {r['unit']}" if r["unit"] and isinstance(r["paper"], (int, float)) else ""),
             _fmt(r["value"]) + (f" {r['unit']}" if r["unit"] and r["value"] is not None else ""),
             ci,
-            _fmt(r["n"]),
+            _fmt(r["n"]) + (f" {r['n_of']}" if r["n_of"] and r["n"] is not None else ""),
             r["tolerance"] or "",
             f"{r['z']:+.1f}" if r["z"] is not None else "",
             verdict,

@@ -299,10 +299,7 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
     rods = spec["n_shards"] * spec["lanes"]
     analysed = spec["shard_duration_s"] - spec["burn_in_s"]
     if len(tau):
-        est = fits.bootstrap_mean(
-            tau, seed=seeds.analysis_seed("corner_angle.bootstrap", k) if seed is None else seed, unit="s",
-            n_resamples=B
-        )
+        est = fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=B)  # the one <tau> of these stays
     else:  # no stay ended inside the runs: only a lower bound
         est = Estimate(
             math.nan,
@@ -315,7 +312,7 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
             "analysed time per rod)",
         )
     metrics[f"mean_tau_{tag}"] = metric(
-        est, f"<tau>, {what} ({cens} stays censored at the runs' ends, not counted)"
+        est, f"<tau>, {what} (stays running at a run's end kept as right-censored; {cens} cut at either end)"
     )
     plot[f"lower_bound_{tag}"] = np.array(analysed if not len(tau) and cens else np.nan)
     metrics[f"censored_stays_{tag}"] = metric(
@@ -334,9 +331,11 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
     )
     long = int(np.sum(tau >= split))
     if long >= MIN_TAIL_STAYS:
-        sp = fits.split_exponential(
-            tau, split, method=an["tau_fit"], bin_width=an["tau_bin_s"], step=an["sample_interval_s"]
-        )
+        if an["tau_fit"] == "ml":  # fig9's fit of the same stays: censored, rods resampled (fits.survival)
+            sp = fits.split_exponential_censored(*fits.stays_of(a), split, an["sample_interval_s"], an["tau_bin_s"],
+                                                 min(B, 1000))
+        else:
+            sp = fits.split_exponential(tau, split, method=an["tau_fit"], bin_width=an["tau_bin_s"])
         tb = sp["tau_b"]
     else:
         tb = Estimate(math.nan, math.nan, math.nan, math.nan, long, "s",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import fits, seeds
+from .. import fits
 from ..base import multiple
 from ..fits import metric
 from .context import MeasureContext
@@ -83,21 +83,21 @@ def measure(ctx: MeasureContext, A, F):
     for i, (name, a) in enumerate(zip(ctx.roles["sweep"], A["sweep"])):
         spec = ctx.experiments[name]
         tau = a["stay_tau"]
-        est = fits.bootstrap_mean(tau, seed=seeds.analysis_seed("fig5.bootstrap", i), unit="s", n_resamples=B)
+        stays = fits.stays_of(a)
+        est = fits.stay_mean(*stays, unit="s", n_resamples=B)  # the one <tau> of these stays (fits.survival)
         pes.append(spec["Pe"])
         means.append(est.value)
         lo.append(est.ci_low)
         hi.append(est.ci_high)
         ns.append(len(tau))
-        rng = np.random.default_rng(seeds.analysis_seed("fig5.replicates", i))
-        reps.append(fits.resampled_means(tau, min(B, 1000), rng))
+        reps.append(fits.survival.stay_mean_replicates(*stays, n_resamples=min(B, 1000)))
         metrics[f"mean_tau_Pe{spec['Pe']:g}"] = metric(est, f"mean corner trapping time <tau> at Pe = {spec['Pe']:g}")
     reps = np.array(reps).T  # (B, n_pe)
     for level in ctx.target_config["levels_s"]:
         est = fits.level_crossing_estimate(np.array(pes), np.array(means), reps, level, unit="")
         metrics[f"Pe_at_tau{level:g}"] = metric(
             est,
-            f"Pe at which <tau> first reaches {level:g} s (linear interpolation; CI from bootstrap "
+            f"Pe at which <tau> first reaches {level:g} s (linear interpolation; CI from the rod-resampled "
             "replicates of every <tau>)",
         )
     plot = {

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import fits, geometry, observables, seeds
+from .. import fits, geometry, observables
 from ..fits import across_shards, metric
 from . import fig5
 from .context import MeasureContext
@@ -43,12 +43,7 @@ def measure(ctx: MeasureContext, A, F):
             f"time share trapped in corners at Pe = {pe:g}",
         )
         metrics[f"mean_tau_Pe{pe:g}"] = metric(
-            fits.bootstrap_mean(
-                a["stay_tau"],
-                seed=seeds.analysis_seed("fig7.bootstrap", i),
-                unit="s",
-                n_resamples=ctx.analysis["bootstrap_resamples"],
-            ),
+            fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=ctx.analysis["bootstrap_resamples"]),
             f"<tau> at Pe = {pe:g}",
         )
     plot["Pe"] = np.array(pes)

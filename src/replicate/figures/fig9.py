@@ -159,7 +159,18 @@ def measure(ctx: MeasureContext, A, F):
         )
         # tau is a whole number of samples: the ML fits use the lattice likelihood (fits.exp_mean_lattice)
         se_kw = {"bin_width": an["tau_bin_s"], "step": an["sample_interval_s"]}
-        sp = fits.split_exponential(tau, split, method=an["tau_fit"], **se_kw)
+        stays = fits.stays_of(a)
+        # ML: the lattice fits with the stays running at a run's end kept as censored, CIs from
+        # resampling whole rods, and each piece's goodness of fit (fits.survival, issue 35)
+        ml = fits.split_exponential_censored(*stays, split, an["sample_interval_s"], an["tau_bin_s"],
+                                             min(an["bootstrap_resamples"], 1000))
+        sp = ml if an["tau_fit"] == "ml" else fits.split_exponential(tau, split, method=an["tau_fit"], **se_kw)
+        for piece in ("a", "b"):
+            metrics[f"tau_{piece}_gof_p_{tag}"] = metric(
+                ml[f"gof_{piece}"],
+                f"goodness of fit of the exponential over tau {'<' if piece == 'a' else '>='} {split:g} s: Pearson "
+                f"chi^2 p-value ({tag}; small: P(tau) is not exponential there)",
+            )
         metrics[f"tau_a_{tag}"] = metric(
             sp["tau_a"], f"exponential mean of P(tau) over tau < {split:g} s by {an['tau_fit']} ({tag})"
         )
@@ -167,11 +178,12 @@ def measure(ctx: MeasureContext, A, F):
             sp["tau_b"], f"exponential mean of P(tau) over tau >= {split:g} s by {an['tau_fit']} ({tag})"
         )
         for meth in ("ml", "loglinear"):  # both methods always reported, whichever is the headline
-            sp2 = sp if meth == an["tau_fit"] else fits.split_exponential(tau, split, method=meth, **se_kw)
+            sp2 = ml if meth == "ml" else sp if meth == an["tau_fit"] else fits.split_exponential(
+                tau, split, method=meth, **se_kw)
             metrics[f"tau_a_{meth}_{tag}"] = metric(sp2["tau_a"], f"tau_a by {meth} ({tag})")
             metrics[f"tau_b_{meth}_{tag}"] = metric(sp2["tau_b"], f"tau_b by {meth} ({tag})")
         metrics[f"mean_tau_{tag}"] = metric(
-            fits.bootstrap_mean(tau, seed=seed, unit="s", n_resamples=an["bootstrap_resamples"]), f"<tau> ({tag})"
+            fits.stay_mean(*stays, unit="s", n_resamples=an["bootstrap_resamples"]), f"<tau> ({tag})"
         )
         bins_psi = np.arange(-np.pi / 2, np.pi + 1e-9, an["psi_bin_rad"])
         plot[f"Ppsic_{tag}"], _ = np.histogram(psic, bins=bins_psi, density=True)

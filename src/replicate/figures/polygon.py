@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from .. import fits, geometry, observables, seeds
+from .. import fits, geometry, observables
 from ..fits import Estimate, across_shards, metric
 from .context import MeasureContext
 
@@ -113,8 +113,7 @@ def measure(ctx: MeasureContext, A, F):
                 f"time share in the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}",
             )
             metrics[f"mean_tau_{tag}"] = metric(
-                fits.bootstrap_mean(a["stay_tau"], seed=seeds.analysis_seed("polygon.bootstrap", i), unit="s",
-                                    n_resamples=ctx.analysis["bootstrap_resamples"]),
+                fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=ctx.analysis["bootstrap_resamples"]),
                 f"<tau> at the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}")
             metrics[f"body_cut_fraction_{tag}"] = metric(
                 across_shards(

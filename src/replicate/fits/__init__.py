@@ -21,7 +21,9 @@ Where each function is used in the paper
   (tau < 35 s) fit by two normals with means 0.18 and 1.39 rad, sd 0.23 rad.
 * :func:`linear_through_origin` -- Eq. (1): v_h_par = v_h sin(psi_b),
   fit gives v_h = 1.74 mm/s.  :func:`linear_fit` -- general straight-line fits.
-* :func:`bootstrap_mean` -- CIs of mean observables (e.g. <tau> in Fig. 5).
+* :func:`bootstrap_mean` -- CIs of mean observables.
+* :func:`stay_mean`, :func:`split_exponential_censored` (``survival``) -- <tau> of Fig. 5 and the
+  P(tau) fits of Fig. 9(d) with right-censored stays kept and rods as the resampling unit.
 * :func:`level_crossing`, :func:`level_crossing_estimate` -- Fig. 5: the mean
   corner trapping time <tau> reaches 37 +- 8 s at Pe ~ 13.
 
@@ -67,6 +69,7 @@ from .gaussian import (  # the EM's settings and steps: tests/test_fits.py check
     gaussian_moments,
     normal_mixture,
 )
+from .survival import data_seed, km_area, split_exponential_censored, stay_mean, stays_of
 
 __all__ = [
     "Estimate",
@@ -93,6 +96,11 @@ __all__ = [
     "per_shard",
     "cluster_bootstrap",
     "spearman",
+    "stay_mean",
+    "split_exponential_censored",
+    "stays_of",
+    "km_area",
+    "data_seed",
     "EM_TOL",
     "EM_REG_COVAR",
     "EM_MAX_ITER",

@@ -66,6 +66,8 @@ class Estimate:
     n : number of samples (or bootstrap replicates, where stated) used.
     unit : physical unit of ``value`` ("rad", "s", "mm/s", "" ...).
     method : one-line human-readable description of how it was obtained.
+    n_of : what ``n`` counts ("stays (64 rods)", "samples (312 blocks)", "replicates", ...); empty
+        where the method says it.
     """
 
     value: float
@@ -75,6 +77,7 @@ class Estimate:
     n: int
     unit: str
     method: str
+    n_of: str = ""
 
     def as_metric(self) -> dict:
         """Plain-python dict for metric files.
@@ -97,6 +100,7 @@ class Estimate:
             "n": int(self.n),
             "unit": str(self.unit),
             "method": str(self.method),
+            "n_of": str(self.n_of),
         }
 
 
@@ -246,7 +250,7 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
         how = "percentile (BCa undefined)"
     return Estimate(value, float(res.standard_error), lo, hi, n, unit,
                     f"sample mean; scipy.stats.bootstrap, {int(n_resamples)} resamples, "
-                    f"{how} 95% CI; se = bootstrap standard error")
+                    f"{how} 95% CI; se = bootstrap standard error", n_of="samples (resampled as independent)")
 
 
 # --------------------------------------------------------------------------- #
@@ -341,8 +345,9 @@ def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "") ->
         return Estimate(_NAN, se, lo, hi, n, unit, f"not reached up to x={xmax:g}")
     return Estimate(float(point), se, lo, hi, n, unit,
                     f"first upward crossing of level {level:g} (linear interpolation); "
+                    f"n = replicate curves that cross; "
                     f"95% CI from percentiles of {cross.size} replicate crossings "
-                    f"({cross.size - n} never crossing, counted as +inf)")
+                    f"({cross.size - n} never crossing, counted as +inf)", n_of="replicate curves")
 
 
 # ---------------------------------------------------------------------- figure statistics
@@ -381,7 +386,8 @@ def across_shards(values, unit: str, method: str, pooled: float | None = None) -
     se = float(v.std(ddof=1) / math.sqrt(k))
     q = float(stats.t.ppf(_CI_T, k - 1))
     return Estimate(
-        val, se, val - q * se, val + q * se, k, unit, method + f"; se = sd of {k} shard values / sqrt({k}), t CI"
+        val, se, val - q * se, val + q * se, k, unit, method + f"; se = sd of {k} shard values / sqrt({k}), t CI",
+        n_of="independent values (one per rod or shard)",
     )
 
 
@@ -418,7 +424,8 @@ def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed:
     val = float(_stat(cnt.sum(), s1.sum(), s2.sum()))
     lo, hi = np.percentile(reps, [2.5, 97.5])
     return Estimate(val, float(reps.std(ddof=1)), float(lo), float(hi), len(values), unit,
-                    method + f"; cluster bootstrap over {K} blocks, {B} resamples, percentile CI; n = samples")
+                    method + f"; cluster bootstrap over {K} blocks, {B} resamples, percentile CI; n = samples",
+                    n_of=f"correlated samples ({K} independent blocks)")
 
 
 def _spearman_of_resamples(x: np.ndarray, y: np.ndarray, idx: np.ndarray) -> np.ndarray:

@@ -1,0 +1,260 @@
+"""Corner stays as survival data (issue 35): <tau> with the stays still running at a run's end kept
+as right-censored observations, the split exponential fits of P(tau) with censoring, and
+confidence intervals by resampling whole rods (replicate.fits).
+
+Why rods: consecutive stays of one rod are correlated through the way it goes round the chamber
+(replicate.events.stay_blocks), and rods are independent by construction (each has its own
+random stream, replicate.seeds), so a rod -- every stay it made, and its censored one -- is the
+resampling unit.  Each replicate draws the rods with replacement (multinomial multiplicities), so
+the interval reflects the number of rods as well as the number of stays.
+
+Why one seed per quantity: the same stays measured in several figures (fig5, fig7, fig9,
+corner_angle all measure <tau> at Pe = 13 from one run) must get the same interval, so the
+resampling seed is derived from the data themselves (:func:`data_seed`), not from the figure.
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+
+import numpy as np
+
+from .estimators import _NAN, Estimate
+
+
+def data_seed(*arrays, salt: str = "") -> int:
+    """A resampling seed that is a function of the data only (their bytes) and ``salt``."""
+    h = hashlib.sha256(salt.encode())
+    for a in arrays:
+        a = np.ascontiguousarray(np.asarray(a, dtype=float))
+        h.update(str(a.shape).encode())
+        h.update(a.tobytes())
+    return int.from_bytes(h.digest()[:8], "little")
+
+
+def _observations(tau, rod, cens_tau, cens_rod):
+    """Times, event flags and rod labels (0..K-1) of stays and censored stays, sorted by time with
+    events before censorings at equal times (the Kaplan-Meier convention)."""
+    tau = np.asarray(tau, float)
+    cens_tau = np.asarray(cens_tau if cens_tau is not None else np.zeros(0), float)
+    rod = np.asarray(rod, np.int64)
+    cens_rod = np.asarray(cens_rod if cens_rod is not None else np.zeros(0), np.int64)
+    x = np.concatenate([tau, cens_tau])
+    ev = np.concatenate([np.ones(tau.size, bool), np.zeros(cens_tau.size, bool)])
+    labels, inv = np.unique(np.concatenate([rod, cens_rod]), return_inverse=True)
+    order = np.lexsort((~ev, x))
+    return x[order], ev[order], inv[order], labels.size
+
+
+def km_tables(x, ev, inv, K: int):
+    """Per rod and distinct time: the events D, the observations O and the number at risk R, each
+    (K, T), and the T distinct times: the Kaplan-Meier curve of any rod weighting follows from
+    them by three matrix products (stays lie on the sampling lattice, so T is small)."""
+    times, t_idx = np.unique(x, return_inverse=True)
+    T = times.size
+    D = np.zeros((K, T))
+    O = np.zeros((K, T))
+    np.add.at(D, (inv[ev], t_idx[ev]), 1.0)
+    np.add.at(O, (inv, t_idx), 1.0)
+    R = np.cumsum(O[:, ::-1], axis=1)[:, ::-1]  # at risk at each time: observed at or after it
+    return times, D, O, R
+
+
+def km_area(x, ev, inv=None, K: int | None = None, w=None) -> np.ndarray | float:
+    """Area under the Kaplan-Meier survival curve up to the last observation with weight > 0.
+
+    ``x`` times, ``ev`` event flags (False: right-censored), ``inv`` the rod of each (None: one
+    rod), ``w`` (B, K) rod weights of B replicates (None: all 1, a float is returned).  With no
+    censoring the area is the sample mean exactly (tests/test_fits.py checks it and the censored
+    case against scipy.stats.ecdf).
+    """
+    x, ev = np.asarray(x, float), np.asarray(ev, bool)
+    inv = np.zeros(len(x), np.int64) if inv is None else np.asarray(inv)
+    K = int(inv.max()) + 1 if K is None else K
+    if len(x) == 0:
+        return _NAN if w is None else np.full(np.shape(w)[0], _NAN)
+    times, D, O, R = km_tables(x, ev, inv, K)
+    W = np.ones((1, K)) if w is None else np.asarray(w, float)
+    Dw, Ow, Rw = W @ D, W @ O, W @ R
+    with np.errstate(divide="ignore", invalid="ignore"):
+        S = np.cumprod(np.where(Rw > 0, 1.0 - Dw / np.where(Rw > 0, Rw, 1.0), 1.0), axis=1)
+    S_before = np.concatenate([np.ones((W.shape[0], 1)), S[:, :-1]], axis=1)
+    dx = np.diff(np.concatenate([[0.0], times]))
+    pos = Ow > 0
+    last = pos.shape[1] - 1 - np.argmax(pos[:, ::-1], axis=1)  # the last time observed in the replicate
+    keep = np.arange(pos.shape[1])[None, :] <= last[:, None]
+    area = np.sum(S_before * dx[None, :] * keep, axis=1)
+    area[~pos.any(axis=1)] = _NAN
+    return float(area[0]) if w is None else area
+
+
+def rod_weights(n_rods: int, B: int, rng: np.random.Generator) -> np.ndarray:
+    """(B, n_rods) multiplicities of rods drawn with replacement."""
+    return rng.multinomial(n_rods, np.full(n_rods, 1.0 / n_rods), size=B).astype(float)
+
+
+def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resamples: int = 2000,
+              seed: int | None = None) -> Estimate:
+    """<tau> of corner stays: the Kaplan-Meier restricted mean (the area under the survival curve up
+    to the longest observation), right-censored stays included; 95 % CI = percentiles of
+    ``n_resamples`` resamples of whole rods; se = their sd.  ``seed`` None: :func:`data_seed` of the
+    stays, so the same stays give the same interval wherever they are measured.
+
+    Assumptions: rods independent; censoring independent of the stay's length given its start (the
+    end of a run does not depend on the rod); a censored stay longer than every completed one would
+    make the restricted mean a lower bound (``method`` says when the longest observation is censored).
+    Paper: <tau>(Pe), Fig. 5 and Sec. IV B.
+    """
+    x, ev, inv, K = _observations(tau, rod, cens_tau, cens_rod)
+    n_ev, n_c = int(ev.sum()), int((~ev).sum())
+    n_of = f"stays ({K} rods; {n_c} right-censored)"
+    if n_ev < 2 or K < 2:
+        v = km_area(x, ev, inv, K) if n_ev else _NAN
+        return Estimate(v, _NAN, _NAN, _NAN, n_ev, unit, f"Kaplan-Meier mean: too few stays or rods (n={n_ev}, "
+                        f"{K} rods): no error estimate", n_of=n_of)
+    value = km_area(x, ev, inv, K)
+    B = int(n_resamples)
+    reps = stay_mean_replicates(tau, rod, cens_tau, cens_rod, B, seed)
+    reps = reps[np.isfinite(reps)]
+    lo, hi = np.percentile(reps, [2.5, 97.5])
+    tail = "; the longest observation is censored: a lower bound" if not ev[-1] else ""
+    return Estimate(value, float(np.std(reps, ddof=1)), float(lo), float(hi), n_ev, unit,
+                    f"Kaplan-Meier restricted mean of the stays, {n_c} right-censored kept as censored; bootstrap "
+                    f"over {K} rods, {B} resamples, percentile 95% CI; se = bootstrap sd; n = completed stays{tail}",
+                    n_of=n_of)
+
+
+def stay_mean_replicates(tau, rod, cens_tau=None, cens_rod=None, n_resamples: int = 1000,
+                         seed: int | None = None) -> np.ndarray:
+    """The rod-resampled replicates of :func:`stay_mean` (the same draws for the same data and
+    ``n_resamples``): for quantities built on several <tau>, such as the Pe at which <tau> reaches a
+    level (Fig. 5)."""
+    x, ev, inv, K = _observations(tau, rod, cens_tau, cens_rod)
+    if K < 1 or not ev.any():
+        return np.full(int(n_resamples), _NAN)
+    seed = data_seed(tau, rod, x, salt="stay_mean") if seed is None else seed
+    return km_area(x, ev, inv, K, rod_weights(K, int(n_resamples), np.random.default_rng(seed)))
+
+
+def _geom_gof(k: np.ndarray, q: float, K: float, per_bin: int) -> tuple[float, int]:
+    """Pearson chi^2 p-value of lattice counts k (0, 1, ...) against the geometric law (1-q) q^k,
+    truncated to k < K: bins of ``per_bin`` lattice points, merged from the far end until every bin
+    expects >= 5; dof = bins - 2.  Returns (p, dof); (nan, dof) with fewer than 3 bins."""
+    from scipy import stats
+
+    n = k.size
+    trunc = 1.0 - q**K if math.isfinite(K) else 1.0
+    top = int(K) if math.isfinite(K) else int(k.max()) + 1 if n else 1
+    edges = list(range(0, top, per_bin)) + [top]
+    obs = np.histogram(k, bins=edges)[0].astype(float)
+    exp_ = np.array([(q ** a - q ** b) for a, b in zip(edges[:-1], edges[1:])]) / trunc * n
+    if not math.isfinite(K):
+        exp_[-1] = n * q ** edges[-2]  # the last bin is open: [a, inf)
+    o, e = list(obs), list(exp_)
+    while len(e) > 1 and e[-1] < 5:
+        last_e, last_o = e.pop(), o.pop()
+        e[-1] += last_e
+        o[-1] += last_o
+    dof = len(e) - 2
+    if dof < 1:
+        return _NAN, dof
+    chi2 = float(np.sum((np.array(o) - np.array(e)) ** 2 / np.array(e)))
+    return float(stats.chi2.sf(chi2, dof)), dof
+
+
+def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step: float, bin_width: float,
+                               n_resamples: int = 1000, seed: int | None = None) -> dict[str, Estimate]:
+    """The split exponential fits of P(tau) on the sampling lattice (replicate.fits.exp_mean_lattice)
+    with censoring and rod-resampled intervals.
+
+    ``tau_a``: the truncated geometric ML on [0, split) (a stay censored before ``split`` may end on
+    either side of it: dropped and counted).  ``tau_b``: the geometric ML on [split, inf) with the
+    stays censored beyond ``split`` as censored observations, q = S / (n_events + S), S the sum of
+    lattice counts above ``split`` over events and censorings.  CIs: percentiles of ``n_resamples``
+    resamples of whole rods (se their sd).  ``gof_a``, ``gof_b``: the Pearson chi^2 p-value of each
+    fit against the lattice counts in bins of ``bin_width`` (a small p: the piece is not exponential).
+    Paper: Fig. 9(c,d), tau_a and tau_b over tau < 35 s and tau >= 35 s.
+    """
+    from scipy import optimize
+
+    from .exponential import _trunc_geom_mean, exp_mean_lattice
+
+    x, ev, inv, Kr = _observations(tau, rod, cens_tau, cens_rod)
+    N = np.rint(x / step)
+    n_lo = max(1, math.ceil(split / step - 1e-9))
+    a_ev = ev & (N < n_lo)
+    b_obs = N >= n_lo
+    dropped = int(np.sum(~ev & (N < n_lo)))
+    per_bin = max(1, int(round(bin_width / step)))
+    out = {}
+    seed = data_seed(tau, rod, x, salt="split_exponential") if seed is None else seed
+    rng = np.random.default_rng(seed)
+    W = rod_weights(Kr, int(n_resamples), rng) if Kr >= 2 else np.zeros((0, Kr))
+    n_of = f"stays ({Kr} rods)"
+    # tau_a: truncated geometric on k = N - 1 < n_lo - 1
+    ka = N[a_ev] - 1
+    Ka = n_lo - 1
+    pa = exp_mean_lattice(x[ev], 0.0, split, step)
+    if math.isfinite(pa.value) and W.shape[0] > 1:
+        s_k = np.bincount(inv[a_ev], ka, minlength=Kr)
+        c_k = np.bincount(inv[a_ev], minlength=Kr).astype(float)
+        kbar = (W @ s_k) / np.maximum(W @ c_k, 1e-300)
+        reps = []
+        for kb in kbar:
+            if not (0 < kb < 0.5 * (Ka - 1)):
+                continue
+            q = optimize.brentq(lambda qq, kb=kb: _trunc_geom_mean(qq, Ka) - kb, 1e-12, 1 - 1e-12, xtol=1e-14)
+            reps.append(-step / math.log(q))
+        reps = np.array(reps)
+        lo, hi = np.percentile(reps, [2.5, 97.5])
+        qa = math.exp(-step / pa.value)
+        p, dof = _geom_gof(ka, qa, Ka, per_bin)
+        out["tau_a"] = Estimate(pa.value, float(np.std(reps, ddof=1)), float(lo), float(hi), pa.n, "s",
+                                f"ML truncated geometric on the sampling lattice [0, {split:g}) s; bootstrap over "
+                                f"{Kr} rods, {len(reps)} resamples, percentile 95% CI; {dropped} stays censored "
+                                f"below {split:g} s dropped", n_of=n_of)
+        out["gof_a"] = Estimate(p, _NAN, _NAN, _NAN, pa.n, "",
+                                f"Pearson chi^2 p-value of the tau_a fit, bins of {bin_width:g} s, {dof} dof; no error "
+                                "estimate (a test statistic)", n_of="stays")
+    else:
+        out["tau_a"] = pa
+        out["gof_a"] = Estimate(_NAN, _NAN, _NAN, _NAN, pa.n, "", "no tau_a fit: no error estimate")
+    # tau_b: geometric with censoring on k = N - n_lo >= 0
+    kb_all = N - n_lo
+    n_e = int(np.sum(ev & b_obs))
+    S = float(np.sum(kb_all[b_obs]))
+    n_cb = int(np.sum(~ev & b_obs))
+    if n_e == 0 or S <= 0:
+        out["tau_b"] = Estimate(_NAN, _NAN, _NAN, _NAN, n_e, "s", f"ML geometric on [{split:g}, inf): no stays "
+                                "beyond the split: no error estimate", n_of=n_of)
+        out["gof_b"] = Estimate(_NAN, _NAN, _NAN, _NAN, n_e, "", "no tau_b fit: no error estimate")
+        return out
+    q = S / (n_e + S)
+    m = -step / math.log(q)
+    if W.shape[0] > 1:
+        s_b = np.bincount(inv[b_obs], kb_all[b_obs], minlength=Kr)
+        e_b = np.bincount(inv[ev & b_obs], minlength=Kr).astype(float)
+        Sw, Ew = W @ s_b, W @ e_b
+        ok = (Ew > 0) & (Sw > 0)
+        reps = -step / np.log(Sw[ok] / (Ew[ok] + Sw[ok]))
+        lo, hi = np.percentile(reps, [2.5, 97.5])
+        se = float(np.std(reps, ddof=1))
+    else:
+        lo = hi = se = _NAN
+    out["tau_b"] = Estimate(m, se, float(lo), float(hi), n_e, "s",
+                            f"ML geometric on the sampling lattice [{split:g}, inf) s with {n_cb} right-censored "
+                            f"stays kept as censored; bootstrap over {Kr} rods, {W.shape[0]} resamples, percentile 95% "
+                            "CI; n = completed stays in the tail", n_of=f"stays ({Kr} rods; {n_cb} censored)")
+    p, dof = _geom_gof(kb_all[ev & b_obs], q, math.inf, per_bin)
+    out["gof_b"] = Estimate(p, _NAN, _NAN, _NAN, n_e, "",
+                            f"Pearson chi^2 p-value of the tau_b fit (completed stays), bins of {bin_width:g} s, "
+                            f"{dof} dof; no error estimate (a test statistic)", n_of="stays")
+    return out
+
+
+def stays_of(a: dict, prefix: str = "") -> tuple:
+    """(tau, rod, censored tau, censored rod) of an analysis dict (replicate.analysis); an analysis
+    written before censored stays were kept has none."""
+    tau = a[f"{prefix}stay_tau"]
+    rod = a.get(f"{prefix}stay_shard", np.zeros(len(tau), np.int64))
+    return tau, rod, a.get(f"{prefix}cens_tau", np.zeros(0)), a.get(f"{prefix}cens_shard", np.zeros(0, np.int64))
