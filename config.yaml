@@ -65,6 +65,9 @@ analysis:
   psi_fit: moments          # Gaussian fit of P(psi_c): moments | lsq; choice: moments
   psi_bin_rad: 0.1          # bin width of P(psi_c) and of the psi_b maps (rad); choice
   bootstrap_resamples: 2000 # resamples for bootstrap CIs; choice
+  stay_resamples: 1000      # rod resamples of the corner-stay statistics (<tau>, tau_a, tau_b: replicate.fits.
+                            # survival); one count for the figures, the sensitivity study and the readings, so one
+                            # run's <tau> has one CI everywhere (issue 35); choice
   block_s: 2500.0           # psi_c samples are resampled in blocks of consecutive stays this long (s):
                             # the arrival side of consecutive stays is correlated (measured at Pe = 13:
                             # 0.73 at lag 1, 0.02 at lag 20 stays of ~25 s); choice: >> 20 x 25 s

@@ -81,14 +81,14 @@ def test_every_metric_carries_its_uncertainty(metrics):
 
 
 def test_one_quantity_has_one_estimate(metrics):
-    """Issue 35: <tau> at Pe = 13 in the 40 mm square, measured from the same run by fig5, fig7, fig9
-    and corner_angle, has one value and one CI in every metrics file (its resampling is seeded by
-    the stays, not by the file)."""
+    """Issue 35: <tau> at Pe = 13 in the 40 mm square, measured from the same run by fig5, fig7, fig9,
+    corner_angle and the sensitivity study's default, has one value and one CI in every metrics file
+    (its resampling is seeded by the stays, not by the file, with one count, analysis.stay_resamples)."""
     import math
 
-    seen = {t: metrics[t]["metrics"][k] for t, k in (("fig5", "mean_tau_Pe13"), ("fig7", "mean_tau_Pe13"),
-                                                     ("fig9", "mean_tau_Dl0"), ("corner_angle", "mean_tau_a90_Pe13"))
-            if t in metrics and k in metrics[t]["metrics"]}
+    where = (("fig5", "mean_tau_Pe13"), ("fig7", "mean_tau_Pe13"), ("fig9", "mean_tau_Dl0"),
+             ("corner_angle", "mean_tau_a90_Pe13"), ("sensitivity", "tau13[default]"))
+    seen = {t: metrics[t]["metrics"][k] for t, k in where if t in metrics and k in metrics[t]["metrics"]}
     assert len(seen) >= 3, sorted(seen)
     first = next(iter(seen.values()))
     for t, v in seen.items():

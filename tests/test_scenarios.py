@@ -176,7 +176,8 @@ def test_the_scorecard_names_its_reading_and_its_scenario_columns():
     assert "- scenario converged (its own build, results/scenarios/converged/)" in md and "| scenario converged |" in md
     assert "Reading: **non-default** -- config.yaml with overrides of analysis.d_c_mm" in md
     md = scorecard.to_markdown(rows, reading={"scenario": "dc25", "overlay": ["analysis.d_c_mm = 2.5"]})
-    assert "(dc25)." in md and "Reading: scenario `dc25` (results/scenarios/dc25/): analysis.d_c_mm = 2.5." in md
+    assert "Simulation results (dc25): " in md
+    assert "Reading: scenario `dc25` (results/scenarios/dc25/): analysis.d_c_mm = 2.5." in md
     assert "Reading: the default (config.yaml)." in scorecard.to_markdown(
         rows, reading={"scenario": None, "overridden": []}
     )

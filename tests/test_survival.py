@@ -103,3 +103,17 @@ def test_the_tail_fit_says_when_it_does_not_fit():
     mix = np.concatenate([np.ceil(rng.exponential(15.0, 6000)), np.ceil(rng.exponential(80.0, 1500))])
     fit = sv.split_exponential_censored(mix, rng.integers(0, 60, mix.size), [], [], 35.0, 1.0, 5.0, 100)
     assert fit["gof_b"].value < 1e-3
+
+
+def test_the_vectorised_truncated_geometric_solve_is_brentqs():
+    """tau_a's rod replicates solve E_q[k] = kbar for all replicates at once (bisection in q): the
+    same m as exp_mean_lattice's brentq, to 1e-10."""
+    from scipy import optimize
+
+    from replicate.fits.exponential import _trunc_geom_mean
+
+    kb = np.array([0.5, 3.0, 7.2, 12.0, 16.4])
+    got = sv._trunc_geom_scale(kb, 34, 1.0)
+    want = [-1.0 / math.log(optimize.brentq(lambda q, k=k: _trunc_geom_mean(q, 34) - k, 1e-12, 1 - 1e-12,
+                                            xtol=1e-15)) for k in kb]
+    np.testing.assert_allclose(got, want, rtol=1e-10)

@@ -7,6 +7,7 @@ experiments:
 analysis:
   burn_in_s: 100.0
   bootstrap_resamples: 200
+  stay_resamples: 200
 targets:
   fig4e: {R_mm: [15.0, 20.0], n_shards: 1, lanes: 2, shard_duration_s: 800.0}
   fig5: {Pe: [4.0, 13.0, 60.0], n_shards: 1, lanes: 2, shard_duration_s: 2000.0}

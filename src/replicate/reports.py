@@ -234,7 +234,7 @@ def _scenarios_html(scenarios) -> list[str]:
         else:
             parts.append("<ul>")
             for name, f in built:
-                line = next((ln for ln in f.read_text().splitlines() if " claims: **" in ln), "")
+                line = next((ln for ln in f.read_text().splitlines() if ln.startswith("Simulation results ")), "")
                 parts.append(
                     f"<li><a href='../scenarios/{html.escape(name)}/reports/index.html'>{html.escape(name)}</a>: "
                     f"{html.escape(line).replace('**', '')}</li>"

@@ -20,25 +20,21 @@ def shard_seed(spec: dict, shard: int) -> np.random.SeedSequence:
 #: Seeds of the figures' own resampling and subsampling (bootstrap, mixture refits, the points a
 #: scatter plot shows), by what they seed.  A figure takes its seeds from here and nowhere else;
 #: where it needs several streams of one kind it adds the index of the run (``analysis_seed``).
+#: The corner-stay statistics (<tau>, tau_a, tau_b) are seeded by their stays instead
+#: (replicate.fits.survival.data_seed), so that one run's stays get one interval in every figure.
 ANALYSIS_SEEDS = {
     "fig3b.scatter": 0,
     "fig3cd.scatter": 1,
     "fig4d.kernel": 0,          # the noise-free kernel draws nothing, but takes a Generator
-    "fig5.bootstrap": 0,        # + index of the Pe
-    "fig5.replicates": 1000,    # + index of the Pe: replicates for the level crossing
-    "fig7.bootstrap": 0,        # + index of the Pe
-    "polygon.bootstrap": 0,     # + index of the Pe
-    "corner_angle.bootstrap": 0,  # + index of the run (angles: Pe-major; noise runs from 1000)
     "corner_angle.psi": 20,       # + index of the run; +100 for the sd
     "corner_angle.exit": 40,      # + index of the angle; +100 for the default-D_t starts
-    "corner_angle.apex_bootstrap": 5000,  # + index of the apex-hexagon run (Pe-major)
     "corner_angle.apex_psi": 5200,        # + index of the apex-hexagon run; +100 for the sd
     "corner_angle.width": 5400,           # + index of the Pe: draws for the step's width
     "corner_angle.vertex_heading": 5500,  # + index of the angle; +100 for the default-D_t starts
     "corner_angle.explained": 6000,       # + 100 x index of the Pe + the angle (deg)
     "fig9.scatter": 2,
     "fig9.mixture": 3,
-    "fig9.rigid": 7,            # <tau> and the psi_c mean; +100 for the psi_c sd
+    "fig9.rigid": 7,            # the psi_c mean; +100 for the psi_c sd
     "fig9.fluct": 8,
     "fig9.long_mean": 11,
     "fig9.long_sd": 12,

@@ -287,11 +287,9 @@ def _first_exit(first: np.ndarray, seed: int, B: int) -> Estimate:
     return fits.bootstrap_mean(first, seed=seed, unit="s", n_resamples=B)
 
 
-def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, name: str, a: dict, k: int, what: str,
-                  seed: int | None = None):
+def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, name: str, a: dict, k: int, what: str):
     """<tau>, the censored count, tau_b and the corner share of one run (its analysis ``a``), into
     ``metrics`` and ``plot`` under ``tag``."""
-    B = an["bootstrap_resamples"]
     split = an["tau_split_s"]
     tau = a["stay_tau"]
     cens = int(np.sum(a["censored"]))
@@ -299,7 +297,7 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
     rods = spec["n_shards"] * spec["lanes"]
     analysed = spec["shard_duration_s"] - spec["burn_in_s"]
     if len(tau):
-        est = fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=B)  # the one <tau> of these stays
+        est = fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=an["stay_resamples"])  # one <tau> per run
     else:  # no stay ended inside the runs: only a lower bound
         est = Estimate(
             math.nan,
@@ -333,7 +331,7 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
     if long >= MIN_TAIL_STAYS:
         if an["tau_fit"] == "ml":  # fig9's fit of the same stays: censored, rods resampled (fits.survival)
             sp = fits.split_exponential_censored(*fits.stays_of(a), split, an["sample_interval_s"], an["tau_bin_s"],
-                                                 min(B, 1000))
+                                                 an["stay_resamples"])
         else:
             sp = fits.split_exponential(tau, split, method=an["tau_fit"], bin_width=an["tau_bin_s"])
         tb = sp["tau_b"]
@@ -408,7 +406,7 @@ def _angle_metrics(ctx: MeasureContext, metrics: dict, plot: dict, name: str, a:
     what = f"alpha = {al:g} deg, Pe = {pe:g}" + ("" if family == "ngon" else " (apex of the hexagon; its stays only)")
     seed_of = (lambda kind, i: seeds.analysis_seed(f"corner_angle.{kind}", i)) if family == "ngon" else (
         lambda kind, i: seeds.analysis_seed(f"corner_angle.apex_{kind}", i))
-    _stay_metrics(metrics, plot, an, exps, tag, name, a, k, what, seed_of("bootstrap", k))
+    _stay_metrics(metrics, plot, an, exps, tag, name, a, k, what)
     if family != "ngon":  # the region counts are the whole hexagon's, not its apex's
         metrics.pop(f"corner_fraction_{tag}")
     bis = 0.5 * (math.pi - math.radians(al))

@@ -78,21 +78,21 @@ def runs(cfg: dict, add) -> dict:
 def measure(ctx: MeasureContext, A, F):
     pes, means, lo, hi, ns = [], [], [], [], []
     reps = []
-    B = ctx.analysis["bootstrap_resamples"]
+    R = ctx.analysis["stay_resamples"]  # rod resamples of every stay statistic (config analysis.stay_resamples)
     metrics = {}
     for i, (name, a) in enumerate(zip(ctx.roles["sweep"], A["sweep"])):
         spec = ctx.experiments[name]
         tau = a["stay_tau"]
         stays = fits.stays_of(a)
-        est = fits.stay_mean(*stays, unit="s", n_resamples=B)  # the one <tau> of these stays (fits.survival)
+        est = fits.stay_mean(*stays, unit="s", n_resamples=R)  # the one <tau> of these stays (fits.survival)
         pes.append(spec["Pe"])
         means.append(est.value)
         lo.append(est.ci_low)
         hi.append(est.ci_high)
         ns.append(len(tau))
-        reps.append(fits.survival.stay_mean_replicates(*stays, n_resamples=min(B, 1000)))
+        reps.append(fits.survival.stay_mean_replicates(*stays, n_resamples=R))
         metrics[f"mean_tau_Pe{spec['Pe']:g}"] = metric(est, f"mean corner trapping time <tau> at Pe = {spec['Pe']:g}")
-    reps = np.array(reps).T  # (B, n_pe)
+    reps = np.array(reps).T  # (R, n_pe)
     for level in ctx.target_config["levels_s"]:
         est = fits.level_crossing_estimate(np.array(pes), np.array(means), reps, level, unit="")
         metrics[f"Pe_at_tau{level:g}"] = metric(

@@ -43,7 +43,7 @@ def measure(ctx: MeasureContext, A, F):
             f"time share trapped in corners at Pe = {pe:g}",
         )
         metrics[f"mean_tau_Pe{pe:g}"] = metric(
-            fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=ctx.analysis["bootstrap_resamples"]),
+            fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=ctx.analysis["stay_resamples"]),
             f"<tau> at Pe = {pe:g}",
         )
     plot["Pe"] = np.array(pes)

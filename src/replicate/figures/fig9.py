@@ -163,7 +163,7 @@ def measure(ctx: MeasureContext, A, F):
         # ML: the lattice fits with the stays running at a run's end kept as censored, CIs from
         # resampling whole rods, and each piece's goodness of fit (fits.survival, issue 35)
         ml = fits.split_exponential_censored(*stays, split, an["sample_interval_s"], an["tau_bin_s"],
-                                             min(an["bootstrap_resamples"], 1000))
+                                             an["stay_resamples"])
         sp = ml if an["tau_fit"] == "ml" else fits.split_exponential(tau, split, method=an["tau_fit"], **se_kw)
         for piece in ("a", "b"):
             metrics[f"tau_{piece}_gof_p_{tag}"] = metric(
@@ -183,7 +183,7 @@ def measure(ctx: MeasureContext, A, F):
             metrics[f"tau_a_{meth}_{tag}"] = metric(sp2["tau_a"], f"tau_a by {meth} ({tag})")
             metrics[f"tau_b_{meth}_{tag}"] = metric(sp2["tau_b"], f"tau_b by {meth} ({tag})")
         metrics[f"mean_tau_{tag}"] = metric(
-            fits.stay_mean(*stays, unit="s", n_resamples=an["bootstrap_resamples"]), f"<tau> ({tag})"
+            fits.stay_mean(*stays, unit="s", n_resamples=an["stay_resamples"]), f"<tau> ({tag})"
         )
         bins_psi = np.arange(-np.pi / 2, np.pi + 1e-9, an["psi_bin_rad"])
         plot[f"Ppsic_{tag}"], _ = np.histogram(psic, bins=bins_psi, density=True)

@@ -107,7 +107,8 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
     """
     x, ev, inv, K = _observations(tau, rod, cens_tau, cens_rod)
     n_ev, n_c = int(ev.sum()), int((~ev).sum())
-    n_of = f"stays ({K} rods; {n_c} right-censored)"
+    n_of = (f"stays ({K} rods; {n_c} right-censored)" if K < n_ev + n_c
+            else f"stays (resampled as independent; {n_c} right-censored)")
     if n_ev < 2 or K < 2:
         v = km_area(x, ev, inv, K) if n_ev else _NAN
         return Estimate(v, _NAN, _NAN, _NAN, n_ev, unit, f"Kaplan-Meier mean: too few stays or rods (n={n_ev}, "
@@ -122,6 +123,21 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
                     f"Kaplan-Meier restricted mean of the stays, {n_c} right-censored kept as censored; bootstrap "
                     f"over {K} rods, {B} resamples, percentile 95% CI; se = bootstrap sd; n = completed stays{tail}",
                     n_of=n_of)
+
+
+def _trunc_geom_scale(kbar: np.ndarray, K: int, step: float) -> np.ndarray:
+    """m = -step / log q for each mean ``kbar`` of the geometric law truncated to k < K: the ML
+    equation E_q[k] = kbar (replicate.fits.exponential._trunc_geom_mean) solved for all replicates at
+    once by bisection in q (the truncated mean rises monotonically in q; 0 < kbar < (K-1)/2)."""
+    lo = np.full(kbar.shape, 1e-12)
+    hi = np.full(kbar.shape, 1.0 - 1e-12)
+    for _ in range(60):  # 2^-60: below float resolution of q
+        q = 0.5 * (lo + hi)
+        mean = q / (1.0 - q) - K * q**K / (1.0 - q**K)
+        up = mean < kbar
+        lo = np.where(up, q, lo)
+        hi = np.where(up, hi, q)
+    return -step / np.log(0.5 * (lo + hi))
 
 
 def stay_mean_replicates(tau, rod, cens_tau=None, cens_rod=None, n_resamples: int = 1000,
@@ -175,9 +191,7 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
     fit against the lattice counts in bins of ``bin_width`` (a small p: the piece is not exponential).
     Paper: Fig. 9(c,d), tau_a and tau_b over tau < 35 s and tau >= 35 s.
     """
-    from scipy import optimize
-
-    from .exponential import _trunc_geom_mean, exp_mean_lattice
+    from .exponential import exp_mean_lattice
 
     x, ev, inv, Kr = _observations(tau, rod, cens_tau, cens_rod)
     N = np.rint(x / step)
@@ -199,13 +213,7 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
         s_k = np.bincount(inv[a_ev], ka, minlength=Kr)
         c_k = np.bincount(inv[a_ev], minlength=Kr).astype(float)
         kbar = (W @ s_k) / np.maximum(W @ c_k, 1e-300)
-        reps = []
-        for kb in kbar:
-            if not (0 < kb < 0.5 * (Ka - 1)):
-                continue
-            q = optimize.brentq(lambda qq, kb=kb: _trunc_geom_mean(qq, Ka) - kb, 1e-12, 1 - 1e-12, xtol=1e-14)
-            reps.append(-step / math.log(q))
-        reps = np.array(reps)
+        reps = _trunc_geom_scale(kbar[(kbar > 0) & (kbar < 0.5 * (Ka - 1))], Ka, step)
         lo, hi = np.percentile(reps, [2.5, 97.5])
         qa = math.exp(-step / pa.value)
         p, dof = _geom_gof(ka, qa, Ka, per_bin)
@@ -252,9 +260,11 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
     return out
 
 
-def stays_of(a: dict, prefix: str = "") -> tuple:
-    """(tau, rod, censored tau, censored rod) of an analysis dict (replicate.analysis); an analysis
-    written before censored stays were kept has none."""
-    tau = a[f"{prefix}stay_tau"]
-    rod = a.get(f"{prefix}stay_shard", np.zeros(len(tau), np.int64))
-    return tau, rod, a.get(f"{prefix}cens_tau", np.zeros(0)), a.get(f"{prefix}cens_shard", np.zeros(0, np.int64))
+def stays_of(a: dict) -> tuple:
+    """(tau, rod, censored tau, censored rod) of an analysis dict (replicate.analysis).  Stays without
+    rod labels (the readings' screening keeps tau arrays only) are each their own resampling unit,
+    and have no censored stays: the i.i.d. bootstrap of the stays, as before issue 35."""
+    tau = np.asarray(a["stay_tau"])
+    if "stay_shard" not in a:
+        return tau, np.arange(len(tau)), np.zeros(0), np.zeros(0, np.int64)
+    return tau, a["stay_shard"], a.get("cens_tau", np.zeros(0)), a.get("cens_shard", np.zeros(0, np.int64))

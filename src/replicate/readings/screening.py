@@ -102,7 +102,10 @@ def _screen_row(
     calib, _ = claims(rc)
     names = list(runs)
     levels = [paper.value("E_tau_mean")]  # the calibration claim's level: the experiment's <tau> (37 s)
-    p5 = MeasureContext(analysis={"bootstrap_resamples": sc["bootstrap_resamples"]}, target_config={"levels_s": levels},
+    # the screening keeps tau arrays only (no rod labels, no censored stays: replicate.fits.stays_of then
+    # resamples stays as independent), with its own lighter resampling
+    p5 = MeasureContext(analysis={"bootstrap_resamples": sc["bootstrap_resamples"],
+                                  "stay_resamples": sc["bootstrap_resamples"]}, target_config={"levels_s": levels},
                         experiments={e: runs[e] for e in names}, roles={"sweep": names})
     m5, _ = fig5.measure(p5, {"sweep": [{"stay_tau": t} for t in taus]}, {})
     s = score({"fig5": {"metrics": m5}}, calib, [])
