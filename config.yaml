@@ -28,6 +28,11 @@ model:
                           # from the vertex to the head) | per_wall (each crossed wall's: the head's
                           # motion projected onto the chamber's tangent cone); paper: silent (a corner
                           # has two normals); must be vertex under excess (replicate.dynamics docstring)
+  head_rule_realisation: exact  # how the head rule's linearised correction (axial shift + rotation, lever l/2)
+                          # is realised: exact (repeated until the head is at its target) | single_correction
+                          # (applied once; a head still beyond the wall: the rod translated onto it);
+                          # paper: silent; choice: exact.  Identical at this dt (tests/test_reference.py);
+                          # at v_r dt >= 0.1 l_r they differ (issue 36; replicate.dynamics.model.REALISATIONS)
   body_rule: redraw       # a step whose body a wall would cross (only possible at a convex corner of a
                           # non-convex chamber, the L-shape's notch) is redrawn like a tail outside |
                           # none (ends only: the body may pass through the corner); paper: silent (it
@@ -277,6 +282,13 @@ choices:
     values: [per_wall]
     applies: {model.wall_rule: zero_normal}   # a search dimension only where this holds (vertex elsewhere)
     search: [vertex, per_wall]
+  head_rule_realisation:
+    key: model.head_rule_realisation
+    what: realisation of the head rule's correction
+    paper: "silent (Sec. IV B: the normal velocity component at the head-end is set to zero)"
+    needs: runs
+    variant: realisation_
+    values: []                  # not varied at the converged step: the two agree there (tests/test_reference.py)
   length_bounds_mm:
     key: model.length
     what: length bounds (mm)

@@ -212,7 +212,14 @@ def naive_try(ch: PlainChamber, m, state, z):
             x1, y1, th1 = _slide(x, y, th, l1, qx - h0x, qy - h0y)
         else:
             x1, y1, th1 = _aim(x1, y1, th1, l1, qx, qy)
-        if getattr(m, "wall_rule", "excess") == "zero_normal" and m.sliding != "project":
+        single = getattr(m, "head_rule_realisation", "exact") == "single_correction" and m.sliding != "project"
+        if single:
+            # the correction applied once; a head still beyond the wall: the rod translated onto it
+            hx, hy = _head(x1, y1, th1, l1)
+            if not ch.inside(hx, hy):
+                qx, qy = ch.nearest(hx, hy)
+                x1, y1 = x1 + qx - hx, y1 + qy - hy
+        elif getattr(m, "wall_rule", "excess") == "zero_normal" and m.sliding != "project":
             # the literal rule: the head exactly at its target (the correction repeated, else placed)
             for it in range(9):
                 hx, hy = _head(x1, y1, th1, l1)
@@ -222,7 +229,7 @@ def naive_try(ch: PlainChamber, m, state, z):
                     x1, y1, th1 = _slide(x1, y1, th1, l1, qx - hx, qy - hy)
                 else:
                     x1, y1, th1 = _aim(x1, y1, th1, l1, qx, qy)
-        for it in range(9):
+        for it in range(0 if single else 9):
             hx, hy = _head(x1, y1, th1, l1)
             if ch.inside(hx, hy):
                 break

@@ -31,3 +31,12 @@ def test_job_time_by_rule_and_the_share_outside_the_kernel(tmp_path, capsys):
     bench.main(["--workflow", str(tmp_path)])
     out = capsys.readouterr().out
     assert "| simulation | 2 | 16.0 |" in out and "| all | 5 | 20.0 |" in out and "40.0 %" in out
+
+
+def test_the_fast_route_section_runs():
+    """Issue 41: the benchmark's fast-route section called the kernel's _fast_lane with a stale argument
+    list and crashed after the per-lane lines; it must run (a few calls, no timing asserted)."""
+    from replicate.dev import bench
+
+    out = bench.fast_route_ns(n=64, reps=2, repeats=1)
+    assert set(out) == set(bench._FAST_ROUTE_RUNNERS) and all(v > 0 for v in out.values())

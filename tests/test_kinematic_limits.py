@@ -80,6 +80,56 @@ def test_circle_fixed_point_under_every_rule(R, sliding, rule):
     assert abs(final) < FIXED_POINT_RULES_TOL, f"psi_b(300 s) - acos(l_r/2R) = {final:.2e} rad"
 
 
+def _circle_final_from(init, R=12.0, T=300.0, **kw):
+    """psi_b - acos(l_r/2R) after T s of the noise-free circle from ``init``, and the head's final
+    distance from the wall (mm, negative inside)."""
+    l = 15.0
+    m = dynamics.RodModel(D_r=0.0, D_t=0.0, dt=0.005, v_r=1.74, l_r=l, **kw)
+    tr = dynamics.simulate(geometry.circle(R), m, T, np.random.default_rng(0), initial=init, record_interval=1.0)
+    n = tr.head / np.hypot(*tr.head.T)[:, None]
+    t = np.stack([-n[:, 1], n[:, 0]], -1)
+    psi = np.arctan2((tr.axis * t).sum(-1), (tr.axis * n).sum(-1))
+    return abs(psi[-1]) - float(kinematics.stable_angle(R, l)), float(np.hypot(*tr.head[-1]) - R)
+
+
+#: rods well inside the R = 12 mm circle (their first contact comes from the interior; drawn once, uniform
+#: centres in [-3, 3]^2 and headings, ends 0.5 mm inside)
+INTERIOR = ([0.071, 2.703, -2.236, 15.0], [2.692, -1.129, -0.482, 15.0], [1.966, -0.545, 0.312, 15.0])
+
+
+@pytest.mark.parametrize("realisation", ["exact", "single_correction"])
+@pytest.mark.parametrize("sliding", ["slide_excess", "slide_all"])
+def test_circle_fixed_point_from_every_start(sliding, realisation):
+    """Issue 36: a unique stable angle does not depend on where the rod starts.  Under the excess rule the
+    noise-free R = 12 mm circle (l_r = 15 mm, dt = 0.005 s), started on the wall at psi_b(0) = 0.2, 0.5,
+    0.8 and 0.95 psi_o or from inside the chamber, ends within 1e-6 rad of acos(l_r/2R) under both
+    realisations of the head rule's correction (measured: 1.7e-7 at most)."""
+    finals = [_circle_error(f, 0.005, sliding, T=300.0, R=12.0, head_rule_realisation=realisation)[1]
+              for f in (0.2, 0.5, 0.8, 0.95)]
+    finals += [_circle_final_from(i, sliding=sliding, head_rule_realisation=realisation)[0] for i in INTERIOR]
+    assert max(abs(f) for f in finals) < FIXED_POINT_RULES_TOL, [f"{f:.2e}" for f in finals]
+
+
+@pytest.mark.parametrize("sliding", ["slide_excess", "slide_all"])
+def test_the_literal_rule_keeps_the_gap_of_its_first_contact(sliding):
+    """Issue 36, what the literal rule (zero_normal) does on the circle.  Started on the wall, the exact
+    realisation holds acos(l_r/2R) within 1e-6 rad from every start; the single correction cannot: it
+    leaves the head a second-order distance inside its target at every contact, and the literal rule
+    keeps that gap (measured 2-5e-5 rad off).  Started inside the chamber, the head keeps the gap it had
+    when it first touched the wall, under either realisation, so the rod's final angle depends on its
+    start (measured: 1e-3 to 5e-3 mm inside, up to 8e-5 rad off): a property of the rule, not of the code."""
+    rule = {"wall_rule": "zero_normal", "corner_normal": "vertex"}
+    exact = [_circle_error(f, 0.005, sliding, T=300.0, R=12.0, **rule)[1] for f in (0.2, 0.5, 0.8, 0.95)]
+    assert max(abs(f) for f in exact) < FIXED_POINT_RULES_TOL, [f"{f:.2e}" for f in exact]
+    single = [_circle_error(f, 0.005, sliding, T=300.0, R=12.0, head_rule_realisation="single_correction",
+                            **rule)[1] for f in (0.2, 0.5)]
+    assert min(abs(f) for f in single) > 10 * FIXED_POINT_RULES_TOL, [f"{f:.2e}" for f in single]
+    inside = [_circle_final_from(i, sliding=sliding, **rule) for i in INTERIOR]
+    assert all(gap < -1e-4 for _, gap in inside), inside  # the head stays off the wall
+    ends = [f for f, _ in inside]
+    assert max(ends) - min(ends) > 10 * FIXED_POINT_RULES_TOL, inside  # start-dependent
+
+
 @pytest.mark.parametrize("sliding", VARIANTS)
 def test_circle_grazing_incidence_first_order(sliding):
     """psi_b(0) = 0.01 psi_o (Fig. 4(d)): the unstable fixed point at 0 amplifies the O(dt) error.

@@ -48,14 +48,20 @@ CASES = {
 
 
 #: every head-sliding realisation under both readings of what a wall hit removes, the literal one
-#: with either corner normal
-RULES = [f"{sl}/{w}" for w in ("excess", "zero_normal/vertex", "zero_normal/per_wall") for sl in dynamics.SLIDING]
+#: with either corner normal; the two that use the linearised correction also with its single-correction
+#: realisation ("+single", model.head_rule_realisation, issue 36)
+_WALLS = ("excess", "zero_normal/vertex", "zero_normal/per_wall")
+RULES = [f"{sl}/{w}" for w in _WALLS for sl in dynamics.SLIDING] + [
+    f"{sl}/{w}+single" for w in _WALLS for sl in ("slide_excess", "slide_all")
+]
 
 
 def _model(over, rule):
+    rule, *single = rule.split("+")
     sliding, wall_rule, *corner = rule.split("/")
     kw = dict(
-        D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding, wall_rule=wall_rule, corner_normal=(corner or ["vertex"])[0]
+        D_r=1.74 / (13 * 15), dt=0.01, sliding=sliding, wall_rule=wall_rule, corner_normal=(corner or ["vertex"])[0],
+        head_rule_realisation="single_correction" if single else "exact",
     )
     kw.update(over)
     return dynamics.RodModel.from_peclet(13.0).with_(**kw)

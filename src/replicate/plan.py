@@ -45,6 +45,9 @@ def _model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
         "body_rule": m["body_rule"],
         "dt_follows_length": bool(m["dt_follows_length"]) if fluct else False,
         "max_retries": int(m["max_retries"]),
+        # only where it is not the default, so that the runs made before the choice existed keep their keys
+        **({"head_rule_realisation": m["head_rule_realisation"]}
+           if m.get("head_rule_realisation", "exact") != "exact" else {}),
     }
 
 

@@ -37,6 +37,7 @@ properties:
       sliding: {enum: [slide_excess, slide_all, project], default: slide_excess}
       wall_rule: {enum: [excess, zero_normal], default: excess}
       corner_normal: {enum: [vertex, per_wall], default: vertex}
+      head_rule_realisation: {enum: [exact, single_correction], default: exact}
       body_rule: {enum: [redraw, none], default: redraw}
       dt_follows_length: {type: boolean, default: false}
       max_retries: {type: integer, minimum: 0, maximum: 10000, default: 100}

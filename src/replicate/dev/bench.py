@@ -88,7 +88,9 @@ def _fast_route_runner(borrow: bool, literal4: bool):
                         c1[i],
                         s1[i],
                         0,
-                        False,
+                        False,  # zero_normal
+                        False,  # per_wall
+                        False,  # single (head_rule_realisation)
                         kind,
                         w,
                         radius,
@@ -109,7 +111,9 @@ def _fast_route_runner(borrow: bool, literal4: bool):
                         c1[i],
                         s1[i],
                         0,
-                        False,
+                        False,  # zero_normal
+                        False,  # per_wall
+                        False,  # single (head_rule_realisation)
                         kind,
                         w,
                         radius,

@@ -23,6 +23,7 @@ from .model import (
     P_LMAX,
     P_LMIN,
     P_LR,
+    P_REAL,
     P_SL,
     P_SLIDING,
     P_SR,
@@ -78,7 +79,8 @@ def _borrowed(typingctx, arr):
 # 40.1-41.0 against 39.2-40.6).
 @njit(cache=True, inline="always")
 def _fast_head_rule(
-    x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw
+    x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, single, kind, walls, radius,
+    nw
 ):
     """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
 
@@ -124,7 +126,7 @@ def _fast_head_rule(
     else:  # project
         x2, y2, th2, c2, s2 = _place_on(x1, y1, th1, l1, qx, qy)
     done = True
-    if zero_normal and mode != 2:  # the literal rule: the head exactly at its target (as _head_rule)
+    if zero_normal and mode != 2 and not single:  # the literal rule: the head exactly at its target (as _head_rule)
         x2, y2, th2, c2, s2, done = _onto_target(x2, y2, th2, l1, c2, s2, qx, qy)
     hx2 = x2 + 0.5 * l1 * c2
     hy2 = y2 + 0.5 * l1 * s2
@@ -142,7 +144,8 @@ def _fast_head_rule(
 
 
 @njit(cache=True, inline="always")
-def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw):
+def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, single, kind, walls, radius,
+               nw):
     """A listed lane's try of ``_fast_head_rule`` (circle or convex polygon): its head (hx, hy) from the
     free proposal, and if the head lies more than ON_WALL_TOL beyond the wall, the fast head rule.
     Returns (ok, x2, y2, th2, c2, s2); not ok: the caller does the step in full."""
@@ -155,7 +158,8 @@ def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, pe
         dh, kh = most_violated_of(hx, hy, walls, nw)
     if dh > ON_WALL_TOL:
         return _fast_head_rule(
-            x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, kind, walls, radius, nw
+            x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, single, kind, walls,
+            radius, nw
         )
     return False, x1, y1, th1, c1, s1
 
@@ -270,6 +274,7 @@ def _advance_lanes(
     mode = int(p[P_SLIDING])
     zero_normal = p[P_WALL] == 1.0
     per_wall = p[P_CORNER] == 1.0
+    single = p[P_REAL] == 1.0
     # the arrays handed to the fast head rule and the full step, without reference counts (_borrowed):
     # each call would otherwise incref and decref them, two atomic operations per array
     walls_view = _borrowed(walls)
@@ -419,6 +424,7 @@ def _advance_lanes(
                         mode,
                         zero_normal,
                         per_wall,
+                        single,
                         kind,
                         walls_view,
                         radius,
@@ -441,6 +447,7 @@ def _advance_lanes(
                         mode,
                         zero_normal,
                         per_wall,
+                        single,
                         kind,
                         walls_view,
                         radius,

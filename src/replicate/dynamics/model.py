@@ -25,12 +25,20 @@ BODY_RULES = {"none": 0, "redraw": 1}
 #: The rod of the paper, or the point particle of the exact corner limit (module docstring).
 PARTICLES = ("rod", "point")
 
+#: How the head rule's linearised correction (an axial shift plus a rotation with lever arm l/2,
+#: Eq. (2)) is realised (issue 36; the paper says nothing): ``exact`` repeats it until the head is at
+#: the rule's target (the literal rule) or on the wall (a head still beyond it), ``single_correction``
+#: applies it once and removes a part of the head still beyond the wall by translating the rod onto
+#: the nearest boundary point.  The two differ by the correction's second-order residual, of order
+#: (removed displacement)^2 / l: nothing at dt = 0.005 s, a sizeable part of d_c at v_r dt ~ 0.1 l_r.
+REALISATIONS = {"exact": 0, "single_correction": 1}
+
 #: Repetitions of the second-order residual correction before the exact placement.
 MAX_FIXUPS = 8
 
 # indices into the float parameter vector handed to the kernel
-P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR, P_WALL, P_BODY, P_CORNER = range(13)
-N_PARAMS = 13
+P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR, P_WALL, P_BODY, P_CORNER, P_REAL = range(14)
+N_PARAMS = 14
 
 #: A wall check is skipped only when the end is certainly farther than this (mm) inside.
 SAFE_MARGIN = 1e-9
@@ -63,6 +71,7 @@ class RodModel:
     body_rule      "redraw" (a step whose body a wall would cross is redrawn) or "none" (ends only), module docstring
     particle       "rod" (the paper's model) or "point" (module docstring, "Point mode": no length, no
                    wall-induced turning; give D_t, since D_r l_r^2/4 is the rod's)
+    head_rule_realisation  "exact" or "single_correction" (:data:`REALISATIONS`)
     """
 
     v_r: float = 1.74
@@ -80,6 +89,7 @@ class RodModel:
     body_rule: str = "redraw"
     corner_normal: str = "vertex"
     particle: str = "rod"
+    head_rule_realisation: str = "exact"
 
     @classmethod
     def from_peclet(cls, Pe: float, v_r: float = 1.74, l_r: float = 15.0, **kw) -> "RodModel":
@@ -131,6 +141,7 @@ class RodModel:
         need("corner_normal", self.corner_normal == "vertex" or self.wall_rule == "zero_normal",
              "'vertex' unless wall_rule is 'zero_normal' (the excess rule has no normal to choose)")
         need("particle", self.particle in PARTICLES, f"one of {sorted(PARTICLES)}")
+        need("head_rule_realisation", self.head_rule_realisation in REALISATIONS, f"one of {sorted(REALISATIONS)}")
         if self.particle == "point":
             need(
                 "wall_rule", self.wall_rule == "excess", "'excess' for a point particle (module docstring, Point mode)"
@@ -162,6 +173,7 @@ class RodModel:
         p[P_WALL] = WALL_RULES[self.wall_rule]
         p[P_BODY] = BODY_RULES[self.body_rule]
         p[P_CORNER] = CORNER_NORMALS[self.corner_normal]
+        p[P_REAL] = REALISATIONS[self.head_rule_realisation]
         return p
 
 

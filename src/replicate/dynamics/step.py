@@ -33,6 +33,7 @@ from .model import (
     P_LMAX,
     P_LMIN,
     P_LR,
+    P_REAL,
     P_SL,
     P_SLIDING,
     P_SR,
@@ -351,7 +352,13 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, ki
     (x, y, th, l, c, s) is the state before the step, (x1, y1, th1, l1, c1, s1) the
     free proposal whose head (hx, hy) is outside, (qx, qy) the boundary point
     nearest that head.  Returns (x, y, theta, cos, sin, exact).
+
+    Realisation (model.REALISATIONS): ``exact`` repeats the linearised correction until the head is at
+    the literal rule's target, and a head still beyond the wall until it is on it (then places it
+    exactly); ``single_correction`` applies it once and, where the head is still beyond the wall,
+    translates the rod by the head's distance to its nearest boundary point (no rotation).
     """
+    single = p[P_REAL] == 1.0
     if p[P_WALL] == 1.0:  # zero_normal: the head keeps its old coordinate along the outward normal
         qx, qy = _zero_normal_target(
             x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius, p[P_CORNER] == 1.0
@@ -365,6 +372,14 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, ki
     else:  # project
         x1, y1, th1, c1, s1 = _place_on(x1, y1, th1, l1, qx, qy)
     exact = 0
+    if single and mode != 2:  # one correction; a head still beyond the wall: the rod translated onto it
+        hx = x1 + 0.5 * l1 * c1
+        hy = y1 + 0.5 * l1 * s1
+        od, qx, qy = outside_and_nearest(hx, hy, kind, walls, radius, convex)
+        if od > ON_WALL_TOL:
+            x1 = x1 + (qx - hx)
+            y1 = y1 + (qy - hy)
+        return x1, y1, th1, c1, s1, exact
     if p[P_WALL] == 1.0 and mode != 2:  # the literal rule: the head exactly at its target
         x1, y1, th1, c1, s1, done = _onto_target(x1, y1, th1, l1, c1, s1, qx, qy)
         if not done:

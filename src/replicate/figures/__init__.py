@@ -205,8 +205,10 @@ def role_errors(cfg: dict, roles: dict, experiments: dict, folded: dict | None =
                 )
                 shape = spec["chamber"]["shape"]
                 if "shape" in need and shape not in need["shape"]:
+                    ch = (cfg["experiments"].get(name) or {}).get("chamber")
+                    whose = f" (its chamber chambers.{ch}.shape is {shape})" if isinstance(ch, str) else ""
                     msgs.append(
-                        f"{where}: got {shown}, a run in a {shape} chamber, allowed: a run in a "
+                        f"{where}: got {shown}, a run in a {shape} chamber{whose}, allowed: a run in a "
                         f"{' or '.join(need['shape'])} chamber "
                         f"(what {t} measures)"
                     )
