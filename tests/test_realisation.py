@@ -47,3 +47,14 @@ def test_the_two_realisations_differ_at_a_coarse_step():
     # under the excess rule the two are the same steps (see LITERAL)
     np.testing.assert_array_equal(_corner_share("exact", 50.0 / 29.0, 2320 * (50.0 / 29.0), 4, every=1),
                                   _corner_share("single_correction", 50.0 / 29.0, 2320 * (50.0 / 29.0), 4, every=1))
+
+
+def test_the_dt_scan_measures_every_reading_and_step():
+    """replicate.dev.dt_scan (the coarse family against dt, docs/model.md) runs: one row per reading and
+    time step, each with <tau>(Pe 13), tau_a, tau_b and the Pe sweep (tiny runs; the numbers are not
+    checked here)."""
+    from replicate.dev import dt_scan
+
+    rows = dt_scan.measure(rods=2, duration=400.0, resamples=50)
+    assert len(rows) == len(dt_scan.READINGS) * len(dt_scan.DTS)
+    assert all(np.isfinite(r["tau13"].value) and len(r["means"]) == len(dt_scan.PES) for r in rows)
