@@ -193,8 +193,14 @@ def decide_line(v: float, lo: float, hi: float, band) -> str:
     factor = (half / d) ** 2
     return (
         f"straddles the band's {which} edge {e:.4g}; ours lies {d:.3g} {'inside' if inside else 'outside'} it, "
-        f"so about {max(factor, 1.0):.2g} times the data would make it {would} (if the estimate stays where it is)"
+        f"so about {_times(factor)} the data would make it {would} (if the estimate stays where it is)"
     )
+
+
+def _times(factor: float) -> str:
+    """"2.3 times", "58 times", "160 times": two significant digits, no exponent."""
+    f = max(factor, 1.0)
+    return f"{f:.2g} times" if f < 100 else f"{float(f'{f:.2g}'):.0f} times"
 
 
 def _z(diff: float, tol: float, se: float) -> float | None:
