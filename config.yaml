@@ -289,6 +289,10 @@ choices:
     needs: runs
     variant: realisation_
     values: []                  # not varied at the converged step: the two agree there (tests/test_reference.py)
+    applies: {model.wall_rule: zero_normal, model.sliding: [slide_excess, slide_all]}  # where the two differ:
+                                # under excess, and under project, they take the same steps (docs/model.md)
+    applies_min: {model.dt_s: 0.862}  # coarse steps only, v_r dt >= 0.1 l_r (1.74 x 0.862 / 15 = 0.1; issue 36)
+    search: [exact, single_correction]
   length_bounds_mm:
     key: model.length
     what: length bounds (mm)

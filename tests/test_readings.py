@@ -36,11 +36,18 @@ def test_every_combination_of_the_simulation_choices_is_a_cell():
         for c in ch["corner_normal"]["search"]
         if w == "zero_normal" or c == FULL["model"]["corner_normal"]
     ]
+    # the realisation: both where the literal rule, a linearised sliding rule and a coarse step hold
+    # (issue 36: v_r dt >= 0.1 l_r), else exact
+    coarse = FULL["choices"]["head_rule_realisation"]["applies_min"]["model.dt_s"]
     want = {
-        (dt, sl, w, c) for dt, sl, (w, c) in itertools.product(ch["dt_s"]["search"], ch["sliding"]["search"], walls)
+        (dt, sl, w, c, r)
+        for dt, sl, (w, c) in itertools.product(ch["dt_s"]["search"], ch["sliding"]["search"], walls)
+        for r in (ch["head_rule_realisation"]["search"]
+                  if w == "zero_normal" and sl != "project" and dt >= coarse else ["exact"])
     }
     got = [tuple(c[d] for d in readings.CELL_DIMS) for c in readings.cells(FULL)]
-    assert len(got) == len(set(got)) == len(want) == 108 and set(got) == want
+    assert len(got) == len(set(got)) == len(want) == 128 and set(got) == want
+    assert sum(c["head_rule_realisation"] == "single_correction" for c in readings.cells(FULL)) == 20
     v_r, l_r = FULL["model"]["v_r_mm_s"], FULL["model"]["l_r_mm"]
     assert any(abs(v_r * dt / l_r - 0.1) < 1e-4 for dt in ch["dt_s"]["search"]) and any(
         abs(v_r * dt / l_r - 0.2) < 1e-4 for dt in ch["dt_s"]["search"]
@@ -99,7 +106,8 @@ def test_screenings_draw_fresh_streams_of_the_same_physics():
 def test_refit_reads_other_fit_methods_exactly(tmp_path):
     """Fig. 9 measured once (every fit method computed) and re-read under each method equals Fig. 9
     measured with that method."""
-    cell = {"dt_s": 0.05, "sliding": "slide_excess", "wall_rule": "excess", "corner_normal": "vertex"}
+    cell = {"dt_s": 0.05, "sliding": "slide_excess", "wall_rule": "excess", "corner_normal": "vertex",
+            "head_rule_realisation": "exact"}
     runs = readings.refinement_runs(CFG, cell, 2)
     specs = runs["specs"]
     main, dl = runs["roles"]["main"], next(iter(runs["roles"]["dl"].values()))

@@ -10,7 +10,9 @@ from here: the sensitivity study's variants (:func:`sensitivity_variants`, throu
 that a declared scenario (a protocol) sets only keys that are choices or model/analysis keys.
 
 A choice that only means something where another holds (the corner normal of the literal wall rule)
-says so in ``applies`` (config key -> value): elsewhere the readings search keeps it at its default.
+says so in ``applies`` (config key -> value, or a list of values) and ``applies_min`` (config key ->
+its smallest value: the head rule's realisation at coarse steps only): elsewhere the readings search
+keeps it at its default.
 
 Adding a choice: one entry under ``choices:``, plus its implementation (the config key in
 ``workflow/schemas/config.schema.yaml`` and the code that reads it).
@@ -77,7 +79,8 @@ def readings_space(cfg: dict) -> dict:
 
 #: the readings search's dimensions (replicate.readings reads these names)
 READINGS_DIMENSIONS = {
-    "simulation": ("dt_s", "sliding", "wall_rule", "corner_normal", "length_bounds_mm", "dt_follows_length"),
+    "simulation": ("dt_s", "sliding", "wall_rule", "corner_normal", "head_rule_realisation", "length_bounds_mm",
+                   "dt_follows_length"),
     "analysis": ("sample_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit"),
 }
 
@@ -115,9 +118,10 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
             why = sub(v)
             if why:
                 msgs.append(f"{where}.values ({vname}): got {v!r}, allowed: {why}")
-        for akey in c.get("applies") or {}:
-            if leaf_schema(akey) is None:
-                msgs.append(f"{where}.applies: got key {akey!r}, allowed: a config key of the schema")
+        for field in ("applies", "applies_min"):
+            for akey in c.get(field) or {}:
+                if leaf_schema(akey) is None:
+                    msgs.append(f"{where}.{field}: got key {akey!r}, allowed: a config key of the schema")
         for v in c.get("search") or []:  # every grid value a value the key accepts ("frames": every frame)
             why = None if (name == "sample_s" and v == FRAMES) else sub(v)
             if why:

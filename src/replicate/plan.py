@@ -75,6 +75,9 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
     clashes: list[str] = []  # one name asked for with two different settings
 
     def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None, lanes=1, start=None):
+        # a number formatted with :g may carry an exponent's '+' (D_t x 1e+09), not a name character: dropped
+        # (1e+09 -> 1e09; no name that was valid changes)
+        name = name.replace("e+", "e")
         spec = {
             "name": name,
             "chamber": dict(chamber_spec, name=chamber_spec.get("name", name)),

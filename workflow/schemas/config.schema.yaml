@@ -206,6 +206,7 @@ properties:
         labels: {type: object, additionalProperties: {type: string}}
         also: {type: object}
         applies: {type: object}
+        applies_min: {type: object, additionalProperties: {type: number}}
         search: {type: array, minItems: 1}
   compare_scenarios: {type: array, items: {type: string}, default: []}
   sensitivity:

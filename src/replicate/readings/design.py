@@ -13,7 +13,9 @@ from ..plan import _model_params
 #: the sampling value meaning "every frame of the run" (declared with the choices)
 FRAMES = choices.FRAMES
 #: the simulation dimensions of a cell, in the order their ``applies`` conditions are read
-CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal")
+CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal", "head_rule_realisation")
+#: a cell dimension added later: rows of a search made before it hold its default (reading_key)
+LATER_DIMS = {"head_rule_realisation": "exact"}
 #: the D_l run's own dimensions
 DL_DIMS = ("length_bounds_mm", "dt_follows_length")
 #: fit methods (held-out claims only): choice -> the fig9 metric name part of each method
@@ -64,15 +66,21 @@ def _get_key(cfg: dict, key: str):
 
 def cells(cfg: dict) -> list[dict]:
     """Every combination of the cell dimensions' grids (``readings.simulation``), a choice with
-    ``applies`` only where its condition holds (else at its default)."""
+    ``applies`` (key -> a value, or a list of values) and ``applies_min`` (key -> the smallest value)
+    only where its conditions hold (else at its default)."""
     sim, ch = cfg["readings"]["simulation"], cfg["choices"]
     key_dim = {ch[d]["key"]: d for d in CELL_DIMS}
     out = [{}]
+
+    def holds(cell, d):
+        at = lambda k: cell.get(key_dim.get(k), _get_key(cfg, k))  # noqa: E731
+        eq = all(at(k) in (v if isinstance(v, list) else [v]) for k, v in (ch[d].get("applies") or {}).items())
+        return eq and all(at(k) >= v for k, v in (ch[d].get("applies_min") or {}).items())
+
     for d in CELL_DIMS:
-        cond = ch[d].get("applies") or {}
         grown = []
         for cell in out:
-            ok = all(cell.get(key_dim.get(k), _get_key(cfg, k)) == v for k, v in cond.items())
+            ok = holds(cell, d)
             for v in (sim[d] if ok else [_get_key(cfg, ch[d]["key"])]):
                 grown.append({**cell, d: v})
         out = grown
@@ -91,6 +99,8 @@ def cell_name(cfg: dict, cell: dict) -> str:
     name = f"dt{cell['dt_s']:g}-{cell['sliding']}-{cell['wall_rule']}"
     if cell["corner_normal"] != cfg["model"]["corner_normal"]:
         name += f"-{cell['corner_normal']}"
+    if cell.get("head_rule_realisation", "exact") != cfg["model"]["head_rule_realisation"]:
+        name += "-single"
     return name
 
 
@@ -101,7 +111,7 @@ def dl_name(v: dict) -> str:
 
 def model_of(cfg: dict, cell: dict, dl: dict | None = None) -> dict:
     """The model section of a cell (and D_l variant): the config's, with the reading's choices."""
-    m = dict(cfg["model"], **{d: cell[d] for d in CELL_DIMS})
+    m = dict(cfg["model"], **{d: cell.get(d, LATER_DIMS.get(d)) for d in CELL_DIMS})
     if dl is not None:
         lo, hi = dl["length_bounds"]
         m["length"] = dict(m["length"], l_min_mm=float(lo), l_max_mm=float(hi))
@@ -236,12 +246,13 @@ def _num(m: dict | None) -> dict | None:
 def reading_key(row: dict) -> tuple:
     """What identifies a screened reading across screenings: its cell and its analysis."""
     c, a = row["cell"], row["analysis"]
-    return tuple(c[d] for d in CELL_DIMS) + (round(a["sample_interval_s"], 9), a["merged_exits"], a["d_c_mm"])
+    return tuple(c.get(d, LATER_DIMS.get(d)) for d in CELL_DIMS) + (
+        round(a["sample_interval_s"], 9), a["merged_exits"], a["d_c_mm"])
 
 
 def as_protocol(cfg: dict, row: dict) -> dict:
     """A reading as a scenario overlay (model and analysis sections) for ``protocols/``."""
-    model = {d: row["cell"][d] for d in CELL_DIMS}
+    model = {d: row["cell"].get(d, LATER_DIMS.get(d)) for d in CELL_DIMS}
     an = {k: row["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")}
     if "dl" in row:
         v = next(v for v in dl_variants(cfg) if dl_name(v) == row["dl"])

@@ -43,7 +43,9 @@ def group_of(cfg: dict, row: dict) -> str:
 
 
 def wall_label(cell: dict) -> str:
-    return cell["wall_rule"] if cell["wall_rule"] != "zero_normal" else f"zero_normal/{cell['corner_normal']}"
+    """The wall rule, its corner normal under the literal rule, and the realisation where not exact."""
+    w = cell["wall_rule"] if cell["wall_rule"] != "zero_normal" else f"zero_normal/{cell['corner_normal']}"
+    return w + ("/single" if cell.get("head_rule_realisation", "exact") != "exact" else "")
 
 
 def _fmt(m: dict | None, digits: int = 3) -> str:
@@ -231,6 +233,7 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
             "sliding",
             "wall_rule",
             "corner_normal",
+            "head_rule_realisation",
             "record_interval_s",
             "sample_interval_s",
             "min_exit_s",
@@ -264,6 +267,7 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
                 c["sliding"],
                 c["wall_rule"],
                 c["corner_normal"],
+                c.get("head_rule_realisation", "exact"),
                 r["record_interval_s"],
                 a["sample_interval_s"],
                 a["min_exit_s"],
@@ -304,6 +308,7 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
             "sliding",
             "wall_rule",
             "corner_normal",
+            "head_rule_realisation",
             "sample_interval_s",
             "min_exit_s",
             "merged_exits",
@@ -333,6 +338,7 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
                 c["sliding"],
                 c["wall_rule"],
                 c["corner_normal"],
+                c.get("head_rule_realisation", "exact"),
                 a["sample_interval_s"],
                 a["min_exit_s"],
                 a["merged_exits"],
@@ -371,7 +377,8 @@ def _search_lines(cfg: dict, per: dict, calib: list[dict], timing) -> list[str]:
     """The summary's first section: the space, the merging convention, the screenings and their se."""
     rc = cfg["readings"]
     an, sc = rc["analysis"], rc["screening"]
-    dims = ", ".join(f"{d} {rc['simulation'][d]}" for d in readings.CELL_DIMS if d != "corner_normal")
+    dims = ", ".join(f"{d} {rc['simulation'][d]}" for d in readings.CELL_DIMS
+                     if d not in ("corner_normal", "head_rule_realisation"))
     lines = [
         "# Which reading of the paper reproduces the paper?",
         "",
@@ -381,7 +388,8 @@ def _search_lines(cfg: dict, per: dict, calib: list[dict], timing) -> list[str]:
         "## The search",
         "",
         f"- **Space, in full** (no sampling of it): {len(readings.cells(cfg))} simulation cells (every combination "
-        f"of {dims}; the corner normal under the literal wall rule only), each analysed with every combination of "
+        f"of {dims}; the corner normal under the literal wall rule only, the head rule's realisation under it at "
+        f"coarse steps, v_r dt >= 0.1 l_r, for slide_excess and slide_all), each analysed with every combination of "
         f"sampling {an['sample_s']}, minimum exit {an['min_exit_s']} s and d_c {an['d_c_mm']} mm: "
         f"{readings.combinations(cfg)} combinations.",
         "- **The same computation once**: a sampling interval is rounded up to whole frames; an exit lasts a whole "
