@@ -23,7 +23,7 @@ def draw(d, m):
             pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]"
         )
     ax.set(xscale="log", yscale="log", xlabel="Péclet number Pe", ylabel=r"mean trapping time $\langle\tau\rangle$ (s)",
-           title="Fig. 5 replica: 40 mm square")
+           title=f"Fig. 5 replica: {float(d['side']):g} mm square" if "side" in d else "Fig. 5 replica: square")
     # labelled ticks at 1-2-5 steps on both log axes (the default labels only the decades: none below 10)
     from matplotlib.ticker import FixedLocator, NullFormatter, ScalarFormatter
 

@@ -25,6 +25,6 @@ def draw(d, m):
     fig.legend(
         *axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=7
     )  # below: the trajectories fill the panels
-    fig.suptitle("Fig. 7 replica: 10 min trajectories in the 40 mm square")
+    fig.suptitle(f"Fig. 7 replica: 10 min trajectories in the {float(d['side']):g} mm square")
     return fig
 

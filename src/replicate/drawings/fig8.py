@@ -7,11 +7,20 @@ from .. import plotting
 
 
 def draw(d, m):
+    from matplotlib.colors import LogNorm
+
     plt = plotting.pyplot()
-    fig, axs = plt.subplots(1, 2, figsize=(8, 3.4), sharey=True)
+    fig, axs = plt.subplots(1, 2, figsize=(8.6, 3.4), sharey=True)
+    # one logarithmic colour scale for both panels (the density spans decades: on a linear scale the
+    # corner pixels saturate it and most of the map is white), shown by a colour bar
+    Hs = [d[f"H_{t}"] for t in ("Dl0", "Dl3.6")]
+    pos = [h[h > 0] for h in Hs]
+    vmin = min(float(p.min()) for p in pos if p.size) if any(p.size for p in pos) else 1e-6
+    vmax = max(float(h.max()) for h in Hs) if Hs else 1.0
+    norm = LogNorm(vmin=max(vmin, vmax * 1e-4), vmax=vmax)
     for ax, tag, title in ((axs[0], "Dl0", "(b) $D_l$ = 0"), (axs[1], "Dl3.6", "(c) $D_l$ = 3.6 mm$^2$/s")):
         H = d[f"H_{tag}"]
-        ax.pcolormesh(d["bins_s"], d["bins_p"], H.T, cmap="Greys", shading="flat")
+        mesh = ax.pcolormesh(d["bins_s"], d["bins_p"], H.T, cmap="Greys", shading="flat", norm=norm)
         ax.plot(
             d["s_curve"], d["psi_curve"], **plotting.PAPER_STYLE, label="paper Eq. (5), $s(0)=0$, $\\psi_b(0)=0.01$"
         )
@@ -20,6 +29,7 @@ def draw(d, m):
             xlabel="mod($s$, $l$) (mm)", title=f"Fig. 8{title}; {100 * f:.0f} % below curve" if f is not None else title
         )
     axs[0].set_ylabel(r"$|\psi_b|$ (rad)")
+    fig.colorbar(mesh, ax=list(axs), label=r"probability density (mm$^{-1}$ rad$^{-1}$)", pad=0.02)
     fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center")  # below the panels: the map fills them
     return fig
 

@@ -114,6 +114,7 @@ def draw(d, m):
     top = max(np.nanmax(d["Ppsic_short"]), np.nanmax(d["Ppsic_long"]), 1.0)
     ax.set_ylim(0, 1.45 * top)  # room above the curves for the legend
     ax.legend(fontsize=7, loc="upper left", ncol=1)
-    fig.suptitle("Fig. 9 replica: 40 mm square, Pe = 13")
+    where = f"{float(d['side']):g} mm square, Pe = {float(d['Pe']):g}" if "side" in d else "square"
+    fig.suptitle(f"Fig. 9 replica: {where}")
     return fig
 

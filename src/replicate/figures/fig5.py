@@ -107,5 +107,7 @@ def measure(ctx: MeasureContext, A, F):
         "ci_high": np.array(hi),
         "n": np.array(ns),
     }
+    if A["sweep"] and "side_mm" in A["sweep"][0]:  # the chamber's side, for the title (the run's, not 40 mm)
+        plot["side"] = np.array(float(A["sweep"][0]["side_mm"]))
     return metrics, plot
 

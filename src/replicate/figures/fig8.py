@@ -29,6 +29,14 @@ def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig8"]["roles"])
 
 
+def psi_edges(width: float) -> np.ndarray:
+    """Edges of the |psi_b| bins: [0, pi/2] cut into round(pi/2 / width) equal bins (at least one), so
+    that every sample, the wall-aligned band near pi/2 included, falls in a bin (issue 38: edges at
+    multiples of 0.1 rad stopped at 1.5 and np.histogram2d dropped 7-11 % of the contact samples)."""
+    n = max(1, int(round(0.5 * np.pi / width)))
+    return np.linspace(0.0, 0.5 * np.pi, n + 1)
+
+
 def measure(ctx: MeasureContext, A, F):
     l_r = ctx.model["l_r_mm"]
     metrics, plot = {}, {}
@@ -42,7 +50,7 @@ def measure(ctx: MeasureContext, A, F):
         sp, off = kinematics.envelope_offset(psi, s, side, l_r)
         bnd = a["contact_region"] != geometry.REGION_CORNER
         bins_s = np.linspace(0, side, 41)
-        bins_p = np.arange(0, np.pi / 2 + 1e-9, ctx.analysis["psi_bin_rad"])
+        bins_p = psi_edges(ctx.analysis["psi_bin_rad"])
         H, _, _ = np.histogram2d(np.mod(s, side), np.abs(psi), bins=[bins_s, bins_p], density=True)
         plot[f"H_{tag}"] = H
         plot["bins_p"] = bins_p

@@ -207,5 +207,11 @@ def measure(ctx: MeasureContext, A, F):
             metrics.update(m2)
             plot.update(p2)
     plot["split"] = np.array(split)
+    # the chamber and Pe of the run, for the title (not a fixed "40 mm, Pe = 13"); the sensitivity study and
+    # the readings measure without the run's spec and draw nothing
+    rigid = (ctx.roles or {}).get("rigid")
+    if rigid in (ctx.experiments or {}) and "side_mm" in A["rigid"]:
+        plot["side"] = np.array(float(A["rigid"]["side_mm"]))
+        plot["Pe"] = np.array(float(ctx.experiments[rigid]["Pe"]))
     return metrics, plot
 
