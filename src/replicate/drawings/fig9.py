@@ -21,9 +21,11 @@ def draw(d, m):
         mu, sd = d[f"fit_{tag}"][:2]
         ax.step(xc, d[f"Ppsic_{tag}"], where="mid", color=c, label=f"SPR {lab}: {mu:.2f}, sd {sd:.2f}")
         ax.plot(xs, gauss(xs, mu, sd), color=c, ls=":")
+    ax.plot([], [], color="0.3", ls=":", label="our Gaussian fits (dotted, colour of their data)")
     ax.plot(xs, gauss(xs, P("S_psic_mean_dl0"), P("S_psic_sd_dl0")), **plotting.PAPER_STYLE,
-            label=f"paper SPR {P('S_psic_mean_dl0'):g}, sd {P('S_psic_sd_dl0'):g} / {P('S_psic_sd_dl36'):g}")
-    ax.plot(xs, gauss(xs, P("S_psic_mean_dl36"), P("S_psic_sd_dl36")), color="tab:red", ls="-.", lw=1)
+            label=f"paper SPR $D_l$=0: {P('S_psic_mean_dl0'):g}, sd {P('S_psic_sd_dl0'):g}")
+    ax.plot(xs, gauss(xs, P("S_psic_mean_dl36"), P("S_psic_sd_dl36")), color="tab:red", ls="-.", lw=1,
+            label=f"paper SPR $D_l$=3.6: {P('S_psic_mean_dl36'):g}, sd {P('S_psic_sd_dl36'):g}")
     ax.set(xlabel=r"$\psi_c$ (rad)", ylabel=r"$P(\psi_c)$ (rad$^{-1}$)", title="(b) orientation at the corner")
     ax.set_ylim(
         0, 1.45 * max(np.nanmax(d["Ppsic_Dl0"]), np.nanmax(d["Ppsic_Dl3.6"]), 1.0)
@@ -31,12 +33,12 @@ def draw(d, m):
     ax.legend(fontsize=7, loc="upper left")
     ax = axs[0, 1]
     split = float(d["split"])
-    for tag, c in (("Dl0", "k"), ("Dl3.6", "tab:blue")):
+    for tag, c, lab in (("Dl0", "k", "$D_l$=0"), ("Dl3.6", "tab:blue", "$D_l$=3.6")):
         b = d[f"bins_tau_{tag}"]
         Pt = d[f"Ptau_{tag}"]
         ok = Pt > 0
         ax.semilogy(0.5 * (b[1:] + b[:-1])[ok], Pt[ok], "o", ms=3, color=c,
-                    label=f"SPR {tag}: " + r"$\tau_a$=%.3g, $\tau_b$=%.3g s" % tuple(d[f"fit_{tag}"][2:]))
+                    label=f"SPR {lab}: " + r"$\tau_a$=%.3g, $\tau_b$=%.3g s" % tuple(d[f"fit_{tag}"][2:]))
         # the fitted exponentials, each scaled to the P(tau) mass on its side of the split
         ta, tb = d[f"fit_{tag}"][2:]
         centres = 0.5 * (b[1:] + b[:-1])
@@ -54,10 +56,12 @@ def draw(d, m):
                     shape = np.exp(-centres[sel] / m)
                     ax.semilogy(centres[sel], shape * Pt[sel].sum() / shape.sum(), **dict(plotting.PAPER_STYLE, lw=1.0))
     ax.axvline(split, color="0.5", ls=":", lw=1)
+    ax.text(split, 1.005, f"{split:g} s", transform=ax.get_xaxis_transform(), fontsize=7, color="0.4",
+            ha="center", va="bottom")  # the split named above the panel, where it hides no point
     ax.plot([], [], **dict(plotting.PAPER_STYLE, lw=1.0),
-            label=rf"paper SPR: $\tau_a$={P('S_tau_a_dl0'):g}, $\tau_b$={P('S_tau_b_dl0'):g} s (scaled to ours)")
-    ax.plot([], [], " ", label=rf"paper experiment: $\tau_a$={P('E_tau_a'):g}, $\tau_b$={P('E_tau_b'):g} s")
-    ax.plot([], [], "k-", lw=0.8, label=rf"fitted exponentials ($\tau<{split:g}$ s, $\tau\geq{split:g}$ s)")
+            label=rf"paper SPR $D_l$=0: $\tau_a$={P('S_tau_a_dl0'):g}, $\tau_b$={P('S_tau_b_dl0'):g} s "
+                  "(scaled to ours)")
+    ax.plot([], [], "k-", lw=0.8, label=rf"our fitted exponentials ($\tau<{split:g}$ s, $\tau\geq{split:g}$ s)")
     last = max(
         (d[f"bins_tau_{t}"][1:][d[f"Ptau_{t}"] > 0].max() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()),
         default=250.0,
@@ -73,9 +77,16 @@ def draw(d, m):
     )
     ax.set_ylim(lowest / 5, None)  # the data's range: the fitted lines continue below it
     ax.legend(fontsize=7, loc="upper right")  # the decay leaves that corner empty
+    # the experiment's decay times (Fig. 9(c)) as a note in the empty lower left, not a legend entry
+    # without a line
+    ax.text(0.02, 0.02, "paper experiment:\n" + rf"$\tau_a$={P('E_tau_a'):g}, $\tau_b$={P('E_tau_b'):g} s",
+            transform=ax.transAxes, fontsize=7, ha="left", va="bottom")
     ax = axs[1, 0]
     ax.scatter(d["scatter_psi_ci"], d["scatter_tau"], s=2, c="k", alpha=0.3, rasterized=True)
     ax.axhline(split, color="0.5", ls=":", lw=1)
+    # the split named beside the panel, where it hides no point
+    ax.text(1.01, split, f"{split:g} s", transform=ax.get_yaxis_transform(), fontsize=7, color="0.4",
+            ha="left", va="center")
     ax.set(
         yscale="log",
         xlabel=r"$|\psi_{ci}|$ (rad)",
@@ -87,7 +98,8 @@ def draw(d, m):
     ax.step(
         xc, d["Ppsic_short"], where="mid", color="tab:green", label=rf"$\tau<{split:g}$ s: $\mu$={mu1:.2f}/{mu2:.2f}"
     )
-    ax.plot(xs, w1 * gauss(xs, mu1, sd1) + (1 - w1) * gauss(xs, mu2, sd2), color="tab:green", ls=":")
+    ax.plot(xs, w1 * gauss(xs, mu1, sd1) + (1 - w1) * gauss(xs, mu2, sd2), color="tab:green", ls=":",
+            label="our two-normal fit (short)")
     lm, ls_ = d["long"]
     ax.step(
         xc,
@@ -96,7 +108,7 @@ def draw(d, m):
         color="tab:purple",
         label=rf"$\tau\geq{split:g}$ s: $\mu$={lm:.2f}, sd {ls_:.2f}",
     )
-    ax.plot(xs, gauss(xs, lm, ls_), color="tab:purple", ls=":")
+    ax.plot(xs, gauss(xs, lm, ls_), color="tab:purple", ls=":", label="our normal (long)")
     m1, m2, s1 = P("S_short_mu1"), P("S_short_mu2"), P("S_short_sd1")
     ax.plot(
         xs,
@@ -112,7 +124,7 @@ def draw(d, m):
         title=rf"(f) split at $\tau$ = {split:g} s ($D_l$=0)",
     )
     top = max(np.nanmax(d["Ppsic_short"]), np.nanmax(d["Ppsic_long"]), 1.0)
-    ax.set_ylim(0, 1.45 * top)  # room above the curves for the legend
+    ax.set_ylim(0, 1.8 * top)  # room above the curves for the legend's six entries
     ax.legend(fontsize=7, loc="upper left", ncol=1)
     where = f"{float(d['side']):g} mm square, Pe = {float(d['Pe']):g}" if "side" in d else "square"
     fig.suptitle(f"Fig. 9 replica: {where}")
