@@ -8,15 +8,10 @@ import numpy as np
 from .. import paper, plotting
 
 
-def draw(d, m):
-    plt = plotting.pyplot()
+def _orientation(ax, d, xc, xs):
+    """Panel (b): P(psi_c) with and without length fluctuations, our Gaussian fits and the paper's."""
     P = paper.value
     gauss = plotting.gauss
-    fig, axs = plt.subplots(2, 2, figsize=(8.5, 6.5))
-    bp = d["bins_psi"]
-    xc = 0.5 * (bp[1:] + bp[:-1])
-    xs = np.linspace(bp[0], bp[-1], 300)
-    ax = axs[0, 0]
     for tag, c, lab in (("Dl0", "k", "$D_l$=0"), ("Dl3.6", "tab:blue", "$D_l$=3.6")):
         mu, sd = d[f"fit_{tag}"][:2]
         ax.step(xc, d[f"Ppsic_{tag}"], where="mid", color=c, label=f"SPR {lab}: {mu:.2f}, sd {sd:.2f}")
@@ -31,6 +26,17 @@ def draw(d, m):
         0, 1.45 * max(np.nanmax(d["Ppsic_Dl0"]), np.nanmax(d["Ppsic_Dl3.6"]), 1.0)
     )  # room above the curves for the legend
     ax.legend(fontsize=7, loc="upper left")
+
+
+def draw(d, m):
+    plt = plotting.pyplot()
+    P = paper.value
+    gauss = plotting.gauss
+    fig, axs = plt.subplots(2, 2, figsize=(8.5, 6.5))
+    bp = d["bins_psi"]
+    xc = 0.5 * (bp[1:] + bp[:-1])
+    xs = np.linspace(bp[0], bp[-1], 300)
+    _orientation(axs[0, 0], d, xc, xs)
     ax = axs[0, 1]
     split = float(d["split"])
     for tag, c, lab in (("Dl0", "k", "$D_l$=0"), ("Dl3.6", "tab:blue", "$D_l$=3.6")):
