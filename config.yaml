@@ -137,6 +137,8 @@ targets:
   fig5:
     Pe: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]  # choice: brackets 37 s
     levels_s: [29.0, 37.0, 45.0]        # paper: <tau_exp> = 37 +- 8 s
+    split_fits: true                    # tau_a, tau_b, tau_b/tau_a at every Pe (panel b); choice: does a shift
+                                        # of Pe give the paper's P(tau) (Fig. 9(d): 15 s, 58 s at Pe 13)?
     chamber: square40                   # paper: Fig. 5, the 40 mm square (also fig7's chamber)
     n_shards: 1
     lanes: 16                           # rods per run; choice: the censoring bias on <tau>,

@@ -153,6 +153,7 @@ properties:
         properties:
           Pe: {$ref: "#/definitions/pos_list", default: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]}
           levels_s: {$ref: "#/definitions/pos_list", default: [29.0, 37.0, 45.0]}
+          split_fits: {type: boolean, default: true}
           chamber: {type: string, default: square40}
           n_shards: {$ref: "#/definitions/posint", default: 4}
           lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}

@@ -2,11 +2,13 @@
 at which it reaches the experiment's 37 +- 8 s (Sec. IV B, corner trapping)."""
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .. import fits
 from ..base import multiple
-from ..fits import metric
+from ..fits import Estimate, metric
 from .context import MeasureContext
 
 SECTION = "diffusion"
@@ -14,7 +16,9 @@ CAPTION = (
     "Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 % CIs; the experiment's 37 +- 8 s band and "
     "the paper's "
     "Pe ~ 13; our crossing of 37 s (interpolated in this figure's Pe sweep; the sensitivity study's mini sweep gives "
-    "its own value)."
+    "its own value).  (b) tau_a and tau_b of P(tau)'s split exponential fits at each Pe (tau < and >= 35 s, the "
+    "same fits as Fig. 9), (c) tau_b / tau_a, with the paper's simulated values at Pe 13 (Fig. 9(d)): whether a "
+    "shift of Pe gives the paper's P(tau), not only its <tau>."
 )
 ANALYSED = ("sweep",)
 FRAMES = ()
@@ -71,13 +75,34 @@ def record_interval_errors(cfg: dict, target: str) -> list[str]:
     return []
 
 
+def _split_at(an: dict, stays: tuple, pe: float, metrics: dict) -> list[float]:
+    """tau_a, tau_b (the split exponential fits of P(tau), Fig. 9(c,d), by the same code as fig9:
+    fits.split_exponential_censored) and tau_b/tau_a at one Pe of the sweep, written into ``metrics``;
+    returns [value, ci_low, ci_high] of each for the plot.  Whether any Pe gives the paper's P(tau)
+    (tau_a 15 s, tau_b 58 s at Pe 13), not only its <tau>: the miss of <tau> could be a shift of Pe.
+    The ratio's se is the delta method on the two fits' rod-resampled se (the two pieces are disjoint
+    stays; their correlation through shared rods is neglected), its CI +- 1.96 se."""
+    split = an["tau_split_s"]
+    ml = fits.split_exponential_censored(*stays, split, an["sample_interval_s"], an["tau_bin_s"], an["stay_resamples"])
+    a, b = ml["tau_a"], ml["tau_b"]
+    for key, est, what in (("tau_a", a, f"tau < {split:g} s"), ("tau_b", b, f"tau >= {split:g} s")):
+        metrics[f"{key}_Pe{pe:g}"] = metric(est, f"exponential decay time of P(tau) over {what} at Pe = {pe:g} "
+                                                 "(ML on the sampling lattice, censored stays kept, rod-resampled CI)")
+    r = b.value / a.value if a.value and math.isfinite(a.value) and math.isfinite(b.value) else math.nan
+    se = abs(r) * math.hypot(a.se / a.value, b.se / b.value) if math.isfinite(r) else math.nan
+    ratio = Estimate(r, se, r - 1.96 * se, r + 1.96 * se, a.n, "",
+                     "tau_b / tau_a; se by the delta method from the two fits' se (correlation neglected)", a.n_of)
+    metrics[f"tau_ratio_Pe{pe:g}"] = metric(ratio, f"tau_b / tau_a at Pe = {pe:g}")
+    return [v for e in (a, b, ratio) for v in (e.value, e.ci_low, e.ci_high)]
+
+
 def runs(cfg: dict, add) -> dict:
     return {"sweep": sweep(cfg, add, cfg["targets"]["fig5"]["Pe"])}
 
 
 def measure(ctx: MeasureContext, A, F):
     pes, means, lo, hi, ns = [], [], [], [], []
-    reps = []
+    reps, split = [], []
     R = ctx.analysis["stay_resamples"]  # rod resamples of every stay statistic (config analysis.stay_resamples)
     metrics = {}
     for i, (name, a) in enumerate(zip(ctx.roles["sweep"], A["sweep"])):
@@ -92,6 +117,8 @@ def measure(ctx: MeasureContext, A, F):
         ns.append(len(tau))
         reps.append(fits.survival.stay_mean_replicates(*stays, n_resamples=R))
         metrics[f"mean_tau_Pe{spec['Pe']:g}"] = metric(est, f"mean corner trapping time <tau> at Pe = {spec['Pe']:g}")
+        if ctx.target_config.get("split_fits"):  # the fig5 target only (not the screening's or study's contexts)
+            split.append(_split_at(ctx.analysis, stays, spec["Pe"], metrics))
     reps = np.array(reps).T  # (R, n_pe)
     for level in ctx.target_config["levels_s"]:
         est = fits.level_crossing_estimate(np.array(pes), np.array(means), reps, level, unit="")
@@ -107,6 +134,10 @@ def measure(ctx: MeasureContext, A, F):
         "ci_high": np.array(hi),
         "n": np.array(ns),
     }
+    if split:  # tau_a, tau_b, tau_b/tau_a against Pe: panel (b)
+        for j, key in enumerate(("tau_a", "tau_b", "ratio")):
+            for k, col in enumerate(("", "_lo", "_hi")):
+                plot[key + col] = np.array([row[3 * j + k] for row in split], float)
     if A["sweep"] and "side_mm" in A["sweep"][0]:  # the chamber's side, for the title (the run's, not 40 mm)
         plot["side"] = np.array(float(A["sweep"][0]["side_mm"]))
     return metrics, plot
