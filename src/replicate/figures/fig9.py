@@ -44,6 +44,31 @@ TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}
 #: half-width (rad) of the window at pi/4 in which the short stays' P(psi_c) is measured; choice:
 #: one bin of the paper's histograms (about 0.2 rad wide, Fig. 9(f))
 BISECTOR_HALF_WIDTH = 0.1
+#: half-width (rad) of the windows at the walls' directions (psi_c = 0 and pi/2) in which P(psi_c)'s edge
+#: mass is measured: a shape statistic beside the fitted moments (issue 38: equal moments, unequal shapes);
+#: choice: the same one-bin width as BISECTOR_HALF_WIDTH
+EDGE_HALF_WIDTH = 0.1
+
+
+def _edge_share(psic, block, mean: float, sd: float, tag: str, seed: int) -> dict:
+    """P(psi_c)'s mass within EDGE_HALF_WIDTH of 0 or pi/2 (the rod along either wall), ours with a
+    cluster-bootstrap CI, and that of the Gaussian N(mean, sd) with our fitted moments (exact): a
+    U-shaped P(psi_c) can share a Gaussian's mean and sd (Fig. 9(b) fits moments only)."""
+    from scipy.stats import norm
+
+    w = EDGE_HALF_WIDTH
+    near = ((np.abs(psic) < w) | (np.abs(psic - np.pi / 2) < w)).astype(float)
+    ours = cluster_bootstrap(near, block, "mean", "", f"share of psi_c samples within {w:g} rad of 0 or pi/2", seed)
+    g = np.nan
+    if sd > 0:
+        g = float(sum(norm.cdf(c + w, mean, sd) - norm.cdf(c - w, mean, sd) for c in (0.0, np.pi / 2)))
+    return {
+        f"psi_c_edge_share_{tag}": metric(ours, f"P(psi_c) mass within {w:g} rad of 0 or pi/2 ({tag})"),
+        f"psi_c_edge_share_gauss_{tag}": metric(
+            fits.exact(g, "", f"N(mean, sd) with this run's fitted psi_c moments, mass within {w:g} rad of 0 or pi/2"),
+            f"the same mass for the Gaussian with our fitted mean and sd ({tag}); against psi_c_edge_share_{tag}",
+        ),
+    }
 
 
 def runs(cfg: dict, add) -> dict:
@@ -157,6 +182,7 @@ def measure(ctx: MeasureContext, A, F):
         metrics[f"psi_c_sd_lsq_{tag}"] = metric(
             lsq["sd"], f"sd of P(psi_c), least-squares Gaussian fit ({tag}); se optimistic"
         )
+        metrics.update(_edge_share(psic, block, mean.value, sd.value, tag, seeds.analysis_seed(f"fig9.{role}", 200)))
         # tau is a whole number of samples: the ML fits use the lattice likelihood (fits.exp_mean_lattice)
         se_kw = {"bin_width": an["tau_bin_s"], "step": an["sample_interval_s"]}
         stays = fits.stays_of(a)
