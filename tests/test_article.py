@@ -37,8 +37,10 @@ def _literals(text: str) -> list[str]:
 
 
 def test_the_articles_source_holds_no_numeric_literal():
-    found = _literals(article.TEMPLATE.read_text())
-    assert not found, found
+    sources = sorted(article.TEMPLATE.parent.glob("*.j2"))  # the article and the parts it includes
+    assert len(sources) >= 3
+    found = {f.name: _literals(f.read_text()) for f in sources}
+    assert not any(found.values()), found
     assert _literals("tau = 37 s, as Fig. 5 shows") == ["37"]  # (the check can fail)
 
 
@@ -53,6 +55,8 @@ def _results(tmp_path, tau13: float) -> Path:
             ("S_pe_at_37s", 60.25, "not reproduced"),
             ("S_tau_b_dl0", 11.5, "not reproduced"),
             ("K_psi_o", 1.19, "reproduced"),
+            ("S_tau_a_dl0", 8.25, "not reproduced"),
+            ("S_circle_mean_psi_b", 0.95, "not reproduced"),
         )
     ]
     with open(root / "scorecard.csv", "w", newline="") as fh:

@@ -5,8 +5,10 @@ The text is a Jinja2 template (``workflow/article/article.md.j2``) rendered to M
 HTML (python-markdown, tables extension).  Jinja2 rather than a notebook: the article is prose with
 numbers slotted in, a template keeps the prose readable as prose, and a test can read the template
 and refuse any numeric literal typed into it (``tests/test_article.py``).  The context (:func:`context`)
-holds only what the build wrote: the scorecard's rows, every target's metrics, the config's model
-section, the readings search's summary where it has been built, and provenance.
+holds only what the build wrote: the scorecard's rows, every target's metrics, the config, the
+discussion's tables (replicate.discussion), the readings search's record (replicate.readings.record),
+the cost, machine and versions (replicate.rescience), and provenance.  The same Markdown is typeset as
+a PDF (replicate.typeset).
 """
 
 from __future__ import annotations
@@ -59,7 +61,45 @@ def _float(x):
         return None
 
 
-def context(root, cfg: dict, targets: list[str], readings_summary=None) -> dict:
+def discussion(root: Path, cfg: dict, metrics: dict, claims: dict, with_readings: bool) -> dict:
+    """The discussion of the discrepancy (replicate.discussion), the readings search's record
+    (replicate.readings.record: live where built and fresh, else the committed one) and what a
+    ReScience replication states (replicate.rescience)."""
+    from . import discussion as disc
+    from . import rescience, sensitivity
+    from .readings import record
+
+    sens_file = root / "metrics" / "sensitivity.json"
+    sens = json.load(open(sens_file)) if sens_file.is_file() else {}
+    split = disc.split_by_pe(metrics.get("fig5", {}))
+    bands = {}
+    for key, cid in (("tau_a", "S_tau_a_dl0"), ("tau_b", "S_tau_b_dl0")):
+        c = claims.get(cid) or {}
+        if c.get("band_low") not in (None, "") and c.get("band_high") not in (None, ""):
+            bands[key] = (float(c["band_low"]), float(c["band_high"]))
+    if len(bands) == 2:
+        bands["tau_ratio"] = disc.ratio_band(bands["tau_a"], bands["tau_b"])
+    rec, source, refused = record.choose(cfg, root) if with_readings else (None, "", [])
+    return {
+        "sens_rows": disc.open_choices(sens),
+        "circle_rows": disc.circle_by_sliding(sens, cfg["model"]["sliding"]),
+        "split_rows": split,
+        "bands": bands,
+        "matches": disc.pe_matches(split, bands) if split and len(bands) == 3 else None,
+        "questions": disc.questions(sens, claims, sensitivity.NUMBERS),
+        "record": rec,
+        "record_source": source,
+        "record_refused": refused,
+        "choices": rescience.open_choices(cfg),
+        "cost": rescience.cost(root),
+        "machine": rescience.machine(),
+        "versions": rescience.versions(),
+        "seed": cfg.get("seed"),
+        "z_significant": sensitivity.Z_SIGNIFICANT,
+    }
+
+
+def context(root, cfg: dict, targets: list[str], with_readings: bool = False) -> dict:
     """Everything the template may print, read from ``root`` (results/ or a scenario's folder)."""
     root = Path(root)
     rows = list(csv.DictReader(open(root / "scorecard.csv")))
@@ -77,23 +117,6 @@ def context(root, cfg: dict, targets: list[str], readings_summary=None) -> dict:
     for r in rows:
         by_target.setdefault(r["target"], []).append(claims[r["id"]])
     by_target = {t: v for t, v in by_target.items() if v}
-    readings = None
-    if readings_summary and Path(readings_summary).is_file():
-        text = Path(readings_summary).read_text()
-        pick = lambda head: next((ln for ln in text.splitlines() if ln.startswith(head)), "")  # noqa: E731
-        after = text.split("## What nothing reconciles", 1)
-        readings = {
-            "calibrate": pick("Screening 1: "),
-            "nothing": after[1].strip().splitlines()[0] if len(after) > 1 else "",
-            "best": next(
-                (
-                    ln
-                    for ln in text.split("### The best reading by calibration", 1)[-1].splitlines()
-                    if ln.strip() and not ln.startswith("(")
-                ),
-                "",
-            ),
-        }
     corner = []
     widths = []
     for k, m in metrics.get("corner_angle", {}).items():
@@ -117,7 +140,11 @@ def context(root, cfg: dict, targets: list[str], readings_summary=None) -> dict:
         }
         for a, fam in sorted({(c["alpha"], c["family"]) for c in corner})
     ]
+    for r in claims.values():
+        for k in ("band_low", "band_high", "tol"):
+            r[k] = _float(r.get(k))
     return {
+        **discussion(root, cfg, metrics, claims, with_readings),
         "paper": PAPER,
         "claims": claims,
         "corner_pes": pes,
@@ -131,7 +158,6 @@ def context(root, cfg: dict, targets: list[str], readings_summary=None) -> dict:
         "by_target": by_target,
         "model": cfg["model"],
         "analysis": cfg["analysis"],
-        "readings": readings,
         "commit": provenance.git_commit(),
         "date": datetime.date.today().isoformat(),
     }

@@ -11,6 +11,7 @@ from snakemake.logging import logger
 from replicate import batching, figures, provenance
 from replicate import readings as rreadings
 from replicate import scenarios as rscen
+from replicate.readings import record as rrecord
 
 DEFAULT_ROOT = rscen.DEFAULT_ROOT
 try:

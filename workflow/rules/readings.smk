@@ -205,6 +205,7 @@ rule readings:
         refined="results/readings/refined.csv",
         summary="results/readings/summary.md",
         best="results/readings/best_reading.yaml",
+        record="results/readings/record.json",
         png="results/figures/readings.png",
         pdf="results/figures/readings.pdf",
     log:
@@ -213,5 +214,6 @@ rule readings:
         "results/benchmarks/readings/summary.tsv"
     params:
         cfg=READINGS_CFG,
+        benchmarks="results/benchmarks/readings",
     script:
         "../scripts/readings.py"

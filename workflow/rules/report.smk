@@ -86,22 +86,27 @@ rule report_index:
         "../scripts/report_index.py"
 
 
-#: the readings search's summary, an input of results/'s article once it has been built (the search is
-#: not part of all_figures: after `snakemake readings`, the next build of the article includes it)
-READINGS_SUMMARY = "results/readings/summary.md"
+#: the readings search's record (replicate.readings.record): the live one where `snakemake readings` has
+#: built it, and the committed one; the article reads whichever is fresh (results/'s article only)
+READINGS_RECORDS = ["results/readings/record.json", str(BASE / "workflow" / "records" / "readings.json")]
 
 
 rule article:
-    """The replication article (replicate.article): every number from this root's results."""
+    """The replication article (replicate.article): every number from this root's results; HTML and PDF."""
     input:
         scorecard="{root}/scorecard.csv",
         metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in FIGURE_TARGETS],
-        template=str(BASE / "workflow" / "article" / "article.md.j2"),
-        readings=lambda w: [READINGS_SUMMARY] if w.root == DEFAULT_ROOT and os.path.exists(READINGS_SUMMARY) else [],
+        sensitivity=lambda w: ["results/metrics/sensitivity.json"] if w.root == DEFAULT_ROOT else [],
+        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in FIGURE_TARGETS],
+        templates=sorted(str(f) for f in (BASE / "workflow" / "article").glob("*.j2")),
+        config=str(BASE / "config.yaml"),  # the choices' reasons are its comments (replicate.rescience)
+        records=lambda w: [f for f in READINGS_RECORDS if w.root == DEFAULT_ROOT and os.path.exists(f)],
         src=sources("article.py"),
     output:
         md="{root}/reports/article.md",
         html="{root}/reports/article.html",
+        pdf="{root}/reports/article.pdf",
+        typ="{root}/reports/article.typ",
     log:
         "{root}/logs/report/article.log",
     benchmark:
@@ -110,8 +115,8 @@ rule article:
         root=ROOT_RE,
     params:
         root=lambda w: w.root,
-        cfg=lambda w: {k: CFGS[w.root][k] for k in ("model", "analysis")},
+        cfg=lambda w: {k: CFGS[w.root][k] for k in (*rrecord.CONFIG_KEYS, "choices")},
         targets=FIGURE_TARGETS,
-        readings_summary=lambda w: READINGS_SUMMARY if w.root == DEFAULT_ROOT and os.path.exists(READINGS_SUMMARY) else "",
+        with_readings=lambda w: w.root == DEFAULT_ROOT,
     script:
         "../scripts/article.py"

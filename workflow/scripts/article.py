@@ -1,9 +1,13 @@
-"""Thin adapter: the scorecard, every target's metrics (and the readings search's summary, where
-built) -> the replication article, Markdown and HTML (replicate.article)."""
-from replicate import article, simio
+"""Thin adapter: the scorecard, every target's metrics, the sensitivity study and the readings
+search's record -> the replication article, Markdown, HTML and PDF (replicate.article, replicate.typeset)."""
+from pathlib import Path
+
+from replicate import article, simio, typeset
 
 p = snakemake.params
-ctx = article.context(p.root, p.cfg, p.targets, p.readings_summary or None)
+ctx = article.context(p.root, p.cfg, p.targets, with_readings=p.with_readings)
 md = article.render(ctx)
 simio.save_text(snakemake.output.md, md)
 simio.save_text(snakemake.output.html, article.html_page(md))
+# images are read relative to the Markdown's folder (reports/), inside the results root
+typeset.compile_pdf(md, snakemake.output.pdf, Path(p.root).resolve(), "")

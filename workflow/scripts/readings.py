@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
 from replicate import figures, plotting, provenance, readings, simio  # noqa: E402
-from replicate.readings import summary  # noqa: E402
+from replicate.readings import record, summary  # noqa: E402
 
 plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
 cfg = snakemake.params.cfg
@@ -22,7 +22,10 @@ refined = summary.with_calibration([r for p in snakemake.input.refined for r in 
 simio.save_text(snakemake.output.csv, summary.screening_csv(cfg, screened, calib))
 simio.save_text(snakemake.output.refined, summary.refined_csv(refined, valid))
 text, best = summary.markdown(cfg, screened, refined)
-simio.save_text(snakemake.output.summary, text)
+rec = record.build(cfg, screened, refined)
+rec["search"]["job_s"] = record.job_seconds(snakemake.params.benchmarks)  # the search's cost, from its benchmarks
+simio.save_text(snakemake.output.summary, text + record.realisation_markdown(rec))
+simio.save_text(snakemake.output.record, json.dumps(rec, indent=1, sort_keys=True) + "\n")
 
 fig = figures.STUDIES["readings"].drawer()(cfg, screened, refined)
 meta = {

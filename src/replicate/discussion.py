@@ -1,0 +1,135 @@
+"""The article's discussion of the discrepancy (issue 37), computed from what the build wrote: no
+number in it is typed.
+
+Four parts, each a table the article prints:
+
+- :func:`open_choices` -- <tau>(Pe 13), tau_a, tau_b, the circle's mean |psi_b| and Pe(37 s) under each
+  open choice, varied alone (the sensitivity study, ``results/metrics/sensitivity.json``);
+- :func:`split_by_pe` and :func:`pe_matches` -- tau_a, tau_b and tau_b/tau_a against Pe (fig5's sweep,
+  its ``tau_a_Pe*`` metrics): whether any Pe gives the paper's P(tau), not only its <tau>;
+- :func:`circle_by_sliding` -- the circle's mean |psi_b| under each head-sliding realisation;
+- :func:`questions` -- "what we would ask the authors": the open choices whose effect, alone, on some
+  claim exceeds that claim's tolerance (the sensitivity study's effect against the scorecard's
+  tolerance, and significant: |z| >= replicate.sensitivity.Z_SIGNIFICANT).
+
+The readings search's part is read from its record (:mod:`replicate.readings.record`).
+"""
+from __future__ import annotations
+
+import math
+import re
+
+#: the sensitivity study's numbers the discussion tabulates (replicate.sensitivity.NUMBERS keys)
+TABLED = ("tau13", "tau_a", "tau_b", "circle", "pe37")
+
+
+def _ok(m) -> bool:
+    return bool(m) and m.get("value") is not None and math.isfinite(float(m["value"]))
+
+
+def open_choices(sens: dict) -> list[dict]:
+    """One row per point of the sensitivity study (the default first): its choice, value and the
+    tabled numbers (metric dicts, value and 95 % CI)."""
+    pts = sens.get("points", {})
+    order = ["default"] + [k for k in pts if k != "default"]
+    return [
+        {"choice": pts[k]["choice"], "label": pts[k]["label"], "numbers": {n: pts[k]["numbers"].get(n) for n in TABLED}}
+        for k in order
+        if k in pts
+    ]
+
+
+def circle_by_sliding(sens: dict, default_sliding: str) -> list[dict]:
+    """The circle's mean |psi_b| under each head-sliding realisation (the default's and the study's
+    variants of model.sliding)."""
+    pts = sens.get("points", {})
+    rows = [{"sliding": default_sliding, "circle": pts.get("default", {}).get("numbers", {}).get("circle")}]
+    rows += [
+        {"sliding": p["label"], "circle": p["numbers"].get("circle")}
+        for p in pts.values()
+        if p["choice"] == "head-sliding realisation"
+    ]
+    return [r for r in rows if r["circle"]]
+
+
+def split_by_pe(m5: dict) -> list[dict]:
+    """fig5's sweep: <tau>, tau_a, tau_b and tau_b/tau_a at every Pe (metrics of replicate.figures.fig5)."""
+    pes = sorted(float(x.group(1)) for k in m5 if (x := re.fullmatch(r"tau_a_Pe([\d.]+)", k)))
+    return [
+        {"Pe": pe, **{key: m5.get(f"{key}_Pe{pe:g}") for key in ("mean_tau", "tau_a", "tau_b", "tau_ratio")}}
+        for pe in pes
+    ]
+
+
+def _inside(m, lo: float, hi: float) -> str:
+    """The verdict rule of the scorecard on one metric and a band: 'yes' (the whole CI inside),
+    'no' (wholly outside), 'inconclusive' (across an edge, or no CI), 'missing' (no estimate)."""
+    if not _ok(m):
+        return "missing"
+    if m.get("ci_low") is None or m.get("ci_high") is None:
+        return "inconclusive"
+    a, b = float(m["ci_low"]), float(m["ci_high"])
+    if lo <= a and b <= hi:
+        return "yes"
+    return "no" if b < lo or a > hi else "inconclusive"
+
+
+def pe_matches(rows: list[dict], bands: dict) -> dict:
+    """At which Pe of the sweep each of tau_a, tau_b, tau_b/tau_a lies in the paper's band (the
+    scorecard's rule: 'yes' = CI inside), where each is not excluded (CI not wholly outside), and at
+    which Pe none is excluded.  ``bands``: key -> (low, high); the paper states no ratio, so the
+    ratio's band is the one its two claims' bands imply (:func:`ratio_band`)."""
+    v = {k: {r["Pe"]: _inside(r[k], *bands[k]) for r in rows} for k in bands}
+    out = {k: [pe for pe, x in v[k].items() if x == "yes"] for k in bands}
+    possible = {k: [pe for pe, x in v[k].items() if x in ("yes", "inconclusive")] for k in bands}
+    missing = {k: [pe for pe, x in v[k].items() if x == "missing"] for k in bands}
+    both = [r["Pe"] for r in rows if all(v[k][r["Pe"]] in ("yes", "inconclusive") for k in bands)]
+    fitted = [r for r in rows if _ok(r["tau_a"]) and _ok(r["tau_b"])]
+    spans = {k: (min(float(r[k]["value"]) for r in fitted), max(float(r[k]["value"]) for r in fitted)) if fitted
+             else None for k in ("tau_a", "tau_b")}
+    crossing = None  # where tau_b passes the paper's value, between two Pe of the sweep: tau_a there
+    mid = 0.5 * (bands["tau_b"][0] + bands["tau_b"][1])
+    for r0, r1 in zip(fitted, fitted[1:]):
+        b0, b1 = float(r0["tau_b"]["value"]), float(r1["tau_b"]["value"])
+        if (b0 - mid) * (b1 - mid) <= 0:
+            crossing = {"pe": (r0["Pe"], r1["Pe"]), "tau_a": (r0["tau_a"], r1["tau_a"])}
+            break
+    return {"inside": out, "not_excluded": possible, "missing": missing, "all_not_excluded": both,
+            "spans": spans, "fitted_pe": [r["Pe"] for r in fitted], "tau_b_crossing": crossing}
+
+
+def ratio_band(a: tuple, b: tuple) -> tuple:
+    """The band of tau_b/tau_a that the claims' bands of tau_a (``a``) and tau_b (``b``) imply."""
+    return (b[0] / a[1], b[1] / a[0])
+
+
+def questions(sens: dict, claims: dict, numbers: list[tuple]) -> list[dict]:
+    """The open choices whose effect alone on a claim exceeds its tolerance and is significant: per
+    choice, the claims it moves by more than their tolerance (the largest effect per claim).
+    ``claims``: scorecard rows by id (with ``tol``); ``numbers``: replicate.sensitivity.NUMBERS."""
+    from .sensitivity import Z_SIGNIFICANT
+
+    claim_of = {n[0]: n[4] for n in numbers}
+    out: dict = {}
+    for r in sens.get("rows", []):
+        if r["choice"] == "protocol":  # a declared scenario sets several choices at once: not one open choice
+            continue
+        cid = claim_of.get(r["number"])
+        c = claims.get(cid)
+        if c is None or r.get("effect") is None or r.get("z") is None:
+            continue
+        tol = c.get("tol")
+        try:
+            tol = float(tol)
+        except (TypeError, ValueError):
+            continue
+        if abs(r["z"]) < Z_SIGNIFICANT or abs(r["effect"]) <= tol:
+            continue
+        e = out.setdefault(r["choice"], {})
+        old = e.get(cid)
+        if old is None or abs(r["effect"]) > abs(old["effect"]):
+            e[cid] = {"claim": cid, "description": c["description"], "effect": r["effect"], "tolerance": tol,
+                      "label": r["label"], "unit": c.get("unit", "")}
+    return [{"choice": ch, "claims": sorted(v.values(), key=lambda x: -abs(x["effect"]) / x["tolerance"])}
+            for ch, v in sorted(out.items(), key=lambda kv: -max(abs(x["effect"]) / x["tolerance"]
+                                                                 for x in kv[1].values()))]

@@ -1,0 +1,299 @@
+"""The readings search's record: the numbers the article uses from the last full search, with what
+they were made from, committed at ``workflow/records/readings.json`` (issue 37).
+
+The search takes over an hour on two cores, so it is outside ``all_figures`` and CI; the article
+reads its conclusions from the live results where they are built and fresh, else from this record.
+The record plays the part a data archive plays for a published workflow: one generated file,
+committed on purpose, refreshed by one command::
+
+    snakemake --cores 2 readings && python -m replicate.readings.record --commit
+
+It can not go stale silently.  It stores two fingerprints, and :func:`stale_reasons` recomputes both
+from the checkout: ``config_hash``, the digest of the configuration the search's jobs receive
+(:data:`CONFIG_KEYS`, the same sections as the workflow's ``READINGS_CFG``), and ``sources_hash``,
+the SHA-256 of every source file the search's scripts import (``provenance.sources``, the same set
+the rules list as inputs).  Any change to either makes the article refuse the record (it says so)
+and ``tests/test_readings_record.py`` fail, until the search is run again and the record refreshed.
+
+What the record holds (:func:`build`), each from the search's own tables by the summary's own code
+(:mod:`replicate.readings.summary`): the space and the counts; every family of readings
+(:func:`summary.group_of`: step class, sampling, end of a stay) with its calibrated readings per
+screening, the held-out claims its refined readings reproduce, and its representative chosen by a
+rule fixed before looking (:func:`representative`); which realisation of the head rule each
+calibrated coarse reading needs (:func:`realisation_needs`); the held-out claims no calibrated
+reading reproduces.
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+from .. import provenance, readings
+from . import summary
+from .design import LATER_DIMS
+
+#: the configuration the search's jobs receive (workflow/rules/jobs.smk: READINGS_CFG); the record's
+#: config_hash is their digest
+CONFIG_KEYS = ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")
+#: the workflow scripts of the search; the record's sources_hash covers them and what they import
+SCRIPTS = (
+    "readings_screen.py",
+    "readings_topup.py",
+    "readings_rescreen.py",
+    "readings_calibrated.py",
+    "readings_refine.py",
+    "readings_refine_more.py",
+    "readings.py",
+)
+REPO = provenance.PACKAGE.parents[1]
+COMMITTED = REPO / "workflow" / "records" / "readings.json"
+LIVE = "readings/record.json"  # under a results root
+FORMAT = 1
+
+
+def config_hash(cfg: dict) -> str:
+    return provenance.digest({k: cfg[k] for k in CONFIG_KEYS})
+
+
+def source_files() -> list[Path]:
+    scripts = [REPO / "workflow" / "scripts" / s for s in SCRIPTS]
+    found = {Path(p) for p in provenance.sources(*scripts)} | set(scripts) | {Path(__file__).resolve()}
+    return sorted(found)
+
+
+def sources_hash(files: list[Path] | None = None) -> str:
+    """SHA-256 (first 16 hex digits) over each source file's path relative to the repository and its
+    bytes, in sorted order."""
+    h = hashlib.sha256()
+    for f in files if files is not None else source_files():
+        h.update(str(Path(f).resolve().relative_to(REPO)).encode() + b"\0" + Path(f).read_bytes() + b"\0")
+    return h.hexdigest()[:16]
+
+
+def _flat_key(r: dict) -> tuple:
+    """A reading's key without the head rule's realisation: the twin under the other realisation."""
+    c, a = r["cell"], r["analysis"]
+    return tuple(c.get(d, LATER_DIMS.get(d)) for d in readings.CELL_DIMS if d != "head_rule_realisation") + (
+        round(a["sample_interval_s"], 9), a["merged_exits"], a["d_c_mm"])
+
+
+def _realisation(r: dict) -> str:
+    return r["cell"].get("head_rule_realisation", "exact")
+
+
+def realisation_needs(cfg: dict, screened: list[dict]) -> dict:
+    """For every reading calibrated in a screening whose cell was run under both realisations of the
+    head rule (coarse steps, the literal wall rule, slide_excess / slide_all: readings.cells), whether
+    its twin under the other realisation (every other choice the same, the same screening) calibrates
+    too: 'either', or the one it needs.  Counts per family and screening."""
+    thr = cfg["readings"]["calibrated_score"]
+    out: dict = {}
+    for k, rows in sorted(summary._by_screening(screened).items()):
+        by = {(_flat_key(r), _realisation(r)): r for r in rows}
+        for r in rows:
+            twin = by.get((_flat_key(r), "single_correction" if _realisation(r) == "exact" else "exact"))
+            if twin is None or r["calibration"] > thr or (_realisation(r) != "exact" and twin["calibration"] <= thr):
+                continue  # no twin; not calibrated; a pair calibrated under both is counted once (from exact)
+            need = "either" if twin["calibration"] <= thr else _realisation(r)
+            fam = out.setdefault(summary.group_of(cfg, r), {})
+            fam.setdefault(str(k), {"either": 0, "exact": 0, "single_correction": 0})[need] += 1
+    return out
+
+
+def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
+    """The family's representative, by a rule fixed before looking at the results: among its readings
+    calibrated in every screening, the lowest of the largest calibration sum of z^2 over the
+    screenings (a reading must calibrate in each); ties broken by the reading key.  None where no
+    reading of the family calibrates in every screening."""
+    thr = cfg["readings"]["calibrated_score"]
+    per = summary._by_screening(screened)
+    keyed = {k: {readings.reading_key(r): r for r in rows} for k, rows in per.items()}
+    best = None
+    for key, r in keyed.get(0, {}).items():
+        if summary.group_of(cfg, r) != family:
+            continue
+        rows = [keyed[k].get(key) for k in keyed]
+        if any(x is None or x["calibration"] > thr for x in rows):
+            continue
+        worst = max(x["calibration"] for x in rows)
+        if best is None or (worst, key) < (best[0], best[1]):
+            best = (worst, key, r, rows)
+    if best is None:
+        return None
+    worst, key, r, rows = best
+    return {
+        "describe": summary._describe(cfg, r),
+        "cell": r["cell"],
+        "analysis": {k: r["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm",
+                                                   "merged_exits")},
+        "calibration": [x["calibration"] for x in rows],
+        "tau_pe13": [x["tau_of_pe"].get(f"{cfg['readings']['runs']['Pe_main']:g}") for x in rows],
+        "pe37": [x["pe37"] for x in rows],
+        "protocol": readings.as_protocol(cfg, r),
+    }
+
+
+def _refined_of(refined: list[dict], rep: dict) -> list[dict]:
+    key = readings.reading_key({"cell": rep["cell"], "analysis": rep["analysis"]})
+    return [r for r in refined if readings.reading_key(r) == key]
+
+
+def families(cfg: dict, screened: list[dict], refined: list[dict], valid: list[dict]) -> list[dict]:
+    """Every family of the design: its counts (summary.groups), the held-out claims its refined
+    evaluations reproduce (reproducing / evaluated), its representative and that reading's own
+    held-out verdicts at the default D_l variant and fit methods."""
+    needs = realisation_needs(cfg, screened)
+    ids = [c["id"] for c in valid]
+    out = []
+    for g in summary.groups(cfg, screened):
+        mine = [r for r in refined if summary.group_of(cfg, r) == g["group"]]
+        held = {c: [sum(r["score"]["verdicts"].get(c) == "reproduced" for r in mine), len(mine)] for c in ids}
+        rep = representative(cfg, screened, g["group"])
+        if rep is not None:
+            own = [r for r in _refined_of(refined, rep) if r["tau_fit"] == cfg["analysis"]["tau_fit"]
+                   and r["psi_fit"] == cfg["analysis"]["psi_fit"]]
+            first = sorted(own, key=lambda r: str(r["dl"]))[:1]
+            rep["heldout"] = {c: first[0]["score"]["verdicts"].get(c) for c in ids} if first else {}
+            rep["numbers"] = first[0].get("numbers", {}) if first else {}
+            rep["dl"] = first[0]["dl"] if first else None
+        out.append(dict(g, heldout=held, realisation_needs=needs.get(g["group"], {}), representative=rep))
+    return out
+
+
+def build(cfg: dict, screened: list[dict], refined: list[dict]) -> dict:
+    """The record of a finished search (rows as the readings rule reads them)."""
+    calib, valid = readings.claims(cfg["readings"])
+    per = summary._by_screening(screened)
+    thr = cfg["readings"]["calibrated_score"]
+    cal = {k: {readings.reading_key(r) for r in rows if r["calibration"] <= thr} for k, rows in per.items()}
+    never = [c["id"] for c in valid if not any(r["score"]["verdicts"].get(c["id"]) == "reproduced" for r in refined)]
+    _, best = summary.markdown(cfg, screened, refined)
+    return {
+        "format": FORMAT,
+        "what": "the readings search's numbers the article uses (replicate.readings.record)",
+        "provenance": {
+            "commit": provenance.git_commit(),
+            "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+            "config_hash": config_hash(cfg),
+            "sources_hash": sources_hash(),
+            "sources": [str(f.relative_to(REPO)) for f in source_files()],
+            "refresh": "snakemake --cores 2 readings && python -m replicate.readings.record --commit",
+        },
+        "search": {
+            "cells": len(readings.cells(cfg)),
+            "combinations": readings.combinations(cfg),
+            "screenings": [{"readings": len(per[k]), "calibrated": len(cal[k])} for k in sorted(per)],
+            "stable": len(set.intersection(*cal.values())) if cal else 0,
+            "any": len(set.union(*cal.values())) if cal else 0,
+            "refined_evaluations": len(refined),
+            "calibration_claims": [c["id"] for c in calib],
+            "heldout_claims": [c["id"] for c in valid],
+            "calibrated_score": thr,
+        },
+        "families": families(cfg, screened, refined, valid),
+        "heldout": summary.heldout(cfg, refined, valid),
+        "nothing_reproduces": never,
+        "best_by_calibration": summary._describe(cfg, best) if best else None,
+    }
+
+
+def job_seconds(folder: Path | str) -> dict:
+    """The search's job time (s, Snakemake's benchmark files under ``folder``): total and per stage
+    (the rule's name before its group: simulate, screen, rescreen, refine, ...)."""
+    out: dict = {}
+    for f in sorted(Path(folder).rglob("*.tsv")):
+        lines = f.read_text().splitlines()
+        if len(lines) < 2:
+            continue
+        s = float(lines[1].split("\t")[0])
+        stage = f.stem.split("_")[0]
+        out[stage] = out.get(stage, 0.0) + s
+    return {"total": sum(out.values()), "by_stage": out}
+
+
+def realisation_markdown(rec: dict) -> str:
+    """The summary's section on the head rule's realisation: which one each calibrated reading of a
+    cell run under both needs, per family and screening (from the record)."""
+    rows = [(f["group"], k, v) for f in rec["families"] for k, v in sorted(f["realisation_needs"].items())]
+    lines = ["", "## Which realisation of the head rule each calibrated coarse reading needs", "",
+             "Cells run under both realisations (model.head_rule_realisation: the literal wall rule with slide_excess "
+             "or slide_all at v_r dt >= 0.1 l_r).  A calibrated reading *needs* a realisation when its twin under the "
+             "other one (every other choice the same, the same screening) does not calibrate.", "",
+             "| family | screening | either | needs exact | needs single_correction |", "|---|---|---|---|---|"]
+    lines += [f"| {g} | {int(k) + 1} | {v['either']} | {v['exact']} | {v['single_correction']} |" for g, k, v in rows]
+    if not rows:
+        lines.append("| none: no reading of a cell run under both realisations calibrates | | | | |")
+    return "\n".join(lines) + "\n"
+
+
+def stale_reasons(record: dict, cfg: dict) -> list[str]:
+    """Why ``record`` no longer describes what this checkout's search would compute (empty: fresh)."""
+    if not record:
+        return ["no record"]
+    p = record.get("provenance", {})
+    out = []
+    if record.get("format") != FORMAT:
+        out.append(f"record format {record.get('format')!r}, this code writes {FORMAT}")
+    if p.get("config_hash") != config_hash(cfg):
+        out.append(f"the readings configuration changed (record {p.get('config_hash')}, now {config_hash(cfg)})")
+    now = sources_hash()
+    if p.get("sources_hash") != now:
+        out.append(f"the search's code changed (record {p.get('sources_hash')}, now {now})")
+    return out
+
+
+def load(path: Path | str = COMMITTED) -> dict | None:
+    path = Path(path)
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def choose(cfg: dict, root: Path | str | None) -> tuple[dict | None, str, list[str]]:
+    """The record the article reads: the live one under ``root`` where built and fresh, else the
+    committed one where fresh.  Returns (record or None, where it came from, why the others were
+    refused)."""
+    refused = []
+    for where, path in (("live search", Path(root) / LIVE if root else None), ("committed record", COMMITTED)):
+        if path is None or not path.is_file():
+            continue
+        rec = load(path)
+        why = stale_reasons(rec, cfg)
+        if not why:
+            return rec, f"{where} ({path.relative_to(REPO) if path.is_relative_to(REPO) else path})", refused
+        refused.append(f"{where} refused: " + "; ".join(why))
+    return None, "", refused
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--results", default=str(REPO / "results"), help="results root of the finished search")
+    ap.add_argument("--commit", action="store_true", help=f"copy the live record to {COMMITTED.relative_to(REPO)}")
+    ap.add_argument("--config", default=str(REPO / "config.yaml"))
+    args = ap.parse_args(argv)
+    import yaml
+
+    from .. import config
+
+    cfg = config.load(yaml.safe_load(Path(args.config).read_text()))
+    live = Path(args.results) / LIVE
+    committed = load()
+    print("committed:", "fresh" if committed and not stale_reasons(committed, cfg) else
+          "; ".join(stale_reasons(committed, cfg)))
+    if not args.commit:
+        return 0
+    rec = load(live)
+    why = stale_reasons(rec, cfg)
+    if why:
+        print(f"refused: {live} is not this checkout's search: " + "; ".join(why), file=sys.stderr)
+        return 1
+    COMMITTED.parent.mkdir(parents=True, exist_ok=True)
+    COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+    print(f"wrote {COMMITTED.relative_to(REPO)} from {live} (commit {rec['provenance']['commit']})")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,125 @@
+"""The article as a PDF (issue 37): its Markdown translated to Typst markup and compiled by the
+``typst`` wheel (the Typst compiler ships inside it: no system package, no network).
+
+Only the Markdown the article's template writes is translated (:func:`to_typst`): headings, paragraphs,
+bullet lists, pipe tables, images on a line of their own, fenced code, and inline ``**bold**``,
+``*italic*`` and `` `code` ``.  Everything else is text, with every character Typst would read as markup
+escaped.  Wide tables are set in a smaller type so that they fit the page; images take the text width.
+"""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+#: characters Typst reads as markup in text (escaped with a backslash)
+_SPECIAL = re.compile(r"([\\#$*_@<>\[\]`~=+/\-])")
+PREAMBLE = """#set page(paper: "a4", margin: (x: 1.8cm, y: 2cm), numbering: "1")
+#set text(size: 10pt)
+#set par(justify: true)
+#set heading(numbering: none)
+#show heading.where(level: 1): set text(size: 15pt)
+#show figure: set block(breakable: false)
+"""
+
+
+def _escape(text: str) -> str:
+    return _SPECIAL.sub(r"\\\1", text)
+
+
+def inline(text: str) -> str:
+    """One line of Markdown inline markup -> Typst markup."""
+    out = []
+    for i, part in enumerate(re.split(r"(`[^`]*`)", text)):
+        if i % 2:
+            body = part[1:-1].replace('"', '\\"')
+            out.append(f'#raw("{body}")')
+            continue
+        pieces = re.split(r"(\*\*[^*]+\*\*|\*[^*\s][^*]*\*)", part)
+        for j, p in enumerate(pieces):
+            if j % 2 and p.startswith("**"):
+                out.append(f"#strong[{_escape(p[2:-2])}]")
+            elif j % 2:
+                out.append(f"#emph[{_escape(p[1:-1])}]")
+            else:
+                out.append(_escape(p))
+    return "".join(out)
+
+
+def _cells(line: str) -> list[str]:
+    return [c.strip() for c in line.strip().strip("|").split("|")]
+
+
+def _table(rows: list[str]) -> str:
+    head, body = _cells(rows[0]), [_cells(r) for r in rows[2:]]
+    n = len(head)
+    size = "8pt" if n <= 4 else "7pt" if n <= 7 else "6pt"
+    cells = ", ".join(f"[{inline(c)}]" for c in head)
+    lines = [f"#text(size: {size})[#table(columns: {n}, inset: 3pt, stroke: 0.4pt + gray,",
+             f"  table.header({cells}),"]
+    for r in body:
+        r = (r + [""] * n)[:n]
+        lines.append("  " + ", ".join(f"[{inline(c)}]" for c in r) + ",")
+    return "\n".join(lines) + "\n)]\n"
+
+
+def _starts_block(ln: str) -> bool:
+    return bool(re.match(r"^(#{1,4} |\||!\[|```|\s*[-*] )", ln))
+
+
+def to_typst(md: str, image_root: str = "") -> str:
+    """The article's Markdown as a Typst document; image paths are taken relative to the Markdown
+    file and prefixed with ``image_root`` (a path from the Typst root)."""
+    out = [PREAMBLE]
+    lines = md.splitlines()
+    i = 0
+    while i < len(lines):
+        ln = lines[i]
+        if ln.startswith("```"):
+            j = i + 1
+            while j < len(lines) and not lines[j].startswith("```"):
+                j += 1
+            out.append("```\n" + "\n".join(lines[i + 1:j]) + "\n```\n")
+            i = j + 1
+            continue
+        if ln.startswith("|") and i + 1 < len(lines) and re.match(r"^\|[-| :]+\|?$", lines[i + 1].strip()):
+            j = i
+            while j < len(lines) and lines[j].startswith("|"):
+                j += 1
+            out.append(_table(lines[i:j]))
+            i = j
+            continue
+        m = re.match(r"^(#{1,4}) (.*)$", ln)
+        img = re.match(r"^!\[([^\]]*)\]\(([^)]+)\)\s*$", ln)
+        if m:
+            out.append("=" * len(m.group(1)) + " " + inline(m.group(2)) + "\n")
+        elif img:
+            path = image_root + img.group(2)
+            out.append(f'#figure(image("{path}", width: 100%), caption: [{inline(img.group(1))}])\n')
+        elif re.match(r"^\s*[-*] ", ln):
+            out.append("- " + inline(re.sub(r"^\s*[-*] ", "", ln)))
+        elif ln.strip():  # a paragraph: its lines joined, so that inline markup may span them
+            j = i + 1
+            while j < len(lines) and lines[j].strip() and not _starts_block(lines[j]):
+                j += 1
+            out.append(inline(" ".join(x.strip() for x in lines[i:j])) + "\n")
+            i = j
+            continue
+        else:
+            out.append("")
+        i += 1
+    return "\n".join(out) + "\n"
+
+
+def compile_pdf(md: str, pdf: Path | str, root: Path | str, image_root: str) -> None:
+    """Write the article's PDF: ``root`` is the folder Typst may read images from (the results
+    root), ``image_root`` the Markdown file's folder relative to it."""
+    import os
+
+    import typst
+
+    pdf = Path(pdf)
+    src = pdf.with_suffix(".typ")
+    src.write_text(to_typst(md, image_root))
+    part = pdf.with_name(pdf.name + ".part")  # never a half-written PDF under the output's name
+    typst.compile(str(src), output=str(part), root=str(root))
+    os.replace(part, pdf)
