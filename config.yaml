@@ -387,6 +387,13 @@ scenarios:
                                                   # calibration (issue 24; the file says what that means)
 # (protocols/withdrawn/ keeps the first search's answer as the record: not declared, it cannot build)
 
+# The coarse-step family against the time step (replicate.coarse_step, target coarse_step, issue 36): three
+# readings fixed before the numbers, dt from 0.1 to 4 s; an input of the readings search's record.
+coarse_step:
+  rods: 32                      # rods per (reading, dt, Pe); choice: se(<tau>)/<tau> ~ 2-4 % at Pe 13
+  duration_s: 20000.0           # s per rod after the 200 s burn-in; choice: as the dev scan it replaces
+  resamples: 400                # rod resamples of each CI; choice: the screening's resampling
+
 # Sensitivity study: one choice at a time around the defaults above (every alternative of choices:),
 # everything else fixed.  Choices that change the simulation run a small set of runs each (a mini Pe sweep for the
 # Pe at which <tau> reaches 37 s, the D_l run, the circle); choices of the analysis re-analyse the

@@ -194,8 +194,35 @@ rule readings_refine2:
         "../scripts/readings_refine.py"
 
 
+rule coarse_step:
+    """The coarse-step family against dt (replicate.coarse_step; issue 36): not in all_figures, an input of
+    the readings search's record."""
+    input:
+        compiled="results/.kernels_compiled",
+        src=sources("coarse_step.py", str(BASE / "src" / "replicate" / "drawings" / "coarse_step.py")),
+    output:
+        metrics="results/readings/coarse_step.json",
+        png="results/figures/coarse_step.png",
+        pdf="results/figures/coarse_step.pdf",
+    log:
+        "results/logs/readings/coarse_step.log",
+    benchmark:
+        "results/benchmarks/readings/coarse_step.tsv"
+    params:
+        cfg=CFG["coarse_step"],
+        rods=CFG["coarse_step"]["rods"],
+        duration_s=CFG["coarse_step"]["duration_s"],
+        resamples=CFG["coarse_step"]["resamples"],
+        seed=CFG["seed"],
+        v_r=CFG["model"]["v_r_mm_s"],
+        l_r=CFG["model"]["l_r_mm"],
+    script:
+        "../scripts/coarse_step.py"
+
+
 rule readings:
     input:
+        coarse_step="results/readings/coarse_step.json",
         screens=READINGS_FINAL,
         plan=READINGS_CALIBRATED,
         refined=lambda w: readings_refined(),
@@ -213,7 +240,7 @@ rule readings:
     benchmark:
         "results/benchmarks/readings/summary.tsv"
     params:
-        cfg=READINGS_CFG,
+        cfg=dict(READINGS_CFG, coarse_step=CFG["coarse_step"]),  # (the record's config hash covers the scan's)
         benchmarks="results/benchmarks/readings",
     script:
         "../scripts/readings.py"

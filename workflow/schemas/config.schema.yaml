@@ -210,6 +210,14 @@ properties:
         applies_min: {type: object, additionalProperties: {type: number}}
         search: {type: array, minItems: 1}
   compare_scenarios: {type: array, items: {type: string}, default: []}
+  coarse_step:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      rods: {type: integer, minimum: 2, maximum: 4096, default: 32}
+      duration_s: {$ref: "#/definitions/pos", default: 20000.0}
+      resamples: {type: integer, minimum: 50, maximum: 100000, default: 400}
   sensitivity:
     type: object
     additionalProperties: false

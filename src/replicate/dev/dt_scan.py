@@ -1,5 +1,6 @@
-"""The coarse-step family against the time step (issue 36, item 3, as a measurement):
-``python -m replicate.dev.dt_scan [--rods 32] [--duration 20000]``.
+"""The coarse-step family against the time step, printed as a table (issue 36, item 3):
+``python -m replicate.dev.dt_scan [--rods 32] [--duration 20000]``; the measurement is
+replicate.coarse_step's (the workflow's target ``coarse_step``).
 
 For three fixed readings -- slide_excess / excess (the search's example coarse reading; its two
 realisations take the same steps, replicate.dev.realisation), and slide_excess / zero_normal
@@ -14,48 +15,8 @@ from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
-from .. import dynamics, fits, geometry
-from .realisation import BURN_IN_S, D_C_MM, stays
-
-READINGS = (
-    ("slide_excess / excess", {"sliding": "slide_excess", "wall_rule": "excess"}),
-    ("slide_excess / zero_normal / exact", {"sliding": "slide_excess", "wall_rule": "zero_normal",
-                                            "corner_normal": "per_wall", "head_rule_realisation": "exact"}),
-    ("slide_excess / zero_normal / single", {"sliding": "slide_excess", "wall_rule": "zero_normal",
-                                             "corner_normal": "per_wall",
-                                             "head_rule_realisation": "single_correction"}),
-)
-#: time steps (s): v_r dt from 0.012 to 0.46 l_r; 50/29 s is v_r dt = 0.2 l_r
-DTS = (0.1, 0.25, 0.5, 1.0, 50.0 / 29.0, 2.0, 3.0, 4.0)
-PES = (8.0, 13.0, 20.0, 30.0)
-LEVEL_S = 37.0  # the experiment's <tau> (Sec. IV B)
-SPLIT_S = 35.0  # Fig. 9(c, d)
-
-
-def measure(rods: int = 32, duration: float = 20_000.0, resamples: int = 400) -> list[dict]:
-    chamber = geometry.square(40.0)
-    rows = []
-    for r, (label, rule) in enumerate(READINGS):
-        for j, dt in enumerate(DTS):
-            T = round((BURN_IN_S + duration) / dt) * dt
-            means, reps, at13 = [], [], None
-            for k, pe in enumerate(PES):
-                m = dynamics.RodModel.from_peclet(pe).with_(dt=dt, **rule)
-                rng = np.random.default_rng(np.random.SeedSequence([36, 3, r, j, k]))
-                run = dynamics.simulate_lanes(chamber, m, T, rng, rods, record_interval=dt)
-                st = stays(chamber, run, rods, D_C_MM, BURN_IN_S)
-                est = fits.stay_mean(*st, unit="s", n_resamples=resamples)
-                means.append(est.value)
-                reps.append(fits.survival.stay_mean_replicates(*st, n_resamples=resamples))
-                if pe == 13.0:
-                    at13 = (est, fits.split_exponential_censored(*st, SPLIT_S, dt, 5.0, resamples))
-            cross = fits.level_crossing_estimate(np.array(PES), np.array(means), np.array(reps).T, LEVEL_S)
-            est, sp = at13
-            rows.append({"reading": label, "dt": dt, "tau13": est, "tau_a": sp["tau_a"], "tau_b": sp["tau_b"],
-                         "pe37": cross, "means": means})
-    return rows
+from ..coarse_step import DTS, PES, READINGS, measure  # noqa: F401  (the workflow's target coarse_step)
+from .realisation import BURN_IN_S, D_C_MM
 
 
 def _ci(e) -> str:

@@ -26,8 +26,8 @@ def draw(d, m):
         ylim=(-np.pi / 2 - 0.1, np.pi / 2 + 0.1),
     )
     f = plotting.value(m, "fraction_below_kinematic_curve")
-    ax.set_title(f"Fig. 3(b) replica: Pe = 13, l = {side:g} mm; {100 * f:.1f} % of boundary samples below the curves"
-                 if f is not None else "Fig. 3(b)")
+    ax.set_title(f"Fig. 3(b), model analogue: Pe = 13, l = {side:g} mm; {100 * f:.1f} % of boundary samples below "
+                 "the curves" if f is not None else "Fig. 3(b)")
     ax.legend(
         loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, markerscale=6
     )  # below the axes: the points fill them

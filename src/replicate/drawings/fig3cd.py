@@ -32,7 +32,7 @@ def draw(d, m):
                 label=(f"paper Eq. (1), $v_h$={v_h:g}" if key == "vh" else "paper Eq. (6), $v_r\\sin^3\\psi_b$"))
         ax.set(xlabel=r"$\sin\psi_b$", ylabel=lab, ylim=(-3, 3))
         ax.legend(loc="upper left")
-    axs[0].set_title("Fig. 3(c) replica")
-    axs[1].set_title("Fig. 3(d) replica")
+    axs[0].set_title("Fig. 3(c), model analogue")
+    axs[1].set_title("Fig. 3(d), model analogue")
     return fig
 

@@ -17,11 +17,13 @@ def draw(d, m):
         plotting.trajectory(ax, d[f"head{i}"], d[f"centre{i}"], d[f"tail{i}"])
         plotting.chamber_outline(ax, side=float(d["side"]))
         f = plotting.value(m, f"corner_fraction_Pe{pe:g}")
+        n = plotting.value(m, f"corners_visited_Pe{pe:g}")
+        seen = f"\nhead enters {n:.0f} of 4 corners" if n is not None else ""
         ax.set_title(
-            f"({'abc'[i] if i < 3 else i}) Pe = {pe:g}; corners {100 * f:.0f} % of time"
+            f"({'abc'[i] if i < 3 else i}) Pe = {pe:g}; corners {100 * f:.0f} % of time{seen}"
             if f is not None
             else f"Pe = {pe:g}"
-        )
+        , fontsize=9)
     fig.legend(
         *axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=7
     )  # below: the trajectories fill the panels

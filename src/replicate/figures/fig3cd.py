@@ -11,13 +11,32 @@ from .context import MeasureContext
 SECTION = "kinematics"
 CAPTION = (
     "Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (1) "
-    "and Eq. (6) with v_r = 1.74 mm/s."
+    "and Eq. (6) with the run's v_r; a model analogue of the paper's experimental panels.  In (d) the one-parameter "
+    "fit of Eq. (6) is set by the samples at |sin psi_b| near 1; metric v_c_residual_mid gives the largest gap of "
+    "the binned means from the fitted curve at 0.2 <= |sin psi_b| <= 0.8, in standard errors of that bin."
 )
 ANALYSED = ("run",)
 FRAMES = ()
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
 ROLE_NEEDS = {"run": {"shape": ("square",), "length_fluctuations": False}}  # flat walls, a rigid rod (Eq. (1))
 PAPER = ("K_vh_fit", "K_vc_sin3", "E_vh")
+
+
+def _mid_residual(bins, mean, se, a: float, cnt) -> dict:
+    """The largest gap of the binned mean v_c_par from the fitted a sin^3 psi_b over the bins with
+    0.2 <= |sin psi_b| <= 0.8 (mm/s), with that bin's se (samples correlated within a contact: the
+    se is optimistic) and its distance in se."""
+    c = 0.5 * (bins[1:] + bins[:-1])
+    ok = (np.abs(c) >= 0.2) & (np.abs(c) <= 0.8) & np.isfinite(mean) & np.isfinite(se) & (se > 0)
+    if not ok.any():
+        return metric(fits.Estimate(np.nan, np.nan, np.nan, np.nan, 0, "mm/s", "no bin"), "mid-angle residual")
+    r = mean - a * c**3
+    i = np.flatnonzero(ok)[np.argmax(np.abs(r[ok]))]
+    est = fits.Estimate(float(r[i]), float(se[i]), float(r[i] - 1.96 * se[i]), float(r[i] + 1.96 * se[i]),
+                        int(cnt[i]), "mm/s", f"binned mean minus a sin^3 psi_b at sin psi_b = {c[i]:.2f}; "
+                        f"{abs(r[i]) / se[i]:.1f} se from the fitted curve (se optimistic: correlated samples)",
+                        "samples")
+    return metric(est, "largest gap of the binned v_c_par from the fitted Eq. (6) at 0.2 <= |sin psi_b| <= 0.8")
 
 
 def runs(cfg: dict, add) -> dict:
@@ -69,6 +88,7 @@ def measure(ctx: MeasureContext, A, F):
         ),
         "v_h_linear_intercept": metric(lin["intercept"], "intercept of that line (mm/s)"),
     }
+    metrics["v_c_residual_mid"] = _mid_residual(bins, mc, ec, vc_fit.value, cnt)
     rng = np.random.default_rng(seeds.analysis_seed("fig3cd.scatter"))
     pick = rng.choice(len(x), size=min(len(x), 20000), replace=False) if len(x) else np.zeros(0, int)
     plot = {

@@ -10,7 +10,12 @@ from . import fig5
 from .context import MeasureContext
 
 SECTION = "diffusion"
-CAPTION = "Fig. 7: 10-minute trajectories in the 40 mm square at high Pe, Pe = 13 and Pe = 1 (the three regimes)."
+CAPTION = (
+    "Fig. 7: 10-minute trajectories in the square at high Pe, Pe = 13 and Pe = 1 (the three regimes), each panel "
+    "with its time share in corners and the corners its head enters.  The paper's (a) is a rod 'trapped "
+    "indefinitely' in one corner; metric corners_visited says whether ours is: more than one corner means that "
+    "regime begins at a higher Pe than this panel's."
+)
 ANALYSED = ("sweep",)
 FRAMES = ("trajectories",)
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
@@ -27,6 +32,14 @@ def runs(cfg: dict, add) -> dict:
     return {"trajectories": traj, "sweep": fig5.sweep(cfg, add, t7["Pe"])}
 
 
+def _visited(head: np.ndarray, side: float, d_c: float):
+    """How many of the square's four corners the head comes within d_c of (one trajectory: no error)."""
+    v = np.array([(0.0, 0.0), (side, 0.0), (side, side), (0.0, side)])
+    d = np.linalg.norm(head[:, None, :] - v[None, :, :], axis=-1) if len(head) else np.zeros((0, 4))
+    n = int((d < d_c).any(axis=0).sum())
+    return fits.exact(n, "", f"corners within d_c = {d_c:g} mm of the head at some frame (one trajectory)")
+
+
 def measure(ctx: MeasureContext, A, F):
     burn = ctx.analysis["burn_in_s"]
     plot, metrics = {}, {}
@@ -41,6 +54,11 @@ def measure(ctx: MeasureContext, A, F):
         metrics[f"corner_fraction_Pe{pe:g}"] = metric(
             across_shards(frac, "", "fraction of samples with the head in a corner region"),
             f"time share trapped in corners at Pe = {pe:g}",
+        )
+        metrics[f"corners_visited_Pe{pe:g}"] = metric(
+            _visited(head, float(A["sweep"][0]["side_mm"]), ctx.analysis["d_c_mm"]),
+            f"corners the drawn {ctx.target_config['duration_s']:g}-s trajectory's head enters at Pe = {pe:g} "
+            "(the paper's Fig. 7(a): trapped in one corner for good at high Pe)",
         )
         metrics[f"mean_tau_Pe{pe:g}"] = metric(
             fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=ctx.analysis["stay_resamples"]),

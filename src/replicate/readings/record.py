@@ -36,9 +36,9 @@ from .. import provenance, readings
 from . import summary
 from .design import LATER_DIMS
 
-#: the configuration the search's jobs receive (workflow/rules/jobs.smk: READINGS_CFG); the record's
-#: config_hash is their digest
-CONFIG_KEYS = ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")
+#: the configuration the search's jobs receive (workflow/rules/jobs.smk: READINGS_CFG) and the coarse-step
+#: scan's (replicate.coarse_step, whose numbers the record holds too); the record's config_hash is their digest
+CONFIG_KEYS = ("seed", "model", "analysis", "chambers", "readings", "choices", "targets", "coarse_step")
 #: the workflow scripts of the search; the record's sources_hash covers them and what they import
 SCRIPTS = (
     "readings_screen.py",
@@ -48,6 +48,7 @@ SCRIPTS = (
     "readings_refine.py",
     "readings_refine_more.py",
     "readings.py",
+    "coarse_step.py",
 )
 REPO = provenance.PACKAGE.parents[1]
 COMMITTED = REPO / "workflow" / "records" / "readings.json"
@@ -199,6 +200,15 @@ def build(cfg: dict, screened: list[dict], refined: list[dict]) -> dict:
         "nothing_reproduces": never,
         "best_by_calibration": summary._describe(cfg, best) if best else None,
     }
+
+
+def coarse_step_summary(scan: dict) -> dict:
+    """What the record keeps of the coarse-step scan (replicate.coarse_step): its readings, steps, the
+    calibration window per reading and the four numbers per (reading, dt) with their CIs."""
+    keep = ("value", "ci_low", "ci_high", "se", "n")
+    return {"readings": scan["readings"], "dts": scan["dts"], "Pe": scan["Pe"], "bands": scan["bands"],
+            "window": scan["window"], "git_commit": scan["git_commit"],
+            "metrics": {k: {f: m.get(f) for f in keep} for k, m in scan["metrics"].items()}}
 
 
 def job_seconds(folder: Path | str) -> dict:

@@ -1,0 +1,46 @@
+"""How the coarse_step target is drawn (replicate.coarse_step's metrics -> a matplotlib figure):
+<tau>(Pe 13), Pe(37 s), tau_a and tau_b against dt, one line per fixed reading, the paper's bands."""
+from __future__ import annotations
+
+from .. import paper, plotting
+
+
+def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: float):
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    plt = plotting.pyplot()
+    fig, axes = plt.subplots(2, 2, figsize=(10.5, 7.0), sharex=True)
+    panels = (("tau13", "S_tau_pe13", r"$\langle\tau\rangle$ at Pe 13 (s)"),
+              ("pe37", "S_pe_at_37s", r"Pe at $\langle\tau\rangle$ = 37 s"),
+              ("tau_a", "S_tau_a_dl0", r"$\tau_a$ at Pe 13 (s)"),
+              ("tau_b", "S_tau_b_dl0", r"$\tau_b$ at Pe 13 (s)"))
+    colours = ("k", "tab:blue", "tab:orange")
+    for ax, (q, claim, label) in zip(axes.flat, panels):
+        c = paper.entry(claim)
+        tol = float(c.get("tolerance") or 0.0)
+        ax.axhspan(c["paper"] - tol, c["paper"] + tol, **plotting.BAND,
+                   label=f"paper {c['paper']:g} $\\pm$ {tol:.2g} (tolerance)")
+        for colour, name in zip(colours, readings):
+            ms = [metrics.get(f"{q}[{name}, dt={dt:.6g}]") or {} for dt in dts]
+            x = [dt for dt, m in zip(dts, ms) if m.get("value") is not None]
+            y = [m["value"] for m in ms if m.get("value") is not None]
+            lo = [m["value"] - (m["ci_low"] if m.get("ci_low") is not None else m["value"])
+                  for m in ms if m.get("value") is not None]
+            hi = [(m["ci_high"] if m.get("ci_high") is not None else m["value"]) - m["value"]
+                  for m in ms if m.get("value") is not None]
+            ax.errorbar(x, y, yerr=[lo, hi], fmt="o-", ms=3, color=colour, label=name)
+        ax.set(xscale="log", yscale="log", ylabel=label)
+        ax.yaxis.set_major_formatter(ScalarFormatter())  # plain numbers, not "2x10^1"
+        ax.yaxis.set_minor_formatter(NullFormatter())
+        ax.xaxis.set_major_formatter(ScalarFormatter())
+        if q == "pe37":
+            ax.text(0.02, 0.03, "no point: <tau> stays below 37 s up to the sweep's last Pe", transform=ax.transAxes,
+                    fontsize=7, color="0.3")
+        top = ax.secondary_xaxis("top", functions=(lambda t: v_r * t / l_r, lambda u: u * l_r / v_r))
+        top.set_xlabel(r"$v_r\,dt / l_r$")
+    for ax in axes[1]:
+        ax.set_xlabel("time step dt (s)")
+    axes[0, 0].legend(loc="upper left", fontsize=7)
+    fig.suptitle("The coarse-step family against dt: sampled every step, any exit ends a stay, d_c 3 mm, 40 mm "
+                 "square (95 % CIs)", fontsize=10)
+    return fig
