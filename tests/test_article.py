@@ -79,3 +79,45 @@ def test_every_number_comes_from_the_results_and_follows_them(tmp_path):
     assert "12.2 [11.2, 13.2]" in md2 and "9.68" not in md2
     html = article.html_page(md)
     assert "href='index.html'" in html and "<table>" in html and "|---|" not in html
+
+
+def _record(fresh: bool) -> dict:
+    from replicate.readings import record
+
+    m = {"value": 38.5, "ci_low": 36.0, "ci_high": 41.0, "se": 1.2, "n": 900}
+    fam = "coarse step, every-frame sampling, any exit"
+    return {
+        "format": record.FORMAT,
+        "provenance": {"commit": "abc1234", "date": "2026-12-22T06:00:00+00:00",
+                       "config_hash": record.config_hash(CFG) if fresh else "stale",
+                       "sources_hash": record.sources_hash()},
+        "search": {"cells": 128, "combinations": 5000, "screenings": [{"readings": 4000, "calibrated": 61},
+                                                                      {"readings": 4000, "calibrated": 57}],
+                   "stable": 40, "any": 78, "refined_evaluations": 600, "calibration_claims": ["S_tau_pe13"],
+                   "heldout_claims": ["S_tau_a_dl0"], "calibrated_score": 2.0, "job_s": {"total": 4321.0,
+                                                                                      "by_stage": {"screen": 4000.0}}},
+        "families": [{"group": fam, "evaluated": 700, "calibrated": {"0": 33, "1": 30}, "stable": 21,
+                      "heldout": {"S_tau_a_dl0": [0, 40]}, "realisation_needs": {"0": {"either": 3, "exact": 2,
+                                                                                        "single_correction": 1}},
+                      "representative": {"describe": "dt 2 s (the representative)", "tau_pe13": [m, m]}}],
+        "heldout": [], "nothing_reproduces": ["S_tau_a_dl0"], "best_by_calibration": "dt 2 s",
+        "coarse_step": {"readings": ["r1"], "dts": [1.0, 2.0], "Pe": [13.0], "bands": {}, "window": {"r1": [2.0]},
+                        "metrics": {f"{q}[r1, dt=2]": m for q in ("tau13", "pe37", "tau_a", "tau_b")}},
+    }
+
+
+def test_the_article_reads_a_fresh_readings_record_and_refuses_a_stale_one(tmp_path, monkeypatch):
+    from replicate.readings import record
+
+    root = _results(tmp_path, 9.683)
+    path = tmp_path / "record.json"
+    monkeypatch.setattr(record, "COMMITTED", path)
+    path.write_text(json.dumps(_record(fresh=True)))
+    md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
+    assert "commit `abc1234`" in md and "Screening 1: 61 of 4000" in md and "dt 2 s (the representative)" in md
+    assert "S_tau_a_dl0" in md.split("What no calibrated reading reproduces")[1]
+    assert "| r1 | 2 | 38.5 [36, 41]" in md  # the coarse-step window
+    assert "need `exact`" in md
+    path.write_text(json.dumps(_record(fresh=False)))
+    md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
+    assert "No readings record matches this checkout" in md and "configuration changed" in md

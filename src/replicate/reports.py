@@ -291,6 +291,9 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     )
     parts += _scenarios_html(scenarios)
     parts.append("<h2>Reports</h2><ul>")
+    # the article is built beside this page by the same target (all_figures: replicate.article)
+    parts.append("<li><b><a href='article.html'>The replication article</a></b> (<a href='article.pdf'>PDF</a>): "
+                 "what reproduces, why the numbers differ, what we would ask the authors</li>")
     for sec in sections:
         parts.append(f"<li><a href='{sec}.html'>{html.escape(SECTION_TITLES.get(sec, sec))}</a></li>")
     parts.append("</ul>")

@@ -94,7 +94,7 @@ def to_typst(md: str, image_root: str = "") -> str:
             out.append("=" * len(m.group(1)) + " " + inline(m.group(2)) + "\n")
         elif img:
             path = image_root + img.group(2)
-            out.append(f'#figure(image("{path}", width: 100%), caption: [{inline(img.group(1))}])\n')
+            out.append(f'#figure(image("{path}", width: 90%), caption: [{inline(img.group(1))}])\n')
         elif re.match(r"^\s*[-*] ", ln):
             out.append("- " + inline(re.sub(r"^\s*[-*] ", "", ln)))
         elif ln.strip():  # a paragraph: its lines joined, so that inline markup may span them
