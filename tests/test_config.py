@@ -223,6 +223,21 @@ def test_rod_that_cannot_fit_is_refused_before_any_job():
     )
 
 
+def test_a_corner_radius_that_meets_the_next_corner_is_refused():
+    """Issue 39, item 5: d_c 50 mm in the 40 mm square validated by type and was built (a calibrated-
+    looking Pe of 8.6).  d_c must be below half the shortest wall of every chamber a run uses, for the
+    analysis, the sensitivity study's variants and the readings search's grid alike."""
+    msg = bad(lambda c: c["analysis"].__setitem__("d_c_mm", 50.0))
+    assert "config key analysis.d_c_mm: got 50.0, allowed: below 10 mm, half the shortest wall (20 mm" in msg
+    assert "chambers.lshape40" in msg
+    msg = bad(lambda c: c["choices"]["d_c_mm"].__setitem__("search", [3.0, 12.0]))
+    assert "config key choices.d_c_mm.search: got 12.0" in msg
+    assert "choices.d_c_mm.values: got 11.0" in bad(lambda c: c["choices"]["d_c_mm"].__setitem__("values", [2.0, 11.0]))
+    ok = copy.deepcopy(BASE)
+    ok["analysis"]["d_c_mm"] = 9.5  # below half the L-shape's 20 mm wall: accepted
+    assert config.load(ok)["analysis"]["d_c_mm"] == 9.5
+
+
 def test_plan_over_the_memory_budget_is_refused_with_its_size():
     """Issue 12, item 4: one shard's frames are bounded (config.MAX_SHARD_BYTES), the size is in the message."""
     msg = _bad_plan({"experiments": {"square_pe13": {"shard_duration_s": 2.0e6, "record_interval_s": 0.005}}})

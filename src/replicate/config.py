@@ -335,10 +335,48 @@ def _semantic_errors(cfg: dict) -> list[str]:
                 "bins over "
                 f"the {span:.4g} {what})"
             )
+    msgs += _corner_radius_errors(cfg)
     from . import figures, readings, sensitivity
 
     # each feature checks its own section (what its schema cannot say)
     return msgs + figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
+
+
+def _corner_radius_errors(cfg: dict) -> list[str]:
+    """The corner region's radius d_c against the chambers it is used in (issue 39, item 5): values that
+    validate by type and range but mean nothing there.  In a polygon, d_c must be below half the
+    shortest wall: else two corners' regions meet on that wall, and the corner region can cover the
+    chamber (d_c 50 mm in the 40 mm square gave a calibrated-looking Pe).  Checked for the analysis's
+    d_c and for every d_c the sensitivity study (choices.d_c_mm.values) and the readings search
+    (choices.d_c_mm.search) use, in every chamber a named experiment or target uses."""
+    import numpy as np
+
+    from . import geometry
+
+    used = {e["chamber"] for e in cfg["experiments"].values()} | {
+        t["chamber"] for t in cfg["targets"].values() if "chamber" in t}
+    walls = {}
+    for name in sorted(used & set(cfg["chambers"])):
+        try:
+            ch = geometry.from_spec(cfg["chambers"][name])
+        except ValueError:
+            continue  # refused above
+        v = np.asarray(ch.vertices, float)
+        if len(v) >= 3:
+            walls[name] = float(np.min(np.linalg.norm(np.roll(v, -1, axis=0) - v, axis=1)))
+    if not walls:
+        return []
+    shortest, where = min((w, n) for n, w in walls.items())
+    values = [("analysis.d_c_mm", cfg["analysis"]["d_c_mm"])]
+    dc = cfg.get("choices", {}).get("d_c_mm", {})
+    values += [("choices.d_c_mm.values", x) for x in (dc.get("values") or [])]
+    values += [("choices.d_c_mm.search", x) for x in (dc.get("search") or [])]
+    return [
+        f"config key {key}: got {x!r}, allowed: below {shortest / 2:g} mm, half the shortest wall "
+        f"({shortest:g} mm, chambers.{where}): a larger corner region meets its neighbour's on that wall"
+        for key, x in values
+        if isinstance(x, (int, float)) and not x < shortest / 2
+    ]
 
 
 def resolve_all(config: dict, base: dict) -> dict:
