@@ -88,6 +88,7 @@ def _record(fresh: bool) -> dict:
     fam = "coarse step, every-frame sampling, any exit"
     return {
         "format": record.FORMAT,
+        "stages": ["screening", "refinement"],
         "provenance": {"commit": "abc1234", "date": "2026-12-22T06:00:00+00:00",
                        "config_hash": record.config_hash(CFG) if fresh else "stale",
                        "sources_hash": record.sources_hash()},
@@ -118,6 +119,10 @@ def test_the_article_reads_a_fresh_readings_record_and_refuses_a_stale_one(tmp_p
     assert "S_tau_a_dl0" in md.split("What no calibrated reading reproduces")[1]
     assert "| r1 | 2 | 38.5 [36, 41]" in md  # the coarse-step window
     assert "need `exact`" in md
+    screened_only = dict(_record(fresh=True), stages=["screening"], nothing_reproduces=None)
+    path.write_text(json.dumps(screened_only))
+    md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
+    assert "holds the search's screening only" in md and "What no calibrated reading reproduces" not in md
     path.write_text(json.dumps(_record(fresh=False)))
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
     assert "No readings record matches this checkout" in md and "configuration changed" in md

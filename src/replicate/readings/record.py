@@ -176,6 +176,7 @@ def build(cfg: dict, screened: list[dict], refined: list[dict]) -> dict:
     return {
         "format": FORMAT,
         "what": "the readings search's numbers the article uses (replicate.readings.record)",
+        "stages": ["screening", "refinement"],
         "provenance": {
             "commit": provenance.git_commit(),
             "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
@@ -277,10 +278,37 @@ def choose(cfg: dict, root: Path | str | None) -> tuple[dict | None, str, list[s
     return None, "", refused
 
 
+def from_screening(cfg: dict, results: Path) -> dict:
+    """A record of the screenings alone (the refinement not run or not finished): the same record
+    with no refined evaluation, ``stages`` saying so; the held-out claims are then not evaluated, and
+    the record says nothing of them (``nothing_reproduces`` is None).  Reads the final screens
+    (after the top-up) where all exist, else the first screens, and says which."""
+    folder = results / "readings" / "screen"
+    final = sorted((folder / "final").glob("*.json"))
+    first = sorted(folder.glob("*.json"))
+    files, stage = (final, "screening (final, after the top-up)") if final and len(final) == len(first) else (
+        first, "screening (first stage, before the top-up)")
+    expected = len(readings.screening_groups(cfg))
+    if len(files) != expected:
+        raise ValueError(f"{folder}: {len(files)} screen files, the search has {expected}: not finished")
+    screened = [r for f in files for r in json.loads(f.read_text())]
+    rec = build(cfg, screened, [])
+    rec["stages"] = [stage]
+    rec["nothing_reproduces"] = None
+    rec["search"]["screen_files"] = len(files)
+    rec["search"]["job_s"] = job_seconds(results / "benchmarks" / "readings")
+    scan = results / "readings" / "coarse_step.json"
+    if scan.is_file():
+        rec["coarse_step"] = coarse_step_summary(json.loads(scan.read_text()))
+    return rec
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--results", default=str(REPO / "results"), help="results root of the finished search")
     ap.add_argument("--commit", action="store_true", help=f"copy the live record to {COMMITTED.relative_to(REPO)}")
+    ap.add_argument("--screening-only", action="store_true",
+                    help="write the live record from the screenings alone (the refinement not finished)")
     ap.add_argument("--config", default=str(REPO / "config.yaml"))
     args = ap.parse_args(argv)
     import yaml
@@ -289,6 +317,11 @@ def main(argv=None) -> int:
 
     cfg = config.load(yaml.safe_load(Path(args.config).read_text()))
     live = Path(args.results) / LIVE
+    if args.screening_only:
+        rec = from_screening(cfg, Path(args.results))
+        live.parent.mkdir(parents=True, exist_ok=True)
+        live.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+        print(f"wrote {live}: {rec['stages'][0]}, {rec['search']['screen_files']} screen files")
     committed = load()
     print("committed:", "fresh" if committed and not stale_reasons(committed, cfg) else
           "; ".join(stale_reasons(committed, cfg)))
