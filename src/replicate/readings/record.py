@@ -309,6 +309,8 @@ def main(argv=None) -> int:
     ap.add_argument("--commit", action="store_true", help=f"copy the live record to {COMMITTED.relative_to(REPO)}")
     ap.add_argument("--screening-only", action="store_true",
                     help="write the live record from the screenings alone (the refinement not finished)")
+    ap.add_argument("--searched-at", default="",
+                    help="the commit the search's jobs ran at, where not this one (recorded as provenance.searched_at)")
     ap.add_argument("--config", default=str(REPO / "config.yaml"))
     args = ap.parse_args(argv)
     import yaml
@@ -319,6 +321,8 @@ def main(argv=None) -> int:
     live = Path(args.results) / LIVE
     if args.screening_only:
         rec = from_screening(cfg, Path(args.results))
+        if args.searched_at:
+            rec["provenance"]["searched_at"] = args.searched_at
         live.parent.mkdir(parents=True, exist_ok=True)
         live.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
         print(f"wrote {live}: {rec['stages'][0]}, {rec['search']['screen_files']} screen files")
