@@ -73,6 +73,13 @@ def _angle_colours(plt, d):
     return {a: c for a, c in zip(every, cm)}
 
 
+def _angle_key(ac: dict) -> list:
+    """Legend handles for the angle colours (panels whose lines carry no label)."""
+    from matplotlib.lines import Line2D
+
+    return [Line2D([], [], color=c, lw=1.4, label=f"{a:g}$^\\circ$") for a, c in ac.items()]
+
+
 def _tag(d, a, pe):
     return f"a{a:g}_Pe{pe:g}" if a in d["alpha_deg"] else f"apex{a:g}_Pe{pe:g}"
 
@@ -104,6 +111,7 @@ def _panels_arrival(axs, d, m, ac, colours):
     axs[1].set(xlabel=r"arrival heading $\psi_c - \psi_{bis}$ at the stay's first sample (deg)",
                ylabel="share of arrivals (1/deg)", xlim=(-120, 120),
                title=f"(g) arrival heading, Pe = {pe13:g}; bars: each angle's holding cone")
+    axs[2].legend(handles=_angle_key(ac), fontsize=6, ncol=2, title=r"$\alpha$", title_fontsize=7)
     axs[2].set(xlabel=r"arrival heading $\psi_c - \psi_{bis}$ (deg)", ylabel=r"P(stay $\geq$ 35 s | arrival)",
                xlim=(-120, 120), title=f"(h) trapping against arrival heading, Pe = {pe_trap:g} (bins of >= 10 stays)")
     al, ap = d["alpha_deg"], d["apex_deg"]
@@ -149,6 +157,7 @@ def _panels_noise(axs, d, m, ac):
     for a, s0, s1 in zip(al, d["still_vertex_dt0"], d["still_vertex_dt1"]):
         ax.plot(tv, s0, color=ac[a], lw=1.4)
         ax.plot(tv, s1, color=ac[a], lw=1, ls="--")
+    ax.legend(handles=_angle_key({a: ac[a] for a in al}), fontsize=6, ncol=2, title=r"$\alpha$", title_fontsize=7)
     ax.set(xlabel="time since the start at the vertex (s)", ylabel=r"share of rods never farther than $d_c$",
            ylim=(-0.02, 1.02), title="(l) started at the vertex: $D_t$ = 0 (solid), default (dashed)")
     ax = axs[2]
@@ -165,7 +174,7 @@ def _panels_noise(axs, d, m, ac):
 def draw(d, m):
     plt = plotting.pyplot()
     fig, axs = plt.subplots(3, 5, figsize=(26, 15), layout="constrained")
-    colours = plt.cm.viridis(np.linspace(0.0, 0.85, len(d["Pe"])))
+    colours = [plt.cm.tab10(i % 10) for i in range(len(d["Pe"]))]  # distinct hues: viridis' Pe 60 and 200 looked alike
     ac = _angle_colours(plt, d)
     _panels_vs_angle(axs[0], d, m, colours)
     _width(axs[0, 4], d, m)
@@ -174,6 +183,13 @@ def draw(d, m):
     for ax in axs[2, 3:]:
         ax.remove()
     fig.legend(*axs[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=5, fontsize=8)
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    for ax in fig.axes:  # plain numbers on log axes, no minor "2x10^1" labels
+        for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
+            if scale == "log":
+                axis.set_major_formatter(ScalarFormatter())
+                axis.set_minor_formatter(NullFormatter())
     fig.suptitle(
         "Beyond the paper: trapping against the corner's interior angle (regular polygons of side 40 mm, and hexagons "
         "with one corner of the angle), the arrival heading, and the kind of noise"
