@@ -199,7 +199,7 @@ rule coarse_step:
     the readings search's record."""
     input:
         compiled="results/.kernels_compiled",
-        src=sources("coarse_step.py", str(BASE / "src" / "replicate" / "drawings" / "coarse_step.py")),
+        src=sources("coarse_step.py", figures.STUDIES["coarse_step"].drawing_file()),
     output:
         metrics="results/readings/coarse_step.json",
         png="results/figures/coarse_step.png",

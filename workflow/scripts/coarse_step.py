@@ -2,8 +2,7 @@
 import json
 import os
 
-from replicate import coarse_step, paper, plotting, provenance, simio
-from replicate.drawings import coarse_step as drawing
+from replicate import coarse_step, figures, paper, plotting, provenance, simio
 
 p = snakemake.params
 rows = coarse_step.measure(p.rods, p.duration_s, p.resamples, p.seed)
@@ -16,5 +15,5 @@ out = dict(meta, readings=[r for r, _ in coarse_step.READINGS], dts=list(coarse_
            bands=bands, window=coarse_step.window(metrics, bands), metrics=metrics)
 simio.save_text(snakemake.output.metrics, json.dumps(out, indent=1, sort_keys=True) + "\n")
 plotting.pyplot().style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
-fig = drawing.draw(metrics, out["readings"], out["dts"], p.v_r, p.l_r)
+fig = figures.STUDIES["coarse_step"].drawer()(metrics, out["readings"], out["dts"], p.v_r, p.l_r)
 plotting.save(fig, snakemake.output.png, snakemake.output.pdf, "coarse_step", meta)

@@ -151,6 +151,15 @@ STUDIES = {
             "sensitivity",
         ),
         StudyFigure(
+            "coarse_step",
+            None,
+            "The coarse-step family against dt (replicate.coarse_step): <tau>(Pe 13), Pe(37 s), tau_a and tau_b for "
+            "three readings fixed before the numbers, sampled every step, any exit ending a stay, d_c 3 mm, with the "
+            "paper's bands (its value +- the scorecard's tolerance).",
+            "coarse_step",
+            "coarse_step",
+        ),
+        StudyFigure(
             "sensitivity_dt",
             "sensitivity",
             "Convergence in the time step: the key numbers against dt, the default's dt marked.",
