@@ -44,12 +44,12 @@ def test_questions_list_choices_whose_effect_exceeds_the_tolerance_and_is_signif
 
 def test_the_article_markdown_becomes_typst_with_its_markup_escaped(tmp_path):
     md = ("# Title\n\n*An emphasis\nover two lines.*\n\n"
-          "A *word*, **bold**, `code_x`, <τ> = 9.7 [9.4, 10] s, 50 % #x $y @z.\n\n"
+          "A *word*, **bold**, `code_x`(y) [z], <τ> = 9.7 [9.4, 10] s, 50 % #x $y @z.\n\n"
           "| a | b |\n|---|---|\n| 1 | x_y |\n\n- item\n\n```\nsnakemake --cores 2\n```\n")
     t = typeset.to_typst(md)
-    assert "= Title" in t and "#emph[word]" in t and "#strong[bold]" in t and '#raw("code_x")' in t
+    assert "= Title" in t and "#emph[word];" in t and "#strong[bold];" in t and '#raw("code_x");' in t
     assert r"\<τ\> \= 9.7 \[9.4, 10\] s, 50 % \#x \$y \@z." in t
-    assert "#emph[An emphasis over two lines.]" in t
+    assert "#emph[An emphasis over two lines.];" in t
     assert "table.header([a], [b])" in t and r"[x\_y]" in t
     pdf = tmp_path / "a.pdf"
     typeset.compile_pdf(md, pdf, tmp_path, "")

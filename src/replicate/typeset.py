@@ -32,14 +32,14 @@ def inline(text: str) -> str:
     for i, part in enumerate(re.split(r"(`[^`]*`)", text)):
         if i % 2:
             body = part[1:-1].replace('"', '\\"')
-            out.append(f'#raw("{body}")')
+            out.append(f'#raw("{body}");')  # ';' ends the call: a '(' or '[' after it is text
             continue
         pieces = re.split(r"(\*\*[^*]+\*\*|\*[^*\s][^*]*\*)", part)
         for j, p in enumerate(pieces):
             if j % 2 and p.startswith("**"):
-                out.append(f"#strong[{_escape(p[2:-2])}]")
+                out.append(f"#strong[{_escape(p[2:-2])}];")
             elif j % 2:
-                out.append(f"#emph[{_escape(p[1:-1])}]")
+                out.append(f"#emph[{_escape(p[1:-1])}];")
             else:
                 out.append(_escape(p))
     return "".join(out)
