@@ -46,7 +46,9 @@ def test_no_commit_hash_in_sources_workflow_config_or_readme():
     found = [
         f"{f.relative_to(ROOT)}: {m.group(0)}"
         for f in files
-        if f.is_file() and "__pycache__" not in f.parts
+        # the readings record is the one generated file committed on purpose (issue 37): its commits and
+        # hashes are its provenance, checked against the checkout by tests/test_readings_record.py
+        if f.is_file() and "__pycache__" not in f.parts and f.parent != ROOT / "workflow" / "records"
         for m in HASH.finditer(f.read_text(errors="replace"))
     ]
     assert not found, found
