@@ -385,6 +385,21 @@ scenarios:
   bodylength_exit: protocols/bodylength_exit.yaml # a stay ends after an exit of one body length's travel
   search_best: protocols/search_best.yaml         # the full-factorial readings search's best reading by
                                                   # calibration (issue 24; the file says what that means)
+  # One per family of calibrated readings of the search's record (issue 37; replicate.readings.families says
+  # how each was chosen; built whole by the target family_scenarios, their scorecards kept in the record):
+  family_coarse_coarser_any: protocols/families/family_coarse_coarser_any.yaml
+  family_coarse_coarser_long: protocols/families/family_coarse_coarser_long.yaml
+  family_coarse_coarser_short: protocols/families/family_coarse_coarser_short.yaml
+  family_coarse_every_any: protocols/families/family_coarse_every_any.yaml
+  family_coarse_every_long: protocols/families/family_coarse_every_long.yaml
+  family_coarse_every_short: protocols/families/family_coarse_every_short.yaml
+  family_fine_coarser_long: protocols/families/family_fine_coarser_long.yaml
+  family_fine_every_long: protocols/families/family_fine_every_long.yaml
+  family_moderate_coarser_any: protocols/families/family_moderate_coarser_any.yaml
+  family_moderate_coarser_long: protocols/families/family_moderate_coarser_long.yaml
+  family_moderate_coarser_short: protocols/families/family_moderate_coarser_short.yaml
+  family_moderate_every_long: protocols/families/family_moderate_every_long.yaml
+  family_moderate_every_short: protocols/families/family_moderate_every_short.yaml
 # (protocols/withdrawn/ keeps the first search's answer as the record: not declared, it cannot build)
 
 # The coarse-step family against the time step (replicate.coarse_step, target coarse_step, issue 36): three
@@ -413,6 +428,8 @@ sensitivity:
                                 # spread over rods (t interval), so more than 2 of them
   circle_shard_duration_s: 5000.0
   record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
+  scenarios: [converged, bodylength_exit, search_best]  # the declared scenarios the study also measures at its
+                                # statistics (null: every one); the family scenarios are built whole instead
                                 # (the choices it varies, one at a time: choices: above)
 
 # Which reading of the paper reproduces it (target `readings`, not part of all_figures; docs/model.md).

@@ -196,7 +196,7 @@ def _nonfinite(tree, path=()) -> list[str]:
 
 #: what a declared scenario's file may set: the reading (model, analysis) and, where a reading
 #: needs finer frames than a figure records, that figure's target settings (its record interval)
-SCENARIO_SECTIONS = ("model", "analysis", "targets")
+SCENARIO_SECTIONS = ("model", "analysis", "targets", "experiments")
 
 
 def _scenario_errors(cfg: dict) -> list[str]:
@@ -233,6 +233,10 @@ def _scenario_errors(cfg: dict) -> list[str]:
             )
             continue
         msgs += [f"{m} (in scenario {name!r}, {path})" for m in overlay_errors(cfg, over)]
+    for i, n in enumerate(cfg["sensitivity"].get("scenarios") or []):
+        if n not in cfg["scenarios"]:
+            msgs.append(f"config key sensitivity.scenarios.{i}: got {n!r}, allowed: one of the declared scenarios "
+                        f"{sorted(cfg['scenarios'])}")
     return msgs
 
 

@@ -246,7 +246,10 @@ def sensitivity_variants(cfg: dict) -> dict:
     raw = {"default": ("default", "default", {})}
     for name, what, label, over in choices.sensitivity_variants(cfg):  # every alternative of choices:
         raw[name] = (what, label, over)
+    study = cfg["sensitivity"].get("scenarios")
     for name, path in cfg["scenarios"].items():  # the declared scenarios at the study's statistics
+        if study is not None and name not in study:
+            continue
         over = read_yaml(ROOT / path) or {}
         raw[f"protocol_{name}"] = ("protocol", name, over)
     out = {}

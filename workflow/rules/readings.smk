@@ -244,3 +244,4 @@ rule readings:
         benchmarks="results/benchmarks/readings",
     script:
         "../scripts/readings.py"
+

@@ -235,6 +235,7 @@ properties:
       circle_lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
       circle_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
       record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
+      scenarios: {type: [array, "null"], items: {type: string}, default: null}
   readings:
     type: object
     additionalProperties: false

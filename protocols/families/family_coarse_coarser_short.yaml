@@ -1,0 +1,76 @@
+# Scenario family_coarse_coarser_short: the representative of the readings family "coarse step, coarser sampling, short minimum exit"
+# (replicate.readings.families; written from workflow/records/readings.json,
+# searched at fb600e4, recorded at cab112b).  Rule fixed before looking: among the
+# family's readings calibrated in every screening, the lowest worst calibration sum of z^2; its calibration
+# claims are not evidence, every other claim of its scorecard is held out.
+# Regenerate: python -m replicate.readings.families --write
+# Reading: dt 0.86207 s (0.1 l_r/v_r), slide_all, zero_normal/per_wall, sampling 1.724 s, minimum exit 2.5 s, d_c 3 mm
+analysis:
+  d_c_mm: 3.0
+  min_exit_s: 2.5
+  sample_interval_s: 1.72414
+  stay_end_rule: min_exit
+experiments:
+  circle_pe9.5:
+    record_interval_s: 0.86207
+    shard_duration_s: 5000.006
+  square_pe13:
+    record_interval_s: 0.86207
+    shard_duration_s: 12600.01512
+  square_pe13_dl:
+    record_interval_s: 0.86207
+    shard_duration_s: 12600.01512
+model:
+  corner_normal: per_wall
+  dt_s: 0.86207
+  head_rule_realisation: exact
+  sliding: slide_all
+  wall_rule: zero_normal
+targets:
+  corner_angle:
+    noise:
+      shard_duration_s: 2200.00264
+    record_interval_s: 0.86207
+    shard_duration_s:
+    - 1700.00204
+    - 2200.00264
+    - 3200.00384
+    - 6000.0072
+    vertex:
+      duration_s: 300.00036
+      record_interval_s: 0.86207
+  corner_escapes:
+    default_Dt_duration_s: 300.00036
+  fig2d:
+    record_interval_s: 0.86207
+    shard_duration_s: 10000.012
+  fig4d:
+    duration_s: 517.242
+  fig4e:
+    record_interval_s: 0.86207
+    shard_duration_s: 5000.006
+  fig5:
+    record_interval_s: 0.86207
+    shard_duration_s:
+    - 5150.00618
+    - 5150.00618
+    - 5150.00618
+    - 7650.00918
+    - 12600.01512
+    - 15150.01818
+    - 20150.02418
+    - 32650.03918
+    - 42650.05118
+    - 57650.06918
+    - 75150.09018
+    - 102650.12318
+    - 135150.16218
+  fig7:
+    duration_s: 600.00072
+    record_interval_s: 0.86207
+  movies:
+    frame_interval_s: 0.86207
+  polygon:
+    duration_s: 600.00072
+    record_interval_s: 0.86207
+    shard_duration_s: 4200.00504
