@@ -8,8 +8,8 @@ import shutil
 import pytest
 import yaml
 
-from replicate import config
-from replicate.readings import record
+from replicate import config, provenance, scorecard
+from replicate.readings import families, record, verify
 
 CFG = config.load(yaml.safe_load((record.REPO / "config.yaml").read_text()))
 
@@ -100,3 +100,79 @@ def test_a_damaged_record_is_refused(missing):
     assert record.stale_reasons(rec, CFG) == []
     rec.pop(missing)
     assert record.stale_reasons(rec, CFG)
+
+
+def test_family_protocols_are_the_records_representatives():
+    """Every family with a representative in the committed record has its scenario declared in
+    config.yaml, and the protocol file is what replicate.readings.families makes of it (regenerate:
+    python -m replicate.readings.families --write)."""
+    rec = record.load()
+    want = families.expected(CFG, rec)
+    assert want, "the record has no family with a representative"
+    assert sorted(families.declared(CFG)) == sorted(want)
+    for name, (group, over) in want.items():
+        got = yaml.safe_load((families.FOLDER / f"{name}.yaml").read_text())
+        assert got == json.loads(json.dumps(over)), name
+        dt = over["model"]["dt_s"]
+        assert dt == next(f for f in rec["families"] if f["group"] == group)["representative"]["cell"]["dt_s"]
+
+
+def test_family_protocol_frames_are_whole_steps():
+    """A coarse reading's protocol makes every frame a whole number of its steps, and its sampling a
+    whole number of the frames, so that the scenario builds (the checker plans it)."""
+    from replicate.base import multiple
+
+    rep = {"protocol": {"model": {"dt_s": 0.86207}, "analysis": {"sample_interval_s": 2.58621}}}
+    over = families.protocol(CFG, rep)
+    for name, e in over["experiments"].items():
+        assert multiple(e["record_interval_s"], 0.86207) and multiple(2.58621, e["record_interval_s"]), name
+    assert multiple(over["targets"]["fig4d"]["duration_s"] / 600, 0.86207)
+    assert "record_interval_s" not in over["targets"].get("corner_escapes", {})  # its own dt study keeps its frames
+
+
+def test_the_record_holds_every_family_scenarios_scorecard():
+    fam = record.load().get("family_scenarios")
+    assert fam, "no family scenarios in the record: python -m replicate.readings.families --build ..."
+    assert sorted(fam["scenarios"]) == sorted(families.declared(CFG))
+    for name, s in fam["scenarios"].items():
+        assert s["claims"] and s["metrics_digest"], name
+        assert {c["verdict"] for c in s["claims"]} <= set(scorecard.VERDICTS), name
+        assert any(c["verdict"] == scorecard.REPRODUCED for c in s["claims"]), name  # the model checks, at least
+    assert not fam["provenance"]["commit"].endswith("-dirty")
+
+
+def test_a_verified_entry_makes_only_its_checkout_fresh():
+    now = record.fingerprints(CFG)
+    rec = {"format": record.FORMAT,
+           "provenance": {"config_hash": "0" * 12, "sources_hash": "0" * 16},
+           "family_scenarios": {"provenance": {"config_hash": "0" * 12, "sources_hash": "0" * 16}}}
+    why = record.stale_reasons(rec, CFG)
+    assert any("search's code" in w for w in why) and any("family scenarios were built" in w for w in why)
+    rec["verified"] = [{"search": now["search"], "build": dict(now["build"], sources_hash="1" * 16)}]
+    why = record.stale_reasons(rec, CFG)
+    assert not any("search" in w for w in why) and any("family scenarios were built" in w for w in why)
+    rec["verified"].append({"search": now["search"], "build": now["build"]})
+    assert record.stale_reasons(rec, CFG) == []
+
+
+def test_the_check_sees_a_changed_output(tmp_path):
+    """replicate.readings.verify.compare: identical reruns pass, one changed byte or number does not."""
+    res = tmp_path / "results"
+    (res / "readings" / "screen").mkdir(parents=True)
+    (res / "readings" / "screen" / "s0-dt4.json").write_text("[1.0]\n")
+    scan = {"readings": ["a"], "dts": [1.0], "Pe": [13.0], "bands": {}, "window": [1, 2], "git_commit": "x",
+            "metrics": {"m": {"value": 1.5, "ci_low": 1.0, "ci_high": 2.0, "se": 0.1, "n": 3}}}
+    (res / "readings" / "coarse_step.json").write_text(json.dumps(scan))
+    met = res / "scenarios" / "fam" / "metrics"
+    met.mkdir(parents=True)
+    (met / "fig5.json").write_text(json.dumps({"metrics": {"tau": 1.0}, "git_commit": "y"}))
+    rec = {"screen_digests": {"s0-dt4": record.file_digest(res / "readings" / "screen" / "s0-dt4.json")},
+           "coarse_step": record.coarse_step_summary(scan),
+           "family_scenarios": {"scenarios": {"fam": {"metrics_digest": {"fig5": provenance.digest({"tau": 1.0})}}}}}
+    assert verify.compare(rec, tmp_path, ("s0-dt4",), "fam") == []
+    (res / "readings" / "screen" / "s0-dt4.json").write_text("[1.0000001]\n")
+    (met / "fig5.json").write_text(json.dumps({"metrics": {"tau": 1.1}, "git_commit": "y"}))
+    scan["metrics"]["m"]["value"] = 1.6
+    (res / "readings" / "coarse_step.json").write_text(json.dumps(scan))
+    got = verify.compare(rec, tmp_path, ("s0-dt4",), "fam")
+    assert len(got) == 3 and "screen s0-dt4" in got[0] and "coarse_step.metrics" in got[1] and "fig5" in got[2]

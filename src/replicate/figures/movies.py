@@ -23,6 +23,7 @@ import math
 import numpy as np
 
 from .. import animation, geometry, observables
+from ..base import multiple
 from ..fits import Estimate, metric
 from .context import MeasureContext
 
@@ -83,11 +84,18 @@ def config_errors(cfg: dict) -> list[str]:
     return msgs
 
 
+def start(burn_in: float, interval: float) -> float:
+    """When a movie starts (s): the first frame at or after the burn-in (the burn-in itself under
+    config.yaml, whose 200 s are whole 0.25-s frames; a coarse reading's step can make it not one)."""
+    return burn_in if multiple(burn_in, interval) else interval * math.ceil(burn_in / interval - 1e-9)
+
+
 def runs(cfg: dict, add) -> dict:
-    """One single-rod run per movie, burn-in plus the movie's duration, frames at its interval; the
-    plan reuses a run of the same physics recorded at least as finely (the circle's and square's)."""
+    """One single-rod run per movie, from t = 0 to its start plus its duration, frames at its
+    interval; the plan reuses a run of the same physics recorded at least as finely (the circle's
+    and square's)."""
     t = cfg["targets"]["movies"]
-    burn = cfg["analysis"]["burn_in_s"]
+    burn = start(cfg["analysis"]["burn_in_s"], t["frame_interval_s"])
     out = {}
     for m in MOVIES:
         mv = t["movies"][m]
@@ -98,7 +106,7 @@ def runs(cfg: dict, add) -> dict:
             mv.get("v_r_mm_s"),
             False,
             1,
-            burn + t["duration_s"],
+            burn + t["frame_interval_s"] * round(t["duration_s"] / t["frame_interval_s"]),  # whole frames
             t["frame_interval_s"],
         )
     return out
@@ -134,7 +142,8 @@ def _share(region: np.ndarray, which: int, per_block: int) -> Estimate:
 
 def measure(ctx: MeasureContext, A, F):
     t = ctx.target_config
-    burn, dur, dt = ctx.analysis["burn_in_s"], t["duration_s"], t["frame_interval_s"]
+    dur, dt = t["duration_s"], t["frame_interval_s"]
+    burn = start(ctx.analysis["burn_in_s"], dt)
     d_c = ctx.analysis["d_c_mm"]
     metrics, plot = {}, {}
     for m in MOVIES:

@@ -142,13 +142,15 @@ def build(names: list[str], cores: int) -> int:
     roots would start ~2400), every figure target's metrics and the scorecard."""
     import subprocess
 
+    failed = []
     for n in names:
         cmd = ["snakemake", "--cores", str(cores), "scorecard", "--config", f"scenario={n}", "--quiet", "rules"]
         print("+", " ".join(cmd), flush=True)
-        rc = subprocess.call(cmd, cwd=ROOT)
-        if rc:
-            return rc
-    return 0
+        if subprocess.call(cmd, cwd=ROOT):
+            failed.append(n)
+    if failed:
+        print(f"failed: {', '.join(failed)}", flush=True)
+    return 1 if failed else 0
 
 
 def main(argv=None) -> int:

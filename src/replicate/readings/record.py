@@ -15,6 +15,16 @@ the SHA-256 of every source file the search's scripts import (``provenance.sourc
 the rules list as inputs).  Any change to either makes the article refuse the record (it says so)
 and ``tests/test_readings_record.py`` fail, until the search is run again and the record refreshed.
 
+Two more parts, each with its own fingerprints.  ``family_scenarios`` (:func:`family_part`): the
+scorecard of each family's scenario built whole (replicate.readings.families), fingerprinted by the
+whole configuration and every file a whole build reads (:func:`build_files`).  ``verified``
+(replicate.readings.verify): a change of code or configuration that does not move the numbers need
+not rerun the three-hour search; the check reruns a fixed part of it (screening jobs, the coarse-step
+scan, one family scenario) in a clean worktree at the new commit and, where every rerun output is
+bit-identical to the record's digests, adds an entry binding the new fingerprints to the record.
+The record is fresh where its fingerprints, or a verified entry's, are this checkout's; the entry
+says what was rerun, so the article can say how far the record was checked.
+
 What the record holds (:func:`build`), each from the search's own tables by the summary's own code
 (:mod:`replicate.readings.summary`): the space and the counts; every family of readings
 (:func:`summary.group_of`: step class, sampling, end of a stay) with its calibrated readings per
@@ -56,8 +66,43 @@ LIVE = "readings/record.json"  # under a results root
 FORMAT = 1
 
 
+#: what a whole build of a scenario reads (replicate.readings.families): the package, the workflow
+#: and the protocols; with the whole configuration (build_config_hash)
+BUILD_TREES = ("src/replicate", "workflow/scripts", "workflow/rules", "workflow/schemas", "protocols")
+BUILD_FILES = ("Snakefile", "workflow/paper_values.yaml")
+BUILD_SUFFIXES = (".py", ".smk", ".yaml", ".json", ".j2")
+
+
 def config_hash(cfg: dict) -> str:
     return provenance.digest({k: cfg[k] for k in CONFIG_KEYS})
+
+
+def build_config_hash(cfg: dict) -> str:
+    """The digest of the whole validated configuration (a whole build reads all of it)."""
+    return provenance.digest(cfg)
+
+
+def build_files(repo: Path = REPO) -> list[Path]:
+    out = {repo / f for f in BUILD_FILES}
+    for d in BUILD_TREES:
+        out |= {f for f in (repo / d).rglob("*")
+                if f.is_file() and f.suffix in BUILD_SUFFIXES and "__pycache__" not in f.parts}
+    return sorted(out)
+
+
+def build_sources_hash(repo: Path = REPO) -> str:
+    return sources_hash(build_files(repo), repo)
+
+
+def fingerprints(cfg: dict, repo: Path = REPO) -> dict:
+    """This checkout's fingerprints of the search part and of the family scenarios' part."""
+    return {"search": {"config_hash": config_hash(cfg), "sources_hash": sources_hash()},
+            "build": {"config_hash": build_config_hash(cfg), "sources_hash": build_sources_hash(repo)}}
+
+
+def file_digest(path: Path | str) -> str:
+    """SHA-256 (first 16 hex digits) of a file's bytes: how a rerun output is compared with the record's."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
 
 
 def source_files() -> list[Path]:
@@ -66,12 +111,12 @@ def source_files() -> list[Path]:
     return sorted(found)
 
 
-def sources_hash(files: list[Path] | None = None) -> str:
+def sources_hash(files: list[Path] | None = None, repo: Path = REPO) -> str:
     """SHA-256 (first 16 hex digits) over each source file's path relative to the repository and its
     bytes, in sorted order."""
     h = hashlib.sha256()
     for f in files if files is not None else source_files():
-        h.update(str(Path(f).resolve().relative_to(REPO)).encode() + b"\0" + Path(f).read_bytes() + b"\0")
+        h.update(str(Path(f).resolve().relative_to(repo.resolve())).encode() + b"\0" + Path(f).read_bytes() + b"\0")
     return h.hexdigest()[:16]
 
 
@@ -241,20 +286,75 @@ def realisation_markdown(rec: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _verified(record: dict, part: str, now: dict) -> bool:
+    return any(v.get(part) == now for v in record.get("verified") or [])
+
+
 def stale_reasons(record: dict, cfg: dict) -> list[str]:
-    """Why ``record`` no longer describes what this checkout's search would compute (empty: fresh)."""
+    """Why ``record`` no longer describes what this checkout would compute (empty: fresh).  Each
+    part is fresh where its own fingerprints are this checkout's, or a verified entry's are."""
     if not record:
         return ["no record"]
     p = record.get("provenance", {})
     out = []
     if record.get("format") != FORMAT:
         out.append(f"record format {record.get('format')!r}, this code writes {FORMAT}")
-    if p.get("config_hash") != config_hash(cfg):
-        out.append(f"the readings configuration changed (record {p.get('config_hash')}, now {config_hash(cfg)})")
-    now = sources_hash()
-    if p.get("sources_hash") != now:
-        out.append(f"the search's code changed (record {p.get('sources_hash')}, now {now})")
+    now = fingerprints(cfg)
+    if not _verified(record, "search", now["search"]):
+        if p.get("config_hash") != now["search"]["config_hash"]:
+            out.append(f"the readings configuration changed (record {p.get('config_hash')}, now "
+                       f"{now['search']['config_hash']})")
+        if p.get("sources_hash") != now["search"]["sources_hash"]:
+            out.append(f"the search's code changed (record {p.get('sources_hash')}, now "
+                       f"{now['search']['sources_hash']})")
+    fam = record.get("family_scenarios")
+    if fam and not _verified(record, "build", now["build"]):
+        fp = fam.get("provenance", {})
+        if fp.get("config_hash") != now["build"]["config_hash"]:
+            out.append(f"the configuration changed since the family scenarios were built (record "
+                       f"{fp.get('config_hash')}, now {now['build']['config_hash']})")
+        if fp.get("sources_hash") != now["build"]["sources_hash"]:
+            out.append(f"the code changed since the family scenarios were built (record {fp.get('sources_hash')}, "
+                       f"now {now['build']['sources_hash']})")
     return out
+
+
+def family_part(cfg: dict, results: Path, repo: Path = REPO) -> dict:
+    """The family scenarios' part of the record, from their whole builds under ``results``
+    (results/scenarios/<name>/: the scorecard and every figure target's metrics), with this
+    checkout's build fingerprints: run it in the checkout the builds ran in.  Refuses a build whose
+    metrics name another commit or a dirty tree."""
+    import csv
+
+    from . import families
+
+    rec = load(COMMITTED)
+    reps = {families.name(f["group"]): f for f in rec["families"] if f.get("representative")}
+    out, commits = {}, set()
+    keep = ("class", "verdict", "value", "ci_low", "ci_high", "paper", "z", "n", "tolerance")
+    for n in families.declared(cfg):
+        root = Path(results) / "scenarios" / n
+        with open(root / "scorecard.csv", newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        digests = {}
+        for m in sorted((root / "metrics").glob("*.json")):
+            data = json.loads(m.read_text())
+            commits.add(data["git_commit"])
+            digests[m.stem] = provenance.digest(data["metrics"])
+        fam = reps[n]
+        out[n] = {"group": fam["group"], "describe": fam["representative"]["describe"],
+                  "calibration_claims": rec["search"]["calibration_claims"],
+                  "metrics_digest": digests,
+                  "claims": [dict({"id": r["id"]}, **{k: r.get(k) for k in keep}) for r in rows]}
+    if len(commits) != 1 or any(c.endswith("-dirty") or c == "unknown" for c in commits):
+        raise ValueError(f"the family builds under {results} ran at {sorted(commits)}: one clean commit needed")
+    commit = commits.pop()
+    return {"provenance": {"commit": commit,
+                           "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+                           "config_hash": build_config_hash(cfg), "sources_hash": build_sources_hash(repo),
+                           "refresh": "python -m replicate.readings.families --build --cores 2 && "
+                                      "python -m replicate.readings.record --families --commit"},
+            "scenarios": out}
 
 
 def load(path: Path | str = COMMITTED) -> dict | None:
@@ -311,6 +411,11 @@ def main(argv=None) -> int:
                     help="write the live record from the screenings alone (the refinement not finished)")
     ap.add_argument("--searched-at", default="",
                     help="the commit the search's jobs ran at, where not this one (recorded as provenance.searched_at)")
+    ap.add_argument("--families", action="store_true",
+                    help="write <results>/readings/families.json from the family scenarios' builds under --results "
+                         "(run it in the checkout they were built in); with --commit, into the record")
+    ap.add_argument("--families-from", default="",
+                    help="a families.json written by --families (in another worktree): with --commit, into the record")
     ap.add_argument("--config", default=str(REPO / "config.yaml"))
     args = ap.parse_args(argv)
     import yaml
@@ -319,6 +424,8 @@ def main(argv=None) -> int:
 
     cfg = config.load(yaml.safe_load(Path(args.config).read_text()))
     live = Path(args.results) / LIVE
+    if args.families or args.families_from:
+        return _families_main(cfg, args)
     if args.screening_only:
         rec = from_screening(cfg, Path(args.results))
         if args.searched_at:
@@ -339,6 +446,28 @@ def main(argv=None) -> int:
     COMMITTED.parent.mkdir(parents=True, exist_ok=True)
     COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
     print(f"wrote {COMMITTED.relative_to(REPO)} from {live} (commit {rec['provenance']['commit']})")
+    return 0
+
+
+def _families_main(cfg: dict, args) -> int:
+    if args.families:
+        part = family_part(cfg, Path(args.results))
+        path = Path(args.results) / "readings" / "families.json"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(part, indent=1, sort_keys=True) + "\n")
+        print(f"wrote {path}: {len(part['scenarios'])} family scenarios built at {part['provenance']['commit'][:7]}")
+    else:
+        path = Path(args.families_from)
+        part = json.loads(path.read_text())
+    if not args.commit:
+        return 0
+    rec = load()
+    rec["family_scenarios"] = part
+    COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+    print(f"wrote {COMMITTED.relative_to(REPO)}: family scenarios from {path}")
+    why = stale_reasons(rec, cfg)
+    if why:
+        print("the record is not fresh for this checkout: " + "; ".join(why) + " (python -m replicate.readings.verify)")
     return 0
 
 

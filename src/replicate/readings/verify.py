@@ -1,0 +1,151 @@
+"""Check that a change left the readings record's numbers where they were, without rerunning the
+whole search (three hours on two cores), and say so in the record.
+
+``python -m replicate.readings.verify`` (on a committed checkout) makes a clean git worktree at HEAD
+in a temporary folder and reruns there, from nothing (no shared cache), a fixed part of what the
+record holds:
+
+- the screening jobs :data:`GROUPS` (screening 1 at dt 4 s, 1 s and 0.5 s: the coarse steps where the
+  head rule's realisation is a dimension, and a moderate one; their cells' simulations too), each
+  output compared byte for byte with the record's digest of the search's own file;
+- the coarse-step scan (target ``coarse_step``): every number the record keeps of it, exactly;
+- the family scenario :data:`FAMILY`, built whole (every figure target's metrics): each target's
+  metrics digest against the record's.
+
+Where ``--search-results`` names the search's own results folder (its 24 screen files), the record
+is also rebuilt from them by this checkout's code and compared with the committed one, and, for a
+record without screen digests, they are added from those files.
+
+Only where everything rerun is identical does it append to the record's ``verified`` list an entry
+with this checkout's fingerprints (replicate.readings.record.fingerprints), the commit, the date and
+what was rerun; stale_reasons then accepts the record for this checkout.  Anything else exits 1 with
+the differences: the change moved the numbers, and the record must be refreshed in full.  What was
+not rerun (the other screening jobs and family scenarios) is not checked: the entry lists what was.
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from .. import provenance
+from . import record
+
+#: the screening jobs rerun (readings.screening.group_name): ~6 min of job time on two cores
+GROUPS = ("s0-dt4", "s0-dt1", "s0-dt0.5")
+#: the family scenario rebuilt whole: the coarsest step's (about a minute)
+FAMILY = "family_coarse_coarser_any"
+#: the parts of the record a rebuild from the same screen files must leave as they are
+CONTENT = ("format", "stages", "search", "families", "heldout", "nothing_reproduces", "best_by_calibration")
+
+
+def _clean(repo: Path) -> str:
+    out = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=repo, capture_output=True,
+                         text=True, check=True).stdout
+    return out.strip()
+
+
+def _snakemake(wt: Path, cores: int, *args: str) -> None:
+    env = dict(os.environ, PYTHONPATH=str(wt / "src"))
+    cmd = [str(Path(sys.executable).with_name("snakemake")), "--cores", str(cores), "--quiet", "rules", *args]
+    print("+", " ".join(cmd), flush=True)
+    subprocess.run(cmd, cwd=wt, env=env, check=True)
+
+
+def rerun(wt: Path, cores: int, groups: tuple[str, ...], family: str) -> None:
+    """Build, in the worktree ``wt``, the screen files of ``groups``, the coarse-step scan and the
+    family scenario's scorecard."""
+    _snakemake(wt, cores, *[f"results/readings/screen/{g}.json" for g in groups], "results/readings/coarse_step.json")
+    _snakemake(wt, cores, "scorecard", "--config", f"scenario={family}")
+
+
+def compare(rec: dict, wt: Path, groups: tuple[str, ...], family: str) -> list[str]:
+    """What differs between the rerun outputs under ``wt/results`` and the record (empty: identical)."""
+    res = wt / "results"
+    out = []
+    digests = rec.get("screen_digests") or {}
+    for g in groups:
+        got = record.file_digest(res / "readings" / "screen" / f"{g}.json")
+        if digests.get(g) != got:
+            out.append(f"screen {g}: record {digests.get(g)}, rerun {got}")
+    scan = record.coarse_step_summary(json.loads((res / "readings" / "coarse_step.json").read_text()))
+    kept = rec.get("coarse_step", {})
+    for k in ("readings", "dts", "Pe", "bands", "window", "metrics"):
+        if kept.get(k) != json.loads(json.dumps(scan[k])):
+            out.append(f"coarse_step.{k} differs")
+    want = rec.get("family_scenarios", {}).get("scenarios", {}).get(family, {}).get("metrics_digest")
+    got = {m.stem: provenance.digest(json.loads(m.read_text())["metrics"])
+           for m in sorted((res / "scenarios" / family / "metrics").glob("*.json"))}
+    if want != got:
+        diff = sorted(k for k in set(want or {}) | set(got) if (want or {}).get(k) != got.get(k))
+        out.append(f"family scenario {family}: metrics differ for {diff}")
+    return out
+
+
+def rebuild(rec: dict, cfg: dict, search_results: Path) -> tuple[dict, list[str]]:
+    """The screen digests of the search's own files and what differs between the record rebuilt
+    from them by this code and the committed one."""
+    folder = search_results / "readings" / "screen"
+    digests = {f.stem: record.file_digest(f) for f in sorted(folder.glob("*.json"))}
+    again = record.from_screening(cfg, search_results)
+    diff = [k for k in CONTENT if json.loads(json.dumps(again.get(k))) != rec.get(k)]
+    return digests, diff
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--cores", type=int, default=2)
+    ap.add_argument("--search-results", default="",
+                    help="the search's own results folder: rebuild the record from its screen files and compare")
+    ap.add_argument("--keep", action="store_true", help="keep the worktree (its path is printed)")
+    args = ap.parse_args(argv)
+    import yaml
+
+    from .. import config
+
+    repo = record.REPO
+    if _clean(repo):
+        print("refused: the checkout has uncommitted changes; commit them first (the entry names a commit)",
+              file=sys.stderr)
+        return 1
+    cfg = config.load(yaml.safe_load((repo / "config.yaml").read_text()))
+    rec = record.load()
+    rebuilt, problems = False, []
+    if args.search_results:
+        digests, diff = rebuild(rec, cfg, Path(args.search_results))
+        if rec.get("screen_digests") not in (None, digests):
+            problems.append("the search results named are not the record's (screen digests differ)")
+        problems += [f"record rebuilt from the search's files: {k} differs" for k in diff]
+        rec.setdefault("screen_digests", digests)
+        rebuilt = not problems
+    commit = provenance.git_commit()
+    wt = Path(tempfile.mkdtemp(prefix="verify-")) / "wt"
+    subprocess.run(["git", "worktree", "add", "-q", "--detach", str(wt), "HEAD"], cwd=repo, check=True)
+    try:
+        rerun(wt, args.cores, GROUPS, FAMILY)
+        problems += compare(rec, wt, GROUPS, FAMILY)
+    finally:
+        if not args.keep:
+            subprocess.run(["git", "worktree", "remove", "--force", str(wt)], cwd=repo, check=False)
+    if problems:
+        print("not verified: the change moved the record's numbers (refresh it in full: "
+              f"{rec['provenance']['refresh']}):\n  " + "\n  ".join(problems), file=sys.stderr)
+        return 1
+    entry = dict(record.fingerprints(cfg), commit=commit,
+                 date=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+                 reran={"screen": list(GROUPS), "coarse_step": True, "family_scenarios": [FAMILY]},
+                 record_rebuilt=rebuilt)
+    rec.setdefault("verified", []).append(entry)
+    record.COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+    print(f"verified at {commit[:7]}: reran {', '.join(GROUPS)}, coarse_step, {FAMILY}: identical; "
+          f"record rebuilt from the search's files: {rebuilt}.  Wrote {record.COMMITTED.relative_to(repo)}: commit it.")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
