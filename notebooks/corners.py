@@ -61,7 +61,7 @@ reports.figure(results_dir, "fig9")
 # %%
 for t in targets:
     if t not in ("fig8", "fig9"):
-        display(Markdown(f"**{t}**: {reports.caption(t)}"))
+        display(Markdown(f"**{t}**: {reports.caption(t, metrics.get(t))}"))
         display(reports.figure(results_dir, t))
 display(Markdown(reports.beyond_markdown(results_dir)))
 

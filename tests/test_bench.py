@@ -40,3 +40,20 @@ def test_the_fast_route_section_runs():
 
     out = bench.fast_route_ns(n=64, reps=2, repeats=1)
     assert set(out) == set(bench._FAST_ROUTE_RUNNERS) and all(v > 0 for v in out.values())
+
+
+def test_the_benchmark_runs_whole_at_a_tiny_size():
+    """Issue 41: the benchmark crashed in its fast-route section after a kernel signature changed and
+    nothing ran it; every section runs here, and its summary line is there and parses."""
+    import re
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "replicate.dev.bench", "--rod-steps", "2e4", "--repeats", "1"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr[-2000:]
+    m = re.search(r"^bench: kernel_ns_per_step=([\d.]+) rng_ns_per_step=([\d.]+) ratio=([\d.]+) steps_per_s=(\S+)$",
+                  r.stdout, re.M)
+    assert m, r.stdout[-2000:]
+    assert float(m.group(1)) > 0 and float(m.group(2)) > 0 and float(m.group(4)) > 0
+    assert "fast head-rule route in isolation" in r.stdout  # the section that crashed

@@ -366,3 +366,12 @@ def test_an_override_removes_an_entry_with_null():
         config.resolve_all(merge(tiny, {"experiments": {"square_pe13_dl": None}}), BASE)
     with pytest.raises(config.ConfigError, match=r"config key analysis.burn_in_s: got None"):
         config.resolve_all(merge(tiny, {"analysis": {"burn_in_s": None}}), BASE)  # not a removable section: refused
+
+
+def test_the_checker_answers_help():
+    """Issue 39, item 12: --help printed "No such file or directory: '--help'"."""
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "replicate.config", "--help"], capture_output=True, text=True)
+    assert r.returncode == 0 and "python -m replicate.config [OVERRIDE.yaml" in r.stdout and not r.stderr

@@ -64,3 +64,14 @@ def test_a_study_figure_without_its_drawing_is_refused_by_name():
     broken = figures.StudyFigure("x", None, "c", "readings", "readings", draw="no_such_function")
     with pytest.raises(TypeError, match=r"study figure x: replicate.drawings.readings has no function no_such_"):
         broken.drawer()
+
+
+def test_captions_say_the_runs_chamber_and_pe():
+    """Issue 38: a caption names the chamber and Pe of the run it shows, not the paper's 40 mm and 13."""
+    for t in figures.REGISTRY:  # every caption's fields are known ones (format_map raises otherwise)
+        figures.caption(t)
+    assert "40 mm square" in figures.caption("fig5")
+    runs = {"sweep": [{"shape": "square", "size_mm": 60.0, "Pe": 1.0, "D_l": 0.0}]}
+    assert "60 mm square" in figures.caption("fig5", runs) and "40 mm" not in figures.caption("fig5", runs)
+    run = {"run": [{"shape": "square", "size_mm": 25.0, "Pe": 30.0, "D_l": 0.0}]}
+    assert "25 mm square at Pe = 30" in figures.caption("fig3b", run)

@@ -115,3 +115,25 @@ def test_no_snakemake_ancestor_no_watchdog():
     """pytest is not run by Snakemake: nothing is watched and writing works."""
     assert lifeline.snakemake_ancestor() is None
     assert lifeline.alive()
+
+
+def test_a_job_started_after_its_snakemake_died_writes_nothing(tmp_path):
+    """Issue 39, item 6: a job's script (Snakemake's ``snakemake`` global defined in __main__) with no
+    Snakemake ancestor -- its Snakemake died before it started, init adopted its shell -- is orphaned
+    from its first line (importing replicate holds it), so it moves no file into place."""
+    out = tmp_path / "out.json"
+    script = (
+        "import snakemake\n"
+        "class Snakemake: pass\n"
+        "snakemake = Snakemake()\n"  # what Snakemake's script preamble defines
+        "from replicate import lifeline, simio\n"
+        "assert lifeline.snakemake_job() and not lifeline.alive()\n"
+        f"simio.save_json({str(out)!r}, {{'a': 1}})\n"
+    )
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode != 0 and "Orphaned" in r.stderr and "not moved into place" in r.stderr, r.stderr
+    assert not out.exists() and not list(tmp_path.glob(".*.part"))
+    # the same script without the job's global (run by hand) writes
+    r = subprocess.run([sys.executable, "-c", script.replace("snakemake = Snakemake()\n", "").replace(
+        "assert lifeline.snakemake_job() and not lifeline.alive()\n", "")], capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 0 and out.exists(), r.stderr

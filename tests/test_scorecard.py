@@ -210,3 +210,42 @@ def test_a_protocol_column_says_how_many_claims_it_evaluates():
     rows[0].update({"method_check": "", "value[p]": None, "verdict[p]": sc.NOT_COMPARABLE})
     md = sc.to_markdown(rows, protocols=["p"])
     assert "protocol `p` (the sensitivity study's runs): evaluates 0 of 1 claims" in md
+
+
+def test_a_claim_whose_runs_leave_the_papers_conditions_is_not_comparable():
+    """Issue 38: a 60 mm square (or another Pe or D_l) is not the paper's run: no verdict, and the
+    reason names what differs; the paper's conditions give the verdict as before."""
+    doc = {"claims": [CLAIM], "conditions": {"t": {"rigid": {"shape": "square", "size_mm": 40.0, "Pe": 13.0},
+                                                   "fluct": {"D_l": 3.6}}}}
+    ours = {"shape": "square", "size_mm": 40.0, "Pe": 13.0, "D_l": 0.0}
+    runs = {"rigid": [ours], "fluct": [dict(ours, D_l=3.6)]}
+    metrics = {"t": {"metrics": {"a": m(40.0, 39.0, 41.0)}, "conditions": runs}}
+    assert sc.scorecard(doc, metrics)[0]["verdict"] == sc.REPRODUCED
+    for role, key, value in (("rigid", "size_mm", 60.0), ("rigid", "Pe", 30.0), ("fluct", "D_l", 1.0),
+                             ("rigid", "shape", "circle")):
+        bad = {r: [dict(c, **({key: value} if r == role else {})) for c in cs] for r, cs in runs.items()}
+        row = sc.scorecard(doc, {"t": dict(metrics["t"], conditions=bad)})[0]
+        assert row["verdict"] == sc.NOT_COMPARABLE and key in row["why"] and str(value) in row["why"], (key, row["why"])
+    # metrics without conditions (a sensitivity point) are evaluated as before
+    assert sc.scorecard(doc, {"t": {"metrics": metrics["t"]["metrics"]}})[0]["verdict"] == sc.REPRODUCED
+
+
+def test_the_papers_conditions_name_known_keys_and_match_the_default_runs():
+    from replicate import paper
+
+    doc = paper.load()
+    assert doc["conditions"]["fig9"]["fluct"]["D_l"] == 3.6
+    for tgt, roles in doc["conditions"].items():
+        for cond in roles.values():
+            assert set(cond) <= set(paper.CONDITION_KEYS), tgt
+
+
+def test_an_unknown_condition_is_refused(tmp_path):
+    import pytest
+
+    from replicate import paper
+
+    f = tmp_path / "p.yaml"
+    f.write_text("claims: []\nconditions: {fig9: {rigid: {side_mm: 40}}}\n")
+    with pytest.raises(ValueError, match="conditions.fig9.rigid: unknown keys"):
+        paper.load(f)

@@ -47,3 +47,43 @@ def test_leftovers_of_a_killed_write_are_removed(tmp_path):
     assert not stale[0].exists() and stale[1].exists()
     assert simio.remove_stale_parts(tmp_path) == [stale[1]]
     assert sorted(p.name for p in tmp_path.rglob("*") if p.is_file()) == [".x.json.txt", "x.json"]
+
+
+def test_an_analysis_file_is_trusted_only_for_what_it_was_made_from(tmp_path):
+    """Issue 39, item 2: an analysis file copied over another key's (d_c 2.5 over d_c 2.0), or left
+    by older code, is refused with the file and what differs; its own run and analysis pass."""
+    import json
+
+    from replicate import analysis
+
+    spec = {"name": "square_pe13", "chamber": {"shape": "square", "size_mm": 40.0}, "Pe": 13.0, "n_shards": 1,
+            "lanes": 2, "shard_duration_s": 1000.0, "record_interval_s": 0.1, "burn_in_s": 200.0, "seed": 1,
+            "model": {"dt": 0.005}}
+    params = {"d_c_mm": 2.5, "sample_interval_s": 1.0, "contact_rule": "within_db", "stay_end_rule": "min_exit",
+              "min_exit_s": 0.0, "burn_in_s": 200.0, "tau_split_s": 35.0}
+    path = tmp_path / "a.npz"
+    simio.save_npz(path, stay_tau=np.zeros(3), made_from=np.array(json.dumps(analysis.made_from(spec, params))))
+    assert analysis.load_checked(path, spec, dict(params, tau_split_s=10.0))["stay_tau"].shape == (3,)  # a fit key
+    with pytest.raises(ValueError, match=r"a\.npz is not run 'square_pe13'.*differing: analysis\.d_c_mm"):
+        analysis.load_checked(path, spec, dict(params, d_c_mm=2.0))
+    with pytest.raises(ValueError, match="differing: spec.Pe"):
+        analysis.load_checked(path, dict(spec, Pe=30.0), params)
+    simio.save_npz(path, stay_tau=np.zeros(3))
+    with pytest.raises(ValueError, match="records no run and analysis settings"):
+        analysis.load_checked(path, spec, params)
+
+
+def test_a_concurrent_runs_live_temporary_file_is_left_alone(tmp_path):
+    """Issue 39, item 7: the onstart clean-up of another run removes a temporary file only where its
+    writer is dead (a movie being written beside a scenario's fig3b was deleted before)."""
+    import subprocess
+    import sys
+
+    live = tmp_path / f".S4.mp4.{simio.writer_tag()}.abc.part"  # this process: alive
+    dead_proc = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead_proc.wait()
+    dead = tmp_path / f".S5.mp4.w{dead_proc.pid}s1.abc.part"
+    for f in (live, dead):
+        f.write_text("half")
+    assert simio.remove_stale_parts(tmp_path) == [dead]
+    assert live.exists()

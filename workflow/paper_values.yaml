@@ -463,6 +463,23 @@ claims:
     compare: qualitative
     expected: not comparable
 
+# The conditions of the paper's simulations behind the claims of a target, per role of our runs
+# (replicate.scorecard.unmet): a claim whose runs do not meet them (another chamber size, Pe or D_l set
+# in config.yaml or a scenario) is not comparable, and the scorecard says why.  Keys: shape, size_mm (the
+# square's side, the circle's radius: chambers: in config.yaml), Pe, D_l (mm^2/s).  A target not listed
+# (the model checks fig3cd, fig4d and fig4e, and fig2d's own squares) has none.
+conditions:
+  fig3b: {run: {shape: square, size_mm: 40.0, Pe: 13.0, D_l: 0.0}}       # Fig. 3(b): the 40 mm square, Pe = 13
+  fig5: {sweep: {shape: square, size_mm: 40.0}}                          # Fig. 5: the 40 mm square, Pe swept
+  fig6b: {run: {shape: circle, size_mm: 20.0, Pe: 9.5, D_l: 0.0}}        # Sec. IV B: R = 2 cm, Pe = 9.5
+  fig7: {trajectories: {shape: square, size_mm: 40.0}, sweep: {shape: square, size_mm: 40.0}}   # Fig. 7
+  fig8:                                                                  # Fig. 8: Pe = 13, D_l = 0 and 3.6
+    rigid: {shape: square, size_mm: 40.0, Pe: 13.0, D_l: 0.0}
+    fluct: {shape: square, size_mm: 40.0, Pe: 13.0, D_l: 3.6}
+  fig9:                                                                  # Fig. 9: as Fig. 8
+    rigid: {shape: square, size_mm: 40.0, Pe: 13.0, D_l: 0.0}
+    fluct: {shape: square, size_mm: 40.0, Pe: 13.0, D_l: 3.6}
+
 # The experiment's numbers, shown as context (not claims about the model).
 context:
   - {id: E_tau_mean, description: experimental mean corner trapping time, paper: 37.0, pm: 8.0, unit: s, where: Sec. IV B}

@@ -144,6 +144,43 @@ def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
     return out
 
 
+def made_from(spec: dict, params: dict) -> dict:
+    """What an analysis file was made from: its run (what its shards depend on) and the analysis
+    settings its observables depend on (:data:`ANALYSIS_KEYS`): the cache key's ingredients, kept in
+    the file so that a file copied or left over under another key is caught (:func:`mismatch`)."""
+    import json
+
+    from .scenarios import sim_spec
+
+    return json.loads(json.dumps({"spec": sim_spec(spec), "analysis": {k: params[k] for k in ANALYSIS_KEYS}}))
+
+
+def mismatch(data: dict, spec: dict, params: dict) -> str | None:
+    """Why the loaded analysis file ``data`` is not run ``spec`` under analysis ``params``, or None."""
+    import json
+
+    from .base import differences
+
+    if "made_from" not in data:
+        return "it records no run and analysis settings (made by older code): remove it and rerun"
+    got, want = json.loads(str(data["made_from"])), made_from(spec, params)
+    diff = differences(want, got)
+    if diff:
+        return f"it was made from other settings (differing: {', '.join(diff[:6])}{' ...' if len(diff) > 6 else ''})"
+    return None
+
+
+def load_checked(path, spec: dict, params: dict) -> dict:
+    """An analysis file, refused (ValueError naming the file and what differs) unless it was made
+    from run ``spec`` under ``params``: the shared cache is trusted only where it says what it holds."""
+    data = simio.load_npz(path)
+    why = mismatch(data, spec, params)
+    if why:
+        raise ValueError(f"analysis file {path} is not run {spec['name']!r} under this analysis: {why}; "
+                         "remove it and rerun to rebuild it")
+    return data
+
+
 def analyse_files(spec: dict, shard_paths: list, params: dict, out_path, loaded: dict | None = None) -> str:
     """Load an experiment's shard files, analyse them (:func:`analyse_experiment`) and write
     ``out_path`` (results/analysis/{akey}.npz, with every shard's meta); returns the log line.
@@ -164,6 +201,7 @@ def analyse_files(spec: dict, shard_paths: list, params: dict, out_path, loaded:
             )
     out = analyse_experiment(spec, shards, params)
     out["shard_meta"] = np.array(json.dumps([simio.shard_meta(d) for d in shards]))
+    out["made_from"] = np.array(json.dumps(made_from(spec, params)))
     simio.save_npz(out_path, **out)
     frames, stays = int(out["n_frames"].sum()), len(out["stay_tau"])
     return f"{spec['name']}: {len(shards)} shards, {frames} sampled frames, {stays} corner stays"

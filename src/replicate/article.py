@@ -90,6 +90,8 @@ def discussion(root: Path, cfg: dict, metrics: dict, claims: dict, with_readings
         "record": rec,
         "record_source": source,
         "record_refused": refused,
+        "record_checked": record.checked_by(rec, cfg) if rec else {},
+        "families": disc.family_scenarios(rec),
         "choices": rescience.open_choices(cfg),
         "cost": rescience.cost(root),
         "machine": rescience.machine(),

@@ -424,6 +424,9 @@ def main(argv: list[str] | None = None) -> int:
     import sys
 
     args = list(sys.argv[1:] if argv is None else argv)
+    if any(a in ("-h", "--help") for a in args):
+        print(main.__doc__.split("\n\n")[0].replace("``", ""))
+        return 0
     given = {}  # --config KEY=VALUE pairs, as Snakemake reads them (scenario=NAME, compare_scenarios=[...])
     while "--config" in args:
         k = args.index("--config")

@@ -133,3 +133,29 @@ def questions(sens: dict, claims: dict, numbers: list[tuple]) -> list[dict]:
     return [{"choice": ch, "claims": sorted(v.values(), key=lambda x: -abs(x["effect"]) / x["tolerance"])}
             for ch, v in sorted(out.items(), key=lambda kv: -max(abs(x["effect"]) / x["tolerance"]
                                                                  for x in kv[1].values()))]
+
+
+def family_scenarios(rec: dict | None) -> dict | None:
+    """The family scenarios' whole builds (the record's ``family_scenarios``): per scenario its
+    calibration verdicts and, over the paper's simulation results not used to calibrate (a mirror
+    twin counted once, as the scorecard's headline counts), how many it reproduces and which; then
+    the held-out claims no family scenario reproduces.  None where the record has none."""
+    fam = (rec or {}).get("family_scenarios")
+    if not fam:
+        return None
+    rows, held_ids = [], None
+    for name, s in sorted(fam["scenarios"].items(), key=lambda kv: kv[1]["group"]):
+        calib = set(s.get("calibration_claims") or [])
+        held = [c for c in s["claims"] if c.get("class") == "simulation" and c["id"] not in calib
+                and not c.get("twin_of")]
+        ids = [c["id"] for c in held]
+        held_ids = ids if held_ids is None else [i for i in held_ids if i in ids]
+        count = {v: sum(c["verdict"] == v for c in held) for v in ("reproduced", "not reproduced", "inconclusive",
+                                                                  "not comparable")}
+        rows.append({"name": name, "group": s["group"], "describe": s["describe"], "held": len(held), **{
+            k.replace(" ", "_"): n for k, n in count.items()},
+            "reproduced_ids": [c["id"] for c in held if c["verdict"] == "reproduced"],
+            "calibration": [(c["id"], c["verdict"]) for c in s["claims"] if c["id"] in calib]})
+    by_id = {i: [r["name"] for r in rows if i in r["reproduced_ids"]] for i in held_ids or []}
+    return {"rows": rows, "provenance": fam["provenance"], "none": [i for i, who in by_id.items() if not who],
+            "by_claim": by_id}

@@ -14,9 +14,13 @@ Snakemake, so the job watches the Snakemake process itself:
 - :func:`alive` is asked by :func:`replicate.simio.atomic_write` right before a finished file is
   renamed into place, which closes the window between two polls for the one step that matters.
 
-Linux only (``/proc``); elsewhere, and where no Snakemake ancestor exists (a script run by hand,
-a test), both are no-ops and :func:`alive` is True.  The temporary file a killed job leaves
-(``.name.*.part``) is removed by the next run's ``onstart`` hook (simio.remove_stale_parts).
+A job is held from its first line: importing :mod:`replicate` in a job's script calls
+:func:`hold` (``replicate/__init__.py``), so a job that starts after its Snakemake died, whose
+shell init has adopted, finds no Snakemake ancestor and is *orphaned*: :func:`alive` is False
+from the start and it moves no file into place.  Linux only (``/proc``); elsewhere, and outside a
+Snakemake job (a script run by hand, a test), both are no-ops and :func:`alive` is True.  The
+temporary file a killed job leaves (``.name.*.part``) is removed by the next run's ``onstart``
+hook (simio.remove_stale_parts).
 """
 from __future__ import annotations
 
@@ -62,8 +66,18 @@ def snakemake_ancestor(pid: int | None = None) -> tuple[int, int] | None:
     return None
 
 
+def snakemake_job() -> bool:
+    """True in a job's script started by Snakemake's ``script:`` directive, which defines the global
+    ``snakemake`` (a ``snakemake.script.Snakemake``) in ``__main__`` before the script's first line."""
+    main = sys.modules.get("__main__")
+    return type(getattr(main, "snakemake", None)).__name__ == "Snakemake"
+
+
 def alive() -> bool:
-    """False once the Snakemake process this job was started by has died (True when there is none)."""
+    """False once the Snakemake process this job was started by has died, and for a job that had
+    none when it started (:func:`hold`: orphaned from the start); True outside a job."""
+    if _held.get("orphan"):
+        return False
     anc = _held.get("ancestor")
     if anc is None:
         return True
@@ -95,8 +109,12 @@ def hold() -> bool:
     """Tie this process's life to its Snakemake ancestor's (once per process).  True if one was found."""
     if "ancestor" in _held:
         return _held["ancestor"] is not None
-    anc = snakemake_ancestor() if sys.platform.startswith("linux") else None
+    linux = sys.platform.startswith("linux")
+    anc = snakemake_ancestor() if linux else None
     _held["ancestor"] = anc
+    # a Snakemake job with no Snakemake above it started after its Snakemake died (its shell was
+    # re-parented to init): orphaned from its first line, it writes nothing (alive() is False)
+    _held["orphan"] = linux and anc is None and snakemake_job()
     if anc is not None:
         _held["watchdog"] = subprocess.Popen(
             [sys.executable, "-S", "-c", _WATCHDOG, str(os.getpid()), str(anc[0]), str(anc[1]), str(POLL_S)],

@@ -47,7 +47,17 @@ def load(path: str | Path = PAPER_VALUES) -> dict:
                 f"paper values: claim {c['id']}: an angle takes an absolute tolerance (its mirror image would get "
                 "another band), not rel10"
             )
+    for tgt, roles in (doc.get("conditions") or {}).items():
+        for role, cond in roles.items():
+            bad = set(cond) - set(CONDITION_KEYS)
+            if bad:
+                raise ValueError(f"paper values: conditions.{tgt}.{role}: unknown keys {sorted(bad)}, allowed: "
+                                 f"{CONDITION_KEYS}")
     return doc
+
+
+#: what a target's claims may be conditioned on (replicate.figures.run_conditions writes them per run)
+CONDITION_KEYS = ("shape", "size_mm", "Pe", "D_l")
 
 
 def entry(id_: str) -> dict:

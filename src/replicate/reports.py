@@ -338,11 +338,12 @@ def beyond_markdown(results_dir) -> str:
     return part.replace("<", "&lt;").replace(">", "&gt;")  # "<tau>" is text, not an HTML tag
 
 
-def caption(target: str) -> str:
-    """A figure's caption as markdown text (its "<tau>" shown, not taken for an HTML tag)."""
+def caption(target: str, metrics: dict | None = None) -> str:
+    """A figure's caption as markdown text (its "<tau>" shown, not taken for an HTML tag), with the
+    chamber and Pe of the runs its metrics JSON names (figures.caption)."""
     from . import figures
 
-    return html.escape(figures.module(target).CAPTION, quote=False)
+    return html.escape(figures.caption(target, (metrics or {}).get("conditions")), quote=False)
 
 
 def _beyond_html(md: str) -> list[str]:

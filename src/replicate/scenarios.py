@@ -26,6 +26,7 @@ run's spec is written beside its shards (``spec.json``), so a key can be read ba
 """
 from __future__ import annotations
 
+import difflib
 import hashlib
 import json
 import re
@@ -112,11 +113,9 @@ def resolve(config: dict, base: dict, load) -> dict:
             names[root(n)] = n
         except ConfigError as err:  # left out of this run; building it names why
             unbuildable[n] = str(err)
+    announced = []
     if name is not None:
-        try:
-            configs[root(name)] = load(merge(config, overlays.get(name, {})), True)
-        except ConfigError as err:
-            raise ConfigError(f"scenario {name!r}: {err}") from None
+        configs[root(name)], announced = _active(name, config, base, overlays, load)
         names[root(name)] = name
     for i, n in enumerate(default["compare_scenarios"]):
         if n in unbuildable:
@@ -136,8 +135,62 @@ def resolve(config: dict, base: dict, load) -> dict:
         "configs": configs,
         "names": names,
         "overridden": overridden,
+        "announced": announced,
         "unbuildable": unbuildable,
     }
+
+
+def _leaf(tree: dict, key: str):
+    for part in key.split("."):
+        if not isinstance(tree, dict) or part not in tree:
+            return KeyError
+        tree = tree[part]
+    return tree
+
+
+def _active(name: str, config: dict, base: dict, overlays: dict, load) -> tuple[dict, list[str]]:
+    """The config of the active scenario ``name`` and the line announcing what made it (docs/usage.md,
+    "Scenarios": one rule).  A scenario is config.yaml, then its protocol where one is declared
+    under ``scenarios:`` (in config.yaml or in a ``--configfile``), then the user's overrides
+    (``--configfile``, ``--config``) of keys the protocol does not set.  Refused: an override that
+    sets a key the protocol sets to another value (the name would no longer say what is built), and
+    a name that is neither declared nor given any override (a typo would build the default reading
+    under a new name), and a new name that differs from a declared one by a letter or two
+    (difflib's ratio >= 0.8: a typo of it, most likely)."""
+    declared_here = dict(config.get("scenarios") or {})
+    user = [k for k in differences(base, config) if k.split(".")[0] not in ("scenarios",) + _NO_READING]
+    if name in declared_here and name not in overlays:  # declared in an override file: validate it there
+        try:
+            overlays = dict(overlays, **declared(load(config, True)))
+        except ConfigError as err:
+            raise ConfigError(f"scenario {name!r}: {err}") from None
+    over = overlays.get(name)
+    if over is None and not user:
+        raise ConfigError(
+            f"config key scenario: got {name!r}, allowed: a declared scenario "
+            f"({', '.join(sorted(overlays)) or 'none'}), or a new name given with overrides (--configfile or "
+            "--config) that change the reading; this name is neither (a typo would build config.yaml's reading "
+            "under a new name)")
+    near = difflib.get_close_matches(name, list(overlays), n=1, cutoff=0.8) if over is None else []
+    if near:
+        raise ConfigError(
+            f"config key scenario: got {name!r}, allowed: a declared scenario or a new name not one letter or two "
+            f"from one; did you mean {near[0]!r}? (a new name with overrides builds them, not {near[0]}'s protocol)")
+    clash = [k for k in user
+             if over is not None and _leaf(over, k) is not KeyError and _leaf(over, k) != _leaf(config, k)]
+    if clash:
+        raise ConfigError(
+            f"scenario {name!r}: the overrides set {', '.join(f'{k} = {_leaf(config, k)!r}' for k in clash)}, "
+            f"which its protocol {declared_here.get(name, '')} sets to "
+            f"{', '.join(repr(_leaf(over, k)) for k in clash)}; "
+            "allowed: an override of a key the protocol does not set (build the other value under another name)")
+    try:
+        cfg = load(merge(config, over or {}), True)
+    except ConfigError as err:
+        raise ConfigError(f"scenario {name!r}: {err}") from None
+    src = f"protocol {declared_here[name]}" if over is not None else "no protocol"
+    line = f"scenario {name}: config.yaml + {src}" + (f" + your overrides of {', '.join(user[:12])}" if user else "")
+    return cfg, [line]
 
 
 #: top-level keys that choose what is built or shown, not the reading

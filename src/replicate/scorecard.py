@@ -71,6 +71,24 @@ def interval_verdict(lo: float, hi: float, band_lo: float, band_hi: float) -> st
     return INCONCLUSIVE
 
 
+def unmet(wanted: dict | None, runs: dict | None) -> str:
+    """Why a target's runs do not meet the paper's conditions of its claims (``conditions:`` in
+    paper_values.yaml, role -> {shape, size_mm, Pe, D_l}; ``runs`` the metrics' ``conditions``, role
+    -> the conditions of each run), or "" where they do or either is not known."""
+    if not wanted or runs is None:
+        return ""
+    for role, cond in wanted.items():
+        for run in runs.get(role) or []:
+            if run is None:
+                continue
+            for k, v in cond.items():
+                got = run.get(k)
+                same = got == v if isinstance(v, str) else got is not None and math.isclose(got, v, rel_tol=1e-9)
+                if not same:
+                    return f"our {role} run has {k} = {got}, the paper's claim is for {k} = {v}"
+    return ""
+
+
 def evaluate(claim: dict, metrics: dict) -> dict:
     """One scorecard row for ``claim`` given ``metrics`` = {target: metrics JSON}."""
     tgt = metrics.get(claim["target"], {}).get("metrics", {})
@@ -109,6 +127,10 @@ def evaluate(claim: dict, metrics: dict) -> dict:
         row["why"] = f"metric {claim['metric']} not measured for {claim['target']}"
         return row
     row.update(value=m["value"], ci_low=m["ci_low"], ci_high=m["ci_high"], n=m["n"], n_of=m.get("n_of", ""))
+    why = unmet(claim.get("conditions"), metrics.get(claim["target"], {}).get("conditions"))
+    if why:
+        row["why"] = why
+        return row
     cmp_ = claim["compare"]
     if cmp_ == "qualitative":
         row["why"] = "the paper gives no number"
@@ -236,7 +258,9 @@ def method_check(claim: dict, metrics: dict, verdict: str) -> str:
 def scorecard(claims: dict, metrics: dict, protocols: dict | None = None) -> list[dict]:
     """Rows for every claim; with ``protocols`` = {name: {target: metrics}} one verdict column each."""
     rows = []
+    cond = claims.get("conditions") or {}
     for c in claims["claims"]:
+        c = dict(c, conditions=cond.get(c["target"]))
         row = evaluate(c, metrics)
         row["method_check"] = method_check(c, metrics, row["verdict"])
         for name, pm in (protocols or {}).items():

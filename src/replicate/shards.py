@@ -16,7 +16,7 @@ import numpy as np
 
 from . import dynamics, geometry, kernel_cache, lifeline
 from .seeds import shard_seed
-from .simio import FILE_MODE, save_npz
+from .simio import FILE_MODE, save_npz, writer_tag
 
 #: Seconds of wall time between two progress lines in a shard's log (and one at the end).
 PROGRESS_EVERY_S = 10.0
@@ -36,7 +36,7 @@ def write_spec(spec: dict, shard_path) -> None:
     # shards of one run may write it at once: each through a temporary file of its own, renamed into
     # place (not atomic_write, which removes the temporary files of other writers of the same path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".spec.json.", suffix=".part")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".spec.json.{writer_tag()}.", suffix=".part")
     with os.fdopen(fd, "w") as fh:
         fh.write(text)
     os.chmod(tmp, FILE_MODE)

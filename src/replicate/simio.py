@@ -10,6 +10,7 @@ from __future__ import annotations
 import glob
 import json
 import os
+import re
 import tempfile
 import zipfile
 import zlib
@@ -35,15 +36,35 @@ FILE_MODE = 0o666 & ~_umask()
 PART_GLOB = ".*.part"
 
 
+def writer_tag() -> str:
+    """This process as the writer of a temporary file: ``w<pid>s<start time>`` (the start time tells a
+    reused PID from the writer), so that a concurrent run can tell a live writer's file from a dead one's."""
+    st = lifeline._stat(os.getpid())
+    return f"w{os.getpid()}s{st[1] if st else 0}"
+
+
+_TAG = re.compile(r"\.w(\d+)s(\d+)\.")
+
+
+def _writer_alive(name: str) -> bool:
+    m = _TAG.search(name)
+    if m is None:
+        return False  # written by older code, or not ours: no live writer can be named
+    st = lifeline._stat(int(m.group(1)))
+    return st is not None and (int(m.group(2)) == 0 or st[1] == int(m.group(2)))
+
+
 def remove_stale_parts(root) -> list[Path]:
     """Remove every temporary file a killed writer left under ``root`` (SIGKILL runs no cleanup).
 
-    Called by the workflow's ``onstart`` hook, i.e. with Snakemake's lock on the directory held
-    and before any job of the run starts, so no live writer of this workflow owns such a file.
+    Called by the workflow's ``onstart`` hook, before any job of the run starts.  Snakemake locks
+    outputs, not the directory, so another run with other outputs may be writing beside this one:
+    a temporary file whose writer (named in it, :func:`writer_tag`) is alive is left alone; one
+    whose writer is dead, or that names none, is removed.
     """
     gone = []
     for f in Path(root).rglob(PART_GLOB):
-        if f.is_file():
+        if f.is_file() and not _writer_alive(f.name):
             f.unlink(missing_ok=True)
             gone.append(f)
     return gone
@@ -62,7 +83,7 @@ def atomic_write(path, writer) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     for old in path.parent.glob(f".{glob.escape(path.name)}.*.part"):
         old.unlink(missing_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.{writer_tag()}.", suffix=".part")
     os.close(fd)
     try:
         writer(tmp)

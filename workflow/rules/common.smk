@@ -31,6 +31,8 @@ CFG = CFGS[ACTIVE]
 PLAN = PLANS[ACTIVE]
 if workflow.is_main_process and SCEN["overridden"]:
     logger.warning(rscen.notice(SCEN["overridden"]))
+if workflow.is_main_process and SCEN["announced"]:
+    logger.info("; ".join(SCEN["announced"]))
 
 #: the shared caches: simulation key -> what its shards depend on; analysis key -> (spec, analysis)
 SPECS, ANALYSES, SIMKEY, ANAKEY = {}, {}, {}, {}
@@ -50,7 +52,11 @@ TARGETS = list(figures.REGISTRY)
 #: the targets all_figures builds, the scorecard scores and the reports show (a target with
 #: IN_ALL_FIGURES = False is built only by name: snakemake corner_escapes)
 FIGURE_TARGETS = figures.ALL_FIGURES
-CAPTIONS = {t: fig.CAPTION for t, fig in figures.REGISTRY.items()}
+#: root -> target -> its caption, with the chamber and Pe of that root's runs (figures.caption)
+CAPTIONS = {
+    _root: {t: figures.caption(t, figures.conditions(_plan["roles"].get(t, {}), _plan["experiments"])) for t in TARGETS}
+    for _root, _plan in PLANS.items()
+}
 REPORT_SECTIONS = {}
 for _t in FIGURE_TARGETS:
     REPORT_SECTIONS.setdefault(figures.REGISTRY[_t].SECTION, []).append(_t)

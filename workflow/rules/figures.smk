@@ -14,6 +14,6 @@ rule plot_target:
         target="|".join(TARGETS),
         root=ROOT_RE,
     params:
-        caption=lambda w: CAPTIONS[w.target],
+        caption=lambda w: CAPTIONS[w.root][w.target],
     script:
         "../scripts/plot.py"

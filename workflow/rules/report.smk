@@ -77,7 +77,7 @@ rule report_index:
         root=ROOT_RE,
     params:
         sections=lambda w: sections_of(w.root),
-        captions=CAPTIONS,
+        captions=lambda w: CAPTIONS[w.root],
         reading=lambda w: reading(w.root),
         # the scenarios built so far (their scorecards, read when this page is written; not inputs:
         # building a scenario does not rebuild results/'s page, the next build of it lists it)

@@ -1,8 +1,11 @@
 """Thin adapter: analyses (and frames) of a target's runs -> metrics JSON and plot data."""
-from replicate import figures, simio
+from replicate import analysis, figures, simio
 
 p = snakemake.params.p
-analyses = {e: simio.load_npz(path) for e, path in zip(p["analysed"], snakemake.input.analyses)}
+analyses = {
+    e: analysis.load_checked(path, p["experiments"][e], p["analysis"])
+    for e, path in zip(p["analysed"], snakemake.input.analyses)
+}
 # the first rod of each run, or every rod where the figure asks for them (FRAMES_ALL_RODS)
 all_rods = figures.module(p["target"]).FRAMES_ALL_RODS
 frames = {

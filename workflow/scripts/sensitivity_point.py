@@ -6,7 +6,7 @@ are read once per job.
 """
 import time
 
-from replicate import provenance, sensitivity, simio
+from replicate import analysis, provenance, sensitivity, simio
 
 points = snakemake.params.points
 out = dict(zip(points, snakemake.output))
@@ -14,9 +14,9 @@ t0 = time.perf_counter()
 loaded: dict = {}
 with open(snakemake.log[0], "w") as log:
     for name, p in points.items():
-        for path in p["analyses"].values():
-            if path not in loaded:
-                loaded[path] = simio.load_npz(path)
+        for e, path in p["analyses"].items():
+            if path not in loaded:  # refused unless made from this run under this variant's analysis
+                loaded[path] = analysis.load_checked(path, p["specs"][e], p["variant"]["analysis"])
         t1 = time.perf_counter()
         pt = sensitivity.point(
             p["name"], p["variant"], p["roles"], p["specs"], {e: loaded[path] for e, path in p["analyses"].items()}

@@ -288,11 +288,48 @@ def measure(target: str, params: dict, analyses: dict, frames: dict) -> tuple[di
             if e and e not in ordered and e in params.get("experiments", {})
         ],
         "counters": provenance.counters_of(ordered),
+        "conditions": conditions(roles, params.get("experiments", {})),
         "analysis": params["analysis"],
         "paper": {i: fig_paper_entry(i) for i in fig.PAPER},
         "metrics": m,
     }
     return out, plot
+
+
+def run_conditions(spec: dict) -> dict:
+    """What a paper's claim may be conditioned on, of one run: its chamber's shape and size (mm), Pe
+    and D_l (mm^2/s) (replicate.scorecard.unmet compares them with the claim's)."""
+    ch = spec.get("chamber") or {}
+    return {"shape": ch.get("shape"), "size_mm": ch.get("size_mm"), "Pe": spec.get("Pe"),
+            "D_l": (spec.get("model") or {}).get("D_l")}
+
+
+def conditions(roles: dict, experiments: dict) -> dict:
+    """role -> the conditions of each of its runs (a list, None where a role's slot has no run)."""
+    out = {}
+    for r, v in roles.items():
+        names = v if isinstance(v, (list, tuple)) else [v]
+        out[r] = [run_conditions(experiments[e]) if e in experiments else None for e in names]
+    return out
+
+
+#: the fields a CAPTION may hold, and the paper's value each takes where the target has no such run
+CAPTION_FIELDS = {"square_mm": 40.0, "circle_mm": 20.0, "Pe": 13.0}
+
+
+def caption(target: str, runs: dict | None = None) -> str:
+    """``target``'s CAPTION with its fields filled from its runs (``runs``: role -> the conditions of
+    each run, :func:`conditions`, as the metrics JSON carries them): the size of its first square
+    and circle and the Pe of its first run, so a caption says the chamber the run has, not the paper's."""
+    fields = dict(CAPTION_FIELDS)
+    first = [r for rs in (runs or {}).values() for r in rs or [] if r]
+    for shape in ("square", "circle"):
+        size = next((r["size_mm"] for r in first if r.get("shape") == shape and r.get("size_mm")), None)
+        if size is not None:
+            fields[f"{shape}_mm"] = size
+    if first and first[0].get("Pe") is not None:
+        fields["Pe"] = first[0]["Pe"]
+    return module(target).CAPTION.format_map({k: f"{v:g}" for k, v in fields.items()})
 
 
 def fig_paper_entry(id_: str) -> dict:

@@ -10,7 +10,8 @@ from .context import MeasureContext
 
 SECTION = "kinematics"
 CAPTION = (
-    "Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the 40 mm square at Pe = 13, "
+    "Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the {square_mm} mm square at "
+    "Pe = {Pe}, "
     "with Eq. (5) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted."
 )
 ANALYSED = ("run",)

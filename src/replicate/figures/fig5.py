@@ -13,7 +13,8 @@ from .context import MeasureContext
 
 SECTION = "diffusion"
 CAPTION = (
-    "Fig. 5: mean corner trapping time vs Pe in the 40 mm square with 95 % CIs; the experiment's 37 +- 8 s band and "
+    "Fig. 5: mean corner trapping time vs Pe in the {square_mm} mm square with 95 % CIs; the experiment's 37 +- 8 s "
+    "band and "
     "the paper's "
     "Pe ~ 13; our crossing of 37 s (interpolated in this figure's Pe sweep; the sensitivity study's mini sweep gives "
     "its own value).  (b) tau_a and tau_b of P(tau)'s split exponential fits at each Pe (tau < and >= 35 s, the "

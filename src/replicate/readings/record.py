@@ -290,6 +290,14 @@ def _verified(record: dict, part: str, now: dict) -> bool:
     return any(v.get(part) == now for v in record.get("verified") or [])
 
 
+def checked_by(record: dict, cfg: dict) -> dict:
+    """For each part ("search", "build"), the verified entry that makes it fresh for this checkout, or
+    None where its own fingerprints are this checkout's (what the article says of the record)."""
+    now = fingerprints(cfg)
+    return {part: next((v for v in reversed(record.get("verified") or []) if v.get(part) == now[part]), None)
+            for part in ("search", "build")}
+
+
 def stale_reasons(record: dict, cfg: dict) -> list[str]:
     """Why ``record`` no longer describes what this checkout would compute (empty: fresh).  Each
     part is fresh where its own fingerprints are this checkout's, or a verified entry's are."""
@@ -319,23 +327,30 @@ def stale_reasons(record: dict, cfg: dict) -> list[str]:
     return out
 
 
+#: what the record keeps of each claim of a family scenario's scorecard
+CLAIM_FIELDS = ("class", "twin_of", "verdict", "value", "ci_low", "ci_high", "paper", "z", "n", "tolerance")
+
+
+def scorecard_claims(path: Path) -> list[dict]:
+    """The claims of a scorecard.csv as the record keeps them (the CSV's text fields)."""
+    import csv
+
+    with open(path, newline="") as fh:
+        return [dict({"id": r["id"]}, **{k: r.get(k) for k in CLAIM_FIELDS}) for r in csv.DictReader(fh)]
+
+
 def family_part(cfg: dict, results: Path, repo: Path = REPO) -> dict:
     """The family scenarios' part of the record, from their whole builds under ``results``
     (results/scenarios/<name>/: the scorecard and every figure target's metrics), with this
     checkout's build fingerprints: run it in the checkout the builds ran in.  Refuses a build whose
     metrics name another commit or a dirty tree."""
-    import csv
-
     from . import families
 
     rec = load(COMMITTED)
     reps = {families.name(f["group"]): f for f in rec["families"] if f.get("representative")}
     out, commits = {}, set()
-    keep = ("class", "verdict", "value", "ci_low", "ci_high", "paper", "z", "n", "tolerance")
     for n in families.declared(cfg):
         root = Path(results) / "scenarios" / n
-        with open(root / "scorecard.csv", newline="") as fh:
-            rows = list(csv.DictReader(fh))
         digests = {}
         for m in sorted((root / "metrics").glob("*.json")):
             data = json.loads(m.read_text())
@@ -345,7 +360,7 @@ def family_part(cfg: dict, results: Path, repo: Path = REPO) -> dict:
         out[n] = {"group": fam["group"], "describe": fam["representative"]["describe"],
                   "calibration_claims": rec["search"]["calibration_claims"],
                   "metrics_digest": digests,
-                  "claims": [dict({"id": r["id"]}, **{k: r.get(k) for k in keep}) for r in rows]}
+                  "claims": scorecard_claims(root / "scorecard.csv")}
     if len(commits) != 1 or any(c.endswith("-dirty") or c == "unknown" for c in commits):
         raise ValueError(f"the family builds under {results} ran at {sorted(commits)}: one clean commit needed")
     commit = commits.pop()

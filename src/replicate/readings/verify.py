@@ -78,12 +78,16 @@ def compare(rec: dict, wt: Path, groups: tuple[str, ...], family: str) -> list[s
     for k in ("readings", "dts", "Pe", "bands", "window", "metrics"):
         if kept.get(k) != json.loads(json.dumps(scan[k])):
             out.append(f"coarse_step.{k} differs")
-    want = rec.get("family_scenarios", {}).get("scenarios", {}).get(family, {}).get("metrics_digest")
+    kept = rec.get("family_scenarios", {}).get("scenarios", {}).get(family, {})
+    want = kept.get("metrics_digest")
     got = {m.stem: provenance.digest(json.loads(m.read_text())["metrics"])
            for m in sorted((res / "scenarios" / family / "metrics").glob("*.json"))}
     if want != got:
         diff = sorted(k for k in set(want or {}) | set(got) if (want or {}).get(k) != got.get(k))
         out.append(f"family scenario {family}: metrics differ for {diff}")
+    card = res / "scenarios" / family / "scorecard.csv"
+    if card.is_file() and kept.get("claims") != record.scorecard_claims(card):
+        out.append(f"family scenario {family}: its scorecard's claims differ (the verdict rule changed?)")
     return out
 
 
