@@ -134,6 +134,7 @@ def test_a_job_started_after_its_snakemake_died_writes_nothing(tmp_path):
     assert r.returncode != 0 and "Orphaned" in r.stderr and "not moved into place" in r.stderr, r.stderr
     assert not out.exists() and not list(tmp_path.glob(".*.part"))
     # the same script without the job's global (run by hand) writes
-    r = subprocess.run([sys.executable, "-c", script.replace("snakemake = Snakemake()\n", "").replace(
-        "assert lifeline.snakemake_job() and not lifeline.alive()\n", "")], capture_output=True, text=True, cwd=tmp_path)
+    by_hand = script.replace("snakemake = Snakemake()\n", "").replace(
+        "assert lifeline.snakemake_job() and not lifeline.alive()\n", "")
+    r = subprocess.run([sys.executable, "-c", by_hand], capture_output=True, text=True, cwd=tmp_path)
     assert r.returncode == 0 and out.exists(), r.stderr
