@@ -126,3 +126,47 @@ def test_the_article_reads_a_fresh_readings_record_and_refuses_a_stale_one(tmp_p
     path.write_text(json.dumps(_record(fresh=False)))
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
     assert "No readings record matches this checkout" in md and "configuration changed" in md
+
+
+def test_no_claims_text_is_lost_between_the_markdown_and_the_html():
+    """Issue 38 item 4 / issue 39 item 12: "<tau>" in a claim's description reached the page as an
+    unknown tag, its text gone; in a code span it stays code."""
+    md = "| claim |\n|---|\n| (<tau> with D_l = 3.6 equals <tau> with D_l = 0) |\n\nthe key `a<b>` and 1 < 2\n"
+    page = article.html_page(md)
+    assert page.count("&lt;tau&gt;") == 2 and "<tau>" not in page
+    assert "<code>a&lt;b&gt;</code>" in page and "1 &lt; 2" in page
+
+
+def test_the_article_states_the_family_scenarios_and_how_far_the_record_was_checked(tmp_path, monkeypatch):
+    """Issue 37, item 3: the family scenarios' whole-build verdicts, the held-out claims none reproduces,
+    and, for a record made fresh by a check, what that check reran."""
+    from replicate.readings import record
+
+    root = _results(tmp_path, 9.683)
+    path = tmp_path / "record.json"
+    monkeypatch.setattr(record, "COMMITTED", path)
+    rec = _record(fresh=True)
+    rec["search"]["screen_files"] = 24
+    claims = [{"id": "S_tau_pe13", "class": "simulation", "twin_of": "", "verdict": "reproduced"},
+              {"id": "S_tau_a_dl0", "class": "simulation", "twin_of": "", "verdict": "not reproduced"},
+              {"id": "S_psic_mean_dl0", "class": "simulation", "twin_of": "", "verdict": "reproduced"},
+              {"id": "K_psi_o", "class": "model_check", "twin_of": "", "verdict": "reproduced"}]
+    rec["family_scenarios"] = {
+        "provenance": {"commit": "fed4321", "config_hash": record.build_config_hash(CFG),
+                       "sources_hash": record.build_sources_hash()},
+        "scenarios": {"family_x": {"group": "coarse step, every-frame sampling, any exit", "describe": "dt 2 s rep",
+                                   "calibration_claims": ["S_tau_pe13"], "claims": claims, "metrics_digest": {}}}}
+    rec["provenance"]["sources_hash"] = "0" * 16  # the code changed since the search ...
+    rec["verified"] = [dict(record.fingerprints(CFG), commit="cafe123" + "0" * 33, date="2026-12-22T09:00:00+00:00",
+                            reran={"screen": ["s0-dt4"], "coarse_step": True, "family_scenarios": ["family_x"]},
+                            record_rebuilt=True)]  # ... and a check found the same numbers
+    path.write_text(json.dumps(rec))
+    md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
+    assert "checked at commit `cafe123`" in md and "the screening jobs s0-dt4" in md and "other 23 screening jobs" in md
+    row = next(line for line in md.splitlines() if line.startswith("| `family_x`"))
+    assert "S_tau_pe13: reproduced" in row and "| 1 / 1 / 0 / 0 |" in row and "S_psic_mean_dl0" in row
+    assert "**No family scenario reproduces** S_tau_a_dl0" in md
+    rec["verified"] = []
+    path.write_text(json.dumps(rec))
+    md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
+    assert "No readings record matches this checkout" in md and "search's code changed" in md

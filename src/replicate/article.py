@@ -180,11 +180,18 @@ def render(ctx: dict, template: Path = TEMPLATE) -> str:
     return env.get_template(template.name).render(**ctx)
 
 
+def escape_tags(md_text: str) -> str:
+    """Every ``<`` outside code spans written as ``&lt;``: the article has no HTML of its own, and a
+    claim's "<tau>" would otherwise reach the page as an unknown tag, its text lost (issue 39)."""
+    parts = re.split(r"(`[^`]*`)", md_text)
+    return "".join(s if s.startswith("`") else s.replace("<", "&lt;") for s in parts)
+
+
 def html_page(md_text: str) -> str:
     """The Markdown article as a standalone HTML page with a link back to the index."""
     import markdown
 
-    body = markdown.markdown(md_text, extensions=["tables", "toc"])
+    body = markdown.markdown(escape_tags(md_text), extensions=["tables", "toc"])
     style = (
         "body{font-family:serif;max-width:900px;margin:auto;padding:1em;line-height:1.45}"
         "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"
