@@ -27,7 +27,7 @@ targets = "fig8,fig9"
 # %%
 from IPython.display import Markdown, display
 
-from replicate import reports
+from replicate import figures, reports
 
 targets = targets.split(",")
 metrics = reports.load_metrics(results_dir, targets)
@@ -63,6 +63,8 @@ for t in targets:
     if t not in ("fig8", "fig9"):
         display(Markdown(f"**{t}**: {reports.caption(t, metrics.get(t))}"))
         display(reports.figure(results_dir, t))
+        if figures.REGISTRY[t].SUPPLEMENT:  # the study's every panel (its article figure shows three)
+            display(reports.figure(results_dir, f"{t}_si"))
 display(Markdown(reports.beyond_markdown(results_dir)))
 
 # %% [markdown]

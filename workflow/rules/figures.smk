@@ -15,5 +15,29 @@ rule plot_target:
         root=ROOT_RE,
     params:
         caption=lambda w: CAPTIONS[w.root][w.target],
+        part="main",
+    script:
+        "../scripts/plot.py"
+
+
+rule plot_supplement:
+    """A target's supplementary figure (figures.Figure.SUPPLEMENT), from the plot data of its article figure."""
+    input:
+        plotdata="{root}/plotdata/{target}.npz",
+        metrics="{root}/metrics/{target}.json",
+        src=lambda w: PLOT_SRC[w.target],
+    output:
+        png="{root}/figures/{target}_si.png",
+        pdf="{root}/figures/{target}_si.pdf",
+    log:
+        "{root}/logs/plot/{target}_si.log",
+    benchmark:
+        "{root}/benchmarks/plot/{target}_si.tsv"
+    wildcard_constraints:
+        target="|".join(t for t in TARGETS if figures.REGISTRY[t].SUPPLEMENT) or "(?!)",
+        root=ROOT_RE,
+    params:
+        caption=lambda w: CAPTIONS[w.root][w.target],
+        part="supplement",
     script:
         "../scripts/plot.py"

@@ -43,7 +43,8 @@ def optional_built(root):
 
 
 def target_outputs(target, root=ACTIVE):
-    return [f"{root}/figures/{target}.png", f"{root}/figures/{target}.pdf", f"{root}/metrics/{target}.json"] + target_extra_outputs(target, root)
+    si = [f"{root}/figures/{target}_si.{x}" for x in ("png", "pdf")] if figures.REGISTRY[target].SUPPLEMENT else []
+    return [f"{root}/figures/{target}.png", f"{root}/figures/{target}.pdf", f"{root}/metrics/{target}.json"] + si + target_extra_outputs(target, root)
 
 
 # ---------------------------------------------------------------------- scorecards and index pages (report.smk)

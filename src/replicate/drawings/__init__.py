@@ -20,8 +20,10 @@ def module_file(target: str) -> Path:
     return HERE / f"{target}.py"
 
 
-def draw(target: str, data: dict, metrics: dict):
-    """``target``'s figure from its plot data and metrics JSON."""
+def draw(target: str, data: dict, metrics: dict, part: str = "main"):
+    """``target``'s figure from its plot data and metrics JSON: its article figure (``main``) or, for
+    a target with a SUPPLEMENT, its supplementary one (``supplement``: ``draw_supplement``)."""
     if not module_file(target).is_file():
         raise ValueError(f"target: got {target!r}, allowed: a target with a drawing module in {HERE}")
-    return import_module(f".{target}", __name__).draw(data, metrics)
+    mod = import_module(f".{target}", __name__)
+    return mod.draw_supplement(data, metrics) if part == "supplement" else mod.draw(data, metrics)

@@ -171,7 +171,40 @@ def _panels_noise(axs, d, m, ac):
     ax.legend(fontsize=7)
 
 
+def _plain_log_ticks(fig):
+    from matplotlib.ticker import FormatStrFormatter, NullFormatter
+
+    for ax in fig.axes:  # plain numbers on log axes ("10", not "10.0" or "10^1"), no minor labels
+        for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
+            if scale == "log":
+                axis.set_major_formatter(FormatStrFormatter("%g"))
+                axis.set_minor_formatter(NullFormatter())
+
+
 def draw(d, m):
+    """The article figure: three panels of the supplementary one, its letters kept -- (a) <tau>
+    against the interior angle, (e) the width of the step, (g) the arrival heading."""
+    plt = plotting.pyplot()
+    fig, axs = plt.subplots(1, 3, figsize=(17, 5.2), layout="constrained")
+    scratch = plt.figure()  # the panels drawn with (a) and (g) that this figure leaves out
+    s = scratch.subplots(2, 5)
+    colours = [plt.cm.tab10(i % 10) for i in range(len(d["Pe"]))]
+    ac = _angle_colours(plt, d)
+    _panels_vs_angle([axs[0], s[0, 1], s[0, 2], s[0, 3]], d, m, colours)
+    _width(axs[1], d, m)
+    _panels_arrival([s[1, 0], axs[2], s[1, 2], s[1, 3], s[1, 4]], d, m, ac, colours)
+    plt.close(scratch)
+    axs[2].legend(handles=_angle_key(ac), fontsize=7, title=r"$\alpha$", title_fontsize=8, loc="center left",
+                  bbox_to_anchor=(1.01, 0.5))  # outside: the holding-cone bars fill the top
+    axs[0].legend(fontsize=7, loc="upper right")
+    _plain_log_ticks(fig)
+    fig.suptitle("Beyond the paper: trapping against the corner's interior angle; the full study is corner_angle_si")
+    return fig
+
+
+def draw_supplement(d, m):
+    """Every panel of the study: (a)-(e) against the angle, (f)-(j) the heading and arrival, (k)-(m)
+    the noise."""
     plt = plotting.pyplot()
     fig, axs = plt.subplots(3, 5, figsize=(26, 15), layout="constrained")
     colours = [plt.cm.tab10(i % 10) for i in range(len(d["Pe"]))]  # distinct hues: viridis' Pe 60 and 200 looked alike
@@ -183,13 +216,7 @@ def draw(d, m):
     for ax in axs[2, 3:]:
         ax.remove()
     fig.legend(*axs[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=5, fontsize=8)
-    from matplotlib.ticker import NullFormatter, ScalarFormatter
-
-    for ax in fig.axes:  # plain numbers on log axes, no minor "2x10^1" labels
-        for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
-            if scale == "log":
-                axis.set_major_formatter(ScalarFormatter())
-                axis.set_minor_formatter(NullFormatter())
+    _plain_log_ticks(fig)
     fig.suptitle(
         "Beyond the paper: trapping against the corner's interior angle (regular polygons of side 40 mm, and hexagons "
         "with one corner of the angle), the arrival heading, and the kind of noise"

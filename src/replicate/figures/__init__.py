@@ -64,7 +64,9 @@ class Figure:
     ``FRAMES_ALL_RODS`` (every rod's frames, not the first's), ``outputs(cfg, root)`` (files beyond
     its figure and metrics), ``config_errors(cfg)`` (checks of its section the schema cannot say) and
     ``IN_ALL_FIGURES`` (False: a target built only when asked for by name, left out of all_figures,
-    the scorecard, the reports and the scenarios' builds; for studies too long for every build).
+    the scorecard, the reports and the scenarios' builds; for studies too long for every build) and
+    ``SUPPLEMENT`` (True: its drawing module's ``draw_supplement`` draws a supplementary figure,
+    ``<target>_si.png/pdf``, from the same plot data, beside the article figure ``draw`` makes).
     The module itself stays reachable as ``module`` (for names of its own, such as the movies').
     """
 
@@ -84,6 +86,7 @@ class Figure:
     outputs: Callable | None = None
     config_errors: Callable | None = None
     IN_ALL_FIGURES: bool = True
+    SUPPLEMENT: bool = False
 
     @classmethod
     def of(cls, name: str, mod: ModuleType) -> "Figure":

@@ -74,8 +74,11 @@ from ..fits import Estimate, across_shards, cluster_bootstrap, metric
 from .context import MeasureContext
 
 SECTION = "corners"
+#: the article figure draws (a), (e) and (g); corner_angle_si every panel (drawings.corner_angle)
+SUPPLEMENT = True
 CAPTION = (
-    "Beyond the paper, corner angle: regular polygons of side 40 mm (alpha = 60-150 deg, filled) and hexagons with "
+    "Beyond the paper, corner angle (the article figure: panels (a), (e) and (g); corner_angle_si: every panel): "
+    "regular polygons of side 40 mm (alpha = 60-150 deg, filled) and hexagons with "
     "one corner of alpha = 90-108 deg (open; that corner's stays only), at four Pe. (a) <tau>, (b) the long-stay decay "
     "time tau_b and (c) the trapping probability (stays >= 35 s) against alpha (dashed in (a): the point particle's "
     "exact pinning time, a check of the wall code, not a baseline for the rod); (d) time share in the corners; (e) the "
