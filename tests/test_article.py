@@ -150,7 +150,8 @@ def test_the_article_states_the_family_scenarios_and_how_far_the_record_was_chec
     claims = [{"id": "S_tau_pe13", "class": "simulation", "twin_of": "", "verdict": "reproduced"},
               {"id": "S_tau_a_dl0", "class": "simulation", "twin_of": "", "verdict": "not reproduced"},
               {"id": "S_psic_mean_dl0", "class": "simulation", "twin_of": "", "verdict": "reproduced"},
-              {"id": "K_psi_o", "class": "model_check", "twin_of": "", "verdict": "reproduced"}]
+              {"id": "K_psi_o", "class": "model_check", "twin_of": "", "verdict": "reproduced"},
+              {"id": "S_regimes", "class": "simulation", "twin_of": "", "verdict": "not comparable"}]
     rec["family_scenarios"] = {
         "provenance": {"commit": "fed4321", "config_hash": record.build_config_hash(CFG),
                        "sources_hash": record.build_sources_hash()},
@@ -164,8 +165,9 @@ def test_the_article_states_the_family_scenarios_and_how_far_the_record_was_chec
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
     assert "checked at commit `cafe123`" in md and "the screening jobs s0-dt4" in md and "other 23 screening jobs" in md
     row = next(line for line in md.splitlines() if line.startswith("| `family_x`"))
-    assert "S_tau_pe13: reproduced" in row and "| 1 / 1 / 0 / 0 |" in row and "S_psic_mean_dl0" in row
-    assert "**No family scenario reproduces** S_tau_a_dl0" in md
+    assert "S_tau_pe13: reproduced" in row and "| 1 / 1 / 0 / 1 |" in row and "S_psic_mean_dl0" in row
+    assert "**No family scenario reproduces** S_tau_a_dl0: 1 of\nthe 2 held-out claims with a number" in md
+    assert "Not comparable in any\n(the paper gives no number): S_regimes." in md
     rec["verified"] = []
     path.write_text(json.dumps(rec))
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))

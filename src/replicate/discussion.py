@@ -139,7 +139,8 @@ def family_scenarios(rec: dict | None) -> dict | None:
     """The family scenarios' whole builds (the record's ``family_scenarios``): per scenario its
     calibration verdicts and, over the paper's simulation results not used to calibrate (a mirror
     twin counted once, as the scorecard's headline counts), how many it reproduces and which; then
-    the held-out claims no family scenario reproduces.  None where the record has none."""
+    the held-out claims with a number that no family scenario reproduces, and those with no number
+    to compare in any (the paper's qualitative claims).  None where the record has none."""
     fam = (rec or {}).get("family_scenarios")
     if not fam:
         return None
@@ -157,5 +158,9 @@ def family_scenarios(rec: dict | None) -> dict | None:
             "reproduced_ids": [c["id"] for c in held if c["verdict"] == "reproduced"],
             "calibration": [(c["id"], c["verdict"]) for c in s["claims"] if c["id"] in calib]})
     by_id = {i: [r["name"] for r in rows if i in r["reproduced_ids"]] for i in held_ids or []}
-    return {"rows": rows, "provenance": fam["provenance"], "none": [i for i, who in by_id.items() if not who],
-            "by_claim": by_id}
+    never = set(held_ids or [])  # no number to compare in any scenario (the paper gives none)
+    for s in fam["scenarios"].values():
+        never -= {c["id"] for c in s["claims"] if c["verdict"] != "not comparable"}
+    return {"rows": rows, "provenance": fam["provenance"], "by_claim": by_id,
+            "none": [i for i, who in by_id.items() if not who and i not in never],
+            "comparable": [i for i in by_id if i not in never], "never_comparable": sorted(never)}
