@@ -358,8 +358,11 @@ def test_an_override_removes_an_entry_with_null():
     from replicate.base import merge
 
     tiny = merge(BASE, read_yaml(ROOT / "tests" / "tiny.yaml"))
-    r = config.resolve_all(merge(tiny, {"scenarios": {"search_best": None, "bodylength_exit": None}}), BASE)
-    assert [n for n in r["names"].values() if n] == ["converged"]
+    gone = {"scenarios": {"search_best": None, "bodylength_exit": None}}
+    with pytest.raises(config.ConfigError, match=r"sensitivity.scenarios.1: got 'bodylength_exit'"):
+        config.resolve_all(merge(tiny, gone), BASE)  # the study still names them: refused by name
+    r = config.resolve_all(merge(tiny, dict(gone, sensitivity={"scenarios": ["converged"]})), BASE)
+    assert [n for n in r["names"].values() if n and not n.startswith("family_")] == ["converged"]
     with pytest.raises(
         config.ConfigError, match=r"targets.fig8.roles.fluct: got 'square_pe13_dl', allowed: one of the experiments"
     ):

@@ -81,6 +81,9 @@ def test_the_slurm_profile_asks_for_at_least_what_the_rules_measured():
         names = families.get(rule) or [rule]
         if rule == "simulate_rod" or rule == "simulate_batch_*":
             continue  # their runtime comes from their rod-steps (workflow/rules/simulate.smk); memory below
+        if rule == "readings_screen":  # one generated rule per group: sized in readings.smk's resources
+            assert "runtime=60" in (ROOT / "workflow/rules/readings.smk").read_text() and need["runtime"] <= 60
+            continue
         for name in names:
             asked = {**default, **overrides.get(name, {})}
             for key in ("runtime", "mem_mb"):

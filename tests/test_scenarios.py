@@ -78,14 +78,38 @@ def test_resolve_in_place_and_named():
     r = scenarios.resolve(dict(BASE, scenario="converged"), BASE, load)  # a declared one: its overlay
     assert r["configs"]["results/scenarios/converged"]["model"]["dt_s"] == 0.00125
     assert (
-        scenarios.resolve(dict(BASE, scenario=40), BASE, load)["active"] == "results/scenarios/40"
-    )  # --config scenario=40
+        scenarios.resolve(dict(over, scenario=40), BASE, load)["active"] == "results/scenarios/40"
+    )  # --config scenario=40 (with overrides: a new name needs them)
     for name in ("a/b", "..", "x" * 65, ".x", True, ["a"]):
         with pytest.raises(base.ConfigError, match="config key scenario: got"):
             scenarios.resolve(dict(BASE, scenario=name), BASE, load)
     with pytest.raises(base.ConfigError, match="config key compare_scenarios.0: got 'nosuch'"):
         scenarios.resolve(dict(BASE, compare_scenarios=["nosuch"]), BASE, load)
     assert scenarios.resolve(dict(BASE, compare_scenarios="converged,bodylength_exit"), BASE, load)["overridden"] == []
+
+
+def test_one_rule_for_a_named_scenario():
+    """Issue 39, items 1, 3, 4: config.yaml, then the protocol declared for the name (in config.yaml
+    or an override file), then overrides of keys the protocol does not set; a contradicting override,
+    an undeclared name without overrides and a near-miss of a declared name are refused."""
+    load = lambda raw, active: config.load(raw, scenarios=active)  # noqa: E731
+    # 1: declared in an override file, built by name: its protocol applies (it did not)
+    decl = config.merge(BASE, {"scenarios": {"x": "protocols/converged.yaml"}})
+    r = scenarios.resolve(dict(decl, scenario="x"), BASE, load)
+    assert r["configs"]["results/scenarios/x"]["model"]["dt_s"] == 0.00125
+    assert r["announced"] == ["scenario x: config.yaml + protocol protocols/converged.yaml"]
+    # 3: an override that contradicts the protocol is refused, one it does not set is applied and announced
+    with pytest.raises(base.ConfigError, match=r"the overrides set model.dt_s = 0.01, which its protocol "
+                                               r"protocols/converged.yaml sets to 0.00125"):
+        scenarios.resolve(config.merge(BASE, {"scenario": "converged", "model": {"dt_s": 0.01}}), BASE, load)
+    r = scenarios.resolve(config.merge(BASE, {"scenario": "converged", "analysis": {"d_c_mm": 2.5}}), BASE, load)
+    assert r["configs"]["results/scenarios/converged"]["analysis"]["d_c_mm"] == 2.5
+    assert "your overrides of analysis.d_c_mm" in r["announced"][0]
+    # 4: a typo: no overrides, or a near-miss of a declared name
+    with pytest.raises(base.ConfigError, match="allowed: a declared scenario"):
+        scenarios.resolve(dict(BASE, scenario="brand_new"), BASE, load)
+    with pytest.raises(base.ConfigError, match="did you mean 'converged'"):
+        scenarios.resolve(config.merge(BASE, {"scenario": "convergd", "analysis": {"d_c_mm": 2.5}}), BASE, load)
 
 
 # ---------------------------------------------------------------------- the workflow

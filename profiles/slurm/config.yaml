@@ -29,6 +29,7 @@ set-resources:
   sensitivity_own_b: {mem_mb: 3072, runtime: 10}
   sensitivity: {runtime: 10}                  # the study's summary: 83 s there (4 x 83 s > 5 min)
   sensitivity_dt: {runtime: 10}               # 63 s there
+  coarse_step: {runtime: 15, mem_mb: 2048}    # the coarse-step scan: 181 s, peak 675 MB (2026-12-22, 2-core VM)
   render_movies: {runtime: 10}                # one job for the three movies: 12-20 s on the 2-core machine of the
                                               # earlier builds, 71-89 s on a slower one (2026-12-18): 4 x 89 s > 5 min
 

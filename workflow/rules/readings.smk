@@ -73,6 +73,11 @@ for _i, _g in enumerate(READINGS_GROUPS):
             f"results/logs/readings/screen_{_g['name']}.log",
         benchmark:
             f"results/benchmarks/readings/screen_{_g['name']}.tsv"
+        resources:
+            # the longest screening job: 805 s, peak 1070 MB (2026-12-22, 2-core VM; python -m
+            # replicate.dev.resources): a cluster's default 5 min would kill it
+            runtime=60,
+            mem_mb=3072,
         params:
             cfg=READINGS_CFG,
             group=_g,
@@ -244,4 +249,3 @@ rule readings:
         benchmarks="results/benchmarks/readings",
     script:
         "../scripts/readings.py"
-

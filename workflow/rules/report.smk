@@ -36,7 +36,12 @@ rule report_section:
     input:
         notebook=str(BASE / "notebooks" / "{section}.py"),
         metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
-        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in REPORT_SECTIONS[w.section]],
+        figures=lambda w: [
+            f"{w.root}/figures/{t}{x}.png"
+            for t in REPORT_SECTIONS[w.section]
+            for x in ("", "_si")
+            if not x or (t in figures.REGISTRY and figures.REGISTRY[t].SUPPLEMENT)
+        ],
         scorecard="{root}/scorecard.csv",
         scorecard_md="{root}/scorecard.md",
         src=lambda w: sorted(set(provenance.sources(BASE / "notebooks" / f"{w.section}.py")) | set(REPORT_SRC)),

@@ -26,6 +26,9 @@ MEM_FACTOR = 2.0       # margin on the peak resident memory
 MIN_MEM_MB = 1024
 
 #: benchmark folder (or file stem) -> rule (or rule family) it measures
+#: the readings search's benchmark files (results/benchmarks/readings/<stage>_*.tsv) -> their rule
+READINGS_RULES = {"simulate": "readings_simulate", "screen": "readings_screen", "rescreen": "readings_rescreen",
+                  "refine": "readings_refine", "summary": "readings"}
 FAMILIES = {
     "simulate": "simulate_rod",
     "analyse": "analyse_experiment",
@@ -56,6 +59,9 @@ def read(root) -> dict[str, list[tuple[str, float, float]]]:
             rule = "simulate_batch_*"
         if key == "report" and rel[-1] == "index.tsv":
             rule = "report_index"
+        if key == "readings":  # the search's rules and the coarse-step scan share a folder: by file name
+            rule = READINGS_RULES.get(f.stem.split("_")[0].rstrip("0123456789"), "readings")
+            rule = "coarse_step" if f.stem == "coarse_step" else rule
         rss = float(cols["max_rss"]) if cols.get("max_rss", "-") not in ("-", "NA", "") else 0.0
         out.setdefault(rule, []).append((str(f.relative_to(root)), float(cols["s"]), rss))
     return out

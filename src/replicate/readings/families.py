@@ -41,6 +41,8 @@ from ..figures.fig4d import FRAMES_DRAWN
 from .design import record_interval, whole_frames
 
 FOLDER = ROOT / "protocols" / "families"
+#: the committed record the protocols are written from (replicate.readings.record.COMMITTED)
+RECORD = ROOT / "workflow" / "records" / "readings.json"
 
 
 def name(group: str) -> str:
@@ -159,11 +161,12 @@ def main(argv=None) -> int:
     ap.add_argument("--build", action="store_true", help="build every declared family scenario's scorecard")
     ap.add_argument("--cores", type=int, default=2)
     args = ap.parse_args(argv)
+    import json
+
     from .. import config
-    from . import record as record_
 
     cfg = config.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
-    rec = record_.load()
+    rec = json.loads(RECORD.read_text())
     reps = {f["group"]: f["representative"] for f in rec["families"] if f.get("representative")}
     for n, (group, over) in expected(cfg, rec).items():
         path = FOLDER / f"{n}.yaml"
