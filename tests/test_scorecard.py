@@ -249,3 +249,20 @@ def test_an_unknown_condition_is_refused(tmp_path):
     f.write_text("claims: []\nconditions: {fig9: {rigid: {side_mm: 40}}}\n")
     with pytest.raises(ValueError, match="conditions.fig9.rigid: unknown keys"):
         paper.load(f)
+
+
+def test_the_index_links_a_scenario_page_only_where_it_was_built(tmp_path):
+    """A scorecard-only build of a scenario (the family scenarios) is linked by its scorecard, not
+    by a reports page it does not have."""
+    from replicate import reports
+
+    for name, pages in (("with_pages", True), ("scorecard_only", False)):
+        d = tmp_path / name
+        d.mkdir()
+        (d / "scorecard.md").write_text("Simulation results x\n")
+        if pages:
+            (d / "reports").mkdir()
+            (d / "reports" / "index.html").write_text("")
+    html = "".join(reports._scenarios_html(tmp_path))
+    assert "'../scenarios/with_pages/reports/index.html'" in html
+    assert "'../scenarios/scorecard_only/scorecard.md'" in html and "scorecard_only/reports" not in html

@@ -235,8 +235,11 @@ def _scenarios_html(scenarios) -> list[str]:
             parts.append("<ul>")
             for name, f in built:
                 line = next((ln for ln in f.read_text().splitlines() if ln.startswith("Simulation results ")), "")
+                # its pages where built (all_figures --config scenario=NAME), else its scorecard (a scorecard-only
+                # build: the family scenarios)
+                page = "reports/index.html" if (f.parent / "reports" / "index.html").is_file() else "scorecard.md"
                 parts.append(
-                    f"<li><a href='../scenarios/{html.escape(name)}/reports/index.html'>{html.escape(name)}</a>: "
+                    f"<li><a href='../scenarios/{html.escape(name)}/{page}'>{html.escape(name)}</a>: "
                     f"{html.escape(line).replace('**', '')}</li>"
                 )
             parts.append("</ul>")
