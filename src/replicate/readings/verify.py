@@ -52,7 +52,7 @@ def _clean(repo: Path) -> str:
 
 def _snakemake(wt: Path, cores: int, *args: str) -> None:
     env = dict(os.environ, PYTHONPATH=str(wt / "src"))
-    cmd = [str(Path(sys.executable).with_name("snakemake")), "--cores", str(cores), "--quiet", "rules", *args]
+    cmd = [str(Path(sys.executable).with_name("snakemake")), "--cores", str(cores), *args, "--quiet", "rules"]
     print("+", " ".join(cmd), flush=True)
     subprocess.run(cmd, cwd=wt, env=env, check=True)
 
