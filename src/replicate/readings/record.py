@@ -82,7 +82,8 @@ def build_config_hash(cfg: dict) -> str:
     return provenance.digest(cfg)
 
 
-def build_files(repo: Path = REPO) -> list[Path]:
+def build_files(repo: Path | None = None) -> list[Path]:
+    repo = REPO if repo is None else repo
     out = {repo / f for f in BUILD_FILES}
     for d in BUILD_TREES:
         out |= {f for f in (repo / d).rglob("*")
@@ -90,11 +91,11 @@ def build_files(repo: Path = REPO) -> list[Path]:
     return sorted(out)
 
 
-def build_sources_hash(repo: Path = REPO) -> str:
+def build_sources_hash(repo: Path | None = None) -> str:
     return sources_hash(build_files(repo), repo)
 
 
-def fingerprints(cfg: dict, repo: Path = REPO) -> dict:
+def fingerprints(cfg: dict, repo: Path | None = None) -> dict:
     """This checkout's fingerprints of the search part and of the family scenarios' part."""
     return {"search": {"config_hash": config_hash(cfg), "sources_hash": sources_hash()},
             "build": {"config_hash": build_config_hash(cfg), "sources_hash": build_sources_hash(repo)}}
@@ -111,9 +112,10 @@ def source_files() -> list[Path]:
     return sorted(found)
 
 
-def sources_hash(files: list[Path] | None = None, repo: Path = REPO) -> str:
-    """SHA-256 (first 16 hex digits) over each source file's path relative to the repository and its
-    bytes, in sorted order."""
+def sources_hash(files: list[Path] | None = None, repo: Path | None = None) -> str:
+    """SHA-256 (first 16 hex digits) over each source file's path relative to the repository (``repo``,
+    default this one) and its bytes, in sorted order."""
+    repo = REPO if repo is None else repo
     h = hashlib.sha256()
     for f in files if files is not None else source_files():
         h.update(str(Path(f).resolve().relative_to(repo.resolve())).encode() + b"\0" + Path(f).read_bytes() + b"\0")
@@ -339,7 +341,7 @@ def scorecard_claims(path: Path) -> list[dict]:
         return [dict({"id": r["id"]}, **{k: r.get(k) for k in CLAIM_FIELDS}) for r in csv.DictReader(fh)]
 
 
-def family_part(cfg: dict, results: Path, repo: Path = REPO) -> dict:
+def family_part(cfg: dict, results: Path, repo: Path | None = None) -> dict:
     """The family scenarios' part of the record, from their whole builds under ``results``
     (results/scenarios/<name>/: the scorecard and every figure target's metrics), with this
     checkout's build fingerprints: run it in the checkout the builds ran in.  Refuses a build whose
