@@ -378,3 +378,33 @@ def test_the_checker_answers_help():
 
     r = subprocess.run([sys.executable, "-m", "replicate.config", "--help"], capture_output=True, text=True)
     assert r.returncode == 0 and "python -m replicate.config [OVERRIDE.yaml" in r.stdout and not r.stderr
+
+
+@pytest.mark.parametrize("value, where", [("0x10", "results/scenarios/0x10"), ("null", "results/scenarios/null"),
+                                          ("true", "results/scenarios/true"), ("010", None), ("1e3", None)])
+def test_the_checker_reads_config_values_as_snakemake_does(value, where, tmp_path):
+    """Issue 39, item 9: the checker read --config values with YAML (010 -> 8, null -> results/),
+    Snakemake with its own parser; now both read them alike, and a name that does not read back as
+    typed (010 is 10, 1e3 is 1000.0) is refused."""
+    import subprocess
+    import sys
+
+    over = tmp_path / "o.yaml"
+    over.write_text("analysis: {d_c_mm: 2.5}\n")
+    r = subprocess.run([sys.executable, "-m", "replicate.config", str(over), "--config", f"scenario={value}"],
+                       capture_output=True, text=True, cwd=ROOT)
+    if where:
+        assert r.returncode == 0 and f"-> {where}:" in r.stdout, r.stdout + r.stderr
+    else:
+        assert r.returncode == 1 and f"got {value!r}, allowed: a name Snakemake reads back as typed" in r.stderr
+
+
+def test_the_workflow_refuses_a_scenario_name_that_does_not_read_back():
+    import shutil
+    import subprocess
+    import sys
+
+    exe = shutil.which("snakemake") or str(Path(sys.executable).with_name("snakemake"))
+    r = subprocess.run([exe, "-n", "fig3b", "--config", "scenario=010"], capture_output=True, text=True, cwd=ROOT,
+                       timeout=300)
+    assert r.returncode != 0 and "got '010', allowed: a name Snakemake reads back as typed" in r.stdout + r.stderr

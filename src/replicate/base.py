@@ -137,6 +137,53 @@ def safe_name_error(name, key: str, max_len: int = 64) -> str | None:
     )
 
 
+#: the most values (mappings, lists and leaves) a configuration may expand to: YAML aliases share one
+#: value, so a file of few aliases can stand for 10^8 of them, which any walk of the config expands
+MAX_CONFIG_VALUES = 1_000_000
+
+
+def expanded_size(tree, memo: dict | None = None) -> int:
+    """How many values ``tree`` holds once every shared (aliased) part is counted where it is used,
+    computed without expanding it (each shared part sized once)."""
+    memo = {} if memo is None else memo
+    if not isinstance(tree, (dict, list)):
+        return 1
+    if id(tree) in memo:
+        return memo[id(tree)]
+    memo[id(tree)] = 1  # (a part inside itself counts once)
+    items = tree.values() if isinstance(tree, dict) else tree
+    memo[id(tree)] = n = 1 + sum(expanded_size(v, memo) for v in items)
+    return n
+
+
+def size_error(tree, where: str = "the configuration") -> str | None:
+    n = expanded_size(tree)
+    if n <= MAX_CONFIG_VALUES:
+        return None
+    return (f"{where}: expands to {n:,} values (YAML aliases repeat a value where they are used), allowed: at most "
+            f"{MAX_CONFIG_VALUES:,}")
+
+
+def config_arg_errors(argv: list[str]) -> list[str]:
+    """What is wrong with the ``--config scenario=VALUE`` pairs of a command line as typed: a value
+    Snakemake reads as a number that does not print back as typed (``010`` is 10, ``1e3`` 1000.0), so
+    that two spellings would share a folder or a name would change on the way (issue 39, item 9)."""
+    out = []
+    for a in argv:
+        if a.startswith("scenario=") and len(a) > len("scenario="):
+            raw = a.split("=", 1)[1]
+            for kind in (int, float):
+                try:
+                    v = kind(raw)
+                except ValueError:
+                    continue
+                if str(v) != raw:
+                    out.append(f"config key scenario: got {raw!r}, allowed: a name Snakemake reads back as typed "
+                               f"({raw!r} is read as the number {v!r}: start the name with a letter)")
+                break
+    return out
+
+
 def differences(base, over, path=()) -> list[str]:
     """Dotted config keys whose values differ between ``base`` and ``over`` (leaves only)."""
     if isinstance(base, dict) and isinstance(over, dict):

@@ -85,6 +85,11 @@ READINGS_DIMENSIONS = {
 }
 
 
+#: the most values one search dimension may have (a 400-value dt grid took 122 s and 568 MB to plan,
+#: and every target paid it); the product over dimensions is bounded by the readings search itself
+MAX_GRID = 32
+
+
 def errors(cfg: dict, leaf_schema) -> list[str]:
     """Every problem of ``choices:``: an unknown config key, ``needs`` that does not match the key's
     section, an alternative the key's schema refuses (``leaf_schema(key)`` -> its JSON schema or None),
@@ -119,13 +124,25 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
             if why:
                 msgs.append(f"{where}.values ({vname}): got {v!r}, allowed: {why}")
         for field in ("applies", "applies_min"):
-            for akey in c.get(field) or {}:
-                if leaf_schema(akey) is None:
+            for akey, aval in (c.get(field) or {}).items():
+                asub = leaf_schema(akey)
+                if asub is None:
                     msgs.append(f"{where}.{field}: got key {akey!r}, allowed: a config key of the schema")
-        for v in c.get("search") or []:  # every grid value a value the key accepts ("frames": every frame)
+                else:  # a value the key cannot take (one of a list of them): the dimension would apply nowhere
+                    for v in aval if isinstance(aval, list) and field == "applies" else [aval]:
+                        if asub(v):
+                            msgs.append(f"{where}.{field}.{akey}: got {v!r}, allowed: {asub(v)}")
+        grid = c.get("search") or []
+        for v in grid:  # every grid value a value the key accepts ("frames": every frame)
             why = None if (name == "sample_s" and v == FRAMES) else sub(v)
             if why:
                 msgs.append(f"{where}.search: got {v!r}, allowed: {why}")
+        seen = [v for i, v in enumerate(grid) if v in grid[:i]]  # 2 and 2.0 are equal: one value, evaluated twice
+        if seen:
+            msgs.append(f"{where}.search: got {seen[0]!r} twice, allowed: each value once")
+        if len(grid) > MAX_GRID:
+            msgs.append(f"{where}.search: got {len(grid)} values, allowed: at most {MAX_GRID} (the search is a full "
+                        "factorial: every value multiplies its size)")
         if c.get("search") is not None:
             dims = READINGS_DIMENSIONS["simulation" if c["needs"] == "runs" else "analysis"]
             if name not in dims:

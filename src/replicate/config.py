@@ -22,7 +22,17 @@ from jsonschema import Draft7Validator, validators
 from . import choices
 
 # re-exported: the ground floor
-from .base import ROOT, ConfigError, merge, multiple, read_yaml, safe_name_error, without_removed  # noqa: F401
+from .base import (  # noqa: F401
+    ROOT,
+    ConfigError,
+    config_arg_errors,
+    merge,
+    multiple,
+    read_yaml,
+    safe_name_error,
+    size_error,
+    without_removed,
+)
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 #: most bins of a histogram the analysis draws: memory, not resolution, bounds them; P(psi_c)'s bin is
@@ -152,6 +162,9 @@ def load(config: dict, scenarios: bool = True) -> dict:
 
     Raises ConfigError listing every problem found.
     """
+    big = size_error(config)  # before anything walks it (issue 39, item 10)
+    if big:
+        raise ConfigError(f"invalid configuration:\n  {big}")
     cfg = copy.deepcopy(dict(config))
     given = _pop_derived(cfg)
     msgs = _nonfinite(cfg) or _schema_errors(cfg)
@@ -398,6 +411,9 @@ def resolve_all(config: dict, base: dict) -> dict:
     from . import plan as plan_
     from . import scenarios
 
+    big = size_error(config)  # before anything walks it (issue 39, item 10)
+    if big:
+        raise ConfigError(f"invalid configuration:\n  {big}")
     # an override removes an experiment, chamber, scenario or choice by setting it to null (base.REMOVABLE)
     scen = scenarios.resolve(without_removed(config), base, lambda raw, active: load(raw, scenarios=active))
     cfgs, plans = {}, {}
@@ -434,9 +450,17 @@ def main(argv: list[str] | None = None) -> int:
             if pair.startswith("--") or "=" not in pair:
                 break
             key, value = pair.split("=", 1)
-            given[key] = yaml.safe_load(value)
+            given[key] = value
         args = args[:k] + [a for a in args[k + 1:] if a.startswith("--") or "=" not in a]
     files = [ROOT / "config.yaml"] + [Path(a) for a in args]
+    from snakemake.cli import parse_config  # --config values read exactly as Snakemake reads them
+
+    raw = [f"{k}={v}" for k, v in given.items()]
+    given = parse_config(raw)
+    bad = config_arg_errors(raw)
+    if bad:
+        print("\n".join(bad), file=sys.stderr)
+        return 1
     try:
         cfg: dict = {}
         for f in files:

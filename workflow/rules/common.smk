@@ -2,6 +2,7 @@ import json
 import math
 import os
 import re
+import sys
 from pathlib import Path
 
 from snakemake.logging import logger
@@ -14,6 +15,8 @@ from replicate import scenarios as rscen
 from replicate.readings import record as rrecord
 
 DEFAULT_ROOT = rscen.DEFAULT_ROOT
+if workflow.is_main_process and rconfig.config_arg_errors(sys.argv):  # --config scenario=010 as typed
+    raise WorkflowError("\n".join(rconfig.config_arg_errors(sys.argv)))
 try:
     SCEN = rconfig.resolve_all(config, rconfig.read_yaml(Path(workflow.basedir) / "config.yaml"))
 except rconfig.ConfigError as err:
