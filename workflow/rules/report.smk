@@ -120,7 +120,8 @@ rule article:
         root=ROOT_RE,
     params:
         root=lambda w: w.root,
-        cfg=lambda w: {k: CFGS[w.root][k] for k in (*rrecord.CONFIG_KEYS, "choices")},
+        # the whole config: the record's family part is fingerprinted by all of it (replicate.readings.record)
+        cfg=lambda w: CFGS[w.root],
         targets=FIGURE_TARGETS,
         with_readings=lambda w: w.root == DEFAULT_ROOT,
     script:
