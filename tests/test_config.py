@@ -408,3 +408,15 @@ def test_the_workflow_refuses_a_scenario_name_that_does_not_read_back():
     r = subprocess.run([exe, "-n", "fig3b", "--config", "scenario=010"], capture_output=True, text=True, cwd=ROOT,
                        timeout=300)
     assert r.returncode != 0 and "got '010', allowed: a name Snakemake reads back as typed" in r.stdout + r.stderr
+
+
+def test_an_unbuildable_scenario_does_not_block_results_through_the_sensitivity_study():
+    """Issue 39, item 12: a declared scenario that cannot be built is left out of the run, and of the
+    sensitivity study too (its runs there blocked every target before)."""
+    from replicate.base import merge
+
+    over = {"scenarios": {"coarse": "tests/protocols/coarse_step.yaml"}, "sensitivity": {"scenarios": None}}
+    r = config.resolve_all(merge(BASE, over), BASE)
+    assert "coarse" in r["unbuildable"] and list(r["plans"])[0] == "results"
+    variants = r["plans"]["results"]["sensitivity"]["variants"]
+    assert "protocol_coarse" not in variants and "protocol_converged" in variants

@@ -87,3 +87,17 @@ def test_a_concurrent_runs_live_temporary_file_is_left_alone(tmp_path):
         f.write_text("half")
     assert simio.remove_stale_parts(tmp_path) == [dead]
     assert live.exists()
+
+
+def test_a_full_disk_is_named_and_leaves_nothing(tmp_path):
+    """Issue 39, item 8: a full disk ended a job with a raw "[Errno 28]" and an empty log."""
+    import errno
+
+    def full(tmp):
+        with open(tmp, "w") as fh:
+            fh.write("half")
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    with pytest.raises(OSError, match=r"disk full: .*x\.json not written \([\d,]+ bytes free.*free space and rerun"):
+        simio.atomic_write(tmp_path / "x.json", full)
+    assert list(tmp_path.iterdir()) == []

@@ -417,16 +417,21 @@ def resolve_all(config: dict, base: dict) -> dict:
     # an override removes an experiment, chamber, scenario or choice by setting it to null (base.REMOVABLE)
     scen = scenarios.resolve(without_removed(config), base, lambda raw, active: load(raw, scenarios=active))
     cfgs, plans = {}, {}
-    for root, cfg in scen["configs"].items():
+    # results/ last: a declared scenario whose runs cannot be built is left out of its sensitivity study too
+    order = sorted(scen["configs"], key=lambda r: r == scenarios.DEFAULT_ROOT)
+    for root in order:
+        cfg = scen["configs"][root]
         try:
-            plans[root] = plan_.plan(cfg, sensitivity=root == scenarios.DEFAULT_ROOT)
+            plans[root] = plan_.plan(cfg, sensitivity=root == scenarios.DEFAULT_ROOT,
+                                     skip_scenarios=tuple(scen["unbuildable"]))
             cfgs[root] = cfg
         except ConfigError as err:
             name = scen["names"][root]
             if name is None or root == scen["active"]:
                 raise ConfigError(f"scenario {name!r}: {err}" if name else str(err)) from None
             scen["unbuildable"][name] = str(err)
-    return dict(scen, plans=plans, cfgs=cfgs)
+    keep = [r for r in scen["configs"] if r in plans]  # the roots in resolve()'s order (results/ first)
+    return dict(scen, plans={r: plans[r] for r in keep}, cfgs={r: cfgs[r] for r in keep})
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -11,6 +11,7 @@ validated like a named experiment before any job starts (:func:`_plan_errors`).
 from __future__ import annotations
 
 import json
+import math
 
 from . import choices
 from .base import ROOT, ConfigError, differences, merge, multiple, read_yaml, safe_name_error
@@ -58,14 +59,16 @@ def _physics_key(spec: dict) -> str:
     return json.dumps(key, sort_keys=True)
 
 
-def plan(cfg: dict, sensitivity: bool = True) -> dict:
+def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dict:
     """Every simulation the targets need and which target uses which.
 
     Returns ``{"experiments": name -> spec (chamber, model, shards, durations, Pe, seed),
     "targets": target -> the experiments it analyses (None where a run is impossible),
     "roles": target -> role -> experiment (or list), "frames": target -> experiments read as frames,
     "sensitivity": {"variants", "experiments"}}`` (empty without ``sensitivity``: a named scenario's
-    plan, whose sensitivity study is not built).
+    plan, whose sensitivity study is not built).  ``skip_scenarios``: declared scenarios the study
+    leaves out (those that cannot be built, replicate.config.resolve_all), so that one never blocks
+    results/ through its sensitivity runs.
     """
     out: dict[str, dict] = {}
     by_physics: dict[str, list] = {}
@@ -148,7 +151,7 @@ def plan(cfg: dict, sensitivity: bool = True) -> dict:
     targets = {t: figures.flat(roles[t], fig.ANALYSED) for t, fig in figures.REGISTRY.items()}
     frames = {t: figures.flat(roles[t], fig.FRAMES) for t, fig in figures.REGISTRY.items() if fig.FRAMES}
     asked_by[0] = "sensitivity"
-    variants = sensitivity_variants(cfg) if sensitivity else {}
+    variants = sensitivity_variants(cfg, skip_scenarios) if sensitivity else {}
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
     result = {
         "experiments": out,
@@ -236,7 +239,7 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
     return msgs
 
 
-def sensitivity_variants(cfg: dict) -> dict:
+def sensitivity_variants(cfg: dict, skip: tuple = ()) -> dict:
     """The one-choice-at-a-time variants of the sensitivity study (every alternative of ``choices:``,
     replicate.choices) and the declared scenarios at the study's statistics (``protocol_<name>``).
 
@@ -248,7 +251,7 @@ def sensitivity_variants(cfg: dict) -> dict:
         raw[name] = (what, label, over)
     study = cfg["sensitivity"].get("scenarios")
     for name, path in cfg["scenarios"].items():  # the declared scenarios at the study's statistics
-        if study is not None and name not in study:
+        if (study is not None and name not in study) or name in skip:
             continue
         over = read_yaml(ROOT / path) or {}
         raw[f"protocol_{name}"] = ("protocol", name, over)
@@ -279,7 +282,10 @@ def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
         # that interval (the default runs keep the finer frames the sampling variants re-analyse)
         rec = si
     sq = cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0})
-    dur = s["fine_shard_duration_s"] if fine else s["shard_duration_s"]
+    # run lengths in whole frames (a coarse reading's frames need not divide the study's 20,000 s;
+    # under config.yaml's frames they do, and nothing changes)
+    whole = lambda d: d if multiple(d, rec) else rec * math.ceil(d / rec - 1e-9)  # noqa: E731
+    dur = whole(s["fine_shard_duration_s"] if fine else s["shard_duration_s"])
     L = s["lanes"]
     roles = {
         "main": add(
@@ -300,7 +306,7 @@ def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
         s["circle_v_r_mm_s"],
         False,
         s["circle_n_shards"],
-        s["circle_shard_duration_s"],
+        whole(s["circle_shard_duration_s"]),
         rec,
         model=m,
         lanes=s["circle_lanes"],

@@ -7,10 +7,12 @@ failed job).
 """
 from __future__ import annotations
 
+import errno
 import glob
 import json
 import os
 import re
+import shutil
 import tempfile
 import zipfile
 import zlib
@@ -91,9 +93,13 @@ def atomic_write(path, writer) -> None:
         if not lifeline.alive():
             raise lifeline.Orphaned(f"{path}: not moved into place, the Snakemake run that started this job is gone")
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as err:
         if os.path.exists(tmp):
             os.unlink(tmp)
+        if isinstance(err, OSError) and err.errno == errno.ENOSPC:  # a raw "[Errno 28]" named nothing (issue 39)
+            free = shutil.disk_usage(path.parent).free
+            raise OSError(errno.ENOSPC, f"disk full: {path} not written ({free:,} bytes free on its device; nothing "
+                          "half-written was left): free space and rerun") from err
         raise
 
 

@@ -46,7 +46,9 @@ for _root, _plan in PLANS.items():
         SPECS.setdefault(_k, rscen.sim_spec(_spec))
         SIMKEY[_root][_e] = _k
         _a = rscen.analysis_key(_spec, CFGS[_root]["analysis"])
-        ANALYSES.setdefault(_a, {"spec": _spec, "analysis": CFGS[_root]["analysis"], "sim": _k})
+        # only what the key stands for (rscen.ANALYSIS_KEYS): a fit setting (bootstrap_resamples) reruns no analysis
+        _an = {k: CFGS[_root]["analysis"][k] for k in rscen.ANALYSIS_KEYS}
+        ANALYSES.setdefault(_a, {"spec": _spec, "analysis": _an, "sim": _k})
         ANAKEY[_root][_e] = _a
 EXPERIMENTS = PLAN["experiments"]
 TARGET_EXPERIMENTS = PLAN["targets"]

@@ -93,7 +93,8 @@ for _v, _variant in SENS["variants"].items():
     for _e in sens_experiments(_v):
         _spec = PLANS[DEFAULT_ROOT]["experiments"][_e]
         _a = rscen.analysis_key(_spec, _variant["analysis"])
-        ANALYSES.setdefault(_a, {"spec": _spec, "analysis": _variant["analysis"], "sim": SIMKEY[DEFAULT_ROOT][_e]})
+        _an = {k: _variant["analysis"][k] for k in rscen.ANALYSIS_KEYS}  # what the key stands for only
+        ANALYSES.setdefault(_a, {"spec": _spec, "analysis": _an, "sim": SIMKEY[DEFAULT_ROOT][_e]})
         SENS_AKEY[(_v, _e)] = _a
 _ROOT_AKEYS = {ANAKEY[r][e] for r in ROOTS for t in TARGETS for e in target_experiments(t, r)}  # what the figures analyse
 #: a run -> its analyses that nothing else makes, in the order of the variants
