@@ -48,7 +48,7 @@ def test_a_stale_record_is_refused(tmp_path, monkeypatch):
     assert record.sources_hash(copies) != orig
     monkeypatch.undo()
     # the article's choice: a stale live record and a stale committed one are both refused
-    bad = dict(rec, provenance=dict(rec["provenance"], sources_hash="0" * 16))
+    bad = dict(rec, provenance=dict(rec["provenance"], sources_hash="0" * 16), verified=[])  # no check binds it
     live = tmp_path / "results" / record.LIVE
     live.parent.mkdir(parents=True)
     live.write_text(json.dumps(bad))
