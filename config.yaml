@@ -243,7 +243,8 @@ targets:
 # runs; `values`, the alternatives the sensitivity study tries one at a time (a list, or a mapping
 # variant name -> value; a variant is named `variant` with the value: dt0.01, sliding_project, ...);
 # `also`, keys every alternative sets with it; `search`, the readings search's grid (a list of at most 32
-# values, each once), if it searches the choice.  The sensitivity study, the readings search and the
+# values, each once; all grids together at most 4096 simulation cells and 10^7 readings in their full
+# factorial: replicate.choices.MAX_FACTORIAL), if it searches the choice.  The sensitivity study, the readings search and the
 # protocols (declared scenarios, which set these keys) all derive from here: adding a choice is one
 # entry here, plus its implementation (the config key in the schema and the code that reads it).
 choices:

@@ -61,7 +61,7 @@ reports.figure(results_dir, "fig9")
 # %%
 for t in targets:
     if t not in ("fig8", "fig9"):
-        display(Markdown(f"**{t}**: {reports.caption(t, metrics.get(t))}"))
+        display(Markdown(f"### {figures.heading(t)}\n\n{reports.caption(t, metrics.get(t))}"))
         display(reports.figure(results_dir, t))
         if figures.REGISTRY[t].SUPPLEMENT:  # the study's every panel (its article figure shows three)
             display(reports.figure(results_dir, f"{t}_si"))
@@ -71,4 +71,4 @@ display(Markdown(reports.beyond_markdown(results_dir)))
 # ## Every number of this section
 
 # %%
-reports.html_table(reports.metrics_table(metrics))
+reports.html_table(reports.metrics_table(metrics), "numbers")

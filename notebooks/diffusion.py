@@ -68,4 +68,4 @@ reports.figure(results_dir, "fig2d")
 # ## Every number of this section
 
 # %%
-reports.html_table(reports.metrics_table(metrics))
+reports.html_table(reports.metrics_table(metrics), "numbers")

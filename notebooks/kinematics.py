@@ -67,4 +67,4 @@ reports.figure(results_dir, "fig4e")
 # ## Every number of this section
 
 # %%
-reports.html_table(reports.metrics_table(metrics))
+reports.html_table(reports.metrics_table(metrics), "numbers")

@@ -60,4 +60,4 @@ reports.figure(results_dir, "movies")
 # ## Every number of this section
 
 # %%
-reports.html_table(reports.metrics_table(metrics))
+reports.html_table(reports.metrics_table(metrics), "numbers")

@@ -174,3 +174,65 @@ def test_every_page_renders_with_its_images_in_a_real_browser(pages, tmp_path):
             timeout=120,
         )
         assert shot.stat().st_size > 10_000, r.stderr[-1000:]
+
+
+class _Rows(html.parser.HTMLParser):
+    """The rows of a page's tables, as lists of cell texts, and its hrefs in order."""
+
+    def __init__(self):
+        super().__init__()
+        self.rows, self.hrefs, self._row, self._cell = [], [], None, None
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "tr":
+            self._row = []
+        elif tag in ("td", "th"):
+            self._cell = []
+        elif tag == "a":
+            self.hrefs.append(dict(attrs).get("href", ""))
+
+    def handle_endtag(self, tag):
+        if tag in ("td", "th") and self._cell is not None and self._row is not None:
+            self._row.append("".join(self._cell).strip())
+            self._cell = None
+        elif tag == "tr" and self._row is not None:
+            self.rows.append(self._row)
+            self._row = None
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell.append(data)
+
+
+def test_the_index_in_a_browser_links_the_article_first_and_keeps_every_claim_and_unit(pages, tmp_path):
+    """Issue 38, items 4-6, as the browser parses the index page (its DOM after parsing: text taken for
+    a tag, such as an unescaped "<tau>", is gone from it): the first report linked is the article;
+    every claim of scorecard.csv is there with its whole text; a claim with a unit shows it after our
+    value and after the paper's number, as scorecard.md does."""
+    import csv
+
+    exe = chromium()
+    index = REPORTS / "index.html"
+    r = subprocess.run([exe, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                        f"--user-data-dir={tmp_path / 'profile'}", "--dump-dom", index.as_uri()],
+                       capture_output=True, text=True, timeout=120)
+    assert "<table" in r.stdout, r.stderr[-1000:]
+    p = _Rows()
+    p.feed(r.stdout)
+    reports = [h for h in p.hrefs if h.endswith(".html") and "/" not in h and h != "index.html"]
+    assert reports and reports[0] == "article.html", reports[:3]
+    head = next(row for row in p.rows if row[:2] == ["id", "claim"])
+    by_id = {row[0]: dict(zip(head, row)) for row in p.rows if len(row) == len(head) and row[0] != "id"}
+    claims = list(csv.DictReader((ROOT / "results" / "scorecard.csv").open()))
+    assert claims and set(by_id) == {c["id"] for c in claims}
+    bad = []
+    for c in claims:
+        row = by_id[c["id"]]
+        if row["claim"] != c["description"]:
+            bad.append(f"{c['id']}: claim text {row['claim']!r}, scorecard.csv has {c['description']!r}")
+        if c["unit"] and c["value"]:
+            if not row["ours"].endswith(" " + c["unit"]):
+                bad.append(f"{c['id']}: ours {row['ours']!r} without its unit {c['unit']!r}")
+            if re.fullmatch(r"-?[\d.]+(e[-+]?\d+)?", c["paper"]) and not row["paper"].endswith(" " + c["unit"]):
+                bad.append(f"{c['id']}: paper {row['paper']!r} without its unit {c['unit']!r}")
+    assert not bad, bad[:10]

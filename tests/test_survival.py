@@ -117,3 +117,32 @@ def test_the_vectorised_truncated_geometric_solve_is_brentqs():
     want = [-1.0 / math.log(optimize.brentq(lambda q, k=k: _trunc_geom_mean(q, 34) - k, 1e-12, 1 - 1e-12,
                                             xtol=1e-15)) for k in kb]
     np.testing.assert_allclose(got, want, rtol=1e-10)
+
+
+def test_the_share_of_windows_in_one_stay_counts_them_one_by_one():
+    """fig7's one_stay_share: on sampled corner records (Markov labels, one stay end rule: any exit),
+    each rod's share of windows of m + 1 samples that lie inside one stay (the stay running at the
+    rod's start not counted, as replicate.events drops it) equals the count made window by window."""
+    rng = np.random.default_rng(5)
+    dt, m, F = 1.0, 7, 400
+    shares, tau, rod, ct, cr = [], [], [], [], []
+    for r in range(6):
+        lab = np.empty(F, int)
+        lab[0] = -1
+        for i in range(1, F):  # sticky labels: long runs in a corner, short ones outside
+            stay = rng.random() < (0.93 if lab[i - 1] >= 0 else 0.6)
+            lab[i] = lab[i - 1] if stay else (rng.integers(0, 4) if lab[i - 1] < 0 else -1)
+        s = events.corner_stays(np.arange(F) * dt, lab)
+        tau += list(s.tau)
+        rod += [r] * len(s.tau)
+        ct += list(s.right_tau)
+        cr += [r] * len(s.right_tau)
+        start = np.concatenate([[True], lab[1:] != lab[:-1]])
+        run = np.cumsum(start)  # the run each sample is in; run 1 is the one the record starts in
+        ok = [(lab[i] >= 0) and run[i] > 1 and run[i + m] == run[i] for i in range(F - m)]
+        shares.append(np.mean(ok))
+    a = {"stay_tau": np.array(tau, float), "stay_shard": np.array(rod), "cens_tau": np.array(ct, float),
+         "cens_shard": np.array(cr)}
+    est = sv.window_in_one_stay(a, np.full(6, F * dt), m * dt)
+    assert est.n == 6 and 0 < est.value < 1
+    np.testing.assert_allclose(est.value, np.mean(shares), rtol=1e-12)

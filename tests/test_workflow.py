@@ -233,6 +233,26 @@ def test_truncated_shard_is_named_removed_and_rebuilt(built, tmp_path):
             assert np.array_equal(a[k], b[k]), k
 
 
+def test_an_edited_spec_record_is_rewritten_by_the_next_run(built, tmp_path):
+    """Issue 39, item 12: a shard folder's spec.json, edited to say other physics, is rewritten from the
+    plan by the next Snakemake run (onstart), even one with nothing to build, and the run says so; an
+    intact one is left as it is."""
+    d = tmp_path / "run"
+    shutil.copytree(built[2], d, ignore=shutil.ignore_patterns(".snakemake"))
+    records = sorted((d / "results" / "sim").glob("*/spec.json"))
+    assert len(records) >= 2
+    edited, intact = records[0], records[1]
+    good, before = edited.read_text(), intact.stat().st_mtime_ns
+    assert '"dt_s"' in good
+    edited.write_text(good.replace('"dt_s"', '"dt_s_edited"'))
+    r = smk("--cores", "1", "fig5", cwd=d)
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    rel = edited.relative_to(d)
+    assert f"{rel} did not say what its key stands for: rewritten from the plan" in out, out[-3000:]
+    assert edited.read_text() == good and intact.stat().st_mtime_ns == before
+
+
 def test_a_late_writer_of_other_physics_cannot_change_a_later_run(built, tmp_path):
     """Issue 27, item 2: a shard that a killed run's orphaned job wrote for other physics (here: another
     run's shard moved over it, its old mtime kept) is checked against the plan's spec at parse time:

@@ -20,7 +20,7 @@ import math
 import re
 from pathlib import Path
 
-from . import provenance, scorecard
+from . import figures, provenance, scorecard
 
 TEMPLATE = provenance.PACKAGE.parents[1] / "workflow" / "article" / "article.md.j2"
 #: the paper (names it in the article's header)
@@ -52,6 +52,15 @@ def with_ci(m: dict | None, digits: int = 3) -> str:
     if lo in (None, "") or hi in (None, "") or float(lo) == float(hi):
         return num(v, digits)
     return f"{num(v, digits)} [{num(lo, digits)}, {num(hi, digits)}]"
+
+
+def paper_cell(r: dict) -> str:
+    """The paper's side of a claim as the article's tables print it: its number, or for a claim
+    compared with a threshold or with another of our numbers the comparison itself ("below 0.1"), as
+    scorecard.csv writes it; '-' only where the paper gives nothing to compare with."""
+    if r.get("paper") is not None:
+        return num(r["paper"])
+    return r.get("paper_text") or "-"
 
 
 def _float(x):
@@ -107,7 +116,8 @@ def context(root, cfg: dict, targets: list[str], with_readings: bool = False) ->
     rows = list(csv.DictReader(open(root / "scorecard.csv")))
     claims = {}
     for r in rows:
-        claims[r["id"]] = dict(r, **{k: _float(r[k]) for k in ("paper", "value", "ci_low", "ci_high", "z")})
+        claims[r["id"]] = dict(r, paper_text=r["paper"],
+                               **{k: _float(r[k]) for k in ("paper", "value", "ci_low", "ci_high", "z")})
     counts = {v: sum(r["verdict"] == v for r in rows) for v in scorecard.VERDICTS}
     headline = scorecard.headline(rows)  # simulation results only, twins once; the checks apart
     metrics = {
@@ -158,6 +168,7 @@ def context(root, cfg: dict, targets: list[str], with_readings: bool = False) ->
         "total": len(rows),
         "metrics": metrics,
         "by_target": by_target,
+        "headings": {t: figures.heading(t) for t in by_target if t in figures.REGISTRY},
         "model": cfg["model"],
         "analysis": cfg["analysis"],
         "commit": provenance.git_commit(),
@@ -176,7 +187,7 @@ def render(ctx: dict, template: Path = TEMPLATE) -> str:
         lstrip_blocks=True,
         autoescape=False,
     )
-    env.filters.update(num=num, ci=with_ci)
+    env.filters.update(num=num, ci=with_ci, paper=paper_cell)
     return env.get_template(template.name).render(**ctx)
 
 

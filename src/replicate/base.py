@@ -129,12 +129,29 @@ def safe_name_error(name, key: str, max_len: int = 64) -> str | None:
     1-``max_len`` characters from [A-Za-z0-9_.-], not starting with '.' (64 for a scenario, whose
     name becomes a folder under results/scenarios/; 100 for a run or a chamber)."""
     if isinstance(name, str) and len(name) <= max_len and _SAFE_CHARS.fullmatch(name):
-        return None
+        return periodic_error(name, key)
     return (
         f"config key {key}: got {name!r}, allowed: a name of 1-{max_len} characters from [A-Za-z0-9_.-], not starting "
         "with '.' "
         "(names become file and folder names under results/: no '/', no '..', no spaces, a string)"
     )
+
+
+def periodic_error(name: str, key: str) -> str | None:
+    """Why Snakemake would refuse ``name`` as (the end of) a wildcard value, or None: a name that ends
+    in one substring repeated 20 times or more ('aaaa...', 'abab...') is taken for a cyclic rule
+    (PeriodicWildcardError) once the DAG is built, after the checker said yes.  Asked of Snakemake's
+    own detector, imported only for a name long enough to be periodic (its 20-repeat minimum)."""
+    if len(name) < 20:
+        return None
+    from snakemake.io import PeriodicityDetector
+
+    rep = PeriodicityDetector().is_periodic(name)
+    if rep is None:
+        return None
+    return (f"config key {key}: got {name!r}, allowed: a name that does not end in one substring repeated 20 times "
+            f"or more (it ends in {rep!r} repeated; Snakemake takes such a wildcard value for a cycle: "
+            "PeriodicWildcardError)")
 
 
 #: the most values (mappings, lists and leaves) a configuration may expand to: YAML aliases share one

@@ -19,6 +19,8 @@ Adding a choice: one entry under ``choices:``, plus its implementation (the conf
 """
 from __future__ import annotations
 
+import math
+
 from .base import ConfigError, safe_name_error
 
 NEEDS = ("runs", "analysis")
@@ -88,6 +90,11 @@ READINGS_DIMENSIONS = {
 #: the most values one search dimension may have (a 400-value dt grid took 122 s and 568 MB to plan,
 #: and every target paid it); the product over dimensions is bounded by the readings search itself
 MAX_GRID = 32
+#: the most cells of the readings search's full factorial (the product of its grids' lengths: an upper
+#: bound on what the ``applies`` conditions leave), simulation cells and readings (with the analysis
+#: grids).  Each value of MAX_GRID is small, but ten of them multiply: config.yaml's grids make 1152 and
+#: 576000; the bounds leave about 3.5 and 17 times that, so a search never plans for minutes.
+MAX_FACTORIAL = {"simulation cells": 4096, "readings": 10_000_000}
 
 
 def errors(cfg: dict, leaf_schema) -> list[str]:
@@ -150,6 +157,13 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
                     f"{where}.search: the readings search has no dimension {name!r}, allowed: a choice named one of "
                     f"{list(dims)}"
                 )
+    sizes = {kind: math.prod(len(cfg["choices"][d].get("search") or [None]) for d in dims if d in cfg["choices"])
+             for kind, dims in READINGS_DIMENSIONS.items()}
+    for kind, bound in MAX_FACTORIAL.items():
+        n = sizes["simulation"] * (sizes["analysis"] if kind == "readings" else 1)
+        if n > bound:
+            msgs.append(f"config key choices (the readings search's grids): got {n} {kind} in their full factorial, "
+                        f"allowed: at most {bound} (MAX_FACTORIAL, planned by every target before any job)")
     have = {n for n, c in cfg["choices"].items() if c.get("search") is not None}
     for kind, dims in READINGS_DIMENSIONS.items():
         for d in dims:

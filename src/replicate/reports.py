@@ -46,17 +46,21 @@ def metrics_table(metrics: dict) -> pd.DataFrame:
 
 def claims_table(results_dir, targets) -> pd.DataFrame:
     df = pd.read_csv(Path(results_dir) / "scorecard.csv")
-    cols = ["id", "description", "paper", "value", "ci_low", "ci_high", "n", "tolerance", "verdict", "target"]
+    cols = ["id", "description", "paper", "value", "ci_low", "ci_high", "n", "unit", "tolerance", "verdict", "target"]
     return df[df["target"].isin(list(targets))][cols].reset_index(drop=True)
 
 
 def verdict_sentence(claims: pd.DataFrame) -> str:
     c = claims["verdict"].value_counts()
+
+    def are(n: int) -> str:
+        return f"{n} is" if n == 1 else f"{n} are"
+
     return (
         f"Of the {len(claims)} claims in this section (checks of the model's law and of symmetry included; the "
-        f"scorecard's headline counts simulation results only), {c.get('reproduced', 0)} are reproduced, "
+        f"scorecard's headline counts simulation results only), {are(c.get('reproduced', 0))} reproduced, "
         f"{c.get('inconclusive', 0)} inconclusive, {c.get('not reproduced', 0)} not reproduced, and "
-        f"{c.get('not comparable', 0)} are qualitative or not comparable."
+        f"{are(c.get('not comparable', 0))} qualitative or not comparable."
     )
 
 
@@ -112,19 +116,32 @@ def number(x, decimals: int | None = None) -> str:
 CI_COLUMNS = ("value", "ci_low", "ci_high", "se")
 
 
-def html_table(df: pd.DataFrame):
+#: a table longer than this many rows is folded (``<details>``), its size in the summary line
+FOLD_ROWS = 40
+
+
+def _align(x) -> str:
+    """A cell's alignment: numbers to the right (their digits line up), text to the left."""
+    return "right" if isinstance(x, (int, float)) and not isinstance(x, bool) else "left"
+
+
+def html_table(df: pd.DataFrame, what: str = "rows"):
     """The whole table as HTML (an IPython ``HTML``): every row and column, no cell cut, numbers as
-    :func:`number` writes them (a row with a 95 % CI gets the decimals its width needs)."""
+    :func:`number` writes them (a row with a 95 % CI gets the decimals its width needs), right-aligned,
+    text left-aligned (the notebook's page style right-aligns every cell: each cell says its own).  A
+    table of more than :data:`FOLD_ROWS` rows is folded, its summary saying how many ``what`` it holds."""
     from IPython.display import HTML
 
     cols = list(df.columns)
-    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in cols)
+    head = "".join(f"<th style='text-align:left'>{html.escape(str(c))}</th>" for c in cols)
     out = [f"<table class='numbers'><thead><tr>{head}</tr></thead><tbody>"]
     for r in df.to_dict("records"):
         dec = _decimals(r.get("ci_low"), r.get("ci_high")) if "ci_low" in r else None
-        cells = [html.escape(number(r[c], dec if c in CI_COLUMNS else None)) for c in cols]
-        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+        cells = [(html.escape(number(r[c], dec if c in CI_COLUMNS else None)), _align(r[c])) for c in cols]
+        out.append("<tr>" + "".join(f"<td style='text-align:{a}'>{c}</td>" for c, a in cells) + "</tr>")
     out.append("</tbody></table>")
+    if len(df) > FOLD_ROWS:
+        out = [f"<details><summary>{len(df)} {html.escape(what)} (click to unfold)</summary>"] + out + ["</details>"]
     return HTML("\n".join(out))
 
 
@@ -196,14 +213,19 @@ def _scorecard_table(scorecard_csv) -> list[str]:
             else ""
         )
         v = r["verdict"]
+        unit = f" {r['unit']}" if isinstance(r.get("unit"), str) and r["unit"] else ""  # as scorecard.md has it
+
+        def with_unit(x):
+            return _cell(x) + (html.escape(unit) if isinstance(x, (int, float)) and x == x else "")
+
         cells = [
             _cell(r["id"]),
             _cell(r["description"]),
             _cell(str(r.get("class", "")).replace("_", " ")
                   + (f" (twin of {r['twin_of']})" if isinstance(r.get("twin_of"), str) and r["twin_of"] else "")),
-            _cell(r["paper"]),
-            _cell(r["value"]),
-            ci,
+            with_unit(r["paper"]),
+            with_unit(r["value"]),
+            ci + (html.escape(unit) if ci else ""),
             _cell(r["n"]) + (f" {html.escape(r['n_of'])}" if isinstance(r.get("n_of"), str) and r["n_of"] else ""),
             _cell(r["tolerance"]),
             f"{r['z']:+.1f}" if isinstance(r["z"], float) and r["z"] == r["z"] else "",
@@ -301,11 +323,14 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
         parts.append(f"<li><a href='{sec}.html'>{html.escape(SECTION_TITLES.get(sec, sec))}</a></li>")
     parts.append("</ul>")
     targets = [t for ts in sections.values() for t in ts]
+    from . import figures
+
     parts.append("<h2>Figures</h2><div class='figs'>")
     for t in targets:
         cap = html.escape((captions or {}).get(t, ""))
         parts.append(
-            f"<div class='fig'><a href='../figures/{t}.pdf'><img src='../figures/{t}.png' alt='{t}'></a><br><b>{t}</b> "
+            f"<div class='fig'><a href='../figures/{t}.pdf'><img src='../figures/{t}.png' alt='{t}'></a><br>"
+            f"<b>{html.escape(figures.heading(t))}</b> <code>{t}</code> "
             f"(<a href='../figures/{t}.pdf'>pdf</a>, <a href='../metrics/{t}.json'>metrics</a>) {cap}</div>"
         )
     parts.append("</div>")

@@ -7,16 +7,14 @@ inputs from imports).
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-from . import dynamics, geometry, kernel_cache, lifeline
+from . import dynamics, geometry, kernel_cache, lifeline, simio
 from .seeds import shard_seed
-from .simio import FILE_MODE, save_npz, writer_tag
+from .simio import save_npz
 
 #: Seconds of wall time between two progress lines in a shard's log (and one at the end).
 PROGRESS_EVERY_S = 10.0
@@ -27,23 +25,8 @@ def model_from_spec(spec: dict) -> dynamics.RodModel:
 
 
 def write_spec(spec: dict, shard_path) -> None:
-    """The run's spec as ``spec.json`` beside its shard ``shard_path`` (results/sim/<key>/): what
-    the cache key stands for, readable.  Written once per key (the same content from every shard)."""
-    path = Path(shard_path).parent / "spec.json"
-    text = json.dumps(spec, indent=1, sort_keys=True) + "\n"
-    if path.is_file() and path.read_text() == text:
-        return
-    # shards of one run may write it at once: each through a temporary file of its own, renamed into
-    # place (not atomic_write, which removes the temporary files of other writers of the same path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".spec.json.{writer_tag()}.", suffix=".part")
-    with os.fdopen(fd, "w") as fh:
-        fh.write(text)
-    os.chmod(tmp, FILE_MODE)
-    if not lifeline.alive():
-        os.unlink(tmp)
-        raise lifeline.Orphaned(f"{path}: not moved into place, the Snakemake run that started this job is gone")
-    os.replace(tmp, path)
+    """The run's spec as ``spec.json`` beside its shard ``shard_path`` (:func:`replicate.simio.write_spec`)."""
+    simio.write_spec(spec, Path(shard_path).parent)
 
 
 def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:

@@ -56,6 +56,50 @@ def _writer_alive(name: str) -> bool:
     return st is not None and (int(m.group(2)) == 0 or st[1] == int(m.group(2)))
 
 
+def spec_text(spec: dict) -> str:
+    """A run's spec as its ``spec.json`` holds it."""
+    return json.dumps(spec, indent=1, sort_keys=True) + "\n"
+
+
+def write_spec(spec: dict, folder) -> bool:
+    """The run's spec as ``spec.json`` in its shards' folder (results/sim/<key>/): what the cache key
+    stands for, readable.  Written once per key (the same content from every shard); False where the
+    file already says it.  Shards of one run may write it at once: each through a temporary file of its
+    own, renamed into place (not :func:`atomic_write`, which removes the temporary files of other
+    writers of the same path)."""
+    path = Path(folder) / "spec.json"
+    text = spec_text(spec)
+    if path.is_file() and path.read_text() == text:
+        return False
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".spec.json.{writer_tag()}.", suffix=".part")
+    with os.fdopen(fd, "w") as fh:
+        fh.write(text)
+    os.chmod(tmp, FILE_MODE)
+    if not lifeline.alive():
+        os.unlink(tmp)
+        raise lifeline.Orphaned(f"{path}: not moved into place, the Snakemake run that started this job is gone")
+    os.replace(tmp, path)
+    return True
+
+
+def refresh_spec_records(specs: dict, sim_dir) -> list[Path]:
+    """Every ``spec.json`` under ``sim_dir`` whose key (its folder) is in ``specs`` (key -> the spec the
+    key stands for) and that says something else, rewritten from ``specs``; the paths rewritten.  The
+    file is the cache's readable record, never read back by the workflow (a shard's own meta is checked,
+    :func:`spec_mismatch`), so an edited or damaged one would lie to a reader without this (issue 39)."""
+    fixed = []
+    for key, spec in specs.items():
+        path = Path(sim_dir) / key / "spec.json"
+        try:
+            same = path.read_text() == spec_text(spec)
+        except (OSError, UnicodeDecodeError):
+            same = not path.exists()
+        if not same and write_spec(spec, path.parent):
+            fixed.append(path)
+    return fixed
+
+
 def remove_stale_parts(root) -> list[Path]:
     """Remove every temporary file a killed writer left under ``root`` (SIGKILL runs no cleanup).
 

@@ -19,6 +19,7 @@ PREAMBLE = """#set page(paper: "a4", margin: (x: 1.8cm, y: 2cm), numbering: "1")
 #set heading(numbering: none)
 #show heading.where(level: 1): set text(size: 15pt)
 #show figure: set block(breakable: false)
+#show table: set par(justify: false)
 """
 
 

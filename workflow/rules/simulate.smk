@@ -74,3 +74,6 @@ onstart:
 
     for _f in simio.remove_stale_parts("results") if os.path.isdir("results") else []:
         logger.info(f"removed {_f}, left by an interrupted write")
+    # the shards' readable record of what their key stands for: one that says otherwise is rewritten
+    for _f in simio.refresh_spec_records(SPECS, "results/sim") if os.path.isdir("results/sim") else []:
+        logger.warning(f"{_f} did not say what its key stands for: rewritten from the plan")

@@ -19,6 +19,9 @@ def draw(d, m):
         f = plotting.value(m, f"corner_fraction_Pe{pe:g}")
         n = plotting.value(m, f"corners_visited_Pe{pe:g}")
         seen = f"\nhead enters {n:.0f} of 4 corners" if n is not None else ""
+        w = m["metrics"].get(f"one_stay_share_Pe{pe:g}", {})  # the long runs: a 10-min trajectory in one stay
+        if w.get("value") is not None and w.get("ci_high") is not None:
+            seen += f"\nP(10 min in one stay) = {w['value']:.2f} [{w['ci_low']:.2f}, {w['ci_high']:.2f}]"
         ax.set_title(
             f"({'abc'[i] if i < 3 else i}) Pe = {pe:g}; corners {100 * f:.0f} % of time{seen}"
             if f is not None

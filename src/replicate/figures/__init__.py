@@ -335,6 +335,20 @@ def caption(target: str, runs: dict | None = None) -> str:
     return module(target).CAPTION.format_map({k: f"{v:g}" for k, v in fields.items()})
 
 
+def heading(target: str) -> str:
+    """A figure's name as a reader knows it ("Fig. 2(d), model analogue", "Fig. 7", "Polygon (L-shaped)
+    chamber"): its caption up to the first colon, the words before a parenthesis or comma when that
+    is over 60 characters; for headings and thumbnails, where the target id ("fig2d") means nothing to a reader."""
+    cap = (REGISTRY[target].CAPTION if target in REGISTRY else STUDIES[target].CAPTION).split(":")[0]
+    if cap.startswith("Model analogue of "):
+        cap = cap[len("Model analogue of "):] + ", model analogue"
+    if cap.count("(") > cap.count(")"):  # a parenthesis the colon cut: drop it
+        cap = cap.rsplit(" (", 1)[0]
+    if len(cap) > 60:  # the longest of its leads before a parenthesis or a comma that fits
+        cap = max((c for c in (cap.split(" (")[0], cap.split(", ")[0]) if len(c) <= 60), key=len, default=cap[:60])
+    return cap
+
+
 def fig_paper_entry(id_: str) -> dict:
     from .. import paper
 

@@ -69,7 +69,7 @@ from .gaussian import (  # the EM's settings and steps: tests/test_fits.py check
     gaussian_moments,
     normal_mixture,
 )
-from .survival import data_seed, km_area, split_exponential_censored, stay_mean, stays_of
+from .survival import data_seed, km_area, split_exponential_censored, stay_mean, stays_of, window_in_one_stay
 
 __all__ = [
     "Estimate",
@@ -99,6 +99,7 @@ __all__ = [
     "stay_mean",
     "split_exponential_censored",
     "stays_of",
+    "window_in_one_stay",
     "km_area",
     "data_seed",
     "EM_TOL",

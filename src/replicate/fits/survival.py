@@ -268,3 +268,28 @@ def stays_of(a: dict) -> tuple:
     if "stay_shard" not in a:
         return tau, np.arange(len(tau)), np.zeros(0), np.zeros(0, np.int64)
     return tau, a["stay_shard"], a.get("cens_tau", np.zeros(0)), a.get("cens_shard", np.zeros(0, np.int64))
+
+
+def window_in_one_stay(a: dict, span_s, window_s: float, unit: str = "") -> Estimate:
+    """Share of a rod's ``window_s``-long windows that lie wholly inside one corner stay: the chance
+    that a trajectory of that length, started at a random time after the burn-in, never leaves the
+    corner it is in (Fig. 7(a)'s "trapped indefinitely", read for a ``window_s`` trajectory).
+
+    A stay of length tau holds max(0, tau - window_s) window starts, of the span_s - window_s a rod
+    observed for span_s has; the stays still running at a rod's ends (censored) count with their
+    observed part, which is exact for windows inside the observed span; the stay already running at a
+    rod's first sample is not counted (replicate.events drops it), so the share is a lower bound by at
+    most max(0, that stay - window_s) / (span_s - window_s) per rod.  One value per rod; their
+    mean, se and t CI (:func:`replicate.fits.across_shards`: rods are independent).  ``span_s``: each
+    rod's observed time (frames x sample interval), indexed by the rod labels of :func:`stays_of`."""
+    from .estimators import across_shards
+
+    tau, rod, ctau, crod = stays_of(a)
+    span = np.asarray(span_s, float)
+    held = np.zeros(len(span))
+    np.add.at(held, np.asarray(rod, np.int64), np.maximum(0.0, tau - window_s))
+    np.add.at(held, np.asarray(crod, np.int64), np.maximum(0.0, np.asarray(ctau, float) - window_s))
+    starts = span - window_s
+    share = np.where(starts > 0, held / np.where(starts > 0, starts, 1.0), np.nan)
+    return across_shards(share, unit, f"share of {window_s:g}-s windows inside one stay, per rod (censored stays "
+                         "by their observed part)")
