@@ -244,7 +244,7 @@ def sensitivity_variants(cfg: dict, skip: tuple = ()) -> dict:
     replicate.choices) and the declared scenarios at the study's statistics (``protocol_<name>``).
 
     name -> {"choice": what is varied, "label": its value, "overlay": {model/analysis keys},
-    "model": merged model section, "analysis": merged analysis section}.
+    "model": merged model section, "analysis": merged analysis section, "levels_s": fig5's <tau> levels}.
     """
     raw = {"default": ("default", "default", {})}
     for name, what, label, over in choices.sensitivity_variants(cfg):  # every alternative of choices:
@@ -263,6 +263,8 @@ def sensitivity_variants(cfg: dict, skip: tuple = ()) -> dict:
             "overlay": over,
             "model": merge(cfg["model"], over.get("model", {})),
             "analysis": merge(cfg["analysis"], over.get("analysis", {})),
+            # the <tau> levels whose Pe fig5 reports (the paper's 37 +- 8 s), as the variant's fig5 has them
+            "levels_s": list(merge(cfg["targets"]["fig5"], over.get("targets", {}).get("fig5", {}))["levels_s"]),
         }
     return out
 

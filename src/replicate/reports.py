@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import html
 import json
+import math
 from pathlib import Path
 
 import pandas as pd
@@ -13,6 +14,8 @@ SECTION_TITLES = {
     "corners": "Length fluctuations and corner trapping (Figs. 8, 9), the polygon, and beyond the paper: the corner's "
                "angle",
     "movies": "Movies S4-S6: the SPR model in the circle, the square and the polygon",
+    "sensitivity": "Sensitivity study: the paper's key numbers under each open choice, the time step's convergence "
+                   "and the readings search",
 }
 
 
@@ -215,8 +218,12 @@ def _scorecard_table(scorecard_csv) -> list[str]:
         v = r["verdict"]
         unit = f" {r['unit']}" if isinstance(r.get("unit"), str) and r["unit"] else ""  # as scorecard.md has it
 
-        def with_unit(x):
-            return _cell(x) + (html.escape(unit) if isinstance(x, (int, float)) and x == x else "")
+        def with_unit(x):  # a number (the CSV's paper column is text where it holds "below 0.1": parse it)
+            try:
+                numeric = math.isfinite(float(x))
+            except (TypeError, ValueError):
+                numeric = False
+            return _cell(x) + (html.escape(unit) if numeric else "")
 
         cells = [
             _cell(r["id"]),

@@ -72,7 +72,7 @@ NUMBERS = [
 Z_SIGNIFICANT = 3.0
 
 
-def point(name: str, variant: dict, roles: dict, specs: dict, analyses: dict, levels=(29.0, 37.0, 45.0)) -> dict:
+def point(name: str, variant: dict, roles: dict, specs: dict, analyses: dict) -> dict:
     """Numbers of one variant.
 
     roles:  {"main": exp, "sweep": [exp, ...] (optional), "dl": exp, "circle": exp}
@@ -102,7 +102,7 @@ def point(name: str, variant: dict, roles: dict, specs: dict, analyses: dict, le
     sweep = roles.get("sweep") or [roles["main"]]
     p5 = MeasureContext(
         analysis=an,
-        target_config={"levels_s": list(levels)},
+        target_config={"levels_s": list(variant["levels_s"])},
         experiments={e: specs[e] for e in sweep},
         roles={"sweep": sweep},
     )

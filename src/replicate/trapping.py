@@ -17,7 +17,7 @@ import math
 import numpy as np
 from scipy import stats
 
-from .fits import Estimate
+from .fits import Estimate, wilson
 
 
 def at_corner(a: dict, k: int) -> dict:
@@ -50,15 +50,6 @@ def first_exits(frames: list, vertex_xy, d_c: float) -> tuple[np.ndarray, np.nda
     first = np.where(left, t[np.argmax(out, axis=0)], np.nan)
     still = (np.cumsum(out, axis=0) == 0).mean(1)
     return first, still
-
-
-def wilson(k: int, n: int, unit: str, method: str) -> Estimate:
-    """The share k/n with its Wilson 95 % interval and binomial se (NaN where n = 0)."""
-    if n == 0:
-        return Estimate(math.nan, math.nan, math.nan, math.nan, 0, unit, f"not measurable: no {method}")
-    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
-    p = k / n
-    return Estimate(p, math.sqrt(p * (1 - p) / n), float(ci.low), float(ci.high), n, unit, f"{k} of {n} {method}")
 
 
 def trapped_share(tau: np.ndarray, min_s: float) -> Estimate:

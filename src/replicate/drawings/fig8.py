@@ -3,6 +3,8 @@
 Apart from the measurement, so restyling a panel reruns the plot only."""
 from __future__ import annotations
 
+import numpy as np
+
 from .. import plotting
 
 
@@ -28,8 +30,17 @@ def draw(d, m):
         ax.set(
             xlabel="mod($s$, $l$) (mm)", title=f"Fig. 8{title}; {100 * f:.0f} % below curve" if f is not None else title
         )
+    # up to the top of the highest bin with samples in either panel (the bins reach pi: every sample is
+    # in one), with the paper's axis end pi/2 marked
+    rows = [i for H in Hs for i in range(H.shape[1]) if H[:, i].any()]
+    top = float(d["bins_p"][max(rows) + 1]) if rows else 0.5 * float(d["bins_p"][-1])
+    for ax in axs:
+        ax.axhline(0.5 * np.pi, color="tab:cyan", lw=1.2, ls=":",
+                   label=r"$|\psi_b| = \pi/2$, the paper's axis end: above it the head points away from the wall")
+        ax.set_ylim(0.0, max(top, 0.5 * np.pi))
     axs[0].set_ylabel(r"$|\psi_b|$ (rad)")
     fig.colorbar(mesh, ax=list(axs), label=r"probability density (mm$^{-1}$ rad$^{-1}$)", pad=0.02)
-    fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center")  # below the panels: the map fills them
+    # below the panels: the map fills them
+    fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=2, fontsize=8)
     return fig
 

@@ -259,20 +259,9 @@ def point_pinning(alpha: float, D_r: float) -> tuple[float, float]:
 
 
 def _left_share(first: np.ndarray, duration: float) -> Estimate:
-    from scipy import stats
-
     k, n = int(np.isfinite(first).sum()), len(first)
-    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
-    p = k / n
-    return Estimate(
-        p,
-        math.sqrt(p * (1 - p) / n),
-        float(ci.low),
-        float(ci.high),
-        n,
-        "",
-        f"{k} of {n} rods started at the vertex left the corner region within {duration:g} s; Wilson 95 % CI",
-    )
+    return fits.wilson(k, n, "", f"rods started at the vertex left the corner region within {duration:g} s; Wilson "
+                       "95 % CI")
 
 
 def _first_exit(first: np.ndarray, seed: int, B: int) -> Estimate:
@@ -437,13 +426,13 @@ def _angle_metrics(ctx: MeasureContext, metrics: dict, plot: dict, name: str, a:
     metrics[f"trapped_share_{tag}"] = metric(trapping.trapped_share(tau, split),
                                              f"trapping probability (share of stays >= {split:g} s), {what}")
     metrics[f"arrival_in_cone_share_{tag}"] = metric(
-        trapping.wilson(int(in_cone.sum()), len(tau), "",
+        fits.wilson(int(in_cone.sum()), len(tau), "",
                         "stays arrived with psi_c in [0, pi - alpha]; Wilson 95 % CI"),
         f"share of arrivals with the heading in the vertex's holding cone, {what}",
     )
     for part, sel in (("in", in_cone), ("out", ~in_cone)):
         metrics[f"trapped_share_{part}_cone_{tag}"] = metric(
-            trapping.wilson(int(trapped[sel].sum()), int(sel.sum()), "",
+            fits.wilson(int(trapped[sel].sum()), int(sel.sum()), "",
                             f"stays arriving {part}side the holding cone lasted >= {split:g} s; Wilson 95 % CI"),
             f"trapping probability of arrivals {part}side the holding cone, {what}",
         )

@@ -30,11 +30,13 @@ def runs(cfg: dict, add) -> dict:
 
 
 def psi_edges(width: float) -> np.ndarray:
-    """Edges of the |psi_b| bins: [0, pi/2] cut into round(pi/2 / width) equal bins (at least one), so
-    that every sample, the wall-aligned band near pi/2 included, falls in a bin (issue 38: edges at
-    multiples of 0.1 rad stopped at 1.5 and np.histogram2d dropped 7-11 % of the contact samples)."""
-    n = max(1, int(round(0.5 * np.pi / width)))
-    return np.linspace(0.0, 0.5 * np.pi, n + 1)
+    """Edges of the |psi_b| bins: [0, pi] cut into 2 round(pi/2 / width) equal bins (pi/2 an edge), so that
+    every contact sample falls in a bin.  The paper's map spans [0, pi/2], but a head within the contact
+    distance can point away from the wall (|psi_b| > pi/2: 3 % of the samples at D_l = 0, 5 % at
+    D_l = 3.6 in the default build, metric share_away_from_wall_*), and bins that stopped at pi/2 left
+    them out; bins that stopped at the last 0.1-rad multiple, 1.5, left out 7-11 % more."""
+    n = max(1, int(round(0.5 * np.pi / width)))  # bins per half: pi/2, the paper's axis end, is an edge
+    return np.linspace(0.0, np.pi, 2 * n + 1)
 
 
 def measure(ctx: MeasureContext, A, F):
@@ -63,6 +65,13 @@ def measure(ctx: MeasureContext, A, F):
                 float(inside[bnd].mean()),
             ),
             f"share of boundary samples bounded by the kinematic curve ({tag})",
+        )
+        away = (np.abs(psi) > 0.5 * np.pi).astype(float)
+        metrics[f"share_away_from_wall_{tag}"] = metric(
+            across_shards(per_shard(np.mean, sh, k, away), "", "fraction of contact samples with |psi_b| > pi/2",
+                          float(away.mean()) if away.size else None),
+            f"share of the map's samples whose head, in contact, points away from the wall (|psi_b| > pi/2, "
+            f"above the paper's axis) ({tag})",
         )
         ab = np.abs(psi[bnd])
         means[tag] = per_shard(np.mean, sh[bnd], k, ab)

@@ -82,19 +82,8 @@ def _passages(a) -> Estimate:
         return Estimate(
             math.nan, math.nan, math.nan, math.nan, 0, "", "no passage of the convex corner entered along a wall"
         )
-    from scipy import stats
-
-    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
-    p = k / n
-    return Estimate(
-        p,
-        math.sqrt(p * (1 - p) / n),
-        float(ci.low),
-        float(ci.high),
-        n,
-        "",
-        f"{k} of {n} passages (observables.notch_passages), pooled over rods; Wilson 95 % CI, se = sqrt(p(1-p)/n)",
-    )
+    return fits.wilson(k, n, "", "passages (observables.notch_passages), pooled over rods; Wilson 95 % CI, se = "
+                       "sqrt(p(1-p)/n)")
 
 
 def measure(ctx: MeasureContext, A, F):

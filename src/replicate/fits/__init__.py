@@ -57,6 +57,7 @@ from .estimators import (
     resampled_means,
     spearman,
     wald,
+    wilson,
 )
 from .exponential import exp_mean_lattice, exp_mean_loglinear, exp_mean_ml, split_exponential
 from .gaussian import (  # the EM's settings and steps: tests/test_fits.py checks them against sklearn
@@ -99,6 +100,7 @@ __all__ = [
     "stay_mean",
     "split_exponential_censored",
     "stays_of",
+    "wilson",
     "window_in_one_stay",
     "km_area",
     "data_seed",

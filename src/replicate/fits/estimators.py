@@ -365,6 +365,18 @@ def metric(est: Estimate, description: str) -> dict:
     m["description"] = description
     return m
 
+def wilson(k: int, n: int, unit: str, method: str) -> Estimate:
+    """The share k/n with its Wilson 95 % interval (scipy.stats.binomtest) and the binomial se
+    sqrt(p(1-p)/n); NaN where n = 0.  ``method`` says what the k of n are ("k of n <method>")."""
+    if n == 0:
+        return Estimate(math.nan, math.nan, math.nan, math.nan, 0, unit, f"not measurable: no {method}")
+    from scipy import stats
+
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    p = k / n
+    return Estimate(p, math.sqrt(p * (1 - p) / n), float(ci.low), float(ci.high), n, unit, f"{k} of {n} {method}")
+
+
 def exact(value: float, unit: str, method: str) -> Estimate:
     """A number with no statistical error (analytic)."""
     return Estimate(float(value), 0.0, float(value), float(value), 1, unit, method)
