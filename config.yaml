@@ -230,7 +230,9 @@ targets:
     px_per_mm: 10.0                     # resolution (px/mm): 448 x 480 px for the 40 mm chambers; choice
     block_s: 60.0                       # blocks for the se of the movies' time shares (s); choice
   fig2d:
-    lr_over_l: [2.0, 1.0, 0.5]          # paper: l_w / l = 2, 1, 0.5 (Fig. 2(d)); l = l_r / ratio here
+    lr_over_l: [2.0, 1.0, 0.5]          # paper: l_w / l = 2, 1, 0.5 (Fig. 2(d)); l = l_r / ratio here: squares of
+                                        # 7.5, 15, 30 mm for our 15 mm rod (the paper's 10, 20, 40 mm for 20 mm
+                                        # worms); choice: the ratio, which sets the geometry, not the size
     Pe: 13.0
     n_shards: 1
     lanes: 4                            # 4 rods x 10000 s per chamber

@@ -31,6 +31,13 @@ def value(metrics: dict, name: str):
     return metrics["metrics"].get(name, {}).get("value")
 
 
+def run_pe(metrics: dict) -> str:
+    """"Pe = 13": the Pe of the first run the metrics' conditions name (what the run had, not the
+    paper's), or '' where none says."""
+    runs = [r for rs in (metrics.get("conditions") or {}).values() for r in rs or [] if r and r.get("Pe") is not None]
+    return f"Pe = {runs[0]['Pe']:g}" if runs else ""
+
+
 def chamber_outline(ax, side=None, R=None):
     if R is not None:
         ph = np.linspace(0, 2 * np.pi, 300)

@@ -23,7 +23,8 @@ def draw(d, m):
     ax.set_xticks(range(3), names)
     # room above the bars (the corner's reach ~0.93) for the paper's statement, which must not cover them
     ax.set(
-        ylabel="area-normalised probability of the head", title="Fig. 2(d), model analogue (Pe = 13)", ylim=(0, 1.22)
+        ylabel="area-normalised probability of the head", title=f"Fig. 2(d), model analogue ({plotting.run_pe(m)})",
+        ylim=(0, 1.22),
     )
     ax.set_yticks(np.arange(0, 1.01, 0.2))
     ax.text(

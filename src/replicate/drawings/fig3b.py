@@ -23,13 +23,18 @@ def draw(d, m):
         xlabel="perimeter position $s$ (mm)",
         ylabel=r"$\psi_b$ (rad)",
         xlim=(0, 4 * side),
-        ylim=(-np.pi / 2 - 0.1, np.pi / 2 + 0.1),
+        # every drawn sample: a head in contact can point away from the wall (|psi_b| > pi/2, beyond the
+        # paper's axis, marked)
+        ylim=np.array([-1.0, 1.0]) * (max(np.pi / 2, float(np.max(np.abs(d["psi_b"]), initial=0.0))) + 0.1),
     )
+    for y in (-np.pi / 2, np.pi / 2):
+        ax.axhline(y, color="tab:cyan", ls=":", lw=1)
+    ax.plot([], [], color="tab:cyan", ls=":", label=r"$\psi_b = \pm\pi/2$, the paper's axis ends")
     f = plotting.value(m, "fraction_below_kinematic_curve")
-    ax.set_title(f"Fig. 3(b), model analogue: Pe = 13, l = {side:g} mm; {100 * f:.1f} % of boundary samples below "
-                 "the curves" if f is not None else "Fig. 3(b)")
+    ax.set_title(f"Fig. 3(b), model analogue: {plotting.run_pe(m)}, l = {side:g} mm; {100 * f:.1f} % of boundary "
+                 "samples below the curves" if f is not None else "Fig. 3(b)")
     ax.legend(
-        loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, markerscale=6
+        loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, markerscale=6
     )  # below the axes: the points fill them
     return fig
 

@@ -473,7 +473,9 @@ def measure(ctx: MeasureContext, A, F):
     plot["alpha_deg"] = alphas
     plot["apex_deg"] = np.array(apexes, dtype=float)
     plot["Pe"] = np.array(pes, dtype=float)
-    plot["bins_psi"] = np.arange(-np.pi, np.pi + 1e-9, an["psi_bin_rad"])
+    # psi_c - psi_bis over the whole circle: every offset in a bin (a top edge at the last whole bin below pi,
+    # 3.058 rad for 0.1-rad bins, left out the offsets above it)
+    plot["bins_psi"] = fits.covering_edges(-np.pi, np.pi, an["psi_bin_rad"])
     counts = {}
     for k, name in enumerate(ctx.roles["angles"]):
         al, pe = alpha_deg(sides[k % len(sides)]), pes[k // len(sides)]

@@ -143,6 +143,10 @@ def measure(ctx: MeasureContext, A, F):
     an = ctx.analysis
     split = an["tau_split_s"]
     metrics, plot = {}, {}
+    # one set of P(psi_c) bins for both panels, the paper's range [-pi/2, pi] extended by whole bins until
+    # every sample of either run is in one (np.histogram drops the rest without a word)
+    bins_psi = fits.covering_edges(-np.pi / 2, np.pi, an["psi_bin_rad"],
+                                   np.concatenate([np.asarray(A[r]["psic_value"], float) for r in TAGS]))
     for role, tag in TAGS.items():
         a = A[role]
         psic, stay = a["psic_value"], a["psic_stay"]
@@ -211,12 +215,10 @@ def measure(ctx: MeasureContext, A, F):
         metrics[f"mean_tau_{tag}"] = metric(
             fits.stay_mean(*stays, unit="s", n_resamples=an["stay_resamples"]), f"<tau> ({tag})"
         )
-        bins_psi = np.arange(-np.pi / 2, np.pi + 1e-9, an["psi_bin_rad"])
         plot[f"Ppsic_{tag}"], _ = np.histogram(psic, bins=bins_psi, density=True)
         plot["bins_psi"] = bins_psi
-        bins_tau = np.arange(
-            0, max(200.0, np.percentile(tau, 99.5) if len(tau) else 200) + an["tau_bin_s"], an["tau_bin_s"]
-        )
+        bins_tau = fits.covering_edges(0.0, 200.0, an["tau_bin_s"], tau)  # every stay in a bin (the 99.5th
+        # percentile was the top before: up to 0.5 % of the stays, the longest, left out of P(tau))
         h, _ = np.histogram(tau, bins=bins_tau)
         plot[f"Ptau_{tag}"] = h / max(1, len(tau)) / an["tau_bin_s"]
         plot[f"bins_tau_{tag}"] = bins_tau

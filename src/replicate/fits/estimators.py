@@ -365,6 +365,21 @@ def metric(est: Estimate, description: str) -> dict:
     m["description"] = description
     return m
 
+def covering_edges(lo: float, hi: float, width: float, data=()) -> np.ndarray:
+    """Histogram edges ``width`` apart from ``lo`` to at least ``hi``, extended by whole widths below
+    and above until every finite value of ``data`` falls in a bin (np.histogram drops what lies
+    outside its edges, without a word)."""
+    d = np.asarray(data, float)
+    d = d[np.isfinite(d)]
+    if d.size:
+        lo = lo - width * math.ceil(max(0.0, lo - float(d.min())) / width)
+        hi = max(hi, float(d.max()))
+    n = max(1, math.ceil((hi - lo) / width - 1e-9))
+    while lo + n * width < hi:  # rounding: one more bin rather than a value left out
+        n += 1
+    return lo + width * np.arange(n + 1)
+
+
 def wilson(k: int, n: int, unit: str, method: str) -> Estimate:
     """The share k/n with its Wilson 95 % interval (scipy.stats.binomtest) and the binomial se
     sqrt(p(1-p)/n); NaN where n = 0.  ``method`` says what the k of n are ("k of n <method>")."""
