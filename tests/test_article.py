@@ -8,10 +8,10 @@ from pathlib import Path
 
 import yaml
 
-from replicate import article, config
+from replicate import article, checker
 
 ROOT = Path(__file__).resolve().parents[1]
-CFG = config.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
+CFG = checker.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
 #: what the article's source may spell with digits: references to the paper's figures, equations,
 #: sections and movies, years, the paper's DOI and arXiv id, the CI level, D_t = D_r l_r^2/4 (an
 #: equation's constant), the commands of its code blocks

@@ -112,14 +112,14 @@ def test_nothing_is_written_outside_the_repository():
 
 
 def test_the_checker_agrees_with_the_workflow_on_every_case():
-    """Issue 27, item 7: ``python -m replicate.config`` (config.main, the same checks as the workflow's
-    parse: config.resolve_all) refuses every case with the same words and no traceback.  Where
+    """Issue 27, item 7: ``python -m replicate.checker`` (checker.main, the same checks as the workflow's
+    parse: checker.resolve_all) refuses every case with the same words and no traceback.  Where
     Snakemake words a refusal itself (a YAML syntax error in a --configfile), the case's ``# checker:``
     lines give the checker's words instead."""
     import contextlib
     import io
 
-    from replicate import config
+    from replicate import checker
 
     wrong = []
     for case in CASES:
@@ -128,12 +128,12 @@ def test_the_checker_agrees_with_the_workflow_on_every_case():
         )
         err = io.StringIO()
         with contextlib.redirect_stderr(err), contextlib.redirect_stdout(err):
-            rc = config.main([str(ROOT / "tests" / "tiny.yaml"), str(case)])
+            rc = checker.main([str(ROOT / "tests" / "tiny.yaml"), str(case)])
         missing = [w for w in words if w not in err.getvalue()]
         if rc != 1 or missing or "Traceback" in err.getvalue():
             wrong.append(f"{case.name}: rc {rc}, missing {missing}: {err.getvalue()[-500:]}")
     assert not wrong, "\n".join(wrong)
-    assert config.main([str(ROOT / "tests" / "tiny.yaml")]) == 0  # (the check can pass)
+    assert checker.main([str(ROOT / "tests" / "tiny.yaml")]) == 0  # (the check can pass)
 
 
 def tally() -> str:

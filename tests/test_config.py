@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from replicate import config, plan, seeds
+from replicate import checker, config, plan, seeds
 from replicate.base import read_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -16,12 +16,12 @@ def bad(edit):
     cfg = copy.deepcopy(BASE)
     edit(cfg)
     with pytest.raises(config.ConfigError) as e:
-        config.load(cfg)
+        checker.load(cfg)
     return str(e.value)
 
 
 def test_default_config_is_valid_and_plans_every_target():
-    cfg = config.load(BASE)
+    cfg = checker.load(BASE)
     p = plan.plan(cfg)
     assert set(p["targets"]) == {
         "fig2d",
@@ -135,7 +135,7 @@ def test_circle_of_the_sensitivity_study_needs_two_rods():
 
 
 def test_layout_reaches_the_plan_and_keeps_the_rod_time():
-    e = plan.plan(config.load(BASE))["experiments"]["square_pe13"]
+    e = plan.plan(checker.load(BASE))["experiments"]["square_pe13"]
     assert (e["n_shards"], e["lanes"]) == (1, 16)
     # the analysed rod-time of the earlier 8 x 25000 s shards (burn-in 200 s each)
     assert e["n_shards"] * e["lanes"] * (e["shard_duration_s"] - e["burn_in_s"]) == 8 * (25000.0 - 200.0)
@@ -169,7 +169,7 @@ def test_nan_and_infinity_are_refused(edit, words):
 
 def _bad_plan(over):
     with pytest.raises(config.ConfigError) as e:
-        plan.plan(config.load(config.merge(BASE, over)))
+        plan.plan(checker.load(config.merge(BASE, over)))
     return str(e.value)
 
 
@@ -235,7 +235,7 @@ def test_a_corner_radius_that_meets_the_next_corner_is_refused():
     assert "choices.d_c_mm.values: got 11.0" in bad(lambda c: c["choices"]["d_c_mm"].__setitem__("values", [2.0, 11.0]))
     ok = copy.deepcopy(BASE)
     ok["analysis"]["d_c_mm"] = 9.5  # below half the L-shape's 20 mm wall: accepted
-    assert config.load(ok)["analysis"]["d_c_mm"] == 9.5
+    assert checker.load(ok)["analysis"]["d_c_mm"] == 9.5
 
 
 def test_plan_over_the_memory_budget_is_refused_with_its_size():
@@ -249,20 +249,20 @@ def test_plan_over_the_memory_budget_is_refused_with_its_size():
 
 def test_yaml_syntax_error_names_file_line_and_column(tmp_path, capsys):
     """Issue 12, item 11: Snakemake's loader says only "not valid JSON or YAML" for a --configfile;
-    `python -m replicate.config FILE` (the check the README points to) and every file the workflow
+    `python -m replicate.checker FILE` (the check the README points to) and every file the workflow
     reads itself (config.yaml, protocols) name the file, the line and the column."""
     f = tmp_path / "over.yaml"
     f.write_text("model:\n  dt_s: 0.01\n  sliding: [project\nanalysis:\n  d_c_mm: 2.0\n")
-    assert config.main([str(f)]) == 1
+    assert checker.main([str(f)]) == 1
     err = capsys.readouterr().err
     # libyaml says "did not find expected ',' or ']'", the pure-Python parser "expected ',' or ']', but
     # got ':'": the place and what was expected are the same
     assert f"{f}, line 4, column 9: not valid YAML: " in err and "expected ',' or ']'" in err
-    assert config.main([str(ROOT / "tests" / "tiny.yaml")]) == 0
+    assert checker.main([str(ROOT / "tests" / "tiny.yaml")]) == 0
     assert "valid:" in capsys.readouterr().out
     f.write_text("- 1\n")
     assert (
-        config.main([str(f)]) == 1
+        checker.main([str(f)]) == 1
         and "allowed: a mapping of config keys at the top level, got list" in capsys.readouterr().err
     )
 
@@ -272,7 +272,7 @@ def test_the_check_command_runs_as_a_module():
     import sys
 
     r = subprocess.run(
-        [sys.executable, "-m", "replicate.config", str(ROOT / "tests" / "tiny.yaml")],
+        [sys.executable, "-m", "replicate.checker", str(ROOT / "tests" / "tiny.yaml")],
         capture_output=True,
         text=True,
         timeout=120,
@@ -285,7 +285,7 @@ def test_every_open_choice_is_declared_once_and_the_studies_derive_from_it():
     choices: alone; a new choice there is a new sensitivity variant and (with a search) a new dimension."""
     from replicate import choices, plan
 
-    cfg = config.load(BASE)
+    cfg = checker.load(BASE)
     variants = plan.sensitivity_variants(cfg)
     for name, c in cfg["choices"].items():
         for vname, label, value in choices.alternatives(c):
@@ -309,7 +309,7 @@ def test_every_open_choice_is_declared_once_and_the_studies_derive_from_it():
         "variant": "burnin",
         "values": [400.0],
     }
-    v = plan.sensitivity_variants(config.load(more))["burnin400"]
+    v = plan.sensitivity_variants(checker.load(more))["burnin400"]
     assert v["analysis"]["burn_in_s"] == 400.0 and v["choice"] == "burn-in (s)"
     assert "config key choices.sliding.search: missing" in bad(lambda c: c["choices"]["sliding"].pop("search"))
 
@@ -324,7 +324,7 @@ def test_each_feature_checks_its_own_section():
         assert f"targets.{name}" not in src and f'["{name}"]' not in src, name
     for key in ("sensitivity.circle_lanes", "readings.runs", "readings.refine", "readings.calibration"):
         assert key not in src, key
-    cfg = config.load(read_yaml(ROOT / "config.yaml"))
+    cfg = checker.load(read_yaml(ROOT / "config.yaml"))
     assert figures.config_errors(cfg) == sensitivity.config_errors(cfg) == readings.config_errors(cfg) == []
     cfg["targets"]["fig4d"]["R_mm"] = 5.0
     cfg["targets"]["fig5"]["shard_duration_s"] = [1000.0]
@@ -347,7 +347,7 @@ def test_a_role_naming_a_folded_run_gets_the_run_it_was_folded_into():
     raw = read_yaml(ROOT / "config.yaml")
     raw["experiments"]["copy13"] = dict(raw["experiments"]["square_pe13"], lanes=2, shard_duration_s=1000.0)
     raw["targets"]["fig9"]["roles"]["rigid"] = "copy13"
-    p = plan.plan(config.load(raw), sensitivity=False)
+    p = plan.plan(checker.load(raw), sensitivity=False)
     assert "copy13" not in p["experiments"] and p["roles"]["fig9"]["rigid"] == "square_pe13"
     assert p["targets"]["fig9"][0] == "square_pe13"
 
@@ -360,15 +360,15 @@ def test_an_override_removes_an_entry_with_null():
     tiny = merge(BASE, read_yaml(ROOT / "tests" / "tiny.yaml"))
     gone = {"scenarios": {"search_best": None, "bodylength_exit": None}}
     with pytest.raises(config.ConfigError, match=r"sensitivity.scenarios.1: got 'bodylength_exit'"):
-        config.resolve_all(merge(tiny, gone), BASE)  # the study still names them: refused by name
-    r = config.resolve_all(merge(tiny, dict(gone, sensitivity={"scenarios": ["converged"]})), BASE)
+        checker.resolve_all(merge(tiny, gone), BASE)  # the study still names them: refused by name
+    r = checker.resolve_all(merge(tiny, dict(gone, sensitivity={"scenarios": ["converged"]})), BASE)
     assert [n for n in r["names"].values() if n and not n.startswith("family_")] == ["converged"]
     with pytest.raises(
         config.ConfigError, match=r"targets.fig8.roles.fluct: got 'square_pe13_dl', allowed: one of the experiments"
     ):
-        config.resolve_all(merge(tiny, {"experiments": {"square_pe13_dl": None}}), BASE)
+        checker.resolve_all(merge(tiny, {"experiments": {"square_pe13_dl": None}}), BASE)
     with pytest.raises(config.ConfigError, match=r"config key analysis.burn_in_s: got None"):
-        config.resolve_all(merge(tiny, {"analysis": {"burn_in_s": None}}), BASE)  # not a removable section: refused
+        checker.resolve_all(merge(tiny, {"analysis": {"burn_in_s": None}}), BASE)  # not a removable section: refused
 
 
 def test_the_checker_answers_help():
@@ -376,8 +376,8 @@ def test_the_checker_answers_help():
     import subprocess
     import sys
 
-    r = subprocess.run([sys.executable, "-m", "replicate.config", "--help"], capture_output=True, text=True)
-    assert r.returncode == 0 and "python -m replicate.config [OVERRIDE.yaml" in r.stdout and not r.stderr
+    r = subprocess.run([sys.executable, "-m", "replicate.checker", "--help"], capture_output=True, text=True)
+    assert r.returncode == 0 and "python -m replicate.checker [OVERRIDE.yaml" in r.stdout and not r.stderr
 
 
 @pytest.mark.parametrize("value, where", [("0x10", "results/scenarios/0x10"), ("null", "results/scenarios/null"),
@@ -391,7 +391,7 @@ def test_the_checker_reads_config_values_as_snakemake_does(value, where, tmp_pat
 
     over = tmp_path / "o.yaml"
     over.write_text("analysis: {d_c_mm: 2.5}\n")
-    r = subprocess.run([sys.executable, "-m", "replicate.config", str(over), "--config", f"scenario={value}"],
+    r = subprocess.run([sys.executable, "-m", "replicate.checker", str(over), "--config", f"scenario={value}"],
                        capture_output=True, text=True, cwd=ROOT)
     if where:
         assert r.returncode == 0 and f"-> {where}:" in r.stdout, r.stdout + r.stderr
@@ -416,7 +416,7 @@ def test_an_unbuildable_scenario_does_not_block_results_through_the_sensitivity_
     from replicate.base import merge
 
     over = {"scenarios": {"coarse": "tests/protocols/coarse_step.yaml"}, "sensitivity": {"scenarios": None}}
-    r = config.resolve_all(merge(BASE, over), BASE)
+    r = checker.resolve_all(merge(BASE, over), BASE)
     assert "coarse" in r["unbuildable"] and list(r["plans"])[0] == "results"
     variants = r["plans"]["results"]["sensitivity"]["variants"]
     assert "protocol_coarse" not in variants and "protocol_converged" in variants

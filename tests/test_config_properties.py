@@ -1,11 +1,11 @@
 """Validated means it builds, by property (issue 27): Hypothesis draws overrides from the schema.
 
 Each example overrides one to three keys of ``config.yaml`` + ``tests/tiny.yaml`` with values drawn
-from what the schema says of the key (workflow/schemas/config.schema.yaml): numbers at, just inside
+from what the schema says of the key (workflow/schemas/checker.schema.yaml): numbers at, just inside
 and just outside their bounds, zero, negatives, huge values, whole-number floats where an integer is
 asked for, values of the wrong type, names (good, too long, with a path in them), lists (empty, one
 item, duplicates), and polygons.  The property: the workflow's own parse-time check
-(``config.resolve_all``, what ``snakemake`` and ``python -m replicate.config`` run) either accepts
+(``checker.resolve_all``, what ``snakemake`` and ``python -m replicate.checker`` run) either accepts
 the config or refuses it with a ConfigError that names a key it was given; nothing else is raised.
 
 Examples: ``REPLICATE_HYPOTHESIS_EXAMPLES`` (default 200, the CI's share: about 30 s on the 2-core
@@ -29,7 +29,7 @@ hypothesis = pytest.importorskip("hypothesis")
 from hypothesis import HealthCheck, event, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from replicate import config  # noqa: E402
+from replicate import checker  # noqa: E402
 from replicate.base import ROOT, ConfigError, merge, read_yaml  # noqa: E402
 
 EXAMPLES = int(os.environ.get("REPLICATE_HYPOTHESIS_EXAMPLES", "200"))
@@ -37,7 +37,7 @@ BUILD = os.environ.get("REPLICATE_HYPOTHESIS_BUILD") == "1"
 
 BASE = read_yaml(ROOT / "config.yaml")
 TINY = merge(BASE, read_yaml(ROOT / "tests" / "tiny.yaml"))
-SCHEMA = config.schema()
+SCHEMA = checker.schema()
 
 
 def _deref(sch: dict) -> dict:
@@ -133,7 +133,7 @@ def _check(over: dict) -> dict | None:
     """resolve_all on the merged config: its result, or None when refused cleanly."""
     cfg = merge(copy.deepcopy(TINY), copy.deepcopy(over))
     try:
-        return config.resolve_all(cfg, BASE)
+        return checker.resolve_all(cfg, BASE)
     except ConfigError as e:
         assert str(e).strip(), "an empty refusal"
         return None
@@ -150,7 +150,7 @@ def test_every_drawn_override_is_accepted_or_refused_by_name(drawn):
     over, keys = drawn
     cfg = merge(copy.deepcopy(TINY), copy.deepcopy(over))
     try:
-        r = config.resolve_all(cfg, BASE)
+        r = checker.resolve_all(cfg, BASE)
     except ConfigError as e:
         msg = str(e)
         assert msg.strip(), "an empty refusal"

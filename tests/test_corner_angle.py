@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from replicate import config, dynamics, geometry, paper, plan, scorecard, trapping
+from replicate import checker, config, dynamics, geometry, paper, plan, scorecard, trapping
 from replicate.figures import corner_angle
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -62,7 +62,7 @@ def test_vertex_start_refusals():
 
 
 def _plan():
-    return plan.plan(config.load(copy.deepcopy(BASE)))
+    return plan.plan(checker.load(copy.deepcopy(BASE)))
 
 
 def test_plan_reuses_the_square_runs_and_keeps_vertex_starts_apart():
@@ -94,7 +94,7 @@ def test_durations_must_match_the_pe_list():
         config.ConfigError,
         match=rf"targets.corner_angle.shard_duration_s: got 1 durations, allowed: one per Pe \({n_pe}\)",
     ):
-        plan.plan(config.load(cfg))
+        plan.plan(checker.load(cfg))
 
 
 @pytest.mark.parametrize(
@@ -114,7 +114,7 @@ def test_bad_corner_angle_settings_are_named(edit, message):
     cfg = copy.deepcopy(BASE)
     edit(cfg["targets"]["corner_angle"])
     with pytest.raises(config.ConfigError, match=message):
-        plan.plan(config.load(cfg))
+        plan.plan(checker.load(cfg))
 
 
 @pytest.mark.parametrize("edit", [lambda c: c["targets"]["corner_angle"].__setitem__("side_mm", 30.0),
@@ -125,7 +125,7 @@ def test_a_square_chamber_that_is_not_the_40_mm_square_is_not_reused(edit):
     gets a square of its own of side side_mm (a user who resizes the paper's square changes no angle)."""
     cfg = copy.deepcopy(BASE)
     edit(cfg)
-    p = plan.plan(config.load(cfg))
+    p = plan.plan(checker.load(cfg))
     t = cfg["targets"]["corner_angle"]
     name = p["roles"]["corner_angle"]["angles"][t["sides"].index(4) + len(t["sides"]) * t["Pe"].index(13.0)]
     assert name == "ngon4_pe13"

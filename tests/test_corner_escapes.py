@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import yaml
 
-from replicate import config, figures, plan
+from replicate import checker, config, figures, plan
 from replicate.figures import corner_escapes
 from replicate.fits import Estimate
 
@@ -24,7 +24,7 @@ def test_every_sliding_realisation_meets_every_wall_rule():
 
 
 def test_its_runs_start_at_the_vertex_without_translational_noise_at_every_dt():
-    p = plan.plan(config.load(copy.deepcopy(BASE)))
+    p = plan.plan(checker.load(copy.deepcopy(BASE)))
     t = BASE["targets"]["corner_escapes"]
     runs = p["roles"]["corner_escapes"]["escapes"]
     assert len(runs) == 9 * len(t["dt_s"])
@@ -40,7 +40,7 @@ def test_a_chamber_that_is_not_a_square_is_refused_by_name():
     cfg = copy.deepcopy(BASE)
     cfg["targets"]["corner_escapes"]["chamber"] = "circle20"
     with pytest.raises(config.ConfigError, match=r"targets.corner_escapes.chamber: got 'circle20', allowed: one of"):
-        config.load(cfg)
+        checker.load(cfg)
 
 
 def test_the_extrapolation_recovers_a_straight_line_and_its_intercept_se():

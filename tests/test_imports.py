@@ -82,6 +82,41 @@ def test_the_cycle_finder_finds_a_cycle():
     assert _cycle({"a": {"b"}, "b": set()}) is None
 
 
+def _function_imports(source: str, name: str) -> list[str]:
+    """The imports of this package's own modules inside a function of ``source`` (the file ``name``)."""
+    out = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for n in ast.walk(node):
+                if (isinstance(n, ast.ImportFrom) and (n.level or (n.module or "").startswith("replicate"))) or (
+                        isinstance(n, ast.Import) and any(a.name.startswith("replicate") for a in n.names)):
+                    out.append(f"{name}:{n.lineno}: {ast.unparse(n)}")
+    return out
+
+
+def test_no_function_imports_a_module_of_the_package():
+    """A module's project imports are at its top, where a reader (and the import graph) sees them: an
+    import inside a function hid a cycle or a broken floor.  Lazy imports of third-party libraries (to
+    cut a job's start-up) are not counted."""
+    found = [m for f in sorted(PACKAGE.rglob("*.py")) for m in _function_imports(f.read_text(), f.name)]
+    assert not found, "\n".join(found)
+    probe = "import numpy\n\ndef f():\n    import scipy\n    from . import geometry\n    import replicate.plan\n"
+    assert _function_imports(probe, "probe.py") == ["probe.py:5: from . import geometry",
+                                                    "probe.py:6: import replicate.plan"]  # (the check can fail)
+
+
+def test_config_imports_nothing_above_the_ground_floor():
+    """replicate.config holds the schema machinery and the core sections' checks; the whole check
+    (each feature's, the scenarios', the plans) is replicate.checker, the top floor of the check."""
+    g = _graph()
+    assert g["replicate.config"] <= {"replicate.base", "replicate.choices", "replicate.geometry", "replicate.walls"}, g[
+        "replicate.config"]
+    assert {"replicate.config", "replicate.figures", "replicate.plan"} <= g["replicate.checker"]
+    below = {m for m, deps in g.items() if "replicate.checker" in deps}
+    assert below <= {"replicate.readings.families", "replicate.readings.record", "replicate.readings.verify",
+                     "replicate.dev.convergence"}, below
+
+
 def test_a_rule_depends_on_the_kernel_only_where_it_runs_it():
     """Issue 23, item 5: file I/O (simio) and running a shard (shards) are apart, so editing the kernel
     reruns no plot, no fit and no analysis of a figure that does not run the kernel itself."""

@@ -15,7 +15,7 @@ import pytest
 import yaml
 from tolerances import N_SE
 
-from replicate import analysis, config, dynamics, events, fits, geometry
+from replicate import analysis, checker, config, dynamics, events, fits, geometry
 
 #: metric -> (value, se) of the one-rod kernel at commit a44ed1d (results/metrics/*.json)
 REFERENCE = {
@@ -29,7 +29,7 @@ REFERENCE = {
     "corner_fraction_Pe200": (0.7753, 0.0035),
 }
 
-CFG = config.load(yaml.safe_load(open(config.ROOT / "config.yaml")))
+CFG = checker.load(yaml.safe_load(open(config.ROOT / "config.yaml")))
 AN = CFG["analysis"]
 SQ = {"shape": "square", "size_mm": 40.0}
 

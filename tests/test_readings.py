@@ -12,14 +12,14 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from replicate import analysis, config, events, readings, shards, simio
+from replicate import analysis, checker, config, events, readings, shards, simio
 from replicate.figures import fig9
 from replicate.figures.context import MeasureContext
 from replicate.readings import summary as readings_summary
 
 ROOT = Path(__file__).resolve().parents[1]
-FULL = config.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
-CFG = config.load(
+FULL = checker.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
+CFG = checker.load(
     config.merge(
         yaml.safe_load((ROOT / "config.yaml").read_text()), yaml.safe_load((ROOT / "tests" / "tiny.yaml").read_text())
     )
@@ -278,7 +278,7 @@ def test_no_reading_statements_need_every_combination_evaluated():
 def test_unknown_claim_ids_are_refused():
     base = yaml.safe_load((ROOT / "config.yaml").read_text())
     try:
-        config.load(config.merge(base, {"readings": {"validation": ["S_nope"]}}))
+        checker.load(config.merge(base, {"readings": {"validation": ["S_nope"]}}))
     except config.ConfigError as e:
         assert "config key readings.validation: got 'S_nope', allowed: a claim id" in str(e)
     else:
@@ -359,7 +359,7 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     assert (tmp_path / "results" / "figures" / "readings.png").stat().st_size > 1000
     best = yaml.safe_load((out / "best_reading.yaml").read_text())
     assert set(best) == {"model", "analysis"} and "corner_normal" in best["model"]
-    assert config.overlay_errors(config.load(yaml.safe_load((ROOT / "config.yaml").read_text())), best) == []
+    assert checker.overlay_errors(checker.load(yaml.safe_load((ROOT / "config.yaml").read_text())), best) == []
 
 
 def test_pareto_front_is_the_set_no_reading_beats_on_both():

@@ -8,10 +8,10 @@ import shutil
 import pytest
 import yaml
 
-from replicate import config, provenance, scorecard
+from replicate import checker, provenance, scorecard
 from replicate.readings import families, record, verify
 
-CFG = config.load(yaml.safe_load((record.REPO / "config.yaml").read_text()))
+CFG = checker.load(yaml.safe_load((record.REPO / "config.yaml").read_text()))
 
 
 def test_the_committed_record_matches_this_checkout():

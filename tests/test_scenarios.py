@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from replicate import analysis, base, config, plan, scenarios
+from replicate import analysis, base, checker, config, plan, scenarios
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
@@ -27,12 +27,16 @@ def jobs(out: str) -> set[str]:
 
 # ---------------------------------------------------------------------- keys and resolution
 def _spec():
-    cfg = config.load(BASE)
+    cfg = checker.load(BASE)
     return plan.plan(cfg, sensitivity=False)["experiments"]["square_pe13"], cfg
 
 
-def test_the_planner_and_the_analysis_agree_on_the_analysis_keys():
-    assert scenarios.ANALYSIS_KEYS == analysis.ANALYSIS_KEYS
+def test_the_analysis_keys_are_one_list_of_analysis_settings():
+    """One definition (replicate.scenarios), which the analysis uses for what it records; each is a key
+    of the config's analysis section."""
+    spec, cfg = _spec()
+    assert analysis.ANALYSIS_KEYS is scenarios.ANALYSIS_KEYS
+    assert set(scenarios.ANALYSIS_KEYS) < set(cfg["analysis"]), set(scenarios.ANALYSIS_KEYS) - set(cfg["analysis"])
 
 
 def test_a_run_is_keyed_by_what_its_shards_depend_on():
@@ -58,7 +62,7 @@ def test_a_run_is_keyed_by_what_its_shards_depend_on():
 
 
 def test_resolve_in_place_and_named():
-    load = lambda raw, active: config.load(raw, scenarios=active)  # noqa: E731
+    load = lambda raw, active: checker.load(raw, scenarios=active)  # noqa: E731
     over = config.merge(BASE, {"analysis": {"d_c_mm": 2.5}})
     r = scenarios.resolve(over, BASE, load)
     assert r["active"] == "results" and r["overridden"] == ["analysis.d_c_mm"]
@@ -92,7 +96,7 @@ def test_one_rule_for_a_named_scenario():
     """Issue 39, items 1, 3, 4: config.yaml, then the protocol declared for the name (in config.yaml
     or an override file), then overrides of keys the protocol does not set; a contradicting override,
     an undeclared name without overrides and a near-miss of a declared name are refused."""
-    load = lambda raw, active: config.load(raw, scenarios=active)  # noqa: E731
+    load = lambda raw, active: checker.load(raw, scenarios=active)  # noqa: E731
     # 1: declared in an override file, built by name: its protocol applies (it did not)
     decl = config.merge(BASE, {"scenarios": {"x": "protocols/converged.yaml"}})
     r = scenarios.resolve(dict(decl, scenario="x"), BASE, load)

@@ -12,6 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import events, geometry, observables, simio
+from .base import differences
+from .scenarios import ANALYSIS_KEYS, sim_spec
 
 
 def sample(data: dict, burn_in_s: float, sample_interval_s: float) -> dict:
@@ -91,8 +93,6 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
     }
 
 
-#: The analysis keys the observables and stays depend on (the rest only enter the fits).
-ANALYSIS_KEYS = ("d_c_mm", "sample_interval_s", "contact_rule", "stay_end_rule", "min_exit_s", "burn_in_s")
 
 #: Per-sample arrays (concatenated over shards, with a shard index alongside).
 _SAMPLES = {
@@ -150,7 +150,6 @@ def made_from(spec: dict, params: dict) -> dict:
     the file so that a file copied or left over under another key is caught (:func:`mismatch`)."""
     import json
 
-    from .scenarios import sim_spec
 
     return json.loads(json.dumps({"spec": sim_spec(spec), "analysis": {k: params[k] for k in ANALYSIS_KEYS}}))
 
@@ -159,7 +158,6 @@ def mismatch(data: dict, spec: dict, params: dict) -> str | None:
     """Why the loaded analysis file ``data`` is not run ``spec`` under analysis ``params``, or None."""
     import json
 
-    from .base import differences
 
     if "made_from" not in data:
         return "it records no run and analysis settings (made by older code): remove it and rerun"

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from . import geometry
+from . import geometry, simio
 
 #: RGB colours (0-255) of the movie's elements
 COLOURS = {
@@ -313,7 +313,6 @@ def render(path: str, poster: str, sc: Scene, fps: float, *, crf: int = 23, post
     import imageio_ffmpeg
     from PIL import Image, PngImagePlugin
 
-    from . import simio
 
     t_start = time.perf_counter()
     n = len(sc.head)

@@ -20,7 +20,9 @@ import math
 import re
 from pathlib import Path
 
-from . import figures, provenance, scorecard
+from . import discussion as disc
+from . import figures, provenance, rescience, scorecard, sensitivity
+from .readings import record
 
 TEMPLATE = provenance.PACKAGE.parents[1] / "workflow" / "article" / "article.md.j2"
 #: the paper (names it in the article's header)
@@ -74,9 +76,6 @@ def discussion(root: Path, cfg: dict, metrics: dict, claims: dict, with_readings
     """The discussion of the discrepancy (replicate.discussion), the readings search's record
     (replicate.readings.record: live where built and fresh, else the committed one) and what a
     ReScience replication states (replicate.rescience)."""
-    from . import discussion as disc
-    from . import rescience, sensitivity
-    from .readings import record
 
     sens_file = root / "metrics" / "sensitivity.json"
     sens = json.load(open(sens_file)) if sens_file.is_file() else {}

@@ -118,6 +118,9 @@ def multiple(x: float, of: float) -> bool:
     return abs(n - round(n)) <= 1e-9 * max(1.0, n) and round(n) >= 1
 
 
+#: longest run name, a generated one or a user's experiment (it becomes a file name's stem)
+RUN_NAME_MAX = 100
+
 #: A name that becomes one path component (a scenario's folder): letters, digits, ``_ . -``, at
 #: most 64 characters, not ``.`` or ``..`` and not starting with a dot (no hidden folders).
 SAFE_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")

@@ -6,7 +6,7 @@ one choice at a time) and, optionally, the readings search's grid (``search``: e
 evaluated, in a full factorial with the other choices').  Derived
 from here: the sensitivity study's variants (:func:`sensitivity_variants`, through
 ``replicate.plan``), the readings search's space (:func:`readings_space`, filled into
-``readings.simulation`` / ``readings.analysis`` by :func:`replicate.config.load`), and the check
+``readings.simulation`` / ``readings.analysis`` by :func:`replicate.config.validated`), and the check
 that a declared scenario (a protocol) sets only keys that are choices or model/analysis keys.
 
 A choice that only means something where another holds (the corner normal of the literal wall rule)

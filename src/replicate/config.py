@@ -1,29 +1,30 @@
-"""Configuration: the one place a config is read and validated.
+"""Configuration, the ground floor of its check: the schema machinery and the checks of the core sections.
 
-The workflow calls :func:`load` once at parse time (``workflow/rules/common.smk``), so a bad config
-fails before any job starts, with a message naming the key, the value and what is allowed:
-finiteness, the JSON schema (``workflow/schemas/config.schema.yaml``, defaults filled in), semantic
-checks (chambers, experiments, the runs figures name by role, intervals, protocol overlays), and
-each feature's own checks of its section (``config_errors`` of replicate.figures, .sensitivity and
-.readings).  The
-runs the config implies are planned and validated by :mod:`replicate.plan`.  Everything a job needs
-reaches it through Snakemake ``params:`` built from what these return.
+Read and validate a config with :func:`replicate.checker.load` (the whole check, what the workflow runs
+once at parse time in ``workflow/rules/common.smk``).  This module holds what that check is built from
+and imports nothing above the ground floor (base, choices, geometry): the JSON schema's validator with
+defaults filled in (``workflow/schemas/config.schema.yaml``; each figure's ``targets.<name>`` entry is
+its own module's, added by the checker), finiteness, the size bound, the readings search's derived
+space (:func:`validated`) and the semantic checks of the core sections (model, chambers, experiments,
+analysis, the runs figures name by role: :func:`core_errors`).  Each feature's own checks of its
+section live with the feature (``config_errors`` of replicate.figures, .sensitivity, .readings).
 """
 from __future__ import annotations
 
 import copy
 import functools
 import math
-from pathlib import Path
 
+import numpy as np
 import yaml
 from jsonschema import Draft7Validator, validators
 
-from . import choices
+from . import choices, geometry
 
 # re-exported: the ground floor
 from .base import (  # noqa: F401
     ROOT,
+    RUN_NAME_MAX,
     ConfigError,
     config_arg_errors,
     merge,
@@ -97,10 +98,9 @@ def _allowed(err) -> str:
     return f"{v} {val!r}"
 
 
-def _leaf_check(key: str):
-    """A check of one value of config key ``key`` (dotted) against its schema: value -> why it is
-    refused, or None; None if the schema has no such key."""
-    doc = _schema()
+def _leaf_check(key: str, doc: dict):
+    """A check of one value of config key ``key`` (dotted) against its entry in the schema ``doc``:
+    value -> why it is refused, or None; None if the schema has no such key."""
     node = doc
     for part in key.split("."):
         props = node.get("properties", {})
@@ -120,28 +120,23 @@ def _key(path) -> str:
     return ".".join(str(p) for p in path) or "(top level)"
 
 
-def schema() -> dict:
-    """The config's JSON schema: workflow/schemas/config.schema.yaml, plus the ``targets.<name>``
-    entry of every figure module that carries its own (``CONFIG_SCHEMA``, replicate.figures).
-    A new copy each call (the validator fills defaults in from it); the file is parsed once."""
-    return copy.deepcopy(_schema())
-
-
 @functools.lru_cache(maxsize=1)
-def _schema() -> dict:
-    from . import figures
-
-    doc = yaml.load(SCHEMA.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
-    targets = doc["properties"]["targets"]["properties"]
-    for name, fig in figures.REGISTRY.items():
-        if fig.CONFIG_SCHEMA is not None and name not in targets:
-            targets[name] = dict(fig.CONFIG_SCHEMA, default=fig.CONFIG_SCHEMA.get("default", {}))
-    return doc
+def _base_schema() -> dict:
+    return yaml.load(SCHEMA.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
-def _schema_errors(cfg: dict) -> list[str]:
+def base_schema() -> dict:
+    """workflow/schemas/config.schema.yaml, without the figures' own ``targets.<name>`` entries
+    (:func:`replicate.checker.schema` adds them).  A new copy each call (the validator fills defaults
+    in from it); the file is parsed once."""
+    return copy.deepcopy(_base_schema())
+
+
+def schema_errors(cfg: dict, doc: dict) -> list[str]:
+    """Every way ``cfg`` breaks the JSON schema ``doc`` (defaults are filled into ``cfg`` on the way),
+    each naming the key, the value and what is allowed."""
     msgs = []
-    for err in sorted(_Validator(schema()).iter_errors(cfg), key=lambda e: list(map(str, e.absolute_path))):
+    for err in sorted(_Validator(copy.deepcopy(doc)).iter_errors(cfg), key=lambda e: list(map(str, e.absolute_path))):
         path = list(err.absolute_path)
         if err.validator == "additionalProperties":
             allowed = sorted(err.schema.get("properties", {}))
@@ -155,141 +150,78 @@ def _schema_errors(cfg: dict) -> list[str]:
     return msgs
 
 
-def load(config: dict, scenarios: bool = True) -> dict:
-    """Validate ``config`` (as Snakemake merged it) and return a new dict with defaults filled in.
-    ``scenarios=False`` skips the check of the declared scenarios' overlays (a scenario's own config,
-    whose overlays the default's check has seen).
-
-    Raises ConfigError listing every problem found.
-    """
-    big = size_error(config)  # before anything walks it (issue 39, item 10)
+def validated(config: dict, doc: dict) -> dict:
+    """``config`` (as Snakemake merged it) checked against the schema ``doc`` (size, finiteness, the
+    schema with defaults filled in, the declared choices) and returned as a new dict with defaults
+    filled in and the readings search's space derived (readings.simulation / readings.analysis from
+    ``choices:``).  Raises ConfigError listing every problem found.  The semantic checks come after
+    (:func:`core_errors` and each feature's, in :func:`replicate.checker.load`)."""
+    big = size_error(config)  # before anything walks it: a config of millions of entries
     if big:
         raise ConfigError(f"invalid configuration:\n  {big}")
     cfg = copy.deepcopy(dict(config))
-    given = _pop_derived(cfg)
-    msgs = _nonfinite(cfg) or _schema_errors(cfg)
+    given = pop_derived(cfg)
+    msgs = nonfinite(cfg) or schema_errors(cfg, doc)
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
-    msgs = choices.errors(cfg, _leaf_check)
+    msgs = choices.errors(cfg, lambda key: _leaf_check(key, doc))
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
-    # the readings search's space, derived from choices: (readings.simulation / readings.analysis)
     cfg["readings"].update(choices.readings_space(cfg))
     for k, v in given.items():  # a config loaded before (its derived space) is loaded again as it was
         if v != cfg["readings"][k]:
             raise ConfigError(
                 f"invalid configuration:\n  config key readings.{k}: got {v!r}, allowed: nothing (the readings "
-                "search's "
-                f"space is derived from choices: set choices.<name>.search instead)"
+                "search's space is derived from choices: set choices.<name>.search instead)"
             )
-    msgs = _semantic_errors(cfg) + (_scenario_errors(cfg) if scenarios else [])
-    if msgs:
-        raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
     return cfg
 
 
-def _pop_derived(cfg: dict) -> dict:
-    """Remove (and return) what :func:`load` derives: readings.simulation and readings.analysis."""
+def pop_derived(cfg: dict) -> dict:
+    """Remove (and return) what :func:`validated` derives: readings.simulation and readings.analysis."""
     r = cfg.get("readings")
     if not isinstance(r, dict):
         return {}
     return {k: r.pop(k) for k in ("simulation", "analysis") if k in r}
 
 
-def _nonfinite(tree, path=()) -> list[str]:
+def nonfinite(tree, path=()) -> list[str]:
     """Every NaN or infinity in the config (each bound check of the schema is false for NaN)."""
     if isinstance(tree, dict):
-        return [m for k, v in tree.items() for m in _nonfinite(v, path + (k,))]
+        return [m for k, v in tree.items() for m in nonfinite(v, path + (k,))]
     if isinstance(tree, list):
-        return [m for i, v in enumerate(tree) for m in _nonfinite(v, path + (i,))]
+        return [m for i, v in enumerate(tree) for m in nonfinite(v, path + (i,))]
     if isinstance(tree, float) and not math.isfinite(tree):
         return [f"config key {_key(path)}: got {tree!r}, allowed: a finite number"]
     return []
 
 
-#: what a declared scenario's file may set: the reading (model, analysis) and, where a reading
-#: needs finer frames than a figure records, that figure's target settings (its record interval)
-SCENARIO_SECTIONS = ("model", "analysis", "targets", "experiments")
-
-
-def _scenario_errors(cfg: dict) -> list[str]:
-    """A declared scenario (``scenarios:``, replicate.scenarios) is a safe folder name and a YAML file
-    inside this repository (a relative path, no ``..``: the recorded git commit pins it) setting
-    only the :data:`SCENARIO_SECTIONS`; the config with it merged in must pass the same checks (an
-    unknown key, say, would otherwise be dropped silently)."""
-    msgs = []
-    for name, path in cfg["scenarios"].items():
-        key = f"scenarios.{name}"
-        why = safe_name_error(name, "scenarios")
-        if why:
-            msgs.append(why)
-            continue
-        rel = Path(path)
-        if rel.is_absolute() or ".." in rel.parts or not (ROOT / rel).resolve().is_relative_to(ROOT):
-            msgs.append(
-                f"config key {key}: got {path!r}, allowed: a relative path inside the repository {ROOT} (no '..')"
-            )
-            continue
-        f = ROOT / rel
-        if not f.is_file():
-            msgs.append(f"config key {key}: got {path!r}, allowed: a YAML file under {ROOT} (no such file)")
-            continue
-        try:
-            over = read_yaml(f) or {}
-        except ConfigError as e:
-            msgs.append(f"config key {key}: got {path!r}, allowed: a YAML file ({e})")
-            continue
-        if not isinstance(over, dict) or set(over) - set(SCENARIO_SECTIONS):
-            msgs.append(
-                f"config key {key}: {path} may set only the sections {', '.join(map(repr, SCENARIO_SECTIONS))}, got "
-                f"{sorted(over) if isinstance(over, dict) else type(over).__name__}"
-            )
-            continue
-        msgs += [f"{m} (in scenario {name!r}, {path})" for m in overlay_errors(cfg, over)]
-    for i, n in enumerate(cfg["sensitivity"].get("scenarios") or []):
-        if n not in cfg["scenarios"]:
-            msgs.append(f"config key sensitivity.scenarios.{i}: got {n!r}, allowed: one of the declared scenarios "
-                        f"{sorted(cfg['scenarios'])}")
-    return msgs
-
-
-def overlay_errors(cfg: dict, over: dict) -> list[str]:
-    """What is wrong with the overlay ``over`` itself on the validated ``cfg``: its keys and values
-    checked by the schema, and the model's own consistency (length bounds around l_r).  How its
-    values fit the rest of the config (a sampling interval against an experiment's frames, its runs'
-    tiling: plan._plan_errors) is not its fault: a scenario that does not fit is left out of the
-    run as unbuildable and named when asked for (replicate.scenarios.resolve), so a declared
-    scenario never blocks results/ because of a user's own experiment."""
-    merged = merge({k: v for k, v in cfg.items() if k != "scenarios"}, over)
-    merged["scenarios"] = {}
-    _pop_derived(merged)
-    sub = _nonfinite(over) or _schema_errors(merged)
-    if not sub:
-        merged["readings"].update(choices.readings_space(merged))
-    return sub or [m for m in _semantic_errors(merged) if m.startswith("config key model.")]
-
-
-def _semantic_errors(cfg: dict) -> list[str]:
-    from . import geometry
-    from .plan import RUN_NAME_MAX
-
+def name_errors(cfg: dict) -> list[str]:
+    """The first semantic checks of the schema-valid ``cfg``, before any other: the length bounds
+    around l_r and safe chamber and run names (names become file names)."""
     msgs = []
     m = cfg["model"]
-    dt = m["dt_s"]
     L = m["length"]
     if not L["l_min_mm"] <= m["l_r_mm"] <= L["l_max_mm"]:
         msgs.append(
             f"config key model.length: got l_min_mm={L['l_min_mm']}, l_max_mm={L['l_max_mm']} with "
-            f"l_r_mm={m['l_r_mm']}, "
-            "allowed: l_min_mm <= l_r_mm <= l_max_mm"
+            f"l_r_mm={m['l_r_mm']}, allowed: l_min_mm <= l_r_mm <= l_max_mm"
         )
-    for section in ("chambers", "experiments"):  # names become file names: safe ones only (issue 27)
+    for section in ("chambers", "experiments"):  # names become file names: safe ones only
         for name in cfg[section]:
             why = safe_name_error(name, f"{section}.{name}", RUN_NAME_MAX)
             if why:
                 msgs.append(why)
-    if msgs:
-        return msgs
+    return msgs
+
+
+def core_errors(cfg: dict) -> list[str]:
+    """The semantic checks of the core sections of ``cfg`` (schema-valid, its names checked by
+    :func:`name_errors`): each chamber's shape, the runs and chambers figures name, every
+    experiment's intervals against dt and the sampling interval, the histograms' bin counts, the
+    corner region's radius against the chambers."""
+    msgs = []
+    dt = cfg["model"]["dt_s"]
     for name, spec in cfg["chambers"].items():
         key = f"chambers.{name}"
         if spec["shape"] == "polygon" and "vertices" not in spec:
@@ -352,11 +284,7 @@ def _semantic_errors(cfg: dict) -> list[str]:
                 "bins over "
                 f"the {span:.4g} {what})"
             )
-    msgs += _corner_radius_errors(cfg)
-    from . import figures, readings, sensitivity
-
-    # each feature checks its own section (what its schema cannot say)
-    return msgs + figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
+    return msgs + _corner_radius_errors(cfg)
 
 
 def _corner_radius_errors(cfg: dict) -> list[str]:
@@ -366,10 +294,6 @@ def _corner_radius_errors(cfg: dict) -> list[str]:
     chamber (d_c 50 mm in the 40 mm square gave a calibrated-looking Pe).  Checked for the analysis's
     d_c and for every d_c the sensitivity study (choices.d_c_mm.values) and the readings search
     (choices.d_c_mm.search) use, in every chamber a named experiment or target uses."""
-    import numpy as np
-
-    from . import geometry
-
     used = {e["chamber"] for e in cfg["experiments"].values()} | {
         t["chamber"] for t in cfg["targets"].values() if "chamber" in t}
     walls = {}
@@ -394,100 +318,3 @@ def _corner_radius_errors(cfg: dict) -> list[str]:
         for key, x in values
         if isinstance(x, (int, float)) and not x < shortest / 2
     ]
-
-
-def resolve_all(config: dict, base: dict) -> dict:
-    """Every parse-time check of the workflow, in one place: what ``workflow/rules/common.smk`` runs
-    before any rule is defined, and what ``python -m replicate.config`` runs (so the two agree).
-
-    ``config`` is Snakemake's merged config (``config.yaml`` + ``--configfile`` + ``--config``),
-    ``base`` the raw ``config.yaml``.  Resolves the scenarios (replicate.scenarios.resolve:
-    results/'s config validated first, then every declared one) and plans every root's runs
-    (replicate.plan).  A declared scenario whose config or runs cannot be built is left out and
-    named in ``unbuildable``; the active root's failing is a ConfigError.
-
-    Returns resolve()'s dict plus ``plans`` (root -> plan) and ``cfgs`` (root -> validated config,
-    the roots planned)."""
-    from . import plan as plan_
-    from . import scenarios
-
-    big = size_error(config)  # before anything walks it (issue 39, item 10)
-    if big:
-        raise ConfigError(f"invalid configuration:\n  {big}")
-    # an override removes an experiment, chamber, scenario or choice by setting it to null (base.REMOVABLE)
-    scen = scenarios.resolve(without_removed(config), base, lambda raw, active: load(raw, scenarios=active))
-    cfgs, plans = {}, {}
-    # results/ last: a declared scenario whose runs cannot be built is left out of its sensitivity study too
-    order = sorted(scen["configs"], key=lambda r: r == scenarios.DEFAULT_ROOT)
-    for root in order:
-        cfg = scen["configs"][root]
-        try:
-            plans[root] = plan_.plan(cfg, sensitivity=root == scenarios.DEFAULT_ROOT,
-                                     skip_scenarios=tuple(scen["unbuildable"]))
-            cfgs[root] = cfg
-        except ConfigError as err:
-            name = scen["names"][root]
-            if name is None or root == scen["active"]:
-                raise ConfigError(f"scenario {name!r}: {err}" if name else str(err)) from None
-            scen["unbuildable"][name] = str(err)
-    keep = [r for r in scen["configs"] if r in plans]  # the roots in resolve()'s order (results/ first)
-    return dict(scen, plans={r: plans[r] for r in keep}, cfgs={r: cfgs[r] for r in keep})
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m replicate.config [OVERRIDE.yaml ...] [--config scenario=NAME]``: check config.yaml
-    merged with the overrides (in order, as ``--configfile`` merges them) exactly as the workflow
-    will (:func:`resolve_all`), without running anything.
-
-    Snakemake's own loader reports a YAML syntax error in a ``--configfile`` without the file or the
-    line ("Config file is not valid JSON or YAML"); this names both.
-    """
-    import sys
-
-    args = list(sys.argv[1:] if argv is None else argv)
-    if any(a in ("-h", "--help") for a in args):
-        print(main.__doc__.split("\n\n")[0].replace("``", ""))
-        return 0
-    given = {}  # --config KEY=VALUE pairs, as Snakemake reads them (scenario=NAME, compare_scenarios=[...])
-    while "--config" in args:
-        k = args.index("--config")
-        for pair in args[k + 1:]:
-            if pair.startswith("--") or "=" not in pair:
-                break
-            key, value = pair.split("=", 1)
-            given[key] = value
-        args = args[:k] + [a for a in args[k + 1:] if a.startswith("--") or "=" not in a]
-    files = [ROOT / "config.yaml"] + [Path(a) for a in args]
-    from snakemake.cli import parse_config  # --config values read exactly as Snakemake reads them
-
-    raw = [f"{k}={v}" for k, v in given.items()]
-    given = parse_config(raw)
-    bad = config_arg_errors(raw)
-    if bad:
-        print("\n".join(bad), file=sys.stderr)
-        return 1
-    try:
-        cfg: dict = {}
-        for f in files:
-            over = read_yaml(f)
-            if not isinstance(over, dict):
-                raise ConfigError(f"{f}: allowed: a mapping of config keys at the top level, got {type(over).__name__}")
-            cfg = merge(cfg, over)
-        r = resolve_all(dict(cfg, **given), read_yaml(ROOT / "config.yaml"))
-    except (ConfigError, OSError) as e:
-        print(e, file=sys.stderr)
-        return 1
-    p = r["plans"][r["active"]]
-    left = "".join(
-        f"\n  scenario {n!r} cannot be built (left out of the run): {why.splitlines()[-1].strip()}"
-        for n, why in r["unbuildable"].items()
-    )
-    print(
-        f"valid: {', '.join(map(str, files))} -> {r['active']}: {len(p['experiments'])} runs for {len(p['targets'])} "
-        f"targets{left}"
-    )
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -19,6 +19,8 @@ from __future__ import annotations
 import math
 import re
 
+from .sensitivity import Z_SIGNIFICANT
+
 #: the sensitivity study's numbers the discussion tabulates (replicate.sensitivity.NUMBERS keys)
 TABLED = ("tau13", "tau_a", "tau_b", "circle", "pe37")
 
@@ -107,7 +109,6 @@ def questions(sens: dict, claims: dict, numbers: list[tuple]) -> list[dict]:
     """The open choices whose effect alone on a claim exceeds its tolerance and is significant: per
     choice, the claims it moves by more than their tolerance (the largest effect per claim).
     ``claims``: scorecard rows by id (with ``tol``); ``numbers``: replicate.sensitivity.NUMBERS."""
-    from .sensitivity import Z_SIGNIFICANT
 
     claim_of = {n[0]: n[4] for n in numbers}
     out: dict = {}

@@ -13,12 +13,10 @@ from __future__ import annotations
 import json
 import math
 
-from . import choices
-from .base import ROOT, ConfigError, differences, merge, multiple, read_yaml, safe_name_error
+from . import choices, figures
+from .base import ROOT, RUN_NAME_MAX, ConfigError, differences, merge, multiple, read_yaml, safe_name_error
+from .dynamics import RodModel
 from .placement import MIN_PLACEMENT_SHARE, placement_share, rod_fits
-
-#: longest run name (a generated one; a user's experiment name: replicate.config)
-RUN_NAME_MAX = 100
 
 
 # ---------------------------------------------------------------------- experiments
@@ -67,7 +65,7 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dic
     "roles": target -> role -> experiment (or list), "frames": target -> experiments read as frames,
     "sensitivity": {"variants", "experiments"}}`` (empty without ``sensitivity``: a named scenario's
     plan, whose sensitivity study is not built).  ``skip_scenarios``: declared scenarios the study
-    leaves out (those that cannot be built, replicate.config.resolve_all), so that one never blocks
+    leaves out (those that cannot be built, replicate.checker.resolve_all), so that one never blocks
     results/ through its sensitivity runs.
     """
     out: dict[str, dict] = {}
@@ -141,7 +139,6 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dic
         )
         if got != name:  # the same physics as an earlier run: a role naming it gets that run
             folded[name] = got
-    from . import figures
 
     roles = {}
     for t, fig in figures.REGISTRY.items():
@@ -178,7 +175,6 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
     named experiment is: a valid model, frames a whole number of time steps, a duration a whole
     number of frames and longer than the burn-in, and every sampling interval that analyses it a
     whole number of frames."""
-    from .dynamics import RodModel
 
     # the figure targets analyse their runs at the config's sampling interval; a sensitivity
     # variant (or protocol) its own runs at its own (trajectory runs are read as frames only)

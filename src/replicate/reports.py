@@ -8,6 +8,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from . import figures
+from .scorecard import BEYOND_HEADER
+
 SECTION_TITLES = {
     "kinematics": "Boundary alignment: the kinematic model and the SPR at the wall (Figs. 3, 4)",
     "diffusion": "Rod dynamics with diffusion: Pe sweep, trajectories, spatial distribution (Figs. 2(d), 5, 6, 7)",
@@ -330,7 +333,6 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
         parts.append(f"<li><a href='{sec}.html'>{html.escape(SECTION_TITLES.get(sec, sec))}</a></li>")
     parts.append("</ul>")
     targets = [t for ts in sections.values() for t in ts]
-    from . import figures
 
     parts.append("<h2>Figures</h2><div class='figs'>")
     for t in targets:
@@ -362,7 +364,6 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
 
 def beyond_markdown(results_dir) -> str:
     """The scorecard's "beyond the paper" section, as markdown ('' if it has none)."""
-    from .scorecard import BEYOND_HEADER
 
     md = (Path(results_dir) / "scorecard.md").read_text()
     if BEYOND_HEADER not in md:
@@ -376,14 +377,12 @@ def beyond_markdown(results_dir) -> str:
 def caption(target: str, metrics: dict | None = None) -> str:
     """A figure's caption as markdown text (its "<tau>" shown, not taken for an HTML tag), with the
     chamber and Pe of the runs its metrics JSON names (figures.caption)."""
-    from . import figures
 
     return html.escape(figures.caption(target, (metrics or {}).get("conditions")), quote=False)
 
 
 def _beyond_html(md: str) -> list[str]:
     """The scorecard's "beyond the paper" section (its markdown table) as HTML, if it has one."""
-    from .scorecard import BEYOND_HEADER
 
     lines = md.splitlines()
     if BEYOND_HEADER not in lines:

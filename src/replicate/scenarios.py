@@ -21,7 +21,7 @@ Keys.  A simulation's key (:func:`sim_key`) is its run name (the seed's stream f
 ``replicate.seeds``), made a safe path component, and a hash of everything the shards depend on:
 chamber, Pe, model, shards, rods, duration, frame interval, start, seed.  The analysis burn-in is
 not part of it (the shards do not depend on it).  An analysis's key (:func:`analysis_key`) adds a
-hash of the analysis keys the observables depend on (``replicate.analysis.ANALYSIS_KEYS``).  The
+hash of the analysis keys the observables depend on (:data:`ANALYSIS_KEYS`).  The
 run's spec is written beside its shards (``spec.json``), so a key can be read back.
 """
 from __future__ import annotations
@@ -43,8 +43,8 @@ def root(name: str | None) -> str:
 
 #: Keys of a run's spec that its shards do not depend on (analysis settings carried in the spec)
 _NOT_SIMULATED = ("burn_in_s",)
-#: The analysis keys the observables and stays depend on (replicate.analysis.ANALYSIS_KEYS: the rest
-#: only enter the fits); repeated here so the planner needs no numerics (a test checks they agree)
+#: The analysis keys the observables and stays depend on (the rest only enter the fits): an analysis
+#: cache key's ingredients, defined here (the planner's floor, no numerics) and used by replicate.analysis
 ANALYSIS_KEYS = ("d_c_mm", "sample_interval_s", "contact_rule", "stay_end_rule", "min_exit_s", "burn_in_s")
 
 
@@ -74,7 +74,7 @@ def analysis_key(spec: dict, analysis: dict) -> str:
 
 def declared(cfg: dict) -> dict:
     """name -> overlay (a dict with ``model``/``analysis`` sections) of every scenario a *validated*
-    config declares under ``scenarios:`` (replicate.config checks the files first)."""
+    config declares under ``scenarios:`` (replicate.checker checks the files first)."""
     return {name: read_yaml(ROOT / path) or {} for name, path in (cfg.get("scenarios") or {}).items()}
 
 

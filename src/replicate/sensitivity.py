@@ -13,8 +13,7 @@ from __future__ import annotations
 
 import math
 
-from .figures import fig4e, fig5, fig8, fig9
-from .figures.context import MeasureContext
+from . import evaluation
 from .seeds import shard_seed
 
 
@@ -79,46 +78,24 @@ def point(name: str, variant: dict, roles: dict, specs: dict, analyses: dict) ->
     specs:  experiment name -> spec;  analyses: experiment name -> its analysis under the variant's
     analysis choices (results/analysis/<akey>.npz, made by the workflow's analysis rules)
     """
-    # the study's resampling is lighter than the figures' (many variants): 500 bootstrap
-    # resamples, 30 refits for the mixture's errors
-    an = dict(
-        variant["analysis"],
-        bootstrap_resamples=min(500, variant["analysis"]["bootstrap_resamples"]),
-        mixture_bootstrap=30,
-    )
+    an = evaluation.study_analysis(variant["analysis"])
     used: set = set()
 
-    def A(exp):
+    def analysis_of(exp):
         used.add(exp)
         return analyses[exp]
 
-    model = {
-        "l_r_mm": variant["model"]["l_r_mm"],
-        "dt_s": variant["model"]["dt_s"],
-        "sliding": variant["model"]["sliding"],
-        "v_r_mm_s": variant["model"]["v_r_mm_s"],
-    }
     out = {}
     sweep = roles.get("sweep") or [roles["main"]]
-    p5 = MeasureContext(
-        analysis=an,
-        target_config={"levels_s": list(variant["levels_s"])},
-        experiments={e: specs[e] for e in sweep},
-        roles={"sweep": sweep},
-    )
-    m5, _ = fig5.measure(p5, {"sweep": [A(e) for e in sweep]}, {})
+    m5 = evaluation.calibration(an, variant["levels_s"], sweep, specs, [analysis_of(e) for e in sweep])
     if "sweep" not in roles:
         m5 = {k: v for k, v in m5.items() if not k.startswith("Pe_at")}
     out["fig5"] = {"metrics": m5}
-    by_role = {"rigid": A(roles["main"]), "fluct": A(roles["dl"])}
-    out["fig9"] = {"metrics": fig9.measure(MeasureContext(analysis=an), by_role, {})[0]}
-    out["fig8"] = {"metrics": fig8.measure(MeasureContext(analysis=an, model=model), by_role, {})[0]}
+    corners = evaluation.corner_claims(an, variant["model"], analysis_of(roles["main"]), analysis_of(roles["dl"]))
+    out["fig9"] = {"metrics": corners["fig9"]}
+    out["fig8"] = {"metrics": corners["fig8"]}
     c = roles["circle"]
-    out["fig4e"] = {
-        "metrics": fig4e.measure(
-            MeasureContext(model=model, roles={"radii": [c]}, experiments={c: specs[c]}), {"radii": [A(c)]}, {}
-        )[0]
-    }
+    out["fig4e"] = {"metrics": evaluation.circle_claims(variant["model"], c, specs[c], analysis_of(c))}
     seeds = []
     for e in sorted(used):
         for k in range(specs[e]["n_shards"]):

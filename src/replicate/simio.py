@@ -21,6 +21,8 @@ from pathlib import Path
 import numpy as np
 
 from . import lifeline
+from .base import differences
+from .scenarios import sim_spec
 
 
 def _umask() -> int:
@@ -247,8 +249,6 @@ def spec_mismatch(meta: dict, spec: dict, shard: int | None = None) -> str | Non
     """Why a shard whose ``meta`` (:func:`shard_meta`) was read is not shard ``shard`` of the run
     ``spec`` the plan asks for, or None.  Compared: everything the shards depend on
     (``scenarios.sim_spec``: chamber, model, Pe, rods, durations, frames, start, seed, name)."""
-    from .base import differences
-    from .scenarios import sim_spec
 
     got = meta.get("spec") if isinstance(meta, dict) else None
     if not isinstance(got, dict):

@@ -18,6 +18,7 @@ import numpy as np
 from scipy import stats
 
 from .fits import Estimate, wilson
+from .observables import axis_of
 
 
 def at_corner(a: dict, k: int) -> dict:
@@ -41,7 +42,6 @@ def at_corner(a: dict, k: int) -> dict:
 def first_exits(frames: list, vertex_xy, d_c: float) -> tuple[np.ndarray, np.ndarray]:
     """First time (s) each rod's head is farther than d_c from the vertex (NaN: never), and the share
     of rods still within d_c at each frame.  ``frames``: one dict per rod (t, centre, theta, length)."""
-    from .observables import axis_of
 
     head = np.stack([lane["centre"] + 0.5 * lane["length"][:, None] * axis_of(lane["theta"]) for lane in frames], 1)
     out = np.hypot(head[..., 0] - vertex_xy[0], head[..., 1] - vertex_xy[1]) > d_c  # (F, L)

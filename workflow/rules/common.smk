@@ -10,6 +10,7 @@ from snakemake.logging import logger
 # Every scenario of this run (replicate.scenarios): results/ and each named reading, validated once,
 # defaults filled in, before any rule is defined (bad config -> clear error, no job runs).
 from replicate import batching, figures, provenance
+from replicate import checker as rchecker
 from replicate import readings as rreadings
 from replicate import scenarios as rscen
 from replicate.readings import record as rrecord
@@ -18,7 +19,7 @@ DEFAULT_ROOT = rscen.DEFAULT_ROOT
 if workflow.is_main_process and rconfig.config_arg_errors(sys.argv):  # --config scenario=010 as typed
     raise WorkflowError("\n".join(rconfig.config_arg_errors(sys.argv)))
 try:
-    SCEN = rconfig.resolve_all(config, rconfig.read_yaml(Path(workflow.basedir) / "config.yaml"))
+    SCEN = rchecker.resolve_all(config, rconfig.read_yaml(Path(workflow.basedir) / "config.yaml"))
 except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
 #: declared scenarios whose config cannot build every figure (why), left out of this run's roots;

@@ -16,7 +16,7 @@ from replicate import config as rconfig
 # Snakemake's loader reports a YAML syntax error without file or line, and takes what YAML 1.1 reads
 # silently (a key given twice, 1:40 as 100, 012 as 10): read config.yaml and every --configfile
 # ourselves first, strictly (replicate.base.read_yaml; a syntax error in a --configfile is met by
-# Snakemake before this file runs: `python -m replicate.config FILE` names its line).
+# Snakemake before this file runs: `python -m replicate.checker FILE` names its line).
 for _f in dict.fromkeys(["config.yaml"] + [str(f) for f in workflow.configfiles]):
     if Path(_f).is_file():
         try:

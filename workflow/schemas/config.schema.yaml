@@ -98,97 +98,12 @@ properties:
         shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
         record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
   targets:
+    # each figure's own entry targets.<name> is its module's CONFIG_SCHEMA (replicate.figures.<name>),
+    # added here by replicate.checker.schema(): one place per figure
     type: object
     additionalProperties: false
     default: {}
-    properties:
-      fig3b:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          roles: {$ref: "#/definitions/run_role", default: {run: square_pe13}}
-      fig3cd:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          roles: {$ref: "#/definitions/run_role", default: {run: square_pe13}}
-      fig8:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          roles: {$ref: "#/definitions/dl_roles", default: {rigid: square_pe13, fluct: square_pe13_dl}}
-      fig9:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          roles: {$ref: "#/definitions/dl_roles", default: {rigid: square_pe13, fluct: square_pe13_dl}}
-      fig4d:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          R_mm: {$ref: "#/definitions/pos", default: 20.0}
-          psi0_over_psio: {type: array, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, minItems: 1, default: [0.01, 0.25, 0.5]}
-          duration_s: {$ref: "#/definitions/pos", default: 60.0}
-      fig4e:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          R_mm: {$ref: "#/definitions/pos_list", default: [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]}
-          Pe: {$ref: "#/definitions/pos", default: 9.5}
-          v_r_mm_s: {$ref: "#/definitions/pos", default: 1.25}
-          n_shards: {$ref: "#/definitions/posint", default: 4}
-          lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
-          shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
-          record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
-      fig5:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          Pe: {$ref: "#/definitions/pos_list", default: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]}
-          levels_s: {$ref: "#/definitions/pos_list", default: [29.0, 37.0, 45.0]}
-          split_fits: {type: boolean, default: true}
-          chamber: {type: string, default: square40}
-          n_shards: {$ref: "#/definitions/posint", default: 4}
-          lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
-          shard_duration_s:
-            oneOf:
-              - {$ref: "#/definitions/pos"}
-              - {$ref: "#/definitions/pos_values"}
-            default: 50000.0
-          record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
-      fig6b:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          roles: {$ref: "#/definitions/run_role", default: {run: circle_pe9.5}}
-          duration_s: {$ref: "#/definitions/pos", default: 600.0}
-      fig7:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          Pe: {$ref: "#/definitions/pos_list", default: [200.0, 13.0, 1.0]}
-          duration_s: {$ref: "#/definitions/pos", default: 600.0}
-          record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
-      fig2d:
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          lr_over_l: {$ref: "#/definitions/pos_list", default: [2.0, 1.0, 0.5]}
-          Pe: {$ref: "#/definitions/pos", default: 13.0}
-          n_shards: {$ref: "#/definitions/posint", default: 4}
-          lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
-          shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
-          record_interval_s: {$ref: "#/definitions/pos", default: 1.0}
+    properties: {}
   scenarios: {type: object, additionalProperties: {type: string}, default: {}}
   choices:
     type: object

@@ -7,7 +7,7 @@ analyses = {
     for e, path in zip(p["analysed"], snakemake.input.analyses)
 }
 # the first rod of each run, or every rod where the figure asks for them (FRAMES_ALL_RODS)
-all_rods = figures.module(p["target"]).FRAMES_ALL_RODS
+all_rods = figures.figure(p["target"]).FRAMES_ALL_RODS
 frames = {
     e: (lambda r: r if all_rods else r[0])(simio.rods(simio.load_npz(path)))
     for e, path in zip(p["framed"], snakemake.input.get("frames", []))

@@ -17,13 +17,13 @@ import tempfile
 import numpy as np
 import yaml
 
-from .. import analysis, config, plan, shards, simio
+from .. import analysis, checker, config, plan, shards, simio
 
 DTS = (0.01, 0.005, 0.0025, 0.00125)
 
 
 def measure(seeds: int = 5, experiments=("square_pe13", "square_pe13_dl")) -> dict:
-    cfg = config.load(yaml.safe_load((config.ROOT / "config.yaml").read_text()))
+    cfg = checker.load(yaml.safe_load((config.ROOT / "config.yaml").read_text()))
     runs = plan.plan(cfg)["experiments"]
     out: dict = {}
     for exp in experiments:

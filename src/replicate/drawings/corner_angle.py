@@ -181,18 +181,18 @@ def _plain_log_ticks(fig):
                 axis.set_minor_formatter(NullFormatter())
 
 
-def draw(d, m):
+def draw(data, metrics):
     """The article figure: three panels of the supplementary one, its letters kept -- (a) <tau>
     against the interior angle, (e) the width of the step, (g) the arrival heading."""
     plt = plotting.pyplot()
     fig, axs = plt.subplots(1, 3, figsize=(17, 5.2), layout="constrained")
     scratch = plt.figure()  # the panels drawn with (a) and (g) that this figure leaves out
     s = scratch.subplots(2, 5)
-    colours = [plt.cm.tab10(i % 10) for i in range(len(d["Pe"]))]
-    ac = _angle_colours(plt, d)
-    _panels_vs_angle([axs[0], s[0, 1], s[0, 2], s[0, 3]], d, m, colours)
-    _width(axs[1], d, m)
-    _panels_arrival([s[1, 0], axs[2], s[1, 2], s[1, 3], s[1, 4]], d, m, ac, colours)
+    colours = [plt.cm.tab10(i % 10) for i in range(len(data["Pe"]))]
+    ac = _angle_colours(plt, data)
+    _panels_vs_angle([axs[0], s[0, 1], s[0, 2], s[0, 3]], data, metrics, colours)
+    _width(axs[1], data, metrics)
+    _panels_arrival([s[1, 0], axs[2], s[1, 2], s[1, 3], s[1, 4]], data, metrics, ac, colours)
     plt.close(scratch)
     axs[2].legend(handles=_angle_key(ac), fontsize=7, title=r"$\alpha$", title_fontsize=8, loc="center left",
                   bbox_to_anchor=(1.01, 0.5))  # outside: the holding-cone bars fill the top

@@ -8,13 +8,13 @@ import numpy as np
 from .. import plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(5, 3.4))
     names = ("centre", "boundary", "corner")
     w = 0.25
-    for i, r in enumerate(d["ratios"]):
-        P, lo, hi = d["P"][i], d["lo"][i], d["hi"][i]
+    for i, r in enumerate(data["ratios"]):
+        P, lo, hi = data["P"][i], data["lo"][i], data["hi"][i]
         x = np.arange(3) + (i - 1) * w
         if np.all(np.isnan(P)):
             ax.text(x[1], 0.05, "rod does\nnot fit", ha="center", fontsize=7, rotation=90)
@@ -23,7 +23,8 @@ def draw(d, m):
     ax.set_xticks(range(3), names)
     # room above the bars (the corner's reach ~0.93) for the paper's statement, which must not cover them
     ax.set(
-        ylabel="area-normalised probability of the head", title=f"Fig. 2(d), model analogue ({plotting.run_pe(m)})",
+        ylabel="area-normalised probability of the head",
+        title=f"Fig. 2(d), model analogue ({plotting.run_pe(metrics)})",
         ylim=(0, 1.22),
     )
     ax.set_yticks(np.arange(0, 1.01, 0.2))

@@ -8,14 +8,14 @@ import numpy as np
 from .. import plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(7, 3.2))
-    side = float(d["side"])
-    ax.scatter(d["s"], d["psi_b"], s=1, c="0.4", alpha=0.3, rasterized=True, label="SPR, head in contact")
+    side = float(data["side"])
+    ax.scatter(data["s"], data["psi_b"], s=1, c="0.4", alpha=0.3, rasterized=True, label="SPR, head in contact")
     for k in range(4):
-        ax.plot(k * side + d["s_curve"], d["psi_curve"], color="k", ls="--", lw=1)
-        ax.plot((k + 1) * side - d["s_curve"], -d["psi_curve"], color="k", ls="--", lw=1)
+        ax.plot(k * side + data["s_curve"], data["psi_curve"], color="k", ls="--", lw=1)
+        ax.plot((k + 1) * side - data["s_curve"], -data["psi_curve"], color="k", ls="--", lw=1)
     for k in range(5):
         ax.axvline(k * side, color="tab:red", ls=":", lw=1)
     ax.plot([], [], "k--", label=r"Eq. (5), $\psi_b(0)=0.01$ rad")
@@ -25,13 +25,13 @@ def draw(d, m):
         xlim=(0, 4 * side),
         # every drawn sample: a head in contact can point away from the wall (|psi_b| > pi/2, beyond the
         # paper's axis, marked)
-        ylim=np.array([-1.0, 1.0]) * (max(np.pi / 2, float(np.max(np.abs(d["psi_b"]), initial=0.0))) + 0.1),
+        ylim=np.array([-1.0, 1.0]) * (max(np.pi / 2, float(np.max(np.abs(data["psi_b"]), initial=0.0))) + 0.1),
     )
     for y in (-np.pi / 2, np.pi / 2):
         ax.axhline(y, color="tab:cyan", ls=":", lw=1)
     ax.plot([], [], color="tab:cyan", ls=":", label=r"$\psi_b = \pm\pi/2$, the paper's axis ends")
-    f = plotting.value(m, "fraction_below_kinematic_curve")
-    ax.set_title(f"Fig. 3(b), model analogue: {plotting.run_pe(m)}, l = {side:g} mm; {100 * f:.1f} % of boundary "
+    f = plotting.value(metrics, "fraction_below_kinematic_curve")
+    ax.set_title(f"Fig. 3(b), model analogue: {plotting.run_pe(metrics)}, l = {side:g} mm; {100 * f:.1f} % of boundary "
                  "samples below the curves" if f is not None else "Fig. 3(b)")
     ax.legend(
         loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, markerscale=6

@@ -8,27 +8,27 @@ import numpy as np
 from .. import paper, plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
     fig, axs = plt.subplots(1, 2, figsize=(8, 3.4))
     x = np.linspace(-1, 1, 200)
     v_h = paper.value("E_vh")
     for ax, key, lab, curve, fit in (
-        (axs[0], "vh", r"$v_h^\parallel$ (mm s$^{-1}$)", lambda v: v * x, float(d["vh_fit"])),
-        (axs[1], "vc", r"$v_c^\parallel$ (mm s$^{-1}$)", lambda v: v * x**3, float(d["vc_fit"])),
+        (axs[0], "vh", r"$v_h^\parallel$ (mm s$^{-1}$)", lambda v: v * x, float(data["vh_fit"])),
+        (axs[1], "vc", r"$v_c^\parallel$ (mm s$^{-1}$)", lambda v: v * x**3, float(data["vc_fit"])),
     ):
-        ax.scatter(d["x"], d[key], s=1, c="0.6", alpha=0.2, rasterized=True)
+        ax.scatter(data["x"], data[key], s=1, c="0.6", alpha=0.2, rasterized=True)
         ax.errorbar(
-            d["bin_centre"],
-            d[f"{key}_mean"],
-            yerr=d[f"{key}_se"],
+            data["bin_centre"],
+            data[f"{key}_mean"],
+            yerr=data[f"{key}_se"],
             fmt="o",
             ms=3,
             color="k",
             label="SPR, binned mean $\\pm$ se",
         )
         ax.plot(x, curve(fit), color="tab:blue", label=f"fit: {fit:.3f} mm/s")
-        ax.plot(x, curve(float(d["v_r"])), **plotting.PAPER_STYLE,
+        ax.plot(x, curve(float(data["v_r"])), **plotting.PAPER_STYLE,
                 label=(f"paper Eq. (1), $v_h$={v_h:g}" if key == "vh" else "paper Eq. (6), $v_r\\sin^3\\psi_b$"))
         ax.set(xlabel=r"$\sin\psi_b$", ylabel=lab, ylim=(-3, 3))
         ax.legend(loc="upper left")

@@ -6,17 +6,17 @@ from __future__ import annotations
 from .. import paper, plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(4.5, 3.4))
-    for frac, c, s in zip(d["fracs"], d["curves"], d["sims"]):
-        ax.plot(d["t"], c, label=rf"Eq. (7), $\psi_b(0)={frac:g}\,\psi_o$")
-        ax.plot(d["t"], s, "k:", lw=1)
+    for frac, c, s in zip(data["fracs"], data["curves"], data["sims"]):
+        ax.plot(data["t"], c, label=rf"Eq. (7), $\psi_b(0)={frac:g}\,\psi_o$")
+        ax.plot(data["t"], s, "k:", lw=1)
     ax.plot([], [], "k:", label="noise-free SPR kernel")
     ax.axhline(
-        float(d["psi_o"]),
+        float(data["psi_o"]),
         **plotting.PAPER_STYLE,
-        label=rf"$\psi_o=\cos^{{-1}}(l_r/2R)$ = {float(d['psi_o']):.3f} (paper $\simeq${paper.value('K_psi_o'):g})",
+        label=rf"$\psi_o=\cos^{{-1}}(l_r/2R)$ = {float(data['psi_o']):.3f} (paper $\simeq${paper.value('K_psi_o'):g})",
     )
     ax.set(xlabel="time $t$ (s)", ylabel=r"$\psi_b$ (rad)", title="Fig. 4(d) replica: R = 20 mm, $l_r$ = 15 mm")
     ax.legend(loc="lower right")

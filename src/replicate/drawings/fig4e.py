@@ -8,19 +8,19 @@ import numpy as np
 from .. import paper, plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(4.5, 3.4))
-    ax.plot(d["curve_ratio"], d["curve_psi_o"], "k-", label=r"Eq. (8) $\psi_o$")
+    ax.plot(data["curve_ratio"], data["curve_psi_o"], "k-", label=r"Eq. (8) $\psi_o$")
     ax.errorbar(
-        d["ratio"],
-        d["mean"],
-        yerr=[d["mean"] - d["ci_low"], d["ci_high"] - d["mean"]],
+        data["ratio"],
+        data["mean"],
+        yerr=[data["mean"] - data["ci_low"], data["ci_high"] - data["mean"]],
         fmt="o",
         color="tab:blue",
         label=r"SPR mean $|\psi_b|$ (95 % CI)",
     )
-    ax.errorbar(d["ratio"], d["mean"], yerr=d["sd"], fmt="none", ecolor="tab:blue", alpha=0.3, label="SPR sd")
+    ax.errorbar(data["ratio"], data["mean"], yerr=data["sd"], fmt="none", ecolor="tab:blue", alpha=0.3, label="SPR sd")
     sim, sim_pm = paper.value("S_circle_mean_psi_b"), paper.spread("S_circle_mean_psi_b")
     exp, exp_pm = paper.value("E_circle_psi_b"), paper.spread("E_circle_psi_b")
     # the paper's circle: R = 20 mm, l_r = 15 mm (R/l_r = 1.33); the experiment drawn beside it

@@ -6,29 +6,30 @@ from __future__ import annotations
 from .. import paper, plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
-    split = "tau_a" in d
+    split = "tau_a" in data
     fig, axes = plt.subplots(3 if split else 1, 1, figsize=(7.4, 9.6 if split else 3.6), squeeze=False, sharex=True)
     ax = axes[0, 0]
     tau, pm, pe = paper.value("E_tau_mean"), paper.spread("E_tau_mean"), paper.value("S_pe_at_37s")
     ax.axhspan(tau - pm, tau + pm, **plotting.BAND, label=f"paper (experiment) {tau:g} $\\pm$ {pm:g} s")
     ax.axhline(tau, **plotting.PAPER_STYLE)
     ax.axvline(pe, color="tab:red", ls=":", lw=1, label=f"paper: match at Pe $\\approx$ {pe:g}")
-    ax.errorbar(d["Pe"], d["mean"], yerr=[d["mean"] - d["ci_low"], d["ci_high"] - d["mean"]], fmt="o-", color="k", ms=4,
+    ax.errorbar(data["Pe"], data["mean"], yerr=[data["mean"] - data["ci_low"], data["ci_high"] - data["mean"]],
+                fmt="o-", color="k", ms=4,
                 label=r"SPR $\langle\tau\rangle$ (95 % CI)")
-    pe37 = plotting.value(m, "Pe_at_tau37")
+    pe37 = plotting.value(metrics, "Pe_at_tau37")
     if pe37 is not None:
-        mm = m["metrics"]["Pe_at_tau37"]
+        mm = metrics["metrics"]["Pe_at_tau37"]
         hi = mm["ci_high"] if mm["ci_high"] is not None else float("inf")
         ax.axvline(
             pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]"
         )
     ax.set(xscale="log", yscale="log", ylabel=r"mean trapping time $\langle\tau\rangle$ (s)",
-           title=f"Fig. 5 replica: {float(d['side']):g} mm square" if "side" in d else "Fig. 5 replica: square")
+           title=f"Fig. 5 replica: {float(data['side']):g} mm square" if "side" in data else "Fig. 5 replica: square")
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))  # beside the axes: the band spans them
     if split:
-        _split_panels(axes[1, 0], axes[2, 0], d)
+        _split_panels(axes[1, 0], axes[2, 0], data)
     axes[-1, 0].set_xlabel("Péclet number Pe")
     for a in axes[:, 0]:
         _ticks(a)

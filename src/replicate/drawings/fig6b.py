@@ -6,12 +6,12 @@ from __future__ import annotations
 from .. import plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(4, 4))
-    plotting.trajectory(ax, d["head"], d["centre"], d["tail"])
-    plotting.chamber_outline(ax, R=float(d["R"]))
-    f = plotting.value(m, "contact_fraction")
+    plotting.trajectory(ax, data["head"], data["centre"], data["tail"])
+    plotting.chamber_outline(ax, R=float(data["R"]))
+    f = plotting.value(metrics, "contact_fraction")
     ax.set_title(
         f"Fig. 6(b) replica: 10 min, Pe = 9.5\nhead in contact {100 * f:.0f} % of the time"
         if f is not None

@@ -8,18 +8,18 @@ import numpy as np
 from .. import plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
-    pes = d["Pe"]
+    pes = data["Pe"]
     fig, axs = plt.subplots(1, len(pes), figsize=(3.3 * len(pes), 3.5))
     axs = np.atleast_1d(axs)
     for i, (ax, pe) in enumerate(zip(axs, pes)):
-        plotting.trajectory(ax, d[f"head{i}"], d[f"centre{i}"], d[f"tail{i}"])
-        plotting.chamber_outline(ax, side=float(d["side"]))
-        f = plotting.value(m, f"corner_fraction_Pe{pe:g}")
-        n = plotting.value(m, f"corners_visited_Pe{pe:g}")
+        plotting.trajectory(ax, data[f"head{i}"], data[f"centre{i}"], data[f"tail{i}"])
+        plotting.chamber_outline(ax, side=float(data["side"]))
+        f = plotting.value(metrics, f"corner_fraction_Pe{pe:g}")
+        n = plotting.value(metrics, f"corners_visited_Pe{pe:g}")
         seen = f"\nhead enters {n:.0f} of 4 corners" if n is not None else ""
-        w = m["metrics"].get(f"one_stay_share_Pe{pe:g}", {})  # the long runs: a 10-min trajectory in one stay
+        w = metrics["metrics"].get(f"one_stay_share_Pe{pe:g}", {})  # the long runs: a 10-min trajectory in one stay
         if w.get("value") is not None and w.get("ci_high") is not None:
             seen += f"\nP(10 min in one stay) = {w['value']:.2f} [{w['ci_low']:.2f}, {w['ci_high']:.2f}]"
         ax.set_title(
@@ -30,6 +30,6 @@ def draw(d, m):
     fig.legend(
         *axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=7
     )  # below: the trajectories fill the panels
-    fig.suptitle(f"Fig. 7 replica: 10 min trajectories in the {float(d['side']):g} mm square")
+    fig.suptitle(f"Fig. 7 replica: 10 min trajectories in the {float(data['side']):g} mm square")
     return fig
 

@@ -8,32 +8,33 @@ import numpy as np
 from .. import plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     from matplotlib.colors import LogNorm
 
     plt = plotting.pyplot()
     fig, axs = plt.subplots(1, 2, figsize=(8.6, 3.4), sharey=True)
     # one logarithmic colour scale for both panels (the density spans decades: on a linear scale the
     # corner pixels saturate it and most of the map is white), shown by a colour bar
-    Hs = [d[f"H_{t}"] for t in ("Dl0", "Dl3.6")]
+    Hs = [data[f"H_{t}"] for t in ("Dl0", "Dl3.6")]
     pos = [h[h > 0] for h in Hs]
     vmin = min(float(p.min()) for p in pos if p.size) if any(p.size for p in pos) else 1e-6
     vmax = max(float(h.max()) for h in Hs) if Hs else 1.0
     norm = LogNorm(vmin=max(vmin, vmax * 1e-4), vmax=vmax)
     for ax, tag, title in ((axs[0], "Dl0", "(b) $D_l$ = 0"), (axs[1], "Dl3.6", "(c) $D_l$ = 3.6 mm$^2$/s")):
-        H = d[f"H_{tag}"]
-        mesh = ax.pcolormesh(d["bins_s"], d["bins_p"], H.T, cmap="Greys", shading="flat", norm=norm)
+        H = data[f"H_{tag}"]
+        mesh = ax.pcolormesh(data["bins_s"], data["bins_p"], H.T, cmap="Greys", shading="flat", norm=norm)
         ax.plot(
-            d["s_curve"], d["psi_curve"], **plotting.PAPER_STYLE, label="paper Eq. (5), $s(0)=0$, $\\psi_b(0)=0.01$"
+            data["s_curve"], data["psi_curve"], **plotting.PAPER_STYLE,
+            label="paper Eq. (5), $s(0)=0$, $\\psi_b(0)=0.01$",
         )
-        f = plotting.value(m, f"fraction_below_curve_{tag}")
+        f = plotting.value(metrics, f"fraction_below_curve_{tag}")
         ax.set(
             xlabel="mod($s$, $l$) (mm)", title=f"Fig. 8{title}; {100 * f:.0f} % below curve" if f is not None else title
         )
     # up to the top of the highest bin with samples in either panel (the bins reach pi: every sample is
     # in one), with the paper's axis end pi/2 marked
     rows = [i for H in Hs for i in range(H.shape[1]) if H[:, i].any()]
-    top = float(d["bins_p"][max(rows) + 1]) if rows else 0.5 * float(d["bins_p"][-1])
+    top = float(data["bins_p"][max(rows) + 1]) if rows else 0.5 * float(data["bins_p"][-1])
     for ax in axs:
         ax.axhline(0.5 * np.pi, color="tab:cyan", lw=1.2, ls=":",
                    label=r"$|\psi_b| = \pi/2$, the paper's axis end: above it the head points away from the wall")

@@ -8,13 +8,13 @@ import numpy as np
 from .. import paper, plotting
 
 
-def _orientation(ax, d, xc, xs):
+def _orientation(ax, data, xc, xs):
     """Panel (b): P(psi_c) with and without length fluctuations, our Gaussian fits and the paper's."""
     P = paper.value
     gauss = plotting.gauss
     for tag, c, lab in (("Dl0", "k", "$D_l$=0"), ("Dl3.6", "tab:blue", "$D_l$=3.6")):
-        mu, sd = d[f"fit_{tag}"][:2]
-        ax.step(xc, d[f"Ppsic_{tag}"], where="mid", color=c, label=f"SPR {lab}: {mu:.2f}, sd {sd:.2f}")
+        mu, sd = float(data[f"psi_c_mean_fit_{tag}"]), float(data[f"psi_c_sd_fit_{tag}"])
+        ax.step(xc, data[f"Ppsic_{tag}"], where="mid", color=c, label=f"SPR {lab}: {mu:.2f}, sd {sd:.2f}")
         ax.plot(xs, gauss(xs, mu, sd), color=c, ls=":")
     ax.plot([], [], color="0.3", ls=":", label="our Gaussian fits (dotted, colour of their data)")
     ax.plot(xs, gauss(xs, P("S_psic_mean_dl0"), P("S_psic_sd_dl0")), **plotting.PAPER_STYLE,
@@ -23,43 +23,43 @@ def _orientation(ax, d, xc, xs):
             label=f"paper SPR $D_l$=3.6: {P('S_psic_mean_dl36'):g}, sd {P('S_psic_sd_dl36'):g}")
     ax.set(xlabel=r"$\psi_c$ (rad)", ylabel=r"$P(\psi_c)$ (rad$^{-1}$)", title="(b) orientation at the corner")
     ax.set_ylim(
-        0, 1.45 * max(np.nanmax(d["Ppsic_Dl0"]), np.nanmax(d["Ppsic_Dl3.6"]), 1.0)
+        0, 1.45 * max(np.nanmax(data["Ppsic_Dl0"]), np.nanmax(data["Ppsic_Dl3.6"]), 1.0)
     )  # room above the curves for the legend
     ax.legend(fontsize=7, loc="upper left")
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
     P = paper.value
     gauss = plotting.gauss
     fig, axs = plt.subplots(2, 2, figsize=(8.5, 6.5))
-    bp = d["bins_psi"]
+    bp = data["bins_psi"]
     xc = 0.5 * (bp[1:] + bp[:-1])
     xs = np.linspace(bp[0], bp[-1], 300)
-    _orientation(axs[0, 0], d, xc, xs)
+    _orientation(axs[0, 0], data, xc, xs)
     ax = axs[0, 1]
-    split = float(d["split"])
+    split = float(data["split"])
     for tag, c, lab in (("Dl0", "k", "$D_l$=0"), ("Dl3.6", "tab:blue", "$D_l$=3.6")):
-        b = d[f"bins_tau_{tag}"]
-        Pt = d[f"Ptau_{tag}"]
+        b = data[f"bins_tau_{tag}"]
+        Pt = data[f"Ptau_{tag}"]
         ok = Pt > 0
+        ta, tb = float(data[f"tau_a_fit_{tag}"]), float(data[f"tau_b_fit_{tag}"])
         ax.semilogy(0.5 * (b[1:] + b[:-1])[ok], Pt[ok], "o", ms=3, color=c,
-                    label=f"SPR {lab}: " + r"$\tau_a$=%.3g, $\tau_b$=%.3g s" % tuple(d[f"fit_{tag}"][2:]))
+                    label=f"SPR {lab}: " + r"$\tau_a$=%.3g, $\tau_b$=%.3g s" % (ta, tb))
         # the fitted exponentials, each scaled to the P(tau) mass on its side of the split
-        ta, tb = d[f"fit_{tag}"][2:]
         centres = 0.5 * (b[1:] + b[:-1])
         width = b[1] - b[0]
         below, above = centres < split, centres >= split
-        for sel, m in ((below, ta), (above, tb)):
-            if np.isfinite(m) and m > 0 and sel.any() and Pt[sel].sum() > 0:
-                shape = np.exp(-centres[sel] / m)
+        for sel, decay in ((below, ta), (above, tb)):
+            if np.isfinite(decay) and decay > 0 and sel.any() and Pt[sel].sum() > 0:
+                shape = np.exp(-centres[sel] / decay)
                 ax.semilogy(
                     centres[sel], shape * Pt[sel].sum() * width / (shape.sum() * width), color=c, ls="-", lw=0.8
                 )
         if tag == "Dl0":  # the paper's SPR decay times, scaled like ours to our D_l = 0 mass on each side of the split
-            for sel, m in ((below, P("S_tau_a_dl0")), (above, P("S_tau_b_dl0"))):
+            for sel, decay in ((below, P("S_tau_a_dl0")), (above, P("S_tau_b_dl0"))):
                 if sel.any() and Pt[sel].sum() > 0:
-                    shape = np.exp(-centres[sel] / m)
+                    shape = np.exp(-centres[sel] / decay)
                     ax.semilogy(centres[sel], shape * Pt[sel].sum() / shape.sum(), **dict(plotting.PAPER_STYLE, lw=1.0))
     ax.axvline(split, color="0.5", ls=":", lw=1)
     ax.text(split, 1.005, f"{split:g} s", transform=ax.get_xaxis_transform(), fontsize=7, color="0.4",
@@ -69,7 +69,8 @@ def draw(d, m):
                   "(scaled to ours)")
     ax.plot([], [], "k-", lw=0.8, label=rf"our fitted exponentials ($\tau<{split:g}$ s, $\tau\geq{split:g}$ s)")
     last = max(
-        (d[f"bins_tau_{t}"][1:][d[f"Ptau_{t}"] > 0].max() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()),
+        (data[f"bins_tau_{t}"][1:][data[f"Ptau_{t}"] > 0].max()
+         for t in ("Dl0", "Dl3.6") if (data[f"Ptau_{t}"] > 0).any()),
         default=250.0,
     )
     ax.set(
@@ -79,7 +80,8 @@ def draw(d, m):
         xlim=(0, max(1.15 * last, 1.2 * split)),
     )
     lowest = min(
-        (d[f"Ptau_{t}"][d[f"Ptau_{t}"] > 0].min() for t in ("Dl0", "Dl3.6") if (d[f"Ptau_{t}"] > 0).any()), default=1e-6
+        (data[f"Ptau_{t}"][data[f"Ptau_{t}"] > 0].min() for t in ("Dl0", "Dl3.6") if (data[f"Ptau_{t}"] > 0).any()),
+        default=1e-6,
     )
     ax.set_ylim(lowest / 5, None)  # the data's range: the fitted lines continue below it
     ax.legend(fontsize=7, loc="upper right")  # the decay leaves that corner empty
@@ -88,7 +90,7 @@ def draw(d, m):
     ax.text(0.02, 0.02, "paper experiment:\n" + rf"$\tau_a$={P('E_tau_a'):g}, $\tau_b$={P('E_tau_b'):g} s",
             transform=ax.transAxes, fontsize=7, ha="left", va="bottom")
     ax = axs[1, 0]
-    ax.scatter(d["scatter_psi_ci"], d["scatter_tau"], s=2, c="k", alpha=0.3, rasterized=True)
+    ax.scatter(data["scatter_psi_ci"], data["scatter_tau"], s=2, c="k", alpha=0.3, rasterized=True)
     ax.axhline(split, color="0.5", ls=":", lw=1)
     # the split named beside the panel, where it hides no point
     ax.text(1.01, split, f"{split:g} s", transform=ax.get_yaxis_transform(), fontsize=7, color="0.4",
@@ -100,16 +102,16 @@ def draw(d, m):
         title="(e) trapping time vs entry angle ($D_l$=0)",
     )
     ax = axs[1, 1]
-    mu1, sd1, mu2, sd2, w1 = d["mix"]
+    mu1, sd1, mu2, sd2, w1 = data["mix"]
     ax.step(
-        xc, d["Ppsic_short"], where="mid", color="tab:green", label=rf"$\tau<{split:g}$ s: $\mu$={mu1:.2f}/{mu2:.2f}"
+        xc, data["Ppsic_short"], where="mid", color="tab:green", label=rf"$\tau<{split:g}$ s: $\mu$={mu1:.2f}/{mu2:.2f}"
     )
     ax.plot(xs, w1 * gauss(xs, mu1, sd1) + (1 - w1) * gauss(xs, mu2, sd2), color="tab:green", ls=":",
             label="our two-normal fit (short)")
-    lm, ls_ = d["long"]
+    lm, ls_ = data["long"]
     ax.step(
         xc,
-        d["Ppsic_long"],
+        data["Ppsic_long"],
         where="mid",
         color="tab:purple",
         label=rf"$\tau\geq{split:g}$ s: $\mu$={lm:.2f}, sd {ls_:.2f}",
@@ -129,10 +131,10 @@ def draw(d, m):
         ylabel=r"$P(\psi_c)$ (rad$^{-1}$)",
         title=rf"(f) split at $\tau$ = {split:g} s ($D_l$=0)",
     )
-    top = max(np.nanmax(d["Ppsic_short"]), np.nanmax(d["Ppsic_long"]), 1.0)
+    top = max(np.nanmax(data["Ppsic_short"]), np.nanmax(data["Ppsic_long"]), 1.0)
     ax.set_ylim(0, 1.8 * top)  # room above the curves for the legend's six entries
     ax.legend(fontsize=7, loc="upper left", ncol=1)
-    where = f"{float(d['side']):g} mm square, Pe = {float(d['Pe']):g}" if "side" in d else "square"
+    where = f"{float(data['side']):g} mm square, Pe = {float(data['Pe']):g}" if "side" in data else "square"
     fig.suptitle(f"Fig. 9 replica: {where}")
     return fig
 

@@ -7,15 +7,15 @@ from .. import plotting
 from ..figures import movies as spec
 
 
-def draw(d, m):
+def draw(data, metrics):
     """Contact sheet: the three poster frames (the last frame of each movie, trail included)."""
     plt = plotting.pyplot()
     fig, axs = plt.subplots(1, 3, figsize=(12, 4.6))
     for ax, mv in zip(axs, spec.MOVIES):
-        sc = spec.scene(d, mv)
+        sc = spec.scene(data, mv)
         ax.imshow(sc.frame(len(sc.head) - 1), interpolation="antialiased")
         ax.set_axis_off()
-        cs, bs = m["metrics"].get(f"{mv}_corner_share"), m["metrics"][f"{mv}_boundary_share"]
+        cs, bs = metrics["metrics"].get(f"{mv}_corner_share"), metrics["metrics"][f"{mv}_boundary_share"]
         corners = f"corners {cs['value']:.2f} ± {cs['se']:.2f}" if cs else "no corners"
         ax.set_title(f"{mv}: {corners}, boundary {bs['value']:.2f} ± {bs['se']:.2f}\n"
                      "(time shares of the head over the 600 s)", fontsize=9)

@@ -9,19 +9,19 @@ import numpy as np
 from .. import plotting
 
 
-def draw(d, m):
+def draw(data, metrics):
     plt = plotting.pyplot()
     fig, axs = plt.subplots(1, 4, figsize=(14, 3.6))
     ax = axs[0]
-    v = np.vstack([d["vertices"], d["vertices"][:1]])
-    step = max(1, len(d["head"]) // 60)
-    for h, t in zip(d["head"][::step], d["tail"][::step]):  # the body every few seconds
+    v = np.vstack([data["vertices"], data["vertices"][:1]])
+    step = max(1, len(data["head"]) // 60)
+    for h, t in zip(data["head"][::step], data["tail"][::step]):  # the body every few seconds
         ax.plot([t[0], h[0]], [t[1], h[1]], color="0.75", lw=0.6, zorder=1)
-    ax.plot(d["head"][:, 0], d["head"][:, 1], color="tab:blue", lw=0.6, label="head", zorder=2)
+    ax.plot(data["head"][:, 0], data["head"][:, 1], color="tab:blue", lw=0.6, label="head", zorder=2)
     ax.plot(v[:, 0], v[:, 1], "k-", lw=1.5, zorder=3)
     ax.set_aspect("equal")
     ax.set(xlabel="$x$ (mm)", ylabel="$y$ (mm)", title="(a) 10 min, Pe = 13, body rule\n(grey: the rod every few s)")
-    pes = d["Pe"]
+    pes = data["Pe"]
     styles = {"body_rule": ("tab:blue", "o", "body rule (redraw)"), "ends_only": ("tab:orange", "s", "ends only")}
     for ax, (name, label, title) in zip(
         axs[1:],
@@ -34,7 +34,7 @@ def draw(d, m):
         for k, (role, (c, mk, lab)) in enumerate(styles.items()):
             val, lo, hi = [], [], []
             for pe in pes:
-                e = m["metrics"].get(f"{name}_{role}_Pe{pe:g}", {})
+                e = metrics["metrics"].get(f"{name}_{role}_Pe{pe:g}", {})
                 val.append(np.nan if e.get("value") is None else e["value"])
                 lo.append(np.nan if e.get("ci_low") is None else e["ci_low"])
                 hi.append(np.nan if e.get("ci_high") is None else e["ci_high"])

@@ -3,7 +3,7 @@
 A figure module holds everything the figure is: its report ``SECTION`` and ``CAPTION``, the runs it
 needs by role (``runs(cfg, add)``: fixed roles come from ``targets.<figure>.roles`` in config.yaml,
 generated ones -- a Pe sweep, a set of radii -- are planned there), which roles are analysed and
-which are read as frames (``ANALYSED``, ``FRAMES``), ``measure(ctx, A, F)`` (ctx: a
+which are read as frames (``ANALYSED``, ``FRAMES``), ``measure(ctx, analyses, frames)`` (ctx: a
 ``context.MeasureContext``; analyses and frames by role -> metrics and plot data). How it is drawn
 lives apart, in ``replicate.drawings.<target>``, so a restyled panel reruns no measurement. The
 Snakefile's targets, the report captions and sections, and the experiment plan all derive from
@@ -27,7 +27,7 @@ from importlib import import_module
 from pathlib import Path
 from types import ModuleType
 
-from .. import provenance, seeds
+from .. import paper, provenance, seeds
 from .context import MeasureContext
 
 #: target name -> figure module, one line each (the order is the order of the plan and of all_figures)
@@ -57,8 +57,8 @@ class Figure:
 
     Required (a module without one is refused at import, naming the module and the attribute):
     ``SECTION`` (its report page), ``CAPTION``, ``ANALYSED`` and ``FRAMES`` (its roles analysed and
-    read as frames), ``runs(cfg, add) -> role -> run(s)`` and ``measure(ctx, A, F) -> (metrics, plot
-    data)``.  Optional, with the default a module that leaves them out gets: ``PAPER`` (the claim ids
+    read as frames), ``runs(cfg, add) -> role -> run(s)`` and ``measure(ctx, analyses, frames) ->
+    (metrics, plot data)``.  Optional, with the default a module that leaves them out gets: ``PAPER`` (the claim ids
     it measures), ``CONFIG_SCHEMA`` (JSON schema of ``targets.<name>``), ``ROLE_NEEDS`` (what each
     role's run must be: :func:`role_errors`), ``USES_KERNEL`` (its measurement runs the kernel),
     ``FRAMES_ALL_RODS`` (every rod's frames, not the first's), ``outputs(cfg, root)`` (files beyond
@@ -177,7 +177,8 @@ if _clash:
     raise TypeError(f"figure names {sorted(_clash)}: both a figure target and a study figure")
 
 
-def module(target: str):
+def figure(target: str) -> Figure:
+    """The figure record (:class:`Figure`) of ``target``; a ValueError naming the targets if there is none."""
     if target not in REGISTRY:
         raise ValueError(f"target: got {target!r}, allowed: {sorted(REGISTRY)}")
     return REGISTRY[target]
@@ -269,7 +270,7 @@ def _frame_seed(name: str, spec: dict) -> dict:
 def measure(target: str, params: dict, analyses: dict, frames: dict) -> tuple[dict, dict]:
     """Metrics JSON and plot data of ``target``: ``analyses`` and ``frames`` map experiment names to
     what was loaded; the figure sees them by role."""
-    fig = module(target)
+    fig = figure(target)
     roles = params["roles"]
     ctx = MeasureContext(**params)
     m, plot = fig.measure(ctx, by_role(roles, fig.ANALYSED, analyses), by_role(roles, fig.FRAMES, frames))
@@ -332,7 +333,7 @@ def caption(target: str, runs: dict | None = None) -> str:
             fields[f"{shape}_mm"] = size
     if first and first[0].get("Pe") is not None:
         fields["Pe"] = first[0]["Pe"]
-    return module(target).CAPTION.format_map({k: f"{v:g}" for k, v in fields.items()})
+    return figure(target).CAPTION.format_map({k: f"{v:g}" for k, v in fields.items()})
 
 
 def heading(target: str) -> str:
@@ -350,7 +351,6 @@ def heading(target: str) -> str:
 
 
 def fig_paper_entry(id_: str) -> dict:
-    from .. import paper
 
     e = paper.entry(id_)
     return {"value": e["paper"], "unit": e.get("unit", ""), "what": e["description"]}

@@ -1,4 +1,4 @@
-"""What a figure's ``measure(ctx, A, F)`` may read besides its analyses and frames: a typed record in
+"""What a figure's ``measure(ctx, analyses, frames)`` may read besides its analyses and frames: a typed record in
 place of a dict whose keys differed per caller.  The workflow fills every field from the target's
 config and plan (``workflow/rules/analyse.smk``, ``measure_params``); a caller measuring outside
 the workflow (the sensitivity study, the readings search, tests) gives the fields the figure reads

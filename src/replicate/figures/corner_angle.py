@@ -463,7 +463,7 @@ def _explained(metrics: dict, counts: dict, pes, reference: float = 90.0):
         )
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     an = ctx.analysis
     t = ctx.target_config
     exps = ctx.experiments
@@ -479,10 +479,10 @@ def measure(ctx: MeasureContext, A, F):
     counts = {}
     for k, name in enumerate(ctx.roles["angles"]):
         al, pe = alpha_deg(sides[k % len(sides)]), pes[k // len(sides)]
-        counts[("ngon", al, pe)] = _angle_metrics(ctx, metrics, plot, name, A["angles"][k], al, pe, k, "ngon")
+        counts[("ngon", al, pe)] = _angle_metrics(ctx, metrics, plot, name, analyses["angles"][k], al, pe, k, "ngon")
     for k, name in enumerate(ctx.roles["apex"]):
         al, pe = apexes[k % len(apexes)], pes[k // len(apexes)]
-        a = trapping.at_corner(A["apex"][k], apex_corner(exps[name]["chamber"], al))
+        a = trapping.at_corner(analyses["apex"][k], apex_corner(exps[name]["chamber"], al))
         counts[("apex", al, pe)] = _angle_metrics(ctx, metrics, plot, name, a, al, pe, k, "apex")
     _explained(metrics, counts, pes)
     if len(apexes) >= 3:  # the step's width, on the one chamber family that spans it
@@ -499,7 +499,7 @@ def measure(ctx: MeasureContext, A, F):
         ("noise_dt", t["noise"]["D_t_factors"], "D_t"),
         ("noise_dr", t["noise"]["D_r_factors"], "D_r"),
     ):
-        for j, (f, name, a) in enumerate(zip(factors, ctx.roles[role], A[role])):
+        for j, (f, name, a) in enumerate(zip(factors, ctx.roles[role], analyses[role])):
             m = exps[name]["model"]
             tag = f"{label}{f:g}x"
             _stay_metrics(
@@ -516,5 +516,5 @@ def measure(ctx: MeasureContext, A, F):
             )
         plot[f"factors_{label}"] = np.array(factors, dtype=float)
 
-    _vertex_metrics(ctx, F, sides, metrics, plot)
+    _vertex_metrics(ctx, frames, sides, metrics, plot)
     return metrics, plot

@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from .. import geometry
+from .. import geometry, trapping
 from ..fits import Estimate, metric
 from .context import MeasureContext
 from .corner_angle import default_D_t
@@ -142,8 +142,7 @@ def _mean_of(rate: Estimate, what: str) -> Estimate:
                     "1 / escape rate (CI: the rate's, inverted); " + what)
 
 
-def measure(ctx: MeasureContext, A, F):
-    from .. import trapping
+def measure(ctx: MeasureContext, analyses, frames):
 
     t, an, exps = ctx.target_config, ctx.analysis, ctx.experiments
     dts = list(t["dt_s"])
@@ -161,7 +160,7 @@ def measure(ctx: MeasureContext, A, F):
         what = f"{over}, D_t = 0, {t['lanes']} rods from the vertex of the 90 deg corner, Pe = {t['Pe']:g}"
         for j, dt in enumerate(dts):
             k = i * len(dts) + j
-            res = escapes(ctx.roles["escapes"][k], F["escapes"][k], t["duration_s"])
+            res = escapes(ctx.roles["escapes"][k], frames["escapes"][k], t["duration_s"])
             rates.append(res["rate"])
             metrics[f"escape_rate_{tag}_dt{dt:g}"] = metric(res["rate"], f"escape rate, dt = {dt:g} s, {what}")
             metrics[f"escape_mean_{tag}_dt{dt:g}"] = metric(res["mean"], f"mean escape time, dt = {dt:g} s, {what}")
@@ -169,7 +168,7 @@ def measure(ctx: MeasureContext, A, F):
         r0, plot[f"slope_{tag}"] = extrapolate(dts, rates)
         metrics[f"escape_rate_{tag}_dt0"] = metric(r0, f"escape rate extrapolated to dt -> 0, {what}")
         metrics[f"escape_mean_{tag}_dt0"] = metric(_mean_of(r0, r0.method), f"mean escape time at dt -> 0, {what}")
-    res = escapes(ctx.roles["default_Dt"], F["default_Dt"], t["default_Dt_duration_s"])
+    res = escapes(ctx.roles["default_Dt"], frames["default_Dt"], t["default_Dt_duration_s"])
     metrics["escape_rate_default_Dt"] = metric(res["rate"], "escape rate with the default D_t, default rule and dt")
     metrics["escape_mean_default_Dt"] = metric(res["mean"], "mean escape time, default D_t, default rule and dt")
     plot["km_t_default_Dt"], plot["km_s_default_Dt"] = res["km_t"], res["km_s"]

@@ -24,6 +24,23 @@ ANALYSED = ("squares",)
 FRAMES = ()
 
 
+#: JSON schema of ``targets.fig2d`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {
+        "lr_over_l": {"$ref": "#/definitions/pos_list", "default": [2.0, 1.0, 0.5]},
+        "Pe": {"$ref": "#/definitions/pos", "default": 13.0},
+        "n_shards": {"$ref": "#/definitions/posint", "default": 4},
+        "lanes": {"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
+        "shard_duration_s": {"$ref": "#/definitions/pos", "default": 10000.0},
+        "record_interval_s": {"$ref": "#/definitions/pos", "default": 1.0},
+    },
+}
+
+
 def config_errors(cfg: dict) -> list[str]:
     """What the schema cannot say of ``targets.fig2d``: frames that the sampling interval is a whole number of."""
     return record_interval_errors(cfg, "fig2d")
@@ -55,11 +72,11 @@ def runs(cfg: dict, add) -> dict:
     return {"squares": out}
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     l_r = ctx.model["l_r_mm"]
     metrics, probs, los, his = {}, [], [], []
     ratios = ctx.target_config["lr_over_l"]
-    for ratio, a in zip(ratios, A["squares"]):
+    for ratio, a in zip(ratios, analyses["squares"]):
         side = l_r / ratio
         if a is None:
             diag = side * math.sqrt(2)

@@ -20,12 +20,22 @@ FRAMES = ()
 ROLE_NEEDS = {"run": {"shape": ("square",)}}  # the fraction below the kinematic curve is of the square's walls
 
 
+#: JSON schema of ``targets.fig3b`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {"roles": {"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}}},
+}
+
+
 def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig3b"]["roles"])
 
 
-def measure(ctx: MeasureContext, A, F):
-    a = A["run"]
+def measure(ctx: MeasureContext, analyses, frames):
+    a = analyses["run"]
     l_r = ctx.model["l_r_mm"]
     side = float(a["side_mm"])
     k = len(a["n_frames"])

@@ -22,6 +22,16 @@ ROLE_NEEDS = {"run": {"shape": ("square",), "length_fluctuations": False}}  # fl
 PAPER = ("K_vh_fit", "K_vc_sin3", "E_vh")
 
 
+#: JSON schema of ``targets.fig3cd`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {"roles": {"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}}},
+}
+
+
 def _mid_residual(bins, mean, se, a: float, cnt) -> dict:
     """The largest gap of the binned mean v_c_par from the fitted a sin^3 psi_b over the bins with
     0.2 <= |sin psi_b| <= 0.8 (mm/s), with that bin's se (samples correlated within a contact: the
@@ -43,8 +53,8 @@ def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig3cd"]["roles"])
 
 
-def measure(ctx: MeasureContext, A, F):
-    a = A["run"]
+def measure(ctx: MeasureContext, analyses, frames):
+    a = analyses["run"]
     v_r = ctx.experiments[ctx.roles["run"]]["model"]["v_r"]
     x, vh, vc, sh = a["pair_sin_psi_b"], a["pair_v_h"], a["pair_v_c"], a["pair_shard"]
     k = len(a["n_frames"])

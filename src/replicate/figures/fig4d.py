@@ -24,6 +24,25 @@ USES_KERNEL = True
 FRAMES_DRAWN = 600
 
 
+#: JSON schema of ``targets.fig4d`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {
+        "R_mm": {"$ref": "#/definitions/pos", "default": 20.0},
+        "psi0_over_psio": {
+            "type": "array",
+            "items": {"type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1},
+            "minItems": 1,
+            "default": [0.01, 0.25, 0.5],
+        },
+        "duration_s": {"$ref": "#/definitions/pos", "default": 60.0},
+    },
+}
+
+
 def config_errors(cfg: dict) -> list[str]:
     """What the schema cannot say of ``targets.fig4d``: the circle is wide enough for a stable angle."""
     half = 0.5 * cfg["model"]["l_r_mm"]
@@ -46,7 +65,7 @@ def runs(cfg: dict, add) -> dict:
     return {}
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     t_cfg = ctx.target_config
     R, l_r, v_r = t_cfg["R_mm"], ctx.model["l_r_mm"], ctx.model["v_r_mm_s"]
     psi_o = float(kinematics.stable_angle(R, l_r))

@@ -18,6 +18,24 @@ FRAMES = ()
 PAPER = ("S_circle_mean_psi_b", "E_circle_psi_b")
 
 
+#: JSON schema of ``targets.fig4e`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {
+        "R_mm": {"$ref": "#/definitions/pos_list", "default": [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]},
+        "Pe": {"$ref": "#/definitions/pos", "default": 9.5},
+        "v_r_mm_s": {"$ref": "#/definitions/pos", "default": 1.25},
+        "n_shards": {"$ref": "#/definitions/posint", "default": 4},
+        "lanes": {"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
+        "shard_duration_s": {"$ref": "#/definitions/pos", "default": 5000.0},
+        "record_interval_s": {"$ref": "#/definitions/pos", "default": 0.1},
+    },
+}
+
+
 def runs(cfg: dict, add) -> dict:
     """One circle per radius of targets.fig4e.R_mm (a radius equal to an existing run's reuses it)."""
     f4 = cfg["targets"]["fig4e"]
@@ -39,11 +57,11 @@ def runs(cfg: dict, add) -> dict:
     }
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     l_r = ctx.model["l_r_mm"]
     Rs, means, lo, hi, sds = [], [], [], [], []
     metrics = {}
-    for name, a in zip(ctx.roles["radii"], A["radii"]):
+    for name, a in zip(ctx.roles["radii"], analyses["radii"]):
         R = float(ctx.experiments[name]["chamber"]["size_mm"])
         k = len(a["n_frames"])
         ab = np.abs(a["contact_psi_b"])

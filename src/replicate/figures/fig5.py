@@ -28,6 +28,31 @@ ROLE_NEEDS = {"sweep": {"shape": ("square",), "length_fluctuations": False}}  # 
 PAPER = ("S_tau_pe13", "S_pe_at_37s", "E_tau_mean")
 
 
+#: JSON schema of ``targets.fig5`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {
+        "Pe": {
+            "$ref": "#/definitions/pos_list",
+            "default": [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0],
+        },
+        "levels_s": {"$ref": "#/definitions/pos_list", "default": [29.0, 37.0, 45.0]},
+        "split_fits": {"type": "boolean", "default": True},
+        "chamber": {"type": "string", "default": "square40"},
+        "n_shards": {"$ref": "#/definitions/posint", "default": 4},
+        "lanes": {"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
+        "shard_duration_s": {
+            "oneOf": [{"$ref": "#/definitions/pos"}, {"$ref": "#/definitions/pos_values"}],
+            "default": 50000.0,
+        },
+        "record_interval_s": {"$ref": "#/definitions/pos", "default": 1.0},
+    },
+}
+
+
 def sweep(cfg: dict, add, pes) -> list:
     """The square runs at the Peclet numbers ``pes`` (targets.fig5's durations and layout)."""
     f5 = cfg["targets"]["fig5"]
@@ -101,12 +126,12 @@ def runs(cfg: dict, add) -> dict:
     return {"sweep": sweep(cfg, add, cfg["targets"]["fig5"]["Pe"])}
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     pes, means, lo, hi, ns = [], [], [], [], []
     reps, split = [], []
     R = ctx.analysis["stay_resamples"]  # rod resamples of every stay statistic (config analysis.stay_resamples)
     metrics = {}
-    for i, (name, a) in enumerate(zip(ctx.roles["sweep"], A["sweep"])):
+    for i, (name, a) in enumerate(zip(ctx.roles["sweep"], analyses["sweep"])):
         spec = ctx.experiments[name]
         tau = a["stay_tau"]
         stays = fits.stays_of(a)
@@ -139,7 +164,8 @@ def measure(ctx: MeasureContext, A, F):
         for j, key in enumerate(("tau_a", "tau_b", "ratio")):
             for k, col in enumerate(("", "_lo", "_hi")):
                 plot[key + col] = np.array([row[3 * j + k] for row in split], float)
-    if A["sweep"] and "side_mm" in A["sweep"][0]:  # the chamber's side, for the title (the run's, not 40 mm)
-        plot["side"] = np.array(float(A["sweep"][0]["side_mm"]))
+    # the chamber's side, for the title (the run's, not 40 mm)
+    if analyses["sweep"] and "side_mm" in analyses["sweep"][0]:
+        plot["side"] = np.array(float(analyses["sweep"][0]["side_mm"]))
     return metrics, plot
 

@@ -20,14 +20,27 @@ ROLE_NEEDS = {
 }  # a trajectory in a circle, targets.fig6b.duration_s long
 
 
+#: JSON schema of ``targets.fig6b`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {
+        "roles": {"$ref": "#/definitions/run_role", "default": {"run": "circle_pe9.5"}},
+        "duration_s": {"$ref": "#/definitions/pos", "default": 600.0},
+    },
+}
+
+
 def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig6b"]["roles"])
 
 
-def measure(ctx: MeasureContext, A, F):
-    a = A["run"]
+def measure(ctx: MeasureContext, analyses, frames):
+    a = analyses["run"]
     burn = ctx.analysis["burn_in_s"]
-    head, centre, tail = observables.body_points(F["run"], burn, ctx.target_config["duration_s"])
+    head, centre, tail = observables.body_points(frames["run"], burn, ctx.target_config["duration_s"])
     metrics = {
         "contact_fraction": metric(
             across_shards(

@@ -23,6 +23,20 @@ FRAMES = ("trajectories",)
 ROLE_NEEDS = {"sweep": {"shape": ("square",)}, "trajectories": {"shape": ("square",)}}  # drawn in the square
 
 
+#: JSON schema of ``targets.fig7`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {
+        "Pe": {"$ref": "#/definitions/pos_list", "default": [200.0, 13.0, 1.0]},
+        "duration_s": {"$ref": "#/definitions/pos", "default": 600.0},
+        "record_interval_s": {"$ref": "#/definitions/pos", "default": 0.1},
+    },
+}
+
+
 def runs(cfg: dict, add) -> dict:
     """Trajectories from short runs recorded every ``targets.fig7.record_interval_s`` (0.1 s); the numbers
     from fig5's long runs at these Pe."""
@@ -41,14 +55,14 @@ def _visited(head: np.ndarray, side: float, d_c: float):
     return fits.exact(n, "", f"corners within d_c = {d_c:g} mm of the head at some frame (one trajectory)")
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     burn = ctx.analysis["burn_in_s"]
     plot, metrics = {}, {}
     pes = []
-    for i, (name, a) in enumerate(zip(ctx.roles["sweep"], A["sweep"])):
+    for i, (name, a) in enumerate(zip(ctx.roles["sweep"], analyses["sweep"])):
         pe = ctx.experiments[name]["Pe"]
         pes.append(pe)
-        head, centre, tail = observables.body_points(F["trajectories"][i], burn, ctx.target_config["duration_s"])
+        head, centre, tail = observables.body_points(frames["trajectories"][i], burn, ctx.target_config["duration_s"])
         plot[f"head{i}"], plot[f"centre{i}"], plot[f"tail{i}"] = head, centre, tail
         rc = a["region_counts"]
         frac = rc[:, geometry.REGION_CORNER] / rc.sum(1)
@@ -57,7 +71,7 @@ def measure(ctx: MeasureContext, A, F):
             f"time share trapped in corners at Pe = {pe:g}",
         )
         metrics[f"corners_visited_Pe{pe:g}"] = metric(
-            _visited(head, float(A["sweep"][0]["side_mm"]), ctx.analysis["d_c_mm"]),
+            _visited(head, float(analyses["sweep"][0]["side_mm"]), ctx.analysis["d_c_mm"]),
             f"corners the drawn {ctx.target_config['duration_s']:g}-s trajectory's head enters at Pe = {pe:g} "
             "(the paper's Fig. 7(a): trapped in one corner for good at high Pe)",
         )
@@ -72,6 +86,7 @@ def measure(ctx: MeasureContext, A, F):
             f"<tau> at Pe = {pe:g}",
         )
     plot["Pe"] = np.array(pes)
-    plot["side"] = np.array(float(A["sweep"][0]["side_mm"]))  # trajectories: the short runs, numbers: the long runs
+    # trajectories: the short runs, numbers: the long runs
+    plot["side"] = np.array(float(analyses["sweep"][0]["side_mm"]))
     return metrics, plot
 

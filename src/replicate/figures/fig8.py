@@ -25,6 +25,18 @@ PAPER = ("S_lenfluc_angle",)
 TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}
 
 
+#: JSON schema of ``targets.fig8`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {
+        "roles": {"$ref": "#/definitions/dl_roles", "default": {"rigid": "square_pe13", "fluct": "square_pe13_dl"}},
+    },
+}
+
+
 def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig8"]["roles"])
 
@@ -39,13 +51,13 @@ def psi_edges(width: float) -> np.ndarray:
     return np.linspace(0.0, np.pi, 2 * n + 1)
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     l_r = ctx.model["l_r_mm"]
     metrics, plot = {}, {}
     bins_s = None
     means = {}
     for role, tag in TAGS.items():
-        a = A[role]
+        a = analyses[role]
         side = float(a["side_mm"])
         k = len(a["n_frames"])
         psi, s, sh = a["contact_psi_b"], a["contact_s"], a["contact_shard"]

@@ -50,6 +50,18 @@ BISECTOR_HALF_WIDTH = 0.1
 EDGE_HALF_WIDTH = 0.1
 
 
+#: JSON schema of ``targets.fig9`` (defaults filled in; ``#/definitions/...`` are
+#: workflow/schemas/config.schema.yaml's)
+CONFIG_SCHEMA = {
+    "type": "object",
+    "additionalProperties": False,
+    "default": {},
+    "properties": {
+        "roles": {"$ref": "#/definitions/dl_roles", "default": {"rigid": "square_pe13", "fluct": "square_pe13_dl"}},
+    },
+}
+
+
 def _edge_share(psic, block, mean: float, sd: float, tag: str, seed: int) -> dict:
     """P(psi_c)'s mass within EDGE_HALF_WIDTH of 0 or pi/2 (the rod along either wall), ours with a
     cluster-bootstrap CI, and that of the Gaussian N(mean, sd) with our fitted moments (exact): a
@@ -139,16 +151,16 @@ def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_p
     return metrics, plot
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     an = ctx.analysis
     split = an["tau_split_s"]
     metrics, plot = {}, {}
     # one set of P(psi_c) bins for both panels, the paper's range [-pi/2, pi] extended by whole bins until
     # every sample of either run is in one (np.histogram drops the rest without a word)
     bins_psi = fits.covering_edges(-np.pi / 2, np.pi, an["psi_bin_rad"],
-                                   np.concatenate([np.asarray(A[r]["psic_value"], float) for r in TAGS]))
+                                   np.concatenate([np.asarray(analyses[r]["psic_value"], float) for r in TAGS]))
     for role, tag in TAGS.items():
-        a = A[role]
+        a = analyses[role]
         psic, stay = a["psic_value"], a["psic_stay"]
         tau = a["stay_tau"]
         block = (
@@ -222,14 +234,11 @@ def measure(ctx: MeasureContext, A, F):
         h, _ = np.histogram(tau, bins=bins_tau)
         plot[f"Ptau_{tag}"] = h / max(1, len(tau)) / an["tau_bin_s"]
         plot[f"bins_tau_{tag}"] = bins_tau
-        plot[f"fit_{tag}"] = np.array(
-            [
-                metrics[f"psi_c_mean_{tag}"]["value"] or np.nan,
-                metrics[f"psi_c_sd_{tag}"]["value"] or np.nan,
-                sp["tau_a"].value,
-                sp["tau_b"].value,
-            ]
-        )
+        # the drawn fits, by name: P(psi_c)'s Gaussian (rad) and P(tau)'s split exponentials (s)
+        plot[f"psi_c_mean_fit_{tag}"] = np.array(metrics[f"psi_c_mean_{tag}"]["value"] or np.nan)
+        plot[f"psi_c_sd_fit_{tag}"] = np.array(metrics[f"psi_c_sd_{tag}"]["value"] or np.nan)
+        plot[f"tau_a_fit_{tag}"] = np.array(sp["tau_a"].value)
+        plot[f"tau_b_fit_{tag}"] = np.array(sp["tau_b"].value)
         if role == "rigid":
             m2, p2 = _split_stays(a, an, psic, block, tau, stay, split, bins_psi)
             metrics.update(m2)
@@ -238,8 +247,8 @@ def measure(ctx: MeasureContext, A, F):
     # the chamber and Pe of the run, for the title (not a fixed "40 mm, Pe = 13"); the sensitivity study and
     # the readings measure without the run's spec and draw nothing
     rigid = (ctx.roles or {}).get("rigid")
-    if rigid in (ctx.experiments or {}) and "side_mm" in A["rigid"]:
-        plot["side"] = np.array(float(A["rigid"]["side_mm"]))
+    if rigid in (ctx.experiments or {}) and "side_mm" in analyses["rigid"]:
+        plot["side"] = np.array(float(analyses["rigid"]["side_mm"]))
         plot["Pe"] = np.array(float(ctx.experiments[rigid]["Pe"]))
     return metrics, plot
 

@@ -140,7 +140,7 @@ def _share(region: np.ndarray, which: int, per_block: int) -> Estimate:
     )
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     t = ctx.target_config
     dur, dt = t["duration_s"], t["frame_interval_s"]
     burn = start(ctx.analysis["burn_in_s"], dt)
@@ -149,7 +149,7 @@ def measure(ctx: MeasureContext, A, F):
     for m in MOVIES:
         exp = ctx.roles[m]
         spec = ctx.experiments[exp]
-        fr = F[m]
+        fr = frames[m]
         idx = animation.frames_at(fr["t"], burn, dur, dt)
         sub = {k: fr[k][idx] for k in ("t", "theta", "centre", "length")}
         head, _, tail = observables.body_points(sub, burn, dur)

@@ -86,11 +86,11 @@ def _passages(a) -> Estimate:
                        "sqrt(p(1-p)/n)")
 
 
-def measure(ctx: MeasureContext, A, F):
+def measure(ctx: MeasureContext, analyses, frames):
     metrics, plot = {}, {}
     pes = [ctx.experiments[e]["Pe"] for e in ctx.roles["body_rule"]]
     for role in RULES:
-        for i, (pe, a) in enumerate(zip(pes, A[role])):
+        for i, (pe, a) in enumerate(zip(pes, analyses[role])):
             tag = f"{role}_Pe{pe:g}"
             rc = a["region_counts"]
             metrics[f"corner_fraction_{tag}"] = metric(
@@ -130,7 +130,7 @@ def measure(ctx: MeasureContext, A, F):
                 _passages(a), f"share of convex-corner passages followed round, {role.replace('_', ' ')}, Pe = {pe:g}"
             )
     head, centre, tail = observables.body_points(
-        F["trajectory"], ctx.analysis["burn_in_s"], ctx.target_config["duration_s"]
+        frames["trajectory"], ctx.analysis["burn_in_s"], ctx.target_config["duration_s"]
     )
     plot.update(head=head, centre=centre, tail=tail, Pe=np.array(pes),
                 vertices=geometry.from_spec(ctx.experiments[ctx.roles["trajectory"]]["chamber"]).vertices)

@@ -19,7 +19,8 @@ import math
 
 import numpy as np
 
-from .estimators import _NAN, Estimate
+from .estimators import _NAN, Estimate, across_shards
+from .exponential import exp_mean_lattice
 
 
 def data_seed(*arrays, salt: str = "") -> int:
@@ -191,7 +192,6 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
     fit against the lattice counts in bins of ``bin_width`` (a small p: the piece is not exponential).
     Paper: Fig. 9(c,d), tau_a and tau_b over tau < 35 s and tau >= 35 s.
     """
-    from .exponential import exp_mean_lattice
 
     x, ev, inv, Kr = _observations(tau, rod, cens_tau, cens_rod)
     N = np.rint(x / step)
@@ -282,7 +282,6 @@ def window_in_one_stay(a: dict, span_s, window_s: float, unit: str = "") -> Esti
     most max(0, that stay - window_s) / (span_s - window_s) per rod.  One value per rod; their
     mean, se and t CI (:func:`replicate.fits.across_shards`: rods are independent).  ``span_s``: each
     rod's observed time (frames x sample interval), indexed by the rod labels of :func:`stays_of`."""
-    from .estimators import across_shards
 
     tau, rod, ctau, crod = stays_of(a)
     span = np.asarray(span_s, float)

@@ -31,11 +31,13 @@ from __future__ import annotations
 
 import argparse
 import copy
+import json
 import math
 from pathlib import Path
 
 import yaml
 
+from .. import checker
 from ..base import ROOT, multiple
 from ..figures.fig4d import FRAMES_DRAWN
 from .design import record_interval, whole_frames
@@ -161,11 +163,7 @@ def main(argv=None) -> int:
     ap.add_argument("--build", action="store_true", help="build every declared family scenario's scorecard")
     ap.add_argument("--cores", type=int, default=2)
     args = ap.parse_args(argv)
-    import json
-
-    from .. import config
-
-    cfg = config.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
+    cfg = checker.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
     rec = json.loads(RECORD.read_text())
     reps = {f["group"]: f["representative"] for f in rec["families"] if f.get("representative")}
     for n, (group, over) in expected(cfg, rec).items():

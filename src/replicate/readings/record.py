@@ -42,7 +42,10 @@ import json
 import sys
 from pathlib import Path
 
-from .. import provenance, readings
+import yaml
+
+from .. import checker, provenance, readings
+from . import families as family_scenarios
 from . import summary
 from .design import LATER_DIMS
 
@@ -346,12 +349,11 @@ def family_part(cfg: dict, results: Path, repo: Path | None = None) -> dict:
     (results/scenarios/<name>/: the scorecard and every figure target's metrics), with this
     checkout's build fingerprints: run it in the checkout the builds ran in.  Refuses a build whose
     metrics name another commit or a dirty tree."""
-    from . import families
 
     rec = load(COMMITTED)
-    reps = {families.name(f["group"]): f for f in rec["families"] if f.get("representative")}
+    reps = {family_scenarios.name(f["group"]): f for f in rec["families"] if f.get("representative")}
     out, commits = {}, set()
-    for n in families.declared(cfg):
+    for n in family_scenarios.declared(cfg):
         root = Path(results) / "scenarios" / n
         digests = {}
         for m in sorted((root / "metrics").glob("*.json")):
@@ -435,11 +437,7 @@ def main(argv=None) -> int:
                     help="a families.json written by --families (in another worktree): with --commit, into the record")
     ap.add_argument("--config", default=str(REPO / "config.yaml"))
     args = ap.parse_args(argv)
-    import yaml
-
-    from .. import config
-
-    cfg = config.load(yaml.safe_load(Path(args.config).read_text()))
+    cfg = checker.load(yaml.safe_load(Path(args.config).read_text()))
     live = Path(args.results) / LIVE
     if args.families or args.families_from:
         return _families_main(cfg, args)

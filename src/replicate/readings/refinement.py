@@ -7,9 +7,8 @@ from __future__ import annotations
 import itertools
 import math
 
-from .. import analysis
-from ..figures import fig4e, fig8, fig9
-from ..figures.context import MeasureContext
+from .. import analysis, evaluation
+from ..figures import fig9
 from .design import (
     FITS,
     REFINE_PREFIX,
@@ -192,12 +191,6 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
     split = cfg["analysis"]["tau_split_s"]
     fit_values = [rc["analysis"][f] for f in FITS]
     model = model_of(cfg, plan_cell["cell"])
-    fmodel = {
-        "l_r_mm": model["l_r_mm"],
-        "dt_s": model["dt_s"],
-        "sliding": model["sliding"],
-        "v_r_mm_s": model["v_r_mm_s"],
-    }
     n_fits = math.prod(len(v) for v in fit_values)
     rows = []
     for reading in plan_cell["readings"]:
@@ -205,23 +198,14 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
             cfg["analysis"],
             **{k: reading["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")},
         )
-        # the study's resampling (replicate.sensitivity.point): lighter than the figures'
-        an = dict(
-            params,
-            tau_fit="ml",
-            psi_fit="moments",
-            bootstrap_resamples=min(500, params["bootstrap_resamples"]),
-            mixture_bootstrap=30,
-        )
+        # the study's resampling, lighter than the figures'; fitted by one method, refitted by every one (refit)
+        an = evaluation.study_analysis(params, tau_fit="ml", psi_fit="moments")
         A = {e: analysis.analyse_experiment(specs[e], loaded[e], params) for e in specs}
         c = roles["circle"]
-        m4, _ = fig4e.measure(
-            MeasureContext(model=fmodel, roles={"radii": [c]}, experiments={c: specs[c]}), {"radii": [A[c]]}, {}
-        )
+        m4 = evaluation.circle_claims(model, c, specs[c], A[c])
         for dname, dl_run in roles["dl"].items():
-            by_role = {"rigid": A[roles["main"]], "fluct": A[dl_run]}
-            m9, _ = fig9.measure(MeasureContext(analysis=an), by_role, {})
-            m8, _ = fig8.measure(MeasureContext(analysis=an, model=fmodel), by_role, {})
+            corners = evaluation.corner_claims(an, model, A[roles["main"]], A[dl_run])
+            m9, m8 = corners["fig9"], corners["fig8"]
             n_long = {
                 tag: int((A[e]["stay_tau"] >= split).sum()) for tag, e in (("Dl0", roles["main"]), ("Dl3.6", dl_run))
             }

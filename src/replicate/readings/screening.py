@@ -8,9 +8,7 @@ import math
 
 import numpy as np
 
-from .. import analysis, events, geometry, paper, simio
-from ..figures import fig5
-from ..figures.context import MeasureContext
+from .. import analysis, evaluation, events, geometry, paper, simio
 from .design import (
     SCREEN_PREFIX,
     _chambers,
@@ -104,10 +102,8 @@ def _screen_row(
     levels = [paper.value("E_tau_mean")]  # the calibration claim's level: the experiment's <tau> (37 s)
     # the screening keeps tau arrays only (no rod labels, no censored stays: replicate.fits.stays_of then
     # resamples stays as independent), with its own lighter resampling
-    p5 = MeasureContext(analysis={"bootstrap_resamples": sc["bootstrap_resamples"],
-                                  "stay_resamples": sc["bootstrap_resamples"]}, target_config={"levels_s": levels},
-                        experiments={e: runs[e] for e in names}, roles={"sweep": names})
-    m5, _ = fig5.measure(p5, {"sweep": [{"stay_tau": t} for t in taus]}, {})
+    light = {"bootstrap_resamples": sc["bootstrap_resamples"], "stay_resamples": sc["bootstrap_resamples"]}
+    m5 = evaluation.calibration(light, levels, names, runs, [{"stay_tau": t} for t in taus])
     s = score({"fig5": {"metrics": m5}}, calib, [])
     t13 = m5[f"mean_tau_Pe{r['Pe_main']:g}"]
     tau_main = taus[r["Pe"].index(r["Pe_main"])]

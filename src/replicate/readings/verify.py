@@ -33,7 +33,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .. import provenance
+import yaml
+
+from .. import checker, provenance
 from . import record
 
 #: the screening jobs rerun (readings.screening.group_name): ~6 min of job time on two cores
@@ -108,16 +110,12 @@ def main(argv=None) -> int:
                     help="the search's own results folder: rebuild the record from its screen files and compare")
     ap.add_argument("--keep", action="store_true", help="keep the worktree (its path is printed)")
     args = ap.parse_args(argv)
-    import yaml
-
-    from .. import config
-
     repo = record.REPO
     if _clean(repo):
         print("refused: the checkout has uncommitted changes; commit them first (the entry names a commit)",
               file=sys.stderr)
         return 1
-    cfg = config.load(yaml.safe_load((repo / "config.yaml").read_text()))
+    cfg = checker.load(yaml.safe_load((repo / "config.yaml").read_text()))
     rec = record.load()
     rebuilt, problems = False, []
     if args.search_results:
