@@ -55,3 +55,195 @@ def test_sensitivity_analyses_in_at_most_four_groups_with_a_runs_analyses_togeth
     cost = {"a1": 1.0, "a2": 1.0, "a3": 5.0, "a4": 1.0}.__getitem__
     g = batching.sensitivity_analysis_groups(by_run, cost)
     assert g == {"sens_default_a": ["a3"], "sens_default_b": ["a1", "a2"], "sens_own_a": ["a4"]}
+
+
+# ---------------------------------------------------------------------- the layout (batching.layout)
+AN = {"d_c_mm": 1.0, "sample_interval_s": 0.5, "contact_rule": "c", "stay_end_rule": "s"}
+AN.update(min_exit_s=0.0, burn_in_s=0.0)
+
+
+def run(name, duration=50.0, n_shards=1):
+    return {"name": name, "n_shards": n_shards, "lanes": 1, "shard_duration_s": duration, "model": {"dt": 0.005}}
+
+
+def caches(plans, analysis):
+    """The shared caches, as workflow/rules/common.smk builds them: SPECS, ANALYSES, SIMKEY, ANAKEY."""
+    from replicate import scenarios
+
+    specs, analyses, simkey, anakey = {}, {}, {}, {}
+    for root, plan in plans.items():
+        simkey[root], anakey[root] = {}, {}
+        for e, spec in plan["experiments"].items():
+            k = scenarios.sim_key(spec)
+            specs.setdefault(k, scenarios.sim_spec(spec))
+            simkey[root][e] = k
+            a = scenarios.analysis_key(spec, analysis[root])
+            an = {x: analysis[root][x] for x in scenarios.ANALYSIS_KEYS}
+            analyses.setdefault(a, {"spec": spec, "analysis": an, "sim": k})
+            anakey[root][e] = a
+    return specs, analyses, simkey, anakey
+
+
+def small_plan():
+    """f1: three small runs of its own (a, b; fr drawn only) and c, shared with f2; f2: a long run L and
+    the study's Pe-13 run; the study: the default variant, "si" re-analysing its runs at another
+    sampling and "dt1" with three runs of its own; one screening group of two runs."""
+    exps = {e: run(e) for e in ("a", "b", "fr", "c", "sq13", "sqdl", "circ", "sq60", "d13", "ddl", "dc")}
+    exps["L"] = run("L", duration=1e6)
+    default = {"main": "sq13", "dl": "sqdl", "circle": "circ", "sweep": ["sq13", "sq60"]}
+    sens = {
+        "variants": {
+            "default": {"choice": "default", "analysis": AN},
+            "si": {"choice": "sample_interval_s", "analysis": dict(AN, sample_interval_s=0.1)},
+            "dt1": {"choice": "protocol", "analysis": AN},
+        },
+        "experiments": {"default": default, "si": dict(default), "dt1": {"main": "d13", "dl": "ddl", "circle": "dc"}},
+    }
+    targets = {"f1": ["a", "b", "c", None], "f2": ["c", "L", "sq13"]}
+    plan = {"experiments": exps, "targets": targets, "frames": {"f1": ["fr"]}}
+    plans = {"results": dict(plan, sensitivity=sens)}
+    specs, analyses, simkey, anakey = caches(plans, {"results": AN})
+    groups = [{"name": "s0", "runs": [{"x1": run("x1"), "x2": run("x2")}]}]
+    args = (simkey, anakey, specs, analyses, groups, [0.1, 1e-3])
+    lay = batching.layout(plans, "results", "results", ["f1", "f2"], *args)
+    return lay, specs, analyses, simkey["results"]
+
+
+def made_once(rules: dict, keys) -> None:
+    made = [k for ks in rules.values() for k in ks]
+    assert len(made) == len(set(made)), "a key made by two rules"
+    assert set(made) == set(keys)
+
+
+def test_the_layout_gives_every_key_to_one_rule():
+    lay, specs, analyses, key = small_plan()
+    own, small = (key["d13"], key["dc"], key["ddl"]), (key["a"], key["b"], key["fr"])
+    assert dict(lay.sim_batches) == {"dt1": own, "target_f1": small}
+    assert key["L"] in lay.long and key["c"] in lay.single
+    batched = {k for ks in lay.sim_batches.values() for k in ks}
+    assert not batched & (set(lay.single) | set(lay.long)), "a batched key in a one-run rule's list"
+    screened = set(lay.readings_sims["s0"])
+    assert len(screened) == 2 and not screened & set(specs)
+    made_once(lay.simulation_rules(), set(specs) | screened)
+    assert set(lay.sens_new_analyses) == {lay.sens_akey[("si", e)] for e in lay.sens_runs["si"]}  # the rest: root's
+    made_once(lay.analysis_rules(), set(analyses) | set(lay.sens_new_analyses))
+    assert list(lay.analysis_batches) == ["target_f1"] and len(lay.analysis_batches["target_f1"]) == 2  # fr: none
+    assert lay.sens_shared == ("default", "si") and lay.sens_own == ("dt1",) and lay.sens_protocols == ("dt1",)
+    assert lay.sens_finest_dt == "dt0.001"
+    assert {v for vs in lay.sens_batches.values() for v in vs} == set(lay.sens_variants)
+    point = lay.sens_points["si"]
+    assert point["analyses"]["sq13"] == f"results/analysis/{lay.sens_akey[('si', 'sq13')]}.npz"
+    own_files = {f"results/analysis/{lay.sens_akey[('dt1', e)]}.npz" for e in ("d13", "ddl", "dc")}
+    assert set(lay.sens_batch_analyses["own_a"]) == own_files
+    assert lay.sim_batch_priority["target_f1"] == 5 and lay.sim_batch_runtime["target_f1"] == 5
+
+
+def test_the_layout_is_frozen():
+    import dataclasses
+
+    import pytest
+
+    lay = small_plan()[0]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        lay.single = ()
+    with pytest.raises(TypeError):
+        lay.sim_batches["x"] = ()
+    assert isinstance(lay.single, tuple) and isinstance(lay.long, tuple)
+
+
+def test_only_results_batches_the_studys_runs():
+    """Under a named scenario (another active root) the study's own runs are simulated one per job,
+    its analyses are still made (their groups) and the scenario's small runs are batched."""
+    exps = {e: run(e) for e in ("sq13", "sqdl", "circ", "d13", "ddl", "dcirc")}
+    default = {"main": "sq13", "dl": "sqdl", "circle": "circ"}
+    sens = {
+        "variants": {"default": {"choice": "default", "analysis": AN}, "dt1": {"choice": "protocol", "analysis": AN}},
+        "experiments": {"default": default, "dt1": {"main": "d13", "dl": "ddl", "circle": "dcirc"}},
+    }
+    results = {"experiments": exps, "targets": {"f1": ["sq13"]}, "frames": {}, "sensitivity": sens}
+    scen = {"experiments": {"a": run("a"), "b": run("b")}, "targets": {"f1": ["a"]}, "frames": {"f1": ["b"]}}
+    plans = {"results": results, "results/scenarios/s": scen}
+    specs, analyses, simkey, anakey = caches(plans, {r: AN for r in plans})
+    lay = batching.layout(plans, "results/scenarios/s", "results", ["f1"], simkey, anakey, specs, analyses, [])
+    assert set(lay.sim_batches) == {"target_f1"}
+    assert simkey["results"]["d13"] in lay.single
+    grouped = {a for ks in lay.sens_analysis_groups.values() for a in ks}
+    assert grouped == {anakey["results"][e] for e in exps if e != "sq13"}  # sq13 is f1's
+    made_once(lay.simulation_rules(), set(specs))
+    made_once(lay.analysis_rules(), set(analyses))
+
+
+def test_the_layout_of_the_real_config():
+    """config.yaml resolved as workflow/rules/common.smk does: every planned key made by one rule."""
+    from pathlib import Path
+
+    from replicate import config as rconfig
+    from replicate import figures, readings, scenarios
+
+    raw = rconfig.read_yaml(Path(__file__).resolve().parents[1] / "config.yaml")
+    scen = rconfig.resolve_all(raw, raw)
+    cfgs, plans, active = scen["cfgs"], scen["plans"], scen["active"]
+    specs, analyses, simkey, anakey = caches(plans, {r: cfgs[r]["analysis"] for r in plans})
+    rcfg = {k: cfgs[active][k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
+    groups = readings.screening_groups(rcfg)
+    root = scenarios.DEFAULT_ROOT
+    dts = (cfgs[root]["choices"].get("dt_s") or {}).get("values") or []
+    lay = batching.layout(plans, active, root, list(figures.REGISTRY), simkey, anakey, specs, analyses, groups, dts)
+    screened = {k for ks in lay.readings_sims.values() for k in ks}
+    made_once(lay.simulation_rules(), set(specs) | screened)
+    made_once(lay.analysis_rules(), set(analyses) | set(lay.sens_new_analyses))
+    assert lay.long and lay.sim_batches and lay.analysis_batches and lay.sens_analysis_groups
+    assert {"simulate_batch_target_fig5", "simulate_batch_dt1"} <= set(lay.simulation_rules())
+    assert set(lay.sens_batches) == {"reanalysis_a", "reanalysis_b", "own_a", "own_b"}
+    assert {v for vs in lay.sens_batches.values() for v in vs} == set(lay.sens_variants)
+
+
+def test_checkpoint_runs_reads_the_plans_that_exist(tmp_path):
+    import json
+
+    (tmp_path / "topup.json").write_text(json.dumps([{"run": "t1", "spec": {"n": 1}, "group": "s0"}]))
+    (tmp_path / "cal.json").write_text(json.dumps([{"runs": {"specs": {"r1": {"n": 2}, "r2": {"n": 3}}}}]))
+    paths = [(tmp_path / "topup.json", "topup"), (tmp_path / "cal.json", "plan"), (tmp_path / "more.json", "plan")]
+    assert batching.checkpoint_runs(paths) == [{"t1": {"n": 1}}, {"r1": {"n": 2}, "r2": {"n": 3}}]
+    assert batching.checkpoint_runs([(tmp_path / "none.json", "topup")]) == []
+
+
+def test_snakemake_gives_a_file_to_the_rule_without_wildcards(tmp_path):
+    """What the layout relies on (replicate.batching's docstring), pinned for the installed Snakemake:
+    a rule listing its outputs makes them though a wildcard rule could; a ruleorder gives a
+    constrained wildcard rule its keys over an unconstrained one; no AmbiguousRuleException."""
+    import re
+    import subprocess
+    import sys
+
+    (tmp_path / "Snakefile").write_text(
+        """ruleorder: long > one
+
+rule all:
+    input: expand("k/{k}.txt", k=["b1", "b2", "s", "L"])
+
+rule batch:
+    output: "k/b1.txt", "k/b2.txt"
+    shell: "touch {output}"
+
+rule one:
+    output: "k/{key}.txt"
+    wildcard_constraints: key=r"[^/]+"
+    shell: "touch {output}"
+
+rule long:
+    output: "k/{key}.txt"
+    wildcard_constraints: key="L"
+    shell: "touch {output}"
+"""
+    )
+    r = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-nc1", "-d", str(tmp_path), "-s", str(tmp_path / "Snakefile")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    made = sorted(re.findall(r"^rule (\w+):\n(?:    .*\n)*?    output: (.+)$", out, re.M))
+    assert made == [("batch", "k/b1.txt, k/b2.txt"), ("long", "k/L.txt"), ("one", "k/s.txt")], made
