@@ -9,7 +9,7 @@ rule analyse_experiment:
     benchmark:
         "results/benchmarks/analyse/{akey}.tsv"
     wildcard_constraints:
-        akey=SINGLE_ANALYSIS,
+        akey=r"[^/]+",  # any key: a batch rule's outputs are its own (jobs.smk)
     params:
         spec=lambda w: ANALYSES[w.akey]["spec"],
         analysis=lambda w: ANALYSES[w.akey]["analysis"],
@@ -17,8 +17,8 @@ rule analyse_experiment:
         "../scripts/analyse.py"
 
 
-# the analysed runs of one simulation batch in one job (jobs.smk, ANALYSIS_BATCHES)
-for _batch, _exps in ANALYSIS_BATCHES.items():
+# the analysed runs of one simulation batch in one job (replicate.batching: LAYOUT.analysis_batches)
+for _batch, _exps in LAYOUT.analysis_batches.items():
 
     rule:
         name:

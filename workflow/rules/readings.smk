@@ -10,8 +10,6 @@
 # (readings_refine_more) gives the cells with an evaluation short of the statistics a second round of
 # rods (readings_refine2, on both rounds' rods).  Runs planned by a checkpoint are registered when it
 # has run: also at parse time, for the jobs of a cluster, once its output exists.
-import json
-
 READINGS_CALIBRATED = "results/readings/calibrated.json"
 READINGS_SHARDS = [readings_register({e: s for runs in g["runs"] for e, s in runs.items()}) for g in READINGS_GROUPS]
 READINGS_TOPUP = "results/readings/topup.json"
@@ -23,16 +21,9 @@ READINGS_SRC = sources("readings_refine.py")
 READINGS_SCREEN_SRC = sources("readings_screen.py")
 
 
-# a cluster job parses the workflow again: the runs its checkpoints planned
-if os.path.exists(READINGS_TOPUP):
-    with open(READINGS_TOPUP) as _fh:
-        for _t in json.load(_fh):
-            readings_register({_t["run"]: _t["spec"]})
-for _path in (READINGS_CALIBRATED, READINGS_MORE):
-    if os.path.exists(_path):
-        with open(_path) as _fh:
-            for _p in json.load(_fh):
-                readings_register(_p["runs"]["specs"])
+# a cluster job parses the workflow again: the runs its checkpoints planned (replicate.batching)
+for _runs in batching.checkpoint_runs([(READINGS_TOPUP, "topup"), (READINGS_CALIBRATED, "plan"), (READINGS_MORE, "plan")]):
+    readings_register(_runs)
 
 
 for _i, _g in enumerate(READINGS_GROUPS):
@@ -53,7 +44,7 @@ for _i, _g in enumerate(READINGS_GROUPS):
             f"results/benchmarks/readings/simulate_{_g['name']}.tsv"
         priority: 5
         resources:
-            runtime=sim_runtime_min([rscen.sim_key(s) for s in _specs.values()]),
+            runtime=LAYOUT.readings_runtime[_g["name"]],
         params:
             specs=list(_specs.values()),
             shards=[_files[e] for e in _specs],

@@ -13,7 +13,7 @@ rule scorecard_table:
     input:
         metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in FIGURE_TARGETS + optional_built(w.root)],
         claims=str(BASE / "workflow" / "paper_values.yaml"),
-        protocols=lambda w: (expand("results/sensitivity/points/{variant}.json", variant=PROTOCOLS) if w.root == DEFAULT_ROOT else []),
+        protocols=lambda w: (expand("results/sensitivity/points/{variant}.json", variant=LAYOUT.sens_protocols) if w.root == DEFAULT_ROOT else []),
         scenarios=lambda w: [f"{r}/metrics/{t}.json" for r in scenario_roots_built(w.root) for t in FIGURE_TARGETS],
         src=sources("scorecard.py"),
     output:

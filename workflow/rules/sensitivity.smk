@@ -1,5 +1,11 @@
-# the study's analyses that no target uses, in groups (jobs.smk, SENS_ANALYSIS_GROUPS)
-for _group, _akeys in SENS_ANALYSIS_GROUPS.items():
+# The sensitivity study (results/'s only): its runs, analyses, groups and batches are the layout's
+# (replicate.batching: LAYOUT.sens_*)
+SENS_SRC = sources("sensitivity_point.py")
+SENS_SUMMARY_SRC = sources("sensitivity.py", figures.STUDIES["sensitivity"].drawing_file()) + [str(SCRIPTS / "matplotlibrc")]
+
+
+# the study's analyses that no target uses, in groups (LAYOUT.sens_analysis_groups)
+for _group, _akeys in LAYOUT.sens_analysis_groups.items():
 
     rule:
         name:
@@ -22,7 +28,7 @@ for _group, _akeys in SENS_ANALYSIS_GROUPS.items():
             "../scripts/analyse_batch.py"
 
 
-for _batch, _variants in SENS_BATCHES.items():
+for _batch, _variants in LAYOUT.sens_batches.items():
 
     rule:
         """Points of several variants in one job: the numbers of each from the analyses of its runs
@@ -31,7 +37,7 @@ for _batch, _variants in SENS_BATCHES.items():
         name:
             f"sensitivity_{_batch}"
         input:
-            analyses=sens_batch_analyses(_batch),
+            analyses=list(LAYOUT.sens_batch_analyses[_batch]),
             src=SENS_SRC,
         output:
             [f"results/sensitivity/points/{v}.json" for v in _variants],
@@ -41,14 +47,14 @@ for _batch, _variants in SENS_BATCHES.items():
             f"results/benchmarks/sensitivity/{_batch}.tsv"
         priority: 5  # 6-20 s each: started as soon as their runs exist, not left for the end
         params:
-            points={v: sens_point_params(v) for v in _variants},
+            points={v: LAYOUT.sens_points[v] for v in _variants},
         script:
             "../scripts/sensitivity_point.py"
 
 
 rule sensitivity:
     input:
-        points=expand("results/sensitivity/points/{variant}.json", variant=SENS["variants"]),
+        points=expand("results/sensitivity/points/{variant}.json", variant=LAYOUT.sens_variants),
         src=SENS_SUMMARY_SRC,
     output:
         metrics="results/metrics/sensitivity.json",
@@ -61,7 +67,7 @@ rule sensitivity:
         "results/benchmarks/sensitivity_summary.tsv"
     params:
         dt_default=CFGS[DEFAULT_ROOT]["model"]["dt_s"],
-        finest=SENS_FINEST_DT,
+        finest=LAYOUT.sens_finest_dt,
     script:
         "../scripts/sensitivity.py"
 
@@ -69,7 +75,7 @@ rule sensitivity:
 rule sensitivity_dt:
     """The convergence-in-dt figure, beside the summary (the two figures take seconds each to draw)."""
     input:
-        points=expand("results/sensitivity/points/{variant}.json", variant=SENS["variants"]),
+        points=expand("results/sensitivity/points/{variant}.json", variant=LAYOUT.sens_variants),
         src=SENS_SUMMARY_SRC,
     output:
         png="results/figures/sensitivity_dt.png",
@@ -80,6 +86,6 @@ rule sensitivity_dt:
         "results/benchmarks/sensitivity_dt.tsv"
     params:
         dt_default=CFGS[DEFAULT_ROOT]["model"]["dt_s"],
-        finest=SENS_FINEST_DT,
+        finest=LAYOUT.sens_finest_dt,
     script:
         "../scripts/sensitivity.py"

@@ -17,7 +17,16 @@ rule compile_kernels:
 # Every simulation ranks above the analyses, plots and reports (priority 0), which wait for them
 # anyway: a batch of small runs started last held up its target's whole chain (measured in a fresh
 # clone: fig5's batch started at 160 s, and all_figures ended 23 s later, one core mostly idle).
-for _name, _experiments, _priority in (("simulate_rod", SINGLE_EXPERIMENT, 1), ("simulate_rod_long", LONG_EXPERIMENT, 10)):
+# Which of them makes a shard (replicate.batching): simulate_rod's key matches any key, and a batch
+# rule below (or readings_simulate_*) makes its keys because Snakemake prefers a rule without
+# wildcards; simulate_rod_long's key is constrained to LAYOUT.long, an alternation of its keys (two
+# rules with wildcards and one output pattern are split by nothing else that keeps the rule names),
+# and the ruleorder gives it those over simulate_rod.
+ruleorder: simulate_rod_long > simulate_rod
+
+
+_LONG_KEYS = "(?:" + "|".join(re.escape(k) for k in LAYOUT.long) + ")" if LAYOUT.long else r"(?!)"
+for _name, _key, _priority in (("simulate_rod", r"[^/]+", 1), ("simulate_rod_long", _LONG_KEYS, 10)):
 
     rule:
         name:
@@ -33,17 +42,17 @@ for _name, _experiments, _priority in (("simulate_rod", SINGLE_EXPERIMENT, 1), (
             "results/benchmarks/simulate/{key}/shard{shard}.tsv"
         wildcard_constraints:
             shard=r"\d+",
-            key=_experiments,
+            key=_key,
         priority: _priority
         resources:
-            runtime=lambda w: sim_runtime_min([w.key], per_shard=True),
+            runtime=lambda w: batching.runtime_min([SPECS[w.key]], per_shard=True),
         params:
             spec=lambda w: SPECS[w.key],
         script:
             "../scripts/simulate.py"
 
 
-for _variant, _keys in SIM_BATCH_KEYS.items():
+for _variant, _keys in LAYOUT.sim_batches.items():
 
     rule:
         name:
@@ -57,9 +66,9 @@ for _variant, _keys in SIM_BATCH_KEYS.items():
             f"results/logs/simulate/batch_{_variant}.log",
         benchmark:
             f"results/benchmarks/simulate/batch_{_variant}.tsv"
-        priority: 10 if sum(rod_steps(SPECS[k]) for k in _keys) >= LONG_ROD_STEPS else 5
+        priority: LAYOUT.sim_batch_priority[_variant]
         resources:
-            runtime=sim_runtime_min(_keys),
+            runtime=LAYOUT.sim_batch_runtime[_variant],
         params:
             specs=[SPECS[k] for k in _keys],
             shards=[shards_of_key(k) for k in _keys],
