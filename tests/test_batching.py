@@ -177,11 +177,11 @@ def test_the_layout_of_the_real_config():
     """config.yaml resolved as workflow/rules/common.smk does: every planned key made by one rule."""
     from pathlib import Path
 
+    from replicate import checker, figures, readings, scenarios
     from replicate import config as rconfig
-    from replicate import figures, readings, scenarios
 
     raw = rconfig.read_yaml(Path(__file__).resolve().parents[1] / "config.yaml")
-    scen = rconfig.resolve_all(raw, raw)
+    scen = checker.resolve_all(raw, raw)
     cfgs, plans, active = scen["cfgs"], scen["plans"], scen["active"]
     specs, analyses, simkey, anakey = caches(plans, {r: cfgs[r]["analysis"] for r in plans})
     rcfg = {k: cfgs[active][k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
