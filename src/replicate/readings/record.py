@@ -314,22 +314,21 @@ def stale_reasons(record: dict, cfg: dict) -> list[str]:
         out.append(f"record format {record.get('format')!r}, this code writes {FORMAT}")
     now = fingerprints(cfg)
     if not _verified(record, "search", now["search"]):
-        if p.get("config_hash") != now["search"]["config_hash"]:
-            out.append(f"the readings configuration changed (record {p.get('config_hash')}, now "
-                       f"{now['search']['config_hash']})")
-        if p.get("sources_hash") != now["search"]["sources_hash"]:
-            out.append(f"the search's code changed (record {p.get('sources_hash')}, now "
-                       f"{now['search']['sources_hash']})")
+        out += _changes(p, now["search"], "the readings configuration changed", "the search's code changed")
     fam = record.get("family_scenarios")
     if fam and not _verified(record, "build", now["build"]):
-        fp = fam.get("provenance", {})
-        if fp.get("config_hash") != now["build"]["config_hash"]:
-            out.append(f"the configuration changed since the family scenarios were built (record "
-                       f"{fp.get('config_hash')}, now {now['build']['config_hash']})")
-        if fp.get("sources_hash") != now["build"]["sources_hash"]:
-            out.append(f"the code changed since the family scenarios were built (record {fp.get('sources_hash')}, "
-                       f"now {now['build']['sources_hash']})")
+        out += _changes(fam.get("provenance", {}), now["build"],
+                        "the configuration changed since the family scenarios were built",
+                        "the code changed since the family scenarios were built")
     return out
+
+
+def _changes(recorded: dict, now: dict, config_changed: str, code_changed: str) -> list[str]:
+    """Which of a part's two fingerprints (config_hash, sources_hash) differ from this checkout's, each
+    said with both values."""
+    return [f"{what} (record {recorded.get(key)}, now {now[key]})"
+            for key, what in (("config_hash", config_changed), ("sources_hash", code_changed))
+            if recorded.get(key) != now[key]]
 
 
 #: what the record keeps of each claim of a family scenario's scorecard
