@@ -79,12 +79,17 @@ def readings_space(cfg: dict) -> dict:
     return out
 
 
-#: the readings search's dimensions (replicate.readings reads these names)
+#: the readings search's dimensions, the one list of them (replicate.readings derives its cells, its
+#: D_l variants and its fit methods from these): a choice with a ``search`` must be one of them
 READINGS_DIMENSIONS = {
     "simulation": ("dt_s", "sliding", "wall_rule", "corner_normal", "head_rule_realisation", "length_bounds_mm",
                    "dt_follows_length"),
     "analysis": ("sample_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit"),
 }
+#: the simulation dimensions that shape only the D_l run (its length bounds, its step), not a cell
+DL_RUN_DIMENSIONS = ("length_bounds_mm", "dt_follows_length")
+#: the analysis dimensions that are fit methods (of the held-out claims only)
+FIT_DIMENSIONS = ("tau_fit", "psi_fit")
 
 
 #: the most values one search dimension may have (a 400-value dt grid took 122 s and 568 MB to plan,

@@ -12,14 +12,15 @@ from ..plan import _model_params
 
 #: the sampling value meaning "every frame of the run" (declared with the choices)
 FRAMES = choices.FRAMES
-#: the simulation dimensions of a cell, in the order their ``applies`` conditions are read
-CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal", "head_rule_realisation")
+#: the simulation dimensions of a cell, in the order their ``applies`` conditions are read (the
+#: search's simulation dimensions but the D_l run's own: replicate.choices)
+CELL_DIMS = tuple(d for d in choices.READINGS_DIMENSIONS["simulation"] if d not in choices.DL_RUN_DIMENSIONS)
 #: a cell dimension added later: rows of a search made before it hold its default (reading_key)
 LATER_DIMS = {"head_rule_realisation": "exact"}
 #: the D_l run's own dimensions
-DL_DIMS = ("length_bounds_mm", "dt_follows_length")
+DL_DIMS = choices.DL_RUN_DIMENSIONS
 #: fit methods (held-out claims only): choice -> the fig9 metric name part of each method
-FITS = ("tau_fit", "psi_fit")
+FITS = choices.FIT_DIMENSIONS
 
 
 def config_errors(cfg: dict) -> list[str]:

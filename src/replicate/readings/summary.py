@@ -18,6 +18,7 @@ import io
 import math
 
 from .. import readings
+from .design import LATER_DIMS
 
 #: classes of v_r dt / l_r (upper bounds; the last open): the step's size against the rod
 STEP_CLASSES = ((0.01, "fine step"), (0.0999, "moderate step"), (math.inf, "coarse step"))
@@ -229,11 +230,7 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
     w.writerow(
         [
             "screening",
-            "dt_s",
-            "sliding",
-            "wall_rule",
-            "corner_normal",
-            "head_rule_realisation",
+            *readings.CELL_DIMS,
             "record_interval_s",
             "sample_interval_s",
             "min_exit_s",
@@ -263,11 +260,7 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
         w.writerow(
             [
                 r["screening"] + 1,
-                c["dt_s"],
-                c["sliding"],
-                c["wall_rule"],
-                c["corner_normal"],
-                c.get("head_rule_realisation", "exact"),
+                *(c.get(d, LATER_DIMS.get(d)) for d in readings.CELL_DIMS),
                 r["record_interval_s"],
                 a["sample_interval_s"],
                 a["min_exit_s"],
@@ -304,11 +297,7 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
     ids = [c["id"] for c in valid]
     w.writerow(
         [
-            "dt_s",
-            "sliding",
-            "wall_rule",
-            "corner_normal",
-            "head_rule_realisation",
+            *readings.CELL_DIMS,
             "sample_interval_s",
             "min_exit_s",
             "merged_exits",
@@ -334,11 +323,7 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
         c, a = r["cell"], r["analysis"]
         w.writerow(
             [
-                c["dt_s"],
-                c["sliding"],
-                c["wall_rule"],
-                c["corner_normal"],
-                c.get("head_rule_realisation", "exact"),
+                *(c.get(d, LATER_DIMS.get(d)) for d in readings.CELL_DIMS),
                 a["sample_interval_s"],
                 a["min_exit_s"],
                 a["merged_exits"],
