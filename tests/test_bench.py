@@ -34,7 +34,7 @@ def test_job_time_by_rule_and_the_share_outside_the_kernel(tmp_path, capsys):
 
 
 def test_the_fast_route_section_runs():
-    """Issue 41: the benchmark's fast-route section called the kernel's _fast_lane with a stale argument
+    """Issue 41: the benchmark's fast-route section called the kernel's fast_lane with a stale argument
     list and crashed after the per-lane lines; it must run (a few calls, no timing asserted)."""
     from replicate.dev import bench
 

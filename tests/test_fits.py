@@ -278,13 +278,13 @@ def test_normal_mixture_em_is_sklearns_gaussian_mixture(n, gap, seed):
     rng = np.random.default_rng(311)
     x = np.where(rng.random(n) < 0.4, rng.normal(0.18, 0.23, n), rng.normal(0.18 + gap, 0.3, n))
     gm = GaussianMixture(2, covariance_type="full", n_init=5, random_state=seed).fit(x.reshape(-1, 1))
-    w, mu, v = fits._mixture_ml(x, 2, seed, n_init=5)
+    w, mu, v = fits.mixture_ml(x, 2, seed, n_init=5)
     np.testing.assert_allclose(np.r_[w, mu, v], np.r_[gm.weights_, gm.means_.ravel(), gm.covariances_.ravel()],
                                rtol=0, atol=1e-9)
     xb = x[rng.integers(0, n, n)]
     ref = GaussianMixture(2, covariance_type="full", n_init=1, weights_init=w, means_init=mu.reshape(-1, 1),
                           precisions_init=(1.0 / v).reshape(-1, 1, 1), random_state=seed).fit(xb.reshape(-1, 1))
-    bw, bmu, bv, iters = fits._em_normal_1d(xb, w, mu, v, fits.EM_TOL, fits.EM_MAX_ITER, fits.EM_REG_COVAR)[:4]
+    bw, bmu, bv, iters = fits.em_normal_1d(xb, w, mu, v, fits.EM_TOL, fits.EM_MAX_ITER, fits.EM_REG_COVAR)[:4]
     assert iters == ref.n_iter_
     np.testing.assert_allclose(np.r_[bw, bmu, bv], np.r_[ref.weights_, ref.means_.ravel(), ref.covariances_.ravel()],
                                rtol=0, atol=1e-9)

@@ -114,3 +114,67 @@ def test_a_drawing_is_an_input_of_its_plot_only():
     assert str(PACKAGE / "plotting.py") in provenance.sources(drawings / "fig9.py")  # (the check can fail)
     for f in figs.glob("*.py"):  # no figure module draws: matplotlib's toolbox is the drawings' only
         assert str(PACKAGE / "plotting.py") not in provenance.sources(f), f.name
+
+
+def _private(name: str) -> bool:
+    return name.startswith("_") and not name.startswith("__")
+
+
+def _private_uses(path: Path, modules: dict) -> list[str]:
+    """``from M import _x`` and ``M._x`` (M a module of the package, imported under any name) in ``path``."""
+    try:
+        parts = list(path.relative_to(PACKAGE.parent).with_suffix("").parts)
+        me = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        pkg = me if path.name == "__init__.py" else me.rpartition(".")[0]
+    except ValueError:  # a workflow script or a notebook: absolute imports only
+        me = pkg = None
+    tree = ast.parse(path.read_text())
+    found, aliases = [], {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg.split(".")[: len(pkg.split(".")) - node.level + 1]
+                src = ".".join(base + ([node.module] if node.module else []))
+            else:
+                src = node.module or ""
+            if src.split(".")[0] != "replicate":
+                continue
+            for a in node.names:
+                if f"{src}.{a.name}" in modules:
+                    aliases[a.asname or a.name] = f"{src}.{a.name}"
+                if _private(a.name):
+                    found.append(f"{node.lineno}: from {src} import {a.name}")
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.split(".")[0] == "replicate":
+                    aliases[a.asname or "replicate"] = a.name if a.asname else "replicate"
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and _private(node.attr):
+            chain, v = [], node.value
+            while isinstance(v, ast.Attribute):
+                chain.append(v.attr)
+                v = v.value
+            if isinstance(v, ast.Name) and v.id in aliases:
+                owner = ".".join([aliases[v.id], *reversed(chain)])
+                if owner in modules and owner != me:
+                    found.append(f"{node.lineno}: {owner}.{node.attr}")
+    return found
+
+
+def test_no_module_imports_another_modules_private_names():
+    """A name that another module of the package, a workflow script or a notebook uses is part of its module's
+    interface, so it has a public name: no ``from M import _x`` and no ``M._x`` across modules (tests may
+    still reach into a module's private helpers)."""
+    modules = {_module_of(f) for f in PACKAGE.rglob("*.py")}
+    root = PACKAGE.parents[1]
+    files = [*PACKAGE.rglob("*.py"), *(root / "workflow" / "scripts").glob("*.py"), *(root / "notebooks").glob("*.py")]
+    assert len(files) > 100
+    found = [f"{f.relative_to(root)}:{use}" for f in sorted(files) for use in _private_uses(f, modules)]
+    assert not found, "\n".join(found)
+
+
+def test_the_private_name_scan_finds_private_imports(tmp_path):
+    f = tmp_path / "script.py"
+    f.write_text("from replicate.fits import _x\nfrom replicate import lifeline as lf\nlf._y()\nlf.z._w\nself._v\n")
+    assert _private_uses(f, {"replicate.fits", "replicate.lifeline"}) == [
+        "1: from replicate.fits import _x", "3: replicate.lifeline._y"]

@@ -34,7 +34,7 @@ def _wait_for(pred, timeout):
 
 
 def _gone(pid):
-    st = lifeline._stat(pid)
+    st = lifeline.proc_stat(pid)
     if st is None:
         return True
     return Path(f"/proc/{pid}/stat").read_text().split(") ")[1][0] == "Z"
@@ -102,7 +102,7 @@ def test_a_job_of_a_live_snakemake_is_left_alone(tmp_path):
 def test_an_orphan_does_not_move_its_file_into_place(tmp_path, monkeypatch):
     """The check before the rename: a job whose Snakemake is gone raises and leaves nothing behind."""
     dead = subprocess.Popen([sys.executable, "-c", "pass"])
-    start = lifeline._stat(dead.pid)[1]
+    start = lifeline.proc_stat(dead.pid)[1]
     dead.wait()
     monkeypatch.setitem(lifeline._held, "ancestor", (dead.pid, start))
     out = tmp_path / "metrics.json"

@@ -184,9 +184,9 @@ def test_the_plans_ask_for_rods_by_how_far_short_the_worst_is():
     assert readings.topup_plan(FULL, [row(0.05), row(0.01)]) == []
     ref = FULL["readings"]["refine"]
     short = {"n_long": {"Dl0": 150, "Dl3.6": 400}, "rel_se_tau_b": {"Dl0": 0.12, "Dl3.6": 0.2}}
-    assert readings._short_factor(short, ref) == min(2.0, 1.44)  # Dl3.6 is met by its 400 long stays
+    assert readings.short_factor(short, ref) == min(2.0, 1.44)  # Dl3.6 is met by its 400 long stays
     assert (
-        readings._short_factor(
+        readings.short_factor(
             dict(short, n_long={"Dl0": 0, "Dl3.6": 0}, rel_se_tau_b={"Dl0": None, "Dl3.6": 0.05}), ref
         )
         == math.inf

@@ -156,13 +156,13 @@ def geometry_ok(chamber, s):
 
 
 def test_a_borrowed_view_is_the_array_without_its_reference_count():
-    """dynamics.lanes._borrowed (the kernel's views of its own arguments): the same memory, shape and
+    """dynamics.lanes.borrowed (the kernel's views of its own arguments): the same memory, shape and
     strides, so reads and writes go to the array itself."""
     from numba import njit
 
     @njit
     def probe(a):
-        v = dynamics.lanes._borrowed(a)
+        v = dynamics.lanes.borrowed(a)
         v[1, 2] = -1.0
         return v.sum(), v.shape[0], v.shape[1], v[2, 0]
 

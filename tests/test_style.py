@@ -53,7 +53,7 @@ def test_modules_and_functions_stay_small():
                 start = node.decorator_list[0].lineno if node.decorator_list else node.lineno
                 if node.end_lineno - start + 1 > 120:
                     doc = " ".join((ast.get_docstring(node) or "").split())
-                    if node.name == "_advance_lanes" and "cannot be split" in doc:
+                    if node.name == "advance_lanes" and "cannot be split" in doc:
                         continue
                     long_functions.append(f"{path.relative_to(src)}:{node.name}")
     assert not long_modules and not long_functions, (long_modules, long_functions)

@@ -208,7 +208,7 @@ class Chamber:
         the polygon into two convex pieces; of the four, those not inside another are kept (the
         L-shape's two arms).  A rod with both ends inside one piece has its body inside it too, so
         within the chamber and clear of every wall: the lane kernel's cheap "certainly inside" test
-        for such chambers (dynamics.lanes._advance_lanes), where the margins of the general test run out
+        for such chambers (dynamics.lanes.advance_lanes), where the margins of the general test run out
         every few steps near a wall.
         """
         key = (self.kind, self.vertices.tobytes())

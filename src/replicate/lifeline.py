@@ -35,7 +35,7 @@ POLL_S = 0.5
 _held: dict = {}
 
 
-def _stat(pid: int) -> tuple[int, int] | None:
+def proc_stat(pid: int) -> tuple[int, int] | None:
     """(parent PID, start time in clock ticks) of ``pid`` from /proc, or None if it is gone."""
     try:
         text = Path(f"/proc/{pid}/stat").read_text()
@@ -56,13 +56,13 @@ def _runs_snakemake(pid: int) -> bool:
 def snakemake_ancestor(pid: int | None = None) -> tuple[int, int] | None:
     """(PID, start time) of the nearest ancestor of ``pid`` (default: this process) running Snakemake."""
     seen = set()
-    st = _stat(pid or os.getpid())
+    st = proc_stat(pid or os.getpid())
     while st is not None and st[0] > 1 and st[0] not in seen:
         seen.add(st[0])
         if _runs_snakemake(st[0]):
-            parent = _stat(st[0])
+            parent = proc_stat(st[0])
             return (st[0], parent[1]) if parent else None
-        st = _stat(st[0])
+        st = proc_stat(st[0])
     return None
 
 
@@ -81,7 +81,7 @@ def alive() -> bool:
     anc = _held.get("ancestor")
     if anc is None:
         return True
-    st = _stat(anc[0])
+    st = proc_stat(anc[0])
     return st is not None and st[1] == anc[1]
 
 

@@ -22,7 +22,7 @@ RUN_NAME_MAX = 100
 
 
 # ---------------------------------------------------------------------- experiments
-def _model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
+def model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
     """RodModel keyword arguments from the ``model`` config section.
 
     Without length fluctuations the length bounds and ``dt_follows_length`` cannot
@@ -85,7 +85,7 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dic
             "name": name,
             "chamber": dict(chamber_spec, name=chamber_spec.get("name", name)),
             "Pe": float(Pe),
-            "model": _model_params(model or cfg["model"], Pe, v_r, fluct),
+            "model": model_params(model or cfg["model"], Pe, v_r, fluct),
             "n_shards": int(n_shards),
             "lanes": int(lanes),
             "shard_duration_s": float(duration),

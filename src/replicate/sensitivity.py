@@ -135,7 +135,7 @@ def point(name: str, variant: dict, roles: dict, specs: dict, analyses: dict) ->
     }
 
 
-def _get(pt, target, metric):
+def point_metric(pt, target, metric):
     return pt["metrics"].get(target, {}).get("metrics", {}).get(metric)
 
 
@@ -147,7 +147,7 @@ def summarise(points: dict, default: str = "default") -> dict:
         if name == default:
             continue
         for key, tgt, met, label, paper in NUMBERS:
-            mv, md = _get(pt, tgt, met), _get(d, tgt, met)
+            mv, md = point_metric(pt, tgt, met), point_metric(d, tgt, met)
             if not mv or not md or mv["value"] is None or md["value"] is None:
                 rows.append(
                     {
@@ -209,7 +209,7 @@ def dt_convergence(points: dict, dt_default: float, finest: str) -> list[dict]:
     if f is None:
         return out
     for key, tgt, met, label, paper in NUMBERS:
-        md, mf = _get(d, tgt, met), _get(f, tgt, met)
+        md, mf = point_metric(d, tgt, met), point_metric(f, tgt, met)
         if not md or not mf or md["value"] is None or mf["value"] is None or md["se"] is None or mf["se"] is None:
             out.append({"number": key, "converged": None, "note": "not measured"})
             continue

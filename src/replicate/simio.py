@@ -41,7 +41,7 @@ PART_GLOB = ".*.part"
 def writer_tag() -> str:
     """This process as the writer of a temporary file: ``w<pid>s<start time>`` (the start time tells a
     reused PID from the writer), so that a concurrent run can tell a live writer's file from a dead one's."""
-    st = lifeline._stat(os.getpid())
+    st = lifeline.proc_stat(os.getpid())
     return f"w{os.getpid()}s{st[1] if st else 0}"
 
 
@@ -52,7 +52,7 @@ def _writer_alive(name: str) -> bool:
     m = _TAG.search(name)
     if m is None:
         return False  # written by older code, or not ours: no live writer can be named
-    st = lifeline._stat(int(m.group(1)))
+    st = lifeline.proc_stat(int(m.group(1)))
     return st is not None and (int(m.group(2)) == 0 or st[1] == int(m.group(2)))
 
 

@@ -41,7 +41,7 @@ else:
             k: {
                 "choice": v["choice"],
                 "label": v["label"],
-                "numbers": {n[0]: sensitivity._get(v, n[1], n[2]) for n in sensitivity.NUMBERS},
+                "numbers": {n[0]: sensitivity.point_metric(v, n[1], n[2]) for n in sensitivity.NUMBERS},
             }
             for k, v in points.items()
         },
@@ -49,7 +49,7 @@ else:
             f"{n[0]}[{k}]": dict(m, description=f"{n[3]} under {v['choice']} = {v['label']}")
             for k, v in points.items()
             for n in sensitivity.NUMBERS
-            if (m := sensitivity._get(v, n[1], n[2]))
+            if (m := sensitivity.point_metric(v, n[1], n[2]))
         },
     )
     simio.save_json(snakemake.output.metrics, metrics)

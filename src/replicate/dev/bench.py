@@ -68,13 +68,13 @@ def _fast_route_runner(borrow: bool, literal4: bool):
     # not cached: the three closures share one qualified name and source line, numba's cache key
     @njit(cache=False)
     def run(reps, x, y, th, c, s, x1, y1, th1, c1, s1, l, walls, radius, kind):
-        w = dynamics.lanes._borrowed(walls) if borrow else walls
+        w = dynamics.lanes.borrowed(walls) if borrow else walls
         nw = walls.shape[0]
         acc = 0.0
         for _ in range(reps):
             for i in range(x.shape[0]):
                 if literal4:
-                    ok, x2, y2, th2, c2, s2 = dynamics.lanes._fast_lane(
+                    ok, x2, y2, th2, c2, s2 = dynamics.lanes.fast_lane(
                         x[i],
                         y[i],
                         th[i],
@@ -97,7 +97,7 @@ def _fast_route_runner(borrow: bool, literal4: bool):
                         4,
                     )
                 else:
-                    ok, x2, y2, th2, c2, s2 = dynamics.lanes._fast_lane(
+                    ok, x2, y2, th2, c2, s2 = dynamics.lanes.fast_lane(
                         x[i],
                         y[i],
                         th[i],
@@ -130,12 +130,12 @@ _FAST_ROUTE_RUNNERS = {"walls array, run-time wall count": _fast_route_runner(Fa
 
 
 def fast_route_ns(n: int = 4096, reps: int = 200, repeats: int = 5) -> dict:
-    """ns per call of the kernel's fast head-rule route (``dynamics.lanes._fast_lane``: the head test and the
+    """ns per call of the kernel's fast head-rule route (``dynamics.lanes.fast_lane``: the head test and the
     slide_excess correction and checks) in isolation, at full throughput: n independent rods of 15 mm
     in the 40 mm square [0, 40]^2 whose free proposals put the head 1e-6 to 0.01 mm beyond the right
     wall (every call takes the route and accepts).  Three ways of calling it: with the walls array
     (numba increfs and decrefs it around each call: two atomic operations), through the kernel's
-    borrowed view (``dynamics.lanes._borrowed``), and with the wall count a literal 4 (the kernel's square:
+    borrowed view (``dynamics.lanes.borrowed``), and with the wall count a literal 4 (the kernel's square:
     LLVM unrolls the wall loops).  Best of ``repeats``."""
     ch = geometry.square(40.0)
     kind, walls, radius, _ = ch.kernel_args()

@@ -9,7 +9,7 @@ import numpy as np
 from .. import plotting
 
 
-def _series(m, names):
+def metric_series(m, names):
     val, lo, hi = [], [], []
     for k in names:
         e = m["metrics"].get(k, {})
@@ -23,7 +23,7 @@ def _both(ax, m, key, al, ap, pe, c, label=True):
     """One Pe's series of ``key``: regular polygons (filled circles), apex hexagons (open squares)."""
     for tags, x, mk, fill, ls, who in ((f"a{{:g}}_Pe{pe:g}", al, "o", c, "-", "regular polygons"),
                                        (f"apex{{:g}}_Pe{pe:g}", ap, "s", "none", ":", "apex hexagons")):
-        v, lo, hi = _series(m, [f"{key}_{tags.format(a)}" for a in x])
+        v, lo, hi = metric_series(m, [f"{key}_{tags.format(a)}" for a in x])
         ax.errorbar(x, v, yerr=[v - lo, hi - v], color=c, marker=mk, mfc=fill, ms=4, capsize=2, ls=ls, lw=1,
                     label=f"Pe = {pe:g}, {who}" if label else None)
 
@@ -50,7 +50,7 @@ def _panels_vs_angle(axs, d, m, colours):
     axs[0].plot([], [], color="0.3", marker="^", ls="none", ms=8, label="no stay ended (lower bound)")
     ax = axs[3]
     for c, pe in zip(colours, pes):
-        v, lo, hi = _series(m, [f"corner_fraction_a{a:g}_Pe{pe:g}" for a in al])
+        v, lo, hi = metric_series(m, [f"corner_fraction_a{a:g}_Pe{pe:g}" for a in al])
         ax.errorbar(al, v, yerr=[v - lo, hi - v], color=c, marker="o", ms=4, capsize=2)
     ax.set(xlabel=r"interior angle $\alpha$ (deg)", ylabel="time share in the corner regions", ylim=(0, 1),
            title="(d) time in the corners (regular polygons)")
@@ -130,7 +130,7 @@ def _panels_arrival(axs, d, m, ac, colours):
 
 def _width(ax, d, m):
     pes = d["Pe"]
-    v, lo, hi = _series(m, [f"transition_width_Pe{pe:g}" for pe in pes])
+    v, lo, hi = metric_series(m, [f"transition_width_Pe{pe:g}" for pe in pes])
     ax.errorbar(pes, v, yerr=[v - lo, hi - v], marker="o", capsize=3, color="k")
     for pe, val in zip(pes, v):
         if not np.isfinite(val):
@@ -144,7 +144,7 @@ def _panels_noise(axs, d, m, ac):
     ax = axs[0]
     for label, mk, c in (("D_t", "o", "tab:blue"), ("D_r", "s", "tab:orange")):
         f = d[f"factors_{label}"]
-        v, lo, hi = _series(m, [f"mean_tau_{label}{x:g}x" for x in f])
+        v, lo, hi = metric_series(m, [f"mean_tau_{label}{x:g}x" for x in f])
         ax.errorbar(f, v, yerr=[v - lo, hi - v], color=c, marker=mk, ms=5, capsize=2,
                     label=f"${label[0]}_{label[2]}$ scaled" + (" at the default $D_r$" if label == "D_t" else
                                                                 " at the default $D_t$"))
@@ -162,7 +162,7 @@ def _panels_noise(axs, d, m, ac):
            ylim=(-0.02, 1.02), title="(l) started at the vertex: $D_t$ = 0 (solid), default (dashed)")
     ax = axs[2]
     for tag, mk, lab in (("Dt0", "o", "$D_t$ = 0"), ("Dt1x", "s", "default $D_t$")):
-        v, lo, hi = _series(m, [f"vertex_heading_D_over_D_r_a{a:g}_{tag}" for a in al])
+        v, lo, hi = metric_series(m, [f"vertex_heading_D_over_D_r_a{a:g}_{tag}" for a in al])
         ax.errorbar(al, v, yerr=[v - lo, hi - v], marker=mk, ms=4, capsize=2, label=lab)
     ax.axhline(1.0, color="0.5", ls=":", lw=1, label="free rotational diffusion, $D_r$")
     ax.set(xlabel=r"interior angle $\alpha$ (deg)", ylabel=r"heading diffusion at the vertex / $D_r$",

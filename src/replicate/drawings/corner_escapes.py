@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import plotting
-from .corner_angle import _series
+from .corner_angle import metric_series
 
 
 def draw(d, m):
@@ -32,7 +32,7 @@ def draw(d, m):
     ax = axs[1]
     xs = np.linspace(0.0, dts.max() * 1.05, 20)
     for c, tag in zip(cm, tags):
-        v, lo, hi = _series(m, [f"escape_rate_{tag}_dt{dt:g}" for dt in dts])
+        v, lo, hi = metric_series(m, [f"escape_rate_{tag}_dt{dt:g}" for dt in dts])
         ax.errorbar(dts, v, yerr=[v - lo, hi - v], color=c, marker="o", ms=4, capsize=2, ls="none")
         e = m["metrics"][f"escape_rate_{tag}_dt0"]
         ax.errorbar([0.0], [e["value"]], yerr=[[e["value"] - e["ci_low"]], [e["ci_high"] - e["value"]]], color=c,
@@ -42,7 +42,7 @@ def draw(d, m):
     ax.set(xlabel="time step dt (s); dashed: the workflow's default", ylabel="escape rate (1/s)", ylim=(0, None),
            title="(b) escape rate against dt, the weighted line to dt -> 0 (open squares)")
     ax = axs[2]
-    v, lo, hi = _series(m, [f"escape_mean_{tag}_dt0" for tag in tags])
+    v, lo, hi = metric_series(m, [f"escape_mean_{tag}_dt0" for tag in tags])
     y = np.arange(len(tags))
     hi = np.where(np.isfinite(hi), hi, np.nanmax(np.r_[hi[np.isfinite(hi)], v]) * 10)
     ax.errorbar(v, y, xerr=[v - lo, hi - v], fmt="o", color="k", capsize=3)

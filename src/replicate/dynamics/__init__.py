@@ -94,10 +94,10 @@ particle is pinned there while its freely diffusing heading stays in that cone. 
 ``wall_rule="excess"`` and ``D_l = 0`` are defined for a point; tail and body rules do not apply.
 
 Lanes: :func:`simulate_lanes` advances L independent rods together (one lane
-each, a structure of arrays) from one Generator; ``_advance_lanes`` documents how
+each, a structure of arrays) from one Generator; ``advance_lanes`` documents how
 a step is split into a vectorised free step, a short exact route for the common
-head-rule case and the full step (``_full_step``) for everything else, all giving
-the numbers of ``_attempt``, the step rule written out once.  :func:`simulate` is
+head-rule case and the full step (``full_step``) for everything else, all giving
+the numbers of ``attempt``, the step rule written out once.  :func:`simulate` is
 the one-rod case.
 
 Units: mm, s, rad.  The kernels do arithmetic only; validation, seeding and

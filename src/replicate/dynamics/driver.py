@@ -11,10 +11,10 @@ import numpy as np
 
 from ..geometry import Chamber
 from ..walls import KIND_CIRCLE, outside_distance, reflex_clearance
-from .lanes import _advance_lanes, _advance_points
+from .lanes import advance_lanes, advance_points
 from .model import N_COUNTERS, RodModel
-from .starts import _check_initial, random_initial_state
-from .step import _attempt
+from .starts import check_initial, random_initial_state
+from .step import attempt
 
 
 # ====================================================================== public wrapper
@@ -177,7 +177,7 @@ def simulate_lanes(
             raise ValueError(
                 f"initial: got shape {arr.shape}, allowed: ({lanes}, 4) states [x, y, theta, l], one per lane"
             )
-        init = np.array([_check_initial(chamber, model, row) for row in arr])
+        init = np.array([check_initial(chamber, model, row) for row in arr])
     use_noise = noise is not None
     noise_arr = np.ascontiguousarray(noise, dtype=float) if use_noise else np.zeros((lanes, 1, 4))
     if use_noise and (noise_arr.ndim != 3 or noise_arr.shape[0] != lanes or noise_arr.shape[2] != 4):
@@ -200,11 +200,11 @@ def simulate_lanes(
     while done < nsteps:
         n = min(nsteps - done, frames_per_call * every)
         if model.particle == "point":
-            frame = _advance_points(
+            frame = advance_points(
                 S, n, every, frame, p, kind, walls, radius, convex, rng, noise_arr, use_noise, kn, out, counters, csince
             )
         else:
-            frame = _advance_lanes(
+            frame = advance_lanes(
                 S,
                 n,
                 every,
@@ -259,7 +259,7 @@ def simulate(
     noise : (M, 4) array        pre-drawn standard normals instead of ``rng`` (for tests)
     """
     if initial is not None:
-        initial = _check_initial(chamber, model, initial)[None, :]
+        initial = check_initial(chamber, model, initial)[None, :]
     if noise is not None:
         noise = np.asarray(noise, dtype=float)
         if noise.ndim != 2 or noise.shape[1] != 4:
@@ -272,7 +272,7 @@ def step_once(chamber: Chamber, model: RodModel, state, z) -> tuple[np.ndarray, 
     """One attempt from ``state`` with standard normals ``z`` (4,), via the kernel: (new state, status)."""
     kind, walls, radius, convex = chamber.kernel_args()
     x0, y0, th0, l0 = (float(v) for v in state)
-    x, y, th, l, _, _, status, _ = _attempt(
+    x, y, th, l, _, _, status, _ = attempt(
         x0,
         y0,
         th0,

@@ -1,7 +1,7 @@
-"""The lane kernel: L independent rods advanced together (:func:`_advance_lanes`; the point
-particle's :func:`_advance_points`), with a vectorised free step, a short exact route for the common
-head-rule case (:func:`_fast_lane`) and the reference step (:mod:`.step`) for everything else, all
-giving the numbers of :func:`.step._attempt`.  Arithmetic only.  Units: mm, s, rad.
+"""The lane kernel: L independent rods advanced together (:func:`advance_lanes`; the point
+particle's :func:`advance_points`), with a vectorised free step, a short exact route for the common
+head-rule case (:func:`fast_lane`) and the reference step (:mod:`.step`) for everything else, all
+giving the numbers of :func:`.step.attempt`.  Arithmetic only.  Units: mm, s, rad.
 """
 from __future__ import annotations
 
@@ -33,21 +33,21 @@ from .model import (
     SAFE_MARGIN,
 )
 from .step import (
-    _cos_sin_series,
-    _draw,
-    _full_step,
-    _onto_target,
-    _place_on,
-    _slide_correction,
-    _store,
-    _turn,
-    _zero_normal_target,
+    cos_sin_series,
+    draw_normals,
+    full_step,
+    onto_target,
+    place_on,
+    slide_correction,
+    store_lane,
+    turn,
+    zero_normal_target,
 )
 
 
 # ====================================================================== kernels
 @intrinsic
-def _borrowed(typingctx, arr):
+def borrowed(typingctx, arr):
     """A view of ``arr`` without its reference count (meminfo NULL), for the kernel's hot loop.
 
     Numba increfs an array bound to an argument of an inlined function and decrefs it after its
@@ -55,7 +55,7 @@ def _borrowed(typingctx, arr):
     ``walls``), each wall step paid two atomic operations, ~6 ns (the fast route in isolation,
     ``bench.fast_route_ns``: 37 ns per call with the array, 30 through this view).  On a view without meminfo,
     NRT_incref/decref return at once.  Safe only while
-    the array it views is alive and never handed out: used inside ``_advance_lanes`` on its own
+    the array it views is alive and never handed out: used inside ``advance_lanes`` on its own
     argument, never returned or stored.
     """
     def codegen(context, builder, sig, args):
@@ -69,10 +69,10 @@ def _borrowed(typingctx, arr):
 
 # Inlining: the helpers of the common path (free step, rotation, slide correction, the fast head
 # rule and its wall queries) are inlined at numba IR level (``inline="always"``): with calls the
-# head rule cost twice as much.  The rare full step (_full_step, _head_rule, _place_on, _draw and
+# head rule cost twice as much.  The rare full step (full_step, _head_rule, place_on, draw_normals and
 # the general geometry queries) stays a call: inlining it too cost 15 s of compilation instead of
 # 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).  The
-# scalar helpers of the free step (_cos_sin_series, _turn, _rotate_free, _reflect_length) are plain
+# scalar helpers of the free step (cos_sin_series, turn, _rotate_free, _reflect_length) are plain
 # numba functions, which LLVM inlines (the free-step loop still vectorises, the numbers are the
 # same): numba's own IR inlining of them cost 1.8 s of the kernels' 12 s compilation, for no
 # measurable speed (square, 16 lanes: Pe = 13 24.6-24.9 against 24.6-25.1 ns per step; Pe = 200
@@ -82,7 +82,7 @@ def _fast_head_rule(
     x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, single, kind, walls, radius,
     nw
 ):
-    """The head rule's common case, exactly as ``_full_step`` would do it, or nothing.
+    """The head rule's common case, exactly as ``full_step`` would do it, or nothing.
 
     In a circle or a convex polygon, the lane's state before the step (x, y, th, l, c, s) and its
     free proposal (x1, ...) with the head at (hx, hy) more than ON_WALL_TOL beyond the wall: the
@@ -91,17 +91,17 @@ def _fast_head_rule(
     (the head beyond a vertex) the nearest point of all walls' (``geometry.nearest_branch_free``,
     as ``outside_and_nearest`` finds it); the first correction of ``_head_rule`` towards it for
     realisation ``mode`` (``zero_normal``'s target first where that is the wall rule; then
-    slide_excess's or slide_all's ``_slide_correction``, or project's ``_place_on``).  Returns
+    slide_excess's or slide_all's ``slide_correction``, or project's ``place_on``).  Returns
     (ok, x2, y2, th2, c2, s2): ok if the new head is on the wall or inside (the test of
     ``_head_rule``'s first fix-up round) and the new tail strictly inside; then the step is done
     with that state.  Otherwise (a second fix-up round, the new head beyond a vertex, the tail at
-    or beyond a wall) the caller does the whole step with ``_full_step``.  Same arithmetic as that
+    or beyond a wall) the caller does the whole step with ``full_step``.  Same arithmetic as that
     path, so the same numbers.
 
     It takes the state and the run's parameters as numbers, not the arrays S and p, and has one
     exit: an array argument of an inlined function costs an atomic incref/decref pair per call,
     which numba's reference-count pruner does not remove here (the one array left, ``walls``, is
-    seen through ``_borrowed``).  ``nw`` = walls.shape[0], a literal 4 from the caller in a
+    seen through ``borrowed``).  ``nw`` = walls.shape[0], a literal 4 from the caller in a
     four-walled chamber (``walls.most_violated_of``).  A head beyond a vertex, and every contact
     under slide_all, project and zero_normal, takes this route too (cost per step: docs,
     Performance).
@@ -118,16 +118,16 @@ def _fast_head_rule(
         else:  # the head beyond a vertex: its nearest boundary point as outside_and_nearest finds it
             qx, qy = nearest_branch_free(hx, hy, walls)
     if zero_normal:
-        qx, qy = _zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius, per_wall)
+        qx, qy = zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius, per_wall)
     if mode == 0:  # slide_excess
-        x2, y2, th2, c2, s2 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
+        x2, y2, th2, c2, s2 = slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
     elif mode == 1:  # slide_all
-        x2, y2, th2, c2, s2 = _slide_correction(x, y, th, l1, c, s, qx - (x + 0.5 * l1 * c), qy - (y + 0.5 * l1 * s))
+        x2, y2, th2, c2, s2 = slide_correction(x, y, th, l1, c, s, qx - (x + 0.5 * l1 * c), qy - (y + 0.5 * l1 * s))
     else:  # project
-        x2, y2, th2, c2, s2 = _place_on(x1, y1, th1, l1, qx, qy)
+        x2, y2, th2, c2, s2 = place_on(x1, y1, th1, l1, qx, qy)
     done = True
     if zero_normal and mode != 2 and not single:  # the literal rule: the head exactly at its target (as _head_rule)
-        x2, y2, th2, c2, s2, done = _onto_target(x2, y2, th2, l1, c2, s2, qx, qy)
+        x2, y2, th2, c2, s2, done = onto_target(x2, y2, th2, l1, c2, s2, qx, qy)
     hx2 = x2 + 0.5 * l1 * c2
     hy2 = y2 + 0.5 * l1 * s2
     tx2 = x2 - 0.5 * l1 * c2
@@ -144,7 +144,7 @@ def _fast_head_rule(
 
 
 @njit(cache=True, inline="always")
-def _fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, single, kind, walls, radius,
+def fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, single, kind, walls, radius,
                nw):
     """A listed lane's try of ``_fast_head_rule`` (circle or convex polygon): its head (hx, hy) from the
     free proposal, and if the head lies more than ON_WALL_TOL beyond the wall, the fast head rule.
@@ -169,7 +169,7 @@ BIG_ROTATION = 0.25
 
 
 @njit(cache=True)
-def _advance_lanes(
+def advance_lanes(
     S,
     nsteps,
     every,
@@ -203,7 +203,7 @@ def _advance_lanes(
     at once, branch-free so that it vectorises (Taylor cos/sin of the rotation, as in
     ``_rotate``); (3) a lane whose head and tail are certainly inside after that step
     takes it; any other lane (an end at or beyond a wall, or a rotation step
-    >= BIG_ROTATION) redoes its step with ``_full_step``: the head rule, tail redraws
+    >= BIG_ROTATION) redoes its step with ``full_step``: the head rule, tail redraws
     (drawn after the step's first tries, in lane order) and every counter.  "Certainly
     inside": circle and convex polygon, the exact test of ``outside_distance`` (<= 0);
     other polygons, the last exact distance minus the bound ``reach`` on the end's
@@ -214,19 +214,19 @@ def _advance_lanes(
     notch), both ends at least SAFE_MARGIN inside one piece, the convex test of each
     piece (then the body is inside that piece too: inside the chamber, clear of every
     wall; near a wall the margins run out every few steps).  All give exactly
-    the numbers of doing every step in full (``_attempt``).
+    the numbers of doing every step in full (``attempt``).
 
     In a four-walled chamber (the square) the inside test and the fast route get the wall count
     as a literal 4 (LLVM unrolls their wall loops; the test then runs lane by lane); the fast
-    route and the full step see the arrays through views without reference counts (``_borrowed``).
+    route and the full step see the arrays through views without reference counts (``borrowed``).
 
     Why it cannot be split into functions of at most 120 lines (the project's limit; this is its one
     exception): the three stages share the lanes' row views (X, Y, TH, ...) and the step's draws inside one loop over
     steps; LLVM vectorises stage (2) only while those loads and stores sit in the loop that owns
     the arrays, and a called stage, even inlined by numba, passes them as arguments whose reference
-    counts it then updates each step (the cost ``_borrowed`` exists to remove: ~6 ns of 25 ns per
-    rod-step, ``bench.fast_route_ns``).  The per-lane work is already split out (``_fast_lane``,
-    ``_full_step``, ``_store``); what is left is the loop that schedules them.
+    counts it then updates each step (the cost ``borrowed`` exists to remove: ~6 ns of 25 ns per
+    rod-step, ``bench.fast_route_ns``).  The per-lane work is already split out (``fast_lane``,
+    ``full_step``, ``store_lane``); what is left is the loop that schedules them.
     """
     L = S.shape[1]
     X = S[0]
@@ -275,14 +275,14 @@ def _advance_lanes(
     zero_normal = p[P_WALL] == 1.0
     per_wall = p[P_CORNER] == 1.0
     single = p[P_REAL] == 1.0
-    # the arrays handed to the fast head rule and the full step, without reference counts (_borrowed):
+    # the arrays handed to the fast head rule and the full step, without reference counts (borrowed):
     # each call would otherwise incref and decref them, two atomic operations per array
-    walls_view = _borrowed(walls)
-    S_view = _borrowed(S)
-    p_view = _borrowed(p)
-    noise_view = _borrowed(noise)
-    kn_view = _borrowed(kn)
-    counters_view = _borrowed(counters)
+    walls_view = borrowed(walls)
+    S_view = borrowed(S)
+    p_view = borrowed(p)
+    noise_view = borrowed(noise)
+    kn_view = borrowed(kn)
+    counters_view = borrowed(counters)
     r2 = radius * radius
     frame = frame0
     next_frame = every
@@ -290,7 +290,7 @@ def _advance_lanes(
         # (1) first tries' normals
         if use_noise:
             for i in range(L):
-                Z0[i], Z1[i], Z2[i], Z3[i] = _draw(rng, noise, use_noise, kn, i, with_len)
+                Z0[i], Z1[i], Z2[i], Z3[i] = draw_normals(rng, noise, use_noise, kn, i, with_len)
         elif with_len:
             for i in range(L):
                 Z0[i] = rng.standard_normal()
@@ -316,8 +316,8 @@ def _advance_lanes(
             z0 = Z0[i]
             z1 = Z1[i]
             d = sr * Z2[i]
-            cd, sd = _cos_sin_series(d)
-            c1, s1 = _turn(c, s, cd, sd)
+            cd, sd = cos_sin_series(d)
+            c1, s1 = turn(c, s, cd, sd)
             ad = abs(d)
             X1[i] = X[i] + vdt * c + st * (c * z0 - s * z1)
             Y1[i] = Y[i] + vdt * s + st * (s * z0 + c * z1)
@@ -408,7 +408,7 @@ def _advance_lanes(
             i = IDX[j]
             if fast_head and BIG[i] == 0.0:
                 if nw == 4:  # four walls (the square): a literal count, so LLVM unrolls the wall loops
-                    ok, x2, y2, th2, c2, s2 = _fast_lane(
+                    ok, x2, y2, th2, c2, s2 = fast_lane(
                         X[i],
                         Y[i],
                         TH[i],
@@ -431,7 +431,7 @@ def _advance_lanes(
                         4,
                     )
                 else:
-                    ok, x2, y2, th2, c2, s2 = _fast_lane(
+                    ok, x2, y2, th2, c2, s2 = fast_lane(
                         X[i],
                         Y[i],
                         TH[i],
@@ -454,11 +454,11 @@ def _advance_lanes(
                         nw,
                     )
                 if ok:
-                    _store(S, i, x2, y2, th2, L1[i], c2, s2, 0.0, 0.0, 0.0)
+                    store_lane(S, i, x2, y2, th2, L1[i], c2, s2, 0.0, 0.0, 0.0)
                     csince[i] += 1
                     counters[i, C_CONTACT] += 1
                     continue
-            csince[i] += _full_step(
+            csince[i] += full_step(
                 S_view,
                 i,
                 Z0[i],
@@ -501,11 +501,11 @@ def _advance_lanes(
 
 
 @njit(cache=True)
-def _advance_points(
+def advance_points(
     S, nsteps, every, frame0, p, kind, walls, radius, convex, rng, noise, use_noise, kn, out, counters, csince
 ):
     """Point mode (module docstring): advance L point particles by ``nsteps`` steps, recording
-    every ``every`` steps, with the state, frames and counters of :func:`_advance_lanes` (rows x,
+    every ``every`` steps, with the state, frames and counters of :func:`advance_lanes` (rows x,
     y, theta, l = 0, cos, sin of S; a frame's last column the steps at a wall since the previous
     frame).  Normals: three per lane and step, lane by lane, as the rod's first tries."""
     L = S.shape[1]
@@ -516,7 +516,7 @@ def _advance_points(
     next_frame = every
     for step in range(nsteps):
         for i in range(L):
-            z0, z1, z2, _ = _draw(rng, noise, use_noise, kn, i, False)
+            z0, z1, z2, _ = draw_normals(rng, noise, use_noise, kn, i, False)
             c = S[4, i]
             s = S[5, i]
             x = S[0, i] + vdt * c + st * (c * z0 - s * z1)

@@ -62,7 +62,7 @@ def vertex_state(chamber: Chamber, model: RodModel, corner: int = 0, inset: floa
     length = 0.0 if model.particle == "point" else model.l_r
     head = v + inset * bis
     centre = head + 0.5 * length * bis
-    return _check_initial(chamber, model, [centre[0], centre[1], th, length])
+    return check_initial(chamber, model, [centre[0], centre[1], th, length])
 
 
 def start_states(chamber: Chamber, model: RodModel, start: str | None, lanes: int) -> np.ndarray | None:
@@ -74,7 +74,7 @@ def start_states(chamber: Chamber, model: RodModel, start: str | None, lanes: in
     raise ValueError(f"start: got {start!r}, allowed: {STARTS}")
 
 
-def _check_initial(chamber: Chamber, model: RodModel, initial) -> np.ndarray:
+def check_initial(chamber: Chamber, model: RodModel, initial) -> np.ndarray:
     state = np.array(initial, dtype=float).copy()
     if state.shape != (4,) or not np.all(np.isfinite(state)):
         raise ValueError(f"initial: got {initial!r}, allowed: finite [x, y, theta, l]")

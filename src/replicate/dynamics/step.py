@@ -1,6 +1,6 @@
-"""The reference step: one try of the step rule written out once (:func:`_attempt`: the free
+"""The reference step: one try of the step rule written out once (:func:`attempt`: the free
 Euler-Maruyama step, the head rule in its three realisations and two wall rules, the corner
-normal), and the full step with the tail and body rules and their redraws (:func:`_full_step`).
+normal), and the full step with the tail and body rules and their redraws (:func:`full_step`).
 ``tests/naive.py`` is checked against these, and the lane kernel (:mod:`.lanes`) against them lane
 by lane.  Arithmetic only.  Units: mm, s, rad.
 """
@@ -73,13 +73,13 @@ def _rotate(c, s, d):
     < 3e-18; max error against libm 1.1e-16 on [-0.25, 0.25]), or to order 6/7 for
     |d| < 1/64 (truncation < 4e-20; the wall corrections, whose latency this
     halves), then one Newton step back onto the unit circle.  Theta itself is
-    carried alongside; ``_place_on`` recomputes cos/sin from it.
+    carried alongside; ``place_on`` recomputes cos/sin from it.
     """
     if d < 0.015625 and d > -0.015625:  # |d| < 1/64 (every wall correction): to order 6/7, error < 4e-20
         d2 = d * d
         cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * _C6))
         sd = d * (1.0 + d2 * (_S3 + d2 * (_S5 + d2 * _S7)))
-        return _turn(c, s, cd, sd)
+        return turn(c, s, cd, sd)
     return _rotate_free(c, s, d)
 
 
@@ -91,15 +91,15 @@ def _rotate_free(c, s, d):
     is the same number whichever path computes it.
     """
     if d < 0.25 and d > -0.25:
-        cd, sd = _cos_sin_series(d)
+        cd, sd = cos_sin_series(d)
     else:
         cd = math.cos(d)
         sd = math.sin(d)
-    return _turn(c, s, cd, sd)
+    return turn(c, s, cd, sd)
 
 
 @njit(cache=True)
-def _cos_sin_series(d):
+def cos_sin_series(d):
     """cos d and sin d from their Taylor series to order 12/13 in Horner form (for |d| < 0.25)."""
     d2 = d * d
     cd = 1.0 + d2 * (_C2 + d2 * (_C4 + d2 * (_C6 + d2 * (_C8 + d2 * (_C10 + d2 * _C12)))))
@@ -108,7 +108,7 @@ def _cos_sin_series(d):
 
 
 @njit(cache=True)
-def _turn(c, s, cd, sd):
+def turn(c, s, cd, sd):
     """(cos, sin) of theta + d from those of theta and of d, with one Newton step back onto the unit circle."""
     c1 = c * cd - s * sd
     s1 = s * cd + c * sd
@@ -140,7 +140,7 @@ def _free_step(x, y, th, l, c, s, z0, z1, z2, z3, p):
 
 
 @njit(cache=True, inline="always")
-def _slide_correction(x, y, th, l, c, s, cx, cy):
+def slide_correction(x, y, th, l, c, s, cx, cy):
     """Realise a head displacement (cx, cy) as an axial translation plus a rotation about the centre.
 
     Kinematic model (Eq. (2)): the part along the axis e = (c, s) moves the centre
@@ -155,7 +155,7 @@ def _slide_correction(x, y, th, l, c, s, cx, cy):
 
 
 @njit(cache=True, inline="always")
-def _onto_target(x, y, th, l, c, s, tx, ty):
+def onto_target(x, y, th, l, c, s, tx, ty):
     """Repeat the slide correction until the head is at the literal rule's target (tx, ty) within
     ON_WALL_TOL (the linearised rotation leaves a second-order residual; it converges quadratically).
 
@@ -168,14 +168,14 @@ def _onto_target(x, y, th, l, c, s, tx, ty):
         ey = ty - (y + 0.5 * l * s)
         if ex * ex + ey * ey <= ON_WALL_TOL * ON_WALL_TOL:
             return x, y, th, c, s, True
-        x, y, th, c, s = _slide_correction(x, y, th, l, c, s, ex, ey)
+        x, y, th, c, s = slide_correction(x, y, th, l, c, s, ex, ey)
     ex = tx - (x + 0.5 * l * c)
     ey = ty - (y + 0.5 * l * s)
     return x, y, th, c, s, ex * ex + ey * ey <= ON_WALL_TOL * ON_WALL_TOL
 
 
 @njit(cache=True)
-def _place_on(x, y, th, l, qx, qy):
+def place_on(x, y, th, l, qx, qy):
     """Re-aim the rod from its centre at boundary point q and put its head there (``project``).
 
     Returns (x, y, theta, cos, sin).
@@ -320,7 +320,7 @@ def _per_wall_target(h0x, h0y, hx, hy, qx, qy, walls):
 
 
 @njit(cache=True)
-def _zero_normal_target(h0x, h0y, hx, hy, qx, qy, kind, walls, radius, per_wall):
+def zero_normal_target(h0x, h0y, hx, hy, qx, qy, kind, walls, radius, per_wall):
     """Where the head goes under the literal rule: its proposed motion h0 -> h with the component along
     the boundary's outward normal removed, so the head keeps its gap to the wall instead of landing on
     it.  A flat wall: the component along its normal (at a vertex :func:`_outward_normal`'s one
@@ -360,17 +360,17 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, ki
     """
     single = p[P_REAL] == 1.0
     if p[P_WALL] == 1.0:  # zero_normal: the head keeps its old coordinate along the outward normal
-        qx, qy = _zero_normal_target(
+        qx, qy = zero_normal_target(
             x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius, p[P_CORNER] == 1.0
         )
     mode = int(p[P_SLIDING])
     if mode == 0:  # slide_excess: remove the escaping part only
-        x1, y1, th1, c1, s1 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
+        x1, y1, th1, c1, s1 = slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
     elif mode == 1:  # slide_all: the constrained head motion from the old state
         # the length change moves the head by (l1 - l)/2 along the old axis by itself
-        x1, y1, th1, c1, s1 = _slide_correction(x, y, th, l1, c, s, qx - (x + 0.5 * l1 * c), qy - (y + 0.5 * l1 * s))
+        x1, y1, th1, c1, s1 = slide_correction(x, y, th, l1, c, s, qx - (x + 0.5 * l1 * c), qy - (y + 0.5 * l1 * s))
     else:  # project
-        x1, y1, th1, c1, s1 = _place_on(x1, y1, th1, l1, qx, qy)
+        x1, y1, th1, c1, s1 = place_on(x1, y1, th1, l1, qx, qy)
     exact = 0
     if single and mode != 2:  # one correction; a head still beyond the wall: the rod translated onto it
         hx = x1 + 0.5 * l1 * c1
@@ -381,9 +381,9 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, ki
             y1 = y1 + (qy - hy)
         return x1, y1, th1, c1, s1, exact
     if p[P_WALL] == 1.0 and mode != 2:  # the literal rule: the head exactly at its target
-        x1, y1, th1, c1, s1, done = _onto_target(x1, y1, th1, l1, c1, s1, qx, qy)
+        x1, y1, th1, c1, s1, done = onto_target(x1, y1, th1, l1, c1, s1, qx, qy)
         if not done:
-            x1, y1, th1, c1, s1 = _place_on(x1, y1, th1, l1, qx, qy)
+            x1, y1, th1, c1, s1 = place_on(x1, y1, th1, l1, qx, qy)
             exact = 1
     # second-order residual: repeat the minimal correction, then place exactly
     for it in range(MAX_FIXUPS + 1):
@@ -393,15 +393,15 @@ def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, ki
         if od <= ON_WALL_TOL:
             break
         if it < MAX_FIXUPS:
-            x1, y1, th1, c1, s1 = _slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
+            x1, y1, th1, c1, s1 = slide_correction(x1, y1, th1, l1, c1, s1, qx - hx, qy - hy)
         else:
-            x1, y1, th1, c1, s1 = _place_on(x1, y1, th1, l1, qx, qy)
+            x1, y1, th1, c1, s1 = place_on(x1, y1, th1, l1, qx, qy)
             exact = 1
     return x1, y1, th1, c1, s1, exact
 
 
 @njit(cache=True)
-def _attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
+def attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
     """One try of a step from given standard normals, every wall check done in full.
 
     Returns (x, y, theta, l, cos, sin, status, exact): status 0 free, 1 head
@@ -430,7 +430,7 @@ def _attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
 
 
 @njit(cache=True)
-def _draw(rng, noise, use_noise, kn, i, with_len):
+def draw_normals(rng, noise, use_noise, kn, i, with_len):
     """The next 4 standard normals of lane i: from the Generator, or row kn[i] of the lane's noise."""
     if use_noise:
         k = kn[i]
@@ -446,7 +446,7 @@ def _draw(rng, noise, use_noise, kn, i, with_len):
 
 
 @njit(cache=True, inline="always")
-def _store(S, i, x, y, th, l, c, s, mh, mt, mb):
+def store_lane(S, i, x, y, th, l, c, s, mh, mt, mb):
     """Lane i's new state into S (rows x, y, theta, l, cos, sin, head margin, tail margin, body margin)."""
     S[0, i] = x
     S[1, i] = y
@@ -460,7 +460,7 @@ def _store(S, i, x, y, th, l, c, s, mh, mt, mb):
 
 
 @njit(cache=True)
-def _full_step(
+def full_step(
     S,
     i,
     z0,
@@ -541,11 +541,11 @@ def _full_step(
         tries += 1
         if tries > max_retries:
             break
-        z0, z1, z2, z3 = _draw(rng, noise, use_noise, kn, i, with_len)
+        z0, z1, z2, z3 = draw_normals(rng, noise, use_noise, kn, i, with_len)
     if status == STATUS_TAIL_OUT or status == STATUS_BODY_OUT:
         counters[i, C_FAIL] += 1  # every redraw failed: the rod stays for this step
         return 0
-    _store(S, i, x1, y1, th1, l1, c1, s1, mh1, mt1, mb1)
+    store_lane(S, i, x1, y1, th1, l1, c1, s1, mh1, mt1, mb1)
     if status == STATUS_CONTACT:
         counters[i, C_CONTACT] += 1
         counters[i, C_EXACT] += exact

@@ -65,10 +65,10 @@ from .gaussian import (  # the EM's settings and steps: tests/test_fits.py check
     EM_MAX_ITER,
     EM_REG_COVAR,
     EM_TOL,
-    _em_normal_1d,
-    _mixture_ml,
+    em_normal_1d,
     gaussian_fit_lsq,
     gaussian_moments,
+    mixture_ml,
     normal_mixture,
 )
 from .survival import data_seed, km_area, split_exponential_censored, stay_mean, stays_of, window_in_one_stay
@@ -109,6 +109,6 @@ __all__ = [
     "EM_TOL",
     "EM_REG_COVAR",
     "EM_MAX_ITER",
-    "_em_normal_1d",
-    "_mixture_ml",
+    "em_normal_1d",
+    "mixture_ml",
 ]

@@ -16,10 +16,10 @@ BCA_MAX_N = 3000
 #: it is used, so that importing this module (the workflow does, at parse time) stays cheap
 Z95 = 1.959963984540054
 
-_NAN = float("nan")
+NAN = float("nan")
 
 
-def _memo(fn):
+def memo(fn):
     """Remember the last results of a pure, costly fit by its arguments (arrays by their bytes).
 
     The sensitivity study re-measures the same samples under many variants that differ only in
@@ -110,11 +110,11 @@ def wald(value: float, se: float, n: int, unit: str, method: str) -> Estimate:
     return Estimate(value, se, value - Z95 * se, value + Z95 * se, int(n), unit, method)
 
 
-def _nan_estimate(n: int, unit: str, method: str) -> Estimate:
-    return Estimate(_NAN, _NAN, _NAN, _NAN, int(n), unit, method)
+def nan_estimate(n: int, unit: str, method: str) -> Estimate:
+    return Estimate(NAN, NAN, NAN, NAN, int(n), unit, method)
 
 
-def _finite_1d(samples) -> np.ndarray:
+def finite_1d(samples) -> np.ndarray:
     """Flatten to float64 and drop non-finite entries."""
     a = np.asarray(samples, dtype=float).ravel()
     return a[np.isfinite(a)]
@@ -130,7 +130,7 @@ def _finite_pairs(x, y) -> tuple[np.ndarray, np.ndarray]:
     return x[keep], y[keep]
 
 
-def _grid_edges(lo: float, hi: float, width: float, include_hi: bool) -> np.ndarray:
+def grid_edges(lo: float, hi: float, width: float, include_hi: bool) -> np.ndarray:
     """Edges lo, lo+w, ... ; the last edge is >= hi if include_hi else <= hi."""
     span = (hi - lo) / width
     k = math.ceil(span - 1e-9) if include_hi else math.floor(span + 1e-9)
@@ -160,11 +160,11 @@ def linear_through_origin(x, y, unit: str) -> Estimate:
     n = x.size
     sxx = float(np.dot(x, x))
     if n < 1 or sxx == 0.0:
-        return _nan_estimate(n, unit, f"LSQ slope through origin: need a nonzero x (n={n})")
+        return nan_estimate(n, unit, f"LSQ slope through origin: need a nonzero x (n={n})")
     sol, *_ = np.linalg.lstsq(x.reshape(-1, 1), y, rcond=None)
     a = float(sol[0])
     if n < 2:
-        return Estimate(a, _NAN, _NAN, _NAN, n, unit, "LSQ slope through origin: n=1, no se")
+        return Estimate(a, NAN, NAN, NAN, n, unit, "LSQ slope through origin: n=1, no se")
     rss = float(np.sum((y - a * x) ** 2))
     se = math.sqrt(rss / (n - 1) / sxx)
     q = float(stats.t.ppf(0.975, n - 1))
@@ -189,7 +189,7 @@ def linear_fit(x, y, unit: str) -> dict[str, Estimate]:
     n = x.size
     if n < 3 or np.ptp(x) == 0:
         why = f"linregress: need >= 3 points with distinct x (n={n})"
-        return {"slope": _nan_estimate(n, unit, why), "intercept": _nan_estimate(n, unit, why)}
+        return {"slope": nan_estimate(n, unit, why), "intercept": nan_estimate(n, unit, why)}
     r = stats.linregress(x, y)
     q = float(stats.t.ppf(0.975, n - 2))
     method = "scipy.stats.linregress; se = stderr / intercept_stderr; t 95% CI (n-2 dof)"
@@ -204,7 +204,7 @@ def linear_fit(x, y, unit: str) -> dict[str, Estimate]:
 # --------------------------------------------------------------------------- #
 # 9. Bootstrap mean
 # --------------------------------------------------------------------------- #
-@_memo
+@memo
 def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Estimate:
     """Sample mean with a BCa bootstrap 95 % CI.
 
@@ -221,11 +221,11 @@ def bootstrap_mean(samples, seed: int, unit: str, n_resamples: int = 2000) -> Es
     Paper: CIs of mean observables such as <tau>(Pe) in Fig. 5.
     """
     from scipy import stats
-    x = _finite_1d(samples)
+    x = finite_1d(samples)
     n = x.size
     if n < 2:
-        v = float(x[0]) if n == 1 else _NAN
-        return Estimate(v, _NAN, _NAN, _NAN, n, unit, f"bootstrap mean: need n >= 2 (n={n})")
+        v = float(x[0]) if n == 1 else NAN
+        return Estimate(v, NAN, NAN, NAN, n, unit, f"bootstrap mean: need n >= 2 (n={n})")
     value = float(np.mean(x))
     if np.ptp(x) == 0:
         return Estimate(value, 0.0, value, value, n, unit, "bootstrap mean: all samples equal")
@@ -335,14 +335,14 @@ def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "") ->
                      dtype=float)
     finite = cross[np.isfinite(cross)]
     n = int(finite.size)
-    se = float(np.std(finite, ddof=1)) if n > 1 else _NAN
+    se = float(np.std(finite, ddof=1)) if n > 1 else NAN
     if cross.size:
         lo, hi = _quantile_inf(cross, 0.025), _quantile_inf(cross, 0.975)
     else:
-        lo = hi = _NAN
+        lo = hi = NAN
     if point is None:
-        xmax = float(np.nanmax(xa)) if xa.size else _NAN
-        return Estimate(_NAN, se, lo, hi, n, unit, f"not reached up to x={xmax:g}")
+        xmax = float(np.nanmax(xa)) if xa.size else NAN
+        return Estimate(NAN, se, lo, hi, n, unit, f"not reached up to x={xmax:g}")
     return Estimate(float(point), se, lo, hi, n, unit,
                     f"first upward crossing of level {level:g} (linear interpolation); "
                     f"n = replicate curves that cross; "
@@ -477,7 +477,7 @@ def _spearman_of_resamples(x: np.ndarray, y: np.ndarray, idx: np.ndarray) -> np.
         dx, dy = rx - w @ rx, ry - w @ ry
         wdx = w * dx
         den = math.sqrt((wdx @ dx) * ((w * dy) @ dy))
-        out[b] = (wdx @ dy) / den if den > 0 else _NAN
+        out[b] = (wdx @ dy) / den if den > 0 else NAN
     return out
 
 
@@ -496,7 +496,7 @@ def spearman(x, y, seed: int, unit: str = "", n_resamples: int = 1000) -> Estima
     x, y = x[ok], y[ok]
     n = len(x)
     if n < 3:
-        return _nan_estimate(n, unit, "Spearman rank correlation: fewer than 3 pairs")
+        return nan_estimate(n, unit, "Spearman rank correlation: fewer than 3 pairs")
     rho = float(stats.spearmanr(x, y).statistic)
     B = int(n_resamples)
     reps = _spearman_of_resamples(x, y, np.random.default_rng(seed).integers(0, n, (B, n)))

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from .estimators import _NAN, Estimate, _finite_1d, _grid_edges, _nan_estimate, wald
+from .estimators import NAN, Estimate, finite_1d, grid_edges, nan_estimate, wald
 
 
 # --------------------------------------------------------------------------- #
@@ -78,25 +78,25 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
     hi = float(hi)
     if not hi > lo:
         raise ValueError(f"need hi > lo, got lo={lo}, hi={hi}")
-    t = _finite_1d(tau)
+    t = finite_1d(tau)
     x = t[(t >= lo) & (t < hi)] - lo
     n = x.size
     window = f"[{lo:g}, {hi:g})"
     if n == 0:
-        return _nan_estimate(0, unit, f"ML truncated exponential on {window}: no samples")
+        return nan_estimate(0, unit, f"ML truncated exponential on {window}: no samples")
     xbar = float(np.mean(x))
     if math.isinf(hi):
         if xbar <= 0:
-            return _nan_estimate(n, unit, f"ML exponential on {window}: all samples at lo")
+            return nan_estimate(n, unit, f"ML exponential on {window}: all samples at lo")
         return wald(xbar, xbar / math.sqrt(n), n, unit,
                     f"ML exponential on {window}: m = mean(tau - lo); se = m/sqrt(n); Wald 95% CI")
     L = hi - lo
     if xbar >= 0.5 * L:
-        return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
+        return Estimate(math.inf, NAN, NAN, math.inf, n, unit,
                         f"ML truncated exponential on {window} diverged: mean(tau-lo)={xbar:.4g} "
                         f">= (hi-lo)/2={0.5 * L:.4g}, likelihood maximal as m -> inf")
     if xbar <= 0:
-        return _nan_estimate(n, unit, f"ML truncated exponential on {window}: all samples at lo")
+        return nan_estimate(n, unit, f"ML truncated exponential on {window}: all samples at lo")
 
     def g(m):
         return _trunc_exp_mean(m, L) - xbar
@@ -106,7 +106,7 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
     while g(b) <= 0.0:  # g -> L/2 - xbar > 0 as m -> inf, so this terminates
         b *= 2.0
         if b > 1e300:
-            return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
+            return Estimate(math.inf, NAN, NAN, math.inf, n, unit,
                             f"ML truncated exponential on {window}: root not bracketed "
                             f"(mean(tau-lo) numerically at (hi-lo)/2)")
     if g(a) >= 0.0:  # only possible through rounding when L/xbar is huge
@@ -114,7 +114,7 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
     else:
         m = optimize.brentq(g, a, b, xtol=1e-12 * max(xbar, 1e-300), rtol=4 * np.finfo(float).eps)
     var = _trunc_exp_var(m, L)
-    se = m * m / math.sqrt(n * var) if var > 0 else _NAN
+    se = m * m / math.sqrt(n * var) if var > 0 else NAN
     return wald(m, se, n, unit,
                 f"ML truncated exponential on {window} (brentq on score); "
                 f"se from Fisher information; Wald 95% CI")
@@ -159,7 +159,7 @@ def exp_mean_lattice(tau, lo: float, hi: float, step: float, unit: str = "s") ->
         raise ValueError(f"need hi > lo, got lo={lo}, hi={hi}")
     if not (step > 0 and math.isfinite(step)):
         raise ValueError(f"step: got {step!r}, allowed: a finite sampling interval > 0 s")
-    t = _finite_1d(tau)
+    t = finite_1d(tau)
     n_all = np.rint(t / step)
     if t.size and np.max(np.abs(t - n_all * step)) > 1e-6 * step + 1e-9 * np.max(np.abs(t)):
         raise ValueError(f"tau: not on the lattice of step {step:g} s (a duration is a whole number of samples)")
@@ -169,20 +169,20 @@ def exp_mean_lattice(tau, lo: float, hi: float, step: float, unit: str = "s") ->
     n = N.size
     window = f"[{lo:g}, {hi:g}), lattice {step:g} s"
     if n == 0:
-        return _nan_estimate(0, unit, f"ML geometric (lattice) on {window}: no samples")
+        return nan_estimate(0, unit, f"ML geometric (lattice) on {window}: no samples")
     k = N - n_lo
     kbar = float(np.mean(k))
     K = n_hi - n_lo
     if kbar <= 0:
-        return _nan_estimate(n, unit, f"ML geometric (lattice) on {window}: all stays at the first lattice point")
+        return nan_estimate(n, unit, f"ML geometric (lattice) on {window}: all stays at the first lattice point")
     if math.isinf(K):
         q = kbar / (1.0 + kbar)
     else:
         if kbar >= 0.5 * (K - 1):
             return Estimate(
                 math.inf,
-                _NAN,
-                _NAN,
+                NAN,
+                NAN,
                 math.inf,
                 n,
                 unit,
@@ -195,7 +195,7 @@ def exp_mean_lattice(tau, lo: float, hi: float, step: float, unit: str = "s") ->
     theta = math.log(q)
     m = -step / theta
     var = _trunc_geom_var(q, K)
-    se = (step / theta ** 2) / math.sqrt(n * var) if var > 0 else _NAN
+    se = (step / theta ** 2) / math.sqrt(n * var) if var > 0 else NAN
     return wald(
         m,
         se,
@@ -248,17 +248,17 @@ def exp_mean_loglinear(tau, lo: float, hi: float, bin_width: float, unit: str = 
         raise ValueError(f"need hi > lo, got lo={lo}, hi={hi}")
     if not bw > 0:
         raise ValueError(f"bin_width must be > 0, got {bin_width}")
-    t = _finite_1d(tau)
+    t = finite_1d(tau)
     t = t[(t >= lo) & (t < hi)]
     window = f"[{lo:g}, {hi:g})"
     if t.size == 0:
-        return _nan_estimate(0, unit, f"log-linear histogram fit on {window}: no samples")
+        return nan_estimate(0, unit, f"log-linear histogram fit on {window}: no samples")
     if math.isinf(hi):
         top = float(t.max())
         k = int(math.floor((top - lo) / bw)) + 1
         edges = lo + bw * np.arange(k + 1)
     else:
-        edges = _grid_edges(lo, hi, bw, include_hi=False)
+        edges = grid_edges(lo, hi, bw, include_hi=False)
         t = t[t < edges[-1]]
     counts, _ = np.histogram(t, bins=edges)
     n = int(counts.sum())
@@ -267,14 +267,14 @@ def exp_mean_loglinear(tau, lo: float, hi: float, bin_width: float, unit: str = 
     if contiguous and not nz.all():
         nz[int(np.argmin(nz)):] = False
     if nz.sum() < 2:
-        return _nan_estimate(n, unit, f"log-linear histogram fit on {window}: fewer than 2 usable bins")
+        return nan_estimate(n, unit, f"log-linear histogram fit on {window}: fewer than 2 usable bins")
     coef, cov = np.polyfit(centres[nz], np.log(counts[nz]), 1, w=np.sqrt(counts[nz]), cov="unscaled")
     slope, se_slope = float(coef[0]), float(math.sqrt(cov[0, 0]))
     base = (f"WLS line to log(count) vs bin centre on {window}, bin width {bw:g}, "
             f"weights sqrt(count), {int(nz.sum())} bins with count >= {max(int(min_count), 1)}"
             + (" (leading run)" if contiguous else ""))
     if slope >= 0:
-        return Estimate(math.inf, _NAN, _NAN, math.inf, n, unit,
+        return Estimate(math.inf, NAN, NAN, math.inf, n, unit,
                         base + f"; slope {slope:.3g} >= 0: no decay, mean reported as inf")
     m = -1.0 / slope
     return wald(m, se_slope / slope ** 2, n, unit,

@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 from numba import njit
 
-from .estimators import _NAN, Z95, Estimate, _finite_1d, _grid_edges, _memo, _nan_estimate, wald
+from .estimators import NAN, Z95, Estimate, finite_1d, grid_edges, memo, nan_estimate, wald
 
 
 # --------------------------------------------------------------------------- #
@@ -28,13 +28,13 @@ def gaussian_moments(samples, unit: str = "rad") -> dict[str, Estimate]:
 
     Returns ``{"mean": Estimate, "sd": Estimate}``.
     """
-    x = _finite_1d(samples)
+    x = finite_1d(samples)
     n = x.size
     if n < 2:
         why = f"sample moments: need n >= 2, got n={n}"
-        mean = _nan_estimate(n, unit, why) if n == 0 else Estimate(
-            float(x[0]), _NAN, _NAN, _NAN, n, unit, why)
-        return {"mean": mean, "sd": _nan_estimate(n, unit, why)}
+        mean = nan_estimate(n, unit, why) if n == 0 else Estimate(
+            float(x[0]), NAN, NAN, NAN, n, unit, why)
+        return {"mean": mean, "sd": nan_estimate(n, unit, why)}
     m = float(np.mean(x))
     s = float(np.std(x, ddof=1))
     return {
@@ -82,15 +82,15 @@ def gaussian_fit_lsq(samples, bin_width: float, range=None, unit: str = "rad") -
     """
     from scipy import optimize, stats
 
-    x = _finite_1d(samples)
+    x = finite_1d(samples)
     n_all = x.size
     if n_all < 2:
         why = f"LSQ Gaussian fit: need >= 2 samples, got {n_all}"
-        return {"mean": _nan_estimate(n_all, unit, why), "sd": _nan_estimate(n_all, unit, why)}
+        return {"mean": nan_estimate(n_all, unit, why), "sd": nan_estimate(n_all, unit, why)}
     if not (bin_width > 0):
         raise ValueError(f"bin_width must be > 0, got {bin_width}")
     lo, hi = (float(x.min()), float(x.max())) if range is None else map(float, range)
-    edges = _grid_edges(lo, hi, float(bin_width), include_hi=True)
+    edges = grid_edges(lo, hi, float(bin_width), include_hi=True)
     counts, _ = np.histogram(x, bins=edges)
     inside = (x >= edges[0]) & (x <= edges[-1])
     n_in = int(inside.sum())
@@ -105,7 +105,7 @@ def gaussian_fit_lsq(samples, bin_width: float, range=None, unit: str = "rad") -
               f"se from covariance (absolute sigma); Wald 95% CI")
     if counts.size < 3 or n_in < 2:
         why = f"LSQ Gaussian fit: too few bins ({counts.size}) or samples in range ({n_in})"
-        return {"mean": _nan_estimate(n_in, unit, why), "sd": _nan_estimate(n_in, unit, why)}
+        return {"mean": nan_estimate(n_in, unit, why), "sd": nan_estimate(n_in, unit, why)}
     xin = x[inside]
     p0 = (float(np.mean(xin)), max(float(np.std(xin, ddof=1)), 0.5 * bin_width))
     centres = 0.5 * (a + b)
@@ -117,7 +117,7 @@ def gaussian_fit_lsq(samples, bin_width: float, range=None, unit: str = "rad") -
                                         absolute_sigma=True, bounds=bounds)
     except (RuntimeError, ValueError) as exc:  # no convergence / degenerate histogram
         why = f"LSQ Gaussian fit failed: {exc}"
-        return {"mean": _nan_estimate(n_in, unit, why), "sd": _nan_estimate(n_in, unit, why)}
+        return {"mean": nan_estimate(n_in, unit, why), "sd": nan_estimate(n_in, unit, why)}
     se = np.sqrt(np.clip(np.diag(pcov), 0.0, np.inf))
     return {
         "mean": wald(popt[0], se[0], n_in, unit, method),
@@ -139,7 +139,7 @@ _LOG_2PI = math.log(2.0 * math.pi)
 
 
 @njit(cache=True)
-def _em_normal_1d(x, weights, means, variances, tol, max_iter, reg_covar):
+def em_normal_1d(x, weights, means, variances, tol, max_iter, reg_covar):
     """EM for a 1-D mixture of normals, each with its own variance (arithmetic only).
 
     The steps of sklearn's GaussianMixture(covariance_type="full") for one feature, in one loop:
@@ -209,7 +209,7 @@ def _sorted_by_mean(w, mu, v) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return mu[order], np.sqrt(v[order]), w[order]
 
 
-def _mixture_ml(x: np.ndarray, K: int, seed: int, n_init: int):
+def mixture_ml(x: np.ndarray, K: int, seed: int, n_init: int):
     """Full-data fit: n_init k-means starts (sklearn KMeans, one RandomState(seed) drawn in turn,
     as GaussianMixture(init_params="kmeans", n_init, random_state=seed) does), EM from each, the
     largest likelihood kept.  Equal to GaussianMixture's fit to ~1e-13 (tests/test_fits.py)."""
@@ -223,7 +223,7 @@ def _mixture_ml(x: np.ndarray, K: int, seed: int, n_init: int):
         nk = np.bincount(lab, minlength=K) + _EPS10
         mu = np.bincount(lab, weights=x, minlength=K) / nk
         v = np.bincount(lab, weights=(x - mu[lab]) ** 2, minlength=K) / nk + EM_REG_COVAR
-        fit = _em_normal_1d(x, nk / x.size, mu, v, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)
+        fit = em_normal_1d(x, nk / x.size, mu, v, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)
         if best is None or fit[5] > best[5]:
             best = fit
     if not best[4]:
@@ -232,7 +232,7 @@ def _mixture_ml(x: np.ndarray, K: int, seed: int, n_init: int):
     return best[0], best[1], best[2]
 
 
-@_memo
+@memo
 def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "rad",
                    n_boot: int = 100, clusters=None) -> dict[str, Estimate]:
     """Maximum-likelihood mixture of ``n_components`` normals (1-D).
@@ -240,7 +240,7 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
     Fit by EM, each component its own variance: the algorithm of
     :class:`sklearn.mixture.GaussianMixture` (k-means initialisation, ``n_init=5``,
     ``random_state=seed``, tol 1e-3, reg_covar 1e-6), run in a numba loop
-    (:func:`_em_normal_1d`, ~6x faster on 630 000 samples; equal to sklearn's fit to ~1e-13,
+    (:func:`em_normal_1d`, ~6x faster on 630 000 samples; equal to sklearn's fit to ~1e-13,
     tests/test_fits.py).  Components are sorted by mean, so ``mu1 < mu2 < ...``.
 
     Uncertainty by non-parametric bootstrap: ``n_boot`` (default B = 100)
@@ -286,9 +286,9 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
     units = [unit] * (2 * K) + [""] * (K - 1)
     if n < 2 * K + 1:
         why = f"{K}-component normal mixture: too few samples (n={n})"
-        return {k: _nan_estimate(n, u, why) for k, u in zip(keys, units)}
+        return {k: nan_estimate(n, u, why) for k, u in zip(keys, units)}
 
-    w_full, mu_full, v_full = _mixture_ml(x, K, seed, n_init=5)
+    w_full, mu_full, v_full = mixture_ml(x, K, seed, n_init=5)
     mu, sd, w = _sorted_by_mean(w_full, mu_full, v_full)
     point = np.concatenate([mu, sd, w[:-1]])
 
@@ -303,11 +303,11 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
             c = counts[pick]
             ends = np.cumsum(c)
             idx = order[np.arange(ends[-1]) - np.repeat(ends - c, c) + np.repeat(starts[pick], c)]
-        bw, bmu, bv = _em_normal_1d(x[idx], w, mu, sd ** 2, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)[:3]
+        bw, bmu, bv = em_normal_1d(x[idx], w, mu, sd ** 2, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)[:3]
         bm, bs, bw = _sorted_by_mean(bw, bmu, bv)
         reps[b] = np.concatenate([bm, bs, bw[:-1]])
 
-    se = reps.std(axis=0, ddof=1) if n_boot > 1 else np.full(point.size, _NAN)
+    se = reps.std(axis=0, ddof=1) if n_boot > 1 else np.full(point.size, NAN)
     # normal interval from the bootstrap se: the refits start from the full-data solution, so
     # their distribution can sit slightly off the point value and a percentile interval may
     # then exclude it

@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .estimators import _NAN, Estimate
+from .estimators import NAN, Estimate
 
 
 def data_seed(*arrays, salt: str = "") -> int:
@@ -72,7 +72,7 @@ def km_area(x, ev, inv=None, K: int | None = None, w=None) -> np.ndarray | float
     inv = np.zeros(len(x), np.int64) if inv is None else np.asarray(inv)
     K = int(inv.max()) + 1 if K is None else K
     if len(x) == 0:
-        return _NAN if w is None else np.full(np.shape(w)[0], _NAN)
+        return NAN if w is None else np.full(np.shape(w)[0], NAN)
     times, D, O, R = km_tables(x, ev, inv, K)
     W = np.ones((1, K)) if w is None else np.asarray(w, float)
     Dw, Ow, Rw = W @ D, W @ O, W @ R
@@ -84,7 +84,7 @@ def km_area(x, ev, inv=None, K: int | None = None, w=None) -> np.ndarray | float
     last = pos.shape[1] - 1 - np.argmax(pos[:, ::-1], axis=1)  # the last time observed in the replicate
     keep = np.arange(pos.shape[1])[None, :] <= last[:, None]
     area = np.sum(S_before * dx[None, :] * keep, axis=1)
-    area[~pos.any(axis=1)] = _NAN
+    area[~pos.any(axis=1)] = NAN
     return float(area[0]) if w is None else area
 
 
@@ -110,8 +110,8 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
     n_of = (f"stays ({K} rods; {n_c} right-censored)" if K < n_ev + n_c
             else f"stays (resampled as independent; {n_c} right-censored)")
     if n_ev < 2 or K < 2:
-        v = km_area(x, ev, inv, K) if n_ev else _NAN
-        return Estimate(v, _NAN, _NAN, _NAN, n_ev, unit, f"Kaplan-Meier mean: too few stays or rods (n={n_ev}, "
+        v = km_area(x, ev, inv, K) if n_ev else NAN
+        return Estimate(v, NAN, NAN, NAN, n_ev, unit, f"Kaplan-Meier mean: too few stays or rods (n={n_ev}, "
                         f"{K} rods): no error estimate", n_of=n_of)
     value = km_area(x, ev, inv, K)
     B = int(n_resamples)
@@ -147,7 +147,7 @@ def stay_mean_replicates(tau, rod, cens_tau=None, cens_rod=None, n_resamples: in
     level (Fig. 5)."""
     x, ev, inv, K = _observations(tau, rod, cens_tau, cens_rod)
     if K < 1 or not ev.any():
-        return np.full(int(n_resamples), _NAN)
+        return np.full(int(n_resamples), NAN)
     seed = data_seed(tau, rod, x, salt="stay_mean") if seed is None else seed
     return km_area(x, ev, inv, K, rod_weights(K, int(n_resamples), np.random.default_rng(seed)))
 
@@ -173,7 +173,7 @@ def _geom_gof(k: np.ndarray, q: float, K: float, per_bin: int) -> tuple[float, i
         o[-1] += last_o
     dof = len(e) - 2
     if dof < 1:
-        return _NAN, dof
+        return NAN, dof
     chi2 = float(np.sum((np.array(o) - np.array(e)) ** 2 / np.array(e)))
     return float(stats.chi2.sf(chi2, dof)), dof
 
@@ -221,21 +221,21 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
                                 f"ML truncated geometric on the sampling lattice [0, {split:g}) s; bootstrap over "
                                 f"{Kr} rods, {len(reps)} resamples, percentile 95% CI; {dropped} stays censored "
                                 f"below {split:g} s dropped", n_of=n_of)
-        out["gof_a"] = Estimate(p, _NAN, _NAN, _NAN, pa.n, "",
+        out["gof_a"] = Estimate(p, NAN, NAN, NAN, pa.n, "",
                                 f"Pearson chi^2 p-value of the tau_a fit, bins of {bin_width:g} s, {dof} dof; no error "
                                 "estimate (a test statistic)", n_of="stays")
     else:
         out["tau_a"] = pa
-        out["gof_a"] = Estimate(_NAN, _NAN, _NAN, _NAN, pa.n, "", "no tau_a fit: no error estimate")
+        out["gof_a"] = Estimate(NAN, NAN, NAN, NAN, pa.n, "", "no tau_a fit: no error estimate")
     # tau_b: geometric with censoring on k = N - n_lo >= 0
     kb_all = N - n_lo
     n_e = int(np.sum(ev & b_obs))
     S = float(np.sum(kb_all[b_obs]))
     n_cb = int(np.sum(~ev & b_obs))
     if n_e == 0 or S <= 0:
-        out["tau_b"] = Estimate(_NAN, _NAN, _NAN, _NAN, n_e, "s", f"ML geometric on [{split:g}, inf): no stays "
+        out["tau_b"] = Estimate(NAN, NAN, NAN, NAN, n_e, "s", f"ML geometric on [{split:g}, inf): no stays "
                                 "beyond the split: no error estimate", n_of=n_of)
-        out["gof_b"] = Estimate(_NAN, _NAN, _NAN, _NAN, n_e, "", "no tau_b fit: no error estimate")
+        out["gof_b"] = Estimate(NAN, NAN, NAN, NAN, n_e, "", "no tau_b fit: no error estimate")
         return out
     q = S / (n_e + S)
     m = -step / math.log(q)
@@ -248,13 +248,13 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
         lo, hi = np.percentile(reps, [2.5, 97.5])
         se = float(np.std(reps, ddof=1))
     else:
-        lo = hi = se = _NAN
+        lo = hi = se = NAN
     out["tau_b"] = Estimate(m, se, float(lo), float(hi), n_e, "s",
                             f"ML geometric on the sampling lattice [{split:g}, inf) s with {n_cb} right-censored "
                             f"stays kept as censored; bootstrap over {Kr} rods, {W.shape[0]} resamples, percentile 95% "
                             "CI; n = completed stays in the tail", n_of=f"stays ({Kr} rods; {n_cb} censored)")
     p, dof = _geom_gof(kb_all[ev & b_obs], q, math.inf, per_bin)
-    out["gof_b"] = Estimate(p, _NAN, _NAN, _NAN, n_e, "",
+    out["gof_b"] = Estimate(p, NAN, NAN, NAN, n_e, "",
                             f"Pearson chi^2 p-value of the tau_b fit (completed stays), bins of {bin_width:g} s, "
                             f"{dof} dof; no error estimate (a test statistic)", n_of="stays")
     return out

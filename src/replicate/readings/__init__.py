@@ -55,10 +55,6 @@ from .design import (  # noqa: F401
     FRAMES,
     REFINE_PREFIX,
     SCREEN_PREFIX,
-    _chambers,
-    _get_key,
-    _num,
-    _run,
     analysis_grid,
     as_protocol,
     cell_name,
@@ -78,21 +74,17 @@ from .design import (  # noqa: F401
 )
 from .refinement import (  # noqa: F401
     REFINE2_PREFIX,
-    _short_factor,
     calibrated,
     refine,
     refine_more_plan,
     refinement_plan,
     refinement_runs,
     refit,
+    short_factor,
 )
 from .screening import (  # noqa: F401
     TOPUP_PREFIX,
     TOPUP_SHARD_LANES,
-    _extra_lanes,
-    _screen_row,
-    _stays_grid,
-    _stays_key,
     group_name,
     rescreen,
     screen,

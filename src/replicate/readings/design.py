@@ -8,7 +8,7 @@ import itertools
 import math
 
 from .. import choices, events, paper, scorecard
-from ..plan import _model_params
+from ..plan import model_params
 
 #: the sampling value meaning "every frame of the run" (declared with the choices)
 FRAMES = choices.FRAMES
@@ -57,7 +57,7 @@ def config_errors(cfg: dict) -> list[str]:
     return msgs
 
 
-def _get_key(cfg: dict, key: str):
+def get_key(cfg: dict, key: str):
     node = cfg
     for part in key.split("."):
         node = node[part]
@@ -73,7 +73,7 @@ def cells(cfg: dict) -> list[dict]:
     out = [{}]
 
     def holds(cell, d):
-        at = lambda k: cell.get(key_dim.get(k), _get_key(cfg, k))  # noqa: E731
+        at = lambda k: cell.get(key_dim.get(k), get_key(cfg, k))  # noqa: E731
         eq = all(at(k) in (v if isinstance(v, list) else [v]) for k, v in (ch[d].get("applies") or {}).items())
         return eq and all(at(k) >= v for k, v in (ch[d].get("applies_min") or {}).items())
 
@@ -81,7 +81,7 @@ def cells(cfg: dict) -> list[dict]:
         grown = []
         for cell in out:
             ok = holds(cell, d)
-            for v in (sim[d] if ok else [_get_key(cfg, ch[d]["key"])]):
+            for v in (sim[d] if ok else [get_key(cfg, ch[d]["key"])]):
                 grown.append({**cell, d: v})
         out = grown
     return out
@@ -165,7 +165,7 @@ def combinations(cfg: dict) -> int:
     return len(cells(cfg)) * len(an["sample_s"]) * len(an["min_exit_s"]) * len(an["d_c_mm"])
 
 
-def _run(
+def run_spec(
     cfg: dict,
     name: str,
     chamber: dict,
@@ -181,7 +181,7 @@ def _run(
         "name": name,
         "chamber": dict(chamber),
         "Pe": float(Pe),
-        "model": _model_params(model, Pe, v_r, fluct),
+        "model": model_params(model, Pe, v_r, fluct),
         "n_shards": 1,
         "lanes": int(lanes),
         "shard_duration_s": float(whole_frames(duration, rec)),
@@ -191,7 +191,7 @@ def _run(
     }
 
 
-def _chambers(cfg: dict) -> tuple[dict, dict]:
+def square_and_circle(cfg: dict) -> tuple[dict, dict]:
     return (
         cfg["chambers"].get("square40", {"shape": "square", "size_mm": 40.0}),
         cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0}),
@@ -239,7 +239,7 @@ def score(metrics: dict, calib: list[dict], valid: list[dict]) -> dict:
             "validation": s_val, "validation_n": sum(c["id"] in terms for c in valid), "verdicts": verdicts}
 
 
-def _num(m: dict | None) -> dict | None:
+def metric_numbers(m: dict | None) -> dict | None:
     return None if m is None else {k: m.get(k) for k in ("value", "se", "ci_low", "ci_high", "n")}
 
 

@@ -140,7 +140,7 @@ def realisation_needs(cfg: dict, screened: list[dict]) -> dict:
     too: 'either', or the one it needs.  Counts per family and screening."""
     thr = cfg["readings"]["calibrated_score"]
     out: dict = {}
-    for k, rows in sorted(summary._by_screening(screened).items()):
+    for k, rows in sorted(summary.by_screening(screened).items()):
         by = {(_flat_key(r), _realisation(r)): r for r in rows}
         for r in rows:
             twin = by.get((_flat_key(r), "single_correction" if _realisation(r) == "exact" else "exact"))
@@ -158,7 +158,7 @@ def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
     screenings (a reading must calibrate in each); ties broken by the reading key.  None where no
     reading of the family calibrates in every screening."""
     thr = cfg["readings"]["calibrated_score"]
-    per = summary._by_screening(screened)
+    per = summary.by_screening(screened)
     keyed = {k: {readings.reading_key(r): r for r in rows} for k, rows in per.items()}
     best = None
     for key, r in keyed.get(0, {}).items():
@@ -174,7 +174,7 @@ def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
         return None
     worst, key, r, rows = best
     return {
-        "describe": summary._describe(cfg, r),
+        "describe": summary.describe_reading(cfg, r),
         "cell": r["cell"],
         "analysis": {k: r["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm",
                                                    "merged_exits")},
@@ -215,7 +215,7 @@ def families(cfg: dict, screened: list[dict], refined: list[dict], valid: list[d
 def build(cfg: dict, screened: list[dict], refined: list[dict]) -> dict:
     """The record of a finished search (rows as the readings rule reads them)."""
     calib, valid = readings.claims(cfg["readings"])
-    per = summary._by_screening(screened)
+    per = summary.by_screening(screened)
     thr = cfg["readings"]["calibrated_score"]
     cal = {k: {readings.reading_key(r) for r in rows if r["calibration"] <= thr} for k, rows in per.items()}
     never = [c["id"] for c in valid if not any(r["score"]["verdicts"].get(c["id"]) == "reproduced" for r in refined)]
@@ -246,7 +246,7 @@ def build(cfg: dict, screened: list[dict], refined: list[dict]) -> dict:
         "families": families(cfg, screened, refined, valid),
         "heldout": summary.heldout(cfg, refined, valid),
         "nothing_reproduces": never,
-        "best_by_calibration": summary._describe(cfg, best) if best else None,
+        "best_by_calibration": summary.describe_reading(cfg, best) if best else None,
     }
 
 

@@ -13,19 +13,19 @@ from ..figures.context import MeasureContext
 from .design import (
     FITS,
     REFINE_PREFIX,
-    _chambers,
-    _num,
-    _run,
     cell_name,
     claims,
     dl_name,
     dl_variants,
+    metric_numbers,
     model_of,
     reading_key,
     record_interval,
+    run_spec,
     score,
+    square_and_circle,
 )
-from .screening import _extra_lanes
+from .screening import extra_lanes
 
 
 def calibrated(rows: list[dict], rc: dict) -> list[dict]:
@@ -88,21 +88,21 @@ def refinement_runs(cfg: dict, cell: dict, lanes: int, prefix: str = None, circl
     rc = cfg["readings"]
     r, ref = rc["runs"], rc["refine"]
     rec = record_interval(cell["dt_s"], r["frames_s"])
-    sq, circ = _chambers(cfg)
+    sq, circ = square_and_circle(cfg)
     base = f"{prefix or REFINE_PREFIX}-{cell_name(cfg, cell)}"
     dur = ref["shard_duration_s"]
     specs = {}
     main = f"{base}-main"
-    specs[main] = _run(cfg, main, sq, r["Pe_main"], model_of(cfg, cell), None, False, lanes, dur, rec)
+    specs[main] = run_spec(cfg, main, sq, r["Pe_main"], model_of(cfg, cell), None, False, lanes, dur, rec)
     dl = {}
     for v in dl_variants(cfg):
         n = f"{base}-dl-{dl_name(v)}"
-        specs[n] = _run(cfg, n, sq, r["Pe_main"], model_of(cfg, cell, v), None, True, lanes, dur, rec)
+        specs[n] = run_spec(cfg, n, sq, r["Pe_main"], model_of(cfg, cell, v), None, True, lanes, dur, rec)
         dl[dl_name(v)] = n
     roles = {"main": main, "dl": dl}
     if circle:
         roles["circle"] = f"{base}-circle"
-        specs[roles["circle"]] = _run(
+        specs[roles["circle"]] = run_spec(
             cfg,
             roles["circle"],
             circ,
@@ -121,7 +121,7 @@ def refinement_runs(cfg: dict, cell: dict, lanes: int, prefix: str = None, circl
 REFINE2_PREFIX = "rf2"
 
 
-def _short_factor(row: dict, ref: dict) -> float:
+def short_factor(row: dict, ref: dict) -> float:
     """How many times the rods a refined evaluation short of the statistics needs, by whichever
     criterion is nearer: min(min_long_stays / long stays, (se(tau_b)/tau_b / max_rel_se_tau_b)^2),
     the worst of D_l = 0 and with D_l (0 where both are met)."""
@@ -138,16 +138,16 @@ def _short_factor(row: dict, ref: dict) -> float:
 def refine_more_plan(cfg: dict, plan: list[dict], refined: list[list[dict]]) -> list[dict]:
     """The refinement's second round: every refined cell (index ``c`` of ``plan``, its first-round
     rows ``refined[c]``) with an evaluation short of the statistics gets more rods for its Pe_main
-    and D_l runs, fresh streams, planned from the evaluation furthest short (:func:`_short_factor`,
+    and D_l runs, fresh streams, planned from the evaluation furthest short (:func:`short_factor`,
     x refine.safety, at most refine.max_lanes more).  Its readings are then evaluated on both rounds'
     rods together (:func:`refine`; the circle keeps its first-round rods)."""
     ref = cfg["readings"]["refine"]
     out = []
     for c, (p, rows) in enumerate(zip(plan, refined)):
-        f = max((_short_factor(r, ref) for r in rows if not r["statistics_met"]), default=0.0)
+        f = max((short_factor(r, ref) for r in rows if not r["statistics_met"]), default=0.0)
         if f == 0.0:
             continue
-        extra = _extra_lanes(p["lanes"], f, ref["safety"], ref["max_lanes"])
+        extra = extra_lanes(p["lanes"], f, ref["safety"], ref["max_lanes"])
         runs = refinement_runs(cfg, p["cell"], extra, prefix=REFINE2_PREFIX, circle=False)
         first = p["runs"]["roles"]
         pairs = {first["main"]: runs["roles"]["main"], **{first["dl"][d]: runs["roles"]["dl"][d] for d in first["dl"]}}
@@ -254,7 +254,7 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
                         "rel_se_tau_b": rel,
                         "statistics_met": enough,
                         "numbers": {
-                            k: _num(m.get(k))
+                            k: metric_numbers(m.get(k))
                             for k in (
                                 "tau_a_Dl0",
                                 "tau_b_Dl0",

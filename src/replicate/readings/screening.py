@@ -13,16 +13,16 @@ from ..figures import fig5
 from ..figures.context import MeasureContext
 from .design import (
     SCREEN_PREFIX,
-    _chambers,
-    _num,
-    _run,
     analysis_grid,
     cell_name,
     cells,
     claims,
+    metric_numbers,
     model_of,
     record_interval,
+    run_spec,
     score,
+    square_and_circle,
     whole_frames,
 )
 
@@ -33,12 +33,12 @@ def screening_runs(cfg: dict, cell: dict, rep: int) -> dict:
     rc = cfg["readings"]
     sc, r = rc["screening"], rc["runs"]
     rec = record_interval(cell["dt_s"], r["frames_s"])
-    sq, _ = _chambers(cfg)
+    sq, _ = square_and_circle(cfg)
     model = model_of(cfg, cell)
     out = {}
     for pe in r["Pe"]:
         name = f"{SCREEN_PREFIX}{rep}-{cell_name(cfg, cell)}-pe{pe:g}"
-        out[name] = _run(cfg, name, sq, pe, model, None, False, sc["lanes"], sc["shard_duration_s"], rec)
+        out[name] = run_spec(cfg, name, sq, pe, model, None, False, sc["lanes"], sc["shard_duration_s"], rec)
     return out
 
 
@@ -67,7 +67,7 @@ def screening_groups(cfg: dict) -> list[dict]:
     return out
 
 
-def _stays_grid(spec: dict, shards: list[dict], grid: list[dict], burn_in_s: float) -> tuple[list[np.ndarray], float]:
+def stays_grid(spec: dict, shards: list[dict], grid: list[dict], burn_in_s: float) -> tuple[list[np.ndarray], float]:
     """The stays of one run under every analysis of ``grid``: tau arrays (concatenated over rods), and
     the rod-seconds analysed.  Each sampling interval's heads are computed once, each d_c's corner
     labels once (analysis.heads, Chamber.region), then every stay end rule on them."""
@@ -92,7 +92,7 @@ def _stays_grid(spec: dict, shards: list[dict], grid: list[dict], burn_in_s: flo
     return [np.concatenate(t) if t else np.zeros(0) for t in taus], rod_s
 
 
-def _screen_row(
+def screen_row(
     cfg: dict, group: dict, cell: dict, runs: dict, a: dict, taus: list[np.ndarray], rod_s_main: float
 ) -> dict:
     """One reading of a screening: the calibration numbers of analysis ``a`` of ``cell`` from its
@@ -122,8 +122,8 @@ def _screen_row(
         "stands_for": a["stands_for"],
         "score": s,
         "calibration": s["calibration"],
-        "tau_of_pe": {f"{pe:g}": _num(m5[f"mean_tau_Pe{pe:g}"]) for pe in r["Pe"]},
-        "pe37": _num(m5.get("Pe_at_tau37")),
+        "tau_of_pe": {f"{pe:g}": metric_numbers(m5[f"mean_tau_Pe{pe:g}"]) for pe in r["Pe"]},
+        "pe37": metric_numbers(m5.get("Pe_at_tau37")),
         "rel_se_main": rel,
         "n_stays_main": int(len(tau_main)),
         "n_long_main": n_long,
@@ -134,7 +134,7 @@ def _screen_row(
     }
 
 
-def _stays_key(i: int, pe: float) -> str:
+def stays_key(i: int, pe: float) -> str:
     return f"row{i}_pe{pe:g}"
 
 
@@ -156,13 +156,13 @@ def screen(cfg: dict, group: dict, loaded: dict, log=print) -> tuple[list[dict],
         names = list(runs)
         taus, rod_s = {}, {}
         for e in names:
-            taus[e], rod_s[e] = _stays_grid(runs[e], loaded[e], grid, burn)
+            taus[e], rod_s[e] = stays_grid(runs[e], loaded[e], grid, burn)
         main = names[r["Pe"].index(r["Pe_main"])]
         for i, a in enumerate(grid):
-            row = _screen_row(cfg, group, cell, runs, a, [taus[e][i] for e in names], rod_s[main])
+            row = screen_row(cfg, group, cell, runs, a, [taus[e][i] for e in names], rod_s[main])
             if row["rel_se_main"] > rc["screening"]["max_rel_se"]:
                 for pe, e in zip(r["Pe"], names):
-                    kept[_stays_key(len(rows), pe)] = taus[e][i]
+                    kept[stays_key(len(rows), pe)] = taus[e][i]
             rows.append(row)
         log(
             f"{cell_name(cfg, cell)}: {len(grid)} analyses, best calibration "
@@ -171,7 +171,7 @@ def screen(cfg: dict, group: dict, loaded: dict, log=print) -> tuple[list[dict],
     return rows, kept
 
 
-def _extra_lanes(have: int, factor: float, safety: float, cap: int) -> int:
+def extra_lanes(have: int, factor: float, safety: float, cap: int) -> int:
     """Rods to add to ``have`` rods so that an error falling as 1/sqrt(rods) falls by sqrt(factor)
     more, with ``safety``: ceil(have x factor x safety) - have, at least 1 and at most ``cap`` (also
     where the factor is unknown: no stay, no error estimate)."""
@@ -203,16 +203,16 @@ def topup_plan(cfg: dict, screened: list[dict]) -> list[dict]:
         if row["rel_se_main"] > sc["max_rel_se"] and row["rel_se_main"] > worst.get(k, (0.0, None))[0]:
             worst[k] = (row["rel_se_main"], row["cell"])
     out = []
-    sq, _ = _chambers(cfg)
+    sq, _ = square_and_circle(cfg)
     for (rep, name), (rel, cell) in sorted(worst.items(), key=lambda kv: kv[0]):
         rec = record_interval(cell["dt_s"], r["frames_s"])
         steps_per_rod = whole_frames(sc["shard_duration_s"], rec) / cell["dt_s"]
         cap = max(1, min(sc["topup_max_lanes"], int(sc["topup_max_rod_steps"] // steps_per_rod)))
-        total = _extra_lanes(sc["lanes"], (rel / sc["max_rel_se"]) ** 2, sc["topup_safety"], cap)
+        total = extra_lanes(sc["lanes"], (rel / sc["max_rel_se"]) ** 2, sc["topup_safety"], cap)
         n_shards = math.ceil(total / TOPUP_SHARD_LANES)
         lanes = math.ceil(total / n_shards)
         run = f"{TOPUP_PREFIX}{rep}-{name}-pe{r['Pe_main']:g}"
-        spec = _run(
+        spec = run_spec(
             cfg,
             run,
             sq,
@@ -254,18 +254,18 @@ def rescreen(
     out = list(rows)
     todo: dict = {}
     for i, row in enumerate(rows):
-        if _stays_key(i, r["Pe_main"]) in kept:
+        if stays_key(i, r["Pe_main"]) in kept:
             todo.setdefault(row["cell_name"], []).append(i)
     for name, ids in todo.items():
         t = by_cell[name]
         cell, runs = cells_of[name]
         grid = [dict(rows[i]["analysis"], stands_for=rows[i]["stands_for"]) for i in ids]
-        extra, rod_s = _stays_grid(t["spec"], loaded[t["run"]], grid, burn)
+        extra, rod_s = stays_grid(t["spec"], loaded[t["run"]], grid, burn)
         for j, i in enumerate(ids):
-            taus = [kept[_stays_key(i, pe)] for pe in r["Pe"]]
+            taus = [kept[stays_key(i, pe)] for pe in r["Pe"]]
             k = r["Pe"].index(r["Pe_main"])
             taus[k] = np.concatenate([taus[k], extra[j]])
-            row = _screen_row(cfg, group, cell, runs, grid[j], taus, rows[i]["rod_s_main"] + rod_s)
+            row = screen_row(cfg, group, cell, runs, grid[j], taus, rows[i]["rod_s_main"] + rod_s)
             out[i] = dict(
                 row, topup_lanes=t["lanes"], rel_se_main_first=rows[i]["rel_se_main"], runs=rows[i]["runs"] + [t["run"]]
             )

@@ -55,7 +55,7 @@ def _fmt(m: dict | None, digits: int = 3) -> str:
     return f"{m['value']:.{digits}g} +- {se:.2g}" if se is not None else f"{m['value']:.{digits}g}"
 
 
-def _by_screening(screened: list[dict]) -> dict:
+def by_screening(screened: list[dict]) -> dict:
     out: dict = {}
     for r in screened:
         out.setdefault(r["screening"], []).append(r)
@@ -95,7 +95,7 @@ def value_statements(cfg: dict, screened: list[dict]) -> list[dict]:
     """For every value of every choice: combinations evaluated and calibrated, per screening, and the
     statement they support."""
     rc = cfg["readings"]
-    per = _by_screening(screened)
+    per = by_screening(screened)
     out = []
     for dim, v, test in _values(cfg):
         exp = _expected(cfg, test)
@@ -138,7 +138,7 @@ def groups(cfg: dict, screened: list[dict]) -> list[dict]:
     """The readings grouped by the classes of their choices (every group of the design, also those
     of which none calibrates), with the calibrated ones per screening."""
     rc = cfg["readings"]
-    per = _by_screening(screened)
+    per = by_screening(screened)
     keyed = {
         k: {readings.reading_key(r): r for r in rows if r["calibration"] <= rc["calibrated_score"]}
         for k, rows in per.items()
@@ -363,7 +363,7 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
     return buf.getvalue()
 
 
-def _describe(cfg: dict, r: dict) -> str:
+def describe_reading(cfg: dict, r: dict) -> str:
     c, a = r["cell"], r["analysis"]
     end = "any exit" if a["merged_exits"] == 0 else f"minimum exit {a['min_exit_s']:g} s"
     return (
@@ -479,7 +479,7 @@ def _calibration_lines(cfg: dict, screened: list[dict], per: dict) -> tuple[list
             if o
         )
         lines += [
-            f"{_describe(cfg, best)}: calibration sum {best['calibration']:.3g}; <tau>(Pe 13) = "
+            f"{describe_reading(cfg, best)}: calibration sum {best['calibration']:.3g}; <tau>(Pe 13) = "
             f"{_fmt(best['tau_of_pe'].get('13'))} s, Pe at 37 s = {_fmt(best['pe37'])}; group: "
             f"{group_of(cfg, best)}. Again: {again or 'no other screening'}.",
             "",
@@ -534,8 +534,8 @@ def _heldout_lines(cfg: dict, refined: list[dict], valid: list[dict]) -> list[st
     for r in pareto(refined)[:25]:
         ok = sum(v == "reproduced" for v in r["score"]["verdicts"].values())
         lines.append(
-            f"| {_describe(cfg, r)} | {r['dl']} | {r['tau_fit']}, {r['psi_fit']} | {r['calibration_score']:.3g} | "
-            f"{r['validation']:.3g} | {ok} of {len(valid)} |"
+            f"| {describe_reading(cfg, r)} | {r['dl']} | {r['tau_fit']}, {r['psi_fit']} | "
+            f"{r['calibration_score']:.3g} | {r['validation']:.3g} | {ok} of {len(valid)} |"
         )
     never = [c["id"] for c in valid if not any(r["score"]["verdicts"].get(c["id"]) == "reproduced" for r in refined)]
     return lines + [
@@ -556,7 +556,7 @@ def markdown(
     """The summary page, and the best reading by calibration (pre-registered: the lowest calibration
     sum of z^2 in screening 1) as a row (None if nothing was screened)."""
     calib, valid = readings.claims(cfg["readings"])
-    per = _by_screening(screened)
+    per = by_screening(screened)
     cal_lines, best = _calibration_lines(cfg, screened, per)
     lines = _search_lines(cfg, per, calib, timing) + cal_lines + _heldout_lines(cfg, refined, valid)
     return "\n".join(lines) + "\n", best
