@@ -32,11 +32,11 @@ model:
                           # is realised: exact (repeated until the head is at its target) | single_correction
                           # (applied once; a head still beyond the wall: the rod translated onto it);
                           # paper: silent; choice: exact.  Identical at this dt (tests/test_reference.py);
-                          # at v_r dt >= 0.1 l_r they differ (issue 36; replicate.dynamics.model.REALISATIONS)
+                          # at v_r dt >= 0.1 l_r they differ (replicate.dynamics.model.REALISATIONS)
   body_rule: redraw       # a step whose body a wall would cross (only possible at a convex corner of a
                           # non-convex chamber, the L-shape's notch) is redrawn like a tail outside |
                           # none (ends only: the body may pass through the corner); paper: silent (it
-                          # checks head and tail), choice: the rod is rigid (issue 13, target polygon)
+                          # checks head and tail), choice: the rod is rigid (target polygon)
   dt_follows_length: false  # D_t = D_r l(t)^2/4 with the fluctuating length (open item 7); choice: no
   max_retries: 100        # redraws of a step whose tail would leave (open item 6); choice
   length:                 # Sec. IV E (used by experiments with length_fluctuations: true)
@@ -72,7 +72,7 @@ analysis:
   bootstrap_resamples: 2000 # resamples for bootstrap CIs; choice
   stay_resamples: 1000      # rod resamples of the corner-stay statistics (<tau>, tau_a, tau_b: replicate.fits.
                             # survival); one count for the figures, the sensitivity study and the readings, so one
-                            # run's <tau> has one CI everywhere (issue 35); choice
+                            # run's <tau> has one CI everywhere; choice
   block_s: 2500.0           # psi_c samples are resampled in blocks of consecutive stays this long (s):
                             # the arrival side of consecutive stays is correlated (measured at Pe = 13:
                             # 0.73 at lag 1, 0.02 at lag 20 stays of ~25 s); choice: >> 20 x 25 s
@@ -167,7 +167,7 @@ targets:
     shard_duration_s: 4200.0
     record_interval_s: 1.0              # frames at the analysis interval (s)
     duration_s: 600.0                   # the trajectory drawn in panel (a): 10 min, as Fig. 6(b)
-  corner_angle:                         # beyond the paper (issue 14; docs/model.md, "Beyond the paper"): no paper numbers
+  corner_angle:                         # beyond the paper (docs/model.md, "Beyond the paper"): no paper numbers
     sides: [3, 4, 5, 6, 8, 12]          # regular n-gons: interior angles 60, 90, 108, 120, 135, 150 deg; choice
     apex_angles_deg: [90, 92.5, 95, 97.5, 100, 105, 108]   # hexagons with one corner of this angle (deg) and five of
                                         # (720 - alpha)/5 = 122-126 deg (geometry.apex_hexagon_vertices): angles no
@@ -189,7 +189,7 @@ targets:
     record_interval_s: 1.0              # frames at the analysis interval (s)
     noise:                              # which noise frees the rod: alpha = 90 deg (the 40 mm square)
       Pe: 13.0                          # paper: Pe = 13
-      D_t_factors: [0.0, 0.25, 0.5, 1.0, 2.0]   # D_t / (D_r l_r^2/4) at the default D_r (issue: 0 to 2x)
+      D_t_factors: [0.0, 0.25, 0.5, 1.0, 2.0]   # D_t / (D_r l_r^2/4) at the default D_r (0 to 2x)
       D_r_factors: [0.25, 0.5, 1.0, 2.0, 4.0]   # D_r / D_r(Pe 13) at the default D_t (factor 1: the main run)
       lanes: 16
       shard_duration_s: 2200.0          # per rod (s), burn-in included
@@ -200,10 +200,10 @@ targets:
       record_interval_s: 0.1            # s; resolution of the first exit times
       within_mm: 0.5                    # head this close to the vertex (mm): "at the vertex", where the heading's
                                         # diffusion is measured; choice: 1/6 of d_c, ~ the head's step in 0.1 s
-  corner_escapes:                       # beyond the paper (issue 28; docs/model.md): rods from the 90-degree vertex, D_t = 0
+  corner_escapes:                       # beyond the paper (docs/model.md): rods from the 90-degree vertex, D_t = 0
     chamber: square40                   # the 40 mm square (its vertex 0); the paper's chamber
     Pe: 13.0                            # paper: Pe = 13
-    lanes: 256                          # rods per rule and dt; issue 28: >= 256
+    lanes: 256                          # rods per rule and dt; the study asks for >= 256
     duration_s: 1500.0                  # followed from t = 0 (s); choice: ~3x the mean escape under the default
                                         # rule (~430 s), so most rods escape and the rest are censored
     record_interval_s: 1.0              # s; the analysis' sampling interval, so an escape is the end of a corner
@@ -259,7 +259,7 @@ choices:
     values: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
     search: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 0.86207, 1.0, 1.72414, 2.0, 4.0]   # converged (0.005 s,
                                 # 0.0006 l_r/v_r) up to 4 s = 0.46 l_r/v_r, where one step moves the rod half
-                                # its length; 0.86207 and 1.72414 s are 0.1 and 0.2 l_r/v_r (issue 24), where
+                                # its length; 0.86207 and 1.72414 s are 0.1 and 0.2 l_r/v_r, where
                                 # the discretisation itself starts to act
   sliding:
     key: model.sliding
@@ -296,7 +296,7 @@ choices:
     values: []                  # not varied at the converged step: the two agree there (tests/test_reference.py)
     applies: {model.wall_rule: zero_normal, model.sliding: [slide_excess, slide_all]}  # where the two differ:
                                 # under excess, and under project, they take the same steps (docs/model.md)
-    applies_min: {model.dt_s: 0.862}  # coarse steps only, v_r dt >= 0.1 l_r (1.74 x 0.862 / 15 = 0.1; issue 36)
+    applies_min: {model.dt_s: 0.862}  # coarse steps only, v_r dt >= 0.1 l_r (1.74 x 0.862 / 15 = 0.1)
     search: [exact, single_correction]
   length_bounds_mm:
     key: model.length
@@ -387,8 +387,8 @@ scenarios:
   converged: protocols/converged.yaml             # the default at dt / 4
   bodylength_exit: protocols/bodylength_exit.yaml # a stay ends after an exit of one body length's travel
   search_best: protocols/search_best.yaml         # the full-factorial readings search's best reading by
-                                                  # calibration (issue 24; the file says what that means)
-  # One per family of calibrated readings of the search's record (issue 37; replicate.readings.families says
+                                                  # calibration (the file says what that means)
+  # One per family of calibrated readings of the search's record (replicate.readings.families says
   # how each was chosen; built whole by the target family_scenarios, their scorecards kept in the record):
   family_coarse_coarser_any: protocols/families/family_coarse_coarser_any.yaml
   family_coarse_coarser_long: protocols/families/family_coarse_coarser_long.yaml
@@ -405,7 +405,7 @@ scenarios:
   family_moderate_every_short: protocols/families/family_moderate_every_short.yaml
 # (protocols/withdrawn/ keeps the first search's answer as the record: not declared, it cannot build)
 
-# The coarse-step family against the time step (replicate.coarse_step, target coarse_step, issue 36): three
+# The coarse-step family against the time step (replicate.coarse_step, target coarse_step): three
 # readings fixed before the numbers, dt from 0.1 to 4 s; an input of the readings search's record.
 coarse_step:
   rods: 32                      # rods per (reading, dt, Pe); choice: se(<tau>)/<tau> ~ 2-4 % at Pe 13
@@ -445,7 +445,7 @@ readings:
                                 # summary is recomputed on the second and marked unstable where they differ
     lanes: 4                    # rods per run of the Pe sweep
     shard_duration_s: 10000.0   # per rod, burn-in included (rounded up to whole frames): 4 x 9800 rod-s
-    max_rel_se: 0.05            # se(<tau>) / <tau> at Pe_main asked for every reading (issue 24): a reading
+    max_rel_se: 0.05            # se(<tau>) / <tau> at Pe_main asked for every reading: a reading
                                 # above it after the 4 rods is topped up (second stage, readings.topup_plan)
     topup_safety: 1.5           # top-up rods = 4 x ((rel se / max_rel_se)^2 x this - 1), from the cell's worst
                                 # reading (the se falls as 1/sqrt(rod-s)); our choice, as refine.safety
@@ -458,7 +458,7 @@ readings:
                                 # claims within about one z); pre-registered (as in the first search)
   refine:                       # every calibrated reading's cell, re-run with fresh streams
     min_long_stays: 300         # tau_b to rest on >= this many stays >= analysis.tau_split_s ...
-    max_rel_se_tau_b: 0.10      # ... or on se(tau_b) / tau_b <= this (issue 24), at D_l = 0 and with D_l
+    max_rel_se_tau_b: 0.10      # ... or on se(tau_b) / tau_b <= this, at D_l = 0 and with D_l
     safety: 1.5                 # rods planned = (what the screening's rate of long stays says) x this; the
                                 # second round's rods = (how far short the furthest-short evaluation is) x this
     min_lanes: 4

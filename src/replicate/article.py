@@ -193,7 +193,7 @@ def render(ctx: dict, template: Path = TEMPLATE) -> str:
 
 def escape_tags(md_text: str) -> str:
     """Every ``<`` outside code spans written as ``&lt;``: the article has no HTML of its own, and a
-    claim's "<tau>" would otherwise reach the page as an unknown tag, its text lost (issue 39)."""
+    claim's "<tau>" would otherwise reach the page as an unknown tag, its text lost."""
     parts = re.split(r"(`[^`]*`)", md_text)
     return "".join(s if s.startswith("`") else s.replace("<", "&lt;") for s in parts)
 

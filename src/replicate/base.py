@@ -99,7 +99,7 @@ def merge(base: dict, over: dict) -> dict:
 
 
 #: Sections whose entries an override may remove by giving ``null`` (``scenarios: {search_best: null}``):
-#: a deep merge can add and change, never drop (issue 27, item 8).
+#: a deep merge can add and change, never drop.
 REMOVABLE = ("experiments", "chambers", "scenarios", "choices")
 
 
@@ -184,7 +184,7 @@ def size_error(tree, where: str = "the configuration") -> str | None:
 def config_arg_errors(argv: list[str]) -> list[str]:
     """What is wrong with the ``--config scenario=VALUE`` pairs of a command line as typed: a value
     Snakemake reads as a number that does not print back as typed (``010`` is 10, ``1e3`` 1000.0), so
-    that two spellings would share a folder or a name would change on the way (issue 39, item 9)."""
+    that two spellings would share a folder or a name would change on the way."""
     out = []
     for a in argv:
         if a.startswith("scenario=") and len(a) > len("scenario="):

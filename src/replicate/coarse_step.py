@@ -1,4 +1,4 @@
-"""The coarse-step family against the time step (issue 36, item 3; target ``coarse_step``).
+"""The coarse-step family against the time step (target ``coarse_step``).
 
 For three readings fixed before the numbers -- ``slide_excess`` / ``excess`` (the search's example
 coarse reading; its two realisations of the head rule take the same steps, replicate.dev.realisation)

@@ -1,4 +1,4 @@
-"""The article's discussion of the discrepancy (issue 37), computed from what the build wrote: no
+"""The article's discussion of the discrepancy, computed from what the build wrote: no
 number in it is typed.
 
 Four parts, each a table the article prints:

@@ -15,7 +15,7 @@ tau = t[first frame of the ending exit] - t[first frame inside], so tau is a
 whole number of sampling intervals.  A stay still running at the end of the record is
 right-censored: it is kept apart (``Stays.right_tau``, the lower bound t[last frame] - t[first frame
 inside] + one sampling interval, the duration it would be given had the head left at the next frame)
-and enters <tau> and the tail fit as a censored observation (replicate.fits.survival, issue 35).  A
+and enters <tau> and the tail fit as a censored observation (replicate.fits.survival).  A
 stay already running at the first frame (left-censored: its start is unknown) is dropped and counted.
 """
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""A job dies with the Snakemake process that started it (issue 27, item 2).
+"""A job dies with the Snakemake process that started it.
 
 Killed with SIGKILL, Snakemake runs no cleanup: its jobs (``script:`` runs ``python`` under a
 shell) keep running and would later move their outputs into place over whatever a new run wrote

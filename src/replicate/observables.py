@@ -129,7 +129,7 @@ def notch_passages(chamber, head: np.ndarray, contact: np.ndarray, d_c: float) -
     every sample of it is in contact and its last sample is nearest the other of those walls:
     the rod slid round the corner from one wall onto the next instead of leaving the wall
     there (the paper's Movie S3 and Fig. 1(d): the worm follows the boundary but not across
-    the convex corner).  Our operational definition (issue 13); 0, 0 where there is no such vertex.
+    the convex corner).  Our own operational definition; 0, 0 where there is no such vertex.
     """
     entered = followed = 0
     if not len(chamber.reflex) or not len(head):

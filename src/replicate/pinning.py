@@ -1,4 +1,4 @@
-"""An exact trapping time: a point-like active particle pinned at a corner (issue 14).
+"""An exact trapping time: a point-like active particle pinned at a corner.
 
 Not the paper's model: an independent check of the corner machinery (the engine's wall rule at a
 vertex, its noise, its clock) against a number known exactly.  The engine's point mode
@@ -46,7 +46,7 @@ Derivation
 
 A rod differs in every step of this: it has a length, so a wall turns it (the kinematic model), and
 its tail and body must stay inside; trapping is then set by the rod's geometry, not by the cone
-alone (target ``corner_angle``, issue 14).
+alone (target ``corner_angle``).
 """
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""What a ReScience C replication states beside its results (issue 37), generated at build time:
+"""What a ReScience C replication states beside its results, generated at build time:
 the open choices with our default and the reason written beside it in ``config.yaml``, the
 computational cost per target from Snakemake's benchmark files, the machine, and the software
 versions of the running environment."""

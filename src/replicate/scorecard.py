@@ -1,6 +1,6 @@
 """The paper-vs-replica scorecard: every claim of workflow/paper_values.yaml against our metrics.
 
-Verdicts (issue 35: an equivalence test decided by the interval, never by the point):
+Verdicts (an equivalence test decided by the interval, never by the point):
 
 * *reproduced*: our 95 % CI lies wholly inside the claim's band (the paper's value +- its tolerance;
   for an ordering claim the half-line it names);

@@ -87,7 +87,7 @@ def refresh_spec_records(specs: dict, sim_dir) -> list[Path]:
     """Every ``spec.json`` under ``sim_dir`` whose key (its folder) is in ``specs`` (key -> the spec the
     key stands for) and that says something else, rewritten from ``specs``; the paths rewritten.  The
     file is the cache's readable record, never read back by the workflow (a shard's own meta is checked,
-    :func:`spec_mismatch`), so an edited or damaged one would lie to a reader without this (issue 39)."""
+    :func:`spec_mismatch`), so an edited or damaged one would lie to a reader without this."""
     fixed = []
     for key, spec in specs.items():
         path = Path(sim_dir) / key / "spec.json"
@@ -140,7 +140,7 @@ def atomic_write(path, writer) -> None:
     except BaseException as err:
         if os.path.exists(tmp):
             os.unlink(tmp)
-        if isinstance(err, OSError) and err.errno == errno.ENOSPC:  # a raw "[Errno 28]" named nothing (issue 39)
+        if isinstance(err, OSError) and err.errno == errno.ENOSPC:  # a raw "[Errno 28]" named nothing
             free = shutil.disk_usage(path.parent).free
             raise OSError(errno.ENOSPC, f"disk full: {path} not written ({free:,} bytes free on its device; nothing "
                           "half-written was left): free space and rerun") from err

@@ -1,4 +1,4 @@
-"""The article as a PDF (issue 37): its Markdown translated to Typst markup and compiled by the
+"""The article as a PDF: its Markdown translated to Typst markup and compiled by the
 ``typst`` wheel (the Typst compiler ships inside it: no system package, no network).
 
 Only the Markdown the article's template writes is translated (:func:`to_typst`): headings, paragraphs,

@@ -187,7 +187,7 @@ def body_crosses_wall(tx, ty, hx, hy, walls):
     through a wall looks like: for a convex polygon it cannot happen; at a convex vertex of a
     non-convex one (reflex, interior angle > 180 degrees, the notch of the L-shape) the body
     enters the vertex's exterior wedge through one of its walls.  Exact up to BODY_TOL for any
-    simple polygon (issue 13, part 1).
+    simple polygon.
     """
     ux = hx - tx
     uy = hy - ty

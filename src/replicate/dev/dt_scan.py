@@ -1,4 +1,4 @@
-"""The coarse-step family against the time step, printed as a table (issue 36, item 3):
+"""The coarse-step family against the time step, printed as a table:
 ``python -m replicate.dev.dt_scan [--rods 32] [--duration 20000]``; the measurement is
 replicate.coarse_step's (the workflow's target ``coarse_step``).
 

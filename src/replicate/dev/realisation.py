@@ -1,4 +1,4 @@
-"""The head rule's two realisations at a coarse step (issue 36):
+"""The head rule's two realisations at a coarse step:
 ``python -m replicate.dev.realisation [--rods 64] [--duration 50000]``.
 
 <tau> at Pe 13 in the 40 mm square at dt = 0.2 l_r / v_r = 50/29 s, sampled every step, any exit

@@ -49,7 +49,7 @@ The literal rule keeps the gap exactly: on the circle it removes the radial comp
 keeps its distance from the centre), and the linearised correction is repeated until the head is at
 its target (else it would land a second-order distance inside it, a gap the rule then keeps).
 
-Corner normal (``corner_normal``, under ``zero_normal`` only; issue 24): at a corner the boundary has
+Corner normal (``corner_normal``, under ``zero_normal`` only): at a corner the boundary has
 two normals.  ``"vertex"`` takes one, the direction from the vertex to the escaped head.
 ``"per_wall"`` removes the outward component for every wall the proposed head is beyond (the wall
 holding its nearest boundary point and that wall's neighbours, those whose line it has crossed):
@@ -70,7 +70,7 @@ Tail rule (docs/model.md): a step whose tail ends outside is
 redrawn with fresh noise, at most ``max_retries`` times; if every try fails the
 rod stays where it is for that step.  Both are counted and reported.
 
-Body rule (our choice, issue 13; the paper checks the two ends only): the rod is a rigid
+Body rule (our choice; the paper checks the two ends only): the rod is a rigid
 segment, so no wall may cross its body.  In a convex chamber that follows from the ends; at a
 convex corner of a non-convex chamber (a reflex vertex: the notch of the L-shape) the body could
 otherwise pass through the corner while both ends stay inside.  With ``body_rule="redraw"``

@@ -26,7 +26,7 @@ BODY_RULES = {"none": 0, "redraw": 1}
 PARTICLES = ("rod", "point")
 
 #: How the head rule's linearised correction (an axial shift plus a rotation with lever arm l/2,
-#: Eq. (2)) is realised (issue 36; the paper says nothing): ``exact`` repeats it until the head is at
+#: Eq. (2)) is realised (the paper says nothing): ``exact`` repeats it until the head is at
 #: the rule's target (the literal rule) or on the wall (a head still beyond it), ``single_correction``
 #: applies it once and removes a part of the head still beyond the wall by translating the rod onto
 #: the nearest boundary point.  The two differ by the correction's second-order residual, of order

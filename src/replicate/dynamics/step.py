@@ -161,7 +161,7 @@ def onto_target(x, y, th, l, c, s, tx, ty):
 
     Without it the head would land inside its target by ~(b^2/l) per contact (b the head's normal
     excess), a gap the literal rule then keeps: the head drifts off the wall and the noise-free
-    circle's fixed point moved by 2e-5 rad at R = 12 mm, dt = 0.005 s (issue 24).  Returns (x, y,
+    circle's fixed point moved by 2e-5 rad at R = 12 mm, dt = 0.005 s.  Returns (x, y,
     theta, cos, sin, done); not done after MAX_FIXUPS rounds: the caller places the head exactly."""
     for it in range(MAX_FIXUPS):
         ex = tx - (x + 0.5 * l * c)
@@ -327,8 +327,8 @@ def zero_normal_target(h0x, h0y, hx, hy, qx, qy, kind, walls, radius, per_wall):
     direction, or with ``per_wall`` :func:`_per_wall_target`).  The circle: the radial component, the
     head keeps its distance from the centre (h scaled back to |h0|); removing the component along
     the fixed normal at q instead moves the head a second-order distance off the curved wall each
-    step, which shifted the noise-free fixed point by 6e-5 rad at R = 12 mm, dt = 0.005 s (issue
-    24).  Falls back to q if the motion has no outward part."""
+    step, which shifted the noise-free fixed point by 6e-5 rad at R = 12 mm, dt = 0.005 s.
+    Falls back to q if the motion has no outward part."""
     if kind == KIND_CIRCLE:
         r = math.sqrt(hx * hx + hy * hy)
         r0 = math.sqrt(h0x * h0x + h0y * h0y)

@@ -1,4 +1,4 @@
-"""Beyond the paper (issue 14): how the corner's interior angle and the kind of noise set the trapping
+"""Beyond the paper: how the corner's interior angle and the kind of noise set the trapping
 time.  No paper numbers: the paper studies one angle (90 degrees) and concludes that "stochastic
 fluctuations are critical for enabling escape from concave-corner traps".
 

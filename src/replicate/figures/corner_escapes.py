@@ -1,4 +1,4 @@
-"""Beyond the paper (issue 28): does a rod escape a 90-degree corner without translational noise, and
+"""Beyond the paper: does a rod escape a 90-degree corner without translational noise, and
 how fast, under every head-sliding realisation and wall rule?  No paper numbers: the paper says only
 that "stochastic fluctuations are critical for enabling escape from concave-corner traps".
 

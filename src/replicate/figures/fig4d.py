@@ -59,7 +59,7 @@ def measure(ctx: MeasureContext, A, F):
         curves.append(kinematics.psi_b_circle(t, psi0, v_r, l_r, R))
         th = -np.pi / 2 + psi0  # head at the bottom of the circle
         init = [-0.5 * l_r * np.cos(th), -R - 0.5 * l_r * np.sin(th), th, l_r]
-        # the configured wall and body rules (issue 27, item 8), without noise
+        # the configured wall and body rules, without noise
         m = dynamics.RodModel(
             v_r=v_r,
             l_r=l_r,

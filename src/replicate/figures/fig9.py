@@ -45,7 +45,7 @@ TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}
 #: one bin of the paper's histograms (about 0.2 rad wide, Fig. 9(f))
 BISECTOR_HALF_WIDTH = 0.1
 #: half-width (rad) of the windows at the walls' directions (psi_c = 0 and pi/2) in which P(psi_c)'s edge
-#: mass is measured: a shape statistic beside the fitted moments (issue 38: equal moments, unequal shapes);
+#: mass is measured: a shape statistic beside the fitted moments (equal moments can hide unequal shapes);
 #: choice: the same one-bin width as BISECTOR_HALF_WIDTH
 EDGE_HALF_WIDTH = 0.1
 
@@ -191,7 +191,7 @@ def measure(ctx: MeasureContext, A, F):
         se_kw = {"bin_width": an["tau_bin_s"], "step": an["sample_interval_s"]}
         stays = fits.stays_of(a)
         # ML: the lattice fits with the stays running at a run's end kept as censored, CIs from
-        # resampling whole rods, and each piece's goodness of fit (fits.survival, issue 35)
+        # resampling whole rods, and each piece's goodness of fit (fits.survival)
         ml = fits.split_exponential_censored(*stays, split, an["sample_interval_s"], an["tau_bin_s"],
                                              an["stay_resamples"])
         sp = ml if an["tau_fit"] == "ml" else fits.split_exponential(tau, split, method=an["tau_fit"], **se_kw)

@@ -1,4 +1,4 @@
-"""Corner stays as survival data (issue 35): <tau> with the stays still running at a run's end kept
+"""Corner stays as survival data: <tau> with the stays still running at a run's end kept
 as right-censored observations, the split exponential fits of P(tau) with censoring, and
 confidence intervals by resampling whole rods (replicate.fits).
 
@@ -263,7 +263,7 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
 def stays_of(a: dict) -> tuple:
     """(tau, rod, censored tau, censored rod) of an analysis dict (replicate.analysis).  Stays without
     rod labels (the readings' screening keeps tau arrays only) are each their own resampling unit,
-    and have no censored stays: the i.i.d. bootstrap of the stays, as before issue 35."""
+    and have no censored stays: the i.i.d. bootstrap of the stays."""
     tau = np.asarray(a["stay_tau"])
     if "stay_shard" not in a:
         return tau, np.arange(len(tau)), np.zeros(0), np.zeros(0, np.int64)

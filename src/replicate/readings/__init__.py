@@ -7,7 +7,7 @@ follows l(t)) and the analysis' (sampling interval, what ends a corner stay, the
 the fit methods).  The space, the score, what counts as calibrated and which claims are held out are
 fixed in ``config.yaml`` (``choices:``, ``readings:``) before any search is run.
 
-Design (issue 24): a full factorial, no sampling of the space.
+Design: a full factorial, no sampling of the space.
 
 - *Cells* (:func:`cells`): every combination of the simulation choices of the square and the
   circle.  A choice with ``applies`` is a dimension only where that holds (the corner normal under

@@ -1,4 +1,4 @@
-"""One scenario per family of calibrated readings (issue 37, item 3): the family's representative as
+"""One scenario per family of calibrated readings: the family's representative as
 a protocol that builds every figure, so that its scorecard column is a whole build and not the
 search's small runs.
 

@@ -1,5 +1,5 @@
 """The readings search's record: the numbers the article uses from the last full search, with what
-they were made from, committed at ``workflow/records/readings.json`` (issue 37).
+they were made from, committed at ``workflow/records/readings.json``.
 
 The search takes over an hour on two cores, so it is outside ``all_figures`` and CI; the article
 reads its conclusions from the live results where they are built and fresh, else from this record.

@@ -1,4 +1,4 @@
-"""What the readings search found, written from its tables by code (never by hand; issue 24).
+"""What the readings search found, written from its tables by code (never by hand).
 
 Every statement carries its evidence: how many readings it rests on, and whether it holds in each
 independent screening (fresh random streams): a headline the screenings disagree on is marked
