@@ -237,8 +237,9 @@ def frames_at(t: np.ndarray, start: float, duration: float, interval: float) -> 
     bad = np.abs(t[idx] - want) > 1e-6
     if bad.any():
         raise ValueError(
-            f"movie frames: no recorded frame at t = {want[bad][0]:g} s (frames every "
-            f"{np.median(np.diff(t)):g} s from {t[0]:g} to {t[-1]:g} s; the movie needs one every {interval:g} s)"
+            f"movie frames: no recorded frame at t = {want[bad][0]:g} s "
+            f"(frames every {np.median(np.diff(t)):g} s from {t[0]:g} to {t[-1]:g} s; "
+            f"the movie needs one every {interval:g} s)"
         )
     return idx
 

@@ -46,8 +46,8 @@ class _StrictLoader(_SAFE):
                 raise yaml.constructor.ConstructorError(
                     None,
                     None,
-                    f"the key {key!r} is given twice in one mapping (first on line "
-                    f"{seen[key] + 1}): YAML would keep the last silently",
+                    f"the key {key!r} is given twice in one mapping (first on line {seen[key] + 1}): "
+                    "YAML would keep the last silently",
                     key_node.start_mark,
                 )
             seen[key] = key_node.start_mark.line
@@ -131,9 +131,9 @@ def safe_name_error(name, key: str, max_len: int = 64) -> str | None:
     if isinstance(name, str) and len(name) <= max_len and _SAFE_CHARS.fullmatch(name):
         return periodic_error(name, key)
     return (
-        f"config key {key}: got {name!r}, allowed: a name of 1-{max_len} characters from [A-Za-z0-9_.-], not starting "
-        "with '.' "
-        "(names become file and folder names under results/: no '/', no '..', no spaces, a string)"
+        f"config key {key}: got {name!r}, allowed: a name of 1-{max_len} characters from [A-Za-z0-9_.-], "
+        "not starting with '.' (names become file and folder names under results/: no '/', no '..', no spaces, "
+        "a string)"
     )
 
 
@@ -149,9 +149,9 @@ def periodic_error(name: str, key: str) -> str | None:
     rep = PeriodicityDetector().is_periodic(name)
     if rep is None:
         return None
-    return (f"config key {key}: got {name!r}, allowed: a name that does not end in one substring repeated 20 times "
-            f"or more (it ends in {rep!r} repeated; Snakemake takes such a wildcard value for a cycle: "
-            "PeriodicWildcardError)")
+    return (f"config key {key}: got {name!r}, allowed: "
+            "a name that does not end in one substring repeated 20 times or more "
+            f"(it ends in {rep!r} repeated; Snakemake takes such a wildcard value for a cycle: PeriodicWildcardError)")
 
 
 #: the most values (mappings, lists and leaves) a configuration may expand to: YAML aliases share one
@@ -177,8 +177,8 @@ def size_error(tree, where: str = "the configuration") -> str | None:
     n = expanded_size(tree)
     if n <= MAX_CONFIG_VALUES:
         return None
-    return (f"{where}: expands to {n:,} values (YAML aliases repeat a value where they are used), allowed: at most "
-            f"{MAX_CONFIG_VALUES:,}")
+    return (f"{where}: expands to {n:,} values (YAML aliases repeat a value where they are used), allowed: "
+            f"at most {MAX_CONFIG_VALUES:,}")
 
 
 def config_arg_errors(argv: list[str]) -> list[str]:

@@ -148,14 +148,14 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
         if seen:
             msgs.append(f"{where}.search: got {seen[0]!r} twice, allowed: each value once")
         if len(grid) > MAX_GRID:
-            msgs.append(f"{where}.search: got {len(grid)} values, allowed: at most {MAX_GRID} (the search is a full "
-                        "factorial: every value multiplies its size)")
+            msgs.append(f"{where}.search: got {len(grid)} values, allowed: "
+                        f"at most {MAX_GRID} (the search is a full factorial: every value multiplies its size)")
         if c.get("search") is not None:
             dims = READINGS_DIMENSIONS["simulation" if c["needs"] == "runs" else "analysis"]
             if name not in dims:
                 msgs.append(
-                    f"{where}.search: the readings search has no dimension {name!r}, allowed: a choice named one of "
-                    f"{list(dims)}"
+                    f"{where}.search: the readings search has no dimension {name!r}, allowed: "
+                    f"a choice named one of {list(dims)}"
                 )
     sizes = {kind: math.prod(len(cfg["choices"][d].get("search") or [None]) for d in dims if d in cfg["choices"])
              for kind, dims in READINGS_DIMENSIONS.items()}
@@ -169,8 +169,8 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
         for d in dims:
             if d not in have:
                 msgs.append(
-                    f"config key choices.{d}.search: missing, allowed: a grid (the readings search's {kind} dimension "
-                    f"{d!r})"
+                    f"config key choices.{d}.search: missing, allowed: "
+                    f"a grid (the readings search's {kind} dimension {d!r})"
                 )
     return msgs
 

@@ -474,9 +474,8 @@ def polygon(vertices, name: str = "polygon") -> Chamber:
     extent = float(np.ptp(v, axis=0).max())
     if abs(area2) <= 1e-12 * extent**2:  # relative to the polygon's size
         raise ValueError(
-            f"polygon vertices: area {area2 / 2:.3g} mm^2 is zero at the scale of the polygon ({extent:.3g} mm): its "
-            "vertices lie "
-            "on one line, allowed: a polygon that encloses an area"
+            f"polygon vertices: area {area2 / 2:.3g} mm^2 is zero at the scale of the polygon ({extent:.3g} mm): "
+            "its vertices lie on one line, allowed: a polygon that encloses an area"
         )
     if area2 <= 0:
         raise ValueError(f"polygon vertices: signed area {area2 / 2:.6g} mm^2 <= 0; vertices must be counter-clockwise")

@@ -57,8 +57,7 @@ def call(fn, *args, log=print, modules=None, **kwargs):
             raise
         n = flush(modules)
         log(
-            f"warning: numba's kernel cache could not be read ({type(err).__name__}: {err}); emptied the cache index "
-            f"of {n} kernels, "
-            "compiling them again"
+            f"warning: numba's kernel cache could not be read ({type(err).__name__}: {err}); "
+            f"emptied the cache index of {n} kernels, compiling them again"
         )
         return fn(*args, **kwargs)

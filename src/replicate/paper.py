@@ -44,8 +44,8 @@ def load(path: str | Path = PAPER_VALUES) -> dict:
             )
         if c["kind"] == "angle" and str(c.get("tolerance_reason", "")).startswith("rel10"):
             raise ValueError(
-                f"paper values: claim {c['id']}: an angle takes an absolute tolerance (its mirror image would get "
-                "another band), not rel10"
+                f"paper values: claim {c['id']}: "
+                "an angle takes an absolute tolerance (its mirror image would get another band), not rel10"
             )
     for tgt, roles in (doc.get("conditions") or {}).items():
         for role, cond in roles.items():

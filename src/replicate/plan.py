@@ -113,9 +113,10 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dic
             if json.dumps(out[name], sort_keys=True) != json.dumps(spec, sort_keys=True):
                 diff = differences(json.loads(json.dumps(out[name])), json.loads(json.dumps(spec)))
                 clashes.append(
-                    f"run {name!r}: asked for by {origins[name]} and by {asked_by[0]} with other settings (differing: "
-                    f"{', '.join(diff[:6])}), allowed: distinct run names (rename the experiment, or values that "
-                    "format differently: run names use 6 significant digits)"
+                    f"run {name!r}: asked for by {origins[name]} and by {asked_by[0]} with other settings "
+                    f"(differing: {', '.join(diff[:6])}), allowed: "
+                    "distinct run names (rename the experiment, or values that format differently: "
+                    "run names use 6 significant digits)"
                 )
             return name
         why = safe_name_error(name, f"{asked_by[0]} (the run it generates)", RUN_NAME_MAX)
@@ -200,26 +201,24 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
         if not rod_fits(spec["chamber"], l_r):
             share = placement_share(spec["chamber"], l_r)
             msgs.append(
-                f"{where}: a rod of l_r = {l_r:g} mm cannot be placed in its chamber {spec['chamber']} (longer than "
-                "the "
-                f"chamber's diameter, or both ends inside in only {share:.2g} of uniform placements), allowed: a "
-                "chamber wider "
-                f"than the rod, where at least {MIN_PLACEMENT_SHARE:g} of uniform placements fit"
+                f"{where}: a rod of l_r = {l_r:g} mm cannot be placed in its chamber {spec['chamber']} "
+                f"(longer than the chamber's diameter, or both ends inside in only {share:.2g} of uniform placements), "
+                "allowed: a chamber wider than the rod, "
+                f"where at least {MIN_PLACEMENT_SHARE:g} of uniform placements fit"
             )
             continue
         dt, rec, dur = spec["model"]["dt"], spec["record_interval_s"], spec["shard_duration_s"]
         nbytes = (int(dur / rec) + 1) * spec["lanes"] * 5 * 8  # frames of one shard (float64, 5 per rod)
         if nbytes > MAX_SHARD_BYTES:
             msgs.append(
-                f"{where}: one shard's frames would take {nbytes / 2**30:.1f} GiB ({int(dur / rec) + 1} frames x "
-                f"{spec['lanes']} "
-                f"rods), allowed: at most {MAX_SHARD_BYTES / 2**30:g} GiB (record less often, shorten or split the "
-                "shards)"
+                f"{where}: one shard's frames would take {nbytes / 2**30:.1f} GiB "
+                f"({int(dur / rec) + 1} frames x {spec['lanes']} rods), allowed: "
+                f"at most {MAX_SHARD_BYTES / 2**30:g} GiB (record less often, shorten or split the shards)"
             )
         elif nbytes * spec["n_shards"] > MAX_RUN_BYTES:
-            msgs.append(f"{where}: its {spec['n_shards']} shards' frames, which its analysis reads at once, would take "
-                        f"{nbytes * spec['n_shards'] / 2**30:.1f} GiB, allowed: at most {MAX_RUN_BYTES / 2**30:g} GiB "
-                        "(record less often, or fewer or shorter shards)")
+            msgs.append(f"{where}: its {spec['n_shards']} shards' frames, which its analysis reads at once, "
+                        f"would take {nbytes * spec['n_shards'] / 2**30:.1f} GiB, allowed: "
+                        f"at most {MAX_RUN_BYTES / 2**30:g} GiB (record less often, or fewer or shorter shards)")
         if not multiple(rec, dt):
             msgs.append(f"{where}: record_interval_s = {rec!r} s, allowed: a whole multiple of its dt = {dt!r} s")
         if not multiple(dur, rec):
@@ -228,8 +227,8 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
             )
         if dur <= spec["burn_in_s"]:
             msgs.append(
-                f"{where}: shard_duration_s = {dur!r} s, allowed: longer than analysis.burn_in_s = "
-                f"{spec['burn_in_s']!r} s"
+                f"{where}: shard_duration_s = {dur!r} s, allowed: "
+                f"longer than analysis.burn_in_s = {spec['burn_in_s']!r} s"
             )
         for si in sorted(sampling[e]):
             if not multiple(si, rec):

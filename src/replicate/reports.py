@@ -11,11 +11,11 @@ import pandas as pd
 SECTION_TITLES = {
     "kinematics": "Boundary alignment: the kinematic model and the SPR at the wall (Figs. 3, 4)",
     "diffusion": "Rod dynamics with diffusion: Pe sweep, trajectories, spatial distribution (Figs. 2(d), 5, 6, 7)",
-    "corners": "Length fluctuations and corner trapping (Figs. 8, 9), the polygon, and beyond the paper: the corner's "
-               "angle",
+    "corners": "Length fluctuations and corner trapping (Figs. 8, 9), the polygon, and beyond the paper: "
+               "the corner's angle",
     "movies": "Movies S4-S6: the SPR model in the circle, the square and the polygon",
-    "sensitivity": "Sensitivity study: the paper's key numbers under each open choice, the time step's convergence "
-                   "and the readings search",
+    "sensitivity": "Sensitivity study: the paper's key numbers under each open choice, "
+                   "the time step's convergence and the readings search",
 }
 
 
@@ -60,10 +60,11 @@ def verdict_sentence(claims: pd.DataFrame) -> str:
         return f"{n} is" if n == 1 else f"{n} are"
 
     return (
-        f"Of the {len(claims)} claims in this section (checks of the model's law and of symmetry included; the "
-        f"scorecard's headline counts simulation results only), {are(c.get('reproduced', 0))} reproduced, "
-        f"{c.get('inconclusive', 0)} inconclusive, {c.get('not reproduced', 0)} not reproduced, and "
-        f"{are(c.get('not comparable', 0))} qualitative or not comparable."
+        f"Of the {len(claims)} claims in this section "
+        "(checks of the model's law and of symmetry included; "
+        f"the scorecard's headline counts simulation results only), {are(c.get('reproduced', 0))} reproduced, "
+        f"{c.get('inconclusive', 0)} inconclusive, {c.get('not reproduced', 0)} not reproduced, "
+        f"and {are(c.get('not comparable', 0))} qualitative or not comparable."
     )
 
 
@@ -241,8 +242,7 @@ def _scorecard_table(scorecard_csv) -> list[str]:
             _cell(r["target"]),
         ]
         cells += [
-            f"<td style='background:{VERDICT_COLOURS.get(r[f'verdict[{q}]'], '#fff')}'>"
-            f"{_cell(r[f'value[{q}]'])}</td>"
+            f"<td style='background:{VERDICT_COLOURS.get(r[f'verdict[{q}]'], '#fff')}'>{_cell(r[f'value[{q}]'])}</td>"
             for q in prot
         ]
         parts.append("<tr>" + "".join(c if c.startswith("<td") else f"<td>{c}</td>" for c in cells) + "</tr>")
@@ -293,10 +293,9 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     ]  # scorecard.miss_line: one per claim not reproduced or inconclusive
     style = (
         "body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}"
-        "table{border-collapse:collapse;font-size:12px}"
-        "td,th{border:1px solid #ccc;padding:2px 5px;vertical-align:top}th{background:#f4f4f4}"
-        ".figs{display:flex;flex-wrap:wrap;gap:12px}.fig{width:300px;font-size:12px}.fig img{width:300px;border:1px "
-        "solid #ddd}"
+        "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px 5px;vertical-align:top}"
+        "th{background:#f4f4f4}.figs{display:flex;flex-wrap:wrap;gap:12px}.fig{width:300px;font-size:12px}"
+        ".fig img{width:300px;border:1px solid #ddd}"
     )
     parts = [
         "<!doctype html><html lang='en'><head><meta charset='utf-8'><title>replicate: Kapadia &amp; Kudrolli</title>",
@@ -315,8 +314,8 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     if protocols:
         parts.append("<ul>" + "".join(f"<li>{html.escape(ln[2:]).replace('`', '')}</li>" for ln in protocols) + "</ul>")
     if missed:
-        parts.append(f"<details><summary>Not reproduced or inconclusive ({len(missed)}): why, one line each"
-                     "</summary><ul>"
+        parts.append(f"<details><summary>Not reproduced or inconclusive ({len(missed)}): why, "
+                     "one line each</summary><ul>"
                      + "".join(f"<li>{_md_inline(ln[2:])}</li>" for ln in missed) + "</ul></details>")
     parts.append(
         "<p><a href='../scorecard.md'>scorecard (markdown)</a> · <a href='../scorecard.csv'>scorecard (CSV)</a></p>"

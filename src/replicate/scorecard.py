@@ -305,19 +305,22 @@ def beyond_rows(entries: list[dict], metrics: dict) -> list[dict]:
 
 #: The verdict rule, printed at the top of every scorecard (the same as paper_values.yaml's header)
 VERDICT_RULE = (
-    "**Verdict rule.** An equivalence test on our 95 % confidence interval: a claim is *reproduced* when the "
-    "whole CI lies inside the claim's band (the paper's value +- its tolerance, or for an ordering claim the "
-    "side it names), *not reproduced* when the whole CI lies outside it, and *inconclusive* when the CI "
-    "straddles an edge (each such row says which edge, and how much more data would decide it).  A claim "
-    "comparing two of our numbers (A below B, A the same as B) is decided on the CI of the difference A - B, "
-    "with the errors of both sides (independent runs: se = sqrt(se_A^2 + se_B^2)).  The tolerance is the "
-    "paper's own +- where it quotes one; else, for an angle, an absolute tolerance that is the same for a claim "
-    "and its mirror image psi -> pi/2 - psi (10 % of the corner's half-angle pi/4, 0.0785 rad) or the precision "
-    "of a quoted number; for a scale quantity (a time, a speed, Pe, the width of a distribution) 10 % of the "
-    "paper's value (\"rel10\": our criterion for a stochastic simulation whose protocol the paper leaves "
-    "open).  The headline counts simulation results only, a mirror twin once; checks of the model's own law "
-    "and of the corner's mirror symmetry are listed apart.  z = (ours - paper) / sqrt(tolerance^2 + se^2) is "
-    "shown for scale only."
+    "**Verdict rule.** An equivalence test on our 95 % confidence interval: "
+    "a claim is *reproduced* when the whole CI lies inside the claim's band "
+    "(the paper's value +- its tolerance, or for an ordering claim the side it names), "
+    "*not reproduced* when the whole CI lies outside it, "
+    "and *inconclusive* when the CI straddles an edge "
+    "(each such row says which edge, and how much more data would decide it).  "
+    "A claim comparing two of our numbers (A below B, A the same as B) is decided on the CI of the difference A - B, "
+    "with the errors of both sides (independent runs: se = sqrt(se_A^2 + se_B^2)).  "
+    "The tolerance is the paper's own +- where it quotes one; else, for an angle, "
+    "an absolute tolerance that is the same for a claim and its mirror image psi -> pi/2 - psi "
+    "(10 % of the corner's half-angle pi/4, 0.0785 rad) or the precision of a quoted number; "
+    "for a scale quantity (a time, a speed, Pe, the width of a distribution) 10 % of the paper's value "
+    "(\"rel10\": our criterion for a stochastic simulation whose protocol the paper leaves open).  "
+    "The headline counts simulation results only, a mirror twin once; "
+    "checks of the model's own law and of the corner's mirror symmetry are listed apart.  "
+    "z = (ours - paper) / sqrt(tolerance^2 + se^2) is shown for scale only."
 )
 
 #: the short codes of paper_values.yaml's tolerance reasons, spelled out in the scorecard
@@ -357,9 +360,9 @@ def miss_line(r: dict) -> str:
         if isinstance(paper_, (int, float)) and r.get("tol") is not None:
             side = "above" if r["cmp_value"] > paper_ else "below"
             beyond = abs(r["cmp_value"] - paper_) - r["tol"]
-            return (f"{head}: wholly {side} it; ours is {_fmt(abs(r['cmp_value'] - paper_))}{unit} {side} the "
-                    f"paper's {_fmt(paper_)}{unit}, {_fmt(beyond)}{unit} beyond the tolerance of "
-                    f"+- {r['tol']:.3g}{unit}.")
+            return (f"{head}: wholly {side} it; "
+                    f"ours is {_fmt(abs(r['cmp_value'] - paper_))}{unit} {side} the paper's {_fmt(paper_)}{unit}, "
+                    f"{_fmt(beyond)}{unit} beyond the tolerance of +- {r['tol']:.3g}{unit}.")
         return f"{head}: wholly outside it."
     if r["verdict"] == INCONCLUSIVE:
         return f"{head}: {r['decide'] or r['why']}."
@@ -396,8 +399,9 @@ def headline_line(rows: list[dict], which: str = "(default reading)") -> str:
     return (
         f"Simulation results {which}: **{sim[REPRODUCED]} of {n_sim} reproduced**, "
         f"**{sim[INCONCLUSIVE]} inconclusive**, **{sim[NOT_REPRODUCED]} not reproduced**, "
-        f"{sim[NOT_COMPARABLE]} without a number to compare ({twins} mirror twin{'s' if twins != 1 else ''} "
-        f"counted once; {len(rows)} claims in all).  Not counted: {checks}."
+        f"{sim[NOT_COMPARABLE]} without a number to compare "
+        f"({twins} mirror twin{'s' if twins != 1 else ''} counted once; {len(rows)} claims in all).  Not counted: "
+        f"{checks}."
     )
 
 
@@ -460,9 +464,10 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
     lines += [VERDICT_RULE, ""]
     if protocols:
         lines += [
-            "Other readings, one column each (a protocol column is measured on the sensitivity study's smaller runs, "
-            "so it "
-            "evaluates only the claims those runs measure; a scenario column is that scenario's own whole build):",
+            "Other readings, one column each "
+            "(a protocol column is measured on the sensitivity study's smaller runs, "
+            "so it evaluates only the claims those runs measure; "
+            "a scenario column is that scenario's own whole build):",
             "",
         ]
     for p in protocols or []:
@@ -472,8 +477,8 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
         evaluated = sp[REPRODUCED] + sp[NOT_REPRODUCED] + sp[INCONCLUSIVE]
         lines.append(
             f"{kind}: evaluates {evaluated} of {len(rows)} claims: {sp[REPRODUCED]} reproduced, "
-            f"{sp[INCONCLUSIVE]} inconclusive, {sp[NOT_REPRODUCED]} not "
-            f"reproduced; {sp[NOT_COMPARABLE]} not comparable (no number in the paper, or not measured by these runs)"
+            f"{sp[INCONCLUSIVE]} inconclusive, {sp[NOT_REPRODUCED]} not reproduced; "
+            f"{sp[NOT_COMPARABLE]} not comparable (no number in the paper, or not measured by these runs)"
         )
     if protocols:
         lines.append("")

@@ -233,8 +233,8 @@ def ranking_markdown(summary: dict, conv: list[dict], finest_label: str) -> str:
     lines = [
         "# Sensitivity of the paper's numbers to the choices it leaves open",
         "",
-        f"Effects relative to the default protocol; se = sqrt(se_variant^2 + se_default^2); |z| < {Z_SIGNIFICANT:g} is "
-        "labelled not significant.",
+        "Effects relative to the default protocol; se = sqrt(se_variant^2 + se_default^2); |z| "
+        f"< {Z_SIGNIFICANT:g} is labelled not significant.",
         "",
         "## Ranking of the choices (largest |effect| / se over all numbers)",
         "",

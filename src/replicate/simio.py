@@ -142,8 +142,9 @@ def atomic_write(path, writer) -> None:
             os.unlink(tmp)
         if isinstance(err, OSError) and err.errno == errno.ENOSPC:  # a raw "[Errno 28]" named nothing
             free = shutil.disk_usage(path.parent).free
-            raise OSError(errno.ENOSPC, f"disk full: {path} not written ({free:,} bytes free on its device; nothing "
-                          "half-written was left): free space and rerun") from err
+            raise OSError(errno.ENOSPC, f"disk full: {path} not written "
+                          f"({free:,} bytes free on its device; nothing half-written was left): "
+                          "free space and rerun") from err
         raise
 
 

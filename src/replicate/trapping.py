@@ -86,8 +86,8 @@ def transition_width(alpha_deg, log_tau, log_se, lo: float = 0.2, hi: float = 0.
     w = width(y)
     if not y[0] - y[-1] > 2 * math.hypot(s[0], s[-1]):
         return Estimate(math.nan, math.nan, math.nan, math.nan, len(a), "deg",
-                        f"not measurable: ln<tau> falls by {y[0] - y[-1]:.2g} from {a[0]:g} to {a[-1]:g} deg, within "
-                        "2 se: no step")
+                        f"not measurable: ln<tau> falls by {y[0] - y[-1]:.2g} from {a[0]:g} to {a[-1]:g} deg, "
+                        "within 2 se: no step")
     rng = np.random.default_rng(seed)
     draws = np.array([width(y + s * rng.standard_normal(len(y))) for _ in range(n_draws)])
     return Estimate(
@@ -97,9 +97,9 @@ def transition_width(alpha_deg, log_tau, log_se, lo: float = 0.2, hi: float = 0.
         float(np.percentile(draws, 97.5)),
         len(a),
         "deg",
-        f"{lo:.0%}-{hi:.0%} width of the fall of ln<tau> from {a[0]:g} to {a[-1]:g} deg (interpolated between "
-        f"{len(a)} angles; CI from {n_draws} normal draws of each ln<tau>); resolved no finer than the spacing "
-        f"of the angles ({np.min(np.diff(a)):g} deg at the least)",
+        f"{lo:.0%}-{hi:.0%} width of the fall of ln<tau> from {a[0]:g} to {a[-1]:g} deg "
+        f"(interpolated between {len(a)} angles; CI from {n_draws} normal draws of each ln<tau>); "
+        f"resolved no finer than the spacing of the angles ({np.min(np.diff(a)):g} deg at the least)",
     )
 
 
@@ -131,16 +131,16 @@ def arrival_explained(ref: dict, here: dict, seed: int, n_draws: int = 4000) -> 
         (k_ref + 0.5) / n_ref**2 + (k_here + 0.5) / n_here**2
     ):
         return Estimate(math.nan, math.nan, math.nan, math.nan, n_here, "",
-                        "not measurable: no arrivals on one side of the cone, or no fall of the trapping probability "
-                        "beyond 2 se")
+                        "not measurable: no arrivals on one side of the cone, "
+                        "or no fall of the trapping probability beyond 2 se")
     rng = np.random.default_rng(seed)
     draws = explained(rng, n_draws)
     value = float(explained(rng))
     return Estimate(value, float(np.std(draws, ddof=1)), float(np.percentile(draws, 2.5)),
                     float(np.percentile(draws, 97.5)), n_here, "",
-                    f"share of the fall of P(stay >= split) from the reference corner explained by the arrival "
-                    f"heading (P_pred from this corner's arrivals and the reference's P(trap | in/out)); Jeffreys "
-                    f"beta draws ({n_draws}), percentile CI; n = this corner's stays")
+                    "share of the fall of P(stay >= split) from the reference corner explained by the arrival heading "
+                    "(P_pred from this corner's arrivals and the reference's P(trap | in/out)); "
+                    f"Jeffreys beta draws ({n_draws}), percentile CI; n = this corner's stays")
 
 
 def escape_rate(first: np.ndarray, duration: float) -> dict:

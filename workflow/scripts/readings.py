@@ -38,10 +38,10 @@ meta = {
 plotting.save(fig, snakemake.output.png, snakemake.output.pdf, "readings", meta)
 
 head = [
-    "# The readings search's best reading by calibration (pre-registered: lowest calibration sum of z^2 in screening "
-    "1);",
-    "# results/readings/summary.md says how stable it is and which groups calibrate.  Written by snakemake --cores 2 "
-    "readings.",
+    "# The readings search's best reading by calibration "
+    "(pre-registered: lowest calibration sum of z^2 in screening 1);",
+    "# results/readings/summary.md says how stable it is and which groups calibrate.  "
+    "Written by snakemake --cores 2 readings.",
 ]
 simio.save_text(
     snakemake.output.best,

@@ -12,7 +12,6 @@ with open(snakemake.log[0], "w") as log:
     for m in more:
         print(
             f"cell{m['c']} {m['cell_name']}: {m['short']} of {m['of']} evaluations short (x{m['factor']:.3g}); "
-            f"{m['lanes']} + "
-            f"{m['extra_lanes']} rods",
+            f"{m['lanes']} + {m['extra_lanes']} rods",
             file=log,
         )

@@ -229,8 +229,8 @@ def print_workflow_time(results: str) -> None:
         print(f"| {k} | {v['jobs']} | {v['job_s']:.1f} |")
     print(f"| all | {sum(v['jobs'] for v in w['by_rule'].values())} | {w['job_s']:.1f} |")
     print(
-        f"in the kernel (shards.run_shard): {w['inside_run_shard_s']:.1f} s of the simulation jobs' "
-        f"{w['simulate_job_s']:.1f} s; "
+        "in the kernel (shards.run_shard): "
+        f"{w['inside_run_shard_s']:.1f} s of the simulation jobs' {w['simulate_job_s']:.1f} s; "
         f"share of job time outside the kernel: {100 * w['share_outside_kernel']:.1f} %"
     )
 
@@ -266,9 +266,8 @@ def main(argv=None) -> None:
         wall_ns = (t_run - (c["steps"] - wall) * free_ns * 1e-9) / max(wall, 1) * 1e9
         rows[lanes] = (t_run / c["steps"] * 1e9, free_ns, wall_ns, wall / c["steps"], c)
         print(
-            f"lanes {lanes:4d}: {rows[lanes][0]:6.1f} ns/step, free step {free_ns:6.1f} ns, wall step {wall_ns:6.1f} "
-            "ns "
-            f"({100 * wall / c['steps']:.1f} % of steps)"
+            f"lanes {lanes:4d}: {rows[lanes][0]:6.1f} ns/step, free step {free_ns:6.1f} ns, "
+            f"wall step {wall_ns:6.1f} ns ({100 * wall / c['steps']:.1f} % of steps)"
         )
     kernel_ns, _, _, _, counters = rows[a.lanes]
     steps = counters["steps"]

@@ -72,8 +72,8 @@ def main(argv=None) -> None:
                 f"{exp}  dt = {d:<8g} <tau> = {m:.3f} +- {s:.3f} s  (runs: {', '.join(f'{r[0]:.2f}' for r in by[d])})"
             )
         print(
-            f"{exp}  <tau> = a + b sqrt(dt): a = {e['a']:.3f} +- {e['a_se']:.3f} s (dt -> 0), b = {e['b']:.2f} +- "
-            f"{e['b_se']:.2f}"
+            f"{exp}  <tau> = a + b sqrt(dt): a = {e['a']:.3f} +- {e['a_se']:.3f} s (dt -> 0), "
+            f"b = {e['b']:.2f} +- {e['b_se']:.2f}"
         )
 
 

@@ -30,8 +30,9 @@ def main(argv=None) -> None:
     ap.add_argument("--rods", type=int, default=32)
     ap.add_argument("--duration", type=float, default=20_000.0)
     a = ap.parse_args(argv)
-    print(f"40 mm square, every step sampled, any exit, d_c {D_C_MM:g} mm, {a.rods} rods x {a.duration:g} s after "
-          f"{BURN_IN_S:g} s per (reading, dt, Pe); Pe {', '.join(f'{p:g}' for p in PES)}")
+    print(f"40 mm square, every step sampled, any exit, d_c {D_C_MM:g} mm, "
+          f"{a.rods} rods x {a.duration:g} s after {BURN_IN_S:g} s per (reading, dt, Pe); "
+          f"Pe {', '.join(f'{p:g}' for p in PES)}")
     print("| reading | dt (s) | v_r dt / l_r | <tau>(Pe 13) (s) | tau_a (s) | tau_b (s) | Pe at 37 s | "
           "<tau> at Pe 8, 13, 20, 30 (s) |")
     print("|---|---|---|---|---|---|---|---|")

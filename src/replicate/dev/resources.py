@@ -86,15 +86,15 @@ def main(argv=None) -> int:
         print(f"no benchmark files under {root}: build first (snakemake --cores 2 all_figures)", file=sys.stderr)
         return 1
     print(
-        f"# sized by `python -m replicate.dev.resources {root}`: runtime = max({MIN_RUNTIME_MIN}, "
-        f"ceil({RUNTIME_FACTOR:g} x longest "
-        f"job / 60)) min, mem_mb = max({MIN_MEM_MB}, {MEM_FACTOR:g} x peak RSS)"
+        f"# sized by `python -m replicate.dev.resources {root}`: "
+        f"runtime = max({MIN_RUNTIME_MIN}, ceil({RUNTIME_FACTOR:g} x longest job / 60)) min, "
+        f"mem_mb = max({MIN_MEM_MB}, {MEM_FACTOR:g} x peak RSS)"
     )
     for rule, jobs in sorted(measured.items()):
         r = size(jobs)
         longest = max(jobs, key=lambda j: j[1])
-        print(f"  {rule}: {{runtime: {r['runtime']}, mem_mb: {r['mem_mb']}, cpus_per_task: 1}}"
-              f"   # {len(jobs)} jobs, longest {longest[1]:.1f} s, peak {max(j[2] for j in jobs):.0f} MB")
+        print(f"  {rule}: {{runtime: {r['runtime']}, mem_mb: {r['mem_mb']}, cpus_per_task: 1}}   # {len(jobs)} jobs, "
+              f"longest {longest[1]:.1f} s, peak {max(j[2] for j in jobs):.0f} MB")
     return 0
 
 

@@ -41,6 +41,6 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
     for ax in axes[1]:
         ax.set_xlabel("time step dt (s)")
     axes[0, 0].legend(loc="upper left", fontsize=7)
-    fig.suptitle("The coarse-step family against dt: sampled every step, any exit ends a stay, d_c 3 mm, 40 mm "
-                 "square (95 % CIs)", fontsize=10)
+    fig.suptitle("The coarse-step family against dt: sampled every step, any exit ends a stay, d_c 3 mm, "
+                 "40 mm square (95 % CIs)", fontsize=10)
     return fig

@@ -45,8 +45,8 @@ def _panels_vs_angle(axs, d, m, colours):
         _angle_ticks(ax, al, ap)
     pe13 = 13.0 if 13.0 in pes else pes[0]
     pt = np.array([d[f"point_a{a:g}_Pe{pe13:g}"][0] for a in al])
-    axs[0].plot(al, pt, color="0.4", ls="--", lw=1, label=f"point particle, exact, Pe = {pe13:g}: a check of the wall "
-                "code, not a baseline for the rod")
+    axs[0].plot(al, pt, color="0.4", ls="--", lw=1, label=f"point particle, exact, Pe = {pe13:g}: "
+                "a check of the wall code, not a baseline for the rod")
     axs[0].plot([], [], color="0.3", marker="^", ls="none", ms=8, label="no stay ended (lower bound)")
     ax = axs[3]
     for c, pe in zip(colours, pes):
@@ -218,7 +218,8 @@ def draw_supplement(d, m):
     fig.legend(*axs[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=5, fontsize=8)
     _plain_log_ticks(fig)
     fig.suptitle(
-        "Beyond the paper: trapping against the corner's interior angle (regular polygons of side 40 mm, and hexagons "
-        "with one corner of the angle), the arrival heading, and the kind of noise"
+        "Beyond the paper: trapping against the corner's interior angle "
+        "(regular polygons of side 40 mm, and hexagons with one corner of the angle), the arrival heading, "
+        "and the kind of noise"
     )
     return fig

@@ -31,8 +31,8 @@ def draw(d, m):
         ax.axhline(y, color="tab:cyan", ls=":", lw=1)
     ax.plot([], [], color="tab:cyan", ls=":", label=r"$\psi_b = \pm\pi/2$, the paper's axis ends")
     f = plotting.value(m, "fraction_below_kinematic_curve")
-    ax.set_title(f"Fig. 3(b), model analogue: {plotting.run_pe(m)}, l = {side:g} mm; {100 * f:.1f} % of boundary "
-                 "samples below the curves" if f is not None else "Fig. 3(b)")
+    ax.set_title(f"Fig. 3(b), model analogue: {plotting.run_pe(m)}, l = {side:g} mm; "
+                 f"{100 * f:.1f} % of boundary samples below the curves" if f is not None else "Fig. 3(b)")
     ax.legend(
         loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, markerscale=6
     )  # below the axes: the points fill them

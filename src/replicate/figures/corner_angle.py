@@ -78,16 +78,17 @@ SECTION = "corners"
 SUPPLEMENT = True
 CAPTION = (
     "Beyond the paper, corner angle (the article figure: panels (a), (e) and (g); corner_angle_si: every panel): "
-    "regular polygons of side 40 mm (alpha = 60-150 deg, filled) and hexagons with "
-    "one corner of alpha = 90-108 deg (open; that corner's stays only), at four Pe. (a) <tau>, (b) the long-stay decay "
-    "time tau_b and (c) the trapping probability (stays >= 35 s) against alpha (dashed in (a): the point particle's "
-    "exact pinning time, a check of the wall code, not a baseline for the rod); (d) time share in the corners; (e) the "
-    "20-80 % width of the fall of <tau> from 90 to 108 deg against Pe; (f) P(psi_c - psi_bis) and (g) the arrival "
-    "heading at Pe = 13; (h) trapping against arrival heading at Pe = 60; (i) arrivals in the vertex's holding cone; "
+    "regular polygons of side 40 mm (alpha = 60-150 deg, filled) and hexagons with one corner of alpha = 90-108 deg "
+    "(open; that corner's stays only), at four Pe. (a) <tau>, "
+    "(b) the long-stay decay time tau_b and (c) the trapping probability (stays >= 35 s) against alpha (dashed in "
+    "(a): the point particle's exact pinning time, a check of the wall code, not a baseline for the rod); "
+    "(d) time share in the corners; (e) the 20-80 % width of the fall of <tau> from 90 to 108 deg against Pe; "
+    "(f) P(psi_c - psi_bis) and (g) the arrival heading at Pe = 13; (h) trapping against arrival heading at Pe = 60; "
+    "(i) arrivals in the vertex's holding cone; "
     "(j) the share of the fall of (c) from 90 deg that the arrival heading explains; (k) <tau> at 90 deg, Pe = 13, "
-    "with D_t or D_r scaled; (l) rods started at the vertex with D_t = 0 (solid) and the default D_t (dashed); (m) the "
-    "heading's diffusion while the head sits at the vertex, over D_r.  At Pe = 1 the stays (~1.3 s) sit at the 1 s "
-    "sampling floor: nothing is read from them about the angle."
+    "with D_t or D_r scaled; (l) rods started at the vertex with D_t = 0 (solid) and the default D_t (dashed); "
+    "(m) the heading's diffusion while the head sits at the vertex, over D_r.  "
+    "At Pe = 1 the stays (~1.3 s) sit at the 1 s sampling floor: nothing is read from them about the angle."
 )
 ANALYSED = ("angles", "apex", "noise_dt", "noise_dr")
 FRAMES = ("vertex_dt0", "vertex_dt1")
@@ -260,8 +261,8 @@ def point_pinning(alpha: float, D_r: float) -> tuple[float, float]:
 
 def _left_share(first: np.ndarray, duration: float) -> Estimate:
     k, n = int(np.isfinite(first).sum()), len(first)
-    return fits.wilson(k, n, "", f"rods started at the vertex left the corner region within {duration:g} s; Wilson "
-                       "95 % CI")
+    return fits.wilson(k, n, "", f"rods started at the vertex left the corner region within {duration:g} s; "
+                       "Wilson 95 % CI")
 
 
 def _first_exit(first: np.ndarray, seed: int, B: int) -> Estimate:
@@ -298,8 +299,8 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
             math.nan,
             0,
             "s",
-            f"not measurable: no completed stay; {cens} stays censored, so <tau> exceeds ~{analysed:g} s (the "
-            "analysed time per rod)",
+            f"not measurable: no completed stay; {cens} stays censored, "
+            f"so <tau> exceeds ~{analysed:g} s (the analysed time per rod)",
         )
     metrics[f"mean_tau_{tag}"] = metric(
         est, f"<tau>, {what} (stays running at a run's end kept as right-censored; {cens} cut at either end)"
@@ -313,9 +314,8 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
             math.nan,
             rods,
             "",
-            f"corner stays running at the start or the end of a rod's analysed {analysed:g} s (a count over {rods} "
-            "rods: "
-            "no error estimate)",
+            f"corner stays running at the start or the end of a rod's analysed {analysed:g} s "
+            f"(a count over {rods} rods: no error estimate)",
         ),
         f"stays cut by the ends of the runs, {what}",
     )
@@ -375,8 +375,8 @@ def _vertex_metrics(ctx: MeasureContext, F: dict, sides, metrics: dict, plot: di
             D_r = exps[name]["model"]["D_r"]
             D = cluster_bootstrap(
                 np.concatenate(sq), np.concatenate(rod), "mean", "1/s",
-                f"mean of (d theta)^2 / (2 dt) over frame pairs ({vx['record_interval_s']:g} s apart) with the head "
-                f"within {vx['within_mm']:g} mm of the vertex in both; rods resampled",
+                f"mean of (d theta)^2 / (2 dt) over frame pairs ({vx['record_interval_s']:g} s apart) "
+                f"with the head within {vx['within_mm']:g} mm of the vertex in both; rods resampled",
                 seeds.analysis_seed("corner_angle.vertex_heading", k + (100 if role == "vertex_dt1" else 0)),
             )
             metrics[f"vertex_heading_D_{tag}"] = metric(D, f"heading diffusion at the vertex, {what}")

@@ -32,9 +32,10 @@ from .corner_angle import default_D_t
 
 SECTION = "corners"
 CAPTION = (
-    "Beyond the paper, escape without translational noise: rods started at the vertex of the 40 mm square with "
-    "D_t = 0 under every head-sliding realisation and wall rule. (a) Kaplan-Meier survival in the corner region at "
-    "the default dt (dashed: the exponential of the fitted rate; grey: the default D_t); (b) escape rate against dt, "
+    "Beyond the paper, escape without translational noise: "
+    "rods started at the vertex of the 40 mm square with D_t = 0 under every head-sliding realisation and wall rule. "
+    "(a) Kaplan-Meier survival in the corner region at the default dt "
+    "(dashed: the exponential of the fitted rate; grey: the default D_t); (b) escape rate against dt, "
     "with the weighted straight line to dt = 0; (c) the mean escape time 1/rate at dt -> 0 per rule (95 % CI), "
     "against the default D_t's."
 )
@@ -81,8 +82,9 @@ def config_errors(cfg: dict) -> list[str]:
     t = cfg["targets"]["corner_escapes"]
     ch = cfg["chambers"].get(t["chamber"])
     if ch is None or ch.get("shape") != "square":
-        return [f"config key targets.corner_escapes.chamber: got {t['chamber']!r}, allowed: one of the square "
-                f"chambers: {sorted(k for k, v in cfg['chambers'].items() if v.get('shape') == 'square')}"]
+        return [f"config key targets.corner_escapes.chamber: got {t['chamber']!r}, allowed: "
+                "one of the square chambers: "
+                f"{sorted(k for k, v in cfg['chambers'].items() if v.get('shape') == 'square')}"]
     return []
 
 
@@ -130,8 +132,9 @@ def extrapolate(dts, rates: list[Estimate]) -> tuple[Estimate, float]:
     chi2 = float(np.sum(((y - (icpt + slope * x)) / se) ** 2))
     return Estimate(float(icpt), s, float(icpt - 1.96 * s), float(icpt + 1.96 * s), sum(r.n for r in rates), "1/s",
                     f"intercept of the weighted line rate = a + b dt through dt = {', '.join(f'{d:g}' for d in x)} s "
-                    f"(weights 1/se^2, se the chi^2 CI's half-width); slope {slope:.3g} +- {math.sqrt(cov[0, 0]):.2g} "
-                    f"1/s^2; chi^2 = {chi2:.2g} on {len(x) - 2} dof; normal 95 % CI"), float(slope)
+                    "(weights 1/se^2, se the chi^2 CI's half-width); "
+                    f"slope {slope:.3g} +- {math.sqrt(cov[0, 0]):.2g} 1/s^2; chi^2 = {chi2:.2g} on {len(x) - 2} dof; "
+                    "normal 95 % CI"), float(slope)
 
 
 def _mean_of(rate: Estimate, what: str) -> Estimate:

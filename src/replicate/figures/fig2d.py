@@ -13,12 +13,13 @@ from .fig5 import record_interval_errors
 
 SECTION = "diffusion"
 CAPTION = (
-    "Model analogue of Fig. 2(d): area-normalised probability of the head in the corner, boundary and centre regions "
-    "for l_r/l = 2, 1, 0.5 (Pe = 13), in squares of side l = l_r/(l_r/l) = 7.5, 15 and 30 mm for our 15 mm rod (the "
-    "paper's chambers are 10, 20 and 40 mm for its 20 mm worms).  We keep the paper's ratios, not its sizes: the ratio "
-    "sets what the figure is about (whether the body spans a wall, fits across the chamber, can turn in it), and at "
-    "fixed Pe the rod's dynamics in its own units are unchanged.  A rigid rod with l_r/l = 2 does not fit in its "
-    "square (diagonal 10.6 mm < 15 mm): no bar."
+    "Model analogue of Fig. 2(d): area-normalised probability of the head in the corner, "
+    "boundary and centre regions for l_r/l = 2, 1, 0.5 (Pe = 13), in squares of side l = l_r/(l_r/l) = 7.5, "
+    "15 and 30 mm for our 15 mm rod (the paper's chambers are 10, 20 and 40 mm for its 20 mm worms).  "
+    "We keep the paper's ratios, not its sizes: "
+    "the ratio sets what the figure is about (whether the body spans a wall, fits across the chamber, can turn in it), "
+    "and at fixed Pe the rod's dynamics in its own units are unchanged.  "
+    "A rigid rod with l_r/l = 2 does not fit in its square (diagonal 10.6 mm < 15 mm): no bar."
 )
 ANALYSED = ("squares",)
 FRAMES = ()

@@ -10,9 +10,8 @@ from .context import MeasureContext
 
 SECTION = "kinematics"
 CAPTION = (
-    "Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the {square_mm} mm square at "
-    "Pe = {Pe}, "
-    "with Eq. (5) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted."
+    "Fig. 3(b): boundary angle psi_b of the head in contact vs perimeter position s in the {square_mm} mm square "
+    "at Pe = {Pe}, with Eq. (5) from each corner (psi_b(0) = 0.01 rad) in both directions; corners dotted."
 )
 ANALYSED = ("run",)
 FRAMES = ()
@@ -42,8 +41,8 @@ def measure(ctx: MeasureContext, A, F):
             across_shards(
                 frac,
                 "",
-                "fraction of boundary-region contact samples with |psi_b| <= Eq. (5) (psi_b(0)=0.01 rad) at "
-                "their distance from the corner behind",
+                "fraction of boundary-region contact samples with |psi_b| "
+                "<= Eq. (5) (psi_b(0)=0.01 rad) at their distance from the corner behind",
                 float(inside[bnd].mean()) if bnd.any() else None,
             ),
             "share of boundary samples the Eq. (5) curves bound (paper: the curves bound the scatter)",

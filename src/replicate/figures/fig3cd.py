@@ -10,10 +10,11 @@ from .context import MeasureContext
 
 SECTION = "kinematics"
 CAPTION = (
-    "Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, and the paper's Eq. (1) "
-    "and Eq. (6) with the run's v_r; a model analogue of the paper's experimental panels.  In (d) the one-parameter "
-    "fit of Eq. (6) is set by the samples at |sin psi_b| near 1; metric v_c_residual_mid gives the largest gap of "
-    "the binned means from the fitted curve at 0.2 <= |sin psi_b| <= 0.8, in standard errors of that bin."
+    "Fig. 3(c,d): head and centre velocity along the wall vs sin psi_b, binned means, fits, "
+    "and the paper's Eq. (1) and Eq. (6) with the run's v_r; a model analogue of the paper's experimental panels.  "
+    "In (d) the one-parameter fit of Eq. (6) is set by the samples at |sin psi_b| near 1; "
+    "metric v_c_residual_mid gives the largest gap of the binned means from the fitted curve at 0.2 <= |sin psi_b| "
+    "<= 0.8, in standard errors of that bin."
 )
 ANALYSED = ("run",)
 FRAMES = ()

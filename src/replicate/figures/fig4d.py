@@ -11,9 +11,8 @@ from .context import MeasureContext
 
 SECTION = "kinematics"
 CAPTION = (
-    "Fig. 4(d): psi_b(t) from Eq. (7) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, with the "
-    "noise-free SPR "
-    "kernel; converges to psi_o = acos(l_r/2R)."
+    "Fig. 4(d): psi_b(t) from Eq. (7) in the R = 20 mm circle for psi_b(0) = 0.01, 0.25, 0.5 psi_o, "
+    "with the noise-free SPR kernel; converges to psi_o = acos(l_r/2R)."
 )
 ANALYSED = ()
 FRAMES = ()
@@ -35,9 +34,9 @@ def config_errors(cfg: dict) -> list[str]:
     dt = cfg["model"]["dt_s"]
     if not multiple(t["duration_s"] / FRAMES_DRAWN, dt):  # the kernel records every duration / 600 s
         msgs.append(
-            f"config key targets.fig4d.duration_s: got {t['duration_s']!r}, allowed: {FRAMES_DRAWN} x a whole multiple "
-            "of "
-            f"model.dt_s={dt} (the noise-free run is recorded {FRAMES_DRAWN} times)"
+            f"config key targets.fig4d.duration_s: got {t['duration_s']!r}, allowed: "
+            f"{FRAMES_DRAWN} x a whole multiple of model.dt_s={dt} "
+            f"(the noise-free run is recorded {FRAMES_DRAWN} times)"
         )
     return msgs
 

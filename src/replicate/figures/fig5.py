@@ -13,13 +13,13 @@ from .context import MeasureContext
 
 SECTION = "diffusion"
 CAPTION = (
-    "Fig. 5: mean corner trapping time vs Pe in the {square_mm} mm square with 95 % CIs; the experiment's 37 +- 8 s "
-    "band and "
-    "the paper's "
-    "Pe ~ 13; our crossing of 37 s (interpolated in this figure's Pe sweep; the sensitivity study's mini sweep gives "
-    "its own value).  (b) tau_a and tau_b of P(tau)'s split exponential fits at each Pe (tau < and >= 35 s, the "
-    "same fits as Fig. 9), (c) tau_b / tau_a, with the paper's simulated values at Pe 13 (Fig. 9(d)): whether a "
-    "shift of Pe gives the paper's P(tau), not only its <tau>."
+    "Fig. 5: mean corner trapping time vs Pe in the {square_mm} mm square with 95 % CIs; "
+    "the experiment's 37 +- 8 s band and the paper's Pe ~ 13; "
+    "our crossing of 37 s (interpolated in this figure's Pe sweep; "
+    "the sensitivity study's mini sweep gives its own value).  "
+    "(b) tau_a and tau_b of P(tau)'s split exponential fits at each Pe (tau < and >= 35 s, the same fits as Fig. 9), "
+    "(c) tau_b / tau_a, with the paper's simulated values at Pe 13 (Fig. 9(d)): "
+    "whether a shift of Pe gives the paper's P(tau), not only its <tau>."
 )
 ANALYSED = ("sweep",)
 FRAMES = ()
@@ -59,8 +59,8 @@ def config_errors(cfg: dict) -> list[str]:
     msgs = []
     if isinstance(d5, list) and len(d5) != len(f5["Pe"]):
         msgs.append(
-            f"config key targets.fig5.shard_duration_s: got {len(d5)} values, allowed: one number or one per "
-            f"targets.fig5.Pe ({len(f5['Pe'])})"
+            f"config key targets.fig5.shard_duration_s: got {len(d5)} values, allowed: "
+            f"one number or one per targets.fig5.Pe ({len(f5['Pe'])})"
         )
     return msgs + record_interval_errors(cfg, "fig5")
 
@@ -70,8 +70,8 @@ def record_interval_errors(cfg: dict, target: str) -> list[str]:
     ri, si = cfg["targets"][target]["record_interval_s"], cfg["analysis"]["sample_interval_s"]
     if not multiple(si, ri):
         return [
-            f"config key targets.{target}.record_interval_s: got {ri!r}, allowed: a divisor of "
-            f"analysis.sample_interval_s={si}"
+            f"config key targets.{target}.record_interval_s: got {ri!r}, allowed: "
+            f"a divisor of analysis.sample_interval_s={si}"
         ]
     return []
 
@@ -125,8 +125,8 @@ def measure(ctx: MeasureContext, A, F):
         est = fits.level_crossing_estimate(np.array(pes), np.array(means), reps, level, unit="")
         metrics[f"Pe_at_tau{level:g}"] = metric(
             est,
-            f"Pe at which <tau> first reaches {level:g} s (linear interpolation; CI from the rod-resampled "
-            "replicates of every <tau>)",
+            f"Pe at which <tau> first reaches {level:g} s "
+            "(linear interpolation; CI from the rod-resampled replicates of every <tau>)",
         )
     plot = {
         "Pe": np.array(pes),

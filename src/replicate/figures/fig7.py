@@ -11,11 +11,12 @@ from .context import MeasureContext
 
 SECTION = "diffusion"
 CAPTION = (
-    "Fig. 7: 10-minute trajectories in the square at high Pe, Pe = 13 and Pe = 1 (the three regimes), each panel "
-    "with its time share in corners and the corners its head enters.  The paper's (a) is a rod 'trapped "
-    "indefinitely' in one corner; metric corners_visited says whether the drawn trajectory is, and "
-    "one_stay_share (from the long runs) the chance that any 10-minute trajectory at that Pe is: the regime "
-    "begins where that chance is large, beyond this panel's Pe where it is small."
+    "Fig. 7: 10-minute trajectories in the square at high Pe, Pe = 13 and Pe = 1 (the three regimes), "
+    "each panel with its time share in corners and the corners its head enters.  "
+    "The paper's (a) is a rod 'trapped indefinitely' in one corner; "
+    "metric corners_visited says whether the drawn trajectory is, "
+    "and one_stay_share (from the long runs) the chance that any 10-minute trajectory at that Pe is: "
+    "the regime begins where that chance is large, beyond this panel's Pe where it is small."
 )
 ANALYSED = ("sweep",)
 FRAMES = ("trajectories",)
@@ -64,8 +65,8 @@ def measure(ctx: MeasureContext, A, F):
         span = np.asarray(a["n_frames"], float) * ctx.analysis["sample_interval_s"]  # each rod's analysed time
         metrics[f"one_stay_share_Pe{pe:g}"] = metric(
             fits.window_in_one_stay(a, span, ctx.target_config["duration_s"]),
-            f"chance that a {ctx.target_config['duration_s']:g}-s trajectory started at a random time stays in "
-            f"one corner throughout (one stay) at Pe = {pe:g}: the paper's 'trapped indefinitely' (Fig. 7(a))",
+            f"chance that a {ctx.target_config['duration_s']:g}-s trajectory started at a random time stays "
+            f"in one corner throughout (one stay) at Pe = {pe:g}: the paper's 'trapped indefinitely' (Fig. 7(a))",
         )
         metrics[f"mean_tau_Pe{pe:g}"] = metric(
             fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=ctx.analysis["stay_resamples"]),

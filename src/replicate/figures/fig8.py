@@ -88,8 +88,8 @@ def measure(ctx: MeasureContext, A, F):
     )
     metrics["delta_mean_abs_psi_b"] = metric(
         d,
-        "effect of length fluctuations on boundary alignment (paper: fluctuations increase the "
-        "body-wall angle, i.e. lower psi_b)",
+        "effect of length fluctuations on boundary alignment "
+        "(paper: fluctuations increase the body-wall angle, i.e. lower psi_b)",
     )
     plot["bins_s"] = bins_s
     sc = np.linspace(0, bins_s[-1], 300)

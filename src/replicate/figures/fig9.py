@@ -11,9 +11,8 @@ from .context import MeasureContext
 
 SECTION = "corners"
 CAPTION = (
-    "Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split exponential fits, tau vs entry angle, and "
-    "P(psi_c) split at "
-    "tau = analysis.tau_split_s (the paper's 35 s), with the paper's fits."
+    "Fig. 9(b,d,e,f): P(psi_c) with Gaussian fits, P(tau) with split exponential fits, tau vs entry angle, "
+    "and P(psi_c) split at tau = analysis.tau_split_s (the paper's 35 s), with the paper's fits."
 )
 ANALYSED = ("rigid", "fluct")
 FRAMES = ()
@@ -91,8 +90,8 @@ def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_p
     for k2, v in mix.items():
         metrics[f"short_{k2}"] = metric(
             v,
-            f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}; bootstrap "
-            "over blocks of stays",
+            f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}; "
+            "bootstrap over blocks of stays",
         )
     lm = cluster_bootstrap(psic[~short], block[~short], "mean", "rad", "mean psi_c in stays with tau >= split",
                            seeds.analysis_seed("fig9.long_mean"))
@@ -105,9 +104,8 @@ def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_p
         fits.spearman(
             tau, far, seeds.analysis_seed("fig9.entry"), n_resamples=min(an["bootstrap_resamples"], 500)
         ),
-        "Spearman correlation of tau with | |psi_ci| - pi/4 | (paper Fig. 9(e): long stays enter near the "
-        "bisector, short ones "
-        "near the walls: negative)",
+        "Spearman correlation of tau with | |psi_ci| - pi/4 | "
+        "(paper Fig. 9(e): long stays enter near the bisector, short ones near the walls: negative)",
     )
     # Fig. 9(f): P(psi_c) of short stays at the bisector, relative to a uniform density on [0, pi/2]
     w = BISECTOR_HALF_WIDTH
@@ -122,8 +120,7 @@ def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_p
             f"divided by that of a uniform law on [0, pi/2] (blocks of {an['block_s']:g} s)",
             seeds.analysis_seed("fig9.bisector"),
         ),
-        f"P(psi_c) of stays with tau < {split:g} s at pi/4, relative to uniform (paper Fig. 9(f): "
-        "'negligible')",
+        f"P(psi_c) of stays with tau < {split:g} s at pi/4, relative to uniform (paper Fig. 9(f): 'negligible')",
     )
     metrics["long_mean"] = metric(lm, f"mean psi_c of long stays (tau >= {split:g} s)")
     metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
@@ -180,8 +177,8 @@ def measure(ctx: MeasureContext, A, F):
         lsq = fits.gaussian_fit_lsq(psic, an["psi_bin_rad"])
         metrics[f"psi_c_mean_lsq_{tag}"] = metric(
             lsq["mean"],
-            f"mean of P(psi_c), least-squares Gaussian fit to the histogram ({tag}); samples "
-            "correlated within stays: se optimistic",
+            f"mean of P(psi_c), least-squares Gaussian fit to the histogram ({tag}); samples correlated within stays: "
+            "se optimistic",
         )
         metrics[f"psi_c_sd_lsq_{tag}"] = metric(
             lsq["sd"], f"sd of P(psi_c), least-squares Gaussian fit ({tag}); se optimistic"
@@ -198,8 +195,8 @@ def measure(ctx: MeasureContext, A, F):
         for piece in ("a", "b"):
             metrics[f"tau_{piece}_gof_p_{tag}"] = metric(
                 ml[f"gof_{piece}"],
-                f"goodness of fit of the exponential over tau {'<' if piece == 'a' else '>='} {split:g} s: Pearson "
-                f"chi^2 p-value ({tag}; small: P(tau) is not exponential there)",
+                f"goodness of fit of the exponential over tau {'<' if piece == 'a' else '>='} {split:g} s: "
+                f"Pearson chi^2 p-value ({tag}; small: P(tau) is not exponential there)",
             )
         metrics[f"tau_a_{tag}"] = metric(
             sp["tau_a"], f"exponential mean of P(tau) over tau < {split:g} s by {an['tau_fit']} ({tag})"

@@ -29,12 +29,11 @@ from .context import MeasureContext
 
 SECTION = "movies"
 CAPTION = (
-    "Movies S4-S6: the SPR model in the circle (R = 20 mm, Pe = 9.5), the square (l = 40 mm, Pe = 13) and the polygon "
-    "(L-shape, long sides 40 mm, Pe = 13), l_r = 15 mm; 600 s at 4 fps, played at 40 fps.  Poster frames (the last "
-    "frame of "
-    "each movie): the rod (black) with its head (red), the head's trail over the last 30 s, boundary region blue, "
-    "concave-corner "
-    "regions orange."
+    "Movies S4-S6: the SPR model in the circle (R = 20 mm, Pe = 9.5), "
+    "the square (l = 40 mm, Pe = 13) and the polygon (L-shape, long sides 40 mm, Pe = 13), l_r = 15 mm; "
+    "600 s at 4 fps, played at 40 fps.  Poster frames (the last frame of each movie): "
+    "the rod (black) with its head (red), the head's trail over the last 30 s, boundary region blue, "
+    "concave-corner regions orange."
 )
 ANALYSED = ()
 FRAMES = ("S4", "S5", "S6")
@@ -69,17 +68,15 @@ def config_errors(cfg: dict) -> list[str]:
         ch = t["movies"][m]["chamber"]
         if ch not in cfg["chambers"]:
             msgs.append(
-                f"config key targets.movies.movies.{m}.chamber: got {ch!r}, allowed: a chamber declared under "
-                "chambers: "
-                f"{sorted(cfg['chambers'])}"
+                f"config key targets.movies.movies.{m}.chamber: got {ch!r}, allowed: "
+                f"a chamber declared under chambers: {sorted(cfg['chambers'])}"
             )
     if not t["frame_interval_s"] <= t["block_s"] <= t["duration_s"] / 2:
         msgs.append(
-            f"config key targets.movies.block_s: got {t['block_s']!r} s, allowed: from targets.movies.frame_interval_s "
-            "= "
-            f"{t['frame_interval_s']!r} s to half of targets.movies.duration_s = {t['duration_s']!r} s (the shares' "
-            "error is "
-            "the spread over at least two blocks of at least one frame)"
+            f"config key targets.movies.block_s: got {t['block_s']!r} s, allowed: "
+            f"from targets.movies.frame_interval_s = {t['frame_interval_s']!r} s "
+            f"to half of targets.movies.duration_s = {t['duration_s']!r} s "
+            "(the shares' error is the spread over at least two blocks of at least one frame)"
         )
     return msgs
 
@@ -135,8 +132,8 @@ def _share(region: np.ndarray, which: int, per_block: int) -> Estimate:
         v + 1.96 * se,
         len(inside),
         "",
-        f"share of the {len(inside)} movie frames; se from {k} blocks of {per_block} frames (one rod, so blocks are "
-        "the only replicates)",
+        f"share of the {len(inside)} movie frames; "
+        f"se from {k} blocks of {per_block} frames (one rod, so blocks are the only replicates)",
     )
 
 

@@ -23,12 +23,10 @@ from .context import MeasureContext
 
 SECTION = "corners"
 CAPTION = (
-    "Polygon (L-shaped) chamber, model analogue of Fig. 1(d) and Movie S3: (a) 10 min of the head and body under the "
-    "body rule "
-    "at Pe = 13; (b) time share in the concave corners, (c) <tau> there and (d) the share of convex-corner passages "
-    "followed "
-    "round onto the next wall, each with the body rule (no wall may cross the rod) and with the ends-only rule, "
-    "against Pe."
+    "Polygon (L-shaped) chamber, model analogue of Fig. 1(d) and Movie S3: "
+    "(a) 10 min of the head and body under the body rule at Pe = 13; (b) time share in the concave corners, "
+    "(c) <tau> there and (d) the share of convex-corner passages followed round onto the next wall, "
+    "each with the body rule (no wall may cross the rod) and with the ends-only rule, against Pe."
 )
 ANALYSED = ("body_rule", "ends_only")
 FRAMES = ("trajectory",)
@@ -82,8 +80,8 @@ def _passages(a) -> Estimate:
         return Estimate(
             math.nan, math.nan, math.nan, math.nan, 0, "", "no passage of the convex corner entered along a wall"
         )
-    return fits.wilson(k, n, "", "passages (observables.notch_passages), pooled over rods; Wilson 95 % CI, se = "
-                       "sqrt(p(1-p)/n)")
+    return fits.wilson(k, n, "", "passages (observables.notch_passages), pooled over rods; Wilson 95 % CI, "
+                       "se = sqrt(p(1-p)/n)")
 
 
 def measure(ctx: MeasureContext, A, F):
@@ -121,8 +119,8 @@ def measure(ctx: MeasureContext, A, F):
                     math.nan,
                     int(len(depth)),
                     "mm",
-                    f"deepest cut of the body by a wall over the samples of {len(depth)} rods (a maximum: no error "
-                    "estimate)",
+                    f"deepest cut of the body by a wall over the samples of {len(depth)} rods "
+                    "(a maximum: no error estimate)",
                 ),
                 f"deepest cut, {role.replace('_', ' ')}, Pe = {pe:g}",
             )

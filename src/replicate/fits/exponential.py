@@ -93,8 +93,8 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
     L = hi - lo
     if xbar >= 0.5 * L:
         return Estimate(math.inf, NAN, NAN, math.inf, n, unit,
-                        f"ML truncated exponential on {window} diverged: mean(tau-lo)={xbar:.4g} "
-                        f">= (hi-lo)/2={0.5 * L:.4g}, likelihood maximal as m -> inf")
+                        f"ML truncated exponential on {window} diverged: "
+                        f"mean(tau-lo)={xbar:.4g} >= (hi-lo)/2={0.5 * L:.4g}, likelihood maximal as m -> inf")
     if xbar <= 0:
         return nan_estimate(n, unit, f"ML truncated exponential on {window}: all samples at lo")
 
@@ -116,8 +116,7 @@ def exp_mean_ml(tau, lo: float, hi: float, unit: str = "s") -> Estimate:
     var = _trunc_exp_var(m, L)
     se = m * m / math.sqrt(n * var) if var > 0 else NAN
     return wald(m, se, n, unit,
-                f"ML truncated exponential on {window} (brentq on score); "
-                f"se from Fisher information; Wald 95% CI")
+                f"ML truncated exponential on {window} (brentq on score); se from Fisher information; Wald 95% CI")
 
 
 def _trunc_geom_mean(q: float, K: float) -> float:
@@ -186,8 +185,8 @@ def exp_mean_lattice(tau, lo: float, hi: float, step: float, unit: str = "s") ->
                 math.inf,
                 n,
                 unit,
-                f"ML truncated geometric (lattice) on {window} diverged: mean k = {kbar:.4g} >= (K-1)/2 = "
-                f"{0.5 * (K - 1):.4g}",
+                f"ML truncated geometric (lattice) on {window} diverged: "
+                f"mean k = {kbar:.4g} >= (K-1)/2 = {0.5 * (K - 1):.4g}",
             )
         q = optimize.brentq(
             lambda qq: _trunc_geom_mean(qq, K) - kbar, 1e-12, 1.0 - 1e-12, xtol=1e-15, rtol=4 * np.finfo(float).eps

@@ -120,8 +120,9 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
     lo, hi = np.percentile(reps, [2.5, 97.5])
     tail = "; the longest observation is censored: a lower bound" if not ev[-1] else ""
     return Estimate(value, float(np.std(reps, ddof=1)), float(lo), float(hi), n_ev, unit,
-                    f"Kaplan-Meier restricted mean of the stays, {n_c} right-censored kept as censored; bootstrap "
-                    f"over {K} rods, {B} resamples, percentile 95% CI; se = bootstrap sd; n = completed stays{tail}",
+                    f"Kaplan-Meier restricted mean of the stays, {n_c} right-censored kept as censored; "
+                    f"bootstrap over {K} rods, {B} resamples, percentile 95% CI; se = bootstrap sd; "
+                    f"n = completed stays{tail}",
                     n_of=n_of)
 
 
@@ -218,12 +219,12 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
         qa = math.exp(-step / pa.value)
         p, dof = _geom_gof(ka, qa, Ka, per_bin)
         out["tau_a"] = Estimate(pa.value, float(np.std(reps, ddof=1)), float(lo), float(hi), pa.n, "s",
-                                f"ML truncated geometric on the sampling lattice [0, {split:g}) s; bootstrap over "
-                                f"{Kr} rods, {len(reps)} resamples, percentile 95% CI; {dropped} stays censored "
-                                f"below {split:g} s dropped", n_of=n_of)
+                                f"ML truncated geometric on the sampling lattice [0, {split:g}) s; "
+                                f"bootstrap over {Kr} rods, {len(reps)} resamples, percentile 95% CI; "
+                                f"{dropped} stays censored below {split:g} s dropped", n_of=n_of)
         out["gof_a"] = Estimate(p, NAN, NAN, NAN, pa.n, "",
-                                f"Pearson chi^2 p-value of the tau_a fit, bins of {bin_width:g} s, {dof} dof; no error "
-                                "estimate (a test statistic)", n_of="stays")
+                                f"Pearson chi^2 p-value of the tau_a fit, bins of {bin_width:g} s, {dof} dof; "
+                                "no error estimate (a test statistic)", n_of="stays")
     else:
         out["tau_a"] = pa
         out["gof_a"] = Estimate(NAN, NAN, NAN, NAN, pa.n, "", "no tau_a fit: no error estimate")
@@ -233,8 +234,8 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
     S = float(np.sum(kb_all[b_obs]))
     n_cb = int(np.sum(~ev & b_obs))
     if n_e == 0 or S <= 0:
-        out["tau_b"] = Estimate(NAN, NAN, NAN, NAN, n_e, "s", f"ML geometric on [{split:g}, inf): no stays "
-                                "beyond the split: no error estimate", n_of=n_of)
+        out["tau_b"] = Estimate(NAN, NAN, NAN, NAN, n_e, "s", f"ML geometric on [{split:g}, inf): "
+                                "no stays beyond the split: no error estimate", n_of=n_of)
         out["gof_b"] = Estimate(NAN, NAN, NAN, NAN, n_e, "", "no tau_b fit: no error estimate")
         return out
     q = S / (n_e + S)
@@ -250,9 +251,10 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
     else:
         lo = hi = se = NAN
     out["tau_b"] = Estimate(m, se, float(lo), float(hi), n_e, "s",
-                            f"ML geometric on the sampling lattice [{split:g}, inf) s with {n_cb} right-censored "
-                            f"stays kept as censored; bootstrap over {Kr} rods, {W.shape[0]} resamples, percentile 95% "
-                            "CI; n = completed stays in the tail", n_of=f"stays ({Kr} rods; {n_cb} censored)")
+                            f"ML geometric on the sampling lattice [{split:g}, "
+                            f"inf) s with {n_cb} right-censored stays kept as censored; bootstrap over {Kr} rods, "
+                            f"{W.shape[0]} resamples, percentile 95% CI; "
+                            "n = completed stays in the tail", n_of=f"stays ({Kr} rods; {n_cb} censored)")
     p, dof = _geom_gof(kb_all[ev & b_obs], q, math.inf, per_bin)
     out["gof_b"] = Estimate(p, NAN, NAN, NAN, n_e, "",
                             f"Pearson chi^2 p-value of the tau_b fit (completed stays), bins of {bin_width:g} s, "
@@ -291,5 +293,5 @@ def window_in_one_stay(a: dict, span_s, window_s: float, unit: str = "") -> Esti
     np.add.at(held, np.asarray(crod, np.int64), np.maximum(0.0, np.asarray(ctau, float) - window_s))
     starts = span - window_s
     share = np.where(starts > 0, held / np.where(starts > 0, starts, 1.0), np.nan)
-    return across_shards(share, unit, f"share of {window_s:g}-s windows inside one stay, per rod (censored stays "
-                         "by their observed part)")
+    return across_shards(share, unit, f"share of {window_s:g}-s windows inside one stay, "
+                         "per rod (censored stays by their observed part)")

@@ -44,15 +44,13 @@ def config_errors(cfg: dict) -> list[str]:
     for sec in ("screening", "refine"):
         if rc[sec]["shard_duration_s"] <= burn:
             msgs.append(
-                f"config key readings.{sec}.shard_duration_s: got {rc[sec]['shard_duration_s']!r}, allowed: longer "
-                "than "
-                f"analysis.burn_in_s={burn}"
+                f"config key readings.{sec}.shard_duration_s: got {rc[sec]['shard_duration_s']!r}, allowed: "
+                f"longer than analysis.burn_in_s={burn}"
             )
     if rc["refine"]["min_lanes"] > rc["refine"]["max_lanes"]:
         msgs.append(
-            f"config key readings.refine.min_lanes: got {rc['refine']['min_lanes']!r}, allowed: at most "
-            "readings.refine.max_lanes="
-            f"{rc['refine']['max_lanes']}"
+            f"config key readings.refine.min_lanes: got {rc['refine']['min_lanes']!r}, allowed: "
+            f"at most readings.refine.max_lanes={rc['refine']['max_lanes']}"
         )
     return msgs
 

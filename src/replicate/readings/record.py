@@ -278,9 +278,10 @@ def realisation_markdown(rec: dict) -> str:
     cell run under both needs, per family and screening (from the record)."""
     rows = [(f["group"], k, v) for f in rec["families"] for k, v in sorted(f["realisation_needs"].items())]
     lines = ["", "## Which realisation of the head rule each calibrated coarse reading needs", "",
-             "Cells run under both realisations (model.head_rule_realisation: the literal wall rule with slide_excess "
-             "or slide_all at v_r dt >= 0.1 l_r).  A calibrated reading *needs* a realisation when its twin under the "
-             "other one (every other choice the same, the same screening) does not calibrate.", "",
+             "Cells run under both realisations "
+             "(model.head_rule_realisation: the literal wall rule with slide_excess or slide_all "
+             "at v_r dt >= 0.1 l_r).  A calibrated reading *needs* a realisation when its twin under the other one "
+             "(every other choice the same, the same screening) does not calibrate.", "",
              "| family | screening | either | needs exact | needs single_correction |", "|---|---|---|---|---|"]
     lines += [f"| {g} | {int(k) + 1} | {v['either']} | {v['exact']} | {v['single_correction']} |" for g, k, v in rows]
     if not rows:
@@ -312,17 +313,17 @@ def stale_reasons(record: dict, cfg: dict) -> list[str]:
     now = fingerprints(cfg)
     if not _verified(record, "search", now["search"]):
         if p.get("config_hash") != now["search"]["config_hash"]:
-            out.append(f"the readings configuration changed (record {p.get('config_hash')}, now "
-                       f"{now['search']['config_hash']})")
+            out.append("the readings configuration changed "
+                       f"(record {p.get('config_hash')}, now {now['search']['config_hash']})")
         if p.get("sources_hash") != now["search"]["sources_hash"]:
-            out.append(f"the search's code changed (record {p.get('sources_hash')}, now "
-                       f"{now['search']['sources_hash']})")
+            out.append(f"the search's code changed (record {p.get('sources_hash')}, "
+                       f"now {now['search']['sources_hash']})")
     fam = record.get("family_scenarios")
     if fam and not _verified(record, "build", now["build"]):
         fp = fam.get("provenance", {})
         if fp.get("config_hash") != now["build"]["config_hash"]:
-            out.append(f"the configuration changed since the family scenarios were built (record "
-                       f"{fp.get('config_hash')}, now {now['build']['config_hash']})")
+            out.append("the configuration changed since the family scenarios were built "
+                       f"(record {fp.get('config_hash')}, now {now['build']['config_hash']})")
         if fp.get("sources_hash") != now["build"]["sources_hash"]:
             out.append(f"the code changed since the family scenarios were built (record {fp.get('sources_hash')}, "
                        f"now {now['build']['sources_hash']})")

@@ -267,7 +267,7 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
                     }
                 )
         log(
-            f"{plan_cell['cell_name']} {reading['analysis']}: best validation "
-            f"{min(x['validation'] for x in rows[-len(roles['dl']) * n_fits :]):.3g}"
+            f"{plan_cell['cell_name']} {reading['analysis']}: "
+            f"best validation {min(x['validation'] for x in rows[-len(roles['dl']) * n_fits :]):.3g}"
         )
     return rows

@@ -165,8 +165,8 @@ def screen(cfg: dict, group: dict, loaded: dict, log=print) -> tuple[list[dict],
                     kept[stays_key(len(rows), pe)] = taus[e][i]
             rows.append(row)
         log(
-            f"{cell_name(cfg, cell)}: {len(grid)} analyses, best calibration "
-            f"{min(x['calibration'] for x in rows[-len(grid) :]):.3g}"
+            f"{cell_name(cfg, cell)}: {len(grid)} analyses, "
+            f"best calibration {min(x['calibration'] for x in rows[-len(grid) :]):.3g}"
         )
     return rows, kept
 
@@ -270,7 +270,7 @@ def rescreen(
                 row, topup_lanes=t["lanes"], rel_se_main_first=rows[i]["rel_se_main"], runs=rows[i]["runs"] + [t["run"]]
             )
         log(
-            f"{name}: {len(ids)} readings topped up with {t['lanes']} rods; largest rel se now "
-            f"{max(out[i]['rel_se_main'] for i in ids):.1%}"
+            f"{name}: {len(ids)} readings topped up with {t['lanes']} rods; "
+            f"largest rel se now {max(out[i]['rel_se_main'] for i in ids):.1%}"
         )
     return out

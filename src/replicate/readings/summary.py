@@ -387,22 +387,26 @@ def _search_lines(cfg: dict, per: dict, calib: list[dict], timing) -> list[str]:
         "",
         "## The search",
         "",
-        f"- **Space, in full** (no sampling of it): {len(readings.cells(cfg))} simulation cells (every combination "
-        f"of {dims}; the corner normal under the literal wall rule only, the head rule's realisation under it at "
-        f"coarse steps, v_r dt >= 0.1 l_r, for slide_excess and slide_all), each analysed with every combination of "
-        f"sampling {an['sample_s']}, minimum exit {an['min_exit_s']} s and d_c {an['d_c_mm']} mm: "
-        f"{readings.combinations(cfg)} combinations.",
-        "- **The same computation once**: a sampling interval is rounded up to whole frames; an exit lasts a whole "
-        "number k >= 1 of sampling intervals (from its first sample outside the corner to the first back in), so a "
-        "minimum exit m merges the exits with k x interval < m, and minimum exits that merge the same lengths are "
-        f"one computation (m <= one interval: any exit). Distinct readings per screening: {len(per.get(0, []))}.",
-        f"- **Screenings**: {len(per)} independent ones (fresh random streams), each run {sc['lanes']} rods x "
-        f"{sc['shard_duration_s']:g} s (burn-in {cfg['analysis']['burn_in_s']:g} s dropped); Pe sweep "
-        f"{rc['runs']['Pe']}.",
-        f"- **Calibrated**: calibration sum of z^2 <= {rc['calibrated_score']:g} over "
-        f"{', '.join(c['id'] for c in calib)} (pre-registered).",
-        "- The D_l run's choices (length bounds, D_t rule) and the fit methods do not enter the calibration "
-        "claims: they are evaluated, every combination, for every calibrated reading in the refinement.",
+        "- **Space, in full** (no sampling of it): "
+        f"{len(readings.cells(cfg))} simulation cells "
+        f"(every combination of {dims}; the corner normal under the literal wall rule only, "
+        "the head rule's realisation under it at coarse steps, v_r dt >= 0.1 l_r, for slide_excess and slide_all), "
+        f"each analysed with every combination of sampling {an['sample_s']}, "
+        f"minimum exit {an['min_exit_s']} s and d_c {an['d_c_mm']} mm: {readings.combinations(cfg)} combinations.",
+        "- **The same computation once**: a sampling interval is rounded up to whole frames; "
+        "an exit lasts a whole number k >= 1 of sampling intervals "
+        "(from its first sample outside the corner to the first back in), "
+        "so a minimum exit m merges the exits with k x interval < m, "
+        "and minimum exits that merge the same lengths are one computation (m <= one interval: any exit). "
+        f"Distinct readings per screening: {len(per.get(0, []))}.",
+        f"- **Screenings**: {len(per)} independent ones (fresh random streams), "
+        f"each run {sc['lanes']} rods x {sc['shard_duration_s']:g} s "
+        f"(burn-in {cfg['analysis']['burn_in_s']:g} s dropped); Pe sweep {rc['runs']['Pe']}.",
+        "- **Calibrated**: "
+        f"calibration sum of z^2 <= {rc['calibrated_score']:g} over {', '.join(c['id'] for c in calib)} "
+        "(pre-registered).",
+        "- The D_l run's choices (length bounds, D_t rule) and the fit methods do not enter the calibration claims: "
+        "they are evaluated, every combination, for every calibrated reading in the refinement.",
     ]
     pe = f"{rc['runs']['Pe_main']:g}"
     for k, rows in per.items():
@@ -410,17 +414,18 @@ def _search_lines(cfg: dict, per: dict, calib: list[dict], timing) -> list[str]:
         over = sum(x > sc["max_rel_se"] for x in rel)
         up = [r for r in rows if r.get("topup_lanes")]
         top = (
-            f"{len(up)} readings of {len({r['cell_name'] for r in up})} cells were above it after the first "
-            f"{sc['lanes']} rods and were evaluated again with {_span(r['topup_lanes'] for r in up)} more rods at "
-            f"Pe {pe} (fresh streams); "
+            f"{len(up)} readings of {len({r['cell_name'] for r in up})} cells were above it "
+            f"after the first {sc['lanes']} rods "
+            f"and were evaluated again with {_span(r['topup_lanes'] for r in up)} more rods at Pe {pe} "
+            "(fresh streams); "
             if up
             else "no reading was above it after the first stage; "
         )
         weak = " (table.csv, rel_se_tau_pe13: their calibration verdicts are less certain)" if over else ""
         lines.append(
-            f"- Screening {k + 1}: se(<tau>)/<tau> at Pe {pe} asked for every reading: at most "
-            f"{sc['max_rel_se']:.0%}; {top}now median {rel[len(rel) // 2]:.1%}, largest {rel[-1]:.1%}, {over} of "
-            f"{len(rel)} readings above {sc['max_rel_se']:.0%}{weak}."
+            f"- Screening {k + 1}: se(<tau>)/<tau> at Pe {pe} asked for every reading: at most {sc['max_rel_se']:.0%}; "
+            f"{top}now median {rel[len(rel) // 2]:.1%}, largest {rel[-1]:.1%}, "
+            f"{over} of {len(rel)} readings above {sc['max_rel_se']:.0%}{weak}."
         )
     if timing:
         lines.append(f"- Cost: {timing}")
@@ -438,8 +443,8 @@ def _calibration_lines(cfg: dict, screened: list[dict], per: dict) -> tuple[list
         "",
         "## Which readings calibrate",
         "",
-        f"{counts}; {len(both)} in every screening (stable), {len(set.union(*keys.values())) if keys else 0} in "
-        "any (all refined).",
+        f"{counts}; {len(both)} in every screening (stable), "
+        f"{len(set.union(*keys.values())) if keys else 0} in any (all refined).",
         "",
         "### Groups (the choices they share)",
         "",
@@ -479,12 +484,12 @@ def _calibration_lines(cfg: dict, screened: list[dict], per: dict) -> tuple[list
             if o
         )
         lines += [
-            f"{describe_reading(cfg, best)}: calibration sum {best['calibration']:.3g}; <tau>(Pe 13) = "
-            f"{_fmt(best['tau_of_pe'].get('13'))} s, Pe at 37 s = {_fmt(best['pe37'])}; group: "
+            f"{describe_reading(cfg, best)}: calibration sum {best['calibration']:.3g}; "
+            f"<tau>(Pe 13) = {_fmt(best['tau_of_pe'].get('13'))} s, Pe at 37 s = {_fmt(best['pe37'])}; group: "
             f"{group_of(cfg, best)}. Again: {again or 'no other screening'}.",
             "",
-            "With this many readings some calibrate by chance: the groups above, stable across screenings, say "
-            "more than the single lowest score.",
+            "With this many readings some calibrate by chance: the groups above, stable across screenings, "
+            "say more than the single lowest score.",
         ]
     return lines, best
 
@@ -501,13 +506,16 @@ def _heldout_lines(cfg: dict, refined: list[dict], valid: list[dict]) -> list[st
     n_fits = math.prod(len(rc["analysis"][f]) for f in readings.FITS)
     weak = "." if met == len(refined) else (
         " (the others are listed in refined.csv, statistics_met = False: their verdicts on tau_b are weak).")
-    rounds = (f" {len(second)} cells were short after the first round and were given a second round of rods (fresh "
-              "streams; their evaluations rest on both rounds)." if second else " No cell needed a second round.")
+    rounds = (f" {len(second)} cells were short after the first round and were given a second round of rods "
+              "(fresh streams; their evaluations rest on both rounds)."
+              if second else " No cell needed a second round.")
     lines += [
-        f"{len(refined)} refined evaluations ({len({readings.reading_key(r) for r in refined})} calibrated readings x "
-        f"{len(readings.dl_variants(cfg))} D_l variants x {n_fits} fit methods); tau_b rests on >= "
-        f"{rc['refine']['min_long_stays']} long stays or se(tau_b) <= {rc['refine']['max_rel_se_tau_b']:.0%} at "
-        f"D_l = 0 and with D_l in {met} of them{weak}{rounds}",
+        f"{len(refined)} refined evaluations "
+        f"({len({readings.reading_key(r) for r in refined})} calibrated readings "
+        f"x {len(readings.dl_variants(cfg))} D_l variants x {n_fits} fit methods); "
+        f"tau_b rests on >= {rc['refine']['min_long_stays']} long stays "
+        f"or se(tau_b) <= {rc['refine']['max_rel_se_tau_b']:.0%} at D_l = 0 and with D_l "
+        f"in {met} of them{weak}{rounds}",
         "",
         "| claim | reproduced by (group: reproducing / evaluated) | stable across screenings |",
         "|---|---|---|",
@@ -525,8 +533,8 @@ def _heldout_lines(cfg: dict, refined: list[dict], valid: list[dict]) -> list[st
         "",
         "### Calibration against validation: the Pareto front",
         "",
-        "Refined readings no other beats on both sums of z^2 (calibration from the screening, validation from "
-        "the refinement).",
+        "Refined readings no other beats on both sums of z^2 "
+        "(calibration from the screening, validation from the refinement).",
         "",
         "| reading | D_l variant | fits | calibration | validation | held-out reproduced |",
         "|---|---|---|---|---|---|",
