@@ -305,8 +305,8 @@ def scene(
 def render(path: str, poster: str, sc: Scene, fps: float, *, crf: int = 23, poster_index: int | None = None,
            metadata: dict | None = None) -> dict:
     """Encode every frame of ``sc`` as an H.264 mp4 (yuv420p, ``fps`` frames per second of movie,
-    libx264 ``-crf crf -preset veryfast`` on one thread (S5 in 2.8 s, 0.9 MB; superfast: 2.3 s,
-    2.0 MB; ultrafast 1.9 s, 3.3 MB, measured: the smaller file kept), moov atom first so a browser can start
+    libx264 ``-crf crf -preset veryfast`` on one thread (of the fast presets the one with the smallest
+    file; measured: docs/performance.md, "Measured costs behind design choices"), moov atom first so a browser can start
     playing before the end has loaded) and the poster frame (default: the last) as PNG; both
     written atomically, ``metadata`` in both.  Returns what was written and the seconds spent."""
     import time

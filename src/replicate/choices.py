@@ -87,8 +87,9 @@ READINGS_DIMENSIONS = {
 }
 
 
-#: the most values one search dimension may have (a 400-value dt grid took 122 s and 568 MB to plan,
-#: and every target paid it); the product over dimensions is bounded by the readings search itself
+#: the most values one search dimension may have (a long grid made planning, which every target pays, slow
+#: and memory-hungry; measured: docs/performance.md, "Measured costs behind design choices");
+#: the product over dimensions is bounded by the readings search itself
 MAX_GRID = 32
 #: the most cells of the readings search's full factorial (the product of its grids' lengths: an upper
 #: bound on what the ``applies`` conditions leave), simulation cells and readings (with the analysis

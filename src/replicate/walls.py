@@ -48,8 +48,8 @@ def most_violated(px, py, walls):
 @njit(cache=True, inline="always")
 def most_violated_of(px, py, walls, n):
     """``most_violated`` over walls 0..n-1, n = walls.shape[0]: where the caller passes a literal n
-    (the kernel's square, n = 4), LLVM unrolls the loop (the kernel's fast head-rule route in
-    isolation, ``bench.fast_route_ns``: 30 -> 27 ns per call)."""
+    (the kernel's square, n = 4), LLVM unrolls the loop, which speeds up the kernel's fast head-rule
+    route (measured: docs/performance.md, "Measured costs behind design choices")."""
     m = -1e300
     kb = 0
     for k in range(n):

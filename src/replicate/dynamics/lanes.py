@@ -52,8 +52,8 @@ def borrowed(typingctx, arr):
 
     Numba increfs an array bound to an argument of an inlined function and decrefs it after its
     last use there; where its reference-count pruner does not pair the two (``_fast_head_rule``'s
-    ``walls``), each wall step paid two atomic operations, ~6 ns (the fast route in isolation,
-    ``bench.fast_route_ns``: 37 ns per call with the array, 30 through this view).  On a view without meminfo,
+    ``walls``), each wall step paid two atomic operations (measured:
+    docs/performance.md, "Measured costs behind design choices").  On a view without meminfo,
     NRT_incref/decref return at once.  Safe only while
     the array it views is alive and never handed out: used inside ``advance_lanes`` on its own
     argument, never returned or stored.
@@ -68,15 +68,13 @@ def borrowed(typingctx, arr):
 
 
 # Inlining: the helpers of the common path (free step, rotation, slide correction, the fast head
-# rule and its wall queries) are inlined at numba IR level (``inline="always"``): with calls the
-# head rule cost twice as much.  The rare full step (full_step, _head_rule, place_on, draw_normals and
-# the general geometry queries) stays a call: inlining it too cost 15 s of compilation instead of
-# 6 s, for no measurable speed (measured on the 2-core machine, square, Pe = 13 and 150).  The
-# scalar helpers of the free step (cos_sin_series, turn, _rotate_free, _reflect_length) are plain
-# numba functions, which LLVM inlines (the free-step loop still vectorises, the numbers are the
-# same): numba's own IR inlining of them cost 1.8 s of the kernels' 12 s compilation, for no
-# measurable speed (square, 16 lanes: Pe = 13 24.6-24.9 against 24.6-25.1 ns per step; Pe = 200
-# 40.1-41.0 against 39.2-40.6).
+# rule and its wall queries) are inlined at numba IR level (``inline="always"``): as calls they made
+# the head rule much slower.  The rare full step (full_step, _head_rule, place_on, draw_normals and
+# the general geometry queries) stays a call: inlining it too lengthened compilation for no
+# measurable speed.  The scalar helpers of the free step (cos_sin_series, turn, _rotate_free,
+# _reflect_length) are plain numba functions, which LLVM inlines (the free-step loop still
+# vectorises, the numbers are the same): numba's own IR inlining of them lengthened compilation for
+# no measurable speed.  Measured: docs/performance.md, "Measured costs behind design choices".
 @njit(cache=True, inline="always")
 def _fast_head_rule(
     x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, single, kind, walls, radius,
@@ -224,9 +222,9 @@ def advance_lanes(
     exception): the three stages share the lanes' row views (X, Y, TH, ...) and the step's draws inside one loop over
     steps; LLVM vectorises stage (2) only while those loads and stores sit in the loop that owns
     the arrays, and a called stage, even inlined by numba, passes them as arguments whose reference
-    counts it then updates each step (the cost ``borrowed`` exists to remove: ~6 ns of 25 ns per
-    rod-step, ``bench.fast_route_ns``).  The per-lane work is already split out (``fast_lane``,
-    ``full_step``, ``store_lane``); what is left is the loop that schedules them.
+    counts it then updates each step (the cost ``borrowed`` exists to remove; measured:
+    docs/performance.md, "Measured costs behind design choices").  The per-lane work is already split
+    out (``fast_lane``, ``full_step``, ``store_lane``); what is left is the loop that schedules them.
     """
     L = S.shape[1]
     X = S[0]
