@@ -92,8 +92,9 @@ DL_RUN_DIMENSIONS = ("length_bounds_mm", "dt_follows_length")
 FIT_DIMENSIONS = ("tau_fit", "psi_fit")
 
 
-#: the most values one search dimension may have (a 400-value dt grid took 122 s and 568 MB to plan,
-#: and every target paid it); the product over dimensions is bounded by the readings search itself
+#: the most values one search dimension may have (a long grid made planning, which every target pays, slow
+#: and memory-hungry; measured: docs/performance.md, "Measured costs behind design choices");
+#: the product over dimensions is bounded by the readings search itself
 MAX_GRID = 32
 #: the most cells of the readings search's full factorial (the product of its grids' lengths: an upper
 #: bound on what the ``applies`` conditions leave), simulation cells and readings (with the analysis
@@ -153,14 +154,14 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
         if seen:
             msgs.append(f"{where}.search: got {seen[0]!r} twice, allowed: each value once")
         if len(grid) > MAX_GRID:
-            msgs.append(f"{where}.search: got {len(grid)} values, allowed: at most {MAX_GRID} (the search is a full "
-                        "factorial: every value multiplies its size)")
+            msgs.append(f"{where}.search: got {len(grid)} values, allowed: "
+                        f"at most {MAX_GRID} (the search is a full factorial: every value multiplies its size)")
         if c.get("search") is not None:
             dims = READINGS_DIMENSIONS["simulation" if c["needs"] == "runs" else "analysis"]
             if name not in dims:
                 msgs.append(
-                    f"{where}.search: the readings search has no dimension {name!r}, allowed: a choice named one of "
-                    f"{list(dims)}"
+                    f"{where}.search: the readings search has no dimension {name!r}, allowed: "
+                    f"a choice named one of {list(dims)}"
                 )
     sizes = {kind: math.prod(len(cfg["choices"][d].get("search") or [None]) for d in dims if d in cfg["choices"])
              for kind, dims in READINGS_DIMENSIONS.items()}
@@ -174,8 +175,8 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
         for d in dims:
             if d not in have:
                 msgs.append(
-                    f"config key choices.{d}.search: missing, allowed: a grid (the readings search's {kind} dimension "
-                    f"{d!r})"
+                    f"config key choices.{d}.search: missing, allowed: "
+                    f"a grid (the readings search's {kind} dimension {d!r})"
                 )
     return msgs
 

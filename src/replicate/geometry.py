@@ -208,7 +208,7 @@ class Chamber:
         the polygon into two convex pieces; of the four, those not inside another are kept (the
         L-shape's two arms).  A rod with both ends inside one piece has its body inside it too, so
         within the chamber and clear of every wall: the lane kernel's cheap "certainly inside" test
-        for such chambers (dynamics.lanes._advance_lanes), where the margins of the general test run out
+        for such chambers (dynamics.lanes.advance_lanes), where the margins of the general test run out
         every few steps near a wall.
         """
         key = (self.kind, self.vertices.tobytes())
@@ -474,9 +474,8 @@ def polygon(vertices, name: str = "polygon") -> Chamber:
     extent = float(np.ptp(v, axis=0).max())
     if abs(area2) <= 1e-12 * extent**2:  # relative to the polygon's size
         raise ValueError(
-            f"polygon vertices: area {area2 / 2:.3g} mm^2 is zero at the scale of the polygon ({extent:.3g} mm): its "
-            "vertices lie "
-            "on one line, allowed: a polygon that encloses an area"
+            f"polygon vertices: area {area2 / 2:.3g} mm^2 is zero at the scale of the polygon ({extent:.3g} mm): "
+            "its vertices lie on one line, allowed: a polygon that encloses an area"
         )
     if area2 <= 0:
         raise ValueError(f"polygon vertices: signed area {area2 / 2:.6g} mm^2 <= 0; vertices must be counter-clockwise")

@@ -43,7 +43,7 @@ PART_GLOB = ".*.part"
 def writer_tag() -> str:
     """This process as the writer of a temporary file: ``w<pid>s<start time>`` (the start time tells a
     reused PID from the writer), so that a concurrent run can tell a live writer's file from a dead one's."""
-    st = lifeline._stat(os.getpid())
+    st = lifeline.proc_stat(os.getpid())
     return f"w{os.getpid()}s{st[1] if st else 0}"
 
 
@@ -54,7 +54,7 @@ def _writer_alive(name: str) -> bool:
     m = _TAG.search(name)
     if m is None:
         return False  # written by older code, or not ours: no live writer can be named
-    st = lifeline._stat(int(m.group(1)))
+    st = lifeline.proc_stat(int(m.group(1)))
     return st is not None and (int(m.group(2)) == 0 or st[1] == int(m.group(2)))
 
 
@@ -89,7 +89,7 @@ def refresh_spec_records(specs: dict, sim_dir) -> list[Path]:
     """Every ``spec.json`` under ``sim_dir`` whose key (its folder) is in ``specs`` (key -> the spec the
     key stands for) and that says something else, rewritten from ``specs``; the paths rewritten.  The
     file is the cache's readable record, never read back by the workflow (a shard's own meta is checked,
-    :func:`spec_mismatch`), so an edited or damaged one would lie to a reader without this (issue 39)."""
+    :func:`spec_mismatch`), so an edited or damaged one would lie to a reader without this."""
     fixed = []
     for key, spec in specs.items():
         path = Path(sim_dir) / key / "spec.json"
@@ -142,10 +142,11 @@ def atomic_write(path, writer) -> None:
     except BaseException as err:
         if os.path.exists(tmp):
             os.unlink(tmp)
-        if isinstance(err, OSError) and err.errno == errno.ENOSPC:  # a raw "[Errno 28]" named nothing (issue 39)
+        if isinstance(err, OSError) and err.errno == errno.ENOSPC:  # a raw "[Errno 28]" named nothing
             free = shutil.disk_usage(path.parent).free
-            raise OSError(errno.ENOSPC, f"disk full: {path} not written ({free:,} bytes free on its device; nothing "
-                          "half-written was left): free space and rerun") from err
+            raise OSError(errno.ENOSPC, f"disk full: {path} not written "
+                          f"({free:,} bytes free on its device; nothing half-written was left): "
+                          "free space and rerun") from err
         raise
 
 

@@ -48,8 +48,8 @@ def most_violated(px, py, walls):
 @njit(cache=True, inline="always")
 def most_violated_of(px, py, walls, n):
     """``most_violated`` over walls 0..n-1, n = walls.shape[0]: where the caller passes a literal n
-    (the kernel's square, n = 4), LLVM unrolls the loop (the kernel's fast head-rule route in
-    isolation, ``bench.fast_route_ns``: 30 -> 27 ns per call)."""
+    (the kernel's square, n = 4), LLVM unrolls the loop, which speeds up the kernel's fast head-rule
+    route (measured: docs/performance.md, "Measured costs behind design choices")."""
     m = -1e300
     kb = 0
     for k in range(n):
@@ -187,7 +187,7 @@ def body_crosses_wall(tx, ty, hx, hy, walls):
     through a wall looks like: for a convex polygon it cannot happen; at a convex vertex of a
     non-convex one (reflex, interior angle > 180 degrees, the notch of the L-shape) the body
     enters the vertex's exterior wedge through one of its walls.  Exact up to BODY_TOL for any
-    simple polygon (issue 13, part 1).
+    simple polygon.
     """
     ux = hx - tx
     uy = hy - ty

@@ -68,13 +68,13 @@ def _fast_route_runner(borrow: bool, literal4: bool):
     # not cached: the three closures share one qualified name and source line, numba's cache key
     @njit(cache=False)
     def run(reps, x, y, th, c, s, x1, y1, th1, c1, s1, l, walls, radius, kind):
-        w = dynamics.lanes._borrowed(walls) if borrow else walls
+        w = dynamics.lanes.borrowed(walls) if borrow else walls
         nw = walls.shape[0]
         acc = 0.0
         for _ in range(reps):
             for i in range(x.shape[0]):
                 if literal4:
-                    ok, x2, y2, th2, c2, s2 = dynamics.lanes._fast_lane(
+                    ok, x2, y2, th2, c2, s2 = dynamics.lanes.fast_lane(
                         x[i],
                         y[i],
                         th[i],
@@ -97,7 +97,7 @@ def _fast_route_runner(borrow: bool, literal4: bool):
                         4,
                     )
                 else:
-                    ok, x2, y2, th2, c2, s2 = dynamics.lanes._fast_lane(
+                    ok, x2, y2, th2, c2, s2 = dynamics.lanes.fast_lane(
                         x[i],
                         y[i],
                         th[i],
@@ -130,12 +130,12 @@ _FAST_ROUTE_RUNNERS = {"walls array, run-time wall count": _fast_route_runner(Fa
 
 
 def fast_route_ns(n: int = 4096, reps: int = 200, repeats: int = 5) -> dict:
-    """ns per call of the kernel's fast head-rule route (``dynamics.lanes._fast_lane``: the head test and the
+    """ns per call of the kernel's fast head-rule route (``dynamics.lanes.fast_lane``: the head test and the
     slide_excess correction and checks) in isolation, at full throughput: n independent rods of 15 mm
     in the 40 mm square [0, 40]^2 whose free proposals put the head 1e-6 to 0.01 mm beyond the right
     wall (every call takes the route and accepts).  Three ways of calling it: with the walls array
     (numba increfs and decrefs it around each call: two atomic operations), through the kernel's
-    borrowed view (``dynamics.lanes._borrowed``), and with the wall count a literal 4 (the kernel's square:
+    borrowed view (``dynamics.lanes.borrowed``), and with the wall count a literal 4 (the kernel's square:
     LLVM unrolls the wall loops).  Best of ``repeats``."""
     ch = geometry.square(40.0)
     kind, walls, radius, _ = ch.kernel_args()
@@ -229,8 +229,8 @@ def print_workflow_time(results: str) -> None:
         print(f"| {k} | {v['jobs']} | {v['job_s']:.1f} |")
     print(f"| all | {sum(v['jobs'] for v in w['by_rule'].values())} | {w['job_s']:.1f} |")
     print(
-        f"in the kernel (shards.run_shard): {w['inside_run_shard_s']:.1f} s of the simulation jobs' "
-        f"{w['simulate_job_s']:.1f} s; "
+        "in the kernel (shards.run_shard): "
+        f"{w['inside_run_shard_s']:.1f} s of the simulation jobs' {w['simulate_job_s']:.1f} s; "
         f"share of job time outside the kernel: {100 * w['share_outside_kernel']:.1f} %"
     )
 
@@ -266,9 +266,8 @@ def main(argv=None) -> None:
         wall_ns = (t_run - (c["steps"] - wall) * free_ns * 1e-9) / max(wall, 1) * 1e9
         rows[lanes] = (t_run / c["steps"] * 1e9, free_ns, wall_ns, wall / c["steps"], c)
         print(
-            f"lanes {lanes:4d}: {rows[lanes][0]:6.1f} ns/step, free step {free_ns:6.1f} ns, wall step {wall_ns:6.1f} "
-            "ns "
-            f"({100 * wall / c['steps']:.1f} % of steps)"
+            f"lanes {lanes:4d}: {rows[lanes][0]:6.1f} ns/step, free step {free_ns:6.1f} ns, "
+            f"wall step {wall_ns:6.1f} ns ({100 * wall / c['steps']:.1f} % of steps)"
         )
     kernel_ns, _, _, _, counters = rows[a.lanes]
     steps = counters["steps"]

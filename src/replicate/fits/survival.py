@@ -1,4 +1,4 @@
-"""Corner stays as survival data (issue 35): <tau> with the stays still running at a run's end kept
+"""Corner stays as survival data: <tau> with the stays still running at a run's end kept
 as right-censored observations, the split exponential fits of P(tau) with censoring, and
 confidence intervals by resampling whole rods (replicate.fits).
 
@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .estimators import _NAN, Estimate, across_shards
+from .estimators import NAN, Estimate, across_shards
 from .exponential import exp_mean_lattice
 
 
@@ -73,7 +73,7 @@ def km_area(x, ev, inv=None, K: int | None = None, w=None) -> np.ndarray | float
     inv = np.zeros(len(x), np.int64) if inv is None else np.asarray(inv)
     K = int(inv.max()) + 1 if K is None else K
     if len(x) == 0:
-        return _NAN if w is None else np.full(np.shape(w)[0], _NAN)
+        return NAN if w is None else np.full(np.shape(w)[0], NAN)
     times, D, O, R = km_tables(x, ev, inv, K)
     W = np.ones((1, K)) if w is None else np.asarray(w, float)
     Dw, Ow, Rw = W @ D, W @ O, W @ R
@@ -85,7 +85,7 @@ def km_area(x, ev, inv=None, K: int | None = None, w=None) -> np.ndarray | float
     last = pos.shape[1] - 1 - np.argmax(pos[:, ::-1], axis=1)  # the last time observed in the replicate
     keep = np.arange(pos.shape[1])[None, :] <= last[:, None]
     area = np.sum(S_before * dx[None, :] * keep, axis=1)
-    area[~pos.any(axis=1)] = _NAN
+    area[~pos.any(axis=1)] = NAN
     return float(area[0]) if w is None else area
 
 
@@ -111,8 +111,8 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
     n_of = (f"stays ({K} rods; {n_c} right-censored)" if K < n_ev + n_c
             else f"stays (resampled as independent; {n_c} right-censored)")
     if n_ev < 2 or K < 2:
-        v = km_area(x, ev, inv, K) if n_ev else _NAN
-        return Estimate(v, _NAN, _NAN, _NAN, n_ev, unit, f"Kaplan-Meier mean: too few stays or rods (n={n_ev}, "
+        v = km_area(x, ev, inv, K) if n_ev else NAN
+        return Estimate(v, NAN, NAN, NAN, n_ev, unit, f"Kaplan-Meier mean: too few stays or rods (n={n_ev}, "
                         f"{K} rods): no error estimate", n_of=n_of)
     value = km_area(x, ev, inv, K)
     B = int(n_resamples)
@@ -121,8 +121,9 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
     lo, hi = np.percentile(reps, [2.5, 97.5])
     tail = "; the longest observation is censored: a lower bound" if not ev[-1] else ""
     return Estimate(value, float(np.std(reps, ddof=1)), float(lo), float(hi), n_ev, unit,
-                    f"Kaplan-Meier restricted mean of the stays, {n_c} right-censored kept as censored; bootstrap "
-                    f"over {K} rods, {B} resamples, percentile 95% CI; se = bootstrap sd; n = completed stays{tail}",
+                    f"Kaplan-Meier restricted mean of the stays, {n_c} right-censored kept as censored; "
+                    f"bootstrap over {K} rods, {B} resamples, percentile 95% CI; se = bootstrap sd; "
+                    f"n = completed stays{tail}",
                     n_of=n_of)
 
 
@@ -148,7 +149,7 @@ def stay_mean_replicates(tau, rod, cens_tau=None, cens_rod=None, n_resamples: in
     level (Fig. 5)."""
     x, ev, inv, K = _observations(tau, rod, cens_tau, cens_rod)
     if K < 1 or not ev.any():
-        return np.full(int(n_resamples), _NAN)
+        return np.full(int(n_resamples), NAN)
     seed = data_seed(tau, rod, x, salt="stay_mean") if seed is None else seed
     return km_area(x, ev, inv, K, rod_weights(K, int(n_resamples), np.random.default_rng(seed)))
 
@@ -174,7 +175,7 @@ def _geom_gof(k: np.ndarray, q: float, K: float, per_bin: int) -> tuple[float, i
         o[-1] += last_o
     dof = len(e) - 2
     if dof < 1:
-        return _NAN, dof
+        return NAN, dof
     chi2 = float(np.sum((np.array(o) - np.array(e)) ** 2 / np.array(e)))
     return float(stats.chi2.sf(chi2, dof)), dof
 
@@ -218,24 +219,24 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
         qa = math.exp(-step / pa.value)
         p, dof = _geom_gof(ka, qa, Ka, per_bin)
         out["tau_a"] = Estimate(pa.value, float(np.std(reps, ddof=1)), float(lo), float(hi), pa.n, "s",
-                                f"ML truncated geometric on the sampling lattice [0, {split:g}) s; bootstrap over "
-                                f"{Kr} rods, {len(reps)} resamples, percentile 95% CI; {dropped} stays censored "
-                                f"below {split:g} s dropped", n_of=n_of)
-        out["gof_a"] = Estimate(p, _NAN, _NAN, _NAN, pa.n, "",
-                                f"Pearson chi^2 p-value of the tau_a fit, bins of {bin_width:g} s, {dof} dof; no error "
-                                "estimate (a test statistic)", n_of="stays")
+                                f"ML truncated geometric on the sampling lattice [0, {split:g}) s; "
+                                f"bootstrap over {Kr} rods, {len(reps)} resamples, percentile 95% CI; "
+                                f"{dropped} stays censored below {split:g} s dropped", n_of=n_of)
+        out["gof_a"] = Estimate(p, NAN, NAN, NAN, pa.n, "",
+                                f"Pearson chi^2 p-value of the tau_a fit, bins of {bin_width:g} s, {dof} dof; "
+                                "no error estimate (a test statistic)", n_of="stays")
     else:
         out["tau_a"] = pa
-        out["gof_a"] = Estimate(_NAN, _NAN, _NAN, _NAN, pa.n, "", "no tau_a fit: no error estimate")
+        out["gof_a"] = Estimate(NAN, NAN, NAN, NAN, pa.n, "", "no tau_a fit: no error estimate")
     # tau_b: geometric with censoring on k = N - n_lo >= 0
     kb_all = N - n_lo
     n_e = int(np.sum(ev & b_obs))
     S = float(np.sum(kb_all[b_obs]))
     n_cb = int(np.sum(~ev & b_obs))
     if n_e == 0 or S <= 0:
-        out["tau_b"] = Estimate(_NAN, _NAN, _NAN, _NAN, n_e, "s", f"ML geometric on [{split:g}, inf): no stays "
-                                "beyond the split: no error estimate", n_of=n_of)
-        out["gof_b"] = Estimate(_NAN, _NAN, _NAN, _NAN, n_e, "", "no tau_b fit: no error estimate")
+        out["tau_b"] = Estimate(NAN, NAN, NAN, NAN, n_e, "s", f"ML geometric on [{split:g}, inf): "
+                                "no stays beyond the split: no error estimate", n_of=n_of)
+        out["gof_b"] = Estimate(NAN, NAN, NAN, NAN, n_e, "", "no tau_b fit: no error estimate")
         return out
     q = S / (n_e + S)
     m = -step / math.log(q)
@@ -248,13 +249,14 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
         lo, hi = np.percentile(reps, [2.5, 97.5])
         se = float(np.std(reps, ddof=1))
     else:
-        lo = hi = se = _NAN
+        lo = hi = se = NAN
     out["tau_b"] = Estimate(m, se, float(lo), float(hi), n_e, "s",
-                            f"ML geometric on the sampling lattice [{split:g}, inf) s with {n_cb} right-censored "
-                            f"stays kept as censored; bootstrap over {Kr} rods, {W.shape[0]} resamples, percentile 95% "
-                            "CI; n = completed stays in the tail", n_of=f"stays ({Kr} rods; {n_cb} censored)")
+                            f"ML geometric on the sampling lattice [{split:g}, "
+                            f"inf) s with {n_cb} right-censored stays kept as censored; bootstrap over {Kr} rods, "
+                            f"{W.shape[0]} resamples, percentile 95% CI; "
+                            "n = completed stays in the tail", n_of=f"stays ({Kr} rods; {n_cb} censored)")
     p, dof = _geom_gof(kb_all[ev & b_obs], q, math.inf, per_bin)
-    out["gof_b"] = Estimate(p, _NAN, _NAN, _NAN, n_e, "",
+    out["gof_b"] = Estimate(p, NAN, NAN, NAN, n_e, "",
                             f"Pearson chi^2 p-value of the tau_b fit (completed stays), bins of {bin_width:g} s, "
                             f"{dof} dof; no error estimate (a test statistic)", n_of="stays")
     return out
@@ -263,7 +265,7 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
 def stays_of(a: dict) -> tuple:
     """(tau, rod, censored tau, censored rod) of an analysis dict (replicate.analysis).  Stays without
     rod labels (the readings' screening keeps tau arrays only) are each their own resampling unit,
-    and have no censored stays: the i.i.d. bootstrap of the stays, as before issue 35."""
+    and have no censored stays: the i.i.d. bootstrap of the stays."""
     tau = np.asarray(a["stay_tau"])
     if "stay_shard" not in a:
         return tau, np.arange(len(tau)), np.zeros(0), np.zeros(0, np.int64)
@@ -290,5 +292,5 @@ def window_in_one_stay(a: dict, span_s, window_s: float, unit: str = "") -> Esti
     np.add.at(held, np.asarray(crod, np.int64), np.maximum(0.0, np.asarray(ctau, float) - window_s))
     starts = span - window_s
     share = np.where(starts > 0, held / np.where(starts > 0, starts, 1.0), np.nan)
-    return across_shards(share, unit, f"share of {window_s:g}-s windows inside one stay, per rod (censored stays "
-                         "by their observed part)")
+    return across_shards(share, unit, f"share of {window_s:g}-s windows inside one stay, "
+                         "per rod (censored stays by their observed part)")

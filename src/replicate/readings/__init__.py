@@ -7,7 +7,7 @@ follows l(t)) and the analysis' (sampling interval, what ends a corner stay, the
 the fit methods).  The space, the score, what counts as calibrated and which claims are held out are
 fixed in ``config.yaml`` (``choices:``, ``readings:``) before any search is run.
 
-Design (issue 24): a full factorial, no sampling of the space.
+Design: a full factorial, no sampling of the space.
 
 - *Cells* (:func:`cells`): every combination of the simulation choices of the square and the
   circle.  A choice with ``applies`` is a dimension only where that holds (the corner normal under
@@ -55,10 +55,6 @@ from .design import (  # noqa: F401
     FRAMES,
     REFINE_PREFIX,
     SCREEN_PREFIX,
-    _chambers,
-    _get_key,
-    _num,
-    _run,
     analysis_grid,
     as_protocol,
     cell_name,
@@ -78,21 +74,17 @@ from .design import (  # noqa: F401
 )
 from .refinement import (  # noqa: F401
     REFINE2_PREFIX,
-    _short_factor,
     calibrated,
     refine,
     refine_more_plan,
     refinement_plan,
     refinement_runs,
     refit,
+    short_factor,
 )
 from .screening import (  # noqa: F401
     TOPUP_PREFIX,
     TOPUP_SHARD_LANES,
-    _extra_lanes,
-    _screen_row,
-    _stays_grid,
-    _stays_key,
     group_name,
     rescreen,
     screen,

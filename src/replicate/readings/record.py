@@ -1,5 +1,5 @@
 """The readings search's record: the numbers the article uses from the last full search, with what
-they were made from, committed at ``workflow/records/readings.json`` (issue 37).
+they were made from, committed at ``workflow/records/readings.json``.
 
 The search takes over an hour on two cores, so it is outside ``all_figures`` and CI; the article
 reads its conclusions from the live results where they are built and fresh, else from this record.
@@ -143,7 +143,7 @@ def realisation_needs(cfg: dict, screened: list[dict]) -> dict:
     too: 'either', or the one it needs.  Counts per family and screening."""
     thr = cfg["readings"]["calibrated_score"]
     out: dict = {}
-    for k, rows in sorted(summary._by_screening(screened).items()):
+    for k, rows in sorted(summary.by_screening(screened).items()):
         by = {(_flat_key(r), _realisation(r)): r for r in rows}
         for r in rows:
             twin = by.get((_flat_key(r), "single_correction" if _realisation(r) == "exact" else "exact"))
@@ -161,7 +161,7 @@ def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
     screenings (a reading must calibrate in each); ties broken by the reading key.  None where no
     reading of the family calibrates in every screening."""
     thr = cfg["readings"]["calibrated_score"]
-    per = summary._by_screening(screened)
+    per = summary.by_screening(screened)
     keyed = {k: {readings.reading_key(r): r for r in rows} for k, rows in per.items()}
     best = None
     for key, r in keyed.get(0, {}).items():
@@ -177,7 +177,7 @@ def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
         return None
     worst, key, r, rows = best
     return {
-        "describe": summary._describe(cfg, r),
+        "describe": summary.describe_reading(cfg, r),
         "cell": r["cell"],
         "analysis": {k: r["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm",
                                                    "merged_exits")},
@@ -218,7 +218,7 @@ def families(cfg: dict, screened: list[dict], refined: list[dict], valid: list[d
 def build(cfg: dict, screened: list[dict], refined: list[dict]) -> dict:
     """The record of a finished search (rows as the readings rule reads them)."""
     calib, valid = readings.claims(cfg["readings"])
-    per = summary._by_screening(screened)
+    per = summary.by_screening(screened)
     thr = cfg["readings"]["calibrated_score"]
     cal = {k: {readings.reading_key(r) for r in rows if r["calibration"] <= thr} for k, rows in per.items()}
     never = [c["id"] for c in valid if not any(r["score"]["verdicts"].get(c["id"]) == "reproduced" for r in refined)]
@@ -249,7 +249,7 @@ def build(cfg: dict, screened: list[dict], refined: list[dict]) -> dict:
         "families": families(cfg, screened, refined, valid),
         "heldout": summary.heldout(cfg, refined, valid),
         "nothing_reproduces": never,
-        "best_by_calibration": summary._describe(cfg, best) if best else None,
+        "best_by_calibration": summary.describe_reading(cfg, best) if best else None,
     }
 
 
@@ -281,9 +281,10 @@ def realisation_markdown(rec: dict) -> str:
     cell run under both needs, per family and screening (from the record)."""
     rows = [(f["group"], k, v) for f in rec["families"] for k, v in sorted(f["realisation_needs"].items())]
     lines = ["", "## Which realisation of the head rule each calibrated coarse reading needs", "",
-             "Cells run under both realisations (model.head_rule_realisation: the literal wall rule with slide_excess "
-             "or slide_all at v_r dt >= 0.1 l_r).  A calibrated reading *needs* a realisation when its twin under the "
-             "other one (every other choice the same, the same screening) does not calibrate.", "",
+             "Cells run under both realisations "
+             "(model.head_rule_realisation: the literal wall rule with slide_excess or slide_all "
+             "at v_r dt >= 0.1 l_r).  A calibrated reading *needs* a realisation when its twin under the other one "
+             "(every other choice the same, the same screening) does not calibrate.", "",
              "| family | screening | either | needs exact | needs single_correction |", "|---|---|---|---|---|"]
     lines += [f"| {g} | {int(k) + 1} | {v['either']} | {v['exact']} | {v['single_correction']} |" for g, k, v in rows]
     if not rows:
