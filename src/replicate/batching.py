@@ -1,4 +1,4 @@
-"""Which runs share a job, which go first, what a cluster is asked for: the workflow's job layout (issue 26).
+"""Which runs share a job, which go first, what a cluster is asked for: the workflow's job layout.
 
 A job pays ~0.5 s to start (imports, loading the kernels from numba's cache), more than a small
 run's kernel time, so small runs are simulated, and then analysed, several to a job; long runs are

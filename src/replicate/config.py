@@ -171,8 +171,8 @@ def validated(config: dict, doc: dict) -> dict:
     for k, v in given.items():  # a config loaded before (its derived space) is loaded again as it was
         if v != cfg["readings"][k]:
             raise ConfigError(
-                f"invalid configuration:\n  config key readings.{k}: got {v!r}, allowed: nothing (the readings "
-                "search's space is derived from choices: set choices.<name>.search instead)"
+                f"invalid configuration:\n  config key readings.{k}: got {v!r}, allowed: nothing "
+                "(the readings search's space is derived from choices: set choices.<name>.search instead)"
             )
     return cfg
 
@@ -204,8 +204,8 @@ def name_errors(cfg: dict) -> list[str]:
     L = m["length"]
     if not L["l_min_mm"] <= m["l_r_mm"] <= L["l_max_mm"]:
         msgs.append(
-            f"config key model.length: got l_min_mm={L['l_min_mm']}, l_max_mm={L['l_max_mm']} with "
-            f"l_r_mm={m['l_r_mm']}, allowed: l_min_mm <= l_r_mm <= l_max_mm"
+            f"config key model.length: got l_min_mm={L['l_min_mm']}, "
+            f"l_max_mm={L['l_max_mm']} with l_r_mm={m['l_r_mm']}, allowed: l_min_mm <= l_r_mm <= l_max_mm"
         )
     for section in ("chambers", "experiments"):  # names become file names: safe ones only
         for name in cfg[section]:
@@ -272,7 +272,7 @@ def core_errors(cfg: dict) -> list[str]:
                 f"analysis.burn_in_s={a['burn_in_s']}"
             )
     # histogram bins (P(psi_c) over [-pi/2, pi], the psi_b maps; P(tau) up to the longest run): a
-    # bin of 1e-9 asked for 14 and 261 GiB inside a job (issue 27, item 5)
+    # bin of 1e-9 asked for 14 and 261 GiB inside a job
     longest = max([e["shard_duration_s"] for e in cfg["experiments"].values()] + [1.0])
     for key, span, most, what in (
         ("psi_bin_rad", 1.5 * math.pi, MAX_BINS["psi"], "rad of P(psi_c) (also an axis of the 2-D psi_b maps)"),
@@ -280,15 +280,14 @@ def core_errors(cfg: dict) -> list[str]:
     ):
         if span / a[key] > most:
             msgs.append(
-                f"config key analysis.{key}: got {a[key]!r}, allowed: at least {span / most:.3g} (at most {most:,} "
-                "bins over "
-                f"the {span:.4g} {what})"
+                f"config key analysis.{key}: got {a[key]!r}, allowed: at least {span / most:.3g} "
+                f"(at most {most:,} bins over the {span:.4g} {what})"
             )
     return msgs + _corner_radius_errors(cfg)
 
 
 def _corner_radius_errors(cfg: dict) -> list[str]:
-    """The corner region's radius d_c against the chambers it is used in (issue 39, item 5): values that
+    """The corner region's radius d_c against the chambers it is used in: values that
     validate by type and range but mean nothing there.  In a polygon, d_c must be below half the
     shortest wall: else two corners' regions meet on that wall, and the corner region can cover the
     chamber (d_c 50 mm in the 40 mm square gave a calibrated-looking Pe).  Checked for the analysis's

@@ -167,15 +167,16 @@ def _active(name: str, config: dict, base: dict, overlays: dict, load) -> tuple[
     over = overlays.get(name)
     if over is None and not user:
         raise ConfigError(
-            f"config key scenario: got {name!r}, allowed: a declared scenario "
-            f"({', '.join(sorted(overlays)) or 'none'}), or a new name given with overrides (--configfile or "
-            "--config) that change the reading; this name is neither (a typo would build config.yaml's reading "
-            "under a new name)")
+            f"config key scenario: got {name!r}, "
+            f"allowed: a declared scenario ({', '.join(sorted(overlays)) or 'none'}), "
+            "or a new name given with overrides (--configfile or --config) that change the reading; "
+            "this name is neither (a typo would build config.yaml's reading under a new name)")
     near = difflib.get_close_matches(name, list(overlays), n=1, cutoff=0.8) if over is None else []
     if near:
         raise ConfigError(
-            f"config key scenario: got {name!r}, allowed: a declared scenario or a new name not one letter or two "
-            f"from one; did you mean {near[0]!r}? (a new name with overrides builds them, not {near[0]}'s protocol)")
+            f"config key scenario: got {name!r}, "
+            "allowed: a declared scenario or a new name not one letter or two from one; "
+            f"did you mean {near[0]!r}? (a new name with overrides builds them, not {near[0]}'s protocol)")
     clash = [k for k in user
              if over is not None and _leaf(over, k) is not KeyError and _leaf(over, k) != _leaf(config, k)]
     if clash:

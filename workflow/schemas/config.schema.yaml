@@ -7,7 +7,7 @@ additionalProperties: false
 definitions:
   pos: {type: number, exclusiveMinimum: 0}
   nonneg: {type: number, minimum: 0}
-  # a run's shards: one job each; planning costs ~7 ms a shard, so 20000 took 141 s (issue 27): 1000 at most
+  # a run's shards: one job each; planning costs ~7 ms a shard, so 20000 took 141 s: 1000 at most
   posint: {type: integer, minimum: 1, maximum: 1000}
   # a list of values a figure sweeps: each value is one run (or curve), so a repeated value is refused
   pos_list: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, uniqueItems: true}

@@ -139,26 +139,27 @@ STUDIES = {
         StudyFigure(
             "readings",
             None,
-            "Readings of the paper: (a) every reading of screening 1 by its two calibration numbers, coloured by "
-            "time-step class; (b) each reading's calibration score in screening 1 against screening 2 (fresh "
-            "streams); (c) the refined readings' calibration against the held-out claims, with the Pareto front.",
+            "Readings of the paper: (a) every reading of screening 1 by its two calibration numbers, "
+            "coloured by time-step class; "
+            "(b) each reading's calibration score in screening 1 against screening 2 (fresh streams); "
+            "(c) the refined readings' calibration against the held-out claims, with the Pareto front.",
             "readings",
             "readings",
         ),
         StudyFigure(
             "sensitivity",
             "sensitivity",
-            "Sensitivity study: each of the paper's key numbers under every one-choice-at-a-time variant (95 % error "
-            "bars; grey band: the default; dashed red: the paper).",
+            "Sensitivity study: each of the paper's key numbers under every one-choice-at-a-time variant "
+            "(95 % error bars; grey band: the default; dashed red: the paper).",
             "sensitivity",
             "sensitivity",
         ),
         StudyFigure(
             "coarse_step",
             None,
-            "The coarse-step family against dt (replicate.coarse_step): <tau>(Pe 13), Pe(37 s), tau_a and tau_b for "
-            "three readings fixed before the numbers, sampled every step, any exit ending a stay, d_c 3 mm, with the "
-            "paper's bands (its value +- the scorecard's tolerance).",
+            "The coarse-step family against dt (replicate.coarse_step): <tau>(Pe 13), Pe(37 s), tau_a and tau_b "
+            "for three readings fixed before the numbers, sampled every step, any exit ending a stay, d_c 3 mm, "
+            "with the paper's bands (its value +- the scorecard's tolerance).",
             "coarse_step",
             "coarse_step",
         ),
@@ -221,25 +222,23 @@ def role_errors(cfg: dict, roles: dict, experiments: dict, folded: dict | None =
                     ch = (cfg["experiments"].get(name) or {}).get("chamber")
                     whose = f" (its chamber chambers.{ch}.shape is {shape})" if isinstance(ch, str) else ""
                     msgs.append(
-                        f"{where}: got {shown}, a run in a {shape} chamber{whose}, allowed: a run in a "
-                        f"{' or '.join(need['shape'])} chamber "
-                        f"(what {t} measures)"
+                        f"{where}: got {shown}, a run in a {shape} chamber{whose}, "
+                        f"allowed: a run in a {' or '.join(need['shape'])} chamber (what {t} measures)"
                     )
                 fluct = spec["model"]["D_l"] > 0
                 if "length_fluctuations" in need and fluct != need["length_fluctuations"]:
                     msgs.append(
-                        f"{where}: got {shown}, a run {'with' if fluct else 'without'} length fluctuations, allowed: a "
-                        "run "
-                        f"{'with' if need['length_fluctuations'] else 'without'} them"
+                        f"{where}: got {shown}, a run {'with' if fluct else 'without'} length fluctuations, "
+                        f"allowed: a run {'with' if need['length_fluctuations'] else 'without'} them"
                     )
                 if "outlasts" in need:
                     want = cfg["targets"][t][need["outlasts"]]
                     have = spec["shard_duration_s"] - spec["burn_in_s"]
                     if want > have * (1 + 1e-9):
                         msgs.append(
-                            f"config key targets.{t}.{need['outlasts']}: got {want!r} s, allowed: at most the {have:g} "
-                            "s that the run "
-                            f"{name!r} records after the burn-in (its shard_duration_s minus analysis.burn_in_s)"
+                            f"config key targets.{t}.{need['outlasts']}: got {want!r} s, "
+                            f"allowed: at most the {have:g} s that the run {name!r} records after the burn-in "
+                            "(its shard_duration_s minus analysis.burn_in_s)"
                         )
     return msgs
 
