@@ -15,7 +15,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import stats
 
 from .fits import Estimate, wilson
 from .observables import axis_of
@@ -149,6 +148,7 @@ def escape_rate(first: np.ndarray, duration: float) -> dict:
     2 lambda T ~ chi^2 (lower: 2k, upper: 2k + 2 degrees of freedom), and the mean escape time
     1/lambda with the reciprocal interval; plus the Kaplan-Meier survival (scipy.stats.ecdf on
     CensoredData) for the plot, which shows how far the exponential describes it."""
+    from scipy import stats  # lazily: importing the figure registry need not load scipy.stats (~1 s)
     first = np.asarray(first, float)
     done = np.isfinite(first)
     k, n = int(done.sum()), len(first)
