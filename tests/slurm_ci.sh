@@ -207,26 +207,32 @@ print(f"slurm: scenario {sys.argv[1].split('/scenarios/')[1].split('/')[0]}: {le
 EOF
 say "scenario $SCEN built under Slurm in $(($(date +%s) - TS)) s ($(grep -c "SLURM jobid" "$W/slurm_scen.log" || true) Slurm jobs)"
 
-# ---- the readings search on the tiny config through the profile (issue 24): its screening batches,
-# its checkpoints (the top-up, the calibrated readings, the refinement's second round), the runs they
-# plan (simulate_rod jobs that parse the checkpoints' plans) and every evaluation are Slurm jobs; its
-# summary is the local build's, byte for byte
-say "local and Slurm builds of the readings search (tests/tiny.yaml)"
-(cd "$W/local" && "$PY" -m snakemake --profile profiles/local readings --configfile tests/tiny.yaml --quiet >"$W/local_readings.log" 2>&1) ||
-    { tail -30 "$W/local_readings.log"; exit 1; }
-TS=$(date +%s)
-(cd "$W/slurm" && "$PY" -m snakemake --profile profiles/slurm readings --configfile tests/tiny.yaml "${SLURM_FLAGS[@]}" \
-    >"$W/slurm_readings.log" 2>&1) || {
-    tail -40 "$W/slurm_readings.log"
-    find "$W/slurm/.snakemake/slurm_logs" -name "*.log" -newer "$W/slurm_scen.log" -exec sh -c 'echo "----- $1"; tail -30 "$1"' _ {} \; 2>/dev/null
-    exit 1
-}
-for rule in readings_screen_s0 readings_topup readings_rescreen readings_calibrated readings_refine readings_refine_more readings_refine2 simulate_rod; do
-    grep -q "rule_$rule" "$W/slurm_readings.log" || { echo "slurm: no Slurm job of rule $rule in the readings build" >&2; exit 1; }
-done
-cmp "$W/local/results/readings/summary.md" "$W/slurm/results/readings/summary.md" ||
-    { echo "slurm: the readings summary differs between the local and the Slurm build" >&2; exit 1; }
-say "readings search built under Slurm in $(($(date +%s) - TS)) s ($(grep -c "SLURM jobid" "$W/slurm_readings.log" || true) Slurm jobs), summary equal to the local build's"
+# ---- the readings search on the tiny config through the profile: its screening batches, its
+# checkpoints (the top-up, the calibrated readings, the refinement's second round), the runs they plan
+# (simulate_rod jobs that parse the checkpoints' plans) and every evaluation are Slurm jobs; its summary
+# is the local build's, byte for byte.  Only with REPLICATE_SLURM_READINGS=1: its 56 Slurm jobs in seven
+# checkpoint stages took 520-621 s under Slurm plus ~200 s for the local build, two thirds of the whole
+# check and the longest part of CI (docs/cluster.md); CI keeps the figure and the named scenario.
+if [ "${REPLICATE_SLURM_READINGS:-0}" = "1" ]; then
+    say "local and Slurm builds of the readings search (tests/tiny.yaml)"
+    (cd "$W/local" && "$PY" -m snakemake --profile profiles/local readings --configfile tests/tiny.yaml --quiet >"$W/local_readings.log" 2>&1) ||
+        { tail -30 "$W/local_readings.log"; exit 1; }
+    TS=$(date +%s)
+    (cd "$W/slurm" && "$PY" -m snakemake --profile profiles/slurm readings --configfile tests/tiny.yaml "${SLURM_FLAGS[@]}" \
+        >"$W/slurm_readings.log" 2>&1) || {
+        tail -40 "$W/slurm_readings.log"
+        find "$W/slurm/.snakemake/slurm_logs" -name "*.log" -newer "$W/slurm_scen.log" -exec sh -c 'echo "----- $1"; tail -30 "$1"' _ {} \; 2>/dev/null
+        exit 1
+    }
+    for rule in readings_screen_s0 readings_topup readings_rescreen readings_calibrated readings_refine readings_refine_more readings_refine2 simulate_rod; do
+        grep -q "rule_$rule" "$W/slurm_readings.log" || { echo "slurm: no Slurm job of rule $rule in the readings build" >&2; exit 1; }
+    done
+    cmp "$W/local/results/readings/summary.md" "$W/slurm/results/readings/summary.md" ||
+        { echo "slurm: the readings summary differs between the local and the Slurm build" >&2; exit 1; }
+    say "readings search built under Slurm in $(($(date +%s) - TS)) s ($(grep -c "SLURM jobid" "$W/slurm_readings.log" || true) Slurm jobs), summary equal to the local build's"
+else
+    say "readings search under Slurm: skipped (set REPLICATE_SLURM_READINGS=1 to run it)"
+fi
 
 # ---- a rule that fails is reported as failed
 mkdir -p "$W/fail"

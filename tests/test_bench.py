@@ -33,15 +33,6 @@ def test_job_time_by_rule_and_the_share_outside_the_kernel(tmp_path, capsys):
     assert "| simulation | 2 | 16.0 |" in out and "| all | 5 | 20.0 |" in out and "40.0 %" in out
 
 
-def test_the_fast_route_section_runs():
-    """Issue 41: the benchmark's fast-route section called the kernel's fast_lane with a stale argument
-    list and crashed after the per-lane lines; it must run (a few calls, no timing asserted)."""
-    from replicate.dev import bench
-
-    out = bench.fast_route_ns(n=64, reps=2, repeats=1)
-    assert set(out) == set(bench._FAST_ROUTE_RUNNERS) and all(v > 0 for v in out.values())
-
-
 def test_the_benchmark_runs_whole_at_a_tiny_size():
     """Issue 41: the benchmark crashed in its fast-route section after a kernel signature changed and
     nothing ran it; every section runs here, and its summary line is there and parses."""
@@ -57,3 +48,5 @@ def test_the_benchmark_runs_whole_at_a_tiny_size():
     assert m, r.stdout[-2000:]
     assert float(m.group(1)) > 0 and float(m.group(2)) > 0 and float(m.group(4)) > 0
     assert "fast head-rule route in isolation" in r.stdout  # the section that crashed
+    # every runner of the fast-route section reported (the separate test of that section, 25 s in CI, is this)
+    assert all(name in r.stdout for name in bench._FAST_ROUTE_RUNNERS), r.stdout[-2000:]
