@@ -15,6 +15,8 @@ FRAMES = choices.FRAMES
 #: the simulation dimensions of a cell, in the order their ``applies`` conditions are read (the
 #: search's simulation dimensions but the D_l run's own: replicate.choices)
 CELL_DIMS = tuple(d for d in choices.READINGS_DIMENSIONS["simulation"] if d not in choices.DL_RUN_DIMENSIONS)
+#: the cell dimensions :func:`cell_name` names in its own way (every other one as -<dimension><value>)
+NAMED_CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal", "head_rule_realisation")
 #: a cell dimension added later: rows of a search made before it hold its default (reading_key)
 LATER_DIMS = {"head_rule_realisation": "exact"}
 #: the D_l run's own dimensions
@@ -93,13 +95,18 @@ def dl_variants(cfg: dict) -> list[dict]:
 
 
 def cell_name(cfg: dict, cell: dict) -> str:
-    """A short name (part of the run names, so of their random streams): dt, sliding, wall rule and
-    the corner normal where it is not the default."""
+    """A short name (part of the run names, so of their random streams): dt, sliding, wall rule, the
+    corner normal and the head rule's realisation where they are not the default, then every later
+    cell dimension where it is not the model's value, as ``-<dimension><value>`` (so that a new searched
+    choice needs no name of its own here, and the names of the cells made before it do not change)."""
     name = f"dt{cell['dt_s']:g}-{cell['sliding']}-{cell['wall_rule']}"
     if cell["corner_normal"] != cfg["model"]["corner_normal"]:
         name += f"-{cell['corner_normal']}"
     if cell.get("head_rule_realisation", "exact") != cfg["model"]["head_rule_realisation"]:
         name += "-single"
+    for d in CELL_DIMS:
+        if d not in NAMED_CELL_DIMS and d in cell and cell[d] != cfg["model"].get(d):
+            name += f"-{d}{cell[d]}"
     return name
 
 
