@@ -6,6 +6,15 @@ conventions in :mod:`replicate.geometry`): ``walls`` holds one row per wall k,
 ``[x0, y0, x1, y1, n_x, n_y, c, ...]``, wall k from vertex k to vertex k+1 with outward normal n
 and n.p = c on its line.  Every function here is numba-jitted and does arithmetic only.
 
+The shape's kind is switched on here only, once in each of the primitives the kernels call
+(section "The kernels' primitives"): what lies beyond the boundary and where its nearest point is
+(``outside_distance``, ``outside_and_nearest``, ``nearest_boundary_point``, and the fast route's
+``beyond_excess``, ``beyond_nearest``, ``settled``), the rod's inside test of a convex chamber
+(``rod_excess``), the outward normal and the literal wall rule's target (``outward_normal``,
+``zero_normal_target``), the body rule's tests (``body_crosses``, ``body_clearance``), and whether
+the boundary is its straight walls alone (``walls_only``: the lane kernel's wall-by-wall loops).
+A new shape is one more branch in each of them; the kernel files do not name kinds.
+
 Units: mm, rad.
 """
 from __future__ import annotations
@@ -288,3 +297,240 @@ def outside_and_nearest(px, py, kind, walls, radius, convex):
     qx, qy = nearest_boundary_point(px, py, kind, walls, radius)
     d = np.sqrt((px - qx) ** 2 + (py - qy) ** 2)
     return (-d if crossing_inside(px, py, walls) else d), qx, qy
+
+
+#: a nearest boundary point closer than this (as a fraction of the wall) to a wall's end is its vertex
+VERTEX_FRACTION = 1e-9
+
+
+@njit(cache=True)
+def _wall_holding(qx, qy, walls):
+    """The wall nearest the boundary point q (the first of equals) and q's position along it (0..1)."""
+    best = 1e300
+    kb = 0
+    tb = 0.0
+    for k in range(walls.shape[0]):
+        t = min(1.0, max(0.0, foot(qx, qy, walls, k)))
+        fx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
+        fy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
+        d = (qx - fx) ** 2 + (qy - fy) ** 2
+        if d < best:
+            best = d
+            kb = k
+            tb = t
+    return kb, tb
+
+
+@njit(cache=True)
+def _outward_normal(hx, hy, qx, qy, kind, walls, radius):
+    """Outward normal of the boundary at its point q nearest the escaped head h: the circle's radial
+    direction, a wall's normal, or at a vertex the direction from the vertex to the head (taken
+    from the geometry, not from h - q, which is ill-conditioned for a head just beyond a wall)."""
+    if kind == KIND_CIRCLE:
+        return qx / radius, qy / radius
+    kb, tb = _wall_holding(qx, qy, walls)
+    if VERTEX_FRACTION < tb < 1.0 - VERTEX_FRACTION:
+        return walls[kb, 4], walls[kb, 5]
+    nx = hx - qx
+    ny = hy - qy
+    nn = math.sqrt(nx * nx + ny * ny)
+    if nn <= 0.0:
+        return walls[kb, 4], walls[kb, 5]
+    return nx / nn, ny / nn
+
+
+@njit(cache=True)
+def _per_wall_target(h0x, h0y, hx, hy, qx, qy, walls):
+    """The literal rule with ``corner_normal="per_wall"`` (:mod:`replicate.dynamics`, "Corner normal"): the head's
+    proposed motion d = h - h0 projected onto the cone {d . n_k <= 0} of the walls k it would cross.
+
+    The walls it would cross: the wall holding q, the boundary point nearest the proposed head, and
+    its two neighbours, those of them whose line the head h lies beyond (more than ON_WALL_TOL).  On a
+    wall's interior that is the one wall (the vertex reading's normal); at a concave corner both walls.
+    The projection is simultaneous (the Euclidean projection onto the intersection of the half-planes,
+    the chamber's tangent cone there), not sequential: one wall's component removed after the other's
+    could re-create the first where the walls are not perpendicular.  In 2D it is the single-wall
+    removal that satisfies every wall, the smallest if several do, else the cone's apex (the head
+    stays where it was).  At a reflex vertex (a convex corner of the chamber: the L-shape's notch) the
+    chamber is the union of the two half-planes, and the projection onto the union removes one wall's
+    component only, the smaller.  Falls back to q if the motion has no outward part."""
+    n = walls.shape[0]
+    kb, _ = _wall_holding(qx, qy, walls)
+    dx = hx - h0x
+    dy = hy - h0y
+    # the candidate walls (kb - 1, kb, kb + 1) and d's outward component on each the head is beyond
+    act0 = False
+    act1 = False
+    act2 = False
+    c0 = 0.0
+    c1 = 0.0
+    c2 = 0.0
+    k0 = (kb + n - 1) % n
+    k2 = (kb + 1) % n
+    if walls[k0, 4] * hx + walls[k0, 5] * hy - walls[k0, 6] > ON_WALL_TOL and k0 != kb:
+        c0 = dx * walls[k0, 4] + dy * walls[k0, 5]
+        act0 = True
+    if walls[kb, 4] * hx + walls[kb, 5] * hy - walls[kb, 6] > ON_WALL_TOL:
+        c1 = dx * walls[kb, 4] + dy * walls[kb, 5]
+        act1 = True
+    if walls[k2, 4] * hx + walls[k2, 5] * hy - walls[k2, 6] > ON_WALL_TOL and k2 != kb and k2 != k0:
+        c2 = dx * walls[k2, 4] + dy * walls[k2, 5]
+        act2 = True
+    # a reflex joint among the active walls: the union's projection, one component only
+    if act1 and (act0 or act2):
+        for side in range(2):
+            if side == 0 and not act0:
+                continue
+            if side == 1 and not act2:
+                continue
+            j = k0 if side == 0 else kb  # the wall ending at the joint
+            k = kb if side == 0 else k2  # the wall starting there
+            cross = (walls[j, 2] - walls[j, 0]) * (walls[k, 3] - walls[k, 1]) - (walls[j, 3] - walls[j, 1]) * (
+                walls[k, 2] - walls[k, 0]
+            )
+            if cross < 0.0:  # a right turn of the counter-clockwise boundary: a reflex vertex
+                ca = c0 if side == 0 else c1
+                cb = c1 if side == 0 else c2
+                if ca <= 0.0 and cb <= 0.0:
+                    return qx, qy
+                if ca > 0.0 and (cb <= 0.0 or ca <= cb):
+                    return hx - ca * walls[j, 4], hy - ca * walls[j, 5]
+                return hx - cb * walls[k, 4], hy - cb * walls[k, 5]
+    if not ((act0 and c0 > 0.0) or (act1 and c1 > 0.0) or (act2 and c2 > 0.0)):
+        return qx, qy
+    # convex cone: the smallest single-wall removal that leaves no active wall's component outward
+    bestr = 1e300
+    rx = dx  # none works: the apex, the whole motion removed
+    ry = dy
+    for i in range(3):
+        if i == 0:
+            ok, ci, k = act0, c0, k0
+        elif i == 1:
+            ok, ci, k = act1, c1, kb
+        else:
+            ok, ci, k = act2, c2, k2
+        if not ok or ci <= 0.0:
+            continue
+        ex = dx - ci * walls[k, 4]
+        ey = dy - ci * walls[k, 5]
+        feasible = True
+        if act0 and k != k0 and ex * walls[k0, 4] + ey * walls[k0, 5] > 0.0:
+            feasible = False
+        if act1 and k != kb and ex * walls[kb, 4] + ey * walls[kb, 5] > 0.0:
+            feasible = False
+        if act2 and k != k2 and ex * walls[k2, 4] + ey * walls[k2, 5] > 0.0:
+            feasible = False
+        if feasible and ci < bestr:
+            bestr = ci
+            rx = ci * walls[k, 4]
+            ry = ci * walls[k, 5]
+    return hx - rx, hy - ry
+
+
+@njit(cache=True)
+def zero_normal_target(h0x, h0y, hx, hy, qx, qy, kind, walls, radius, per_wall):
+    """Where the head goes under the literal rule: its proposed motion h0 -> h with the component along
+    the boundary's outward normal removed, so the head keeps its gap to the wall instead of landing on
+    it.  A flat wall: the component along its normal (at a vertex :func:`_outward_normal`'s one
+    direction, or with ``per_wall`` :func:`_per_wall_target`).  The circle: the radial component, the
+    head keeps its distance from the centre (h scaled back to |h0|); removing the component along
+    the fixed normal at q instead moves the head a second-order distance off the curved wall each
+    step, which shifted the noise-free fixed point by 6e-5 rad at R = 12 mm, dt = 0.005 s.
+    Falls back to q if the motion has no outward part."""
+    if kind == KIND_CIRCLE:
+        r = math.sqrt(hx * hx + hy * hy)
+        r0 = math.sqrt(h0x * h0x + h0y * h0y)
+        if r <= r0:
+            return qx, qy
+        f = r0 / r
+        return hx * f, hy * f
+    if per_wall:
+        return _per_wall_target(h0x, h0y, hx, hy, qx, qy, walls)
+    nx, ny = _outward_normal(hx, hy, qx, qy, kind, walls, radius)
+    dn = (hx - h0x) * nx + (hy - h0y) * ny
+    if dn <= 0.0:
+        return qx, qy
+    return hx - dn * nx, hy - dn * ny
+
+
+# ---------------------------------------------------------------------- the kernels' primitives
+@njit(cache=True, inline="always")
+def walls_only(kind):
+    """Whether the boundary is its straight walls alone (a polygon): then a point is inside a convex
+    chamber exactly when it is inside every wall's half plane, and the lane kernel may loop over the
+    walls (its vectorised inside test of a convex polygon)."""
+    return kind == KIND_POLYGON
+
+
+@njit(cache=True, inline="always")
+def beyond_excess(px, py, kind, walls, radius, nw):
+    """A convex chamber's cheap measure of how far p lies beyond its boundary, and the wall k it is
+    beyond: the circle |p| - R (k = 0); a polygon max_k (n_k.p - c_k) over walls 0..nw-1
+    (:func:`most_violated_of`; a literal nw from the caller unrolls the loop)."""
+    if kind == KIND_CIRCLE:
+        return np.sqrt(px * px + py * py) - radius, 0
+    return most_violated_of(px, py, walls, nw)
+
+
+@njit(cache=True, inline="always")
+def beyond_nearest(px, py, k, kind, walls, radius):
+    """The nearest boundary point of a point p beyond a convex chamber's boundary, k its wall from
+    :func:`beyond_excess`: on the circle R p/|p|; on a polygon the foot of the perpendicular on wall
+    k if it lies on that wall (see :func:`outside_distance`), else (p beyond a vertex) the nearest
+    point of all walls', as :func:`outside_and_nearest` finds it."""
+    if kind == KIND_CIRCLE:
+        r = np.sqrt(px * px + py * py)
+        return radius * px / r, radius * py / r
+    t = foot(px, py, walls, k)
+    if t >= 0.0 and t <= 1.0:
+        return walls[k, 0] + t * (walls[k, 2] - walls[k, 0]), walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
+    return nearest_branch_free(px, py, walls)
+
+
+@njit(cache=True, inline="always")
+def settled(hx, hy, tx, ty, kind, walls, radius, nw):
+    """A convex chamber after one head-rule correction: the head on the wall (within ON_WALL_TOL) or
+    inside, and the tail inside.  Circle: by |h| - R and |t| - R; polygon: the head inside every
+    wall's half plane, or within ON_WALL_TOL beyond its most violated wall with its foot on that wall,
+    and the tail inside every wall's half plane (walls 0..nw-1, as :func:`beyond_excess`)."""
+    if kind == KIND_CIRCLE:
+        return np.sqrt(hx * hx + hy * hy) - radius <= ON_WALL_TOL and np.sqrt(tx * tx + ty * ty) - radius <= 0.0
+    m2, k2 = most_violated_of(hx, hy, walls, nw)
+    t2 = foot(hx, hy, walls, k2)
+    mt, _ = most_violated_of(tx, ty, walls, nw)
+    return (m2 <= 0.0 or (m2 <= ON_WALL_TOL and t2 >= 0.0 and t2 <= 1.0)) and mt <= 0.0
+
+
+@njit(cache=True, inline="always")
+def rod_excess(ax, ay, c, s, hl, kind, walls, radius, nw):
+    """The inside test of a rod in a convex chamber (centre a, axis (c, s), half length hl): <= 0
+    when both ends are inside (then so is its body).  The circle: |end|^2 - R^2 of the farther end,
+    |a|^2 + hl^2 + 2 hl |a.e| - R^2; a polygon: max over walls 0..nw-1 of the farther end's excess,
+    for wall k n.(a +- hl e) - c = (n.a - c) +- hl (n.e), the larger n.a - c + hl |n.e|."""
+    if kind == KIND_CIRCLE:
+        return ax * ax + ay * ay + hl * hl + 2.0 * hl * abs(ax * c + ay * s) - radius * radius
+    m = -1e300
+    for k in range(nw):
+        nx = walls[k, 4]
+        ny = walls[k, 5]
+        v = nx * ax + ny * ay - walls[k, 6] + abs(nx * c + ny * s) * hl
+        m = v if v > m else m
+    return m
+
+
+@njit(cache=True)
+def body_crosses(tx, ty, hx, hy, kind, walls):
+    """The body rule's test (:func:`body_crosses_wall`): a wall crosses the rod's open body t-h.
+    Never in a circle."""
+    if kind == KIND_CIRCLE:
+        return False
+    return body_crosses_wall(tx, ty, hx, hy, walls)
+
+
+@njit(cache=True)
+def body_clearance(tx, ty, hx, hy, kind, walls):
+    """The body's clearance from the boundary's convex corners (:func:`reflex_clearance`); 1e300 in
+    a circle (none)."""
+    if kind == KIND_CIRCLE:
+        return 1e300
+    return reflex_clearance(tx, ty, hx, hy, walls)

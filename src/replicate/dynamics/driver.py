@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry import Chamber
-from ..walls import KIND_CIRCLE, outside_distance, reflex_clearance
+from ..walls import body_clearance, outside_distance
 from .lanes import advance_lanes, advance_points
 from .model import N_COUNTERS, RodModel
 from .starts import check_initial, random_initial_state
@@ -116,7 +116,7 @@ def _lane_state(init: np.ndarray, kind, walls, radius, convex) -> np.ndarray:
         tx, ty = init[i, 0] - 0.5 * init[i, 3] * S[4, i], init[i, 1] - 0.5 * init[i, 3] * S[5, i]
         S[6, i] = -outside_distance(hx, hy, kind, walls, radius, convex)
         S[7, i] = -outside_distance(tx, ty, kind, walls, radius, convex)
-        S[8, i] = reflex_clearance(tx, ty, hx, hy, walls) if kind != KIND_CIRCLE else 1e300
+        S[8, i] = body_clearance(tx, ty, hx, hy, kind, walls)
     return S
 
 

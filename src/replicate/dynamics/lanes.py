@@ -12,7 +12,16 @@ from numba import njit
 from numba.extending import intrinsic
 from numba.np.arrayobj import make_array, populate_array
 
-from ..walls import KIND_CIRCLE, ON_WALL_TOL, foot, most_violated_of, nearest_branch_free, outside_and_nearest
+from ..walls import (
+    ON_WALL_TOL,
+    beyond_excess,
+    beyond_nearest,
+    outside_and_nearest,
+    rod_excess,
+    settled,
+    walls_only,
+    zero_normal_target,
+)
 from .model import (
     C_CONTACT,
     C_STEPS,
@@ -41,7 +50,6 @@ from .step import (
     slide_correction,
     store_lane,
     turn,
-    zero_normal_target,
 )
 
 
@@ -104,17 +112,7 @@ def _fast_head_rule(
     under slide_all, project and zero_normal, takes this route too (cost per step: docs,
     Performance).
     """
-    if kind == KIND_CIRCLE:
-        r = np.sqrt(hx * hx + hy * hy)
-        qx = radius * hx / r
-        qy = radius * hy / r
-    else:
-        t = foot(hx, hy, walls, kh)
-        if t >= 0.0 and t <= 1.0:
-            qx = walls[kh, 0] + t * (walls[kh, 2] - walls[kh, 0])
-            qy = walls[kh, 1] + t * (walls[kh, 3] - walls[kh, 1])
-        else:  # the head beyond a vertex: its nearest boundary point as outside_and_nearest finds it
-            qx, qy = nearest_branch_free(hx, hy, walls)
+    qx, qy = beyond_nearest(hx, hy, kh, kind, walls, radius)
     if zero_normal:
         qx, qy = zero_normal_target(x + 0.5 * l * c, y + 0.5 * l * s, hx, hy, qx, qy, kind, walls, radius, per_wall)
     if mode == 0:  # slide_excess
@@ -130,14 +128,7 @@ def _fast_head_rule(
     hy2 = y2 + 0.5 * l1 * s2
     tx2 = x2 - 0.5 * l1 * c2
     ty2 = y2 - 0.5 * l1 * s2
-    if kind == KIND_CIRCLE:
-        ok = np.sqrt(hx2 * hx2 + hy2 * hy2) - radius <= ON_WALL_TOL and np.sqrt(tx2 * tx2 + ty2 * ty2) - radius <= 0.0
-    else:  # head: inside, or on the wall within ON_WALL_TOL with its foot on it; tail: inside
-        m2, k2 = most_violated_of(hx2, hy2, walls, nw)
-        t2 = foot(hx2, hy2, walls, k2)
-        mt, _ = most_violated_of(tx2, ty2, walls, nw)
-        ok = (m2 <= 0.0 or (m2 <= ON_WALL_TOL and t2 >= 0.0 and t2 <= 1.0)) and mt <= 0.0
-    ok = ok and done
+    ok = settled(hx2, hy2, tx2, ty2, kind, walls, radius, nw) and done
     return ok, x2, y2, th2, c2, s2
 
 
@@ -149,11 +140,7 @@ def fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, per
     Returns (ok, x2, y2, th2, c2, s2); not ok: the caller does the step in full."""
     hx = x1 + 0.5 * l1 * c1
     hy = y1 + 0.5 * l1 * s1
-    if kind == KIND_CIRCLE:
-        dh = np.sqrt(hx * hx + hy * hy) - radius
-        kh = 0
-    else:
-        dh, kh = most_violated_of(hx, hy, walls, nw)
+    dh, kh = beyond_excess(hx, hy, kind, walls, radius, nw)
     if dh > ON_WALL_TOL:
         return _fast_head_rule(
             x, y, th, l, c, s, hx, hy, kh, x1, y1, th1, l1, c1, s1, mode, zero_normal, per_wall, single, kind, walls,
@@ -248,7 +235,7 @@ def advance_lanes(
     ka = 1.0 / p[P_LR] if p[P_FOLLOW] > 0.0 else 0.0
     kb = 0.0 if p[P_FOLLOW] > 0.0 else 1.0
     avdt = abs(vdt)
-    exact_inside = kind == KIND_CIRCLE or convex
+    exact_inside = convex  # a circle is convex
     nw = walls.shape[0]
     # Work arrays: the free-step loop reads and writes few enough distinct arrays that
     # LLVM's runtime alias checks allow it to vectorise (measured: 4 more arrays and it
@@ -281,7 +268,6 @@ def advance_lanes(
     noise_view = borrowed(noise)
     kn_view = borrowed(kn)
     counters_view = borrowed(counters)
-    r2 = radius * radius
     frame = frame0
     next_frame = every
     for step in range(nsteps):
@@ -330,23 +316,15 @@ def advance_lanes(
         # ON_WALL_TOL, so a lane taken as inside is one that the full step leaves free too);
         # for a wall k, n.(x +- (l/2) e) - c = a +- b, the larger end a + |b|.  Other
         # polygons: the last exact distances less the bound on the motion since.
-        if kind == KIND_CIRCLE:
-            for i in range(L):
-                hl = 0.5 * L1[i]
-                ax = X1[i]
-                ay = Y1[i]
-                far = ax * ax + ay * ay + hl * hl + 2.0 * hl * abs(ax * C1[i] + ay * S1[i]) - r2  # |end|^2 - R^2
-                OK[i] = 1.0 if far <= 0.0 and BIG[i] == 0.0 else 0.0
-        elif convex and nw == 4:  # four walls (the square): the same test lane by lane, the wall loop
-            for i in range(L):       # unrolled (a literal count), so the lane loop is the one that vectorises
-                m = -1e300
-                for k in range(4):
-                    nx = walls[k, 4]
-                    ny = walls[k, 5]
-                    v = nx * X1[i] + ny * Y1[i] - walls[k, 6] + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
-                    m = v if v > m else m
+        if convex and nw == 4:  # four walls (the square): the test lane by lane, the wall loop
+            for i in range(L):     # unrolled (a literal count), so the lane loop is the one that vectorises
+                m = rod_excess(X1[i], Y1[i], C1[i], S1[i], 0.5 * L1[i], kind, walls, radius, 4)
                 OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
-        elif convex:
+        elif convex and not walls_only(kind):  # a curved convex chamber (the circle): lane by lane
+            for i in range(L):
+                m = rod_excess(X1[i], Y1[i], C1[i], S1[i], 0.5 * L1[i], kind, walls, radius, nw)
+                OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
+        elif convex:  # a convex polygon: the same test wall by wall, the lane loop inside (it vectorises)
             for i in range(L):
                 M[i] = -1e300
             for k in range(nw):

@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from ..geometry import Chamber
-from ..walls import KIND_CIRCLE, body_crosses_wall
+from ..walls import body_crosses
 from .model import RodModel
 
 
@@ -103,7 +103,7 @@ def check_initial(chamber: Chamber, model: RodModel, initial) -> np.ndarray:
 
 def _body_out(chamber: Chamber, model: RodModel, ends: np.ndarray) -> bool:
     """A wall crosses the body of the rod with these ends [head, tail], under the body rule."""
-    if model.body_rule == "none" or chamber.kind == KIND_CIRCLE or chamber.convex:
+    if model.body_rule == "none" or chamber.convex:
         return False
     (hx, hy), (tx, ty) = ends
-    return bool(body_crosses_wall(float(tx), float(ty), float(hx), float(hy), chamber.walls))
+    return bool(body_crosses(float(tx), float(ty), float(hx), float(hy), np.int64(chamber.kind), chamber.walls))

@@ -1,6 +1,7 @@
 """The reference step: one try of the step rule written out once (:func:`attempt`: the free
 Euler-Maruyama step, the head rule in its three realisations and two wall rules, the corner
-normal), and the full step with the tail and body rules and their redraws (:func:`full_step`).
+normal, whose target is the chamber's: ``walls.zero_normal_target``), and the full step with the
+tail and body rules and their redraws (:func:`full_step`).
 ``tests/naive.py`` is checked against these, and the lane kernel (:mod:`.lanes`) against them lane
 by lane.  Arithmetic only.  Units: mm, s, rad.
 """
@@ -11,13 +12,12 @@ import math
 from numba import njit
 
 from ..walls import (
-    KIND_CIRCLE,
     ON_WALL_TOL,
-    body_crosses_wall,
-    foot,
+    body_clearance,
+    body_crosses,
     outside_and_nearest,
     outside_distance,
-    reflex_clearance,
+    zero_normal_target,
 )
 from .model import (
     C_BODY,
@@ -191,160 +191,6 @@ def place_on(x, y, th, l, qx, qy):
     return qx - 0.5 * l * c, qy - 0.5 * l * s, th_new, c, s
 
 
-#: a nearest boundary point closer than this (as a fraction of the wall) to a wall's end is its vertex
-VERTEX_FRACTION = 1e-9
-
-
-@njit(cache=True)
-def _wall_holding(qx, qy, walls):
-    """The wall nearest the boundary point q (the first of equals) and q's position along it (0..1)."""
-    best = 1e300
-    kb = 0
-    tb = 0.0
-    for k in range(walls.shape[0]):
-        t = min(1.0, max(0.0, foot(qx, qy, walls, k)))
-        fx = walls[k, 0] + t * (walls[k, 2] - walls[k, 0])
-        fy = walls[k, 1] + t * (walls[k, 3] - walls[k, 1])
-        d = (qx - fx) ** 2 + (qy - fy) ** 2
-        if d < best:
-            best = d
-            kb = k
-            tb = t
-    return kb, tb
-
-
-@njit(cache=True)
-def _outward_normal(hx, hy, qx, qy, kind, walls, radius):
-    """Outward normal of the boundary at its point q nearest the escaped head h: the circle's radial
-    direction, a wall's normal, or at a vertex the direction from the vertex to the head (taken
-    from the geometry, not from h - q, which is ill-conditioned for a head just beyond a wall)."""
-    if kind == KIND_CIRCLE:
-        return qx / radius, qy / radius
-    kb, tb = _wall_holding(qx, qy, walls)
-    if VERTEX_FRACTION < tb < 1.0 - VERTEX_FRACTION:
-        return walls[kb, 4], walls[kb, 5]
-    nx = hx - qx
-    ny = hy - qy
-    nn = math.sqrt(nx * nx + ny * ny)
-    if nn <= 0.0:
-        return walls[kb, 4], walls[kb, 5]
-    return nx / nn, ny / nn
-
-
-@njit(cache=True)
-def _per_wall_target(h0x, h0y, hx, hy, qx, qy, walls):
-    """The literal rule with ``corner_normal="per_wall"`` (module docstring, "Corner normal"): the head's
-    proposed motion d = h - h0 projected onto the cone {d . n_k <= 0} of the walls k it would cross.
-
-    The walls it would cross: the wall holding q, the boundary point nearest the proposed head, and
-    its two neighbours, those of them whose line the head h lies beyond (more than ON_WALL_TOL).  On a
-    wall's interior that is the one wall (the vertex reading's normal); at a concave corner both walls.
-    The projection is simultaneous (the Euclidean projection onto the intersection of the half-planes,
-    the chamber's tangent cone there), not sequential: one wall's component removed after the other's
-    could re-create the first where the walls are not perpendicular.  In 2D it is the single-wall
-    removal that satisfies every wall, the smallest if several do, else the cone's apex (the head
-    stays where it was).  At a reflex vertex (a convex corner of the chamber: the L-shape's notch) the
-    chamber is the union of the two half-planes, and the projection onto the union removes one wall's
-    component only, the smaller.  Falls back to q if the motion has no outward part."""
-    n = walls.shape[0]
-    kb, _ = _wall_holding(qx, qy, walls)
-    dx = hx - h0x
-    dy = hy - h0y
-    # the candidate walls (kb - 1, kb, kb + 1) and d's outward component on each the head is beyond
-    act0 = False
-    act1 = False
-    act2 = False
-    c0 = 0.0
-    c1 = 0.0
-    c2 = 0.0
-    k0 = (kb + n - 1) % n
-    k2 = (kb + 1) % n
-    if walls[k0, 4] * hx + walls[k0, 5] * hy - walls[k0, 6] > ON_WALL_TOL and k0 != kb:
-        c0 = dx * walls[k0, 4] + dy * walls[k0, 5]
-        act0 = True
-    if walls[kb, 4] * hx + walls[kb, 5] * hy - walls[kb, 6] > ON_WALL_TOL:
-        c1 = dx * walls[kb, 4] + dy * walls[kb, 5]
-        act1 = True
-    if walls[k2, 4] * hx + walls[k2, 5] * hy - walls[k2, 6] > ON_WALL_TOL and k2 != kb and k2 != k0:
-        c2 = dx * walls[k2, 4] + dy * walls[k2, 5]
-        act2 = True
-    # a reflex joint among the active walls: the union's projection, one component only
-    if act1 and (act0 or act2):
-        for side in range(2):
-            if side == 0 and not act0:
-                continue
-            if side == 1 and not act2:
-                continue
-            j = k0 if side == 0 else kb  # the wall ending at the joint
-            k = kb if side == 0 else k2  # the wall starting there
-            cross = (walls[j, 2] - walls[j, 0]) * (walls[k, 3] - walls[k, 1]) - (walls[j, 3] - walls[j, 1]) * (
-                walls[k, 2] - walls[k, 0]
-            )
-            if cross < 0.0:  # a right turn of the counter-clockwise boundary: a reflex vertex
-                ca = c0 if side == 0 else c1
-                cb = c1 if side == 0 else c2
-                if ca <= 0.0 and cb <= 0.0:
-                    return qx, qy
-                if ca > 0.0 and (cb <= 0.0 or ca <= cb):
-                    return hx - ca * walls[j, 4], hy - ca * walls[j, 5]
-                return hx - cb * walls[k, 4], hy - cb * walls[k, 5]
-    if not ((act0 and c0 > 0.0) or (act1 and c1 > 0.0) or (act2 and c2 > 0.0)):
-        return qx, qy
-    # convex cone: the smallest single-wall removal that leaves no active wall's component outward
-    bestr = 1e300
-    rx = dx  # none works: the apex, the whole motion removed
-    ry = dy
-    for i in range(3):
-        if i == 0:
-            ok, ci, k = act0, c0, k0
-        elif i == 1:
-            ok, ci, k = act1, c1, kb
-        else:
-            ok, ci, k = act2, c2, k2
-        if not ok or ci <= 0.0:
-            continue
-        ex = dx - ci * walls[k, 4]
-        ey = dy - ci * walls[k, 5]
-        feasible = True
-        if act0 and k != k0 and ex * walls[k0, 4] + ey * walls[k0, 5] > 0.0:
-            feasible = False
-        if act1 and k != kb and ex * walls[kb, 4] + ey * walls[kb, 5] > 0.0:
-            feasible = False
-        if act2 and k != k2 and ex * walls[k2, 4] + ey * walls[k2, 5] > 0.0:
-            feasible = False
-        if feasible and ci < bestr:
-            bestr = ci
-            rx = ci * walls[k, 4]
-            ry = ci * walls[k, 5]
-    return hx - rx, hy - ry
-
-
-@njit(cache=True)
-def zero_normal_target(h0x, h0y, hx, hy, qx, qy, kind, walls, radius, per_wall):
-    """Where the head goes under the literal rule: its proposed motion h0 -> h with the component along
-    the boundary's outward normal removed, so the head keeps its gap to the wall instead of landing on
-    it.  A flat wall: the component along its normal (at a vertex :func:`_outward_normal`'s one
-    direction, or with ``per_wall`` :func:`_per_wall_target`).  The circle: the radial component, the
-    head keeps its distance from the centre (h scaled back to |h0|); removing the component along
-    the fixed normal at q instead moves the head a second-order distance off the curved wall each
-    step, which shifted the noise-free fixed point by 6e-5 rad at R = 12 mm, dt = 0.005 s.
-    Falls back to q if the motion has no outward part."""
-    if kind == KIND_CIRCLE:
-        r = math.sqrt(hx * hx + hy * hy)
-        r0 = math.sqrt(h0x * h0x + h0y * h0y)
-        if r <= r0:
-            return qx, qy
-        f = r0 / r
-        return hx * f, hy * f
-    if per_wall:
-        return _per_wall_target(h0x, h0y, hx, hy, qx, qy, walls)
-    nx, ny = _outward_normal(hx, hy, qx, qy, kind, walls, radius)
-    dn = (hx - h0x) * nx + (hy - h0y) * ny
-    if dn <= 0.0:
-        return qx, qy
-    return hx - dn * nx, hy - dn * ny
-
-
 @njit(cache=True)
 def _head_rule(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, hx, hy, qx, qy, p, kind, walls, radius, convex):
     """The head would leave the chamber: apply the sliding rule (module docstring).
@@ -423,8 +269,8 @@ def attempt(x, y, th, l, c, s, z0, z1, z2, z3, p, kind, walls, radius, convex):
         )
     if outside_distance(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, kind, walls, radius, convex) > ON_WALL_TOL:
         return x, y, th, l, c, s, STATUS_TAIL_OUT, 0
-    if p[P_BODY] > 0.0 and kind != KIND_CIRCLE and not convex:
-        if body_crosses_wall(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, x1 + 0.5 * l1 * c1, y1 + 0.5 * l1 * s1, walls):
+    if p[P_BODY] > 0.0 and not convex:  # the body rule can act only in a non-convex chamber
+        if body_crosses(x1 - 0.5 * l1 * c1, y1 - 0.5 * l1 * s1, x1 + 0.5 * l1 * c1, y1 + 0.5 * l1 * s1, kind, walls):
             return x, y, th, l, c, s, STATUS_BODY_OUT, 0
     return x1, y1, th1, l1, c1, s1, status, exact
 
@@ -503,7 +349,7 @@ def full_step(
     l = S[3, i]
     c = S[4, i]
     s = S[5, i]
-    body = p[P_BODY] > 0.0 and kind != KIND_CIRCLE and not convex  # the body rule can act (a reflex vertex)
+    body = p[P_BODY] > 0.0 and not convex  # the body rule can act (a non-convex chamber: a reflex vertex)
     tries = 0
     while True:
         if not pre:
@@ -531,10 +377,10 @@ def full_step(
         elif body:
             hx = x1 + 0.5 * l1 * c1
             hy = y1 + 0.5 * l1 * s1
-            if body_crosses_wall(tx, ty, hx, hy, walls):
+            if body_crosses(tx, ty, hx, hy, kind, walls):
                 status = STATUS_BODY_OUT
             else:
-                mb1 = reflex_clearance(tx, ty, hx, hy, walls)
+                mb1 = body_clearance(tx, ty, hx, hy, kind, walls)
         if status != STATUS_TAIL_OUT and status != STATUS_BODY_OUT:
             break
         counters[i, C_REJECT if status == STATUS_TAIL_OUT else C_BODY] += 1
