@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from replicate import geometry
+from replicate.shapes import polygon as polygon_shape
 from replicate.walls import body_crosses_wall, reflex_clearance
 
 SQ = geometry.square(40.0)
@@ -111,7 +112,7 @@ def test_region_areas_are_exact_where_they_can_be_and_the_grid_error_is_stated()
 
 @pytest.mark.parametrize("n, resolution, rtol", [(3, 0.02, 4e-3), (5, 0.02, 3e-3), (8, 0.05, 6e-3)])
 def test_convex_polygon_region_areas_in_closed_form_agree_with_the_grid(n, resolution, rtol):
-    """Regular polygons (target corner_angle): the closed form of Chamber._convex_region_areas against
+    """Regular polygons (target corner_angle): the closed form of shapes.polygon.convex_region_areas against
     the grid count, within the grid's error (O(resolution / region width), as the square above)."""
     ch = geometry.polygon(geometry.regular_vertices(n, 40.0))
     exact = ch.exact_region_areas(3.0)
@@ -122,10 +123,11 @@ def test_convex_polygon_region_areas_in_closed_form_agree_with_the_grid(n, resol
 
 def test_convex_closed_form_is_the_rectangles_and_refuses_what_it_does_not_cover():
     sq = geometry.square(40.0)
-    assert np.allclose(sq._convex_region_areas(3.0), sq.exact_region_areas(3.0), rtol=1e-12)
+    assert np.allclose(polygon_shape.convex_region_areas(sq, 3.0), sq.exact_region_areas(3.0), rtol=1e-12)
     thin = geometry.polygon([(0, 0), (40, 0), (20, 4)])  # a vertex's disc reaches the opposite wall
-    assert thin._convex_region_areas(3.0) is None
-    assert geometry.polygon(geometry.regular_vertices(6, 5.0))._convex_region_areas(3.0) is None  # discs meet
+    assert polygon_shape.convex_region_areas(thin, 3.0) is None
+    small = geometry.polygon(geometry.regular_vertices(6, 5.0))
+    assert polygon_shape.convex_region_areas(small, 3.0) is None  # discs meet
 
 
 def test_convex_cover_of_a_one_notch_polygon():

@@ -43,7 +43,7 @@ def heads(chamber: geometry.Chamber, fr: dict) -> tuple:
     regions, the boundary angle and the perimeter coordinate are computed from."""
     axis = observables.axis_of(fr["theta"])
     head = fr["centre"] + 0.5 * fr["length"][:, None] * axis
-    near = chamber.nearest_segment(head) if chamber.kind != geometry.KIND_CIRCLE else None  # once for the three
+    near = chamber.wall_nearest(head)  # once for the three (None in a circle)
     return axis, head, near
 
 
@@ -138,9 +138,7 @@ def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
     for k in _PER_SHARD:
         out[k] = np.concatenate([p[k] for p in parts])
     out["region_areas"] = chamber.region_areas(params["d_c_mm"])
-    out["side_mm"] = np.array(
-        chamber.perimeter / max(1, len(chamber.walls)) if chamber.kind != geometry.KIND_CIRCLE else chamber.radius
-    )
+    out["side_mm"] = np.array(chamber.side_mm)
     return out
 
 

@@ -7,7 +7,7 @@ import functools
 
 import numpy as np
 
-from .geometry import KIND_CIRCLE, from_spec
+from .geometry import from_spec
 
 #: a chamber fits a rod when a uniform placement (random_initial_state's: centre in the bounding box,
 #: uniform angle) puts both ends inside at least this often: its 100,000 tries then fail with a
@@ -53,27 +53,12 @@ def rod_fits(chamber_spec: dict, l_r: float) -> bool:
     return _rod_fits(json.dumps(chamber_spec, sort_keys=True), float(l_r))
 
 
-def _wall_distance(v: np.ndarray, p: np.ndarray) -> float:
-    """Distance (mm) from the point ``p`` to the nearest of the closed polygon ``v``'s edges."""
-    a, b = v, np.roll(v, -1, axis=0)
-    ab = b - a
-    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.einsum("ij,ij->i", ab, ab), 0.0, 1.0)
-    return float(np.min(np.hypot(*(a + t[:, None] * ab - p).T)))
-
-
 @functools.lru_cache(maxsize=1024)
 def _rod_fits(spec_json: str, l_r: float) -> bool:
     import json
 
     ch = from_spec(json.loads(spec_json))
-    if ch.kind == KIND_CIRCLE:
-        longest = 2 * ch.radius
-        r, centre = ch.radius, np.zeros(2)
-    else:
-        v = ch.vertices
-        longest = np.max(np.hypot(*(v[:, None, :] - v[None, :, :]).transpose(2, 0, 1)))
-        centre = v.mean(axis=0)
-        r = _wall_distance(v, centre) if ch.contains(centre[None], tol=0.0)[0] else 0.0
+    longest, _, r = ch.fit_disc()
     if not l_r < longest:
         return False
     x0, y0, x1, y1 = ch.bounding_box
