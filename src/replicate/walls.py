@@ -502,13 +502,23 @@ def settled(hx, hy, tx, ty, kind, walls, radius, nw):
 
 
 @njit(cache=True, inline="always")
+def curved_rod_excess(ax, ay, c, s, hl, kind, radius):
+    """:func:`rod_excess` in a curved convex chamber (``walls_only(kind)`` false).  The circle, the
+    one such shape: |a|^2 + hl^2 + 2 hl |a.e| - R^2.  Branch-free while it is the only one, so the
+    kernel's lane-by-lane loop over it vectorises (a kind branch with the polygon's wall loop inside it
+    did not: the circle's step took ~5 % longer, docs/performance.md); a new curved shape adds its
+    branch here."""
+    return ax * ax + ay * ay + hl * hl + 2.0 * hl * abs(ax * c + ay * s) - radius * radius
+
+
+@njit(cache=True, inline="always")
 def rod_excess(ax, ay, c, s, hl, kind, walls, radius, nw):
     """The inside test of a rod in a convex chamber (centre a, axis (c, s), half length hl): <= 0
     when both ends are inside (then so is its body).  The circle: |end|^2 - R^2 of the farther end,
     |a|^2 + hl^2 + 2 hl |a.e| - R^2; a polygon: max over walls 0..nw-1 of the farther end's excess,
     for wall k n.(a +- hl e) - c = (n.a - c) +- hl (n.e), the larger n.a - c + hl |n.e|."""
-    if kind == KIND_CIRCLE:
-        return ax * ax + ay * ay + hl * hl + 2.0 * hl * abs(ax * c + ay * s) - radius * radius
+    if not walls_only(kind):
+        return curved_rod_excess(ax, ay, c, s, hl, kind, radius)
     m = -1e300
     for k in range(nw):
         nx = walls[k, 4]

@@ -16,6 +16,7 @@ from ..walls import (
     ON_WALL_TOL,
     beyond_excess,
     beyond_nearest,
+    curved_rod_excess,
     outside_and_nearest,
     rod_excess,
     settled,
@@ -322,7 +323,7 @@ def advance_lanes(
                 OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
         elif convex and not walls_only(kind):  # a curved convex chamber (the circle): lane by lane
             for i in range(L):
-                m = rod_excess(X1[i], Y1[i], C1[i], S1[i], 0.5 * L1[i], kind, walls, radius, nw)
+                m = curved_rod_excess(X1[i], Y1[i], C1[i], S1[i], 0.5 * L1[i], kind, radius)
                 OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
         elif convex:  # a convex polygon: the same test wall by wall, the lane loop inside (it vectorises)
             for i in range(L):
