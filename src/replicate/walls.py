@@ -512,13 +512,12 @@ def curved_rod_excess(ax, ay, c, s, hl, kind, radius):
 
 
 @njit(cache=True, inline="always")
-def rod_excess(ax, ay, c, s, hl, kind, walls, radius, nw):
-    """The inside test of a rod in a convex chamber (centre a, axis (c, s), half length hl): <= 0
-    when both ends are inside (then so is its body).  The circle: |end|^2 - R^2 of the farther end,
-    |a|^2 + hl^2 + 2 hl |a.e| - R^2; a polygon: max over walls 0..nw-1 of the farther end's excess,
-    for wall k n.(a +- hl e) - c = (n.a - c) +- hl (n.e), the larger n.a - c + hl |n.e|."""
-    if not walls_only(kind):
-        return curved_rod_excess(ax, ay, c, s, hl, kind, radius)
+def polygon_rod_excess(ax, ay, c, s, hl, walls, nw):
+    """:func:`rod_excess` in a convex polygon (``walls_only(kind)``): the max over walls 0..nw-1 of the
+    farther end's excess, for wall k n.(a +- hl e) - c = (n.a - c) +- hl (n.e), the larger
+    n.a - c + hl |n.e|.  Branch-free, so that the kernel's lane-by-lane loop over the square (nw a
+    literal 4) vectorises: through a kind branch the square's step took 57.6-57.9 ns against 50.4-52.5
+    (docs/performance.md)."""
     m = -1e300
     for k in range(nw):
         nx = walls[k, 4]
@@ -526,6 +525,16 @@ def rod_excess(ax, ay, c, s, hl, kind, walls, radius, nw):
         v = nx * ax + ny * ay - walls[k, 6] + abs(nx * c + ny * s) * hl
         m = v if v > m else m
     return m
+
+
+@njit(cache=True, inline="always")
+def rod_excess(ax, ay, c, s, hl, kind, walls, radius, nw):
+    """The inside test of a rod in a convex chamber (centre a, axis (c, s), half length hl): <= 0
+    when both ends are inside (then so is its body): :func:`polygon_rod_excess` or
+    :func:`curved_rod_excess` by the shape."""
+    if not walls_only(kind):
+        return curved_rod_excess(ax, ay, c, s, hl, kind, radius)
+    return polygon_rod_excess(ax, ay, c, s, hl, walls, nw)
 
 
 @njit(cache=True)

@@ -18,7 +18,7 @@ from ..walls import (
     beyond_nearest,
     curved_rod_excess,
     outside_and_nearest,
-    rod_excess,
+    polygon_rod_excess,
     settled,
     walls_only,
     zero_normal_target,
@@ -317,9 +317,9 @@ def advance_lanes(
         # ON_WALL_TOL, so a lane taken as inside is one that the full step leaves free too);
         # for a wall k, n.(x +- (l/2) e) - c = a +- b, the larger end a + |b|.  Other
         # polygons: the last exact distances less the bound on the motion since.
-        if convex and nw == 4:  # four walls (the square): the test lane by lane, the wall loop
+        if convex and nw == 4 and walls_only(kind):  # four walls (the square): the test lane by lane, the wall loop
             for i in range(L):     # unrolled (a literal count), so the lane loop is the one that vectorises
-                m = rod_excess(X1[i], Y1[i], C1[i], S1[i], 0.5 * L1[i], kind, walls, radius, 4)
+                m = polygon_rod_excess(X1[i], Y1[i], C1[i], S1[i], 0.5 * L1[i], walls, 4)
                 OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
         elif convex and not walls_only(kind):  # a curved convex chamber (the circle): lane by lane
             for i in range(L):
