@@ -150,7 +150,8 @@ CONFIG_SCHEMA = {"type": "object", "additionalProperties": False, "required": ["
 def runs(cfg, add):
     t = cfg["targets"]["toy"]
     circle = cfg["chambers"]["circle20"]
-    return {"run": add(f"toy_pe{t['Pe']:g}", circle, t["Pe"], None, False, 1, t["duration_s"], 1.0, lanes=2)}
+    return {"run": add(f"toy_pe{t['Pe']:g}", chamber=circle, Pe=t["Pe"], length_fluctuations=False, n_shards=1,
+                       duration_s=t["duration_s"], record_interval_s=1.0, lanes=2)}
 
 
 def measure(ctx, A, F):

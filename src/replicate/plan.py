@@ -13,43 +13,13 @@ from __future__ import annotations
 import json
 import math
 
-from . import choices, figures
+from . import choices, figures, runspec
 from .base import ROOT, RUN_NAME_MAX, ConfigError, differences, merge, multiple, read_yaml, safe_name_error
 from .dynamics import RodModel
 from .placement import MIN_PLACEMENT_SHARE, placement_share, rod_fits
 
 
 # ---------------------------------------------------------------------- experiments
-def model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
-    """RodModel keyword arguments from the ``model`` config section.
-
-    Without length fluctuations the length bounds and ``dt_follows_length`` cannot
-    matter, so they are set to their neutral values: runs that differ only there
-    are the same physics and run once.
-    """
-    v = m["v_r_mm_s"] if v_r is None else v_r
-    l_r = m["l_r_mm"]
-    return {
-        "v_r": float(v),
-        "l_r": float(l_r),
-        "D_r": float(v / (Pe * l_r)),  # Pe = v_r / (D_r l_r), Sec. IV B
-        "D_t": m["D_t_mm2_s"],
-        "D_l": float(m["length"]["D_l_mm2_s"]) if fluct else 0.0,
-        "l_min": float(m["length"]["l_min_mm"]) if fluct else None,
-        "l_max": float(m["length"]["l_max_mm"]) if fluct else None,
-        "dt": float(m["dt_s"]),
-        "sliding": m["sliding"],
-        "wall_rule": m["wall_rule"],
-        "corner_normal": m["corner_normal"],
-        "body_rule": m["body_rule"],
-        "dt_follows_length": bool(m["dt_follows_length"]) if fluct else False,
-        "max_retries": int(m["max_retries"]),
-        # only where it is not the default, so that the runs made before the choice existed keep their keys
-        **({"head_rule_realisation": m["head_rule_realisation"]}
-           if m.get("head_rule_realisation", "exact") != "exact" else {}),
-    }
-
-
 def _physics_key(spec: dict) -> str:
     key = {"chamber": spec["chamber"], "model": spec["model"]}
     if spec.get("start") not in (None, "uniform"):  # a run started at a vertex is other physics
@@ -75,25 +45,15 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dic
     folded: dict[str, str] = {}  # named experiment -> the run of the same physics it was folded into
     clashes: list[str] = []  # one name asked for with two different settings
 
-    def add(name, chamber_spec, Pe, v_r, fluct, n_shards, duration, record, model=None, lanes=1, start=None):
+    def add(name: str, **fields) -> str:
+        """The run ``name`` with ``fields`` (keywords only: replicate.runspec.make's), added to the plan;
+        the name of the run that holds it (an earlier one of the same physics, or ``name``)."""
         # a number formatted with :g may carry an exponent's '+' (D_t x 1e+09), not a name character: dropped
         # (1e+09 -> 1e09; no name that was valid changes)
         name = name.replace("e+", "e")
-        spec = {
-            "name": name,
-            "chamber": dict(chamber_spec, name=chamber_spec.get("name", name)),
-            "Pe": float(Pe),
-            "model": model_params(model or cfg["model"], Pe, v_r, fluct),
-            "n_shards": int(n_shards),
-            "lanes": int(lanes),
-            "shard_duration_s": float(duration),
-            "record_interval_s": float(record),
-            "burn_in_s": float(cfg["analysis"]["burn_in_s"]),
-            "seed": int(cfg["seed"]),
-        }
-        if start not in (None, "uniform"):  # how the rods start (dynamics.STARTS); default uniform
-            spec["start"] = start
-        spec["chamber"].pop("name")
+        spec = runspec.make(cfg, name=name, **fields).as_dict()
+        n_shards, lanes = spec["n_shards"], spec["lanes"]
+        duration, record = spec["shard_duration_s"], spec["record_interval_s"]
         key = _physics_key(spec)
         # reuse a run of the same physics whose frames are at least as fine as asked for,
         # with at least as much analysed rod-time (rods x (duration - burn-in)); its rods may
@@ -129,13 +89,13 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dic
         asked_by[0] = f"experiments.{name}"
         got = add(
             name,
-            cfg["chambers"][e["chamber"]],
-            e["Pe"],
-            e.get("v_r_mm_s"),
-            e["length_fluctuations"],
-            e["n_shards"],
-            e["shard_duration_s"],
-            e["record_interval_s"],
+            chamber=cfg["chambers"][e["chamber"]],
+            Pe=e["Pe"],
+            v_r=e.get("v_r_mm_s"),
+            length_fluctuations=e["length_fluctuations"],
+            n_shards=e["n_shards"],
+            duration_s=e["shard_duration_s"],
+            record_interval_s=e["record_interval_s"],
             lanes=e["lanes"],
         )
         if got != name:  # the same physics as an earlier run: a role naming it gets that run
@@ -283,29 +243,23 @@ def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
     # under config.yaml's frames they do, and nothing changes)
     whole = lambda d: d if multiple(d, rec) else rec * math.ceil(d / rec - 1e-9)  # noqa: E731
     dur = whole(s["fine_shard_duration_s"] if fine else s["shard_duration_s"])
-    L = s["lanes"]
-    roles = {
-        "main": add(
-            f"sens_{name}_pe{s['Pe_main']:g}", sq, s["Pe_main"], None, False, s["n_shards"], dur, rec, model=m, lanes=L
-        )
-    }
+    # the variant's runs in the square: its model and frames, the study's shards and rods
+    sq_run = dict(chamber=sq, model=m, n_shards=s["n_shards"], lanes=s["lanes"], duration_s=dur, record_interval_s=rec)
+    roles = {"main": add(f"sens_{name}_pe{s['Pe_main']:g}", Pe=s["Pe_main"], length_fluctuations=False, **sq_run)}
     if not fine:  # recording every step for a whole sweep would not fit in memory: no crossing then
-        roles["sweep"] = [
-            add(f"sens_{name}_pe{pe:g}", sq, pe, None, False, s["n_shards"], dur, rec, model=m, lanes=L)
-            for pe in s["Pe"]
-        ]
-    roles["dl"] = add(f"sens_{name}_dl", sq, s["Pe_main"], None, True, s["n_shards"], dur, rec, model=m, lanes=L)
+        roles["sweep"] = [add(f"sens_{name}_pe{pe:g}", Pe=pe, length_fluctuations=False, **sq_run) for pe in s["Pe"]]
+    roles["dl"] = add(f"sens_{name}_dl", Pe=s["Pe_main"], length_fluctuations=True, **sq_run)
     circ = cfg["chambers"].get("circle20", {"shape": "circle", "size_mm": 20.0})
     roles["circle"] = add(
         f"sens_{name}_circle",
-        circ,
-        s["circle_Pe"],
-        s["circle_v_r_mm_s"],
-        False,
-        s["circle_n_shards"],
-        whole(s["circle_shard_duration_s"]),
-        rec,
-        model=m,
+        chamber=circ,
+        Pe=s["circle_Pe"],
+        v_r=s["circle_v_r_mm_s"],
+        length_fluctuations=False,
+        n_shards=s["circle_n_shards"],
         lanes=s["circle_lanes"],
+        duration_s=whole(s["circle_shard_duration_s"]),
+        record_interval_s=rec,
+        model=m,
     )
     return roles

@@ -211,10 +211,11 @@ def config_errors(cfg: dict) -> list[str]:
 def runs(cfg: dict, add) -> dict:
     t = cfg["targets"]["corner_angle"]
     rec = t["record_interval_s"]
-    angles = [add(f"ngon{n}_pe{pe:g}", chamber_spec(cfg, n), pe, None, False, 1, dur, rec, lanes=t["lanes"])
+    rigid = dict(length_fluctuations=False, n_shards=1, record_interval_s=rec)
+    angles = [add(f"ngon{n}_pe{pe:g}", chamber=chamber_spec(cfg, n), Pe=pe, duration_s=dur, lanes=t["lanes"], **rigid)
               for pe, dur in zip(t["Pe"], t["shard_duration_s"]) for n in t["sides"]]
     apex = [
-        add(f"apex{a:g}_pe{pe:g}", apex_spec(t, a), pe, None, False, 1, dur, rec, lanes=t["lanes"])
+        add(f"apex{a:g}_pe{pe:g}", chamber=apex_spec(t, a), Pe=pe, duration_s=dur, lanes=t["lanes"], **rigid)
         for pe, dur in zip(t["Pe"], t["shard_duration_s"])
         for a in t["apex_angles_deg"]
     ]
@@ -222,12 +223,12 @@ def runs(cfg: dict, add) -> dict:
     sq = chamber_spec(cfg, 4)
     pe0 = nz["Pe"]
     # its own name: at a Pe of the angle sweep, "ngon4_pe<Pe>" is the sweep's run, of another duration
-    main = add(f"ngon4_noise_pe{pe0:g}", sq, pe0, None, False, 1, nz["shard_duration_s"], rec, lanes=nz["lanes"])
+    noise = dict(rigid, chamber=sq, duration_s=nz["shard_duration_s"], lanes=nz["lanes"])
+    main = add(f"ngon4_noise_pe{pe0:g}", Pe=pe0, **noise)
     d_t0 = default_D_t(cfg, pe0)
 
     def noise_run(tag, pe, D_t):
-        return add(f"ngon4_pe{pe0:g}_{tag}", sq, pe, None, False, 1, nz["shard_duration_s"], rec, lanes=nz["lanes"],
-                   model=dict(cfg["model"], D_t_mm2_s=D_t))
+        return add(f"ngon4_pe{pe0:g}_{tag}", Pe=pe, model=dict(cfg["model"], D_t_mm2_s=D_t), **noise)
 
     noise_dt = [main if f == 1 else noise_run(f"Dt{f:g}x", pe0, f * d_t0) for f in nz["D_t_factors"]]
     noise_dr = [main if g == 1 else noise_run(f"Dr{g:g}x", pe0 / g, d_t0) for g in nz["D_r_factors"]]
@@ -237,13 +238,12 @@ def runs(cfg: dict, add) -> dict:
         vertex[tag] = [
             add(
                 f"ngon{n}_vertex_pe{vx['Pe']:g}_Dt{f:g}x",
-                chamber_spec(cfg, n),
-                vx["Pe"],
-                None,
-                False,
-                1,
-                vx["duration_s"],
-                vx["record_interval_s"],
+                chamber=chamber_spec(cfg, n),
+                Pe=vx["Pe"],
+                length_fluctuations=False,
+                n_shards=1,
+                duration_s=vx["duration_s"],
+                record_interval_s=vx["record_interval_s"],
                 lanes=vx["lanes"],
                 start="vertex",
                 model=dict(cfg["model"], D_t_mm2_s=f * default_D_t(cfg, vx["Pe"])),

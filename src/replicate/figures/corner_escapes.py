@@ -106,14 +106,16 @@ def runs(cfg: dict, add) -> dict:
     t = cfg["targets"]["corner_escapes"]
     ch = cfg["chambers"][t["chamber"]]
     esc = [
-        add(f"escape_{tag}_dt{dt:g}", ch, t["Pe"], None, False, 1, t["duration_s"], t["record_interval_s"],
-            lanes=t["lanes"], start="vertex", model=dict(cfg["model"], D_t_mm2_s=0.0, dt_s=dt, **over))
+        add(f"escape_{tag}_dt{dt:g}", chamber=ch, Pe=t["Pe"], length_fluctuations=False, n_shards=1,
+            duration_s=t["duration_s"], record_interval_s=t["record_interval_s"], lanes=t["lanes"], start="vertex",
+            model=dict(cfg["model"], D_t_mm2_s=0.0, dt_s=dt, **over))
         for tag, over in rules(t)
         for dt in t["dt_s"]
     ]
-    dflt = add(f"escape_default_Dt_pe{t['Pe']:g}", ch, t["Pe"], None, False, 1, t["default_Dt_duration_s"],
-               cfg["targets"]["corner_angle"]["vertex"]["record_interval_s"], lanes=t["lanes"], start="vertex",
-               model=dict(cfg["model"], D_t_mm2_s=default_D_t(cfg, t["Pe"])))
+    dflt = add(f"escape_default_Dt_pe{t['Pe']:g}", chamber=ch, Pe=t["Pe"], length_fluctuations=False, n_shards=1,
+               duration_s=t["default_Dt_duration_s"],
+               record_interval_s=cfg["targets"]["corner_angle"]["vertex"]["record_interval_s"], lanes=t["lanes"],
+               start="vertex", model=dict(cfg["model"], D_t_mm2_s=default_D_t(cfg, t["Pe"])))
     return {"escapes": esc, "default_Dt": dflt}
 
 

@@ -58,13 +58,12 @@ def runs(cfg: dict, add) -> dict:
         out.append(
             add(
                 f"square{side:g}_pe{f2['Pe']:g}",
-                ch,
-                f2["Pe"],
-                None,
-                False,
-                f2["n_shards"],
-                f2["shard_duration_s"],
-                f2["record_interval_s"],
+                chamber=ch,
+                Pe=f2["Pe"],
+                length_fluctuations=False,
+                n_shards=f2["n_shards"],
+                duration_s=f2["shard_duration_s"],
+                record_interval_s=f2["record_interval_s"],
                 lanes=f2["lanes"],
             )
             if rod_fits(ch, l_r)

@@ -43,13 +43,13 @@ def runs(cfg: dict, add) -> dict:
         "radii": [
             add(
                 f"circle_r{R:g}",
-                {"shape": "circle", "size_mm": R},
-                f4["Pe"],
-                f4["v_r_mm_s"],
-                False,
-                f4["n_shards"],
-                f4["shard_duration_s"],
-                f4["record_interval_s"],
+                chamber={"shape": "circle", "size_mm": R},
+                Pe=f4["Pe"],
+                v_r=f4["v_r_mm_s"],
+                length_fluctuations=False,
+                n_shards=f4["n_shards"],
+                duration_s=f4["shard_duration_s"],
+                record_interval_s=f4["record_interval_s"],
                 lanes=f4["lanes"],
             )
             for R in f4["R_mm"]

@@ -63,13 +63,12 @@ def sweep(cfg: dict, add, pes) -> list:
     return [
         add(
             f"sweep_pe{pe:g}",
-            sq,
-            pe,
-            None,
-            False,
-            f5["n_shards"],
-            d5_of.get(pe, max(d5)),
-            f5["record_interval_s"],
+            chamber=sq,
+            Pe=pe,
+            length_fluctuations=False,
+            n_shards=f5["n_shards"],
+            duration_s=d5_of.get(pe, max(d5)),
+            record_interval_s=f5["record_interval_s"],
             lanes=f5["lanes"],
         )
         for pe in pes

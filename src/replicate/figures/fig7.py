@@ -43,8 +43,9 @@ def runs(cfg: dict, add) -> dict:
     from fig5's long runs at these Pe."""
     t7 = cfg["targets"]["fig7"]
     sq = cfg["chambers"][cfg["targets"]["fig5"]["chamber"]]
-    traj = [add(f"traj_pe{pe:g}", sq, pe, None, False, 1, t7["duration_s"] + cfg["analysis"]["burn_in_s"],
-                t7["record_interval_s"]) for pe in t7["Pe"]]
+    traj = [add(f"traj_pe{pe:g}", chamber=sq, Pe=pe, length_fluctuations=False, n_shards=1,
+                duration_s=t7["duration_s"] + cfg["analysis"]["burn_in_s"], record_interval_s=t7["record_interval_s"])
+            for pe in t7["Pe"]]
     return {"trajectories": traj, "sweep": fig5.sweep(cfg, add, t7["Pe"])}
 
 

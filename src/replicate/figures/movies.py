@@ -98,13 +98,13 @@ def runs(cfg: dict, add) -> dict:
         mv = t["movies"][m]
         out[m] = add(
             f"movie_{mv['chamber']}_pe{mv['Pe']:g}",
-            cfg["chambers"][mv["chamber"]],
-            mv["Pe"],
-            mv.get("v_r_mm_s"),
-            False,
-            1,
-            burn + t["frame_interval_s"] * round(t["duration_s"] / t["frame_interval_s"]),  # whole frames
-            t["frame_interval_s"],
+            chamber=cfg["chambers"][mv["chamber"]],
+            Pe=mv["Pe"],
+            v_r=mv.get("v_r_mm_s"),
+            length_fluctuations=False,
+            n_shards=1,
+            duration_s=burn + t["frame_interval_s"] * round(t["duration_s"] / t["frame_interval_s"]),  # whole frames
+            record_interval_s=t["frame_interval_s"],
         )
     return out
 

@@ -57,13 +57,12 @@ def runs(cfg: dict, add) -> dict:
         out[role] = [
             add(
                 f"{t['chamber']}_pe{pe:g}{suffix}",
-                ch,
-                pe,
-                None,
-                False,
-                t["n_shards"],
-                t["shard_duration_s"],
-                t["record_interval_s"],
+                chamber=ch,
+                Pe=pe,
+                length_fluctuations=False,
+                n_shards=t["n_shards"],
+                duration_s=t["shard_duration_s"],
+                record_interval_s=t["record_interval_s"],
                 model=model,
                 lanes=t["lanes"],
             )

@@ -7,8 +7,7 @@ from __future__ import annotations
 import itertools
 import math
 
-from .. import choices, events, paper, scorecard
-from ..plan import model_params
+from .. import choices, events, paper, runspec, scorecard
 
 #: the sampling value meaning "every frame of the run" (declared with the choices)
 FRAMES = choices.FRAMES
@@ -166,28 +165,33 @@ def combinations(cfg: dict) -> int:
 
 def run_spec(
     cfg: dict,
+    *,
     name: str,
     chamber: dict,
     Pe: float,
     model: dict,
-    v_r,
-    fluct: bool,
+    length_fluctuations: bool,
     lanes: int,
-    duration: float,
-    rec: float,
+    duration_s: float,
+    record_interval_s: float,
+    v_r: float | None = None,
+    n_shards: int = 1,
 ) -> dict:
-    return {
-        "name": name,
-        "chamber": dict(chamber),
-        "Pe": float(Pe),
-        "model": model_params(model, Pe, v_r, fluct),
-        "n_shards": 1,
-        "lanes": int(lanes),
-        "shard_duration_s": float(whole_frames(duration, rec)),
-        "record_interval_s": float(rec),
-        "burn_in_s": float(cfg["analysis"]["burn_in_s"]),
-        "seed": int(cfg["seed"]),
-    }
+    """A readings run's spec (replicate.runspec.make): one shard unless ``n_shards`` says more, its
+    duration rounded up to whole frames (:func:`whole_frames`)."""
+    return runspec.make(
+        cfg,
+        name=name,
+        chamber=chamber,
+        Pe=Pe,
+        model=model,
+        v_r=v_r,
+        length_fluctuations=length_fluctuations,
+        n_shards=n_shards,
+        lanes=lanes,
+        duration_s=whole_frames(duration_s, record_interval_s),
+        record_interval_s=record_interval_s,
+    ).as_dict()
 
 
 def square_and_circle(cfg: dict) -> tuple[dict, dict]:

@@ -92,26 +92,28 @@ def refinement_runs(cfg: dict, cell: dict, lanes: int, prefix: str = None, circl
     dur = ref["shard_duration_s"]
     specs = {}
     main = f"{base}-main"
-    specs[main] = run_spec(cfg, main, sq, r["Pe_main"], model_of(cfg, cell), None, False, lanes, dur, rec)
+    frames = dict(duration_s=dur, record_interval_s=rec)
+    specs[main] = run_spec(cfg, name=main, chamber=sq, Pe=r["Pe_main"], model=model_of(cfg, cell),
+                           length_fluctuations=False, lanes=lanes, **frames)
     dl = {}
     for v in dl_variants(cfg):
         n = f"{base}-dl-{dl_name(v)}"
-        specs[n] = run_spec(cfg, n, sq, r["Pe_main"], model_of(cfg, cell, v), None, True, lanes, dur, rec)
+        specs[n] = run_spec(cfg, name=n, chamber=sq, Pe=r["Pe_main"], model=model_of(cfg, cell, v),
+                            length_fluctuations=True, lanes=lanes, **frames)
         dl[dl_name(v)] = n
     roles = {"main": main, "dl": dl}
     if circle:
         roles["circle"] = f"{base}-circle"
         specs[roles["circle"]] = run_spec(
             cfg,
-            roles["circle"],
-            circ,
-            r["circle_Pe"],
-            model_of(cfg, cell),
-            r["circle_v_r_mm_s"],
-            False,
-            max(4, lanes // 4),
-            dur,
-            rec,
+            name=roles["circle"],
+            chamber=circ,
+            Pe=r["circle_Pe"],
+            model=model_of(cfg, cell),
+            v_r=r["circle_v_r_mm_s"],
+            length_fluctuations=False,
+            lanes=max(4, lanes // 4),
+            **frames,
         )
     return {"roles": roles, "specs": specs}
 

@@ -36,7 +36,8 @@ def screening_runs(cfg: dict, cell: dict, rep: int) -> dict:
     out = {}
     for pe in r["Pe"]:
         name = f"{SCREEN_PREFIX}{rep}-{cell_name(cfg, cell)}-pe{pe:g}"
-        out[name] = run_spec(cfg, name, sq, pe, model, None, False, sc["lanes"], sc["shard_duration_s"], rec)
+        out[name] = run_spec(cfg, name=name, chamber=sq, Pe=pe, model=model, length_fluctuations=False,
+                             lanes=sc["lanes"], duration_s=sc["shard_duration_s"], record_interval_s=rec)
     return out
 
 
@@ -210,17 +211,16 @@ def topup_plan(cfg: dict, screened: list[dict]) -> list[dict]:
         run = f"{TOPUP_PREFIX}{rep}-{name}-pe{r['Pe_main']:g}"
         spec = run_spec(
             cfg,
-            run,
-            sq,
-            r["Pe_main"],
-            model_of(cfg, cell),
-            None,
-            False,
-            lanes,
-            sc["shard_duration_s"],
-            rec,
+            name=run,
+            chamber=sq,
+            Pe=r["Pe_main"],
+            model=model_of(cfg, cell),
+            length_fluctuations=False,
+            n_shards=n_shards,
+            lanes=lanes,
+            duration_s=sc["shard_duration_s"],
+            record_interval_s=rec,
         )
-        spec["n_shards"] = n_shards
         out.append(
             {
                 "group": group_name(rep, cell["dt_s"]),
