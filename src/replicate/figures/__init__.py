@@ -2,7 +2,9 @@
 
 A figure module holds everything the figure is: its report ``SECTION`` and ``CAPTION``, the runs it
 needs by role (``runs(cfg, add)``: fixed roles come from ``targets.<figure>.roles`` in config.yaml,
-generated ones -- a Pe sweep, a set of radii -- are planned there), which roles are analysed and
+generated ones -- a Pe sweep, a set of radii -- are planned there with ``add(name, *, chamber, Pe,
+length_fluctuations, n_shards, duration_s, record_interval_s, lanes=1, v_r=None, model=None,
+start=None)``, keywords only: ``replicate.runspec.make``'s), which roles are analysed and
 which are read as frames (``ANALYSED``, ``FRAMES``), ``measure(ctx, analyses, frames)`` (ctx: a
 ``context.MeasureContext``; analyses and frames by role -> metrics and plot data). How it is drawn
 lives apart, in ``replicate.drawings.<target>``, so a restyled panel reruns no measurement. The
@@ -57,7 +59,8 @@ class Figure:
 
     Required (a module without one is refused at import, naming the module and the attribute):
     ``SECTION`` (its report page), ``CAPTION``, ``ANALYSED`` and ``FRAMES`` (its roles analysed and
-    read as frames), ``runs(cfg, add) -> role -> run(s)`` and ``measure(ctx, analyses, frames) ->
+    read as frames), ``runs(cfg, add) -> role -> run(s)`` (``add(name, **keywords)``, the keywords
+    ``replicate.runspec.make``'s, returns the run's name) and ``measure(ctx, analyses, frames) ->
     (metrics, plot data)``.  Optional, with the default a module that leaves them out gets: ``PAPER`` (the claim ids
     it measures), ``CONFIG_SCHEMA`` (JSON schema of ``targets.<name>``), ``ROLE_NEEDS`` (what each
     role's run must be: :func:`role_errors`), ``USES_KERNEL`` (its measurement runs the kernel),
