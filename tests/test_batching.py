@@ -182,7 +182,7 @@ def test_the_layout_of_the_real_config():
 
     raw = rconfig.read_yaml(Path(__file__).resolve().parents[1] / "config.yaml")
     scen = checker.resolve_all(raw, raw)
-    cfgs, plans, active = scen["cfgs"], scen["plans"], scen["active"]
+    cfgs, plans, active = scen.cfgs, scen.plans, scen.active
     specs, analyses, simkey, anakey = caches(plans, {r: cfgs[r]["analysis"] for r in plans})
     rcfg = {k: cfgs[active][k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
     groups = readings.screening_groups(rcfg)

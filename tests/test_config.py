@@ -362,7 +362,7 @@ def test_an_override_removes_an_entry_with_null():
     with pytest.raises(config.ConfigError, match=r"sensitivity.scenarios.1: got 'bodylength_exit'"):
         checker.resolve_all(merge(tiny, gone), BASE)  # the study still names them: refused by name
     r = checker.resolve_all(merge(tiny, dict(gone, sensitivity={"scenarios": ["converged"]})), BASE)
-    assert [n for n in r["names"].values() if n and not n.startswith("family_")] == ["converged"]
+    assert [n for n in r.names.values() if n and not n.startswith("family_")] == ["converged"]
     with pytest.raises(
         config.ConfigError, match=r"targets.fig8.roles.fluct: got 'square_pe13_dl', allowed: one of the experiments"
     ):
@@ -417,6 +417,6 @@ def test_an_unbuildable_scenario_does_not_block_results_through_the_sensitivity_
 
     over = {"scenarios": {"coarse": "tests/protocols/coarse_step.yaml"}, "sensitivity": {"scenarios": None}}
     r = checker.resolve_all(merge(BASE, over), BASE)
-    assert "coarse" in r["unbuildable"] and list(r["plans"])[0] == "results"
-    variants = r["plans"]["results"]["sensitivity"]["variants"]
+    assert "coarse" in r.unbuildable and list(r.plans)[0] == "results"
+    variants = r.plans["results"]["sensitivity"]["variants"]
     assert "protocol_coarse" not in variants and "protocol_converged" in variants

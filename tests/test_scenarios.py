@@ -65,31 +65,31 @@ def test_resolve_in_place_and_named():
     load = lambda raw, active: checker.load(raw, scenarios=active)  # noqa: E731
     over = config.merge(BASE, {"analysis": {"d_c_mm": 2.5}})
     r = scenarios.resolve(over, BASE, load)
-    assert r["active"] == "results" and r["overridden"] == ["analysis.d_c_mm"]
-    assert "analysis.d_c_mm" in scenarios.notice(r["overridden"]) and scenarios.notice([]) is None
-    assert set(r["configs"]) | {f"results/scenarios/{n}" for n in r["unbuildable"]} == \
+    assert r.active == "results" and r.overridden == ["analysis.d_c_mm"]
+    assert "analysis.d_c_mm" in scenarios.notice(r.overridden) and scenarios.notice([]) is None
+    assert set(r.configs) | {f"results/scenarios/{n}" for n in r.unbuildable} == \
         {"results"} | {f"results/scenarios/{n}" for n in BASE["scenarios"]}
-    assert r["unbuildable"] == {}  # every scenario config.yaml declares builds every figure (issue 23)
+    assert r.unbuildable == {}  # every scenario config.yaml declares builds every figure (issue 23)
     coarse = config.merge(BASE, {"scenarios": {"coarse": "tests/protocols/coarse_step.yaml"}})
     rc = scenarios.resolve(coarse, coarse, load)
-    assert "coarse" in rc["unbuildable"] and "whole multiple of model.dt_s=4.0" in rc["unbuildable"]["coarse"]
+    assert "coarse" in rc.unbuildable and "whole multiple of model.dt_s=4.0" in rc.unbuildable["coarse"]
     with pytest.raises(base.ConfigError, match="'coarse' cannot"):
         scenarios.resolve(dict(coarse, compare_scenarios=["coarse"]), coarse, load)
     r = scenarios.resolve(dict(over, scenario="dc25"), BASE, load)
-    assert r["active"] == "results/scenarios/dc25" and r["overridden"] == []
-    assert r["configs"]["results"]["analysis"]["d_c_mm"] == 3.0  # results/ keeps config.yaml's reading
-    assert r["configs"]["results/scenarios/dc25"]["analysis"]["d_c_mm"] == 2.5
+    assert r.active == "results/scenarios/dc25" and r.overridden == []
+    assert r.configs["results"]["analysis"]["d_c_mm"] == 3.0  # results/ keeps config.yaml's reading
+    assert r.configs["results/scenarios/dc25"]["analysis"]["d_c_mm"] == 2.5
     r = scenarios.resolve(dict(BASE, scenario="converged"), BASE, load)  # a declared one: its overlay
-    assert r["configs"]["results/scenarios/converged"]["model"]["dt_s"] == 0.00125
+    assert r.configs["results/scenarios/converged"]["model"]["dt_s"] == 0.00125
     assert (
-        scenarios.resolve(dict(over, scenario=40), BASE, load)["active"] == "results/scenarios/40"
+        scenarios.resolve(dict(over, scenario=40), BASE, load).active == "results/scenarios/40"
     )  # --config scenario=40 (with overrides: a new name needs them)
     for name in ("a/b", "..", "x" * 65, ".x", True, ["a"]):
         with pytest.raises(base.ConfigError, match="config key scenario: got"):
             scenarios.resolve(dict(BASE, scenario=name), BASE, load)
     with pytest.raises(base.ConfigError, match="config key compare_scenarios.0: got 'nosuch'"):
         scenarios.resolve(dict(BASE, compare_scenarios=["nosuch"]), BASE, load)
-    assert scenarios.resolve(dict(BASE, compare_scenarios="converged,bodylength_exit"), BASE, load)["overridden"] == []
+    assert scenarios.resolve(dict(BASE, compare_scenarios="converged,bodylength_exit"), BASE, load).overridden == []
 
 
 def test_one_rule_for_a_named_scenario():
@@ -100,15 +100,15 @@ def test_one_rule_for_a_named_scenario():
     # 1: declared in an override file, built by name: its protocol applies (it did not)
     decl = config.merge(BASE, {"scenarios": {"x": "protocols/converged.yaml"}})
     r = scenarios.resolve(dict(decl, scenario="x"), BASE, load)
-    assert r["configs"]["results/scenarios/x"]["model"]["dt_s"] == 0.00125
-    assert r["announced"] == ["scenario x: config.yaml + protocol protocols/converged.yaml"]
+    assert r.configs["results/scenarios/x"]["model"]["dt_s"] == 0.00125
+    assert r.announced == ["scenario x: config.yaml + protocol protocols/converged.yaml"]
     # 3: an override that contradicts the protocol is refused, one it does not set is applied and announced
     with pytest.raises(base.ConfigError, match=r"the overrides set model.dt_s = 0.01, which its protocol "
                                                r"protocols/converged.yaml sets to 0.00125"):
         scenarios.resolve(config.merge(BASE, {"scenario": "converged", "model": {"dt_s": 0.01}}), BASE, load)
     r = scenarios.resolve(config.merge(BASE, {"scenario": "converged", "analysis": {"d_c_mm": 2.5}}), BASE, load)
-    assert r["configs"]["results/scenarios/converged"]["analysis"]["d_c_mm"] == 2.5
-    assert "your overrides of analysis.d_c_mm" in r["announced"][0]
+    assert r.configs["results/scenarios/converged"]["analysis"]["d_c_mm"] == 2.5
+    assert "your overrides of analysis.d_c_mm" in r.announced[0]
     # 4: a typo: no overrides, or a near-miss of a declared name
     with pytest.raises(base.ConfigError, match="allowed: a declared scenario"):
         scenarios.resolve(dict(BASE, scenario="brand_new"), BASE, load)

@@ -16,6 +16,7 @@ from __future__ import annotations
 import copy
 import functools
 import sys
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 from . import choices, config, figures, plan, readings, scenarios, sensitivity
@@ -122,7 +123,18 @@ def overlay_errors(cfg: dict, over: dict) -> list[str]:
     return sub or [m for m in semantic_errors(merged) if m.startswith("config key model.")]
 
 
-def resolve_all(raw: dict, base: dict) -> dict:
+@dataclass(frozen=True, kw_only=True)
+class Resolution(scenarios.Scenarios):
+    """The scenarios of a workflow run with the roots it can build planned (what :func:`resolve_all`
+    returns): a declared scenario that cannot be planned is in ``unbuildable`` and in neither map."""
+
+    #: root -> its plan (replicate.plan), the roots in :func:`replicate.scenarios.resolve`'s order
+    plans: dict
+    #: root -> its validated config, the roots planned
+    cfgs: dict
+
+
+def resolve_all(raw: dict, base: dict) -> Resolution:
     """Every parse-time check of the workflow, in one place: what ``workflow/rules/common.smk`` runs
     before any rule is defined, and what ``python -m replicate.checker`` runs (so the two agree).
 
@@ -132,8 +144,7 @@ def resolve_all(raw: dict, base: dict) -> dict:
     (replicate.plan).  A declared scenario whose config or runs cannot be built is left out and
     named in ``unbuildable``; the active root's failing is a ConfigError.
 
-    Returns resolve()'s dict plus ``plans`` (root -> plan) and ``cfgs`` (root -> validated config,
-    the roots planned)."""
+    Returns a :class:`Resolution`."""
     big = size_error(raw)  # before anything walks it
     if big:
         raise ConfigError(f"invalid configuration:\n  {big}")
@@ -141,20 +152,21 @@ def resolve_all(raw: dict, base: dict) -> dict:
     scen = scenarios.resolve(without_removed(raw), base, lambda raw, active: load(raw, scenarios=active))
     cfgs, plans = {}, {}
     # results/ last: a declared scenario whose runs cannot be built is left out of its sensitivity study too
-    order = sorted(scen["configs"], key=lambda r: r == scenarios.DEFAULT_ROOT)
+    order = sorted(scen.configs, key=lambda r: r == scenarios.DEFAULT_ROOT)
     for root in order:
-        cfg = scen["configs"][root]
+        cfg = scen.configs[root]
         try:
             plans[root] = plan.plan(cfg, sensitivity=root == scenarios.DEFAULT_ROOT,
-                                     skip_scenarios=tuple(scen["unbuildable"]))
+                                     skip_scenarios=tuple(scen.unbuildable))
             cfgs[root] = cfg
         except ConfigError as err:
-            name = scen["names"][root]
-            if name is None or root == scen["active"]:
+            name = scen.names[root]
+            if name is None or root == scen.active:
                 raise ConfigError(f"scenario {name!r}: {err}" if name else str(err)) from None
-            scen["unbuildable"][name] = str(err)
-    keep = [r for r in scen["configs"] if r in plans]  # the roots in resolve()'s order (results/ first)
-    return dict(scen, plans={r: plans[r] for r in keep}, cfgs={r: cfgs[r] for r in keep})
+            scen.unbuildable[name] = str(err)
+    keep = [r for r in scen.configs if r in plans]  # the roots in resolve()'s order (results/ first)
+    return Resolution(**{f.name: getattr(scen, f.name) for f in fields(scen)},
+                      plans={r: plans[r] for r in keep}, cfgs={r: cfgs[r] for r in keep})
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -198,13 +210,13 @@ def main(argv: list[str] | None = None) -> int:
     except (ConfigError, OSError) as e:
         print(e, file=sys.stderr)
         return 1
-    p = r["plans"][r["active"]]
+    p = r.plans[r.active]
     left = "".join(
         f"\n  scenario {n!r} cannot be built (left out of the run): {why.splitlines()[-1].strip()}"
-        for n, why in r["unbuildable"].items()
+        for n, why in r.unbuildable.items()
     )
     print(
-        f"valid: {', '.join(map(str, files))} -> {r['active']}: {len(p['experiments'])} runs for {len(p['targets'])} "
+        f"valid: {', '.join(map(str, files))} -> {r.active}: {len(p['experiments'])} runs for {len(p['targets'])} "
         f"targets{left}"
     )
     return 0

@@ -30,6 +30,7 @@ import difflib
 import hashlib
 import json
 import re
+from dataclasses import dataclass
 
 from .base import ROOT, ConfigError, differences, merge, read_yaml, safe_name_error
 
@@ -78,11 +79,28 @@ def declared(cfg: dict) -> dict:
     return {name: read_yaml(ROOT / path) or {} for name, path in (cfg.get("scenarios") or {}).items()}
 
 
-def resolve(config: dict, base: dict, load) -> dict:
-    """Every scenario of this workflow run, validated: ``{"active": root the targets build, "name":
-    its scenario (None for results/), "configs": root -> validated config, "names": root -> scenario
-    name or None, "overridden": keys that differ from config.yaml in place, "unbuildable": declared
-    scenario -> why its config cannot build every figure}``.
+@dataclass(frozen=True, kw_only=True)
+class Scenarios:
+    """Every scenario of one workflow run, validated (what :func:`resolve` returns)."""
+
+    #: the root the targets build: results/ or results/scenarios/<name>
+    active: str
+    #: the active scenario's name (None for results/)
+    name: str | None
+    #: root -> its validated config (results/ first)
+    configs: dict
+    #: root -> its scenario's name (None for results/)
+    names: dict
+    #: config keys that differ from config.yaml in place (results/ holds a non-default reading)
+    overridden: list
+    #: the lines the run announces (which protocol and overrides a scenario is built from)
+    announced: list
+    #: declared scenario -> why its config cannot build every figure (left out of the run)
+    unbuildable: dict
+
+
+def resolve(config: dict, base: dict, load) -> Scenarios:
+    """Every scenario of this workflow run, validated (:class:`Scenarios`).
 
     ``config`` is Snakemake's merged config (``config.yaml`` + ``--configfile`` + ``--config``),
     ``base`` the raw ``config.yaml``; ``load(raw, active)`` validates one root's config (checking
@@ -129,15 +147,8 @@ def resolve(config: dict, base: dict, load) -> dict:
                 "(declared under scenarios: in config.yaml)"
             )
     overridden = [k for k in differences(base, config) if k.split(".")[0] not in _NO_READING] if name is None else []
-    return {
-        "active": root(name),
-        "name": name,
-        "configs": configs,
-        "names": names,
-        "overridden": overridden,
-        "announced": announced,
-        "unbuildable": unbuildable,
-    }
+    return Scenarios(active=root(name), name=name, configs=configs, names=names, overridden=overridden,
+                     announced=announced, unbuildable=unbuildable)
 
 
 def _leaf(tree: dict, key: str):

@@ -24,19 +24,19 @@ except rconfig.ConfigError as err:
     raise WorkflowError(str(err)) from None
 #: declared scenarios whose config cannot build every figure (why), left out of this run's roots;
 #: building one (--config scenario=NAME) fails with that reason
-UNBUILDABLE = SCEN["unbuildable"]
-CFGS, PLANS = SCEN["cfgs"], SCEN["plans"]
+UNBUILDABLE = SCEN.unbuildable
+CFGS, PLANS = SCEN.cfgs, SCEN.plans
 #: the root folder the targets (fig9, all_figures) build: results/ or results/scenarios/<scenario>
-ACTIVE = SCEN["active"]
+ACTIVE = SCEN.active
 ROOTS = list(PLANS)
 ROOT_RE = "|".join(re.escape(r) for r in ROOTS)
-SCENARIO_OF = SCEN["names"]
+SCENARIO_OF = SCEN.names
 CFG = CFGS[ACTIVE]
 PLAN = PLANS[ACTIVE]
-if workflow.is_main_process and SCEN["overridden"]:
-    logger.warning(rscen.notice(SCEN["overridden"]))
-if workflow.is_main_process and SCEN["announced"]:
-    logger.info("; ".join(SCEN["announced"]))
+if workflow.is_main_process and SCEN.overridden:
+    logger.warning(rscen.notice(SCEN.overridden))
+if workflow.is_main_process and SCEN.announced:
+    logger.info("; ".join(SCEN.announced))
 
 #: the shared caches: simulation key -> what its shards depend on; analysis key -> (spec, analysis)
 SPECS, ANALYSES, SIMKEY, ANAKEY = {}, {}, {}, {}

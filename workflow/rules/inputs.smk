@@ -53,7 +53,7 @@ def reading(root):
     name = SCENARIO_OF[root]
     return {
         "scenario": name,
-        "overridden": SCEN["overridden"] if root == DEFAULT_ROOT else [],
+        "overridden": SCEN.overridden if root == DEFAULT_ROOT else [],
         "overlay": rscen.differences_from_default(CFGS[DEFAULT_ROOT], CFGS[root]) if name else [],
     }
 
