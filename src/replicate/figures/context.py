@@ -25,3 +25,14 @@ class MeasureContext:
     #: the runs whose analyses the figure reads, and those whose frames it reads
     analysed: list = field(default_factory=list)
     framed: list = field(default_factory=list)
+
+
+def entry_schema(**properties) -> dict:
+    """The JSON schema of a figure's ``targets.<name>`` entry (a figure module's ``CONFIG_SCHEMA``): an
+    object of these ``properties`` (each a JSON schema, with its default), no other key, ``{}`` by
+    default.  ``#/definitions/...`` refer to workflow/schemas/config.schema.yaml's shared definitions."""
+    return {"type": "object", "additionalProperties": False, "default": {}, "properties": properties}
+
+
+#: the runs of a figure that reads one run at D_l = 0 and one with length fluctuations (Figs. 8, 9)
+DL_ROLES = {"$ref": "#/definitions/dl_roles", "default": {"rigid": "square_pe13", "fluct": "square_pe13_dl"}}

@@ -8,7 +8,7 @@ import numpy as np
 
 from ..fits import across_shards, metric, not_comparable
 from ..placement import rod_fits
-from .context import MeasureContext
+from .context import MeasureContext, entry_schema
 from .fig5 import record_interval_errors
 
 SECTION = "diffusion"
@@ -25,21 +25,15 @@ ANALYSED = ("squares",)
 FRAMES = ()
 
 
-#: JSON schema of ``targets.fig2d`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {
-        "lr_over_l": {"$ref": "#/definitions/pos_list", "default": [2.0, 1.0, 0.5]},
-        "Pe": {"$ref": "#/definitions/pos", "default": 13.0},
-        "n_shards": {"$ref": "#/definitions/posint", "default": 4},
-        "lanes": {"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
-        "shard_duration_s": {"$ref": "#/definitions/pos", "default": 10000.0},
-        "record_interval_s": {"$ref": "#/definitions/pos", "default": 1.0},
-    },
-}
+#: JSON schema of ``targets.fig2d`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    lr_over_l={"$ref": "#/definitions/pos_list", "default": [2.0, 1.0, 0.5]},
+    Pe={"$ref": "#/definitions/pos", "default": 13.0},
+    n_shards={"$ref": "#/definitions/posint", "default": 4},
+    lanes={"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
+    shard_duration_s={"$ref": "#/definitions/pos", "default": 10000.0},
+    record_interval_s={"$ref": "#/definitions/pos", "default": 1.0},
+)
 
 
 def config_errors(cfg: dict) -> list[str]:

@@ -6,7 +6,7 @@ import numpy as np
 
 from .. import geometry, kinematics, seeds
 from ..fits import across_shards, exact, metric, per_shard
-from .context import MeasureContext
+from .context import MeasureContext, entry_schema
 
 SECTION = "kinematics"
 CAPTION = (
@@ -19,14 +19,10 @@ FRAMES = ()
 ROLE_NEEDS = {"run": {"shape": ("square",)}}  # the fraction below the kinematic curve is of the square's walls
 
 
-#: JSON schema of ``targets.fig3b`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {"roles": {"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}}},
-}
+#: JSON schema of ``targets.fig3b`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    roles={"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}},
+)
 
 
 def runs(cfg: dict, add) -> dict:

@@ -6,7 +6,7 @@ import numpy as np
 
 from .. import fits, seeds
 from ..fits import across_shards, metric, per_shard
-from .context import MeasureContext
+from .context import MeasureContext, entry_schema
 
 SECTION = "kinematics"
 CAPTION = (
@@ -23,14 +23,10 @@ ROLE_NEEDS = {"run": {"shape": ("square",), "length_fluctuations": False}}  # fl
 PAPER = ("K_vh_fit", "K_vc_sin3", "E_vh")
 
 
-#: JSON schema of ``targets.fig3cd`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {"roles": {"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}}},
-}
+#: JSON schema of ``targets.fig3cd`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    roles={"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}},
+)
 
 
 def _mid_residual(bins, mean, se, a: float, cnt) -> dict:

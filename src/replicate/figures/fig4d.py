@@ -7,7 +7,7 @@ import numpy as np
 from .. import dynamics, geometry, kinematics, seeds
 from ..base import multiple
 from ..fits import exact, metric
-from .context import MeasureContext
+from .context import MeasureContext, entry_schema
 
 SECTION = "kinematics"
 CAPTION = (
@@ -23,23 +23,17 @@ USES_KERNEL = True
 FRAMES_DRAWN = 600
 
 
-#: JSON schema of ``targets.fig4d`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {
-        "R_mm": {"$ref": "#/definitions/pos", "default": 20.0},
-        "psi0_over_psio": {
-            "type": "array",
-            "items": {"type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1},
-            "minItems": 1,
-            "default": [0.01, 0.25, 0.5],
-        },
-        "duration_s": {"$ref": "#/definitions/pos", "default": 60.0},
+#: JSON schema of ``targets.fig4d`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    R_mm={"$ref": "#/definitions/pos", "default": 20.0},
+    psi0_over_psio={
+        "type": "array",
+        "items": {"type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1},
+        "minItems": 1,
+        "default": [0.01, 0.25, 0.5],
     },
-}
+    duration_s={"$ref": "#/definitions/pos", "default": 60.0},
+)
 
 
 def config_errors(cfg: dict) -> list[str]:

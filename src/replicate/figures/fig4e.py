@@ -6,7 +6,7 @@ import numpy as np
 
 from .. import kinematics
 from ..fits import across_shards, metric, per_shard
-from .context import MeasureContext
+from .context import MeasureContext, entry_schema
 
 SECTION = "kinematics"
 CAPTION = (
@@ -18,22 +18,16 @@ FRAMES = ()
 PAPER = ("S_circle_mean_psi_b", "E_circle_psi_b")
 
 
-#: JSON schema of ``targets.fig4e`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {
-        "R_mm": {"$ref": "#/definitions/pos_list", "default": [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]},
-        "Pe": {"$ref": "#/definitions/pos", "default": 9.5},
-        "v_r_mm_s": {"$ref": "#/definitions/pos", "default": 1.25},
-        "n_shards": {"$ref": "#/definitions/posint", "default": 4},
-        "lanes": {"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
-        "shard_duration_s": {"$ref": "#/definitions/pos", "default": 5000.0},
-        "record_interval_s": {"$ref": "#/definitions/pos", "default": 0.1},
-    },
-}
+#: JSON schema of ``targets.fig4e`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    R_mm={"$ref": "#/definitions/pos_list", "default": [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]},
+    Pe={"$ref": "#/definitions/pos", "default": 9.5},
+    v_r_mm_s={"$ref": "#/definitions/pos", "default": 1.25},
+    n_shards={"$ref": "#/definitions/posint", "default": 4},
+    lanes={"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
+    shard_duration_s={"$ref": "#/definitions/pos", "default": 5000.0},
+    record_interval_s={"$ref": "#/definitions/pos", "default": 0.1},
+)
 
 
 def runs(cfg: dict, add) -> dict:

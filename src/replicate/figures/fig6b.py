@@ -6,7 +6,7 @@ import numpy as np
 
 from .. import observables
 from ..fits import across_shards, metric
-from .context import MeasureContext
+from .context import MeasureContext, entry_schema
 
 SECTION = "diffusion"
 CAPTION = (
@@ -20,17 +20,11 @@ ROLE_NEEDS = {
 }  # a trajectory in a circle, targets.fig6b.duration_s long
 
 
-#: JSON schema of ``targets.fig6b`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {
-        "roles": {"$ref": "#/definitions/run_role", "default": {"run": "circle_pe9.5"}},
-        "duration_s": {"$ref": "#/definitions/pos", "default": 600.0},
-    },
-}
+#: JSON schema of ``targets.fig6b`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    roles={"$ref": "#/definitions/run_role", "default": {"run": "circle_pe9.5"}},
+    duration_s={"$ref": "#/definitions/pos", "default": 600.0},
+)
 
 
 def runs(cfg: dict, add) -> dict:

@@ -7,7 +7,7 @@ import numpy as np
 from .. import fits, geometry, observables
 from ..fits import across_shards, metric
 from . import fig5
-from .context import MeasureContext
+from .context import MeasureContext, entry_schema
 
 SECTION = "diffusion"
 CAPTION = (
@@ -24,18 +24,12 @@ FRAMES = ("trajectories",)
 ROLE_NEEDS = {"sweep": {"shape": ("square",)}, "trajectories": {"shape": ("square",)}}  # drawn in the square
 
 
-#: JSON schema of ``targets.fig7`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {
-        "Pe": {"$ref": "#/definitions/pos_list", "default": [200.0, 13.0, 1.0]},
-        "duration_s": {"$ref": "#/definitions/pos", "default": 600.0},
-        "record_interval_s": {"$ref": "#/definitions/pos", "default": 0.1},
-    },
-}
+#: JSON schema of ``targets.fig7`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    Pe={"$ref": "#/definitions/pos_list", "default": [200.0, 13.0, 1.0]},
+    duration_s={"$ref": "#/definitions/pos", "default": 600.0},
+    record_interval_s={"$ref": "#/definitions/pos", "default": 0.1},
+)
 
 
 def runs(cfg: dict, add) -> dict:

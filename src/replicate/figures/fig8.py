@@ -8,7 +8,7 @@ import numpy as np
 
 from .. import fits, geometry, kinematics
 from ..fits import across_shards, metric, per_shard
-from .context import MeasureContext
+from .context import DL_ROLES, MeasureContext, entry_schema
 
 SECTION = "corners"
 CAPTION = (
@@ -25,16 +25,10 @@ PAPER = ("S_lenfluc_angle",)
 TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}
 
 
-#: JSON schema of ``targets.fig8`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {
-        "roles": {"$ref": "#/definitions/dl_roles", "default": {"rigid": "square_pe13", "fluct": "square_pe13_dl"}},
-    },
-}
+#: JSON schema of ``targets.fig8`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    roles=DL_ROLES,
+)
 
 
 def runs(cfg: dict, add) -> dict:

@@ -7,7 +7,7 @@ import numpy as np
 
 from .. import events, fits, seeds
 from ..fits import cluster_bootstrap, metric
-from .context import MeasureContext
+from .context import DL_ROLES, MeasureContext, entry_schema
 
 SECTION = "corners"
 CAPTION = (
@@ -49,16 +49,10 @@ BISECTOR_HALF_WIDTH = 0.1
 EDGE_HALF_WIDTH = 0.1
 
 
-#: JSON schema of ``targets.fig9`` (defaults filled in; ``#/definitions/...`` are
-#: workflow/schemas/config.schema.yaml's)
-CONFIG_SCHEMA = {
-    "type": "object",
-    "additionalProperties": False,
-    "default": {},
-    "properties": {
-        "roles": {"$ref": "#/definitions/dl_roles", "default": {"rigid": "square_pe13", "fluct": "square_pe13_dl"}},
-    },
-}
+#: JSON schema of ``targets.fig9`` (defaults filled in)
+CONFIG_SCHEMA = entry_schema(
+    roles=DL_ROLES,
+)
 
 
 def _edge_share(psic, block, mean: float, sd: float, tag: str, seed: int) -> dict:
