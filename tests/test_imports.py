@@ -109,8 +109,8 @@ def test_config_imports_nothing_above_the_ground_floor():
     """replicate.config holds the schema machinery and the core sections' checks; the whole check
     (each feature's, the scenarios', the plans) is replicate.checker, the top floor of the check."""
     g = _graph()
-    assert g["replicate.config"] <= {"replicate.base", "replicate.choices", "replicate.geometry", "replicate.walls"}, g[
-        "replicate.config"]
+    floor = {"replicate.base", "replicate.choices", "replicate.geometry", "replicate.walls", "replicate.shapes"}
+    assert g["replicate.config"] <= floor, g["replicate.config"]
     assert {"replicate.config", "replicate.figures", "replicate.plan"} <= g["replicate.checker"]
     below = {m for m, deps in g.items() if "replicate.checker" in deps}
     assert below <= {"replicate.readings.families", "replicate.readings.record", "replicate.readings.verify",

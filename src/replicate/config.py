@@ -19,7 +19,7 @@ import numpy as np
 import yaml
 from jsonschema import Draft7Validator, validators
 
-from . import choices, geometry
+from . import choices, geometry, shapes
 
 # re-exported: the ground floor
 from .base import (  # noqa: F401
@@ -224,15 +224,9 @@ def core_errors(cfg: dict) -> list[str]:
     dt = cfg["model"]["dt_s"]
     for name, spec in cfg["chambers"].items():
         key = f"chambers.{name}"
-        if spec["shape"] == "polygon" and "vertices" not in spec:
-            msgs.append(
-                f"config key {key}.vertices: missing, allowed: a list of [x, y] vertices (mm) for shape 'polygon'"
-            )
-            continue
-        if spec["shape"] != "polygon" and "size_mm" not in spec:
-            msgs.append(
-                f"config key {key}.size_mm: missing, allowed: a positive length (mm) for shape {spec['shape']!r}"
-            )
+        need, allowed = shapes.SPEC_NEEDS[spec["shape"]]
+        if need not in spec:
+            msgs.append(f"config key {key}.{need}: missing, allowed: {allowed} for shape {spec['shape']!r}")
             continue
         try:
             geometry.from_spec(spec)

@@ -102,13 +102,13 @@ def draw(data, metrics):
         title="(e) trapping time vs entry angle ($D_l$=0)",
     )
     ax = axs[1, 1]
-    mu1, sd1, mu2, sd2, w1 = data["mix"]
+    mu1, sd1, mu2, sd2, w1 = (float(data[f"mix_{k}"]) for k in ("mu1", "sd1", "mu2", "sd2", "w1"))
     ax.step(
         xc, data["Ppsic_short"], where="mid", color="tab:green", label=rf"$\tau<{split:g}$ s: $\mu$={mu1:.2f}/{mu2:.2f}"
     )
     ax.plot(xs, w1 * gauss(xs, mu1, sd1) + (1 - w1) * gauss(xs, mu2, sd2), color="tab:green", ls=":",
             label="our two-normal fit (short)")
-    lm, ls_ = data["long"]
+    lm, ls_ = float(data["long_mean"]), float(data["long_sd"])
     ax.step(
         xc,
         data["Ppsic_long"],

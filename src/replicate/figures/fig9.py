@@ -132,10 +132,10 @@ def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_p
     metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
     plot["Ppsic_short"], _ = np.histogram(psic[short], bins=bins_psi, density=True)
     plot["Ppsic_long"], _ = np.histogram(psic[~short], bins=bins_psi, density=True)
-    plot["mix"] = np.array(
-        [mix["mu1"].value, mix["sd1"].value, mix["mu2"].value, mix["sd2"].value, mix["w1"].value]
-    )
-    plot["long"] = np.array([lm.value, ls.value])
+    for k in ("mu1", "sd1", "mu2", "sd2", "w1"):  # the short stays' two-Gaussian mixture (rad; w1 its weight)
+        plot[f"mix_{k}"] = np.array(mix[k].value)
+    plot["long_mean"] = np.array(lm.value)  # the long stays' Gaussian (rad)
+    plot["long_sd"] = np.array(ls.value)
     rng = np.random.default_rng(seeds.analysis_seed("fig9.scatter"))
     pick = rng.choice(len(tau), size=min(len(tau), 8000), replace=False) if len(tau) else np.zeros(0, int)
     plot["scatter_tau"], plot["scatter_psi_ci"] = tau[pick], np.abs(a["stay_psi_ci"][pick])

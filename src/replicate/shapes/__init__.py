@@ -11,6 +11,8 @@ from . import circle, polygon
 
 SHAPES = {m.KIND: m for m in (polygon, circle)}
 SPECS = {**circle.SPECS, **polygon.SPECS}
+#: config shape -> the key its chamber spec needs and what is allowed there (replicate.config's check)
+SPEC_NEEDS = {**circle.SPEC_NEEDS, **polygon.SPEC_NEEDS}
 #: what each shape's module answers for a Chamber
 QUERIES = (
     "perimeter", "area", "bounding_box", "corner_points", "reflex", "convex_cover", "signed_distance", "contains",

@@ -29,6 +29,8 @@ def fields(radius: float, name: str | None = None) -> dict:
 
 
 #: config shapes (``chambers.*.shape``) built here: spec, name -> the Chamber's fields
+#: what the config shape needs in its chamber spec: key, what is allowed
+SPEC_NEEDS = {"circle": ("size_mm", "a positive length (mm)")}
 SPECS = {"circle": lambda spec, name: fields(spec["size_mm"], name)}
 
 

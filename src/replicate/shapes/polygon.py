@@ -97,6 +97,12 @@ def l_shape_fields(long_side: float, name: str | None = None) -> dict:
 
 
 #: config shapes (``chambers.*.shape``) built here: spec, name -> the Chamber's fields
+#: what each config shape of this module needs in its chamber spec: key, what is allowed
+SPEC_NEEDS = {
+    "square": ("size_mm", "a positive length (mm)"),
+    "lshape": ("size_mm", "a positive length (mm)"),
+    "polygon": ("vertices", "a list of [x, y] vertices (mm)"),
+}
 SPECS = {
     "square": lambda spec, name: square_fields(spec["size_mm"], name),
     "lshape": lambda spec, name: l_shape_fields(spec["size_mm"], name),
