@@ -63,7 +63,12 @@ AN.update(min_exit_s=0.0, burn_in_s=0.0)
 
 
 def run(name, duration=50.0, n_shards=1):
-    return {"name": name, "n_shards": n_shards, "lanes": 1, "shard_duration_s": duration, "model": {"dt": 0.005}}
+    """A run's spec dict (replicate.runspec.RunSpec's fields; only the name, shards and duration matter here)."""
+    return {
+        "name": name, "chamber": {"shape": "square", "size_mm": 40.0}, "Pe": 13.0, "model": {"dt": 0.005},
+        "n_shards": n_shards, "lanes": 1, "shard_duration_s": duration, "record_interval_s": 0.1,
+        "burn_in_s": 0.0, "seed": 0,
+    }
 
 
 def caches(plans, analysis):

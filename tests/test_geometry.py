@@ -185,3 +185,27 @@ def test_rod_fits_shortcut_gives_the_monte_carlo_verdict(spec):
     for l_r in np.linspace(0.5, 1.05 * longest, 23):
         by_estimate = bool(l_r < longest) and placement.placement_share(spec, l_r) >= placement.MIN_PLACEMENT_SHARE
         assert placement.rod_fits(spec, l_r) == by_estimate, (spec, l_r)
+
+
+def test_a_shape_registered_in_its_module_is_a_config_shape_without_editing_the_schema(monkeypatch):
+    """The schema's allowed chamber shapes are the registry's (shapes.SPECS): a shape module's SPECS entry
+    is allowed in ``chambers.*.shape``, a shape no module builds is refused, and the schema file lists none."""
+    from replicate import config, shapes
+
+    path = ["properties", "chambers", "additionalProperties", "properties", "shape"]
+    raw = config.yaml.safe_load(config.SCHEMA.read_text())
+    node = raw
+    for k in path:
+        node = node[k]
+    assert "enum" not in node, "the schema file lists shapes: they belong to the shape modules"
+    monkeypatch.setitem(shapes.SPECS, "oval", shapes.SPECS["circle"])
+    config._base_schema.cache_clear()
+    try:
+        doc = config.base_schema()
+        assert not [m for m in config.schema_errors({"chambers": {"c": {"shape": "oval", "size_mm": 5.0}}}, doc)
+                    if "shape" in m]
+        refused = [m for m in config.schema_errors({"chambers": {"c": {"shape": "blob", "size_mm": 5.0}}}, doc)
+                   if "chambers.c.shape" in m]
+        assert refused and "'oval'" in refused[0] and "'circle'" in refused[0]
+    finally:
+        config._base_schema.cache_clear()

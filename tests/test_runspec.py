@@ -149,3 +149,20 @@ def test_the_readings_specs_are_runspecs_unchanged():
         assert same(RunSpec.from_dict(spec).as_dict(), spec), spec["name"]
         assert spec["shard_duration_s"] / spec["record_interval_s"] == pytest.approx(
             round(spec["shard_duration_s"] / spec["record_interval_s"]))  # whole frames
+
+
+def test_spec_json_is_the_runspecs_simulated_part_and_a_foreign_key_writes_nothing(tmp_path):
+    """``spec.json`` beside a run's shards is written through the RunSpec (shards.write_spec ->
+    runspec.simulated): the run's fields but the analysis's (runspec.NOT_SIMULATED), the same dict the
+    shards' cache key stands for; a spec with a key no run has is refused before anything is written."""
+    from replicate import scenarios, shards, simio
+
+    spec = next(iter(PLAN["experiments"].values()))
+    run = RunSpec.from_dict(spec)
+    shards.write_spec(scenarios.sim_spec(spec), tmp_path / "k" / "shard0.npz")
+    written = json.loads((tmp_path / "k" / "spec.json").read_text())
+    assert written == json.loads(json.dumps(run.simulated())) and "burn_in_s" not in written
+    assert (tmp_path / "k" / "spec.json").read_text() == simio.spec_text(scenarios.sim_spec(spec))
+    with pytest.raises(ValueError, match="unknown key.*'lanse'"):
+        shards.write_spec(dict(scenarios.sim_spec(spec), lanse=4), tmp_path / "bad" / "shard0.npz")
+    assert not (tmp_path / "bad").exists()

@@ -122,7 +122,11 @@ def _key(path) -> str:
 
 @functools.lru_cache(maxsize=1)
 def _base_schema() -> dict:
-    return yaml.load(SCHEMA.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    doc = yaml.load(SCHEMA.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    # a chamber's shape: one of the shape modules' config shapes (replicate.shapes.SPECS), so that a new
+    # shape is declared in its own module only
+    doc["properties"]["chambers"]["additionalProperties"]["properties"]["shape"] = {"enum": list(shapes.SPECS)}
+    return doc
 
 
 def base_schema() -> dict:

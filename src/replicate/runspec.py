@@ -13,6 +13,9 @@ from dataclasses import dataclass, fields
 
 #: how the rods start where a spec names no ``start`` (``replicate.dynamics.STARTS``)
 DEFAULT_START = "uniform"
+#: the fields of a run its shards do not depend on (analysis settings a spec carries): not part of
+#: what a shard cache key stands for (``replicate.scenarios.sim_key``), nor of ``spec.json``
+NOT_SIMULATED = ("burn_in_s",)
 
 
 def model_params(m: dict, Pe: float, v_r: float | None, fluct: bool) -> dict:
@@ -100,6 +103,22 @@ class RunSpec:
                 f"run spec {d.get('name')!r}: {got}, allowed: the keys {', '.join(names)} (start optional)"
             )
         return cls(**d)
+
+    def simulated(self) -> dict:
+        """What the run's shards depend on: :meth:`as_dict` without :data:`NOT_SIMULATED` (the content
+        of ``spec.json`` beside the shards, and what the shards' cache key stands for)."""
+        return {k: v for k, v in self.as_dict().items() if k not in NOT_SIMULATED}
+
+
+def simulated(spec: dict) -> dict:
+    """What the shards of the run of spec dict ``spec`` (:meth:`RunSpec.as_dict`'s, or that without
+    :data:`NOT_SIMULATED`) depend on: :meth:`RunSpec.simulated`'s dict, the keys in ``spec``'s order.
+    A key unknown or missing is refused (ValueError naming it)."""
+    full = dict(spec)
+    for k in NOT_SIMULATED:
+        full.setdefault(k, None)  # not simulated: only its presence is checked by from_dict
+    RunSpec.from_dict(full)
+    return {k: v for k, v in spec.items() if k not in NOT_SIMULATED}
 
 
 def make(

@@ -32,6 +32,7 @@ import json
 import re
 from dataclasses import dataclass
 
+from . import runspec
 from .base import ROOT, ConfigError, differences, merge, read_yaml, safe_name_error
 
 #: The root folder of the default reading, and of scenario ``name``
@@ -42,8 +43,6 @@ def root(name: str | None) -> str:
     return DEFAULT_ROOT if name is None else f"{DEFAULT_ROOT}/scenarios/{name}"
 
 
-#: Keys of a run's spec that its shards do not depend on (analysis settings carried in the spec)
-_NOT_SIMULATED = ("burn_in_s",)
 #: The analysis keys the observables and stays depend on (the rest only enter the fits): an analysis
 #: cache key's ingredients, defined here (the planner's floor, no numerics) and used by replicate.analysis
 ANALYSIS_KEYS = ("d_c_mm", "sample_interval_s", "contact_rule", "stay_end_rule", "min_exit_s", "burn_in_s")
@@ -59,8 +58,9 @@ def _readable(name: str) -> str:
 
 
 def sim_spec(spec: dict) -> dict:
-    """What a run's shards depend on: its spec without the analysis settings it carries."""
-    return {k: v for k, v in spec.items() if k not in _NOT_SIMULATED}
+    """What a run's shards depend on: its spec without the analysis settings it carries
+    (:func:`replicate.runspec.simulated`, which refuses a key no run has)."""
+    return runspec.simulated(spec)
 
 
 def sim_key(spec: dict) -> str:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import dynamics, geometry, kernel_cache, lifeline, simio
+from . import dynamics, geometry, kernel_cache, lifeline, runspec, simio
 from .seeds import shard_seed
 from .simio import save_npz
 
@@ -25,8 +25,10 @@ def model_from_spec(spec: dict) -> dynamics.RodModel:
 
 
 def write_spec(spec: dict, shard_path) -> None:
-    """The run's spec as ``spec.json`` beside its shard ``shard_path`` (:func:`replicate.simio.write_spec`)."""
-    simio.write_spec(spec, Path(shard_path).parent)
+    """The run's spec as ``spec.json`` beside its shard ``shard_path``: what its shards depend on,
+    through :func:`replicate.runspec.simulated` (a key no run has is refused before anything is written;
+    :func:`replicate.simio.write_spec` writes it)."""
+    simio.write_spec(runspec.simulated(spec), Path(shard_path).parent)
 
 
 def run_shard(spec: dict, shard: int, out_path, log=print) -> dict:

@@ -57,7 +57,8 @@ properties:
       additionalProperties: false
       required: [shape]
       properties:
-        shape: {enum: [circle, square, lshape, polygon]}
+        # the allowed shapes are the shape modules' (replicate.shapes.SPECS), filled in by replicate.config
+        shape: {type: string}
         size_mm: {$ref: "#/definitions/pos"}
         vertices:
           type: array

@@ -3,7 +3,8 @@ each primitive of :mod:`replicate.walls`): :data:`SHAPES`, kind -> the shape's m
 :class:`replicate.geometry.Chamber` asks what differs between shapes; :data:`SPECS`, a config
 ``shape`` -> the builder of a Chamber's fields from its spec (``from_spec``).
 
-A shape's module has KIND, SPECS and the functions of a chamber listed in :data:`QUERIES`.
+A shape's module has KIND, SPECS and the functions of a chamber listed in :data:`QUERIES`; the config
+schema's allowed ``chambers.*.shape`` values are the keys of :data:`SPECS` (filled in by replicate.config).
 """
 from __future__ import annotations
 
