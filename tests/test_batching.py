@@ -1,5 +1,6 @@
 """The job batching (replicate.batching): which runs share a job, which go first (issue 26)."""
 from replicate import batching
+from replicate.plan import Plan, StudyPlan
 
 
 def spec(n_shards=1, lanes=1, duration=1000.0, dt=0.005):
@@ -78,7 +79,7 @@ def caches(plans, analysis):
     specs, analyses, simkey, anakey = {}, {}, {}, {}
     for root, plan in plans.items():
         simkey[root], anakey[root] = {}, {}
-        for e, spec in plan["experiments"].items():
+        for e, spec in plan.experiments.items():
             k = scenarios.sim_key(spec)
             specs.setdefault(k, scenarios.sim_spec(spec))
             simkey[root][e] = k
@@ -105,8 +106,8 @@ def small_plan():
         "experiments": {"default": default, "si": dict(default), "dt1": {"main": "d13", "dl": "ddl", "circle": "dc"}},
     }
     targets = {"f1": ["a", "b", "c", None], "f2": ["c", "L", "sq13"]}
-    plan = {"experiments": exps, "targets": targets, "frames": {"f1": ["fr"]}}
-    plans = {"results": dict(plan, sensitivity=sens)}
+    study = StudyPlan(**sens)
+    plans = {"results": Plan(experiments=exps, targets=targets, roles={}, frames={"f1": ["fr"]}, sensitivity=study)}
     specs, analyses, simkey, anakey = caches(plans, {"results": AN})
     groups = [{"name": "s0", "runs": [{"x1": run("x1"), "x2": run("x2")}]}]
     args = (simkey, anakey, specs, analyses, groups, [0.1, 1e-3])
@@ -165,8 +166,8 @@ def test_only_results_batches_the_studys_runs():
         "variants": {"default": {"choice": "default", "analysis": AN}, "dt1": {"choice": "protocol", "analysis": AN}},
         "experiments": {"default": default, "dt1": {"main": "d13", "dl": "ddl", "circle": "dcirc"}},
     }
-    results = {"experiments": exps, "targets": {"f1": ["sq13"]}, "frames": {}, "sensitivity": sens}
-    scen = {"experiments": {"a": run("a"), "b": run("b")}, "targets": {"f1": ["a"]}, "frames": {"f1": ["b"]}}
+    results = Plan(experiments=exps, targets={"f1": ["sq13"]}, roles={}, frames={}, sensitivity=StudyPlan(**sens))
+    scen = Plan(experiments={"a": run("a"), "b": run("b")}, targets={"f1": ["a"]}, roles={}, frames={"f1": ["b"]})
     plans = {"results": results, "results/scenarios/s": scen}
     specs, analyses, simkey, anakey = caches(plans, {r: AN for r in plans})
     lay = batching.layout(plans, "results/scenarios/s", "results", ["f1"], simkey, anakey, specs, analyses, [])

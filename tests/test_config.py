@@ -23,7 +23,7 @@ def bad(edit):
 def test_default_config_is_valid_and_plans_every_target():
     cfg = checker.load(BASE)
     p = plan.plan(cfg)
-    assert set(p["targets"]) == {
+    assert set(p.targets) == {
         "fig2d",
         "fig3b",
         "fig3cd",
@@ -40,7 +40,7 @@ def test_default_config_is_valid_and_plans_every_target():
         "movies",
     }
     # the Pe = 13 square run is shared, not duplicated
-    assert "square_pe13" in p["targets"]["fig5"] and "sweep_pe13" not in p["experiments"]
+    assert "square_pe13" in p.targets["fig5"] and "sweep_pe13" not in p.experiments
 
 
 def test_wrong_type():
@@ -135,7 +135,7 @@ def test_circle_of_the_sensitivity_study_needs_two_rods():
 
 
 def test_layout_reaches_the_plan_and_keeps_the_rod_time():
-    e = plan.plan(checker.load(BASE))["experiments"]["square_pe13"]
+    e = plan.plan(checker.load(BASE)).experiments["square_pe13"]
     assert (e["n_shards"], e["lanes"]) == (1, 16)
     # the analysed rod-time of the earlier 8 x 25000 s shards (burn-in 200 s each)
     assert e["n_shards"] * e["lanes"] * (e["shard_duration_s"] - e["burn_in_s"]) == 8 * (25000.0 - 200.0)
@@ -348,8 +348,8 @@ def test_a_role_naming_a_folded_run_gets_the_run_it_was_folded_into():
     raw["experiments"]["copy13"] = dict(raw["experiments"]["square_pe13"], lanes=2, shard_duration_s=1000.0)
     raw["targets"]["fig9"]["roles"]["rigid"] = "copy13"
     p = plan.plan(checker.load(raw), sensitivity=False)
-    assert "copy13" not in p["experiments"] and p["roles"]["fig9"]["rigid"] == "square_pe13"
-    assert p["targets"]["fig9"][0] == "square_pe13"
+    assert "copy13" not in p.experiments and p.roles["fig9"]["rigid"] == "square_pe13"
+    assert p.targets["fig9"][0] == "square_pe13"
 
 
 def test_an_override_removes_an_entry_with_null():
@@ -418,5 +418,5 @@ def test_an_unbuildable_scenario_does_not_block_results_through_the_sensitivity_
     over = {"scenarios": {"coarse": "tests/protocols/coarse_step.yaml"}, "sensitivity": {"scenarios": None}}
     r = checker.resolve_all(merge(BASE, over), BASE)
     assert "coarse" in r.unbuildable and list(r.plans)[0] == "results"
-    variants = r.plans["results"]["sensitivity"]["variants"]
+    variants = r.plans["results"].sensitivity.variants
     assert "protocol_coarse" not in variants and "protocol_converged" in variants

@@ -158,8 +158,8 @@ def test_every_drawn_override_is_accepted_or_refused_by_name(drawn):
         event("refused")
         return
     event("accepted")
-    assert r.plans[r.active]["experiments"], "accepted, but plans no run"
-    for spec in r.plans[r.active]["experiments"].values():
+    assert r.plans[r.active].experiments, "accepted, but plans no run"
+    for spec in r.plans[r.active].experiments.values():
         assert all(math.isfinite(float(spec[k])) for k in ("shard_duration_s", "record_interval_s")), spec
     if BUILD:
         _build(over)

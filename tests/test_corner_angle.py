@@ -67,7 +67,7 @@ def _plan():
 
 def test_plan_reuses_the_square_runs_and_keeps_vertex_starts_apart():
     p = _plan()
-    r = p["roles"]["corner_angle"]
+    r = p.roles["corner_angle"]
     sides, pes = BASE["targets"]["corner_angle"]["sides"], BASE["targets"]["corner_angle"]["Pe"]
     assert len(r["angles"]) == len(sides) * len(pes)
     at90 = [r["angles"][k * len(sides) + sides.index(4)] for k in range(len(pes))]
@@ -76,13 +76,13 @@ def test_plan_reuses_the_square_runs_and_keeps_vertex_starts_apart():
     f_dt = BASE["targets"]["corner_angle"]["noise"]["D_t_factors"]
     assert r["noise_dt"][f_dt.index(1.0)] == "square_pe13"
     for e in r["vertex_dt0"] + r["vertex_dt1"]:
-        assert p["experiments"][e]["start"] == "vertex"
+        assert p.experiments[e]["start"] == "vertex"
     # a vertex start at the main run's physics is still its own run
     assert r["vertex_dt1"][sides.index(4)] != "square_pe13"
-    zero = p["experiments"][r["noise_dt"][f_dt.index(0.0)]]["model"]
+    zero = p.experiments[r["noise_dt"][f_dt.index(0.0)]]["model"]
     assert zero["D_t"] == 0.0 and zero["D_r"] == pytest.approx(1.74 / (13 * 15.0))
     g = BASE["targets"]["corner_angle"]["noise"]["D_r_factors"]
-    dr4 = p["experiments"][r["noise_dr"][g.index(4.0)]]["model"]
+    dr4 = p.experiments[r["noise_dr"][g.index(4.0)]]["model"]
     assert dr4["D_r"] == pytest.approx(4 * 1.74 / (13 * 15.0)) and dr4["D_t"] == pytest.approx(1.74 * 15.0 / 52)
 
 
@@ -127,9 +127,9 @@ def test_a_square_chamber_that_is_not_the_40_mm_square_is_not_reused(edit):
     edit(cfg)
     p = plan.plan(checker.load(cfg))
     t = cfg["targets"]["corner_angle"]
-    name = p["roles"]["corner_angle"]["angles"][t["sides"].index(4) + len(t["sides"]) * t["Pe"].index(13.0)]
+    name = p.roles["corner_angle"]["angles"][t["sides"].index(4) + len(t["sides"]) * t["Pe"].index(13.0)]
     assert name == "ngon4_pe13"
-    ch = geometry.from_spec(p["experiments"][name]["chamber"])
+    ch = geometry.from_spec(p.experiments[name]["chamber"])
     np.testing.assert_allclose(np.hypot(*(np.roll(ch.vertices, -1, 0) - ch.vertices).T), t["side_mm"], rtol=1e-12)
 
 

@@ -26,13 +26,13 @@ def test_every_sliding_realisation_meets_every_wall_rule():
 def test_its_runs_start_at_the_vertex_without_translational_noise_at_every_dt():
     p = plan.plan(checker.load(copy.deepcopy(BASE)))
     t = BASE["targets"]["corner_escapes"]
-    runs = p["roles"]["corner_escapes"]["escapes"]
+    runs = p.roles["corner_escapes"]["escapes"]
     assert len(runs) == 9 * len(t["dt_s"])
     for name in runs:
-        spec = p["experiments"][name]
+        spec = p.experiments[name]
         assert spec["start"] == "vertex" and spec["model"]["D_t"] == 0.0 and spec["lanes"] >= 256
-    assert sorted({p["experiments"][n]["model"]["dt"] for n in runs}) == sorted(t["dt_s"])
-    dflt = p["experiments"][p["roles"]["corner_escapes"]["default_Dt"]]
+    assert sorted({p.experiments[n]["model"]["dt"] for n in runs}) == sorted(t["dt_s"])
+    dflt = p.experiments[p.roles["corner_escapes"]["default_Dt"]]
     assert dflt["model"]["D_t"] > 0
 
 

@@ -41,7 +41,7 @@ def same(a: dict, b: dict) -> bool:
 
 
 def test_every_planned_spec_is_a_runspec_unchanged():
-    specs = list(PLAN["experiments"].values())
+    specs = list(PLAN.experiments.values())
     assert len(specs) > 100
     for spec in specs:
         again = RunSpec.from_dict(spec).as_dict()
@@ -79,8 +79,8 @@ def test_the_constructor_builds_the_dict_the_plan_built():
                            length_fluctuations=e["length_fluctuations"], n_shards=e["n_shards"],
                            duration_s=e["shard_duration_s"], record_interval_s=e["record_interval_s"],
                            lanes=e["lanes"]).as_dict()
-        if name in PLAN["experiments"]:
-            assert same(got, PLAN["experiments"][name]), name
+        if name in PLAN.experiments:
+            assert same(got, PLAN.experiments[name]), name
 
 
 def test_as_dict_is_a_copy():
@@ -123,16 +123,16 @@ def test_the_add_figures_receive_takes_keywords_only(monkeypatch):
     sq = CFG["chambers"]["square40"]
     with pytest.raises(TypeError):
         add("x_pe13", sq, 13.0, None, False, 1, 1000.0, 1.0)
-    main = next(n for n, s in planned["experiments"].items() if s["Pe"] == 13.0 and s["chamber"] == sq
+    main = next(n for n, s in planned.experiments.items() if s["Pe"] == 13.0 and s["chamber"] == sq
                 and s["model"]["D_l"] == 0.0 and "start" not in s)
-    o = planned["experiments"][main]
+    o = planned.experiments[main]
     # the same physics with no more rod-time: the earlier run is reused, under its own name
     assert add("x_pe13", chamber=sq, Pe=13.0, length_fluctuations=False, n_shards=1, lanes=1,
                duration_s=o["shard_duration_s"], record_interval_s=o["record_interval_s"]) == main
 
 
 def test_from_dict_refuses_an_unknown_or_missing_key():
-    spec = dict(next(iter(PLAN["experiments"].values())))
+    spec = dict(next(iter(PLAN.experiments.values())))
     with pytest.raises(ValueError, match="unknown key.*'v_r_mm_s'"):
         RunSpec.from_dict(dict(spec, v_r_mm_s=6.9))
     del spec["seed"]
@@ -157,7 +157,7 @@ def test_spec_json_is_the_runspecs_simulated_part_and_a_foreign_key_writes_nothi
     shards' cache key stands for; a spec with a key no run has is refused before anything is written."""
     from replicate import scenarios, shards, simio
 
-    spec = next(iter(PLAN["experiments"].values()))
+    spec = next(iter(PLAN.experiments.values()))
     run = RunSpec.from_dict(spec)
     shards.write_spec(scenarios.sim_spec(spec), tmp_path / "k" / "shard0.npz")
     written = json.loads((tmp_path / "k" / "spec.json").read_text())
@@ -166,3 +166,15 @@ def test_spec_json_is_the_runspecs_simulated_part_and_a_foreign_key_writes_nothi
     with pytest.raises(ValueError, match="unknown key.*'lanse'"):
         shards.write_spec(dict(scenarios.sim_spec(spec), lanse=4), tmp_path / "bad" / "shard0.npz")
     assert not (tmp_path / "bad").exists()
+
+
+def test_the_plan_is_a_frozen_record_read_by_name():
+    """plan.plan returns a Plan (experiments, targets, roles, frames, and the study as a StudyPlan), frozen."""
+    assert isinstance(PLAN, plan.Plan) and isinstance(PLAN.sensitivity, plan.StudyPlan)
+    assert [f.name for f in dataclasses.fields(PLAN)] == ["experiments", "targets", "roles", "frames", "sensitivity"]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        PLAN.experiments = {}
+    study = PLAN.sensitivity
+    assert "default" in study.variants and set(study.experiments) == set(study.variants)
+    assert plan.plan(copy.deepcopy(CFG), sensitivity=False).sensitivity == plan.StudyPlan()
+    assert set(PLAN.targets) == set(PLAN.roles) == set(figures.REGISTRY)

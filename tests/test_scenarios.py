@@ -28,7 +28,7 @@ def jobs(out: str) -> set[str]:
 # ---------------------------------------------------------------------- keys and resolution
 def _spec():
     cfg = checker.load(BASE)
-    return plan.plan(cfg, sensitivity=False)["experiments"]["square_pe13"], cfg
+    return plan.plan(cfg, sensitivity=False).experiments["square_pe13"], cfg
 
 
 def test_the_analysis_keys_are_one_list_of_analysis_settings():

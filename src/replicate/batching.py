@@ -219,12 +219,12 @@ class Layout:
         return out
 
 
-def _sensitivity(sens: dict, default_exps: dict, default_simkey: dict, analyses: dict) -> dict:
+def _sensitivity(sens, default_exps: dict, default_simkey: dict, analyses: dict) -> dict:
     """The sensitivity study's runs and analyses: each (variant, run) is the run under the variant's
     analysis choices, keyed like every analysis (shared with any scenario that needs the same)."""
     runs, akey, new = {}, {}, {}
-    for v, variant in sens["variants"].items():
-        roles = sens["experiments"][v]
+    for v, variant in sens.variants.items():
+        roles = sens.experiments[v]
         runs[v] = tuple(sorted(set([roles["main"], roles["dl"], roles["circle"]] + list(roles.get("sweep", [])))))
         an = {k: variant["analysis"][k] for k in scenarios.ANALYSIS_KEYS}  # what the key stands for only
         for e in runs[v]:
@@ -232,12 +232,12 @@ def _sensitivity(sens: dict, default_exps: dict, default_simkey: dict, analyses:
             if a not in analyses and a not in new:
                 new[a] = {"spec": default_exps[e], "analysis": dict(an), "sim": default_simkey[e]}
             akey[(v, e)] = a
-    shared = tuple(v for v, r in sens["experiments"].items() if r == sens["experiments"]["default"])
-    own = tuple(v for v in sens["variants"] if v not in shared)
+    shared = tuple(v for v, r in sens.experiments.items() if r == sens.experiments["default"])
+    own = tuple(v for v in sens.variants if v not in shared)
     return {"runs": runs, "akey": akey, "new": new, "shared": shared, "own": own}
 
 
-def _sensitivity_jobs(sens: dict, s: dict, root_akeys: set, cost) -> dict:
+def _sensitivity_jobs(sens, s: dict, root_akeys: set, cost) -> dict:
     """The study's analyses that nothing else makes, in groups, one job each (the default runs'
     re-analyses by run, its frames read once for every re-analysis variant; a variant's own runs by
     variant), and its points (fits only) in four jobs, the imports paid four times instead of once
@@ -245,7 +245,7 @@ def _sensitivity_jobs(sens: dict, s: dict, root_akeys: set, cost) -> dict:
     scaling as 1 / sampling interval: measured 21 s for the 0.1 s sampling), the variants with runs
     of their own alternately."""
     by_run, claimed = {}, set()  # a run -> its analyses that nothing else makes, in the order of the variants
-    for v in sens["variants"]:
+    for v in sens.variants:
         for e in s["runs"][v]:
             a = s["akey"][(v, e)]
             if a in root_akeys or a in claimed:
@@ -253,7 +253,7 @@ def _sensitivity_jobs(sens: dict, s: dict, root_akeys: set, cost) -> dict:
             by_run.setdefault(("own" if v in s["own"] else "default", e), []).append(a)
             claimed.add(a)
     groups = sensitivity_analysis_groups(by_run, cost)
-    ra, rb = two_bins(list(s["shared"]), lambda v: 1.0 + 1.0 / sens["variants"][v]["analysis"]["sample_interval_s"])
+    ra, rb = two_bins(list(s["shared"]), lambda v: 1.0 + 1.0 / sens.variants[v]["analysis"]["sample_interval_s"])
     batches = {"reanalysis_a": ra, "reanalysis_b": rb, "own_a": list(s["own"][0::2]), "own_b": list(s["own"][1::2])}
     batches = {k: tuple(v) for k, v in batches.items() if v}
     files = {}
@@ -282,14 +282,14 @@ def layout(
     key -> its spec, every root's), ``analyses`` (analysis key -> {spec, analysis, sim}, every
     root's), ``screening_groups`` (replicate.readings.screening_groups) and ``dt_values`` (the
     default reading's dt choice values: the study's finest step).  A pure function of them."""
-    plan, sens = plans[active], plans[default_root]["sensitivity"]
-    default_exps = plans[default_root]["experiments"]
-    runs_of = {r: {t: [e for e in plans[r]["targets"][t] if e is not None] for t in targets} for r in plans}
+    plan, sens = plans[active], plans[default_root].sensitivity
+    default_exps = plans[default_root].experiments
+    runs_of = {r: {t: [e for e in plans[r].targets[t] if e is not None] for t in targets} for r in plans}
     s = _sensitivity(sens, default_exps, simkey[default_root], analyses)
     # simulations: the study's runs are batched where results/ is built
-    sens_sims = {v: list(s["runs"][v]) for v in sens["variants"]} if active == default_root else {}
+    sens_sims = {v: list(s["runs"][v]) for v in sens.variants} if active == default_root else {}
     own = list(s["own"]) if sens_sims else []
-    sim_batches = simulation_batches(runs_of[active], plan["frames"], sens_sims, own, plan["experiments"])
+    sim_batches = simulation_batches(runs_of[active], plan.frames, sens_sims, own, plan.experiments)
     batch_keys = {b: tuple(simkey[active][e] for e in es) for b, es in sim_batches.items()}
     screen = {g["name"]: [spec for runs in g["runs"] for spec in runs.values()] for g in screening_groups}
     screen_keys = {g: tuple(scenarios.sim_key(x) for x in sp) for g, sp in screen.items()}
@@ -311,12 +311,12 @@ def layout(
     points = {
         v: {
             "name": v,
-            "variant": sens["variants"][v],
-            "roles": sens["experiments"][v],
+            "variant": sens.variants[v],
+            "roles": sens.experiments[v],
             "specs": {e: default_exps[e] for e in s["runs"][v]},
             "analyses": {e: ANALYSIS_FILE.format(s["akey"][(v, e)]) for e in s["runs"][v]},
         }
-        for v in sens["variants"]
+        for v in sens.variants
     }
     return Layout(
         single=tuple(sorted(set(specs) - taken - set(long))),
@@ -329,10 +329,10 @@ def layout(
         single_analyses=tuple(sorted(set(all_an) - not_single)),
         analysis_batches=_frozen({b: tuple(ks) for b, ks in a_batches.items()}),
         sens_analysis_groups=_frozen(sj["groups"]),
-        sens_variants=tuple(sens["variants"]),
+        sens_variants=tuple(sens.variants),
         sens_shared=s["shared"],
         sens_own=s["own"],
-        sens_protocols=tuple(v for v, variant in sens["variants"].items() if variant["choice"] == "protocol"),
+        sens_protocols=tuple(v for v, variant in sens.variants.items() if variant["choice"] == "protocol"),
         sens_runs=_frozen(s["runs"]),
         sens_akey=_frozen(s["akey"]),
         sens_new_analyses=_frozen(s["new"]),

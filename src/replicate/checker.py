@@ -216,7 +216,7 @@ def main(argv: list[str] | None = None) -> int:
         for n, why in r.unbuildable.items()
     )
     print(
-        f"valid: {', '.join(map(str, files))} -> {r.active}: {len(p['experiments'])} runs for {len(p['targets'])} "
+        f"valid: {', '.join(map(str, files))} -> {r.active}: {len(p.experiments)} runs for {len(p.targets)} "
         f"targets{left}"
     )
     return 0

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass, field
 
 from . import choices, figures, runspec
 from .base import ROOT, RUN_NAME_MAX, ConfigError, differences, merge, multiple, read_yaml, safe_name_error
@@ -27,16 +28,38 @@ def _physics_key(spec: dict) -> str:
     return json.dumps(key, sort_keys=True)
 
 
-def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dict:
-    """Every simulation the targets need and which target uses which.
+@dataclass(frozen=True, kw_only=True)
+class StudyPlan:
+    """The sensitivity study's part of a plan (empty in a named scenario's plan, whose study is not built)."""
 
-    Returns ``{"experiments": name -> spec (chamber, model, shards, durations, Pe, seed),
-    "targets": target -> the experiments it analyses (None where a run is impossible),
-    "roles": target -> role -> experiment (or list), "frames": target -> experiments read as frames,
-    "sensitivity": {"variants", "experiments"}}`` (empty without ``sensitivity``: a named scenario's
-    plan, whose sensitivity study is not built).  ``skip_scenarios``: declared scenarios the study
-    leaves out (those that cannot be built, replicate.checker.resolve_all), so that one never blocks
-    results/ through its sensitivity runs.
+    variants: dict = field(default_factory=dict)
+    """variant -> what it changes: ``choice``, ``label``, its ``analysis`` section (:func:`sensitivity_variants`)."""
+    experiments: dict = field(default_factory=dict)
+    """variant -> role (``main``, ``dl``, ``circle``, ``sweep``) -> its run (:func:`sensitivity_experiments`)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Plan:
+    """Every simulation the targets need and which target uses which (what :func:`plan` returns)."""
+
+    experiments: dict
+    """run name -> its spec dict (:meth:`replicate.runspec.RunSpec.as_dict`: chamber, model, shards,
+    durations, Pe, seed)."""
+    targets: dict
+    """target -> the runs it analyses, in its roles' order (None where a run is impossible)."""
+    roles: dict
+    """target -> role -> run (or a list of runs)."""
+    frames: dict
+    """target -> the runs whose frames it reads (only the targets that read frames)."""
+    sensitivity: StudyPlan = field(default_factory=StudyPlan)
+    """The sensitivity study's variants and runs."""
+
+
+def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Plan:
+    """Every simulation the targets need and which target uses which: a :class:`Plan` (its study
+    empty without ``sensitivity``: a named scenario's plan, whose sensitivity study is not built).
+    ``skip_scenarios``: declared scenarios the study leaves out (those that cannot be built,
+    replicate.checker.resolve_all), so that one never blocks results/ through its sensitivity runs.
     """
     out: dict[str, dict] = {}
     by_physics: dict[str, list] = {}
@@ -111,13 +134,13 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> dic
     asked_by[0] = "sensitivity"
     variants = sensitivity_variants(cfg, skip_scenarios) if sensitivity else {}
     sens = {name: sensitivity_experiments(cfg, name, v, add) for name, v in variants.items()}
-    result = {
-        "experiments": out,
-        "targets": targets,
-        "roles": roles,
-        "frames": frames,
-        "sensitivity": {"variants": variants, "experiments": sens},
-    }
+    result = Plan(
+        experiments=out,
+        targets=targets,
+        roles=roles,
+        frames=frames,
+        sensitivity=StudyPlan(variants=variants, experiments=sens),
+    )
     msgs = clashes + figures.role_errors(cfg, roles, out, folded) + _plan_errors(cfg, result, origins)
     if msgs:
         raise ConfigError("invalid configuration (in the runs it generates):\n  " + "\n  ".join(dict.fromkeys(msgs)))
@@ -131,7 +154,7 @@ MAX_SHARD_BYTES = 4 * 2**30
 MAX_RUN_BYTES = 8 * 2**30
 
 
-def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
+def _plan_errors(cfg: dict, plan_: Plan, origins: dict) -> list[str]:
     """Every run the plan generates (targets' sweeps, the sensitivity study, protocols) checked as a
     named experiment is: a valid model, frames a whole number of time steps, a duration a whole
     number of frames and longer than the burn-in, and every sampling interval that analyses it a
@@ -139,14 +162,14 @@ def _plan_errors(cfg: dict, plan_: dict, origins: dict) -> list[str]:
 
     # the figure targets analyse their runs at the config's sampling interval; a sensitivity
     # variant (or protocol) its own runs at its own (trajectory runs are read as frames only)
-    analysed = {e for es in plan_["targets"].values() for e in es if e}
-    sampling = {e: ({cfg["analysis"]["sample_interval_s"]} if e in analysed else set()) for e in plan_["experiments"]}
-    for name, roles in plan_["sensitivity"]["experiments"].items():
-        si = plan_["sensitivity"]["variants"][name]["analysis"]["sample_interval_s"]
+    analysed = {e for es in plan_.targets.values() for e in es if e}
+    sampling = {e: ({cfg["analysis"]["sample_interval_s"]} if e in analysed else set()) for e in plan_.experiments}
+    for name, roles in plan_.sensitivity.experiments.items():
+        si = plan_.sensitivity.variants[name]["analysis"]["sample_interval_s"]
         for e in [roles["main"], roles["dl"], roles["circle"]] + list(roles.get("sweep", [])):
             sampling[e].add(si)
     msgs = []
-    for e, spec in plan_["experiments"].items():
+    for e, spec in plan_.experiments.items():
         where = f"run {e!r} (from {origins[e]})"
         try:
             RodModel(**spec["model"]).validate()

@@ -42,7 +42,7 @@ if workflow.is_main_process and SCEN.announced:
 SPECS, ANALYSES, SIMKEY, ANAKEY = {}, {}, {}, {}
 for _root, _plan in PLANS.items():
     SIMKEY[_root], ANAKEY[_root] = {}, {}
-    for _e, _spec in _plan["experiments"].items():
+    for _e, _spec in _plan.experiments.items():
         _k = rscen.sim_key(_spec)
         SPECS.setdefault(_k, rscen.sim_spec(_spec))
         SIMKEY[_root][_e] = _k
@@ -51,18 +51,18 @@ for _root, _plan in PLANS.items():
         _an = {k: CFGS[_root]["analysis"][k] for k in rscen.ANALYSIS_KEYS}
         ANALYSES.setdefault(_a, {"spec": _spec, "analysis": _an, "sim": _k})
         ANAKEY[_root][_e] = _a
-EXPERIMENTS = PLAN["experiments"]
-TARGET_EXPERIMENTS = PLAN["targets"]
+EXPERIMENTS = PLAN.experiments
+TARGET_EXPERIMENTS = PLAN.targets
 #: every figure target, its report section and caption: from the registry (src/replicate/figures)
 TARGETS = list(figures.REGISTRY)
 #: the targets all_figures builds, the scorecard scores and the reports show (a target with
 #: IN_ALL_FIGURES = False is built only by name: snakemake corner_escapes)
 FIGURE_TARGETS = figures.ALL_FIGURES
 #: root -> target -> its caption, with the chamber and Pe of that root's runs (figures.caption)
-CAPTIONS = {
-    _root: {t: figures.caption(t, figures.conditions(_plan["roles"].get(t, {}), _plan["experiments"])) for t in TARGETS}
-    for _root, _plan in PLANS.items()
-}
+CAPTIONS = {}
+for _root, _plan in PLANS.items():
+    _conditions = {t: figures.conditions(_plan.roles.get(t, {}), _plan.experiments) for t in TARGETS}
+    CAPTIONS[_root] = {t: figures.caption(t, c) for t, c in _conditions.items()}
 REPORT_SECTIONS = {}
 for _t in FIGURE_TARGETS:
     REPORT_SECTIONS.setdefault(figures.REGISTRY[_t].SECTION, []).append(_t)
@@ -110,7 +110,7 @@ PLOT_SRC = {t: sources("plot.py", DRAWINGS / f"{t}.py", skip_figures=True) + [st
 
 
 def shards_of(experiment, root=ACTIVE):
-    spec = PLANS[root]["experiments"][experiment]
+    spec = PLANS[root].experiments[experiment]
     return [f"results/sim/{SIMKEY[root][experiment]}/shard{k}.npz" for k in range(spec["n_shards"])]
 
 
@@ -119,4 +119,4 @@ def analysis_of(experiment, root=ACTIVE):
 
 
 def target_experiments(target, root=ACTIVE):
-    return [e for e in PLANS[root]["targets"][target] if e is not None]
+    return [e for e in PLANS[root].targets[target] if e is not None]

@@ -7,8 +7,8 @@ import json
 def measure_inputs(wildcards):
     t, root = wildcards.target, wildcards.root
     ins = {"analyses": [analysis_of(e, root) for e in target_experiments(t, root)], "src": MEASURE_SRC[t]}
-    if t in PLANS[root]["frames"]:  # trajectories are drawn from the first rod's frames of these runs
-        ins["frames"] = [shards_of(e, root)[0] for e in PLANS[root]["frames"][t]]
+    if t in PLANS[root].frames:  # trajectories are drawn from the first rod's frames of these runs
+        ins["frames"] = [shards_of(e, root)[0] for e in PLANS[root].frames[t]]
     if figures.REGISTRY[t].USES_KERNEL:  # runs the kernel itself: after the one compilation
         ins["compiled"] = "results/.kernels_compiled"
     return ins
@@ -22,10 +22,10 @@ def measure_params(target, root=ACTIVE):
         "target_config": cfg["targets"].get(target, {}),
         "analysis": cfg["analysis"],
         "model": cfg["model"],
-        "roles": plan["roles"][target],
-        "experiments": {e: plan["experiments"][e] for e in target_experiments(target, root) + plan["frames"].get(target, [])},
+        "roles": plan.roles[target],
+        "experiments": {e: plan.experiments[e] for e in target_experiments(target, root) + plan.frames.get(target, [])},
         "analysed": target_experiments(target, root),
-        "framed": plan["frames"].get(target, []),
+        "framed": plan.frames.get(target, []),
     }
 
 

@@ -24,7 +24,7 @@ DTS = (0.01, 0.005, 0.0025, 0.00125)
 
 def measure(seeds: int = 5, experiments=("square_pe13", "square_pe13_dl")) -> dict:
     cfg = checker.load(yaml.safe_load((config.ROOT / "config.yaml").read_text()))
-    runs = plan.plan(cfg)["experiments"]
+    runs = plan.plan(cfg).experiments
     out: dict = {}
     for exp in experiments:
         for dt in DTS:
