@@ -33,6 +33,33 @@ def test_job_time_by_rule_and_the_share_outside_the_kernel(tmp_path, capsys):
     assert "| simulation | 2 | 16.0 |" in out and "| all | 5 | 20.0 |" in out and "40.0 %" in out
 
 
+def test_the_start_up_floor_takes_each_jobs_imports_off_its_job_time(tmp_path, capsys, monkeypatch):
+    """``--startup``: a rule group's start-up is its script's top-level imports in a fresh interpreter
+    (the script's own work left out), times its jobs; the floor share is the kernel's share of the rest."""
+    b = tmp_path / "res" / "benchmarks"
+    _tsv(b / "simulate" / "r" / "shard0.tsv", 10.0)
+    _tsv(b / "plot" / "fig5.tsv", 3.0)
+    _tsv(b / "plot" / "fig7.tsv", 3.0)
+    logs = tmp_path / "res" / "logs" / "simulate"
+    logs.mkdir(parents=True)
+    (logs / "r.log").write_text("r shard 0: done in 6.00 s, 16 lanes\n")
+    scripts = tmp_path / "scripts"
+    scripts.mkdir()
+    (scripts / "simulate.py").write_text("import json\nimport time\ntime.sleep(30)\n")  # the sleep is work
+    (scripts / "plot.py").write_text("import os\nfrom pathlib import Path\nraise SystemExit(1)\n")
+    assert "sleep" not in bench.script_imports(scripts / "simulate.py")
+    monkeypatch.setattr(bench, "startup_seconds", lambda script, repeats: {"simulate.py": 1.0, "plot.py": 0.5}[
+        script.name] if bench.script_imports(script) else 99.0)
+    f = bench.startup_floor(str(tmp_path / "res"), scripts=scripts)
+    assert f["startup_per_job_s"] == {"simulation": 1.0, "plot_target": 0.5}
+    assert f["startup_s"] == 2.0 and f["job_s"] == 16.0
+    assert f["share_outside_kernel"] == pytest.approx(1 - 6.0 / 16.0)
+    assert f["floor_share"] == pytest.approx(1 - 6.0 / 14.0, abs=5e-4)  # rounded to 3 decimals
+    monkeypatch.undo()
+    real = bench.startup_seconds(scripts / "simulate.py", repeats=1)  # imports only: no 30 s sleep
+    assert 0.0 < real < 20.0
+
+
 def test_the_benchmark_runs_whole_at_a_tiny_size():
     """Issue 41: the benchmark crashed in its fast-route section after a kernel signature changed and
     nothing ran it; every section runs here, and its summary line is there and parses."""

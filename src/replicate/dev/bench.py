@@ -222,6 +222,85 @@ def workflow_time(results="results") -> dict:
     }
 
 
+#: each rule group's script (workflow/scripts/): what a job of the group starts by importing
+GROUP_SCRIPTS = {
+    "simulation": "simulate.py",
+    "sensitivity points": "sensitivity_point.py",
+    "measure_target": "measure.py",
+    "plot_target": "plot.py",
+    "render_movies": "render_movie.py",
+    "analyse_experiment, analyse_batch_*": "analyse.py",
+    "report_section, report_index": "report_section.py",
+    "sensitivity (summary and figures)": "sensitivity.py",
+    "compile_kernels": "compile_kernels.py",
+    "scorecard": "scorecard.py",
+}
+
+
+def script_imports(script) -> str:
+    """The top-level imports of a workflow script (and its ``matplotlib.use`` call), as source: what
+    a job of it runs before its own work."""
+    import ast
+    from pathlib import Path
+
+    src = Path(script).read_text()
+    keep = [n for n in ast.parse(src).body if isinstance(n, (ast.Import, ast.ImportFrom))
+            or (isinstance(n, ast.Expr) and "matplotlib.use" in ast.get_source_segment(src, n))]
+    return "\n".join(ast.get_source_segment(src, n) for n in keep)
+
+
+def startup_seconds(script, repeats: int = 3) -> float:
+    """The start-up cost of one job of ``script``: wall seconds of a fresh interpreter that imports
+    what Snakemake's script preamble imports (``snakemake.script``) and the script's own top-level
+    imports, then exits; the best of ``repeats``.  It leaves out what a job imports later (a fit's
+    scipy, imported where it is used) and, for a report, the notebook kernel's start."""
+    import subprocess
+    import sys
+
+    code = "import snakemake.script\n" + script_imports(script)
+    best = float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        subprocess.run([sys.executable, "-c", code], check=True)
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def startup_floor(results="results", scripts=None, repeats: int = 3) -> dict:
+    """:func:`workflow_time` with each rule group's start-up (:func:`startup_seconds` x its jobs)
+    and what the share outside the kernel would be if every job started for free: ``floor_share`` =
+    1 - kernel s / (job s - start-up s).  A lower bound on what shorter start-ups can buy."""
+    from pathlib import Path
+
+    from ..base import ROOT
+
+    scripts = Path(scripts) if scripts else ROOT / "workflow" / "scripts"
+    w = workflow_time(results)
+    per_job = {g: startup_seconds(scripts / f, repeats) for g, f in GROUP_SCRIPTS.items() if g in w["by_rule"]}
+    start_s = sum(per_job[g] * w["by_rule"][g]["jobs"] for g in per_job)
+    rest = w["job_s"] - start_s
+    return dict(
+        w,
+        startup_per_job_s={g: round(v, 3) for g, v in per_job.items()},
+        startup_s=round(start_s, 1),
+        floor_share=round(1.0 - w["inside_run_shard_s"] / rest, 3) if rest > 0 else float("nan"),
+    )
+
+
+def print_startup_floor(results: str, repeats: int) -> None:
+    f = startup_floor(results, repeats=repeats)
+    print("| rule | jobs | job s | start-up s per job | start-up s |\n|---|---|---|---|---|")
+    for k, v in f["by_rule"].items():
+        s = f["startup_per_job_s"].get(k)
+        cells = f"{s:.2f} | {s * v['jobs']:.1f}" if s is not None else "- | -"
+        print(f"| {k} | {v['jobs']} | {v['job_s']:.1f} | {cells} |")
+    print(
+        f"start-up {f['startup_s']:.1f} s of {f['job_s']:.1f} job-s; in the kernel {f['inside_run_shard_s']:.1f} s; "
+        f"share outside the kernel {100 * f['share_outside_kernel']:.1f} %, with every job starting for free "
+        f"{100 * f['floor_share']:.1f} %"
+    )
+
+
 def print_workflow_time(results: str) -> None:
     w = workflow_time(results)
     print("| rule | jobs | job s |\n|---|---|---|")
@@ -248,9 +327,18 @@ def main(argv=None) -> None:
         metavar="RESULTS",
         help="instead: job time by rule and the share outside the kernel of a built results folder",
     )
+    ap.add_argument(
+        "--startup",
+        metavar="RESULTS",
+        help="instead: --workflow's table with each rule's start-up cost (its script's imports in a fresh "
+        "interpreter, best of --repeats) and the share outside the kernel if every job started for free",
+    )
     a = ap.parse_args(argv)
     if a.workflow:
         print_workflow_time(a.workflow)
+        return
+    if a.startup:
+        print_startup_floor(a.startup, a.repeats)
         return
     chamber = geometry.square(40.0)
     model = dynamics.RodModel.from_peclet(a.pe, dt=a.dt)
