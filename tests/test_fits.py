@@ -538,3 +538,21 @@ def test_resampled_means_are_the_loop_of_single_resamples():
     loop = np.array([x[a.integers(0, len(x), len(x))].mean() for _ in range(300)])
     assert np.array_equal(fits.resampled_means(x, 300, b, chunk_values=50_000), loop)
     assert np.isnan(fits.resampled_means(np.zeros(0), 4, b)).all()
+
+
+def test_stay_mean_and_its_replicates_at_once_equal_the_two_calls():
+    """fits.survival.stay_mean_and_replicates (Fig. 5, the screening, the coarse-step scan) draws the
+    rod resamples once: its estimate and replicates equal stay_mean's and stay_mean_replicates', also
+    with censored stays, one rod, one stay or none."""
+    from replicate.fits import survival
+
+    rng = np.random.default_rng(3)
+    for _ in range(60):
+        n, k = int(rng.integers(0, 40)), int(rng.integers(1, 8))
+        tau, rod = np.round(rng.exponential(10.0, n), 1), rng.integers(0, k, n)
+        c = int(rng.integers(0, 3))
+        ct, cr = np.round(rng.exponential(10.0, c), 1), rng.integers(0, k, c)
+        for B in (2, 50):
+            est, reps = survival.stay_mean_and_replicates(tau, rod, ct, cr, unit="s", n_resamples=B)
+            assert repr(est) == repr(survival.stay_mean(tau, rod, ct, cr, unit="s", n_resamples=B))
+            assert np.array_equal(reps, survival.stay_mean_replicates(tau, rod, ct, cr, n_resamples=B), equal_nan=True)

@@ -47,9 +47,9 @@ def measure(rods: int = 32, duration: float = 20_000.0, resamples: int = 400, se
                 rng = np.random.default_rng(np.random.SeedSequence([seed, 3, r, j, k]))
                 run = dynamics.simulate_lanes(chamber, m, T, rng, rods, record_interval=dt)
                 st = stays(chamber, run, rods, D_C_MM, BURN_IN_S)
-                est = fits.stay_mean(*st, unit="s", n_resamples=resamples)
+                est, replicates = fits.survival.stay_mean_and_replicates(*st, unit="s", n_resamples=resamples)
                 means.append(est.value)
-                reps.append(fits.survival.stay_mean_replicates(*st, n_resamples=resamples))
+                reps.append(replicates)
                 if pe == 13.0:
                     at13 = (est, fits.split_exponential_censored(*st, SPLIT_S, dt, 5.0, resamples))
             cross = fits.level_crossing_estimate(np.array(PES), np.array(means), np.array(reps).T, LEVEL_S)

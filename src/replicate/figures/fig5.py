@@ -128,13 +128,14 @@ def measure(ctx: MeasureContext, analyses, frames):
         spec = ctx.experiments[name]
         tau = a["stay_tau"]
         stays = fits.stays_of(a)
-        est = fits.stay_mean(*stays, unit="s", n_resamples=R)  # the one <tau> of these stays (fits.survival)
+        # the one <tau> of these stays and its rod-resampled replicates, drawn once (fits.survival)
+        est, replicates = fits.survival.stay_mean_and_replicates(*stays, unit="s", n_resamples=R)
         pes.append(spec["Pe"])
         means.append(est.value)
         lo.append(est.ci_low)
         hi.append(est.ci_high)
         ns.append(len(tau))
-        reps.append(fits.survival.stay_mean_replicates(*stays, n_resamples=R))
+        reps.append(replicates)
         metrics[f"mean_tau_Pe{spec['Pe']:g}"] = metric(est, f"mean corner trapping time <tau> at Pe = {spec['Pe']:g}")
         if ctx.target_config.get("split_fits"):  # the fig5 target only (not the screening's or study's contexts)
             split.append(_split_at(ctx.analysis, stays, spec["Pe"], metrics))

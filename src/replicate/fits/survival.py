@@ -106,6 +106,20 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
     make the restricted mean a lower bound (``method`` says when the longest observation is censored).
     Paper: <tau>(Pe), Fig. 5 and Sec. IV B.
     """
+    return _stay_mean(tau, rod, cens_tau, cens_rod, unit, n_resamples, seed)
+
+
+def stay_mean_and_replicates(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resamples: int = 2000,
+                             seed: int | None = None) -> tuple[Estimate, np.ndarray]:
+    """:func:`stay_mean` and :func:`stay_mean_replicates` of the same stays, the replicates drawn and
+    evaluated once (the estimate's interval is made from them): for quantities built on several <tau>,
+    such as the Pe at which <tau> reaches a level (Fig. 5).  Equal to calling the two."""
+    reps = stay_mean_replicates(tau, rod, cens_tau, cens_rod, n_resamples, seed)
+    return _stay_mean(tau, rod, cens_tau, cens_rod, unit, n_resamples, seed, reps), reps
+
+
+def _stay_mean(tau, rod, cens_tau, cens_rod, unit, n_resamples, seed, reps=None) -> Estimate:
+    """:func:`stay_mean`; ``reps``: its replicates where they are already drawn (None: drawn here)."""
     x, ev, inv, K = _observations(tau, rod, cens_tau, cens_rod)
     n_ev, n_c = int(ev.sum()), int((~ev).sum())
     n_of = (f"stays ({K} rods; {n_c} right-censored)" if K < n_ev + n_c
@@ -116,7 +130,8 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
                         f"{K} rods): no error estimate", n_of=n_of)
     value = km_area(x, ev, inv, K)
     B = int(n_resamples)
-    reps = stay_mean_replicates(tau, rod, cens_tau, cens_rod, B, seed)
+    if reps is None:
+        reps = stay_mean_replicates(tau, rod, cens_tau, cens_rod, B, seed)
     reps = reps[np.isfinite(reps)]
     lo, hi = np.percentile(reps, [2.5, 97.5])
     tail = "; the longest observation is censored: a lower bound" if not ev[-1] else ""
