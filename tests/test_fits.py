@@ -556,3 +556,27 @@ def test_stay_mean_and_its_replicates_at_once_equal_the_two_calls():
             est, reps = survival.stay_mean_and_replicates(tau, rod, ct, cr, unit="s", n_resamples=B)
             assert repr(est) == repr(survival.stay_mean(tau, rod, ct, cr, unit="s", n_resamples=B))
             assert np.array_equal(reps, survival.stay_mean_replicates(tau, rod, ct, cr, n_resamples=B), equal_nan=True)
+
+
+def test_level_crossings_of_every_replicate_equal_level_crossing_row_by_row():
+    """fits.level_crossings (the replicates of level_crossing_estimate, all at once) gives each row's
+    level_crossing exactly, +inf where a row never crosses: unsorted and tied x, non-finite x or y,
+    rows already above the level at their first point, values equal to the level, no point at all."""
+    from replicate.fits import estimators
+
+    rng = np.random.default_rng(0)
+    for _ in range(1500):
+        m, B = int(rng.integers(0, 8)), int(rng.integers(0, 12))
+        x = [rng.uniform(0, 100, m), np.sort(rng.uniform(0, 100, m)), np.round(rng.uniform(0, 5, m))][rng.integers(3)]
+        if m and rng.random() < 0.2:
+            x[rng.integers(0, m)] = rng.choice([np.nan, np.inf, -np.inf])
+        Y = rng.uniform(0, 60, (B, m))
+        if B and m:
+            bad = rng.random((B, m)) < 0.15
+            Y[bad] = rng.choice([np.nan, np.inf, -np.inf], bad.sum())
+            Y[:, 0] = 40.0 if rng.random() < 0.3 else Y[:, 0]
+            Y = np.round(Y) if rng.random() < 0.2 else Y
+        level = float(rng.choice([37.0, 40.0, 10.0]))
+        one = [estimators.level_crossing(x, row, level) for row in Y]
+        assert np.array_equal(estimators.level_crossings(x, Y, level),
+                              np.array([np.inf if c is None else c for c in one], dtype=float).reshape(-1))

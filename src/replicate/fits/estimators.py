@@ -298,6 +298,32 @@ def level_crossing(x, y, level: float) -> float | None:
     return float(x0 + (level - y0) * (x1 - x0) / (y1 - y0))
 
 
+def level_crossings(x, Y, level: float) -> np.ndarray:
+    """:func:`level_crossing` of every row of ``Y`` (B x len(x)) against the same ``x``, +inf where a
+    row never reaches ``level`` (or has no finite point): the same arithmetic on the same points, all
+    rows at once (a point is dropped where its x or its y is not finite; the rest in x's stable order)."""
+    x = np.asarray(x, dtype=float).ravel()
+    Y = np.asarray(Y, dtype=float)
+    order = np.argsort(np.where(np.isfinite(x), x, np.nan), kind="stable")  # the finite x first, in order
+    x, Y = x[order], Y[:, order]
+    kept = np.isfinite(Y) & np.isfinite(x)[None, :]
+    hit = kept & (Y >= level)
+    out = np.full(Y.shape[0], np.inf)
+    rows = np.flatnonzero(hit.any(axis=1))
+    if rows.size == 0:
+        return out
+    i = np.argmax(hit[rows], axis=1)  # the first kept point at or above the level
+    # the kept point before it (-1: none, the crossing is at or before the first kept point)
+    last_kept = np.maximum.accumulate(np.where(kept[rows], np.arange(x.size)[None, :], -1), axis=1)
+    prev = np.where(i > 0, last_kept[np.arange(rows.size), np.maximum(i - 1, 0)], -1)
+    first = prev < 0
+    out[rows[first]] = x[i[first]]
+    r, a, b = rows[~first], prev[~first], i[~first]
+    x0, x1, y0, y1 = x[a], x[b], Y[r, a], Y[r, b]
+    out[r] = x0 + (level - y0) * (x1 - x0) / (y1 - y0)
+    return out
+
+
 def _quantile_inf(c: np.ndarray, q: float) -> float:
     """Linear-interpolation quantile of a sample that may contain +inf."""
     c = np.sort(c)
@@ -331,8 +357,7 @@ def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "") ->
     if reps.shape[1] != xa.size:
         raise ValueError(f"y_replicates must have shape (B, {xa.size}), got {reps.shape}")
     point = level_crossing(xa, y, level)
-    cross = np.array([np.inf if (c := level_crossing(xa, row, level)) is None else c for row in reps],
-                     dtype=float)
+    cross = level_crossings(xa, reps, level)  # +inf: a replicate that never crosses
     finite = cross[np.isfinite(cross)]
     n = int(finite.size)
     se = float(np.std(finite, ddof=1)) if n > 1 else NAN
