@@ -27,6 +27,7 @@ import numpy as np
 from numba import njit
 
 from .. import dynamics, geometry
+from ..base import ROOT
 
 
 @njit(cache=True)
@@ -271,8 +272,6 @@ def startup_floor(results="results", scripts=None, repeats: int = 3) -> dict:
     and what the share outside the kernel would be if every job started for free: ``floor_share`` =
     1 - kernel s / (job s - start-up s).  A lower bound on what shorter start-ups can buy."""
     from pathlib import Path
-
-    from ..base import ROOT
 
     scripts = Path(scripts) if scripts else ROOT / "workflow" / "scripts"
     w = workflow_time(results)
