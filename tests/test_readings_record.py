@@ -176,3 +176,14 @@ def test_the_check_sees_a_changed_output(tmp_path):
     (res / "readings" / "coarse_step.json").write_text(json.dumps(scan))
     got = verify.compare(rec, tmp_path, ("s0-dt4",), "fam")
     assert len(got) == 3 and "screen s0-dt4" in got[0] and "coarse_step.metrics" in got[1] and "fig5" in got[2]
+
+
+def test_a_rebuild_compares_the_search_without_its_job_seconds():
+    """verify's rebuild from the search's own files compares every number of the record; the search's
+    job seconds (search.job_s) are a timing of the machine and are left out, nothing else is."""
+    rec = {"search": {"cells": 256, "rows": 9, "job_s": {"total": 10.0}}, "stages": ["x"]}
+    assert verify._content(rec, "search") == {"cells": 256, "rows": 9}
+    assert verify._content(dict(rec, search=dict(rec["search"], job_s={"total": 99.0})), "search") == \
+        verify._content(rec, "search")
+    assert verify._content(dict(rec, search=dict(rec["search"], rows=10)), "search") != verify._content(rec, "search")
+    assert verify._content(rec, "stages") == ["x"] and rec["search"]["job_s"] == {"total": 10.0}  # not changed

@@ -93,13 +93,22 @@ def compare(rec: dict, wt: Path, groups: tuple[str, ...], family: str) -> list[s
     return out
 
 
+def _content(rec: dict, key: str):
+    """The record's ``key`` as compared on a rebuild: the search's job seconds (``search.job_s``, a
+    timing of the machine the search ran on, not a number of the search) left out."""
+    v = json.loads(json.dumps(rec.get(key)))
+    if key == "search" and isinstance(v, dict):
+        v.pop("job_s", None)
+    return v
+
+
 def rebuild(rec: dict, cfg: dict, search_results: Path) -> tuple[dict, list[str]]:
     """The screen digests of the search's own files and what differs between the record rebuilt
-    from them by this code and the committed one."""
+    from them by this code and the committed one (:func:`_content`)."""
     folder = search_results / "readings" / "screen"
     digests = {f.stem: record.file_digest(f) for f in sorted(folder.glob("*.json"))}
     again = record.from_screening(cfg, search_results)
-    diff = [k for k in CONTENT if json.loads(json.dumps(again.get(k))) != rec.get(k)]
+    diff = [k for k in CONTENT if _content(again, k) != _content(rec, k)]
     return digests, diff
 
 
