@@ -73,9 +73,8 @@ analysis:
   stay_resamples: 1000      # rod resamples of the corner-stay statistics (<tau>, tau_a, tau_b: replicate.fits.
                             # survival); one count for the figures, the sensitivity study and the readings, so one
                             # run's <tau> has one CI everywhere; choice
-  block_s: 2500.0           # psi_c samples are resampled in blocks of consecutive stays this long (s):
-                            # the arrival side of consecutive stays is correlated (measured at Pe = 13:
-                            # 0.73 at lag 1, 0.02 at lag 20 stays of ~25 s); choice: >> 20 x 25 s
+  # no block length here: every interval resamples a run's rods where it has 16, else blocks of each rod
+  # >= 5 integrated autocorrelation times of the resampled series, measured (replicate.fits.units)
 
 # Simulations.  Each experiment is n_shards shards (one random stream and one job each) of
 # `lanes` rods each (default 1), every rod simulated for shard_duration_s (burn-in included) and
@@ -107,8 +106,9 @@ experiments:
     v_r_mm_s: 1.25
     length_fluctuations: false
     n_shards: 1
-    lanes: 4                  # 4 rods x 5000 s, as the earlier 4 shards
-    shard_duration_s: 5000.0
+    lanes: 16                 # 16 rods: an interval rests on >= 16 independent units (replicate.fits.units)
+    shard_duration_s: 1400.0  # per rod, burn-in included: 16 x 1200 s analysed, the 19200 rod-s of the earlier
+                              # 4 x 4800 s (|psi_b| relaxes to psi_o in < 60 s: Eq. (7), Fig. 4(d))
     record_interval_s: 0.1
 
 # One entry per figure target (src/replicate/figures/<target>.py).  `roles` names the runs a figure
@@ -118,6 +118,11 @@ targets:
     roles: {run: square_pe13}           # paper: Fig. 3(b), the square at Pe = 13
   fig3cd:
     roles: {run: square_pe13}           # paper: Fig. 3(c,d)
+    step_run_s: 1500.0                  # s per rod after the burn-in of the run recorded at every step (16 rods):
+    step_run_steps: 3000                # ... or this many steps, if longer (a coarse dt); choice: the sliding law
+                                        # measured at the dynamics' resolution, v_h_fit_step (issue 48).  At dt =
+                                        # 0.005 s a step's velocity is mostly noise (sqrt(2 D_t / dt) ~ 14 mm/s):
+                                        # 16 x 300 s gave se(v_h) 0.033 mm/s, 16 x 1500 s about 0.015
   fig8:
     roles: {rigid: square_pe13, fluct: square_pe13_dl}   # paper: Fig. 8(b) D_l = 0, 8(c) D_l = 3.6 mm^2/s
   fig9:
@@ -131,8 +136,8 @@ targets:
     Pe: 9.5                             # paper: circle simulations
     v_r_mm_s: 1.25                      # paper: circle simulations
     n_shards: 1
-    lanes: 4                            # 4 rods x 5000 s per radius
-    shard_duration_s: 5000.0
+    lanes: 16                           # 16 rods x 1400 s per radius (>= 16 units: replicate.fits.units), the
+    shard_duration_s: 1400.0            # analysed rod-s of the earlier 4 x 5000 s
     record_interval_s: 0.1              # frames (s), as the circle_pe9.5 run (whose R = 20 mm it reuses)
   fig5:
     Pe: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]  # choice: brackets 37 s
@@ -228,15 +233,16 @@ targets:
     fps: 40.0                           # frames per second of movie; paper: played at 40 fps
     trail_s: 30.0                       # fading trail of the head (s); choice: ~4 body lengths at v_r
     px_per_mm: 10.0                     # resolution (px/mm): 448 x 480 px for the 40 mm chambers; choice
-    block_s: 60.0                       # blocks for the se of the movies' time shares (s); choice
+    block_s: 60.0                       # shortest block for the se of the movies' time shares (s); choice; also
+                                        # >= 5 integrated autocorrelation times, and no interval from < 16 blocks
   fig2d:
     lr_over_l: [2.0, 1.0, 0.5]          # paper: l_w / l = 2, 1, 0.5 (Fig. 2(d)); l = l_r / ratio here: squares of
                                         # 7.5, 15, 30 mm for our 15 mm rod (the paper's 10, 20, 40 mm for 20 mm
                                         # worms); choice: the ratio, which sets the geometry, not the size
     Pe: 13.0
     n_shards: 1
-    lanes: 4                            # 4 rods x 10000 s per chamber
-    shard_duration_s: 10000.0
+    lanes: 16                           # 16 rods x 2600 s per chamber (>= 16 units: replicate.fits.units), the
+    shard_duration_s: 2600.0            # analysed rod-s of the earlier 4 x 10000 s within 2 %
     record_interval_s: 1.0
 
 # The choices the paper leaves open, each declared once (replicate.choices).  Per choice: `key`, the
@@ -425,11 +431,13 @@ sensitivity:
   n_shards: 1
   lanes: 2                      # 2 rods per run (a long rod keeps the censoring bias small at Pe 120)
   shard_duration_s: 20000.0     # per rod and run; choice (se(<tau>) ~ 3 % at Pe = 13)
-  fine_shard_duration_s: 5000.0 # runs recorded at every step (sampling finer than record_interval_s)
+  fine_shard_duration_s: 10000.0 # runs recorded at every step (sampling finer than record_interval_s); 2 x 9800 s:
+                                # P(psi_c)'s blocks are ~800 s there (5 tau_int of each stay's mean psi_c), so
+                                # 2 x 4800 s gave 10-12 blocks, fewer than the 16 an interval needs
   circle_n_shards: 1
-  circle_lanes: 4               # the circle's mean |psi_b| is a time average: its se comes from the
-                                # spread over rods (t interval), so more than 2 of them
-  circle_shard_duration_s: 5000.0
+  circle_lanes: 16              # the circle's mean |psi_b| is a time average: its se comes from the
+                                # spread over rods (t interval), >= 16 of them (replicate.fits.units)
+  circle_shard_duration_s: 1400.0 # 16 x 1200 s analysed: the rod-s of the earlier 4 x 4800 s
   record_interval_s: 0.1        # frames of the study's runs (or dt, if larger)
   scenarios: [converged, bodylength_exit, search_best]  # the declared scenarios the study also measures at its
                                 # statistics (null: every one); the family scenarios are built whole instead

@@ -47,10 +47,10 @@ def two_normals(rng, n, mu=(0.18, 1.39), sd=(0.23, 0.23), w1=0.4):
 def test_as_metric_plain_types_and_nan_to_none():
     e = Estimate(np.float64(1.5), np.float32(0.25), np.float64(1.0), np.float64(2.0), np.int64(7), "s", "m")
     d = e.as_metric()
-    assert set(d) == {"value", "ci_low", "ci_high", "se", "n", "unit", "method", "n_of"}
+    assert set(d) == {"value", "ci_low", "ci_high", "se", "n", "unit", "method", "n_of", "units"}
     assert type(d["value"]) is float and type(d["se"]) is float and type(d["n"]) is int
     assert d == {"value": 1.5, "ci_low": 1.0, "ci_high": 2.0, "se": 0.25, "n": 7, "unit": "s", "method": "m",
-                 "n_of": ""}
+                 "n_of": "", "units": 0}
     json.dumps(d)  # plain python objects only
     dn = Estimate(float("nan"), np.nan, np.nan, np.nan, 0, "", "x").as_metric()
     assert dn["value"] is None and dn["se"] is None and dn["ci_low"] is None and dn["ci_high"] is None

@@ -15,7 +15,7 @@ import pytest
 import yaml
 from tolerances import N_SE
 
-from replicate import analysis, checker, config, dynamics, events, fits, geometry
+from replicate import analysis, checker, config, dynamics, fits, geometry
 
 #: metric -> (value, se) of the one-rod kernel at commit a44ed1d (results/metrics/*.json)
 REFERENCE = {
@@ -65,11 +65,14 @@ def _measure(Pe13=13.0):
         tau = a["stay_tau"]
         if tag == "Dl0":
             out["mean_tau_Pe13"] = (tau.mean(), tau.std(ddof=1) / math.sqrt(len(tau)))
-        block = events.stay_blocks(a, AN["block_s"])[a["psic_stay"]]
+        pu = fits.units.psic_units(a)
         for stat in ("mean", "sd"):
-            e = fits.cluster_bootstrap(a["psic_value"], block, stat, "rad", "", seed=7)
+            e = fits.cluster_bootstrap(a["psic_value"], pu.of[a["psic_stay"]], stat, "rad", "", seed=7, kind=pu.kind,
+                                       k=pu.k)
             out[f"psi_c_{stat}_{tag}"] = (e.value, e.se)
-    a = _run({"shape": "circle", "size_mm": 20.0}, 9.5, 8, 1400.0, v_r=1.25, seed=2)
+    # 16 rods (an interval needs 16 independent units: replicate.fits.units), 600 s each after the burn-in:
+    # the 9600 analysed rod-s of the 8 x 1200 s this test ran before
+    a = _run({"shape": "circle", "size_mm": 20.0}, 9.5, 16, 800.0, v_r=1.25, seed=2)
     e = fits.across_shards(a["abs_psi_b_contact_mean"], "rad", "")
     out["mean_abs_psi_b_R20"] = (e.value, e.se)
     for Pe in (1.0, 200.0):

@@ -75,7 +75,9 @@ def test_every_metric_carries_its_uncertainty(metrics):
                 continue
             assert v["n"] >= 1, (t, name, v)
             if v["se"] is None or v["ci_low"] is None or v["ci_high"] is None:
-                assert "null" in v["method"] or "no error estimate" in v["method"], (t, name, v)
+                # ... or the interval rule's refusal (replicate.fits.units: fewer than 16 units)
+                assert ("null" in v["method"] or "no error estimate" in v["method"]
+                        or "no interval for" in v["method"]), (t, name, v)
             else:
                 assert v["ci_low"] <= v["value"] <= v["ci_high"], (t, name, v)
 

@@ -32,12 +32,12 @@ def _rods(rng, n_rods, T, mean):
 def test_the_kaplan_meier_mean_is_scipys_and_the_sample_mean_without_censoring():
     rng = np.random.default_rng(3)
     tau, rod, ct, cr = _rods(rng, 30, 400.0, 12.0)
-    x, ev, inv, K = sv._observations(tau, rod, ct, cr)
+    x, ev, inv, K = sv._observations(sv.as_stays(tau, rod, ct, cr))
     sf = stats.ecdf(stats.CensoredData(uncensored=tau, right=ct)).sf
     q = np.concatenate([[0.0], sf.quantiles])
     p = np.concatenate([[1.0], sf.probabilities])
     assert sv.km_area(x, ev, inv, K) == pytest.approx(np.sum(p[:-1] * np.diff(q)), rel=1e-12)
-    x0, ev0, inv0, K0 = sv._observations(tau, rod, None, None)
+    x0, ev0, inv0, K0 = sv._observations(sv.as_stays(tau, rod, None, None))
     assert sv.km_area(x0, ev0, inv0, K0) == pytest.approx(tau.mean(), rel=1e-12)
 
 

@@ -81,6 +81,34 @@ claims:
     tolerance: 0.174
     tolerance_reason: rel10
     expected: reproduced
+  - id: K_vh_step
+    description: head speed along the wall v_h_par = v_h sin psi_b with v_h = v_r, from velocities between consecutive simulation steps (Eq. (1); model, at the step's own resolution)
+    class: model_check
+    class_why: "the sliding law the kernel imposes, measured where it acts (K_vh_fit takes the velocities over the analysis' sampling interval: a check of the sampling)"
+    kind: scale
+    paper: 1.74
+    unit: mm/s
+    where: Fig. 3(c), Eq. (1)
+    target: fig3cd
+    metric: v_h_fit_step
+    compare: value
+    tolerance: 0.174
+    tolerance_reason: rel10 (as K_vh_fit)
+    expected: reproduced
+  - id: K_vc_step
+    description: centre speed along the wall v_c_par = v_r sin^3 psi_b, from velocities between consecutive simulation steps (Eq. (6); model, at the step's own resolution)
+    class: model_check
+    class_why: "the centre's sin^3 law of the imposed sliding law, measured where it acts (K_vc_sin3: over the sampling interval)"
+    kind: scale
+    paper: 1.74
+    unit: mm/s
+    where: Fig. 3(d), Eq. (6)
+    target: fig3cd
+    metric: v_c_fit_step
+    compare: value
+    tolerance: 0.174
+    tolerance_reason: rel10 (as K_vc_sin3)
+    expected: reproduced
   - id: K_curves_bound_scatter
     description: Eq. (5) curves from each corner bound the psi_b(s) scatter of the head in contact
     class: model_check

@@ -28,6 +28,8 @@ set-resources:
   sensitivity_own_a: {mem_mb: 3072, runtime: 10}         # 2026-12-19 (CI beside other builds): 4 x 76 s > 5 min
   sensitivity_own_b: {mem_mb: 3072, runtime: 10}
   sensitivity: {runtime: 10}                  # the study's summary: 83 s there (4 x 83 s > 5 min)
+  analyse_experiment: {mem_mb: 2048}          # the study's own runs' batch reads its every-step runs (2 x 10000 s
+                                              # at dt 0.005 s since 2026-12-24): peak 579 MB
   sensitivity_dt: {runtime: 10}               # 63 s there
   coarse_step: {runtime: 15, mem_mb: 2048}    # the coarse-step scan: 181 s, peak 675 MB (2026-12-22, 2-core VM)
   render_movies: {runtime: 10}                # one job for the three movies: 12-20 s on the 2-core machine of the

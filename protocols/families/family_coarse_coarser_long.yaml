@@ -13,7 +13,7 @@ analysis:
 experiments:
   circle_pe9.5:
     record_interval_s: 0.86207
-    shard_duration_s: 5000.006
+    shard_duration_s: 1400.00168
   square_pe13:
     record_interval_s: 0.86207
     shard_duration_s: 12600.01512
@@ -43,12 +43,12 @@ targets:
     default_Dt_duration_s: 300.00036
   fig2d:
     record_interval_s: 0.86207
-    shard_duration_s: 10000.012
+    shard_duration_s: 2600.00312
   fig4d:
     duration_s: 517.242
   fig4e:
     record_interval_s: 0.86207
-    shard_duration_s: 5000.006
+    shard_duration_s: 1400.00168
   fig5:
     record_interval_s: 0.86207
     shard_duration_s:

@@ -84,6 +84,9 @@ def analyse_shard(chamber: geometry.Chamber, fr: dict, params: dict) -> dict:
         "region_counts": np.bincount(region, minlength=3)[None, :],
         "censored": np.array([stays.censored]),
         "n_frames": np.array([len(fr["t"])]),
+        # the rod's analysed span: the resampling blocks of replicate.fits.units cut it
+        "rod_t_first": np.array([fr["t"][0] if len(fr["t"]) else np.nan]),
+        "rod_t_last": np.array([fr["t"][-1] if len(fr["t"]) else np.nan]),
         "abs_psi_b_contact_mean": np.array([np.abs(psi_b[contact]).mean() if contact.any() else np.nan]),
         "contact_fraction": np.array([contact.mean() if len(contact) else np.nan]),
         "body_cut_fraction": np.array([(depth > 0).mean() if len(depth) else np.nan]),
@@ -107,6 +110,8 @@ _PER_SHARD = (
     "region_counts",
     "censored",
     "n_frames",
+    "rod_t_first",
+    "rod_t_last",
     "abs_psi_b_contact_mean",
     "contact_fraction",
     "body_cut_fraction",

@@ -51,7 +51,8 @@ def measure(rods: int = 32, duration: float = 20_000.0, resamples: int = 400, se
                 means.append(est.value)
                 reps.append(replicates)
                 if pe == 13.0:
-                    at13 = (est, fits.split_exponential_censored(*st, SPLIT_S, dt, 5.0, resamples))
+                    at13 = (est, fits.split_exponential_censored(*st, split=SPLIT_S, step=dt, bin_width=5.0,
+                                                                 n_resamples=resamples))
             cross = fits.level_crossing_estimate(np.array(PES), np.array(means), np.array(reps).T, LEVEL_S)
             est, sp = at13
             rows.append({"reading": label, "dt": dt, "tau13": est, "tau_a": sp["tau_a"], "tau_b": sp["tau_b"],

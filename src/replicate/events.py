@@ -113,15 +113,3 @@ def stay_membership(n_frames: int, stays: Stays) -> np.ndarray:
     for k, (s, e) in enumerate(zip(stays.start, stays.end)):
         idx[s:e] = k
     return idx
-
-
-def stay_blocks(a: dict, block_s: float) -> np.ndarray:
-    """Block label of every stay: (shard, start time // block_s).
-
-    Consecutive stays are correlated through the direction in which the rod goes
-    round the chamber (measured at Pe = 13: correlation of the arrival side 0.73 at
-    lag 1, 0.09 at lag 10, 0.02 at lag 20 stays, ~25 s per stay), so psi_c samples
-    are resampled in blocks much longer than that; tau itself is not (lag-1
-    correlation of log tau -0.02), so stays are resampled singly for <tau>.
-    """
-    return a["stay_shard"].astype(np.int64) * 10**9 + np.floor(a["stay_t0"] / block_s).astype(np.int64)

@@ -68,9 +68,11 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Pla
     folded: dict[str, str] = {}  # named experiment -> the run of the same physics it was folded into
     clashes: list[str] = []  # one name asked for with two different settings
 
-    def add(name: str, **fields) -> str:
+    def add(name: str, alone: bool = False, **fields) -> str:
         """The run ``name`` with ``fields`` (keywords only: replicate.runspec.make's), added to the plan;
-        the name of the run that holds it (an earlier one of the same physics, or ``name``)."""
+        the name of the run that holds it (an earlier one of the same physics, or ``name``).  ``alone``:
+        a run that is neither folded into another of the same physics nor holds one (fig3cd's run
+        recorded at every step: its 16 rods are its units, and its rods are too short for a movie)."""
         # a number formatted with :g may carry an exponent's '+' (D_t x 1e+09), not a name character: dropped
         # (1e+09 -> 1e09; no name that was valid changes)
         name = name.replace("e+", "e")
@@ -83,7 +85,7 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Pla
         # be shorter (the sensitivity study's default is the main Pe = 13 run: 16 rods of
         # 12400 s analysed, censoring bias on <tau> ~ 0.1 %)
         burn = spec["burn_in_s"]
-        for other in by_physics.get(key, []):
+        for other in [] if alone else by_physics.get(key, []):
             o = out[other]
             rod_time = o["n_shards"] * o["lanes"] * (o["shard_duration_s"] - burn)
             if multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (
@@ -104,7 +106,8 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Pla
         if why:
             clashes.append(why)
         out[name] = spec
-        by_physics.setdefault(key, []).append(name)
+        if not alone:
+            by_physics.setdefault(key, []).append(name)
         origins.setdefault(name, asked_by[0])
         return name
 

@@ -238,7 +238,10 @@ def mirrored(claim: dict, m: dict) -> tuple[dict, dict]:
     symmetry): the paper's value and our estimate and CI mirrored, the tolerance unchanged.  Used
     by the tests: a claim and its mirror image must get the same verdict."""
     c = dict(claim, paper=math.pi / 2 - claim["paper"])
-    mm = dict(m, value=math.pi / 2 - m["value"], ci_low=math.pi / 2 - m["ci_high"], ci_high=math.pi / 2 - m["ci_low"])
+    def flip(v):
+        return None if v is None else math.pi / 2 - v
+
+    mm = dict(m, value=flip(m["value"]), ci_low=flip(m["ci_high"]), ci_high=flip(m["ci_low"]))
     return c, mm
 
 

@@ -249,9 +249,11 @@ def ranking_markdown(summary: dict, conv: list[dict], finest_label: str) -> str:
             lines.append(f"| {r['choice']} | {r['label']} | {r['number']} | | | | | | {r['note']} |")
         else:
             z = f"{r['z']:+.1f}" if r["z"] is not None else ""
-            sig = "yes" if r["significant"] else "not significant"
+            sig = ("no interval (fewer than 16 units)" if r["se"] is None
+                   else "yes" if r["significant"] else "not significant")
+            se = f"{r['se']:.2g}" if r["se"] is not None else ""
             lines.append(
                 f"| {r['choice']} | {r['label']} | {r['number']} | {r['value']:.4g} | {r['default']:.4g} | "
-                f"{r['effect']:+.3g} | {r['se']:.2g} | {z} | {sig} |"
+                f"{r['effect']:+.3g} | {se} | {z} | {sig} |"
             )
     return "\n".join(lines) + "\n"

@@ -82,7 +82,6 @@ properties:
       psi_bin_rad: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.1}
       bootstrap_resamples: {type: integer, minimum: 100, maximum: 100000, default: 2000}
       stay_resamples: {type: integer, minimum: 100, maximum: 100000, default: 1000}
-      block_s: {$ref: "#/definitions/pos", default: 2500.0}
   experiments:
     type: object
     additionalProperties:

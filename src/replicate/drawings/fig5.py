@@ -22,9 +22,8 @@ def draw(data, metrics):
     if pe37 is not None:
         mm = metrics["metrics"]["Pe_at_tau37"]
         hi = mm["ci_high"] if mm["ci_high"] is not None else float("inf")
-        ax.axvline(
-            pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g} [{mm['ci_low']:.3g}, {hi:.3g}]"
-        )
+        ci = f" [{mm['ci_low']:.3g}, {hi:.3g}]" if mm["ci_low"] is not None else " (no interval: fewer than 16 units)"
+        ax.axvline(pe37, color="tab:blue", lw=1, label=f"replica: 37 s at Pe = {pe37:.3g}{ci}")
     ax.set(xscale="log", yscale="log", ylabel=r"mean trapping time $\langle\tau\rangle$ (s)",
            title=f"Fig. 5 replica: {float(data['side']):g} mm square" if "side" in data else "Fig. 5 replica: square")
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))  # beside the axes: the band spans them

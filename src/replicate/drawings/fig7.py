@@ -20,7 +20,7 @@ def draw(data, metrics):
         n = plotting.value(metrics, f"corners_visited_Pe{pe:g}")
         seen = f"\nhead enters {n:.0f} of 4 corners" if n is not None else ""
         w = metrics["metrics"].get(f"one_stay_share_Pe{pe:g}", {})  # the long runs: a 10-min trajectory in one stay
-        if w.get("value") is not None and w.get("ci_high") is not None:
+        if w.get("value") is not None and w.get("ci_high") is not None and w.get("ci_low") is not None:
             seen += f"\nP(10 min in one stay) = {w['value']:.2f} [{w['ci_low']:.2f}, {w['ci_high']:.2f}]"
         ax.set_title(
             f"({'abc'[i] if i < 3 else i}) Pe = {pe:g}; corners {100 * f:.0f} % of time{seen}"

@@ -7,6 +7,11 @@ from .. import plotting
 from ..figures import movies as spec
 
 
+def _share(m: dict) -> str:
+    """A time share with its se, or alone where it has no interval (replicate.fits.units)."""
+    return f"{m['value']:.2f}" if m["se"] is None else f"{m['value']:.2f} ± {m['se']:.2f}"
+
+
 def draw(data, metrics):
     """Contact sheet: the three poster frames (the last frame of each movie, trail included)."""
     plt = plotting.pyplot()
@@ -16,8 +21,10 @@ def draw(data, metrics):
         ax.imshow(sc.frame(len(sc.head) - 1), interpolation="antialiased")
         ax.set_axis_off()
         cs, bs = metrics["metrics"].get(f"{mv}_corner_share"), metrics["metrics"][f"{mv}_boundary_share"]
-        corners = f"corners {cs['value']:.2f} ± {cs['se']:.2f}" if cs else "no corners"
-        ax.set_title(f"{mv}: {corners}, boundary {bs['value']:.2f} ± {bs['se']:.2f}\n"
+        corners = f"corners {_share(cs)}" if cs else "no corners"
+        ax.set_title(f"{mv}: {corners}, boundary {_share(bs)}\n"
+                     "(time shares of the head over the 600 s; no interval: one rod, fewer than 16 blocks)"
+                     if bs["se"] is None else f"{mv}: {corners}, boundary {_share(bs)}\n"
                      "(time shares of the head over the 600 s)", fontsize=9)
     fig.suptitle("Movies S4-S6: poster frames (t = 600 s; rod black, head red, head trail of the last 30 s; "
                  "boundary region blue, concave corners orange)", fontsize=10)

@@ -69,7 +69,7 @@ import math
 
 import numpy as np
 
-from .. import events, fits, geometry, observables, pinning, seeds, trapping
+from .. import fits, geometry, observables, pinning, seeds, trapping
 from ..fits import Estimate, across_shards, cluster_bootstrap, metric
 from .context import MeasureContext
 
@@ -290,7 +290,7 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
     rods = spec["n_shards"] * spec["lanes"]
     analysed = spec["shard_duration_s"] - spec["burn_in_s"]
     if len(tau):
-        est = fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=an["stay_resamples"])  # one <tau> per run
+        est = fits.stay_mean(fits.stays_of(a), unit="s", n_resamples=an["stay_resamples"])  # one <tau> per run
     else:  # no stay ended inside the runs: only a lower bound
         est = Estimate(
             math.nan,
@@ -322,8 +322,8 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
     long = int(np.sum(tau >= split))
     if long >= MIN_TAIL_STAYS:
         if an["tau_fit"] == "ml":  # fig9's fit of the same stays: censored, rods resampled (fits.survival)
-            sp = fits.split_exponential_censored(*fits.stays_of(a), split, an["sample_interval_s"], an["tau_bin_s"],
-                                                 an["stay_resamples"])
+            sp = fits.split_exponential_censored(fits.stays_of(a), split=split, step=an["sample_interval_s"],
+                                                 bin_width=an["tau_bin_s"], n_resamples=an["stay_resamples"])
         else:
             sp = fits.split_exponential(tau, split, method=an["tau_fit"], bin_width=an["tau_bin_s"])
         tb = sp["tau_b"]
@@ -378,11 +378,13 @@ def _vertex_metrics(ctx: MeasureContext, F: dict, sides, metrics: dict, plot: di
                 f"mean of (d theta)^2 / (2 dt) over frame pairs ({vx['record_interval_s']:g} s apart) "
                 f"with the head within {vx['within_mm']:g} mm of the vertex in both; rods resampled",
                 seeds.analysis_seed("corner_angle.vertex_heading", k + (100 if role == "vertex_dt1" else 0)),
+                kind="rods", k=len(fr),
             )
             metrics[f"vertex_heading_D_{tag}"] = metric(D, f"heading diffusion at the vertex, {what}")
             metrics[f"vertex_heading_D_over_D_r_{tag}"] = metric(
                 Estimate(D.value / D_r, D.se / D_r, D.ci_low / D_r, D.ci_high / D_r, D.n, "",
-                         f"heading diffusion at the vertex / D_r = {D_r:.4g} 1/s; " + D.method),
+                         f"heading diffusion at the vertex / D_r = {D_r:.4g} 1/s; " + D.method, n_of=D.n_of,
+                         units=D.units),
                 f"heading diffusion at the vertex over the free D_r, {what}",
             )
         plot[f"still_{role}"] = np.array(still)
@@ -403,13 +405,14 @@ def _angle_metrics(ctx: MeasureContext, metrics: dict, plot: dict, name: str, a:
         metrics.pop(f"corner_fraction_{tag}")
     bis = 0.5 * (math.pi - math.radians(al))
     off, stay = a["psic_value"] - bis, a["psic_stay"]
-    block = events.stay_blocks(a, an["block_s"])[stay] if len(stay) else stay
+    pu = fits.units.psic_units(a)  # resampling units of the psi_c samples: their stays' rods or blocks
+    block = pu.of[stay] if len(stay) else np.asarray(stay, np.int64)
     for stat, i in (("mean", k), ("sd", 100 + k)):
         metrics[f"psi_c_{'offset_mean' if stat == 'mean' else 'sd'}_{tag}"] = metric(
             cluster_bootstrap(
                 off, block, stat, "rad",
-                f"sample {stat} of psi_c - (pi - alpha)/2 in corner stays (blocks of {an['block_s']:g} s)",
-                seed_of("psi", i),
+                f"sample {stat} of psi_c - (pi - alpha)/2 in corner stays ({pu.describe()})",
+                seed_of("psi", i), kind=pu.kind, k=pu.k,
             ),
             f"{stat} of psi_c - psi_bis (psi_bis = (pi - alpha)/2, the bisector), {what}",
         )

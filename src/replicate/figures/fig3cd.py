@@ -2,9 +2,11 @@
 Eq. (6) (Sec. boundary alignment, kinematic model)."""
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .. import fits, seeds
+from .. import analysis, fits, geometry, seeds
 from ..fits import across_shards, metric, per_shard
 from .context import MeasureContext, entry_schema
 
@@ -17,15 +19,22 @@ CAPTION = (
     "<= 0.8, in standard errors of that bin."
 )
 ANALYSED = ("run",)
-FRAMES = ()
+#: a short run of the same physics recorded at every step: the sliding law measured at the dynamics' own
+#: resolution (issue 48), beside the fits at the analysis' sampling interval (a check of the sampling)
+FRAMES = ("steps",)
+FRAMES_ALL_RODS = True
 #: what each role's run must be (replicate.figures.role_errors, checked before any job)
 ROLE_NEEDS = {"run": {"shape": ("square",), "length_fluctuations": False}}  # flat walls, a rigid rod (Eq. (1))
-PAPER = ("K_vh_fit", "K_vc_sin3", "E_vh")
+#: rods of the every-step run: an interval needs 16 independent units (replicate.fits.units)
+STEP_LANES = 16
+PAPER = ("K_vh_fit", "K_vc_sin3", "K_vh_step", "K_vc_step", "E_vh")
 
 
 #: JSON schema of ``targets.fig3cd`` (defaults filled in)
 CONFIG_SCHEMA = entry_schema(
     roles={"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}},
+    step_run_s={"$ref": "#/definitions/pos", "default": 1500.0},
+    step_run_steps={"type": "integer", "minimum": 2, "default": 3000},
 )
 
 
@@ -46,8 +55,79 @@ def _mid_residual(bins, mean, se, a: float, cnt) -> dict:
     return metric(est, "largest gap of the binned v_c_par from the fitted Eq. (6) at 0.2 <= |sin psi_b| <= 0.8")
 
 
+#: most frames per rod of the every-step run (16 rods x 1e6 frames x 5 numbers: 0.6 GB, under the 4 GiB shard
+#: limit); a finer step records a shorter run (fewer seconds, as many frames)
+STEP_MAX_FRAMES = 1_000_000
+
+
+def _step_run_s(cfg: dict) -> tuple[float, float]:
+    """(analysed s per rod, whole run s) of the every-step run: ``step_run_s`` or ``step_run_steps``
+    steps, the longer, burn-in included at most :data:`STEP_MAX_FRAMES` steps."""
+    t, dt, burn = cfg["targets"]["fig3cd"], cfg["model"]["dt_s"], cfg["analysis"]["burn_in_s"]
+    frames = min(math.ceil((burn + max(t["step_run_s"], t["step_run_steps"] * dt)) / dt - 1e-9), STEP_MAX_FRAMES)
+    whole = frames * dt  # whole steps (a coarse step such as 0.862 s does not tile 1700 s)
+    return whole - burn, whole
+
+
+def config_errors(cfg: dict) -> list[str]:
+    """The every-step run must hold ``step_run_steps`` steps after the burn-in in STEP_MAX_FRAMES frames."""
+    dt, burn = cfg["model"]["dt_s"], cfg["analysis"]["burn_in_s"]
+    steps = cfg["targets"]["fig3cd"]["step_run_steps"]
+    if (burn + steps * dt) / dt > STEP_MAX_FRAMES:
+        return [f"config key model.dt_s: got {dt!r} s, allowed: a step at which fig3cd's run recorded at every step "
+                f"holds the burn-in (analysis.burn_in_s = {burn:g} s) and targets.fig3cd.step_run_steps = {steps} "
+                f"steps in {STEP_MAX_FRAMES} frames per rod: dt >= {burn / (STEP_MAX_FRAMES - steps):.3g} s"]
+    return []
+
+
 def runs(cfg: dict, add) -> dict:
-    return dict(cfg["targets"]["fig3cd"]["roles"])
+    """The ``run`` role's run (the paper's sampled velocities), and ``steps``: the same chamber, Pe and
+    model recorded at every step dt, each of :data:`STEP_LANES` rods for the longer of
+    ``step_run_s`` and ``step_run_steps`` steps after the burn-in."""
+    roles = dict(cfg["targets"]["fig3cd"]["roles"])
+    e = cfg["experiments"][roles["run"]]
+    roles["steps"] = add("wall_steps", alone=True, chamber=cfg["chambers"][e["chamber"]], Pe=e["Pe"],
+                         length_fluctuations=False, n_shards=1, lanes=STEP_LANES, v_r=e.get("v_r_mm_s"),
+                         duration_s=_step_run_s(cfg)[1], record_interval_s=cfg["model"]["dt_s"])
+    return roles
+
+
+def step_kinematics(ctx: MeasureContext, rods: list[dict]) -> dict:
+    """v_h_par = a sin psi_b (Eq. (1)) and v_c_par = a sin^3 psi_b (Eq. (6)) from velocities between
+    consecutive simulation steps of the ``steps`` run (its every rod), the same observables as the
+    sampled fits (replicate.analysis.analyse_shard at a sampling interval of one step): the sliding law
+    as the dynamics realise it, whatever the analysis' sampling interval.  Per-rod slopes, their mean
+    over the rods (t interval)."""
+    spec = ctx.experiments[ctx.roles["steps"]]
+    step = float(spec["record_interval_s"])
+    chamber = geometry.from_spec(spec["chamber"])
+    params = dict(ctx.analysis, sample_interval_s=step)
+    xs, vhs, vcs, shs = [], [], [], []
+    for i, rod in enumerate(rods):
+        a = analysis.analyse_shard(chamber, analysis.sample(rod, ctx.analysis["burn_in_s"], step), params)
+        xs.append(a["pair_sin_psi_b"])
+        vhs.append(a["pair_v_h"])
+        vcs.append(a["pair_v_c"])
+        shs.append(np.full(len(a["pair_v_h"]), i))
+    x, vh, vc, sh = (np.concatenate(v) if v else np.zeros(0) for v in (xs, vhs, vcs, shs))
+    k = len(rods)
+    slope = lambda xx, yy: fits.linear_through_origin(xx, yy, "mm/s").value  # noqa: E731
+    what = f"velocities between consecutive steps (dt = {step:g} s) of {k} rods"
+    return {
+        "v_h_fit_step": metric(
+            across_shards(per_shard(slope, sh, k, x, vh), "mm/s",
+                          f"least squares v_h_par = v_h sin psi_b through the origin (Eq. (1)), {what}",
+                          fits.linear_through_origin(x, vh, "mm/s").value),
+            "head speed from the fit of Eq. (1) at the step's own resolution (the sliding law as the dynamics "
+            "realise it); against v_h_fit, the same at the analysis' sampling interval",
+        ),
+        "v_c_fit_step": metric(
+            across_shards(per_shard(slope, sh, k, x**3, vc), "mm/s",
+                          f"least squares v_c_par = a sin^3 psi_b through the origin (Eq. (6)), {what}",
+                          fits.linear_through_origin(x**3, vc, "mm/s").value),
+            "prefactor a of v_c_par = a sin^3 psi_b at the step's own resolution; Eq. (6) says a = v_r",
+        ),
+    }
 
 
 def measure(ctx: MeasureContext, analyses, frames):
@@ -78,7 +158,8 @@ def measure(ctx: MeasureContext, analyses, frames):
                 "least squares v_h_par = v_h sin psi_b through the origin (Eq. (1))",
                 vh_fit.value,
             ),
-            "head speed from the fit of Eq. (1); the model's v_r = %.2f mm/s" % v_r,
+            "head speed from the fit of Eq. (1) over the analysis' sampling interval (a check of the sampling, "
+            "not of the sliding law: v_h_fit_step is that); the model's v_r = %.2f mm/s" % v_r,
         ),
         "v_c_fit": metric(
             across_shards(
@@ -87,7 +168,8 @@ def measure(ctx: MeasureContext, analyses, frames):
                 "least squares v_c_par = a sin^3 psi_b through the origin (Eq. (6))",
                 vc_fit.value,
             ),
-            "prefactor a of v_c_par = a sin^3 psi_b; Eq. (6) says a = v_r",
+            "prefactor a of v_c_par = a sin^3 psi_b over the analysis' sampling interval (a check of the "
+            "sampling); Eq. (6) says a = v_r",
         ),
         "v_h_linear_slope": metric(
             lin["slope"],
@@ -96,6 +178,7 @@ def measure(ctx: MeasureContext, analyses, frames):
         "v_h_linear_intercept": metric(lin["intercept"], "intercept of that line (mm/s)"),
     }
     metrics["v_c_residual_mid"] = _mid_residual(bins, mc, ec, vc_fit.value, cnt)
+    metrics.update(step_kinematics(ctx, frames["steps"]))
     rng = np.random.default_rng(seeds.analysis_seed("fig3cd.scatter"))
     pick = rng.choice(len(x), size=min(len(x), 20000), replace=False) if len(x) else np.zeros(0, int)
     plot = {

@@ -102,7 +102,8 @@ def _split_at(an: dict, stays: tuple, pe: float, metrics: dict) -> list[float]:
     The ratio's se is the delta method on the two fits' rod-resampled se (the two pieces are disjoint
     stays; their correlation through shared rods is neglected), its CI +- 1.96 se."""
     split = an["tau_split_s"]
-    ml = fits.split_exponential_censored(*stays, split, an["sample_interval_s"], an["tau_bin_s"], an["stay_resamples"])
+    ml = fits.split_exponential_censored(stays, split=split, step=an["sample_interval_s"], bin_width=an["tau_bin_s"],
+                                         n_resamples=an["stay_resamples"])
     a, b = ml["tau_a"], ml["tau_b"]
     for key, est, what in (("tau_a", a, f"tau < {split:g} s"), ("tau_b", b, f"tau >= {split:g} s")):
         metrics[f"{key}_Pe{pe:g}"] = metric(est, f"exponential decay time of P(tau) over {what} at Pe = {pe:g} "
@@ -110,7 +111,8 @@ def _split_at(an: dict, stays: tuple, pe: float, metrics: dict) -> list[float]:
     r = b.value / a.value if a.value and math.isfinite(a.value) and math.isfinite(b.value) else math.nan
     se = abs(r) * math.hypot(a.se / a.value, b.se / b.value) if math.isfinite(r) else math.nan
     ratio = Estimate(r, se, r - 1.96 * se, r + 1.96 * se, a.n, "",
-                     "tau_b / tau_a; se by the delta method from the two fits' se (correlation neglected)", a.n_of)
+                     "tau_b / tau_a; se by the delta method from the two fits' se (correlation neglected)", a.n_of,
+                     units=min(a.units, b.units))
     metrics[f"tau_ratio_Pe{pe:g}"] = metric(ratio, f"tau_b / tau_a at Pe = {pe:g}")
     return [v for e in (a, b, ratio) for v in (e.value, e.ci_low, e.ci_high)]
 
@@ -121,7 +123,7 @@ def runs(cfg: dict, add) -> dict:
 
 def measure(ctx: MeasureContext, analyses, frames):
     pes, means, lo, hi, ns = [], [], [], [], []
-    reps, split = [], []
+    reps, split, units = [], [], []
     R = ctx.analysis["stay_resamples"]  # rod resamples of every stay statistic (config analysis.stay_resamples)
     metrics = {}
     for i, (name, a) in enumerate(zip(ctx.roles["sweep"], analyses["sweep"])):
@@ -129,19 +131,22 @@ def measure(ctx: MeasureContext, analyses, frames):
         tau = a["stay_tau"]
         stays = fits.stays_of(a)
         # the one <tau> of these stays and its rod-resampled replicates, drawn once (fits.survival)
-        est, replicates = fits.survival.stay_mean_and_replicates(*stays, unit="s", n_resamples=R)
+        est, replicates = fits.survival.stay_mean_and_replicates(stays, unit="s", n_resamples=R)
         pes.append(spec["Pe"])
         means.append(est.value)
         lo.append(est.ci_low)
         hi.append(est.ci_high)
         ns.append(len(tau))
         reps.append(replicates)
+        units.append((est.units, stays.kind))
         metrics[f"mean_tau_Pe{spec['Pe']:g}"] = metric(est, f"mean corner trapping time <tau> at Pe = {spec['Pe']:g}")
         if ctx.target_config.get("split_fits"):  # the fig5 target only (not the screening's or study's contexts)
             split.append(_split_at(ctx.analysis, stays, spec["Pe"], metrics))
     reps = np.array(reps).T  # (R, n_pe)
     for level in ctx.target_config["levels_s"]:
-        est = fits.level_crossing_estimate(np.array(pes), np.array(means), reps, level, unit="")
+        fewest = min(units) if units else (0, "rods")  # the interval rests on the sweep point with the fewest units
+        est = fits.level_crossing_estimate(np.array(pes), np.array(means), reps, level, unit="", units=fewest[0],
+                                           kind=fewest[1])
         metrics[f"Pe_at_tau{level:g}"] = metric(
             est,
             f"Pe at which <tau> first reaches {level:g} s "

@@ -78,7 +78,7 @@ def measure(ctx: MeasureContext, analyses, frames):
             f"in one corner throughout (one stay) at Pe = {pe:g}: the paper's 'trapped indefinitely' (Fig. 7(a))",
         )
         metrics[f"mean_tau_Pe{pe:g}"] = metric(
-            fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=ctx.analysis["stay_resamples"]),
+            fits.stay_mean(fits.stays_of(a), unit="s", n_resamples=ctx.analysis["stay_resamples"]),
             f"<tau> at Pe = {pe:g}",
         )
     plot["Pe"] = np.array(pes)

@@ -2,6 +2,7 @@
 with the kinematic curve of Eq. (5) (Sec. length fluctuations)."""
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -92,6 +93,8 @@ def measure(ctx: MeasureContext, analyses, frames):
         "rad",
         "mean |psi_b| (D_l = 3.6) - (D_l = 0); independent runs: se = hypot of the two se",
     )
+    d = dataclasses.replace(d, n_of=f"independent values (the fewer of the two runs' {min(a.units, b.units)} rods)",
+                            units=min(a.units, b.units))
     metrics["delta_mean_abs_psi_b"] = metric(
         d,
         "effect of length fluctuations on boundary alignment "

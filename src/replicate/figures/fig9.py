@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import events, fits, seeds
+from .. import fits, seeds
 from ..fits import cluster_bootstrap, metric
 from .context import DL_ROLES, MeasureContext, entry_schema
 
@@ -55,7 +55,7 @@ CONFIG_SCHEMA = entry_schema(
 )
 
 
-def _edge_share(psic, block, mean: float, sd: float, tag: str, seed: int) -> dict:
+def _edge_share(psic, block, pu, mean: float, sd: float, tag: str, seed: int) -> dict:
     """P(psi_c)'s mass within EDGE_HALF_WIDTH of 0 or pi/2 (the rod along either wall), ours with a
     cluster-bootstrap CI, and that of the Gaussian N(mean, sd) with our fitted moments (exact): a
     U-shaped P(psi_c) can share a Gaussian's mean and sd (Fig. 9(b) fits moments only)."""
@@ -63,7 +63,8 @@ def _edge_share(psic, block, mean: float, sd: float, tag: str, seed: int) -> dic
 
     w = EDGE_HALF_WIDTH
     near = ((np.abs(psic) < w) | (np.abs(psic - np.pi / 2) < w)).astype(float)
-    ours = cluster_bootstrap(near, block, "mean", "", f"share of psi_c samples within {w:g} rad of 0 or pi/2", seed)
+    ours = cluster_bootstrap(near, block, "mean", "", f"share of psi_c samples within {w:g} rad of 0 or pi/2", seed,
+                             kind=pu.kind, k=pu.k)
     g = np.nan
     if sd > 0:
         g = float(sum(norm.cdf(c + w, mean, sd) - norm.cdf(c - w, mean, sd) for c in (0.0, np.pi / 2)))
@@ -80,7 +81,7 @@ def runs(cfg: dict, add) -> dict:
     return dict(cfg["targets"]["fig9"]["roles"])
 
 
-def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_psi) -> tuple[dict, dict]:
+def _split_stays(a: dict, an: dict, psic, block, pu, tau, stay, split: float, bins_psi) -> tuple[dict, dict]:
     """The rigid run's stays split at ``split``: the two-normal mixture of the short stays' psi_c, the
     long stays' mean and sd, tau against the entry angle (Fig. 9(e)), the short stays' density at the
     bisector (Fig. 9(f)); metrics and plot data."""
@@ -92,17 +93,18 @@ def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_p
         seed=seeds.analysis_seed("fig9.mixture"),
         n_boot=an.get("mixture_bootstrap", 100),
         clusters=block[short],
+        kind=pu.kind,
     )
     for k2, v in mix.items():
         metrics[f"short_{k2}"] = metric(
             v,
             f"two-normal mixture (ML, sklearn) of psi_c in stays with tau < {split:g} s: {k2}; "
-            "bootstrap over blocks of stays",
+            f"bootstrap over the stays' units ({pu.describe()})",
         )
     lm = cluster_bootstrap(psic[~short], block[~short], "mean", "rad", "mean psi_c in stays with tau >= split",
-                           seeds.analysis_seed("fig9.long_mean"))
+                           seeds.analysis_seed("fig9.long_mean"), kind=pu.kind, k=pu.k)
     ls = cluster_bootstrap(psic[~short], block[~short], "sd", "rad", "sd of psi_c in stays with tau >= split",
-                           seeds.analysis_seed("fig9.long_sd"))
+                           seeds.analysis_seed("fig9.long_sd"), kind=pu.kind, k=pu.k)
     # Fig. 9(e): stays entering near the bisector last longer (rank correlation of tau with the
     # entry angle's distance from pi/4, over stays: independent, lag-1 correlation of log tau -0.02)
     far = np.abs(np.abs(a["stay_psi_ci"]) - np.pi / 4)
@@ -123,8 +125,10 @@ def _split_stays(a: dict, an: dict, psic, block, tau, stay, split: float, bins_p
             "mean",
             "",
             f"share of short-stay psi_c samples within {w:g} rad of pi/4, "
-            f"divided by that of a uniform law on [0, pi/2] (blocks of {an['block_s']:g} s)",
+            f"divided by that of a uniform law on [0, pi/2] ({pu.describe()})",
             seeds.analysis_seed("fig9.bisector"),
+            kind=pu.kind,
+            k=pu.k,
         ),
         f"P(psi_c) of stays with tau < {split:g} s at pi/4, relative to uniform (paper Fig. 9(f): 'negligible')",
     )
@@ -154,9 +158,8 @@ def measure(ctx: MeasureContext, analyses, frames):
         a = analyses[role]
         psic, stay = a["psic_value"], a["psic_stay"]
         tau = a["stay_tau"]
-        block = (
-            events.stay_blocks(a, an["block_s"])[stay] if len(stay) else stay
-        )  # resampling unit of the psi_c samples
+        pu = fits.units.psic_units(a)  # resampling units of the psi_c samples: their stays' rods or blocks
+        block = pu.of[stay] if len(stay) else np.asarray(stay, np.int64)
         seed = seeds.analysis_seed(f"fig9.{role}")
         if an["psi_fit"] == "moments":
             mean = cluster_bootstrap(
@@ -164,16 +167,20 @@ def measure(ctx: MeasureContext, analyses, frames):
                 block,
                 "mean",
                 "rad",
-                f"sample mean of psi_c in corner stays (blocks of {an['block_s']:g} s)",
+                f"sample mean of psi_c in corner stays ({pu.describe()})",
                 seed,
+                kind=pu.kind,
+                k=pu.k,
             )
             sd = cluster_bootstrap(
                 psic,
                 block,
                 "sd",
                 "rad",
-                f"sample sd of psi_c in corner stays (blocks of {an['block_s']:g} s)",
+                f"sample sd of psi_c in corner stays ({pu.describe()})",
                 seeds.analysis_seed(f"fig9.{role}", 100),
+                kind=pu.kind,
+                k=pu.k,
             )
         else:
             g = fits.gaussian_fit_lsq(psic, an["psi_bin_rad"])
@@ -189,14 +196,15 @@ def measure(ctx: MeasureContext, analyses, frames):
         metrics[f"psi_c_sd_lsq_{tag}"] = metric(
             lsq["sd"], f"sd of P(psi_c), least-squares Gaussian fit ({tag}); se optimistic"
         )
-        metrics.update(_edge_share(psic, block, mean.value, sd.value, tag, seeds.analysis_seed(f"fig9.{role}", 200)))
+        metrics.update(_edge_share(psic, block, pu, mean.value, sd.value, tag,
+                                   seeds.analysis_seed(f"fig9.{role}", 200)))
         # tau is a whole number of samples: the ML fits use the lattice likelihood (fits.exp_mean_lattice)
         se_kw = {"bin_width": an["tau_bin_s"], "step": an["sample_interval_s"]}
         stays = fits.stays_of(a)
         # ML: the lattice fits with the stays running at a run's end kept as censored, CIs from
         # resampling whole rods, and each piece's goodness of fit (fits.survival)
-        ml = fits.split_exponential_censored(*stays, split, an["sample_interval_s"], an["tau_bin_s"],
-                                             an["stay_resamples"])
+        ml = fits.split_exponential_censored(stays, split=split, step=an["sample_interval_s"],
+                                             bin_width=an["tau_bin_s"], n_resamples=an["stay_resamples"])
         sp = ml if an["tau_fit"] == "ml" else fits.split_exponential(tau, split, method=an["tau_fit"], **se_kw)
         for piece in ("a", "b"):
             metrics[f"tau_{piece}_gof_p_{tag}"] = metric(
@@ -216,7 +224,7 @@ def measure(ctx: MeasureContext, analyses, frames):
             metrics[f"tau_a_{meth}_{tag}"] = metric(sp2["tau_a"], f"tau_a by {meth} ({tag})")
             metrics[f"tau_b_{meth}_{tag}"] = metric(sp2["tau_b"], f"tau_b by {meth} ({tag})")
         metrics[f"mean_tau_{tag}"] = metric(
-            fits.stay_mean(*stays, unit="s", n_resamples=an["stay_resamples"]), f"<tau> ({tag})"
+            fits.stay_mean(stays, unit="s", n_resamples=an["stay_resamples"]), f"<tau> ({tag})"
         )
         plot[f"Ppsic_{tag}"], _ = np.histogram(psic, bins=bins_psi, density=True)
         plot["bins_psi"] = bins_psi
@@ -231,7 +239,7 @@ def measure(ctx: MeasureContext, analyses, frames):
         plot[f"tau_a_fit_{tag}"] = np.array(sp["tau_a"].value)
         plot[f"tau_b_fit_{tag}"] = np.array(sp["tau_b"].value)
         if role == "rigid":
-            m2, p2 = _split_stays(a, an, psic, block, tau, stay, split, bins_psi)
+            m2, p2 = _split_stays(a, an, psic, block, pu, tau, stay, split, bins_psi)
             metrics.update(m2)
             plot.update(p2)
     plot["split"] = np.array(split)

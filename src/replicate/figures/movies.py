@@ -24,7 +24,7 @@ import numpy as np
 
 from .. import animation, geometry, observables
 from ..base import multiple
-from ..fits import Estimate, metric
+from ..fits import Estimate, metric, units
 from .context import MeasureContext
 
 SECTION = "movies"
@@ -115,26 +115,23 @@ def outputs(cfg: dict, root: str = "results") -> list[str]:
 
 
 def _share(region: np.ndarray, which: int, per_block: int) -> Estimate:
-    """Time share of samples in region ``which``; se from the spread of the share over blocks."""
+    """Time share of samples in region ``which``; se from the spread of the share over blocks of at
+    least ``per_block`` frames and at least 5 integrated autocorrelation times of the in-region series
+    (replicate.fits.units; one rod, so blocks are the only replicates); no interval from fewer than 16."""
     inside = (region == which).astype(float)
+    tau = units.integrated_time([inside])
+    per_block = max(int(per_block), int(math.ceil(units.BLOCK_TIMES * tau)))
     k = len(inside) // per_block
-    if k < 2:
-        return Estimate(
-            float(inside.mean()), math.nan, math.nan, math.nan, len(inside), "", "fewer than 2 blocks: no error"
-        )
+    v = float(inside.mean())
+    what = (f"share of the {len(inside)} movie frames; blocks of {per_block} frames (>= 5 x tau_int = "
+            f"{tau:.1f} frames; one rod, so blocks are the only replicates)")
+    if not units.enough(k):
+        return Estimate(v, math.nan, math.nan, math.nan, len(inside), "",
+                        what + "; " + units.refusal("the movie's time share", k, "blocks"), n_of="frames", units=k)
     b = inside[: k * per_block].reshape(k, per_block).mean(1)
     se = float(b.std(ddof=1) / math.sqrt(k))
-    v = float(inside.mean())
-    return Estimate(
-        v,
-        se,
-        v - 1.96 * se,
-        v + 1.96 * se,
-        len(inside),
-        "",
-        f"share of the {len(inside)} movie frames; "
-        f"se from {k} blocks of {per_block} frames (one rod, so blocks are the only replicates)",
-    )
+    return Estimate(v, se, v - 1.96 * se, v + 1.96 * se, len(inside), "", what + f"; se from {k} blocks",
+                    n_of=f"frames ({k} blocks)", units=k)
 
 
 def measure(ctx: MeasureContext, analyses, frames):

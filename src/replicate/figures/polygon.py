@@ -99,7 +99,7 @@ def measure(ctx: MeasureContext, analyses, frames):
                 f"time share in the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}",
             )
             metrics[f"mean_tau_{tag}"] = metric(
-                fits.stay_mean(*fits.stays_of(a), unit="s", n_resamples=ctx.analysis["stay_resamples"]),
+                fits.stay_mean(fits.stays_of(a), unit="s", n_resamples=ctx.analysis["stay_resamples"]),
                 f"<tau> at the concave corners, {role.replace('_', ' ')}, Pe = {pe:g}")
             metrics[f"body_cut_fraction_{tag}"] = metric(
                 across_shards(

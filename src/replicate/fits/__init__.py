@@ -39,6 +39,7 @@ Conventions
 """
 from __future__ import annotations
 
+from . import units  # noqa: F401  (replicate.fits.units: the rule every interval follows)
 from .estimators import (
     BCA_MAX_N,
     Z95,
@@ -71,9 +72,11 @@ from .gaussian import (  # the EM's settings and steps: tests/test_fits.py check
     mixture_ml,
     normal_mixture,
 )
-from .survival import data_seed, km_area, split_exponential_censored, stay_mean, stays_of, window_in_one_stay
+from .survival import Stays, data_seed, km_area, split_exponential_censored, stay_mean, stays_of, window_in_one_stay
 
 __all__ = [
+    "Stays",
+    "units",
     "Estimate",
     "Z95",
     "BCA_MAX_N",

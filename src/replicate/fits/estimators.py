@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import units as _units
+
 #: Largest sample for which bootstrap_mean uses the BCa interval (see there).
 BCA_MAX_N = 3000
 
@@ -68,6 +70,9 @@ class Estimate:
     method : one-line human-readable description of how it was obtained.
     n_of : what ``n`` counts ("stays (64 rods)", "samples (312 blocks)", "replicates", ...); empty
         where the method says it.
+    units : the independent resampling units the interval rests on (rods, or blocks of each rod:
+        replicate.fits.units); 0 where the interval is not a resampling over units (an analytic
+        number, a model-based fit) or there is none.
     """
 
     value: float
@@ -78,11 +83,12 @@ class Estimate:
     unit: str
     method: str
     n_of: str = ""
+    units: int = 0
 
     def as_metric(self) -> dict:
         """Plain-python dict for metric files.
 
-        Keys ``value, ci_low, ci_high, se, n, unit, method``; floats are python
+        Keys ``value, ci_low, ci_high, se, n, unit, method, n_of, units``; floats are python
         ``float``, ``n`` a python ``int``; NaN becomes ``None``.  Infinite values
         are kept as ``float('inf')`` (``json.dumps`` writes them as
         ``Infinity``).
@@ -101,6 +107,7 @@ class Estimate:
             "unit": str(self.unit),
             "method": str(self.method),
             "n_of": str(self.n_of),
+            "units": int(self.units),
         }
 
 
@@ -335,7 +342,8 @@ def _quantile_inf(c: np.ndarray, q: float) -> float:
     return float(c[j] + (c[k] - c[j]) * f)
 
 
-def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "") -> Estimate:
+def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "", units: int = 0,
+                            kind: str = "rods") -> Estimate:
     """Level crossing of y(x) with a bootstrap-style CI from replicate curves.
 
     ``value = level_crossing(x, y, level)``.  Each row of ``y_replicates``
@@ -347,6 +355,9 @@ def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "") ->
     with a crossing.  If y itself never reaches the level, ``value`` is NaN and
     ``method`` is "not reached up to x=<max x>" (the CI still reports the
     replicates).
+
+    ``units``: the fewest independent units (``kind``) the replicates of any point were drawn over
+    (replicate.fits.units); below 16, no interval.
 
     Paper: Fig. 5, <tau> reaches 37 +- 8 s at Pe ~ 13.
     """
@@ -365,14 +376,21 @@ def level_crossing_estimate(x, y, y_replicates, level: float, unit: str = "") ->
         lo, hi = _quantile_inf(cross, 0.025), _quantile_inf(cross, 0.975)
     else:
         lo = hi = NAN
+    n_of = f"replicate curves ({units} {kind})" if units else "replicate curves"
+    if units and not _units.enough(units):
+        se, lo, hi = NAN, NAN, NAN
     if point is None:
         xmax = float(np.nanmax(xa)) if xa.size else NAN
-        return Estimate(NAN, se, lo, hi, n, unit, f"not reached up to x={xmax:g}")
+        return Estimate(NAN, se, lo, hi, n, unit, f"not reached up to x={xmax:g}", n_of=n_of, units=units)
+    if units and not _units.enough(units):
+        return Estimate(float(point), se, lo, hi, n, unit, "first upward crossing of level "
+                        f"{level:g} (linear interpolation); " + _units.refusal("the level crossing", units, kind),
+                        n_of=n_of, units=units)
     return Estimate(float(point), se, lo, hi, n, unit,
                     f"first upward crossing of level {level:g} (linear interpolation); "
                     f"n = replicate curves that cross; "
                     f"95% CI from percentiles of {cross.size} replicate crossings "
-                    f"({cross.size - n} never crossing, counted as +inf)", n_of="replicate curves")
+                    f"({cross.size - n} never crossing, counted as +inf)", n_of=n_of, units=units)
 
 
 # ---------------------------------------------------------------------- figure statistics
@@ -433,26 +451,33 @@ def across_shards(values, unit: str, method: str, pooled: float | None = None) -
     if k == 0:
         return Estimate(math.nan, math.nan, math.nan, math.nan, 0, unit, method + "; no shard has data")
     val = float(v.mean()) if pooled is None else float(pooled)
+    n_of = "independent values (one per rod or shard)"
     if k < 2:
-        return Estimate(val, math.nan, math.nan, math.nan, k, unit, method + "; one shard: no error estimate")
+        return Estimate(val, math.nan, math.nan, math.nan, k, unit, method + "; one shard: no error estimate",
+                        n_of=n_of, units=k)
+    if not _units.enough(k):
+        return Estimate(val, math.nan, math.nan, math.nan, k, unit, method + "; " + _units.refusal(method, k, "rods"),
+                        n_of=n_of, units=k)
     se = float(v.std(ddof=1) / math.sqrt(k))
     q = float(stats.t.ppf(_CI_T, k - 1))
     return Estimate(
         val, se, val - q * se, val + q * se, k, unit, method + f"; se = sd of {k} shard values / sqrt({k}), t CI",
-        n_of="independent values (one per rod or shard)",
+        n_of=n_of, units=k,
     )
 
 
 def per_shard(fn, shard: np.ndarray, n_shards: int, *arrays):
     return np.array([fn(*[a[shard == i] for a in arrays]) if np.any(shard == i) else np.nan for i in range(n_shards)])
 
-def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed: int, B: int = 400) -> Estimate:
+def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed: int, B: int = 400,
+                      kind: str = "blocks", k: int | None = None) -> Estimate:
     """Mean or sd (ddof=1) of pooled samples; CI by resampling whole clusters with replacement.
 
-    Samples within a cluster (a block of consecutive stays, see :func:`replicate.events.stay_blocks`)
-    are correlated, clusters nearly independent: each replicate draws the clusters
-    with replacement (multinomial weights on per-cluster sums), so the interval
-    reflects the number of clusters, not the number of samples.
+    Samples within a cluster (a rod, or a block of a rod's stays: replicate.fits.units) are
+    correlated, clusters independent: each replicate draws the clusters with replacement (multinomial
+    weights on per-cluster sums), so the interval reflects the number of clusters, not the number of
+    samples.  ``kind`` names the clusters; ``k`` is their number where some hold no sample (clusters
+    then 0 .. k-1; None: the distinct labels).  No interval from fewer than 16 clusters.
     """
     values = np.asarray(values, float)
     clusters = np.asarray(clusters)
@@ -460,8 +485,17 @@ def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed:
     values, clusters = values[ok], clusters[ok]
     if len(values) < 3 or stat not in ("mean", "sd"):
         return Estimate(math.nan, math.nan, math.nan, math.nan, len(values), unit, method + "; too few samples")
-    _, inv = np.unique(clusters, return_inverse=True)
-    K = inv.max() + 1
+    if k is None:
+        _, inv = np.unique(clusters, return_inverse=True)
+        K = int(inv.max()) + 1
+    else:
+        inv, K = clusters.astype(np.int64), int(k)
+    n_of = f"correlated samples ({K} independent {kind})"
+    if not _units.enough(K):
+        mean = float(values.mean())
+        val = mean if stat == "mean" else float(values.std(ddof=1))
+        return Estimate(val, math.nan, math.nan, math.nan, len(values), unit,
+                        method + "; " + _units.refusal(method, K, kind), n_of=n_of, units=K)
     cnt = np.bincount(inv, minlength=K).astype(float)
     s1 = np.bincount(inv, values, minlength=K)
     s2 = np.bincount(inv, values * values, minlength=K)
@@ -476,8 +510,8 @@ def cluster_bootstrap(values, clusters, stat: str, unit: str, method: str, seed:
     val = float(_stat(cnt.sum(), s1.sum(), s2.sum()))
     lo, hi = np.percentile(reps, [2.5, 97.5])
     return Estimate(val, float(reps.std(ddof=1)), float(lo), float(hi), len(values), unit,
-                    method + f"; cluster bootstrap over {K} blocks, {B} resamples, percentile CI; n = samples",
-                    n_of=f"correlated samples ({K} independent blocks)")
+                    method + f"; cluster bootstrap over {K} {kind}, {B} resamples, percentile CI; n = samples",
+                    n_of=n_of, units=K)
 
 
 def _spearman_of_resamples(x: np.ndarray, y: np.ndarray, idx: np.ndarray) -> np.ndarray:

@@ -7,6 +7,7 @@ import warnings
 import numpy as np
 from numba import njit
 
+from . import units as _units
 from .estimators import NAN, Z95, Estimate, finite_1d, grid_edges, memo, nan_estimate, wald
 
 
@@ -234,7 +235,7 @@ def mixture_ml(x: np.ndarray, K: int, seed: int, n_init: int):
 
 @memo
 def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "rad",
-                   n_boot: int = 100, clusters=None) -> dict[str, Estimate]:
+                   n_boot: int = 100, clusters=None, kind: str = "blocks") -> dict[str, Estimate]:
     """Maximum-likelihood mixture of ``n_components`` normals (1-D).
 
     Fit by EM, each component its own variance: the algorithm of
@@ -315,6 +316,13 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
     method = (f"{K}-normal mixture by EM (sklearn GaussianMixture's algorithm: k-means init, n_init=5), "
               f"sorted by mean; se from {int(n_boot)} non-parametric bootstrap refits, CI = value +- 1.96 se"
               + (f" resampling {groups[1].size} clusters" if groups is not None else ""))
-    return {k: Estimate(float(point[i]), float(se[i]), float(lo[i]), float(hi[i]), n, u, method)
+    k_units = int(groups[1].size) if groups is not None else 0
+    n_of = f"correlated samples ({k_units} independent {kind})" if groups is not None else "samples"
+    if groups is not None and not _units.enough(k_units):
+        method = method.split("; se from")[0] + "; " + _units.refusal(f"the {K}-normal mixture", k_units, kind)
+        return {k: Estimate(float(point[i]), NAN, NAN, NAN, n, u, method, n_of=n_of, units=k_units)
+                for i, (k, u) in enumerate(zip(keys, units))}
+    return {k: Estimate(float(point[i]), float(se[i]), float(lo[i]), float(hi[i]), n, u, method, n_of=n_of,
+                        units=k_units)
             for i, (k, u) in enumerate(zip(keys, units))}
 

@@ -3,7 +3,7 @@ as right-censored observations, the split exponential fits of P(tau) with censor
 confidence intervals by resampling whole rods (replicate.fits).
 
 Why rods: consecutive stays of one rod are correlated through the way it goes round the chamber
-(replicate.events.stay_blocks), and rods are independent by construction (each has its own
+(replicate.fits.units), and rods are independent by construction (each has its own
 random stream, replicate.seeds), so a rod -- every stay it made, and its censored one -- is the
 resampling unit.  Each replicate draws the rods with replacement (multinomial multiplicities), so
 the interval reflects the number of rods as well as the number of stays.
@@ -16,11 +16,42 @@ from __future__ import annotations
 
 import hashlib
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
+from . import units as _units
 from .estimators import NAN, Estimate, across_shards
 from .exponential import exp_mean_lattice
+
+
+@dataclass(frozen=True)
+class Stays:
+    """A run's corner stays with their resampling units (replicate.fits.units): the completed stays'
+    lengths ``tau`` and unit ``unit_of``, the stays still running at a rod's end (``cens_tau``,
+    ``cens_unit_of``), the number of units ``k`` (None: the distinct labels), what they are (``kind``)
+    and how they were chosen (``about``, for ``n_of``)."""
+
+    tau: np.ndarray
+    unit_of: np.ndarray
+    cens_tau: np.ndarray
+    cens_unit_of: np.ndarray
+    k: int | None = None
+    kind: str = "rods"
+    about: str = ""
+
+    def label(self, K: int) -> str:
+        return self.about or f"{K} {self.kind}"
+
+
+def as_stays(tau, rod=None, cens_tau=None, cens_rod=None) -> Stays:
+    """``tau`` itself where it is a :class:`Stays`; else the arrays, their labels rods."""
+    if isinstance(tau, Stays):
+        return tau
+    z = np.zeros(0)
+    return Stays(np.asarray(tau, float), np.asarray(rod, np.int64),
+                 np.asarray(z if cens_tau is None else cens_tau, float),
+                 np.asarray(np.zeros(0, np.int64) if cens_rod is None else cens_rod, np.int64))
 
 
 def data_seed(*arrays, salt: str = "") -> int:
@@ -33,18 +64,21 @@ def data_seed(*arrays, salt: str = "") -> int:
     return int.from_bytes(h.digest()[:8], "little")
 
 
-def _observations(tau, rod, cens_tau, cens_rod):
-    """Times, event flags and rod labels (0..K-1) of stays and censored stays, sorted by time with
-    events before censorings at equal times (the Kaplan-Meier convention)."""
-    tau = np.asarray(tau, float)
-    cens_tau = np.asarray(cens_tau if cens_tau is not None else np.zeros(0), float)
-    rod = np.asarray(rod, np.int64)
-    cens_rod = np.asarray(cens_rod if cens_rod is not None else np.zeros(0), np.int64)
+def _observations(st: Stays):
+    """Times, event flags and unit labels (0..K-1) of stays and censored stays, sorted by time with
+    events before censorings at equal times (the Kaplan-Meier convention); K the number of units
+    (``st.k``, empty units included, where it is given; else the distinct labels)."""
+    tau, cens_tau = st.tau, st.cens_tau
     x = np.concatenate([tau, cens_tau])
     ev = np.concatenate([np.ones(tau.size, bool), np.zeros(cens_tau.size, bool)])
-    labels, inv = np.unique(np.concatenate([rod, cens_rod]), return_inverse=True)
+    lab = np.concatenate([st.unit_of, st.cens_unit_of])
+    if st.k is None:
+        labels, inv = np.unique(lab, return_inverse=True)
+        K = labels.size
+    else:
+        inv, K = lab, int(st.k)
     order = np.lexsort((~ev, x))
-    return x[order], ev[order], inv[order], labels.size
+    return x[order], ev[order], inv[order], K
 
 
 def km_tables(x, ev, inv, K: int):
@@ -94,7 +128,7 @@ def rod_weights(n_rods: int, B: int, rng: np.random.Generator) -> np.ndarray:
     return rng.multinomial(n_rods, np.full(n_rods, 1.0 / n_rods), size=B).astype(float)
 
 
-def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resamples: int = 2000,
+def stay_mean(tau, rod=None, cens_tau=None, cens_rod=None, unit: str = "s", n_resamples: int = 2000,
               seed: int | None = None) -> Estimate:
     """<tau> of corner stays: the Kaplan-Meier restricted mean (the area under the survival curve up
     to the longest observation), right-censored stays included; 95 % CI = percentiles of
@@ -104,42 +138,49 @@ def stay_mean(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resampl
     Assumptions: rods independent; censoring independent of the stay's length given its start (the
     end of a run does not depend on the rod); a censored stay longer than every completed one would
     make the restricted mean a lower bound (``method`` says when the longest observation is censored).
+    ``tau`` may be a :class:`Stays` (its units, rods or blocks, are resampled; the other arrays are
+    then not given); no interval from fewer than 16 units (replicate.fits.units).
     Paper: <tau>(Pe), Fig. 5 and Sec. IV B.
     """
-    return _stay_mean(tau, rod, cens_tau, cens_rod, unit, n_resamples, seed)
+    return _stay_mean(as_stays(tau, rod, cens_tau, cens_rod), unit, n_resamples, seed)
 
 
-def stay_mean_and_replicates(tau, rod, cens_tau=None, cens_rod=None, unit: str = "s", n_resamples: int = 2000,
+def stay_mean_and_replicates(tau, rod=None, cens_tau=None, cens_rod=None, unit: str = "s", n_resamples: int = 2000,
                              seed: int | None = None) -> tuple[Estimate, np.ndarray]:
     """:func:`stay_mean` and :func:`stay_mean_replicates` of the same stays, the replicates drawn and
     evaluated once (the estimate's interval is made from them): for quantities built on several <tau>,
     such as the Pe at which <tau> reaches a level (Fig. 5).  Equal to calling the two."""
-    reps = stay_mean_replicates(tau, rod, cens_tau, cens_rod, n_resamples, seed)
-    return _stay_mean(tau, rod, cens_tau, cens_rod, unit, n_resamples, seed, reps), reps
+    st = as_stays(tau, rod, cens_tau, cens_rod)
+    reps = stay_mean_replicates(st, n_resamples=n_resamples, seed=seed)
+    return _stay_mean(st, unit, n_resamples, seed, reps), reps
 
 
-def _stay_mean(tau, rod, cens_tau, cens_rod, unit, n_resamples, seed, reps=None) -> Estimate:
+def _stay_mean(st: Stays, unit, n_resamples, seed, reps=None) -> Estimate:
     """:func:`stay_mean`; ``reps``: its replicates where they are already drawn (None: drawn here)."""
-    x, ev, inv, K = _observations(tau, rod, cens_tau, cens_rod)
+    x, ev, inv, K = _observations(st)
     n_ev, n_c = int(ev.sum()), int((~ev).sum())
-    n_of = (f"stays ({K} rods; {n_c} right-censored)" if K < n_ev + n_c
-            else f"stays (resampled as independent; {n_c} right-censored)")
+    independent = st.k is None and K == n_ev + n_c and K > 1
+    n_of = (f"stays (resampled as independent; {n_c} right-censored)" if independent
+            else f"stays ({st.label(K)}; {n_c} right-censored)")
     if n_ev < 2 or K < 2:
         v = km_area(x, ev, inv, K) if n_ev else NAN
         return Estimate(v, NAN, NAN, NAN, n_ev, unit, f"Kaplan-Meier mean: too few stays or rods (n={n_ev}, "
-                        f"{K} rods): no error estimate", n_of=n_of)
+                        f"{K} rods): no error estimate", n_of=n_of, units=K)
     value = km_area(x, ev, inv, K)
+    if not _units.enough(K):
+        return Estimate(value, NAN, NAN, NAN, n_ev, unit, "Kaplan-Meier restricted mean of the stays; "
+                        + _units.refusal("<tau>", K, st.kind), n_of=n_of, units=K)
     B = int(n_resamples)
     if reps is None:
-        reps = stay_mean_replicates(tau, rod, cens_tau, cens_rod, B, seed)
+        reps = stay_mean_replicates(st, n_resamples=B, seed=seed)
     reps = reps[np.isfinite(reps)]
     lo, hi = np.percentile(reps, [2.5, 97.5])
     tail = "; the longest observation is censored: a lower bound" if not ev[-1] else ""
     return Estimate(value, float(np.std(reps, ddof=1)), float(lo), float(hi), n_ev, unit,
                     f"Kaplan-Meier restricted mean of the stays, {n_c} right-censored kept as censored; "
-                    f"bootstrap over {K} rods, {B} resamples, percentile 95% CI; se = bootstrap sd; "
-                    f"n = completed stays{tail}",
-                    n_of=n_of)
+                    f"bootstrap over {K} {'stays' if independent else st.kind}, {B} resamples, percentile 95% CI; "
+                    f"se = bootstrap sd; n = completed stays{tail}",
+                    n_of=n_of, units=K)
 
 
 def _trunc_geom_scale(kbar: np.ndarray, K: int, step: float) -> np.ndarray:
@@ -157,15 +198,16 @@ def _trunc_geom_scale(kbar: np.ndarray, K: int, step: float) -> np.ndarray:
     return -step / np.log(0.5 * (lo + hi))
 
 
-def stay_mean_replicates(tau, rod, cens_tau=None, cens_rod=None, n_resamples: int = 1000,
+def stay_mean_replicates(tau, rod=None, cens_tau=None, cens_rod=None, n_resamples: int = 1000,
                          seed: int | None = None) -> np.ndarray:
-    """The rod-resampled replicates of :func:`stay_mean` (the same draws for the same data and
+    """The unit-resampled replicates of :func:`stay_mean` (the same draws for the same data and
     ``n_resamples``): for quantities built on several <tau>, such as the Pe at which <tau> reaches a
     level (Fig. 5)."""
-    x, ev, inv, K = _observations(tau, rod, cens_tau, cens_rod)
+    st = as_stays(tau, rod, cens_tau, cens_rod)
+    x, ev, inv, K = _observations(st)
     if K < 1 or not ev.any():
         return np.full(int(n_resamples), NAN)
-    seed = data_seed(tau, rod, x, salt="stay_mean") if seed is None else seed
+    seed = data_seed(st.tau, st.unit_of, x, salt="stay_mean") if seed is None else seed
     return km_area(x, ev, inv, K, rod_weights(K, int(n_resamples), np.random.default_rng(seed)))
 
 
@@ -195,8 +237,9 @@ def _geom_gof(k: np.ndarray, q: float, K: float, per_bin: int) -> tuple[float, i
     return float(stats.chi2.sf(chi2, dof)), dof
 
 
-def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step: float, bin_width: float,
-                               n_resamples: int = 1000, seed: int | None = None) -> dict[str, Estimate]:
+def split_exponential_censored(tau, rod=None, cens_tau=None, cens_rod=None, split: float = 35.0, step: float = 1.0,
+                               bin_width: float = 5.0, n_resamples: int = 1000,
+                               seed: int | None = None) -> dict[str, Estimate]:
     """The split exponential fits of P(tau) on the sampling lattice (replicate.fits.exp_mean_lattice)
     with censoring and rod-resampled intervals.
 
@@ -206,10 +249,11 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
     lattice counts above ``split`` over events and censorings.  CIs: percentiles of ``n_resamples``
     resamples of whole rods (se their sd).  ``gof_a``, ``gof_b``: the Pearson chi^2 p-value of each
     fit against the lattice counts in bins of ``bin_width`` (a small p: the piece is not exponential).
+    ``tau`` may be a :class:`Stays` (its units resampled); no interval from fewer than 16 units.
     Paper: Fig. 9(c,d), tau_a and tau_b over tau < 35 s and tau >= 35 s.
     """
-
-    x, ev, inv, Kr = _observations(tau, rod, cens_tau, cens_rod)
+    st = as_stays(tau, rod, cens_tau, cens_rod)
+    x, ev, inv, Kr = _observations(st)
     N = np.rint(x / step)
     n_lo = max(1, math.ceil(split / step - 1e-9))
     a_ev = ev & (N < n_lo)
@@ -217,10 +261,12 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
     dropped = int(np.sum(~ev & (N < n_lo)))
     per_bin = max(1, int(round(bin_width / step)))
     out = {}
-    seed = data_seed(tau, rod, x, salt="split_exponential") if seed is None else seed
+    seed = data_seed(st.tau, st.unit_of, x, salt="split_exponential") if seed is None else seed
     rng = np.random.default_rng(seed)
-    W = rod_weights(Kr, int(n_resamples), rng) if Kr >= 2 else np.zeros((0, Kr))
-    n_of = f"stays ({Kr} rods)"
+    ok_units = _units.enough(Kr)
+    W = rod_weights(Kr, int(n_resamples), rng) if Kr >= 2 and ok_units else np.zeros((0, Kr))
+    n_of = f"stays ({st.label(Kr)})"
+    kind = st.kind
     # tau_a: truncated geometric on k = N - 1 < n_lo - 1
     ka = N[a_ev] - 1
     Ka = n_lo - 1
@@ -235,11 +281,16 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
         p, dof = _geom_gof(ka, qa, Ka, per_bin)
         out["tau_a"] = Estimate(pa.value, float(np.std(reps, ddof=1)), float(lo), float(hi), pa.n, "s",
                                 f"ML truncated geometric on the sampling lattice [0, {split:g}) s; "
-                                f"bootstrap over {Kr} rods, {len(reps)} resamples, percentile 95% CI; "
-                                f"{dropped} stays censored below {split:g} s dropped", n_of=n_of)
+                                f"bootstrap over {Kr} {kind}, {len(reps)} resamples, percentile 95% CI; "
+                                f"{dropped} stays censored below {split:g} s dropped", n_of=n_of, units=Kr)
         out["gof_a"] = Estimate(p, NAN, NAN, NAN, pa.n, "",
                                 f"Pearson chi^2 p-value of the tau_a fit, bins of {bin_width:g} s, {dof} dof; "
                                 "no error estimate (a test statistic)", n_of="stays")
+    elif math.isfinite(pa.value) and not ok_units:
+        out["tau_a"] = Estimate(pa.value, NAN, NAN, NAN, pa.n, "s",
+                                f"ML truncated geometric on the sampling lattice [0, {split:g}) s; "
+                                + _units.refusal("tau_a", Kr, kind), n_of=n_of, units=Kr)
+        out["gof_a"] = Estimate(NAN, NAN, NAN, NAN, pa.n, "", "no interval for tau_a: no goodness of fit either")
     else:
         out["tau_a"] = pa
         out["gof_a"] = Estimate(NAN, NAN, NAN, NAN, pa.n, "", "no tau_a fit: no error estimate")
@@ -255,6 +306,8 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
         return out
     q = S / (n_e + S)
     m = -step / math.log(q)
+    how = (f"bootstrap over {Kr} {kind}, {W.shape[0]} resamples, percentile 95% CI" if ok_units
+           else _units.refusal("tau_b", Kr, kind))
     if W.shape[0] > 1:
         s_b = np.bincount(inv[b_obs], kb_all[b_obs], minlength=Kr)
         e_b = np.bincount(inv[ev & b_obs], minlength=Kr).astype(float)
@@ -267,9 +320,9 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
         lo = hi = se = NAN
     out["tau_b"] = Estimate(m, se, float(lo), float(hi), n_e, "s",
                             f"ML geometric on the sampling lattice [{split:g}, "
-                            f"inf) s with {n_cb} right-censored stays kept as censored; bootstrap over {Kr} rods, "
-                            f"{W.shape[0]} resamples, percentile 95% CI; "
-                            "n = completed stays in the tail", n_of=f"stays ({Kr} rods; {n_cb} censored)")
+                            f"inf) s with {n_cb} right-censored stays kept as censored; {how}; "
+                            "n = completed stays in the tail", n_of=f"stays ({st.label(Kr)}; {n_cb} censored)",
+                            units=Kr)
     p, dof = _geom_gof(kb_all[ev & b_obs], q, math.inf, per_bin)
     out["gof_b"] = Estimate(p, NAN, NAN, NAN, n_e, "",
                             f"Pearson chi^2 p-value of the tau_b fit (completed stays), bins of {bin_width:g} s, "
@@ -277,14 +330,19 @@ def split_exponential_censored(tau, rod, cens_tau, cens_rod, split: float, step:
     return out
 
 
-def stays_of(a: dict) -> tuple:
-    """(tau, rod, censored tau, censored rod) of an analysis dict (replicate.analysis).  Stays without
-    rod labels (the readings' screening keeps tau arrays only) are each their own resampling unit,
-    and have no censored stays: the i.i.d. bootstrap of the stays."""
-    tau = np.asarray(a["stay_tau"])
+def stays_of(a: dict, series=None) -> Stays:
+    """The stays of an analysis dict (replicate.analysis) with their resampling units by the rule of
+    replicate.fits.units: the run's rods where it has 16, else blocks of each rod (``series``: the
+    per-stay values whose correlation sets the block length; default the stays' lengths).  Stays
+    without rod labels (the readings' screening keeps tau arrays only) are each their own resampling
+    unit, and have no censored stays: the i.i.d. bootstrap of the stays (not the rule: issue 48)."""
+    tau = np.asarray(a["stay_tau"], float)
     if "stay_shard" not in a:
-        return tau, np.arange(len(tau)), np.zeros(0), np.zeros(0, np.int64)
-    return tau, a["stay_shard"], a.get("cens_tau", np.zeros(0)), a.get("cens_shard", np.zeros(0, np.int64))
+        return Stays(tau, np.arange(len(tau)), np.zeros(0), np.zeros(0, np.int64),
+                     kind="stays (resampled as independent)")
+    u = _units.stay_units(a, series)
+    return Stays(tau, u.of, np.asarray(a.get("cens_tau", np.zeros(0)), float), u.of_censored, u.k, u.kind,
+                 u.describe())
 
 
 def window_in_one_stay(a: dict, span_s, window_s: float, unit: str = "") -> Estimate:
@@ -300,7 +358,10 @@ def window_in_one_stay(a: dict, span_s, window_s: float, unit: str = "") -> Esti
     mean, se and t CI (:func:`replicate.fits.across_shards`: rods are independent).  ``span_s``: each
     rod's observed time (frames x sample interval), indexed by the rod labels of :func:`stays_of`."""
 
-    tau, rod, ctau, crod = stays_of(a)
+    st = stays_of(a) if "stay_shard" not in a else Stays(
+        np.asarray(a["stay_tau"], float), np.asarray(a["stay_shard"], np.int64),
+        np.asarray(a.get("cens_tau", np.zeros(0)), float), np.asarray(a.get("cens_shard", np.zeros(0)), np.int64))
+    tau, rod, ctau, crod = st.tau, st.unit_of, st.cens_tau, st.cens_unit_of
     span = np.asarray(span_s, float)
     held = np.zeros(len(span))
     np.add.at(held, np.asarray(rod, np.int64), np.maximum(0.0, tau - window_s))
