@@ -166,8 +166,10 @@ def test_the_article_states_the_family_scenarios_and_how_far_the_record_was_chec
     assert "checked at commit `cafe123`" in md and "the screening jobs s0-dt4" in md and "other 23 screening jobs" in md
     row = next(line for line in md.splitlines() if line.startswith("| `family_x`"))
     assert "S_tau_pe13: reproduced" in row and "| 1 / 1 / 0 / 1 |" in row and "S_psic_mean_dl0" in row
-    assert "**No family scenario reproduces** S_tau_a_dl0: 1 of\nthe 2 held-out claims with a number" in md
-    assert "Not comparable in any\n(the paper gives no number): S_regimes." in md
+    # issue 49: "none reproduces" stands beside the counts (reproduced / inconclusive / not reproduced)
+    assert "S_tau_a_dl0 0 / 0 / 1; S_psic_mean_dl0 1 / 0 / 0." in md
+    assert "No family scenario reproduces S_tau_a_dl0 (1 of\nthe 2;" in md
+    assert "Not comparable in any (the paper gives no number):\nS_regimes." in md
     rec["verified"] = []
     path.write_text(json.dumps(rec))
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))

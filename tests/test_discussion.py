@@ -54,3 +54,76 @@ def test_the_article_markdown_becomes_typst_with_its_markup_escaped(tmp_path):
     pdf = tmp_path / "a.pdf"
     typeset.compile_pdf(md, pdf, tmp_path, "")
     assert pdf.read_bytes()[:5] == b"%PDF-" and not (tmp_path / "a.pdf.part").exists()
+
+
+def _fam_record(fine_any: int):
+    """A record with three families (fine/any, fine/long, coarse/any) and two family scenarios whose
+    claims include a mirror pair that disagrees."""
+    fams = [{"group": "fine step, coarser sampling, any exit", "calibrated": {"0": fine_any, "1": 0}, "evaluated": 9},
+            {"group": "fine step, coarser sampling, long minimum exit", "calibrated": {"0": 3, "1": 2}, "evaluated": 9},
+            {"group": "coarse step, every-frame sampling, any exit", "calibrated": {"0": 4, "1": 5}, "evaluated": 9}]
+
+    def claims(v_a, v_mu1, v_mu2):
+        return [{"id": "S_tau_pe13", "class": "simulation", "twin_of": "", "verdict": "reproduced"},
+                {"id": "S_tau_a_dl0", "class": "simulation", "twin_of": "", "verdict": v_a,
+                 "value": "16.5", "ci_low": "15.1", "ci_high": "17.9"},
+                {"id": "S_short_mu1", "class": "simulation", "twin_of": "", "verdict": v_mu1},
+                {"id": "S_short_mu2", "class": "simulation", "twin_of": "S_short_mu1", "verdict": v_mu2}]
+
+    scen = {"family_a": {"group": "fine step, coarser sampling, long minimum exit", "describe": "dt 0.01 s",
+                         "calibration_claims": ["S_tau_pe13"], "claims": claims("inconclusive", "reproduced",
+                                                                                  "not reproduced")},
+            "family_b": {"group": "coarse step, every-frame sampling, any exit", "describe": "dt 2 s",
+                         "calibration_claims": ["S_tau_pe13"], "claims": claims("not reproduced", "reproduced",
+                                                                                  "reproduced")}}
+    return {"families": fams, "family_scenarios": {"provenance": {}, "scenarios": scen}, "stages": ["screening"]}
+
+
+def test_family_counts_use_the_scorecards_twin_rule_and_none_comes_with_counts():
+    fam = discussion.family_scenarios(_fam_record(0))
+    rows = {r["name"]: r for r in fam["rows"]}
+    # family_a's mirror pair disagrees: inconclusive, as the scorecard's headline counts it
+    assert rows["family_a"]["inconclusive"] == 2 and rows["family_a"]["reproduced"] == 0
+    assert rows["family_b"]["reproduced"] == 1 and rows["family_b"]["not_reproduced"] == 1
+    assert fam["none"] == ["S_tau_a_dl0"]
+    assert fam["tally"]["S_tau_a_dl0"] == {"reproduced": 0, "inconclusive": 1, "not reproduced": 1}
+    assert fam["values"][0]["cells"]["S_tau_a_dl0"]["value"] == pytest.approx(16.5)
+
+
+def test_the_abstract_states_the_fine_step_condition_only_where_the_record_supports_it():
+    claims = {"S_tau_pe13": {"value": 9.69, "ci_low": 9.42, "ci_high": 9.96, "paper": 37.0, "tol": 8.0,
+                             "verdict": "not reproduced"},
+              "S_pe_at_37s": {"value": 60.0, "ci_low": 57.8, "ci_high": 62.0, "paper": 13.0, "tol": 1.3,
+                              "verdict": "not reproduced"}}
+    head = {"simulation": {"reproduced": 4, "inconclusive": 3, "not reproduced": 12, "not comparable": 4}}
+    model = {"dt_s": 0.005, "v_r_mm_s": 1.74, "l_r_mm": 15.0}
+    for fine_any, says in ((0, True), (2, False)):
+        rec = _fam_record(fine_any)
+        ab = discussion.abstract(head, claims, model, discussion.family_calibration(rec),
+                                 discussion.family_scenarios(rec), [], rec)
+        assert len(ab) <= 8
+        assert ("never with any exit" in " ".join(ab)) is says, ab
+    text = " ".join(ab)
+    assert "9.69 [9.42, 9.96] s" in text and "3.8 times shorter" in text and "Pe 60 [57.8, 62]" in text
+    assert "reproduces 4, 3 are inconclusive and 12 are not reproduced" in text
+    assert "No family scenario reproduces S_tau_a_dl0 (1 inconclusive, 1 not reproduced)" in text
+    assert "refinement" in text  # the record holds the screenings only
+
+
+def test_the_choices_table_shows_the_stay_rule_in_force():
+    """Issue 49: under the default stay rule (any exit ends a stay) the minimum exit is not in force, and the
+    row says which rule is, read from the resolved config."""
+    import yaml
+
+    from replicate import checker, rescience
+
+    cfg = checker.load(yaml.safe_load((rescience.CONFIG).read_text()))
+    row = next(c for c in rescience.open_choices(cfg) if c["key"] == "analysis.min_exit_s")
+    rule = cfg["analysis"]["stay_end_rule"]
+    if rule == "min_exit":
+        assert "not in force" not in str(row["default"])
+    else:
+        assert f"not in force: analysis.stay_end_rule = {rule}" in str(row["default"]) and rule in row["why"]
+    cfg["analysis"]["stay_end_rule"] = "min_exit"
+    row = next(c for c in rescience.open_choices(cfg) if c["key"] == "analysis.min_exit_s")
+    assert "not in force" not in str(row["default"])

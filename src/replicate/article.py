@@ -22,7 +22,7 @@ from pathlib import Path
 
 from . import discussion as disc
 from . import figures, provenance, rescience, scorecard, sensitivity
-from .readings import record
+from .readings import record, summary
 
 TEMPLATE = provenance.PACKAGE.parents[1] / "workflow" / "article" / "article.md.j2"
 #: the paper (names it in the article's header)
@@ -100,6 +100,9 @@ def discussion(root: Path, cfg: dict, metrics: dict, claims: dict, with_readings
         "record_refused": refused,
         "record_checked": record.checked_by(rec, cfg) if rec else {},
         "families": disc.family_scenarios(rec),
+        "family_calibration": disc.family_calibration(rec),
+        "long_exit_s": summary.LONG_EXIT_S,
+        "fine_step_lr": summary.STEP_CLASSES[0][0],
         "choices": rescience.open_choices(cfg),
         "cost": rescience.cost(root),
         "machine": rescience.machine(),
@@ -154,8 +157,12 @@ def context(root, cfg: dict, targets: list[str], with_readings: bool = False) ->
     for r in claims.values():
         for k in ("band_low", "band_high", "tol"):
             r[k] = _float(r.get(k))
+    disc_ctx = discussion(root, cfg, metrics, claims, with_readings)
     return {
-        **discussion(root, cfg, metrics, claims, with_readings),
+        **disc_ctx,
+        # the finding in a few sentences, each chosen by a rule from this build and the record (issue 49)
+        "abstract": disc.abstract(headline, claims, cfg["model"], disc_ctx["family_calibration"],
+                                  disc_ctx["families"], disc_ctx["questions"], disc_ctx["record"]),
         "paper": PAPER,
         "claims": claims,
         "corner_pes": pes,

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 import re
 
+from . import scorecard
 from .sensitivity import Z_SIGNIFICANT
 
 #: the sensitivity study's numbers the discussion tabulates (replicate.sensitivity.NUMBERS keys)
@@ -145,23 +146,153 @@ def family_scenarios(rec: dict | None) -> dict | None:
     fam = (rec or {}).get("family_scenarios")
     if not fam:
         return None
-    rows, held_ids = [], None
+    rows, held_ids, verdicts = [], None, {}
     for name, s in sorted(fam["scenarios"].items(), key=lambda kv: kv[1]["group"]):
         calib = set(s.get("calibration_claims") or [])
-        held = [c for c in s["claims"] if c.get("class") == "simulation" and c["id"] not in calib
-                and not c.get("twin_of")]
-        ids = [c["id"] for c in held]
-        held_ids = ids if held_ids is None else [i for i in held_ids if i in ids]
-        count = {v: sum(c["verdict"] == v for c in held) for v in ("reproduced", "not reproduced", "inconclusive",
-                                                                  "not comparable")}
+        # the scorecard's own count (a mirror twin once; a pair that disagrees is inconclusive)
+        held = {i: v for i, (cls, v) in scorecard.counted(s["claims"]).items()
+                if cls == "simulation" and i not in calib}
+        verdicts[name] = held
+        held_ids = list(held) if held_ids is None else [i for i in held_ids if i in held]
+        count = {v: sum(x == v for x in held.values()) for v in ("reproduced", "not reproduced", "inconclusive",
+                                                                "not comparable")}
         rows.append({"name": name, "group": s["group"], "describe": s["describe"], "held": len(held), **{
             k.replace(" ", "_"): n for k, n in count.items()},
-            "reproduced_ids": [c["id"] for c in held if c["verdict"] == "reproduced"],
+            "reproduced_ids": [i for i, v in held.items() if v == "reproduced"],
             "calibration": [(c["id"], c["verdict"]) for c in s["claims"] if c["id"] in calib]})
     by_id = {i: [r["name"] for r in rows if i in r["reproduced_ids"]] for i in held_ids or []}
     never = set(held_ids or [])  # no number to compare in any scenario (the paper gives none)
     for s in fam["scenarios"].values():
         never -= {c["id"] for c in s["claims"] if c["verdict"] != "not comparable"}
-    return {"rows": rows, "provenance": fam["provenance"], "by_claim": by_id,
+    comparable = [i for i in by_id if i not in never]
+    # per held-out claim: how many scenarios reproduce it, are inconclusive, do not reproduce it
+    tally = {i: {v: sum(verdicts[n].get(i) == v for n in verdicts) for v in ("reproduced", "inconclusive",
+                                                                              "not reproduced")}
+             for i in comparable}
+    return {"rows": rows, "provenance": fam["provenance"], "by_claim": by_id, "tally": tally,
             "none": [i for i, who in by_id.items() if not who and i not in never],
-            "comparable": [i for i in by_id if i not in never], "never_comparable": sorted(never)}
+            "comparable": comparable, "never_comparable": sorted(never),
+            "values": _family_values(fam, KEY_HELDOUT)}
+
+
+#: the held-out claims whose every scenario's value, CI and verdict the article tabulates (issue 49)
+KEY_HELDOUT = ("S_tau_a_dl0", "S_tau_b_dl0", "S_circle_mean_psi_b", "S_psic_sd_dl0")
+
+
+def _family_values(fam: dict, ids) -> list[dict]:
+    """Per family scenario: its reading (dt in it) and, for each claim of ``ids``, value, CI and verdict."""
+    out = []
+    for name, s in sorted(fam["scenarios"].items(), key=lambda kv: kv[1]["group"]):
+        by = {c["id"]: c for c in s["claims"]}
+        cells = {}
+        for i in ids:
+            c = by.get(i)
+            num = {k: _float(c.get(k)) if c else None for k in ("value", "ci_low", "ci_high")}
+            cells[i] = dict(num, verdict=c.get("verdict") if c else "missing")
+        out.append({"name": name, "describe": s["describe"], "cells": cells})
+    return out
+
+
+def _float(x):
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        return None
+    return v if math.isfinite(v) else None
+
+
+def family_calibration(rec: dict | None) -> dict | None:
+    """Which families of the search calibrate (issue 49): every family with the readings evaluated and
+    calibrated (summed over the screenings), those with none, and per step size the stay-end rules
+    under which some family calibrates and those under which none does (the family's group reads
+    '<step> step, <sampling> sampling, <exit rule>').  None without a record."""
+    if not rec or not rec.get("families"):
+        return None
+    rows, by_step = [], {}
+    for f in rec["families"]:
+        cal = sum(f["calibrated"].values())
+        rows.append({"group": f["group"], "evaluated": f["evaluated"], "calibrated": cal})
+        parts = [p.strip() for p in f["group"].split(",")]
+        if len(parts) == 3:
+            step, exit_rule = parts[0], parts[2]
+            by_step.setdefault(step, {}).setdefault(exit_rule, 0)
+            by_step[step][exit_rule] += cal
+    never = [r["group"] for r in rows if r["calibrated"] == 0]
+    steps = {s: {"calibrating": sorted(e for e, n in ex.items() if n),
+                 "never": sorted(e for e, n in ex.items() if not n)} for s, ex in by_step.items()}
+    return {"rows": rows, "never": never, "steps": steps,
+            "calibrating": sum(1 for r in rows if r["calibrated"]), "families": len(rows)}
+
+
+def _g(x) -> str:
+    """A number in an abstract's sentence: 3 significant digits, an integer as an integer; '-' where missing."""
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "-"
+    x = float(x)
+    return str(int(x)) if x.is_integer() and abs(x) < 1e6 else f"{x:.3g}"
+
+
+def _ci(c: dict) -> str:
+    lo, hi = c.get("ci_low"), c.get("ci_high")
+    return f"{_g(c['value'])} [{_g(lo)}, {_g(hi)}]" if lo is not None and hi is not None else _g(c["value"])
+
+
+def _step_of(group: str) -> str:
+    return group.split(",")[0].strip()
+
+
+def abstract(headline: dict, claims: dict, model: dict, fc: dict | None, fam: dict | None, questions: list[dict],
+             rec: dict | None) -> list[str]:
+    """The finding in at most 8 sentences (issue 49), each chosen by a rule from the build (``headline``,
+    ``claims``: scorecard rows by id with float value, ci_low, ci_high, paper, tol; ``model``: the model
+    section) and the readings record (``fc``: :func:`family_calibration`; ``fam``: :func:`family_scenarios`;
+    ``rec``), so another build writes another abstract that is still true.  No number is typed here."""
+    out = []
+    t13, pe = claims.get("S_tau_pe13"), claims.get("S_pe_at_37s")
+    if t13 and t13.get("value") is not None and pe:
+        dt = model["dt_s"]
+        s = (f"The model as the paper states it, at our step dt = {_g(dt)} s (v_r dt = "
+             f"{_g(model['v_r_mm_s'] * dt / model['l_r_mm'])} l_r) under the default analysis, gives a mean corner "
+             f"trapping time <tau> at the paper's Pe {_g(pe['paper'])} of {_ci(t13)} s against its "
+             f"{_g(t13['paper'])} +- "
+             f"{_g(t13['tol'])} s")
+        if t13["verdict"] == "not reproduced" and t13["value"] < t13["paper"]:
+            s += f", about {_g(round(t13['paper'] / t13['value'], 1))} times shorter"
+        if pe.get("value") is not None:
+            s += f"; <tau> reaches {_g(t13['paper'])} s at Pe {_ci(pe)}, not at Pe ~ {_g(pe['paper'])}"
+        out.append(s + ".")
+    sim = headline["simulation"]
+    out.append(f"Of the paper's {sum(sim.values()) - sim['not comparable']} simulation results with a number "
+               f"(a mirror twin once), this default reproduces {sim['reproduced']}, {sim['inconclusive']} are "
+               f"inconclusive and {sim['not reproduced']} are not reproduced.")
+    if fc:
+        s = (f"Of the {fc['families']} families of readings the search evaluated (step size, sampling, what ends a "
+             f"stay), {fc['calibrating']} hold readings that reach the paper's calibration")
+        fine = fc["steps"].get("fine step")
+        if fine and fine["never"]:
+            s += (f"; at a fine step only with {' or '.join(fine['calibrating']) or 'none'}, never with "
+                  f"{' or '.join(fine['never'])}")
+        out.append(s + ": calibration alone does not identify the authors' protocol.")
+    if fam and fam.get("rows"):
+        by: dict = {}
+        for r in fam["rows"]:
+            b = by.setdefault(_step_of(r["group"]), [])
+            b.append(r["reproduced"])
+        held = fam["rows"][0]["held"] - fam["rows"][0]["not_comparable"]
+        parts = [(f"{_g(min(v))}-{_g(max(v))}" if min(v) != max(v) else _g(v[0])) + f" at a {k}"
+                 for k, v in sorted(by.items())]
+        out.append(f"Built whole, the {len(fam['rows'])} family representatives (one calibrated reading per family) "
+                   f"each reproduce, of the {held} held-out simulation results with a number, " + ", ".join(parts)
+                   + ".")
+        if fam.get("none"):
+            t = fam["tally"]
+            items = [f"{i} ({t[i]['inconclusive']} inconclusive, {t[i]['not reproduced']} not reproduced)"
+                     for i in fam["none"]]
+            out.append("No family scenario reproduces " + ", ".join(items) + ".")
+    if questions:
+        out.append("What to ask the authors: " + ", ".join(q["choice"] for q in questions) + " each move a claim "
+                   "of the paper by more than its tolerance (the sensitivity study).")
+    if rec is not None and "refinement" not in (rec.get("stages") or []):
+        out.append("The readings conclusions rest on the search's screenings and one whole build per family: its "
+                   "refinement, which evaluates the held-out claims on every calibrated reading, has not been run.")
+    return out[:8]

@@ -4,6 +4,7 @@ from __future__ import annotations
 import html
 import json
 import math
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -278,8 +279,14 @@ def _scenarios_html(scenarios) -> list[str]:
     return parts
 
 
+def abstract_of(article_md: str) -> str:
+    """The article's abstract: the paragraph under its '## Abstract' heading ('' where it has none)."""
+    m = re.search(r"^## Abstract\s*\n(.*?)(?=^## )", article_md, flags=re.S | re.M)
+    return " ".join(m.group(1).split()) if m else ""
+
+
 def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = None, captions: dict | None = None,
-               movies: list | None = None, scenarios: str | None = None) -> str:
+               movies: list | None = None, scenarios: str | None = None, article_md: str | None = None) -> str:
     """The reader's entry page: the scorecard as a table (verdicts coloured, z, the other methods and
     the protocol columns), a thumbnail of every figure linking to its PDF and metrics, the movies
     (``movies``: paths of their JSON files, results/movies/S*.json) as ``<video>`` elements with
@@ -304,8 +311,11 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
         "<!doctype html><html lang='en'><head><meta charset='utf-8'><title>replicate: Kapadia &amp; Kudrolli</title>",
         f"<style>{style}</style></head><body>",
         "<h1>Replication of Kapadia &amp; Kudrolli, SPR simulations</h1>",
-        f"<p>{html.escape(summary).replace('**', '')}</p>",
     ]
+    found = abstract_of(Path(article_md).read_text()) if article_md and Path(article_md).is_file() else ""
+    if found:  # the finding first, as the article states it (replicate.discussion.abstract)
+        parts.append(f"<p class='abstract'><b>What we found.</b> {html.escape(found).replace('**', '')}</p>")
+    parts.append(f"<p>{html.escape(summary).replace('**', '')}</p>")
     if reading:
         colour = "#fde0dc" if "non-default" in reading else "#eef"
         parts.append(

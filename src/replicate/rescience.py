@@ -102,6 +102,16 @@ def open_choices(cfg: dict, text: str | None = None) -> list[dict]:
     out = []
     for name, c in cfg.get("choices", {}).items():
         section, leaf = c["key"].split(".", 1)
+        default = cfg.get(section, {}).get(leaf)
+        why = _comment(c["key"], text)
+        # a choice whose alternatives also set other keys (``also``) acts only where those keys take those
+        # values: under a default where they do not, the key is inactive and the rule in force is theirs
+        off = {k: cfg.get(k.split(".", 1)[0], {}).get(k.split(".", 1)[1]) for k, v in (c.get("also") or {}).items()
+               if cfg.get(k.split(".", 1)[0], {}).get(k.split(".", 1)[1]) != v}
+        if off:
+            rule = "; ".join(f"{k} = {v}" for k, v in off.items())
+            default = f"{default} (not in force: {rule})"
+            why = f"in force: {rule} ({'; '.join(_comment(k, text) for k in off)}); {why}"
         out.append({"name": name, "key": c["key"], "what": c.get("what", name), "paper": c.get("paper", ""),
-                    "default": cfg.get(section, {}).get(leaf), "why": _comment(c["key"], text)})
+                    "default": default, "why": why})
     return out

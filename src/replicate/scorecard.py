@@ -372,10 +372,11 @@ def miss_line(r: dict) -> str:
     return f"{head}: {r['verdict']}."
 
 
-def headline(rows: list[dict], column: str = "verdict") -> dict:
-    """The counts the headline states: simulation results only, a mirror twin counted once (a pair
-    whose two verdicts differ counts as inconclusive), and the checks apart, by class."""
-    out = {c: {v: 0 for v in VERDICTS} for c in CLASSES}
+def counted(rows: list[dict], column: str = "verdict") -> dict[str, tuple[str, str]]:
+    """The verdict each claim is counted with: claim id -> (class, verdict), a mirror twin once under
+    its primary's id (a pair whose two verdicts differ counts as inconclusive).  The one twin rule of
+    every count (the headline, the family scenarios' table: replicate.discussion)."""
+    out = {}
     for r in rows:
         if r.get("twin_of"):
             continue
@@ -383,7 +384,16 @@ def headline(rows: list[dict], column: str = "verdict") -> dict:
         twins = [t for t in rows if t.get("twin_of") == r["id"]]
         if any(t[column] != v for t in twins):
             v = INCONCLUSIVE
-        out[r.get("class") or SIMULATION][v] += 1
+        out[r["id"]] = (r.get("class") or SIMULATION, v)
+    return out
+
+
+def headline(rows: list[dict], column: str = "verdict") -> dict:
+    """The counts the headline states: simulation results only, a mirror twin counted once (a pair
+    whose two verdicts differ counts as inconclusive: :func:`counted`), and the checks apart, by class."""
+    out = {c: {v: 0 for v in VERDICTS} for c in CLASSES}
+    for cls, v in counted(rows, column).values():
+        out[cls][v] += 1
     return out
 
 

@@ -204,6 +204,7 @@ rule coarse_step:
         "results/logs/readings/coarse_step.log",
     benchmark:
         "results/benchmarks/readings/coarse_step.tsv"
+    threads: 2  # the (reading, dt) pairs in two processes: the same numbers with one (replicate.coarse_step)
     params:
         cfg=CFG["coarse_step"],
         rods=CFG["coarse_step"]["rods"],

@@ -71,6 +71,7 @@ rule report_index:
         scorecard_csv="{root}/scorecard.csv",
         figures=lambda w: [f"{w.root}/figures/{t}.png" for t in FIGURE_TARGETS],
         movies=lambda w: [f for t in FIGURE_TARGETS for f in target_extra_outputs(t, w.root)],
+        article="{root}/reports/article.md",  # its abstract heads the page (issue 49)
         src=sources("report_index.py"),
     output:
         "{root}/reports/index.html",

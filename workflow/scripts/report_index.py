@@ -9,6 +9,7 @@ page = reports.index_html(
     snakemake.params.captions,
     movies=[f for f in snakemake.input.movies if f.endswith(".json")],
     scenarios=snakemake.params.scenarios or None,
+    article_md=snakemake.input.article,
 )
 simio.save_text(snakemake.output[0], page)
 with open(snakemake.log[0], "w") as log:

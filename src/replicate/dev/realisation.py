@@ -29,14 +29,15 @@ BURN_IN_S = 200.0
 D_C_MM = 3.0
 
 
-def stays(chamber, run, lanes: int, d_c: float, burn_in: float) -> tuple:
+def stays(chamber, run, lanes: int, d_c: float, burn_in: float, every: int = 1) -> tuple:
     """(tau, rod, censored tau, censored rod) of every lane: the head within ``d_c`` of a vertex,
-    any exit ending a stay (replicate.events.corner_stays)."""
+    any exit ending a stay (replicate.events.corner_stays), the frames after the burn-in sampled every
+    ``every``-th one."""
     out = ([], [], [], [])
     for i in range(lanes):
         tr = run.lane(i)
         keep = tr.t >= burn_in
-        t, h = tr.t[keep], tr.head[keep]
+        t, h = tr.t[keep][::every], tr.head[keep][::every]
         d = np.linalg.norm(h[:, None, :] - chamber.vertices[None, :, :], axis=-1)
         corner = np.where(d.min(axis=1) < d_c, d.argmin(axis=1), -1)
         s = events.corner_stays(t, corner, "any_exit")

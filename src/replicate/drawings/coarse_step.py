@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .. import paper, plotting
+from ..coarse_step import FIXED_S
 
 
 def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: float):
@@ -14,13 +15,14 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
               ("pe37", "S_pe_at_37s", r"Pe at $\langle\tau\rangle$ = 37 s"),
               ("tau_a", "S_tau_a_dl0", r"$\tau_a$ at Pe 13 (s)"),
               ("tau_b", "S_tau_b_dl0", r"$\tau_b$ at Pe 13 (s)"))
-    colours = ("k", "tab:blue", "tab:orange")
+    colours = ("k", "k", "tab:blue", "tab:blue", "tab:orange", "tab:orange")  # a rule's two samplings: one colour
+    styles = ("o-", "s--", "o-", "s--", "o-", "s--")  # every step: filled line; the fixed sampling: dashed
     for ax, (q, claim, label) in zip(axes.flat, panels):
         c = paper.entry(claim)
         tol = float(c.get("tolerance") or 0.0)
         ax.axhspan(c["paper"] - tol, c["paper"] + tol, **plotting.BAND,
                    label=f"paper {c['paper']:g} $\\pm$ {tol:.2g} (tolerance)")
-        for colour, name in zip(colours, readings):
+        for colour, style, name in zip(colours, styles, readings):
             ms = [metrics.get(f"{q}[{name}, dt={dt:.6g}]") or {} for dt in dts]
             x = [dt for dt, m in zip(dts, ms) if m.get("value") is not None]
             y = [m["value"] for m in ms if m.get("value") is not None]
@@ -28,7 +30,8 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
                   for m in ms if m.get("value") is not None]
             hi = [(m["ci_high"] if m.get("ci_high") is not None else m["value"]) - m["value"]
                   for m in ms if m.get("value") is not None]
-            ax.errorbar(x, y, yerr=[lo, hi], fmt="o-", ms=3, color=colour, label=name)
+            ax.errorbar(x, y, yerr=[lo, hi], fmt=style, ms=3, color=colour, label=name,
+                        mfc=colour if style.startswith("o") else "white")
         ax.set(xscale="log", yscale="log", ylabel=label)
         ax.yaxis.set_major_formatter(ScalarFormatter())  # plain numbers, not "2x10^1"
         ax.yaxis.set_minor_formatter(NullFormatter())
@@ -40,7 +43,9 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
         top.set_xlabel(r"$v_r\,dt / l_r$")
     for ax in axes[1]:
         ax.set_xlabel("time step dt (s)")
-    axes[0, 0].legend(loc="upper left", fontsize=7)
-    fig.suptitle("The coarse-step family against dt: sampled every step, any exit ends a stay, d_c 3 mm, "
-                 "40 mm square (95 % CIs)", fontsize=10)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=7, bbox_to_anchor=(0.5, -0.01))
+    fig.suptitle("The coarse-step family against dt: sampled every step (filled) or every whole multiple of dt "
+                 f"nearest {FIXED_S:g} s (open), any exit ends a stay, d_c 3 mm, 40 mm square (95 % CIs)", fontsize=9)
+    fig.subplots_adjust(bottom=0.17)
     return fig

@@ -22,10 +22,8 @@ def draw(data, metrics):
         ax.set_axis_off()
         cs, bs = metrics["metrics"].get(f"{mv}_corner_share"), metrics["metrics"][f"{mv}_boundary_share"]
         corners = f"corners {_share(cs)}" if cs else "no corners"
-        ax.set_title(f"{mv}: {corners}, boundary {_share(bs)}\n"
-                     "(time shares of the head over the 600 s; no interval: one rod, fewer than 16 blocks)"
-                     if bs["se"] is None else f"{mv}: {corners}, boundary {_share(bs)}\n"
-                     "(time shares of the head over the 600 s)", fontsize=9)
+        ax.set_title(f"{mv}: {corners}, boundary {_share(bs)}\n(the head's time shares over the 600 s"
+                     + (";\nno interval: one rod, < 16 blocks)" if bs["se"] is None else ")"), fontsize=9)
     fig.suptitle("Movies S4-S6: poster frames (t = 600 s; rod black, head red, head trail of the last 30 s; "
                  "boundary region blue, concave corners orange)", fontsize=10)
     return fig

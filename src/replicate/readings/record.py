@@ -435,12 +435,17 @@ def main(argv=None) -> int:
                          "(run it in the checkout they were built in); with --commit, into the record")
     ap.add_argument("--families-from", default="",
                     help="a families.json written by --families (in another worktree): with --commit, into the record")
+    ap.add_argument("--coarse-step", action="store_true",
+                    help="with --commit: replace the record's coarse-step part by <results>/readings/coarse_step.json "
+                         "(the scan is independent of the screening; built at this commit, a clean tree)")
     ap.add_argument("--config", default=str(REPO / "config.yaml"))
     args = ap.parse_args(argv)
     cfg = checker.load(yaml.safe_load(Path(args.config).read_text()))
     live = Path(args.results) / LIVE
     if args.families or args.families_from:
         return _families_main(cfg, args)
+    if args.coarse_step:
+        return _coarse_step_main(cfg, args)
     if args.screening_only:
         rec = from_screening(cfg, Path(args.results))
         if args.searched_at:
@@ -461,6 +466,24 @@ def main(argv=None) -> int:
     COMMITTED.parent.mkdir(parents=True, exist_ok=True)
     COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
     print(f"wrote {COMMITTED.relative_to(REPO)} from {live} (commit {rec['provenance']['commit']})")
+    return 0
+
+
+def _coarse_step_main(cfg: dict, args) -> int:
+    """The record's coarse-step part from a scan built at this checkout's commit, its tree clean (the
+    scan runs its own simulations: no screening file enters it).  The rest of the record is untouched;
+    python -m replicate.readings.verify then reruns the scan and the screening jobs it checks."""
+    scan = json.loads((Path(args.results) / "readings" / "coarse_step.json").read_text())
+    if scan["git_commit"] != provenance.git_commit() or scan["git_commit"].endswith("-dirty"):
+        print(f"refused: the scan was built at {scan['git_commit']}, this checkout is {provenance.git_commit()} "
+              "(build it here, on a clean tree: snakemake --cores 2 coarse_step)", file=sys.stderr)
+        return 1
+    if not args.commit:
+        return 0
+    rec = load()
+    rec["coarse_step"] = coarse_step_summary(scan)
+    COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+    print(f"wrote {COMMITTED.relative_to(REPO)}: the coarse-step scan of {scan['git_commit'][:7]}")
     return 0
 
 
