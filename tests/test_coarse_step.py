@@ -19,7 +19,8 @@ def test_the_fixed_sampling_is_the_whole_multiple_of_dt_nearest_the_stated_inter
         k = cs.every(cs.SAMPLINGS[1], dt)
         assert k >= 1 and all(abs(k * dt - cs.FIXED_S) <= abs(j * dt - cs.FIXED_S) + 1e-12 for j in range(1, k + 3))
     # where dt is finer than the interval, the sampled interval stays within half a step of it
-    assert all(abs(cs.every(cs.SAMPLINGS[1], dt) * dt - cs.FIXED_S) <= dt / 2 + 1e-12 for dt in cs.DTS if dt < cs.FIXED_S)
+    assert all(abs(cs.every(cs.SAMPLINGS[1], dt) * dt - cs.FIXED_S) <= dt / 2 + 1e-12
+               for dt in cs.DTS if dt < cs.FIXED_S)
 
 
 def test_the_scan_gives_the_same_numbers_in_one_or_two_processes(monkeypatch):
