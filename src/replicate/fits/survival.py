@@ -24,6 +24,11 @@ from . import units as _units
 from .estimators import NAN, Estimate, across_shards
 from .exponential import exp_mean_lattice
 
+#: the kind of stays with no rod labels (the readings' screening keeps tau arrays only): each stay its own
+#: unit, as the search's committed record was computed; not the rule of replicate.fits.units, which is not
+#: applied to them (issue 48 item 3: the screening to carry its rods, then the search rerun whole)
+INDEPENDENT = "stays (resampled as independent)"
+
 
 @dataclass(frozen=True)
 class Stays:
@@ -167,7 +172,9 @@ def _stay_mean(st: Stays, unit, n_resamples, seed, reps=None) -> Estimate:
         return Estimate(v, NAN, NAN, NAN, n_ev, unit, f"Kaplan-Meier mean: too few stays or rods (n={n_ev}, "
                         f"{K} rods): no error estimate", n_of=n_of, units=K)
     value = km_area(x, ev, inv, K)
-    if not _units.enough(K):
+    # the screening's stays (no rod labels): its interval as the record was computed, resting on no units
+    K_units = 0 if st.kind == INDEPENDENT else K
+    if K_units and not _units.enough(K):
         return Estimate(value, NAN, NAN, NAN, n_ev, unit, "Kaplan-Meier restricted mean of the stays; "
                         + _units.refusal("<tau>", K, st.kind), n_of=n_of, units=K)
     B = int(n_resamples)
@@ -180,7 +187,7 @@ def _stay_mean(st: Stays, unit, n_resamples, seed, reps=None) -> Estimate:
                     f"Kaplan-Meier restricted mean of the stays, {n_c} right-censored kept as censored; "
                     f"bootstrap over {K} {'stays' if independent else st.kind}, {B} resamples, percentile 95% CI; "
                     f"se = bootstrap sd; n = completed stays{tail}",
-                    n_of=n_of, units=K)
+                    n_of=n_of, units=K_units)
 
 
 def _trunc_geom_scale(kbar: np.ndarray, K: int, step: float) -> np.ndarray:
@@ -338,8 +345,7 @@ def stays_of(a: dict, series=None) -> Stays:
     unit, and have no censored stays: the i.i.d. bootstrap of the stays (not the rule: issue 48)."""
     tau = np.asarray(a["stay_tau"], float)
     if "stay_shard" not in a:
-        return Stays(tau, np.arange(len(tau)), np.zeros(0), np.zeros(0, np.int64),
-                     kind="stays (resampled as independent)")
+        return Stays(tau, np.arange(len(tau)), np.zeros(0), np.zeros(0, np.int64), kind=INDEPENDENT)
     u = _units.stay_units(a, series)
     return Stays(tau, u.of, np.asarray(a.get("cens_tau", np.zeros(0)), float), u.of_censored, u.k, u.kind,
                  u.describe())
