@@ -270,8 +270,8 @@ def abstract(headline: dict, claims: dict, model: dict, fc: dict | None, fam: di
              f"stay), {fc['calibrating']} hold readings that reach the paper's calibration")
         fine = fc["steps"].get("fine step")
         if fine and fine["never"]:
-            s += (f"; at a fine step only with {' or '.join(fine['calibrating']) or 'none'}, never with "
-                  f"{' or '.join(fine['never'])}")
+            s += (f"; at a fine step only with a {' or a '.join(fine['calibrating']) or 'none'}, never with "
+                  f"{' or a '.join(fine['never'])}")
         out.append(s + ": calibration alone does not identify the authors' protocol.")
     if fam and fam.get("rows"):
         by: dict = {}
@@ -290,8 +290,9 @@ def abstract(headline: dict, claims: dict, model: dict, fc: dict | None, fam: di
                      for i in fam["none"]]
             out.append("No family scenario reproduces " + ", ".join(items) + ".")
     if questions:
-        out.append("What to ask the authors: " + ", ".join(q["choice"] for q in questions) + " each move a claim "
-                   "of the paper by more than its tolerance (the sensitivity study).")
+        out.append(f"What to ask the authors: {len(questions)} choices the paper leaves open each move one of its "
+                   "claims by more than the claim's tolerance in the sensitivity study ("
+                   + "; ".join(q["choice"] for q in questions) + ").")
     if rec is not None and "refinement" not in (rec.get("stages") or []):
         out.append("The readings conclusions rest on the search's screenings and one whole build per family: its "
                    "refinement, which evaluates the held-out claims on every calibrated reading, has not been run.")
