@@ -10,7 +10,7 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
     from matplotlib.ticker import NullFormatter, ScalarFormatter
 
     plt = plotting.pyplot()
-    fig, axes = plt.subplots(2, 2, figsize=(10.5, 7.0), sharex=True)
+    fig, axes = plt.subplots(2, 2, figsize=(10.5, 8.0), sharex=True)
     panels = (("tau13", "S_tau_pe13", r"$\langle\tau\rangle$ at Pe 13 (s)"),
               ("pe37", "S_pe_at_37s", r"Pe at $\langle\tau\rangle$ = 37 s"),
               ("tau_a", "S_tau_a_dl0", r"$\tau_a$ at Pe 13 (s)"),
@@ -37,15 +37,14 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
         ax.yaxis.set_minor_formatter(NullFormatter())
         ax.xaxis.set_major_formatter(ScalarFormatter())
         if q == "pe37":
-            ax.text(0.02, 0.03, "no point: <tau> stays below 37 s up to the sweep's last Pe", transform=ax.transAxes,
-                    fontsize=7, color="0.3")
+            ax.text(0.02, 0.03, "no point: <tau> stays below 37 s up to the sweep's last Pe; at the sweep's first Pe:\n"
+                    "<tau> is above 37 s there already (a bound)", transform=ax.transAxes, fontsize=7, color="0.3")
         top = ax.secondary_xaxis("top", functions=(lambda t: v_r * t / l_r, lambda u: u * l_r / v_r))
         top.set_xlabel(r"$v_r\,dt / l_r$")
     for ax in axes[1]:
         ax.set_xlabel("time step dt (s)")
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=7, bbox_to_anchor=(0.5, -0.01))
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
     fig.suptitle("The coarse-step family against dt: sampled every step (filled) or every whole multiple of dt "
                  f"nearest {FIXED_S:g} s (open), any exit ends a stay, d_c 3 mm, 40 mm square (95 % CIs)", fontsize=9)
-    fig.subplots_adjust(bottom=0.17)
     return fig
