@@ -50,11 +50,12 @@ def test_the_two_realisations_differ_at_a_coarse_step():
 
 
 def test_the_dt_scan_measures_every_reading_and_step():
-    """replicate.dev.dt_scan (the coarse family against dt, docs/model.md) runs: one row per reading and
-    time step, each with <tau>(Pe 13), tau_a, tau_b and the Pe sweep (tiny runs; the numbers are not
-    checked here)."""
+    """replicate.dev.dt_scan (the coarse family against dt, docs/model.md) runs: one row per reading,
+    sampling and time step, each with <tau>(Pe 13), tau_a, tau_b and the Pe sweep (tiny runs; the numbers
+    are not checked here)."""
+    from replicate import coarse_step
     from replicate.dev import dt_scan
 
     rows = dt_scan.measure(rods=2, duration=400.0, resamples=50)
-    assert len(rows) == len(dt_scan.READINGS) * len(dt_scan.DTS)
+    assert len(rows) == len(dt_scan.READINGS) * len(coarse_step.SAMPLINGS) * len(dt_scan.DTS)
     assert all(np.isfinite(r["tau13"].value) and len(r["means"]) == len(dt_scan.PES) for r in rows)
