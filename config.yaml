@@ -260,6 +260,7 @@ choices:
     key: model.dt_s
     what: time step dt (s)
     paper: silent
+    ask: "What time step dt did your simulations use (and with which integration scheme)?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: runs
     variant: dt
     values: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
@@ -271,6 +272,7 @@ choices:
     key: model.sliding
     what: head-sliding realisation
     paper: "silent (Sec. IV B: the head 'slides' along the wall)"
+    ask: "When the head slides along a wall, how is the removed motion passed to the rest of the rod: is only the head's motion beyond the wall removed, is the whole rod moved with the head, or is the head's velocity projected onto the wall?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: runs
     variant: sliding_
     values: [slide_all, project]
@@ -279,6 +281,7 @@ choices:
     key: model.wall_rule
     what: what a wall hit removes
     paper: "Sec. IV B: 'the velocity component normal to the boundary, at the head-end, is set to zero'"
+    ask: "Does a wall contact remove only the head's motion beyond the wall (the head lands on it), or the whole normal component of the head's velocity in that step?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: runs
     variant: wall_
     values: [zero_normal]       # the paper's literal wall rule
@@ -287,6 +290,7 @@ choices:
     key: model.corner_normal
     what: normals a corner removes (literal wall rule)
     paper: "silent: at a corner the boundary has two normals (Sec. IV B speaks of one)"
+    ask: "Where the head touches both walls of a corner, which normal component(s) are set to zero?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: runs
     variant: corner_
     also: {model.wall_rule: zero_normal}
@@ -297,6 +301,7 @@ choices:
     key: model.head_rule_realisation
     what: realisation of the head rule's correction
     paper: "silent (Sec. IV B: the normal velocity component at the head-end is set to zero)"
+    ask: "How is the head rule's correction applied within one step: as one exact projection, or as a single linearised correction (an axial shift and a rotation about the centre)?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: runs
     variant: realisation_
     values: []                  # not varied at the converged step: the two agree there (tests/test_reference.py)
@@ -308,6 +313,7 @@ choices:
     key: model.length
     what: length bounds (mm)
     paper: "main text: 0.5-1.5 l_r; SI: l_e between 10 and 20 mm"
+    ask: "Between which bounds does the fluctuating length l(t) move: 0.5-1.5 l_r (main text) or 10-20 mm (SI)?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: runs                 # acts on the D_l run only
     values: {bounds_si: {l_min_mm: 10.0, l_max_mm: 20.0}}   # the SI's l_e min, max
     labels: {bounds_si: 10-20 (SI)}
@@ -316,6 +322,7 @@ choices:
     key: model.dt_follows_length
     what: D_t follows l(t)
     paper: silent
+    ask: "With length fluctuations, does D_t follow the instantaneous length (D_t = D_r l(t)^2/4) or stay at its l_r value?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: runs                 # acts on the D_l run only
     values: {dt_follows_length: true}
     labels: {dt_follows_length: "yes"}
@@ -324,6 +331,7 @@ choices:
     key: analysis.sample_interval_s
     what: sampling interval (s)
     paper: "silent (SI: lengths sampled every 1 s)"
+    ask: "At what interval were the simulated trajectories sampled for the trapping times and angles: every step, or at the experiment's frame interval?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: analysis
     variant: sample
     values: [0.01, 0.1, 0.5, 2.5, 5.0]   # every step .. beyond 1 s
@@ -333,6 +341,7 @@ choices:
     key: analysis.d_c_mm
     what: corner radius d_c (mm)
     paper: "d_c = 3 mm (Sec. spatial distribution); the region boundaries are drawn, not specified"
+    ask: "Is the corner region the disc of radius d_c = 3 mm around the vertex, measured to the head, or another shape?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: analysis
     variant: dc
     values: [2.0, 4.0]
@@ -341,6 +350,7 @@ choices:
     key: analysis.min_exit_s
     what: "end of a stay: exits shorter than (s) ignored"
     paper: "silent (Sec. spatial distribution: a brief loss of contact still counts as interaction)"
+    ask: "What ends a corner stay: any exit of the head from the corner region, or only an exit longer than some minimum time (and which)?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: analysis
     variant: minexit
     also: {analysis.stay_end_rule: min_exit}
@@ -350,6 +360,7 @@ choices:
     key: analysis.contact_rule
     what: boundary contact rule
     paper: silent
+    ask: "What counts as boundary contact: the head within d_b of a wall, or the head rule acting?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: analysis
     variant: contact_
     values: [boundary_region, head_rule]
@@ -357,6 +368,7 @@ choices:
     key: analysis.tau_fit
     what: P(tau) fit method
     paper: "silent (Fig. 9(c,d): exponential fits)"
+    ask: "How were the exponentials of P(tau) fitted: by maximum likelihood, or by a straight line through the logarithm of the binned P(tau) (with which bin width)?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: analysis
     variant: taufit_
     values: [loglinear]
@@ -365,6 +377,7 @@ choices:
     key: analysis.psi_fit
     what: P(psi_c) fit method
     paper: "silent (Fig. 9(a,b): Gaussian fits)"
+    ask: "How were the Gaussians of P(psi_c) fitted: from the samples' mean and standard deviation, or by least squares to the histogram (with which bins)?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: analysis
     variant: psifit_
     values: [lsq]
@@ -373,6 +386,7 @@ choices:
     key: analysis.tau_bin_s
     what: P(tau) bin width (s)
     paper: silent
+    ask: "With which bin width was P(tau) histogrammed?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: analysis
     variant: taubin
     values: [2.5, 10.0]
@@ -380,6 +394,7 @@ choices:
     key: analysis.psi_bin_rad
     what: P(psi_c) bin width (rad)
     paper: silent
+    ask: "With which bin width was P(psi_c) histogrammed?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: analysis
     variant: psibin
     values: [0.05, 0.2]

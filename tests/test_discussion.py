@@ -127,3 +127,76 @@ def test_the_choices_table_shows_the_stay_rule_in_force():
     cfg["analysis"]["stay_end_rule"] = "min_exit"
     row = next(c for c in rescience.open_choices(cfg) if c["key"] == "analysis.min_exit_s")
     assert "not in force" not in str(row["default"])
+
+
+def test_inline_markup_spans_code_and_a_code_span_cannot_run_typst():
+    """Issue 49: the byline's emphasis holds a code span (the commit) and showed literal asterisks; issue 51: a
+    code span ending a Typst string with a backslash ran what followed as Typst."""
+    t = typeset.inline("*Built from commit `abc`; every number below.*")
+    assert t == '#emph[Built from commit #raw("abc");; every number below.];' and "\\*" not in t
+    evil = typeset.inline('`x\\")#read("/etc/passwd")` and `C:\\path\\`')
+    assert evil == '#raw("x\\\\\\")#read(\\"/etc/passwd\\")"); and #raw("C:\\\\path\\\\");'
+    assert typeset.inline("a * b * c") == r"a \* b \* c"  # an unmatched or spaced marker is text
+
+
+def test_the_article_pdf_keeps_its_main_part_within_twelve_pages_and_its_byline_clean():
+    """Issue 49: at most MAX_MAIN_PAGES pages before the appendix, and no literal asterisk in the byline (read
+    from this checkout's build; the article target builds it)."""
+    from conftest import ROOT, build_in_checkout
+
+    r = build_in_checkout("results/reports/article.pdf")
+    assert r.returncode == 0, r.stderr[-3000:]
+    typ = ROOT / "results" / "reports" / "article.typ"
+    pages = typeset.main_pages(typ, ROOT / "results")
+    assert pages is not None and pages <= typeset.MAX_MAIN_PAGES, pages
+    head = typ.read_text().split("== Abstract")[0]
+    assert "#emph[A replication" in head and "\\*" not in head
+
+
+def test_no_reason_in_the_choices_table_is_cut_mid_sentence():
+    """Issue 49: a comment continued on lines indented less than its '#' (but below its key) was cut, and the
+    rule in force quoted a cut comment: every reason is the whole comment, its parentheses closed."""
+    import yaml
+
+    from replicate import checker, rescience
+
+    text = rescience.CONFIG.read_text()
+    cfg = checker.load(yaml.safe_load(text))
+    for c in rescience.open_choices(cfg, text):
+        assert c["why"].count("(") == c["why"].count(")"), (c["key"], c["why"])
+        assert not c["why"].rstrip().endswith((",", "(", "|", ":")), (c["key"], c["why"])
+    cfg_text = "model:\n  a: 1   # first line\n    # second line, deeper than the key\n  # the next key's\n  b: 2\n"
+    assert rescience._comment("model.a", cfg_text) == "first line second line, deeper than the key"
+
+
+def test_every_count_the_article_and_index_print_goes_through_the_scorecards_twin_rule(monkeypatch):
+    """Issue 49: one twin rule.  With scorecard.counted made to call every claim inconclusive, every count the
+    article (headline, abstract, family scenarios), the questions page and the index's headline print follows:
+    none of them counts verdicts on its own."""
+    import csv
+
+    import yaml
+    from conftest import ROOT, build_in_checkout
+
+    from replicate import article, checker, figures, scorecard
+    from replicate.readings import record
+
+    r = build_in_checkout("results/reports/article.pdf")
+    assert r.returncode == 0, r.stderr[-3000:]
+    real = scorecard.counted
+
+    def everything_inconclusive(rows, column="verdict"):
+        return {i: (cls, scorecard.INCONCLUSIVE) for i, (cls, _) in real(rows, column).items()}
+
+    monkeypatch.setattr(scorecard, "counted", everything_inconclusive)
+    monkeypatch.setattr(record, "stale_reasons", lambda rec, cfg: [])  # the committed record, whatever its age
+    cfg = checker.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
+    ctx = article.context(ROOT / "results", cfg, list(figures.REGISTRY), with_readings=True)
+    md = article.render(ctx)
+    sim = ctx["headline"]["simulation"]
+    assert sim["reproduced"] == 0 and sim["not reproduced"] == 0 and not ctx["forms"]
+    assert "**0 are reproduced**" in md and "this default reproduces 0," in " ".join(ctx["abstract"])
+    if ctx["families"]:
+        assert all(row["reproduced"] == 0 and row["not_reproduced"] == 0 for row in ctx["families"]["rows"])
+    rows = list(csv.DictReader(open(ROOT / "results" / "scorecard.csv")))
+    assert "**0 of" in scorecard.headline_line(rows)

@@ -111,3 +111,83 @@ def test_scorecard_lists_every_claim(metrics):
     md = (ROOT / "results" / "scorecard.md").read_text()
     for c in CLAIMS["claims"]:
         assert f"| {c['id']} |" in md
+
+
+#: a printed estimate: 'value [low, high]' (the article's, README's and index's form; the scorecard's table
+#: prints the three in columns of their own)
+_NUMBER = r"(-?\d+(?:\.\d+)?(?:e[-+]?\d+)?)"
+_TRIPLE = rf"(?<![\w.\[]){_NUMBER} \[{_NUMBER}, {_NUMBER}\]"
+
+
+def _printed_as(x: str, v: float) -> bool:
+    """Whether ``v`` printed with the significant digits of ``x`` reads ``x``."""
+    digits = len(x.lstrip("-").replace(".", "").lstrip("0")) or 1
+    return float(x) == float(f"{v:.{digits}g}") or float(x) == round(v, max(0, len(x.partition(".")[2])))
+
+
+def _estimates(text: str) -> list[tuple[str, str, str, str]]:
+    """Every printed 'value [low, high]' of ``text`` with its line, the lines of a passage that says it is a
+    study's own estimate (from 'the study's own' to the next heading) left out."""
+    import re
+
+    out, own = [], False
+    for line in text.splitlines():
+        if line.startswith("#") or line.startswith("<h"):
+            own = False
+        if "the study's own" in line:
+            own = True
+        if own:
+            continue
+        out += [(m.group(1), m.group(2), m.group(3), line) for m in re.finditer(_TRIPLE, line)]
+    return out
+
+
+def _reads_as(triple: tuple, m: dict) -> bool:
+    return all(m.get(k) is not None and _printed_as(x, float(m[k])) for x, k in zip(triple, ("value", "ci_low",
+                                                                                            "ci_high")))
+
+
+def test_every_file_prints_one_value_and_one_ci_per_quantity():
+    """Issue 49: Pe(37 s) had four values (the scorecard's, the sensitivity study's default, the D_l-only
+    variants', the README's snapshot).  Every 'value [low, high]' that the article, the questions page, the
+    index and the README print with a claim's value (3 significant digits or more) is that claim's value and CI,
+    or an estimate of another quantity (another metric of the build, of another claim or of none); a passage
+    that says it is a study's own estimate is left out.  The scorecard's table prints each claim's CI."""
+    import csv
+    import html
+
+    from replicate import sensitivity
+
+    r = build_in_checkout("results/reports/index.html", "results/reports/article.pdf")
+    assert r.returncode == 0, r.stderr[-3000:]
+    rows = [row for row in csv.DictReader(open(ROOT / "results" / "scorecard.csv"))
+            if row["value"] and row["ci_low"] and row["ci_high"] and row["ci_low"] != row["ci_high"]]
+    # every metric of the build, with the claim whose quantity it is (None: a quantity no claim names)
+    claim_of = {(c["target"], c["metric"]): c["id"] for c in CLAIMS["claims"]}
+    claim_of.update({("sensitivity", n[0]): n[4] for n in sensitivity.NUMBERS})
+    others = []
+    for f in sorted((ROOT / "results" / "metrics").glob("*.json")):
+        for name, m in json.loads(f.read_text()).get("metrics", {}).items():
+            if isinstance(m, dict):
+                key = (f.stem, name.split("[")[0]) if f.stem == "sensitivity" else (f.stem, name)
+                others.append((claim_of.get(key), m))
+    files = [ROOT / "results" / "reports" / f for f in ("article.md", "questions.md", "index.html")]
+    files += [ROOT / "README.md"]
+    checked = 0
+    for f in files:
+        for x, lo, hi, line in _estimates(html.unescape(f.read_text())):
+            for row in rows:
+                v = float(row["value"])
+                if len(x.lstrip("-").replace(".", "").lstrip("0")) < 3 or not _printed_as(x, v):
+                    continue
+                checked += 1
+                if _reads_as((x, lo, hi), row):
+                    continue
+                # another quantity's estimate that happens to print the same value (<tau> at Pe 1 and mu2)
+                elsewhere = [cid for cid, m in others if _reads_as((x, lo, hi), m)]
+                assert elsewhere and row["id"] not in elsewhere, (f.name, row["id"], (x, lo, hi), line)
+    assert checked >= 4, checked  # the abstract's <tau> and Pe(37 s), at least, in the article and the README
+    md = (ROOT / "results" / "scorecard.md").read_text()
+    for row in rows:
+        line = next(ln for ln in md.splitlines() if ln.startswith(f"| {row['id']} |"))
+        assert f"{float(row['ci_low']):.4g}" in line and f"{float(row['ci_high']):.4g}" in line, (row["id"], line)

@@ -144,12 +144,12 @@ def test_the_headline_counts_simulation_results_and_twins_once():
                                     ("C2", "simulation", "C", sc.REPRODUCED),
                                     ("K", "model_check", "", sc.REPRODUCED),
                                     ("S", "symmetry_check", "", sc.REPRODUCED)):
-        rows.append({"id": id_, "class": cls, "twin_of": twin, "verdict": verdict})
+        rows.append({"id": id_, "class": cls, "twin_of": twin, "verdict": verdict, "compared": "ours", "paper": "1.0"})
     h = sc.headline(rows)
     assert h["simulation"] == {sc.REPRODUCED: 1, sc.INCONCLUSIVE: 1, sc.NOT_REPRODUCED: 1, sc.NOT_COMPARABLE: 0}
     assert h["model_check"][sc.REPRODUCED] == 1 and h["symmetry_check"][sc.REPRODUCED] == 1
     line = sc.headline_line(rows)
-    assert "**1 of 3 reproduced**, **1 inconclusive**, **1 not reproduced**" in line
+    assert "**1 of 3 reproduced** (1 a value within its band), **1 inconclusive**, **1 not reproduced**" in line
     assert "model checks: 1 of 1 reproduced; symmetry checks: 1 of 1 reproduced" in line
 
 
@@ -202,7 +202,9 @@ def test_the_scorecard_explains_itself():
             "27.3 s below the paper's 37 s, 19.3 s beyond the tolerance of +- 8 s.") in md
     assert ("- **ORDER**: ours 0.9 s, 95 % CI [0.8, 1.05] s, against the band below 1 s: straddles the band's upper "
             "edge 1; ours lies 0.1 inside it, so about 2.3 times the data would make it reproduced") in md
-    assert "**Not reproduced** (2)" in md and "**Inconclusive** (1)" in md  # MISS and HIT; ORDER
+    assert ("**Not reproduced** (2 claims, each in one line; the headline counts 2 simulation results "
+            "not reproduced") in md
+    assert "**Inconclusive** (1 claim, each in one line" in md  # MISS and HIT; ORDER
 
 
 def test_a_protocol_column_says_how_many_claims_it_evaluates():
@@ -266,3 +268,19 @@ def test_the_index_links_a_scenario_page_only_where_it_was_built(tmp_path):
     html = "".join(reports._scenarios_html(tmp_path))
     assert "'../scenarios/with_pages/reports/index.html'" in html
     assert "'../scenarios/scorecard_only/scorecard.md'" in html and "scorecard_only/reports" not in html
+
+
+def test_form_says_what_a_comparison_tests():
+    """Issue 49: a value within a band, an equality of two of ours, an ordering, a bound, a sign, no number."""
+    cases = ((dict(compared="ours", paper="37.0"), "a value within its band"),
+             (dict(compared="a - b", paper="same b (9.7)"), "an equality of two of ours"),
+             (dict(compared="a - b", paper="above b (1.3)"), "an ordering"),
+             (dict(compared="ours", paper="below 1.186", ref="1.186"), "a bound"),
+             (dict(compared="ours", paper="below 0", ref="0.0"), "a sign"),
+             (dict(compared="", paper=""), "no number"))
+    for row, form in cases:
+        assert sc.form(row) == form, (row, form)
+    rows = [dict(id="A", **{"class": "simulation"}, twin_of="", verdict=sc.REPRODUCED, compared="ours", paper="below 0",
+                 ref="0"),
+            dict(id="B", **{"class": "model_check"}, twin_of="", verdict=sc.REPRODUCED, compared="ours", paper="1.0")]
+    assert sc.reproduced_forms(rows) == {"a sign": 1}  # a check is not a simulation result

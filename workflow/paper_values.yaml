@@ -458,16 +458,18 @@ claims:
     compare: qualitative
     expected: not comparable
   - id: S_regimes_high_pe
-    description: at high Pe the rod is trapped (permanently) in a corner (corner time share)
+    description: at high Pe the rod gets trapped indefinitely in a corner (share of 10-min windows inside one corner stay, Pe 200)
     class: simulation
     kind: ordinal
     paper: null
     unit: ""
-    where: Fig. 7(a)
+    where: Sec. IV C, Fig. 7(a)
     target: fig7
-    metric: corner_fraction_Pe200
-    compare: qualitative
-    expected: not comparable
+    metric: one_stay_share_Pe200
+    compare: above
+    reference: 0.5
+    tolerance_reason: "the paper says 'gets trapped indefinitely at the corner' (Fig. 7(a): 'permanently trapped') and gives no number; our reading (issue 49): more often than not a 10-min window of the trajectory, the length of the paper's trajectories and movies, lies inside one corner stay, so the share's 95 % CI lies wholly above 0.5, the weakest reading of 'indefinitely'; 'high Pe' is our Pe 200 (config.yaml, targets.fig7)"
+    expected: not reproduced
   - id: S_circle_follows_wall
     description: in the circle the rod moves along the boundary (time share with the head in contact)
     class: simulation
@@ -481,7 +483,8 @@ claims:
     expected: not comparable
   - id: S_corner_localisation_lr2
     description: model analogue of Fig. 2(d) at l_r/l = 2 (head localised at corners)
-    class: simulation
+    class: analogue
+    class_why: "the paper's Fig. 2(d) is an experiment (worms in a square of a side half their length), which its simulations do not model: a 15 mm rod does not fit a 7.5 mm square, so our figure shrinks the square with the rod; a question we ask of the model, not a result of the paper's simulations (issue 49)"
     kind: ordinal
     paper: null
     unit: ""

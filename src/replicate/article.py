@@ -25,6 +25,8 @@ from . import figures, provenance, rescience, scorecard, sensitivity
 from .readings import record, summary
 
 TEMPLATE = provenance.PACKAGE.parents[1] / "workflow" / "article" / "article.md.j2"
+#: the questions for the authors, a page of its own built with the article (issue 49)
+QUESTIONS = TEMPLATE.with_name("questions.md.j2")
 #: the paper (names it in the article's header)
 PAPER = {
     "authors": "S. Kapadia and A. Kudrolli",
@@ -65,6 +67,24 @@ def paper_cell(r: dict) -> str:
     return r.get("paper_text") or "-"
 
 
+def figure_notes(metrics: dict, split_s: float) -> dict[str, str]:
+    """What a figure's caption adds to its heading, from its metrics (issue 49: fig9's P(psi_c) shape beside the
+    moments its verdicts test; the alternative reading of its panel (f))."""
+    m = metrics.get("fig9", {})
+    need = ("psi_c_edge_share_Dl0", "psi_c_edge_share_gauss_Dl0", "psi_c_outside_share_Dl0",
+            "short_entry_density_at_bisector", "tau_long_mean", "short_density_at_bisector")
+    if not all(m.get(k, {}).get("value") is not None for k in need):
+        return {}
+    return {"fig9": (
+        f"At D_l = 0, P(ψ_c) holds {with_ci(m['psi_c_edge_share_Dl0'])} of its mass within a bin of the walls' "
+        f"directions, against {num(m['psi_c_edge_share_gauss_Dl0']['value'])} for its fitted Gaussian, and "
+        f"{with_ci(m['psi_c_outside_share_Dl0'])} outside [0, π/2]: its sd is a Gaussian's moment, not its shape.  "
+        "Panel (f) read otherwise: the short stays' entry angle at π/4 is "
+        f"{with_ci(m['short_entry_density_at_bisector'])} "
+        f"times a uniform law's (their ψ_c there: {with_ci(m['short_density_at_bisector'])}), and the mean of the "
+        f"stays of {num(split_s)} s or more is {with_ci(m['tau_long_mean'])} s (τ_b read as that mean).")}
+
+
 def _float(x):
     try:
         return float(x)
@@ -94,7 +114,7 @@ def discussion(root: Path, cfg: dict, metrics: dict, claims: dict, with_readings
         "split_rows": split,
         "bands": bands,
         "matches": disc.pe_matches(split, bands) if split and len(bands) == 3 else None,
-        "questions": disc.questions(sens, claims, sensitivity.NUMBERS),
+        "questions": disc.questions(sens, claims, sensitivity.NUMBERS, cfg.get("choices")),
         "record": rec,
         "record_source": source,
         "record_refused": refused,
@@ -104,6 +124,8 @@ def discussion(root: Path, cfg: dict, metrics: dict, claims: dict, with_readings
         "long_exit_s": summary.LONG_EXIT_S,
         "fine_step_lr": summary.STEP_CLASSES[0][0],
         "choices": rescience.open_choices(cfg),
+        "choices_declared": [c["what"] for c in cfg.get("choices", {}).values()],
+        "defaults": {c["key"]: c["default"] for c in rescience.open_choices(cfg)},
         "cost": rescience.cost(root),
         "machine": rescience.machine(),
         "versions": rescience.versions(),
@@ -120,7 +142,6 @@ def context(root, cfg: dict, targets: list[str], with_readings: bool = False) ->
     for r in rows:
         claims[r["id"]] = dict(r, paper_text=r["paper"],
                                **{k: _float(r[k]) for k in ("paper", "value", "ci_low", "ci_high", "z")})
-    counts = {v: sum(r["verdict"] == v for r in rows) for v in scorecard.VERDICTS}
     headline = scorecard.headline(rows)  # simulation results only, twins once; the checks apart
     metrics = {
         t: json.load(open(root / "metrics" / f"{t}.json"))["metrics"]
@@ -162,19 +183,20 @@ def context(root, cfg: dict, targets: list[str], with_readings: bool = False) ->
         **disc_ctx,
         # the finding in a few sentences, each chosen by a rule from this build and the record (issue 49)
         "abstract": disc.abstract(headline, claims, cfg["model"], disc_ctx["family_calibration"],
-                                  disc_ctx["families"], disc_ctx["questions"], disc_ctx["record"]),
+                                  disc_ctx["families"], disc_ctx["questions"], disc_ctx["record"],
+                                  scorecard.reproduced_forms(rows)),
+        "forms": scorecard.reproduced_forms(rows),
         "paper": PAPER,
         "claims": claims,
         "corner_pes": pes,
         "corner_rows": corner_rows,
         "corner_widths": sorted(widths, key=lambda w: w["Pe"]),
         "hexagon_range": [min(hexagons), max(hexagons)] if hexagons else None,
-        "counts": counts,
         "headline": headline,
-        "total": len(rows),
         "metrics": metrics,
         "by_target": by_target,
         "headings": {t: figures.heading(t) for t in by_target if t in figures.REGISTRY},
+        "notes": figure_notes(metrics, cfg["analysis"]["tau_split_s"]),
         "model": cfg["model"],
         "analysis": cfg["analysis"],
         "commit": provenance.git_commit(),
@@ -204,8 +226,9 @@ def escape_tags(md_text: str) -> str:
     return "".join(s if s.startswith("`") else s.replace("<", "&lt;") for s in parts)
 
 
-def html_page(md_text: str) -> str:
-    """The Markdown article as a standalone HTML page with a link back to the index."""
+def html_page(md_text: str, title: str = "the replication article") -> str:
+    """The Markdown article (or another page of it: ``title``) as a standalone HTML page with a link back to
+    the index."""
     import markdown
 
     body = markdown.markdown(escape_tags(md_text), extensions=["tables", "toc"])
@@ -215,7 +238,7 @@ def html_page(md_text: str) -> str:
         "img{max-width:100%}"
     )
     return (
-        "<!doctype html><html lang='en'><head><meta charset='utf-8'><title>replicate: the replication article</title>"
+        f"<!doctype html><html lang='en'><head><meta charset='utf-8'><title>replicate: {title}</title>"
         f"<style>{style}</style></head><body>"
         "<p><a href='index.html'>← index: every report, figure and the scorecard</a></p>"
         f"{body}</body></html>\n"

@@ -40,6 +40,8 @@ FIXED_S = 2.5
 #: the two samplings of every (reading, dt): name -> the sampling interval at step dt
 SAMPLINGS = ("every step", f"every ~{FIXED_S:g} s")
 PES = (8.0, 13.0, 20.0, 30.0)
+PE_MAIN = 13.0  # the paper's Pe (Sec. IV B): where <tau>, tau_a and tau_b are reported
+SIDE_MM = 40.0  # the square's side (mm), the paper's chamber (Sec. II)
 LEVEL_S = 37.0  # the experiment's <tau> (Sec. IV B)
 SPLIT_S = 35.0  # Fig. 9(c, d)
 
@@ -60,7 +62,7 @@ def _one(task) -> list[dict]:
     r, j, rods, duration, resamples, seed = task
     label, rule = READINGS[r]
     dt = DTS[j]
-    chamber = geometry.square(40.0)
+    chamber = geometry.square(SIDE_MM)
     T = round((BURN_IN_S + duration) / dt) * dt
     per = {s: ([], [], None) for s in SAMPLINGS}
     for k, pe in enumerate(PES):
@@ -74,7 +76,7 @@ def _one(task) -> list[dict]:
             means, reps, at13 = per[s]
             means.append(est.value)
             reps.append(replicates)
-            if pe == 13.0:
+            if pe == PE_MAIN:
                 at13 = (est, fits.split_exponential_censored(*st, split=SPLIT_S, step=n * dt, bin_width=5.0,
                                                              n_resamples=resamples))
             per[s] = (means, reps, at13)

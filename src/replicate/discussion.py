@@ -20,6 +20,7 @@ import math
 import re
 
 from . import scorecard
+from .scorecard import Z95
 from .sensitivity import Z_SIGNIFICANT
 
 #: the sensitivity study's numbers the discussion tabulates (replicate.sensitivity.NUMBERS keys)
@@ -106,10 +107,12 @@ def ratio_band(a: tuple, b: tuple) -> tuple:
     return (b[0] / a[1], b[1] / a[0])
 
 
-def questions(sens: dict, claims: dict, numbers: list[tuple]) -> list[dict]:
+def questions(sens: dict, claims: dict, numbers: list[tuple], choices: dict | None = None) -> list[dict]:
     """The open choices whose effect alone on a claim exceeds its tolerance and is significant: per
-    choice, the claims it moves by more than their tolerance (the largest effect per claim).
-    ``claims``: scorecard rows by id (with ``tol``); ``numbers``: replicate.sensitivity.NUMBERS."""
+    choice, the claims it moves by more than their tolerance (the largest effect per claim, with its 95 %
+    CI: effect +- Z95 x its standard error), and the choice as ``choices:`` declares it (its key, the
+    paper's words, the question that would settle it).  ``claims``: scorecard rows by id (with ``tol``);
+    ``numbers``: replicate.sensitivity.NUMBERS; ``choices``: the config's ``choices:``."""
 
     claim_of = {n[0]: n[4] for n in numbers}
     out: dict = {}
@@ -130,9 +133,14 @@ def questions(sens: dict, claims: dict, numbers: list[tuple]) -> list[dict]:
         e = out.setdefault(r["choice"], {})
         old = e.get(cid)
         if old is None or abs(r["effect"]) > abs(old["effect"]):
+            se = r.get("se")
             e[cid] = {"claim": cid, "description": c["description"], "effect": r["effect"], "tolerance": tol,
-                      "label": r["label"], "unit": c.get("unit", "")}
-    return [{"choice": ch, "claims": sorted(v.values(), key=lambda x: -abs(x["effect"]) / x["tolerance"])}
+                      "label": r["label"], "unit": c.get("unit", ""), "se": se,
+                      "ci_low": r["effect"] - Z95 * se if se is not None else None,
+                      "ci_high": r["effect"] + Z95 * se if se is not None else None}
+    declared = {c["what"]: c for c in (choices or {}).values()}
+    return [{"choice": ch, "declared": declared.get(ch, {}),
+             "claims": sorted(v.values(), key=lambda x: -abs(x["effect"]) / x["tolerance"])}
             for ch, v in sorted(out.items(), key=lambda kv: -max(abs(x["effect"]) / x["tolerance"]
                                                                  for x in kv[1].values()))]
 
@@ -242,11 +250,12 @@ def _step_of(group: str) -> str:
 
 
 def abstract(headline: dict, claims: dict, model: dict, fc: dict | None, fam: dict | None, questions: list[dict],
-             rec: dict | None) -> list[str]:
+             rec: dict | None, forms: dict | None = None) -> list[str]:
     """The finding in at most 8 sentences (issue 49), each chosen by a rule from the build (``headline``,
     ``claims``: scorecard rows by id with float value, ci_low, ci_high, paper, tol; ``model``: the model
     section) and the readings record (``fc``: :func:`family_calibration`; ``fam``: :func:`family_scenarios`;
-    ``rec``), so another build writes another abstract that is still true.  No number is typed here."""
+    ``rec``; ``forms``: the reproduced results by what their comparison tests, replicate.scorecard.reproduced_forms),
+    so another build writes another abstract that is still true.  No number is typed here."""
     out = []
     t13, pe = claims.get("S_tau_pe13"), claims.get("S_pe_at_37s")
     if t13 and t13.get("value") is not None and pe:
@@ -263,8 +272,9 @@ def abstract(headline: dict, claims: dict, model: dict, fc: dict | None, fam: di
         out.append(s + ".")
     sim = headline["simulation"]
     out.append(f"Of the paper's {sum(sim.values()) - sim['not comparable']} simulation results with a number "
-               f"(a mirror twin once), this default reproduces {sim['reproduced']}, {sim['inconclusive']} are "
-               f"inconclusive and {sim['not reproduced']} are not reproduced.")
+               f"(a mirror twin once), this default reproduces {sim['reproduced']}"
+               + (f" ({', '.join(f'{n} {f}' for f, n in forms.items())})" if forms else "")
+               + f", {sim['inconclusive']} are inconclusive and {sim['not reproduced']} are not reproduced.")
     if fc:
         s = (f"Of the {fc['families']} families of readings the search evaluated (step size, sampling, what ends a "
              f"stay), {fc['calibrating']} hold readings that reach the paper's calibration")

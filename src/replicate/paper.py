@@ -13,8 +13,10 @@ import yaml
 
 PAPER_VALUES = Path(__file__).resolve().parents[2] / "workflow" / "paper_values.yaml"
 COMPARES = ("value", "below", "above", "same", "qualitative")
-#: what a claim tests (only ``simulation`` results count in the headline; replicate.scorecard)
-CLASSES = ("simulation", "model_check", "symmetry_check")
+#: what a claim tests (only ``simulation`` results count in the headline; replicate.scorecard): a result of
+#: the paper's simulations, a check of the model's own law, a consequence of the corner's mirror symmetry, or
+#: our model's analogue of one of the paper's experimental figures (not a result the paper simulated)
+CLASSES = ("simulation", "model_check", "symmetry_check", "analogue")
 #: the kind of quantity: only ``scale`` and ``spread`` may carry a relative tolerance ("rel10")
 KINDS = ("scale", "spread", "angle", "ordinal")
 

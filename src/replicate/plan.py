@@ -250,6 +250,22 @@ def sensitivity_variants(cfg: dict, skip: tuple = ()) -> dict:
     return out
 
 
+def square_model(cfg: dict, m: dict) -> dict:
+    """A variant's model as its runs without length fluctuations see it: the keys of the choices that act on
+    the D_l run only (replicate.choices.DL_RUN_DIMENSIONS: the length bounds, D_t following l(t)) at the
+    default's.  A variant that changes only those keeps the default's frames, so that its runs without length
+    fluctuations are the default's (issue 49: one estimate of <tau> and Pe(37 s) per physics, not a second one
+    from other runs of the same model)."""
+    out = dict(m)
+    for dim in choices.DL_RUN_DIMENSIONS:
+        c = cfg["choices"].get(dim)
+        if c and c["key"].startswith("model."):
+            k = c["key"].split(".", 1)[1]
+            if k in cfg["model"]:
+                out[k] = cfg["model"][k]
+    return out
+
+
 def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
     """Runs of one variant: role -> experiment name (a mini Pe sweep, the D_l run, the circle)."""
     s = cfg["sensitivity"]
@@ -260,7 +276,7 @@ def sensitivity_experiments(cfg: dict, name: str, variant: dict, add) -> dict:
     fine = si < rec
     if fine:  # sampling finer than the usual frames: a shorter run recorded at that interval
         rec = si
-    elif m != cfg["model"] and multiple(si, dt):
+    elif square_model(cfg, m) != cfg["model"] and multiple(si, dt):
         # runs of this variant alone are analysed at its sampling interval only: frames at
         # that interval (the default runs keep the finer frames the sampling variants re-analyse)
         rec = si

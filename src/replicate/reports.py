@@ -338,6 +338,9 @@ def index_html(sections: dict, scorecard_md: str, scorecard_csv: str | None = No
     # the article is built beside this page by the same target (all_figures: replicate.article)
     parts.append("<li><b><a href='article.html'>The replication article</a></b> (<a href='article.pdf'>PDF</a>): "
                  "what reproduces, why the numbers differ, what we would ask the authors</li>")
+    parts.append("<li><a href='questions.html'>Questions for the authors</a>: each open choice that moves one of the "
+                 "paper's numbers, with the paper's words, its measured effect and the answer that would settle it "
+                 "(not sent)</li>")
     for sec in sections:
         parts.append(f"<li><a href='{sec}.html'>{html.escape(SECTION_TITLES.get(sec, sec))}</a></li>")
     parts.append("</ul>")

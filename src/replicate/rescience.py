@@ -71,7 +71,7 @@ def cost(root) -> dict:
 
 def _comment(key: str, text: str) -> str:
     """The comment written beside ``key`` (dotted: section.leaf) in config.yaml, with its
-    continuation lines (comment-only lines indented below it)."""
+    continuation lines (the comment-only lines after it indented deeper than the key)."""
     section, leaf = key.split(".", 1)
     lines = text.splitlines()
     try:
@@ -85,9 +85,9 @@ def _comment(key: str, text: str) -> str:
         m = re.match(rf"^(\s+){re.escape(leaf)}:[^#]*#\s?(.*)$", ln)
         if m:
             parts = [m.group(2).strip()]
-            col = ln.index("#")
-            for nxt in lines[i + 1:]:
-                if nxt.strip().startswith("#") and len(nxt) - len(nxt.lstrip()) >= col - 1:
+            indent = len(m.group(1))
+            for nxt in lines[i + 1:]:  # comment-only lines indented below the key (not a next key's comment)
+                if nxt.strip().startswith("#") and len(nxt) - len(nxt.lstrip()) > indent:
                     parts.append(nxt.strip().lstrip("#").strip())
                 else:
                     break

@@ -35,9 +35,14 @@ INCONCLUSIVE = "inconclusive"
 NOT_COMPARABLE = "not comparable"
 VERDICTS = (REPRODUCED, INCONCLUSIVE, NOT_REPRODUCED, NOT_COMPARABLE)
 
-SIMULATION, MODEL_CHECK, SYMMETRY_CHECK = "simulation", "model_check", "symmetry_check"
-CLASSES = (SIMULATION, MODEL_CHECK, SYMMETRY_CHECK)
-CLASS_WORDS = {SIMULATION: "simulation result", MODEL_CHECK: "model check", SYMMETRY_CHECK: "symmetry check"}
+SIMULATION, MODEL_CHECK, SYMMETRY_CHECK, ANALOGUE = paper.CLASSES
+CLASSES = paper.CLASSES
+CLASS_WORDS = {SIMULATION: "simulation result", MODEL_CHECK: "model check", SYMMETRY_CHECK: "symmetry check",
+               ANALOGUE: "model analogue of an experiment"}
+CLASS_PLURAL = {SIMULATION: "simulation results", MODEL_CHECK: "model checks", SYMMETRY_CHECK: "symmetry checks",
+                ANALOGUE: "model analogues of an experiment"}
+#: what a comparison tests (issue 49, "what the counts contain"): :func:`form`
+FORMS = ("a value within its band", "an equality of two of ours", "an ordering", "a bound", "a sign", "no number")
 KINDS = ("scale", "spread", "angle", "ordinal")
 
 #: Two-sided 95 % standard-normal quantile (replicate.fits.Z95; written here so that this module
@@ -388,6 +393,33 @@ def counted(rows: list[dict], column: str = "verdict") -> dict[str, tuple[str, s
     return out
 
 
+def form(r: dict) -> str:
+    """What a scorecard row's comparison tests (one of FORMS): our value against the paper's band, two of our
+    numbers equal within a band ('same'), one of ours above or below another (an ordering), ours beyond a
+    stated number (a bound) or beyond 0 (a sign), or nothing to compare ('qualitative')."""
+    paper_text, compared = str(r.get("paper") or ""), str(r.get("compared") or "")
+    if not compared:
+        return FORMS[5]
+    if paper_text.startswith("same"):
+        return FORMS[1]
+    if not paper_text.startswith(("above", "below")):
+        return FORMS[0]
+    if compared != "ours":
+        return FORMS[2]
+    return FORMS[4] if float(r.get("ref") or 0) == 0 else FORMS[3]
+
+
+def reproduced_forms(rows: list[dict], column: str = "verdict") -> dict[str, int]:
+    """The simulation results reproduced (counted as the headline counts them: :func:`counted`), by what
+    their comparison tests (:func:`form`); the forms with none left out."""
+    by_id = {r["id"]: r for r in rows}
+    out = {f: 0 for f in FORMS}
+    for cid, (cls, v) in counted(rows, column).items():
+        if cls == SIMULATION and v == REPRODUCED:
+            out[form(by_id[cid])] += 1
+    return {f: n for f, n in out.items() if n}
+
+
 def headline(rows: list[dict], column: str = "verdict") -> dict:
     """The counts the headline states: simulation results only, a mirror twin counted once (a pair
     whose two verdicts differ counts as inconclusive: :func:`counted`), and the checks apart, by class."""
@@ -403,14 +435,17 @@ def headline_line(rows: list[dict], which: str = "(default reading)") -> str:
     sim = h[SIMULATION]
     n_sim = sum(sim.values())
     checks = "; ".join(
-        f"{CLASS_WORDS[c]}s: {h[c][REPRODUCED]} of {sum(h[c].values())} reproduced"
+        f"{CLASS_PLURAL[c]}: {h[c][REPRODUCED]} of {sum(h[c].values())} reproduced"
         + (f", {h[c][INCONCLUSIVE]} inconclusive" if h[c][INCONCLUSIVE] else "")
         + (f", {h[c][NOT_REPRODUCED]} not" if h[c][NOT_REPRODUCED] else "")
-        for c in (MODEL_CHECK, SYMMETRY_CHECK)
+        + (f", {h[c][NOT_COMPARABLE]} not comparable" if h[c][NOT_COMPARABLE] else "")
+        for c in (MODEL_CHECK, SYMMETRY_CHECK, ANALOGUE) if sum(h[c].values())
     )
     twins = sum(1 for r in rows if r.get("twin_of"))
+    forms = reproduced_forms(rows)
+    what = f" ({', '.join(f'{n} {f}' for f, n in forms.items())})" if forms else ""
     return (
-        f"Simulation results {which}: **{sim[REPRODUCED]} of {n_sim} reproduced**, "
+        f"Simulation results {which}: **{sim[REPRODUCED]} of {n_sim} reproduced**{what}, "
         f"**{sim[INCONCLUSIVE]} inconclusive**, **{sim[NOT_REPRODUCED]} not reproduced**, "
         f"{sim[NOT_COMPARABLE]} without a number to compare "
         f"({twins} mirror twin{'s' if twins != 1 else ''} counted once; {len(rows)} claims in all).  Not counted: "
@@ -495,10 +530,16 @@ def to_markdown(rows: list[dict], context: list[dict] | None = None, protocols: 
         )
     if protocols:
         lines.append("")
+    counts = headline(rows)
     for verdict, title in ((NOT_REPRODUCED, "Not reproduced"), (INCONCLUSIVE, "Inconclusive")):
         missed = [r for r in rows if r["verdict"] == verdict]
         if missed:
-            lines += [f"**{title}** ({len(missed)}), each in one line:", ""] + [miss_line(r) for r in missed] + [""]
+            # the list holds claims, the headline counts results (issue 52: the two numbers differ, and say why)
+            k = counts[SIMULATION][verdict]
+            note = (f"{len(missed)} claim{'s' if len(missed) != 1 else ''}, each in one line; the headline counts "
+                    f"{k} simulation result{'s' if k != 1 else ''} {verdict}: a mirror twin once, a pair whose "
+                    "verdicts differ as inconclusive, and the checks apart")
+            lines += [f"**{title}** ({note}):", ""] + [miss_line(r) for r in missed] + [""]
     head = ["id", "claim", "class", "paper", "ours", "95 % CI", "n", "tolerance", "z", "verdict", "other methods",
             "target"] + [
         f"{p}" for p in protocols or []

@@ -40,6 +40,8 @@ ANALYSIS_SEEDS = {
     "fig9.long_sd": 12,
     "fig9.entry": 13,          # bootstrap of the entry-angle correlation (Fig. 9(e))
     "fig9.bisector": 14,       # short stays' density at pi/4 (Fig. 9(f))
+    "fig9.entry_bisector": 15,  # short stays' entry angle at pi/4 (Fig. 9(f) read otherwise)
+    "fig9.long_tau": 16,       # the mean of the stays >= the split (tau_b read otherwise)
 }
 
 

@@ -4,7 +4,8 @@
 Only the Markdown the article's template writes is translated (:func:`to_typst`): headings, paragraphs,
 bullet lists, pipe tables, images on a line of their own, fenced code, and inline ``**bold**``,
 ``*italic*`` and `` `code` ``.  Everything else is text, with every character Typst would read as markup
-escaped.  Wide tables are set in a smaller type so that they fit the page; images take the text width.
+escaped.  Wide tables are set in a smaller type so that they fit the page; images take 70 % of the text width.  A
+second-level heading "Appendix ..." starts a new page, and :func:`main_pages` counts the pages before it.
 """
 from __future__ import annotations
 
@@ -23,26 +24,53 @@ PREAMBLE = """#set page(paper: "a4", margin: (x: 1.8cm, y: 2cm), numbering: "1")
 """
 
 
+#: a second-level heading starting with this word starts the appendix, on a new page (issue 49: the main
+#: part at most MAX_MAIN_PAGES pages, the long tables after it)
+APPENDIX = "Appendix"
+APPENDIX_LABEL = "appendix-page"
+MAX_MAIN_PAGES = 12
+#: a figure's width on the page (the figures are drawn for a page's width; at 70 % their labels stay legible)
+FIGURE_WIDTH = "70%"
+
+
 def _escape(text: str) -> str:
     return _SPECIAL.sub(r"\\\1", text)
 
 
+def _raw(body: str) -> str:
+    """A code span as a Typst string: a backslash and a quote escaped, so that nothing in it can end the
+    string and run as Typst (issue 51)."""
+    body = body.replace("\\", "\\\\").replace('"', '\\"')
+    return f'#raw("{body}");'  # ';' ends the call: a '(' or '[' after it is text
+
+
 def inline(text: str) -> str:
-    """One line of Markdown inline markup -> Typst markup."""
-    out = []
-    for i, part in enumerate(re.split(r"(`[^`]*`)", text)):
-        if i % 2:
-            body = part[1:-1].replace('"', '\\"')
-            out.append(f'#raw("{body}");')  # ';' ends the call: a '(' or '[' after it is text
+    """One line of Markdown inline markup -> Typst markup.
+
+    Code spans, ``**strong**`` and ``*emphasis*``; an emphasis may hold code spans (the byline's commit).
+    A marker opens where a non-space follows it and a matching closer (a non-space before it) comes
+    later; an unmatched marker is text."""
+    tokens = re.split(r"(`[^`]*`|\*\*|\*)", text)
+    # pair the markers: an opener needs a non-space after it, its closer a non-space before it
+    kinds = {}
+    open_at: dict[str, int] = {}
+    for i, t in enumerate(tokens):
+        if t not in ("*", "**"):
             continue
-        pieces = re.split(r"(\*\*[^*]+\*\*|\*[^*\s][^*]*\*)", part)
-        for j, p in enumerate(pieces):
-            if j % 2 and p.startswith("**"):
-                out.append(f"#strong[{_escape(p[2:-2])}];")
-            elif j % 2:
-                out.append(f"#emph[{_escape(p[1:-1])}];")
-            else:
-                out.append(_escape(p))
+        before = tokens[i - 1] if i else ""
+        after = tokens[i + 1] if i + 1 < len(tokens) else ""
+        if t in open_at and before and not before[-1:].isspace():
+            kinds[open_at.pop(t)], kinds[i] = "open", "close"
+        elif after and not after[:1].isspace():
+            open_at[t] = i
+    out = []
+    for i, t in enumerate(tokens):
+        if i % 2 and t.startswith("`"):
+            out.append(_raw(t[1:-1]))
+        elif i in kinds:
+            out.append(("#strong[" if t == "**" else "#emph[") if kinds[i] == "open" else "];")
+        else:
+            out.append(_escape(t))
     return "".join(out)
 
 
@@ -91,11 +119,15 @@ def to_typst(md: str, image_root: str = "") -> str:
             continue
         m = re.match(r"^(#{1,4}) (.*)$", ln)
         img = re.match(r"^!\[([^\]]*)\]\(([^)]+)\)\s*$", ln)
-        if m:
+        if m and len(m.group(1)) == 2 and m.group(2).startswith(APPENDIX):
+            # the appendix starts on a page of its own, whose number the document records (main_pages)
+            out.append(f"#pagebreak()\n#context [#metadata(here().page()) <{APPENDIX_LABEL}>]\n")
+            out.append("== " + inline(m.group(2)) + "\n")
+        elif m:
             out.append("=" * len(m.group(1)) + " " + inline(m.group(2)) + "\n")
         elif img:
             path = image_root + img.group(2)
-            out.append(f'#figure(image("{path}", width: 90%), caption: [{inline(img.group(1))}])\n')
+            out.append(f'#figure(image("{path}", width: {FIGURE_WIDTH}), caption: [{inline(img.group(1))}])\n')
         elif re.match(r"^\s*[-*] ", ln):
             out.append("- " + inline(re.sub(r"^\s*[-*] ", "", ln)))
         elif ln.strip():  # a paragraph: its lines joined, so that inline markup may span them
@@ -124,3 +156,14 @@ def compile_pdf(md: str, pdf: Path | str, root: Path | str, image_root: str) -> 
     part = pdf.with_name(pdf.name + ".part")  # never a half-written PDF under the output's name
     typst.compile(str(src), output=str(part), root=str(root))
     os.replace(part, pdf)
+
+
+def main_pages(typ: Path | str, root: Path | str) -> int | None:
+    """The pages of a compiled article's main part (before its appendix; None where it has none), read from the
+    Typst source ``typ`` by a query of the appendix's first page."""
+    import json
+
+    import typst
+
+    found = json.loads(typst.query(str(typ), f"<{APPENDIX_LABEL}>", field="value", root=str(root)))
+    return int(found[0]) - 1 if found else None

@@ -72,6 +72,7 @@ rule report_index:
         figures=lambda w: [f"{w.root}/figures/{t}.png" for t in FIGURE_TARGETS],
         movies=lambda w: [f for t in FIGURE_TARGETS for f in target_extra_outputs(t, w.root)],
         article="{root}/reports/article.md",  # its abstract heads the page (issue 49)
+        questions="{root}/reports/questions.html",  # linked from the page
         src=sources("report_index.py"),
     output:
         "{root}/reports/index.html",
@@ -113,6 +114,8 @@ rule article:
         html="{root}/reports/article.html",
         pdf="{root}/reports/article.pdf",
         typ="{root}/reports/article.typ",
+        questions_md="{root}/reports/questions.md",  # the questions for the authors (issue 49)
+        questions_html="{root}/reports/questions.html",
     log:
         "{root}/logs/report/article.log",
     benchmark:

@@ -116,6 +116,7 @@ properties:
         key: {type: string}
         what: {type: string}
         paper: {type: string}
+        ask: {type: string}   # the question to the authors that would settle the choice (questions page)
         needs: {enum: [runs, analysis]}
         variant: {type: string}
         values: {type: [array, object]}

@@ -9,5 +9,8 @@ ctx = article.context(p.root, p.cfg, p.targets, with_readings=p.with_readings)
 md = article.render(ctx)
 simio.save_text(snakemake.output.md, md)
 simio.save_text(snakemake.output.html, article.html_page(md))
+questions = article.render(ctx, article.QUESTIONS)  # the questions for the authors, a page of their own
+simio.save_text(snakemake.output.questions_md, questions)
+simio.save_text(snakemake.output.questions_html, article.html_page(questions, "questions for the authors"))
 # images are read relative to the Markdown's folder (reports/), inside the results root
 typeset.compile_pdf(md, snakemake.output.pdf, Path(p.root).resolve(), "")

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from .. import paper, plotting
-from ..coarse_step import FIXED_S
+from ..coarse_step import D_C_MM, FIXED_S, LEVEL_S, PE_MAIN, SIDE_MM
 
 
 def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: float):
@@ -11,10 +11,10 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
 
     plt = plotting.pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(10.5, 8.0), sharex=True)
-    panels = (("tau13", "S_tau_pe13", r"$\langle\tau\rangle$ at Pe 13 (s)"),
-              ("pe37", "S_pe_at_37s", r"Pe at $\langle\tau\rangle$ = 37 s"),
-              ("tau_a", "S_tau_a_dl0", r"$\tau_a$ at Pe 13 (s)"),
-              ("tau_b", "S_tau_b_dl0", r"$\tau_b$ at Pe 13 (s)"))
+    panels = (("tau13", "S_tau_pe13", rf"$\langle\tau\rangle$ at Pe {PE_MAIN:g} (s)"),
+              ("pe37", "S_pe_at_37s", rf"Pe at $\langle\tau\rangle$ = {LEVEL_S:g} s"),
+              ("tau_a", "S_tau_a_dl0", rf"$\tau_a$ at Pe {PE_MAIN:g} (s)"),
+              ("tau_b", "S_tau_b_dl0", rf"$\tau_b$ at Pe {PE_MAIN:g} (s)"))
     colours = ("k", "k", "tab:blue", "tab:blue", "tab:orange", "tab:orange")  # a rule's two samplings: one colour
     styles = ("o-", "s--", "o-", "s--", "o-", "s--")  # every step: filled line; the fixed sampling: dashed
     for ax, (q, claim, label) in zip(axes.flat, panels):
@@ -37,8 +37,9 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
         ax.yaxis.set_minor_formatter(NullFormatter())
         ax.xaxis.set_major_formatter(ScalarFormatter())
         if q == "pe37":
-            ax.text(0.02, 0.03, "no point: <tau> stays below 37 s up to the sweep's last Pe; at the sweep's first Pe:\n"
-                    "<tau> is above 37 s there already (a bound)", transform=ax.transAxes, fontsize=7, color="0.3")
+            ax.text(0.02, 0.03, f"no point: <tau> stays below {LEVEL_S:g} s up to the sweep's last Pe; at the sweep's "
+                    f"first Pe:\n<tau> is above {LEVEL_S:g} s there already (a bound)", transform=ax.transAxes,
+                    fontsize=7, color="0.3")
         top = ax.secondary_xaxis("top", functions=(lambda t: v_r * t / l_r, lambda u: u * l_r / v_r))
         top.set_xlabel(r"$v_r\,dt / l_r$")
     for ax in axes[1]:
@@ -46,5 +47,6 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
     handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
     fig.suptitle("The coarse-step family against dt: sampled every step (filled) or every whole multiple of dt "
-                 f"nearest {FIXED_S:g} s (open), any exit ends a stay, d_c 3 mm, 40 mm square (95 % CIs)", fontsize=9)
+                 f"nearest {FIXED_S:g} s (open), any exit ends a stay, d_c {D_C_MM:g} mm, {SIDE_MM:g} mm square "
+                 "(95 % CIs)", fontsize=9)
     return fig

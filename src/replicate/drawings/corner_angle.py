@@ -182,8 +182,9 @@ def _plain_log_ticks(fig):
 
 
 def draw(data, metrics):
-    """The article figure: three panels of the supplementary one, its letters kept -- (a) <tau>
-    against the interior angle, (e) the width of the step, (g) the arrival heading."""
+    """The article figure: three panels of the supplementary one, lettered (a)-(c) with the supplement's letter
+    beside each -- (a) <tau> against the interior angle (SI (a)), (b) the width of the step (SI (e)), (c) the
+    arrival heading (SI (g))."""
     plt = plotting.pyplot()
     fig, axs = plt.subplots(1, 3, figsize=(17, 5.2), layout="constrained")
     scratch = plt.figure()  # the panels drawn with (a) and (g) that this figure leaves out
@@ -196,7 +197,14 @@ def draw(data, metrics):
     plt.close(scratch)
     axs[2].legend(handles=_angle_key(ac), fontsize=7, title=r"$\alpha$", title_fontsize=8, loc="center left",
                   bbox_to_anchor=(1.01, 0.5))  # outside: the holding-cone bars fill the top
-    axs[0].legend(fontsize=7, loc="upper right")
+    # the legend below the panels: inside (a) it hid the lower bounds at 60 deg (issue 49)
+    fig.legend(*axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=5, fontsize=7)
+    # the panels lettered (a)-(c) here, each naming its panel of the supplementary figure
+    for ax, letter in zip(axs, "abc"):
+        title = ax.get_title()
+        if title.startswith("(") and ")" in title:
+            was, rest = title[1:].split(")", 1)
+            ax.set_title(f"({letter}){rest} [corner_angle_si ({was})]", fontsize=10)
     _plain_log_ticks(fig)
     fig.suptitle("Beyond the paper: trapping against the corner's interior angle; the full study is corner_angle_si")
     return fig
@@ -217,9 +225,7 @@ def draw_supplement(d, m):
         ax.remove()
     fig.legend(*axs[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=5, fontsize=8)
     _plain_log_ticks(fig)
-    fig.suptitle(
-        "Beyond the paper: trapping against the corner's interior angle "
-        "(regular polygons of side 40 mm, and hexagons with one corner of the angle), the arrival heading, "
-        "and the kind of noise"
-    )
+    side = f" of side {float(d['side_mm']):g} mm" if "side_mm" in d else ""
+    fig.suptitle(f"Beyond the paper: trapping against the corner's interior angle (regular polygons{side}, and "
+                 "hexagons with one corner of the angle), the arrival heading, and the kind of noise")
     return fig

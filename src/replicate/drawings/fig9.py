@@ -28,6 +28,37 @@ def _orientation(ax, data, xc, xs):
     ax.legend(fontsize=7, loc="upper left")
 
 
+def _value(metrics, name):
+    """A metric's value from the target's metrics file (its ``metrics`` dict); None where missing."""
+    m = (metrics or {}).get("metrics", {}).get(name) or {}
+    v = m.get("value")
+    return float(v) if v is not None and np.isfinite(float(v)) else None
+
+
+def _shape_note(ax, data, metrics):
+    """Panel (b)'s shape beside its moments (issue 49): the mass near the walls' directions against the fitted
+    Gaussian's, and the mass outside [0, pi/2], at D_l = 0."""
+    edge, gauss_edge = _value(metrics, "psi_c_edge_share_Dl0"), _value(metrics, "psi_c_edge_share_gauss_Dl0")
+    out = _value(metrics, "psi_c_outside_share_Dl0")
+    if edge is None or gauss_edge is None or out is None:
+        return
+    w = float(data["edge_half_width"]) if "edge_half_width" in data else float("nan")
+    # right of the curves (psi_c > 2 rad, where P(psi_c) is nil), below the legend
+    ax.text(0.99, 0.62, f"$D_l$=0, mass within\n{w:g} rad of 0 or $\\pi/2$: {edge:.3f}\n"
+            f"(its Gaussian: {gauss_edge:.3f});\n"
+            f"outside [0, $\\pi/2$]: {out:.3f}", transform=ax.transAxes, fontsize=6.5, ha="right", va="top")
+
+
+def _alternative_note(ax, metrics, split):
+    """Panel (f) read otherwise (issue 49): the short stays' entry angle at pi/4 and the mean of the long stays."""
+    entry, long_mean = _value(metrics, "short_entry_density_at_bisector"), _value(metrics, "tau_long_mean")
+    if entry is None or long_mean is None:
+        return
+    ax.text(0.98, 0.97, f"another reading: short stays' entry\nangle at $\\pi/4$ {entry:.2f} x uniform;\n"
+            f"mean of stays $\\geq${split:g} s: {long_mean:.3g} s", transform=ax.transAxes, fontsize=6.5, ha="right",
+            va="top")
+
+
 def draw(data, metrics):
     plt = plotting.pyplot()
     P = paper.value
@@ -37,6 +68,7 @@ def draw(data, metrics):
     xc = 0.5 * (bp[1:] + bp[:-1])
     xs = np.linspace(bp[0], bp[-1], 300)
     _orientation(axs[0, 0], data, xc, xs)
+    _shape_note(axs[0, 0], data, metrics)
     ax = axs[0, 1]
     split = float(data["split"])
     for tag, c, lab in (("Dl0", "k", "$D_l$=0"), ("Dl3.6", "tab:blue", "$D_l$=3.6")):
@@ -134,6 +166,7 @@ def draw(data, metrics):
     top = max(np.nanmax(data["Ppsic_short"]), np.nanmax(data["Ppsic_long"]), 1.0)
     ax.set_ylim(0, 1.8 * top)  # room above the curves for the legend's six entries
     ax.legend(fontsize=7, loc="upper left", ncol=1)
+    _alternative_note(ax, metrics, split)
     where = f"{float(data['side']):g} mm square, Pe = {float(data['Pe']):g}" if "side" in data else "square"
     fig.suptitle(f"Fig. 9 replica: {where}")
     return fig

@@ -47,6 +47,10 @@ def draw(data, metrics):
     axs[3].set_ylim(0, 1)
     fig.legend(*axs[1].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=8)
     axs[0].legend(loc="upper right", fontsize=7)
-    fig.suptitle("Polygon chamber (L-shape, long sides 40 mm): boundary following, corner trapping and the body rule")
+    # the chamber's longest side, from its vertices (not typed: a changed chamber retitles the figure)
+    edges = np.diff(np.vstack([data["vertices"], data["vertices"][:1]]), axis=0)
+    longest = float(np.hypot(edges[:, 0], edges[:, 1]).max())
+    fig.suptitle(f"Polygon chamber (L-shape, long sides {longest:.3g} mm): boundary following, corner trapping and "
+                 "the body rule")
     return fig
 

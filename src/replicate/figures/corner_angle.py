@@ -476,6 +476,7 @@ def measure(ctx: MeasureContext, analyses, frames):
     plot["alpha_deg"] = alphas
     plot["apex_deg"] = np.array(apexes, dtype=float)
     plot["Pe"] = np.array(pes, dtype=float)
+    plot["side_mm"] = np.array(float(t["side_mm"]))  # the polygons' side, for the supplement's title (mm)
     # psi_c - psi_bis over the whole circle: every offset in a bin (a top edge at the last whole bin below pi,
     # 3.058 rad for 0.1-rad bins, left out the offsets above it)
     plot["bins_psi"] = fits.covering_edges(-np.pi, np.pi, an["psi_bin_rad"])

@@ -65,11 +65,17 @@ def _edge_share(psic, block, pu, mean: float, sd: float, tag: str, seed: int) ->
     near = ((np.abs(psic) < w) | (np.abs(psic - np.pi / 2) < w)).astype(float)
     ours = cluster_bootstrap(near, block, "mean", "", f"share of psi_c samples within {w:g} rad of 0 or pi/2", seed,
                              kind=pu.kind, k=pu.k)
+    outside = ((psic < 0) | (psic > np.pi / 2)).astype(float)
+    out = cluster_bootstrap(outside, block, "mean", "", "share of psi_c samples outside [0, pi/2]", seed + 1,
+                            kind=pu.kind, k=pu.k)
     g = np.nan
     if sd > 0:
         g = float(sum(norm.cdf(c + w, mean, sd) - norm.cdf(c - w, mean, sd) for c in (0.0, np.pi / 2)))
     return {
         f"psi_c_edge_share_{tag}": metric(ours, f"P(psi_c) mass within {w:g} rad of 0 or pi/2 ({tag})"),
+        f"psi_c_outside_share_{tag}": metric(
+            out, f"P(psi_c) mass outside [0, pi/2] ({tag}): the rod past either wall's direction (Fig. 9(b)'s range "
+                 "is [-pi/2, pi])"),
         f"psi_c_edge_share_gauss_{tag}": metric(
             fits.exact(g, "", f"N(mean, sd) with this run's fitted psi_c moments, mass within {w:g} rad of 0 or pi/2"),
             f"the same mass for the Gaussian with our fitted mean and sd ({tag}); against psi_c_edge_share_{tag}",
@@ -131,6 +137,27 @@ def _split_stays(a: dict, an: dict, psic, block, pu, tau, stay, split: float, bi
             k=pu.k,
         ),
         f"P(psi_c) of stays with tau < {split:g} s at pi/4, relative to uniform (paper Fig. 9(f): 'negligible')",
+    )
+    # Fig. 9(f) read otherwise (issue 49): the short stays' ENTRY angle at the bisector (the panel's angle read
+    # as psi_ci rather than psi_c), and tau_b read as the plain mean of the stays >= split (for an exponential
+    # tail past the split that mean is split + tau_b, so it is set against the paper's 58 s only as a reading)
+    su = fits.units.stay_units(a)
+    short_stay = tau < split  # per stay (``short`` is per psi_c sample)
+    psi_ci = np.abs(np.asarray(a["stay_psi_ci"], float))
+    entry_at_bisector = (np.abs(psi_ci[short_stay] - np.pi / 4) < w) * (np.pi / 2) / (2 * w)
+    metrics["short_entry_density_at_bisector"] = metric(
+        cluster_bootstrap(entry_at_bisector, su.of[short_stay], "mean", "",
+                          f"share of stays with tau < {split:g} s entering within {w:g} rad of pi/4 (|psi_ci|), "
+                          f"divided by that of a uniform law on [0, pi/2] ({su.describe()})",
+                          seeds.analysis_seed("fig9.entry_bisector"), kind=su.kind, k=su.k),
+        "alternative reading of Fig. 9(f): the short stays' entry angle |psi_ci| at pi/4, relative to uniform",
+    )
+    metrics["tau_long_mean"] = metric(
+        cluster_bootstrap(tau[~short_stay], su.of[~short_stay], "mean", "s",
+                          f"mean tau of the completed stays with tau >= {split:g} s ({su.describe()}; the stays "
+                          "running at a rod's end left out)",
+                          seeds.analysis_seed("fig9.long_tau"), kind=su.kind, k=su.k),
+        f"alternative reading of tau_b: the mean of the stays >= {split:g} s (an exponential tail's split + tau_b)",
     )
     metrics["long_mean"] = metric(lm, f"mean psi_c of long stays (tau >= {split:g} s)")
     metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
@@ -243,6 +270,7 @@ def measure(ctx: MeasureContext, analyses, frames):
             metrics.update(m2)
             plot.update(p2)
     plot["split"] = np.array(split)
+    plot["edge_half_width"] = np.array(EDGE_HALF_WIDTH)  # the window of the edge mass panel (b) notes (rad)
     # the chamber and Pe of the run, for the title (not a fixed "40 mm, Pe = 13"); the sensitivity study and
     # the readings measure without the run's spec and draw nothing
     rigid = (ctx.roles or {}).get("rigid")
