@@ -113,17 +113,17 @@ def test_the_article_reads_a_fresh_readings_record_and_refuses_a_stale_one(tmp_p
     root = _results(tmp_path, 9.683)
     path = tmp_path / "record.json"
     monkeypatch.setattr(record, "COMMITTED", path)
-    path.write_text(json.dumps(_record(fresh=True)))
+    record.write(_record(fresh=True), path)
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
     assert "commit `abc1234`" in md and "Screening 1: 61 of 4000" in md and "dt 2 s (the representative)" in md
     assert "S_tau_a_dl0" in md.split("What no calibrated reading reproduces")[1]
     assert "| r1 | 2 | 38.5 [36, 41]" in md  # the coarse-step window
     assert "need `exact`" in md
     screened_only = dict(_record(fresh=True), stages=["screening"], nothing_reproduces=None)
-    path.write_text(json.dumps(screened_only))
+    record.write(screened_only, path)
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
     assert "holds the search's screening only" in md and "What no calibrated reading reproduces" not in md
-    path.write_text(json.dumps(_record(fresh=False)))
+    record.write(_record(fresh=False), path)
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
     assert "No readings record matches this checkout" in md and "configuration changed" in md
 
@@ -158,10 +158,11 @@ def test_the_article_states_the_family_scenarios_and_how_far_the_record_was_chec
         "scenarios": {"family_x": {"group": "coarse step, every-frame sampling, any exit", "describe": "dt 2 s rep",
                                    "calibration_claims": ["S_tau_pe13"], "claims": claims, "metrics_digest": {}}}}
     rec["provenance"]["sources_hash"] = "0" * 16  # the code changed since the search ...
-    rec["verified"] = [dict(record.fingerprints(CFG), commit="cafe123" + "0" * 33, date="2026-12-22T09:00:00+00:00",
-                            reran={"screen": ["s0-dt4"], "coarse_step": True, "family_scenarios": ["family_x"]},
-                            record_rebuilt=True)]  # ... and a check found the same numbers
-    path.write_text(json.dumps(rec))
+    rec["verified"] = [record.verified_entry(rec, CFG, "cafe123" + "0" * 33, "2026-12-22T09:00:00+00:00",
+                                             {"screen": ["s0-dt4"], "coarse_step": True,
+                                              "family_scenarios": ["family_x"]},
+                                             True)]  # ... and a check found the same numbers
+    record.write(rec, path)
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
     assert "checked at commit `cafe123`" in md and "the screening jobs s0-dt4" in md and "other 23 screening jobs" in md
     row = next(line for line in md.splitlines() if line.startswith("| `family_x`"))
@@ -171,6 +172,6 @@ def test_the_article_states_the_family_scenarios_and_how_far_the_record_was_chec
     assert "No family scenario reproduces S_tau_a_dl0 (1 of\nthe 2;" in md
     assert "Not comparable in any (the paper gives no number):\nS_regimes." in md
     rec["verified"] = []
-    path.write_text(json.dumps(rec))
+    record.write(rec, path)
     md = article.render(article.context(root, CFG, ["fig5"], with_readings=True))
     assert "No readings record matches this checkout" in md and "search's code changed" in md

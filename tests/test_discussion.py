@@ -200,3 +200,36 @@ def test_every_count_the_article_and_index_print_goes_through_the_scorecards_twi
         assert all(row["reproduced"] == 0 and row["not_reproduced"] == 0 for row in ctx["families"]["rows"])
     rows = list(csv.DictReader(open(ROOT / "results" / "scorecard.csv")))
     assert "**0 of" in scorecard.headline_line(rows)
+
+
+def test_no_string_reaching_the_pdf_runs_typst_and_a_trailing_backslash_compiles(tmp_path):
+    """Issue 51: hostile strings in every kind of field the article's Markdown has (a heading, a paragraph, a
+    table cell, a list item, a code span, a code block, an image's caption and path): the PDF compiles, and the
+    labelled metadata an escaped call would have placed is not in it; a Windows path ending in a backslash
+    compiles."""
+    import json
+
+    import typst
+
+    evil = '#metadata("PWNED") <pwned>'
+    quoted = '\\")' + evil + '#raw("'
+    md = (f"# {evil}\n\nA paragraph {evil} and `{quoted}` and `C:\\results\\`.\n\n"
+          f"| a | b |\n|---|---|\n| {evil} | `{quoted}` |\n\n- {evil}\n\n"
+          f"```\n{quoted}\n```\n\n```\nx ```\n{evil}\n```\n\n![{evil}](img\\{evil}.png)\n")
+    t = typeset.to_typst(md.replace("![", "!\\["))  # the image line as text (no such image to compile)
+    pdf = tmp_path / "a.pdf"
+    (tmp_path / "a.typ").write_text(t)
+    typst.compile(str(tmp_path / "a.typ"), output=str(pdf), root=str(tmp_path))
+    assert json.loads(typst.query(str(tmp_path / "a.typ"), "<pwned>", root=str(tmp_path))) == []
+    img = typeset.to_typst('![x](dir\\"+x+".png)\n')  # a path with a backslash and quotes
+    assert 'image("dir\\\\\\"+x+\\".png"' in img
+
+
+def test_only_web_mail_and_relative_links_survive_into_the_html():
+    from replicate import article
+
+    page = article.html_page("[a](javascript:alert(1)) [b](https://x.org) [c](mailto:a@b.c) [d](../f.png) "
+                             "[e](data:text/html,x) [f](JaVaScript:y)\n\n![g](vbscript:z)")
+    assert "javascript" not in page.lower() and "vbscript" not in page and "data:" not in page
+    assert 'href="https://x.org"' in page and 'href="mailto:a@b.c"' in page and 'href="../f.png"' in page
+    assert page.count('href="#"') == 3 and 'src="#"' in page

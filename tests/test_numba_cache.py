@@ -76,3 +76,42 @@ def test_a_damaged_kernel_cache_heals_itself(tmp_path):
         ), lines
         assert lines[0].endswith("emptied the cache index of 1 kernels, compiling them again")
         assert run(HEAL).stdout.strip() == "5.0"  # rewritten: the next process loads it again
+
+
+HEAL_EVERY = r"""
+import numpy as np
+from replicate import animation, fits, geometry
+x = np.concatenate([np.random.default_rng(1).normal(0.3, 0.1, 400), np.random.default_rng(2).normal(1.2, 0.1, 400)])
+mix = fits.normal_mixture(x, 2, seed=3, n_boot=2)
+print("mixture", round(float(mix["mu1"].value), 6))
+ch = geometry.square(40.0)
+t = np.linspace(0, 10, 11)
+head = np.stack([np.linspace(-5, 5, 11), np.zeros(11)], 1)
+tail = head - np.array([7.5, 0.0])
+sc = animation.scene(ch, head, tail, 1.0, 3.0, "t")
+print("frame", int(sc.frame(3).sum()))
+"""
+
+
+def test_every_jitted_module_heals_a_damaged_cache(tmp_path):
+    """Issue 51, item 5: the animation's kernels and the mixture fit's EM kernel read numba's cache the way the
+    simulation does (replicate.kernel_cache.call): a damaged cache is emptied, said in one line, compiled again."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))
+
+    def run():
+        return subprocess.run([sys.executable, "-c", HEAL_EVERY], env=env, capture_output=True, text=True, timeout=600)
+
+    first = run()
+    assert first.returncode == 0, first.stderr[-3000:]
+    want = [ln for ln in first.stdout.splitlines() if ln.startswith(("mixture", "frame"))]
+    assert len(want) == 2, first.stdout
+    for module in ("animation", "gaussian"):  # each damaged alone: each call site heals its own
+        damaged = [f for f in (tmp_path / "cache").rglob("*.nbi") if f.name.startswith(module + ".")]
+        assert damaged, module
+        for f in damaged:
+            f.write_bytes(b"\x80\x04garbage")
+        healed = run()
+        assert healed.returncode == 0, (module, healed.stderr[-3000:])
+        assert [ln for ln in healed.stdout.splitlines() if ln.startswith(("mixture", "frame"))] == want, module
+        warned = [ln for ln in healed.stdout.splitlines() if ln.startswith("warning: numba's kernel cache could not")]
+        assert len(warned) == 1, (module, healed.stdout)

@@ -51,11 +51,11 @@ def test_a_stale_record_is_refused(tmp_path, monkeypatch):
     bad = dict(rec, provenance=dict(rec["provenance"], sources_hash="0" * 16), verified=[])  # no check binds it
     live = tmp_path / "results" / record.LIVE
     live.parent.mkdir(parents=True)
-    live.write_text(json.dumps(bad))
+    record.write(bad, live)
     monkeypatch.setattr(record, "COMMITTED", tmp_path / "none.json")
     got, source, refused = record.choose(CFG, tmp_path / "results")
     assert got is None and source == "" and refused and "code changed" in refused[0]
-    live.write_text(json.dumps(rec))
+    record.write(rec, live)
     got, source, _ = record.choose(CFG, tmp_path / "results")
     assert (got is not None) == (record.stale_reasons(rec, CFG) == [])
 
@@ -148,11 +148,68 @@ def test_a_verified_entry_makes_only_its_checkout_fresh():
            "family_scenarios": {"provenance": {"config_hash": "0" * 12, "sources_hash": "0" * 16}}}
     why = record.stale_reasons(rec, CFG)
     assert any("search's code" in w for w in why) and any("family scenarios were built" in w for w in why)
-    rec["verified"] = [{"search": now["search"], "build": dict(now["build"], sources_hash="1" * 16)}]
+    bound = record.compared(rec, {})
+    rec["verified"] = [{"search": now["search"], "build": dict(now["build"], sources_hash="1" * 16),
+                        "compared": bound}]
     why = record.stale_reasons(rec, CFG)
     assert not any("search" in w for w in why) and any("family scenarios were built" in w for w in why)
-    rec["verified"].append({"search": now["search"], "build": now["build"]})
+    rec["verified"].append({"search": now["search"], "build": now["build"], "compared": bound})
     assert record.stale_reasons(rec, CFG) == []
+    # issue 51: an entry that names nothing it compared (written by hand) makes nothing fresh
+    rec["verified"] = [{"search": now["search"], "build": now["build"]}]
+    assert record.stale_reasons(rec, CFG)
+
+
+def test_an_entry_binds_what_it_compared():
+    """Issue 51: a verified entry is honoured while the record holds what the check compared; a screen digest,
+    the coarse-step part or a family scenario's metrics changed afterwards unbinds it."""
+    now = record.fingerprints(CFG)
+    rec = {"format": record.FORMAT, "provenance": {"config_hash": "0" * 12, "sources_hash": "0" * 16},
+           "screen_digests": {"s0-dt4": "a" * 16}, "coarse_step": {"metrics": {"m": 1.0}},
+           "family_scenarios": {"provenance": {"config_hash": "0" * 12, "sources_hash": "0" * 16},
+                                "scenarios": {"fam": {"metrics_digest": {"fig5": "b" * 12}}}}}
+    reran = {"screen": ["s0-dt4"], "coarse_step": True, "family_scenarios": ["fam"]}
+    rec["verified"] = [record.verified_entry(rec, CFG, "c" * 40, "2026-12-24", reran, False)]
+    assert record.stale_reasons(rec, CFG) == []
+    for edit in (lambda r: r["screen_digests"].update({"s0-dt4": "d" * 16}),
+                 lambda r: r["coarse_step"]["metrics"].update({"m": 2.0}),
+                 lambda r: r["family_scenarios"]["scenarios"]["fam"]["metrics_digest"].update({"fig5": "e" * 12})):
+        bad = copy.deepcopy(rec)
+        edit(bad)
+        assert record.stale_reasons(bad, CFG), edit
+    assert now["search"] == rec["verified"][0]["search"]
+
+
+def test_a_record_edited_by_hand_or_damaged_is_refused_by_name(tmp_path):
+    """Issue 51: a number, a verdict or a verified entry edited by hand (every hash untouched) no longer matches
+    the seal; a record cut short, empty, not UTF-8, a JSON list, with a duplicate key or a non-finite number is
+    refused naming the file; the article's choice says why."""
+    rec = {"format": record.FORMAT, "provenance": {"config_hash": record.config_hash(CFG),
+                                                    "sources_hash": record.sources_hash()},
+           "search": {"stable": 4343}}
+    path = record.write(copy.deepcopy(rec), tmp_path / "r.json")
+    assert record.load(path)["search"]["stable"] == 4343
+    text = path.read_text()
+    cases = {"edited number": text.replace("4343", "4344"),
+             "added entry": text.replace('"search": {', '"verified": [{"commit": "fffffff"}], "search": {'),
+             "cut short": text[: len(text) // 2], "empty": "", "a list": "[1, 2]",
+             "duplicate key": '{"a": 1, "a": 2}', "not finite": '{"a": NaN}'}
+    words = {"edited number": "does not match its seal", "added entry": "does not match its seal",
+             "cut short": "not JSON", "empty": "empty", "a list": "a JSON list", "duplicate key": "duplicate key",
+             "not finite": "non-finite"}
+    for name, body in cases.items():
+        path.write_text(body)
+        with pytest.raises(record.RecordError, match=words[name]) as err:
+            record.load(path)
+        assert str(path) in str(err.value), name
+    path.write_bytes(b"\xff\xfe{}")
+    with pytest.raises(record.RecordError, match="not UTF-8"):
+        record.load(path)
+    live = tmp_path / "results" / record.LIVE
+    live.parent.mkdir(parents=True)
+    live.write_text(text.replace("4343", "1"))
+    got, _, refused = record.choose(CFG, tmp_path / "results")
+    assert any("does not match its seal" in r for r in refused)
 
 
 def test_the_check_sees_a_changed_output(tmp_path):

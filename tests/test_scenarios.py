@@ -114,6 +114,15 @@ def test_one_rule_for_a_named_scenario():
         scenarios.resolve(dict(BASE, scenario="brand_new"), BASE, load)
     with pytest.raises(base.ConfigError, match="did you mean 'converged'"):
         scenarios.resolve(config.merge(BASE, {"scenario": "convergd", "analysis": {"d_c_mm": 2.5}}), BASE, load)
+    # issue 52: a typo without overrides gets the suggestion too (it got the list of every name)
+    with pytest.raises(base.ConfigError, match="did you mean 'converged'"):
+        scenarios.resolve(dict(BASE, scenario="convergd"), BASE, load)
+    # issue 51: a name config.yaml declares cannot be re-pointed, nor removed and then named
+    with pytest.raises(base.ConfigError, match="config key scenarios.converged: got 'protocols/search_best.yaml'"):
+        scenarios.resolve(config.merge(BASE, {"scenarios": {"converged": "protocols/search_best.yaml"}}), BASE, load)
+    gone = dict(BASE, scenarios={k: v for k, v in BASE["scenarios"].items() if k != "converged"}, scenario="converged")
+    with pytest.raises(base.ConfigError, match="allowed: a scenario your overrides do not remove"):
+        scenarios.resolve(gone, BASE, load)
 
 
 # ---------------------------------------------------------------------- the workflow

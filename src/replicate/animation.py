@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from . import geometry, simio
+from . import geometry, kernel_cache, simio
 
 #: RGB colours (0-255) of the movie's elements
 COLOURS = {
@@ -264,8 +264,10 @@ class Scene:
         """Frame ``i`` (RGB uint8, height x width x 3)."""
         out = np.empty_like(self.background) if out is None else out
         np.copyto(out, self.background)
-        draw_frame(out, self.head, self.tail, i, self.trail_n, self.colours, self.widths,
-                   clock_indices(i * self.interval), self.atlas, self.glyph_widths, self.clock_col, self.clock_row)
+        # through kernel_cache: a damaged numba cache is emptied and the kernel compiled again (issue 51)
+        kernel_cache.call(draw_frame, out, self.head, self.tail, i, self.trail_n, self.colours, self.widths,
+                          clock_indices(i * self.interval), self.atlas, self.glyph_widths, self.clock_col,
+                          self.clock_row)
         return out
 
 

@@ -226,12 +226,33 @@ def escape_tags(md_text: str) -> str:
     return "".join(s if s.startswith("`") else s.replace("<", "&lt;") for s in parts)
 
 
+#: the links and image sources an HTML page keeps: http(s), mailto and relative ones (issue 51: a Markdown link
+#: to javascript: stayed live); a scheme is what comes before a ':' that precedes any '/', '?' or '#'
+_SAFE_SCHEMES = ("http", "https", "mailto")
+
+
+def _safe_url(url: str) -> bool:
+    import html as _html
+
+    u = _html.unescape(url).strip()
+    m = re.match(r"^([A-Za-z][A-Za-z0-9+.-]*):", u)
+    if m is None or re.search(r"[/?#]", u[: m.end()]):
+        return not re.match(r"^\s*[A-Za-z][A-Za-z0-9+.-]*\s*:", "".join(u.split()))  # no hidden scheme
+    return m.group(1).lower() in _SAFE_SCHEMES
+
+
+def safe_links(page: str) -> str:
+    """``page`` with every href or src that is not http(s), mailto or relative replaced by '#'."""
+    return re.sub(r'\b(href|src)="([^"]*)"', lambda m: m.group(0) if _safe_url(m.group(2)) else f'{m.group(1)}="#"',
+                  page)
+
+
 def html_page(md_text: str, title: str = "the replication article") -> str:
     """The Markdown article (or another page of it: ``title``) as a standalone HTML page with a link back to
     the index."""
     import markdown
 
-    body = markdown.markdown(escape_tags(md_text), extensions=["tables", "toc"])
+    body = safe_links(markdown.markdown(escape_tags(md_text), extensions=["tables", "toc"]))
     style = (
         "body{font-family:serif;max-width:900px;margin:auto;padding:1em;line-height:1.45}"
         "table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px}"

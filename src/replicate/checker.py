@@ -19,7 +19,7 @@ import sys
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-from . import choices, config, figures, plan, readings, scenarios, sensitivity
+from . import choices, coarse_step, config, figures, plan, readings, scenarios, sensitivity
 from .base import ROOT, ConfigError, config_arg_errors, merge, read_yaml, safe_name_error, size_error, without_removed
 
 
@@ -46,7 +46,8 @@ def semantic_errors(cfg: dict) -> list[str]:
     msgs = config.name_errors(cfg)
     if msgs:  # the later checks index chambers and runs by these names
         return msgs
-    features = figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
+    features = (figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
+                + coarse_step.config_errors(cfg))
     return config.core_errors(cfg) + features
 
 
@@ -57,8 +58,17 @@ def load(raw: dict, scenarios: bool = True) -> dict:
     cfg = config.validated(raw, _schema())
     msgs = semantic_errors(cfg) + (scenario_errors(cfg) if scenarios else [])
     if msgs:
-        raise ConfigError("invalid configuration:\n  " + "\n  ".join(dict.fromkeys(msgs)))
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(capped(list(dict.fromkeys(msgs)))))
     return cfg
+
+
+#: the most problems one refusal lists (issue 51: 1e5 unknown scenarios printed 100,001 lines)
+MAX_LISTED = 40
+
+
+def capped(msgs: list[str], limit: int = MAX_LISTED) -> list[str]:
+    """``msgs``, the first ``limit`` of them and a line saying how many more."""
+    return msgs if len(msgs) <= limit else msgs[:limit] + [f"... and {len(msgs) - limit} more problems like these"]
 
 
 #: what a declared scenario's file may set: the reading (model, analysis) and, where a reading

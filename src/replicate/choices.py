@@ -125,6 +125,11 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
         if sub is None:
             msgs.append(f"{where}.key: got {c['key']!r}, allowed: a config key of the schema")
             continue
+        vals = c.get("values")
+        twice = [v for i, v in enumerate(vals) if v in vals[:i]] if isinstance(vals, list) else []
+        if twice:  # issue 51: [2.0, 2.0] ran the same variant twice (30 jobs)
+            msgs.append(f"{where}.values: got {twice[0]!r} twice, allowed: each value once (each value is a variant "
+                        "of the sensitivity study)")
         for vname, _, v in alternatives(c):
             # a variant's name becomes part of its runs' names (sens_<variant>_pe13): a path component
             bad = safe_name_error(

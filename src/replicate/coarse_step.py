@@ -22,7 +22,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
-from . import dynamics, fits, geometry
+from . import dynamics, fits, geometry, kernel_cache
 from .dev.realisation import BURN_IN_S, D_C_MM, stays
 
 READINGS = (
@@ -44,6 +44,40 @@ PE_MAIN = 13.0  # the paper's Pe (Sec. IV B): where <tau>, tau_a and tau_b are r
 SIDE_MM = 40.0  # the square's side (mm), the paper's chamber (Sec. II)
 LEVEL_S = 37.0  # the experiment's <tau> (Sec. IV B)
 SPLIT_S = 35.0  # Fig. 9(c, d)
+
+
+#: the longest run the scan takes per (reading, dt, Pe) (s): ~40 times config.yaml's 20000 s (issue 51: 1e300 s
+#: was accepted and failed inside the job)
+MAX_DURATION_S = 1.0e6
+#: what one process of the scan may hold of one run's frames (bytes): the rods' frames at the finest step,
+#: at most BYTES_PER_FRAME each (x, y, heading, the head, a contact flag: ~7 numbers), measured peak 1.3 GB for
+#: config.yaml's 32 rods x 20,200 s in two processes
+MEMORY_BUDGET_BYTES = 2 * 1024**3
+BYTES_PER_FRAME = 64
+
+
+def config_errors(cfg: dict) -> list[str]:
+    """What the schema cannot say of ``coarse_step:``: a finite duration of whole seconds, at most
+    MAX_DURATION_S (each step then takes the whole number of its steps nearest it: the 20 steps are not
+    commensurate), and the rods' frames at the finest step within MEMORY_BUDGET_BYTES."""
+    import math
+
+    c = cfg.get("coarse_step") or {}
+    d, rods = c.get("duration_s", 20_000.0), c.get("rods", 32)
+    if not (isinstance(d, (int, float)) and math.isfinite(d) and 0 < d <= MAX_DURATION_S):
+        return [f"config key coarse_step.duration_s: got {d!r}, allowed: a finite duration of at most "
+                f"{MAX_DURATION_S:g} s"]
+    msgs = []
+    if float(d) != round(float(d)):
+        msgs.append(f"config key coarse_step.duration_s: got {d!r}, allowed: a whole number of seconds (each of the "
+                    f"scan's {len(DTS)} steps takes the whole number of its steps nearest it)")
+    frames = math.ceil((BURN_IN_S + float(d)) / min(DTS))
+    need = rods * frames * BYTES_PER_FRAME
+    if need > MEMORY_BUDGET_BYTES:
+        msgs.append(f"config key coarse_step: got rods={rods} x duration_s={d!r}, allowed: at most "
+                    f"{MEMORY_BUDGET_BYTES / 1024**3:g} GiB of frames per process at dt = {min(DTS):g} s (this asks "
+                    f"{need / 1024**3:.3g} GiB: fewer rods or a shorter duration)")
+    return msgs
 
 
 def every(sampling: str, dt: float) -> int:
@@ -68,7 +102,7 @@ def _one(task) -> list[dict]:
     for k, pe in enumerate(PES):
         m = dynamics.RodModel.from_peclet(pe).with_(dt=dt, **rule)
         rng = np.random.default_rng(np.random.SeedSequence([seed, 3, r, j, k]))
-        run = dynamics.simulate_lanes(chamber, m, T, rng, rods, record_interval=dt)
+        run = kernel_cache.call(dynamics.simulate_lanes, chamber, m, T, rng, rods, record_interval=dt)  # heals a cache
         for s in SAMPLINGS:
             n = every(s, dt)
             st = stays(chamber, run, rods, D_C_MM, BURN_IN_S, n)

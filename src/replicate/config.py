@@ -14,6 +14,7 @@ from __future__ import annotations
 import copy
 import functools
 import math
+import re
 
 import numpy as np
 import yaml
@@ -64,6 +65,16 @@ _Validator = validators.extend(_with_defaults(Draft7Validator),
                                type_checker=Draft7Validator.TYPE_CHECKER.redefine("integer", _is_integer))
 
 
+def _number_hint(text: str) -> str:
+    """Why a number arrived as text, and how to write it (issue 52: '2.5' got the exponent's hint)."""
+    m = re.fullmatch(r"\s*([+-]?)(\d+)(?:\.(\d*))?[eE]([+-]?)(\d+)\s*", text)
+    if m:  # YAML 1.1 reads a float with an exponent only with a decimal point and a signed exponent
+        fixed = f"{m[1]}{m[2]}.{m[3] or '0'}e{m[4] or '+'}{m[5]}"
+        return f" (YAML 1.1 reads {text} as text: write {fixed}, with a decimal point and a signed exponent)"
+    return (f" ({text!r} arrived as text: quoted, or inside a --config value such as 'analysis={{...}}'; "
+            "write it unquoted in a --configfile)")
+
+
 def _allowed(err) -> str:
     v, val = err.validator, err.validator_value
     if v == "enum":
@@ -73,7 +84,7 @@ def _allowed(err) -> str:
         if isinstance(err.instance, str) and "number" in (val if isinstance(val, list) else [val]):
             try:
                 float(err.instance)
-                hint = f" (YAML 1.1 reads {err.instance} as text: write it with a decimal point, e.g. 1.0e9)"
+                hint = _number_hint(err.instance)
             except ValueError:
                 pass
         return f"a value of type {val}{hint}"

@@ -108,6 +108,13 @@ def resolve(config: dict, base: dict, load) -> Scenarios:
     validated first, so a bad scenario file is named before anything reads it.
     """
     config = dict(config)
+    base_declared = dict(base.get("scenarios") or {})
+    for n, path in (config.get("scenarios") or {}).items():
+        # a name config.yaml declares says what it builds: an override may not point it at another protocol
+        if n in base_declared and path is not None and path != base_declared[n]:
+            raise ConfigError(
+                f"config key scenarios.{n}: got {path!r}, allowed: config.yaml's {base_declared[n]!r} (a declared "
+                f"name says what it builds; declare {path!r} under a new name, e.g. scenarios: {{my_{n}: {path}}})")
     name = config.pop("scenario", None)
     if isinstance(name, int) and not isinstance(name, bool):  # --config scenario=2024 arrives as a number
         name = str(name)
@@ -169,6 +176,11 @@ def _active(name: str, config: dict, base: dict, overlays: dict, load) -> tuple[
     under a new name), and a new name that differs from a declared one by a letter or two
     (difflib's ratio >= 0.8: a typo of it, most likely)."""
     declared_here = dict(config.get("scenarios") or {})
+    if name in (base.get("scenarios") or {}) and declared_here.get(name) is None:
+        # removed by an override (scenarios: {name: null}) and then named: refused by name (docs/usage.md)
+        raise ConfigError(
+            f"config key scenario: got {name!r}, allowed: a scenario your overrides do not remove "
+            f"(they set scenarios.{name} to null); drop that line, or name another scenario")
     user = [k for k in differences(base, config) if k.split(".")[0] not in ("scenarios",) + _NO_READING]
     if name in declared_here and name not in overlays:  # declared in an override file: validate it there
         try:
@@ -176,13 +188,18 @@ def _active(name: str, config: dict, base: dict, overlays: dict, load) -> tuple[
         except ConfigError as err:
             raise ConfigError(f"scenario {name!r}: {err}") from None
     over = overlays.get(name)
+    # a typo of a declared name first: "did you mean" helps more than the list of every name (issue 52)
+    near = difflib.get_close_matches(name, list(overlays), n=1, cutoff=0.8) if over is None else []
+    if near and not user:
+        raise ConfigError(
+            f"config key scenario: got {name!r}, allowed: a declared scenario; did you mean {near[0]!r}? "
+            "(no override is given either, so this name would build config.yaml's reading under a new name)")
     if over is None and not user:
         raise ConfigError(
             f"config key scenario: got {name!r}, "
             f"allowed: a declared scenario ({', '.join(sorted(overlays)) or 'none'}), "
             "or a new name given with overrides (--configfile or --config) that change the reading; "
             "this name is neither (a typo would build config.yaml's reading under a new name)")
-    near = difflib.get_close_matches(name, list(overlays), n=1, cutoff=0.8) if over is None else []
     if near:
         raise ConfigError(
             f"config key scenario: got {name!r}, "

@@ -37,11 +37,15 @@ def _escape(text: str) -> str:
     return _SPECIAL.sub(r"\\\1", text)
 
 
-def _raw(body: str) -> str:
-    """A code span as a Typst string: a backslash and a quote escaped, so that nothing in it can end the
+def _string(text: str) -> str:
+    """``text`` as a Typst string literal: a backslash and a quote escaped, so that nothing in it can end the
     string and run as Typst (issue 51)."""
-    body = body.replace("\\", "\\\\").replace('"', '\\"')
-    return f'#raw("{body}");'  # ';' ends the call: a '(' or '[' after it is text
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _raw(body: str) -> str:
+    """A code span as a Typst raw element from a string literal (:func:`_string`)."""
+    return f"#raw({_string(body)});"  # ';' ends the call: a '(' or '[' after it is text
 
 
 def inline(text: str) -> str:
@@ -107,7 +111,8 @@ def to_typst(md: str, image_root: str = "") -> str:
             j = i + 1
             while j < len(lines) and not lines[j].startswith("```"):
                 j += 1
-            out.append("```\n" + "\n".join(lines[i + 1:j]) + "\n```\n")
+            # a code block as a raw element from a string: a ``` inside it cannot end it
+            out.append(f'#raw({_string(chr(10).join(lines[i + 1:j]))}, block: true)\n')
             i = j + 1
             continue
         if ln.startswith("|") and i + 1 < len(lines) and re.match(r"^\|[-| :]+\|?$", lines[i + 1].strip()):
@@ -127,7 +132,7 @@ def to_typst(md: str, image_root: str = "") -> str:
             out.append("=" * len(m.group(1)) + " " + inline(m.group(2)) + "\n")
         elif img:
             path = image_root + img.group(2)
-            out.append(f'#figure(image("{path}", width: {FIGURE_WIDTH}), caption: [{inline(img.group(1))}])\n')
+            out.append(f'#figure(image({_string(path)}, width: {FIGURE_WIDTH}), caption: [{inline(img.group(1))}])\n')
         elif re.match(r"^\s*[-*] ", ln):
             out.append("- " + inline(re.sub(r"^\s*[-*] ", "", ln)))
         elif ln.strip():  # a paragraph: its lines joined, so that inline markup may span them

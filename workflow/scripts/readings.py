@@ -26,7 +26,7 @@ rec = record.build(cfg, screened, refined)
 rec["search"]["job_s"] = record.job_seconds(snakemake.params.benchmarks)  # the search's cost, from its benchmarks
 rec["coarse_step"] = record.coarse_step_summary(json.load(open(snakemake.input.coarse_step)))
 simio.save_text(snakemake.output.summary, text + record.realisation_markdown(rec))
-simio.save_text(snakemake.output.record, json.dumps(rec, indent=1, sort_keys=True) + "\n")
+simio.save_text(snakemake.output.record, json.dumps(record.seal(rec), indent=1, sort_keys=True) + "\n")  # sealed
 
 fig = figures.STUDIES["readings"].drawer()(cfg, screened, refined)
 meta = {

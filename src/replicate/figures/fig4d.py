@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import dynamics, geometry, kinematics, seeds
+from .. import dynamics, geometry, kernel_cache, kinematics, seeds
 from ..base import multiple
 from ..fits import exact, metric
 from .context import MeasureContext, entry_schema
@@ -84,7 +84,8 @@ def measure(ctx: MeasureContext, analyses, frames):
             body_rule=ctx.model["body_rule"],
         )
         rng = np.random.default_rng(seeds.analysis_seed("fig4d.kernel"))
-        tr = dynamics.simulate(geometry.circle(R), m, T, rng, record_interval=T / FRAMES_DRAWN, initial=init)
+        tr = kernel_cache.call(dynamics.simulate, geometry.circle(R), m, T, rng, record_interval=T / FRAMES_DRAWN,
+                               initial=init)  # a damaged numba cache: emptied and compiled again (issue 51)
         n = tr.head / np.hypot(*tr.head.T)[:, None]
         tang = np.stack([-n[:, 1], n[:, 0]], -1)
         ps = np.arctan2((tr.axis * tang).sum(-1), (tr.axis * n).sum(-1))

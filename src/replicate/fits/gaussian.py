@@ -7,6 +7,7 @@ import warnings
 import numpy as np
 from numba import njit
 
+from .. import kernel_cache
 from . import units as _units
 from .estimators import NAN, Z95, Estimate, finite_1d, grid_edges, memo, nan_estimate, wald
 
@@ -224,7 +225,7 @@ def mixture_ml(x: np.ndarray, K: int, seed: int, n_init: int):
         nk = np.bincount(lab, minlength=K) + _EPS10
         mu = np.bincount(lab, weights=x, minlength=K) / nk
         v = np.bincount(lab, weights=(x - mu[lab]) ** 2, minlength=K) / nk + EM_REG_COVAR
-        fit = em_normal_1d(x, nk / x.size, mu, v, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)
+        fit = kernel_cache.call(em_normal_1d, x, nk / x.size, mu, v, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)
         if best is None or fit[5] > best[5]:
             best = fit
     if not best[4]:
@@ -304,7 +305,7 @@ def normal_mixture(samples, n_components: int = 2, seed: int = 0, unit: str = "r
             c = counts[pick]
             ends = np.cumsum(c)
             idx = order[np.arange(ends[-1]) - np.repeat(ends - c, c) + np.repeat(starts[pick], c)]
-        bw, bmu, bv = em_normal_1d(x[idx], w, mu, sd ** 2, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)[:3]
+        bw, bmu, bv = kernel_cache.call(em_normal_1d, x[idx], w, mu, sd ** 2, EM_TOL, EM_MAX_ITER, EM_REG_COVAR)[:3]
         bm, bs, bw = _sorted_by_mean(bw, bmu, bv)
         reps[b] = np.concatenate([bm, bs, bw[:-1]])
 

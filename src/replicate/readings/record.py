@@ -23,7 +23,10 @@ not rerun the three-hour search; the check reruns a fixed part of it (screening 
 scan, one family scenario) in a clean worktree at the new commit and, where every rerun output is
 bit-identical to the record's digests, adds an entry binding the new fingerprints to the record.
 The record is fresh where its fingerprints, or a verified entry's, are this checkout's; the entry
-says what was rerun, so the article can say how far the record was checked.
+says what was rerun, so the article can say how far the record was checked, and what it compared
+(:func:`compared`), so that it binds only the record it checked.  Every writer seals the record
+(:func:`write`, :func:`seal`: the digest of its content), and :func:`load` refuses, by name, a record
+edited outside these tools or damaged (issue 51).
 
 What the record holds (:func:`build`), each from the search's own tables by the summary's own code
 (:mod:`replicate.readings.summary`): the space and the counts; every family of readings
@@ -46,8 +49,9 @@ import yaml
 
 from .. import checker, provenance, readings
 from . import families as family_scenarios
-from . import summary
+from . import sealing, summary
 from .design import LATER_DIMS
+from .sealing import FORMAT, RecordError, content_digest, seal  # noqa: F401 (the record's API)
 
 #: the configuration the search's jobs receive (workflow/rules/jobs.smk: READINGS_CFG) and the coarse-step
 #: scan's (replicate.coarse_step, whose numbers the record holds too); the record's config_hash is their digest
@@ -66,7 +70,7 @@ SCRIPTS = (
 REPO = provenance.PACKAGE.parents[1]
 COMMITTED = REPO / "workflow" / "records" / "readings.json"
 LIVE = "readings/record.json"  # under a results root
-FORMAT = 1
+
 
 
 #: what a whole build of a scenario reads (replicate.readings.families): the package, the workflow
@@ -85,12 +89,26 @@ def build_config_hash(cfg: dict) -> str:
     return provenance.digest(cfg)
 
 
+def _tracked(repo: Path) -> set[Path] | None:
+    """The files git tracks in ``repo`` (None outside git): a scratch file nobody committed is no part of what
+    a commit builds, and verify's clean-tree check does not see it either (issue 51)."""
+    import subprocess
+
+    try:
+        out = subprocess.run(["git", "ls-files", "-z"], cwd=repo, capture_output=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return {repo / p for p in out.decode().split("\0") if p}
+
+
 def build_files(repo: Path | None = None) -> list[Path]:
     repo = REPO if repo is None else repo
+    tracked = _tracked(repo)
     out = {repo / f for f in BUILD_FILES}
     for d in BUILD_TREES:
         out |= {f for f in (repo / d).rglob("*")
-                if f.is_file() and f.suffix in BUILD_SUFFIXES and "__pycache__" not in f.parts}
+                if f.is_file() and f.suffix in BUILD_SUFFIXES and "__pycache__" not in f.parts
+                and (tracked is None or f in tracked)}
     return sorted(out)
 
 
@@ -292,15 +310,39 @@ def realisation_markdown(rec: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def compared(record: dict, reran: dict) -> dict:
+    """What a check that reran ``reran`` (screen groups, the coarse-step scan, family scenarios) found equal to
+    the record, as the record holds it: the rerun screens' digests, the coarse-step part's and each family
+    scenario's metrics digests.  A verified entry carries it (replicate.readings.verify), and is honoured only
+    while the record still holds the same (:func:`_bound`)."""
+    fam = (record.get("family_scenarios") or {}).get("scenarios", {})
+    out = {"screen": {g: (record.get("screen_digests") or {}).get(g) for g in reran.get("screen", [])},
+           "coarse_step": provenance.digest(record.get("coarse_step")) if reran.get("coarse_step") else None,
+           "family_scenarios": {n: (fam.get(n) or {}).get("metrics_digest") for n in reran.get("family_scenarios", [])}}
+    return json.loads(json.dumps(out))  # a copy: an entry shares no object with the record it describes
+
+
+def verified_entry(record: dict, cfg: dict, commit: str, date: str, reran: dict, rebuilt: bool) -> dict:
+    """A verified entry (written by replicate.readings.verify only, after its reruns matched)."""
+    return dict(fingerprints(cfg), commit=commit, date=date, reran=reran, record_rebuilt=rebuilt,
+                compared=compared(record, reran))
+
+
+def _bound(record: dict, v: dict) -> bool:
+    """Whether a verified entry names what it compared and the record still holds exactly that."""
+    return isinstance(v, dict) and "compared" in v and v["compared"] == compared(record, v.get("reran") or {})
+
+
 def _verified(record: dict, part: str, now: dict) -> bool:
-    return any(v.get(part) == now for v in record.get("verified") or [])
+    return any(v.get(part) == now and _bound(record, v) for v in record.get("verified") or [])
 
 
 def checked_by(record: dict, cfg: dict) -> dict:
     """For each part ("search", "build"), the verified entry that makes it fresh for this checkout, or
     None where its own fingerprints are this checkout's (what the article says of the record)."""
     now = fingerprints(cfg)
-    return {part: next((v for v in reversed(record.get("verified") or []) if v.get(part) == now[part]), None)
+    return {part: next((v for v in reversed(record.get("verified") or [])
+                        if v.get(part) == now[part] and _bound(record, v)), None)
             for part in ("search", "build")}
 
 
@@ -350,7 +392,7 @@ def family_part(cfg: dict, results: Path, repo: Path | None = None) -> dict:
     checkout's build fingerprints: run it in the checkout the builds ran in.  Refuses a build whose
     metrics name another commit or a dirty tree."""
 
-    rec = load(COMMITTED)
+    rec = load(COMMITTED, sealed=False)
     reps = {family_scenarios.name(f["group"]): f for f in rec["families"] if f.get("representative")}
     out, commits = {}, set()
     for n in family_scenarios.declared(cfg):
@@ -376,9 +418,15 @@ def family_part(cfg: dict, results: Path, repo: Path | None = None) -> dict:
             "scenarios": out}
 
 
-def load(path: Path | str = COMMITTED) -> dict | None:
-    path = Path(path)
-    return json.loads(path.read_text()) if path.is_file() else None
+def load(path: Path | str | None = None, sealed: bool = True) -> dict | None:
+    """The record at ``path`` (default the committed one), refused by name where damaged or edited by hand
+    (replicate.readings.sealing.load)."""
+    return sealing.load(COMMITTED if path is None else path, sealed)
+
+
+def write(record: dict, path: Path | str | None = None) -> Path:
+    """Seal ``record`` and write it whole to ``path`` (default the committed one)."""
+    return sealing.write(record, COMMITTED if path is None else path)
 
 
 def choose(cfg: dict, root: Path | str | None) -> tuple[dict | None, str, list[str]]:
@@ -389,7 +437,11 @@ def choose(cfg: dict, root: Path | str | None) -> tuple[dict | None, str, list[s
     for where, path in (("live search", Path(root) / LIVE if root else None), ("committed record", COMMITTED)):
         if path is None or not path.is_file():
             continue
-        rec = load(path)
+        try:
+            rec = load(path)
+        except RecordError as err:
+            refused.append(f"{where} refused: {err}")
+            continue
         why = stale_reasons(rec, cfg)
         if not why:
             return rec, f"{where} ({path.relative_to(REPO) if path.is_relative_to(REPO) else path})", refused
@@ -450,10 +502,9 @@ def main(argv=None) -> int:
         rec = from_screening(cfg, Path(args.results))
         if args.searched_at:
             rec["provenance"]["searched_at"] = args.searched_at
-        live.parent.mkdir(parents=True, exist_ok=True)
-        live.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+        write(rec, live)
         print(f"wrote {live}: {rec['stages'][0]}, {rec['search']['screen_files']} screen files")
-    committed = load()
+    committed = load(sealed=False)
     print("committed:", "fresh" if committed and not stale_reasons(committed, cfg) else
           "; ".join(stale_reasons(committed, cfg)))
     if not args.commit:
@@ -463,8 +514,7 @@ def main(argv=None) -> int:
     if why:
         print(f"refused: {live} is not this checkout's search: " + "; ".join(why), file=sys.stderr)
         return 1
-    COMMITTED.parent.mkdir(parents=True, exist_ok=True)
-    COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+    write(rec)
     print(f"wrote {COMMITTED.relative_to(REPO)} from {live} (commit {rec['provenance']['commit']})")
     return 0
 
@@ -480,9 +530,9 @@ def _coarse_step_main(cfg: dict, args) -> int:
         return 1
     if not args.commit:
         return 0
-    rec = load()
+    rec = load(sealed=False)
     rec["coarse_step"] = coarse_step_summary(scan)
-    COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+    write(rec)
     print(f"wrote {COMMITTED.relative_to(REPO)}: the coarse-step scan of {scan['git_commit'][:7]}")
     return 0
 
@@ -499,9 +549,9 @@ def _families_main(cfg: dict, args) -> int:
         part = json.loads(path.read_text())
     if not args.commit:
         return 0
-    rec = load()
+    rec = load(sealed=False)
     rec["family_scenarios"] = part
-    COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+    write(rec)
     print(f"wrote {COMMITTED.relative_to(REPO)}: family scenarios from {path}")
     why = stale_reasons(rec, cfg)
     if why:

@@ -28,6 +28,7 @@ import argparse
 import datetime
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -125,34 +126,59 @@ def main(argv=None) -> int:
               file=sys.stderr)
         return 1
     cfg = checker.load(yaml.safe_load((repo / "config.yaml").read_text()))
-    rec = record.load()
+    try:
+        rec = record.load(sealed=False)  # a format-1 record (before the seal) is sealed on writing
+    except record.RecordError as err:
+        print(f"refused: {err}", file=sys.stderr)
+        return 1
+    if rec is None:
+        print(f"refused: no record at {record.COMMITTED}", file=sys.stderr)
+        return 1
     rebuilt, problems = False, []
     if args.search_results:
-        digests, diff = rebuild(rec, cfg, Path(args.search_results))
+        folder = Path(args.search_results) / "readings" / "screen"
+        if not folder.is_dir():
+            print(f"refused: --search-results {args.search_results}: no folder {folder} (the search's own results "
+                  "folder holds readings/screen/*.json)", file=sys.stderr)
+            return 1
+        try:
+            digests, diff = rebuild(rec, cfg, Path(args.search_results))
+        except ValueError as err:
+            print(f"refused: --search-results {args.search_results}: {err}", file=sys.stderr)
+            return 1
         if rec.get("screen_digests") not in (None, digests):
             problems.append("the search results named are not the record's (screen digests differ)")
         problems += [f"record rebuilt from the search's files: {k} differs" for k in diff]
+        if problems:  # before the reruns: nothing to gain from minutes of jobs (issue 51)
+            print("refused before any rerun:\n  " + "\n  ".join(problems), file=sys.stderr)
+            return 1
         rec.setdefault("screen_digests", digests)
-        rebuilt = not problems
+        rebuilt = True
     commit = provenance.git_commit()
     wt = Path(tempfile.mkdtemp(prefix="verify-")) / "wt"
     subprocess.run(["git", "worktree", "add", "-q", "--detach", str(wt), "HEAD"], cwd=repo, check=True)
+
+    def _stop(signum, frame):  # SIGTERM: unwind through the finally below, which removes the worktree
+        raise SystemExit(128 + signum)
+
+    old_term = signal.signal(signal.SIGTERM, _stop)
     try:
         rerun(wt, args.cores, GROUPS, FAMILY)
         problems += compare(rec, wt, GROUPS, FAMILY)
     finally:
+        signal.signal(signal.SIGTERM, old_term)
         if not args.keep:
             subprocess.run(["git", "worktree", "remove", "--force", str(wt)], cwd=repo, check=False)
     if problems:
         print("not verified: the change moved the record's numbers (refresh it in full: "
               f"{rec['provenance']['refresh']}):\n  " + "\n  ".join(problems), file=sys.stderr)
         return 1
-    entry = dict(record.fingerprints(cfg), commit=commit,
-                 date=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                 reran={"screen": list(GROUPS), "coarse_step": True, "family_scenarios": [FAMILY]},
-                 record_rebuilt=rebuilt)
+    entry = record.verified_entry(rec, cfg, commit,
+                                  datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+                                  {"screen": list(GROUPS), "coarse_step": True, "family_scenarios": [FAMILY]},
+                                  rebuilt)
     rec.setdefault("verified", []).append(entry)
-    record.COMMITTED.write_text(json.dumps(rec, indent=1, sort_keys=True) + "\n")
+    record.write(rec)
     print(f"verified at {commit[:7]}: reran {', '.join(GROUPS)}, coarse_step, {FAMILY}: identical; "
           f"record rebuilt from the search's files: {rebuilt}.  Wrote {record.COMMITTED.relative_to(repo)}: commit it.")
     return 0

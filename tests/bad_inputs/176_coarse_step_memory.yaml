@@ -1,0 +1,4 @@
+# issue 51: the scan had no memory budget (4096 rods passed)
+# expect: config key coarse_step: got rods=4096
+# expect: allowed: at most 2 GiB of frames per process
+coarse_step: {rods: 4096}
