@@ -4,7 +4,7 @@
 Only the Markdown the article's template writes is translated (:func:`to_typst`): headings, paragraphs,
 bullet lists, pipe tables, images on a line of their own, fenced code, and inline ``**bold**``,
 ``*italic*`` and `` `code` ``.  Everything else is text, with every character Typst would read as markup
-escaped.  Wide tables are set in a smaller type so that they fit the page; images take 70 % of the text width.  A
+escaped.  Wide tables are set in a smaller type so that they fit the page; images take 65 % of the text width.  A
 second-level heading "Appendix ..." starts a new page, and :func:`main_pages` counts the pages before it.
 """
 from __future__ import annotations
@@ -29,8 +29,9 @@ PREAMBLE = """#set page(paper: "a4", margin: (x: 1.8cm, y: 2cm), numbering: "1")
 APPENDIX = "Appendix"
 APPENDIX_LABEL = "appendix-page"
 MAX_MAIN_PAGES = 12
-#: a figure's width on the page (the figures are drawn for a page's width; at 70 % their labels stay legible)
-FIGURE_WIDTH = "70%"
+#: a figure's width on the page (the figures are drawn for a page's width; at 65 % their labels stay legible, and
+#: the main part takes 10 pages, not 12)
+FIGURE_WIDTH = "65%"
 
 
 def _escape(text: str) -> str:
