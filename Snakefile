@@ -52,6 +52,7 @@ rule all_figures:
         f"{ACTIVE}/scorecard.md",
         f"{ACTIVE}/reports/index.html",
         f"{ACTIVE}/reports/article.html",
+        f"{ACTIVE}/reports/article.pdf",
         ["results/sensitivity/ranking.md"] if ACTIVE == DEFAULT_ROOT else [],
 
 

@@ -260,7 +260,7 @@ choices:
     key: model.dt_s
     what: time step dt (s)
     paper: silent
-    ask: "What time step dt did your simulations use (and with which integration scheme)?"   # the question to the authors that would settle it (results/reports/questions.md)
+    ask: "What time step dt did your Euler-Maruyama integration use?"   # the question to the authors that would settle it (results/reports/questions.md)
     needs: runs
     variant: dt
     values: [0.00125, 0.0025, 0.01, 0.02, 0.05, 0.1, 0.25, 1.0]   # converged .. 0.12 l_r/v_r (must divide 1 s)
@@ -341,7 +341,9 @@ choices:
     key: analysis.d_c_mm
     what: corner radius d_c (mm)
     paper: "d_c = 3 mm (Sec. spatial distribution); the region boundaries are drawn, not specified"
-    ask: "Is the corner region the disc of radius d_c = 3 mm around the vertex, measured to the head, or another shape?"   # the question to the authors that would settle it (results/reports/questions.md)
+    ask: "Is a rod in a corner when its head is within d_c = 3 mm of the vertex, or its centre, or any point of it?"   # the question to the authors that would settle it (results/reports/questions.md)
+    stated: true                # the paper states the value (3 mm, Sec. spatial distribution): varied to show how much
+                                # hangs on it, not asked for; what is open is which point of the rod it measures
     needs: analysis
     variant: dc
     values: [2.0, 4.0]

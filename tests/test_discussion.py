@@ -29,17 +29,36 @@ def test_pe_matches_applies_the_scorecards_rule_and_finds_where_tau_b_crosses():
     assert 30.0 in discussion.pe_matches(rows, bands)["not_excluded"]["tau_b"]
 
 
-def test_questions_list_choices_whose_effect_exceeds_the_tolerance_and_is_significant():
-    claims = {"S_tau_pe13": {"description": "<tau>", "tol": 8.0, "unit": "s"}}
+def test_questions_list_choices_whose_effect_exceeds_the_tolerance_decidedly():
+    """A choice is a question where its effect's whole 95 % CI lies beyond the claim's tolerance, on the claim's
+    own number (not another fit method's), with |z| >= Z_SIGNIFICANT and the variant's interval closed; an
+    effect whose CI straddles the tolerance, or rests on an open interval, is undecided (referee 2026-12-24)."""
+    claims = {"S_tau_pe13": {"description": "<tau>", "tol": 8.0, "unit": "s", "metric": "mean_tau_Pe13"},
+              "S_tau_a_dl0": {"description": "tau_a", "tol": 1.5, "unit": "s", "metric": "tau_a_Dl0"}}
     rows = [
-        {"choice": "sampling interval (s)", "label": "5", "number": "tau13", "effect": 9.5, "z": 20.0},
-        {"choice": "corner radius d_c (mm)", "label": "2", "number": "tau13", "effect": -4.0, "z": -25.0},
-        {"choice": "time step dt (s)", "label": "1", "number": "tau13", "effect": 9.0, "z": 2.0},  # not significant
-        {"choice": "protocol", "label": "x", "number": "tau13", "effect": 30.0, "z": 40.0},  # not one choice
+        {"choice": "sampling interval (s)", "variant": "s5", "label": "5", "number": "tau13", "effect": 9.5,
+         "z": 20.0, "se": 0.5},
+        {"choice": "corner radius d_c (mm)", "variant": "d2", "label": "2", "number": "tau13", "effect": -8.5,
+         "z": -25.0, "se": 0.34},  # beyond, but its CI [-9.2, -7.8] straddles -8: undecided
+        {"choice": "time step dt (s)", "variant": "dt1", "label": "1", "number": "tau13", "effect": 9.0, "z": 2.0,
+         "se": 4.5},  # not significant
+        {"choice": "protocol", "variant": "p", "label": "x", "number": "tau13", "effect": 30.0, "z": 40.0,
+         "se": 0.75},  # not one choice
+        {"choice": "P(tau) fit method", "variant": "ll", "label": "loglinear", "number": "tau_a_binned",
+         "effect": 5.0, "z": 30.0, "se": 0.1},  # another method's number of the claim: not the claim's
+        {"choice": "boundary contact rule", "variant": "open", "label": "h", "number": "tau13", "effect": 12.0,
+         "z": 30.0, "se": 0.4},  # the variant's own interval is open
     ]
-    q = discussion.questions({"rows": rows}, claims, sensitivity.NUMBERS)
+    pts = {"open": {"numbers": {"tau13": {"value": 21.7, "ci_low": 20.0, "ci_high": None}}}}
+    q = discussion.questions({"rows": rows, "points": pts}, claims, sensitivity.NUMBERS)
     assert [x["choice"] for x in q] == ["sampling interval (s)"]
-    assert q[0]["claims"][0]["effect"] == 9.5 and q[0]["claims"][0]["tolerance"] == 8.0
+    c = q[0]["claims"][0]
+    assert c["effect"] == 9.5 and c["tolerance"] == 8.0 and c["ci_low"] == pytest.approx(9.5 - 1.96 * 0.5, abs=1e-3)
+    choices = {k: {"what": w} for k, w in (("a", "sampling interval (s)"), ("b", "corner radius d_c (mm)"),
+                                          ("c", "realisation"), ("d", "boundary contact rule"))}
+    status = discussion.choice_status({"rows": rows, "points": pts}, claims, sensitivity.NUMBERS, choices)
+    assert status == {"sampling interval (s)": "moves a claim", "corner radius d_c (mm)": "undecided",
+                      "realisation": "not varied", "boundary contact rule": "undecided"}
 
 
 def test_the_article_markdown_becomes_typst_with_its_markup_escaped(tmp_path):

@@ -149,7 +149,8 @@ def test_the_headline_counts_simulation_results_and_twins_once():
     assert h["simulation"] == {sc.REPRODUCED: 1, sc.INCONCLUSIVE: 1, sc.NOT_REPRODUCED: 1, sc.NOT_COMPARABLE: 0}
     assert h["model_check"][sc.REPRODUCED] == 1 and h["symmetry_check"][sc.REPRODUCED] == 1
     line = sc.headline_line(rows)
-    assert "**1 of 3 reproduced** (1 a value within its band), **1 inconclusive**, **1 not reproduced**" in line
+    assert ("**1 of 3 with a number reproduced** (1 a value within its band), **1 inconclusive**, "
+            "**1 not reproduced**") in line
     assert "model checks: 1 of 1 reproduced; symmetry checks: 1 of 1 reproduced" in line
 
 

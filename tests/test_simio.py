@@ -101,3 +101,19 @@ def test_a_full_disk_is_named_and_leaves_nothing(tmp_path):
     with pytest.raises(OSError, match=r"disk full: .*x\.json not written \([\d,]+ bytes free.*free space and rerun"):
         simio.atomic_write(tmp_path / "x.json", full)
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("code, words", [("EFBIG", "file too large for this process's limit"),
+                                         ("EDQUOT", "disk quota exceeded")])
+def test_a_file_size_limit_or_a_quota_is_named_like_a_full_disk(tmp_path, code, words):
+    """Issue 51: ``ulimit -f`` gave a raw "Errno 27 File too large" that named no file; a quota likewise."""
+    import errno
+
+    def stopped(tmp):
+        with open(tmp, "w") as fh:
+            fh.write("half")
+        raise OSError(getattr(errno, code), "raw")
+
+    with pytest.raises(OSError, match=rf"{words}.*: .*x\.json not written .*nothing half-written was left"):
+        simio.atomic_write(tmp_path / "x.json", stopped)
+    assert list(tmp_path.iterdir()) == []

@@ -458,17 +458,17 @@ claims:
     compare: qualitative
     expected: not comparable
   - id: S_regimes_high_pe
-    description: at high Pe the rod gets trapped indefinitely in a corner (share of 10-min windows inside one corner stay, Pe 200)
+    description: "at high Pe the rod gets trapped indefinitely at a corner: mean corner stay at our Pe 200 (the paper's 'high Pe' is unstated) against its 10-min trajectory"
     class: simulation
-    kind: ordinal
+    kind: scale
     paper: null
-    unit: ""
+    unit: s
     where: Sec. IV C, Fig. 7(a)
     target: fig7
-    metric: one_stay_share_Pe200
+    metric: mean_tau_Pe200
     compare: above
-    reference: 0.5
-    tolerance_reason: "the paper says 'gets trapped indefinitely at the corner' (Fig. 7(a): 'permanently trapped') and gives no number; our reading (issue 49): more often than not a 10-min window of the trajectory, the length of the paper's trajectories and movies, lies inside one corner stay, so the share's 95 % CI lies wholly above 0.5, the weakest reading of 'indefinitely'; 'high Pe' is our Pe 200 (config.yaml, targets.fig7)"
+    reference: 600.0
+    tolerance_reason: "the paper says 'gets trapped indefinitely at the corner' (Fig. 7(a): 'permanently trapped') and gives neither a number nor the Pe of 'high'; our reading (issue 49, after a referee found the first one unfair): at our high Pe, 200, a corner stay outlasts the paper's 10-min trajectory on average, so <tau>'s 95 % CI lies wholly above 600 s; the paper's own Fig. 7(a) trajectory, one stay to the end, meets it.  <tau> rises with Pe (S_tau_rises_with_pe): a higher Pe lengthens it, so the verdict is one at Pe 200"
     expected: not reproduced
   - id: S_circle_follows_wall
     description: in the circle the rod moves along the boundary (time share with the head in contact)

@@ -21,7 +21,7 @@ import re
 from pathlib import Path
 
 from . import discussion as disc
-from . import figures, provenance, rescience, scorecard, sensitivity
+from . import figures, paper, provenance, rescience, scorecard, sensitivity
 from .readings import record, summary
 
 TEMPLATE = provenance.PACKAGE.parents[1] / "workflow" / "article" / "article.md.j2"
@@ -53,6 +53,11 @@ def with_ci(m: dict | None, digits: int = 3) -> str:
     if not m:
         return "-"
     v, lo, hi = m.get("value"), m.get("ci_low"), m.get("ci_high")
+    reached = re.search(r"not reached up to x=([\d.eE+-]+)", str(m.get("method", "")))
+    if v is None and reached:  # a crossing the sweep never reaches: say so, not '-' (referee 2026-12-24)
+        return f"not reached by {num(float(reached.group(1)), digits)}"
+    if v is not None and lo not in (None, "") and hi in (None, "") and "inf" in str(m.get("method", "")):
+        return f"{num(v, digits)} [{num(lo, digits)}, ∞)"  # an interval open above: some replicates never cross
     if lo in (None, "") or hi in (None, "") or float(lo) == float(hi):
         return num(v, digits)
     return f"{num(v, digits)} [{num(lo, digits)}, {num(hi, digits)}]"
@@ -126,6 +131,20 @@ def discussion(root: Path, cfg: dict, metrics: dict, claims: dict, with_readings
         "choices": rescience.open_choices(cfg),
         "choices_declared": [c["what"] for c in cfg.get("choices", {}).values()],
         "defaults": {c["key"]: c["default"] for c in rescience.open_choices(cfg)},
+        # the letter's words (workflow/article/questions.md.j2): each default as the rule in force, where in the
+        # paper each claim is, what the study says of every other choice
+        "plain_defaults": {c["key"]: rescience.in_force(c) for c in rescience.open_choices(cfg)},
+        "where_of": {c["id"]: c.get("where", "") for c in paper.load()["claims"]},
+        "status": disc.choice_status(sens, claims, sensitivity.NUMBERS, cfg.get("choices") or {}),
+        "words": {"undecided": "an effect beyond the tolerance whose interval straddles it",
+                  "within tolerance": "every effect within the tolerance",
+                  "not decided": "no effect beyond the tolerance, some intervals too wide to exclude one",
+                  "not varied": "not varied in our study"},
+        "split_s": cfg["analysis"]["tau_split_s"],
+        "choice_counts": {"alone": sum(1 for c in (cfg.get("choices") or {}).values() if c.get("values")),
+                          "searched": sum(1 for c in (cfg.get("choices") or {}).values() if c.get("search"))},
+        "high_pe": max(cfg["targets"]["fig7"]["Pe"]),
+        "trajectory_min": cfg["targets"]["fig7"]["duration_s"] / 60.0,
         "cost": rescience.cost(root),
         "machine": rescience.machine(),
         "versions": rescience.versions(),
@@ -148,6 +167,11 @@ def context(root, cfg: dict, targets: list[str], with_readings: bool = False) ->
         for t in targets
         if (root / "metrics" / f"{t}.json").is_file()
     }
+    # the commits the metrics were made at (a job kept from an earlier build keeps its own): the byline says so
+    made_at = sorted({json.load(open(root / "metrics" / f"{t}.json")).get("git_commit", "unknown")[:7]
+                      + ("-dirty" if json.load(open(root / "metrics" / f"{t}.json")).get("git_commit", "")
+                         .endswith("-dirty") else "")
+                      for t in targets if (root / "metrics" / f"{t}.json").is_file()})
     by_target = {t: [] for t in targets}  # in the registry's order
     for r in rows:
         by_target.setdefault(r["target"], []).append(claims[r["id"]])
@@ -200,6 +224,8 @@ def context(root, cfg: dict, targets: list[str], with_readings: bool = False) ->
         "model": cfg["model"],
         "analysis": cfg["analysis"],
         "commit": provenance.git_commit(),
+        "made_at": made_at,
+        "made_dirty": any(c.endswith("-dirty") for c in made_at),
         "date": datetime.date.today().isoformat(),
     }
 

@@ -176,12 +176,39 @@ def expanded_size(tree, memo: dict | None = None) -> int:
     return n
 
 
+def _shared(tree, seen: set | None = None) -> bool:
+    """Whether a part of ``tree`` appears in it more than once (a YAML alias)."""
+    seen = set() if seen is None else seen
+    if not isinstance(tree, (dict, list)):
+        return False
+    if id(tree) in seen:
+        return True
+    seen.add(id(tree))
+    return any(_shared(v, seen) for v in (tree.values() if isinstance(tree, dict) else tree))
+
+
+def _largest(tree, path=()) -> tuple[int, str]:
+    """The longest list or mapping of ``tree`` (a tree without shared parts) and its dotted key."""
+    if not isinstance(tree, (dict, list)):
+        return 0, ""
+    items = tree.items() if isinstance(tree, dict) else enumerate(tree)
+    best = (len(tree), ".".join(map(str, path)) or "(top level)")
+    for k, v in items:
+        if isinstance(v, (dict, list)):
+            best = max(best, _largest(v, path + (k,)), key=lambda b: b[0])
+    return best
+
+
 def size_error(tree, where: str = "the configuration") -> str | None:
     n = expanded_size(tree)
     if n <= MAX_CONFIG_VALUES:
         return None
-    return (f"{where}: expands to {n:,} values (YAML aliases repeat a value where they are used), allowed: "
-            f"at most {MAX_CONFIG_VALUES:,}")
+    if _shared(tree):  # the cause is the aliases, not a long list (issue 51: the message named aliases always)
+        why = "YAML aliases repeat a value where they are used"
+    else:
+        size, key = _largest(tree)
+        why = f"its longest list is {key}, with {size:,} values"
+    return f"{where}: expands to {n:,} values ({why}), allowed: at most {MAX_CONFIG_VALUES:,}"
 
 
 def config_arg_errors(argv: list[str]) -> list[str]:

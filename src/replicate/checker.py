@@ -200,11 +200,27 @@ def main(argv: list[str] | None = None) -> int:
             key, value = pair.split("=", 1)
             given[key] = value
         args = args[:k] + [a for a in args[k + 1:] if a.startswith("--") or "=" not in a]
+    flags = [a for a in args if a.startswith("-")]
+    if flags:  # issue 52: '--bogus' was read as a file name
+        print(f"unknown option {flags[0]!r}; usage: python -m replicate.checker [OVERRIDE.yaml ...] "
+              "[--config scenario=NAME ...]", file=sys.stderr)
+        return 2
     files = [ROOT / "config.yaml"] + [Path(a) for a in args]
     from snakemake.cli import parse_config  # --config values read as Snakemake reads them; a heavy import
 
     raw = [f"{k}={v}" for k, v in given.items()]
-    given = parse_config(raw)
+    try:
+        given = parse_config(raw)
+    except ValueError as err:  # issue 52: '--config analysis.d_c_mm=2.5' was a traceback
+        dotted = next((k for k in given if "." in k), None)
+        how = ""
+        if dotted:
+            section, _, leaf = dotted.partition(".")
+            how = (f"; Snakemake's --config sets top-level keys only: write the one key in a file, "
+                   f"printf '{section}: {{{leaf}: {given[dotted]}}}\\n' > what-if.yaml, and pass "
+                   "--configfile what-if.yaml (docs/usage.md, \"A what-if\")")
+        print(f"--config {' '.join(raw)}: {err}{how}", file=sys.stderr)
+        return 1
     bad = config_arg_errors(raw)
     if bad:
         print("\n".join(bad), file=sys.stderr)

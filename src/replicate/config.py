@@ -65,6 +65,14 @@ _Validator = validators.extend(_with_defaults(Draft7Validator),
                                type_checker=Draft7Validator.TYPE_CHECKER.redefine("integer", _is_integer))
 
 
+def _shown(value) -> str:
+    """A refused value as a message shows it: a long list or mapping by its length and ends, not whole."""
+    if isinstance(value, (list, dict)) and len(value) > 8:
+        items = list(value)
+        return f"{type(value).__name__} of {len(value)} items ({items[0]!r}, {items[1]!r}, ..., {items[-1]!r})"
+    return repr(value)
+
+
 def _number_hint(text: str) -> str:
     """Why a number arrived as text, and how to write it (issue 52: '2.5' got the exponent's hint)."""
     m = re.fullmatch(r"\s*([+-]?)(\d+)(?:\.(\d*))?[eE]([+-]?)(\d+)\s*", text)
@@ -161,7 +169,7 @@ def schema_errors(cfg: dict, doc: dict) -> list[str]:
         elif err.validator == "required":
             msgs.append(f"config key {_key(path)}: {err.message}; allowed: a mapping with {_allowed(err)}")
         else:
-            msgs.append(f"config key {_key(path)}: got {err.instance!r}, allowed: {_allowed(err)}")
+            msgs.append(f"config key {_key(path)}: got {_shown(err.instance)}, allowed: {_allowed(err)}")
     return msgs
 
 

@@ -107,42 +107,80 @@ def ratio_band(a: tuple, b: tuple) -> tuple:
     return (b[0] / a[1], b[1] / a[0])
 
 
-def questions(sens: dict, claims: dict, numbers: list[tuple], choices: dict | None = None) -> list[dict]:
-    """The open choices whose effect alone on a claim exceeds its tolerance and is significant: per
-    choice, the claims it moves by more than their tolerance (the largest effect per claim, with its 95 %
-    CI: effect +- Z95 x its standard error), and the choice as ``choices:`` declares it (its key, the
-    paper's words, the question that would settle it).  ``claims``: scorecard rows by id (with ``tol``);
-    ``numbers``: replicate.sensitivity.NUMBERS; ``choices``: the config's ``choices:``."""
-
-    claim_of = {n[0]: n[4] for n in numbers}
-    out: dict = {}
+def _effects(sens: dict, claims: dict, numbers: list[tuple]):
+    """Every sensitivity row on a claim's own number (its scorecard metric: not another fit method's number of
+    the same quantity, referee 2026-12-24), with the claim, its tolerance, the effect's 95 % CI (effect +- Z95
+    x se) and whether the variant's own interval is open (a crossing some replicates never reach)."""
+    metric_of = {n[0]: (n[2], n[4]) for n in numbers}
+    pts = sens.get("points", {})
     for r in sens.get("rows", []):
         if r["choice"] == "protocol":  # a declared scenario sets several choices at once: not one open choice
             continue
-        cid = claim_of.get(r["number"])
+        metric, cid = metric_of.get(r["number"], (None, None))
         c = claims.get(cid)
-        if c is None or r.get("effect") is None or r.get("z") is None:
+        if c is None or r.get("effect") is None or r.get("se") is None:
             continue
-        tol = c.get("tol")
+        if c.get("metric") and metric != c["metric"]:
+            continue
         try:
-            tol = float(tol)
+            tol = float(c.get("tol"))
         except (TypeError, ValueError):
             continue
-        if abs(r["z"]) < Z_SIGNIFICANT or abs(r["effect"]) <= tol:
+        num = (pts.get(r["variant"], {}).get("numbers") or {}).get(r["number"]) or {}
+        opened = num.get("value") is not None and (num.get("ci_low") is None or num.get("ci_high") is None)
+        lo, hi = r["effect"] - Z95 * r["se"], r["effect"] + Z95 * r["se"]
+        yield r, cid, c, tol, lo, hi, opened
+
+
+def questions(sens: dict, claims: dict, numbers: list[tuple], choices: dict | None = None) -> list[dict]:
+    """The choices whose effect alone on a claim lies beyond its tolerance, decided: the effect's whole 95 % CI
+    outside +- the tolerance, the variant's own interval closed, and |z| >= Z_SIGNIFICANT (an effect whose CI
+    straddles the tolerance, or rests on an open interval, is undecided: :func:`choice_status`).  Per choice,
+    the claims it moves so (the largest effect per claim, with its CI), and the choice as ``choices:``
+    declares it (its key, the paper's words, whether the paper states its value, the question that would
+    settle it).  ``claims``: scorecard rows by id (with ``tol`` and ``metric``); ``numbers``:
+    replicate.sensitivity.NUMBERS; ``choices``: the config's ``choices:``."""
+    out: dict = {}
+    for r, cid, c, tol, lo, hi, opened in _effects(sens, claims, numbers):
+        if opened or abs(r.get("z") or 0) < Z_SIGNIFICANT or not (lo > tol or hi < -tol):
             continue
         e = out.setdefault(r["choice"], {})
         old = e.get(cid)
         if old is None or abs(r["effect"]) > abs(old["effect"]):
-            se = r.get("se")
             e[cid] = {"claim": cid, "description": c["description"], "effect": r["effect"], "tolerance": tol,
-                      "label": r["label"], "unit": c.get("unit", ""), "se": se,
-                      "ci_low": r["effect"] - Z95 * se if se is not None else None,
-                      "ci_high": r["effect"] + Z95 * se if se is not None else None}
+                      "label": r["label"], "unit": c.get("unit", ""), "se": r["se"], "ci_low": lo, "ci_high": hi}
     declared = {c["what"]: c for c in (choices or {}).values()}
     return [{"choice": ch, "declared": declared.get(ch, {}),
              "claims": sorted(v.values(), key=lambda x: -abs(x["effect"]) / x["tolerance"])}
             for ch, v in sorted(out.items(), key=lambda kv: -max(abs(x["effect"]) / x["tolerance"]
                                                                  for x in kv[1].values()))]
+
+
+def choice_status(sens: dict, claims: dict, numbers: list[tuple], choices: dict) -> dict[str, str]:
+    """What the sensitivity study says of each declared choice (by its ``what``): 'moves a claim' (decided,
+    :func:`questions`), 'undecided' (an effect beyond the tolerance whose CI straddles it or rests on an open
+    interval), 'within tolerance' (every effect's CI inside +- the tolerance), 'not decided' (neither), or
+    'not varied' (no alternative in the study)."""
+    moved = {q["choice"] for q in questions(sens, claims, numbers, choices)}
+    seen: dict = {}
+    for r, _cid, _c, tol, lo, hi, opened in _effects(sens, claims, numbers):
+        s = seen.setdefault(r["choice"], {"beyond": False, "inside": True})
+        if abs(r["effect"]) > tol:
+            s["beyond"] = True
+        if opened or not (-tol <= lo and hi <= tol):
+            s["inside"] = False
+    out = {}
+    for c in choices.values():
+        w = c["what"]
+        if w in moved:
+            out[w] = "moves a claim"
+        elif w not in seen:
+            out[w] = "not varied"
+        elif seen[w]["beyond"]:
+            out[w] = "undecided"
+        else:
+            out[w] = "within tolerance" if seen[w]["inside"] else "not decided"
+    return out
 
 
 def family_scenarios(rec: dict | None) -> dict | None:
@@ -167,7 +205,10 @@ def family_scenarios(rec: dict | None) -> dict | None:
         rows.append({"name": name, "group": s["group"], "describe": s["describe"], "held": len(held), **{
             k.replace(" ", "_"): n for k, n in count.items()},
             "reproduced_ids": [i for i, v in held.items() if v == "reproduced"],
-            "calibration": [(c["id"], c["verdict"]) for c in s["claims"] if c["id"] in calib]})
+            "calibration": [(c["id"], c["verdict"]) for c in s["claims"] if c["id"] in calib],
+            # the model's own law in the whole build (referee: a representative can break it)
+            "checks_failed": [i for i, (cls, v) in scorecard.counted(s["claims"]).items()
+                              if cls == scorecard.MODEL_CHECK and v == scorecard.NOT_REPRODUCED]})
     by_id = {i: [r["name"] for r in rows if i in r["reproduced_ids"]] for i in held_ids or []}
     never = set(held_ids or [])  # no number to compare in any scenario (the paper gives none)
     for s in fam["scenarios"].values():
@@ -177,7 +218,11 @@ def family_scenarios(rec: dict | None) -> dict | None:
     tally = {i: {v: sum(verdicts[n].get(i) == v for n in verdicts) for v in ("reproduced", "inconclusive",
                                                                               "not reproduced")}
              for i in comparable}
+    calibrated_whole = [r["name"] for r in rows if r["calibration"]
+                        and all(v == scorecard.REPRODUCED for _, v in r["calibration"])]
     return {"rows": rows, "provenance": fam["provenance"], "by_claim": by_id, "tally": tally,
+            "calibrated_whole": calibrated_whole,
+            "checks_failing": [r["name"] for r in rows if r["checks_failed"]],
             "none": [i for i, who in by_id.items() if not who and i not in never],
             "comparable": comparable, "never_comparable": sorted(never),
             "values": _family_values(fam, KEY_HELDOUT)}
@@ -216,7 +261,7 @@ def family_calibration(rec: dict | None) -> dict | None:
     '<step> step, <sampling> sampling, <exit rule>').  None without a record."""
     if not rec or not rec.get("families"):
         return None
-    rows, by_step = [], {}
+    rows, by_step, sliding = [], {}, {}
     for f in rec["families"]:
         cal = sum(f["calibrated"].values())
         rows.append({"group": f["group"], "evaluated": f["evaluated"], "calibrated": cal})
@@ -225,9 +270,12 @@ def family_calibration(rec: dict | None) -> dict | None:
             step, exit_rule = parts[0], parts[2]
             by_step.setdefault(step, {}).setdefault(exit_rule, 0)
             by_step[step][exit_rule] += cal
+            if cal:  # the head-sliding realisations of the step's calibrated readings
+                sliding.setdefault(step, set()).update(f.get("sliding") or [])
     never = [r["group"] for r in rows if r["calibrated"] == 0]
     steps = {s: {"calibrating": sorted(e for e, n in ex.items() if n),
-                 "never": sorted(e for e, n in ex.items() if not n)} for s, ex in by_step.items()}
+                 "never": sorted(e for e, n in ex.items() if not n),
+                 "sliding": sorted(sliding.get(s, ()))} for s, ex in by_step.items()}
     return {"rows": rows, "never": never, "steps": steps,
             "calibrating": sum(1 for r in rows if r["calibrated"]), "families": len(rows)}
 
@@ -277,10 +325,12 @@ def abstract(headline: dict, claims: dict, model: dict, fc: dict | None, fam: di
                + f", {sim['inconclusive']} are inconclusive and {sim['not reproduced']} are not reproduced.")
     if fc:
         s = (f"Of the {fc['families']} families of readings the search evaluated (step size, sampling, what ends a "
-             f"stay), {fc['calibrating']} hold readings that reach the paper's calibration")
+             f"stay), {fc['calibrating']} hold readings its screenings call calibrated (a calibration score, the sum "
+             "of z^2 over the two calibration claims, at most its threshold)")
         fine = fc["steps"].get("fine step")
         if fine and fine["never"]:
-            s += (f"; at a fine step only with a {' or a '.join(fine['calibrating']) or 'none'}, never with "
+            slid = f" and {' or '.join(fine['sliding'])}" if fine.get("sliding") else ""
+            s += (f"; at a fine step only with a {' or a '.join(fine['calibrating']) or 'none'}{slid}, never with "
                   f"{' or a '.join(fine['never'])}")
         out.append(s + ": calibration alone does not identify the authors' protocol.")
     if fam and fam.get("rows"):
@@ -289,20 +339,27 @@ def abstract(headline: dict, claims: dict, model: dict, fc: dict | None, fam: di
             b = by.setdefault(_step_of(r["group"]), [])
             b.append(r["reproduced"])
         held = fam["rows"][0]["held"] - fam["rows"][0]["not_comparable"]
+        n = len(fam["rows"])
         parts = [(f"{_g(min(v))}-{_g(max(v))}" if min(v) != max(v) else _g(v[0])) + f" at a {k}"
                  for k, v in sorted(by.items())]
-        out.append(f"Built whole, the {len(fam['rows'])} family representatives (one calibrated reading per family) "
-                   f"each reproduce, of the {held} held-out simulation results with a number, " + ", ".join(parts)
-                   + ".")
+        out.append(f"Built whole, the {n} family representatives (one such reading per family; "
+                   f"{len(fam.get('calibrated_whole', []))} of them reproduce both calibration claims in their whole "
+                   f"build, and {len(fam.get('checks_failing', []))} fail one of the model's own checks) each "
+                   f"reproduce, of the {held} held-out simulation results with a number, " + ", ".join(parts) + ".")
         if fam.get("none"):
             t = fam["tally"]
             items = [f"{i} ({t[i]['inconclusive']} inconclusive, {t[i]['not reproduced']} not reproduced)"
                      for i in fam["none"]]
             out.append("No family scenario reproduces " + ", ".join(items) + ".")
     if questions:
-        out.append(f"What to ask the authors: {len(questions)} choices the paper leaves open each move one of its "
-                   "claims by more than the claim's tolerance in the sensitivity study ("
-                   + "; ".join(q["choice"] for q in questions) + ").")
+        open_ = [q["choice"] for q in questions if not (q.get("declared") or {}).get("stated")]
+        stated = [q["choice"] for q in questions if (q.get("declared") or {}).get("stated")]
+        who = f"{len(open_)} choice{'s' if len(open_) != 1 else ''} the paper leaves open ({'; '.join(open_)})"
+        if stated:
+            who += (f" and {len(stated)} value{'s' if len(stated) != 1 else ''} it states ({'; '.join(stated)}) "
+                    "whose use it does not describe")
+        out.append(f"What to ask the authors: {who} each move one of its claims beyond the claim's tolerance in the "
+                   "sensitivity study, the effect's whole 95 % CI outside it.")
     if rec is not None and "refinement" not in (rec.get("stages") or []):
         out.append("The readings conclusions rest on the search's screenings and one whole build per family: its "
                    "refinement, which evaluates the held-out claims on every calibrated reading, has not been run.")

@@ -7,6 +7,7 @@ Each figure's own drawing is its module's ``draw`` (``replicate.figures``).  Sty
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import matplotlib
 import numpy as np
@@ -67,6 +68,24 @@ def provenance(target: str, metrics: dict) -> dict:
         "config_hash": metrics.get("config_hash", "unknown"),
         "seeds": json.dumps([[s["experiment"], s["shard"], s["entropy"], s["spawn_key"]] for s in seeds]),
     }
+
+
+def scenario_of(path: str) -> str | None:
+    """The scenario whose folder ``path`` lies in (results/scenarios/NAME/...), None under results/ itself."""
+    parts = Path(path).parts
+    for i, p in enumerate(parts[:-1]):
+        if p == "scenarios" and i + 1 < len(parts) - 1:
+            return parts[i + 1]
+    return None
+
+
+def mark_scenario(fig, name: str | None) -> None:
+    """A scenario's figure says so in its title (issue 52: results/scenarios/dc25/figures/fig5.png had the
+    default's title): '[scenario NAME]' after the figure's own title."""
+    if not name:
+        return
+    title = fig._suptitle.get_text() if getattr(fig, "_suptitle", None) is not None else ""
+    fig.suptitle(f"{title}  [scenario {name}]" if title else f"[scenario {name}]")
 
 
 def save(fig, png: str, pdf: str, target: str, metrics: dict) -> None:

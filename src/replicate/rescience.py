@@ -115,3 +115,13 @@ def open_choices(cfg: dict, text: str | None = None) -> list[dict]:
         out.append({"name": name, "key": c["key"], "what": c.get("what", name), "paper": c.get("paper", ""),
                     "default": default, "why": why})
     return out
+
+
+def in_force(choice: dict) -> str:
+    """A choice's default as the rule in force, for a reader: its value, or where the default makes the key
+    inactive, the rule that is in force instead (an :func:`open_choices` row)."""
+    d = str(choice["default"])
+    m = re.search(r"\(not in force: ([\w.]+) = ([^)]+)\)", d)
+    if m:
+        return f"{m.group(2)}, under which this setting is not used"
+    return d

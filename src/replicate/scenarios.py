@@ -31,6 +31,7 @@ import hashlib
 import json
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 from . import runspec
 from .base import ROOT, ConfigError, differences, merge, read_yaml, safe_name_error
@@ -195,11 +196,14 @@ def _active(name: str, config: dict, base: dict, overlays: dict, load) -> tuple[
             f"config key scenario: got {name!r}, allowed: a declared scenario; did you mean {near[0]!r}? "
             "(no override is given either, so this name would build config.yaml's reading under a new name)")
     if over is None and not user:
+        kept = Path(root(name)) / OVERRIDES_FILE
+        again = (f"; its build kept its overrides: --configfile {kept} --config scenario={name}"
+                 if kept.is_file() else "")
         raise ConfigError(
             f"config key scenario: got {name!r}, "
             f"allowed: a declared scenario ({', '.join(sorted(overlays)) or 'none'}), "
             "or a new name given with overrides (--configfile or --config) that change the reading; "
-            "this name is neither (a typo would build config.yaml's reading under a new name)")
+            f"this name is neither (a typo would build config.yaml's reading under a new name){again}")
     if near:
         raise ConfigError(
             f"config key scenario: got {name!r}, "
@@ -244,6 +248,28 @@ def differences_from_default(default: dict, cfg: dict) -> list[str]:
             v = v.get(part) if isinstance(v, dict) else None
         out.append(f"{k} = {v!r}")
     return out
+
+
+def overrides_of(default: dict, cfg: dict) -> dict:
+    """The leaves of scenario config ``cfg`` that differ from ``default``, as an override file holds them
+    (nested; a key the scenario removes as null): what ``--configfile`` would give to build it again."""
+    out: dict = {}
+    for k in differences(default, cfg):
+        if k.split(".")[0] in ("scenarios",) + _NO_READING or k == "(top level)":
+            continue
+        v = cfg
+        for part in k.split("."):
+            v = v.get(part) if isinstance(v, dict) else None
+        node = out
+        *head, last = k.split(".")
+        for part in head:
+            node = node.setdefault(part, {})
+        node[last] = v
+    return out
+
+
+#: the file in a scenario's folder that keeps what it was built from (rule scenario_overrides)
+OVERRIDES_FILE = "overrides.yaml"
 
 
 def notice(overridden: list[str]) -> str | None:

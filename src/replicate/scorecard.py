@@ -445,7 +445,8 @@ def headline_line(rows: list[dict], which: str = "(default reading)") -> str:
     forms = reproduced_forms(rows)
     what = f" ({', '.join(f'{n} {f}' for f, n in forms.items())})" if forms else ""
     return (
-        f"Simulation results {which}: **{sim[REPRODUCED]} of {n_sim} reproduced**{what}, "
+        f"Simulation results {which}: **{sim[REPRODUCED]} of {n_sim - sim[NOT_COMPARABLE]} with a number "
+        f"reproduced**{what}, "
         f"**{sim[INCONCLUSIVE]} inconclusive**, **{sim[NOT_REPRODUCED]} not reproduced**, "
         f"{sim[NOT_COMPARABLE]} without a number to compare "
         f"({twins} mirror twin{'s' if twins != 1 else ''} counted once; {len(rows)} claims in all).  Not counted: "

@@ -142,12 +142,20 @@ def atomic_write(path, writer) -> None:
     except BaseException as err:
         if os.path.exists(tmp):
             os.unlink(tmp)
-        if isinstance(err, OSError) and err.errno == errno.ENOSPC:  # a raw "[Errno 28]" named nothing
+        if isinstance(err, OSError) and err.errno in _FULL:  # a raw "[Errno 28]" or "27" named nothing
             free = shutil.disk_usage(path.parent).free
-            raise OSError(errno.ENOSPC, f"disk full: {path} not written "
+            raise OSError(err.errno, f"{_FULL[err.errno]}: {path} not written "
                           f"({free:,} bytes free on its device; nothing half-written was left): "
-                          "free space and rerun") from err
+                          f"{_FIX[err.errno]} and rerun") from err
         raise
+
+
+#: the write errors that mean "no room", each said with the file (issue 51: EFBIG, from ``ulimit -f``, and EDQUOT
+#: were raw; only a full disk was translated)
+_FULL = {errno.ENOSPC: "disk full", errno.EFBIG: "file too large for this process's limit (ulimit -f)",
+         errno.EDQUOT: "disk quota exceeded"}
+_FIX = {errno.ENOSPC: "free space", errno.EFBIG: "raise the limit (ulimit -f unlimited)",
+        errno.EDQUOT: "free space within the quota"}
 
 
 def save_npz(path, **arrays) -> None:

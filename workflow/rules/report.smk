@@ -99,7 +99,8 @@ READINGS_RECORDS = ["results/readings/record.json", str(BASE / "workflow" / "rec
 
 
 rule article:
-    """The replication article (replicate.article): every number from this root's results; HTML and PDF."""
+    """The replication article (replicate.article): every number from this root's results; Markdown, HTML and the
+    questions for the authors (the PDF is rule article_pdf's, so that a failed typesetting loses none of these)."""
     input:
         scorecard="{root}/scorecard.csv",
         metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in FIGURE_TARGETS],
@@ -112,8 +113,6 @@ rule article:
     output:
         md="{root}/reports/article.md",
         html="{root}/reports/article.html",
-        pdf="{root}/reports/article.pdf",
-        typ="{root}/reports/article.typ",
         questions_md="{root}/reports/questions.md",  # the questions for the authors (issue 49)
         questions_html="{root}/reports/questions.html",
     log:
@@ -130,3 +129,44 @@ rule article:
         with_readings=lambda w: w.root == DEFAULT_ROOT,
     script:
         "../scripts/article.py"
+
+
+rule article_pdf:
+    """The article's PDF (replicate.typeset, the typst wheel) from its Markdown and the figures it shows."""
+    input:
+        md="{root}/reports/article.md",
+        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in FIGURE_TARGETS],
+        src=sources("article_pdf.py"),
+    output:
+        pdf="{root}/reports/article.pdf",
+        typ="{root}/reports/article.typ",
+    log:
+        "{root}/logs/report/article_pdf.log",
+    benchmark:
+        "{root}/benchmarks/report/article_pdf.tsv"
+    wildcard_constraints:
+        root=ROOT_RE,
+    params:
+        root=lambda w: w.root,
+    script:
+        "../scripts/article_pdf.py"
+
+
+rule scenario_overrides:
+    """What a scenario's folder was built from (issue 52): its leaves that differ from config.yaml, as an override
+    file (build it again: --configfile results/scenarios/NAME/overrides.yaml --config scenario=NAME)."""
+    input:
+        src=sources("scenario_overrides.py"),
+    output:
+        "{root}/overrides.yaml",
+    log:
+        "{root}/logs/report/overrides.log",
+    benchmark:
+        "{root}/benchmarks/report/overrides.tsv"
+    wildcard_constraints:
+        root="|".join(re.escape(r) for r in ROOTS if r != DEFAULT_ROOT) or "(?!)",
+    params:
+        overrides=lambda w: rscen.overrides_of(CFGS[DEFAULT_ROOT], CFGS[w.root]),
+        layers=lambda w: "; ".join(SCEN.announced) if w.root == ACTIVE else f"declared scenario {SCENARIO_OF[w.root]}",
+    script:
+        "../scripts/scenario_overrides.py"

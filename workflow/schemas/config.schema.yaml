@@ -10,9 +10,11 @@ definitions:
   # a run's shards: one job each; planning costs ~7 ms a shard, so 20000 took 141 s: 1000 at most
   posint: {type: integer, minimum: 1, maximum: 1000}
   # a list of values a figure sweeps: each value is one run (or curve), so a repeated value is refused
-  pos_list: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, uniqueItems: true}
+  # a swept list (Pe, levels): at most 256 values, each a run or a curve (issue 51: 1e5 values planned for
+  # minutes before any message; 2000 took 10 s)
+  pos_list: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, maxItems: 256, uniqueItems: true}
   # a list of per-value settings (one per entry of a pos_list): repeats allowed
-  pos_values: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1}
+  pos_values: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, maxItems: 256}
   run_role:
     type: object
     additionalProperties: false
@@ -117,6 +119,7 @@ properties:
         what: {type: string}
         paper: {type: string}
         ask: {type: string}   # the question to the authors that would settle the choice (questions page)
+        stated: {type: boolean}   # the paper states the value; varied to show its weight, not asked for
         needs: {enum: [runs, analysis]}
         variant: {type: string}
         values: {type: [array, object]}

@@ -1,8 +1,7 @@
 """Thin adapter: the scorecard, every target's metrics, the sensitivity study and the readings
-search's record -> the replication article, Markdown, HTML and PDF (replicate.article, replicate.typeset)."""
-from pathlib import Path
-
-from replicate import article, simio, typeset
+search's record -> the replication article, Markdown and HTML, and the questions for the authors
+(replicate.article; the PDF: workflow/scripts/article_pdf.py)."""
+from replicate import article, simio
 
 p = snakemake.params
 ctx = article.context(p.root, p.cfg, p.targets, with_readings=p.with_readings)
@@ -12,5 +11,3 @@ simio.save_text(snakemake.output.html, article.html_page(md))
 questions = article.render(ctx, article.QUESTIONS)  # the questions for the authors, a page of their own
 simio.save_text(snakemake.output.questions_md, questions)
 simio.save_text(snakemake.output.questions_html, article.html_page(questions, "questions for the authors"))
-# images are read relative to the Markdown's folder (reports/), inside the results root
-typeset.compile_pdf(md, snakemake.output.pdf, Path(p.root).resolve(), "")

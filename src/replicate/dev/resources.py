@@ -80,6 +80,10 @@ def sized(root) -> dict[str, dict]:
 
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    if any(a.startswith("-") for a in argv):  # issue 52: '--help' was read as a folder
+        print("usage: python -m replicate.dev.resources [BENCHMARKS_FOLDER]  (default results/benchmarks): the "
+              "Slurm resources each rule needs, sized from Snakemake's benchmark files", file=sys.stderr)
+        return 0 if any(a in ("-h", "--help") for a in argv) else 2
     root = argv[0] if argv else "results/benchmarks"
     measured = read(root)
     if not measured:

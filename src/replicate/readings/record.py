@@ -475,6 +475,14 @@ def from_screening(cfg: dict, results: Path) -> dict:
 
 
 def main(argv=None) -> int:
+    try:
+        return _main(argv)
+    except RecordError as err:  # a damaged or hand-edited record: refused by name, not a traceback (issue 51)
+        print(f"refused: {err}", file=sys.stderr)
+        return 1
+
+
+def _main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--results", default=str(REPO / "results"), help="results root of the finished search")
     ap.add_argument("--commit", action="store_true", help=f"copy the live record to {COMMITTED.relative_to(REPO)}")
