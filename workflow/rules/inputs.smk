@@ -45,8 +45,12 @@ def optional_built(root):
 def target_outputs(target, root=ACTIVE):
     si = [f"{root}/figures/{target}_si.{x}" for x in ("png", "pdf")] if figures.REGISTRY[target].SUPPLEMENT else []
     kept = [f"{root}/{rscen.OVERRIDES_FILE}"] if root != DEFAULT_ROOT else []  # a scenario keeps its overrides
-    return ([f"{root}/figures/{target}.png", f"{root}/figures/{target}.pdf", f"{root}/metrics/{target}.json"] + si
-            + target_extra_outputs(target, root) + kept)
+    return (
+        [f"{root}/figures/{target}.png", f"{root}/figures/{target}.pdf", f"{root}/metrics/{target}.json"]
+        + si
+        + target_extra_outputs(target, root)
+        + kept
+    )
 
 
 # ---------------------------------------------------------------------- scorecards and index pages (report.smk)
