@@ -9,26 +9,98 @@ import pytest
 import yaml
 
 from replicate import checker, provenance, scorecard
-from replicate.readings import families, record, verify
+from replicate.readings import families, record, sealing, verify
 
 CFG = checker.load(yaml.safe_load((record.REPO / "config.yaml").read_text()))
 
 
-def test_the_committed_record_matches_this_checkout():
-    """Fails when the readings configuration or the search's code changed since the record was
-    made: run `snakemake --cores 2 readings && python -m replicate.readings.record --commit`."""
+def test_the_committed_record_holds_for_this_checkout():
+    """Fails when the readings configuration or the search's code changed since the record was made and
+    neither a committed verified entry nor this build's own check (rule record_check, which `snakemake
+    all_figures` runs: it reruns part of the search, ~6 min on 2 cores) shows the numbers unmoved.  Where the
+    check found them moved: `snakemake --cores 2 readings && python -m replicate.readings.record --commit`."""
     rec = record.load()
     assert rec is not None, f"no record at {record.COMMITTED}"
-    assert record.stale_reasons(rec, CFG) == []
+    why = record.stale_reasons(rec, CFG)
+    if why:
+        check = record.build_check(record.REPO / "results")
+        assert check is not None, (why, "no check built: snakemake --cores 2 results/readings/record_check.json")
+        checked = record.with_check(rec, check)
+        assert checked is not rec, (why, check["status"], check["why"], check["problems"])
+        assert record.stale_reasons(checked, CFG) == [], check
     for key in ("commit", "date", "config_hash", "sources_hash"):
         assert rec["provenance"][key]
     assert rec["families"] and rec["search"]["screenings"]
 
 
+def test_the_builds_own_check_makes_only_its_record_fresh_for_its_checkout(tmp_path, monkeypatch):
+    """Issue 50: a check that found the reruns identical makes the committed record fresh for the checkout it
+    checked, and for nothing else: not for another record (its seal), not where it found a difference, not
+    once the code or the configuration changed again, not where edited by hand."""
+    now = record.fingerprints(CFG)
+    stale = {"provenance": {"config_hash": "0" * 12, "sources_hash": "0" * 16, "commit": "c" * 40, "date": "d"},
+             "family_scenarios": {"provenance": {"config_hash": "0" * 12, "sources_hash": "0" * 16},
+                                  "scenarios": {}}}
+    committed = tmp_path / "committed.json"
+    rec = record.load(record.write(copy.deepcopy(stale), committed))
+    monkeypatch.setattr(record, "COMMITTED", committed)
+    assert record.stale_reasons(rec, CFG)
+    entry = dict(record.verified_entry(rec, CFG, "e" * 40, "2026-12-24", {"family_scenarios": []}, False),
+                 automatic=True)
+    check = {"status": "identical", "why": "", "problems": [], "entry": entry,
+             "record_seal": rec["seal"]["digest"], "fingerprints": now}
+    root = tmp_path / "results"
+    sealing.write(copy.deepcopy(check), root / record.CHECK)
+    got, source, refused = record.choose(CFG, root)
+    assert got is not None and "checked by this build" in source and not refused
+    assert record.checked_by(got, CFG)["search"]["automatic"] and record.load(committed) == rec  # nothing written
+    for name, edit in (("another record", lambda c: c.update(record_seal="f" * 64)),
+                       ("a difference", lambda c: c.update(status="differs", problems=["screen s0-dt4 differs"])),
+                       ("other code", lambda c: c["entry"]["search"].update(sources_hash="1" * 16)),
+                       ("other code, whole build", lambda c: c["entry"]["build"].update(sources_hash="1" * 16))):
+        bad = copy.deepcopy(check)
+        edit(bad)
+        sealing.write(bad, root / record.CHECK)
+        got, _, refused = record.choose(CFG, root)
+        assert got is None and refused, name
+        if name == "a difference":
+            assert "differs" in refused[-1] and "s0-dt4" in refused[-1]
+    path = sealing.write(copy.deepcopy(check), root / record.CHECK)
+    path.write_text(path.read_text().replace('"identical"', '"identical" '))  # still JSON, still "identical"
+    assert record.choose(CFG, root)[0] is not None  # whitespace is no edit of the content
+    path.write_text(path.read_text().replace('"2026-12-24"', '"2026-12-25"'))
+    got, _, refused = record.choose(CFG, root)
+    assert got is None and any("does not match its seal" in r for r in refused)
+
+
+def test_the_check_says_why_it_did_not_rerun(tmp_path, monkeypatch):
+    """verify.check writes its status quickly, with no rerun, where the record is fresh, where the build's
+    configuration is not config.yaml's, and where fingerprinted files have uncommitted changes."""
+    ran = []
+    monkeypatch.setattr(verify, "rerun_and_compare", lambda *a, **k: ran.append(a) or [])
+    out = tmp_path / "check.json"
+    fresh = record.load()
+    if fresh is not None and not record.stale_reasons(fresh, CFG):
+        assert verify.check(CFG, out)["status"] == "not needed"
+    cfg2 = copy.deepcopy(CFG)
+    cfg2["seed"] = CFG["seed"] + 1
+    got = verify.check(cfg2, out)
+    assert got["status"] == "not checked" and "not config.yaml's" in got["why"]
+    monkeypatch.setattr(record, "stale_reasons", lambda rec, cfg: ["the search's code changed"])
+    monkeypatch.setattr(record, "uncommitted", lambda repo=None: ["src/replicate/geometry.py"])
+    got = verify.check(CFG, out)
+    assert got["status"] == "not checked" and "src/replicate/geometry.py" in got["why"]
+    assert sealing.load(out)["status"] == "not checked" and not ran
+    monkeypatch.setattr(record, "uncommitted", lambda repo=None: [])
+    monkeypatch.setattr(verify, "rerun_and_compare", lambda *a, **k: ran.append(a) or ["screen s0-dt4: differs"])
+    got = verify.check(CFG, out)
+    assert got["status"] == "differs" and got["entry"] is None and len(ran) == 1
+
+
 def test_a_stale_record_is_refused(tmp_path, monkeypatch):
-    rec = record.load() or {"format": record.FORMAT, "provenance": {
-        "config_hash": record.config_hash(CFG), "sources_hash": record.sources_hash()}}
-    assert record.stale_reasons(rec, CFG) == [] or record.load() is None
+    rec = {"format": record.FORMAT, "provenance": {"config_hash": record.config_hash(CFG),
+                                                    "sources_hash": record.sources_hash()}}
+    assert record.stale_reasons(rec, CFG) == []  # made for this checkout (the committed one may need its check)
     # another readings configuration
     cfg2 = copy.deepcopy(CFG)
     cfg2["readings"]["calibrated_score"] = CFG["readings"]["calibrated_score"] + 1
@@ -57,7 +129,7 @@ def test_a_stale_record_is_refused(tmp_path, monkeypatch):
     assert got is None and source == "" and refused and "code changed" in refused[0]
     record.write(rec, live)
     got, source, _ = record.choose(CFG, tmp_path / "results")
-    assert (got is not None) == (record.stale_reasons(rec, CFG) == [])
+    assert got is not None and source.startswith("live search")
 
 
 def _row(k, dt, sliding, real, cal, sample=1.0, merged=0):

@@ -11,6 +11,8 @@
 # rods (readings_refine2, on both rounds' rods).  Runs planned by a checkpoint are registered when it
 # has run: also at parse time, for the jobs of a cluster, once its output exists.
 READINGS_CALIBRATED = "results/readings/calibrated.json"
+# what the record_check rule reruns after (replicate.readings.record.build_files: the record's build fingerprint)
+RECORD_BUILD_FILES = [str(f) for f in rrecord.build_files()]
 READINGS_SHARDS = [readings_register({e: s for runs in g["runs"] for e, s in runs.items()}) for g in READINGS_GROUPS]
 READINGS_TOPUP = "results/readings/topup.json"
 READINGS_MORE = "results/readings/refine_more.json"
@@ -215,6 +217,31 @@ rule coarse_step:
         l_r=CFG["model"]["l_r_mm"],
     script:
         "../scripts/coarse_step.py"
+
+
+rule record_check:
+    """The build's own check of the committed readings record (replicate.readings.verify.check; issue 50): where
+    it is stale only because the code or config.yaml changed, rerun part of the search (~6 min on 2 cores) and,
+    where identical, let the article take it for this checkout, with nothing to commit.  An input of the
+    article; quick where the record is fresh, the configuration is not config.yaml's or the tree is dirty."""
+    input:
+        record=str(BASE / "workflow" / "records" / "readings.json"),
+        src=RECORD_BUILD_FILES,
+    output:
+        "results/readings/record_check.json",
+    log:
+        "results/logs/readings/record_check.log",
+    benchmark:
+        "results/benchmarks/readings/record_check.tsv"
+    threads: 2  # the reruns' own snakemake, in a worktree, on this many cores
+    resources:
+        runtime=30,  # minutes, for a cluster: the reruns took 4-6 min on 2 cores (docs/performance.md)
+    params:
+        cfg=CFG,  # the whole configuration: the record's family part is fingerprinted by all of it
+        # what the check's outcome depends on beyond its inputs' contents: a commit of the same files reruns it
+        state=lambda w: {"fingerprints": rrecord.fingerprints(CFG), "uncommitted": rrecord.uncommitted()},
+    script:
+        "../scripts/record_check.py"
 
 
 rule readings:

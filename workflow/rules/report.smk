@@ -109,6 +109,9 @@ rule article:
         templates=sorted(str(f) for f in (BASE / "workflow" / "article").glob("*.j2")),
         config=str(BASE / "config.yaml"),  # the choices' reasons are its comments (replicate.rescience)
         records=lambda w: [f for f in READINGS_RECORDS if w.root == DEFAULT_ROOT and os.path.exists(f)],
+        # the build's own check of the committed record (rule record_check): what lets the article take it
+        # after a change that kept its numbers, with no hand step (replicate.readings.record.choose)
+        record_check=lambda w: ["results/readings/record_check.json"] if w.root == DEFAULT_ROOT else [],
         src=sources("article.py"),
     output:
         md="{root}/reports/article.md",

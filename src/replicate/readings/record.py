@@ -70,6 +70,9 @@ SCRIPTS = (
 REPO = provenance.PACKAGE.parents[1]
 COMMITTED = REPO / "workflow" / "records" / "readings.json"
 LIVE = "readings/record.json"  # under a results root
+#: the build's own check of the committed record, under a results root (rule record_check,
+#: replicate.readings.verify.check; issue 50)
+CHECK = "readings/record_check.json"
 
 
 
@@ -110,6 +113,21 @@ def build_files(repo: Path | None = None) -> list[Path]:
                 if f.is_file() and f.suffix in BUILD_SUFFIXES and "__pycache__" not in f.parts
                 and (tracked is None or f in tracked)}
     return sorted(out)
+
+
+def uncommitted(repo: Path | None = None) -> list[str]:
+    """The fingerprinted paths (the build's trees and files, config.yaml) with changes git has not committed:
+    what a rerun at HEAD would not see (replicate.readings.verify.check).  Empty outside git too."""
+    import subprocess
+
+    repo = REPO if repo is None else repo
+    paths = [*BUILD_TREES, *BUILD_FILES, "config.yaml"]
+    try:
+        out = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", *paths], cwd=repo,
+                             capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return []
+    return [line[3:] for line in out.splitlines() if line.strip()]
 
 
 def build_sources_hash(repo: Path | None = None) -> str:
@@ -429,10 +447,28 @@ def write(record: dict, path: Path | str | None = None) -> Path:
     return sealing.write(record, COMMITTED if path is None else path)
 
 
+def build_check(root: Path | str | None) -> dict | None:
+    """The build's own check of the committed record under ``root`` (rule record_check), None where there is
+    none; refused (RecordError) where damaged or edited."""
+    return sealing.load(Path(root) / CHECK) if root else None
+
+
+def with_check(rec: dict, check: dict | None) -> dict:
+    """``rec`` with the check's verified entry among its own, where the check found the rerun identical and was
+    made of this very record (its seal): a copy, never written (the entry binds what it compared, as a committed
+    one does, :func:`_bound`)."""
+    if not check or check.get("status") != "identical" or not check.get("entry") or \
+            check.get("record_seal") != (rec.get("seal") or {}).get("digest"):
+        return rec
+    out = json.loads(json.dumps(rec))
+    out.setdefault("verified", []).append(check["entry"])
+    return out
+
+
 def choose(cfg: dict, root: Path | str | None) -> tuple[dict | None, str, list[str]]:
     """The record the article reads: the live one under ``root`` where built and fresh, else the
-    committed one where fresh.  Returns (record or None, where it came from, why the others were
-    refused)."""
+    committed one where fresh, by its own fingerprints, a committed verified entry or this build's own
+    check (:data:`CHECK`).  Returns (record or None, where it came from, why the others were refused)."""
     refused = []
     for where, path in (("live search", Path(root) / LIVE if root else None), ("committed record", COMMITTED)):
         if path is None or not path.is_file():
@@ -442,9 +478,21 @@ def choose(cfg: dict, root: Path | str | None) -> tuple[dict | None, str, list[s
         except RecordError as err:
             refused.append(f"{where} refused: {err}")
             continue
+        shown = path.relative_to(REPO) if path.is_relative_to(REPO) else path
         why = stale_reasons(rec, cfg)
         if not why:
-            return rec, f"{where} ({path.relative_to(REPO) if path.is_relative_to(REPO) else path})", refused
+            return rec, f"{where} ({shown})", refused
+        if path == COMMITTED:
+            try:
+                check = build_check(root)
+            except RecordError as err:
+                check, why = None, why + [f"this build's check refused: {err}"]
+            checked = with_check(rec, check)
+            if checked is not rec and not stale_reasons(checked, cfg):
+                return checked, f"{where} ({shown}, checked by this build: {CHECK})", refused
+            if check:
+                why = why + [f"this build's check ({CHECK}): {check.get('status')}: {check.get('why')}"
+                             + "".join(f"; {p}" for p in check.get("problems") or [])]
         refused.append(f"{where} refused: " + "; ".join(why))
     return None, "", refused
 

@@ -37,7 +37,7 @@ from pathlib import Path
 import yaml
 
 from .. import checker, provenance
-from . import record
+from . import record, sealing
 
 #: the screening jobs rerun (readings.screening.group_name): ~6 min of job time on two cores
 GROUPS = ("s0-dt4", "s0-dt1", "s0-dt0.5")
@@ -113,6 +113,82 @@ def rebuild(rec: dict, cfg: dict, search_results: Path) -> tuple[dict, list[str]
     return digests, diff
 
 
+def rerun_and_compare(repo: Path, rec: dict, cores: int, keep: bool = False) -> list[str]:
+    """Rerun :data:`GROUPS`, the coarse-step scan and :data:`FAMILY` from nothing in a clean git worktree at
+    HEAD in a temporary folder (removed after, also on SIGTERM, unless ``keep``) and say what differs from
+    ``rec`` (empty: identical)."""
+    wt = Path(tempfile.mkdtemp(prefix="verify-")) / "wt"
+    subprocess.run(["git", "worktree", "add", "-q", "--detach", str(wt), "HEAD"], cwd=repo, check=True)
+
+    def _stop(signum, frame):  # SIGTERM: unwind through the finally below, which removes the worktree
+        raise SystemExit(128 + signum)
+
+    old_term = signal.signal(signal.SIGTERM, _stop)
+    try:
+        rerun(wt, cores, GROUPS, FAMILY)
+        return compare(rec, wt, GROUPS, FAMILY)
+    finally:
+        signal.signal(signal.SIGTERM, old_term)
+        if not keep:
+            subprocess.run(["git", "worktree", "remove", "--force", str(wt)], cwd=repo, check=False)
+
+
+#: what the build's own check (rule record_check) found: ``identical`` is the only status that makes the
+#: committed record fresh for the checkout it checked (replicate.readings.record.choose)
+CHECK_STATUSES = ("not needed", "identical", "differs", "not checked")
+
+
+def check(cfg: dict, out: Path | str, cores: int = 2) -> dict:
+    """The build's own check of the committed record (rule ``record_check``, issue 50): no hand step for a
+    change that keeps every number.  Where the record is stale for this checkout only because the code or
+    config.yaml changed, rerun what :func:`main` reruns and, where identical, write ``out`` (sealed) holding the
+    verified entry :func:`main` would commit, marked ``automatic``; the article and
+    tests/test_readings_record.py then take the committed record for this checkout
+    (replicate.readings.record.choose), nothing is committed.  Not checked, quickly: a build under another
+    configuration than config.yaml's (the record holds config.yaml's numbers), uncommitted changes (the rerun
+    is of the commit), or no readable record.  ``out`` always names its status and why."""
+    repo = record.REPO
+
+    def done(status: str, why: str, problems: list[str] | None = None, entry: dict | None = None) -> dict:
+        result = {"status": status, "why": why, "problems": problems or [], "entry": entry,
+                  "record_seal": (rec.get("seal") or {}).get("digest") if rec else None,
+                  "fingerprints": record.fingerprints(cfg)}
+        sealing.write(result, out)
+        print(f"record_check: {status}: {why}" + "".join(f"\n  {p}" for p in problems or []), flush=True)
+        return result
+
+    rec = None
+    try:
+        rec = record.load()
+    except record.RecordError as err:
+        return done("not checked", f"the committed record is refused: {err}")
+    if rec is None:
+        return done("not checked", f"no record at {record.COMMITTED}")
+    if not record.stale_reasons(rec, cfg):
+        return done("not needed", "the committed record's fingerprints, or a verified entry's, are this checkout's")
+    base = checker.load(yaml.safe_load((repo / "config.yaml").read_text()))
+    if record.build_config_hash(cfg) != record.build_config_hash(base):
+        return done("not checked", "this build's configuration is not config.yaml's, and the record holds "
+                                   "config.yaml's numbers")
+    changed = record.uncommitted(repo)
+    if changed:
+        return done("not checked", f"uncommitted changes to {', '.join(changed[:5])}"
+                                   f"{' and more' if len(changed) > 5 else ''}, and the check reruns the commit: "
+                                   "commit them and build again")
+    commit = provenance.git_commit()
+    problems = rerun_and_compare(repo, rec, cores)
+    if problems:
+        return done("differs", "the change moved the record's numbers: refresh it in full ("
+                               f"{rec['provenance']['refresh']})", problems)
+    entry = record.verified_entry(rec, cfg, commit,
+                                  datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+                                  {"screen": list(GROUPS), "coarse_step": True, "family_scenarios": [FAMILY]},
+                                  False)
+    entry["automatic"] = True
+    return done("identical", f"reran {', '.join(GROUPS)}, coarse_step and {FAMILY} at {commit[:7]}: identical",
+                entry=entry)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--cores", type=int, default=2)
@@ -155,20 +231,7 @@ def main(argv=None) -> int:
         rec.setdefault("screen_digests", digests)
         rebuilt = True
     commit = provenance.git_commit()
-    wt = Path(tempfile.mkdtemp(prefix="verify-")) / "wt"
-    subprocess.run(["git", "worktree", "add", "-q", "--detach", str(wt), "HEAD"], cwd=repo, check=True)
-
-    def _stop(signum, frame):  # SIGTERM: unwind through the finally below, which removes the worktree
-        raise SystemExit(128 + signum)
-
-    old_term = signal.signal(signal.SIGTERM, _stop)
-    try:
-        rerun(wt, args.cores, GROUPS, FAMILY)
-        problems += compare(rec, wt, GROUPS, FAMILY)
-    finally:
-        signal.signal(signal.SIGTERM, old_term)
-        if not args.keep:
-            subprocess.run(["git", "worktree", "remove", "--force", str(wt)], cwd=repo, check=False)
+    problems += rerun_and_compare(repo, rec, args.cores, args.keep)
     if problems:
         print("not verified: the change moved the record's numbers (refresh it in full: "
               f"{rec['provenance']['refresh']}):\n  " + "\n  ".join(problems), file=sys.stderr)
