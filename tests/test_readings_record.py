@@ -3,6 +3,7 @@ checkout, refused once stale, and its realisation and representative rules on ro
 
 import copy
 import json
+import re
 import shutil
 
 import pytest
@@ -316,3 +317,61 @@ def test_a_rebuild_compares_the_search_without_its_job_seconds():
         verify._content(rec, "search")
     assert verify._content(dict(rec, search=dict(rec["search"], rows=10)), "search") != verify._content(rec, "search")
     assert verify._content(rec, "stages") == ["x"] and rec["search"]["job_s"] == {"total": 10.0}  # not changed
+
+
+def _rule_blocks(text: str) -> list[tuple[str, dict]]:
+    """(name, {section: its text}) of every rule and checkpoint of a .smk file's text."""
+    keys = ("input", "output", "log", "benchmark", "params", "script", "shell", "run", "threads", "resources",
+            "priority", "wildcard_constraints", "message", "localrule", "name", "default_target", "retries")
+    lines, out, i = text.splitlines(), [], 0
+    while i < len(lines):
+        m = re.match(r"^(\s*)(rule|checkpoint)\s*(\w*)\s*:", lines[i])
+        i += 1
+        if not m:
+            continue
+        ind, secs, cur = len(m.group(1)), {}, None
+        while i < len(lines) and (not lines[i].strip() or len(lines[i]) - len(lines[i].lstrip()) > ind):
+            k = re.match(r"^\s*(\w+):\s*(.*)$", lines[i])
+            if k and k.group(1) in keys and len(lines[i]) - len(lines[i].lstrip()) == ind + 4:
+                cur, secs[k.group(1)] = k.group(1), k.group(2) + "\n"
+            elif cur:
+                secs[cur] += lines[i] + "\n"
+            i += 1
+        out.append((m.group(3) or secs.get("name", "").strip(), secs))
+    return out
+
+
+def test_the_family_fingerprint_leaves_out_only_code_that_writes_no_number():
+    """Issue 50: a change to code that only draws, renders or reports (the drawings, the article, the
+    typesetting, dev/) does not make the record stale.  That is sound where no rule running a script outside
+    record.NUMBER_SCRIPTS writes anything but figures, movies, reports, a scenario's overrides file or this
+    check's file, and the code the numbers depend on imports none of the rest by name at run time (a drawing
+    is imported by name only to draw, after the numbers are written)."""
+    writes_no_number = re.compile(r"/(figures|reports|movies)/|overrides\.yaml$|readings/record_check\.json$")
+    seen = set()
+    for f in sorted((record.REPO / "workflow" / "rules").glob("*.smk")):
+        for name, secs in _rule_blocks(f.read_text()):
+            scripts = re.findall(r"scripts/([\w.]+)", secs.get("script", ""))
+            seen.update(scripts)
+            if not scripts or scripts[0] in record.NUMBER_SCRIPTS:
+                continue
+            outs = [o for o in re.findall(r"\"([^\"]+)\"", re.sub(r"#.*", "", secs.get("output", "")))
+                    if re.match(r"(\{root\}|results)/", o)]  # the paths (not a report()'s caption, its category)
+            assert outs, (f.name, name)
+            bad = [o for o in outs if not writes_no_number.search(o)]
+            assert not bad, f"{f.name} rule {name} runs {scripts[0]}, outside NUMBER_SCRIPTS, and writes {bad}"
+    assert set(record.NUMBER_SCRIPTS) <= seen, set(record.NUMBER_SCRIPTS) - seen
+    files = set(record.build_files())
+    rel = {str(p.relative_to(record.REPO)) for p in files}
+    for kept in ("src/replicate/dynamics/lanes.py", "src/replicate/events.py", "src/replicate/scorecard.py",
+                 "src/replicate/figures/fig9.py", "src/replicate/batching.py", "workflow/scripts/measure.py",
+                 "workflow/rules/report.smk", "workflow/paper_values.yaml"):
+        assert kept in rel, kept
+    for left in ("src/replicate/article.py", "src/replicate/typeset.py", "src/replicate/drawings/fig9.py",
+                 "src/replicate/dev/bench.py", "src/replicate/readings/verify.py", "workflow/scripts/plot.py",
+                 "workflow/scripts/article.py", "workflow/scripts/record_check.py"):
+        assert left not in rel, left
+    for f in files:
+        if f.suffix == ".py" and "src/replicate" in str(f):
+            for m in re.findall(r"import_module\((f?)\"([^\"]+)\"", f.read_text()):
+                assert m[0] == "" or "drawings" in m[1], (f, m)  # named at run time: a drawing only
