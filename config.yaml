@@ -434,6 +434,16 @@ coarse_step:
   rods: 32                      # rods per (reading, dt, Pe); choice: se(<tau>)/<tau> ~ 2-4 % at Pe 13
   duration_s: 20000.0           # s per rod after the 200 s burn-in; choice: as the dev scan it replaces
   resamples: 400                # rod resamples of each CI; choice: the screening's resampling
+  chamber: square40             # the paper's chamber (Sec. II; Fig. 5's)
+  Pe: [8.0, 13.0, 20.0, 30.0]   # Pe of each (reading, dt); choice: bracket where <tau> crosses 37 s at coarse steps
+  Pe_main: 13.0                 # where <tau>, tau_a and tau_b are reported; paper: Pe = 13 (Sec. IV B)
+  level_s: 37.0                 # the <tau> whose Pe is reported (s); paper: <tau_exp> = 37 s (Sec. IV B)
+  fixed_sample_s: 2.5           # the fixed sampling interval (s), beside every step; paper: its longer analysis
+                                # interval (2.5 s, Sec. III B)
+  dt_s: {low: 0.1, high: 4.0, steps: 20}   # the time steps (s), equal ratios (1.214); choice: v_r dt from 0.012
+                                # to 0.46 l_r, where the search's coarse readings calibrate (issue 48)
+  # the rod is model:'s (v_r, l_r, D_t, body rule, retries; each reading sets its wall rule, the scan its dt) and
+  # the stays are read with analysis:'s d_c, burn-in, tau split and bin (any exit ends a stay: the readings' rule)
 
 # Sensitivity study: one choice at a time around the defaults above (every alternative of choices:),
 # everything else fixed.  Choices that change the simulation run a small set of runs each (a mini Pe sweep for the

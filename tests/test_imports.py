@@ -114,7 +114,17 @@ def test_config_imports_nothing_above_the_ground_floor():
     assert {"replicate.config", "replicate.figures", "replicate.plan"} <= g["replicate.checker"]
     below = {m for m, deps in g.items() if "replicate.checker" in deps}
     assert below <= {"replicate.readings.families", "replicate.readings.record", "replicate.readings.verify",
-                     "replicate.dev.convergence"}, below
+                     "replicate.dev.convergence", "replicate.dev.dt_scan"}, below
+
+
+def test_the_library_never_imports_dev():
+    """Issue 50: replicate.dev holds the developers' measurements (bench, scans for a closing note); nothing the
+    workflow runs imports them (the coarse-step scan took its stays from dev.realisation)."""
+    g = _graph()
+    assert "replicate.dev.realisation" in g and "replicate.coarse_step" in g
+    found = sorted(f"{m} -> {d}" for m, deps in g.items() if not m.startswith("replicate.dev")
+                   for d in deps if d.startswith("replicate.dev"))
+    assert not found, found
 
 
 def test_a_rule_depends_on_the_kernel_only_where_it_runs_it():

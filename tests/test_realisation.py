@@ -56,6 +56,41 @@ def test_the_dt_scan_measures_every_reading_and_step():
     from replicate import coarse_step
     from replicate.dev import dt_scan
 
-    rows = dt_scan.measure(rods=2, duration=400.0, resamples=50)
-    assert len(rows) == len(dt_scan.READINGS) * len(coarse_step.SAMPLINGS) * len(dt_scan.DTS)
-    assert all(np.isfinite(r["tau13"].value) and len(r["means"]) == len(dt_scan.PES) for r in rows)
+    scan = dt_scan.scan_of(rods=2, duration=400.0, resamples=50)
+    rows = dt_scan.measure(scan)
+    assert len(rows) == len(dt_scan.READINGS) * len(coarse_step.SAMPLINGS) * len(scan.dts) == 120
+    assert all(np.isfinite(r["tau13"].value) and len(r["means"]) == len(scan.pes) == 4 for r in rows)
+
+
+def test_the_scan_takes_its_rod_and_its_design_from_the_config():
+    """Issue 50: the coarse-step scan simulates config.yaml's rod (a changed model.v_r is simulated, not only
+    drawn) and reads every number of its design from the config; the rule's params are exactly what it reads,
+    so a change of model.v_r reruns it."""
+    import copy
+
+    import yaml
+
+    from replicate import checker, coarse_step
+    from replicate.provenance import ROOT
+
+    cfg = checker.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
+    scan = coarse_step.Scan.from_config(cfg)
+    rule = coarse_step.READINGS[1][1]
+    assert scan.rod(13.0, 0.5, rule).v_r == cfg["model"]["v_r_mm_s"]
+    faster = copy.deepcopy(cfg)
+    faster["model"]["v_r_mm_s"] = 2.0
+    faster["analysis"]["d_c_mm"] = 2.5
+    faster["coarse_step"]["dt_s"] = {"low": 0.2, "high": 2.0, "steps": 5}
+    again = coarse_step.Scan.from_config(faster)
+    rod = again.rod(13.0, 0.5, rule)
+    assert rod.v_r == 2.0 and rod.D_r == 2.0 / (13.0 * cfg["model"]["l_r_mm"]) and rod.wall_rule == "zero_normal"
+    assert again.d_c == 2.5 and again.dts == (0.2, 0.3557, 0.6325, 1.125, 2.0)
+    assert coarse_step.Scan.config_part(faster) != coarse_step.Scan.config_part(cfg)
+    assert coarse_step.Scan.from_config(coarse_step.Scan.config_part(cfg)) == scan
+    unrelated = copy.deepcopy(cfg)
+    unrelated["analysis"]["psi_fit"] = "lsq"  # not read by the scan: no rerun
+    assert coarse_step.Scan.config_part(unrelated) == coarse_step.Scan.config_part(cfg)
+    rules = (ROOT / "workflow" / "rules" / "readings.smk").read_text()
+    block = rules[rules.index("rule coarse_step:"):rules.index("rule record_check:")]
+    assert "cfg=rcoarse.Scan.config_part(CFG)," in block and "script:" in block
+    assert block.count("CFG") == 1  # nothing of the config reaches the scan but through config_part

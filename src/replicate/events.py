@@ -113,3 +113,22 @@ def stay_membership(n_frames: int, stays: Stays) -> np.ndarray:
     for k, (s, e) in enumerate(zip(stays.start, stays.end)):
         idx[s:e] = k
     return idx
+
+
+def lane_stays(chamber, run, lanes: int, d_c: float, burn_in: float, every: int = 1) -> tuple:
+    """(tau, rod, censored tau, censored rod) of every lane of ``run`` (replicate.dynamics.simulate_lanes): the
+    head within ``d_c`` of a vertex (Sec. IV B), any exit ending a stay (:func:`corner_stays`), the frames after
+    ``burn_in`` sampled every ``every``-th one.  The coarse-step scan's reading of its runs (replicate.coarse_step)."""
+    out = ([], [], [], [])
+    for i in range(lanes):
+        tr = run.lane(i)
+        keep = tr.t >= burn_in
+        t, h = tr.t[keep][::every], tr.head[keep][::every]
+        d = np.linalg.norm(h[:, None, :] - chamber.vertices[None, :, :], axis=-1)
+        corner = np.where(d.min(axis=1) < d_c, d.argmin(axis=1), -1)
+        s = corner_stays(t, corner, "any_exit")
+        out[0].append(s.tau)
+        out[1].append(np.full(len(s.tau), i))
+        out[2].append(s.right_tau)
+        out[3].append(np.full(len(s.right_tau), i))
+    return tuple(np.concatenate(x) for x in out)

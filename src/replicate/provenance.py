@@ -89,6 +89,12 @@ def _imports(path: Path) -> frozenset[str]:
     return frozenset(out)
 
 
+def module_file(module: str) -> Path | None:
+    """The source file of the package's module ``module`` (a dotted name under 'replicate'; a package's
+    __init__.py), None where there is none."""
+    return _file_of(module)
+
+
 @lru_cache(maxsize=None)
 def _file_of(module: str) -> Path | None:
     parts = module.split(".")[1:]

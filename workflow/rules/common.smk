@@ -11,6 +11,7 @@ from snakemake.logging import logger
 # defaults filled in, before any rule is defined (bad config -> clear error, no job runs).
 from replicate import batching, figures, provenance
 from replicate import checker as rchecker
+from replicate import coarse_step as rcoarse
 from replicate import readings as rreadings
 from replicate import scenarios as rscen
 from replicate.readings import record as rrecord

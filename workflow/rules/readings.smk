@@ -208,13 +208,8 @@ rule coarse_step:
         "results/benchmarks/readings/coarse_step.tsv"
     threads: 2  # the (reading, dt) pairs in two processes: the same numbers with one (replicate.coarse_step)
     params:
-        cfg=CFG["coarse_step"],
-        rods=CFG["coarse_step"]["rods"],
-        duration_s=CFG["coarse_step"]["duration_s"],
-        resamples=CFG["coarse_step"]["resamples"],
-        seed=CFG["seed"],
-        v_r=CFG["model"]["v_r_mm_s"],
-        l_r=CFG["model"]["l_r_mm"],
+        # what the scan reads of the config (replicate.coarse_step.Scan.from_config): a change reruns it
+        cfg=rcoarse.Scan.config_part(CFG),
     script:
         "../scripts/coarse_step.py"
 

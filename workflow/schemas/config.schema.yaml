@@ -137,6 +137,20 @@ properties:
       rods: {type: integer, minimum: 2, maximum: 4096, default: 32}
       duration_s: {$ref: "#/definitions/pos", default: 20000.0}
       resamples: {type: integer, minimum: 50, maximum: 100000, default: 400}
+      chamber: {type: string, default: square40}
+      Pe: {$ref: "#/definitions/pos_list", default: [8.0, 13.0, 20.0, 30.0]}
+      Pe_main: {$ref: "#/definitions/pos", default: 13.0}
+      level_s: {$ref: "#/definitions/pos", default: 37.0}
+      fixed_sample_s: {$ref: "#/definitions/pos", default: 2.5}
+      dt_s:
+        type: object
+        additionalProperties: false
+        required: [low, high, steps]
+        default: {low: 0.1, high: 4.0, steps: 20}
+        properties:
+          low: {$ref: "#/definitions/pos"}
+          high: {$ref: "#/definitions/pos"}
+          steps: {type: integer, minimum: 2, maximum: 200}
   sensitivity:
     type: object
     additionalProperties: false

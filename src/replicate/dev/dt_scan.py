@@ -1,22 +1,23 @@
 """The coarse-step family against the time step, printed as a table:
 ``python -m replicate.dev.dt_scan [--rods 32] [--duration 20000]``; the measurement is
-replicate.coarse_step's (the workflow's target ``coarse_step``).
+replicate.coarse_step's (the workflow's target ``coarse_step``), with config.yaml's design.
 
-For three fixed readings -- slide_excess / excess (the search's example coarse reading; its two
-realisations take the same steps, replicate.dev.realisation), and slide_excess / zero_normal
-(per_wall) under each realisation -- <tau> at Pe 8, 13, 20 and 30 in the 40 mm square, sampled every
-step, any exit ending a stay, d_c 3 mm, at dt = 0.1 ... 4 s.  Prints per (reading, dt): <tau>(Pe 13)
-with its rod-bootstrap se, tau_a and tau_b of Pe 13's stays (replicate.fits.split_exponential_censored,
-split 35 s), and the Pe at which <tau> reaches 37 s (linear interpolation in the four Pe; CI from the
-rod-resampled replicates, replicate.fits.level_crossing_estimate).  The choices are fixed here, before
-the numbers: no search.  Each (reading, dt, Pe) has its own SeedSequence.  A few minutes on one core.
+For the scan's three fixed readings (replicate.coarse_step.READINGS), <tau> at each Pe of ``coarse_step.Pe``
+in its chamber, sampled every step and every ~fixed interval, any exit ending a stay, at each of its time
+steps.  Prints per (reading, sampling, dt): <tau>(Pe_main) with its rod-bootstrap CI, tau_a and tau_b of
+Pe_main's stays, and the Pe at which <tau> reaches the level (CI from the rod-resampled replicates).  The
+choices are fixed in config.yaml, before the numbers: no search.  A few minutes on one core at small sizes.
 """
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 
-from ..coarse_step import DTS, PES, READINGS, measure  # noqa: F401  (the workflow's target coarse_step)
-from .realisation import BURN_IN_S, D_C_MM
+import yaml
+
+from .. import checker
+from ..coarse_step import READINGS, Scan, measure  # noqa: F401  (the workflow's target coarse_step)
+from ..provenance import ROOT
 
 
 def _ci(e) -> str:
@@ -25,19 +26,26 @@ def _ci(e) -> str:
     return f"{e.value:.3g} [{e.ci_low:.3g}, {e.ci_high:.3g}]"
 
 
+def scan_of(rods: int, duration: float, resamples: int | None = None) -> Scan:
+    """config.yaml's scan with ``rods`` rods of ``duration`` s (and ``resamples``, where given)."""
+    scan = Scan.from_config(checker.load(yaml.safe_load((ROOT / "config.yaml").read_text())))
+    return replace(scan, rods=rods, duration=duration, **({"resamples": resamples} if resamples else {}))
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rods", type=int, default=32)
     ap.add_argument("--duration", type=float, default=20_000.0)
     a = ap.parse_args(argv)
-    print(f"40 mm square, every step sampled, any exit, d_c {D_C_MM:g} mm, "
-          f"{a.rods} rods x {a.duration:g} s after {BURN_IN_S:g} s per (reading, dt, Pe); "
-          f"Pe {', '.join(f'{p:g}' for p in PES)}")
-    print("| reading | dt (s) | v_r dt / l_r | <tau>(Pe 13) (s) | tau_a (s) | tau_b (s) | Pe at 37 s | "
-          "<tau> at Pe 8, 13, 20, 30 (s) |")
+    scan = scan_of(a.rods, a.duration)
+    print(f"chamber {scan.chamber}, any exit, d_c {scan.d_c:g} mm, {scan.rods} rods x {scan.duration:g} s after "
+          f"{scan.burn_in:g} s per (reading, dt, Pe); Pe {', '.join(f'{p:g}' for p in scan.pes)}")
+    print(f"| reading | dt (s) | v_r dt / l_r | <tau>(Pe {scan.pe_main:g}) (s) | tau_a (s) | tau_b (s) | "
+          f"Pe at {scan.level_s:g} s | <tau> at each Pe (s) |")
     print("|---|---|---|---|---|---|---|---|")
-    for r in measure(a.rods, a.duration):
-        print(f"| {r['reading']} | {r['dt']:.3g} | {1.74 * r['dt'] / 15.0:.3g} | {_ci(r['tau13'])} | "
+    v_r, l_r = scan.model["v_r_mm_s"], scan.model["l_r_mm"]
+    for r in measure(scan):
+        print(f"| {r['reading']} | {r['dt']:.3g} | {v_r * r['dt'] / l_r:.3g} | {_ci(r['tau13'])} | "
               f"{_ci(r['tau_a'])} | {_ci(r['tau_b'])} | {_ci(r['pe37'])} | "
               f"{', '.join(f'{v:.3g}' for v in r['means'])} |")
 

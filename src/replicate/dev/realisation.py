@@ -15,7 +15,8 @@ import argparse
 
 import numpy as np
 
-from .. import dynamics, events, fits, geometry
+from .. import dynamics, fits, geometry
+from ..events import lane_stays as stays
 
 RULES = (
     ("slide_all", "excess", "vertex"),
@@ -27,25 +28,6 @@ REALISATIONS = ("exact", "single_correction")
 DT = 50.0 / 29.0  # v_r dt = 0.2 l_r at v_r = 1.74 mm/s, l_r = 15 mm
 BURN_IN_S = 200.0
 D_C_MM = 3.0
-
-
-def stays(chamber, run, lanes: int, d_c: float, burn_in: float, every: int = 1) -> tuple:
-    """(tau, rod, censored tau, censored rod) of every lane: the head within ``d_c`` of a vertex,
-    any exit ending a stay (replicate.events.corner_stays), the frames after the burn-in sampled every
-    ``every``-th one."""
-    out = ([], [], [], [])
-    for i in range(lanes):
-        tr = run.lane(i)
-        keep = tr.t >= burn_in
-        t, h = tr.t[keep][::every], tr.head[keep][::every]
-        d = np.linalg.norm(h[:, None, :] - chamber.vertices[None, :, :], axis=-1)
-        corner = np.where(d.min(axis=1) < d_c, d.argmin(axis=1), -1)
-        s = events.corner_stays(t, corner, "any_exit")
-        out[0].append(s.tau)
-        out[1].append(np.full(len(s.tau), i))
-        out[2].append(s.right_tau)
-        out[3].append(np.full(len(s.right_tau), i))
-    return tuple(np.concatenate(x) for x in out)
 
 
 def measure(rods: int = 64, duration: float = 50_000.0, Pe: float = 13.0, dt: float = DT) -> list[dict]:

@@ -3,11 +3,16 @@
 from __future__ import annotations
 
 from .. import paper, plotting
-from ..coarse_step import D_C_MM, FIXED_S, LEVEL_S, PE_MAIN, SIDE_MM
 
 
-def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: float):
+def draw(scan: dict, v_r: float, l_r: float):
+    """``scan``: the scan's file (results/readings/coarse_step.json): its metrics, readings, steps and design."""
     from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    metrics, readings, dts, d = scan["metrics"], scan["readings"], scan["dts"], scan["design"]
+    PE_MAIN, LEVEL_S, FIXED_S, D_C_MM = d["Pe_main"], d["level_s"], d["fixed_sample_s"], d["d_c_mm"]
+    c = d["chamber"]
+    where = f"{c['size_mm']:g} mm {c['shape']}" if c.get("size_mm") is not None else f"{c['shape']} chamber"
 
     plt = plotting.pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(10.5, 8.0), sharex=True)
@@ -47,6 +52,6 @@ def draw(metrics: dict, readings: list[str], dts: list[float], v_r: float, l_r: 
     handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=7, frameon=False)
     fig.suptitle("The coarse-step family against dt: sampled every step (filled) or every whole multiple of dt "
-                 f"nearest {FIXED_S:g} s (open), any exit ends a stay, d_c {D_C_MM:g} mm, {SIDE_MM:g} mm square "
+                 f"nearest {FIXED_S:g} s (open), any exit ends a stay, d_c {D_C_MM:g} mm, {where} "
                  "(95 % CIs)", fontsize=9)
     return fig

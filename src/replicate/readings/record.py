@@ -118,7 +118,7 @@ def number_code(repo: Path | None = None) -> set[Path]:
     repo = REPO if repo is None else repo
     starts = [REPO / "workflow" / "scripts" / s for s in NUMBER_SCRIPTS]
     starts += sorted(f for d in NUMBER_TREES for f in (REPO / d).glob("*.py"))
-    starts += [f for f in (provenance._file_of(m) for m in _rule_imports(REPO)) if f is not None]
+    starts += [f for f in (provenance.module_file(m) for m in _rule_imports(REPO)) if f is not None]
     found = {Path(p).resolve() for p in provenance.sources(*starts)} | {f.resolve() for f in starts}
     return {repo / f.relative_to(REPO.resolve()) for f in found}
 
