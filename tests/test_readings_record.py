@@ -96,6 +96,12 @@ def test_the_check_says_why_it_did_not_rerun(tmp_path, monkeypatch):
     monkeypatch.setattr(verify, "rerun_and_compare", lambda *a, **k: ran.append(a) or ["screen s0-dt4: differs"])
     got = verify.check(CFG, out)
     assert got["status"] == "differs" and got["entry"] is None and len(ran) == 1
+    # the checkout changed while the reruns ran: their outcome is not this checkout's
+    calls = []
+    monkeypatch.setattr(record, "fingerprints", lambda cfg, repo=None: calls.append(1) or {"a": len(calls)})
+    monkeypatch.setattr(verify, "rerun_and_compare", lambda *a, **k: [])
+    got = verify.check(CFG, out)
+    assert got["status"] == "not checked" and "changed while" in got["why"] and got["entry"] is None
 
 
 def test_a_stale_record_is_refused(tmp_path, monkeypatch):

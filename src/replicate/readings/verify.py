@@ -175,8 +175,10 @@ def check(cfg: dict, out: Path | str, cores: int = 2) -> dict:
         return done("not checked", f"uncommitted changes to {', '.join(changed[:5])}"
                                    f"{' and more' if len(changed) > 5 else ''}, and the check reruns the commit: "
                                    "commit them and build again")
-    commit = provenance.git_commit()
+    commit, before = provenance.git_commit(), record.fingerprints(cfg)
     problems = rerun_and_compare(repo, rec, cores)
+    if record.fingerprints(cfg) != before or provenance.git_commit() != commit:
+        return done("not checked", f"the checkout changed while the check reran {commit[:7]}: build again")
     if problems:
         return done("differs", "the change moved the record's numbers: refresh it in full ("
                                f"{rec['provenance']['refresh']})", problems)
@@ -230,8 +232,11 @@ def main(argv=None) -> int:
             return 1
         rec.setdefault("screen_digests", digests)
         rebuilt = True
-    commit = provenance.git_commit()
+    commit, before = provenance.git_commit(), record.fingerprints(cfg)
     problems += rerun_and_compare(repo, rec, args.cores, args.keep)
+    if record.fingerprints(cfg) != before or provenance.git_commit() != commit:
+        print(f"not verified: the checkout changed while the check reran {commit[:7]}; run it again", file=sys.stderr)
+        return 1
     if problems:
         print("not verified: the change moved the record's numbers (refresh it in full: "
               f"{rec['provenance']['refresh']}):\n  " + "\n  ".join(problems), file=sys.stderr)
