@@ -420,3 +420,45 @@ def test_an_unbuildable_scenario_does_not_block_results_through_the_sensitivity_
     assert "coarse" in r.unbuildable and list(r.plans)[0] == "results"
     variants = r.plans["results"].sensitivity.variants
     assert "protocol_coarse" not in variants and "protocol_converged" in variants
+
+
+def _stated_with_a_default(raw: dict, sch: dict, path: tuple = ()) -> list[str]:
+    """The keys ``raw`` states whose schema (through fixed ``properties`` only: an entry of a map, a new
+    experiment say, has no home in config.yaml) also states a default (an object's ``{}`` aside)."""
+    out = []
+    if path and "default" in sch and sch["default"] != {}:
+        out.append(".".join(path))
+    if isinstance(raw, dict):
+        for k, v in raw.items():
+            if k in sch.get("properties", {}):
+                out += _stated_with_a_default(v, sch["properties"][k], path + (k,))
+    return out
+
+
+def test_a_default_has_one_home():
+    """Issue 50: a key config.yaml states has no default in workflow/schemas/config.schema.yaml nor in a figure's
+    CONFIG_SCHEMA (they disagreed: fig5's module said n_shards 4, lanes 1 and 50000 s, config.yaml 1, 16 and a
+    list; the schema's sensitivity.Pe ended at 200, config.yaml's at 120), and leaving it out of a merged
+    configuration is an error that names it.  RodModel's defaults (for tests and dev/ measurements; every run of
+    the workflow states its whole model from config.yaml, replicate.runspec.model_params) equal config.yaml's."""
+    import dataclasses
+
+    from replicate import dynamics
+
+    raw = yaml.safe_load((ROOT / "config.yaml").read_text())
+    found = _stated_with_a_default(raw, checker.schema())
+    assert not found, found
+    assert _stated_with_a_default({"a": {"b": 1}}, {"properties": {"a": {"properties": {"b": {"default": 2}}}}}) == \
+        ["a.b"]  # the check can fail
+    gone = copy.deepcopy(raw)
+    del gone["targets"]["fig5"]["lanes"], gone["analysis"]["d_c_mm"]
+    with pytest.raises(checker.ConfigError) as err:
+        checker.load(gone)
+    assert "lanes" in str(err.value) and "d_c_mm" in str(err.value)
+    m = raw["model"]
+    mine = {"v_r": m["v_r_mm_s"], "l_r": m["l_r_mm"], "D_t": m["D_t_mm2_s"], "dt": m["dt_s"], "sliding": m["sliding"],
+            "wall_rule": m["wall_rule"], "corner_normal": m["corner_normal"], "body_rule": m["body_rule"],
+            "head_rule_realisation": m["head_rule_realisation"], "dt_follows_length": m["dt_follows_length"],
+            "max_retries": m["max_retries"]}
+    defaults = {f.name: f.default for f in dataclasses.fields(dynamics.RodModel)}
+    assert {k: defaults[k] for k in mine} == mine

@@ -126,6 +126,9 @@ def _leaf_check(key: str, doc: dict):
         if part not in props:
             return None
         node = props[part]
+    # a value set by a choice or an override may set some keys of a section: the section's required keys
+    # (those config.yaml states, issue 50) are the merged configuration's to have, not this value's
+    node = {k: v for k, v in node.items() if k != "required"}
     v = Draft7Validator(dict(node, definitions=doc.get("definitions", {})))
 
     def check(value):
@@ -316,8 +319,8 @@ def _corner_radius_errors(cfg: dict) -> list[str]:
     for name in sorted(used & set(cfg["chambers"])):
         try:
             ch = geometry.from_spec(cfg["chambers"][name])
-        except ValueError:
-            continue  # refused above
+        except (ValueError, KeyError):
+            continue  # refused above (a shape without its size or vertices: "missing")
         v = np.asarray(ch.vertices, float)
         if len(v) >= 3:
             walls[name] = float(np.min(np.linalg.norm(np.roll(v, -1, axis=0) - v, axis=1)))

@@ -4,6 +4,7 @@ description: >
   source of every key).  Validated once, with defaults filled in, before any rule runs.
 type: object
 additionalProperties: false
+required: [seed]  # stated in config.yaml, its one home (issue 50)
 definitions:
   pos: {type: number, exclusiveMinimum: 0}
   nonneg: {type: number, minimum: 0}
@@ -26,31 +27,33 @@ definitions:
     required: [rigid, fluct]
     properties: {rigid: {type: string}, fluct: {type: string}}
 properties:
-  seed: {type: integer, minimum: 0, default: 20260214}
+  seed: {type: integer, minimum: 0}
   model:
     type: object
     additionalProperties: false
     default: {}
+    required: [v_r_mm_s, l_r_mm, D_t_mm2_s, dt_s, sliding, wall_rule, corner_normal, head_rule_realisation, body_rule, dt_follows_length, max_retries]  # stated in config.yaml, their one home (issue 50)
     properties:
-      v_r_mm_s: {$ref: "#/definitions/pos", default: 1.74}  # v_r = 0 freezes every rod (D_r = v_r / (Pe l_r) = 0 too)
-      l_r_mm: {$ref: "#/definitions/pos", default: 15.0}
-      D_t_mm2_s: {type: ["number", "null"], minimum: 0, default: null}
-      dt_s: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.005}
-      sliding: {enum: [slide_excess, slide_all, project], default: slide_excess}
-      wall_rule: {enum: [excess, zero_normal], default: excess}
-      corner_normal: {enum: [vertex, per_wall], default: vertex}
-      head_rule_realisation: {enum: [exact, single_correction], default: exact}
-      body_rule: {enum: [redraw, none], default: redraw}
-      dt_follows_length: {type: boolean, default: false}
-      max_retries: {type: integer, minimum: 0, maximum: 10000, default: 100}
+      v_r_mm_s: {$ref: "#/definitions/pos"}  # v_r = 0 freezes every rod (D_r = v_r / (Pe l_r) = 0 too)
+      l_r_mm: {$ref: "#/definitions/pos"}
+      D_t_mm2_s: {type: ["number", "null"], minimum: 0}
+      dt_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+      sliding: {enum: [slide_excess, slide_all, project]}
+      wall_rule: {enum: [excess, zero_normal]}
+      corner_normal: {enum: [vertex, per_wall]}
+      head_rule_realisation: {enum: [exact, single_correction]}
+      body_rule: {enum: [redraw, none]}
+      dt_follows_length: {type: boolean}
+      max_retries: {type: integer, minimum: 0, maximum: 10000}
       length:
         type: object
         additionalProperties: false
         default: {}
+        required: [D_l_mm2_s, l_min_mm, l_max_mm]  # stated in config.yaml, their one home (issue 50)
         properties:
-          D_l_mm2_s: {$ref: "#/definitions/nonneg", default: 3.6}
-          l_min_mm: {$ref: "#/definitions/pos", default: 7.5}
-          l_max_mm: {$ref: "#/definitions/pos", default: 22.5}
+          D_l_mm2_s: {$ref: "#/definitions/nonneg"}
+          l_min_mm: {$ref: "#/definitions/pos"}
+          l_max_mm: {$ref: "#/definitions/pos"}
   chambers:
     type: object
     minProperties: 1
@@ -70,20 +73,21 @@ properties:
     type: object
     additionalProperties: false
     default: {}
+    required: [d_c_mm, sample_interval_s, contact_rule, stay_end_rule, min_exit_s, burn_in_s, tau_split_s, tau_fit, tau_bin_s, psi_fit, psi_bin_rad, bootstrap_resamples, stay_resamples]  # stated in config.yaml, their one home (issue 50)
     properties:
-      d_c_mm: {$ref: "#/definitions/pos", default: 3.0}
-      sample_interval_s: {$ref: "#/definitions/pos", default: 1.0}
-      contact_rule: {enum: [within_db, boundary_region, head_rule], default: within_db}
-      stay_end_rule: {enum: [any_exit, min_exit], default: any_exit}
-      min_exit_s: {$ref: "#/definitions/nonneg", default: 2.5}
-      burn_in_s: {$ref: "#/definitions/nonneg", default: 200.0}
-      tau_split_s: {$ref: "#/definitions/pos", default: 35.0}
-      tau_fit: {enum: [ml, loglinear], default: ml}
-      tau_bin_s: {$ref: "#/definitions/pos", default: 5.0}
-      psi_fit: {enum: [moments, lsq], default: moments}
-      psi_bin_rad: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.1}
-      bootstrap_resamples: {type: integer, minimum: 100, maximum: 100000, default: 2000}
-      stay_resamples: {type: integer, minimum: 100, maximum: 100000, default: 1000}
+      d_c_mm: {$ref: "#/definitions/pos"}
+      sample_interval_s: {$ref: "#/definitions/pos"}
+      contact_rule: {enum: [within_db, boundary_region, head_rule]}
+      stay_end_rule: {enum: [any_exit, min_exit]}
+      min_exit_s: {$ref: "#/definitions/nonneg"}
+      burn_in_s: {$ref: "#/definitions/nonneg"}
+      tau_split_s: {$ref: "#/definitions/pos"}
+      tau_fit: {enum: [ml, loglinear]}
+      tau_bin_s: {$ref: "#/definitions/pos"}
+      psi_fit: {enum: [moments, lsq]}
+      psi_bin_rad: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+      bootstrap_resamples: {type: integer, minimum: 100, maximum: 100000}
+      stay_resamples: {type: integer, minimum: 100, maximum: 100000}
   experiments:
     type: object
     additionalProperties:
@@ -133,20 +137,20 @@ properties:
     type: object
     additionalProperties: false
     default: {}
+    required: [rods, duration_s, resamples, chamber, Pe, Pe_main, level_s, fixed_sample_s, dt_s]  # stated in config.yaml, their one home (issue 50)
     properties:
-      rods: {type: integer, minimum: 2, maximum: 4096, default: 32}
-      duration_s: {$ref: "#/definitions/pos", default: 20000.0}
-      resamples: {type: integer, minimum: 50, maximum: 100000, default: 400}
-      chamber: {type: string, default: square40}
-      Pe: {$ref: "#/definitions/pos_list", default: [8.0, 13.0, 20.0, 30.0]}
-      Pe_main: {$ref: "#/definitions/pos", default: 13.0}
-      level_s: {$ref: "#/definitions/pos", default: 37.0}
-      fixed_sample_s: {$ref: "#/definitions/pos", default: 2.5}
+      rods: {type: integer, minimum: 2, maximum: 4096}
+      duration_s: {$ref: "#/definitions/pos"}
+      resamples: {type: integer, minimum: 50, maximum: 100000}
+      chamber: {type: string}
+      Pe: {$ref: "#/definitions/pos_list"}
+      Pe_main: {$ref: "#/definitions/pos"}
+      level_s: {$ref: "#/definitions/pos"}
+      fixed_sample_s: {$ref: "#/definitions/pos"}
       dt_s:
         type: object
         additionalProperties: false
         required: [low, high, steps]
-        default: {low: 0.1, high: 4.0, steps: 20}
         properties:
           low: {$ref: "#/definitions/pos"}
           high: {$ref: "#/definitions/pos"}
@@ -155,60 +159,65 @@ properties:
     type: object
     additionalProperties: false
     default: {}
+    required: [Pe_main, Pe, circle_Pe, circle_v_r_mm_s, n_shards, lanes, shard_duration_s, fine_shard_duration_s, circle_n_shards, circle_lanes, circle_shard_duration_s, record_interval_s, scenarios]  # stated in config.yaml, their one home (issue 50)
     properties:
-      Pe_main: {$ref: "#/definitions/pos", default: 13.0}
-      Pe: {$ref: "#/definitions/pos_list", default: [13.0, 30.0, 60.0, 110.0, 200.0]}
-      circle_Pe: {$ref: "#/definitions/pos", default: 9.5}
-      circle_v_r_mm_s: {$ref: "#/definitions/pos", default: 1.25}
-      n_shards: {$ref: "#/definitions/posint", default: 2}
-      lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
-      shard_duration_s: {$ref: "#/definitions/pos", default: 30000.0}
-      fine_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
-      circle_n_shards: {type: integer, minimum: 1, default: 4}
-      circle_lanes: {type: integer, minimum: 1, maximum: 4096, default: 1}
-      circle_shard_duration_s: {$ref: "#/definitions/pos", default: 5000.0}
-      record_interval_s: {$ref: "#/definitions/pos", default: 0.1}
-      scenarios: {type: [array, "null"], items: {type: string}, default: null}
+      Pe_main: {$ref: "#/definitions/pos"}
+      Pe: {$ref: "#/definitions/pos_list"}
+      circle_Pe: {$ref: "#/definitions/pos"}
+      circle_v_r_mm_s: {$ref: "#/definitions/pos"}
+      n_shards: {$ref: "#/definitions/posint"}
+      lanes: {type: integer, minimum: 1, maximum: 4096}
+      shard_duration_s: {$ref: "#/definitions/pos"}
+      fine_shard_duration_s: {$ref: "#/definitions/pos"}
+      circle_n_shards: {type: integer, minimum: 1}
+      circle_lanes: {type: integer, minimum: 1, maximum: 4096}
+      circle_shard_duration_s: {$ref: "#/definitions/pos"}
+      record_interval_s: {$ref: "#/definitions/pos"}
+      scenarios: {type: [array, "null"], items: {type: string}}
   readings:
     type: object
     additionalProperties: false
     default: {}
+    required: [calibrated_score, calibration, validation]  # stated in config.yaml, their one home (issue 50)
     properties:
       screening:
         type: object
         additionalProperties: false
         default: {}
+        required: [repeats, lanes, shard_duration_s, max_rel_se, topup_safety, topup_max_rod_steps, topup_max_lanes, bootstrap_resamples]  # stated in config.yaml, their one home (issue 50)
         properties:
-          repeats: {type: integer, minimum: 1, maximum: 8, default: 2}
-          lanes: {type: integer, minimum: 1, maximum: 4096, default: 4}
-          shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
-          max_rel_se: {$ref: "#/definitions/pos", default: 0.05}
-          topup_safety: {type: number, minimum: 1, default: 1.5}
-          topup_max_rod_steps: {$ref: "#/definitions/pos", default: 4.0e+8}
-          topup_max_lanes: {type: integer, minimum: 1, maximum: 65536, default: 2048}
-          bootstrap_resamples: {type: integer, minimum: 50, maximum: 100000, default: 400}
-      calibrated_score: {$ref: "#/definitions/pos", default: 2.0}
+          repeats: {type: integer, minimum: 1, maximum: 8}
+          lanes: {type: integer, minimum: 1, maximum: 4096}
+          shard_duration_s: {$ref: "#/definitions/pos"}
+          max_rel_se: {$ref: "#/definitions/pos"}
+          topup_safety: {type: number, minimum: 1}
+          topup_max_rod_steps: {$ref: "#/definitions/pos"}
+          topup_max_lanes: {type: integer, minimum: 1, maximum: 65536}
+          bootstrap_resamples: {type: integer, minimum: 50, maximum: 100000}
+      calibrated_score: {$ref: "#/definitions/pos"}
       refine:
         type: object
         additionalProperties: false
         default: {}
+        required: [min_long_stays, max_rel_se_tau_b, safety, min_lanes, max_lanes, shard_duration_s]  # stated in config.yaml, their one home (issue 50)
         properties:
-          min_long_stays: {type: integer, minimum: 1, default: 300}
-          max_rel_se_tau_b: {$ref: "#/definitions/pos", default: 0.10}
-          safety: {type: number, minimum: 1, default: 1.5}
-          min_lanes: {type: integer, minimum: 1, maximum: 4096, default: 4}
-          max_lanes: {type: integer, minimum: 1, maximum: 4096, default: 128}
-          shard_duration_s: {$ref: "#/definitions/pos", default: 10000.0}
+          min_long_stays: {type: integer, minimum: 1}
+          max_rel_se_tau_b: {$ref: "#/definitions/pos"}
+          safety: {type: number, minimum: 1}
+          min_lanes: {type: integer, minimum: 1, maximum: 4096}
+          max_lanes: {type: integer, minimum: 1, maximum: 4096}
+          shard_duration_s: {$ref: "#/definitions/pos"}
       runs:
         type: object
         additionalProperties: false
         default: {}
+        required: [Pe, Pe_main, circle_Pe, circle_v_r_mm_s, frames_s]  # stated in config.yaml, their one home (issue 50)
         properties:
-          Pe: {$ref: "#/definitions/pos_list", default: [6.5, 13.0, 30.0, 60.0, 120.0]}
-          Pe_main: {$ref: "#/definitions/pos", default: 13.0}
-          circle_Pe: {$ref: "#/definitions/pos", default: 9.5}
-          circle_v_r_mm_s: {$ref: "#/definitions/pos", default: 1.25}
-          frames_s: {$ref: "#/definitions/pos", default: 0.1}
-      calibration: {type: array, items: {type: string}, minItems: 1, default: [S_tau_pe13, S_pe_at_37s]}
-      validation: {type: array, items: {type: string}, default: []}
+          Pe: {$ref: "#/definitions/pos_list"}
+          Pe_main: {$ref: "#/definitions/pos"}
+          circle_Pe: {$ref: "#/definitions/pos"}
+          circle_v_r_mm_s: {$ref: "#/definitions/pos"}
+          frames_s: {$ref: "#/definitions/pos"}
+      calibration: {type: array, items: {type: string}, minItems: 1}
+      validation: {type: array, items: {type: string}}
 required: [chambers, experiments]

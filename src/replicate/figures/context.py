@@ -29,10 +29,14 @@ class MeasureContext:
 
 def entry_schema(**properties) -> dict:
     """The JSON schema of a figure's ``targets.<name>`` entry (a figure module's ``CONFIG_SCHEMA``): an
-    object of these ``properties`` (each a JSON schema, with its default), no other key, ``{}`` by
-    default.  ``#/definitions/...`` refer to workflow/schemas/config.schema.yaml's shared definitions."""
-    return {"type": "object", "additionalProperties": False, "default": {}, "properties": properties}
+    object of these ``properties``, no other key, ``{}`` by default.  A property config.yaml states has no
+    default here (one home per default, issue 50: tests/test_config.py) and is required; one with a default is
+    a key config.yaml leaves out.  ``#/definitions/...`` refer to workflow/schemas/config.schema.yaml's shared
+    definitions."""
+    required = [k for k, v in properties.items() if "default" not in v]  # config.yaml states them (issue 50)
+    return {"type": "object", "additionalProperties": False, "default": {}, "properties": properties,
+            **({"required": required} if required else {})}
 
 
 #: the runs of a figure that reads one run at D_l = 0 and one with length fluctuations (Figs. 8, 9)
-DL_ROLES = {"$ref": "#/definitions/dl_roles", "default": {"rigid": "square_pe13", "fluct": "square_pe13_dl"}}
+DL_ROLES = {"$ref": "#/definitions/dl_roles"}

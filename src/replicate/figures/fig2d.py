@@ -25,14 +25,14 @@ ANALYSED = ("squares",)
 FRAMES = ()
 
 
-#: JSON schema of ``targets.fig2d`` (defaults filled in)
+#: JSON schema of ``targets.fig2d``
 CONFIG_SCHEMA = entry_schema(
-    lr_over_l={"$ref": "#/definitions/pos_list", "default": [2.0, 1.0, 0.5]},
-    Pe={"$ref": "#/definitions/pos", "default": 13.0},
-    n_shards={"$ref": "#/definitions/posint", "default": 4},
-    lanes={"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
-    shard_duration_s={"$ref": "#/definitions/pos", "default": 10000.0},
-    record_interval_s={"$ref": "#/definitions/pos", "default": 1.0},
+    lr_over_l={"$ref": "#/definitions/pos_list"},
+    Pe={"$ref": "#/definitions/pos"},
+    n_shards={"$ref": "#/definitions/posint"},
+    lanes={"type": "integer", "minimum": 1, "maximum": 4096},
+    shard_duration_s={"$ref": "#/definitions/pos"},
+    record_interval_s={"$ref": "#/definitions/pos"},
 )
 
 

@@ -19,9 +19,9 @@ FRAMES = ()
 ROLE_NEEDS = {"run": {"shape": ("square",)}}  # the fraction below the kinematic curve is of the square's walls
 
 
-#: JSON schema of ``targets.fig3b`` (defaults filled in)
+#: JSON schema of ``targets.fig3b``
 CONFIG_SCHEMA = entry_schema(
-    roles={"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}},
+    roles={"$ref": "#/definitions/run_role"},
 )
 
 

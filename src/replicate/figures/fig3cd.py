@@ -30,11 +30,11 @@ STEP_LANES = 16
 PAPER = ("K_vh_fit", "K_vc_sin3", "K_vh_step", "K_vc_step", "E_vh")
 
 
-#: JSON schema of ``targets.fig3cd`` (defaults filled in)
+#: JSON schema of ``targets.fig3cd``
 CONFIG_SCHEMA = entry_schema(
-    roles={"$ref": "#/definitions/run_role", "default": {"run": "square_pe13"}},
-    step_run_s={"$ref": "#/definitions/pos", "default": 1500.0},
-    step_run_steps={"type": "integer", "minimum": 2, "default": 3000},
+    roles={"$ref": "#/definitions/run_role"},
+    step_run_s={"$ref": "#/definitions/pos"},
+    step_run_steps={"type": "integer", "minimum": 2},
 )
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import dynamics, geometry, kernel_cache, kinematics, seeds
+from .. import dynamics, geometry, kernel_cache, kinematics, runspec, seeds
 from ..base import multiple
 from ..fits import exact, metric
 from .context import MeasureContext, entry_schema
@@ -23,16 +23,15 @@ USES_KERNEL = True
 FRAMES_DRAWN = 600
 
 
-#: JSON schema of ``targets.fig4d`` (defaults filled in)
+#: JSON schema of ``targets.fig4d``
 CONFIG_SCHEMA = entry_schema(
-    R_mm={"$ref": "#/definitions/pos", "default": 20.0},
+    R_mm={"$ref": "#/definitions/pos"},
     psi0_over_psio={
         "type": "array",
         "items": {"type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1},
         "minItems": 1,
-        "default": [0.01, 0.25, 0.5],
     },
-    duration_s={"$ref": "#/definitions/pos", "default": 60.0},
+    duration_s={"$ref": "#/definitions/pos"},
 )
 
 
@@ -65,24 +64,14 @@ def measure(ctx: MeasureContext, analyses, frames):
     T = t_cfg["duration_s"]
     t = np.linspace(0, T, FRAMES_DRAWN + 1)
     curves, sims, devs = [], [], []
-    dt = ctx.model["dt_s"]
     for frac in t_cfg["psi0_over_psio"]:
         psi0 = frac * psi_o
         curves.append(kinematics.psi_b_circle(t, psi0, v_r, l_r, R))
         th = -np.pi / 2 + psi0  # head at the bottom of the circle
         init = [-0.5 * l_r * np.cos(th), -R - 0.5 * l_r * np.sin(th), th, l_r]
-        # the configured wall and body rules, without noise
-        m = dynamics.RodModel(
-            v_r=v_r,
-            l_r=l_r,
-            D_r=0.0,
-            D_t=0.0,
-            dt=dt,
-            sliding=ctx.model["sliding"],
-            wall_rule=ctx.model["wall_rule"],
-            corner_normal=ctx.model["corner_normal"],
-            body_rule=ctx.model["body_rule"],
-        )
+        # the configured rod and its wall and body rules (replicate.runspec.model_params: the whole model:
+        # section, issue 50), without noise
+        m = dynamics.RodModel(**runspec.model_params(ctx.model, 1.0, v_r, False)).with_(D_r=0.0, D_t=0.0)
         rng = np.random.default_rng(seeds.analysis_seed("fig4d.kernel"))
         tr = kernel_cache.call(dynamics.simulate, geometry.circle(R), m, T, rng, record_interval=T / FRAMES_DRAWN,
                                initial=init)  # a damaged numba cache: emptied and compiled again (issue 51)
@@ -104,7 +93,7 @@ def measure(ctx: MeasureContext, analyses, frames):
             "every solution converges to psi_o",
         ),
         "max_sim_vs_ode": metric(
-            exact(max(devs), "rad", f"noise-free SPR kernel (dt = {dt:g} s) vs Eq. (7)"),
+            exact(max(devs), "rad", f"noise-free SPR kernel (dt = {ctx.model['dt_s']:g} s) vs Eq. (7)"),
             "kernel against the kinematic model",
         ),
     }

@@ -18,15 +18,15 @@ FRAMES = ()
 PAPER = ("S_circle_mean_psi_b", "E_circle_psi_b")
 
 
-#: JSON schema of ``targets.fig4e`` (defaults filled in)
+#: JSON schema of ``targets.fig4e``
 CONFIG_SCHEMA = entry_schema(
-    R_mm={"$ref": "#/definitions/pos_list", "default": [11.25, 15.0, 20.0, 30.0, 45.0, 60.0]},
-    Pe={"$ref": "#/definitions/pos", "default": 9.5},
-    v_r_mm_s={"$ref": "#/definitions/pos", "default": 1.25},
-    n_shards={"$ref": "#/definitions/posint", "default": 4},
-    lanes={"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
-    shard_duration_s={"$ref": "#/definitions/pos", "default": 5000.0},
-    record_interval_s={"$ref": "#/definitions/pos", "default": 0.1},
+    R_mm={"$ref": "#/definitions/pos_list"},
+    Pe={"$ref": "#/definitions/pos"},
+    v_r_mm_s={"$ref": "#/definitions/pos"},
+    n_shards={"$ref": "#/definitions/posint"},
+    lanes={"type": "integer", "minimum": 1, "maximum": 4096},
+    shard_duration_s={"$ref": "#/definitions/pos"},
+    record_interval_s={"$ref": "#/definitions/pos"},
 )
 
 

@@ -28,22 +28,16 @@ ROLE_NEEDS = {"sweep": {"shape": ("square",), "length_fluctuations": False}}  # 
 PAPER = ("S_tau_pe13", "S_pe_at_37s", "E_tau_mean")
 
 
-#: JSON schema of ``targets.fig5`` (defaults filled in)
+#: JSON schema of ``targets.fig5``
 CONFIG_SCHEMA = entry_schema(
-    Pe={
-        "$ref": "#/definitions/pos_list",
-        "default": [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0],
-    },
-    levels_s={"$ref": "#/definitions/pos_list", "default": [29.0, 37.0, 45.0]},
-    split_fits={"type": "boolean", "default": True},
-    chamber={"type": "string", "default": "square40"},
-    n_shards={"$ref": "#/definitions/posint", "default": 4},
-    lanes={"type": "integer", "minimum": 1, "maximum": 4096, "default": 1},
-    shard_duration_s={
-        "oneOf": [{"$ref": "#/definitions/pos"}, {"$ref": "#/definitions/pos_values"}],
-        "default": 50000.0,
-    },
-    record_interval_s={"$ref": "#/definitions/pos", "default": 1.0},
+    Pe={"$ref": "#/definitions/pos_list"},
+    levels_s={"$ref": "#/definitions/pos_list"},
+    split_fits={"type": "boolean"},
+    chamber={"type": "string"},
+    n_shards={"$ref": "#/definitions/posint"},
+    lanes={"type": "integer", "minimum": 1, "maximum": 4096},
+    shard_duration_s={"oneOf": [{"$ref": "#/definitions/pos"}, {"$ref": "#/definitions/pos_values"}]},
+    record_interval_s={"$ref": "#/definitions/pos"},
 )
 
 

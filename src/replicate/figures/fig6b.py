@@ -20,10 +20,10 @@ ROLE_NEEDS = {
 }  # a trajectory in a circle, targets.fig6b.duration_s long
 
 
-#: JSON schema of ``targets.fig6b`` (defaults filled in)
+#: JSON schema of ``targets.fig6b``
 CONFIG_SCHEMA = entry_schema(
-    roles={"$ref": "#/definitions/run_role", "default": {"run": "circle_pe9.5"}},
-    duration_s={"$ref": "#/definitions/pos", "default": 600.0},
+    roles={"$ref": "#/definitions/run_role"},
+    duration_s={"$ref": "#/definitions/pos"},
 )
 
 

@@ -24,11 +24,11 @@ FRAMES = ("trajectories",)
 ROLE_NEEDS = {"sweep": {"shape": ("square",)}, "trajectories": {"shape": ("square",)}}  # drawn in the square
 
 
-#: JSON schema of ``targets.fig7`` (defaults filled in)
+#: JSON schema of ``targets.fig7``
 CONFIG_SCHEMA = entry_schema(
-    Pe={"$ref": "#/definitions/pos_list", "default": [200.0, 13.0, 1.0]},
-    duration_s={"$ref": "#/definitions/pos", "default": 600.0},
-    record_interval_s={"$ref": "#/definitions/pos", "default": 0.1},
+    Pe={"$ref": "#/definitions/pos_list"},
+    duration_s={"$ref": "#/definitions/pos"},
+    record_interval_s={"$ref": "#/definitions/pos"},
 )
 
 

@@ -26,7 +26,7 @@ PAPER = ("S_lenfluc_angle",)
 TAGS = {"rigid": "Dl0", "fluct": "Dl3.6"}
 
 
-#: JSON schema of ``targets.fig8`` (defaults filled in)
+#: JSON schema of ``targets.fig8``
 CONFIG_SCHEMA = entry_schema(
     roles=DL_ROLES,
 )

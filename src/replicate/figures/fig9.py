@@ -49,7 +49,7 @@ BISECTOR_HALF_WIDTH = 0.1
 EDGE_HALF_WIDTH = 0.1
 
 
-#: JSON schema of ``targets.fig9`` (defaults filled in)
+#: JSON schema of ``targets.fig9``
 CONFIG_SCHEMA = entry_schema(
     roles=DL_ROLES,
 )
