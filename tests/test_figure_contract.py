@@ -75,3 +75,16 @@ def test_captions_say_the_runs_chamber_and_pe():
     assert "60 mm square" in figures.caption("fig5", runs) and "40 mm" not in figures.caption("fig5", runs)
     run = {"run": [{"shape": "square", "size_mm": 25.0, "Pe": 30.0, "D_l": 0.0}]}
     assert "25 mm square at Pe = 30" in figures.caption("fig3b", run)
+
+
+def test_a_measurement_takes_its_params_in_parts():
+    """Issue 52: measure_target's params are one Snakemake param per part (workflow/scripts/measure.py's PARTS),
+    so that "Params have changed" prints the part that changed: one dict of every run's spec printed 15 kB for a
+    changed d_c."""
+    rules = (ROOT / "workflow" / "rules" / "analyse.smk").read_text()
+    block = rules[rules.index("rule measure_target:"):]
+    block = block[block.index("    params:"):block.index("    script:")]
+    names = tuple(re.findall(r"^\s{8}(\w+)=", block, flags=re.M))
+    script = (ROOT / "workflow" / "scripts" / "measure.py").read_text()
+    parts = re.search(r"^PARTS = (\(.*?\))$", script, flags=re.M).group(1)
+    assert names == eval(parts) and len(names) == 8, (names, parts)

@@ -53,7 +53,16 @@ rule measure_target:
     wildcard_constraints:
         target="|".join(TARGETS),
         root=ROOT_RE,
+    # one param per part (workflow/scripts/measure.py's PARTS), so that "Params have changed" shows the part that
+    # changed, not the whole dict (issue 52: a d_c override printed 15 kB of every run's spec)
     params:
-        p=lambda w: measure_params(w.target, w.root),
+        target=lambda w: w.target,
+        target_config=lambda w: measure_params(w.target, w.root)["target_config"],
+        analysis=lambda w: measure_params(w.target, w.root)["analysis"],
+        model=lambda w: measure_params(w.target, w.root)["model"],
+        roles=lambda w: measure_params(w.target, w.root)["roles"],
+        experiments=lambda w: measure_params(w.target, w.root)["experiments"],
+        analysed=lambda w: measure_params(w.target, w.root)["analysed"],
+        framed=lambda w: measure_params(w.target, w.root)["framed"],
     script:
         "../scripts/measure.py"

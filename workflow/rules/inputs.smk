@@ -1,5 +1,6 @@
 # The rules' input functions and the helpers they share (functions only: a rule file holds rules, so
 # that `snakemake --lint` finds no file mixing the two).  Included after jobs.smk.
+import functools
 import json
 
 
@@ -14,6 +15,7 @@ def measure_inputs(wildcards):
     return ins
 
 
+@functools.lru_cache(maxsize=None)  # one dict per (target, root): measure_target reads a part per param
 def measure_params(target, root=ACTIVE):
     """Everything a target's measurement depends on: its config, the analysis config, its runs by role."""
     plan, cfg = PLANS[root], CFGS[root]

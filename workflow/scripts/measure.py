@@ -1,7 +1,9 @@
 """Thin adapter: analyses (and frames) of a target's runs -> metrics JSON and plot data."""
 from replicate import analysis, figures, simio
 
-p = snakemake.params.p
+#: the parts of the measurement's params, one Snakemake param each (analyse.smk's measure_target, issue 52)
+PARTS = ("target", "target_config", "analysis", "model", "roles", "experiments", "analysed", "framed")
+p = {k: snakemake.params[k] for k in PARTS}
 analyses = {
     e: analysis.load_checked(path, p["experiments"][e], p["analysis"])
     for e, path in zip(p["analysed"], snakemake.input.analyses)
