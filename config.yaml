@@ -150,12 +150,19 @@ targets:
                                         # (E[tau^2]/E[tau] - E[tau]) / (rod duration - burn-in), stays
                                         # <= 0.4 % (0.2 se) at every Pe (measured E[tau^2]/E[tau] = 1.6 s
                                         # at Pe 1 ... 599 s at Pe 200), burn-in <= 4 % of the cost
-    # per rod, burn-in included; one per Pe, sized for se(<tau>) <= 2 %: the analysed rod-time of the
+    shard_duration_s: by_pe            # per rod, burn-in included: each Pe's from durations_by_pe, by its rule
+                                        # (replicate.figures.fig5.duration_at), so a new Pe list needs none by
+                                        # hand; or one number, or one per Pe (issue 52)
+    # the rule's table, per rod, burn-in included, sized for se(<tau>) <= 2 %: the analysed rod-time of the
     # earlier 4 x [20000, ..., 540000] s runs, 16 x (d - 200) s = 4 x (D - 200) s, where we measured
     # se/<tau> = 1.0 % (Pe 1) ... 1.5 % (Pe 20), 1.8, 2.0, 2.1, 2.2, 2.2, 2.3, 2.4 % (Pe 30 ... 200).
-    # The Pe = 13 point is the square_pe13 run (16 x 12600 s, 1.3 %)
-    shard_duration_s: [5150.0, 5150.0, 5150.0, 7650.0, 12600.0, 15150.0, 20150.0, 32650.0,
-                       42650.0, 57650.0, 75150.0, 102650.0, 135150.0]
+    # The Pe = 13 point is the square_pe13 run (16 x 12600 s, 1.3 %).  A Pe between two of the table's:
+    # interpolated in log Pe and log duration; below Pe 1: Pe 1's; above Pe 200: in proportion to Pe (the
+    # analysed rod-time grows ~ 700 s x Pe from Pe 20 on, as <tau> does)
+    durations_by_pe:
+      Pe: [1.0, 2.0, 4.0, 8.0, 13.0, 20.0, 30.0, 45.0, 60.0, 80.0, 110.0, 150.0, 200.0]
+      shard_duration_s: [5150.0, 5150.0, 5150.0, 7650.0, 12600.0, 15150.0, 20150.0, 32650.0,
+                         42650.0, 57650.0, 75150.0, 102650.0, 135150.0]
     record_interval_s: 1.0
   fig6b:
     roles: {run: circle_pe9.5}          # paper: Fig. 6(b), R = 20 mm, Pe = 9.5

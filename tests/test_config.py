@@ -1,7 +1,9 @@
 """Config validation: every kind of mistake is named before anything runs."""
 import copy
+import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -462,3 +464,31 @@ def test_a_default_has_one_home():
             "max_retries": m["max_retries"]}
     defaults = {f.name: f.default for f in dataclasses.fields(dynamics.RodModel)}
     assert {k: defaults[k] for k in mine} == mine
+
+
+def test_a_new_pe_list_takes_its_durations_by_the_defaults_rule():
+    """Issue 52: `targets.fig5.Pe` alone is a what-if: each Pe's duration follows durations_by_pe's rule
+    (its own value at a Pe it lists, log-log interpolation between, the first below, in proportion to Pe
+    above), the default sweep keeps its table's durations exactly, and a duration list of the wrong length
+    is still refused, naming the way out."""
+    from replicate.figures import fig5
+
+    raw = yaml.safe_load((ROOT / "config.yaml").read_text())
+    f5 = checker.load(copy.deepcopy(raw))["targets"]["fig5"]
+    assert f5["shard_duration_s"] == fig5.BY_PE
+    table = f5["durations_by_pe"]
+    assert fig5.durations(f5, f5["Pe"]) == table["shard_duration_s"] and f5["Pe"] == table["Pe"]
+    new = copy.deepcopy(raw)
+    new["targets"]["fig5"]["Pe"] = [0.5, 10.0, 13.0, 16.0, 300.0]
+    got = fig5.durations(checker.load(new)["targets"]["fig5"], [0.5, 10.0, 13.0, 16.0, 300.0])
+    assert got[0] == 5150.0 and got[2] == 12600.0 and got[4] == math.ceil(135150.0 * 300 / 200)
+    assert 7650.0 < got[1] < 12600.0 and 12600.0 < got[3] < 15150.0
+    assert abs(np.log(got[1]) - np.interp(np.log(10.0), np.log([8.0, 13.0]), np.log([7650.0, 12600.0]))) < 1e-3
+    wrong = copy.deepcopy(new)
+    wrong["targets"]["fig5"]["shard_duration_s"] = [5000.0, 6000.0]
+    with pytest.raises(checker.ConfigError, match=r"got 2 values, allowed: one number, one per targets.fig5.Pe "
+                                                  r"\(5\), or 'by_pe'"):
+        checker.load(wrong)
+    mine = copy.deepcopy(new)
+    mine["targets"]["fig5"]["shard_duration_s"] = 3000.0  # given by the user: used as given
+    assert fig5.durations(checker.load(mine)["targets"]["fig5"], [10.0, 300.0]) == [3000.0, 3000.0]

@@ -113,7 +113,8 @@ def _allowed(err) -> str:
     if v == "minProperties":
         return f"at least {val} entries"
     if v == "oneOf":
-        return "a positive number or a list of positive numbers"
+        consts = [o["const"] for o in val if isinstance(o, dict) and "const" in o]
+        return "a positive number or a list of positive numbers" + "".join(f", or {c!r}" for c in consts)
     return f"{v} {val!r}"
 
 

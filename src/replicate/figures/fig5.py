@@ -36,17 +36,54 @@ CONFIG_SCHEMA = entry_schema(
     chamber={"type": "string"},
     n_shards={"$ref": "#/definitions/posint"},
     lanes={"type": "integer", "minimum": 1, "maximum": 4096},
-    shard_duration_s={"oneOf": [{"$ref": "#/definitions/pos"}, {"$ref": "#/definitions/pos_values"}]},
+    # one number, one per Pe, or BY_PE: each Pe's from durations_by_pe (:func:`durations`, issue 52)
+    shard_duration_s={"oneOf": [{"$ref": "#/definitions/pos"}, {"$ref": "#/definitions/pos_values"},
+                                {"const": "by_pe"}]},
+    durations_by_pe={"type": "object", "additionalProperties": False, "required": ["Pe", "shard_duration_s"],
+                     "properties": {"Pe": {"$ref": "#/definitions/pos_list"},
+                                    "shard_duration_s": {"$ref": "#/definitions/pos_values"}}},
     record_interval_s={"$ref": "#/definitions/pos"},
 )
+
+
+#: the value of targets.fig5.shard_duration_s that takes each Pe's duration from targets.fig5.durations_by_pe
+BY_PE = "by_pe"
+
+
+def duration_at(table: dict, pe: float) -> float:
+    """A rod's duration (s) at Péclet number ``pe`` by the rule of ``durations_by_pe`` (config.yaml, where the
+    table's values are sized): the table's own value at a Pe it lists; between two of its Pe, interpolated
+    linearly in log Pe and log duration; below its first Pe, the first duration (<tau> is short there: the
+    rod-time that sets se(<tau>) is the floor); above its last, in proportion to Pe (the table's analysed
+    rod-time grows ~ 700 s x Pe from Pe 20 on, as <tau> does)."""
+    pes, ds = np.asarray(table["Pe"], float), np.asarray(table["shard_duration_s"], float)
+    order = np.argsort(pes)
+    pes, ds = pes[order], ds[order]
+    if pe in pes:
+        return float(ds[list(pes).index(pe)])
+    if pe < pes[0]:
+        return float(ds[0])
+    if pe > pes[-1]:
+        return float(np.ceil(ds[-1] * pe / pes[-1]))
+    return float(np.ceil(np.exp(np.interp(np.log(pe), np.log(pes), np.log(ds)))))
+
+
+def durations(f5: dict, pes) -> list[float]:
+    """The duration of the run at each Pe of ``pes`` (``targets.fig5``): its one number, its list's value at
+    that Pe of targets.fig5.Pe (a Pe the list does not name, fig7's say: the longest), or, where it is BY_PE,
+    :func:`duration_at` of durations_by_pe, so that a new Pe list needs no durations by hand."""
+    d5 = f5["shard_duration_s"]
+    if d5 == BY_PE:
+        return [duration_at(f5["durations_by_pe"], pe) for pe in pes]
+    if not isinstance(d5, list):
+        return [float(d5)] * len(pes)
+    of = dict(zip(f5["Pe"], d5))
+    return [float(of.get(pe, max(d5))) for pe in pes]
 
 
 def sweep(cfg: dict, add, pes) -> list:
     """The square runs at the Peclet numbers ``pes`` (targets.fig5's durations and layout)."""
     f5 = cfg["targets"]["fig5"]
-    d5 = f5["shard_duration_s"]
-    d5 = d5 if isinstance(d5, list) else [d5] * len(f5["Pe"])
-    d5_of = dict(zip(f5["Pe"], d5))
     sq = cfg["chambers"][f5["chamber"]]
     return [
         add(
@@ -55,25 +92,33 @@ def sweep(cfg: dict, add, pes) -> list:
             Pe=pe,
             length_fluctuations=False,
             n_shards=f5["n_shards"],
-            duration_s=d5_of.get(pe, max(d5)),
+            duration_s=d,
             record_interval_s=f5["record_interval_s"],
             lanes=f5["lanes"],
         )
-        for pe in pes
+        for pe, d in zip(pes, durations(f5, pes))
     ]
 
 
 def config_errors(cfg: dict) -> list[str]:
-    """What the schema cannot say of ``targets.fig5``: one duration per Pe, and frames that the
-    analysis's sampling interval is a whole number of."""
+    """What the schema cannot say of ``targets.fig5``: one duration per Pe (or the table's, one per its Pe), and
+    frames that the analysis's sampling interval is a whole number of."""
     f5 = cfg["targets"]["fig5"]
     d5 = f5["shard_duration_s"]
     msgs = []
     if isinstance(d5, list) and len(d5) != len(f5["Pe"]):
         msgs.append(
             f"config key targets.fig5.shard_duration_s: got {len(d5)} values, allowed: "
-            f"one number or one per targets.fig5.Pe ({len(f5['Pe'])})"
+            f"one number, one per targets.fig5.Pe ({len(f5['Pe'])}), or {BY_PE!r} (each Pe's from "
+            "targets.fig5.durations_by_pe, by its rule: no durations by hand)"
         )
+    table = f5.get("durations_by_pe")
+    if d5 == BY_PE and not table:
+        msgs.append(f"config key targets.fig5.durations_by_pe: missing, allowed: the table {BY_PE!r} reads "
+                    "(config.yaml states it)")
+    elif table and (len(table["Pe"]) != len(table["shard_duration_s"]) or len(set(table["Pe"])) != len(table["Pe"])):
+        msgs.append(f"config key targets.fig5.durations_by_pe: got {len(table['Pe'])} Pe and "
+                    f"{len(table['shard_duration_s'])} durations, allowed: one duration per Pe, each Pe once")
     return msgs + record_interval_errors(cfg, "fig5")
 
 
