@@ -223,3 +223,34 @@ def test_the_private_name_scan_finds_private_imports(tmp_path):
     f.write_text("from replicate.fits import _x\nfrom replicate import lifeline as lf\nlf._y()\nlf.z._w\nself._v\n")
     assert _private_uses(f, {"replicate.fits", "replicate.lifeline"}) == [
         "1: from replicate.fits import _x", "3: replicate.lifeline._y"]
+
+
+def test_the_tests_import_this_checkouts_package(tmp_path):
+    """Issue 52: pytest puts this checkout's src/ first (pyproject.toml's pythonpath), so the suite tests the
+    package it runs beside, not another clone's that the environment would import first (an editable install
+    pointing there; here a decoy ahead on PYTHONPATH).  Without the setting the decoy wins (the check can fail)."""
+    import os
+    import subprocess
+    import sys
+
+    import replicate
+
+    assert Path(replicate.__file__).resolve().is_relative_to(PACKAGE), replicate.__file__
+    decoy = tmp_path / "other_clone" / "replicate"
+    decoy.mkdir(parents=True)
+    (decoy / "__init__.py").write_text("DECOY = True\n")
+    probe = tmp_path / "probe_test.py"
+    probe.write_text("import replicate\n\ndef test_probe():\n    assert not hasattr(replicate, 'DECOY'), "
+                     "replicate.__file__\n")
+    root = PACKAGE.parents[1]
+    env = dict(os.environ, PYTHONPATH=str(decoy.parent))
+
+    def run(*extra):
+        return subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-p", "no:xdist",
+                               "-o", "addopts=", *extra, "-c", str(root / "pyproject.toml"), "--rootdir", str(root),
+                               str(probe)], cwd=tmp_path, env=env, capture_output=True, text=True)
+
+    ok = run()
+    assert ok.returncode == 0, ok.stdout[-2000:]
+    bare = run("-o", "pythonpath=")
+    assert bare.returncode != 0 and "other_clone" in bare.stdout, bare.stdout[-2000:]
