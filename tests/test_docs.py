@@ -92,3 +92,30 @@ def test_the_readmes_abstract_is_the_builds():
     built = reports.abstract_of((ROOT / "results" / "reports" / "article.md").read_text())
     assert built, "the article has no abstract"
     assert readme_abstract((ROOT / "README.md").read_text()) == built.replace("**", "")
+
+
+def _documented_commands() -> list[str]:
+    """Every `python -m replicate...` command the README and docs/ name (the changelog, a history, aside)."""
+    files = [ROOT / "README.md"] + [f for f in sorted((ROOT / "docs").glob("*.md")) if f.name != "changelog.md"]
+    return sorted({m for f in files for m in re.findall(r"python -m (replicate[\w.]*)", f.read_text())})
+
+
+@pytest.mark.parametrize("module", _documented_commands())
+def test_every_documented_command_answers_help_and_refuses_an_unknown_flag(module):
+    """Issue 52: each `python -m replicate.*` the docs name runs `--help` (exit 0, a description) and refuses an
+    unknown flag with its usage (a non-zero exit), rather than reading the flag as a file or doing nothing."""
+    import subprocess
+    import sys
+
+    def run(*args):
+        return subprocess.run([sys.executable, "-m", module, *args], cwd=ROOT, capture_output=True, text=True,
+                              timeout=120)
+
+    ok = run("--help")
+    assert ok.returncode == 0 and len((ok.stdout + ok.stderr).strip().splitlines()) >= 2, (ok.stdout, ok.stderr)
+    bad = run("--no-such-flag")
+    assert bad.returncode != 0 and "usage" in (bad.stdout + bad.stderr).lower(), (bad.stdout, bad.stderr)
+
+
+def test_the_docs_name_commands():
+    assert {"replicate.checker", "replicate.readings.verify", "replicate.dev.bench"} <= set(_documented_commands())

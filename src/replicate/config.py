@@ -338,3 +338,12 @@ def _corner_radius_errors(cfg: dict) -> list[str]:
         for key, x in values
         if isinstance(x, (int, float)) and not x < shortest / 2
     ]
+
+
+if __name__ == "__main__":  # the checker's old name (issue 52): forward to it, by name (config is below it)
+    import runpy
+    import sys
+
+    print("replicate.config is the schema machinery; the command is python -m replicate.checker:", file=sys.stderr)
+    runpy.run_module("replicate.checker", run_name="__main__", alter_sys=True)
+

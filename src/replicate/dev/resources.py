@@ -16,6 +16,7 @@ family, the largest member.
 """
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 from pathlib import Path
@@ -79,12 +80,11 @@ def sized(root) -> dict[str, dict]:
 
 
 def main(argv=None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    if any(a.startswith("-") for a in argv):  # issue 52: '--help' was read as a folder
-        print("usage: python -m replicate.dev.resources [BENCHMARKS_FOLDER]  (default results/benchmarks): the "
-              "Slurm resources each rule needs, sized from Snakemake's benchmark files", file=sys.stderr)
-        return 0 if any(a in ("-h", "--help") for a in argv) else 2
-    root = argv[0] if argv else "results/benchmarks"
+    ap = argparse.ArgumentParser(prog="python -m replicate.dev.resources",
+                                 description="The Slurm resources each rule needs, sized from Snakemake's benchmark "
+                                             "files (runtime and memory per rule: profiles/slurm/config.yaml).")
+    ap.add_argument("folder", nargs="?", default="results/benchmarks", help="the benchmark files' folder")
+    root = ap.parse_args(sys.argv[1:] if argv is None else argv).folder  # an unknown flag: usage, exit 2
     measured = read(root)
     if not measured:
         print(f"no benchmark files under {root}: build first (snakemake --cores 2 all_figures)", file=sys.stderr)
