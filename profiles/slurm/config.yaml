@@ -32,6 +32,8 @@ set-resources:
                                               # at dt 0.005 s since 2026-12-24): peak 579 MB
   sensitivity_dt: {runtime: 10}               # 63 s there
   coarse_step: {runtime: 30, mem_mb: 3072}    # the 20-step coarse-step scan: 403 s, peak 1296 MB (2026-12-24, 2-core VM)
+  record_check: {runtime: 30, mem_mb: 4096}   # the record's own check (its reruns in a worktree): 364 s, peak 1457 MB
+                                              # in the job itself, its reruns' jobs beside it (2026-12-24, 2-core VM)
   render_movies: {runtime: 10}                # one job for the three movies: 12-20 s on the 2-core machine of the
                                               # earlier builds, 71-89 s on a slower one (2026-12-18): 4 x 89 s > 5 min
 

@@ -62,7 +62,7 @@ def read(root) -> dict[str, list[tuple[str, float, float]]]:
             rule = "report_index"
         if key == "readings":  # the search's rules and the coarse-step scan share a folder: by file name
             rule = READINGS_RULES.get(f.stem.split("_")[0].rstrip("0123456789"), "readings")
-            rule = "coarse_step" if f.stem == "coarse_step" else rule
+            rule = {"coarse_step": "coarse_step", "record_check": "record_check"}.get(f.stem, rule)
         rss = float(cols["max_rss"]) if cols.get("max_rss", "-") not in ("-", "NA", "") else 0.0
         out.setdefault(rule, []).append((str(f.relative_to(root)), float(cols["s"]), rss))
     return out
