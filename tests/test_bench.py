@@ -67,13 +67,21 @@ def test_the_benchmark_runs_whole_at_a_tiny_size():
     import subprocess
     import sys
 
-    r = subprocess.run([sys.executable, "-m", "replicate.dev.bench", "--rod-steps", "2e4", "--repeats", "1"],
-                       capture_output=True, text=True, timeout=600)
+    r = subprocess.run([sys.executable, "-m", "replicate.dev.bench", "--rod-steps", "2e4", "--repeats", "1",
+                        "--interleaved", "5"], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr[-2000:]
-    m = re.search(r"^bench: kernel_ns_per_step=([\d.]+) rng_ns_per_step=([\d.]+) ratio=([\d.]+) steps_per_s=(\S+)$",
-                  r.stdout, re.M)
+    m = re.search(r"^bench: kernel_ns_per_step=([\d.]+) rng_ns_per_step=([\d.]+) ratio=([\d.]+) steps_per_s=(\S+) "
+                  r"repeats=5 kernel_spread=([\d.]+) draws_spread=([\d.]+)$", r.stdout, re.M)
     assert m, r.stdout[-2000:]
     assert float(m.group(1)) > 0 and float(m.group(2)) > 0 and float(m.group(4)) > 0
+    # issue 53: the last line is the interleaved medians, their ratio the ratio of the medians
+    il = re.search(r"^interleaved x 5: kernel ([\d., ]+) ns \(median ([\d.]+).*draws ([\d., ]+) ns \(median ([\d.]+)",
+                   r.stdout, re.M)
+    assert il, r.stdout[-2000:]
+    kernel, draws = ([float(x) for x in il.group(k).split(", ")] for k in (1, 3))
+    assert len(kernel) == len(draws) == 5
+    assert abs(sorted(kernel)[2] - float(m.group(1))) < 0.06 and abs(sorted(draws)[2] - float(m.group(2))) < 0.06
+    assert abs(float(m.group(3)) - float(m.group(1)) / float(m.group(2))) < 0.02
     assert "fast head-rule route in isolation" in r.stdout  # the section that crashed
     # every runner of the fast-route section reported (the separate test of that section, 25 s in CI, is this)
     assert all(name in r.stdout for name in bench._FAST_ROUTE_RUNNERS), r.stdout[-2000:]

@@ -13,10 +13,12 @@ Before the last line: ns per free step (the same rods in a 4 m square, where no 
 meets a wall) and ns per wall step (the rest of the Pe = 13 run's time divided by its
 wall steps: head-rule steps plus redrawn tries), for 1, 8, 16, 64 and 256 lanes; and the
 cost of the kernel's fast head-rule route alone (:func:`fast_route_ns`).
-Each figure is the best of ``--repeats`` runs (this is a shared machine: the spread
-between runs is often 20 %).  The last line is machine-readable:
+Each of those figures is the best of ``--repeats`` runs (this is a shared machine: the spread
+between runs is often 20 %).  The last line is the interleaved measurement (:func:`interleaved`: kernel and
+draws timed in turn ``--interleaved`` times, medians, spread, the ratio of the medians), machine-readable:
 
-    bench: kernel_ns_per_step=<x> rng_ns_per_step=<y> ratio=<x/y> steps_per_s=<z>
+    bench: kernel_ns_per_step=<median> rng_ns_per_step=<median> ratio=<of the medians> steps_per_s=<z>
+    repeats=<n> kernel_spread=<max/min - 1> draws_spread=<max/min - 1>
 """
 from __future__ import annotations
 
@@ -63,6 +65,30 @@ def _best_run(chamber, model, duration, lanes, record, repeats):
         run = dynamics.simulate_lanes(chamber, model, duration, rng, lanes, record_interval=record)
         best = min(best, time.perf_counter() - t0)
     return best, run.counter_totals()
+
+
+def interleaved(chamber, model, duration, lanes, record, repeats: int) -> dict:
+    """The kernel's ns per rod-step and its random draws' ns per rod-step, timed in turn ``repeats`` times (kernel,
+    then the draws of that run's normals, then the kernel again ...), so that a change of the machine's state
+    (another process, the clock, placement) falls on both alike (issue 53: single ratios ranged 1.38-2.27).
+    Returns each series, their medians, their spread (max/min - 1) and the ratio of the medians; the draws are
+    the cheaper of NumPy's vectorised and numba's scalar standard normals (:func:`rng_cost_ns`)."""
+    kernel, draws = [], []
+    for r in range(repeats):
+        rng = np.random.default_rng(r)
+        t0 = time.perf_counter()
+        run = dynamics.simulate_lanes(chamber, model, duration, rng, lanes, record_interval=record)
+        dt = time.perf_counter() - t0
+        c = run.counter_totals()
+        per_try = 4 if model.D_l > 0 else 3
+        tries = c["steps"] + c["tail_rejections"]
+        vec, scal = rng_cost_ns(per_try * tries, seed=r)
+        kernel.append(dt / c["steps"] * 1e9)
+        draws.append(min(vec, scal) * per_try * tries / c["steps"])
+    med_k, med_d = float(np.median(kernel)), float(np.median(draws))
+    return {"kernel_ns": kernel, "draws_ns": draws, "kernel_median": med_k, "draws_median": med_d,
+            "kernel_spread": max(kernel) / min(kernel) - 1.0, "draws_spread": max(draws) / min(draws) - 1.0,
+            "ratio_of_medians": med_k / med_d, "ratios": [k / d for k, d in zip(kernel, draws)]}
 
 
 def _fast_route_runner(borrow: bool, literal4: bool):
@@ -321,6 +347,8 @@ def main(argv=None) -> None:
     ap.add_argument("--pe", type=float, default=13.0)
     ap.add_argument("--lanes", type=int, default=16, help="lanes of the headline figure (workflow: 16)")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--interleaved", type=int, default=5,
+                    help="repeats of the interleaved kernel/draws timing that gives the last line (default 5)")
     ap.add_argument(
         "--workflow",
         metavar="RESULTS",
@@ -373,9 +401,18 @@ def main(argv=None) -> None:
     print(f"ratio against NumPy's vectorised draws: {kernel_ns / (vec * per_try * tries / steps):.2f}")
     for name, ns in fast_route_ns(repeats=a.repeats).items():
         print(f"fast head-rule route in isolation ({name}): {ns:.1f} ns per call")
+    print(f"best of {a.repeats}: kernel {kernel_ns:.2f} ns per rod-step, draws {rng_ns:.2f} ns: ratio "
+          f"{kernel_ns / rng_ns:.2f}")
+    dur = round(a.rod_steps / a.lanes * a.dt / a.record) * a.record
+    il = interleaved(chamber, model, dur, a.lanes, a.record, a.interleaved)
+    print(f"interleaved x {a.interleaved}: kernel {', '.join(f'{x:.1f}' for x in il['kernel_ns'])} ns (median "
+          f"{il['kernel_median']:.2f}, spread {100 * il['kernel_spread']:.0f} %); draws "
+          f"{', '.join(f'{x:.1f}' for x in il['draws_ns'])} ns (median {il['draws_median']:.2f}, spread "
+          f"{100 * il['draws_spread']:.0f} %); ratios {', '.join(f'{x:.2f}' for x in il['ratios'])}")
     print(
-        f"bench: kernel_ns_per_step={kernel_ns:.2f} rng_ns_per_step={rng_ns:.2f} ratio={kernel_ns / rng_ns:.2f} "
-        f"steps_per_s={1e9 / kernel_ns:.3e}"
+        f"bench: kernel_ns_per_step={il['kernel_median']:.2f} rng_ns_per_step={il['draws_median']:.2f} "
+        f"ratio={il['ratio_of_medians']:.2f} steps_per_s={1e9 / il['kernel_median']:.3e} "
+        f"repeats={a.interleaved} kernel_spread={il['kernel_spread']:.3f} draws_spread={il['draws_spread']:.3f}"
     )
 
 
