@@ -21,6 +21,10 @@ import snakemake.cli  # noqa: E402
 
 from replicate import config, figures, geometry, plan  # noqa: E402,F401  (imported once for every child)
 
+# Snakemake's command-line parser collects its plugins (executors, storage, reports, ...: ~0.4 s of a 1.2 s
+# refusal): once here, before the forks, so that every child finds them collected (issue 52, item 10)
+snakemake.cli.get_argument_parser()
+
 
 def _child(case: Path, workdir: Path, log: Path) -> None:
     fd = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
