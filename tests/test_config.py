@@ -489,6 +489,10 @@ def test_a_new_pe_list_takes_its_durations_by_the_defaults_rule():
     with pytest.raises(checker.ConfigError, match=r"got 2 values, allowed: one number, one per targets.fig5.Pe "
                                                   r"\(5\), or 'by_pe'"):
         checker.load(wrong)
+    f5c = dict(f5, record_interval_s=0.86207)  # a coarse step's frames: a rule's duration is whole frames
+    assert fig5.durations(f5c, [13.0]) == [12600.0]  # the table's own value as it is (a protocol adjusts it)
+    for d in fig5.durations(f5c, [10.0, 16.0, 300.0]):
+        assert abs(d / 0.86207 - round(d / 0.86207)) < 1e-6
     mine = copy.deepcopy(new)
     mine["targets"]["fig5"]["shard_duration_s"] = 3000.0  # given by the user: used as given
     assert fig5.durations(checker.load(mine)["targets"]["fig5"], [10.0, 300.0]) == [3000.0, 3000.0]

@@ -71,10 +71,15 @@ def duration_at(table: dict, pe: float) -> float:
 def durations(f5: dict, pes) -> list[float]:
     """The duration of the run at each Pe of ``pes`` (``targets.fig5``): its one number, its list's value at
     that Pe of targets.fig5.Pe (a Pe the list does not name, fig7's say: the longest), or, where it is BY_PE,
-    :func:`duration_at` of durations_by_pe, so that a new Pe list needs no durations by hand."""
+    :func:`duration_at` of durations_by_pe (rounded up to whole frames of targets.fig5.record_interval_s at a Pe
+    the table does not list), so that a new Pe list needs no durations by hand."""
     d5 = f5["shard_duration_s"]
     if d5 == BY_PE:
-        return [duration_at(f5["durations_by_pe"], pe) for pe in pes]
+        table, rec = f5["durations_by_pe"], f5["record_interval_s"]
+        # a Pe the table does not list: its rule's duration in whole frames (every run's length is, replicate.plan);
+        # the table's own values as they are (a scenario's protocol makes them whole frames at its step)
+        return [duration_at(table, pe) if pe in table["Pe"] else
+                rec * math.ceil(duration_at(table, pe) / rec - 1e-9) for pe in pes]
     if not isinstance(d5, list):
         return [float(d5)] * len(pes)
     of = dict(zip(f5["Pe"], d5))
