@@ -23,6 +23,7 @@ FIRST = (
     "workflow_copy",
     "test_workflow",
     "test_bad_inputs",
+    "bad_inputs_checker",
     "test_readings",
     "test_reports_browser",
     "test_numba_cache",
@@ -37,6 +38,9 @@ def pytest_collection_modifyitems(config, items):
         group = (
             "workflow_copy"
             if item.name.startswith("test_plot_only_change")
+            # the checker's side of the bad inputs beside their Snakemake side, on the other worker (issue 52)
+            else "bad_inputs_checker"
+            if item.name.startswith("test_the_checker_agrees_with_the_workflow")
             else item.module.__name__.rsplit(".", 1)[-1]
         )
         item.add_marker(pytest.mark.xdist_group(group))

@@ -25,6 +25,25 @@ from replicate import config, figures, geometry, plan  # noqa: E402,F401  (impor
 # refusal): once here, before the forks, so that every child finds them collected (issue 52, item 10)
 snakemake.cli.get_argument_parser()
 
+# Every case reads config.yaml and tests/tiny.yaml again through Snakemake's config loader (yte and PyYAML in pure
+# Python: ~0.25 s of a refusal): parsed once here, each child gets its own copy; the case's own file is read
+# as Snakemake reads it, by the loader itself
+import copy  # noqa: E402
+
+import snakemake.common.configfile as _configfile  # noqa: E402
+
+_SHARED = {str(ROOT / "config.yaml"), str(ROOT / "tests" / "tiny.yaml")}
+_load = _configfile._load_configfile
+_parsed = {f: _load(f) for f in _SHARED}
+
+
+def _load_shared(configpath_or_obj, filetype="Config"):
+    key = str(configpath_or_obj)
+    return copy.deepcopy(_parsed[key]) if key in _parsed else _load(configpath_or_obj, filetype)
+
+
+_configfile._load_configfile = _load_shared
+
 
 def _child(case: Path, workdir: Path, log: Path) -> None:
     fd = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)

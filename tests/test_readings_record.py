@@ -102,6 +102,13 @@ def test_the_check_says_why_it_did_not_rerun(tmp_path, monkeypatch):
     monkeypatch.setattr(verify, "rerun_and_compare", lambda *a, **k: [])
     got = verify.check(CFG, out)
     assert got["status"] == "not checked" and "changed while" in got["why"] and got["entry"] is None
+    # a file outside the fingerprints edited meanwhile (a test: git_commit says "-dirty") changes nothing
+    monkeypatch.setattr(record, "fingerprints", lambda cfg, repo=None: {"a": 1})
+    heads = iter(["c" * 40, "c" * 40 + "-dirty"])
+    monkeypatch.setattr(verify.provenance, "git_commit", lambda: next(heads, "c" * 40 + "-dirty"))
+    monkeypatch.setattr(record, "verified_entry", lambda *a, **k: {"search": {}, "build": {}})
+    got = verify.check(CFG, out)
+    assert got["status"] == "identical", got
 
 
 def test_a_stale_record_is_refused(tmp_path, monkeypatch):

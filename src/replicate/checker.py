@@ -54,9 +54,12 @@ def semantic_errors(cfg: dict) -> list[str]:
 def load(raw: dict, scenarios: bool = True) -> dict:
     """Validate ``raw`` (as Snakemake merged it) and return a new dict with defaults filled in.
     ``scenarios=False`` skips the check of the declared scenarios' overlays (a scenario's own config,
-    whose overlays the default's check has seen).  Raises ConfigError listing every problem found."""
+    whose overlays the default's check has seen).  Raises ConfigError listing every problem found, the
+    declared scenarios' once the configuration itself passes (each overlay is merged onto it: its own faults
+    would be listed again per scenario, and the check of 16 overlays is most of a refusal's time)."""
     cfg = config.validated(raw, _schema())
-    msgs = semantic_errors(cfg) + (scenario_errors(cfg) if scenarios else [])
+    msgs = semantic_errors(cfg)
+    msgs += scenario_errors(cfg) if scenarios and not msgs else []
     if msgs:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(capped(list(dict.fromkeys(msgs)))))
     return cfg

@@ -53,6 +53,12 @@ def _clean(repo: Path) -> str:
     return out.strip()
 
 
+def _head(commit: str | None = None) -> str:
+    """The commit (``commit``, default this checkout's HEAD) without git_commit's "-dirty": a test or a document
+    edited while the reruns ran changes no fingerprint, and the fingerprints are compared beside it."""
+    return (provenance.git_commit() if commit is None else commit).removesuffix("-dirty")
+
+
 def _snakemake(wt: Path, cores: int, *args: str) -> None:
     env = dict(os.environ, PYTHONPATH=str(wt / "src"))
     cmd = [str(Path(sys.executable).with_name("snakemake")), "--cores", str(cores), *args, "--quiet", "rules"]
@@ -177,7 +183,7 @@ def check(cfg: dict, out: Path | str, cores: int = 2) -> dict:
                                    "commit them and build again")
     commit, before = provenance.git_commit(), record.fingerprints(cfg)
     problems = rerun_and_compare(repo, rec, cores)
-    if record.fingerprints(cfg) != before or provenance.git_commit() != commit:
+    if record.fingerprints(cfg) != before or _head() != _head(commit):
         return done("not checked", f"the checkout changed while the check reran {commit[:7]}: build again")
     if problems:
         return done("differs", "the change moved the record's numbers: refresh it in full ("
@@ -234,7 +240,7 @@ def main(argv=None) -> int:
         rebuilt = True
     commit, before = provenance.git_commit(), record.fingerprints(cfg)
     problems += rerun_and_compare(repo, rec, args.cores, args.keep)
-    if record.fingerprints(cfg) != before or provenance.git_commit() != commit:
+    if record.fingerprints(cfg) != before or _head() != _head(commit):
         print(f"not verified: the checkout changed while the check reran {commit[:7]}; run it again", file=sys.stderr)
         return 1
     if problems:
