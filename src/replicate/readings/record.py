@@ -51,22 +51,22 @@ from .. import checker, provenance, readings
 from . import families as family_scenarios
 from . import sealing, summary
 from .design import LATER_DIMS
+from .fingerprints import (  # noqa: F401 (the record's API: the rules and tests read them here)
+    BUILD_FILES,
+    BUILD_SUFFIXES,
+    BUILD_TREES,
+    NUMBER_SCRIPTS,
+    NUMBER_TREES,
+    SCRIPTS,
+    build_files,
+    number_code,
+    uncommitted,
+)
 from .sealing import FORMAT, RecordError, content_digest, seal  # noqa: F401 (the record's API)
 
 #: the configuration the search's jobs receive (workflow/rules/jobs.smk: READINGS_CFG) and the coarse-step
 #: scan's (replicate.coarse_step, whose numbers the record holds too); the record's config_hash is their digest
 CONFIG_KEYS = ("seed", "model", "analysis", "chambers", "readings", "choices", "targets", "coarse_step")
-#: the workflow scripts of the search; the record's sources_hash covers them and what they import
-SCRIPTS = (
-    "readings_screen.py",
-    "readings_topup.py",
-    "readings_rescreen.py",
-    "readings_calibrated.py",
-    "readings_refine.py",
-    "readings_refine_more.py",
-    "readings.py",
-    "coarse_step.py",
-)
 REPO = provenance.PACKAGE.parents[1]
 COMMITTED = REPO / "workflow" / "records" / "readings.json"
 LIVE = "readings/record.json"  # under a results root
@@ -76,53 +76,6 @@ CHECK = "readings/record_check.json"
 
 
 
-#: what a whole build of a scenario reads that its numbers depend on (replicate.readings.families): the
-#: workflow's rules, schemas and protocols whole, and of the code (:func:`number_code`) what makes or feeds
-#: the numbers the record compares; with the whole configuration (build_config_hash)
-BUILD_TREES = ("workflow/rules", "workflow/schemas", "protocols")
-BUILD_FILES = ("Snakefile", "workflow/paper_values.yaml")
-BUILD_SUFFIXES = (".py", ".smk", ".yaml", ".json", ".j2")
-#: the workflow scripts whose outputs are, or feed, what the record holds and verify compares (the screens,
-#: the coarse-step scan, the family scenarios' metrics and scorecards).  Every other script draws, renders or
-#: reports (figures, movies, the article, the index, a scenario's overrides file, this check):
-#: tests/test_readings_record.py reads the rule files and fails where one of those writes anything else
-NUMBER_SCRIPTS = ("compile_kernels.py", "simulate.py", "simulate_batch.py", "analyse.py", "analyse_batch.py",
-                  "measure.py", "scorecard.py", "sensitivity.py", "sensitivity_point.py", *SCRIPTS)
-#: the package's folders whose modules a job may import by name at run time (importlib), not seen by the
-#: import closure: the figures' measurements (replicate.figures._MODULES)
-NUMBER_TREES = ("src/replicate/figures",)
-
-
-def _rule_imports(repo: Path) -> list[str]:
-    """The package's modules the Snakefile and the rule files import (they plan the runs)."""
-    import ast
-    import re
-
-    names = []
-    for f in [repo / "Snakefile", *sorted((repo / "workflow" / "rules").glob("*.smk"))]:
-        for line in f.read_text().splitlines():
-            if re.match(r"\s*(from replicate[\w.]* import |import replicate)", line):
-                node = ast.parse(line.strip()).body[0]
-                if isinstance(node, ast.ImportFrom):
-                    names += [node.module] + [f"{node.module}.{a.name}" for a in node.names]
-                else:
-                    names += [a.name for a in node.names]
-    return names
-
-
-def number_code(repo: Path | None = None) -> set[Path]:
-    """The code the record's numbers depend on, as files of ``repo`` (default this checkout): the closure of
-    imports (replicate.provenance.sources) of :data:`NUMBER_SCRIPTS`, of :data:`NUMBER_TREES`' modules and of
-    the modules the rule files import, with those files.  The drawings, the article, the typesetting, the
-    reports, the movies' frames, dev/ and this check are not in it, unless something in it imports them."""
-    repo = REPO if repo is None else repo
-    starts = [REPO / "workflow" / "scripts" / s for s in NUMBER_SCRIPTS]
-    starts += sorted(f for d in NUMBER_TREES for f in (REPO / d).glob("*.py"))
-    starts += [f for f in (provenance.module_file(m) for m in _rule_imports(REPO)) if f is not None]
-    found = {Path(p).resolve() for p in provenance.sources(*starts)} | {f.resolve() for f in starts}
-    return {repo / f.relative_to(REPO.resolve()) for f in found}
-
-
 def config_hash(cfg: dict) -> str:
     return provenance.digest({k: cfg[k] for k in CONFIG_KEYS})
 
@@ -130,46 +83,6 @@ def config_hash(cfg: dict) -> str:
 def build_config_hash(cfg: dict) -> str:
     """The digest of the whole validated configuration (a whole build reads all of it)."""
     return provenance.digest(cfg)
-
-
-def _tracked(repo: Path) -> set[Path] | None:
-    """The files git tracks in ``repo`` (None outside git): a scratch file nobody committed is no part of what
-    a commit builds, and verify's clean-tree check does not see it either (issue 51)."""
-    import subprocess
-
-    try:
-        out = subprocess.run(["git", "ls-files", "-z"], cwd=repo, capture_output=True, check=True).stdout
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    return {repo / p for p in out.decode().split("\0") if p}
-
-
-def build_files(repo: Path | None = None) -> list[Path]:
-    """What the family part's sources_hash covers (git-tracked files only): :data:`BUILD_FILES`, the files of
-    :data:`BUILD_TREES` and :func:`number_code`."""
-    repo = REPO if repo is None else repo
-    tracked = _tracked(repo)
-    out = {repo / f for f in BUILD_FILES} | {f for f in number_code(repo) if tracked is None or f in tracked}
-    for d in BUILD_TREES:
-        out |= {f for f in (repo / d).rglob("*")
-                if f.is_file() and f.suffix in BUILD_SUFFIXES and "__pycache__" not in f.parts
-                and (tracked is None or f in tracked)}
-    return sorted(out)
-
-
-def uncommitted(repo: Path | None = None) -> list[str]:
-    """The fingerprinted paths (the build's trees and files, config.yaml) with changes git has not committed:
-    what a rerun at HEAD would not see (replicate.readings.verify.check).  Empty outside git too."""
-    import subprocess
-
-    repo = REPO if repo is None else repo
-    paths = [*BUILD_TREES, *BUILD_FILES, "config.yaml", "src/replicate", "workflow/scripts"]
-    try:
-        out = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", *paths], cwd=repo,
-                             capture_output=True, text=True, check=True).stdout
-    except (OSError, subprocess.CalledProcessError):
-        return []
-    return [line[3:] for line in out.splitlines() if line.strip()]
 
 
 def build_sources_hash(repo: Path | None = None) -> str:
