@@ -35,3 +35,6 @@ readings:               # 3 cells (excess, zero_normal with either corner normal
   calibrated_score: 1.0e+9   # every reading "calibrates": the refinement runs end to end
   refine: {min_lanes: 2, max_lanes: 2, shard_duration_s: 1000.0}
   runs: {Pe: [13.0, 60.0]}
+# the coarse-step scan at a toy size (issue 53: at config.yaml's 3 readings x 20 steps x 4 Pe x 32 rods x 20000 s
+# it was 333 s of the tiny readings target, the suite's longest test): the same code, three steps, two rods
+coarse_step: {rods: 2, duration_s: 400.0, resamples: 50, dt_s: {low: 1.0, high: 4.0, steps: 3}}
