@@ -26,7 +26,6 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
-include: "workflow/rules/jobs.smk"
 include: "workflow/rules/inputs.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
@@ -37,9 +36,15 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/readings.smk"
 
 
-# every run is planned (the readings search's too): a damaged shard of any is rebuilt (inputs.smk)
+# Every run is planned (the readings search's too): a shard that cannot be trusted (truncated, arrays
+# missing, written for other physics than its run's planned spec: simio.shard_damage) is named and its
+# mtime set to 1970, older than its inputs, so that this run rebuilds it and everything built from it.
+# (Its mtime alone would make Snakemake trust it; removing it would not do: Snakemake does not rebuild a
+# missing intermediate file whose dependants are up to date.)
 if workflow.is_main_process:
-    outdate_damaged_shards()
+    for _path, _why in P.damaged_shards():
+        logger.warning(f"damaged shard {_path} ({_why}): marked out of date, it will be rebuilt")
+        os.utime(_path, (0, 0))
 
 
 # every figure, the scorecard and the reports of the active root: results/, or with
@@ -47,21 +52,21 @@ if workflow.is_main_process:
 rule all_figures:
     default_target: True
     input:
-        [target_outputs(t) for t in FIGURE_TARGETS],
-        f"{ACTIVE}/scorecard.csv",
-        f"{ACTIVE}/scorecard.md",
-        f"{ACTIVE}/reports/index.html",
-        f"{ACTIVE}/reports/article.html",
-        f"{ACTIVE}/reports/article.pdf",
-        ["results/sensitivity/ranking.md"] if ACTIVE == DEFAULT_ROOT else [],
+        [P.target_outputs(t) for t in P.figure_targets],
+        f"{P.active}/scorecard.csv",
+        f"{P.active}/scorecard.md",
+        f"{P.active}/reports/index.html",
+        f"{P.active}/reports/article.html",
+        f"{P.active}/reports/article.pdf",
+        ["results/sensitivity/ranking.md"] if P.active == P.default_root else [],
 
 
 # one rule per figure target, named after it (snakemake fig9; under --config scenario=NAME, that
 # scenario's fig9), from the registry
-for _target in TARGETS:
+for _target in P.targets:
 
     rule:
         name:
             _target
         input:
-            target_outputs(_target),
+            P.target_outputs(_target),

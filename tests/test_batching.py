@@ -73,21 +73,10 @@ def run(name, duration=50.0, n_shards=1):
 
 
 def caches(plans, analysis):
-    """The shared caches, as workflow/rules/common.smk builds them: SPECS, ANALYSES, SIMKEY, ANAKEY."""
-    from replicate import scenarios
+    """The shared caches, as the workflow's plan builds them (replicate.workflow_plan.caches)."""
+    from replicate import workflow_plan
 
-    specs, analyses, simkey, anakey = {}, {}, {}, {}
-    for root, plan in plans.items():
-        simkey[root], anakey[root] = {}, {}
-        for e, spec in plan.experiments.items():
-            k = scenarios.sim_key(spec)
-            specs.setdefault(k, scenarios.sim_spec(spec))
-            simkey[root][e] = k
-            a = scenarios.analysis_key(spec, analysis[root])
-            an = {x: analysis[root][x] for x in scenarios.ANALYSIS_KEYS}
-            analyses.setdefault(a, {"spec": spec, "analysis": an, "sim": k})
-            anakey[root][e] = a
-    return specs, analyses, simkey, anakey
+    return workflow_plan.caches(plans, {r: {"analysis": a} for r, a in analysis.items()})
 
 
 def small_plan():
@@ -180,24 +169,19 @@ def test_only_results_batches_the_studys_runs():
 
 
 def test_the_layout_of_the_real_config():
-    """config.yaml resolved as workflow/rules/common.smk does: every planned key made by one rule."""
+    """config.yaml planned as the workflow plans it (replicate.workflow_plan.build): every planned key made by one rule."""
     from pathlib import Path
 
-    from replicate import checker, figures, readings, scenarios
-    from replicate import config as rconfig
+    from replicate import workflow_plan
+    from replicate.base import read_yaml
 
-    raw = rconfig.read_yaml(Path(__file__).resolve().parents[1] / "config.yaml")
-    scen = checker.resolve_all(raw, raw)
-    cfgs, plans, active = scen.cfgs, scen.plans, scen.active
-    specs, analyses, simkey, anakey = caches(plans, {r: cfgs[r]["analysis"] for r in plans})
-    rcfg = {k: cfgs[active][k] for k in ("seed", "model", "analysis", "chambers", "readings", "choices", "targets")}
-    groups = readings.screening_groups(rcfg)
-    root = scenarios.DEFAULT_ROOT
-    dts = (cfgs[root]["choices"].get("dt_s") or {}).get("values") or []
-    lay = batching.layout(plans, active, root, list(figures.REGISTRY), simkey, anakey, specs, analyses, groups, dts)
+    repo = Path(__file__).resolve().parents[1]
+    plan = workflow_plan.build(read_yaml(repo / "config.yaml"), repo)
+    lay = plan.layout
     screened = {k for ks in lay.readings_sims.values() for k in ks}
-    made_once(lay.simulation_rules(), set(specs) | screened)
-    made_once(lay.analysis_rules(), set(analyses) | set(lay.sens_new_analyses))
+    roots = {k for r in plan.simkey for k in plan.simkey[r].values()}
+    made_once(lay.simulation_rules(), roots | screened)
+    made_once(lay.analysis_rules(), set(plan.analyses))
     assert lay.long and lay.sim_batches and lay.analysis_batches and lay.sens_analysis_groups
     assert {"simulate_batch_target_fig5", "simulate_batch_dt1"} <= set(lay.simulation_rules())
     assert set(lay.sens_batches) == {"reanalysis_a", "reanalysis_b", "own_a", "own_b"}

@@ -4,7 +4,7 @@ A job pays ~0.5 s to start (imports, loading the kernels from numba's cache), mo
 run's kernel time, so small runs are simulated, and then analysed, several to a job; long runs are
 started first.  Every decision here is a pure function of the plans (replicate.plan) and their cache
 keys, made once by :func:`layout`: its :class:`Layout` names, per rule, the cache keys that rule
-makes, and the rule files (``workflow/rules/jobs.smk`` and those it feeds) only read its attributes.
+makes, and the rule files read it from the workflow's plan (replicate.workflow_plan) only.
 Snakemake's own ``group:`` does not do this: it bundles jobs for a cluster submission, but each
 grouped job still starts its own Python process (the cost batching removes).
 
@@ -275,7 +275,7 @@ def layout(
     screening_groups: list,
     dt_values=(),
 ) -> Layout:
-    """The workflow's job layout, from what ``workflow/rules/common.smk`` resolves: ``plans`` (root ->
+    """The workflow's job layout, from what ``replicate.workflow_plan.build`` resolves: ``plans`` (root ->
     plan, replicate.plan), ``active`` (the root the targets build) and ``default_root`` (results/,
     whose plan holds the sensitivity study), ``targets`` (the figure targets, in the registry's
     order), ``simkey`` / ``anakey`` (root -> run -> simulation / analysis key), ``specs`` (simulation

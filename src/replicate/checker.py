@@ -7,7 +7,7 @@ is built from three floors: replicate.config's schema machinery and core checks 
 replicate.figures, .sensitivity and .readings), and the declared scenarios' overlays
 (:func:`scenario_errors`).  The schema is workflow/schemas/config.schema.yaml with every figure's
 ``targets.<name>`` entry taken from its module's ``CONFIG_SCHEMA`` (:func:`schema`): one place per
-figure.  :func:`resolve_all` adds the scenarios and the plans (what ``workflow/rules/common.smk``
+figure.  :func:`resolve_all` adds the scenarios and the plans (what ``replicate.workflow_plan.build``
 calls); :func:`main` is ``python -m replicate.checker``.  This module is the top floor of the check:
 it imports the features, nothing imports it but the workflow, the tools and the tests.
 """
@@ -148,7 +148,7 @@ class Resolution(scenarios.Scenarios):
 
 
 def resolve_all(raw: dict, base: dict) -> Resolution:
-    """Every parse-time check of the workflow, in one place: what ``workflow/rules/common.smk`` runs
+    """Every parse-time check of the workflow, in one place: what ``replicate.workflow_plan.build`` runs
     before any rule is defined, and what ``python -m replicate.checker`` runs (so the two agree).
 
     ``raw`` is Snakemake's merged config (``config.yaml`` + ``--configfile`` + ``--config``),

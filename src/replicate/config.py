@@ -1,7 +1,7 @@
 """Configuration, the ground floor of its check: the schema machinery and the checks of the core sections.
 
 Read and validate a config with :func:`replicate.checker.load` (the whole check, what the workflow runs
-once at parse time in ``workflow/rules/common.smk``).  This module holds what that check is built from
+once at parse time in ``replicate.workflow_plan.build``).  This module holds what that check is built from
 and imports nothing above the ground floor (base, choices, geometry): the JSON schema's validator with
 defaults filled in (``workflow/schemas/config.schema.yaml``; each figure's ``targets.<name>`` entry is
 its own module's, added by the checker), finiteness, the size bound, the readings search's derived

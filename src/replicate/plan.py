@@ -1,6 +1,6 @@
 """The experiment plan: every simulation the figure targets and the sensitivity study need.
 
-Built once at parse time from the validated config (``workflow/rules/common.smk``).  Targets add
+Built once at parse time from the validated config (``replicate.workflow_plan.build``).  Targets add
 generated runs (the fig5 Pe sweep, the fig4e radii, the fig2d chamber sizes, the fig7 trajectories)
 through their figure modules' ``runs`` (``replicate.figures``).  A generated run whose *physics*
 (chamber and model) equals that of a named one, or of one generated earlier, with frames at least

@@ -110,7 +110,7 @@ def sources(*files) -> list[str]:
     """Every source file of this package that ``files`` (scripts or modules) import, transitively.
 
     A rule lists these as inputs, so a change to any module its script uses reruns it, and only
-    those (``workflow/rules/common.smk``).
+    those (``replicate.workflow_plan.WorkflowPlan.sources``).
     """
     return sorted({str(p) for f in files for p in _closure(Path(f).resolve())})
 

@@ -1,7 +1,7 @@
 """Running one simulation shard: the kernel on one random stream, its frames written atomically.
 
 Kept apart from the file I/O (replicate.simio), so that a rule that only reads and writes files
-(a plot, a fit) does not depend on the kernel's source (workflow/rules/common.smk derives rule
+(a plot, a fit) does not depend on the kernel's source (replicate.workflow_plan derives rule
 inputs from imports).
 """
 from __future__ import annotations

@@ -1,7 +1,7 @@
 rule analyse_experiment:
     input:
-        shards=lambda w: shards_of_key(ANALYSES[w.akey]["sim"]),
-        src=ANALYSIS_SRC,
+        shards=lambda w: P.shards_of_key(P.analyses[w.akey]["sim"]),
+        src=P.sources("analyse.py"),
     output:
         "results/analysis/{akey}.npz",
     log:
@@ -9,23 +9,23 @@ rule analyse_experiment:
     benchmark:
         "results/benchmarks/analyse/{akey}.tsv"
     wildcard_constraints:
-        akey=r"[^/]+",  # any key: a batch rule's outputs are its own (jobs.smk)
+        akey=r"[^/]+",  # any key: a batch rule's outputs are its own (replicate.batching)
     params:
-        spec=lambda w: ANALYSES[w.akey]["spec"],
-        analysis=lambda w: ANALYSES[w.akey]["analysis"],
+        spec=lambda w: P.analyses[w.akey]["spec"],
+        analysis=lambda w: P.analyses[w.akey]["analysis"],
     script:
         "../scripts/analyse.py"
 
 
-# the analysed runs of one simulation batch in one job (replicate.batching: LAYOUT.analysis_batches)
-for _batch, _exps in LAYOUT.analysis_batches.items():
+# the analysed runs of one simulation batch in one job (replicate.batching: P.layout.analysis_batches)
+for _batch, _exps in P.layout.analysis_batches.items():
 
     rule:
         name:
             f"analyse_batch_{_batch}"
         input:
-            shards=[f for a in _exps for f in shards_of_key(ANALYSES[a]["sim"])],
-            src=ANALYSIS_BATCH_SRC,
+            shards=[f for a in _exps for f in P.shards_of_key(P.analyses[a]["sim"])],
+            src=P.sources("analyse_batch.py"),
         output:
             ["results/analysis/{}.npz".format(a) for a in _exps],
         log:
@@ -33,9 +33,9 @@ for _batch, _exps in LAYOUT.analysis_batches.items():
         benchmark:
             f"results/benchmarks/analyse/batch_{_batch}.tsv"
         params:
-            specs=[ANALYSES[a]["spec"] for a in _exps],
-            analyses=[ANALYSES[a]["analysis"] for a in _exps],
-            shards=[shards_of_key(ANALYSES[a]["sim"]) for a in _exps],
+            specs=[P.analyses[a]["spec"] for a in _exps],
+            analyses=[P.analyses[a]["analysis"] for a in _exps],
+            shards=[P.shards_of_key(P.analyses[a]["sim"]) for a in _exps],
         script:
             "../scripts/analyse_batch.py"
 
@@ -51,18 +51,18 @@ rule measure_target:
     benchmark:
         "{root}/benchmarks/measure/{target}.tsv"
     wildcard_constraints:
-        target="|".join(TARGETS),
-        root=ROOT_RE,
+        target="|".join(P.targets),
+        root=P.root_re,
     # one param per part (workflow/scripts/measure.py's PARTS), so that "Params have changed" shows the part that
     # changed, not the whole dict (issue 52: a d_c override printed 15 kB of every run's spec)
     params:
         target=lambda w: w.target,
-        target_config=lambda w: measure_params(w.target, w.root)["target_config"],
-        analysis=lambda w: measure_params(w.target, w.root)["analysis"],
-        model=lambda w: measure_params(w.target, w.root)["model"],
-        roles=lambda w: measure_params(w.target, w.root)["roles"],
-        experiments=lambda w: measure_params(w.target, w.root)["experiments"],
-        analysed=lambda w: measure_params(w.target, w.root)["analysed"],
-        framed=lambda w: measure_params(w.target, w.root)["framed"],
+        target_config=lambda w: P.measure_params(w.target, w.root)["target_config"],
+        analysis=lambda w: P.measure_params(w.target, w.root)["analysis"],
+        model=lambda w: P.measure_params(w.target, w.root)["model"],
+        roles=lambda w: P.measure_params(w.target, w.root)["roles"],
+        experiments=lambda w: P.measure_params(w.target, w.root)["experiments"],
+        analysed=lambda w: P.measure_params(w.target, w.root)["analysed"],
+        framed=lambda w: P.measure_params(w.target, w.root)["framed"],
     script:
         "../scripts/measure.py"

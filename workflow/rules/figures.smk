@@ -2,7 +2,7 @@ rule plot_target:
     input:
         plotdata="{root}/plotdata/{target}.npz",
         metrics="{root}/metrics/{target}.json",
-        src=lambda w: PLOT_SRC[w.target],
+        src=lambda w: P.plot_src(w.target),
     output:
         png=report("{root}/figures/{target}.png", caption="../report/figure.rst", category="Figures"),
         pdf="{root}/figures/{target}.pdf",
@@ -11,10 +11,10 @@ rule plot_target:
     benchmark:
         "{root}/benchmarks/plot/{target}.tsv"
     wildcard_constraints:
-        target="|".join(TARGETS),
-        root=ROOT_RE,
+        target="|".join(P.targets),
+        root=P.root_re,
     params:
-        caption=lambda w: CAPTIONS[w.root][w.target],
+        caption=lambda w: P.captions[w.root][w.target],
         part="main",
     script:
         "../scripts/plot.py"
@@ -25,7 +25,7 @@ rule plot_supplement:
     input:
         plotdata="{root}/plotdata/{target}.npz",
         metrics="{root}/metrics/{target}.json",
-        src=lambda w: PLOT_SRC[w.target],
+        src=lambda w: P.plot_src(w.target),
     output:
         png="{root}/figures/{target}_si.png",
         pdf="{root}/figures/{target}_si.pdf",
@@ -34,10 +34,10 @@ rule plot_supplement:
     benchmark:
         "{root}/benchmarks/plot/{target}_si.tsv"
     wildcard_constraints:
-        target="|".join(t for t in TARGETS if figures.REGISTRY[t].SUPPLEMENT) or "(?!)",
-        root=ROOT_RE,
+        target=P.supplement_re,
+        root=P.root_re,
     params:
-        caption=lambda w: CAPTIONS[w.root][w.target],
+        caption=lambda w: P.captions[w.root][w.target],
         part="supplement",
     script:
         "../scripts/plot.py"

@@ -5,20 +5,20 @@ rule render_movies:
     input:
         plotdata="{root}/plotdata/movies.npz",
         metrics="{root}/metrics/movies.json",
-        src=MOVIE_SRC,
+        src=P.movie_src(),
     output:
-        mp4=expand("{root}/movies/{movie}.mp4", movie=MOVIES, allow_missing=True),
-        poster=expand("{root}/movies/{movie}.png", movie=MOVIES, allow_missing=True),
-        meta=expand("{root}/movies/{movie}.json", movie=MOVIES, allow_missing=True),
+        mp4=expand("{root}/movies/{movie}.mp4", movie=P.movies, allow_missing=True),
+        poster=expand("{root}/movies/{movie}.png", movie=P.movies, allow_missing=True),
+        meta=expand("{root}/movies/{movie}.json", movie=P.movies, allow_missing=True),
     log:
         "{root}/logs/movies/render.log",
     benchmark:
         "{root}/benchmarks/movies/render.tsv"
     wildcard_constraints:
-        root=ROOT_RE,
+        root=P.root_re,
     priority: 5  # ~20 s in one job: started as soon as its frames exist, not left for the end
     params:
-        movies=MOVIES,
-        fps=lambda w: CFGS[w.root]["targets"]["movies"]["fps"],
+        movies=P.movies,
+        fps=lambda w: P.cfgs[w.root]["targets"]["movies"]["fps"],
     script:
         "../scripts/render_movie.py"

@@ -8,36 +8,19 @@
 # checkpoint (readings_calibrated), which plans the refinement: per cell, runs simulated by
 # simulate_rod and one job evaluating its calibrated readings (readings_refine).  A last checkpoint
 # (readings_refine_more) gives the cells with an evaluation short of the statistics a second round of
-# rods (readings_refine2, on both rounds' rods).  Runs planned by a checkpoint are registered when it
-# has run: also at parse time, for the jobs of a cluster, once its output exists.
-READINGS_CALIBRATED = "results/readings/calibrated.json"
-# what the record_check rule reruns after (replicate.readings.record.build_files: the record's build fingerprint)
-RECORD_BUILD_FILES = [str(f) for f in rrecord.build_files()]
-READINGS_SHARDS = [readings_register({e: s for runs in g["runs"] for e, s in runs.items()}) for g in READINGS_GROUPS]
-READINGS_TOPUP = "results/readings/topup.json"
-READINGS_MORE = "results/readings/refine_more.json"
-READINGS_GROUP = {g["name"]: g for g in READINGS_GROUPS}
-READINGS_SCREENS = [f"results/readings/screen/{g['name']}.json" for g in READINGS_GROUPS]
-READINGS_FINAL = [f"results/readings/screen/final/{g['name']}.json" for g in READINGS_GROUPS]
-READINGS_SRC = sources("readings_refine.py")
-READINGS_SCREEN_SRC = sources("readings_screen.py")
+# rods (readings_refine2, on both rounds' rods).  A run planned by a checkpoint is found by its key in
+# the checkpoint's output (replicate.workflow_plan.WorkflowPlan.spec_of): nothing is registered.
 
-
-# a cluster job parses the workflow again: the runs its checkpoints planned (replicate.batching)
-for _runs in batching.checkpoint_runs([(READINGS_TOPUP, "topup"), (READINGS_CALIBRATED, "plan"), (READINGS_MORE, "plan")]):
-    readings_register(_runs)
-
-
-for _i, _g in enumerate(READINGS_GROUPS):
-    _files = READINGS_SHARDS[_i]
-    _specs = {e: s for runs in _g["runs"] for e, s in runs.items()}
+for _i, _g in enumerate(P.readings_groups):
+    _specs = P.group_runs(_g)
+    _files = P.shard_files(_specs)
 
     rule:
         name:
             f"readings_simulate_{_g['name']}"
         input:
             compiled="results/.kernels_compiled",
-            src=SIM_BATCH_SRC,
+            src=P.sources("simulate_batch.py"),
         output:
             [f for e in _specs for f in _files[e]],
         log:
@@ -46,7 +29,7 @@ for _i, _g in enumerate(READINGS_GROUPS):
             f"results/benchmarks/readings/simulate_{_g['name']}.tsv"
         priority: 5
         resources:
-            runtime=LAYOUT.readings_runtime[_g["name"]],
+            runtime=P.layout.readings_runtime[_g["name"]],
         params:
             specs=list(_specs.values()),
             shards=[_files[e] for e in _specs],
@@ -58,10 +41,10 @@ for _i, _g in enumerate(READINGS_GROUPS):
             f"readings_screen_{_g['name']}"
         input:
             shards=[f for e in _specs for f in _files[e]],
-            src=READINGS_SCREEN_SRC,
+            src=P.sources("readings_screen.py"),
         output:
-            rows=READINGS_SCREENS[_i],
-            stays=READINGS_SCREENS[_i].replace(".json", ".stays.npz"),
+            rows=P.readings_screens()[_i],
+            stays=P.readings_screens()[_i].replace(".json", ".stays.npz"),
         log:
             f"results/logs/readings/screen_{_g['name']}.log",
         benchmark:
@@ -72,7 +55,7 @@ for _i, _g in enumerate(READINGS_GROUPS):
             runtime=60,
             mem_mb=3072,
         params:
-            cfg=READINGS_CFG,
+            cfg=P.readings_cfg,
             group=_g,
             shards=_files,
         script:
@@ -82,14 +65,14 @@ for _i, _g in enumerate(READINGS_GROUPS):
 checkpoint readings_topup:
     """The cells with a reading above screening.max_rel_se and their top-up runs (replicate.readings.topup_plan)."""
     input:
-        screens=READINGS_SCREENS,
-        src=READINGS_SCREEN_SRC,
+        screens=P.readings_screens(),
+        src=P.sources("readings_screen.py"),
     output:
-        READINGS_TOPUP,
+        workflow_plan.TOPUP,
     log:
         "results/logs/readings/topup.log",
     params:
-        cfg=READINGS_CFG,
+        cfg=P.readings_cfg,
     script:
         "../scripts/readings_topup.py"
 
@@ -98,9 +81,9 @@ rule readings_rescreen:
     input:
         rows="results/readings/screen/{g}.json",
         stays="results/readings/screen/{g}.stays.npz",
-        plan=READINGS_TOPUP,
-        shards=lambda w: sorted(f for fs in readings_register({t["run"]: t["spec"] for t in readings_topups(w.g)}).values() for f in fs),
-        src=READINGS_SCREEN_SRC,
+        plan=workflow_plan.TOPUP,
+        shards=lambda w: sorted(f for fs in readings_topup_shards(w.g).values() for f in fs),
+        src=P.sources("readings_screen.py"),
     output:
         "results/readings/screen/final/{g}.json",
     log:
@@ -108,12 +91,12 @@ rule readings_rescreen:
     benchmark:
         "results/benchmarks/readings/rescreen_{g}.tsv"
     wildcard_constraints:
-        g="|".join(re.escape(g) for g in READINGS_GROUP),
+        g=P.readings_groups_re,
     params:
-        cfg=READINGS_CFG,
-        group=lambda w: READINGS_GROUP[w.g],
+        cfg=P.readings_cfg,
+        group=lambda w: P.readings_groups_by_name[w.g],
         topups=lambda w: readings_topups(w.g),
-        shards=lambda w: readings_register({t["run"]: t["spec"] for t in readings_topups(w.g)}),
+        shards=lambda w: readings_topup_shards(w.g),
     script:
         "../scripts/readings_rescreen.py"
 
@@ -121,23 +104,23 @@ rule readings_rescreen:
 checkpoint readings_calibrated:
     """Every reading calibrated in any screening, by cell: the refinement's plan (replicate.readings.refinement_plan)."""
     input:
-        screens=READINGS_FINAL,
-        src=READINGS_SRC,
+        screens=P.readings_screens(final=True),
+        src=P.sources("readings_refine.py"),
     output:
-        READINGS_CALIBRATED,
+        workflow_plan.CALIBRATED,
     log:
         "results/logs/readings/calibrated.log",
     params:
-        cfg=READINGS_CFG,
+        cfg=P.readings_cfg,
     script:
         "../scripts/readings_calibrated.py"
 
 
 rule readings_refine:
     input:
-        plan=READINGS_CALIBRATED,
-        shards=lambda w: sorted(f for fs in readings_register(readings_plan()[int(w.c)]["runs"]["specs"]).values() for f in fs),
-        src=READINGS_SRC,
+        plan=workflow_plan.CALIBRATED,
+        shards=lambda w: sorted(f for fs in P.shard_files(readings_plan()[int(w.c)]["runs"]["specs"]).values() for f in fs),
+        src=P.sources("readings_refine.py"),
     output:
         "results/readings/refined/cell{c}.json",
     log:
@@ -147,9 +130,9 @@ rule readings_refine:
     wildcard_constraints:
         c=r"\d+",
     params:
-        cfg=READINGS_CFG,
+        cfg=P.readings_cfg,
         cell=lambda w: readings_plan()[int(w.c)],
-        shards=lambda w: readings_register(readings_plan()[int(w.c)]["runs"]["specs"]),
+        shards=lambda w: P.shard_files(readings_plan()[int(w.c)]["runs"]["specs"]),
     script:
         "../scripts/readings_refine.py"
 
@@ -157,25 +140,25 @@ rule readings_refine:
 checkpoint readings_refine_more:
     """The refined cells with an evaluation short of the statistics and their second round's runs (replicate.readings.refine_more_plan)."""
     input:
-        plan=READINGS_CALIBRATED,
+        plan=workflow_plan.CALIBRATED,
         refined=lambda w: [f"results/readings/refined/cell{c}.json" for c in range(len(readings_plan()))],
-        src=READINGS_SRC,
+        src=P.sources("readings_refine.py"),
     output:
-        READINGS_MORE,
+        workflow_plan.MORE,
     log:
         "results/logs/readings/refine_more.log",
     params:
-        cfg=READINGS_CFG,
+        cfg=P.readings_cfg,
     script:
         "../scripts/readings_refine_more.py"
 
 
 rule readings_refine2:
     input:
-        plan=READINGS_CALIBRATED,
-        more=READINGS_MORE,
+        plan=workflow_plan.CALIBRATED,
+        more=workflow_plan.MORE,
         shards=lambda w: sorted(f for fs in readings_round2(int(w.c))["shards"].values() for f in fs),
-        src=READINGS_SRC,
+        src=P.sources("readings_refine.py"),
     output:
         "results/readings/refined2/cell{c}.json",
     log:
@@ -185,7 +168,7 @@ rule readings_refine2:
     wildcard_constraints:
         c=r"\d+",
     params:
-        cfg=READINGS_CFG,
+        cfg=P.readings_cfg,
         cell=lambda w: readings_round2(int(w.c))["cell"],
         shards=lambda w: readings_round2(int(w.c))["shards"],
     script:
@@ -197,7 +180,7 @@ rule coarse_step:
     the readings search's record."""
     input:
         compiled="results/.kernels_compiled",
-        src=sources("coarse_step.py", figures.STUDIES["coarse_step"].drawing_file()),
+        src=P.study_src("coarse_step.py", "coarse_step"),
     output:
         metrics="results/readings/coarse_step.json",
         png="results/figures/coarse_step.png",
@@ -209,7 +192,7 @@ rule coarse_step:
     threads: 2  # the (reading, dt) pairs in two processes: the same numbers with one (replicate.coarse_step)
     params:
         # what the scan reads of the config (replicate.coarse_step.Scan.from_config): a change reruns it
-        cfg=rcoarse.Scan.config_part(CFG),
+        cfg=P.coarse_step_config(),
     script:
         "../scripts/coarse_step.py"
 
@@ -220,8 +203,8 @@ rule record_check:
     where identical, let the article take it for this checkout, with nothing to commit.  An input of the
     article; quick where the record is fresh, the configuration is not config.yaml's or the tree is dirty."""
     input:
-        record=str(BASE / "workflow" / "records" / "readings.json"),
-        src=RECORD_BUILD_FILES,
+        record=str(P.base / "workflow" / "records" / "readings.json"),
+        src=workflow_plan.record_build_files(),
     output:
         "results/readings/record_check.json",
     log:
@@ -232,9 +215,9 @@ rule record_check:
     resources:
         runtime=30,  # minutes, for a cluster: the reruns took 4-6 min on 2 cores (docs/performance.md)
     params:
-        cfg=CFG,  # the whole configuration: the record's family part is fingerprinted by all of it
+        cfg=P.cfg,  # the whole configuration: the record's family part is fingerprinted by all of it
         # what the check's outcome depends on beyond its inputs' contents: a commit of the same files reruns it
-        state=lambda w: {"fingerprints": rrecord.fingerprints(CFG), "uncommitted": rrecord.uncommitted()},
+        state=lambda w: P.record_state(),
     script:
         "../scripts/record_check.py"
 
@@ -242,10 +225,10 @@ rule record_check:
 rule readings:
     input:
         coarse_step="results/readings/coarse_step.json",
-        screens=READINGS_FINAL,
-        plan=READINGS_CALIBRATED,
+        screens=P.readings_screens(final=True),
+        plan=workflow_plan.CALIBRATED,
         refined=lambda w: readings_refined(),
-        src=sources("readings.py", figures.STUDIES["readings"].drawing_file()),
+        src=P.study_src("readings.py", "readings"),
     output:
         csv="results/readings/table.csv",
         refined="results/readings/refined.csv",
@@ -259,7 +242,7 @@ rule readings:
     benchmark:
         "results/benchmarks/readings/summary.tsv"
     params:
-        cfg=dict(READINGS_CFG, coarse_step=CFG["coarse_step"]),  # (the record's config hash covers the scan's)
+        cfg=dict(P.readings_cfg, coarse_step=P.cfg["coarse_step"]),  # (the record's config hash covers the scan's)
         benchmarks="results/benchmarks/readings",
     script:
         "../scripts/readings.py"

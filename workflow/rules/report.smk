@@ -1,8 +1,8 @@
 rule scorecard:
     """The scorecard of the active root (results/, or a scenario's folder under --config scenario=NAME)."""
     input:
-        f"{ACTIVE}/scorecard.csv",
-        f"{ACTIVE}/scorecard.md",
+        f"{P.active}/scorecard.csv",
+        f"{P.active}/scorecard.md",
 
 
 rule scorecard_table:
@@ -11,11 +11,11 @@ rule scorecard_table:
     (compare_scenarios), a column per named scenario from that scenario's own build.  A target outside
     all_figures is read once it has been built (its beyond-the-paper rows say how to build it until then)."""
     input:
-        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in FIGURE_TARGETS + optional_built(w.root)],
-        claims=str(BASE / "workflow" / "paper_values.yaml"),
-        protocols=lambda w: (expand("results/sensitivity/points/{variant}.json", variant=LAYOUT.sens_protocols) if w.root == DEFAULT_ROOT else []),
-        scenarios=lambda w: [f"{r}/metrics/{t}.json" for r in scenario_roots_built(w.root) for t in FIGURE_TARGETS],
-        src=sources("scorecard.py"),
+        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in P.figure_targets + P.optional_built(w.root)],
+        claims=str(P.base / "workflow" / "paper_values.yaml"),
+        protocols=lambda w: (expand("results/sensitivity/points/{variant}.json", variant=P.layout.sens_protocols) if w.root == P.default_root else []),
+        scenarios=lambda w: [f"{r}/metrics/{t}.json" for r in P.scenario_roots_built(w.root) for t in P.figure_targets],
+        src=P.sources("scorecard.py"),
     output:
         csv="{root}/scorecard.csv",
         md="{root}/scorecard.md",
@@ -24,29 +24,29 @@ rule scorecard_table:
     benchmark:
         "{root}/benchmarks/scorecard.tsv"
     wildcard_constraints:
-        root=ROOT_RE,
+        root=P.root_re,
     params:
-        reading=lambda w: reading(w.root),
-        scenarios=lambda w: {SCENARIO_OF[r]: [f"{r}/metrics/{t}.json" for t in FIGURE_TARGETS] for r in scenario_roots_built(w.root)},
+        reading=lambda w: P.reading(w.root),
+        scenarios=lambda w: {P.scenario_of[r]: [f"{r}/metrics/{t}.json" for t in P.figure_targets] for r in P.scenario_roots_built(w.root)},
     script:
         "../scripts/scorecard.py"
 
 
 rule report_section:
     input:
-        notebook=str(BASE / "notebooks" / "{section}.py"),
-        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in REPORT_SECTIONS[w.section]],
+        notebook=str(P.base / "notebooks" / "{section}.py"),
+        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in P.report_sections[w.section]],
         figures=lambda w: [
             f"{w.root}/figures/{t}{x}.png"
-            for t in REPORT_SECTIONS[w.section]
+            for t in P.report_sections[w.section]
             for x in ("", "_si")
-            if not x or (t in figures.REGISTRY and figures.REGISTRY[t].SUPPLEMENT)
+            if not x or P.has_supplement(t)
         ],
         scorecard="{root}/scorecard.csv",
         scorecard_md="{root}/scorecard.md",
-        src=lambda w: sorted(set(provenance.sources(BASE / "notebooks" / f"{w.section}.py")) | set(REPORT_SRC)),
+        src=lambda w: P.notebook_src(w.section),
         extra=lambda w: (["results/sensitivity/ranking.md", "results/figures/sensitivity_dt.png"] if w.section == "sensitivity" else [])
-        + [f for t in REPORT_SECTIONS[w.section] for f in target_extra_outputs(t, w.root)],
+        + [f for t in P.report_sections[w.section] for f in P.target_extra_outputs(t, w.root)],
     output:
         ipynb="{root}/reports/{section}.ipynb",
         html="{root}/reports/{section}.html",
@@ -55,10 +55,10 @@ rule report_section:
     benchmark:
         "{root}/benchmarks/report/{section}.tsv"
     wildcard_constraints:
-        section="|".join(REPORT_SECTIONS),
-        root=ROOT_RE,
+        section="|".join(P.report_sections),
+        root=P.root_re,
     params:
-        targets=lambda w: ",".join(REPORT_SECTIONS[w.section]),
+        targets=lambda w: ",".join(P.report_sections[w.section]),
         root=lambda w: str(Path(w.root).resolve()),
     script:
         "../scripts/report_section.py"
@@ -66,14 +66,14 @@ rule report_section:
 
 rule report_index:
     input:
-        html=lambda w: [f"{w.root}/reports/{s}.html" for s in sections_of(w.root)],
+        html=lambda w: [f"{w.root}/reports/{s}.html" for s in P.sections_of(w.root)],
         scorecard="{root}/scorecard.md",
         scorecard_csv="{root}/scorecard.csv",
-        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in FIGURE_TARGETS],
-        movies=lambda w: [f for t in FIGURE_TARGETS for f in target_extra_outputs(t, w.root)],
+        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in P.figure_targets],
+        movies=lambda w: [f for t in P.figure_targets for f in P.target_extra_outputs(t, w.root)],
         article="{root}/reports/article.md",  # its abstract heads the page (issue 49)
         questions="{root}/reports/questions.html",  # linked from the page
-        src=sources("report_index.py"),
+        src=P.sources("report_index.py"),
     output:
         "{root}/reports/index.html",
     log:
@@ -81,21 +81,17 @@ rule report_index:
     benchmark:
         "{root}/benchmarks/report/index.tsv"
     wildcard_constraints:
-        root=ROOT_RE,
+        root=P.root_re,
     params:
-        sections=lambda w: sections_of(w.root),
-        captions=lambda w: CAPTIONS[w.root],
-        reading=lambda w: reading(w.root),
+        sections=lambda w: P.sections_of(w.root),
+        captions=lambda w: P.captions[w.root],
+        reading=lambda w: P.reading(w.root),
         # the scenarios built so far (their scorecards, read when this page is written; not inputs:
         # building a scenario does not rebuild results/'s page, the next build of it lists it)
-        scenarios=lambda w: f"{DEFAULT_ROOT}/scenarios" if w.root == DEFAULT_ROOT else "",
+        scenarios=lambda w: f"{P.default_root}/scenarios" if w.root == P.default_root else "",
     script:
         "../scripts/report_index.py"
 
-
-#: the readings search's record (replicate.readings.record): the live one where `snakemake readings` has
-#: built it, and the committed one; the article reads whichever is fresh (results/'s article only)
-READINGS_RECORDS = ["results/readings/record.json", str(BASE / "workflow" / "records" / "readings.json")]
 
 
 rule article:
@@ -103,16 +99,16 @@ rule article:
     questions for the authors (the PDF is rule article_pdf's, so that a failed typesetting loses none of these)."""
     input:
         scorecard="{root}/scorecard.csv",
-        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in FIGURE_TARGETS],
-        sensitivity=lambda w: ["results/metrics/sensitivity.json"] if w.root == DEFAULT_ROOT else [],
-        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in FIGURE_TARGETS],
-        templates=sorted(str(f) for f in (BASE / "workflow" / "article").glob("*.j2")),
-        config=str(BASE / "config.yaml"),  # the choices' reasons are its comments (replicate.rescience)
-        records=lambda w: [f for f in READINGS_RECORDS if w.root == DEFAULT_ROOT and os.path.exists(f)],
+        metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in P.figure_targets],
+        sensitivity=lambda w: ["results/metrics/sensitivity.json"] if w.root == P.default_root else [],
+        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in P.figure_targets],
+        templates=sorted(str(f) for f in (P.base / "workflow" / "article").glob("*.j2")),
+        config=str(P.base / "config.yaml"),  # the choices' reasons are its comments (replicate.rescience)
+        records=lambda w: [f for f in P.readings_records if w.root == P.default_root and os.path.exists(f)],
         # the build's own check of the committed record (rule record_check): what lets the article take it
         # after a change that kept its numbers, with no hand step (replicate.readings.record.choose)
-        record_check=lambda w: ["results/readings/record_check.json"] if w.root == DEFAULT_ROOT else [],
-        src=sources("article.py"),
+        record_check=lambda w: ["results/readings/record_check.json"] if w.root == P.default_root else [],
+        src=P.sources("article.py"),
     output:
         md="{root}/reports/article.md",
         html="{root}/reports/article.html",
@@ -123,13 +119,13 @@ rule article:
     benchmark:
         "{root}/benchmarks/report/article.tsv"
     wildcard_constraints:
-        root=ROOT_RE,
+        root=P.root_re,
     params:
         root=lambda w: w.root,
         # the whole config: the record's family part is fingerprinted by all of it (replicate.readings.record)
-        cfg=lambda w: CFGS[w.root],
-        targets=FIGURE_TARGETS,
-        with_readings=lambda w: w.root == DEFAULT_ROOT,
+        cfg=lambda w: P.cfgs[w.root],
+        targets=P.figure_targets,
+        with_readings=lambda w: w.root == P.default_root,
     script:
         "../scripts/article.py"
 
@@ -138,8 +134,8 @@ rule article_pdf:
     """The article's PDF (replicate.typeset, the typst wheel) from its Markdown and the figures it shows."""
     input:
         md="{root}/reports/article.md",
-        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in FIGURE_TARGETS],
-        src=sources("article_pdf.py"),
+        figures=lambda w: [f"{w.root}/figures/{t}.png" for t in P.figure_targets],
+        src=P.sources("article_pdf.py"),
     output:
         pdf="{root}/reports/article.pdf",
         typ="{root}/reports/article.typ",
@@ -148,7 +144,7 @@ rule article_pdf:
     benchmark:
         "{root}/benchmarks/report/article_pdf.tsv"
     wildcard_constraints:
-        root=ROOT_RE,
+        root=P.root_re,
     params:
         root=lambda w: w.root,
     script:
@@ -159,7 +155,7 @@ rule scenario_overrides:
     """What a scenario's folder was built from (issue 52): its leaves that differ from config.yaml, as an override
     file (build it again: --configfile results/scenarios/NAME/overrides.yaml --config scenario=NAME)."""
     input:
-        src=sources("scenario_overrides.py"),
+        src=P.sources("scenario_overrides.py"),
     output:
         "{root}/overrides.yaml",
     log:
@@ -167,9 +163,9 @@ rule scenario_overrides:
     benchmark:
         "{root}/benchmarks/report/overrides.tsv"
     wildcard_constraints:
-        root="|".join(re.escape(r) for r in ROOTS if r != DEFAULT_ROOT) or "(?!)",
+        root=P.scenario_roots_re,
     params:
-        overrides=lambda w: rscen.overrides_of(CFGS[DEFAULT_ROOT], CFGS[w.root]),
-        layers=lambda w: "; ".join(SCEN.announced) if w.root == ACTIVE else f"declared scenario {SCENARIO_OF[w.root]}",
+        overrides=lambda w: P.overrides_of(w.root),
+        layers=lambda w: "; ".join(P.scen.announced) if w.root == P.active else f"declared scenario {P.scenario_of[w.root]}",
     script:
         "../scripts/scenario_overrides.py"

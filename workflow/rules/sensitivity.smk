@@ -1,18 +1,16 @@
 # The sensitivity study (results/'s only): its runs, analyses, groups and batches are the layout's
-# (replicate.batching: LAYOUT.sens_*)
-SENS_SRC = sources("sensitivity_point.py")
-SENS_SUMMARY_SRC = sources("sensitivity.py", figures.STUDIES["sensitivity"].drawing_file()) + [str(SCRIPTS / "matplotlibrc")]
+# (replicate.batching: P.layout.sens_*)
 
 
-# the study's analyses that no target uses, in groups (LAYOUT.sens_analysis_groups)
-for _group, _akeys in LAYOUT.sens_analysis_groups.items():
+# the study's analyses that no target uses, in groups (P.layout.sens_analysis_groups)
+for _group, _akeys in P.layout.sens_analysis_groups.items():
 
     rule:
         name:
             f"analyse_{_group}"
         input:
-            shards=sorted({f for a in _akeys for f in shards_of_key(ANALYSES[a]["sim"])}),
-            src=ANALYSIS_BATCH_SRC,
+            shards=sorted({f for a in _akeys for f in P.shards_of_key(P.analyses[a]["sim"])}),
+            src=P.sources("analyse_batch.py"),
         output:
             [f"results/analysis/{a}.npz" for a in _akeys],
         log:
@@ -21,14 +19,14 @@ for _group, _akeys in LAYOUT.sens_analysis_groups.items():
             f"results/benchmarks/analyse/{_group}.tsv"
         priority: 5
         params:
-            specs=[ANALYSES[a]["spec"] for a in _akeys],
-            analyses=[ANALYSES[a]["analysis"] for a in _akeys],
-            shards=[shards_of_key(ANALYSES[a]["sim"]) for a in _akeys],
+            specs=[P.analyses[a]["spec"] for a in _akeys],
+            analyses=[P.analyses[a]["analysis"] for a in _akeys],
+            shards=[P.shards_of_key(P.analyses[a]["sim"]) for a in _akeys],
         script:
             "../scripts/analyse_batch.py"
 
 
-for _batch, _variants in LAYOUT.sens_batches.items():
+for _batch, _variants in P.layout.sens_batches.items():
 
     rule:
         """Points of several variants in one job: the numbers of each from the analyses of its runs
@@ -37,8 +35,8 @@ for _batch, _variants in LAYOUT.sens_batches.items():
         name:
             f"sensitivity_{_batch}"
         input:
-            analyses=list(LAYOUT.sens_batch_analyses[_batch]),
-            src=SENS_SRC,
+            analyses=list(P.layout.sens_batch_analyses[_batch]),
+            src=P.sources("sensitivity_point.py"),
         output:
             [f"results/sensitivity/points/{v}.json" for v in _variants],
         log:
@@ -47,15 +45,15 @@ for _batch, _variants in LAYOUT.sens_batches.items():
             f"results/benchmarks/sensitivity/{_batch}.tsv"
         priority: 5  # 6-20 s each: started as soon as their runs exist, not left for the end
         params:
-            points={v: LAYOUT.sens_points[v] for v in _variants},
+            points={v: P.layout.sens_points[v] for v in _variants},
         script:
             "../scripts/sensitivity_point.py"
 
 
 rule sensitivity:
     input:
-        points=expand("results/sensitivity/points/{variant}.json", variant=LAYOUT.sens_variants),
-        src=SENS_SUMMARY_SRC,
+        points=expand("results/sensitivity/points/{variant}.json", variant=P.layout.sens_variants),
+        src=P.study_src("sensitivity.py", "sensitivity", style=True),
     output:
         metrics="results/metrics/sensitivity.json",
         table="results/sensitivity/ranking.md",
@@ -66,8 +64,8 @@ rule sensitivity:
     benchmark:
         "results/benchmarks/sensitivity_summary.tsv"
     params:
-        dt_default=CFGS[DEFAULT_ROOT]["model"]["dt_s"],
-        finest=LAYOUT.sens_finest_dt,
+        dt_default=P.cfgs[P.default_root]["model"]["dt_s"],
+        finest=P.layout.sens_finest_dt,
     script:
         "../scripts/sensitivity.py"
 
@@ -75,8 +73,8 @@ rule sensitivity:
 rule sensitivity_dt:
     """The convergence-in-dt figure, beside the summary (the two figures take seconds each to draw)."""
     input:
-        points=expand("results/sensitivity/points/{variant}.json", variant=LAYOUT.sens_variants),
-        src=SENS_SUMMARY_SRC,
+        points=expand("results/sensitivity/points/{variant}.json", variant=P.layout.sens_variants),
+        src=P.study_src("sensitivity.py", "sensitivity", style=True),
     output:
         png="results/figures/sensitivity_dt.png",
         pdf="results/figures/sensitivity_dt.pdf",
@@ -85,7 +83,7 @@ rule sensitivity_dt:
     benchmark:
         "results/benchmarks/sensitivity_dt.tsv"
     params:
-        dt_default=CFGS[DEFAULT_ROOT]["model"]["dt_s"],
-        finest=LAYOUT.sens_finest_dt,
+        dt_default=P.cfgs[P.default_root]["model"]["dt_s"],
+        finest=P.layout.sens_finest_dt,
     script:
         "../scripts/sensitivity.py"

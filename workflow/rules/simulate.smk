@@ -1,6 +1,6 @@
 rule compile_kernels:
     input:
-        KERNEL_SRC,
+        P.sources("compile_kernels.py"),
     output:
         touch("results/.kernels_compiled"),
     log:
@@ -19,21 +19,20 @@ rule compile_kernels:
 # clone: fig5's batch started at 160 s, and all_figures ended 23 s later, one core mostly idle).
 # Which of them makes a shard (replicate.batching): simulate_rod's key matches any key, and a batch
 # rule below (or readings_simulate_*) makes its keys because Snakemake prefers a rule without
-# wildcards; simulate_rod_long's key is constrained to LAYOUT.long, an alternation of its keys (two
+# wildcards; simulate_rod_long's key is constrained to P.layout.long, an alternation of its keys (two
 # rules with wildcards and one output pattern are split by nothing else that keeps the rule names),
 # and the ruleorder gives it those over simulate_rod.
 ruleorder: simulate_rod_long > simulate_rod
 
 
-_LONG_KEYS = "(?:" + "|".join(re.escape(k) for k in LAYOUT.long) + ")" if LAYOUT.long else r"(?!)"
-for _name, _key, _priority in (("simulate_rod", r"[^/]+", 1), ("simulate_rod_long", _LONG_KEYS, 10)):
+for _name, _key, _priority in (("simulate_rod", r"[^/]+", 1), ("simulate_rod_long", P.long_keys_re, 10)):
 
     rule:
         name:
             _name
         input:
             compiled="results/.kernels_compiled",
-            src=SIM_SRC,
+            src=P.sources("simulate.py"),
         output:
             "results/sim/{key}/shard{shard}.npz",
         log:
@@ -45,33 +44,33 @@ for _name, _key, _priority in (("simulate_rod", r"[^/]+", 1), ("simulate_rod_lon
             key=_key,
         priority: _priority
         resources:
-            runtime=lambda w: batching.runtime_min([SPECS[w.key]], per_shard=True),
+            runtime=lambda w: P.sim_runtime(w.key),
         params:
-            spec=lambda w: SPECS[w.key],
+            spec=lambda w: P.spec_of(w.key),
         script:
             "../scripts/simulate.py"
 
 
-for _variant, _keys in LAYOUT.sim_batches.items():
+for _variant, _keys in P.layout.sim_batches.items():
 
     rule:
         name:
             f"simulate_batch_{_variant}"
         input:
             compiled="results/.kernels_compiled",
-            src=SIM_BATCH_SRC,
+            src=P.sources("simulate_batch.py"),
         output:
-            [f for k in _keys for f in shards_of_key(k)],
+            [f for k in _keys for f in P.shards_of_key(k)],
         log:
             f"results/logs/simulate/batch_{_variant}.log",
         benchmark:
             f"results/benchmarks/simulate/batch_{_variant}.tsv"
-        priority: LAYOUT.sim_batch_priority[_variant]
+        priority: P.layout.sim_batch_priority[_variant]
         resources:
-            runtime=LAYOUT.sim_batch_runtime[_variant],
+            runtime=P.layout.sim_batch_runtime[_variant],
         params:
-            specs=[SPECS[k] for k in _keys],
-            shards=[shards_of_key(k) for k in _keys],
+            specs=[P.spec_of(k) for k in _keys],
+            shards=[P.shards_of_key(k) for k in _keys],
         script:
             "../scripts/simulate_batch.py"
 
@@ -84,5 +83,5 @@ onstart:
     for _f in simio.remove_stale_parts("results") if os.path.isdir("results") else []:
         logger.info(f"removed {_f}, left by an interrupted write")
     # the shards' readable record of what their key stands for: one that says otherwise is rewritten
-    for _f in simio.refresh_spec_records(SPECS, "results/sim") if os.path.isdir("results/sim") else []:
+    for _f in simio.refresh_spec_records(P.all_specs(), "results/sim") if os.path.isdir("results/sim") else []:
         logger.warning(f"{_f} did not say what its key stands for: rewritten from the plan")

@@ -3,8 +3,8 @@ named after it, holding ``draw(data, metrics) -> matplotlib Figure``.
 
 The drawing is kept apart from the measurement (``replicate.figures.<target>.measure``) so that each
 rule's inputs are exactly the code it runs: restyling a panel reruns that figure's plot job only,
-never its measurement or a sensitivity point (``workflow/rules/common.smk``: ``PLOT_SRC`` and
-``MEASURE_SRC``; ``tests/test_workflow.py`` checks both).  ``readings`` and ``sensitivity`` draw the
+never its measurement or a sensitivity point (``replicate.workflow_plan.WorkflowPlan``: ``plot_src`` and
+``measure_src``; ``tests/test_workflow.py`` checks both).  ``readings`` and ``sensitivity`` draw the
 figures of the readings search and the sensitivity study (``replicate.figures.STUDIES``).
 """
 from __future__ import annotations

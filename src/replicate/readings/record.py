@@ -10,7 +10,7 @@ committed on purpose, refreshed by one command::
 
 It can not go stale silently.  It stores two fingerprints, and :func:`stale_reasons` recomputes both
 from the checkout: ``config_hash``, the digest of the configuration the search's jobs receive
-(:data:`CONFIG_KEYS`, the same sections as the workflow's ``READINGS_CFG``), and ``sources_hash``,
+(:data:`CONFIG_KEYS`, the same sections as the workflow's ``WorkflowPlan.readings_cfg``), and ``sources_hash``,
 the SHA-256 of every source file the search's scripts import (``provenance.sources``, the same set
 the rules list as inputs).  Any change to either makes the article refuse the record (it says so)
 and ``tests/test_readings_record.py`` fail, until the search is run again and the record refreshed.
@@ -64,7 +64,7 @@ from .fingerprints import (  # noqa: F401 (the record's API: the rules and tests
 )
 from .sealing import FORMAT, RecordError, content_digest, seal  # noqa: F401 (the record's API)
 
-#: the configuration the search's jobs receive (workflow/rules/jobs.smk: READINGS_CFG) and the coarse-step
+#: the configuration the search's jobs receive (replicate.workflow_plan: WorkflowPlan.readings_cfg) and the coarse-step
 #: scan's (replicate.coarse_step, whose numbers the record holds too); the record's config_hash is their digest
 CONFIG_KEYS = ("seed", "model", "analysis", "chambers", "readings", "choices", "targets", "coarse_step")
 REPO = provenance.PACKAGE.parents[1]
