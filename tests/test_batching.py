@@ -169,7 +169,8 @@ def test_only_results_batches_the_studys_runs():
 
 
 def test_the_layout_of_the_real_config():
-    """config.yaml planned as the workflow plans it (replicate.workflow_plan.build): every planned key made by one rule."""
+    """config.yaml planned as the workflow plans it (replicate.workflow_plan.build): every planned key made by
+    one rule."""
     from pathlib import Path
 
     from replicate import workflow_plan

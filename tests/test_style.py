@@ -38,8 +38,8 @@ def test_snakemake_lint_only_asks_for_conda():
 
 
 def test_modules_and_functions_stay_small():
-    """Issue 26: no module of src/ over 600 lines, no function over 120; the one exception is the lane
-    kernel, whose docstring says why it is one function."""
+    """Issue 26: no module of src/ over 600 lines, no function over 120 (issue 50: the lane kernel, the
+    one exception until then, is split into its stages)."""
     import ast
 
     src = Path(__file__).resolve().parents[1] / "src"
@@ -52,8 +52,23 @@ def test_modules_and_functions_stay_small():
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
                 start = node.decorator_list[0].lineno if node.decorator_list else node.lineno
                 if node.end_lineno - start + 1 > 120:
-                    doc = " ".join((ast.get_docstring(node) or "").split())
-                    if node.name == "advance_lanes" and "cannot be split" in doc:
-                        continue
                     long_functions.append(f"{path.relative_to(src)}:{node.name}")
     assert not long_modules and not long_functions, (long_modules, long_functions)
+
+
+def test_the_lane_kernel_is_narrow():
+    """Issue 50, item 6: ``advance_lanes`` takes at most 10 arguments (the chamber, the draws and the record
+    in named tuples), and the kernels index the lane state by its named rows (dynamics.model.S_X ... S_MB),
+    never by a bare number."""
+    import inspect
+    import re
+
+    from replicate.dynamics import lanes
+
+    assert len(inspect.signature(lanes.advance_lanes.py_func).parameters) <= 10
+    assert len(inspect.signature(lanes.advance_points.py_func).parameters) <= 10
+    dyn = Path(__file__).resolve().parents[1] / "src" / "replicate" / "dynamics"
+    bare = [f"{f.name}:{i}" for f in sorted(dyn.glob("*.py")) for i, line in enumerate(f.read_text().splitlines(), 1)
+            if re.search(r"\bS(_view)?\[\d", line)]
+    assert not bare, bare
+    assert re.search(r"\bS(_view)?\[\d", "x = S[4, i]")  # (the check can fail)

@@ -91,7 +91,8 @@ def test_a_checkpoints_runs_come_from_its_output_and_change_no_state(plan, tmp_p
     r2 = plan.readings_round2(0, workflow_plan.CALIBRATED, workflow_plan.MORE)
     assert r2["cell"]["lanes"] == 8 and r2["cell"]["round"] == 2
     assert r2["shards"]["m"] == plan.shard_files({"m": spec})["m"] + plan.shard_files({"m2": more_spec})["m2"]
-    assert plan.readings_refined(workflow_plan.CALIBRATED, workflow_plan.MORE) == ["results/readings/refined2/cell0.json"]
+    refined = plan.readings_refined(workflow_plan.CALIBRATED, workflow_plan.MORE)
+    assert refined == ["results/readings/refined2/cell0.json"]
     assert plan.spec_of(scenarios.sim_key(more_spec)) == scenarios.sim_spec(more_spec)
 
 
@@ -102,9 +103,11 @@ def test_common_smk_is_the_plan_and_jobs_smk_is_gone():
 
 #: a statement at a rule file's top level that binds or changes a name (not a rule, an include, a for
 #: loop's header or a function)
-_TOP_ASSIGN = re.compile(r"^(?!def |for |if |rule|checkpoint|include|ruleorder|onstart|configfile|report|#|\s)\S.*?(?<![=!<>])=(?!=)")
+_TOP_ASSIGN = re.compile(
+    r"^(?!def |for |if |rule|checkpoint|include|ruleorder|onstart|configfile|report|#|\s)\S.*?(?<![=!<>])=(?!=)")
 #: a call or statement that changes an object in place
-_MUTATION = re.compile(r"\.(update|setdefault|append|extend|pop|clear|insert|remove)\(|^\s*\w+\[[^\]]*\]\s*=|\bglobal\b|\bnonlocal\b")
+_MUTATION = re.compile(
+    r"\.(update|setdefault|append|extend|pop|clear|insert|remove)\(|^\s*\w+\[[^\]]*\]\s*=|\bglobal\b|\bnonlocal\b")
 
 
 @pytest.mark.parametrize("smk", sorted(p.name for p in RULES.glob("*.smk")) + ["Snakefile"])

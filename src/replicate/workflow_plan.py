@@ -220,6 +220,10 @@ class WorkflowPlan:
 
     # ------------------------------------------------------------------ sources (a rule's code inputs)
     @property
+    def package(self) -> Path:
+        return self.base / "src" / "replicate"
+
+    @property
     def scripts(self) -> Path:
         return self.base / "workflow" / "scripts"
 
@@ -233,21 +237,20 @@ class WorkflowPlan:
         found = sorted(set(provenance.sources(self.scripts / script, *modules)) | given)
         if skip_figures:
             keep = given | set(provenance.sources(*modules))
-            pkg = self.base / "src" / "replicate"
-            rooms = tuple(str(pkg / d) + os.sep for d in ("figures", "drawings"))
+            rooms = tuple(str(self.package / d) + os.sep for d in ("figures", "drawings"))
             found = [f for f in found if not f.startswith(rooms) or f in keep or f.endswith("__init__.py")]
         return found
 
     def measure_src(self, target: str) -> list:
         """A figure module measures only; its drawing is an input of its plot job alone."""
-        return self.sources("measure.py", self.base / "src" / "replicate" / "figures" / f"{target}.py", skip_figures=True)
+        return self.sources("measure.py", self.package / "figures" / f"{target}.py", skip_figures=True)
 
     def plot_src(self, target: str) -> list:
-        drawing = self.base / "src" / "replicate" / "drawings" / f"{target}.py"
+        drawing = self.package / "drawings" / f"{target}.py"
         return self.sources("plot.py", drawing, skip_figures=True) + [str(self.scripts / "matplotlibrc")]
 
     def movie_src(self) -> list:
-        return self.sources("render_movie.py", self.base / "src" / "replicate" / "figures" / "movies.py", skip_figures=True)
+        return self.sources("render_movie.py", self.package / "figures" / "movies.py", skip_figures=True)
 
     def study_src(self, script: str, study: str, style: bool = False) -> list:
         """A study's summary job: its script's code and its drawing (figures.STUDIES), and the figures'

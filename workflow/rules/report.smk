@@ -36,12 +36,7 @@ rule report_section:
     input:
         notebook=str(P.base / "notebooks" / "{section}.py"),
         metrics=lambda w: [f"{w.root}/metrics/{t}.json" for t in P.report_sections[w.section]],
-        figures=lambda w: [
-            f"{w.root}/figures/{t}{x}.png"
-            for t in P.report_sections[w.section]
-            for x in ("", "_si")
-            if not x or P.has_supplement(t)
-        ],
+        figures=lambda w: [f"{w.root}/figures/{t}{x}.png" for t in P.report_sections[w.section] for x in ("", "_si") if not x or P.has_supplement(t)],
         scorecard="{root}/scorecard.csv",
         scorecard_md="{root}/scorecard.md",
         src=lambda w: P.notebook_src(w.section),
@@ -91,7 +86,6 @@ rule report_index:
         scenarios=lambda w: f"{P.default_root}/scenarios" if w.root == P.default_root else "",
     script:
         "../scripts/report_index.py"
-
 
 
 rule article:

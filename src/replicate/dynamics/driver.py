@@ -11,8 +11,8 @@ import numpy as np
 
 from ..geometry import Chamber
 from ..walls import body_clearance, outside_distance
-from .lanes import advance_lanes, advance_points
-from .model import N_COUNTERS, RodModel
+from .lanes import Draws, KernelChamber, Record, advance_lanes, advance_points
+from .model import N_COUNTERS, N_STATE, S_C, S_MB, S_MH, S_MT, S_S, RodModel
 from .starts import check_initial, random_initial_state
 from .step import attempt
 
@@ -104,19 +104,20 @@ STEPS_PER_CALL = 20_000_000
 
 
 def _lane_state(init: np.ndarray, kind, walls, radius, convex) -> np.ndarray:
-    """The kernel's lane state S (9, L) from start states (L, 4): x, y, theta, l, cos, sin, and the
-    exact head, tail and body margins inside (for the non-convex far-from-wall test)."""
+    """The kernel's lane state S (N_STATE, L) from start states (L, 4): rows S_X, S_Y, S_TH, S_L (x, y,
+    theta, l), cos and sin, and the exact head, tail and body margins inside (for the non-convex
+    far-from-wall test)."""
     lanes = init.shape[0]
-    S = np.empty((9, lanes))
-    S[:4] = init.T
-    S[4] = np.cos(init[:, 2])
-    S[5] = np.sin(init[:, 2])
+    S = np.empty((N_STATE, lanes))
+    S[:4] = init.T  # (rows S_X, S_Y, S_TH, S_L)
+    S[S_C] = np.cos(init[:, 2])
+    S[S_S] = np.sin(init[:, 2])
     for i in range(lanes):
-        hx, hy = init[i, 0] + 0.5 * init[i, 3] * S[4, i], init[i, 1] + 0.5 * init[i, 3] * S[5, i]
-        tx, ty = init[i, 0] - 0.5 * init[i, 3] * S[4, i], init[i, 1] - 0.5 * init[i, 3] * S[5, i]
-        S[6, i] = -outside_distance(hx, hy, kind, walls, radius, convex)
-        S[7, i] = -outside_distance(tx, ty, kind, walls, radius, convex)
-        S[8, i] = body_clearance(tx, ty, hx, hy, kind, walls)
+        hx, hy = init[i, 0] + 0.5 * init[i, 3] * S[S_C, i], init[i, 1] + 0.5 * init[i, 3] * S[S_S, i]
+        tx, ty = init[i, 0] - 0.5 * init[i, 3] * S[S_C, i], init[i, 1] - 0.5 * init[i, 3] * S[S_S, i]
+        S[S_MH, i] = -outside_distance(hx, hy, kind, walls, radius, convex)
+        S[S_MT, i] = -outside_distance(tx, ty, kind, walls, radius, convex)
+        S[S_MB, i] = body_clearance(tx, ty, hx, hy, kind, walls)
     return S
 
 
@@ -192,7 +193,8 @@ def simulate_lanes(
     csince = np.zeros(lanes, dtype=np.int64)
     kn = np.zeros(lanes, dtype=np.int64)
     p = model.kernel_params()
-    cover = chamber.convex_cover
+    ch = KernelChamber(kind, walls, radius, convex, chamber.convex_cover)
+    draws, record = Draws(noise_arr, use_noise, kn), Record(out, counters, csince)
     # calls of whole frames, about STEPS_PER_CALL rod-steps each; a tail of steps after the last frame at the end
     frames_per_call = max(1, STEPS_PER_CALL // max(1, every * lanes))
     done = 0
@@ -200,30 +202,9 @@ def simulate_lanes(
     while done < nsteps:
         n = min(nsteps - done, frames_per_call * every)
         if model.particle == "point":
-            frame = advance_points(
-                S, n, every, frame, p, kind, walls, radius, convex, rng, noise_arr, use_noise, kn, out, counters, csince
-            )
+            frame = advance_points(S, n, every, frame, p, ch, rng, draws, record)
         else:
-            frame = advance_lanes(
-                S,
-                n,
-                every,
-                frame,
-                p,
-                kind,
-                walls,
-                radius,
-                convex,
-                cover,
-                int(model.max_retries),
-                rng,
-                noise_arr,
-                use_noise,
-                kn,
-                out,
-                counters,
-                csince,
-            )
+            frame = advance_lanes(S, n, every, frame, p, ch, int(model.max_retries), rng, draws, record)
         done += n
         if progress is not None:
             progress(done * lanes, nsteps * lanes)

@@ -2,10 +2,29 @@
 particle's :func:`advance_points`), with a vectorised free step, a short exact route for the common
 head-rule case (:func:`fast_lane`) and the reference step (:mod:`.step`) for everything else, all
 giving the numbers of :func:`.step.attempt`.  Arithmetic only.  Units: mm, s, rad.
+
+Each step of :func:`advance_lanes`: (1) the first try's normals of every lane, lane by lane, from the
+one Generator (3 per lane, 4 with length fluctuations) or from each lane's rows of a given noise array
+(tests feed the same draws to the plain reference); (2) the free Euler-Maruyama step of every lane at
+once, branch-free so that it vectorises (Taylor cos/sin of the rotation, as in ``_rotate``); (3a) which
+lanes are certainly inside after that step: circle and convex polygon, the exact test of
+``outside_distance`` (<= 0); other polygons, the last exact distance minus the bound ``reach`` on the
+end's motion since (distance is 1-Lipschitz) exceeding SAFE_MARGIN, and under the body rule the same for
+the body's distance from the reflex vertices (every point of the rod moves by at most ``reach``); or,
+where the chamber has convex pieces (``Chamber.convex_cover``, (P, K, 3) half-planes: a polygon with one
+notch), both ends at least SAFE_MARGIN inside one piece (then the body is inside that piece too: inside
+the chamber, clear of every wall; near a wall the margins run out every few steps); (3b) a lane
+certainly inside takes its step; (3c) any other lane (an end at or beyond a wall, or a rotation step >=
+BIG_ROTATION) redoes its step by the fast head rule or with ``full_step``: the head rule, tail redraws
+(drawn after the step's first tries, in lane order) and every counter.  All give exactly the numbers of
+doing every step in full (``attempt``).  In a four-walled chamber (the square) the inside test and the
+fast route get the wall count as a literal 4 (LLVM unrolls their wall loops; the test then runs lane by
+lane).
 """
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numpy as np
 from numba import njit
@@ -40,6 +59,15 @@ from .model import (
     P_ST,
     P_VDT,
     P_WALL,
+    S_C,
+    S_L,
+    S_MB,
+    S_MH,
+    S_MT,
+    S_S,
+    S_TH,
+    S_X,
+    S_Y,
     SAFE_MARGIN,
 )
 from .step import (
@@ -153,140 +181,174 @@ def fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal, per
 #: Rotation steps at least this large (rad) take the exact cos/sin (see ``_rotate``).
 BIG_ROTATION = 0.25
 
+#: What the lane kernels take in three bundles (numba named tuples, built by dynamics.driver): the chamber
+#: (``Chamber.kernel_args()`` and ``Chamber.convex_cover``), the normals' source (``noise`` (L, M, 4) rows
+#: per lane where ``use_noise``, ``kn`` (L,) the rows used; else the Generator) and where the frames and
+#: counters go (``out`` (frames, L, 5), ``counters`` (L, N_COUNTERS), ``csince`` (L,) the head-rule steps
+#: since the last frame, carried across calls).
+KernelChamber = namedtuple("KernelChamber", ["kind", "walls", "radius", "convex", "cover"])
+Draws = namedtuple("Draws", ["noise", "use_noise", "kn"])
+Record = namedtuple("Record", ["out", "counters", "csince"])
+
+#: rows of advance_lanes' work array W (N_WORK, L): the first tries' normals, the free proposal (x1, y1,
+#: theta1, l1, cos, sin), the bound R on an end's motion, BIG (a rotation step >= BIG_ROTATION), M (the
+#: largest excess of an end over the walls) and OK (1: the lane takes its free step)
+W_Z0, W_Z1, W_Z2, W_Z3, W_X1, W_Y1, W_TH1, W_L1, W_C1, W_S1, W_R, W_BIG, W_M, W_OK = range(14)
+N_WORK = 14
+
+
+@njit(cache=True, inline="always")
+def _first_tries(W, L, rng, noise, use_noise, kn, with_len):
+    """Stage (1): every lane's first-try normals, lane by lane, from the Generator (3 per lane, 4 with
+    length fluctuations; the fourth row stays 0 without) or from each lane's rows of ``noise``."""
+    if use_noise:
+        for i in range(L):
+            W[W_Z0, i], W[W_Z1, i], W[W_Z2, i], W[W_Z3, i] = draw_normals(rng, noise, use_noise, kn, i, with_len)
+    elif with_len:
+        for i in range(L):
+            W[W_Z0, i] = rng.standard_normal()
+            W[W_Z1, i] = rng.standard_normal()
+            W[W_Z2, i] = rng.standard_normal()
+            W[W_Z3, i] = rng.standard_normal()
+    else:
+        for i in range(L):
+            W[W_Z0, i] = rng.standard_normal()
+            W[W_Z1, i] = rng.standard_normal()
+            W[W_Z2, i] = rng.standard_normal()
+
+
+@njit(cache=True, inline="always")
+def _convex_excess(W, L, planes, nk):
+    """Row W_M: the largest excess over the half-planes ``planes`` (nk, >= 3: n_x, n_y, offset) of either
+    end of each lane's free proposal (for a wall, n.(x +- (l/2) e) - c = a +- b, the larger a + |b|), wall
+    by wall with the lane loop inside (it vectorises)."""
+    for i in range(L):
+        W[W_M, i] = -1e300
+    for k in range(nk):
+        nx = planes[k, 0]
+        ny = planes[k, 1]
+        off = planes[k, 2]
+        for i in range(L):
+            v = nx * W[W_X1, i] + ny * W[W_Y1, i] - off + abs(nx * W[W_C1, i] + ny * W[W_S1, i]) * (0.5 * W[W_L1, i])
+            W[W_M, i] = v if v > W[W_M, i] else W[W_M, i]
+
+
+@njit(cache=True, inline="always")
+def _certainly_inside(W, S, L, kind, walls, radius, convex, cover, nw, body):
+    """Stage (3a), row W_OK: which lanes are certainly inside after their free step, both ends (centre +-
+    (l/2) e).  Circle and convex polygon: the exact test up to rounding (~1e-14 mm, far below ON_WALL_TOL,
+    so a lane taken as inside is one that the full step leaves free too).  Other polygons: the last exact
+    distances less the bound R on the motion since, or both ends inside one convex piece of the chamber."""
+    if convex and nw == 4 and walls_only(kind):  # four walls (the square): the test lane by lane, the wall loop
+        for i in range(L):  # unrolled (a literal count), so the lane loop is the one that vectorises
+            m = polygon_rod_excess(W[W_X1, i], W[W_Y1, i], W[W_C1, i], W[W_S1, i], 0.5 * W[W_L1, i], walls, 4)
+            W[W_OK, i] = 1.0 if m <= 0.0 and W[W_BIG, i] == 0.0 else 0.0
+    elif convex and not walls_only(kind):  # a curved convex chamber (the circle): lane by lane
+        for i in range(L):
+            m = curved_rod_excess(W[W_X1, i], W[W_Y1, i], W[W_C1, i], W[W_S1, i], 0.5 * W[W_L1, i], kind, radius)
+            W[W_OK, i] = 1.0 if m <= 0.0 and W[W_BIG, i] == 0.0 else 0.0
+    elif convex:  # a convex polygon: wall by wall (walls[k, 4:7]: its normal and offset)
+        _convex_excess(W, L, walls[:, 4:7], nw)
+        for i in range(L):
+            W[W_OK, i] = 1.0 if W[W_M, i] <= 0.0 and W[W_BIG, i] == 0.0 else 0.0
+    else:
+        for i in range(L):
+            r = W[W_R, i]
+            inside = S[S_MH, i] - r > SAFE_MARGIN and S[S_MT, i] - r > SAFE_MARGIN and W[W_BIG, i] == 0.0
+            W[W_OK, i] = 1.0 if inside else 0.0
+        if body:  # and the body stays clear of the reflex vertices (geometry.reflex_clearance)
+            for i in range(L):
+                W[W_OK, i] = W[W_OK, i] if S[S_MB, i] - W[W_R, i] > SAFE_MARGIN else 0.0
+        # or both ends inside one convex piece of the chamber (Chamber.convex_cover): then so is
+        # the body, inside the chamber and clear of every wall, as the convex test above
+        for q in range(cover.shape[0]):
+            _convex_excess(W, L, cover[q], cover.shape[1])
+            for i in range(L):
+                W[W_OK, i] = 1.0 if W[W_M, i] <= -SAFE_MARGIN and W[W_BIG, i] == 0.0 else W[W_OK, i]
+
+
+@njit(cache=True, inline="always")
+def _listed_lanes(S, W, IDX, n, p, kind, walls, radius, convex, mode, zero_normal, per_wall, single, max_retries, rng,
+                  draws, with_len, counters, csince):
+    """Stage (3c): the lanes not certainly inside, in lane order: the head rule's common case without the
+    general machinery (the head beyond one wall, a vertex or the circle, one correction enough, the tail
+    inside: ``fast_lane``), or the step in full (its first proposal reused unless BIG); redraws from the
+    Generator in lane order.  ``S``, ``W``, ``p``, ``walls`` and ``draws``' arrays are borrowed views."""
+    nw = walls.shape[0]
+    for j in range(n):
+        i = IDX[j]
+        pre = W[W_BIG, i] == 0.0
+        x1, y1, th1, l1, c1, s1 = W[W_X1, i], W[W_Y1, i], W[W_TH1, i], W[W_L1, i], W[W_C1, i], W[W_S1, i]
+        if convex and pre:  # (fast_lane: circle or convex polygon)
+            x, y, th, l, c, s = S[S_X, i], S[S_Y, i], S[S_TH, i], S[S_L, i], S[S_C, i], S[S_S, i]
+            if nw == 4:  # four walls (the square): a literal count, so LLVM unrolls the wall loops
+                ok, x2, y2, th2, c2, s2 = fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal,
+                                                    per_wall, single, kind, walls, radius, 4)
+            else:
+                ok, x2, y2, th2, c2, s2 = fast_lane(x, y, th, l, c, s, x1, y1, th1, l1, c1, s1, mode, zero_normal,
+                                                    per_wall, single, kind, walls, radius, nw)
+            if ok:
+                store_lane(S, i, x2, y2, th2, l1, c2, s2, 0.0, 0.0, 0.0)
+                csince[i] += 1
+                counters[i, C_CONTACT] += 1
+                continue
+        csince[i] += full_step(S, i, W[W_Z0, i], W[W_Z1, i], W[W_Z2, i], W[W_Z3, i], pre, x1, y1, th1, l1, c1, s1, p,
+                               kind, walls, radius, convex, max_retries, rng, draws.noise, draws.use_noise, draws.kn,
+                               with_len, counters)
+
+
+@njit(cache=True, inline="always")
+def _store_frame(S, L, out, frame, csince):
+    """Frame ``frame`` of every lane: (x, y, theta, l, head-rule steps since the previous frame)."""
+    for i in range(L):
+        out[frame, i, 0] = S[S_X, i]
+        out[frame, i, 1] = S[S_Y, i]
+        out[frame, i, 2] = S[S_TH, i]
+        out[frame, i, 3] = S[S_L, i]
+        out[frame, i, 4] = csince[i]
+        csince[i] = 0
+
 
 @njit(cache=True)
-def advance_lanes(
-    S,
-    nsteps,
-    every,
-    frame0,
-    p,
-    kind,
-    walls,
-    radius,
-    convex,
-    cover,
-    max_retries,
-    rng,
-    noise,
-    use_noise,
-    kn,
-    out,
-    counters,
-    csince,
-):
-    """Advance L independent rods ("lanes") by ``nsteps`` steps, recording every ``every`` steps.
+def advance_lanes(S, nsteps, every, frame0, p, ch, max_retries, rng, draws, record):
+    """Advance L independent rods ("lanes") by ``nsteps`` steps, recording every ``every`` steps; returns
+    the last frame written (the module docstring says how each step goes).
 
-    S (9, L): rows x, y, theta, l, cos theta, sin theta, head margin, tail margin,
-    body margin (structure of arrays, updated in place).  Frames go to ``out[frame0 + 1 + j, lane]``
-    as (x, y, theta, l, head-rule steps since the previous frame); ``csince`` (L,)
-    carries those step counts across calls, ``counters`` (L, N_COUNTERS) the totals.
+    ``S`` (N_STATE, L): the lane state, rows S_X ... S_MB (dynamics.model), updated in place; ``p`` the
+    parameter vector (RodModel.kernel_params); ``ch`` a :class:`KernelChamber`; ``draws`` a
+    :class:`Draws`; ``record`` a :class:`Record`: frames go to ``out[frame0 + 1 + j, lane]``.
 
-    Each step: (1) the first try's normals of every lane, lane by lane, from the one
-    Generator (3 per lane, 4 with length fluctuations) or from each lane's rows of
-    ``noise`` (L, M, 4) in order (``kn`` (L,) counts the rows used; tests feed the
-    same draws to the plain reference); (2) the free Euler-Maruyama step of every lane
-    at once, branch-free so that it vectorises (Taylor cos/sin of the rotation, as in
-    ``_rotate``); (3) a lane whose head and tail are certainly inside after that step
-    takes it; any other lane (an end at or beyond a wall, or a rotation step
-    >= BIG_ROTATION) redoes its step with ``full_step``: the head rule, tail redraws
-    (drawn after the step's first tries, in lane order) and every counter.  "Certainly
-    inside": circle and convex polygon, the exact test of ``outside_distance`` (<= 0);
-    other polygons, the last exact distance minus the bound ``reach`` on the end's
-    motion since (distance is 1-Lipschitz) exceeding SAFE_MARGIN, and under the body rule
-    the same for the body's distance from the reflex vertices (every point of the rod
-    moves by at most ``reach``); or, where the chamber has convex pieces
-    (``cover`` = ``Chamber.convex_cover``, (P, K, 3) half-planes: a polygon with one
-    notch), both ends at least SAFE_MARGIN inside one piece, the convex test of each
-    piece (then the body is inside that piece too: inside the chamber, clear of every
-    wall; near a wall the margins run out every few steps).  All give exactly
-    the numbers of doing every step in full (``attempt``).
-
-    In a four-walled chamber (the square) the inside test and the fast route get the wall count
-    as a literal 4 (LLVM unrolls their wall loops; the test then runs lane by lane); the fast
-    route and the full step see the arrays through views without reference counts (``borrowed``).
-
-    Why it cannot be split into functions of at most 120 lines (the project's limit; this is its one
-    exception): the three stages share the lanes' row views (X, Y, TH, ...) and the step's draws inside one loop over
-    steps; LLVM vectorises stage (2) only while those loads and stores sit in the loop that owns
-    the arrays, and a called stage, even inlined by numba, passes them as arguments whose reference
-    counts it then updates each step (the cost ``borrowed`` exists to remove; measured:
-    docs/performance.md, "Measured costs behind design choices").  The per-lane work is already split
-    out (``fast_lane``, ``full_step``, ``store_lane``); what is left is the loop that schedules them.
+    The free step (2) and the commit (3b) stay in this loop: LLVM vectorises them only while their loads
+    and stores sit in the loop that owns the arrays.  The stages called from it (1, 3a, 3c and the frames)
+    are inlined (numba IR) and see the arrays through views without reference counts (``borrowed``): an
+    array argument of an inlined function otherwise costs an atomic incref/decref pair per call.
     """
     L = S.shape[1]
-    X = S[0]
-    Y = S[1]
-    TH = S[2]
-    LL = S[3]
-    C = S[4]
-    SN = S[5]
-    MH = S[6]
-    MT = S[7]
-    MB = S[8]
+    X, Y, TH, LL, C, SN, MH, MT, MB = S[S_X], S[S_Y], S[S_TH], S[S_L], S[S_C], S[S_S], S[S_MH], S[S_MT], S[S_MB]
     body = p[P_BODY] > 0.0
     with_len = p[P_DL] > 0.0
-    vdt = p[P_VDT]
-    sr = p[P_SR]
-    st0 = p[P_ST]
-    sl = p[P_SL]
-    lo = p[P_LMIN]
-    hi = p[P_LMAX]
+    vdt, sr, st0, sl, lo, hi = p[P_VDT], p[P_SR], p[P_ST], p[P_SL], p[P_LMIN], p[P_LMAX]
     # translational amplitude st0 (l ka + kb): st0, or st0 l / l_r when D_t follows l (as _free_step)
     ka = 1.0 / p[P_LR] if p[P_FOLLOW] > 0.0 else 0.0
     kb = 0.0 if p[P_FOLLOW] > 0.0 else 1.0
     avdt = abs(vdt)
-    exact_inside = convex  # a circle is convex
-    nw = walls.shape[0]
-    # Work arrays: the free-step loop reads and writes few enough distinct arrays that
-    # LLVM's runtime alias checks allow it to vectorise (measured: 4 more arrays and it
-    # does not); head and tail positions are filled in a second loop.
-    Z0 = np.zeros(L)
-    Z1 = np.zeros(L)
-    Z2 = np.zeros(L)
-    Z3 = np.zeros(L)
-    X1 = np.empty(L)
-    Y1 = np.empty(L)
-    TH1 = np.empty(L)
-    L1 = np.empty(L)
-    C1 = np.empty(L)
-    S1 = np.empty(L)
-    R = np.empty(L)
-    BIG = np.empty(L)
-    M = np.empty(L)  # max over the walls of how far an end lies beyond a wall (convex); |end|^2 - R^2 (circle)
-    OK = np.empty(L)  # 1.0: the lane takes its free step as proposed
+    mode, zero_normal, per_wall, single = int(p[P_SLIDING]), p[P_WALL] == 1.0, p[P_CORNER] == 1.0, p[P_REAL] == 1.0
+    # Work rows: the free-step loop reads and writes few enough distinct arrays that LLVM's runtime alias
+    # checks allow it to vectorise (measured: 4 more arrays and it does not).
+    W = np.zeros((N_WORK, L))
+    Z0, Z1, Z2, Z3, X1, Y1, TH1, L1 = W[W_Z0], W[W_Z1], W[W_Z2], W[W_Z3], W[W_X1], W[W_Y1], W[W_TH1], W[W_L1]
+    C1, S1, R, BIG, OK = W[W_C1], W[W_S1], W[W_R], W[W_BIG], W[W_OK]
     IDX = np.empty(L, dtype=np.int64)  # the other lanes, in lane order
-    fast_head = exact_inside
-    mode = int(p[P_SLIDING])
-    zero_normal = p[P_WALL] == 1.0
-    per_wall = p[P_CORNER] == 1.0
-    single = p[P_REAL] == 1.0
-    # the arrays handed to the fast head rule and the full step, without reference counts (borrowed):
-    # each call would otherwise incref and decref them, two atomic operations per array
-    walls_view = borrowed(walls)
-    S_view = borrowed(S)
-    p_view = borrowed(p)
-    noise_view = borrowed(noise)
-    kn_view = borrowed(kn)
-    counters_view = borrowed(counters)
+    # the arrays handed to the stages, without reference counts (borrowed)
+    S_view, W_view, p_view, IDX_view = borrowed(S), borrowed(W), borrowed(p), borrowed(IDX)
+    walls_view, cover_view, counters_view = borrowed(ch.walls), borrowed(ch.cover), borrowed(record.counters)
+    csince_view, out_view = borrowed(record.csince), borrowed(record.out)
+    draws_view = Draws(borrowed(draws.noise), draws.use_noise, borrowed(draws.kn))
+    nw = ch.walls.shape[0]
     frame = frame0
     next_frame = every
     for step in range(nsteps):
-        # (1) first tries' normals
-        if use_noise:
-            for i in range(L):
-                Z0[i], Z1[i], Z2[i], Z3[i] = draw_normals(rng, noise, use_noise, kn, i, with_len)
-        elif with_len:
-            for i in range(L):
-                Z0[i] = rng.standard_normal()
-                Z1[i] = rng.standard_normal()
-                Z2[i] = rng.standard_normal()
-                Z3[i] = rng.standard_normal()
-        else:
-            for i in range(L):
-                Z0[i] = rng.standard_normal()
-                Z1[i] = rng.standard_normal()
-                Z2[i] = rng.standard_normal()
+        _first_tries(W_view, L, rng, draws_view.noise, draws.use_noise, draws_view.kn, with_len)  # (1)
         # (2) free step of every lane: the arithmetic of _free_step, branch-free
         for i in range(L):
             l = LL[i]
@@ -312,53 +374,9 @@ def advance_lanes(
             S1[i] = s1
             R[i] = avdt + st * (abs(z0) + abs(z1)) + 0.5 * l1 * ad + 0.5 * abs(l1 - l)
             BIG[i] = 0.0 if ad < BIG_ROTATION else 1.0
-        # (3a) which lanes are certainly inside: both ends (head and tail at centre +- (l/2) e).
-        # Circle and convex polygon: the exact test up to rounding (~1e-14 mm, far below
-        # ON_WALL_TOL, so a lane taken as inside is one that the full step leaves free too);
-        # for a wall k, n.(x +- (l/2) e) - c = a +- b, the larger end a + |b|.  Other
-        # polygons: the last exact distances less the bound on the motion since.
-        if convex and nw == 4 and walls_only(kind):  # four walls (the square): the test lane by lane, the wall loop
-            for i in range(L):     # unrolled (a literal count), so the lane loop is the one that vectorises
-                m = polygon_rod_excess(X1[i], Y1[i], C1[i], S1[i], 0.5 * L1[i], walls, 4)
-                OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
-        elif convex and not walls_only(kind):  # a curved convex chamber (the circle): lane by lane
-            for i in range(L):
-                m = curved_rod_excess(X1[i], Y1[i], C1[i], S1[i], 0.5 * L1[i], kind, radius)
-                OK[i] = 1.0 if m <= 0.0 and BIG[i] == 0.0 else 0.0
-        elif convex:  # a convex polygon: the same test wall by wall, the lane loop inside (it vectorises)
-            for i in range(L):
-                M[i] = -1e300
-            for k in range(nw):
-                nx = walls[k, 4]
-                ny = walls[k, 5]
-                off = walls[k, 6]
-                for i in range(L):
-                    v = nx * X1[i] + ny * Y1[i] - off + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
-                    M[i] = v if v > M[i] else M[i]
-            for i in range(L):
-                OK[i] = 1.0 if M[i] <= 0.0 and BIG[i] == 0.0 else 0.0
-        else:
-            for i in range(L):
-                OK[i] = 1.0 if MH[i] - R[i] > SAFE_MARGIN and MT[i] - R[i] > SAFE_MARGIN and BIG[i] == 0.0 else 0.0
-            if body:  # and the body stays clear of the reflex vertices (geometry.reflex_clearance)
-                for i in range(L):
-                    OK[i] = OK[i] if MB[i] - R[i] > SAFE_MARGIN else 0.0
-            # or both ends inside one convex piece of the chamber (Chamber.convex_cover): then so is
-            # the body, inside the chamber and clear of every wall, as the convex test above
-            for q in range(cover.shape[0]):
-                for i in range(L):
-                    M[i] = -1e300
-                for k in range(cover.shape[1]):
-                    nx = cover[q, k, 0]
-                    ny = cover[q, k, 1]
-                    off = cover[q, k, 2]
-                    for i in range(L):
-                        v = nx * X1[i] + ny * Y1[i] - off + abs(nx * C1[i] + ny * S1[i]) * (0.5 * L1[i])
-                        M[i] = v if v > M[i] else M[i]
-                for i in range(L):
-                    OK[i] = 1.0 if M[i] <= -SAFE_MARGIN and BIG[i] == 0.0 else OK[i]
-        # (3b) every lane inside takes its free step (selects, no branches: this loop
-        # vectorises); the others are listed in lane order
+        _certainly_inside(W_view, S_view, L, ch.kind, walls_view, ch.radius, ch.convex, cover_view, nw, body)  # (3a)
+        # (3b) every lane inside takes its free step (selects, no branches: this loop vectorises); the
+        # others are listed in lane order
         for i in range(L):
             ok = OK[i] > 0.0
             X[i] = X1[i] if ok else X[i]
@@ -367,7 +385,7 @@ def advance_lanes(
             LL[i] = L1[i] if ok else LL[i]
             C[i] = C1[i] if ok else C[i]
             SN[i] = S1[i] if ok else SN[i]
-        if not exact_inside:
+        if not ch.convex:
             for i in range(L):
                 ok = OK[i] > 0.0
                 MH[i] = MH[i] - R[i] if ok else MH[i]
@@ -377,148 +395,58 @@ def advance_lanes(
         for i in range(L):
             IDX[n] = i
             n += 0 if OK[i] > 0.0 else 1
-        # (3c) the listed lanes: the head rule's common case without the general machinery
-        # (the head beyond one wall, a vertex or the circle, one correction enough, the
-        # tail inside: _fast_head_rule), or the step in full (its first proposal reused
-        # unless BIG); redraws from the Generator in lane order
-        for j in range(n):
-            i = IDX[j]
-            if fast_head and BIG[i] == 0.0:
-                if nw == 4:  # four walls (the square): a literal count, so LLVM unrolls the wall loops
-                    ok, x2, y2, th2, c2, s2 = fast_lane(
-                        X[i],
-                        Y[i],
-                        TH[i],
-                        LL[i],
-                        C[i],
-                        SN[i],
-                        X1[i],
-                        Y1[i],
-                        TH1[i],
-                        L1[i],
-                        C1[i],
-                        S1[i],
-                        mode,
-                        zero_normal,
-                        per_wall,
-                        single,
-                        kind,
-                        walls_view,
-                        radius,
-                        4,
-                    )
-                else:
-                    ok, x2, y2, th2, c2, s2 = fast_lane(
-                        X[i],
-                        Y[i],
-                        TH[i],
-                        LL[i],
-                        C[i],
-                        SN[i],
-                        X1[i],
-                        Y1[i],
-                        TH1[i],
-                        L1[i],
-                        C1[i],
-                        S1[i],
-                        mode,
-                        zero_normal,
-                        per_wall,
-                        single,
-                        kind,
-                        walls_view,
-                        radius,
-                        nw,
-                    )
-                if ok:
-                    store_lane(S, i, x2, y2, th2, L1[i], c2, s2, 0.0, 0.0, 0.0)
-                    csince[i] += 1
-                    counters[i, C_CONTACT] += 1
-                    continue
-            csince[i] += full_step(
-                S_view,
-                i,
-                Z0[i],
-                Z1[i],
-                Z2[i],
-                Z3[i],
-                BIG[i] == 0.0,
-                X1[i],
-                Y1[i],
-                TH1[i],
-                L1[i],
-                C1[i],
-                S1[i],
-                p_view,
-                kind,
-                walls_view,
-                radius,
-                convex,
-                max_retries,
-                rng,
-                noise_view,
-                use_noise,
-                kn_view,
-                with_len,
-                counters_view,
-            )
+        _listed_lanes(S_view, W_view, IDX_view, n, p_view, ch.kind, walls_view, ch.radius, ch.convex, mode, zero_normal,
+                      per_wall, single, max_retries, rng, draws_view, with_len, counters_view, csince_view)  # (3c)
         if step + 1 == next_frame:
             next_frame += every
             frame += 1
-            for i in range(L):
-                out[frame, i, 0] = X[i]
-                out[frame, i, 1] = Y[i]
-                out[frame, i, 2] = TH[i]
-                out[frame, i, 3] = LL[i]
-                out[frame, i, 4] = csince[i]
-                csince[i] = 0
+            _store_frame(S_view, L, out_view, frame, csince_view)
     for i in range(L):
-        counters[i, C_STEPS] += nsteps
+        record.counters[i, C_STEPS] += nsteps
     return frame
 
 
 @njit(cache=True)
-def advance_points(
-    S, nsteps, every, frame0, p, kind, walls, radius, convex, rng, noise, use_noise, kn, out, counters, csince
-):
+def advance_points(S, nsteps, every, frame0, p, ch, rng, draws, record):
     """Point mode (module docstring): advance L point particles by ``nsteps`` steps, recording
-    every ``every`` steps, with the state, frames and counters of :func:`advance_lanes` (rows x,
-    y, theta, l = 0, cos, sin of S; a frame's last column the steps at a wall since the previous
+    every ``every`` steps, with the state, bundles, frames and counters of :func:`advance_lanes` (rows
+    S_X, S_Y, S_TH, S_L = 0, S_C, S_S of S; a frame's last column the steps at a wall since the previous
     frame).  Normals: three per lane and step, lane by lane, as the rod's first tries."""
     L = S.shape[1]
     vdt = p[P_VDT]
     sr = p[P_SR]
     st = p[P_ST]
+    counters, csince = record.counters, record.csince
     frame = frame0
     next_frame = every
     for step in range(nsteps):
         for i in range(L):
-            z0, z1, z2, _ = draw_normals(rng, noise, use_noise, kn, i, False)
-            c = S[4, i]
-            s = S[5, i]
-            x = S[0, i] + vdt * c + st * (c * z0 - s * z1)
-            y = S[1, i] + vdt * s + st * (s * z0 + c * z1)
-            d, qx, qy = outside_and_nearest(x, y, kind, walls, radius, convex)
+            z0, z1, z2, _ = draw_normals(rng, draws.noise, draws.use_noise, draws.kn, i, False)
+            c = S[S_C, i]
+            s = S[S_S, i]
+            x = S[S_X, i] + vdt * c + st * (c * z0 - s * z1)
+            y = S[S_Y, i] + vdt * s + st * (s * z0 + c * z1)
+            d, qx, qy = outside_and_nearest(x, y, ch.kind, ch.walls, ch.radius, ch.convex)
             if d > 0.0:  # beyond a wall: its nearest boundary point
                 x = qx
                 y = qy
                 csince[i] += 1
                 counters[i, C_CONTACT] += 1
-            th = S[2, i] + sr * z2
-            S[0, i] = x
-            S[1, i] = y
-            S[2, i] = th
-            S[4, i] = math.cos(th)
-            S[5, i] = math.sin(th)
+            th = S[S_TH, i] + sr * z2
+            S[S_X, i] = x
+            S[S_Y, i] = y
+            S[S_TH, i] = th
+            S[S_C, i] = math.cos(th)
+            S[S_S, i] = math.sin(th)
         if step + 1 == next_frame:
             next_frame += every
             frame += 1
             for i in range(L):
-                out[frame, i, 0] = S[0, i]
-                out[frame, i, 1] = S[1, i]
-                out[frame, i, 2] = S[2, i]
-                out[frame, i, 3] = 0.0
-                out[frame, i, 4] = csince[i]
+                record.out[frame, i, 0] = S[S_X, i]
+                record.out[frame, i, 1] = S[S_Y, i]
+                record.out[frame, i, 2] = S[S_TH, i]
+                record.out[frame, i, 3] = 0.0
+                record.out[frame, i, 4] = csince[i]
                 csince[i] = 0
     for i in range(L):
         counters[i, C_STEPS] += nsteps

@@ -40,6 +40,12 @@ MAX_FIXUPS = 8
 P_VDT, P_SR, P_ST, P_SL, P_DL, P_LMIN, P_LMAX, P_SLIDING, P_FOLLOW, P_LR, P_WALL, P_BODY, P_CORNER, P_REAL = range(14)
 N_PARAMS = 14
 
+#: rows of the lane kernel's state S (N_STATE, L) (dynamics.lanes): the centre x, y (mm), the angle theta
+#: (rad), the length l (mm), cos and sin of theta, and lower bounds on how far the head and the tail lie
+#: inside the walls and the body from the reflex vertices (mm; non-convex chambers only)
+S_X, S_Y, S_TH, S_L, S_C, S_S, S_MH, S_MT, S_MB = range(9)
+N_STATE = 9
+
 #: A wall check is skipped only when the end is certainly farther than this (mm) inside.
 SAFE_MARGIN = 1e-9
 # counters returned by the kernel

@@ -40,6 +40,15 @@ from .model import (
     P_ST,
     P_VDT,
     P_WALL,
+    S_C,
+    S_L,
+    S_MB,
+    S_MH,
+    S_MT,
+    S_S,
+    S_TH,
+    S_X,
+    S_Y,
     STATUS_BODY_OUT,
     STATUS_CONTACT,
     STATUS_FREE,
@@ -293,16 +302,16 @@ def draw_normals(rng, noise, use_noise, kn, i, with_len):
 
 @njit(cache=True, inline="always")
 def store_lane(S, i, x, y, th, l, c, s, mh, mt, mb):
-    """Lane i's new state into S (rows x, y, theta, l, cos, sin, head margin, tail margin, body margin)."""
-    S[0, i] = x
-    S[1, i] = y
-    S[2, i] = th
-    S[3, i] = l
-    S[4, i] = c
-    S[5, i] = s
-    S[6, i] = mh
-    S[7, i] = mt
-    S[8, i] = mb
+    """Lane i's new state into S (rows S_X ... S_MB of dynamics.model)."""
+    S[S_X, i] = x
+    S[S_Y, i] = y
+    S[S_TH, i] = th
+    S[S_L, i] = l
+    S[S_C, i] = c
+    S[S_S, i] = s
+    S[S_MH, i] = mh
+    S[S_MT, i] = mt
+    S[S_MB, i] = mb
 
 
 @njit(cache=True)
@@ -339,16 +348,16 @@ def full_step(
     proposal (x1, y1, th1, l1, c1, s1) was already computed (the same arithmetic as
     ``_free_step``).  Redraws take the lane's next numbers (a tail outside, or
     under the body rule a wall through the body).  Returns 1 if the head rule acted,
-    else 0.  Rows 6 and 7 of S (lower bounds on the head's and tail's distance inside
-    the walls) and row 8 (on the body's distance from the reflex vertices, under the
+    else 0.  Rows S_MH and S_MT of S (lower bounds on the head's and tail's distance inside
+    the walls) and row S_MB (on the body's distance from the reflex vertices, under the
     body rule), used only for non-convex polygons, are set to the exact distances.
     """
-    x = S[0, i]
-    y = S[1, i]
-    th = S[2, i]
-    l = S[3, i]
-    c = S[4, i]
-    s = S[5, i]
+    x = S[S_X, i]
+    y = S[S_Y, i]
+    th = S[S_TH, i]
+    l = S[S_L, i]
+    c = S[S_C, i]
+    s = S[S_S, i]
     body = p[P_BODY] > 0.0 and not convex  # the body rule can act (a non-convex chamber: a reflex vertex)
     tries = 0
     while True:
