@@ -114,7 +114,7 @@ def test_config_imports_nothing_above_the_ground_floor():
     assert {"replicate.config", "replicate.figures", "replicate.plan"} <= g["replicate.checker"]
     below = {m for m, deps in g.items() if "replicate.checker" in deps}
     assert below <= {"replicate.readings.families", "replicate.readings.record", "replicate.readings.verify",
-                     "replicate.dev.convergence", "replicate.dev.dt_scan"}, below
+                     "replicate.dev.convergence", "replicate.dev.dt_scan", "replicate.workflow_plan"}, below
 
 
 def test_the_library_never_imports_dev():

@@ -92,5 +92,9 @@ def test_the_scan_takes_its_rod_and_its_design_from_the_config():
     assert coarse_step.Scan.config_part(unrelated) == coarse_step.Scan.config_part(cfg)
     rules = (ROOT / "workflow" / "rules" / "readings.smk").read_text()
     block = rules[rules.index("rule coarse_step:"):rules.index("rule record_check:")]
-    assert "cfg=rcoarse.Scan.config_part(CFG)," in block and "script:" in block
-    assert block.count("CFG") == 1  # nothing of the config reaches the scan but through config_part
+    assert "cfg=P.coarse_step_config()," in block and "script:" in block
+    assert block.count("cfg") == 1  # nothing of the config reaches the scan but through config_part
+    from replicate import workflow_plan
+
+    plan = workflow_plan.build(yaml.safe_load((ROOT / "config.yaml").read_text()), ROOT)
+    assert plan.coarse_step_config() == coarse_step.Scan.config_part(plan.cfg)

@@ -23,7 +23,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
 
-from . import batching, checker, coarse_step, figures, provenance, readings, scenarios
+from . import batching, checker, coarse_step, figures, provenance, readings, scenarios, simio
 from .base import ConfigError, config_arg_errors, read_yaml
 from .readings import record as rrecord
 
@@ -325,8 +325,6 @@ class WorkflowPlan:
 
     def damaged_shards(self) -> list:
         """(path, why) of every shard on disk that cannot be trusted (simio.shard_damage)."""
-        from . import simio  # (numpy's npz reader: only where shards are checked)
-
         out = []
         for key, spec in self.all_specs().items():
             for k, path in enumerate(self.shards_of_key(key)):
