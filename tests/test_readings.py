@@ -118,9 +118,10 @@ def test_refit_reads_other_fit_methods_exactly(tmp_path):
         A[e] = analysis.analyse_experiment(spec, [simio.load_npz(tmp_path / f"{e}.npz")], CFG["analysis"])
     by_role = {"rigid": A[main], "fluct": A[dl]}
     an = dict(CFG["analysis"], mixture_bootstrap=10)
-    once = fig9.measure(MeasureContext(analysis=dict(an, tau_fit="ml", psi_fit="moments")), by_role, {})[0]
+    complete = {"roles": {"rigid": main, "fluct": dl}, "experiments": {e: specs[e] for e in (main, dl)}}
+    once = fig9.measure(MeasureContext(analysis=dict(an, tau_fit="ml", psi_fit="moments"), **complete), by_role, {})[0]
     for tf, pf in itertools.product(("ml", "loglinear"), ("moments", "lsq")):
-        direct = fig9.measure(MeasureContext(analysis=dict(an, tau_fit=tf, psi_fit=pf)), by_role, {})[0]
+        direct = fig9.measure(MeasureContext(analysis=dict(an, tau_fit=tf, psi_fit=pf), **complete), by_role, {})[0]
         re = readings.refit(once, tf, pf)
         for k in ("tau_a_Dl0", "tau_b_Dl3.6", "psi_c_mean_Dl0", "psi_c_sd_Dl3.6"):
             assert (re[k]["value"], re[k]["se"]) == (direct[k]["value"], direct[k]["se"]), (tf, pf, k)

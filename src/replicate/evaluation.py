@@ -55,14 +55,13 @@ def calibration(analysis: dict, levels_s, sweep: list, specs: dict, sweep_analys
     return fig5.measure(ctx, {"sweep": list(sweep_analyses)}, {})[0]
 
 
-def corner_claims(analysis: dict, model: dict, rigid: dict, fluct: dict) -> dict:
-    """Fig. 9's and Fig. 8's metrics of a reading's analyses at D_l = 0 (``rigid``) and with length
-    fluctuations (``fluct``): ``{"fig9": metrics, "fig8": metrics}``."""
-    by_role = {"rigid": rigid, "fluct": fluct}
-    return {
-        "fig9": fig9.measure(MeasureContext(analysis=analysis), by_role, {})[0],
-        "fig8": fig8.measure(MeasureContext(analysis=analysis, model=measured_model(model)), by_role, {})[0],
-    }
+def corner_claims(analysis: dict, model: dict, runs: dict, specs: dict, analyses: dict) -> dict:
+    """Fig. 9's and Fig. 8's metrics of a reading's runs at D_l = 0 (role ``rigid``) and with length
+    fluctuations (``fluct``): ``runs`` role -> run name, ``specs`` run -> its spec, ``analyses`` role -> its
+    analysis; ``{"fig9": metrics, "fig8": metrics}``.  The figures' own measure contexts, complete."""
+    ctx = MeasureContext(analysis=analysis, model=measured_model(model), roles=dict(runs),
+                         experiments={e: specs[e] for e in runs.values()}, analysed=list(runs.values()))
+    return {"fig9": fig9.measure(ctx, analyses, {})[0], "fig8": fig8.measure(ctx, analyses, {})[0]}
 
 
 def circle_claims(model: dict, run: str, spec: dict, circle_analysis: dict) -> dict:

@@ -91,7 +91,8 @@ def point(name: str, variant: dict, roles: dict, specs: dict, analyses: dict) ->
     if "sweep" not in roles:
         m5 = {k: v for k, v in m5.items() if not k.startswith("Pe_at")}
     out["fig5"] = {"metrics": m5}
-    corners = evaluation.corner_claims(an, variant["model"], analysis_of(roles["main"]), analysis_of(roles["dl"]))
+    runs = {"rigid": roles["main"], "fluct": roles["dl"]}
+    corners = evaluation.corner_claims(an, variant["model"], runs, specs, {r: analysis_of(e) for r, e in runs.items()})
     out["fig9"] = {"metrics": corners["fig9"]}
     out["fig8"] = {"metrics": corners["fig8"]}
     c = roles["circle"]

@@ -271,11 +271,8 @@ def measure(ctx: MeasureContext, analyses, frames):
             plot.update(p2)
     plot["split"] = np.array(split)
     plot["edge_half_width"] = np.array(EDGE_HALF_WIDTH)  # the window of the edge mass panel (b) notes (rad)
-    # the chamber and Pe of the run, for the title (not a fixed "40 mm, Pe = 13"); the sensitivity study and
-    # the readings measure without the run's spec and draw nothing
-    rigid = (ctx.roles or {}).get("rigid")
-    if rigid in (ctx.experiments or {}) and "side_mm" in analyses["rigid"]:
-        plot["side"] = np.array(float(analyses["rigid"]["side_mm"]))
-        plot["Pe"] = np.array(float(ctx.experiments[rigid]["Pe"]))
+    # the chamber and Pe of the run, for the title (not a fixed "40 mm, Pe = 13")
+    plot["side"] = np.array(float(analyses["rigid"]["side_mm"]))
+    plot["Pe"] = np.array(float(ctx.experiments[ctx.roles["rigid"]]["Pe"]))
     return metrics, plot
 

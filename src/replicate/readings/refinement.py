@@ -206,7 +206,8 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
         c = roles["circle"]
         m4 = evaluation.circle_claims(model, c, specs[c], A[c])
         for dname, dl_run in roles["dl"].items():
-            corners = evaluation.corner_claims(an, model, A[roles["main"]], A[dl_run])
+            corners = evaluation.corner_claims(an, model, {"rigid": roles["main"], "fluct": dl_run}, specs,
+                                               {"rigid": A[roles["main"]], "fluct": A[dl_run]})
             m9, m8 = corners["fig9"], corners["fig8"]
             n_long = {
                 tag: int((A[e]["stay_tau"] >= split).sum()) for tag, e in (("Dl0", roles["main"]), ("Dl3.6", dl_run))
