@@ -77,6 +77,33 @@ def test_the_package_import_graph_has_no_cycle():
     assert cycle is None, " -> ".join(cycle)
 
 
+#: the package's subpackages: each one node of the package-level graph (the modules at the top, one node each)
+SUBPACKAGES = ("readings", "figures", "drawings", "dynamics", "fits", "shapes", "dev")
+
+
+def _package_graph(graph):
+    def node(m):
+        parts = m.split(".")
+        return ".".join(parts[:2]) if len(parts) > 1 and parts[1] in SUBPACKAGES else m
+
+    out = {}
+    for m, deps in graph.items():
+        out.setdefault(node(m), set()).update(node(d) for d in deps if node(d) != node(m))
+    return out
+
+
+def test_the_package_level_graph_has_no_cycle():
+    """Issue 50, item 4: with each subpackage one node, no cycle (the readings search's tools read config.yaml
+    through the checker, so the checker imports nothing of replicate.readings: its section's check is in
+    replicate.choices)."""
+    assert set(SUBPACKAGES) == {p.name for p in PACKAGE.iterdir() if (p / "__init__.py").is_file()}
+    g = _package_graph(_graph())
+    cycle = _cycle(g)
+    assert cycle is None, " -> ".join(cycle)
+    assert _package_graph({"replicate.a": {"replicate.readings.x"}, "replicate.readings.x": {"replicate.a"}}) == {
+        "replicate.a": {"replicate.readings"}, "replicate.readings": {"replicate.a"}}  # (the check can fail)
+
+
 def test_the_cycle_finder_finds_a_cycle():
     assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
     assert _cycle({"a": {"b"}, "b": set()}) is None
