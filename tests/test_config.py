@@ -319,7 +319,7 @@ def test_every_open_choice_is_declared_once_and_the_studies_derive_from_it():
 def test_each_feature_checks_its_own_section():
     """Issue 23: a figure's, the sensitivity study's and the readings search's checks live in their own
     modules (``config_errors``); config.py names none of their keys, and each hook does refuse."""
-    from replicate import figures, readings, sensitivity
+    from replicate import choices, figures, sensitivity
 
     src = (Path(config.__file__)).read_text()
     for name in figures.REGISTRY:
@@ -327,12 +327,12 @@ def test_each_feature_checks_its_own_section():
     for key in ("sensitivity.circle_lanes", "readings.runs", "readings.refine", "readings.calibration"):
         assert key not in src, key
     cfg = checker.load(read_yaml(ROOT / "config.yaml"))
-    assert figures.config_errors(cfg) == sensitivity.config_errors(cfg) == readings.config_errors(cfg) == []
+    assert figures.config_errors(cfg) == sensitivity.config_errors(cfg) == choices.readings_errors(cfg) == []
     cfg["targets"]["fig4d"]["R_mm"] = 5.0
     cfg["targets"]["fig5"]["shard_duration_s"] = [1000.0]
     cfg["sensitivity"]["circle_lanes"] = 1
     cfg["readings"]["runs"]["Pe_main"] = 7.0
-    got = figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
+    got = figures.config_errors(cfg) + sensitivity.config_errors(cfg) + choices.readings_errors(cfg)
     for key in (
         "targets.fig4d.R_mm",
         "targets.fig5.shard_duration_s",

@@ -4,9 +4,9 @@
 raises a ConfigError listing every problem, each naming the key, the value and what is allowed.  It
 is built from three floors: replicate.config's schema machinery and core checks (:func:`replicate.config.validated`,
 :func:`replicate.config.core_errors`), each feature's check of its own section (``config_errors`` of
-replicate.figures, .sensitivity and .readings), and the declared scenarios' overlays
-(:func:`scenario_errors`).  The schema is workflow/schemas/config.schema.yaml with every figure's
-``targets.<name>`` entry taken from its module's ``CONFIG_SCHEMA`` (:func:`schema`): one place per
+replicate.figures, .sensitivity, .coarse_step; the readings search's in replicate.choices), and the
+declared scenarios' overlays (:func:`scenario_errors`).  The schema is workflow/schemas/config.schema.yaml
+with every figure's ``targets.<name>`` entry taken from its module's ``CONFIG_SCHEMA`` (:func:`schema`): one place per
 figure.  :func:`resolve_all` adds the scenarios and the plans (what ``replicate.workflow_plan.build``
 calls); :func:`main` is ``python -m replicate.checker``.  This module is the top floor of the check:
 it imports the features, nothing imports it but the workflow, the tools and the tests.
@@ -19,7 +19,7 @@ import sys
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-from . import choices, coarse_step, config, figures, plan, readings, scenarios, sensitivity
+from . import choices, coarse_step, config, figures, plan, scenarios, sensitivity
 from .base import ROOT, ConfigError, config_arg_errors, merge, read_yaml, safe_name_error, size_error, without_removed
 
 
@@ -46,7 +46,7 @@ def semantic_errors(cfg: dict) -> list[str]:
     msgs = config.name_errors(cfg)
     if msgs:  # the later checks index chambers and runs by these names
         return msgs
-    features = (figures.config_errors(cfg) + sensitivity.config_errors(cfg) + readings.config_errors(cfg)
+    features = (figures.config_errors(cfg) + sensitivity.config_errors(cfg) + choices.readings_errors(cfg)
                 + coarse_step.config_errors(cfg))
     return config.core_errors(cfg) + features
 

@@ -7,7 +7,8 @@ defaults filled in (``workflow/schemas/config.schema.yaml``; each figure's ``tar
 its own module's, added by the checker), finiteness, the size bound, the readings search's derived
 space (:func:`validated`) and the semantic checks of the core sections (model, chambers, experiments,
 analysis, the runs figures name by role: :func:`core_errors`).  Each feature's own checks of its
-section live with the feature (``config_errors`` of replicate.figures, .sensitivity, .readings).
+section live with the feature (``config_errors`` of replicate.figures, .sensitivity, .coarse_step; the readings search's
+``choices.readings_errors``).
 """
 from __future__ import annotations
 

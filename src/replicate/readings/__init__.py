@@ -61,7 +61,6 @@ from .design import (  # noqa: F401
     cells,
     claims,
     combinations,
-    config_errors,
     discrepancy,
     dl_name,
     dl_variants,

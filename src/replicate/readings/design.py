@@ -24,39 +24,6 @@ DL_DIMS = choices.DL_RUN_DIMENSIONS
 FITS = choices.FIT_DIMENSIONS
 
 
-def config_errors(cfg: dict) -> list[str]:
-    """What the schema cannot say of ``readings:``: known claim ids, Pe_main in the sweep, runs
-    longer than the burn-in, lane bounds in order."""
-    rc = cfg["readings"]
-    msgs = []
-    ids = {c["id"] for c in paper.load()["claims"]}
-    for key in ("calibration", "validation"):
-        for i in rc[key]:
-            if i not in ids:
-                msgs.append(f"config key readings.{key}: got {i!r}, allowed: a claim id of workflow/paper_values.yaml")
-    r = rc["runs"]
-    if r["Pe_main"] not in r["Pe"]:
-        msgs.append(
-            f"config key readings.runs.Pe_main: got {r['Pe_main']!r}, allowed: one of readings.runs.Pe {r['Pe']}"
-        )
-    # durations are rounded up to whole frames and sampling intervals to whole frames
-    # (whole_frames, record_interval), and the burn-in ends at the first frame at or after it:
-    # what is left to check is that a run outlasts it
-    burn = cfg["analysis"]["burn_in_s"]
-    for sec in ("screening", "refine"):
-        if rc[sec]["shard_duration_s"] <= burn:
-            msgs.append(
-                f"config key readings.{sec}.shard_duration_s: got {rc[sec]['shard_duration_s']!r}, allowed: "
-                f"longer than analysis.burn_in_s={burn}"
-            )
-    if rc["refine"]["min_lanes"] > rc["refine"]["max_lanes"]:
-        msgs.append(
-            f"config key readings.refine.min_lanes: got {rc['refine']['min_lanes']!r}, allowed: "
-            f"at most readings.refine.max_lanes={rc['refine']['max_lanes']}"
-        )
-    return msgs
-
-
 def get_key(cfg: dict, key: str):
     node = cfg
     for part in key.split("."):
