@@ -361,6 +361,18 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     best = yaml.safe_load((out / "best_reading.yaml").read_text())
     assert set(best) == {"model", "analysis"} and "corner_normal" in best["model"]
     assert checker.overlay_errors(checker.load(yaml.safe_load((ROOT / "config.yaml").read_text())), best) == []
+    # issue 50: a changed model.v_r reruns the coarse-step scan, which simulates the config's rod; nothing else
+    # of the built tree reruns it
+    def dry(*extra):
+        r = subprocess.run(cmd[:9] + ["-n", "coarse_step"] + cmd[10:] + list(extra), capture_output=True, text=True,
+                           timeout=300)
+        assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+        return r.stdout + r.stderr
+
+    assert "rule coarse_step:" not in dry()
+    (tmp_path / "faster.yaml").write_text("model: {v_r_mm_s: 1.9}\n")  # (one more --configfile)
+    changed = dry(str(tmp_path / "faster.yaml")).split("rule coarse_step:")
+    assert len(changed) == 2 and "Params have changed" in changed[1].split("Job stats")[0], changed[-1][:2000]
 
 
 def test_pareto_front_is_the_set_no_reading_beats_on_both():
