@@ -20,6 +20,13 @@ NAMED_CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal", "head_rule_r
 LATER_DIMS = {"head_rule_realisation": "exact"}
 #: the D_l run's own dimensions
 DL_DIMS = choices.DL_RUN_DIMENSIONS
+#: a reading's analysis, one home for its fields: what a screened row carries (:func:`analysis_grid`'s
+#: fields but ``stands_for``), what identifies it (:func:`reading_key`, in this order), what a protocol sets
+#: (:func:`as_protocol`: the scenario's analysis section) and the CSV columns (replicate.readings.summary)
+ANALYSIS_FIELDS = ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm", "merged_exits")
+ANALYSIS_KEY = ("sample_interval_s", "merged_exits", "d_c_mm")
+PROTOCOL_ANALYSIS = ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")
+ANALYSIS_COLUMNS = ("sample_interval_s", "min_exit_s", "merged_exits", "d_c_mm")
 #: fit methods (held-out claims only): choice -> the fig9 metric name part of each method
 FITS = choices.FIT_DIMENSIONS
 
@@ -220,17 +227,18 @@ def metric_numbers(m: dict | None) -> dict | None:
     return None if m is None else {k: m.get(k) for k in ("value", "se", "ci_low", "ci_high", "n")}
 
 
-def reading_key(row: dict) -> tuple:
-    """What identifies a screened reading across screenings: its cell and its analysis."""
+def reading_key(row: dict, without: tuple = ()) -> tuple:
+    """What identifies a screened reading across screenings: its cell and its analysis (ANALYSIS_KEY; the
+    sampling rounded to 1e-9 s); ``without``: cell dimensions left out (a twin under another value)."""
     c, a = row["cell"], row["analysis"]
-    return tuple(c.get(d, LATER_DIMS.get(d)) for d in CELL_DIMS) + (
-        round(a["sample_interval_s"], 9), a["merged_exits"], a["d_c_mm"])
+    return tuple(c.get(d, LATER_DIMS.get(d)) for d in CELL_DIMS if d not in without) + tuple(
+        round(a[k], 9) if k == "sample_interval_s" else a[k] for k in ANALYSIS_KEY)
 
 
 def as_protocol(cfg: dict, row: dict) -> dict:
     """A reading as a scenario overlay (model and analysis sections) for ``protocols/``."""
     model = {d: row["cell"].get(d, LATER_DIMS.get(d)) for d in CELL_DIMS}
-    an = {k: row["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")}
+    an = {k: row["analysis"][k] for k in PROTOCOL_ANALYSIS}
     if "dl" in row:
         v = next(v for v in dl_variants(cfg) if dl_name(v) == row["dl"])
         model["length"] = {"l_min_mm": v["length_bounds"][0], "l_max_mm": v["length_bounds"][1]}

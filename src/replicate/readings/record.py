@@ -50,7 +50,6 @@ import yaml
 from .. import checker, provenance, readings
 from . import families as family_scenarios
 from . import sealing, summary
-from .design import LATER_DIMS
 from .fingerprints import (  # noqa: F401 (the record's API: the rules and tests read them here)
     BUILD_FILES,
     BUILD_SUFFIXES,
@@ -118,9 +117,7 @@ def sources_hash(files: list[Path] | None = None, repo: Path | None = None) -> s
 
 def _flat_key(r: dict) -> tuple:
     """A reading's key without the head rule's realisation: the twin under the other realisation."""
-    c, a = r["cell"], r["analysis"]
-    return tuple(c.get(d, LATER_DIMS.get(d)) for d in readings.CELL_DIMS if d != "head_rule_realisation") + (
-        round(a["sample_interval_s"], 9), a["merged_exits"], a["d_c_mm"])
+    return readings.reading_key(r, without=("head_rule_realisation",))
 
 
 def _realisation(r: dict) -> str:
@@ -170,8 +167,7 @@ def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
     return {
         "describe": summary.describe_reading(cfg, r),
         "cell": r["cell"],
-        "analysis": {k: r["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm",
-                                                   "merged_exits")},
+        "analysis": {k: r["analysis"][k] for k in readings.ANALYSIS_FIELDS},
         "calibration": [x["calibration"] for x in rows],
         "tau_pe13": [x["tau_of_pe"].get(f"{cfg['readings']['runs']['Pe_main']:g}") for x in rows],
         "pe37": [x["pe37"] for x in rows],

@@ -11,6 +11,7 @@ from .. import analysis, evaluation
 from ..figures import fig9
 from .design import (
     FITS,
+    PROTOCOL_ANALYSIS,
     REFINE_PREFIX,
     cell_name,
     claims,
@@ -198,7 +199,7 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
     for reading in plan_cell["readings"]:
         params = dict(
             cfg["analysis"],
-            **{k: reading["analysis"][k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")},
+            **{k: reading["analysis"][k] for k in PROTOCOL_ANALYSIS},
         )
         # the study's resampling, lighter than the figures'; fitted by one method, refitted by every one (refit)
         an = evaluation.study_analysis(params, tau_fit="ml", psi_fit="moments")

@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import analysis, evaluation, events, geometry, paper, simio
 from .design import (
+    ANALYSIS_FIELDS,
     SCREEN_PREFIX,
     analysis_grid,
     cell_name,
@@ -115,7 +116,7 @@ def screen_row(
         "cell": cell,
         "cell_name": cell_name(cfg, cell),
         "record_interval_s": record_interval(cell["dt_s"], r["frames_s"]),
-        "analysis": {k: a[k] for k in ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm", "merged_exits")},
+        "analysis": {k: a[k] for k in ANALYSIS_FIELDS},
         "stands_for": a["stands_for"],
         "score": s,
         "calibration": s["calibration"],
