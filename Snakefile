@@ -36,6 +36,13 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/readings.smk"
 
 
+# Which rule makes a file is declared, not left to Snakemake's tie-break for rules no ruleorder names
+# ("prefer rule without wildcards"): every rule that lists its files one by one (a batch) ranks above
+# each rule with wildcards that could make one of them (replicate.workflow_plan.rule_orders).
+for _clause in workflow_plan.rule_orders(list(workflow.rules)):
+    workflow.ruleorder(*_clause)
+
+
 # Every run is planned (the readings search's too): a shard that cannot be trusted (truncated, arrays
 # missing, written for other physics than its run's planned spec: simio.shard_damage) is named and its
 # mtime set to 1970, older than its inputs, so that this run rebuilds it and everything built from it.

@@ -1,5 +1,7 @@
 """The job batching (replicate.batching): which runs share a job, which go first (issue 26)."""
-from replicate import batching
+import pytest
+
+from replicate import batching, workflow_plan
 from replicate.plan import Plan, StudyPlan
 
 
@@ -199,16 +201,9 @@ def test_checkpoint_runs_reads_the_plans_that_exist(tmp_path):
     assert batching.checkpoint_runs([(tmp_path / "none.json", "topup")]) == []
 
 
-def test_snakemake_gives_a_file_to_the_rule_without_wildcards(tmp_path):
-    """What the layout relies on (replicate.batching's docstring), pinned for the installed Snakemake:
-    a rule listing its outputs makes them though a wildcard rule could; a ruleorder gives a
-    constrained wildcard rule its keys over an unconstrained one; no AmbiguousRuleException."""
-    import re
-    import subprocess
-    import sys
+_PIN_SNAKEFILE = """from replicate import workflow_plan
 
-    (tmp_path / "Snakefile").write_text(
-        """ruleorder: long > one
+ruleorder: long > one
 
 rule all:
     input: expand("k/{k}.txt", k=["b1", "b2", "s", "L"])
@@ -226,8 +221,29 @@ rule long:
     output: "k/{key}.txt"
     wildcard_constraints: key="L"
     shell: "touch {output}"
+
+for _clause in CLAUSES:
+    workflow.ruleorder(*_clause)
 """
-    )
+
+
+@pytest.mark.parametrize("clauses, made", [
+    # the Snakefile's clauses (workflow_plan.rule_orders: the batch above the one-run rule it overlaps)
+    ("workflow_plan.rule_orders(list(workflow.rules))",
+     [("batch", "k/b1.txt, k/b2.txt"), ("long", "k/L.txt"), ("one", "k/s.txt")]),
+    # a clause, not Snakemake's tie-break, decides: reversed, the rule with wildcards makes the batch's files
+    ('[("one", "batch")]', [("long", "k/L.txt"), ("one", "k/b1.txt"), ("one", "k/b2.txt"), ("one", "k/s.txt")]),
+])
+def test_a_ruleorder_clause_gives_a_file_to_its_rule(tmp_path, clauses, made):
+    """What the layout relies on (replicate.batching's docstring), pinned for the installed Snakemake: a
+    ruleorder clause naming a batch and a rule with wildcards gives their common files to the one it ranks
+    higher (the Snakefile declares every such pair: workflow_plan.rule_orders); a ruleorder gives a
+    constrained wildcard rule its keys over an unconstrained one; no AmbiguousRuleException."""
+    import re
+    import subprocess
+    import sys
+
+    (tmp_path / "Snakefile").write_text(_PIN_SNAKEFILE.replace("CLAUSES", clauses))
     r = subprocess.run(
         [sys.executable, "-m", "snakemake", "-nc1", "-d", str(tmp_path), "-s", str(tmp_path / "Snakefile")],
         capture_output=True,
@@ -236,5 +252,37 @@ rule long:
     )
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
-    made = sorted(re.findall(r"^rule (\w+):\n(?:    .*\n)*?    output: (.+)$", out, re.M))
-    assert made == [("batch", "k/b1.txt, k/b2.txt"), ("long", "k/L.txt"), ("one", "k/s.txt")], made
+    assert sorted(re.findall(r"^rule (\w+):\n(?:    .*\n)*?    output: (.+)$", out, re.M)) == made, out[-3000:]
+
+
+class _Rule:
+    """What rule_orders reads of Snakemake's Rule, for a rule whose outputs match ``pattern`` (a regex)
+    or, without one, are exactly ``files``."""
+
+    def __init__(self, name, files=(), pattern=None):
+        self.name, self.files, self.pattern = name, list(files), pattern
+
+    def has_wildcards(self):
+        return self.pattern is not None
+
+    def is_producer(self, path):
+        import re
+
+        return bool(re.fullmatch(self.pattern, path)) if self.pattern else path in self.files
+
+    def products(self):
+        return self.files or [self.pattern]
+
+
+def test_rule_orders_ranks_each_batch_above_the_wildcard_rules_that_overlap_it():
+    rules = [
+        _Rule("one", pattern=r"sim/[^/]+/shard\d+\.npz"),
+        _Rule("long", pattern=r"sim/L\d/shard\d+\.npz"),
+        _Rule("batch_a", ["sim/a/shard0.npz", "logs/batch_a.log"]),
+        _Rule("batch_b", ["sim/b/shard0.npz", "sim/b/shard1.npz"]),
+        _Rule("report", ["reports/index.html"]),
+        _Rule("analyse_one", pattern=r"analysis/[^/]+\.npz"),
+        _Rule("analyse_batch", ["analysis/a.npz"]),
+    ]
+    assert workflow_plan.rule_orders(rules) == [("batch_a", "batch_b", "one"), ("analyse_batch", "analyse_one")]
+    assert workflow_plan.rule_orders(rules[:2] + rules[4:5]) == []  # nothing overlaps: nothing declared

@@ -11,14 +11,14 @@ grouped job still starts its own Python process (the cost batching removes).
 Which rule makes a file.  The batch rules (``simulate_batch_<b>``, ``analyse_batch_<b>``,
 ``analyse_sens_<kind>_<a|b>``, ``readings_simulate_<group>``) list their outputs one by one, with no
 wildcard; the one-run rules (``simulate_rod``, ``simulate_rod_long``, ``analyse_experiment``) have a
-``{key}`` wildcard that matches any key.  Where both can make a file, Snakemake takes the rule
-without wildcards: with no ``ruleorder`` clause naming both rules, ``Ruleorder.compare`` in
-snakemake/rules.py ends with "prefer rule without wildcards" (so since Snakemake 3.2.2: "rules
-without wildcards now beat other rules in case of ambiguity"; snakemake issue 1926 asks for it in
-the docs), and the DAG does not even try the lower-ranked producer once one strictly above every
-other can make the file (dag.py, ``is_strictly_higher_ordered``).  So a one-run rule needs no
-negative look-ahead over the batched keys, and no input function steers which job makes a file
-(tests/test_batching.py pins this behaviour of the pinned Snakemake on a two-rule workflow).
+``{key}`` wildcard that matches any key.  Where both can make a file, a ``ruleorder`` clause the
+Snakefile declares gives it to the batch (``replicate.workflow_plan.rule_orders``: for each rule with
+wildcards, every rule listing a file it could make ranks above it), not Snakemake's tie-break for
+pairs no clause names ("prefer rule without wildcards"), and the DAG does not even try the
+lower-ranked producer once one strictly above every other can make the file (dag.py,
+``is_strictly_higher_ordered``).  So a one-run rule needs no negative look-ahead over the batched
+keys, and no input function steers which job makes a file (tests/test_batching.py pins this
+behaviour of the pinned Snakemake on a small workflow, with the clause reversed too).
 ``simulate_rod`` and ``simulate_rod_long`` both have wildcards and the same output pattern, and a
 job's rule name (the long runs' higher priority, profiles, benchmarks) must stay: nothing in
 Snakemake but a wildcard constraint splits keys between two such rules, so ``simulate_rod_long``'s

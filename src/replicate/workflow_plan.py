@@ -27,7 +27,7 @@ from . import batching, checker, coarse_step, figures, provenance, readings, sce
 from .base import ConfigError, config_arg_errors, read_yaml
 from .readings import record as rrecord
 
-__all__ = ["ConfigError", "WorkflowPlan", "build", "caches", "checkpoint_specs"]
+__all__ = ["ConfigError", "WorkflowPlan", "build", "caches", "checkpoint_specs", "rule_orders"]
 
 DEFAULT_ROOT = scenarios.DEFAULT_ROOT
 #: the readings search's checkpoint outputs (workflow/rules/readings.smk), and what each holds
@@ -435,6 +435,28 @@ def build(config: dict, basedir, argv: list | tuple = ()) -> WorkflowPlan:
         readings_cfg=readings_cfg, readings_groups=tuple(groups),
         captions=MappingProxyType(captions), notices=tuple(notices),
     )
+
+
+def rule_orders(rules) -> list:
+    """Which rule makes a file, declared: ``ruleorder`` clauses (names, highest first) for the Snakefile.
+
+    ``rules``: the workflow's rules, as Snakemake's ``Rule`` has them: ``name``, ``has_wildcards()``,
+    ``is_producer(path)`` (whether the rule can make ``path``) and ``products()`` (the paths a rule
+    writes: outputs, log, benchmark).  For each rule with wildcards that could make a file a rule
+    without wildcards lists (a one-run rule, whose ``{key}`` matches any key, beside a batch that lists
+    its keys one by one: replicate.batching), one clause ranks every such listing rule above it, so
+    that the listing rule makes its files by declaration, not by Snakemake's tie-break for pairs no
+    clause names ("prefer rule without wildcards", Ruleorder.compare).  Two rules with wildcards are
+    ordered by the rule files' own ``ruleorder``, which these clauses leave alone (none names two)."""
+    rules = list(rules)
+    listing = [(r.name, [str(f) for f in r.products()]) for r in rules if not r.has_wildcards()]
+    clauses = []
+    for r in rules:
+        if r.has_wildcards():
+            above = [name for name, files in listing if any(r.is_producer(f) for f in files)]
+            if above:
+                clauses.append((*above, r.name))
+    return clauses
 
 
 def record_build_files() -> list:

@@ -9,7 +9,7 @@ rule analyse_experiment:
     benchmark:
         "results/benchmarks/analyse/{akey}.tsv"
     wildcard_constraints:
-        akey=r"[^/]+",  # any key: a batch rule's outputs are its own (replicate.batching)
+        akey=r"[^/]+",  # any key: a batch rule ranks above this one for its own (the Snakefile's ruleorder)
     params:
         spec=lambda w: P.analyses[w.akey]["spec"],
         analysis=lambda w: P.analyses[w.akey]["analysis"],

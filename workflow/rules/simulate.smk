@@ -18,8 +18,8 @@ rule compile_kernels:
 # anyway: a batch of small runs started last held up its target's whole chain (measured in a fresh
 # clone: fig5's batch started at 160 s, and all_figures ended 23 s later, one core mostly idle).
 # Which of them makes a shard (replicate.batching): simulate_rod's key matches any key, and a batch
-# rule below (or readings_simulate_*) makes its keys because Snakemake prefers a rule without
-# wildcards; simulate_rod_long's key is constrained to P.layout.long, an alternation of its keys (two
+# rule below (or readings_simulate_*) makes its keys by the ruleorder clauses the Snakefile declares
+# (replicate.workflow_plan.rule_orders); simulate_rod_long's key is constrained to P.layout.long, an alternation of its keys (two
 # rules with wildcards and one output pattern are split by nothing else that keeps the rule names),
 # and the ruleorder gives it those over simulate_rod.
 ruleorder: simulate_rod_long > simulate_rod
