@@ -16,6 +16,7 @@ from replicate import analysis, checker, config, events, readings, shards, simio
 from replicate.figures import fig9
 from replicate.figures.context import MeasureContext
 from replicate.readings import summary as readings_summary
+from replicate.runspec import RunSpec
 
 ROOT = Path(__file__).resolve().parents[1]
 FULL = checker.load(yaml.safe_load((ROOT / "config.yaml").read_text()))
@@ -114,7 +115,7 @@ def test_refit_reads_other_fit_methods_exactly(tmp_path):
     A = {}
     for e in (main, dl):
         spec = dict(specs[e], shard_duration_s=1500.0)
-        shards.run_shard(spec, 0, tmp_path / f"{e}.npz", log=lambda m: None)
+        shards.run_shard(RunSpec.from_dict(spec), 0, tmp_path / f"{e}.npz", log=lambda m: None)
         A[e] = analysis.analyse_experiment(spec, [simio.load_npz(tmp_path / f"{e}.npz")], CFG["analysis"])
     by_role = {"rigid": A[main], "fluct": A[dl]}
     an = dict(CFG["analysis"], mixture_bootstrap=10)
@@ -137,7 +138,7 @@ def test_a_topped_up_reading_is_the_screening_of_both_stages_rods_together(tmp_p
     runs = group["runs"][0]
     loaded = {}
     for e, spec in runs.items():
-        shards.run_shard(spec, 0, tmp_path / f"{e}.npz", log=lambda m: None)
+        shards.run_shard(RunSpec.from_dict(spec), 0, tmp_path / f"{e}.npz", log=lambda m: None)
         loaded[e] = [simio.load_npz(tmp_path / f"{e}.npz")]
     rels = sorted(r["rel_se_main"] for r in readings.screen(cfg, group, loaded, log=lambda m: None)[0])
     cfg["readings"]["screening"]["max_rel_se"] = thr = (rels[0] + rels[-1]) / 2  # some readings above it, some not
@@ -151,7 +152,7 @@ def test_a_topped_up_reading_is_the_screening_of_both_stages_rods_together(tmp_p
         and plan[0]["lanes"] == cfg["readings"]["screening"]["topup_max_rod_steps"] // 2000  # rod-steps: 1000 s / 0.5 s
     )
     t = plan[0]
-    shards.run_shard(t["spec"], 0, tmp_path / "top.npz", log=lambda m: None)
+    shards.run_shard(RunSpec.from_dict(t["spec"]), 0, tmp_path / "top.npz", log=lambda m: None)
     top = [simio.load_npz(tmp_path / "top.npz")]
     again = readings.rescreen(cfg, group, rows, kept, plan, {t["run"]: top}, log=lambda m: None)
     main = next(e for e, s in runs.items() if s["Pe"] == cfg["readings"]["runs"]["Pe_main"])

@@ -153,18 +153,27 @@ def test_the_readings_specs_are_runspecs_unchanged():
 
 def test_spec_json_is_the_runspecs_simulated_part_and_a_foreign_key_writes_nothing(tmp_path):
     """``spec.json`` beside a run's shards is written through the RunSpec (shards.write_spec ->
-    runspec.simulated): the run's fields but the analysis's (runspec.NOT_SIMULATED), the same dict the
-    shards' cache key stands for; a spec with a key no run has is refused before anything is written."""
+    RunSpec.simulated): the run's fields but the analysis's (runspec.NOT_SIMULATED), the same dict the
+    shards' cache key stands for; a spec dict with a key no run has is refused when it is read (the job's
+    RunSpec.from_dict), before anything is written."""
     from replicate import scenarios, shards, simio
 
     spec = next(iter(PLAN.experiments.values()))
     run = RunSpec.from_dict(spec)
-    shards.write_spec(scenarios.sim_spec(spec), tmp_path / "k" / "shard0.npz")
+    # the simulation job's params: the simulated dict, read back as a RunSpec without a burn-in
+    job_run = RunSpec.from_dict(scenarios.sim_spec(spec))
+    assert job_run.burn_in_s is None and job_run.as_dict() == scenarios.sim_spec(spec) == run.simulated()
+    assert list(job_run.as_dict()) == list(scenarios.sim_spec(spec))  # the same keys in the same order
+    shards.write_spec(job_run, tmp_path / "k" / "shard0.npz")
     written = json.loads((tmp_path / "k" / "spec.json").read_text())
     assert written == json.loads(json.dumps(run.simulated())) and "burn_in_s" not in written
     assert (tmp_path / "k" / "spec.json").read_text() == simio.spec_text(scenarios.sim_spec(spec))
     with pytest.raises(ValueError, match="unknown key.*'lanse'"):
-        shards.write_spec(dict(scenarios.sim_spec(spec), lanse=4), tmp_path / "bad" / "shard0.npz")
+        RunSpec.from_dict(dict(scenarios.sim_spec(spec), lanse=4))
+    with pytest.raises(ValueError, match="missing key.*'lanes'"):
+        RunSpec.from_dict({k: v for k, v in scenarios.sim_spec(spec).items() if k != "lanes"})
+    with pytest.raises(TypeError, match="RunSpec"):
+        shards.run_shard(scenarios.sim_spec(spec), 0, tmp_path / "bad" / "shard0.npz")
     assert not (tmp_path / "bad").exists()
 
 

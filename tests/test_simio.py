@@ -62,15 +62,47 @@ def test_an_analysis_file_is_trusted_only_for_what_it_was_made_from(tmp_path):
     params = {"d_c_mm": 2.5, "sample_interval_s": 1.0, "contact_rule": "within_db", "stay_end_rule": "min_exit",
               "min_exit_s": 0.0, "burn_in_s": 200.0, "tau_split_s": 35.0}
     path = tmp_path / "a.npz"
-    simio.save_npz(path, stay_tau=np.zeros(3), made_from=np.array(json.dumps(analysis.made_from(spec, params))))
-    assert analysis.load_checked(path, spec, dict(params, tau_split_s=10.0))["stay_tau"].shape == (3,)  # a fit key
+    arrays = {k: np.zeros(3) for k in analysis.FIELDS}
+    made = np.array(json.dumps(analysis.made_from(spec, params)))
+    simio.save_npz(path, **arrays, made_from=made)
+    a = analysis.Analysis.load(path, spec, dict(params, tau_split_s=10.0))  # a fit key: not what it is made from
+    assert isinstance(a, analysis.Analysis) and a["stay_tau"].shape == (3,)
     with pytest.raises(ValueError, match=r"a\.npz is not run 'square_pe13'.*differing: analysis\.d_c_mm"):
-        analysis.load_checked(path, spec, dict(params, d_c_mm=2.0))
+        analysis.Analysis.load(path, spec, dict(params, d_c_mm=2.0))
     with pytest.raises(ValueError, match="differing: spec.Pe"):
-        analysis.load_checked(path, dict(spec, Pe=30.0), params)
-    simio.save_npz(path, stay_tau=np.zeros(3))
+        analysis.Analysis.load(path, dict(spec, Pe=30.0), params)
+    simio.save_npz(path, **arrays)
     with pytest.raises(ValueError, match="records no run and analysis settings"):
-        analysis.load_checked(path, spec, params)
+        analysis.Analysis.load(path, spec, params)
+    # made by code whose analysis had other arrays: refused by name, not met as a KeyError in a figure
+    simio.save_npz(path, **{k: v for k, v in arrays.items() if k != "stay_t0"}, extra=np.zeros(1), made_from=made)
+    with pytest.raises(ValueError, match=r"a\.npz is not run .*missing stay_t0; unknown extra \(.*made by other code"):
+        analysis.Analysis.load(path, spec, params)
+
+
+def test_an_analysis_is_its_arrays_by_name_read_only_and_saved_whole(tmp_path):
+    """The Analysis type (issue 50, item 2): exactly FIELDS (with its file's FILE_FIELDS), read by name,
+    read-only, written and read back whole."""
+    import json
+
+    from replicate import analysis
+
+    arrays = {k: np.arange(2.0) for k in analysis.FIELDS}
+    a = analysis.Analysis(arrays)
+    assert list(a) == list(analysis.FIELDS) and a.n_rods == 2 and a.get("nothing") is None
+    with pytest.raises(TypeError):
+        a["stay_tau"] = np.zeros(1)
+    with pytest.raises(ValueError, match="missing side_mm"):
+        analysis.Analysis({k: v for k, v in arrays.items() if k != "side_mm"})
+    spec = {"name": "r", "chamber": {}, "Pe": 1.0, "model": {}, "n_shards": 1, "lanes": 2, "shard_duration_s": 1.0,
+            "record_interval_s": 1.0, "burn_in_s": 0.0, "seed": 1}
+    params = {k: 1.0 for k in analysis.ANALYSIS_KEYS}
+    meta = {"experiment": "r", "shard": 0, "spec": {k: v for k, v in spec.items() if k != "burn_in_s"}}
+    shard = {"meta": np.array(json.dumps(meta))}
+    a.with_file_fields(spec, params, [shard]).save(tmp_path / "a.npz")
+    b = analysis.Analysis.load(tmp_path / "a.npz", spec, params)
+    assert list(b) == [*analysis.FIELDS, *analysis.FILE_FIELDS]
+    assert all((b[k] == a[k]).all() for k in analysis.FIELDS)
 
 
 def test_a_concurrent_runs_live_temporary_file_is_left_alone(tmp_path):

@@ -4,10 +4,16 @@ For each rod (each lane of each shard, see :func:`replicate.simio.rods`; the
 "shard" index of every sample below is this rod index): drop the burn-in, sample the frames every
 ``analysis.sample_interval_s`` (docs/model.md), then compute the
 paper's observables (see :mod:`replicate.observables`) and corner stays (see
-:mod:`replicate.events`).  The result is a flat dictionary of arrays, each sample
-tagged with its shard so that uncertainties can be estimated across shards.
+:mod:`replicate.events`).  The result is an :class:`Analysis`: the arrays :data:`FIELDS` names, each
+sample tagged with its rod so that uncertainties can be estimated across rods, read by name, written
+to and read back from its file (results/analysis/{akey}.npz) by :meth:`Analysis.save` and
+:meth:`Analysis.load`.
 """
 from __future__ import annotations
+
+import json
+from types import MappingProxyType
+from typing import Mapping
 
 import numpy as np
 
@@ -121,8 +127,82 @@ _PER_SHARD = (
 )
 
 
-def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
-    """Observables of all shards of an experiment, as a flat dict of arrays for ``np.savez``."""
+#: The arrays of an :class:`Analysis`: the per-sample ones (each group's with its rod index,
+#: ``<group>_shard``), one row per rod, and the chamber's region areas (mm^2) and side (mm)
+FIELDS = (
+    *(k for group, keys in _SAMPLES.items() for k in (*keys, f"{group}_shard")),
+    *_PER_SHARD,
+    "region_areas",
+    "side_mm",
+)
+#: What an analysis' file adds (JSON strings): every shard's meta and what it was made from (:func:`made_from`)
+FILE_FIELDS = ("shard_meta", "made_from")
+
+
+class Analysis(Mapping):
+    """One run under one analysis: the arrays :data:`FIELDS` names (and, where it comes from or goes to
+    its file, :data:`FILE_FIELDS`), read by name (``a["stay_tau"]``), read-only.  Made by
+    :func:`analyse_experiment`, written by :meth:`save`, read back by :meth:`load`; a set of arrays that
+    lacks one of :data:`FIELDS`, or holds another, is refused (ValueError naming them)."""
+
+    __slots__ = ("_arrays",)
+
+    def __init__(self, arrays: Mapping):
+        missing = [k for k in FIELDS if k not in arrays]
+        unknown = [k for k in arrays if k not in FIELDS and k not in FILE_FIELDS]
+        if missing or unknown:
+            raise ValueError(
+                "not an analysis: "
+                + "; ".join(([f"missing {', '.join(missing)}"] if missing else [])
+                            + ([f"unknown {', '.join(unknown)}"] if unknown else []))
+                + " (replicate.analysis.FIELDS names its arrays)"
+            )
+        self._arrays = MappingProxyType(dict(arrays))
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        return self._arrays[key]
+
+    def __iter__(self):
+        return iter(self._arrays)
+
+    def __len__(self) -> int:
+        return len(self._arrays)
+
+    @property
+    def n_rods(self) -> int:
+        """How many rods (independent units) it holds."""
+        return len(self["n_frames"])
+
+    def with_file_fields(self, spec: dict, params: dict, shards: list[dict]) -> Analysis:
+        """This analysis with what its file records: the meta of ``shards`` and :func:`made_from`."""
+        return Analysis({
+            **self._arrays,
+            "shard_meta": np.array(json.dumps([simio.shard_meta(d) for d in shards])),
+            "made_from": np.array(json.dumps(made_from(spec, params))),
+        })
+
+    def save(self, path) -> None:
+        """Written to ``path`` (.npz, atomically: :func:`replicate.simio.save_npz`), its arrays in order."""
+        simio.save_npz(path, **self._arrays)
+
+    @classmethod
+    def load(cls, path, spec: dict, params: dict) -> Analysis:
+        """The analysis file ``path``, refused (ValueError naming the file and what differs) unless it
+        was made from run ``spec`` under ``params`` and holds an analysis' arrays: the shared cache is
+        trusted only where it says what it holds."""
+        data = simio.load_npz(path)
+        why = mismatch(data, spec, params)
+        if not why:
+            try:
+                return cls(data)
+            except ValueError as err:
+                why = f"it is {err} (made by other code)"
+        raise ValueError(f"analysis file {path} is not run {spec['name']!r} under this analysis: {why}; "
+                         "remove it and rerun to rebuild it")
+
+
+def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> Analysis:
+    """Observables of every rod of every shard of an experiment (:class:`Analysis`)."""
     chamber = geometry.from_spec(spec["chamber"])
     # every rod (lane) of every shard is one unit: its own burn-in, stays censored at its ends
     parts = [
@@ -144,24 +224,18 @@ def analyse_experiment(spec: dict, shards: list[dict], params: dict) -> dict:
         out[k] = np.concatenate([p[k] for p in parts])
     out["region_areas"] = chamber.region_areas(params["d_c_mm"])
     out["side_mm"] = np.array(chamber.side_mm)
-    return out
+    return Analysis(out)
 
 
 def made_from(spec: dict, params: dict) -> dict:
     """What an analysis file was made from: its run (what its shards depend on) and the analysis
     settings its observables depend on (:data:`ANALYSIS_KEYS`): the cache key's ingredients, kept in
     the file so that a file copied or left over under another key is caught (:func:`mismatch`)."""
-    import json
-
-
     return json.loads(json.dumps({"spec": sim_spec(spec), "analysis": {k: params[k] for k in ANALYSIS_KEYS}}))
 
 
-def mismatch(data: dict, spec: dict, params: dict) -> str | None:
+def mismatch(data: Mapping, spec: dict, params: dict) -> str | None:
     """Why the loaded analysis file ``data`` is not run ``spec`` under analysis ``params``, or None."""
-    import json
-
-
     if "made_from" not in data:
         return "it records no run and analysis settings (made by older code): remove it and rerun"
     got, want = json.loads(str(data["made_from"])), made_from(spec, params)
@@ -171,24 +245,12 @@ def mismatch(data: dict, spec: dict, params: dict) -> str | None:
     return None
 
 
-def load_checked(path, spec: dict, params: dict) -> dict:
-    """An analysis file, refused (ValueError naming the file and what differs) unless it was made
-    from run ``spec`` under ``params``: the shared cache is trusted only where it says what it holds."""
-    data = simio.load_npz(path)
-    why = mismatch(data, spec, params)
-    if why:
-        raise ValueError(f"analysis file {path} is not run {spec['name']!r} under this analysis: {why}; "
-                         "remove it and rerun to rebuild it")
-    return data
-
-
 def analyse_files(spec: dict, shard_paths: list, params: dict, out_path, loaded: dict | None = None) -> str:
     """Load an experiment's shard files, analyse them (:func:`analyse_experiment`) and write
-    ``out_path`` (results/analysis/{akey}.npz, with every shard's meta); returns the log line.
-    What rules analyse_experiment (one experiment) and analyse_batch_* (several) run; ``loaded``
-    (path -> shard), if given, keeps the shards read for the next analysis of the same run."""
-    import json
-
+    ``out_path`` (results/analysis/{akey}.npz, with every shard's meta: :meth:`Analysis.save`);
+    returns the log line.  What rules analyse_experiment (one experiment) and analyse_batch_*
+    (several) run; ``loaded`` (path -> shard), if given, keeps the shards read for the next analysis
+    of the same run."""
     loaded = {} if loaded is None else loaded
     for p in shard_paths:
         if p not in loaded:
@@ -201,8 +263,6 @@ def analyse_files(spec: dict, shard_paths: list, params: dict, out_path, loaded:
                 f"shard {p} is not shard {k} of run {spec['name']!r}: {why}; remove it and rerun to rebuild it"
             )
     out = analyse_experiment(spec, shards, params)
-    out["shard_meta"] = np.array(json.dumps([simio.shard_meta(d) for d in shards]))
-    out["made_from"] = np.array(json.dumps(made_from(spec, params)))
-    simio.save_npz(out_path, **out)
+    out.with_file_fields(spec, params, shards).save(out_path)
     frames, stays = int(out["n_frames"].sum()), len(out["stay_tau"])
     return f"{spec['name']}: {len(shards)} shards, {frames} sampled frames, {stays} corner stays"

@@ -3,9 +3,11 @@
 Every run the workflow simulates is built by :func:`make`, keyword by keyword: the plan's runs
 (``replicate.plan``: the named experiments, the figures' generated runs through ``add``, the
 sensitivity study's) and the readings search's (``replicate.readings.design``).  :class:`RunSpec`
-names its fields; the plan, the Snakemake rules and the shard and spec files carry it as the dict
-:meth:`RunSpec.as_dict` gives (``spec.json``, a shard's meta, the cache keys of
-``replicate.scenarios``), the same keys in the same order as ever, so no run, seed or key changes.
+names its fields, and a shard is simulated from one (``replicate.shards.run_shard``); the plan, the
+Snakemake rules and the shard and spec files carry it as the dict :meth:`RunSpec.as_dict` gives
+(``spec.json``, a shard's meta, a job's params, the cache keys of ``replicate.scenarios``), the same
+keys in the same order as ever, so no run, seed or key changes: the dict is the JSON edge, read back
+by :meth:`RunSpec.from_dict`.
 """
 from __future__ import annotations
 
@@ -70,9 +72,10 @@ class RunSpec:
     """Simulated time of each shard (s), burn-in included."""
     record_interval_s: float
     """Interval between recorded frames (s), a whole multiple of the model's dt."""
-    burn_in_s: float
+    burn_in_s: float | None = None
     """Discarded start of every shard (s): ``analysis.burn_in_s`` (an analysis setting, not part of
-    what the shards depend on: ``replicate.scenarios.sim_spec``)."""
+    what the shards depend on: ``replicate.scenarios.sim_spec``).  None in a run read from what its
+    shards depend on (``spec.json``, a simulation job's params: :meth:`simulated`), which has none."""
     seed: int
     """The config's master seed (each shard's stream also follows from the run's name)."""
     start: str | None = None
@@ -80,8 +83,10 @@ class RunSpec:
 
     def as_dict(self) -> dict:
         """The spec dict the plan, the rules and the files carry: the fields in order, ``start`` only
-        where it is not the default (so the runs made before it existed keep their keys)."""
-        d = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "start"}
+        where it is not the default (so the runs made before it existed keep their keys), ``burn_in_s``
+        only where it is set (a run read from :meth:`simulated`'s dict gives that dict back)."""
+        d = {f.name: getattr(self, f.name) for f in fields(self)
+             if f.name != "start" and not (f.name == "burn_in_s" and self.burn_in_s is None)}
         d["chamber"], d["model"] = dict(self.chamber), dict(self.model)
         if self.start not in (None, DEFAULT_START):
             d["start"] = self.start
@@ -89,18 +94,19 @@ class RunSpec:
 
     @classmethod
     def from_dict(cls, d: dict) -> RunSpec:
-        """The run of spec dict ``d`` (as :meth:`as_dict` gives it), its values as they are; a key
-        unknown or missing is refused (ValueError naming it)."""
+        """The run of spec dict ``d`` (as :meth:`as_dict` or :meth:`simulated` gives it), its values as
+        they are; a key unknown or missing is refused (ValueError naming it)."""
         names = [f.name for f in fields(cls)]
         unknown = [k for k in d if k not in names]
-        missing = [k for k in names if k != "start" and k not in d]
+        missing = [k for k in names if k not in ("start", *NOT_SIMULATED) and k not in d]
         if unknown or missing:
             got = "; ".join(
                 ([f"unknown key(s) {', '.join(map(repr, unknown))}"] if unknown else [])
                 + ([f"missing key(s) {', '.join(map(repr, missing))}"] if missing else [])
             )
             raise ValueError(
-                f"run spec {d.get('name')!r}: {got}, allowed: the keys {', '.join(names)} (start optional)"
+                f"run spec {d.get('name')!r}: {got}, allowed: the keys {', '.join(names)} "
+                f"({', '.join(('start', *NOT_SIMULATED))} optional)"
             )
         return cls(**d)
 
@@ -114,10 +120,7 @@ def simulated(spec: dict) -> dict:
     """What the shards of the run of spec dict ``spec`` (:meth:`RunSpec.as_dict`'s, or that without
     :data:`NOT_SIMULATED`) depend on: :meth:`RunSpec.simulated`'s dict, the keys in ``spec``'s order.
     A key unknown or missing is refused (ValueError naming it)."""
-    full = dict(spec)
-    for k in NOT_SIMULATED:
-        full.setdefault(k, None)  # not simulated: only its presence is checked by from_dict
-    RunSpec.from_dict(full)
+    RunSpec.from_dict(spec)
     return {k: v for k, v in spec.items() if k not in NOT_SIMULATED}
 
 

@@ -5,7 +5,7 @@ from replicate import analysis, figures, simio
 PARTS = ("target", "target_config", "analysis", "model", "roles", "experiments", "analysed", "framed")
 p = {k: snakemake.params[k] for k in PARTS}
 analyses = {
-    e: analysis.load_checked(path, p["experiments"][e], p["analysis"])
+    e: analysis.Analysis.load(path, p["experiments"][e], p["analysis"])
     for e, path in zip(p["analysed"], snakemake.input.analyses)
 }
 # the first rod of each run, or every rod where the figure asks for them (FRAMES_ALL_RODS)

@@ -16,7 +16,7 @@ with open(snakemake.log[0], "w") as log:
     for name, p in points.items():
         for e, path in p["analyses"].items():
             if path not in loaded:  # refused unless made from this run under this variant's analysis
-                loaded[path] = analysis.load_checked(path, p["specs"][e], p["variant"]["analysis"])
+                loaded[path] = analysis.Analysis.load(path, p["specs"][e], p["variant"]["analysis"])
         t1 = time.perf_counter()
         pt = sensitivity.point(
             p["name"], p["variant"], p["roles"], p["specs"], {e: loaded[path] for e, path in p["analyses"].items()}

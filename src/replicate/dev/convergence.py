@@ -18,6 +18,7 @@ import numpy as np
 import yaml
 
 from .. import analysis, checker, config, plan, shards, simio
+from ..runspec import RunSpec
 
 DTS = (0.01, 0.005, 0.0025, 0.00125)
 
@@ -33,7 +34,7 @@ def measure(seeds: int = 5, experiments=("square_pe13", "square_pe13_dl")) -> di
                 spec["model"]["dt"] = dt
                 spec["name"] = f"dtcheck_{exp}_{k}"
                 with tempfile.TemporaryDirectory() as d:
-                    shards.run_shard(spec, 0, f"{d}/s.npz", log=lambda m: None)
+                    shards.run_shard(RunSpec.from_dict(spec), 0, f"{d}/s.npz", log=lambda m: None)
                     a = analysis.analyse_experiment(spec, [simio.load_npz(f"{d}/s.npz")], cfg["analysis"])
                 tau = a["stay_tau"]
                 out.setdefault(exp, {}).setdefault(dt, []).append(
