@@ -9,6 +9,7 @@ groups that take longest are collected first, and xdist hands groups out in coll
 129 s in one process and the numbers in docs/performance.md with two workers).
 """
 import fcntl
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -16,6 +17,11 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+
+# The Snakemake runs of the tests print Snakemake's own view (every job's block), not the short progress
+# view profiles/default turns on (snakemake_logger_plugin_replicate): tests read which rules ran from
+# those blocks.  tests/test_logger.py unsets it where it checks the short view itself.
+os.environ.setdefault("REPLICATE_SNAKEMAKE_LOG", "full")
 
 #: groups that take longest, in that order (seconds measured on the 2-core machine, one process):
 #: the workflow copy 29, the tiny workflow 30, bad inputs 11, readings 9, browser 10, numba cache 8

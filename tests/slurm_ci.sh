@@ -17,6 +17,9 @@ if [ "${REPLICATE_SKIP_SLURM:-}" = "1" ]; then
 fi
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 PY=${PYTHON:-$(command -v python)}
+# Snakemake's own view (every job's block), not the short one of profiles/default: the checks below read
+# which rules ran ("rule simulate") from the runs' output (snakemake_logger_plugin_replicate)
+export REPLICATE_SNAKEMAKE_LOG=full
 TARGET=fig3cd # a stochastic target with two shards under tests/tiny.yaml: 7 jobs
 T0=$(date +%s)
 say() { echo "slurm [$(($(date +%s) - T0)) s]: $*"; }
