@@ -181,6 +181,42 @@ def test_an_override_in_place_is_announced(default_fig9, tmp_path):
     )
 
 
+def test_a_one_key_what_if_on_the_command_line_is_applied_as_a_file_would_be(default_fig9, tmp_path):
+    """Issue 52, item 1: ``--config 'analysis={d_c_mm: 2.5}'`` sets the one key, a number (Snakemake's parser
+    hands it over as text), keeps the rest of the section, and is announced and planned as the same key in a
+    --configfile is; a bad value typed so is refused by the key's own rule."""
+    d = default_fig9
+    over = tmp_path / "dc.yaml"
+    over.write_text("analysis:\n  d_c_mm: 2.5\n")
+    by_file = smk(d, "-n", "fig9", configs=[str(over)])
+    by_cli = smk(d, "-n", "fig9", "--config", "analysis={d_c_mm: 2.5}")
+    assert by_file.returncode == 0 and by_cli.returncode == 0, (by_cli.stdout + by_cli.stderr)[-3000:]
+    notice = [[ln for ln in (r.stdout + r.stderr).splitlines() if "non-default reading" in ln]
+              for r in (by_file, by_cli)]
+    assert notice[0] == notice[1] and "analysis.d_c_mm" in notice[1][0]
+    # the same jobs: fig9 measured anew at d_c = 2.5 mm (built at the default), none simulated
+    assert jobs(by_cli.stdout) == jobs(by_file.stdout) and "measure_target" in jobs(by_cli.stdout)
+    assert "simulate_rod" not in jobs(by_cli.stdout)
+    bad = smk(d, "-n", "fig9", "--config", "analysis={d_c_mm: -1}")
+    assert bad.returncode != 0
+    assert "config key analysis.d_c_mm: got -1, allowed: a number > 0" in bad.stdout + bad.stderr
+
+
+def test_nested_and_dotted_command_line_values_are_typed_as_in_a_file(capsys):
+    """config.typed_config_values: the nested values of --config pairs get a --configfile's types; a dotted key is
+    the nested key it names; the checker applies both, and says how snakemake takes a dotted one."""
+    assert config.typed_config_values(["analysis={d_c_mm: 2.5}", "scenario=dc25", "model.dt_s=0.01",
+                                     "targets.fig5.Pe=[10, 13.5]"]) == {
+        "analysis": {"d_c_mm": 2.5}, "model": {"dt_s": 0.01}, "targets": {"fig5": {"Pe": [10, 13.5]}}}
+    assert checker.main(["--config", "analysis.d_c_mm=2.5"]) == 0
+    assert "snakemake takes it as --config 'analysis={d_c_mm: 2.5}'" in capsys.readouterr().out
+    assert checker.main(["--config", "analysis.d_c_mm=-1"]) == 1
+    assert "config key analysis.d_c_mm: got -1, allowed: a number > 0" in capsys.readouterr().err
+    assert checker.main(["--config", "analysis={d_c_mm: -1}"]) == 1  # the rest of analysis kept: only this key
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[1:] == ["  config key analysis.d_c_mm: got -1, allowed: a number > 0"]
+
+
 def test_a_scenario_built_alone_or_beside_the_default_gives_the_same_numbers(default_fig9, tmp_path):
     """bodylength_exit's fig9 built as the active scenario (on the cached runs of results/), and in a
     fresh folder beside results/'s fig9 in one run (by file targets): the same numbers."""

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
@@ -151,7 +152,7 @@ def runs(cfg, add):
     t = cfg["targets"]["toy"]
     circle = cfg["chambers"]["circle20"]
     return {"run": add(f"toy_pe{t['Pe']:g}", chamber=circle, Pe=t["Pe"], length_fluctuations=False, n_shards=1,
-                       duration_s=t["duration_s"], record_interval_s=1.0, lanes=2)}
+                       duration_s=t["duration_s"], record_interval_s="sampling", lanes=2)}
 
 
 def measure(ctx, A, F):
@@ -161,28 +162,78 @@ def measure(ctx, A, F):
 '''
 
 TOY_DRAWING = '''"""How the toy figure is drawn."""
+from dataclasses import dataclass
+
+import numpy as np
+
 from .. import plotting
+from ..plotdata import PlotData
+
+
+@dataclass(frozen=True)
+class Plot(PlotData):
+    """What the toy's measurement hands its drawing: the contact fraction of each rod."""
+
+    per_rod: np.ndarray
 
 
 def draw(d, m):
     plt = plotting.pyplot()
     fig, ax = plt.subplots()
-    ax.plot(d["per_rod"], "o", label="per rod")
+    ax.plot(d.per_rod, "o", label="per rod")
     ax.set(xlabel="rod", ylabel="contact fraction")
     ax.legend()
     return fig
 '''
 
 
-def _add_a_toy_figure(repo, cfgs):
-    """Adding a figure = its module, its drawing, one registry line and one config entry (docs/development.md, "Adding a
-    figure")."""
+def _write_the_toy_figure(repo):
+    """The toy's module and drawing; the registry file, its text and the line the toy's goes after."""
     (repo / "src" / "replicate" / "figures" / "toy.py").write_text(TOY)
     (repo / "src" / "replicate" / "drawings" / "toy.py").write_text(TOY_DRAWING)
     reg = repo / "src" / "replicate" / "figures" / "__init__.py"
     text = reg.read_text()
     line = '    "fig9": import_module(".fig9", __name__),\n'
     assert line in text
+    return reg, text, line
+
+
+def test_a_toy_figure_builds_under_every_declared_scenario(tmp_path):
+    """Issue 52, item 3: a figure whose run records at ``"sampling"`` (replicate.plan.SAMPLING) needs no knowledge
+    of the declared scenarios: its figure builds under each of them (one build of every root's toy.png), each
+    run recording at that scenario's sampling interval for whole frames."""
+    repo = tmp_path / "repo"
+    ignore = shutil.ignore_patterns(
+        ".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache"
+    )
+    shutil.copytree(ROOT, repo, ignore=ignore)
+    reg, text, line = _write_the_toy_figure(repo)
+    reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", __name__),\n'))
+    (repo / "toy.yaml").write_text("targets:\n  toy: {Pe: 30.0, duration_s: 400.0}\n")
+    cfg = yaml.safe_load((repo / "config.yaml").read_text())
+    roots = ["results"] + [f"results/scenarios/{n}" for n in cfg["scenarios"]]
+    assert len(roots) > 10
+    figs = [f"{x}/figures/toy.png" for x in roots]
+    r = subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), "--cores", "2", *figs,
+                                    "--configfile", str(repo / "config.yaml"), str(repo / "toy.yaml")],
+                       capture_output=True, text=True, cwd=repo, timeout=900)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    specs = [json.loads(p.read_text()) for p in (repo / "results" / "sim").glob("toy_pe30-*/spec.json")]
+    for spec in specs:  # whole frames, the duration asked for rounded up
+        rec, dur = spec["record_interval_s"], spec["shard_duration_s"]
+        assert abs(dur / rec - round(dur / rec)) < 1e-6 and 400.0 <= dur < 400.0 + rec + 1e-9, spec
+    for root in roots:
+        m = json.loads((repo / root / "metrics" / "toy.json").read_text())
+        assert m["metrics"]["contact_fraction"]["n"] == 2
+        assert (repo / root / "figures" / "toy.png").stat().st_size > 1000
+        # its run recorded at its own sampling interval
+        assert m["analysis"]["sample_interval_s"] in {s["record_interval_s"] for s in specs}, root
+
+
+def _add_a_toy_figure(repo, cfgs):
+    """Adding a figure = its module, its drawing, one registry line and one config entry (docs/development.md, "Adding a
+    figure")."""
+    reg, text, line = _write_the_toy_figure(repo)
     def run(*a, extra=()):
         return subprocess.run(
             SNAKEMAKE + ["-s", str(repo / "Snakefile"), *a, *cfgs, *extra],

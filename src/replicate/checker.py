@@ -20,7 +20,16 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 
 from . import choices, coarse_step, config, figures, plan, scenarios, sensitivity
-from .base import ROOT, ConfigError, config_arg_errors, merge, read_yaml, safe_name_error, size_error, without_removed
+from .base import (
+    ROOT,
+    ConfigError,
+    config_arg_errors,
+    merge,
+    read_yaml,
+    safe_name_error,
+    size_error,
+    without_removed,
+)
 
 
 @functools.lru_cache(maxsize=1)
@@ -212,17 +221,14 @@ def main(argv: list[str] | None = None) -> int:
     from snakemake.cli import parse_config  # --config values read as Snakemake reads them; a heavy import
 
     raw = [f"{k}={v}" for k, v in given.items()]
+    given_raw = dict(given)
+    dotted = [k for k in given if "." in k]  # the nested key it names (config.typed_config_values)
     try:
-        given = parse_config(raw)
-    except ValueError as err:  # issue 52: '--config analysis.d_c_mm=2.5' was a traceback
-        dotted = next((k for k in given if "." in k), None)
-        how = ""
-        if dotted:
-            section, _, leaf = dotted.partition(".")
-            how = (f"; Snakemake's --config sets top-level keys only: write the one key in a file, "
-                   f"printf '{section}: {{{leaf}: {given[dotted]}}}\\n' > what-if.yaml, and pass "
-                   "--configfile what-if.yaml (docs/usage.md, \"A what-if\")")
-        print(f"--config {' '.join(raw)}: {err}{how}", file=sys.stderr)
+        # as Snakemake reads them, then the nested values typed as a --configfile types them (issue 52)
+        plain = parse_config([p for p in raw if p.split("=", 1)[0] not in dotted])
+        given = merge(plain, config.typed_config_values(raw))
+    except ValueError as err:
+        print(f"--config {' '.join(raw)}: {err}", file=sys.stderr)
         return 1
     bad = config_arg_errors(raw)
     if bad:
@@ -235,7 +241,7 @@ def main(argv: list[str] | None = None) -> int:
             if not isinstance(over, dict):
                 raise ConfigError(f"{f}: allowed: a mapping of config keys at the top level, got {type(over).__name__}")
             cfg = merge(cfg, over)
-        r = resolve_all(dict(cfg, **given), read_yaml(ROOT / "config.yaml"))
+        r = resolve_all(merge(cfg, given), read_yaml(ROOT / "config.yaml"))  # deep, as Snakemake merges --config
     except (ConfigError, OSError) as e:
         print(e, file=sys.stderr)
         return 1
@@ -248,6 +254,11 @@ def main(argv: list[str] | None = None) -> int:
         f"valid: {', '.join(map(str, files))} -> {r.active}: {len(p.experiments)} runs for {len(p.targets)} "
         f"targets{left}"
     )
+    for k in dotted:  # Snakemake's own parser refuses a dotted key before the workflow runs
+        section, _, leaf = k.partition(".")
+        nested = "{" + ": {".join(leaf.split(".")) + f": {given_raw[k]}" + "}" * (leaf.count(".") + 1)
+        print(f"  --config {k}={given_raw[k]}: snakemake takes it as --config '{section}={nested}' (its parser "
+              "refuses a dotted key; docs/usage.md, \"A what-if\")")
     return 0
 
 

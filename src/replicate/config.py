@@ -74,6 +74,33 @@ def _shown(value) -> str:
     return repr(value)
 
 
+def typed_config_values(pairs: list[str] | tuple = ()) -> dict:
+    """The nested values of a command line's ``--config KEY=VALUE`` pairs, typed as a --configfile types them
+    (issue 52, item 1).  Snakemake reads a value that is not a number or a bool with YAML's base loader, so
+    every number inside a mapping or a list arrives as text (``analysis={d_c_mm: 2.5}`` gives ``'2.5'``); here
+    such a value is read with YAML's safe loader, as a --configfile is, so ``--config 'analysis={d_c_mm: 2.5}'``
+    sets the one key, a number, and Snakemake's deep merge keeps the rest of the section.  A dotted key
+    (``analysis.d_c_mm=2.5``) is the nested key it names; Snakemake's own parser refuses it before the workflow
+    runs, so only ``python -m replicate.checker`` meets one.  Top-level scalars keep Snakemake's reading (not
+    returned)."""
+    out: dict = {}
+    for pair in pairs:
+        key, sep, raw = str(pair).partition("=")
+        if not sep or not raw:
+            continue
+        try:
+            value = yaml.safe_load(raw)
+        except yaml.YAMLError:
+            continue  # Snakemake's own reading stands (text)
+        parts = key.split(".")
+        if len(parts) == 1 and not isinstance(value, (dict, list)):
+            continue
+        for part in reversed(parts[1:]):
+            value = {part: value}
+        out = merge(out, {parts[0]: value})
+    return out
+
+
 def _number_hint(text: str) -> str:
     """Why a number arrived as text, and how to write it (issue 52: '2.5' got the exponent's hint)."""
     m = re.fullmatch(r"\s*([+-]?)(\d+)(?:\.(\d*))?[eE]([+-]?)(\d+)\s*", text)

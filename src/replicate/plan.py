@@ -19,6 +19,11 @@ from .base import ROOT, RUN_NAME_MAX, ConfigError, differences, merge, multiple,
 from .dynamics import RodModel
 from .placement import MIN_PLACEMENT_SHARE, placement_share, rod_fits
 
+#: a run's ``record_interval_s`` that follows the configuration it is planned from (issue 52, item 3): frames
+#: at ``analysis.sample_interval_s`` and the duration rounded up to a whole number of them, so a figure's own run
+#: can be built under every declared scenario without its author knowing their steps and sampling
+SAMPLING = "sampling"
+
 
 # ---------------------------------------------------------------------- experiments
 def _physics_key(spec: dict) -> str:
@@ -72,10 +77,15 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Pla
         """The run ``name`` with ``fields`` (keywords only: replicate.runspec.make's), added to the plan;
         the name of the run that holds it (an earlier one of the same physics, or ``name``).  ``alone``:
         a run that is neither folded into another of the same physics nor holds one (fig3cd's run
-        recorded at every step: its 16 rods are its units, and its rods are too short for a movie)."""
+        recorded at every step: its 16 rods are its units, and its rods are too short for a movie).
+        ``record_interval_s=plan.SAMPLING`` ("sampling"): frames at the analysis' sampling interval of the config
+        being planned (a scenario's own), ``duration_s`` rounded up to whole frames (:data:`SAMPLING`)."""
         # a number formatted with :g may carry an exponent's '+' (D_t x 1e+09), not a name character: dropped
         # (1e+09 -> 1e09; no name that was valid changes)
         name = name.replace("e+", "e")
+        if fields.get("record_interval_s") == SAMPLING:  # frames at the analysis' sampling interval, whole frames
+            fields["record_interval_s"] = rec = float(cfg["analysis"]["sample_interval_s"])
+            fields["duration_s"] = rec * math.ceil(float(fields["duration_s"]) / rec - 1e-9)
         spec = runspec.make(cfg, name=name, **fields).as_dict()
         n_shards, lanes = spec["n_shards"], spec["lanes"]
         duration, record = spec["shard_duration_s"], spec["record_interval_s"]

@@ -24,7 +24,8 @@ from types import MappingProxyType
 from typing import Mapping
 
 from . import batching, checker, coarse_step, figures, provenance, readings, scenarios, simio
-from .base import ConfigError, config_arg_errors, read_yaml
+from . import config as rconfig
+from .base import ConfigError, config_arg_errors, merge, read_yaml
 from .readings import record as rrecord
 
 __all__ = ["ConfigError", "WorkflowPlan", "build", "caches", "checkpoint_specs", "rule_orders"]
@@ -250,7 +251,9 @@ class WorkflowPlan:
         return self.sources("plot.py", drawing, skip_figures=True) + [str(self.scripts / "matplotlibrc")]
 
     def movie_src(self) -> list:
-        return self.sources("render_movie.py", self.package / "figures" / "movies.py", skip_figures=True)
+        # the movies' module and the drawing's, whose Plot reads the plot data (replicate.plotdata)
+        return self.sources("render_movie.py", self.package / "figures" / "movies.py",
+                            self.package / "drawings" / "movies.py", skip_figures=True)
 
     def study_src(self, script: str, study: str, style: bool = False) -> list:
         """A study's summary job: its script's code and its drawing (figures.STUDIES), and the figures'
@@ -396,14 +399,17 @@ class WorkflowPlan:
         return [f"results/readings/refined{'2' if c in extra else ''}/cell{c}.json" for c in range(n)]
 
 
-def build(config: dict, basedir, argv: list | tuple = ()) -> WorkflowPlan:
+def build(config: dict, basedir, argv: list | tuple = (), config_args: list | tuple = ()) -> WorkflowPlan:
     """The plan of one workflow run: ``config`` is Snakemake's merged config, ``basedir`` the checkout,
-    ``argv`` the command line (checked for a --config value YAML misreads; empty in a job's own parse).
-    Raises ConfigError, naming the key, the value and what is allowed, before anything is planned."""
+    ``argv`` the command line (checked for a --config value YAML misreads; empty in a job's own parse) and
+    ``config_args`` its --config pairs as typed (every parse, a job's too: their nested values typed as a
+    --configfile types them, config.typed_config_values).  Raises ConfigError, naming the key, the value and what
+    is allowed, before anything is planned."""
     base = Path(basedir)
     bad = config_arg_errors(list(argv))
     if bad:
         raise ConfigError("\n".join(bad))
+    config = merge(config, rconfig.typed_config_values(config_args))
     scen = checker.resolve_all(config, read_yaml(base / "config.yaml"))
     specs, analyses, simkey, anakey = caches(scen.plans, scen.cfgs)
     cfg = scen.cfgs[scen.active]

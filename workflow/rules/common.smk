@@ -10,8 +10,15 @@ from snakemake.logging import logger
 
 from replicate import workflow_plan
 
-try:  # the command line's --config values are checked in the main process only (a job's parse has its own)
-    P = workflow_plan.build(config, workflow.basedir, sys.argv if workflow.is_main_process else ())
+# the command line's --config values are checked in the main process only (a job's parse has its own); every
+# parse types the values inside a --config mapping as a --configfile would (replicate.config)
+try:
+    P = workflow_plan.build(
+        config,
+        workflow.basedir,
+        sys.argv if workflow.is_main_process else (),
+        workflow.config_settings.config_args or (),
+    )
 except workflow_plan.ConfigError as err:
     raise WorkflowError(str(err)) from None
 if workflow.is_main_process:

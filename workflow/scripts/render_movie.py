@@ -3,9 +3,10 @@ what was written, checked by reading the movie back."""
 import json
 
 from replicate import animation, simio
+from replicate.drawings.movies import Plot
 from replicate.figures import movies
 
-data = simio.load_npz(snakemake.input.plotdata)
+data = Plot.from_arrays(simio.load_npz(snakemake.input.plotdata), source=snakemake.input.plotdata)
 with open(snakemake.input.metrics) as fh:
     metrics = json.load(fh)
 lines = []
@@ -15,7 +16,7 @@ for movie, mp4, poster, out in zip(
     exp = metrics["roles"][movie]
     meta = {
         "title": f"replicate {movie}",
-        "comment": str(data[f"{movie}_title"]),
+        "comment": str(data.title[movie]),
         "git_commit": metrics["git_commit"],
         "config_hash": metrics["config_hash"],
         "experiment": exp,

@@ -1,5 +1,6 @@
 """How each figure target is drawn: one module per target of :data:`replicate.figures.REGISTRY`,
-named after it, holding ``draw(data, metrics) -> matplotlib Figure``.
+named after it, holding ``draw(data, metrics) -> matplotlib Figure`` and ``Plot``, the type of the plot data it
+reads (a ``replicate.plotdata.PlotData``: the file's arrays by attribute, checked against the file).
 
 The drawing is kept apart from the measurement (``replicate.figures.<target>.measure``) so that each
 rule's inputs are exactly the code it runs: restyling a panel reruns that figure's plot job only,
@@ -20,10 +21,12 @@ def module_file(target: str) -> Path:
     return HERE / f"{target}.py"
 
 
-def draw(target: str, data: dict, metrics: dict, part: str = "main"):
-    """``target``'s figure from its plot data and metrics JSON: its article figure (``main``) or, for
+def draw(target: str, data, metrics: dict, part: str = "main"):
+    """``target``'s figure from its plot data (the file's arrays, read into the drawing's ``Plot``) and metrics
+    JSON: its article figure (``main``) or, for
     a target with a SUPPLEMENT, its supplementary one (``supplement``: ``draw_supplement``)."""
     if not module_file(target).is_file():
         raise ValueError(f"target: got {target!r}, allowed: a target with a drawing module in {HERE}")
     mod = import_module(f".{target}", __name__)
+    data = mod.Plot.from_arrays(data, source=f"{target}'s plot data")  # its typed plot data (replicate.plotdata)
     return mod.draw_supplement(data, metrics) if part == "supplement" else mod.draw(data, metrics)

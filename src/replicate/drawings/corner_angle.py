@@ -4,9 +4,39 @@ matplotlib figure.
 Apart from the measurement, so restyling a panel reruns the plot only."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .. import plotting
+from ..plotdata import PlotData, Tagged, TaggedFloat
+
+
+@dataclass(frozen=True)
+class Plot(PlotData):
+    """What ``replicate.figures.corner_angle.measure`` hands the drawing.  By run, tagged as its metrics are
+    (``a<alpha>_Pe<Pe>`` for the regular polygons, ``apex<angle>_Pe<Pe>`` for the hexagons, ``D_t<f>x`` and
+    ``D_r<f>x`` for the noise runs): the lower bound on <tau> where no stay ended (s, else nan), P(psi_c - psi_bis)
+    on ``bins_psi``, the pinning point (rad), the arrivals and the trapped arrivals per bin of ``bins_arrival``.
+    The angles (deg), the Pe values, the polygons' side (mm), the noise factors by coefficient (``D_t``,
+    ``D_r``), and per vertex role (``vertex_dt0``, ``vertex_dt1``) the share of rods still in the corner at
+    ``t_vertex`` (s)."""
+
+    alpha_deg: np.ndarray
+    apex_deg: np.ndarray
+    Pe: np.ndarray
+    bins_psi: np.ndarray
+    bins_arrival: np.ndarray
+    lower_bound: TaggedFloat
+    Ppsic: Tagged
+    point: Tagged
+    arrival_n: Tagged
+    arrival_trapped: Tagged
+    factors: Tagged
+    still: Tagged
+    t_vertex: np.ndarray
+    side_mm: float | None = None
+
 
 
 def metric_series(m, names):
@@ -29,7 +59,7 @@ def _both(ax, m, key, al, ap, pe, c, label=True):
 
 
 def _panels_vs_angle(axs, d, m, colours):
-    al, ap, pes = d["alpha_deg"], d["apex_deg"], d["Pe"]
+    al, ap, pes = d.alpha_deg, d.apex_deg, d.Pe
     for ax, key, title, ylab, log in (
         (axs[0], "mean_tau", "(a) mean trapping time", r"$\langle\tau\rangle$ (s)", True),
         (axs[1], "tau_b", "(b) long-stay decay time", r"$\tau_b$ (s)", True),
@@ -38,13 +68,13 @@ def _panels_vs_angle(axs, d, m, colours):
         for c, pe in zip(colours, pes):
             _both(ax, m, key, al, ap, pe, c, label=key == "mean_tau")
             if key == "mean_tau":  # no stay ended: the lower bound (the analysed time per rod)
-                lb = np.array([d[f"lower_bound_a{a:g}_Pe{pe:g}"] for a in al], dtype=float)
+                lb = np.array([d.lower_bound[f"a{a:g}_Pe{pe:g}"] for a in al], dtype=float)
                 if np.isfinite(lb).any():
                     ax.plot(al, lb, color=c, marker="^", ls="none", ms=8)
         ax.set(yscale="log" if log else "linear", xlabel=r"interior angle $\alpha$ (deg)", ylabel=ylab, title=title)
         _angle_ticks(ax, al, ap)
     pe13 = 13.0 if 13.0 in pes else pes[0]
-    pt = np.array([d[f"point_a{a:g}_Pe{pe13:g}"][0] for a in al])
+    pt = np.array([d.point[f"a{a:g}_Pe{pe13:g}"][0] for a in al])
     axs[0].plot(al, pt, color="0.4", ls="--", lw=1, label=f"point particle, exact, Pe = {pe13:g}: "
                 "a check of the wall code, not a baseline for the rod")
     axs[0].plot([], [], color="0.3", marker="^", ls="none", ms=8, label="no stay ended (lower bound)")
@@ -68,7 +98,7 @@ def _angle_ticks(ax, al, ap):
 
 
 def _angle_colours(plt, d):
-    every = np.union1d(d["alpha_deg"], d["apex_deg"])
+    every = np.union1d(d.alpha_deg, d.apex_deg)
     cm = plt.cm.plasma(np.linspace(0.0, 0.9, len(every)))
     return {a: c for a, c in zip(every, cm)}
 
@@ -81,31 +111,31 @@ def _angle_key(ac: dict) -> list:
 
 
 def _tag(d, a, pe):
-    return f"a{a:g}_Pe{pe:g}" if a in d["alpha_deg"] else f"apex{a:g}_Pe{pe:g}"
+    return f"a{a:g}_Pe{pe:g}" if a in d.alpha_deg else f"apex{a:g}_Pe{pe:g}"
 
 
 def _panels_arrival(axs, d, m, ac, colours):
-    pes = d["Pe"]
+    pes = d.Pe
     pe13 = 13.0 if 13.0 in pes else pes[0]
     pe_trap = 60.0 if 60.0 in pes else pes[-1]  # where stays >= 35 s are common at 90 degrees
-    b = d["bins_psi"]
+    b = d.bins_psi
     mid = 0.5 * (b[1:] + b[:-1])
     for a, c in ac.items():
-        axs[0].plot(mid, d[f"Ppsic_{_tag(d, a, pe13)}"], color=c, lw=1.1, label=fr"$\alpha$ = {a:g}$^\circ$")
+        axs[0].plot(mid, d.Ppsic[_tag(d, a, pe13)], color=c, lw=1.1, label=fr"$\alpha$ = {a:g}$^\circ$")
     axs[0].axvline(0.0, color="0.5", lw=0.8, ls=":")
     axs[0].set(xlabel=r"$\psi_c - \psi_{bis}$ (rad), $\psi_{bis} = (\pi - \alpha)/2$", ylabel=r"$P(\psi_c)$ (1/rad)",
                title=f"(f) heading during the stays, Pe = {pe13:g}", xlim=(-1.6, 1.6))
     axs[0].legend(fontsize=6, ncol=2)
-    e = np.degrees(d["bins_arrival"])
+    e = np.degrees(d.bins_arrival)
     x = 0.5 * (e[1:] + e[:-1])
     for i, (a, c) in enumerate(ac.items()):
-        n = np.asarray(d[f"arrival_n_{_tag(d, a, pe13)}"], float)
+        n = np.asarray(d.arrival_n[_tag(d, a, pe13)], float)
         axs[1].plot(x, n / max(n.sum(), 1) / (e[1] - e[0]), color=c, lw=1.1)
         half = (180.0 - a) / 2  # the holding cone, psi_c in [0, pi - alpha], is psi_bis +- this
         y = 0.97 - 0.02 * i  # axes fraction: one bar per angle, at the top
         axs[1].plot([-half, half], [y, y], color=c, lw=2, transform=axs[1].get_xaxis_transform())
-        n = np.asarray(d[f"arrival_n_{_tag(d, a, pe_trap)}"], float)
-        k = np.asarray(d[f"arrival_trapped_{_tag(d, a, pe_trap)}"], float)
+        n = np.asarray(d.arrival_n[_tag(d, a, pe_trap)], float)
+        k = np.asarray(d.arrival_trapped[_tag(d, a, pe_trap)], float)
         ok = n >= 10
         axs[2].plot(x[ok], k[ok] / n[ok], color=c, marker="o", ms=3, lw=1)
     axs[1].set(xlabel=r"arrival heading $\psi_c - \psi_{bis}$ at the stay's first sample (deg)",
@@ -114,7 +144,7 @@ def _panels_arrival(axs, d, m, ac, colours):
     axs[2].legend(handles=_angle_key(ac), fontsize=6, ncol=2, title=r"$\alpha$", title_fontsize=7)
     axs[2].set(xlabel=r"arrival heading $\psi_c - \psi_{bis}$ (deg)", ylabel=r"P(stay $\geq$ 35 s | arrival)",
                xlim=(-120, 120), title=f"(h) trapping against arrival heading, Pe = {pe_trap:g} (bins of >= 10 stays)")
-    al, ap = d["alpha_deg"], d["apex_deg"]
+    al, ap = d.alpha_deg, d.apex_deg
     for c, pe in zip(colours, pes):
         _both(axs[3], m, "arrival_in_cone_share", al, ap, pe, c, label=False)
         _both(axs[4], m, "arrival_explained", al[al > 90], ap[ap > 90], pe, c, label=False)
@@ -129,7 +159,7 @@ def _panels_arrival(axs, d, m, ac, colours):
 
 
 def _width(ax, d, m):
-    pes = d["Pe"]
+    pes = d.Pe
     v, lo, hi = metric_series(m, [f"transition_width_Pe{pe:g}" for pe in pes])
     ax.errorbar(pes, v, yerr=[v - lo, hi - v], marker="o", capsize=3, color="k")
     for pe, val in zip(pes, v):
@@ -137,13 +167,13 @@ def _width(ax, d, m):
             ax.annotate(f"Pe {pe:g}: no step", (pe, 0), xytext=(0, 8), textcoords="offset points", fontsize=7)
     ax.set(xscale="log", xlabel="Pe", ylabel=r"20-80 % width of the fall of ln$\langle\tau\rangle$ (deg)",
            ylim=(0, None), xlim=(0.5 * min(pes), 2 * max(pes)),
-           title=f"(e) width of the step, apex hexagons {min(d['apex_deg']):g}-{max(d['apex_deg']):g} deg")
+           title=f"(e) width of the step, apex hexagons {min(d.apex_deg):g}-{max(d.apex_deg):g} deg")
 
 
 def _panels_noise(axs, d, m, ac):
     ax = axs[0]
     for label, mk, c in (("D_t", "o", "tab:blue"), ("D_r", "s", "tab:orange")):
-        f = d[f"factors_{label}"]
+        f = d.factors[label]
         v, lo, hi = metric_series(m, [f"mean_tau_{label}{x:g}x" for x in f])
         ax.errorbar(f, v, yerr=[v - lo, hi - v], color=c, marker=mk, ms=5, capsize=2,
                     label=f"${label[0]}_{label[2]}$ scaled" + (" at the default $D_r$" if label == "D_t" else
@@ -152,9 +182,9 @@ def _panels_noise(axs, d, m, ac):
            title=r"(k) which noise frees the rod, $\alpha$ = 90$^\circ$, Pe = 13")
     ax.legend(fontsize=7)
     ax = axs[1]
-    tv = d["t_vertex"]
-    al = d["alpha_deg"]
-    for a, s0, s1 in zip(al, d["still_vertex_dt0"], d["still_vertex_dt1"]):
+    tv = d.t_vertex
+    al = d.alpha_deg
+    for a, s0, s1 in zip(al, d.still["vertex_dt0"], d.still["vertex_dt1"]):
         ax.plot(tv, s0, color=ac[a], lw=1.4)
         ax.plot(tv, s1, color=ac[a], lw=1, ls="--")
     ax.legend(handles=_angle_key({a: ac[a] for a in al}), fontsize=6, ncol=2, title=r"$\alpha$", title_fontsize=7)
@@ -189,7 +219,7 @@ def draw(data, metrics):
     fig, axs = plt.subplots(1, 3, figsize=(17, 5.2), layout="constrained")
     scratch = plt.figure()  # the panels drawn with (a) and (g) that this figure leaves out
     s = scratch.subplots(2, 5)
-    colours = [plt.cm.tab10(i % 10) for i in range(len(data["Pe"]))]
+    colours = [plt.cm.tab10(i % 10) for i in range(len(data.Pe))]
     ac = _angle_colours(plt, data)
     _panels_vs_angle([axs[0], s[0, 1], s[0, 2], s[0, 3]], data, metrics, colours)
     _width(axs[1], data, metrics)
@@ -215,7 +245,7 @@ def draw_supplement(d, m):
     the noise."""
     plt = plotting.pyplot()
     fig, axs = plt.subplots(3, 5, figsize=(26, 15), layout="constrained")
-    colours = [plt.cm.tab10(i % 10) for i in range(len(d["Pe"]))]  # distinct hues: viridis' Pe 60 and 200 looked alike
+    colours = [plt.cm.tab10(i % 10) for i in range(len(d.Pe))]  # distinct hues: viridis' Pe 60 and 200 looked alike
     ac = _angle_colours(plt, d)
     _panels_vs_angle(axs[0], d, m, colours)
     _width(axs[0, 4], d, m)
@@ -225,7 +255,7 @@ def draw_supplement(d, m):
         ax.remove()
     fig.legend(*axs[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=5, fontsize=8)
     _plain_log_ticks(fig)
-    side = f" of side {float(d['side_mm']):g} mm" if "side_mm" in d else ""
+    side = f" of side {d.side_mm:g} mm" if d.side_mm is not None else ""
     fig.suptitle(f"Beyond the paper: trapping against the corner's interior angle (regular polygons{side}, and "
                  "hexagons with one corner of the angle), the arrival heading, and the kind of noise")
     return fig

@@ -3,9 +3,23 @@
 Apart from the measurement, so restyling a panel reruns the plot only."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .. import plotting
+from ..plotdata import PlotData
+
+
+@dataclass(frozen=True)
+class Plot(PlotData):
+    """What ``replicate.figures.fig2d.measure`` hands the drawing: per l_r/l (rows) the head's probability in
+    the centre, boundary and corner regions (columns) with its 95 % CI."""
+
+    ratios: np.ndarray
+    P: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
 
 
 def draw(data, metrics):
@@ -13,8 +27,8 @@ def draw(data, metrics):
     fig, ax = plt.subplots(figsize=(5, 3.4))
     names = ("centre", "boundary", "corner")
     w = 0.25
-    for i, r in enumerate(data["ratios"]):
-        P, lo, hi = data["P"][i], data["lo"][i], data["hi"][i]
+    for i, r in enumerate(data.ratios):
+        P, lo, hi = data.P[i], data.lo[i], data.hi[i]
         x = np.arange(3) + (i - 1) * w
         if np.all(np.isnan(P)):
             ax.text(x[1], 0.05, "rod does\nnot fit", ha="center", fontsize=7, rotation=90)

@@ -3,19 +3,35 @@
 Apart from the measurement, so restyling a panel reruns the plot only."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .. import plotting
+from ..plotdata import PlotData, Tagged
+
+
+@dataclass(frozen=True)
+class Plot(PlotData):
+    """What ``replicate.figures.fig7.measure`` hands the drawing: per Pe of the sweep (tagged by its index, in
+    order) the drawn trajectory's head, centre and tail (mm); the Pe values and the square's side (mm)."""
+
+    head: Tagged
+    centre: Tagged
+    tail: Tagged
+    Pe: np.ndarray
+    side: float
+
 
 
 def draw(data, metrics):
     plt = plotting.pyplot()
-    pes = data["Pe"]
+    pes = data.Pe
     fig, axs = plt.subplots(1, len(pes), figsize=(3.3 * len(pes), 3.5))
     axs = np.atleast_1d(axs)
     for i, (ax, pe) in enumerate(zip(axs, pes)):
-        plotting.trajectory(ax, data[f"head{i}"], data[f"centre{i}"], data[f"tail{i}"])
-        plotting.chamber_outline(ax, side=float(data["side"]))
+        plotting.trajectory(ax, data.head[str(i)], data.centre[str(i)], data.tail[str(i)])
+        plotting.chamber_outline(ax, side=data.side)
         f = plotting.value(metrics, f"corner_fraction_Pe{pe:g}")
         n = plotting.value(metrics, f"corners_visited_Pe{pe:g}")
         seen = f"\nhead enters {n:.0f} of 4 corners" if n is not None else ""
@@ -30,6 +46,6 @@ def draw(data, metrics):
     fig.legend(
         *axs[0].get_legend_handles_labels(), loc="outside lower center", ncol=3, fontsize=7
     )  # below: the trajectories fill the panels
-    fig.suptitle(f"Fig. 7 replica: 10 min trajectories in the {float(data['side']):g} mm square")
+    fig.suptitle(f"Fig. 7 replica: 10 min trajectories in the {data.side:g} mm square")
     return fig
 

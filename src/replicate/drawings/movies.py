@@ -3,8 +3,29 @@
 Apart from the measurement, so restyling a panel reruns the plot only."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from .. import plotting
 from ..figures import movies as spec
+from ..plotdata import PlotData, Tagged
+
+
+@dataclass(frozen=True)
+class Plot(PlotData):
+    """What ``replicate.figures.movies.measure`` hands the contact sheet and rule render_movies, by movie
+    (``S4``, ``S5``, ``S6``): the head and tail at each frame (mm), the frames' times (s), the chamber's spec
+    (JSON) and the title; the frame interval (s), d_c (mm), the trail's length (s) and the pixels per mm."""
+
+    head: Tagged
+    tail: Tagged
+    t: Tagged
+    chamber: Tagged
+    title: Tagged
+    interval: float
+    d_c: float
+    trail_s: float
+    px_per_mm: float
+
 
 
 def _share(m: dict) -> str:

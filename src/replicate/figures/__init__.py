@@ -6,8 +6,9 @@ generated ones -- a Pe sweep, a set of radii -- are planned there with ``add(nam
 length_fluctuations, n_shards, duration_s, record_interval_s, lanes=1, v_r=None, model=None,
 start=None)``, keywords only: ``replicate.runspec.make``'s), which roles are analysed and
 which are read as frames (``ANALYSED``, ``FRAMES``), ``measure(ctx, analyses, frames)`` (ctx: a
-``context.MeasureContext``; analyses and frames by role -> metrics and plot data). How it is drawn
-lives apart, in ``replicate.drawings.<target>``, so a restyled panel reruns no measurement. The
+``context.MeasureContext``; analyses and frames by role -> metrics and plot data, the plot data a mapping
+of arrays, numbers and ``{tag: array}`` entries that the drawing's ``Plot`` names: ``replicate.plotdata``).
+How it is drawn lives apart, in ``replicate.drawings.<target>``, so a restyled panel reruns no measurement. The
 Snakefile's targets, the report captions and sections, and the experiment plan all derive from
 :data:`REGISTRY`.
 

@@ -305,7 +305,7 @@ def _stay_metrics(metrics: dict, plot: dict, an: dict, exps: dict, tag: str, nam
     metrics[f"mean_tau_{tag}"] = metric(
         est, f"<tau>, {what} (stays running at a run's end kept as right-censored; {cens} cut at either end)"
     )
-    plot[f"lower_bound_{tag}"] = np.array(analysed if not len(tau) and cens else np.nan)
+    plot["lower_bound"][tag] = analysed if not len(tau) and cens else np.nan
     metrics[f"censored_stays_{tag}"] = metric(
         Estimate(
             float(cens),
@@ -387,7 +387,7 @@ def _vertex_metrics(ctx: MeasureContext, F: dict, sides, metrics: dict, plot: di
                          units=D.units),
                 f"heading diffusion at the vertex over the free D_r, {what}",
             )
-        plot[f"still_{role}"] = np.array(still)
+        plot["still"][role] = np.array(still)
         plot["t_vertex"] = fr[0]["t"]
 
 
@@ -418,8 +418,8 @@ def _angle_metrics(ctx: MeasureContext, metrics: dict, plot: dict, name: str, a:
         )
     bins_psi = plot["bins_psi"]
     h, _ = np.histogram(off, bins=bins_psi, density=True) if len(off) else (np.zeros(len(bins_psi) - 1), None)
-    plot[f"Ppsic_{tag}"] = h
-    plot[f"point_{tag}"] = np.array(point_pinning(math.radians(al), exps[name]["model"]["D_r"]))
+    plot["Ppsic"][tag] = h
+    plot["point"][tag] = np.array(point_pinning(math.radians(al), exps[name]["model"]["D_r"]))
     # the arrival heading: psi_c at the stay's first sample; the vertex holds the rod while psi_c lies
     # in its normal cone [0, pi - alpha] (module docstring), so "in the cone" is where an arrival can stay
     split = an["tau_split_s"]
@@ -444,8 +444,8 @@ def _angle_metrics(ctx: MeasureContext, metrics: dict, plot: dict, name: str, a:
     idx = np.clip(np.digitize(arr - bis, edges) - 1, 0, len(edges) - 2)
     n_bin = np.bincount(idx, minlength=len(edges) - 1)
     k_bin = np.bincount(idx, weights=trapped, minlength=len(edges) - 1)
-    plot[f"arrival_n_{tag}"] = n_bin
-    plot[f"arrival_trapped_{tag}"] = k_bin
+    plot["arrival_n"][tag] = n_bin
+    plot["arrival_trapped"][tag] = k_bin
     return {"n_in": int(in_cone.sum()), "k_in": int(trapped[in_cone].sum()), "n_out": int((~in_cone).sum()),
             "k_out": int(trapped[~in_cone].sum())}
 
@@ -470,13 +470,15 @@ def measure(ctx: MeasureContext, analyses, frames):
     an = ctx.analysis
     t = ctx.target_config
     exps = ctx.experiments
-    metrics, plot = {}, {}
+    metrics = {}
+    # read by replicate.drawings.corner_angle.Plot: by run tag (or vertex role, or noise coefficient)
+    plot = {k: {} for k in ("lower_bound", "Ppsic", "point", "arrival_n", "arrival_trapped", "factors", "still")}
     sides, pes, apexes = t["sides"], t["Pe"], list(t["apex_angles_deg"])
     alphas = np.array([alpha_deg(n) for n in sides])
     plot["alpha_deg"] = alphas
     plot["apex_deg"] = np.array(apexes, dtype=float)
     plot["Pe"] = np.array(pes, dtype=float)
-    plot["side_mm"] = np.array(float(t["side_mm"]))  # the polygons' side, for the supplement's title (mm)
+    plot["side_mm"] = float(t["side_mm"])  # the polygons' side, for the supplement's title (mm)
     # psi_c - psi_bis over the whole circle: every offset in a bin (a top edge at the last whole bin below pi,
     # 3.058 rad for 0.1-rad bins, left out the offsets above it)
     plot["bins_psi"] = fits.covering_edges(-np.pi, np.pi, an["psi_bin_rad"])
@@ -518,7 +520,7 @@ def measure(ctx: MeasureContext, analyses, frames):
                 f"alpha = 90 deg, {label} x {f:g} (D_t = {m['D_t'] if m['D_t'] is not None else 'D_r l_r^2/4'} mm^2/s, "
                 f"D_r = {m['D_r']:.4g} 1/s)",
             )
-        plot[f"factors_{label}"] = np.array(factors, dtype=float)
+        plot["factors"][label] = np.array(factors, dtype=float)
 
     _vertex_metrics(ctx, frames, sides, metrics, plot)
     return metrics, plot

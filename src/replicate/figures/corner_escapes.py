@@ -151,7 +151,9 @@ def measure(ctx: MeasureContext, analyses, frames):
 
     t, an, exps = ctx.target_config, ctx.analysis, ctx.experiments
     dts = list(t["dt_s"])
-    metrics, plot = {}, {"dt_s": np.array(dts, float), "duration_s": np.array(t["duration_s"])}
+    # read by replicate.drawings.corner_escapes.Plot
+    metrics = {}
+    plot = {"dt_s": np.array(dts, float), "duration_s": t["duration_s"], "km_t": {}, "km_s": {}, "slope": {}}
     tags = []
 
     def escapes(name, fr, duration):
@@ -169,14 +171,14 @@ def measure(ctx: MeasureContext, analyses, frames):
             rates.append(res["rate"])
             metrics[f"escape_rate_{tag}_dt{dt:g}"] = metric(res["rate"], f"escape rate, dt = {dt:g} s, {what}")
             metrics[f"escape_mean_{tag}_dt{dt:g}"] = metric(res["mean"], f"mean escape time, dt = {dt:g} s, {what}")
-            plot[f"km_t_{tag}_dt{dt:g}"], plot[f"km_s_{tag}_dt{dt:g}"] = res["km_t"], res["km_s"]
-        r0, plot[f"slope_{tag}"] = extrapolate(dts, rates)
+            plot["km_t"][f"{tag}_dt{dt:g}"], plot["km_s"][f"{tag}_dt{dt:g}"] = res["km_t"], res["km_s"]
+        r0, plot["slope"][tag] = extrapolate(dts, rates)
         metrics[f"escape_rate_{tag}_dt0"] = metric(r0, f"escape rate extrapolated to dt -> 0, {what}")
         metrics[f"escape_mean_{tag}_dt0"] = metric(_mean_of(r0, r0.method), f"mean escape time at dt -> 0, {what}")
     res = escapes(ctx.roles["default_Dt"], frames["default_Dt"], t["default_Dt_duration_s"])
     metrics["escape_rate_default_Dt"] = metric(res["rate"], "escape rate with the default D_t, default rule and dt")
     metrics["escape_mean_default_Dt"] = metric(res["mean"], "mean escape time, default D_t, default rule and dt")
-    plot["km_t_default_Dt"], plot["km_s_default_Dt"] = res["km_t"], res["km_s"]
+    plot["km_t"]["default_Dt"], plot["km_s"]["default_Dt"] = res["km_t"], res["km_s"]
     plot["tags"] = np.array(tags)
-    plot["default_dt_s"] = np.array(ctx.model["dt_s"])
+    plot["default_dt_s"] = ctx.model["dt_s"]
     return metrics, plot

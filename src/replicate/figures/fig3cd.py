@@ -183,16 +183,12 @@ def measure(ctx: MeasureContext, analyses, frames):
     pick = rng.choice(len(x), size=min(len(x), 20000), replace=False) if len(x) else np.zeros(0, int)
     plot = {
         "x": x[pick],
-        "vh": vh[pick],
-        "vc": vc[pick],
+        "samples": {"vh": vh[pick], "vc": vc[pick]},
         "bin_centre": 0.5 * (bins[1:] + bins[:-1]),
-        "vh_mean": mh,
-        "vh_se": eh,
-        "vc_mean": mc,
-        "vc_se": ec,
-        "v_r": np.array(v_r),
-        "vh_fit": np.array(vh_fit.value),
-        "vc_fit": np.array(vc_fit.value),
-    }
+        "mean": {"vh": mh, "vc": mc},
+        "se": {"vh": eh, "vc": ec},
+        "fit": {"vh": vh_fit.value, "vc": vc_fit.value},
+        "v_r": v_r,
+    }  # read by replicate.drawings.fig3cd.Plot
     return metrics, plot
 

@@ -203,12 +203,11 @@ def measure(ctx: MeasureContext, analyses, frames):
         "ci_high": np.array(hi),
         "n": np.array(ns),
     }
-    if split:  # tau_a, tau_b, tau_b/tau_a against Pe: panel (b)
-        for j, key in enumerate(("tau_a", "tau_b", "ratio")):
-            for k, col in enumerate(("", "_lo", "_hi")):
-                plot[key + col] = np.array([row[3 * j + k] for row in split], float)
+    if split:  # tau_a, tau_b, tau_b/tau_a against Pe, each a (value, low, high) row per Pe: panels (b) and (c)
+        plot["split"] = {key: np.array([row[3 * j:3 * j + 3] for row in split], float)
+                         for j, key in enumerate(("tau_a", "tau_b", "ratio"))}
     # the chamber's side, for the title (the run's, not 40 mm)
     if analyses["sweep"] and "side_mm" in analyses["sweep"][0]:
-        plot["side"] = np.array(float(analyses["sweep"][0]["side_mm"]))
+        plot["side"] = float(analyses["sweep"][0]["side_mm"])
     return metrics, plot
 

@@ -53,13 +53,13 @@ def _visited(head: np.ndarray, side: float, d_c: float):
 
 def measure(ctx: MeasureContext, analyses, frames):
     burn = ctx.analysis["burn_in_s"]
-    plot, metrics = {}, {}
+    plot, metrics = {"head": {}, "centre": {}, "tail": {}}, {}  # read by replicate.drawings.fig7.Plot
     pes = []
     for i, (name, a) in enumerate(zip(ctx.roles["sweep"], analyses["sweep"])):
         pe = ctx.experiments[name]["Pe"]
         pes.append(pe)
         head, centre, tail = observables.body_points(frames["trajectories"][i], burn, ctx.target_config["duration_s"])
-        plot[f"head{i}"], plot[f"centre{i}"], plot[f"tail{i}"] = head, centre, tail
+        plot["head"][str(i)], plot["centre"][str(i)], plot["tail"][str(i)] = head, centre, tail
         rc = a["region_counts"]
         frac = rc[:, geometry.REGION_CORNER] / rc.sum(1)
         metrics[f"corner_fraction_Pe{pe:g}"] = metric(
@@ -83,6 +83,6 @@ def measure(ctx: MeasureContext, analyses, frames):
         )
     plot["Pe"] = np.array(pes)
     # trajectories: the short runs, numbers: the long runs
-    plot["side"] = np.array(float(analyses["sweep"][0]["side_mm"]))
+    plot["side"] = float(analyses["sweep"][0]["side_mm"])
     return metrics, plot
 

@@ -48,7 +48,7 @@ def psi_edges(width: float) -> np.ndarray:
 
 def measure(ctx: MeasureContext, analyses, frames):
     l_r = ctx.model["l_r_mm"]
-    metrics, plot = {}, {}
+    metrics, plot = {}, {"H": {}}  # read by replicate.drawings.fig8.Plot
     bins_s = None
     means = {}
     for role, tag in TAGS.items():
@@ -61,7 +61,7 @@ def measure(ctx: MeasureContext, analyses, frames):
         bins_s = np.linspace(0, side, 41)
         bins_p = psi_edges(ctx.analysis["psi_bin_rad"])
         H, _, _ = np.histogram2d(np.mod(s, side), np.abs(psi), bins=[bins_s, bins_p], density=True)
-        plot[f"H_{tag}"] = H
+        plot["H"][tag] = H
         plot["bins_p"] = bins_p
         inside = (off >= 0).astype(float)
         metrics[f"fraction_below_curve_{tag}"] = metric(

@@ -161,12 +161,12 @@ def _split_stays(a: dict, an: dict, psic, block, pu, tau, stay, split: float, bi
     )
     metrics["long_mean"] = metric(lm, f"mean psi_c of long stays (tau >= {split:g} s)")
     metrics["long_sd"] = metric(ls, f"sd of psi_c of long stays (tau >= {split:g} s)")
-    plot["Ppsic_short"], _ = np.histogram(psic[short], bins=bins_psi, density=True)
-    plot["Ppsic_long"], _ = np.histogram(psic[~short], bins=bins_psi, density=True)
-    for k in ("mu1", "sd1", "mu2", "sd2", "w1"):  # the short stays' two-Gaussian mixture (rad; w1 its weight)
-        plot[f"mix_{k}"] = np.array(mix[k].value)
-    plot["long_mean"] = np.array(lm.value)  # the long stays' Gaussian (rad)
-    plot["long_sd"] = np.array(ls.value)
+    plot["Ppsic_stays"] = {part: np.histogram(psic[sel], bins=bins_psi, density=True)[0]
+                           for part, sel in (("short", short), ("long", ~short))}
+    # the short stays' two-Gaussian mixture (rad; w1 its weight)
+    plot["mix"] = {k: mix[k].value for k in ("mu1", "sd1", "mu2", "sd2", "w1")}
+    plot["long_mean"] = lm.value  # the long stays' Gaussian (rad)
+    plot["long_sd"] = ls.value
     rng = np.random.default_rng(seeds.analysis_seed("fig9.scatter"))
     pick = rng.choice(len(tau), size=min(len(tau), 8000), replace=False) if len(tau) else np.zeros(0, int)
     plot["scatter_tau"], plot["scatter_psi_ci"] = tau[pick], np.abs(a["stay_psi_ci"][pick])
@@ -176,7 +176,9 @@ def _split_stays(a: dict, an: dict, psic, block, pu, tau, stay, split: float, bi
 def measure(ctx: MeasureContext, analyses, frames):
     an = ctx.analysis
     split = an["tau_split_s"]
-    metrics, plot = {}, {}
+    # read by replicate.drawings.fig9.Plot: by run tag, the histograms and the drawn fits
+    metrics = {}
+    plot = {k: {} for k in ("Ppsic", "Ptau", "bins_tau", "psi_c_mean_fit", "psi_c_sd_fit", "tau_a_fit", "tau_b_fit")}
     # one set of P(psi_c) bins for both panels, the paper's range [-pi/2, pi] extended by whole bins until
     # every sample of either run is in one (np.histogram drops the rest without a word)
     bins_psi = fits.covering_edges(-np.pi / 2, np.pi, an["psi_bin_rad"],
@@ -253,26 +255,26 @@ def measure(ctx: MeasureContext, analyses, frames):
         metrics[f"mean_tau_{tag}"] = metric(
             fits.stay_mean(stays, unit="s", n_resamples=an["stay_resamples"]), f"<tau> ({tag})"
         )
-        plot[f"Ppsic_{tag}"], _ = np.histogram(psic, bins=bins_psi, density=True)
+        plot["Ppsic"][tag], _ = np.histogram(psic, bins=bins_psi, density=True)
         plot["bins_psi"] = bins_psi
         bins_tau = fits.covering_edges(0.0, 200.0, an["tau_bin_s"], tau)  # every stay in a bin (the 99.5th
         # percentile was the top before: up to 0.5 % of the stays, the longest, left out of P(tau))
         h, _ = np.histogram(tau, bins=bins_tau)
-        plot[f"Ptau_{tag}"] = h / max(1, len(tau)) / an["tau_bin_s"]
-        plot[f"bins_tau_{tag}"] = bins_tau
+        plot["Ptau"][tag] = h / max(1, len(tau)) / an["tau_bin_s"]
+        plot["bins_tau"][tag] = bins_tau
         # the drawn fits, by name: P(psi_c)'s Gaussian (rad) and P(tau)'s split exponentials (s)
-        plot[f"psi_c_mean_fit_{tag}"] = np.array(metrics[f"psi_c_mean_{tag}"]["value"] or np.nan)
-        plot[f"psi_c_sd_fit_{tag}"] = np.array(metrics[f"psi_c_sd_{tag}"]["value"] or np.nan)
-        plot[f"tau_a_fit_{tag}"] = np.array(sp["tau_a"].value)
-        plot[f"tau_b_fit_{tag}"] = np.array(sp["tau_b"].value)
+        plot["psi_c_mean_fit"][tag] = metrics[f"psi_c_mean_{tag}"]["value"] or np.nan
+        plot["psi_c_sd_fit"][tag] = metrics[f"psi_c_sd_{tag}"]["value"] or np.nan
+        plot["tau_a_fit"][tag] = sp["tau_a"].value
+        plot["tau_b_fit"][tag] = sp["tau_b"].value
         if role == "rigid":
             m2, p2 = _split_stays(a, an, psic, block, pu, tau, stay, split, bins_psi)
             metrics.update(m2)
             plot.update(p2)
-    plot["split"] = np.array(split)
-    plot["edge_half_width"] = np.array(EDGE_HALF_WIDTH)  # the window of the edge mass panel (b) notes (rad)
+    plot["split"] = split
+    plot["edge_half_width"] = EDGE_HALF_WIDTH  # the window of the edge mass panel (b) notes (rad)
     # the chamber and Pe of the run, for the title (not a fixed "40 mm, Pe = 13")
-    plot["side"] = np.array(float(analyses["rigid"]["side_mm"]))
-    plot["Pe"] = np.array(float(ctx.experiments[ctx.roles["rigid"]]["Pe"]))
+    plot["side"] = float(analyses["rigid"]["side_mm"])
+    plot["Pe"] = float(ctx.experiments[ctx.roles["rigid"]]["Pe"])
     return metrics, plot
 

@@ -139,7 +139,8 @@ def measure(ctx: MeasureContext, analyses, frames):
     dur, dt = t["duration_s"], t["frame_interval_s"]
     burn = start(ctx.analysis["burn_in_s"], dt)
     d_c = ctx.analysis["d_c_mm"]
-    metrics, plot = {}, {}
+    metrics = {}
+    plot = {k: {} for k in ("head", "tail", "t", "chamber", "title")}  # read by replicate.drawings.movies.Plot
     for m in MOVIES:
         exp = ctx.roles[m]
         spec = ctx.experiments[exp]
@@ -170,27 +171,20 @@ def measure(ctx: MeasureContext, analyses, frames):
             ),
             f"{m}: frames",
         )
-        plot[f"{m}_head"], plot[f"{m}_tail"], plot[f"{m}_t"] = head, tail, sub["t"]
-        plot[f"{m}_chamber"] = np.array(json.dumps(spec["chamber"]))
-        plot[f"{m}_title"] = np.array(f"{m}: {_NAMES.get(spec['chamber']['shape'], spec['chamber']['shape'])}, "
+        plot["head"][m], plot["tail"][m], plot["t"][m] = head, tail, sub["t"]
+        plot["chamber"][m] = np.array(json.dumps(spec["chamber"]))
+        plot["title"][m] = np.array(f"{m}: {_NAMES.get(spec['chamber']['shape'], spec['chamber']['shape'])}, "
                                       f"Pe = {spec['Pe']:g}, l_r = {spec['model']['l_r']:g} mm")
     plot.update(
-        interval=np.array(dt), d_c=np.array(d_c), trail_s=np.array(t["trail_s"]), px_per_mm=np.array(t["px_per_mm"])
+        interval=dt, d_c=d_c, trail_s=t["trail_s"], px_per_mm=t["px_per_mm"]
     )
     return metrics, plot
 
 
 def scene(d, movie: str) -> animation.Scene:
-    """The movie's frames as rule render_movies and the contact sheet draw them."""
-    ch = geometry.from_spec(json.loads(str(d[f"{movie}_chamber"])))
-    return animation.scene(
-        ch,
-        d[f"{movie}_head"],
-        d[f"{movie}_tail"],
-        float(d["interval"]),
-        float(d["d_c"]),
-        str(d[f"{movie}_title"]),
-        px_per_mm=float(d["px_per_mm"]),
-        trail_s=float(d["trail_s"]),
-    )
+    """The movie's frames as rule render_movies and the contact sheet draw them (``d``: the plot data, a
+    ``replicate.drawings.movies.Plot``)."""
+    ch = geometry.from_spec(json.loads(str(d.chamber[movie])))
+    return animation.scene(ch, d.head[movie], d.tail[movie], d.interval, d.d_c, str(d.title[movie]),
+                           px_per_mm=d.px_per_mm, trail_s=d.trail_s)
 
