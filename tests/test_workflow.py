@@ -191,9 +191,9 @@ def _write_the_toy_figure(repo):
     """The toy's module and drawing; the registry file, its text and the line the toy's goes after."""
     (repo / "src" / "replicate" / "figures" / "toy.py").write_text(TOY)
     (repo / "src" / "replicate" / "drawings" / "toy.py").write_text(TOY_DRAWING)
-    reg = repo / "src" / "replicate" / "figures" / "__init__.py"
+    reg = repo / "src" / "replicate" / "figures" / "registry.py"
     text = reg.read_text()
-    line = '    "fig9": import_module(".fig9", __name__),\n'
+    line = '    "fig9": import_module(".fig9", PACKAGE),\n'
     assert line in text
     return reg, text, line
 
@@ -208,7 +208,7 @@ def test_a_toy_figure_builds_under_every_declared_scenario(tmp_path):
     )
     shutil.copytree(ROOT, repo, ignore=ignore)
     reg, text, line = _write_the_toy_figure(repo)
-    reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", __name__),\n'))
+    reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", PACKAGE),\n'))
     (repo / "toy.yaml").write_text("targets:\n  toy: {Pe: 30.0, duration_s: 400.0}\n")
     cfg = yaml.safe_load((repo / "config.yaml").read_text())
     roots = ["results"] + [f"results/scenarios/{n}" for n in cfg["scenarios"]]
@@ -233,7 +233,6 @@ def test_a_toy_figure_builds_under_every_declared_scenario(tmp_path):
 def _add_a_toy_figure(repo, cfgs):
     """Adding a figure = its module, its drawing, one registry line and one config entry (docs/development.md, "Adding a
     figure")."""
-    reg, text, line = _write_the_toy_figure(repo)
     def run(*a, extra=()):
         return subprocess.run(
             SNAKEMAKE + ["-s", str(repo / "Snakefile"), *a, *cfgs, *extra],
@@ -242,11 +241,18 @@ def _add_a_toy_figure(repo, cfgs):
             cwd=repo,
             timeout=600,
         )
-    reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", __name__),\n'))
-    bad = run("-n", "toy")  # the figure's config entry is required, and validated by its CONFIG_SCHEMA
-    assert bad.returncode != 0 and "config key targets.toy: 'Pe' is a required property" in bad.stdout + bad.stderr
+    built = run("--cores", "2", "fig6b")  # fig6b up to date (its module was edited above)
+    assert built.returncode == 0, (built.stdout + built.stderr)[-3000:]
+    reg, text, line = _write_the_toy_figure(repo)
+    reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", PACKAGE),\n'))
     entry = repo / "toy.yaml"
     entry.write_text("targets:\n  toy: {Pe: 30.0, duration_s: 400.0}\n")
+    # issue 52, item 3: registering a figure reruns no other figure's measurement (nor its plot)
+    again = run("-n", "fig6b", extra=[str(entry)])
+    assert again.returncode == 0 and "rule measure_target" not in again.stdout, again.stdout[-3000:]
+    assert "rule plot_target" not in again.stdout, again.stdout[-3000:]
+    bad = run("-n", "toy")  # the figure's config entry is required, and validated by its CONFIG_SCHEMA
+    assert bad.returncode != 0 and "config key targets.toy: 'Pe' is a required property" in bad.stdout + bad.stderr
     r = run("--cores", "2", "toy", extra=[str(entry)])  # the three config files in one --configfile
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     m = json.loads((repo / "results" / "metrics" / "toy.json").read_text())

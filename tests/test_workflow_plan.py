@@ -6,7 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from replicate import scenarios, workflow_plan
+from replicate import checker, scenarios, workflow_plan
+from replicate import plan as experiment_plan
 from replicate.base import merge, read_yaml
 
 REPO = Path(__file__).resolve().parents[1]
@@ -123,3 +124,20 @@ def test_no_rule_file_holds_or_changes_module_state(smk):
         top = _TOP_ASSIGN.match(code)
         if top and not (smk == "common.smk" and code.startswith("P = ")) and smk != "package.smk":
             pytest.fail(f"{smk}:{i} binds a module-level name: {line.strip()}")
+
+
+def test_a_run_served_by_another_of_other_statistics_is_announced(capsys):
+    """Issue 52, item 3: ``add`` folds a run into an earlier one of the same physics whatever its rods and
+    duration; the plan keeps one line per fold that changes them (not where only the frames differ), and the
+    checker prints the figures' own."""
+    cfg = checker.load(read_yaml(REPO / "config.yaml"))
+    subs = experiment_plan.plan(cfg).substitutions
+    fig7 = [s for s in subs if s.startswith("targets.fig7:")]
+    assert fig7 == ["targets.fig7: run 'traj_pe13' (1 rod x 800 s, frames every 0.1 s) is run 'square_pe13' "
+                    "(16 rods x 12600 s, frames every 0.1 s): the same physics, frames as fine and as much "
+                    "rod-time; its numbers rest on that run's rods"]
+    assert not [s for s in subs if s.startswith("targets.fig5:")]  # sweep_pe13 is square_pe13: the same rods
+    assert checker.main([]) == 0
+    out = capsys.readouterr().out
+    served = [s for s in subs if not s.startswith("sensitivity")]
+    assert f"{len(served)} run(s) a figure asked for are another run" in out and all(s in out for s in served)

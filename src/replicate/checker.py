@@ -254,6 +254,10 @@ def main(argv: list[str] | None = None) -> int:
         f"valid: {', '.join(map(str, files))} -> {r.active}: {len(p.experiments)} runs for {len(p.targets)} "
         f"targets{left}"
     )
+    served = [s for s in p.substitutions if not s.startswith("sensitivity")]  # the study's own are by design
+    if served:  # issue 52, item 3: add() folded these, so their figures' numbers rest on another run's rods
+        print(f"  {len(served)} run(s) a figure asked for are another run of the same physics (replicate.plan.add; "
+              "pass alone=True for a run that must be its own):\n    " + "\n    ".join(served))
     for k in dotted:  # Snakemake's own parser refuses a dotted key before the workflow runs
         section, _, leaf = k.partition(".")
         nested = "{" + ": {".join(leaf.split(".")) + f": {given_raw[k]}" + "}" * (leaf.count(".") + 1)

@@ -33,6 +33,14 @@ def _physics_key(spec: dict) -> str:
     return json.dumps(key, sort_keys=True)
 
 
+def _statistics(spec: dict) -> tuple[tuple, str]:
+    """A run's statistics (its rods and their duration: what its numbers' n and units rest on) and how a
+    substitution names them, frames included."""
+    rods = spec["n_shards"] * spec["lanes"]
+    return (rods, spec["shard_duration_s"]), (f"{rods} rod{'s' if rods != 1 else ''} x {spec['shard_duration_s']:g} s, "
+                                              f"frames every {spec['record_interval_s']:g} s")
+
+
 @dataclass(frozen=True, kw_only=True)
 class StudyPlan:
     """The sensitivity study's part of a plan (empty in a named scenario's plan, whose study is not built)."""
@@ -58,6 +66,10 @@ class Plan:
     """target -> the runs whose frames it reads (only the targets that read frames)."""
     sensitivity: StudyPlan = field(default_factory=StudyPlan)
     """The sensitivity study's variants and runs."""
+    substitutions: tuple = ()
+    """What ``add`` folded (issue 52, item 3): one line per run asked for under one name and served by another run
+    of the same physics with other rods or another duration, so with that run's statistics
+    (``python -m replicate.checker`` lists the figures' own)."""
 
 
 def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Plan:
@@ -72,6 +84,7 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Pla
     asked_by = ["experiments"]
     folded: dict[str, str] = {}  # named experiment -> the run of the same physics it was folded into
     clashes: list[str] = []  # one name asked for with two different settings
+    substitutions: list[str] = []  # a run served by another of other statistics (Plan.substitutions)
 
     def add(name: str, alone: bool = False, **fields) -> str:
         """The run ``name`` with ``fields`` (keywords only: replicate.runspec.make's), added to the plan;
@@ -101,6 +114,10 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Pla
             if multiple(record, o["record_interval_s"]) and rod_time >= n_shards * lanes * (duration - burn) * (
                 1 - 1e-9
             ):
+                if other != name and _statistics(spec)[0] != _statistics(o)[0]:
+                    substitutions.append(f"{asked_by[0]}: run {name!r} ({_statistics(spec)[1]}) is run {other!r} "
+                                         f"({_statistics(o)[1]}): the same physics, frames as fine and as much "
+                                         "rod-time; its numbers rest on that run's rods")
                 return other
         if name in out:  # a name is one run: the same name with other settings is refused, never replaced
             if json.dumps(out[name], sort_keys=True) != json.dumps(spec, sort_keys=True):
@@ -153,6 +170,7 @@ def plan(cfg: dict, sensitivity: bool = True, skip_scenarios: tuple = ()) -> Pla
         roles=roles,
         frames=frames,
         sensitivity=StudyPlan(variants=variants, experiments=sens),
+        substitutions=tuple(dict.fromkeys(substitutions)),
     )
     msgs = clashes + figures.role_errors(cfg, roles, out, folded) + _plan_errors(cfg, result, origins)
     if msgs:

@@ -233,13 +233,16 @@ class WorkflowPlan:
         with what they import: a rule's inputs, so a change to any module it uses reruns it
         (provenance.sources).  The given modules are inputs themselves: the registry loads a figure's
         module by name, which no import statement shows.  With ``skip_figures``, a figure's rules depend
-        on its own modules, not on the other figures'."""
+        on its own modules, not on the other figures', nor on the registry's list of them
+        (figures/registry.py: registering a figure reruns no other figure's jobs)."""
         given = {str(Path(m).resolve()) for m in modules}
         found = sorted(set(provenance.sources(self.scripts / script, *modules)) | given)
         if skip_figures:
             keep = given | set(provenance.sources(*modules))
             rooms = tuple(str(self.package / d) + os.sep for d in ("figures", "drawings"))
-            found = [f for f in found if not f.startswith(rooms) or f in keep or f.endswith("__init__.py")]
+            registry = str((self.package / "figures" / "registry.py").resolve())
+            found = [f for f in found if (not f.startswith(rooms) or f in keep or f.endswith("__init__.py"))
+                     and (f != registry or f in given)]
         return found
 
     def measure_src(self, target: str) -> list:

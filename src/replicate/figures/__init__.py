@@ -19,9 +19,10 @@ them and their drawing in ``replicate.drawings``), so this file lists every figu
 draws.
 
 Adding a figure: a new module here and its drawing in ``replicate.drawings``, one line in
-:data:`REGISTRY`, and (if it needs parameters or runs of its own) one entry under ``targets:`` in
-the config; the module's ``CONFIG_SCHEMA`` (a JSON schema of that entry) is then validated with the
-rest of the config (docs/development.md, "Adding a figure")."""
+``figures/registry.py`` (:data:`REGISTRY` is made from it; a measure job does not list that file among its inputs,
+so registering a figure reruns no other figure's measurement), and (if it needs parameters or runs of its own)
+one entry under ``targets:`` in the config; the module's ``CONFIG_SCHEMA`` (a JSON schema of that entry) is then
+validated with the rest of the config (docs/development.md, "Adding a figure")."""
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -32,26 +33,7 @@ from types import ModuleType
 
 from .. import paper, provenance, seeds
 from .context import MeasureContext
-
-#: target name -> figure module, one line each (the order is the order of the plan and of all_figures)
-_MODULES = {
-    "fig2d": import_module(".fig2d", __name__),
-    "fig3b": import_module(".fig3b", __name__),
-    "fig3cd": import_module(".fig3cd", __name__),
-    "fig4d": import_module(".fig4d", __name__),
-    "fig4e": import_module(".fig4e", __name__),
-    "fig5": import_module(".fig5", __name__),
-    "fig6b": import_module(".fig6b", __name__),
-    "fig7": import_module(".fig7", __name__),
-    "fig8": import_module(".fig8", __name__),
-    "fig9": import_module(".fig9", __name__),
-    "polygon": import_module(".polygon", __name__),
-    "corner_angle": import_module(".corner_angle", __name__),
-    "corner_escapes": import_module(".corner_escapes", __name__),
-    "movies": import_module(".movies", __name__),
-}
-
-
+from .registry import MODULES as _MODULES  # target -> figure module, one line each (figures/registry.py)
 
 
 @dataclass(frozen=True)

@@ -38,7 +38,7 @@ BUILD_SUFFIXES = (".py", ".smk", ".yaml", ".json", ".j2")
 NUMBER_SCRIPTS = ("compile_kernels.py", "simulate.py", "simulate_batch.py", "analyse.py", "analyse_batch.py",
                   "measure.py", "scorecard.py", "sensitivity.py", "sensitivity_point.py", *SCRIPTS)
 #: the package's folders whose modules a job may import by name at run time (importlib), not seen by the
-#: import closure: the figures' measurements (replicate.figures._MODULES)
+#: import closure: the figures' measurements (replicate.figures.registry)
 NUMBER_TREES = ("src/replicate/figures",)
 
 
