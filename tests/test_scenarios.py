@@ -9,6 +9,7 @@ import pytest
 import yaml
 
 from replicate import analysis, base, checker, config, plan, scenarios
+from replicate import base as base_errors
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
@@ -200,6 +201,18 @@ def test_a_one_key_what_if_on_the_command_line_is_applied_as_a_file_would_be(def
     bad = smk(d, "-n", "fig9", "--config", "analysis={d_c_mm: -1}")
     assert bad.returncode != 0
     assert "config key analysis.d_c_mm: got -1, allowed: a number > 0" in bad.stdout + bad.stderr
+
+
+def test_a_scenario_beside_an_invalid_config_yaml_says_where_the_key_goes():
+    """A newcomer's figure entry only in an override file: under scenario=NAME results/'s reading is config.yaml
+    alone, validated too; the refusal says so and where the key goes (it named neither)."""
+    base = json.loads(json.dumps(BASE))
+    del base["analysis"]["d_c_mm"]
+    with pytest.raises(base_errors.ConfigError) as err:
+        checker.resolve_all(dict(json.loads(json.dumps(BASE)), scenario="converged"), base)
+    msg = str(err.value)
+    assert msg.startswith("config.yaml alone (results/'s reading, beside which scenario 'converged' is built) is "
+                          "invalid:") and "d_c_mm" in msg and "goes in config.yaml itself" in msg
 
 
 def test_nested_and_dotted_command_line_values_are_typed_as_in_a_file(capsys):

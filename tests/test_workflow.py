@@ -209,13 +209,17 @@ def test_a_toy_figure_builds_under_every_declared_scenario(tmp_path):
     shutil.copytree(ROOT, repo, ignore=ignore)
     reg, text, line = _write_the_toy_figure(repo)
     reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", PACKAGE),\n'))
-    (repo / "toy.yaml").write_text("targets:\n  toy: {Pe: 30.0, duration_s: 400.0}\n")
-    cfg = yaml.safe_load((repo / "config.yaml").read_text())
+    # its entry in config.yaml itself, as the recipe says (docs/development.md, "Adding a figure", step 4)
+    conf = repo / "config.yaml"
+    text = conf.read_text()
+    assert text.count("\ntargets:\n") == 1
+    conf.write_text(text.replace("\ntargets:\n", "\ntargets:\n  toy: {Pe: 30.0, duration_s: 400.0}\n"))
+    cfg = yaml.safe_load(conf.read_text())
     roots = ["results"] + [f"results/scenarios/{n}" for n in cfg["scenarios"]]
     assert len(roots) > 10
     figs = [f"{x}/figures/toy.png" for x in roots]
     r = subprocess.run(SNAKEMAKE + ["-s", str(repo / "Snakefile"), "--cores", "2", *figs,
-                                    "--configfile", str(repo / "config.yaml"), str(repo / "toy.yaml")],
+                                    "--configfile", str(conf)],
                        capture_output=True, text=True, cwd=repo, timeout=900)
     assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
     specs = [json.loads(p.read_text()) for p in (repo / "results" / "sim").glob("toy_pe30-*/spec.json")]

@@ -128,7 +128,16 @@ def resolve(config: dict, base: dict, load) -> Scenarios:
         raw_default = dict(raw_default, compare_scenarios=_as_list(raw_default["compare_scenarios"]))
     if name is not None:
         config.pop("compare_scenarios", None)  # the columns are results/'s scorecard's
-    default = load(raw_default, True)
+    try:
+        default = load(raw_default, True)
+    except ConfigError as err:
+        if name is None:
+            raise
+        # under scenario=NAME, results/'s reading is config.yaml alone, validated too (a newcomer's figure entry
+        # in an override file only: every plain build would be refused the same way)
+        raise ConfigError(f"config.yaml alone (results/'s reading, beside which scenario {name!r} is built) is "
+                          f"invalid: {err}\n  a key every build needs, such as a new figure's targets entry, goes in "
+                          "config.yaml itself (docs/development.md, \"Adding a figure\")") from None
     overlays = declared(default)
     configs, names, unbuildable = {DEFAULT_ROOT: default}, {DEFAULT_ROOT: None}, {}
     for n, over in overlays.items():
