@@ -178,9 +178,12 @@ def test_spec_json_is_the_runspecs_simulated_part_and_a_foreign_key_writes_nothi
 
 
 def test_the_plan_is_a_frozen_record_read_by_name():
-    """plan.plan returns a Plan (experiments, targets, roles, frames, and the study as a StudyPlan), frozen."""
+    """plan.plan returns a Plan (experiments, targets, roles, frames, the study as a StudyPlan, and what add()
+    folded: substitutions), frozen."""
     assert isinstance(PLAN, plan.Plan) and isinstance(PLAN.sensitivity, plan.StudyPlan)
-    assert [f.name for f in dataclasses.fields(PLAN)] == ["experiments", "targets", "roles", "frames", "sensitivity"]
+    assert [f.name for f in dataclasses.fields(PLAN)] == ["experiments", "targets", "roles", "frames", "sensitivity",
+                                                         "substitutions"]
+    assert isinstance(PLAN.substitutions, tuple) and all(isinstance(s, str) for s in PLAN.substitutions)
     with pytest.raises(dataclasses.FrozenInstanceError):
         PLAN.experiments = {}
     study = PLAN.sensitivity
