@@ -72,6 +72,41 @@ def test_the_analysis_grid_covers_every_combination_once():
             assert (a["merged_exits"] == 0) == (a["min_exit_s"] <= a["sample_interval_s"] + 1e-12)
 
 
+def test_a_new_searched_analysis_dimension_is_one_entry(monkeypatch):
+    """Issue 50: the grid, the key, the tables' columns, the protocol, the statements and the count all
+    iterate over the search space, so a searched analysis choice whose value is its config key's own
+    (here analysis.contact_rule, two values) is one AnalysisField; the screening, which computes its
+    stays under the fields it knows only, refuses it by name instead of ignoring it."""
+    from replicate import choices
+    from replicate.readings import screening
+
+    extra = choices.AnalysisField("contact_rule", grid="contact_rule", label="contact rule", key=3, column=4)
+    space = readings.SearchSpace(readings.CELL_DIMS, readings.DL_DIMS, readings.FITS,
+                                 choices.SEARCHED_ANALYSIS + (extra,))
+    cfg = copy.deepcopy(FULL)
+    cfg["readings"]["analysis"]["contact_rule"] = ["within_db", "head_rule"]
+    rec = 0.5
+    base, grown = readings.SPACE.grid(cfg, rec), space.grid(cfg, rec)
+    assert len(grown) == 2 * len(base)
+    assert {a["contact_rule"] for a in grown} == {"within_db", "head_rule"}
+    assert [{k: v for k, v in a.items() if k != "contact_rule"} for a in grown[::2]] == base  # the product's order
+    row = {"cell": readings.cells(cfg)[0], "analysis": grown[1]}
+    assert space.key(row)[-1] == "head_rule" and space.key(row)[:-1] == readings.SPACE.key(row)
+    assert space.columns == readings.SPACE.columns + ("contact_rule",)
+    assert space.protocol(row) == dict(readings.SPACE.protocol(row), contact_rule="head_rule")
+    assert space.combinations(cfg) == 2 * readings.SPACE.combinations(cfg)
+    labels = [(d, v) for d, v, _ in space.values(cfg)]
+    assert labels[-2:] == [("contact rule", "within_db"), ("contact rule", "head_rule")]
+    test = space.values(cfg)[-1][2]
+    assert test(row, grown[1]["stands_for"][0]) and not test({"cell": {}, "analysis": grown[0]}, {})
+    monkeypatch.setattr(screening, "SPACE", space)
+    try:
+        screening.stays_grid({"chamber": {"shape": "square", "size_mm": 40.0}}, [], grown, 100.0)
+        raise AssertionError("a field the screening does not compute was ignored")
+    except ValueError as e:
+        assert "['contact_rule']" in str(e)
+
+
 def test_readings_merged_as_one_computation_give_the_same_stays():
     """The merging convention against the stay rule itself: on random sampled records, every grid
     value a distinct analysis stands for finds exactly the stays its representative finds."""

@@ -20,6 +20,7 @@ Adding a choice: one entry under ``choices:``, plus its implementation (the conf
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from . import paper
 from .base import ConfigError, safe_name_error
@@ -114,17 +115,63 @@ def readings_space(cfg: dict) -> dict:
     return out
 
 
+@dataclass(frozen=True)
+class AnalysisField:
+    """One field of a screened reading's analysis (``replicate.readings.design.SearchSpace`` iterates over
+    them: the grid, the same computation once, the reading key, the tables' columns, the protocol writer
+    and the summary's statements).  A new searched analysis choice whose value is the config key's own is
+    one entry: ``AnalysisField("<key>", grid="<choice>", label=..., key=<next>, column=<next>)`` (and the
+    screening's stays computed under it: ``replicate.readings.screening.stays_grid`` refuses a field it does
+    not compute)."""
+
+    #: the field's name, the config key ``analysis.<name>`` a protocol sets
+    name: str
+    #: the search dimension (the choice under ``choices:``) whose grid gives its values; None: made from
+    #: the fields before it (:attr:`derive`)
+    grid: str | None = None
+    #: how its value is made (``replicate.readings.design.DERIVATIONS``); None: the grid value (a number
+    #: as a float).  A derived value can make two grid values one computation: their grid values are then
+    #: listed in the reading's ``stands_for``
+    derive: str | None = None
+    #: the summary's name of its dimension
+    label: str = ""
+    #: its place in the reading key (what identifies a reading across screenings); None: not in it
+    key: int | None = None
+    #: its place among the tables' columns (table.csv, refined.csv); None: not a column
+    column: int | None = None
+    #: whether a protocol (a scenario made from a reading) sets it: every field but a derived count
+    protocol: bool = True
+
+    @property
+    def listed(self) -> bool:
+        """Whether its grid values are listed in ``stands_for`` (it may merge grid values: derived, or
+        outside the key), not only its value in the reading's analysis."""
+        return self.grid is not None and (self.derive is not None or self.key is None)
+
+
+#: a screened reading's analysis, field by field, in the order a row carries them (the screens' bytes:
+#: the record's digests rest on this order; the key's and the columns' orders are the ``key`` and
+#: ``column`` places, kept as the record's tie-breaks and the tables have them)
+SEARCHED_ANALYSIS = (
+    AnalysisField("sample_interval_s", grid="sample_s", derive="whole_frames", label="sampling (s)", key=0, column=0),
+    AnalysisField("stay_end_rule", derive="min_exit_rule"),  # the min_exit_s choice's ``also``
+    AnalysisField("min_exit_s", grid="min_exit_s", label="minimum exit (s; 0: any exit)", column=1),
+    AnalysisField("d_c_mm", grid="d_c_mm", label="d_c (mm)", key=2, column=3),
+    AnalysisField("merged_exits", derive="merged_exit_lengths", key=1, column=2, protocol=False),
+)
+#: the analysis dimensions that are fit methods (of the held-out claims only)
+FIT_DIMENSIONS = ("tau_fit", "psi_fit")
 #: the readings search's dimensions, the one list of them (replicate.readings derives its cells, its
 #: D_l variants and its fit methods from these): a choice with a ``search`` must be one of them
 READINGS_DIMENSIONS = {
     "simulation": ("dt_s", "sliding", "wall_rule", "corner_normal", "head_rule_realisation", "length_bounds_mm",
                    "dt_follows_length"),
-    "analysis": ("sample_s", "min_exit_s", "d_c_mm", "tau_fit", "psi_fit"),
+    "analysis": tuple(f.grid for f in SEARCHED_ANALYSIS if f.grid) + FIT_DIMENSIONS,
 }
+#: the search dimensions whose grid may say FRAMES (rounded up to whole frames: every frame at the smallest)
+FRAMED = tuple(f.grid for f in SEARCHED_ANALYSIS if f.derive == "whole_frames")
 #: the simulation dimensions that shape only the D_l run (its length bounds, its step), not a cell
 DL_RUN_DIMENSIONS = ("length_bounds_mm", "dt_follows_length")
-#: the analysis dimensions that are fit methods (of the held-out claims only)
-FIT_DIMENSIONS = ("tau_fit", "psi_fit")
 
 
 #: the most values one search dimension may have (a long grid made planning, which every target pays, slow
@@ -187,7 +234,7 @@ def errors(cfg: dict, leaf_schema) -> list[str]:
                             msgs.append(f"{where}.{field}.{akey}: got {v!r}, allowed: {asub(v)}")
         grid = c.get("search") or []
         for v in grid:  # every grid value a value the key accepts ("frames": every frame)
-            why = None if (name == "sample_s" and v == FRAMES) else sub(v)
+            why = None if (v == FRAMES and name in FRAMED) else sub(v)
             if why:
                 msgs.append(f"{where}.search: got {v!r}, allowed: {why}")
         seen = [v for i, v in enumerate(grid) if v in grid[:i]]  # 2 and 2.0 are equal: one value, evaluated twice

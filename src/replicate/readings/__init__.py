@@ -49,17 +49,14 @@ held-out claims.
 from __future__ import annotations
 
 from .design import (  # noqa: F401
-    ANALYSIS_COLUMNS,
-    ANALYSIS_FIELDS,
-    ANALYSIS_KEY,
     CELL_DIMS,
     DL_DIMS,
     FITS,
     FRAMES,
-    PROTOCOL_ANALYSIS,
     REFINE_PREFIX,
     SCREEN_PREFIX,
-    # noqa: F401,
+    SPACE,
+    SearchSpace,
     analysis_grid,
     as_protocol,
     cell_name,

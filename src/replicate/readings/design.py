@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from dataclasses import dataclass
 
 from .. import choices, events, paper, runspec, scorecard
 
@@ -20,13 +21,6 @@ NAMED_CELL_DIMS = ("dt_s", "sliding", "wall_rule", "corner_normal", "head_rule_r
 LATER_DIMS = {"head_rule_realisation": "exact"}
 #: the D_l run's own dimensions
 DL_DIMS = choices.DL_RUN_DIMENSIONS
-#: a reading's analysis, one home for its fields: what a screened row carries (:func:`analysis_grid`'s
-#: fields but ``stands_for``), what identifies it (:func:`reading_key`, in this order), what a protocol sets
-#: (:func:`as_protocol`: the scenario's analysis section) and the CSV columns (replicate.readings.summary)
-ANALYSIS_FIELDS = ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm", "merged_exits")
-ANALYSIS_KEY = ("sample_interval_s", "merged_exits", "d_c_mm")
-PROTOCOL_ANALYSIS = ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm")
-ANALYSIS_COLUMNS = ("sample_interval_s", "min_exit_s", "merged_exits", "d_c_mm")
 #: fit methods (held-out claims only): choice -> the fig9 metric name part of each method
 FITS = choices.FIT_DIMENSIONS
 
@@ -115,33 +109,126 @@ def merged_exit_lengths(min_exit_s: float, si: float) -> int:
     return max(0, math.ceil((min_exit_s - events.EXIT_TOL_S) / si - 1e-9) - 1) if min_exit_s > events.EXIT_TOL_S else 0
 
 
+def _number(v):
+    """A grid value as a reading holds it: a number as a float, anything else (FRAMES, a rule) as given."""
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v
+
+
+#: how a derived analysis field is made (choices.AnalysisField.derive): (its grid value, or None where it
+#: has no grid; the fields before it; the run's frame interval rec) -> its value
+DERIVATIONS = {
+    # a sampling interval rounded up to whole frames of the run; FRAMES: every frame
+    "whole_frames": lambda v, a, rec: rec if v == FRAMES else rec * math.ceil(float(v) / rec - 1e-9),
+    # the stay end rule a minimum exit sets (the min_exit_s choice's ``also``)
+    "min_exit_rule": lambda v, a, rec: "min_exit",
+    # the exit lengths a minimum exit merges at the reading's sampling interval (0: any exit)
+    "merged_exit_lengths": lambda v, a, rec: merged_exit_lengths(a["min_exit_s"], a["sample_interval_s"]),
+}
+
+
+@dataclass(frozen=True)
+class SearchSpace:
+    """The readings search's space, declared once: its simulation dimensions (a cell's, the D_l run's),
+    its fit methods and a reading's analysis fields (``replicate.choices``: SEARCHED_ANALYSIS), the grids
+    from ``choices:`` in config.yaml (``readings.simulation`` / ``readings.analysis``).  The analysis grid
+    (:meth:`grid`), the reading key (:meth:`key`), the tables' columns (:attr:`columns`), the protocol
+    writer (:meth:`protocol`) and the summary's per-value statements (:meth:`values`) iterate over it."""
+
+    cell_dims: tuple
+    dl_dims: tuple
+    fits: tuple
+    analysis: tuple
+
+    def _ranked(self, place: str) -> tuple:
+        return tuple(f.name for f in sorted((f for f in self.analysis if getattr(f, place) is not None),
+                                             key=lambda f: getattr(f, place)))
+
+    @property
+    def fields(self) -> tuple:
+        """A screened row's analysis fields, in its order."""
+        return tuple(f.name for f in self.analysis)
+
+    @property
+    def key_fields(self) -> tuple:
+        """The analysis fields that identify a reading (with its cell), in the key's order."""
+        return self._ranked("key")
+
+    @property
+    def columns(self) -> tuple:
+        """The analysis fields the tables (table.csv, refined.csv) show, in their order."""
+        return self._ranked("column")
+
+    @property
+    def gridded(self) -> tuple:
+        """The analysis fields a grid gives, in the row's order (the product's order)."""
+        return tuple(f for f in self.analysis if f.grid)
+
+    def key(self, row: dict, without: tuple = ()) -> tuple:
+        """What identifies a screened reading across screenings: its cell (``without``: cell dimensions
+        left out, a twin under another value) and its analysis' key fields (a float rounded to 1e-9)."""
+        c, a = row["cell"], row["analysis"]
+        return tuple(c.get(d, LATER_DIMS.get(d)) for d in self.cell_dims if d not in without) + tuple(
+            round(a[k], 9) if isinstance(a[k], float) else a[k] for k in self.key_fields)
+
+    def grid(self, cfg: dict, rec: float) -> list[dict]:
+        """The distinct analyses of a run recorded every ``rec`` s: every combination of the analysis grids,
+        those that are the same computation (the same key) once, with the grid values each ``stands_for``
+        (those of the fields that may merge: :attr:`choices.AnalysisField.listed`)."""
+        an = cfg["readings"]["analysis"]
+        rows: dict = {}
+        for values in itertools.product(*(an[f.grid] for f in self.gridded)):
+            given = {f.name: v for f, v in zip(self.gridded, values)}
+            a: dict = {}
+            for f in self.analysis:
+                a[f.name] = DERIVATIONS[f.derive](given.get(f.name), a, rec) if f.derive else _number(given[f.name])
+            row = rows.setdefault(self.key({"cell": {}, "analysis": a}), dict(a, stands_for=[]))
+            row["stands_for"].append({f.grid: _number(given[f.name]) for f in self.gridded if f.listed})
+        return list(rows.values())
+
+    def combinations(self, cfg: dict) -> int:
+        """How many combinations of the screening's discrete choices there are (before merging): cells x
+        the analysis grids."""
+        an = cfg["readings"]["analysis"]
+        return len(cells(cfg)) * math.prod(len(an[f.grid]) for f in self.gridded)
+
+    def protocol(self, row: dict) -> dict:
+        """A reading's analysis as a protocol's ``analysis:`` section sets it."""
+        return {f.name: row["analysis"][f.name] for f in self.analysis if f.protocol}
+
+    def values(self, cfg: dict) -> list[tuple[str, object, callable]]:
+        """(dimension label, grid value, test on a screened row and one of its stands_for entries) for every
+        value of every analysis grid: a listed field's grid value is read from stands_for, another's from
+        the row's analysis."""
+        an = cfg["readings"]["analysis"]
+        out = []
+        for f in self.gridded:
+            for v in an[f.grid]:
+                if f.listed:
+                    out.append((f.label, v, lambda r, s, g=f.grid, v=_number(v): s[g] == v))
+                else:
+                    out.append((f.label, v, lambda r, s, n=f.name, v=_number(v): r["analysis"][n] == v))
+        return out
+
+    def probes(self, cfg: dict):
+        """Every combination of the analysis grids before merging, as (analysis, stands_for entry) of
+        the fields :meth:`values` tests (a derived field is not made)."""
+        an = cfg["readings"]["analysis"]
+        for values in itertools.product(*(an[f.grid] for f in self.gridded)):
+            yield ({f.name: _number(v) for f, v in zip(self.gridded, values) if not f.listed},
+                   {f.grid: _number(v) for f, v in zip(self.gridded, values) if f.listed})
+
+
+#: the search's space (its grids are config.yaml's, read where a method is given the config)
+SPACE = SearchSpace(CELL_DIMS, DL_DIMS, FITS, choices.SEARCHED_ANALYSIS)
+
+
 def analysis_grid(cfg: dict, rec: float) -> list[dict]:
-    """The distinct analyses of a run recorded every ``rec`` s: every (sampling, stay end, d_c) of the
-    grid, those that are the same computation once, with the grid values each ``stands_for``."""
-    an = cfg["readings"]["analysis"]
-    rows: dict = {}
-    for s, m, d_c in itertools.product(an["sample_s"], an["min_exit_s"], an["d_c_mm"]):
-        si = rec if s == FRAMES else rec * math.ceil(float(s) / rec - 1e-9)
-        k = merged_exit_lengths(float(m), si)
-        key = (round(si, 9), k, float(d_c))
-        if key not in rows:
-            rows[key] = {
-                "sample_interval_s": si,
-                "stay_end_rule": "min_exit",
-                "min_exit_s": float(m),
-                "d_c_mm": float(d_c),
-                "merged_exits": k,
-                "stands_for": [],
-            }
-        rows[key]["stands_for"].append({"sample_s": s, "min_exit_s": float(m)})
-    return list(rows.values())
+    """The distinct analyses of a run recorded every ``rec`` s (:meth:`SearchSpace.grid`)."""
+    return SPACE.grid(cfg, rec)
 
 
 def combinations(cfg: dict) -> int:
-    """How many combinations of the screening's discrete choices there are (before merging): cells x
-    sampling x minimum exits x d_c."""
-    an = cfg["readings"]["analysis"]
-    return len(cells(cfg)) * len(an["sample_s"]) * len(an["min_exit_s"]) * len(an["d_c_mm"])
+    return SPACE.combinations(cfg)
 
 
 def run_spec(
@@ -228,17 +315,14 @@ def metric_numbers(m: dict | None) -> dict | None:
 
 
 def reading_key(row: dict, without: tuple = ()) -> tuple:
-    """What identifies a screened reading across screenings: its cell and its analysis (ANALYSIS_KEY; the
-    sampling rounded to 1e-9 s); ``without``: cell dimensions left out (a twin under another value)."""
-    c, a = row["cell"], row["analysis"]
-    return tuple(c.get(d, LATER_DIMS.get(d)) for d in CELL_DIMS if d not in without) + tuple(
-        round(a[k], 9) if k == "sample_interval_s" else a[k] for k in ANALYSIS_KEY)
+    """What identifies a screened reading across screenings (:meth:`SearchSpace.key`)."""
+    return SPACE.key(row, without)
 
 
 def as_protocol(cfg: dict, row: dict) -> dict:
     """A reading as a scenario overlay (model and analysis sections) for ``protocols/``."""
     model = {d: row["cell"].get(d, LATER_DIMS.get(d)) for d in CELL_DIMS}
-    an = {k: row["analysis"][k] for k in PROTOCOL_ANALYSIS}
+    an = SPACE.protocol(row)
     if "dl" in row:
         v = next(v for v in dl_variants(cfg) if dl_name(v) == row["dl"])
         model["length"] = {"l_min_mm": v["length_bounds"][0], "l_max_mm": v["length_bounds"][1]}

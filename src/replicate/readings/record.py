@@ -167,7 +167,7 @@ def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
     return {
         "describe": summary.describe_reading(cfg, r),
         "cell": r["cell"],
-        "analysis": {k: r["analysis"][k] for k in readings.ANALYSIS_FIELDS},
+        "analysis": {k: r["analysis"][k] for k in readings.SPACE.fields},
         "calibration": [x["calibration"] for x in rows],
         "tau_pe13": [x["tau_of_pe"].get(f"{cfg['readings']['runs']['Pe_main']:g}") for x in rows],
         "pe37": [x["pe37"] for x in rows],

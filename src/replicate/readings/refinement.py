@@ -11,8 +11,8 @@ from .. import analysis, evaluation
 from ..figures import fig9
 from .design import (
     FITS,
-    PROTOCOL_ANALYSIS,
     REFINE_PREFIX,
+    SPACE,
     cell_name,
     claims,
     dl_name,
@@ -199,7 +199,7 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
     for reading in plan_cell["readings"]:
         params = dict(
             cfg["analysis"],
-            **{k: reading["analysis"][k] for k in PROTOCOL_ANALYSIS},
+            **SPACE.protocol(reading),
         )
         # the study's resampling, lighter than the figures'; fitted by one method, refitted by every one (refit)
         an = evaluation.study_analysis(params, tau_fit="ml", psi_fit="moments")

@@ -10,8 +10,8 @@ import numpy as np
 
 from .. import analysis, evaluation, events, geometry, paper, simio
 from .design import (
-    ANALYSIS_FIELDS,
     SCREEN_PREFIX,
+    SPACE,
     analysis_grid,
     cell_name,
     cells,
@@ -67,10 +67,21 @@ def screening_groups(cfg: dict) -> list[dict]:
     return out
 
 
+#: the analysis fields the screening's stays are computed under (:func:`stays_grid`; merged_exits is
+#: what min_exit_s merges at the sampling interval): a searched field outside it needs its computation here
+SCREENED_FIELDS = ("sample_interval_s", "stay_end_rule", "min_exit_s", "d_c_mm", "merged_exits")
+
+
 def stays_grid(spec: dict, shards: list[dict], grid: list[dict], burn_in_s: float) -> tuple[list[np.ndarray], float]:
     """The stays of one run under every analysis of ``grid``: tau arrays (concatenated over rods), and
     the rod-seconds analysed.  Each sampling interval's heads are computed once, each d_c's corner
-    labels once (analysis.heads, Chamber.region), then every stay end rule on them."""
+    labels once (analysis.heads, Chamber.region), then every stay end rule on them.  A searched analysis
+    field it does not compute (:data:`SCREENED_FIELDS`) is refused, by name, before any stay."""
+    unknown = [f for f in SPACE.fields if f not in SCREENED_FIELDS]
+    if unknown:
+        raise ValueError(f"the screening computes its stays under {list(SCREENED_FIELDS)}; the searched analysis "
+                         f"fields {unknown} (replicate.choices.SEARCHED_ANALYSIS) need their computation in "
+                         "replicate.readings.screening.stays_grid")
     chamber = geometry.from_spec(spec["chamber"])
     taus: list[list] = [[] for _ in grid]
     rod_s = 0.0
@@ -116,7 +127,7 @@ def screen_row(
         "cell": cell,
         "cell_name": cell_name(cfg, cell),
         "record_interval_s": record_interval(cell["dt_s"], r["frames_s"]),
-        "analysis": {k: a[k] for k in ANALYSIS_FIELDS},
+        "analysis": {k: a[k] for k in SPACE.fields},
         "stands_for": a["stands_for"],
         "score": s,
         "calibration": s["calibration"],

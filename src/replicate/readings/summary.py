@@ -65,31 +65,18 @@ def by_screening(screened: list[dict]) -> dict:
 
 def _values(cfg: dict) -> list[tuple[str, object, callable]]:
     """(dimension label, value, test on a screened row and one of its stands_for entries)."""
-    sim, an = cfg["readings"]["simulation"], cfg["readings"]["analysis"]
+    sim = cfg["readings"]["simulation"]
     out = [("dt (s)", v, lambda r, s, v=v: r["cell"]["dt_s"] == v) for v in sim["dt_s"]]
     out += [("sliding", v, lambda r, s, v=v: r["cell"]["sliding"] == v) for v in sim["sliding"]]
     walls = sorted({wall_label(c) for c in readings.cells(cfg)})
     out += [("wall rule", v, lambda r, s, v=v: wall_label(r["cell"]) == v) for v in walls]
-    out += [("sampling (s)", v, lambda r, s, v=v: s["sample_s"] == v) for v in an["sample_s"]]
-    out += [
-        ("minimum exit (s; 0: any exit)", v, lambda r, s, v=v: s["min_exit_s"] == float(v)) for v in an["min_exit_s"]
-    ]
-    out += [("d_c (mm)", v, lambda r, s, v=v: r["analysis"]["d_c_mm"] == float(v)) for v in an["d_c_mm"]]
-    return out
+    return out + readings.SPACE.values(cfg)
 
 
 def _expected(cfg: dict, test) -> int:
     """How many grid combinations (before merging) have the property: enumerated from the design."""
-    an = cfg["readings"]["analysis"]
-    n = 0
-    for cell in readings.cells(cfg):
-        probe = {"cell": cell, "analysis": {"d_c_mm": None}}
-        for s in an["sample_s"]:
-            for m in an["min_exit_s"]:
-                for d in an["d_c_mm"]:
-                    probe["analysis"]["d_c_mm"] = float(d)
-                    n += bool(test(probe, {"sample_s": s, "min_exit_s": float(m)}))
-    return n
+    probes = list(readings.SPACE.probes(cfg))
+    return sum(bool(test({"cell": cell, "analysis": a}, s)) for cell in readings.cells(cfg) for a, s in probes)
 
 
 def value_statements(cfg: dict, screened: list[dict]) -> list[dict]:
@@ -232,7 +219,7 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
             "screening",
             *readings.CELL_DIMS,
             "record_interval_s",
-            *readings.ANALYSIS_COLUMNS,
+            *readings.SPACE.columns,
             "stands_for",
             "calibration",
             "calibrated",
@@ -253,13 +240,13 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
         c, a = r["cell"], r["analysis"]
         t13 = r["tau_of_pe"].get(main) or {}
         p = r["pe37"] or {}
-        sf = "; ".join(f"sampling {s['sample_s']}, min exit {s['min_exit_s']:g}" for s in r["stands_for"])
+        sf = "; ".join(", ".join(f"{g} {v}" for g, v in s.items()) for s in r["stands_for"])
         w.writerow(
             [
                 r["screening"] + 1,
                 *(c.get(d, LATER_DIMS.get(d)) for d in readings.CELL_DIMS),
                 r["record_interval_s"],
-                *(a[k] for k in readings.ANALYSIS_COLUMNS),
+                *(a[k] for k in readings.SPACE.columns),
                 sf,
                 r["calibration"],
                 r["calibration"] <= thr,
@@ -292,7 +279,7 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
     w.writerow(
         [
             *readings.CELL_DIMS,
-            *readings.ANALYSIS_COLUMNS,
+            *readings.SPACE.columns,
             "dl_variant",
             "tau_fit",
             "psi_fit",
@@ -315,7 +302,7 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
         w.writerow(
             [
                 *(c.get(d, LATER_DIMS.get(d)) for d in readings.CELL_DIMS),
-                *(a[k] for k in readings.ANALYSIS_COLUMNS),
+                *(a[k] for k in readings.SPACE.columns),
                 r["dl"],
                 r["tau_fit"],
                 r["psi_fit"],
@@ -364,8 +351,9 @@ def _search_lines(cfg: dict, per: dict, calib: list[dict], timing) -> list[str]:
         f"{len(readings.cells(cfg))} simulation cells "
         f"(every combination of {dims}; the corner normal under the literal wall rule only, "
         "the head rule's realisation under it at coarse steps, v_r dt >= 0.1 l_r, for slide_excess and slide_all), "
-        f"each analysed with every combination of sampling {an['sample_s']}, "
-        f"minimum exit {an['min_exit_s']} s and d_c {an['d_c_mm']} mm: {readings.combinations(cfg)} combinations.",
+        "each analysed with every combination of "
+        + ", ".join(f"{f.label} {an[f.grid]}" for f in readings.SPACE.gridded)
+        + f": {readings.combinations(cfg)} combinations.",
         "- **The same computation once**: a sampling interval is rounded up to whole frames; "
         "an exit lasts a whole number k >= 1 of sampling intervals "
         "(from its first sample outside the corner to the first back in), "
