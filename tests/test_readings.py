@@ -8,6 +8,7 @@ import itertools
 import json
 import math
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import yaml
@@ -15,6 +16,7 @@ import yaml
 from replicate import analysis, checker, config, events, readings, shards, simio
 from replicate.figures import fig9
 from replicate.figures.context import MeasureContext
+from replicate.readings import rows
 from replicate.readings import summary as readings_summary
 from replicate.runspec import RunSpec
 
@@ -90,21 +92,43 @@ def test_a_new_searched_analysis_dimension_is_one_entry(monkeypatch):
     assert len(grown) == 2 * len(base)
     assert {a["contact_rule"] for a in grown} == {"within_db", "head_rule"}
     assert [{k: v for k, v in a.items() if k != "contact_rule"} for a in grown[::2]] == base  # the product's order
-    row = {"cell": readings.cells(cfg)[0], "analysis": grown[1]}
-    assert space.key(row)[-1] == "head_rule" and space.key(row)[:-1] == readings.SPACE.key(row)
+    cell, a = readings.cells(cfg)[0], grown[1]
+    assert space.key(cell, a)[-1] == "head_rule" and space.key(cell, a)[:-1] == readings.SPACE.key(cell, a)
     assert space.columns == readings.SPACE.columns + ("contact_rule",)
-    assert space.protocol(row) == dict(readings.SPACE.protocol(row), contact_rule="head_rule")
+    assert space.protocol(a) == dict(readings.SPACE.protocol(a), contact_rule="head_rule")
     assert space.combinations(cfg) == 2 * readings.SPACE.combinations(cfg)
     labels = [(d, v) for d, v, _ in space.values(cfg)]
     assert labels[-2:] == [("contact rule", "within_db"), ("contact rule", "head_rule")]
     test = space.values(cfg)[-1][2]
-    assert test(row, grown[1]["stands_for"][0]) and not test({"cell": {}, "analysis": grown[0]}, {})
+    assert test(SimpleNamespace(cell=cell, analysis=a), a["stands_for"][0])
+    assert not test(SimpleNamespace(cell=cell, analysis=grown[0]), grown[0]["stands_for"][0])
     monkeypatch.setattr(screening, "SPACE", space)
     try:
         screening.stays_grid({"chamber": {"shape": "square", "size_mm": 40.0}}, [], grown, 100.0)
         raise AssertionError("a field the screening does not compute was ignored")
     except ValueError as e:
         assert "['contact_rule']" in str(e)
+
+
+def test_a_row_that_does_not_match_its_type_is_refused_by_name(tmp_path):
+    """The screens' rows at the JSON edge (issue 50, item 2): a field missing or an entry no field names
+    stops the job that reads the file, naming the file, the row and the names; a field written only where
+    it holds a value (rel_se_main_first: topped-up readings) is left out of the others' bytes."""
+    full = dict(screening=0, cell={}, cell_name="c", record_interval_s=0.5, analysis={}, stands_for=[], score={},
+                calibration=1.0, tau_of_pe={}, pe37=None, rel_se_main=0.1, n_stays_main=3, n_long_main=1,
+                long_rate_main=0.01, rod_s_main=100.0, runs=["a"], topup_lanes=0)
+    assert list(rows.Screened.from_dict(full).as_dict()) == list(full)
+    topped = rows.Screened.from_dict(full).replace(topup_lanes=4, rel_se_main_first=0.2)
+    assert list(topped.as_dict()) == [*full, "rel_se_main_first"]
+    f = tmp_path / "s0-dt4.json"
+    without_pe37 = {k: v for k, v in full.items() if k != "pe37"}
+    for bad, names in ((dict(full, extra=1), "['extra']"), (without_pe37, "['pe37']")):
+        f.write_text(json.dumps([full, bad]))
+        try:
+            rows.load_rows([f], rows.Screened)
+            raise AssertionError("a row that does not match its type was read")
+        except ValueError as e:
+            assert f"{f}, row 1" in str(e) and names in str(e), str(e)
 
 
 def test_readings_merged_as_one_computation_give_the_same_stays():
@@ -175,11 +199,11 @@ def test_a_topped_up_reading_is_the_screening_of_both_stages_rods_together(tmp_p
     for e, spec in runs.items():
         shards.run_shard(RunSpec.from_dict(spec), 0, tmp_path / f"{e}.npz", log=lambda m: None)
         loaded[e] = [simio.load_npz(tmp_path / f"{e}.npz")]
-    rels = sorted(r["rel_se_main"] for r in readings.screen(cfg, group, loaded, log=lambda m: None)[0])
+    rels = sorted(r.rel_se_main for r in readings.screen(cfg, group, loaded, log=lambda m: None)[0])
     cfg["readings"]["screening"]["max_rel_se"] = thr = (rels[0] + rels[-1]) / 2  # some readings above it, some not
     rows, kept = readings.screen(cfg, group, loaded, log=lambda m: None)
-    over = [i for i, r in enumerate(rows) if r["rel_se_main"] > thr]
-    assert over and len(over) < len(rows), [r["rel_se_main"] for r in rows]
+    over = [i for i, r in enumerate(rows) if r.rel_se_main > thr]
+    assert over and len(over) < len(rows), [r.rel_se_main for r in rows]
     plan = readings.topup_plan(cfg, rows)
     assert (
         len(plan) == 1
@@ -194,10 +218,10 @@ def test_a_topped_up_reading_is_the_screening_of_both_stages_rods_together(tmp_p
     both, _ = readings.screen(cfg, group, dict(loaded, **{main: loaded[main] + top}), log=lambda m: None)
     for i, (a, r, b) in enumerate(zip(again, rows, both)):
         if i in over:
-            assert a["topup_lanes"] == t["lanes"] and a["rel_se_main_first"] == r["rel_se_main"]
+            assert a.topup_lanes == t["lanes"] and a.rel_se_main_first == r.rel_se_main
             for k in ("tau_of_pe", "pe37", "calibration", "rel_se_main", "n_stays_main", "n_long_main", "rod_s_main"):
-                assert a[k] == b[k], (i, k)
-            assert a["rod_s_main"] > r["rod_s_main"]
+                assert getattr(a, k) == getattr(b, k), (i, k)
+            assert a.rod_s_main > r.rod_s_main
         else:
             assert a == r
 
@@ -208,30 +232,29 @@ def test_the_plans_ask_for_rods_by_how_far_short_the_worst_is():
     sc = FULL["readings"]["screening"]
     cell = readings.cells(FULL)[0]
     name = readings.cell_name(FULL, cell)
-    row = lambda rel, rep=0: {"screening": rep, "cell_name": name, "cell": cell, "rel_se_main": rel}  # noqa: E731
+    row = lambda rel, rep=0: SimpleNamespace(screening=rep, cell_name=name, cell=cell, rel_se_main=rel)  # noqa: E731
     plan = readings.topup_plan(FULL, [row(0.04), row(0.10), row(0.07), row(0.01, 1)])
     assert len(plan) == 1 and plan[0]["worst_rel_se"] == 0.10 and plan[0]["screening"] == 0
     assert plan[0]["lanes"] == math.ceil(sc["lanes"] * 4 * sc["topup_safety"]) - sc["lanes"]
     fine = readings.topup_plan(FULL, [row(math.inf)])[0]  # no error estimate: the cost bound, in shards of 64 rods
     assert fine["lanes"] == sc["topup_max_rod_steps"] // (10000 / 0.005) and fine["spec"]["n_shards"] == 4
     coarse = next(c for c in readings.cells(FULL) if c["dt_s"] == 4.0)
-    far_row = {"screening": 0, "cell_name": readings.cell_name(FULL, coarse), "cell": coarse, "rel_se_main": 2.0}
+    far_row = SimpleNamespace(screening=0, cell_name=readings.cell_name(FULL, coarse), cell=coarse, rel_se_main=2.0)
     far = readings.topup_plan(FULL, [far_row])
     assert far[0]["lanes"] == sc["topup_max_lanes"] and far[0]["spec"]["lanes"] <= readings.TOPUP_SHARD_LANES
     assert readings.topup_plan(FULL, [row(0.05), row(0.01)]) == []
     ref = FULL["readings"]["refine"]
-    short = {"n_long": {"Dl0": 150, "Dl3.6": 400}, "rel_se_tau_b": {"Dl0": 0.12, "Dl3.6": 0.2}}
-    assert readings.short_factor(short, ref) == min(2.0, 1.44)  # Dl3.6 is met by its 400 long stays
+    short = dict(n_long={"Dl0": 150, "Dl3.6": 400}, rel_se_tau_b={"Dl0": 0.12, "Dl3.6": 0.2})
+    assert readings.short_factor(SimpleNamespace(**short), ref) == min(2.0, 1.44)  # Dl3.6 met by its 400 long stays
     assert (
-        readings.short_factor(
-            dict(short, n_long={"Dl0": 0, "Dl3.6": 0}, rel_se_tau_b={"Dl0": None, "Dl3.6": 0.05}), ref
-        )
+        readings.short_factor(SimpleNamespace(n_long={"Dl0": 0, "Dl3.6": 0}, rel_se_tau_b={"Dl0": None, "Dl3.6": 0.05}),
+                              ref)
         == math.inf
     )
     plan_cell = {"cell": cell, "cell_name": name, "lanes": 10, "runs": readings.refinement_runs(FULL, cell, 10)}
-    met = dict(short, statistics_met=True)
+    met = SimpleNamespace(**short, statistics_met=True)
     assert readings.refine_more_plan(FULL, [plan_cell], [[met]]) == []
-    more = readings.refine_more_plan(FULL, [plan_cell], [[met, dict(short, statistics_met=False)]])
+    more = readings.refine_more_plan(FULL, [plan_cell], [[met, SimpleNamespace(**short, statistics_met=False)]])
     assert more[0]["c"] == 0 and more[0]["extra_lanes"] == math.ceil(10 * 1.44 * ref["safety"]) - 10
     assert "circle" not in more[0]["runs"]["roles"] and set(more[0]["adds_to"]) == set(plan_cell["runs"]["specs"]) - {
         plan_cell["runs"]["roles"]["circle"]
@@ -272,14 +295,9 @@ def _fake_rows(cfg, calibrated_when):
         for cell in readings.cells(cfg):
             rec = readings.record_interval(cell["dt_s"], cfg["readings"]["runs"]["frames_s"])
             for a in readings.analysis_grid(cfg, rec):
-                r = {
-                    "screening": rep,
-                    "cell": cell,
-                    "record_interval_s": rec,
-                    "analysis": a,
-                    "stands_for": a["stands_for"],
-                }
-                r["calibration"] = 0.5 if calibrated_when(rep, r) else 50.0
+                r = SimpleNamespace(screening=rep, cell=cell, record_interval_s=rec, analysis=a,
+                                    stands_for=a["stands_for"])
+                r.calibration = 0.5 if calibrated_when(rep, r) else 50.0
                 rows.append(r)
     return rows
 
@@ -292,8 +310,8 @@ def test_no_reading_statements_need_every_combination_evaluated():
     rows = _fake_rows(
         cfg,
         lambda rep, r: (
-            r["cell"]["wall_rule"] == "excess"
-            and (rep == 0 or r["analysis"]["sample_interval_s"] == r["record_interval_s"])
+            r.cell["wall_rule"] == "excess"
+            and (rep == 0 or r.analysis["sample_interval_s"] == r.record_interval_s)
         ),
     )
     st = {(s["dimension"], s["value"]): s["statement"] for s in readings_summary.value_statements(cfg, rows)}
@@ -304,7 +322,7 @@ def test_no_reading_statements_need_every_combination_evaluated():
     assert st[("sampling (s)", 2.5)].startswith("**unstable**") and st[("sampling (s)", "frames")].startswith(
         "calibrates in"
     )
-    missing = [r for r in rows if not (r["screening"] == 1 and r["cell"]["corner_normal"] == "per_wall")]
+    missing = [r for r in rows if not (r.screening == 1 and r.cell["corner_normal"] == "per_wall")]
     st = {(s["dimension"], s["value"]): s["statement"] for s in readings_summary.value_statements(cfg, missing)}
     assert st[("wall rule", "zero_normal/per_wall")].startswith("not evaluated in full")
     full = {("wall rule", "excess"), ("wall rule", "zero_normal/vertex")}  # the only values without a per_wall row
@@ -372,8 +390,8 @@ def test_readings_target_on_the_tiny_config(tmp_path):
     assert len(keys) == len(set(keys))
     # refined.csv: every calibrated reading x D_l variant x fit methods
     refined = list(csv.DictReader(io.StringIO((out / "refined.csv").read_text())))
-    n_cal = len({readings.reading_key(p) for c in json.loads((out / "calibrated.json").read_text()) for p in
-                 [dict(x, cell=c["cell"]) for x in c["readings"]]})
+    n_cal = len({readings.SPACE.key(c["cell"], x["analysis"]) for c in json.loads((out / "calibrated.json").read_text())
+                 for x in c["readings"]})
     assert len(refined) == n_cal * len(readings.dl_variants(CFG)) * 4 > 0
     # the screening's second stage: every reading above max_rel_se after the first stage, and only those, evaluated
     # again
@@ -394,6 +412,15 @@ def test_readings_target_on_the_tiny_config(tmp_path):
         len(json.loads((out / "refined2" / f"cell{m['c']}.json").read_text())) for m in more
     )
     assert (tmp_path / "results" / "figures" / "readings.png").stat().st_size > 1000
+    # the rows are typed (replicate.readings.rows): every file read back and written again has its own bytes
+    # (the record's screen digests rest on them), topped-up rows and second-round rows included
+    for kind, files in ((rows.Screened, [*(out / "screen").glob("*.json"), *(out / "screen" / "final").glob("*.json")]),
+                        (rows.Refined, [*(out / "refined").glob("*.json"), *(out / "refined2").glob("*.json")])):
+        assert files
+        for f in files:
+            typed = rows.load_rows([f], kind)
+            assert typed and all(isinstance(r, kind) for r in typed)
+            assert json.dumps(rows.dump_rows(typed), indent=2) + "\n" == f.read_text(), f
     best = yaml.safe_load((out / "best_reading.yaml").read_text())
     assert set(best) == {"model", "analysis"} and "corner_normal" in best["model"]
     assert checker.overlay_errors(checker.load(yaml.safe_load((ROOT / "config.yaml").read_text())), best) == []
@@ -413,15 +440,15 @@ def test_readings_target_on_the_tiny_config(tmp_path):
 
 def test_pareto_front_is_the_set_no_reading_beats_on_both():
     rng = np.random.default_rng(2)
-    rows = [{"calibration_score": float(c), "validation": float(v)} for c, v in rng.integers(0, 30, (300, 2))]
+    rows = [SimpleNamespace(calibration_score=float(c), validation=float(v)) for c, v in rng.integers(0, 30, (300, 2))]
     front = readings_summary.pareto(rows)
     def dominated(r):
         return any(
-            o["calibration_score"] <= r["calibration_score"]
-            and o["validation"] <= r["validation"]
-            and (o["calibration_score"], o["validation"]) != (r["calibration_score"], r["validation"])
+            o.calibration_score <= r.calibration_score
+            and o.validation <= r.validation
+            and (o.calibration_score, o.validation) != (r.calibration_score, r.validation)
             for o in rows
         )
-    assert {(r["calibration_score"], r["validation"]) for r in front} == {
-        (r["calibration_score"], r["validation"]) for r in rows if not dominated(r)
+    assert {(r.calibration_score, r.validation) for r in front} == {
+        (r.calibration_score, r.validation) for r in rows if not dominated(r)
     }

@@ -11,6 +11,7 @@ import yaml
 
 from replicate import checker, provenance, scorecard
 from replicate.readings import families, record, sealing, verify
+from replicate.readings.rows import Screened
 
 CFG = checker.load(yaml.safe_load((record.REPO / "config.yaml").read_text()))
 
@@ -147,17 +148,15 @@ def test_a_stale_record_is_refused(tmp_path, monkeypatch):
 
 
 def _row(k, dt, sliding, real, cal, sample=1.0, merged=0):
-    return {
-        "screening": k,
-        "cell": {"dt_s": dt, "sliding": sliding, "wall_rule": "zero_normal", "corner_normal": "per_wall",
-                 "head_rule_realisation": real},
-        "analysis": {"sample_interval_s": sample, "merged_exits": merged, "d_c_mm": 3.0, "min_exit_s": 0.0,
-                     "stay_end_rule": "any_exit"},
-        "record_interval_s": sample,
-        "calibration": cal,
-        "tau_of_pe": {"13": {"value": 37.0, "se": 1.0}},
-        "pe37": {"value": 13.0, "se": 0.5},
-    }
+    cell = {"dt_s": dt, "sliding": sliding, "wall_rule": "zero_normal", "corner_normal": "per_wall",
+            "head_rule_realisation": real}
+    return Screened(
+        screening=k, cell=cell, cell_name=f"dt{dt:g}-{sliding}-{real}", record_interval_s=sample,
+        analysis={"sample_interval_s": sample, "stay_end_rule": "any_exit", "min_exit_s": 0.0, "d_c_mm": 3.0,
+                  "merged_exits": merged},
+        stands_for=[], score={}, calibration=cal, tau_of_pe={"13": {"value": 37.0, "se": 1.0}},
+        pe37={"value": 13.0, "se": 0.5}, rel_se_main=0.05, n_stays_main=100, n_long_main=10, long_rate_main=1e-3,
+        rod_s_main=1e4, runs=[])
 
 
 def test_which_realisation_a_calibrated_reading_needs():
@@ -173,7 +172,7 @@ def test_which_realisation_a_calibrated_reading_needs():
     for k in ("0", "1"):
         assert needs[fam][k] == {"either": 1, "exact": 1, "single_correction": 1}
     # the representative: calibrated in every screening, lowest worst calibration sum
-    rows[0 + 6]["calibration"] = thr * 2  # slide_excess/exact fails screening 2
+    rows[0 + 6] = rows[0 + 6].replace(calibration=thr * 2)  # slide_excess/exact fails screening 2
     rep = record.representative(CFG, rows, fam)
     assert rep["cell"]["sliding"] == "slide_all" and rep["cell"]["dt_s"] == 4.0
     assert rep["calibration"] == [thr / 5, thr / 5]

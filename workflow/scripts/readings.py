@@ -10,14 +10,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
 from replicate import figures, plotting, provenance, readings, simio  # noqa: E402
-from replicate.readings import record, summary  # noqa: E402
+from replicate.readings import record, rows, summary  # noqa: E402
 
 plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
 cfg = snakemake.params.cfg
 rc = cfg["readings"]
 calib, valid = readings.claims(rc)
-screened = [r for p in snakemake.input.screens for r in json.load(open(p))]
-refined = summary.with_calibration([r for p in snakemake.input.refined for r in json.load(open(p))])
+screened = rows.load_rows(snakemake.input.screens, rows.Screened)
+refined = rows.load_rows(snakemake.input.refined, rows.Refined)
 
 simio.save_text(snakemake.output.csv, summary.screening_csv(cfg, screened, calib))
 simio.save_text(snakemake.output.refined, summary.refined_csv(refined, valid))

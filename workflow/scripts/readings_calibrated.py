@@ -1,10 +1,9 @@
 """Thin adapter: every screened reading -> the calibrated ones by cell, with their refined runs (a
 checkpoint: the refinement's jobs are planned from this file)."""
-import json
-
 from replicate import readings, simio
+from replicate.readings import rows
 
-screened = [r for p in snakemake.input.screens for r in json.load(open(p))]
+screened = rows.load_rows(snakemake.input.screens, rows.Screened)
 plan = readings.refinement_plan(snakemake.params.cfg, screened)
 simio.save_json(snakemake.output[0], plan)
 with open(snakemake.log[0], "w") as log:

@@ -3,9 +3,10 @@ cells with an evaluation short of the statistics (a checkpoint: its jobs are pla
 import json
 
 from replicate import readings, simio
+from replicate.readings import rows
 
 plan = json.load(open(snakemake.input.plan))
-refined = [json.load(open(p)) for p in snakemake.input.refined]
+refined = [rows.load_rows([p], rows.Refined) for p in snakemake.input.refined]
 more = readings.refine_more_plan(snakemake.params.cfg, plan, refined)
 simio.save_json(snakemake.output[0], more)
 with open(snakemake.log[0], "w") as log:

@@ -19,16 +19,16 @@ def draw(cfg: dict, screened: list, refined: list) -> object:
     main = f"{rc['runs']['Pe_main']:g}"
     fig, axs = plt.subplots(1, 3, figsize=(16, 5))
     ax = axs[0]
-    first = [r for r in screened if r["screening"] == 0]
+    first = [r for r in screened if r.screening == 0]
     colours = {name: c for (_, name), c in zip(summary.STEP_CLASSES, ("tab:blue", "tab:orange", "tab:red"))}
     for name, col in colours.items():
         pts = [
-            (r["pe37"]["value"], r["tau_of_pe"][main]["value"])
+            (r.pe37["value"], r.tau_of_pe[main]["value"])
             for r in first
-            if summary.step_class(cfg, r["cell"]["dt_s"]) == name
-            and r["pe37"]
-            and r["pe37"]["value"] is not None
-            and r["tau_of_pe"][main]
+            if summary.step_class(cfg, r.cell["dt_s"]) == name
+            and r.pe37
+            and r.pe37["value"] is not None
+            and r.tau_of_pe[main]
         ]
         if pts:
             x, y = np.array(pts).T
@@ -53,7 +53,7 @@ def draw(cfg: dict, screened: list, refined: list) -> object:
     ax = axs[1]
     by = {}
     for r in screened:
-        by.setdefault(readings.reading_key(r), {})[r["screening"]] = r["calibration"]
+        by.setdefault(readings.reading_key(r), {})[r.screening] = r.calibration
     pairs = np.array(
         [(v[0], v[1]) for v in by.values() if 0 in v and 1 in v and np.isfinite(v[0]) and np.isfinite(v[1])]
     )
@@ -72,16 +72,16 @@ def draw(cfg: dict, screened: list, refined: list) -> object:
     ax = axs[2]
     if refined:
         ax.scatter(
-            [max(r["calibration_score"], 1e-3) for r in refined],
-            [r["validation"] for r in refined],
+            [max(r.calibration_score, 1e-3) for r in refined],
+            [r.validation for r in refined],
             s=6,
             c="0.4",
             label=f"refined ({len(refined)})",
         )
         front = summary.pareto(refined)
         ax.plot(
-            [max(r["calibration_score"], 1e-3) for r in front],
-            [r["validation"] for r in front],
+            [max(r.calibration_score, 1e-3) for r in front],
+            [r.validation for r in front],
             "o-",
             c="tab:red",
             ms=3,

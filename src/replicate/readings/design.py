@@ -9,6 +9,7 @@ import math
 from dataclasses import dataclass
 
 from .. import choices, events, paper, runspec, scorecard
+from .rows import Refined
 
 #: the sampling value meaning "every frame of the run" (declared with the choices)
 FRAMES = choices.FRAMES
@@ -163,12 +164,11 @@ class SearchSpace:
         """The analysis fields a grid gives, in the row's order (the product's order)."""
         return tuple(f for f in self.analysis if f.grid)
 
-    def key(self, row: dict, without: tuple = ()) -> tuple:
+    def key(self, cell: dict, analysis: dict, without: tuple = ()) -> tuple:
         """What identifies a screened reading across screenings: its cell (``without``: cell dimensions
         left out, a twin under another value) and its analysis' key fields (a float rounded to 1e-9)."""
-        c, a = row["cell"], row["analysis"]
-        return tuple(c.get(d, LATER_DIMS.get(d)) for d in self.cell_dims if d not in without) + tuple(
-            round(a[k], 9) if isinstance(a[k], float) else a[k] for k in self.key_fields)
+        return tuple(cell.get(d, LATER_DIMS.get(d)) for d in self.cell_dims if d not in without) + tuple(
+            round(analysis[k], 9) if isinstance(analysis[k], float) else analysis[k] for k in self.key_fields)
 
     def grid(self, cfg: dict, rec: float) -> list[dict]:
         """The distinct analyses of a run recorded every ``rec`` s: every combination of the analysis grids,
@@ -181,7 +181,7 @@ class SearchSpace:
             a: dict = {}
             for f in self.analysis:
                 a[f.name] = DERIVATIONS[f.derive](given.get(f.name), a, rec) if f.derive else _number(given[f.name])
-            row = rows.setdefault(self.key({"cell": {}, "analysis": a}), dict(a, stands_for=[]))
+            row = rows.setdefault(self.key({}, a), dict(a, stands_for=[]))
             row["stands_for"].append({f.grid: _number(given[f.name]) for f in self.gridded if f.listed})
         return list(rows.values())
 
@@ -191,12 +191,12 @@ class SearchSpace:
         an = cfg["readings"]["analysis"]
         return len(cells(cfg)) * math.prod(len(an[f.grid]) for f in self.gridded)
 
-    def protocol(self, row: dict) -> dict:
+    def protocol(self, analysis: dict) -> dict:
         """A reading's analysis as a protocol's ``analysis:`` section sets it."""
-        return {f.name: row["analysis"][f.name] for f in self.analysis if f.protocol}
+        return {f.name: analysis[f.name] for f in self.analysis if f.protocol}
 
     def values(self, cfg: dict) -> list[tuple[str, object, callable]]:
-        """(dimension label, grid value, test on a screened row and one of its stands_for entries) for every
+        """(dimension label, grid value, test on a row (its ``analysis``) and one of its stands_for entries) for every
         value of every analysis grid: a listed field's grid value is read from stands_for, another's from
         the row's analysis."""
         an = cfg["readings"]["analysis"]
@@ -206,7 +206,7 @@ class SearchSpace:
                 if f.listed:
                     out.append((f.label, v, lambda r, s, g=f.grid, v=_number(v): s[g] == v))
                 else:
-                    out.append((f.label, v, lambda r, s, n=f.name, v=_number(v): r["analysis"][n] == v))
+                    out.append((f.label, v, lambda r, s, n=f.name, v=_number(v): r.analysis[n] == v))
         return out
 
     def probes(self, cfg: dict):
@@ -314,18 +314,20 @@ def metric_numbers(m: dict | None) -> dict | None:
     return None if m is None else {k: m.get(k) for k in ("value", "se", "ci_low", "ci_high", "n")}
 
 
-def reading_key(row: dict, without: tuple = ()) -> tuple:
-    """What identifies a screened reading across screenings (:meth:`SearchSpace.key`)."""
-    return SPACE.key(row, without)
+def reading_key(row, without: tuple = ()) -> tuple:
+    """What identifies a screened reading (a Screened or Refined row) across screenings
+    (:meth:`SearchSpace.key`)."""
+    return SPACE.key(row.cell, row.analysis, without)
 
 
-def as_protocol(cfg: dict, row: dict) -> dict:
-    """A reading as a scenario overlay (model and analysis sections) for ``protocols/``."""
-    model = {d: row["cell"].get(d, LATER_DIMS.get(d)) for d in CELL_DIMS}
-    an = SPACE.protocol(row)
-    if "dl" in row:
-        v = next(v for v in dl_variants(cfg) if dl_name(v) == row["dl"])
+def as_protocol(cfg: dict, row) -> dict:
+    """A reading (a Screened or Refined row) as a scenario overlay (model and analysis sections) for
+    ``protocols/``: a refined one with its D_l variant and fit methods."""
+    model = {d: row.cell.get(d, LATER_DIMS.get(d)) for d in CELL_DIMS}
+    an = SPACE.protocol(row.analysis)
+    if isinstance(row, Refined):
+        v = next(v for v in dl_variants(cfg) if dl_name(v) == row.dl)
         model["length"] = {"l_min_mm": v["length_bounds"][0], "l_max_mm": v["length_bounds"][1]}
         model["dt_follows_length"] = v["dt_follows_length"]
-        an.update(tau_fit=row["tau_fit"], psi_fit=row["psi_fit"])
+        an.update(tau_fit=row.tau_fit, psi_fit=row.psi_fit)
     return {"model": model, "analysis": an}

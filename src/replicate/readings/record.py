@@ -61,6 +61,7 @@ from .fingerprints import (  # noqa: F401 (the record's API: the rules and tests
     number_code,
     uncommitted,
 )
+from .rows import Refined, Screened, load_rows
 from .sealing import FORMAT, RecordError, content_digest, seal  # noqa: F401 (the record's API)
 
 #: the configuration the search's jobs receive (replicate.workflow_plan: WorkflowPlan.readings_cfg) and the coarse-step
@@ -121,10 +122,10 @@ def _flat_key(r: dict) -> tuple:
 
 
 def _realisation(r: dict) -> str:
-    return r["cell"].get("head_rule_realisation", "exact")
+    return r.cell.get("head_rule_realisation", "exact")
 
 
-def realisation_needs(cfg: dict, screened: list[dict]) -> dict:
+def realisation_needs(cfg: dict, screened: list[Screened]) -> dict:
     """For every reading calibrated in a screening whose cell was run under both realisations of the
     head rule (coarse steps, the literal wall rule, slide_excess / slide_all: readings.cells), whether
     its twin under the other realisation (every other choice the same, the same screening) calibrates
@@ -135,15 +136,15 @@ def realisation_needs(cfg: dict, screened: list[dict]) -> dict:
         by = {(_flat_key(r), _realisation(r)): r for r in rows}
         for r in rows:
             twin = by.get((_flat_key(r), "single_correction" if _realisation(r) == "exact" else "exact"))
-            if twin is None or r["calibration"] > thr or (_realisation(r) != "exact" and twin["calibration"] <= thr):
+            if twin is None or r.calibration > thr or (_realisation(r) != "exact" and twin.calibration <= thr):
                 continue  # no twin; not calibrated; a pair calibrated under both is counted once (from exact)
-            need = "either" if twin["calibration"] <= thr else _realisation(r)
+            need = "either" if twin.calibration <= thr else _realisation(r)
             fam = out.setdefault(summary.group_of(cfg, r), {})
             fam.setdefault(str(k), {"either": 0, "exact": 0, "single_correction": 0})[need] += 1
     return out
 
 
-def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
+def representative(cfg: dict, screened: list[Screened], family: str) -> dict | None:
     """The family's representative, by a rule fixed before looking at the results: among its readings
     calibrated in every screening, the lowest of the largest calibration sum of z^2 over the
     screenings (a reading must calibrate in each); ties broken by the reading key.  None where no
@@ -156,9 +157,9 @@ def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
         if summary.group_of(cfg, r) != family:
             continue
         rows = [keyed[k].get(key) for k in keyed]
-        if any(x is None or x["calibration"] > thr for x in rows):
+        if any(x is None or x.calibration > thr for x in rows):
             continue
-        worst = max(x["calibration"] for x in rows)
+        worst = max(x.calibration for x in rows)
         if best is None or (worst, key) < (best[0], best[1]):
             best = (worst, key, r, rows)
     if best is None:
@@ -166,21 +167,21 @@ def representative(cfg: dict, screened: list[dict], family: str) -> dict | None:
     worst, key, r, rows = best
     return {
         "describe": summary.describe_reading(cfg, r),
-        "cell": r["cell"],
-        "analysis": {k: r["analysis"][k] for k in readings.SPACE.fields},
-        "calibration": [x["calibration"] for x in rows],
-        "tau_pe13": [x["tau_of_pe"].get(f"{cfg['readings']['runs']['Pe_main']:g}") for x in rows],
-        "pe37": [x["pe37"] for x in rows],
+        "cell": r.cell,
+        "analysis": {k: r.analysis[k] for k in readings.SPACE.fields},
+        "calibration": [x.calibration for x in rows],
+        "tau_pe13": [x.tau_of_pe.get(f"{cfg['readings']['runs']['Pe_main']:g}") for x in rows],
+        "pe37": [x.pe37 for x in rows],
         "protocol": readings.as_protocol(cfg, r),
     }
 
 
-def _refined_of(refined: list[dict], rep: dict) -> list[dict]:
-    key = readings.reading_key({"cell": rep["cell"], "analysis": rep["analysis"]})
+def _refined_of(refined: list[Refined], rep: dict) -> list[Refined]:
+    key = readings.SPACE.key(rep["cell"], rep["analysis"])
     return [r for r in refined if readings.reading_key(r) == key]
 
 
-def families(cfg: dict, screened: list[dict], refined: list[dict], valid: list[dict]) -> list[dict]:
+def families(cfg: dict, screened: list[Screened], refined: list[Refined], valid: list[dict]) -> list[dict]:
     """Every family of the design: its counts (summary.groups), the held-out claims its refined
     evaluations reproduce (reproducing / evaluated), its representative and that reading's own
     held-out verdicts at the default D_l variant and fit methods."""
@@ -189,26 +190,26 @@ def families(cfg: dict, screened: list[dict], refined: list[dict], valid: list[d
     out = []
     for g in summary.groups(cfg, screened):
         mine = [r for r in refined if summary.group_of(cfg, r) == g["group"]]
-        held = {c: [sum(r["score"]["verdicts"].get(c) == "reproduced" for r in mine), len(mine)] for c in ids}
+        held = {c: [sum(r.score["verdicts"].get(c) == "reproduced" for r in mine), len(mine)] for c in ids}
         rep = representative(cfg, screened, g["group"])
         if rep is not None:
-            own = [r for r in _refined_of(refined, rep) if r["tau_fit"] == cfg["analysis"]["tau_fit"]
-                   and r["psi_fit"] == cfg["analysis"]["psi_fit"]]
-            first = sorted(own, key=lambda r: str(r["dl"]))[:1]
-            rep["heldout"] = {c: first[0]["score"]["verdicts"].get(c) for c in ids} if first else {}
-            rep["numbers"] = first[0].get("numbers", {}) if first else {}
-            rep["dl"] = first[0]["dl"] if first else None
+            own = [r for r in _refined_of(refined, rep) if r.tau_fit == cfg["analysis"]["tau_fit"]
+                   and r.psi_fit == cfg["analysis"]["psi_fit"]]
+            first = sorted(own, key=lambda r: str(r.dl))[:1]
+            rep["heldout"] = {c: first[0].score["verdicts"].get(c) for c in ids} if first else {}
+            rep["numbers"] = first[0].numbers if first else {}
+            rep["dl"] = first[0].dl if first else None
         out.append(dict(g, heldout=held, realisation_needs=needs.get(g["group"], {}), representative=rep))
     return out
 
 
-def build(cfg: dict, screened: list[dict], refined: list[dict]) -> dict:
+def build(cfg: dict, screened: list[Screened], refined: list[Refined]) -> dict:
     """The record of a finished search (rows as the readings rule reads them)."""
     calib, valid = readings.claims(cfg["readings"])
     per = summary.by_screening(screened)
     thr = cfg["readings"]["calibrated_score"]
-    cal = {k: {readings.reading_key(r) for r in rows if r["calibration"] <= thr} for k, rows in per.items()}
-    never = [c["id"] for c in valid if not any(r["score"]["verdicts"].get(c["id"]) == "reproduced" for r in refined)]
+    cal = {k: {readings.reading_key(r) for r in rows if r.calibration <= thr} for k, rows in per.items()}
+    never = [c["id"] for c in valid if not any(r.score["verdicts"].get(c["id"]) == "reproduced" for r in refined)]
     _, best = summary.markdown(cfg, screened, refined)
     return {
         "format": FORMAT,
@@ -463,7 +464,7 @@ def from_screening(cfg: dict, results: Path) -> dict:
     expected = len(readings.screening_groups(cfg))
     if len(files) != expected:
         raise ValueError(f"{folder}: {len(files)} screen files, the search has {expected}: not finished")
-    screened = [r for f in files for r in json.loads(f.read_text())]
+    screened = load_rows(files, Screened)
     rec = build(cfg, screened, [])
     rec["stages"] = [stage]
     rec["nothing_reproduces"] = None

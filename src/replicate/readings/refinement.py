@@ -25,14 +25,15 @@ from .design import (
     score,
     square_and_circle,
 )
+from .rows import Refined, Screened
 from .screening import extra_lanes
 
 
-def calibrated(rows: list[dict], rc: dict) -> list[dict]:
-    return [r for r in rows if r["calibration"] <= rc["calibrated_score"]]
+def calibrated(rows: list[Screened], rc: dict) -> list[Screened]:
+    return [r for r in rows if r.calibration <= rc["calibrated_score"]]
 
 
-def refinement_plan(cfg: dict, screened: list[dict]) -> list[dict]:
+def refinement_plan(cfg: dict, screened: list[Screened]) -> list[dict]:
     """The refinement's cells: every cell with a reading calibrated in any screening, its readings
     (the union over screenings, each with the screenings it calibrated in) and its runs.
 
@@ -48,20 +49,20 @@ def refinement_plan(cfg: dict, screened: list[dict]) -> list[dict]:
         e = by_key.setdefault(
             k,
             {
-                "cell": r["cell"],
-                "cell_name": r["cell_name"],
-                "analysis": r["analysis"],
-                "stands_for": r["stands_for"],
-                "record_interval_s": r["record_interval_s"],
+                "cell": r.cell,
+                "cell_name": r.cell_name,
+                "analysis": r.analysis,
+                "stands_for": r.stands_for,
+                "record_interval_s": r.record_interval_s,
                 "screenings": {},
             },
         )
-        e["screenings"][str(r["screening"])] = {
-            "calibration": r["calibration"],
-            "z": r["score"]["z"],
-            "long_rate_main": r["long_rate_main"],
-            "tau13": r["tau_of_pe"][f"{rc['runs']['Pe_main']:g}"],
-            "pe37": r["pe37"],
+        e["screenings"][str(r.screening)] = {
+            "calibration": r.calibration,
+            "z": r.score["z"],
+            "long_rate_main": r.long_rate_main,
+            "tau13": r.tau_of_pe[f"{rc['runs']['Pe_main']:g}"],
+            "pe37": r.pe37,
         }
     need = min(ref["min_long_stays"], math.ceil(1.0 / ref["max_rel_se_tau_b"] ** 2)) * ref["safety"]
     burn = cfg["analysis"]["burn_in_s"]
@@ -123,13 +124,13 @@ def refinement_runs(cfg: dict, cell: dict, lanes: int, prefix: str = None, circl
 REFINE2_PREFIX = "rf2"
 
 
-def short_factor(row: dict, ref: dict) -> float:
+def short_factor(row: Refined, ref: dict) -> float:
     """How many times the rods a refined evaluation short of the statistics needs, by whichever
     criterion is nearer: min(min_long_stays / long stays, (se(tau_b)/tau_b / max_rel_se_tau_b)^2),
     the worst of D_l = 0 and with D_l (0 where both are met)."""
     f = 0.0
-    for tag, n in row["n_long"].items():
-        rel = row["rel_se_tau_b"][tag]
+    for tag, n in row.n_long.items():
+        rel = row.rel_se_tau_b[tag]
         rel = math.inf if rel is None else rel
         if n >= ref["min_long_stays"] or rel <= ref["max_rel_se_tau_b"]:
             continue
@@ -137,7 +138,7 @@ def short_factor(row: dict, ref: dict) -> float:
     return f
 
 
-def refine_more_plan(cfg: dict, plan: list[dict], refined: list[list[dict]]) -> list[dict]:
+def refine_more_plan(cfg: dict, plan: list[dict], refined: list[list[Refined]]) -> list[dict]:
     """The refinement's second round: every refined cell (index ``c`` of ``plan``, its first-round
     rows ``refined[c]``) with an evaluation short of the statistics gets more rods for its Pe_main
     and D_l runs, fresh streams, planned from the evaluation furthest short (:func:`short_factor`,
@@ -146,7 +147,7 @@ def refine_more_plan(cfg: dict, plan: list[dict], refined: list[list[dict]]) -> 
     ref = cfg["readings"]["refine"]
     out = []
     for c, (p, rows) in enumerate(zip(plan, refined)):
-        f = max((short_factor(r, ref) for r in rows if not r["statistics_met"]), default=0.0)
+        f = max((short_factor(r, ref) for r in rows if not r.statistics_met), default=0.0)
         if f == 0.0:
             continue
         extra = extra_lanes(p["lanes"], f, ref["safety"], ref["max_lanes"])
@@ -160,7 +161,7 @@ def refine_more_plan(cfg: dict, plan: list[dict], refined: list[list[dict]]) -> 
                 "lanes": p["lanes"],
                 "extra_lanes": extra,
                 "factor": f,
-                "short": sum(not r["statistics_met"] for r in rows),
+                "short": sum(not r.statistics_met for r in rows),
                 "of": len(rows),
                 "runs": runs,
                 "adds_to": pairs,
@@ -182,7 +183,7 @@ def refit(m9: dict, tau_fit: str, psi_fit: str) -> dict:
     return out
 
 
-def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
+def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[Refined]:
     """Every calibrated reading of one refined cell, with every fit method and D_l variant: the
     held-out claims on the refined runs (``loaded``: run name -> its shards), and whether tau_b rests
     on the statistics asked for (refine.min_long_stays stays >= tau_split_s, or se(tau_b)/tau_b <=
@@ -199,7 +200,7 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
     for reading in plan_cell["readings"]:
         params = dict(
             cfg["analysis"],
-            **SPACE.protocol(reading),
+            **SPACE.protocol(reading["analysis"]),
         )
         # the study's resampling, lighter than the figures'; fitted by one method, refitted by every one (refit)
         an = evaluation.study_analysis(params, tau_fit="ml", psi_fit="moments")
@@ -224,24 +225,24 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
                     )
                 enough = all(n_long[t] >= ref["min_long_stays"] or rel[t] <= ref["max_rel_se_tau_b"] for t in n_long)
                 rows.append(
-                    {
-                        "cell": plan_cell["cell"],
-                        "cell_name": plan_cell["cell_name"],
-                        "analysis": reading["analysis"],
-                        "record_interval_s": reading["record_interval_s"],
-                        "stands_for": reading["stands_for"],
-                        "screenings": reading["screenings"],
-                        "dl": dname,
-                        "tau_fit": tf,
-                        "psi_fit": pf,
-                        "lanes": plan_cell["lanes"],
-                        "round": plan_cell.get("round", 1),
-                        "score": s,
-                        "validation": s["validation"],
-                        "n_long": n_long,
-                        "rel_se_tau_b": rel,
-                        "statistics_met": enough,
-                        "numbers": {
+                    Refined(
+                        cell=plan_cell["cell"],
+                        cell_name=plan_cell["cell_name"],
+                        analysis=reading["analysis"],
+                        record_interval_s=reading["record_interval_s"],
+                        stands_for=reading["stands_for"],
+                        screenings=reading["screenings"],
+                        dl=dname,
+                        tau_fit=tf,
+                        psi_fit=pf,
+                        lanes=plan_cell["lanes"],
+                        round=plan_cell.get("round", 1),
+                        score=s,
+                        validation=s["validation"],
+                        n_long=n_long,
+                        rel_se_tau_b=rel,
+                        statistics_met=enough,
+                        numbers={
                             k: metric_numbers(m.get(k))
                             for k in (
                                 "tau_a_Dl0",
@@ -252,10 +253,10 @@ def refine(cfg: dict, plan_cell: dict, loaded: dict, log=print) -> list[dict]:
                                 "psi_c_sd_Dl0",
                             )
                         },
-                    }
+                    )
                 )
         log(
             f"{plan_cell['cell_name']} {reading['analysis']}: "
-            f"best validation {min(x['validation'] for x in rows[-len(roles['dl']) * n_fits :]):.3g}"
+            f"best validation {min(x.validation for x in rows[-len(roles['dl']) * n_fits :]):.3g}"
         )
     return rows

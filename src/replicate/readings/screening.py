@@ -24,6 +24,7 @@ from .design import (
     square_and_circle,
     whole_frames,
 )
+from .rows import Screened
 
 
 def screening_runs(cfg: dict, cell: dict, rep: int) -> dict:
@@ -105,7 +106,7 @@ def stays_grid(spec: dict, shards: list[dict], grid: list[dict], burn_in_s: floa
 
 def screen_row(
     cfg: dict, group: dict, cell: dict, runs: dict, a: dict, taus: list[np.ndarray], rod_s_main: float
-) -> dict:
+) -> Screened:
     """One reading of a screening: the calibration numbers of analysis ``a`` of ``cell`` from its
     stays at every Pe of the sweep (``taus``, in the order of ``runs``), by the same code as Fig. 5."""
     rc = cfg["readings"]
@@ -122,32 +123,32 @@ def screen_row(
     tau_main = taus[r["Pe"].index(r["Pe_main"])]
     rel = t13["se"] / t13["value"] if t13["value"] and t13["se"] is not None else math.inf
     n_long = int((tau_main >= cfg["analysis"]["tau_split_s"]).sum())
-    return {
-        "screening": group["screening"],
-        "cell": cell,
-        "cell_name": cell_name(cfg, cell),
-        "record_interval_s": record_interval(cell["dt_s"], r["frames_s"]),
-        "analysis": {k: a[k] for k in SPACE.fields},
-        "stands_for": a["stands_for"],
-        "score": s,
-        "calibration": s["calibration"],
-        "tau_of_pe": {f"{pe:g}": metric_numbers(m5[f"mean_tau_Pe{pe:g}"]) for pe in r["Pe"]},
-        "pe37": metric_numbers(m5.get("Pe_at_tau37")),
-        "rel_se_main": rel,
-        "n_stays_main": int(len(tau_main)),
-        "n_long_main": n_long,
-        "long_rate_main": n_long / rod_s_main if rod_s_main else 0.0,
-        "rod_s_main": rod_s_main,
-        "runs": names,
-        "topup_lanes": 0,
-    }
+    return Screened(
+        screening=group["screening"],
+        cell=cell,
+        cell_name=cell_name(cfg, cell),
+        record_interval_s=record_interval(cell["dt_s"], r["frames_s"]),
+        analysis={k: a[k] for k in SPACE.fields},
+        stands_for=a["stands_for"],
+        score=s,
+        calibration=s["calibration"],
+        tau_of_pe={f"{pe:g}": metric_numbers(m5[f"mean_tau_Pe{pe:g}"]) for pe in r["Pe"]},
+        pe37=metric_numbers(m5.get("Pe_at_tau37")),
+        rel_se_main=rel,
+        n_stays_main=int(len(tau_main)),
+        n_long_main=n_long,
+        long_rate_main=n_long / rod_s_main if rod_s_main else 0.0,
+        rod_s_main=rod_s_main,
+        runs=names,
+        topup_lanes=0,
+    )
 
 
 def stays_key(i: int, pe: float) -> str:
     return f"row{i}_pe{pe:g}"
 
 
-def screen(cfg: dict, group: dict, loaded: dict, log=print) -> tuple[list[dict], dict]:
+def screen(cfg: dict, group: dict, loaded: dict, log=print) -> tuple[list[Screened], dict]:
     """Every distinct analysis of every cell of one screening job: its calibration numbers and score.
 
     ``loaded``: run name -> its shards (loaded).  A row per (cell, analysis), with <tau> at every Pe
@@ -169,13 +170,13 @@ def screen(cfg: dict, group: dict, loaded: dict, log=print) -> tuple[list[dict],
         main = names[r["Pe"].index(r["Pe_main"])]
         for i, a in enumerate(grid):
             row = screen_row(cfg, group, cell, runs, a, [taus[e][i] for e in names], rod_s[main])
-            if row["rel_se_main"] > rc["screening"]["max_rel_se"]:
+            if row.rel_se_main > rc["screening"]["max_rel_se"]:
                 for pe, e in zip(r["Pe"], names):
                     kept[stays_key(len(rows), pe)] = taus[e][i]
             rows.append(row)
         log(
             f"{cell_name(cfg, cell)}: {len(grid)} analyses, "
-            f"best calibration {min(x['calibration'] for x in rows[-len(grid) :]):.3g}"
+            f"best calibration {min(x.calibration for x in rows[-len(grid) :]):.3g}"
         )
     return rows, kept
 
@@ -196,7 +197,7 @@ TOPUP_PREFIX = "rx"
 TOPUP_SHARD_LANES = 64
 
 
-def topup_plan(cfg: dict, screened: list[dict]) -> list[dict]:
+def topup_plan(cfg: dict, screened: list[Screened]) -> list[dict]:
     """The screening's second stage: every (screening, cell) with a reading whose se(<tau>)/<tau> at
     Pe_main exceeds ``screening.max_rel_se`` gets one more Pe_main run with fresh streams, its rods
     planned from the worst such reading (the se falls as 1/sqrt(rod-seconds): rods x
@@ -208,9 +209,9 @@ def topup_plan(cfg: dict, screened: list[dict]) -> list[dict]:
     sc, r = rc["screening"], rc["runs"]
     worst: dict = {}  # (screening, cell name) -> (largest rel se above max_rel_se, the cell)
     for row in screened:
-        k = (row["screening"], row["cell_name"])
-        if row["rel_se_main"] > sc["max_rel_se"] and row["rel_se_main"] > worst.get(k, (0.0, None))[0]:
-            worst[k] = (row["rel_se_main"], row["cell"])
+        k = (row.screening, row.cell_name)
+        if row.rel_se_main > sc["max_rel_se"] and row.rel_se_main > worst.get(k, (0.0, None))[0]:
+            worst[k] = (row.rel_se_main, row.cell)
     out = []
     sq, _ = square_and_circle(cfg)
     for (rep, name), (rel, cell) in sorted(worst.items(), key=lambda kv: kv[0]):
@@ -248,8 +249,8 @@ def topup_plan(cfg: dict, screened: list[dict]) -> list[dict]:
 
 
 def rescreen(
-    cfg: dict, group: dict, rows: list[dict], kept: dict, topups: list[dict], loaded: dict, log=print
-) -> list[dict]:
+    cfg: dict, group: dict, rows: list[Screened], kept: dict, topups: list[dict], loaded: dict, log=print
+) -> list[Screened]:
     """The screening job's rows after its top-up runs (``topups``: this group's entries of
     :func:`topup_plan`, ``loaded``: run -> its shards): every reading above ``max_rel_se`` is
     evaluated again, its Pe_main stays those of the first stage and of the top-up run together.
@@ -263,22 +264,21 @@ def rescreen(
     todo: dict = {}
     for i, row in enumerate(rows):
         if stays_key(i, r["Pe_main"]) in kept:
-            todo.setdefault(row["cell_name"], []).append(i)
+            todo.setdefault(row.cell_name, []).append(i)
     for name, ids in todo.items():
         t = by_cell[name]
         cell, runs = cells_of[name]
-        grid = [dict(rows[i]["analysis"], stands_for=rows[i]["stands_for"]) for i in ids]
+        grid = [dict(rows[i].analysis, stands_for=rows[i].stands_for) for i in ids]
         extra, rod_s = stays_grid(t["spec"], loaded[t["run"]], grid, burn)
         for j, i in enumerate(ids):
             taus = [kept[stays_key(i, pe)] for pe in r["Pe"]]
             k = r["Pe"].index(r["Pe_main"])
             taus[k] = np.concatenate([taus[k], extra[j]])
-            row = screen_row(cfg, group, cell, runs, grid[j], taus, rows[i]["rod_s_main"] + rod_s)
-            out[i] = dict(
-                row, topup_lanes=t["lanes"], rel_se_main_first=rows[i]["rel_se_main"], runs=rows[i]["runs"] + [t["run"]]
-            )
+            row = screen_row(cfg, group, cell, runs, grid[j], taus, rows[i].rod_s_main + rod_s)
+            out[i] = row.replace(topup_lanes=t["lanes"], rel_se_main_first=rows[i].rel_se_main,
+                                 runs=rows[i].runs + [t["run"]])
         log(
             f"{name}: {len(ids)} readings topped up with {t['lanes']} rods; "
-            f"largest rel se now {max(out[i]['rel_se_main'] for i in ids):.1%}"
+            f"largest rel se now {max(out[i].rel_se_main for i in ids):.1%}"
         )
     return out

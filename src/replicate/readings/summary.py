@@ -16,9 +16,11 @@ from __future__ import annotations
 import csv
 import io
 import math
+from types import SimpleNamespace
 
 from .. import readings
 from .design import LATER_DIMS
+from .rows import Refined, Screened
 
 #: classes of v_r dt / l_r (upper bounds; the last open): the step's size against the rod
 STEP_CLASSES = ((0.01, "fine step"), (0.0999, "moderate step"), (math.inf, "coarse step"))
@@ -30,17 +32,17 @@ def step_class(cfg: dict, dt: float) -> str:
     return next(name for bound, name in STEP_CLASSES if x < bound)
 
 
-def group_of(cfg: dict, row: dict) -> str:
-    a = row["analysis"]
+def group_of(cfg: dict, row: Screened | Refined) -> str:
+    a = row.analysis
     sampling = (
-        "every-frame sampling" if abs(a["sample_interval_s"] - row["record_interval_s"]) < 1e-9 else "coarser sampling"
+        "every-frame sampling" if abs(a["sample_interval_s"] - row.record_interval_s) < 1e-9 else "coarser sampling"
     )
     end = (
         "any exit"
         if a["merged_exits"] == 0
         else ("short minimum exit" if a["min_exit_s"] < LONG_EXIT_S else "long minimum exit")
     )
-    return f"{step_class(cfg, row['cell']['dt_s'])}, {sampling}, {end}"
+    return f"{step_class(cfg, row.cell['dt_s'])}, {sampling}, {end}"
 
 
 def wall_label(cell: dict) -> str:
@@ -56,30 +58,30 @@ def _fmt(m: dict | None, digits: int = 3) -> str:
     return f"{m['value']:.{digits}g} +- {se:.2g}" if se is not None else f"{m['value']:.{digits}g}"
 
 
-def by_screening(screened: list[dict]) -> dict:
+def by_screening(screened: list[Screened]) -> dict:
     out: dict = {}
     for r in screened:
-        out.setdefault(r["screening"], []).append(r)
+        out.setdefault(r.screening, []).append(r)
     return dict(sorted(out.items()))
 
 
 def _values(cfg: dict) -> list[tuple[str, object, callable]]:
     """(dimension label, value, test on a screened row and one of its stands_for entries)."""
     sim = cfg["readings"]["simulation"]
-    out = [("dt (s)", v, lambda r, s, v=v: r["cell"]["dt_s"] == v) for v in sim["dt_s"]]
-    out += [("sliding", v, lambda r, s, v=v: r["cell"]["sliding"] == v) for v in sim["sliding"]]
+    out = [("dt (s)", v, lambda r, s, v=v: r.cell["dt_s"] == v) for v in sim["dt_s"]]
+    out += [("sliding", v, lambda r, s, v=v: r.cell["sliding"] == v) for v in sim["sliding"]]
     walls = sorted({wall_label(c) for c in readings.cells(cfg)})
-    out += [("wall rule", v, lambda r, s, v=v: wall_label(r["cell"]) == v) for v in walls]
+    out += [("wall rule", v, lambda r, s, v=v: wall_label(r.cell) == v) for v in walls]
     return out + readings.SPACE.values(cfg)
 
 
 def _expected(cfg: dict, test) -> int:
     """How many grid combinations (before merging) have the property: enumerated from the design."""
     probes = list(readings.SPACE.probes(cfg))
-    return sum(bool(test({"cell": cell, "analysis": a}, s)) for cell in readings.cells(cfg) for a, s in probes)
+    return sum(bool(test(SimpleNamespace(cell=cell, analysis=a), s)) for cell in readings.cells(cfg) for a, s in probes)
 
 
-def value_statements(cfg: dict, screened: list[dict]) -> list[dict]:
+def value_statements(cfg: dict, screened: list[Screened]) -> list[dict]:
     """For every value of every choice: combinations evaluated and calibrated, per screening, and the
     statement they support."""
     rc = cfg["readings"]
@@ -89,9 +91,9 @@ def value_statements(cfg: dict, screened: list[dict]) -> list[dict]:
         exp = _expected(cfg, test)
         ev, cal = {}, {}
         for k, rows in per.items():
-            ev[k] = sum(test(r, s) for r in rows for s in r["stands_for"])
+            ev[k] = sum(test(r, s) for r in rows for s in r.stands_for)
             cal[k] = sum(
-                test(r, s) for r in rows if r["calibration"] <= rc["calibrated_score"] for s in r["stands_for"]
+                test(r, s) for r in rows if r.calibration <= rc["calibrated_score"] for s in r.stands_for
             )
         full = all(ev[k] == exp for k in per) and len(per) == rc["screening"]["repeats"]
         label = f"{dim} = {v}"
@@ -122,13 +124,13 @@ def value_statements(cfg: dict, screened: list[dict]) -> list[dict]:
     return out
 
 
-def groups(cfg: dict, screened: list[dict]) -> list[dict]:
+def groups(cfg: dict, screened: list[Screened]) -> list[dict]:
     """The readings grouped by the classes of their choices (every group of the design, also those
     of which none calibrates), with the calibrated ones per screening."""
     rc = cfg["readings"]
     per = by_screening(screened)
     keyed = {
-        k: {readings.reading_key(r): r for r in rows if r["calibration"] <= rc["calibrated_score"]}
+        k: {readings.reading_key(r): r for r in rows if r.calibration <= rc["calibrated_score"]}
         for k, rows in per.items()
     }
     evaluated: dict = {}
@@ -146,37 +148,31 @@ def groups(cfg: dict, screened: list[dict]) -> list[dict]:
                 "evaluated": len(evaluated[g]),
                 "calibrated": {k: len(v) for k, v in cal.items()},
                 "stable": len(both),
-                "dt": sorted({r["cell"]["dt_s"] for r in members}),
-                "sliding": sorted({r["cell"]["sliding"] for r in members}),
-                "wall": sorted({wall_label(r["cell"]) for r in members}),
-                "sampling": sorted({round(r["analysis"]["sample_interval_s"], 6) for r in members}),
-                "min_exit": sorted({r["analysis"]["min_exit_s"] for r in members}),
-                "d_c": sorted({r["analysis"]["d_c_mm"] for r in members}),
+                "dt": sorted({r.cell["dt_s"] for r in members}),
+                "sliding": sorted({r.cell["sliding"] for r in members}),
+                "wall": sorted({wall_label(r.cell) for r in members}),
+                "sampling": sorted({round(r.analysis["sample_interval_s"], 6) for r in members}),
+                "min_exit": sorted({r.analysis["min_exit_s"] for r in members}),
+                "d_c": sorted({r.analysis["d_c_mm"] for r in members}),
             }
         )
     return out
 
 
-def pareto(rows: list[dict]) -> list[dict]:
+def pareto(rows: list[Refined]) -> list[Refined]:
     """The refined readings no other beats on both the calibration (screening) and the validation
     (refinement) sum of z^2."""
     front, best = [], math.inf
     # sorted by calibration (then validation): a reading is on the front when its validation is below
     # every one before it (equal pairs: the first only)
-    for r in sorted(rows, key=lambda r: (r["calibration_score"], r["validation"])):
-        if r["validation"] < best:
+    for r in sorted(rows, key=lambda r: (r.calibration_score, r.validation)):
+        if r.validation < best:
             front.append(r)
-            best = r["validation"]
+            best = r.validation
     return front
 
 
-def _cal_score(row: dict) -> float:
-    """A refined reading's calibration score: screening 1's where it calibrated there, else the lowest."""
-    s = row["screenings"]
-    return s["0"]["calibration"] if "0" in s else min(x["calibration"] for x in s.values())
-
-
-def heldout(cfg: dict, refined: list[dict], valid: list[dict]) -> list[dict]:
+def heldout(cfg: dict, refined: list[Refined], valid: list[dict]) -> list[dict]:
     """For every held-out claim: the groups whose refined readings reproduce it (count of refined
     evaluations reproducing / evaluated), from the readings calibrated in each screening: unstable
     where the screenings' sets of groups differ."""
@@ -185,19 +181,19 @@ def heldout(cfg: dict, refined: list[dict], valid: list[dict]) -> list[dict]:
     for c in valid:
         by_rep = {}
         for k in reps:
-            mine = [r for r in refined if str(k) in r["screenings"]]
+            mine = [r for r in refined if str(k) in r.screenings]
             g: dict = {}
             for r in mine:
                 e = g.setdefault(group_of(cfg, r), [0, 0])
                 e[1] += 1
-                e[0] += r["score"]["verdicts"].get(c["id"]) == "reproduced"
+                e[0] += r.score["verdicts"].get(c["id"]) == "reproduced"
             by_rep[k] = {name: v for name, v in g.items()}
         sets = [frozenset(n for n, v in g.items() if v[0]) for g in by_rep.values()]
         allg: dict = {}
         for r in refined:
             e = allg.setdefault(group_of(cfg, r), [0, 0])
             e[1] += 1
-            e[0] += r["score"]["verdicts"].get(c["id"]) == "reproduced"
+            e[0] += r.score["verdicts"].get(c["id"]) == "reproduced"
         out.append(
             {
                 "claim": c["id"],
@@ -209,7 +205,7 @@ def heldout(cfg: dict, refined: list[dict], valid: list[dict]) -> list[dict]:
     return out
 
 
-def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
+def screening_csv(cfg: dict, screened: list[Screened], calib: list[dict]) -> str:
     thr, main = cfg["readings"]["calibrated_score"], f"{cfg['readings']['runs']['Pe_main']:g}"
     buf = io.StringIO()
     w = csv.writer(buf)
@@ -236,32 +232,32 @@ def screening_csv(cfg: dict, screened: list[dict], calib: list[dict]) -> str:
         ]
         + [f"z[{i}]" for i in ids]
     )
-    for r in sorted(screened, key=lambda r: (r["screening"], readings.reading_key(r))):
-        c, a = r["cell"], r["analysis"]
-        t13 = r["tau_of_pe"].get(main) or {}
-        p = r["pe37"] or {}
-        sf = "; ".join(", ".join(f"{g} {v}" for g, v in s.items()) for s in r["stands_for"])
+    for r in sorted(screened, key=lambda r: (r.screening, readings.reading_key(r))):
+        c, a = r.cell, r.analysis
+        t13 = r.tau_of_pe.get(main) or {}
+        p = r.pe37 or {}
+        sf = "; ".join(", ".join(f"{g} {v}" for g, v in s.items()) for s in r.stands_for)
         w.writerow(
             [
-                r["screening"] + 1,
+                r.screening + 1,
                 *(c.get(d, LATER_DIMS.get(d)) for d in readings.CELL_DIMS),
-                r["record_interval_s"],
+                r.record_interval_s,
                 *(a[k] for k in readings.SPACE.columns),
                 sf,
-                r["calibration"],
-                r["calibration"] <= thr,
+                r.calibration,
+                r.calibration <= thr,
                 t13.get("value"),
                 t13.get("se"),
-                r["rel_se_main"],
-                r["n_stays_main"],
-                r["n_long_main"],
-                r["rod_s_main"],
-                r.get("topup_lanes", 0),
-                r.get("rel_se_main_first", r["rel_se_main"]),
+                r.rel_se_main,
+                r.n_stays_main,
+                r.n_long_main,
+                r.rod_s_main,
+                r.topup_lanes,
+                r.rel_se_main if r.rel_se_main_first is None else r.rel_se_main_first,
                 p.get("value"),
                 p.get("se"),
             ]
-            + [r["score"]["z"].get(i, "") for i in ids]
+            + [r.score["z"].get(i, "") for i in ids]
         )
     return buf.getvalue()
 
@@ -272,7 +268,7 @@ def _span(values) -> str:
     return f"{v[0]:g}" if v[0] == v[-1] else f"{v[0]:g} to {v[-1]:g}"
 
 
-def refined_csv(refined: list[dict], valid: list[dict]) -> str:
+def refined_csv(refined: list[Refined], valid: list[dict]) -> str:
     buf = io.StringIO()
     w = csv.writer(buf)
     ids = [c["id"] for c in valid]
@@ -298,33 +294,33 @@ def refined_csv(refined: list[dict], valid: list[dict]) -> str:
         + [f"verdict[{i}]" for i in ids]
     )
     for r in refined:
-        c, a = r["cell"], r["analysis"]
+        c, a = r.cell, r.analysis
         w.writerow(
             [
                 *(c.get(d, LATER_DIMS.get(d)) for d in readings.CELL_DIMS),
                 *(a[k] for k in readings.SPACE.columns),
-                r["dl"],
-                r["tau_fit"],
-                r["psi_fit"],
-                " ".join(str(int(k) + 1) for k in sorted(r["screenings"])),
-                r["calibration_score"],
-                r["validation"],
-                r["lanes"],
-                r["n_long"]["Dl0"],
-                r["n_long"]["Dl3.6"],
-                r["rel_se_tau_b"]["Dl0"],
-                r["rel_se_tau_b"]["Dl3.6"],
-                r["statistics_met"],
-                r.get("round", 1),
+                r.dl,
+                r.tau_fit,
+                r.psi_fit,
+                " ".join(str(int(k) + 1) for k in sorted(r.screenings)),
+                r.calibration_score,
+                r.validation,
+                r.lanes,
+                r.n_long["Dl0"],
+                r.n_long["Dl3.6"],
+                r.rel_se_tau_b["Dl0"],
+                r.rel_se_tau_b["Dl3.6"],
+                r.statistics_met,
+                r.round,
             ]
-            + [r["score"]["z"].get(i, "") for i in ids]
-            + [r["score"]["verdicts"].get(i, "") for i in ids]
+            + [r.score["z"].get(i, "") for i in ids]
+            + [r.score["verdicts"].get(i, "") for i in ids]
         )
     return buf.getvalue()
 
 
-def describe_reading(cfg: dict, r: dict) -> str:
-    c, a = r["cell"], r["analysis"]
+def describe_reading(cfg: dict, r: Screened | Refined) -> str:
+    c, a = r.cell, r.analysis
     end = "any exit" if a["merged_exits"] == 0 else f"minimum exit {a['min_exit_s']:g} s"
     return (
         f"dt {c['dt_s']:g} s ({cfg['model']['v_r_mm_s'] * c['dt_s'] / cfg['model']['l_r_mm']:.2g} l_r/v_r), "
@@ -371,13 +367,13 @@ def _search_lines(cfg: dict, per: dict, calib: list[dict], timing) -> list[str]:
     ]
     pe = f"{rc['runs']['Pe_main']:g}"
     for k, rows in per.items():
-        rel = sorted(r["rel_se_main"] for r in rows)
+        rel = sorted(r.rel_se_main for r in rows)
         over = sum(x > sc["max_rel_se"] for x in rel)
-        up = [r for r in rows if r.get("topup_lanes")]
+        up = [r for r in rows if r.topup_lanes]
         top = (
-            f"{len(up)} readings of {len({r['cell_name'] for r in up})} cells were above it "
+            f"{len(up)} readings of {len({r.cell_name for r in up})} cells were above it "
             f"after the first {sc['lanes']} rods "
-            f"and were evaluated again with {_span(r['topup_lanes'] for r in up)} more rods at Pe {pe} "
+            f"and were evaluated again with {_span(r.topup_lanes for r in up)} more rods at Pe {pe} "
             "(fresh streams); "
             if up
             else "no reading was above it after the first stage; "
@@ -393,10 +389,10 @@ def _search_lines(cfg: dict, per: dict, calib: list[dict], timing) -> list[str]:
     return lines
 
 
-def _calibration_lines(cfg: dict, screened: list[dict], per: dict) -> tuple[list[str], dict | None]:
+def _calibration_lines(cfg: dict, screened: list[Screened], per: dict) -> tuple[list[str], Screened | None]:
     """Which readings calibrate: counts, groups, every value of every choice, the best reading."""
     thr = cfg["readings"]["calibrated_score"]
-    cal = {k: [r for r in rows if r["calibration"] <= thr] for k, rows in per.items()}
+    cal = {k: [r for r in rows if r.calibration <= thr] for k, rows in per.items()}
     keys = {k: {readings.reading_key(r) for r in v} for k, v in cal.items()}
     both = set.intersection(*keys.values()) if keys else set()
     counts = ", ".join(f"Screening {k + 1}: {len(v)} of {len(per[k])} readings calibrate" for k, v in cal.items())
@@ -432,21 +428,21 @@ def _calibration_lines(cfg: dict, screened: list[dict], per: dict) -> tuple[list
               "| choice | value | statement |", "|---|---|---|"]
     for s in value_statements(cfg, screened):
         lines.append(f"| {s['dimension']} | {s['value']} | {s['statement']} |")
-    best = min(per.get(0, []), key=lambda r: (r["calibration"], readings.reading_key(r)), default=None)
+    best = min(per.get(0, []), key=lambda r: (r.calibration, readings.reading_key(r)), default=None)
     lines += ["", "### The best reading by calibration (pre-registered: lowest calibration sum of z^2 in screening 1)",
               ""]
     if best is not None:
         key = readings.reading_key(best)
         others = {k: next((r for r in rows if readings.reading_key(r) == key), None) for k, rows in per.items() if k}
         again = "; ".join(
-            f"screening {k + 1}: {o['calibration']:.3g}"
-            + (" (calibrated)" if o["calibration"] <= thr else " (**not calibrated: unstable**)")
+            f"screening {k + 1}: {o.calibration:.3g}"
+            + (" (calibrated)" if o.calibration <= thr else " (**not calibrated: unstable**)")
             for k, o in others.items()
             if o
         )
         lines += [
-            f"{describe_reading(cfg, best)}: calibration sum {best['calibration']:.3g}; "
-            f"<tau>(Pe 13) = {_fmt(best['tau_of_pe'].get('13'))} s, Pe at 37 s = {_fmt(best['pe37'])}; group: "
+            f"{describe_reading(cfg, best)}: calibration sum {best.calibration:.3g}; "
+            f"<tau>(Pe 13) = {_fmt(best.tau_of_pe.get('13'))} s, Pe at 37 s = {_fmt(best.pe37)}; group: "
             f"{group_of(cfg, best)}. Again: {again or 'no other screening'}.",
             "",
             "With this many readings some calibrate by chance: the groups above, stable across screenings, "
@@ -455,15 +451,15 @@ def _calibration_lines(cfg: dict, screened: list[dict], per: dict) -> tuple[list
     return lines, best
 
 
-def _heldout_lines(cfg: dict, refined: list[dict], valid: list[dict]) -> list[str]:
+def _heldout_lines(cfg: dict, refined: list[Refined], valid: list[dict]) -> list[str]:
     """The held-out claims on the refined runs: statistics, groups per claim, Pareto front, what
     nothing reconciles."""
     rc = cfg["readings"]
     lines = ["", "## Held-out claims (refined runs only)", ""]
     if not refined:
         return lines + ["No reading calibrates in any screening: nothing was refined, no held-out claim was evaluated."]
-    met = sum(r["statistics_met"] for r in refined)
-    second = sorted({r["cell_name"] for r in refined if r.get("round", 1) == 2})
+    met = sum(r.statistics_met for r in refined)
+    second = sorted({r.cell_name for r in refined if r.round == 2})
     n_fits = math.prod(len(rc["analysis"][f]) for f in readings.FITS)
     weak = "." if met == len(refined) else (
         " (the others are listed in refined.csv, statistics_met = False: their verdicts on tau_b are weak).")
@@ -501,12 +497,12 @@ def _heldout_lines(cfg: dict, refined: list[dict], valid: list[dict]) -> list[st
         "|---|---|---|---|---|---|",
     ]
     for r in pareto(refined)[:25]:
-        ok = sum(v == "reproduced" for v in r["score"]["verdicts"].values())
+        ok = sum(v == "reproduced" for v in r.score["verdicts"].values())
         lines.append(
-            f"| {describe_reading(cfg, r)} | {r['dl']} | {r['tau_fit']}, {r['psi_fit']} | "
-            f"{r['calibration_score']:.3g} | {r['validation']:.3g} | {ok} of {len(valid)} |"
+            f"| {describe_reading(cfg, r)} | {r.dl} | {r.tau_fit}, {r.psi_fit} | "
+            f"{r.calibration_score:.3g} | {r.validation:.3g} | {ok} of {len(valid)} |"
         )
-    never = [c["id"] for c in valid if not any(r["score"]["verdicts"].get(c["id"]) == "reproduced" for r in refined)]
+    never = [c["id"] for c in valid if not any(r.score["verdicts"].get(c["id"]) == "reproduced" for r in refined)]
     return lines + [
         "",
         "## What nothing reconciles",
@@ -520,8 +516,8 @@ def _heldout_lines(cfg: dict, refined: list[dict], valid: list[dict]) -> list[st
 
 
 def markdown(
-    cfg: dict, screened: list[dict], refined: list[dict], timing: dict | None = None
-) -> tuple[str, dict | None]:
+    cfg: dict, screened: list[Screened], refined: list[Refined], timing: dict | None = None
+) -> tuple[str, Screened | None]:
     """The summary page, and the best reading by calibration (pre-registered: the lowest calibration
     sum of z^2 in screening 1) as a row (None if nothing was screened)."""
     calib, valid = readings.claims(cfg["readings"])
@@ -530,8 +526,3 @@ def markdown(
     lines = _search_lines(cfg, per, calib, timing) + cal_lines + _heldout_lines(cfg, refined, valid)
     return "\n".join(lines) + "\n", best
 
-
-def with_calibration(refined: list[dict]) -> list[dict]:
-    for r in refined:
-        r["calibration_score"] = _cal_score(r)
-    return refined
