@@ -141,3 +141,78 @@ def test_a_run_served_by_another_of_other_statistics_is_announced(capsys):
     out = capsys.readouterr().out
     served = [s for s in subs if not s.startswith("sensitivity")]
     assert f"{len(served)} run(s) a figure asked for are another run" in out and all(s in out for s in served)
+
+
+def _same_plan(a, b) -> bool:
+    """Two plans hold the same roots, runs, analyses, layout and captions."""
+    return (a.roots == b.roots and dict(a.specs) == dict(b.specs) and dict(a.analyses) == dict(b.analyses)
+            and dict(a.simkey) == dict(b.simkey) and dict(a.anakey) == dict(b.anakey) and a.layout == b.layout
+            and dict(a.captions) == dict(b.captions) and a.notices == b.notices and a.cfgs == b.cfgs)
+
+
+def test_a_plan_read_back_is_the_plan_built(plan, tmp_path, monkeypatch):
+    """Issue 53: every parse reads the plan built from the same inputs (replicate.plan_cache) instead of
+    building it again; what it reads is what build gives, with the import graph the rules' inputs follow."""
+    from replicate import plan_cache, provenance
+
+    monkeypatch.chdir(tmp_path)  # the entries live in the working directory's .snakemake/
+    first = plan_cache.load_or_build(RAW, REPO)
+    (entry,) = (tmp_path / plan_cache.FOLDER).glob("*.pickle")
+    again = plan_cache.load_or_build(RAW, REPO)
+    assert again is not first and _same_plan(again, plan) and _same_plan(first, plan)
+    with pytest.raises(TypeError):  # read back read-only, as built
+        again.specs["x"] = {}
+    script = REPO / "workflow" / "scripts" / "measure.py"
+    parsed = provenance.sources(script)
+    provenance._imports.cache_clear()
+    provenance._closure.cache_clear()
+    provenance.know_imports(plan_cache._import_graph(REPO))
+    assert provenance.sources(script) == parsed
+    # a damaged entry is built again and written whole
+    entry.write_bytes(entry.read_bytes()[:1000])
+    assert _same_plan(plan_cache.load_or_build(RAW, REPO), plan)
+    assert _same_plan(plan_cache.load_or_build(RAW, REPO), plan) and entry.stat().st_size > 1000
+    # a refused config is no entry
+    with pytest.raises(checker.ConfigError):
+        plan_cache.load_or_build(merge(RAW, {"model": {"dt_s": -1.0}}), REPO)
+    assert len(list((tmp_path / plan_cache.FOLDER).glob("*.pickle"))) == 1
+
+
+def test_the_plans_key_is_every_input_it_is_made_from(tmp_path, monkeypatch):
+    """The entry's key changes with the config, the command line, config.yaml, a protocol, a schema, the
+    paper's values, a declared scenario's file, a script and the checkpoints' outputs (which the plan reads
+    where they exist); the package's own files enter it as they are (provenance.PACKAGE)."""
+    import shutil
+
+    from replicate import plan_cache
+
+    base = tmp_path / "repo"
+    for part in ("protocols", "workflow/schemas", "workflow/scripts"):
+        shutil.copytree(REPO / part, base / part)
+    for part in ("config.yaml", "workflow/paper_values.yaml"):
+        shutil.copy(REPO / part, base / part)
+    monkeypatch.chdir(tmp_path)
+    keys = [plan_cache.key(RAW, base)]
+
+    def changed(what):
+        keys.append(plan_cache.key(*what) if isinstance(what, tuple) else plan_cache.key(RAW, base))
+        assert keys[-1] != keys[-2], what
+
+    assert plan_cache.key(RAW, base) == keys[0]  # the same inputs, the same key
+    changed((merge(RAW, {"analysis": {"d_c_mm": 2.5}}), base))
+    changed((RAW, base, ["snakemake", "fig5"]))
+    changed((RAW, base, [], [("scenario", "x")]))
+    for rel in ("config.yaml", "protocols/converged.yaml", "workflow/schemas/config.schema.yaml",
+                "workflow/paper_values.yaml", "workflow/scripts/measure.py"):
+        f = base / rel
+        f.write_text(f.read_text() + "\n# edited\n")
+        changed(rel)
+    own = base / "mine.yaml"
+    own.write_text("model: {dt_s: 0.05}\n")
+    keys.append(plan_cache.key(merge(RAW, {"scenarios": {"mine": "mine.yaml"}}), base))
+    own.write_text("model: {dt_s: 0.02}\n")
+    changed((merge(RAW, {"scenarios": {"mine": "mine.yaml"}}), base))
+    ckpt = tmp_path / workflow_plan.CHECKPOINTS[0][0]
+    ckpt.parent.mkdir(parents=True)
+    ckpt.write_text("[]")
+    changed("a checkpoint's output")

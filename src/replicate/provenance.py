@@ -64,11 +64,30 @@ def counters_of(analyses: dict) -> dict:
     return out
 
 
+#: file -> the modules it imports, known without parsing it (replicate.plan_cache: read from an entry whose
+#: key holds the bytes of every such file)
+_KNOWN: dict = {}
+
+
+def know_imports(graph: dict) -> None:
+    """Take ``graph`` (file path -> the package's modules it imports) as known: :func:`sources` then
+    parses none of those files.  Only for a graph made from the files as they are now."""
+    _KNOWN.update({k: frozenset(v) for k, v in graph.items()})
+
+
+def imports_of(path: Path) -> list[str]:
+    """The package's modules the file ``path`` imports (sorted dotted names)."""
+    return sorted(_imports(Path(path).resolve()))
+
+
 @lru_cache(maxsize=None)
 def _imports(path: Path) -> frozenset[str]:
     """Modules of this package that the file ``path`` imports (dotted names under 'replicate')."""
     import ast
 
+    known = _KNOWN.get(str(path.resolve()))
+    if known is not None:
+        return known
     tree = ast.parse(path.read_text())
     inside = path.resolve().is_relative_to(PACKAGE)
     pkg = list(path.resolve().relative_to(PACKAGE.parent).parts[:-1]) if inside else []  # e.g. [replicate, figures]

@@ -8,12 +8,13 @@ from pathlib import Path
 
 from snakemake.logging import logger
 
-from replicate import workflow_plan
+from replicate import plan_cache, workflow_plan
 
 # the command line's --config values are checked in the main process only (a job's parse has its own); every
-# parse types the values inside a --config mapping as a --configfile would (replicate.config)
+# parse types the values inside a --config mapping as a --configfile would (replicate.config); a plan built
+# from exactly these inputs before is read back (replicate.plan_cache)
 try:
-    P = workflow_plan.build(
+    P = plan_cache.load_or_build(
         config,
         workflow.basedir,
         sys.argv if workflow.is_main_process else (),
