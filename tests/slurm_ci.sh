@@ -58,8 +58,13 @@ stop_daemons() { # in the reverse order of their start
         fi
     done
 }
+LOCAL_PID= # the local build running beside a Slurm build (stopped with the daemons)
 cleanup() {
     local rc=$?
+    if [ -n "$LOCAL_PID" ]; then
+        pkill -P "$LOCAL_PID" 2>/dev/null || true
+        kill "$LOCAL_PID" 2>/dev/null || true
+    fi
     stop_daemons
     if [ $rc -ne 0 ]; then
         for f in slurmctld.log slurmd.log munged.log; do
@@ -154,9 +159,22 @@ copy() {
 copy "$W/local"
 copy "$W/slurm"
 
-say "local build of $TARGET (tests/tiny.yaml)"
-(cd "$W/local" && "$PY" -m snakemake --profile profiles/local "$TARGET" --configfile tests/tiny.yaml --quiet >"$W/local.log" 2>&1) ||
-    { tail -30 "$W/local.log"; exit 1; }
+# Each local build runs beside its Slurm build (issue 53): the Slurm build mostly waits for the executor's next
+# status check (1 s after a submission, then 10 s longer after each check that finds no job finished), so the
+# two in turn took the local build's time (~45 s) on top of the Slurm build's.  They share no file.
+local_build() { # log, snakemake arguments...: in the background, its PID in LOCAL_PID
+    local log=$1
+    shift
+    (cd "$W/local" && "$PY" -m snakemake --profile profiles/local "$@" --configfile tests/tiny.yaml --quiet >"$log" 2>&1) &
+    LOCAL_PID=$!
+}
+local_done() { # log: wait for the local build, its log's tail where it failed
+    wait "$LOCAL_PID" || { tail -30 "$1"; LOCAL_PID=; exit 1; }
+    LOCAL_PID=
+}
+
+say "local build of $TARGET (tests/tiny.yaml), beside the Slurm build"
+local_build "$W/local.log" "$TARGET"
 
 # --slurm-status-command squeue: without accounting sacct fails on every call and the plugin
 # would wait for ever; --slurm-no-account: no account to guess; first status check after 1 s
@@ -170,6 +188,7 @@ TS=$(date +%s)
     exit 1
 }
 SLURM_S=$(($(date +%s) - TS))
+local_done "$W/local.log"
 grep -q "sbatch\|Job .* has been submitted with SLURM jobid\|SLURM jobid" "$W/slurm.log" ||
     { echo "slurm: the log shows no submission to Slurm" >&2; tail -40 "$W/slurm.log"; exit 1; }
 say "built under Slurm in $SLURM_S s ($(grep -c "SLURM jobid" "$W/slurm.log" || true) Slurm jobs)"
@@ -188,8 +207,7 @@ EOF
 # shards of the build above, its outputs under results/scenarios/<name>/, its metrics a local build's
 SCEN=bodylength_exit
 say "local and Slurm builds of $TARGET of scenario $SCEN"
-(cd "$W/local" && "$PY" -m snakemake --profile profiles/local "$TARGET" --configfile tests/tiny.yaml --config scenario=$SCEN --quiet \
-    >"$W/local_scen.log" 2>&1) || { tail -30 "$W/local_scen.log"; exit 1; }
+local_build "$W/local_scen.log" "$TARGET" --config scenario=$SCEN
 TS=$(date +%s)
 (cd "$W/slurm" && "$PY" -m snakemake --profile profiles/slurm "$TARGET" --configfile tests/tiny.yaml --config scenario=$SCEN "${SLURM_FLAGS[@]}" \
     >"$W/slurm_scen.log" 2>&1) || {
@@ -202,6 +220,7 @@ if grep -q "rule simulate" "$W/slurm_scen.log"; then
     echo "slurm: the scenario (analysis choices only) simulated again instead of reusing the cached shards" >&2
     exit 1
 fi
+local_done "$W/local_scen.log"
 "$PY" - "$W/local/results/scenarios/$SCEN/metrics/$TARGET.json" "$W/slurm/results/scenarios/$SCEN/metrics/$TARGET.json" <<'EOF'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
