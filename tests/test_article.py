@@ -82,7 +82,7 @@ def test_every_number_comes_from_the_results_and_follows_them(tmp_path):
 
 
 def _record(fresh: bool) -> dict:
-    from replicate.readings import record
+    from replicate.records import record
 
     m = {"value": 38.5, "ci_low": 36.0, "ci_high": 41.0, "se": 1.2, "n": 900}
     fam = "coarse step, every-frame sampling, any exit"
@@ -108,7 +108,7 @@ def _record(fresh: bool) -> dict:
 
 
 def test_the_article_reads_a_fresh_readings_record_and_refuses_a_stale_one(tmp_path, monkeypatch):
-    from replicate.readings import record
+    from replicate.records import record
 
     root = _results(tmp_path, 9.683)
     path = tmp_path / "record.json"
@@ -140,7 +140,7 @@ def test_no_claims_text_is_lost_between_the_markdown_and_the_html():
 def test_the_article_states_the_family_scenarios_and_how_far_the_record_was_checked(tmp_path, monkeypatch):
     """Issue 37, item 3: the family scenarios' whole-build verdicts, the held-out claims none reproduces,
     and, for a record made fresh by a check, what that check reran."""
-    from replicate.readings import record
+    from replicate.records import record
 
     root = _results(tmp_path, 9.683)
     path = tmp_path / "record.json"

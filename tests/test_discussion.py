@@ -198,7 +198,7 @@ def test_every_count_the_article_and_index_print_goes_through_the_scorecards_twi
     from conftest import ROOT, build_in_checkout
 
     from replicate import article, checker, figures, scorecard
-    from replicate.readings import record
+    from replicate.records import record
 
     r = build_in_checkout("results/reports/article.pdf")
     assert r.returncode == 0, r.stderr[-3000:]

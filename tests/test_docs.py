@@ -118,4 +118,4 @@ def test_every_documented_command_answers_help_and_refuses_an_unknown_flag(modul
 
 
 def test_the_docs_name_commands():
-    assert {"replicate.checker", "replicate.readings.verify", "replicate.dev.bench"} <= set(_documented_commands())
+    assert {"replicate.checker", "replicate.records.verify", "replicate.dev.bench"} <= set(_documented_commands())

@@ -78,7 +78,7 @@ def test_the_package_import_graph_has_no_cycle():
 
 
 #: the package's subpackages: each one node of the package-level graph (the modules at the top, one node each)
-SUBPACKAGES = ("readings", "figures", "drawings", "dynamics", "fits", "shapes", "dev")
+SUBPACKAGES = ("readings", "records", "figures", "drawings", "dynamics", "fits", "shapes", "dev")
 
 
 def _package_graph(graph):
@@ -102,6 +102,16 @@ def test_the_package_level_graph_has_no_cycle():
     assert cycle is None, " -> ".join(cycle)
     assert _package_graph({"replicate.a": {"replicate.readings.x"}, "replicate.readings.x": {"replicate.a"}}) == {
         "replicate.a": {"replicate.readings"}, "replicate.readings": {"replicate.a"}}  # (the check can fail)
+
+
+def test_the_search_imports_nothing_of_the_record_that_checks_it():
+    """Issue 50, item 4: replicate.readings is the search; its committed record's modules and command-line
+    tools are replicate.records, which reads the search, never the other way."""
+    g = _package_graph(_graph())
+    assert "replicate.readings" in g["replicate.records"]
+    assert "replicate.records" not in g["replicate.readings"], g["replicate.readings"]
+    tools = {p.stem for p in (PACKAGE / "readings").glob("*.py")}
+    assert not tools & {"record", "verify", "families", "sealing", "fingerprints"}, tools
 
 
 def test_the_cycle_finder_finds_a_cycle():
@@ -140,7 +150,7 @@ def test_config_imports_nothing_above_the_ground_floor():
     assert g["replicate.config"] <= floor, g["replicate.config"]
     assert {"replicate.config", "replicate.figures", "replicate.plan"} <= g["replicate.checker"]
     below = {m for m, deps in g.items() if "replicate.checker" in deps}
-    assert below <= {"replicate.readings.families", "replicate.readings.record", "replicate.readings.verify",
+    assert below <= {"replicate.records.families", "replicate.records.record", "replicate.records.verify",
                      "replicate.dev.convergence", "replicate.dev.dt_scan", "replicate.workflow_plan"}, below
 
 

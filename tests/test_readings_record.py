@@ -1,4 +1,4 @@
-"""The readings search's committed record (replicate.readings.record, issue 37): fresh against this
+"""The readings search's committed record (replicate.records.record, issue 37): fresh against this
 checkout, refused once stale, and its realisation and representative rules on rows made by hand."""
 
 import copy
@@ -10,8 +10,8 @@ import pytest
 import yaml
 
 from replicate import checker, provenance, scorecard
-from replicate.readings import families, record, sealing, verify
 from replicate.readings.rows import Screened
+from replicate.records import families, record, sealing, verify
 
 CFG = checker.load(yaml.safe_load((record.REPO / "config.yaml").read_text()))
 
@@ -20,7 +20,7 @@ def test_the_committed_record_holds_for_this_checkout():
     """Fails when the readings configuration or the search's code changed since the record was made and
     neither a committed verified entry nor this build's own check (rule record_check, which `snakemake
     all_figures` runs: it reruns part of the search, ~6 min on 2 cores) shows the numbers unmoved.  Where the
-    check found them moved: `snakemake --cores 2 readings && python -m replicate.readings.record --commit`."""
+    check found them moved: `snakemake --cores 2 readings && python -m replicate.records.record --commit`."""
     rec = record.load()
     assert rec is not None, f"no record at {record.COMMITTED}"
     why = record.stale_reasons(rec, CFG)
@@ -189,8 +189,8 @@ def test_a_damaged_record_is_refused(missing):
 
 def test_family_protocols_are_the_records_representatives():
     """Every family with a representative in the committed record has its scenario declared in
-    config.yaml, and the protocol file is what replicate.readings.families makes of it (regenerate:
-    python -m replicate.readings.families --write)."""
+    config.yaml, and the protocol file is what replicate.records.families makes of it (regenerate:
+    python -m replicate.records.families --write)."""
     rec = record.load()
     want = families.expected(CFG, rec)
     assert want, "the record has no family with a representative"
@@ -217,7 +217,7 @@ def test_family_protocol_frames_are_whole_steps():
 
 def test_the_record_holds_every_family_scenarios_scorecard():
     fam = record.load().get("family_scenarios")
-    assert fam, "no family scenarios in the record: python -m replicate.readings.families --build ..."
+    assert fam, "no family scenarios in the record: python -m replicate.records.families --build ..."
     assert sorted(fam["scenarios"]) == sorted(families.declared(CFG))
     for name, s in fam["scenarios"].items():
         assert s["claims"] and s["metrics_digest"], name
@@ -298,7 +298,7 @@ def test_a_record_edited_by_hand_or_damaged_is_refused_by_name(tmp_path):
 
 
 def test_the_check_sees_a_changed_output(tmp_path):
-    """replicate.readings.verify.compare: identical reruns pass, one changed byte or number does not."""
+    """replicate.records.verify.compare: identical reruns pass, one changed byte or number does not."""
     res = tmp_path / "results"
     (res / "readings" / "screen").mkdir(parents=True)
     (res / "readings" / "screen" / "s0-dt4.json").write_text("[1.0]\n")
@@ -380,7 +380,7 @@ def test_the_family_fingerprint_leaves_out_only_code_that_writes_no_number():
                  "workflow/rules/report.smk", "workflow/paper_values.yaml"):
         assert kept in rel, kept
     for left in ("src/replicate/article.py", "src/replicate/typeset.py", "src/replicate/drawings/fig9.py",
-                 "src/replicate/dev/bench.py", "src/replicate/readings/verify.py", "workflow/scripts/plot.py",
+                 "src/replicate/dev/bench.py", "src/replicate/records/verify.py", "workflow/scripts/plot.py",
                  "workflow/scripts/article.py", "workflow/scripts/record_check.py"):
         assert left not in rel, left
     for f in files:

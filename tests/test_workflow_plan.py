@@ -199,6 +199,9 @@ def test_the_plans_key_is_every_input_it_is_made_from(tmp_path, monkeypatch):
         assert keys[-1] != keys[-2], what
 
     assert plan_cache.key(RAW, base) == keys[0]  # the same inputs, the same key
+    # keys of mixed types (a chamber named 40, which the checker refuses by name) are read, and told apart
+    mixed, text = {"chambers": {40: {}, "a": {}}}, {"chambers": {"40": {}, "a": {}}}
+    assert plan_cache.key(mixed, base) != plan_cache.key(text, base)
     changed((merge(RAW, {"analysis": {"d_c_mm": 2.5}}), base))
     changed((RAW, base, ["snakemake", "fig5"]))
     changed((RAW, base, [], [("scenario", "x")]))

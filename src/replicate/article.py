@@ -6,7 +6,7 @@ HTML (python-markdown, tables extension).  Jinja2 rather than a notebook: the ar
 numbers slotted in, a template keeps the prose readable as prose, and a test can read the template
 and refuse any numeric literal typed into it (``tests/test_article.py``).  The context (:func:`context`)
 holds only what the build wrote: the scorecard's rows, every target's metrics, the config, the
-discussion's tables (replicate.discussion), the readings search's record (replicate.readings.record),
+discussion's tables (replicate.discussion), the readings search's record (replicate.records.record),
 the cost, machine and versions (replicate.rescience), and provenance.  The same Markdown is typeset as
 a PDF (replicate.typeset).
 """
@@ -22,7 +22,8 @@ from pathlib import Path
 
 from . import discussion as disc
 from . import figures, paper, provenance, rescience, scorecard, sensitivity
-from .readings import record, summary
+from .readings import summary
+from .records import record
 
 TEMPLATE = provenance.PACKAGE.parents[1] / "workflow" / "article" / "article.md.j2"
 #: the questions for the authors, a page of its own built with the article (issue 49)
@@ -99,7 +100,7 @@ def _float(x):
 
 def discussion(root: Path, cfg: dict, metrics: dict, claims: dict, with_readings: bool) -> dict:
     """The discussion of the discrepancy (replicate.discussion), the readings search's record
-    (replicate.readings.record: live where built and fresh, else the committed one) and what a
+    (replicate.records.record: live where built and fresh, else the committed one) and what a
     ReScience replication states (replicate.rescience)."""
 
     sens_file = root / "metrics" / "sensitivity.json"

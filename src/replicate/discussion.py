@@ -12,7 +12,7 @@ Four parts, each a table the article prints:
   claim exceeds that claim's tolerance (the sensitivity study's effect against the scorecard's
   tolerance, and significant: |z| >= replicate.sensitivity.Z_SIGNIFICANT).
 
-The readings search's part is read from its record (:mod:`replicate.readings.record`).
+The readings search's part is read from its record (:mod:`replicate.records.record`).
 """
 from __future__ import annotations
 

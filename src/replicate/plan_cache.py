@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import copyreg
 import hashlib
-import json
 import os
 import pickle
 import sys
@@ -51,9 +50,11 @@ def key(config: dict, basedir, argv=(), config_args=()) -> str:
     """The digest of every input of the plan (the module's docstring lists them)."""
     base = Path(basedir).resolve()
     h = hashlib.sha256()
-    head = {"format": FORMAT, "python": sys.version, "base": str(base), "package": str(provenance.PACKAGE),
-            "config": config, "argv": list(argv), "config_args": [list(map(str, a)) for a in config_args]}
-    h.update(json.dumps(head, sort_keys=True, default=repr).encode())
+    # repr, not JSON: a config may hold keys of mixed types (a chamber named 40 beside one named "square40",
+    # which the checker refuses by name), and repr tells 1, 1.0, True and "1" apart; the same content in
+    # another order is another key (an entry built again, never a wrong one)
+    head = (FORMAT, sys.version, str(base), str(provenance.PACKAGE), config, list(argv), list(config_args))
+    h.update(repr(head).encode())
     for p in _files(base, config):
         h.update(str(p).encode() + b"\0")
         h.update(p.read_bytes() if p.is_file() else b"<missing>")
@@ -100,7 +101,10 @@ def load_or_build(config: dict, basedir, argv=(), config_args=()) -> workflow_pl
     entry also holds the import graph of the package's files, which replicate.provenance then reads
     instead of parsing every file again."""
     base = Path(basedir).resolve()
-    path = FOLDER / f"{key(config, base, argv, config_args)}.pickle"
+    try:
+        path = FOLDER / f"{key(config, base, argv, config_args)}.pickle"
+    except Exception:  # inputs the key cannot read (a file the config names that cannot be read): no entry
+        return workflow_plan.build(config, base, argv, config_args)
     try:
         with open(path, "rb") as fh:
             plan, graph = pickle.load(fh)

@@ -26,7 +26,7 @@ from typing import Mapping
 from . import batching, checker, coarse_step, figures, provenance, readings, scenarios, simio
 from . import config as rconfig
 from .base import ConfigError, config_arg_errors, merge, read_yaml
-from .readings import record as rrecord
+from .records import record as rrecord
 
 __all__ = ["ConfigError", "WorkflowPlan", "build", "caches", "checkpoint_specs", "rule_orders"]
 

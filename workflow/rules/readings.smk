@@ -198,7 +198,7 @@ rule coarse_step:
 
 
 rule record_check:
-    """The build's own check of the committed readings record (replicate.readings.verify.check; issue 50): where
+    """The build's own check of the committed readings record (replicate.records.verify.check; issue 50): where
     it is stale only because the code or config.yaml changed, rerun part of the search (~6 min on 2 cores) and,
     where identical, let the article take it for this checkout, with nothing to commit.  An input of the
     article; quick where the record is fresh, the configuration is not config.yaml's or the tree is dirty."""

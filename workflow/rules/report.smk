@@ -100,7 +100,7 @@ rule article:
         config=str(P.base / "config.yaml"),  # the choices' reasons are its comments (replicate.rescience)
         records=lambda w: [f for f in P.readings_records if w.root == P.default_root and os.path.exists(f)],
         # the build's own check of the committed record (rule record_check): what lets the article take it
-        # after a change that kept its numbers, with no hand step (replicate.readings.record.choose)
+        # after a change that kept its numbers, with no hand step (replicate.records.record.choose)
         record_check=lambda w: ["results/readings/record_check.json"] if w.root == P.default_root else [],
         src=P.sources("article.py"),
     output:
@@ -116,7 +116,7 @@ rule article:
         root=P.root_re,
     params:
         root=lambda w: w.root,
-        # the whole config: the record's family part is fingerprinted by all of it (replicate.readings.record)
+        # the whole config: the record's family part is fingerprinted by all of it (replicate.records.record)
         cfg=lambda w: P.cfgs[w.root],
         targets=P.figure_targets,
         with_readings=lambda w: w.root == P.default_root,

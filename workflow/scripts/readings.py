@@ -10,7 +10,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
 from replicate import figures, plotting, provenance, readings, simio  # noqa: E402
-from replicate.readings import record, rows, summary  # noqa: E402
+from replicate.readings import rows, summary  # noqa: E402
+from replicate.records import record  # noqa: E402
 
 plt.style.use(os.path.join(os.path.dirname(__file__), "matplotlibrc"))
 cfg = snakemake.params.cfg

@@ -1,8 +1,8 @@
-"""Thin adapter: the build's own check of the committed readings record (replicate.readings.verify.check)."""
+"""Thin adapter: the build's own check of the committed readings record (replicate.records.verify.check)."""
 import os
 import sys
 
-from replicate.readings import verify
+from replicate.records import verify
 
 with open(snakemake.log[0], "w") as log:  # the reruns' own snakemake writes here too (its file descriptors)
     sys.stdout.flush()

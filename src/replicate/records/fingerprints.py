@@ -1,4 +1,4 @@
-"""What the readings record's numbers depend on, as files (replicate.readings.record's fingerprints; issue 50).
+"""What the readings record's numbers depend on, as files (replicate.records.record's fingerprints; issue 50).
 
 The record's family part is fingerprinted by the whole configuration and by :func:`build_files`: the workflow's
 rules, schemas and protocols whole, the Snakefile and the paper's values, and of the code what makes or feeds the
@@ -25,7 +25,7 @@ SCRIPTS = (
     "readings.py",
     "coarse_step.py",
 )
-#: what a whole build of a scenario reads that its numbers depend on (replicate.readings.families): the
+#: what a whole build of a scenario reads that its numbers depend on (replicate.records.families): the
 #: workflow's rules, schemas and protocols whole, and of the code (:func:`number_code`) what makes or feeds
 #: the numbers the record compares; with the whole configuration (build_config_hash)
 BUILD_TREES = ("workflow/rules", "workflow/schemas", "protocols")
@@ -99,7 +99,7 @@ def build_files(repo: Path | None = None) -> list[Path]:
 
 def uncommitted(repo: Path | None = None) -> list[str]:
     """The fingerprinted paths (the build's trees and files, config.yaml) with changes git has not committed:
-    what a rerun at HEAD would not see (replicate.readings.verify.check).  Empty outside git too."""
+    what a rerun at HEAD would not see (replicate.records.verify.check).  Empty outside git too."""
     import subprocess
 
     repo = REPO if repo is None else repo

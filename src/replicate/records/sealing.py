@@ -1,6 +1,6 @@
 """The readings record as a file (issue 51): sealed when written, refused by name when read damaged or edited.
 
-Every writer (replicate.readings.record, replicate.readings.verify, the ``readings`` rule) seals the record
+Every writer (replicate.records.record, replicate.records.verify, the ``readings`` rule) seals the record
 (:func:`seal`: ``seal.digest``, the SHA-256 of its canonical JSON without the seal; format 2), and
 :func:`load` refuses, naming the file, a record that is not UTF-8, empty, cut short or not JSON, not a JSON
 object, with a duplicate key or a non-finite number, or whose content does not match its seal.
@@ -29,11 +29,11 @@ def content_digest(record: dict) -> str:
 
 def seal(record: dict) -> dict:
     """The record sealed (in place): ``format`` this code's, ``seal`` the digest of the rest.  Only this
-    module's writers and replicate.readings.verify call it; a record edited by hand no longer matches its seal,
+    module's writers and replicate.records.verify call it; a record edited by hand no longer matches its seal,
     and :func:`load` refuses it."""
     record["format"] = FORMAT
     record["seal"] = {"digest": content_digest(record),
-                      "by": "replicate.readings.record or replicate.readings.verify; an edit by hand breaks it"}
+                      "by": "replicate.records.record or replicate.records.verify; an edit by hand breaks it"}
     return record
 
 
@@ -91,6 +91,6 @@ def load(path: Path | str, sealed: bool = True) -> dict | None:
         if got != content_digest(rec):
             raise RecordError(
                 f"{path}: its content does not match its seal ({'no seal' if got is None else 'seal ' + got[:12]}, "
-                f"content {content_digest(rec)[:12]}): edited outside replicate.readings.record and verify; "
+                f"content {content_digest(rec)[:12]}): edited outside replicate.records.record and verify; "
                 "restore it (git checkout) or refresh it by their commands")
     return rec

@@ -1,7 +1,7 @@
 """Check that a change left the readings record's numbers where they were, without rerunning the
 whole search (three hours on two cores), and say so in the record.
 
-``python -m replicate.readings.verify`` (on a committed checkout) makes a clean git worktree at HEAD
+``python -m replicate.records.verify`` (on a committed checkout) makes a clean git worktree at HEAD
 in a temporary folder and reruns there, from nothing (no shared cache), a fixed part of what the
 record holds:
 
@@ -17,7 +17,7 @@ is also rebuilt from them by this checkout's code and compared with the committe
 record without screen digests, they are added from those files.
 
 Only where everything rerun is identical does it append to the record's ``verified`` list an entry
-with this checkout's fingerprints (replicate.readings.record.fingerprints), the commit, the date and
+with this checkout's fingerprints (replicate.records.record.fingerprints), the commit, the date and
 what was rerun; stale_reasons then accepts the record for this checkout.  Anything else exits 1 with
 the differences: the change moved the numbers, and the record must be refreshed in full.  What was
 not rerun (the other screening jobs and family scenarios) is not checked: the entry lists what was.
@@ -140,7 +140,7 @@ def rerun_and_compare(repo: Path, rec: dict, cores: int, keep: bool = False) -> 
 
 
 #: what the build's own check (rule record_check) found: ``identical`` is the only status that makes the
-#: committed record fresh for the checkout it checked (replicate.readings.record.choose)
+#: committed record fresh for the checkout it checked (replicate.records.record.choose)
 CHECK_STATUSES = ("not needed", "identical", "differs", "not checked")
 
 
@@ -150,7 +150,7 @@ def check(cfg: dict, out: Path | str, cores: int = 2) -> dict:
     config.yaml changed, rerun what :func:`main` reruns and, where identical, write ``out`` (sealed) holding the
     verified entry :func:`main` would commit, marked ``automatic``; the article and
     tests/test_readings_record.py then take the committed record for this checkout
-    (replicate.readings.record.choose), nothing is committed.  Not checked, quickly: a build under another
+    (replicate.records.record.choose), nothing is committed.  Not checked, quickly: a build under another
     configuration than config.yaml's (the record holds config.yaml's numbers), uncommitted changes (the rerun
     is of the commit), or no readable record.  ``out`` always names its status and why."""
     repo = record.REPO
@@ -186,8 +186,8 @@ def check(cfg: dict, out: Path | str, cores: int = 2) -> dict:
     if record.fingerprints(cfg) != before or _head() != _head(commit):
         return done("not checked", f"the checkout changed while the check reran {commit[:7]}: build again")
     if problems:
-        return done("differs", "the change moved the record's numbers: refresh it in full ("
-                               f"{rec['provenance']['refresh']})", problems)
+        return done("differs", f"the change moved the record's numbers: refresh it in full ({record.REFRESH})",
+                    problems)
     entry = record.verified_entry(rec, cfg, commit,
                                   datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                                   {"screen": list(GROUPS), "coarse_step": True, "family_scenarios": [FAMILY]},
@@ -244,8 +244,8 @@ def main(argv=None) -> int:
         print(f"not verified: the checkout changed while the check reran {commit[:7]}; run it again", file=sys.stderr)
         return 1
     if problems:
-        print("not verified: the change moved the record's numbers (refresh it in full: "
-              f"{rec['provenance']['refresh']}):\n  " + "\n  ".join(problems), file=sys.stderr)
+        print(f"not verified: the change moved the record's numbers (refresh it in full: {record.REFRESH}):\n  "
+              + "\n  ".join(problems), file=sys.stderr)
         return 1
     entry = record.verified_entry(rec, cfg, commit,
                                   datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),

@@ -6,7 +6,7 @@ reads its conclusions from the live results where they are built and fresh, else
 The record plays the part a data archive plays for a published workflow: one generated file,
 committed on purpose, refreshed by one command::
 
-    snakemake --cores 2 readings && python -m replicate.readings.record --commit
+    snakemake --cores 2 readings && python -m replicate.records.record --commit
 
 It can not go stale silently.  It stores two fingerprints, and :func:`stale_reasons` recomputes both
 from the checkout: ``config_hash``, the digest of the configuration the search's jobs receive
@@ -16,9 +16,9 @@ the rules list as inputs).  Any change to either makes the article refuse the re
 and ``tests/test_readings_record.py`` fail, until the search is run again and the record refreshed.
 
 Two more parts, each with its own fingerprints.  ``family_scenarios`` (:func:`family_part`): the
-scorecard of each family's scenario built whole (replicate.readings.families), fingerprinted by the
+scorecard of each family's scenario built whole (replicate.records.families), fingerprinted by the
 whole configuration and every file a whole build reads (:func:`build_files`).  ``verified``
-(replicate.readings.verify): a change of code or configuration that does not move the numbers need
+(replicate.records.verify): a change of code or configuration that does not move the numbers need
 not rerun the three-hour search; the check reruns a fixed part of it (screening jobs, the coarse-step
 scan, one family scenario) in a clean worktree at the new commit and, where every rerun output is
 bit-identical to the record's digests, adds an entry binding the new fingerprints to the record.
@@ -48,8 +48,10 @@ from pathlib import Path
 import yaml
 
 from .. import checker, provenance, readings
+from ..readings import summary
+from ..readings.rows import Refined, Screened, load_rows
 from . import families as family_scenarios
-from . import sealing, summary
+from . import sealing
 from .fingerprints import (  # noqa: F401 (the record's API: the rules and tests read them here)
     BUILD_FILES,
     BUILD_SUFFIXES,
@@ -61,8 +63,13 @@ from .fingerprints import (  # noqa: F401 (the record's API: the rules and tests
     number_code,
     uncommitted,
 )
-from .rows import Refined, Screened, load_rows
 from .sealing import FORMAT, RecordError, content_digest, seal  # noqa: F401 (the record's API)
+
+#: the commands that refresh the record in full, and its family part (a record keeps the one it was made by:
+#: the committed record's name replicate.readings.*, where these tools lived before issue 50 moved them)
+REFRESH = "snakemake --cores 2 readings && python -m replicate.records.record --commit"
+FAMILIES_REFRESH = ("python -m replicate.records.families --build --cores 2 && "
+                    "python -m replicate.records.record --families --commit")
 
 #: the configuration the search's jobs receive (replicate.workflow_plan: WorkflowPlan.readings_cfg) and the coarse-step
 #: scan's (replicate.coarse_step, whose numbers the record holds too); the record's config_hash is their digest
@@ -71,7 +78,7 @@ REPO = provenance.PACKAGE.parents[1]
 COMMITTED = REPO / "workflow" / "records" / "readings.json"
 LIVE = "readings/record.json"  # under a results root
 #: the build's own check of the committed record, under a results root (rule record_check,
-#: replicate.readings.verify.check; issue 50)
+#: replicate.records.verify.check; issue 50)
 CHECK = "readings/record_check.json"
 
 
@@ -213,7 +220,7 @@ def build(cfg: dict, screened: list[Screened], refined: list[Refined]) -> dict:
     _, best = summary.markdown(cfg, screened, refined)
     return {
         "format": FORMAT,
-        "what": "the readings search's numbers the article uses (replicate.readings.record)",
+        "what": "the readings search's numbers the article uses (replicate.records.record)",
         "stages": ["screening", "refinement"],
         "provenance": {
             "commit": provenance.git_commit(),
@@ -221,7 +228,7 @@ def build(cfg: dict, screened: list[Screened], refined: list[Refined]) -> dict:
             "config_hash": config_hash(cfg),
             "sources_hash": sources_hash(),
             "sources": [str(f.relative_to(REPO)) for f in source_files()],
-            "refresh": "snakemake --cores 2 readings && python -m replicate.readings.record --commit",
+            "refresh": REFRESH,
         },
         "search": {
             "cells": len(readings.cells(cfg)),
@@ -283,7 +290,7 @@ def realisation_markdown(rec: dict) -> str:
 def compared(record: dict, reran: dict) -> dict:
     """What a check that reran ``reran`` (screen groups, the coarse-step scan, family scenarios) found equal to
     the record, as the record holds it: the rerun screens' digests, the coarse-step part's and each family
-    scenario's metrics digests.  A verified entry carries it (replicate.readings.verify), and is honoured only
+    scenario's metrics digests.  A verified entry carries it (replicate.records.verify), and is honoured only
     while the record still holds the same (:func:`_bound`)."""
     fam = (record.get("family_scenarios") or {}).get("scenarios", {})
     out = {"screen": {g: (record.get("screen_digests") or {}).get(g) for g in reran.get("screen", [])},
@@ -293,7 +300,7 @@ def compared(record: dict, reran: dict) -> dict:
 
 
 def verified_entry(record: dict, cfg: dict, commit: str, date: str, reran: dict, rebuilt: bool) -> dict:
-    """A verified entry (written by replicate.readings.verify only, after its reruns matched)."""
+    """A verified entry (written by replicate.records.verify only, after its reruns matched)."""
     return dict(fingerprints(cfg), commit=commit, date=date, reran=reran, record_rebuilt=rebuilt,
                 compared=compared(record, reran))
 
@@ -383,14 +390,13 @@ def family_part(cfg: dict, results: Path, repo: Path | None = None) -> dict:
     return {"provenance": {"commit": commit,
                            "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                            "config_hash": build_config_hash(cfg), "sources_hash": build_sources_hash(repo),
-                           "refresh": "python -m replicate.readings.families --build --cores 2 && "
-                                      "python -m replicate.readings.record --families --commit"},
+                           "refresh": FAMILIES_REFRESH},
             "scenarios": out}
 
 
 def load(path: Path | str | None = None, sealed: bool = True) -> dict | None:
     """The record at ``path`` (default the committed one), refused by name where damaged or edited by hand
-    (replicate.readings.sealing.load)."""
+    (replicate.records.sealing.load)."""
     return sealing.load(COMMITTED if path is None else path, sealed)
 
 
@@ -532,7 +538,7 @@ def _main(argv=None) -> int:
 def _coarse_step_main(cfg: dict, args) -> int:
     """The record's coarse-step part from a scan built at this checkout's commit, its tree clean (the
     scan runs its own simulations: no screening file enters it).  The rest of the record is untouched;
-    python -m replicate.readings.verify then reruns the scan and the screening jobs it checks."""
+    python -m replicate.records.verify then reruns the scan and the screening jobs it checks."""
     scan = json.loads((Path(args.results) / "readings" / "coarse_step.json").read_text())
     if scan["git_commit"] != provenance.git_commit() or scan["git_commit"].endswith("-dirty"):
         print(f"refused: the scan was built at {scan['git_commit']}, this checkout is {provenance.git_commit()} "
@@ -565,7 +571,7 @@ def _families_main(cfg: dict, args) -> int:
     print(f"wrote {COMMITTED.relative_to(REPO)}: family scenarios from {path}")
     why = stale_reasons(rec, cfg)
     if why:
-        print("the record is not fresh for this checkout: " + "; ".join(why) + " (python -m replicate.readings.verify)")
+        print("the record is not fresh for this checkout: " + "; ".join(why) + " (python -m replicate.records.verify)")
     return 0
 
 

@@ -2,7 +2,7 @@
 a protocol that builds every figure, so that its scorecard column is a whole build and not the
 search's small runs.
 
-The representative is chosen by :func:`replicate.readings.record.representative`, a rule fixed
+The representative is chosen by :func:`replicate.records.record.representative`, a rule fixed
 before looking at the results: among the family's readings calibrated in *every* screening, the one
 whose worst calibration sum of z^2 over the screenings is lowest (ties broken by the reading key).
 A family with no reading calibrated in every screening has no scenario.
@@ -19,11 +19,11 @@ config.yaml length.  Nothing else of config.yaml changes: the D_l
 runs keep its length bounds and D_t rule (the screening has no D_l run).
 
 The protocol files are ``protocols/families/<name>.yaml``, written from the committed record by
-``python -m replicate.readings.families --write`` and declared under ``scenarios:`` in config.yaml;
+``python -m replicate.records.families --write`` and declared under ``scenarios:`` in config.yaml;
 ``tests/test_readings_record.py`` checks that they are what the record's representatives give.
 They are built whole, too long for ``all_figures`` (13 builds), by one command::
 
-    python -m replicate.readings.families --build --cores 2 && python -m replicate.readings.record --families --commit
+    python -m replicate.records.families --build --cores 2 && python -m replicate.records.record --families --commit
 
 (each scenario's figures too, reusing all of it: ``snakemake all_figures --config scenario=<name>``).
 """
@@ -40,10 +40,10 @@ import yaml
 from .. import checker
 from ..base import ROOT, multiple
 from ..figures.fig4d import FRAMES_DRAWN
-from .design import record_interval, whole_frames
+from ..readings.design import record_interval, whole_frames
 
 FOLDER = ROOT / "protocols" / "families"
-#: the committed record the protocols are written from (replicate.readings.record.COMMITTED)
+#: the committed record the protocols are written from (replicate.records.record.COMMITTED)
 RECORD = ROOT / "workflow" / "records" / "readings.json"
 
 
@@ -119,11 +119,11 @@ def header(group: str, rep: dict, record: dict) -> str:
     p = record["provenance"]
     return "\n".join([
         f"# Scenario {name(group)}: the representative of the readings family \"{group}\"",
-        "# (replicate.readings.families; written from workflow/records/readings.json,",
+        "# (replicate.records.families; written from workflow/records/readings.json,",
         f"# searched at {p.get('searched_at')}, recorded at {p['commit'][:7]}).  Rule fixed before looking: among the",
         "# family's readings calibrated in every screening, the lowest worst calibration sum of z^2; its calibration",
         "# claims are not evidence, every other claim of its scorecard is held out.",
-        "# Regenerate: python -m replicate.readings.families --write",
+        "# Regenerate: python -m replicate.records.families --write",
         f"# Reading: {rep['describe']}",
         "",
     ])
