@@ -418,7 +418,7 @@ scenarios:
   bodylength_exit: protocols/bodylength_exit.yaml # a stay ends after an exit of one body length's travel
   search_best: protocols/search_best.yaml         # the full-factorial readings search's best reading by
                                                   # calibration (the file says what that means)
-  # One per family of calibrated readings of the search's record (replicate.readings.families says
+  # One per family of calibrated readings of the search's record (replicate.records.families says
   # how each was chosen; built whole by the target family_scenarios, their scorecards kept in the record):
   family_coarse_coarser_any: protocols/families/family_coarse_coarser_any.yaml
   family_coarse_coarser_long: protocols/families/family_coarse_coarser_long.yaml

@@ -1,9 +1,9 @@
 # Scenario family_coarse_coarser_long: the representative of the readings family "coarse step, coarser sampling, long minimum exit"
-# (replicate.readings.families; written from workflow/records/readings.json,
+# (replicate.records.families; written from workflow/records/readings.json,
 # searched at fb600e4, recorded at cab112b).  Rule fixed before looking: among the
 # family's readings calibrated in every screening, the lowest worst calibration sum of z^2; its calibration
 # claims are not evidence, every other claim of its scorecard is held out.
-# Regenerate: python -m replicate.readings.families --write
+# Regenerate: python -m replicate.records.families --write
 # Reading: dt 0.86207 s (0.1 l_r/v_r), slide_excess, zero_normal/vertex/single, sampling 2.586 s, minimum exit 10 s, d_c 2 mm
 analysis:
   d_c_mm: 2.0

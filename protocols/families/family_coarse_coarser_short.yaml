@@ -1,9 +1,9 @@
 # Scenario family_coarse_coarser_short: the representative of the readings family "coarse step, coarser sampling, short minimum exit"
-# (replicate.readings.families; written from workflow/records/readings.json,
+# (replicate.records.families; written from workflow/records/readings.json,
 # searched at fb600e4, recorded at cab112b).  Rule fixed before looking: among the
 # family's readings calibrated in every screening, the lowest worst calibration sum of z^2; its calibration
 # claims are not evidence, every other claim of its scorecard is held out.
-# Regenerate: python -m replicate.readings.families --write
+# Regenerate: python -m replicate.records.families --write
 # Reading: dt 0.86207 s (0.1 l_r/v_r), slide_all, zero_normal/per_wall, sampling 1.724 s, minimum exit 2.5 s, d_c 3 mm
 analysis:
   d_c_mm: 3.0

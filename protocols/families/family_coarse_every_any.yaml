@@ -1,9 +1,9 @@
 # Scenario family_coarse_every_any: the representative of the readings family "coarse step, every-frame sampling, any exit"
-# (replicate.readings.families; written from workflow/records/readings.json,
+# (replicate.records.families; written from workflow/records/readings.json,
 # searched at fb600e4, recorded at cab112b).  Rule fixed before looking: among the
 # family's readings calibrated in every screening, the lowest worst calibration sum of z^2; its calibration
 # claims are not evidence, every other claim of its scorecard is held out.
-# Regenerate: python -m replicate.readings.families --write
+# Regenerate: python -m replicate.records.families --write
 # Reading: dt 1.72414 s (0.2 l_r/v_r), project, zero_normal/vertex, sampling 1.724 s, any exit, d_c 4 mm
 analysis:
   d_c_mm: 4.0

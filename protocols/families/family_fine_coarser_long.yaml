@@ -1,9 +1,9 @@
 # Scenario family_fine_coarser_long: the representative of the readings family "fine step, coarser sampling, long minimum exit"
-# (replicate.readings.families; written from workflow/records/readings.json,
+# (replicate.records.families; written from workflow/records/readings.json,
 # searched at fb600e4, recorded at cab112b).  Rule fixed before looking: among the
 # family's readings calibrated in every screening, the lowest worst calibration sum of z^2; its calibration
 # claims are not evidence, every other claim of its scorecard is held out.
-# Regenerate: python -m replicate.readings.families --write
+# Regenerate: python -m replicate.records.families --write
 # Reading: dt 0.01 s (0.0012 l_r/v_r), slide_all, zero_normal/per_wall, sampling 2.5 s, minimum exit 10 s, d_c 4 mm
 analysis:
   d_c_mm: 4.0

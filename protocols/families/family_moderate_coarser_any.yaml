@@ -1,9 +1,9 @@
 # Scenario family_moderate_coarser_any: the representative of the readings family "moderate step, coarser sampling, any exit"
-# (replicate.readings.families; written from workflow/records/readings.json,
+# (replicate.records.families; written from workflow/records/readings.json,
 # searched at fb600e4, recorded at cab112b).  Rule fixed before looking: among the
 # family's readings calibrated in every screening, the lowest worst calibration sum of z^2; its calibration
 # claims are not evidence, every other claim of its scorecard is held out.
-# Regenerate: python -m replicate.readings.families --write
+# Regenerate: python -m replicate.records.families --write
 # Reading: dt 0.5 s (0.058 l_r/v_r), slide_all, excess, sampling 1 s, any exit, d_c 4 mm
 analysis:
   d_c_mm: 4.0
