@@ -95,8 +95,11 @@ def test_the_readmes_abstract_is_the_builds():
 
 
 def _documented_commands() -> list[str]:
-    """Every `python -m replicate...` command the README and docs/ name (the changelog, a history, aside)."""
-    files = [ROOT / "README.md"] + [f for f in sorted((ROOT / "docs").glob("*.md")) if f.name != "changelog.md"]
+    """Every `python -m replicate...` command the README and docs/ name (the changelog and the performance log,
+    dated histories that name each command as it was run then, aside: the record's tools were
+    replicate.readings.* until the thirteenth session moved them to replicate.records)."""
+    files = [ROOT / "README.md"] + [f for f in sorted((ROOT / "docs").glob("*.md"))
+                                    if f.name not in ("changelog.md", "performance.md")]
     return sorted({m for f in files for m in re.findall(r"python -m (replicate[\w.]*)", f.read_text())})
 
 
