@@ -10,6 +10,7 @@ groups that take longest are collected first, and xdist hands groups out in coll
 """
 import fcntl
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -81,3 +82,21 @@ def build_in_checkout(*targets: str, timeout: int = 3600) -> subprocess.Complete
             )
         finally:
             fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def copy_checkout(dest: Path) -> Path:
+    """A copy of this checkout's tracked tree at ``dest``, as a user's fresh copy: no venv, results, Snakemake
+    state, git history or bytecode.
+
+    Numba's cache files (``*.nbi``/``*.nbc`` in ``__pycache__``) come along: they are keyed by each source file's
+    modification time and size, which the copy keeps (``copy2``), so the copy loads the kernels this checkout
+    compiled from the same source (1 s) instead of compiling them again (29 s on the 2-core VM); a source file
+    the copy changes is compiled again, as anywhere.  What the copies test (which rules rerun, which package a job
+    imports, what a new figure needs) does not depend on where the kernels' machine code comes from; compiling
+    into an empty cache is tests/test_numba_cache.py's.
+    """
+    ignore = shutil.ignore_patterns(
+        ".venv", "venv", "results", ".snakemake", ".git", "*.pyc", "*.egg-info", ".pytest_cache", ".ruff_cache"
+    )
+    shutil.copytree(ROOT, dest, ignore=ignore)
+    return dest

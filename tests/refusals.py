@@ -17,9 +17,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))  # what workflow/rules/package.smk does, so the import is shared
 
+# imported once for every child: Snakemake's CLI, the package's planner and checker, which every case's parse
+# runs (common.smk), and what Snakemake imports on its first source file (sourcecache.parse_uri: smart_open,
+# requests: ~0.15 s of a refusal) and on its storage settings
+import smart_open  # noqa: E402,F401
 import snakemake.cli  # noqa: E402
+import snakemake.storage  # noqa: E402,F401
 
-from replicate import config, figures, geometry, plan  # noqa: E402,F401  (imported once for every child)
+from replicate import checker, config, figures, geometry, plan, plan_cache, workflow_plan  # noqa: E402,F401
 
 # Snakemake's command-line parser collects its plugins (executors, storage, reports, ...: ~0.4 s of a 1.2 s
 # refusal): once here, before the forks, so that every child finds them collected (issue 52, item 10)

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from conftest import copy_checkout
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
@@ -83,11 +84,7 @@ def test_plot_only_change_reruns_only_the_plot(tmp_path):
     The copy of the workflow also shows that jobs run their own checkout's code:
     this venv's editable install points at ROOT, yet the copy's jobs import the copy's src/.
     """
-    repo = tmp_path / "copy of repo"  # a space in the path, too
-    ignore = shutil.ignore_patterns(
-        ".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache"
-    )
-    shutil.copytree(ROOT, repo, ignore=ignore)
+    repo = copy_checkout(tmp_path / "copy of repo")  # a space in the path, too
     cfgs = ["--configfile", str(repo / "config.yaml"), str(repo / "tests" / "tiny.yaml")]
     def run(*a):
         return subprocess.run(
@@ -202,11 +199,7 @@ def test_a_toy_figure_builds_under_every_declared_scenario(tmp_path):
     """Issue 52, item 3: a figure whose run records at ``"sampling"`` (replicate.plan.SAMPLING) needs no knowledge
     of the declared scenarios: its figure builds under each of them (one build of every root's toy.png), each
     run recording at that scenario's sampling interval for whole frames."""
-    repo = tmp_path / "repo"
-    ignore = shutil.ignore_patterns(
-        ".venv", "venv", "results", ".snakemake", ".git", "__pycache__", "*.egg-info", ".pytest_cache"
-    )
-    shutil.copytree(ROOT, repo, ignore=ignore)
+    repo = copy_checkout(tmp_path / "repo")
     reg, text, line = _write_the_toy_figure(repo)
     reg.write_text(text.replace(line, line + '    "toy": import_module(".toy", PACKAGE),\n'))
     # its entry in config.yaml itself, as the recipe says (docs/development.md, "Adding a figure", step 4)
