@@ -1,13 +1,15 @@
 """Shared test plumbing: building this checkout's results once, and how pytest-xdist splits the suite.
 
-`pytest` runs on two workers (``-n 2 --dist loadgroup`` in pyproject.toml; ``-n 0`` for one
-process).  Every test is put in a group, its module's, so that a module-scoped fixture (the tiny
-workflow ``built`` in test_workflow.py, the browser's pages) runs once, on one worker; the
-workflow copy test has a group of its own, so it runs beside ``built`` instead of after it.  The
-groups that take longest are collected first, and xdist hands groups out in collection order
-(longest first is the usual greedy schedule: measured on the 2-core machine, the suite took
-129 s in one process and the numbers in docs/performance.md with two workers).
+`pytest` runs on two workers (``-n 2 --dist loadgroup --no-loadscope-reorder`` in pyproject.toml; ``-n 0`` for
+one process).  Every test is put in a group, its module's, so that a module-scoped fixture (the tiny
+workflow ``built`` in test_workflow.py, the browser's pages) runs once, on one worker; the two tests that
+build a copy of the workflow have a group each, so they run beside ``built`` instead of after it.  The
+groups that take longest are collected first, and xdist hands groups out in collection order (longest
+first is the usual greedy schedule).  ``--no-loadscope-reorder`` keeps that order: by default xdist sorts the
+groups by their number of tests, which put the groups of one long test each (the workflow copies) last,
+after every short parametrised module, and left one worker idle while they ran.
 """
+
 import fcntl
 import os
 import shutil
@@ -24,18 +26,27 @@ ROOT = Path(__file__).resolve().parents[1]
 # those blocks.  tests/test_logger.py unsets it where it checks the short view itself.
 os.environ.setdefault("REPLICATE_SNAKEMAKE_LOG", "full")
 
-#: groups that take longest, in that order (seconds measured on the 2-core machine, one process):
-#: the workflow copy 29, the tiny workflow 30, bad inputs 11, readings 9, browser 10, numba cache 8
+#: groups that take longest, in that order (seconds of setup, call and teardown measured with
+#: ``pytest --durations=0`` on the 2-core VM, two workers, nothing beside: docs/performance.md, 2026-12-25)
 FIRST = (
-    "workflow_copy",
-    "test_workflow",
-    "test_bad_inputs",
-    "bad_inputs_checker",
-    "test_readings",
-    "test_reports_browser",
-    "test_numba_cache",
-    "test_kinematic_limits",
-    "test_validation",
+    "test_scenarios",  # 118
+    "test_workflow",  # 91 (the tiny workflow `built` and the tests on it)
+    "test_readings",  # 89
+    "test_kinematic_limits",  # 84
+    "workflow_copy",  # 67
+    "workflow_toy",  # 64
+    "test_numba_cache",  # 55
+    "test_bad_inputs",  # 45
+    "test_config",  # 29
+    "test_docs",  # 28
+    "test_reference",  # 28
+    "test_reports_browser",  # 27
+    "test_profiles",  # 23
+    "test_config_properties",  # 18
+    "test_invariants",  # 15
+    "test_bench",  # 15
+    "test_logger",  # 14
+    "bad_inputs_checker",  # 14
 )
 
 
@@ -45,6 +56,8 @@ def pytest_collection_modifyitems(config, items):
         group = (
             "workflow_copy"
             if item.name.startswith("test_plot_only_change")
+            else "workflow_toy"
+            if item.name.startswith("test_a_toy_figure_builds_under_every_declared_scenario")
             # the checker's side of the bad inputs beside their Snakemake side, on the other worker (issue 52)
             else "bad_inputs_checker"
             if item.name.startswith("test_the_checker_agrees_with_the_workflow")
